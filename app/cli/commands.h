@@ -1,0 +1,23 @@
+// The command-line subcommands. Each takes the words after its name, prints its result to
+// stdout, one clear line per failure to stderr, and returns the process exit code.
+// None of them needs a display.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace bm::app {
+
+using Words = std::vector<std::string>;
+
+int runValidate(const Words& args);
+int runAnimals(const Words& args);
+int runRender(const Words& args);
+
+// The library directories to search when none are given: BEASTMASTER_LIBRARY (colon-separated),
+// else the shipped assets/animals next to the executable or in the source tree, plus the user's
+// $XDG_DATA_HOME/beastmaster/animals when it exists.
+std::vector<std::filesystem::path> defaultLibraryDirs();
+
+}  // namespace bm::app

@@ -1,0 +1,44 @@
+// beastmaster: with no arguments (or a document path) it opens the editor; otherwise it runs a
+// subcommand, none of which needs a display.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include "app/cli/commands.h"
+
+namespace {
+
+void printUsage(std::FILE* to) {
+  std::fputs(
+      "usage: beastmaster [CREATURE.beast.json]       open the editor\n"
+      "       beastmaster animals [DIR...]             list animals and the parts each has\n"
+      "       beastmaster validate [DIR...]            check animal libraries; exit 1 on any error\n"
+      "       beastmaster render PATH --png OUT.png [--view side|front|top|three-quarter]\n"
+      "                   [--size WxH] [--xray] [--wireframe] [--silhouette] [--transparent]\n"
+      "                                                render an animal folder or a creature document\n"
+      "       beastmaster help                         this text\n"
+      "Library directories default to the shipped assets/animals (BEASTMASTER_LIBRARY overrides).\n",
+      to);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bm::app::Words rest;
+  for (int i = 2; i < argc; ++i) rest.emplace_back(argv[i]);
+  std::string_view cmd = argc > 1 ? argv[1] : "";
+  if (cmd == "help" || cmd == "--help" || cmd == "-h") {
+    printUsage(stdout);
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::puts("beastmaster " BM_VERSION);
+    return 0;
+  }
+  if (cmd == "validate") return bm::app::runValidate(rest);
+  if (cmd == "animals") return bm::app::runAnimals(rest);
+  if (cmd == "render") return bm::app::runRender(rest);
+  std::fprintf(stderr, "beastmaster: unknown command '%s' (try 'beastmaster help')\n", argv[1]);
+  return 2;
+}

@@ -1,0 +1,10 @@
+add_library(bm_engine STATIC
+  anatomy.cpp
+  bone_names.cpp
+  document.cpp
+  mesh.cpp
+  part.cpp
+)
+target_include_directories(bm_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bm_engine PUBLIC glm::glm PRIVATE OpenMeshCore embree Threads::Threads)
+target_compile_definitions(bm_engine PUBLIC GLM_ENABLE_EXPERIMENTAL)

@@ -1,0 +1,90 @@
+// Anatomy tables: the 17 slots of thesis Table A-1, the borders between them, and the nine
+// connection types of Table A-2 with the deformation kind each uses (thesis 3.2.3, 4.4.1).
+// Everything here is constant data; the functions are O(1) lookups.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace bm {
+
+// Order and names are those of thesis Table A-1; the names appear in files and on the command line.
+enum class Slot : std::uint8_t {
+  Head, Neck, Chest, Abdomen, Tail,
+  RtUpperArm, LtUpperArm, RtForearm, LtForearm, RtManus, LtManus,
+  RtThigh, LtThigh, RtLowerLeg, LtLowerLeg, RtPes, LtPes,
+};
+inline constexpr int kSlotCount = 17;
+
+// Left is +X (the creature faces +Z, Y is up).
+enum class Side : std::uint8_t { Center, Left, Right };
+
+// A slot without its side.
+enum class Region : std::uint8_t {
+  Head, Neck, Chest, Abdomen, Tail, UpperArm, Forearm, Manus, Thigh, LowerLeg, Pes,
+};
+
+const std::array<Slot, kSlotCount>& allSlots();
+std::string_view slotName(Slot s);
+std::optional<Slot> slotFromName(std::string_view name);  // exact, case-sensitive
+Side slotSide(Slot s);
+Region slotRegion(Slot s);
+std::string_view regionName(Region r);
+std::string_view sideName(Side s);  // "", "Lt", "Rt": the prefix used in slot and bone names
+Slot mirrorSlot(Slot s);            // LtPes <-> RtPes; centre slots map to themselves
+Slot slotOf(Region r, Side s);      // precondition: side matches the region's sidedness
+
+// The slot a part hangs from (towards the chest); the chest is the root and has none.
+std::optional<Slot> proximalSlot(Slot s);
+// Slots that share a border with s, proximal first.
+const std::vector<Slot>& neighbours(Slot s);
+bool areNeighbours(Slot a, Slot b);
+
+// Every border between two neighbouring slots is of one kind, with one vertex count for every
+// animal (thesis 3.1.3.1: skin connections pair vertices one to one).
+enum class BorderKind : std::uint8_t {
+  HeadNeck, NeckChest, ChestAbdomen, AbdomenTail, Shoulder, Elbow, Wrist, Hip, Knee, Ankle,
+};
+inline constexpr int kBorderKindCount = 10;
+const std::array<BorderKind, kBorderKindCount>& allBorderKinds();
+std::optional<BorderKind> borderKind(Slot a, Slot b);  // symmetric; nullopt if not neighbours
+int borderVertexCount(BorderKind k);
+std::string_view borderKindName(BorderKind k);
+
+// Thesis Table A-2. The numeric values are the thesis's type numbers and appear in sidecars.
+enum class ConnectionType : std::uint8_t {
+  LimbBone = 1,                  // e.g. radius -> humerus
+  ScapulaToHumerus = 2,
+  VertebraToVertebraOrHead = 3,
+  HeadToNeckVertebra = 4,
+  RibsToChestVertebra = 5,
+  RibsToScapula = 6,
+  VertebraToScapulaOrPelvis = 7,
+  PelvisToThigh = 8,
+  PelvisOrSternumToAbdomenVertebra = 9,
+};
+std::optional<ConnectionType> connectionTypeFromNumber(int n);
+std::string_view connectionTypeName(ConnectionType t);
+
+// The four deformation processes of thesis 4.4.1 (A..D). Ribs following their vertebra (type 5)
+// ride along with the type B spine deformation; the pelvis (type 8) widens like ribs do (C).
+enum class DeformKind : std::uint8_t {
+  LimbStretch,         // A: types 1, 2
+  VertebraCurve,       // B: types 3, 4, 5
+  TransverseStretch,   // C: types 6, 8
+  SagittalShift,       // D: types 7, 9
+};
+DeformKind deformKindOf(ConnectionType t);
+std::string_view deformKindName(DeformKind k);
+
+// Manus and pes use the special case of thesis 4.4.2 before their type A chains.
+bool usesManusPesSpecialCase(Slot out);
+
+// A part-to-part connection is allowed between any two neighbouring slots, in either direction.
+// (Head -> Neck is type 4: the skull still does not deform, thesis 3.2.3.4.)
+bool connectionAllowed(Slot out, Slot in);
+
+}  // namespace bm

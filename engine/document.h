@@ -1,0 +1,60 @@
+// The creature document (docs/formats.md, "Creature document"): which animal's part sits in each
+// slot, how the artist placed it, and the connections in the order they were made. Everything
+// the user sees is a function of (Library, Document).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "engine/anatomy.h"
+#include "engine/part.h"
+
+namespace bm {
+
+struct PartPlacement {
+  Slot slot = Slot::Chest;
+  std::string animal;
+  bool snap = false;             // first move rigidly onto the socket of its first connection
+  glm::vec3 translate{0};        // metres
+  glm::vec3 rotateDegrees{0};    // about X, then Y, then Z
+  float scale = 1.0f;            // uniform, about the pivot
+
+  bool operator==(const PartPlacement& o) const;
+};
+
+struct PartConnection {
+  Slot out = Slot::Neck;  // the connecting part: only it deforms
+  Slot in = Slot::Chest;  // the connected-to part: stays put
+  bool operator==(const PartConnection& o) const { return out == o.out && in == o.in; }
+};
+
+struct Document {
+  std::vector<PartPlacement> parts;         // at most one per slot
+  std::vector<PartConnection> connections;  // evaluated in this order
+
+  const PartPlacement* find(Slot s) const;
+  PartPlacement* find(Slot s);
+  bool operator==(const Document& o) const { return parts == o.parts && connections == o.connections; }
+};
+
+// A problem with a document entry, e.g. field "parts[3].animal".
+struct DocumentProblem {
+  std::string field;
+  std::string message;
+};
+
+// Checks the document against the library: known animals that have the slot, one part per
+// slot, connections between parts that exist, allowed by the anatomy, and not repeated.
+std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& doc);
+
+// The part's pivot: the centre of its proximal border; the chest's pivot is its skin centroid.
+glm::vec3 partPivot(const PartAsset& part);
+
+// The user transform of a placement about `pivot`: translate * rotate(Z*Y*X) * scale, about pivot.
+glm::mat4 placementMatrix(const PartPlacement& p, const glm::vec3& pivot);
+
+}  // namespace bm

@@ -1,0 +1,5 @@
+add_library(bm_render STATIC
+  placeholder_free.cpp
+)
+target_include_directories(bm_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bm_render PUBLIC bm_engine PRIVATE PkgConfig::EPOXY)

@@ -1,0 +1,1 @@
+// render layer: filled in by the renderer work

@@ -1,0 +1,10 @@
+find_package(Catch2 2 CONFIG REQUIRED)
+include(Catch)
+
+# One test executable per layer; files mirror the source tree.
+add_executable(test_engine
+  engine/test_anatomy.cpp
+  engine/test_bone_names.cpp
+)
+target_link_libraries(test_engine PRIVATE bm_engine Catch2::Catch2WithMain)
+catch_discover_tests(test_engine)

@@ -1,0 +1,85 @@
+#include <catch2/catch.hpp>
+
+#include "engine/anatomy.h"
+
+using namespace bm;
+
+TEST_CASE("slot names round-trip and match thesis Table A-1", "[anatomy]") {
+  const char* expected[] = {"Head", "Neck", "Chest", "Abdomen", "Tail", "RtUpperArm", "LtUpperArm",
+                            "RtForearm", "LtForearm", "RtManus", "LtManus", "RtThigh", "LtThigh",
+                            "RtLowerLeg", "LtLowerLeg", "RtPes", "LtPes"};
+  int i = 0;
+  for (Slot s : allSlots()) {
+    CHECK(slotName(s) == expected[i]);
+    REQUIRE(slotFromName(expected[i]).has_value());
+    CHECK(*slotFromName(expected[i]) == s);
+    ++i;
+  }
+  CHECK(i == kSlotCount);
+  CHECK_FALSE(slotFromName("head").has_value());
+  CHECK_FALSE(slotFromName("LeftPes").has_value());
+}
+
+TEST_CASE("sides and mirrors", "[anatomy]") {
+  CHECK(slotSide(Slot::LtPes) == Side::Left);
+  CHECK(slotSide(Slot::RtThigh) == Side::Right);
+  CHECK(slotSide(Slot::Tail) == Side::Center);
+  for (Slot s : allSlots()) {
+    CHECK(mirrorSlot(mirrorSlot(s)) == s);
+    CHECK(slotRegion(mirrorSlot(s)) == slotRegion(s));
+  }
+  CHECK(mirrorSlot(Slot::LtForearm) == Slot::RtForearm);
+}
+
+TEST_CASE("neighbours are symmetric and form a tree rooted at the chest", "[anatomy]") {
+  int edges = 0;
+  for (Slot a : allSlots()) {
+    for (Slot b : neighbours(a)) {
+      CHECK(areNeighbours(b, a));
+      ++edges;
+    }
+    if (a == Slot::Chest) {
+      CHECK_FALSE(proximalSlot(a).has_value());
+    } else {
+      REQUIRE(proximalSlot(a).has_value());
+      CHECK(neighbours(a).front() == *proximalSlot(a));
+    }
+  }
+  CHECK(edges == 2 * (kSlotCount - 1));  // a tree on 17 nodes
+  CHECK(*proximalSlot(Slot::LtManus) == Slot::LtForearm);
+  CHECK(*proximalSlot(Slot::RtThigh) == Slot::Abdomen);
+  CHECK(*proximalSlot(Slot::LtUpperArm) == Slot::Chest);
+  CHECK_FALSE(areNeighbours(Slot::LtForearm, Slot::RtUpperArm));
+}
+
+TEST_CASE("every neighbouring pair has one border kind with a fixed count", "[anatomy]") {
+  for (Slot a : allSlots())
+    for (Slot b : allSlots()) {
+      auto k = borderKind(a, b);
+      CHECK(k.has_value() == areNeighbours(a, b));
+      if (k) {
+        CHECK(borderKind(b, a) == k);
+        CHECK(borderVertexCount(*k) > 0);
+        CHECK(borderVertexCount(*k) % 4 == 0);
+      }
+    }
+  CHECK(borderKind(Slot::LtForearm, Slot::LtManus) == BorderKind::Wrist);
+  CHECK(borderKind(Slot::Abdomen, Slot::Tail) == BorderKind::AbdomenTail);
+  CHECK(borderKind(Slot::Chest, Slot::RtUpperArm) == BorderKind::Shoulder);
+}
+
+TEST_CASE("connection types map to the thesis deformation kinds", "[anatomy]") {
+  CHECK(deformKindOf(ConnectionType::LimbBone) == DeformKind::LimbStretch);
+  CHECK(deformKindOf(ConnectionType::ScapulaToHumerus) == DeformKind::LimbStretch);
+  CHECK(deformKindOf(ConnectionType::VertebraToVertebraOrHead) == DeformKind::VertebraCurve);
+  CHECK(deformKindOf(ConnectionType::RibsToScapula) == DeformKind::TransverseStretch);
+  CHECK(deformKindOf(ConnectionType::VertebraToScapulaOrPelvis) == DeformKind::SagittalShift);
+  for (int n = 1; n <= 9; ++n) CHECK(connectionTypeFromNumber(n).has_value());
+  CHECK_FALSE(connectionTypeFromNumber(0).has_value());
+  CHECK_FALSE(connectionTypeFromNumber(10).has_value());
+  CHECK(connectionAllowed(Slot::Neck, Slot::Chest));
+  CHECK(connectionAllowed(Slot::Chest, Slot::Neck));
+  CHECK_FALSE(connectionAllowed(Slot::Head, Slot::Chest));
+  CHECK(usesManusPesSpecialCase(Slot::RtPes));
+  CHECK_FALSE(usesManusPesSpecialCase(Slot::RtLowerLeg));
+}
