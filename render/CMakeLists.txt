@@ -1,5 +1,9 @@
 add_library(bm_render STATIC
-  placeholder_free.cpp
+  camera.cpp
+  gpu_mesh_cache.cpp
+  headless_context.cpp
+  offscreen.cpp
+  scene_renderer.cpp
 )
 target_include_directories(bm_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bm_render PUBLIC bm_engine PRIVATE PkgConfig::EPOXY)

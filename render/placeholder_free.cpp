@@ -1,1 +1,0 @@
-// render layer: filled in by the renderer work

@@ -1,0 +1,352 @@
+#include "render/scene_renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <cmath>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+
+namespace bm::render {
+
+namespace {
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+uniform mat4 uModelView;
+uniform mat4 uProjection;
+uniform mat3 uNormalMatrix;
+out vec3 vNormal;
+out vec3 vPosition;
+void main() {
+  vec4 p = uModelView * vec4(aPosition, 1.0);
+  vPosition = p.xyz;
+  vNormal = uNormalMatrix * aNormal;
+  gl_Position = uProjection * p;
+}
+)";
+
+// Clay: lights fixed to the camera, like a matcap, so every view is lit the same way. A wrapped
+// key light from the upper left, a weak fill from the right, a sky/ground ambient and a soft
+// rim keep the form readable without harsh blacks. Computed in linear light, output in sRGB.
+const char* kFragmentShader = R"(#version 330 core
+in vec3 vNormal;
+in vec3 vPosition;
+uniform vec3 uColour;
+uniform float uAlpha;
+uniform int uMode;   // 0 clay, 1 flat colour
+uniform int uOrtho;
+out vec4 fragColour;
+void main() {
+  if (uMode == 1) {
+    fragColour = vec4(uColour * uAlpha, uAlpha);
+    return;
+  }
+  vec3 n = normalize(vNormal);
+  if (!gl_FrontFacing) n = -n;  // open skins show their inside the same way
+  vec3 v = uOrtho == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-vPosition);
+  vec3 base = pow(uColour, vec3(2.2));
+  vec3 keyDir = normalize(vec3(-0.45, 0.65, 0.62));
+  vec3 fillDir = normalize(vec3(0.75, -0.05, 0.45));
+  float key = clamp((dot(n, keyDir) + 0.3) / 1.3, 0.0, 1.0);
+  float fill = max(dot(n, fillDir), 0.0);
+  float sky = 0.5 + 0.5 * n.y;
+  vec3 ambient = mix(vec3(0.16, 0.14, 0.13), vec3(0.30, 0.31, 0.34), sky);
+  vec3 lit = base * (ambient + key * key * vec3(1.0, 0.96, 0.90) * 0.95 + fill * vec3(0.20, 0.22, 0.26));
+  float facing = clamp(dot(n, v), 0.0, 1.0);
+  lit += pow(1.0 - facing, 3.0) * 0.10 * vec3(0.9, 0.92, 1.0);
+  vec3 h = normalize(keyDir + v);
+  lit += pow(max(dot(n, h), 0.0), 24.0) * 0.06;
+  vec3 colour = pow(clamp(lit, 0.0, 1.0), vec3(1.0 / 2.2));
+  fragColour = vec4(colour * uAlpha, uAlpha);
+}
+)";
+
+std::string compileLog(GLuint shader) {
+  GLint len = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
+  std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+  glGetShaderInfoLog(shader, len, nullptr, log.data());
+  return log;
+}
+
+GLuint compile(GLenum kind, const char* source, std::string& error) {
+  GLuint s = glCreateShader(kind);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    error = std::string(kind == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+            " shader does not compile: " + compileLog(s);
+    glDeleteShader(s);
+    return 0;
+  }
+  return s;
+}
+
+std::string glErrorName(GLenum e) {
+  switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "GL error " + std::to_string(e);
+  }
+}
+
+// Saved and restored around render() so the editor's own GL state survives.
+struct SavedState {
+  GLboolean depthTest, blend, multisample, polygonOffset, scissor, cullFace;
+  GLboolean depthMask;
+  GLboolean colourMask[4];
+  GLint program, vao;
+  SavedState() {
+    depthTest = glIsEnabled(GL_DEPTH_TEST);
+    blend = glIsEnabled(GL_BLEND);
+    multisample = glIsEnabled(GL_MULTISAMPLE);
+    polygonOffset = glIsEnabled(GL_POLYGON_OFFSET_FILL);
+    scissor = glIsEnabled(GL_SCISSOR_TEST);
+    cullFace = glIsEnabled(GL_CULL_FACE);
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+    glGetBooleanv(GL_COLOR_WRITEMASK, colourMask);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+  }
+  ~SavedState() {
+    auto set = [](GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); };
+    set(GL_DEPTH_TEST, depthTest);
+    set(GL_BLEND, blend);
+    set(GL_MULTISAMPLE, multisample);
+    set(GL_POLYGON_OFFSET_FILL, polygonOffset);
+    set(GL_SCISSOR_TEST, scissor);
+    set(GL_CULL_FACE, cullFace);
+    glDepthMask(depthMask);
+    glColorMask(colourMask[0], colourMask[1], colourMask[2], colourMask[3]);
+    glUseProgram(static_cast<GLuint>(program));
+    glBindVertexArray(static_cast<GLuint>(vao));
+  }
+};
+
+}  // namespace
+
+Aabb DrawList::worldBounds() const {
+  Aabb b;
+  auto add = [&b](const std::vector<glm::vec3>& ps, const glm::mat4& m) {
+    for (const glm::vec3& p : ps) b.extend(glm::vec3(m * glm::vec4(p, 1.0f)));
+  };
+  for (const SkinDrawItem& s : skins)
+    if (s.mesh) add(s.mesh->positions, s.transform);
+  for (const BoneDrawItem& s : bones)
+    if (s.mesh) add(s.mesh->positions, s.transform);
+  return b;
+}
+
+SceneRendererResult SceneRenderer::create() {
+  SceneRendererResult r;
+  GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, r.error);
+  if (!vs) return r;
+  GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, r.error);
+  if (!fs) {
+    glDeleteShader(vs);
+    return r;
+  }
+  GLuint prog = glCreateProgram();
+  glAttachShader(prog, vs);
+  glAttachShader(prog, fs);
+  glLinkProgram(prog);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
+    std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+    glGetProgramInfoLog(prog, len, nullptr, log.data());
+    r.error = "shader program does not link: " + log;
+    glDeleteProgram(prog);
+    return r;
+  }
+  std::unique_ptr<SceneRenderer> sr(new SceneRenderer());
+  sr->program_ = prog;
+  sr->u_.modelView = glGetUniformLocation(prog, "uModelView");
+  sr->u_.projection = glGetUniformLocation(prog, "uProjection");
+  sr->u_.normalMatrix = glGetUniformLocation(prog, "uNormalMatrix");
+  sr->u_.colour = glGetUniformLocation(prog, "uColour");
+  sr->u_.alpha = glGetUniformLocation(prog, "uAlpha");
+  sr->u_.mode = glGetUniformLocation(prog, "uMode");
+  sr->u_.ortho = glGetUniformLocation(prog, "uOrtho");
+  r.renderer = std::move(sr);
+  return r;
+}
+
+SceneRenderer::~SceneRenderer() {
+  cache_.clear();
+  if (gridBuffer_) glDeleteBuffers(1, &gridBuffer_);
+  if (gridVao_) glDeleteVertexArrays(1, &gridVao_);
+  if (program_) glDeleteProgram(program_);
+}
+
+void SceneRenderer::drawGrid(const GridOptions& g, const glm::mat4& view, const glm::vec3& colour) {
+  std::vector<float> lines;  // position + dummy normal per vertex, as the mesh layout
+  const int n = std::max(1, std::min(400, static_cast<int>(std::floor(g.halfExtent / g.spacing))));
+  const float e = g.spacing * static_cast<float>(n);
+  for (int i = -n; i <= n; ++i) {
+    float t = g.spacing * static_cast<float>(i);
+    lines.insert(lines.end(), {t, g.height, -e, 0, 1, 0, t, g.height, e, 0, 1, 0});
+    lines.insert(lines.end(), {-e, g.height, t, 0, 1, 0, e, g.height, t, 0, 1, 0});
+  }
+  if (!gridVao_) {
+    glGenVertexArrays(1, &gridVao_);
+    glGenBuffers(1, &gridBuffer_);
+  }
+  glBindVertexArray(gridVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, gridBuffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(float)), lines.data(),
+               GL_STREAM_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<const void*>(3 * sizeof(float)));
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUniformMatrix4fv(u_.modelView, 1, GL_FALSE, glm::value_ptr(view));
+  glUniform3fv(u_.colour, 1, glm::value_ptr(colour));
+  glUniform1f(u_.alpha, 1.0f);
+  glUniform1i(u_.mode, 1);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 6));
+}
+
+RenderStats SceneRenderer::render(const DrawList& list, const OrbitCamera& camera,
+                                  const Viewport& vp, const RenderOptions& o) {
+  RenderStats stats;
+  while (glGetError() != GL_NO_ERROR) {
+  }  // errors from before this call are not ours
+  SavedState saved;
+  const int uploadsBefore = cache_.stats().uploads;
+
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  if (o.clear) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(vp.x, vp.y, vp.width, vp.height);
+    const glm::vec4 bg = o.background;
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  }
+
+  const glm::mat4 view = camera.viewMatrix();
+  const glm::mat4 proj =
+      camera.projectionMatrix(static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1)));
+  glUseProgram(program_);
+  glUniformMatrix4fv(u_.projection, 1, GL_FALSE, glm::value_ptr(proj));
+  glUniform1i(u_.ortho, camera.projection == Projection::Orthographic ? 1 : 0);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);  // skins are open at their borders: their insides must draw
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied
+  glEnable(GL_MULTISAMPLE);
+
+  auto setItem = [&](const glm::mat4& model, const glm::vec3& colour, float alpha, int mode) {
+    glm::mat4 mv = view * model;
+    glm::mat3 nm = glm::inverseTranspose(glm::mat3(mv));
+    glUniformMatrix4fv(u_.modelView, 1, GL_FALSE, glm::value_ptr(mv));
+    glUniformMatrix3fv(u_.normalMatrix, 1, GL_FALSE, glm::value_ptr(nm));
+    glUniform3fv(u_.colour, 1, glm::value_ptr(colour));
+    glUniform1f(u_.alpha, alpha);
+    glUniform1i(u_.mode, mode);
+  };
+  auto drawTriangles = [&](const GpuMesh& g) {
+    glBindVertexArray(g.vao);
+    glDrawElements(GL_TRIANGLES, g.triangleIndexCount, GL_UNSIGNED_INT, nullptr);
+    stats.trianglesDrawn += g.triangleIndexCount / 3;
+  };
+  auto drawEdges = [&](const GpuMesh& g) {
+    glBindVertexArray(g.vao);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.edgeBuffer);
+    glDrawElements(GL_LINES, g.edgeIndexCount, GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.triangleBuffer);  // the VAO keeps its triangles
+  };
+  auto drawSkins = [&](float alpha, int mode, const glm::vec3* flat) {
+    for (const SkinDrawItem& s : list.skins) {
+      if (!s.mesh) continue;
+      const GpuMesh& g = cache_.get(*s.mesh);
+      setItem(s.transform, flat ? *flat : o.clayColour * s.tint, alpha, mode);
+      drawTriangles(g);
+    }
+  };
+  auto drawBones = [&](int mode, const glm::vec3* flat) {
+    for (const BoneDrawItem& b : list.bones) {
+      if (!b.mesh) continue;
+      const GpuMesh& g = cache_.get(*b.mesh);
+      setItem(b.transform, flat ? *flat : o.boneColour * b.tint, 1.0f, mode);
+      drawTriangles(g);
+      ++stats.bonesDrawn;
+    }
+  };
+  auto drawWire = [&]() {
+    for (const SkinDrawItem& s : list.skins) {
+      if (!s.mesh) continue;
+      setItem(s.transform, o.wireColour, 1.0f, 1);
+      drawEdges(cache_.get(*s.mesh));
+    }
+  };
+  for (const SkinDrawItem& s : list.skins) stats.skinsDrawn += s.mesh ? 1 : 0;
+
+  if (o.silhouette) {
+    // No per-sample coverage: edge pixels are either shape or background, never a blend.
+    glDisable(GL_MULTISAMPLE);
+    glDisable(GL_BLEND);
+    drawSkins(1.0f, 1, &o.silhouetteColour);
+    drawBones(1, &o.silhouetteColour);
+  } else {
+    if (o.grid.show && o.grid.spacing > 0 && o.grid.halfExtent > 0) {
+      glm::vec3 c = glm::vec3(o.background) * 0.82f;
+      drawGrid(o.grid, view, c);
+    }
+    // Pushes filled skin back a little so its own edges win the depth test.
+    if (o.wireframe) {
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(1.0f, 1.0f);
+    }
+    if (!o.xray) {
+      drawSkins(1.0f, 0, nullptr);
+      if (o.showBones) drawBones(0, nullptr);
+      if (o.wireframe) drawWire();
+    } else {
+      // Depth pre-pass: only the nearest skin layer is blended, so overlapping parts and the
+      // far side of a body do not pile up into an order-dependent smear.
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      drawSkins(1.0f, 1, &o.clayColour);
+      stats.trianglesDrawn = 0;
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glDepthMask(GL_FALSE);
+      drawSkins(o.xraySkinAlpha, 0, nullptr);
+      glDepthMask(GL_TRUE);
+      if (o.wireframe) drawWire();
+      glDisable(GL_POLYGON_OFFSET_FILL);
+      // Bones on top of the skin, tested against each other; only this viewport's depth.
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(vp.x, vp.y, vp.width, vp.height);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      glDisable(GL_SCISSOR_TEST);
+      drawBones(0, nullptr);
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+  glBindVertexArray(0);
+  cache_.endFrame();
+  stats.meshUploads = cache_.stats().uploads - uploadsBefore;
+  if (GLenum e = glGetError(); e != GL_NO_ERROR) stats.glError = glErrorName(e);
+  return stats;
+}
+
+}  // namespace bm::render
