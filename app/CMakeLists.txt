@@ -1,6 +1,8 @@
 add_executable(beastmaster
   main.cpp
   cli/library_dirs.cpp
+  editor/editor.cpp
+  editor/navigation.cpp
   cli/validate.cpp
   cli/animals.cpp
   cli/render.cpp

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   bm::app::Words rest;
   for (int i = 2; i < argc; ++i) rest.emplace_back(argv[i]);
   std::string_view cmd = argc > 1 ? argv[1] : "";
+  if (cmd.empty()) return bm::app::runEditor({});
   if (cmd == "help" || cmd == "--help" || cmd == "-h") {
     printUsage(stdout);
     return 0;

@@ -14,6 +14,8 @@ using Words = std::vector<std::string>;
 int runValidate(const Words& args);
 int runAnimals(const Words& args);
 int runRender(const Words& args);
+// Opens the editor window; returns 1 with one clear line when no display is available.
+int runEditor(const Words& args);
 
 // The library directories to search when none are given: BEASTMASTER_LIBRARY (colon-separated),
 // else the shipped assets/animals next to the executable or in the source tree, plus the user's
