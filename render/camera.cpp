@@ -75,23 +75,23 @@ OrbitCamera namedViewCamera(NamedView v) {
   return c;
 }
 
-void frameBounds(OrbitCamera& cam, const Aabb& box, float aspect, float fill) {
-  if (box.empty()) return;
+void framePoints(OrbitCamera& cam, const std::vector<glm::vec3>& points, float aspect, float fill) {
+  if (points.empty()) return;
+  const Aabb box = bounds(points);
   const glm::vec3 c = box.centre();
   const glm::vec3 r = cam.right(), u = cam.up(), back = -cam.forward();
-  const float radius = std::max(glm::length(box.size()) * 0.5f, 1e-4f);
+  float radius = 1e-4f;
+  for (const glm::vec3& p : points) radius = std::max(radius, glm::length(p - c));
   cam.target = c;
   float needed = 0;  // perspective: eye distance; orthographic: half height
   const float tanY = std::tan(glm::radians(cam.fovYDegrees) * 0.5f) * fill;
   const float tanX = tanY * aspect;
-  for (int i = 0; i < 8; ++i) {
-    glm::vec3 p((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
-                (i & 4) ? box.max.z : box.min.z);
+  for (const glm::vec3& p : points) {
     glm::vec3 d = p - c;
     float x = std::abs(glm::dot(d, r)), y = std::abs(glm::dot(d, u)), z = glm::dot(d, back);
     if (cam.projection == Projection::Orthographic)
       needed = std::max({needed, y / fill, x / (fill * aspect)});
-    else  // the corner at depth z towards the eye must project inside the filled frustum
+    else  // the point at depth z towards the eye must project inside the filled frustum
       needed = std::max({needed, z + x / tanX, z + y / tanY});
   }
   if (cam.projection == Projection::Orthographic) {
@@ -102,6 +102,15 @@ void frameBounds(OrbitCamera& cam, const Aabb& box, float aspect, float fill) {
   }
   cam.nearClip = std::max(cam.distance - radius * 1.5f, cam.distance * 1e-3f);
   cam.farClip = cam.distance + radius * 1.5f;
+}
+
+void frameBounds(OrbitCamera& cam, const Aabb& box, float aspect, float fill) {
+  if (box.empty()) return;
+  std::vector<glm::vec3> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.emplace_back((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
+                         (i & 4) ? box.max.z : box.min.z);
+  framePoints(cam, corners, aspect, fill);
 }
 
 Ray rayFromPixel(const OrbitCamera& cam, glm::vec2 pixel, int width, int height) {

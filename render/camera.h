@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -55,10 +56,13 @@ struct OrbitCamera {
 // anatomical views read better without foreshortening). Call frameBounds next.
 OrbitCamera namedViewCamera(NamedView v);
 
-// Moves target and distance (and orthoHeight) so that the box seen from the camera's current
-// direction fits inside `fill` of the image in both dimensions and touches that limit in one,
-// and sets the clip planes around it. The target becomes the box centre. Leaves yaw, pitch and
-// the projection kind alone. An empty box leaves the camera as is. O(1).
+// Moves target and distance (and orthoHeight) so that the points seen from the camera's current
+// direction fit inside `fill` of the image in both dimensions and touch that limit in one,
+// and sets the clip planes around them. The target becomes the centre of the points' box.
+// Leaves yaw, pitch and the projection kind alone; no points leave the camera as is.
+// O(points): pass mesh vertices for a tight fit (a box's corners frame a round body loosely).
+void framePoints(OrbitCamera& cam, const std::vector<glm::vec3>& points, float aspect, float fill = 0.8f);
+// framePoints on the box's eight corners. O(1).
 void frameBounds(OrbitCamera& cam, const Aabb& box, float aspect, float fill = 0.8f);
 
 struct Ray {

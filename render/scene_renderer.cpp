@@ -29,14 +29,17 @@ void main() {
 )";
 
 // Clay: lights fixed to the camera, like a matcap, so every view is lit the same way. A wrapped
-// key light from the upper left, a weak fill from the right, a sky/ground ambient and a soft
-// rim keep the form readable without harsh blacks. Computed in linear light, output in sRGB.
+// key light from the upper left gives a soft terminator, a cool fill from the right and a
+// sky/ground ambient keep the shadow side from going black, and a faint rim separates the
+// silhouette from the background. Computed in linear light, output in sRGB.
+// uMode 2 (x-ray skin) fades the skin where it faces the viewer and keeps it at grazing angles,
+// so the body's outline stays readable around the bones.
 const char* kFragmentShader = R"(#version 330 core
 in vec3 vNormal;
 in vec3 vPosition;
 uniform vec3 uColour;
 uniform float uAlpha;
-uniform int uMode;   // 0 clay, 1 flat colour
+uniform int uMode;   // 0 clay, 1 flat colour, 2 x-ray clay
 uniform int uOrtho;
 out vec4 fragColour;
 void main() {
@@ -48,19 +51,22 @@ void main() {
   if (!gl_FrontFacing) n = -n;  // open skins show their inside the same way
   vec3 v = uOrtho == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-vPosition);
   vec3 base = pow(uColour, vec3(2.2));
-  vec3 keyDir = normalize(vec3(-0.45, 0.65, 0.62));
-  vec3 fillDir = normalize(vec3(0.75, -0.05, 0.45));
-  float key = clamp((dot(n, keyDir) + 0.3) / 1.3, 0.0, 1.0);
+  vec3 keyDir = normalize(vec3(-0.5, 0.65, 0.58));
+  vec3 fillDir = normalize(vec3(0.8, -0.1, 0.35));
+  float key = clamp((dot(n, keyDir) + 0.2) / 1.2, 0.0, 1.0);
+  key = key * key * (3.0 - 2.0 * key);  // smooth, clay-like falloff into the shadow side
   float fill = max(dot(n, fillDir), 0.0);
   float sky = 0.5 + 0.5 * n.y;
-  vec3 ambient = mix(vec3(0.16, 0.14, 0.13), vec3(0.30, 0.31, 0.34), sky);
-  vec3 lit = base * (ambient + key * key * vec3(1.0, 0.96, 0.90) * 0.95 + fill * vec3(0.20, 0.22, 0.26));
+  vec3 ambient = mix(vec3(0.07, 0.06, 0.06), vec3(0.17, 0.18, 0.20), sky);
+  vec3 lit = base * (ambient + key * vec3(1.05, 1.0, 0.93) + fill * vec3(0.10, 0.12, 0.15));
   float facing = clamp(dot(n, v), 0.0, 1.0);
-  lit += pow(1.0 - facing, 3.0) * 0.10 * vec3(0.9, 0.92, 1.0);
+  lit += pow(1.0 - facing, 4.0) * 0.10 * vec3(0.85, 0.9, 1.0);
   vec3 h = normalize(keyDir + v);
-  lit += pow(max(dot(n, h), 0.0), 24.0) * 0.06;
+  lit += pow(max(dot(n, h), 0.0), 32.0) * 0.07;
   vec3 colour = pow(clamp(lit, 0.0, 1.0), vec3(1.0 / 2.2));
-  fragColour = vec4(colour * uAlpha, uAlpha);
+  float alpha = uAlpha;
+  if (uMode == 2) alpha = clamp(uAlpha * mix(0.55, 2.2, pow(1.0 - facing, 2.0)), 0.0, 1.0);
+  fragColour = vec4(colour * alpha, alpha);
 }
 )";
 
@@ -133,17 +139,19 @@ struct SavedState {
 
 }  // namespace
 
-Aabb DrawList::worldBounds() const {
-  Aabb b;
-  auto add = [&b](const std::vector<glm::vec3>& ps, const glm::mat4& m) {
-    for (const glm::vec3& p : ps) b.extend(glm::vec3(m * glm::vec4(p, 1.0f)));
+std::vector<glm::vec3> DrawList::worldPoints() const {
+  std::vector<glm::vec3> out;
+  auto add = [&out](const std::vector<glm::vec3>& ps, const glm::mat4& m) {
+    for (const glm::vec3& p : ps) out.emplace_back(m * glm::vec4(p, 1.0f));
   };
   for (const SkinDrawItem& s : skins)
     if (s.mesh) add(s.mesh->positions, s.transform);
   for (const BoneDrawItem& s : bones)
     if (s.mesh) add(s.mesh->positions, s.transform);
-  return b;
+  return out;
 }
+
+Aabb DrawList::worldBounds() const { return bounds(worldPoints()); }
 
 SceneRendererResult SceneRenderer::create() {
   SceneRendererResult r;
@@ -329,7 +337,7 @@ RenderStats SceneRenderer::render(const DrawList& list, const OrbitCamera& camer
       stats.trianglesDrawn = 0;
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       glDepthMask(GL_FALSE);
-      drawSkins(o.xraySkinAlpha, 0, nullptr);
+      drawSkins(o.xraySkinAlpha, 2, nullptr);
       glDepthMask(GL_TRUE);
       if (o.wireframe) drawWire();
       glDisable(GL_POLYGON_OFFSET_FILL);

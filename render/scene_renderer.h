@@ -4,8 +4,9 @@
 // Looks (RenderOptions):
 //   clay        soft view-lit clay for skin (light warm grey, times each item's tint), so form
 //               and silhouette read at a glance; bones ivory.
-//   xray        skin drawn semi-transparent (one layer: a depth pre-pass keeps only the nearest
-//               surface), then bones on top, depth-tested only against each other.
+//   xray        skin drawn semi-transparent, clearest where it faces the viewer (one layer: a
+//               depth pre-pass keeps only the nearest surface), then bones on top, depth-tested
+//               only against each other.
 //   wireframe   the QuadMesh's quad edges over the skin (never the triangle diagonals).
 //   silhouette  every item in one flat dark colour on the background, no multisample blending,
 //               so the picture has exactly two colours.
@@ -50,7 +51,8 @@ struct BoneDrawItem {
 struct DrawList {
   std::vector<SkinDrawItem> skins;
   std::vector<BoneDrawItem> bones;
-  Aabb worldBounds() const;  // every vertex through its transform; O(vertices)
+  std::vector<glm::vec3> worldPoints() const;  // every vertex through its transform; O(vertices)
+  Aabb worldBounds() const;                     // their box; O(vertices)
 };
 
 struct GridOptions {
@@ -68,10 +70,10 @@ struct RenderOptions {
   GridOptions grid;
   glm::vec4 background{0.93f, 0.93f, 0.94f, 1.0f};  // straight alpha; alpha 0: transparent
   glm::vec3 clayColour{0.80f, 0.76f, 0.71f};
-  glm::vec3 boneColour{0.96f, 0.92f, 0.80f};         // ivory
+  glm::vec3 boneColour{0.93f, 0.90f, 0.83f};         // ivory
   glm::vec3 wireColour{0.22f, 0.22f, 0.25f};
   glm::vec3 silhouetteColour{0.12f, 0.12f, 0.14f};
-  float xraySkinAlpha = 0.35f;
+  float xraySkinAlpha = 0.35f;  // faces the viewer at about half this, grazing edges opaque
   bool clear = true;  // false: draw over what the framebuffer holds (e.g. a panel background)
 };
 
