@@ -1,0 +1,244 @@
+#include "engine/query/mesh_query.h"
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include <embree3/rtcore.h>
+#include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace bm {
+namespace {
+
+// One Embree device for the process; Embree devices are thread-safe.
+RTCDevice device() {
+  static RTCDevice d = rtcNewDevice("verbose=0");
+  return d;
+}
+
+std::string deviceErrorText() {
+  switch (rtcGetDeviceError(device())) {
+    case RTC_ERROR_NONE: return "no error";
+    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
+    case RTC_ERROR_CANCELLED: return "cancelled";
+    default: return "unknown Embree error";
+  }
+}
+
+}  // namespace
+
+glm::vec3 closestPointOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b,
+                                 const glm::vec3& c, glm::vec3* bary) {
+  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  auto out = [&](float u, float v, float w) {
+    if (bary) *bary = {u, v, w};
+    return a * u + b * v + c * w;
+  };
+  if (d1 <= 0 && d2 <= 0) return out(1, 0, 0);
+  const glm::vec3 bp = p - b;
+  const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return out(0, 1, 0);
+  const float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const float v = d1 / (d1 - d3);
+    return out(1 - v, v, 0);
+  }
+  const glm::vec3 cp = p - c;
+  const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return out(0, 0, 1);
+  const float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const float w = d2 / (d2 - d6);
+    return out(1 - w, 0, w);
+  }
+  const float va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return out(0, 1 - w, w);
+  }
+  const float denom = va + vb + vc;
+  if (!(std::fabs(denom) > 0)) return out(1, 0, 0);  // degenerate triangle
+  const float v = vb / denom, w = vc / denom;
+  return out(1 - v - w, v, w);
+}
+
+struct MeshQueryAccess {
+  struct Search {
+    const MeshQuery* q;
+    ClosestPoint best;
+  };
+  static bool pointQuery(RTCPointQueryFunctionArguments* args) {
+    auto* s = static_cast<Search*>(args->userPtr);
+    const auto& g = s->q->geometries_[args->geomID];
+    const auto& t = g.triangles[args->primID];
+    glm::vec3 p(args->query->x, args->query->y, args->query->z);
+    glm::vec3 bary;
+    glm::vec3 c = closestPointOnTriangle(p, g.positions[t[0]], g.positions[t[1]], g.positions[t[2]], &bary);
+    float d = glm::length(c - p);
+    // Ties go to the lowest (geometry, triangle) so results do not depend on traversal order.
+    bool better = d < s->best.distance ||
+                  (d == s->best.distance && s->best.found &&
+                   (args->geomID < s->best.geometry ||
+                    (args->geomID == s->best.geometry && args->primID < s->best.triangle)));
+    if (!better) return false;
+    s->best = {true, args->geomID, args->primID, bary, c, d};
+    if (d < args->query->radius) {
+      args->query->radius = d;
+      return true;
+    }
+    return false;
+  }
+};
+
+std::unique_ptr<MeshQuery> MeshQuery::build(const TriMesh& mesh, std::string* error) {
+  return build({MeshQueryInput{&mesh.positions, &mesh.triangles}}, error);
+}
+
+std::unique_ptr<MeshQuery> MeshQuery::build(const std::vector<MeshQueryInput>& inputs,
+                                            std::string* error) {
+  std::unique_ptr<MeshQuery> q(new MeshQuery());
+  RTCDevice dev = device();
+  if (!dev) {
+    if (error) *error = "Embree could not start: " + deviceErrorText();
+    return nullptr;
+  }
+  RTCScene scene = rtcNewScene(dev);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  q->scene_ = scene;
+  q->geometries_.reserve(inputs.size());
+  for (const MeshQueryInput& in : inputs) {
+    Geometry g;
+    if (in.positions) g.positions = *in.positions;
+    if (in.triangles) g.triangles = *in.triangles;
+    for (const auto& t : g.triangles)
+      for (std::uint32_t v : t)
+        if (v >= g.positions.size()) {
+          if (error) *error = "triangle index out of range";
+          return nullptr;
+        }
+    RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // Embree allocates its own (padded) copies; an empty geometry still gets one element so the
+    // geometry ids stay aligned with the input order.
+    size_t nv = std::max<size_t>(1, g.positions.size());
+    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                           RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
+    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), g.triangles.size()));
+    if (!vb || (!ib && !g.triangles.empty())) {
+      rtcReleaseGeometry(geom);
+      if (error) *error = "Embree could not allocate geometry: " + deviceErrorText();
+      return nullptr;
+    }
+    std::memset(vb, 0, nv * 3 * sizeof(float));
+    if (!g.positions.empty()) std::memcpy(vb, g.positions.data(), g.positions.size() * sizeof(glm::vec3));
+    if (!g.triangles.empty()) std::memcpy(ib, g.triangles.data(), g.triangles.size() * 3 * sizeof(unsigned));
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(scene, geom);
+    rtcReleaseGeometry(geom);
+    q->geometries_.push_back(std::move(g));
+  }
+  rtcCommitScene(scene);
+  if (rtcGetDeviceError(dev) != RTC_ERROR_NONE) {
+    if (error) *error = "Embree scene build failed: " + deviceErrorText();
+    return nullptr;
+  }
+  return q;
+}
+
+MeshQuery::~MeshQuery() {
+  if (scene_) rtcReleaseScene(static_cast<RTCScene>(scene_));
+}
+
+ClosestPoint MeshQuery::closest(const glm::vec3& p, float maxDistance) const {
+  MeshQueryAccess::Search s{this, {}};
+  RTCPointQuery query;
+  query.x = p.x;
+  query.y = p.y;
+  query.z = p.z;
+  query.time = 0;
+  query.radius = std::isfinite(maxDistance) ? maxDistance : std::numeric_limits<float>::max();
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  rtcPointQuery(static_cast<RTCScene>(scene_), &query, &ctx, &MeshQueryAccess::pointQuery, &s);
+  if (s.best.found && s.best.distance > maxDistance) return {};
+  return s.best;
+}
+
+std::vector<ClosestPoint> MeshQuery::closest(const std::vector<glm::vec3>& points,
+                                             float maxDistance) const {
+  std::vector<ClosestPoint> out(points.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, points.size(), 256),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i) out[i] = closest(points[i], maxDistance);
+                    });
+  return out;
+}
+
+RayHit MeshQuery::intersect(const glm::vec3& origin, const glm::vec3& direction, float tNear,
+                            float tFar) const {
+  float len = glm::length(direction);
+  if (!(len > 0)) return {};
+  glm::vec3 d = direction / len;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  rh.ray.org_x = origin.x;
+  rh.ray.org_y = origin.y;
+  rh.ray.org_z = origin.z;
+  rh.ray.dir_x = d.x;
+  rh.ray.dir_y = d.y;
+  rh.ray.dir_z = d.z;
+  rh.ray.tnear = tNear;
+  rh.ray.tfar = std::isfinite(tFar) ? tFar : std::numeric_limits<float>::infinity();
+  rh.ray.time = 0;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(static_cast<RTCScene>(scene_), &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
+  RayHit h;
+  h.hit = true;
+  h.geometry = rh.hit.geomID;
+  h.triangle = rh.hit.primID;
+  h.t = rh.ray.tfar;
+  h.point = origin + d * h.t;
+  const auto& g = geometries_[h.geometry];
+  const auto& t = g.triangles[h.triangle];
+  glm::vec3 n = glm::cross(g.positions[t[1]] - g.positions[t[0]], g.positions[t[2]] - g.positions[t[0]]);
+  float nl = glm::length(n);
+  h.normal = nl > 0 ? n / nl : glm::vec3(0);
+  return h;
+}
+
+int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) const {
+  int n = 0;
+  float t = 0;
+  for (int guard = 0; guard < 4096; ++guard) {
+    RayHit h = intersect(origin, direction, t);
+    if (!h.hit) break;
+    ++n;
+    t = h.t + 1e-6f * (1.0f + h.t);
+  }
+  return n;
+}
+
+bool MeshQuery::inside(const glm::vec3& p) const {
+  // Irrational-looking directions make it unlikely for a ray to run along an edge.
+  static const glm::vec3 dirs[3] = {glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5401f)),
+                                    glm::normalize(glm::vec3(-0.7071f, 0.1377f, 0.6934f)),
+                                    glm::normalize(glm::vec3(0.2113f, -0.9012f, 0.3785f))};
+  int votes = 0;
+  for (const glm::vec3& d : dirs) votes += crossings(p, d) % 2;
+  return votes >= 2;
+}
+
+}  // namespace bm

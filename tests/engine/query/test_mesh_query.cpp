@@ -1,0 +1,94 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "engine/query/mesh_query.h"
+
+using namespace bm;
+
+namespace {
+// Unit cube [0,1]^3, outward CCW triangles.
+TriMesh cube() {
+  TriMesh m;
+  for (int i = 0; i < 8; ++i) m.positions.push_back({float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1)});
+  const std::uint32_t q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (auto& f : q) {
+    m.triangles.push_back({f[0], f[1], f[2]});
+    m.triangles.push_back({f[0], f[2], f[3]});
+  }
+  return m;
+}
+}  // namespace
+
+TEST_CASE("closest point on a triangle covers vertex, edge and face regions", "[query]") {
+  glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), w;
+  CHECK(glm::length(closestPointOnTriangle({-1, -1, 0}, a, b, c, &w) - a) < 1e-6f);
+  CHECK(w.x == Approx(1));
+  CHECK(glm::length(closestPointOnTriangle({0.5f, -1, 0}, a, b, c, &w) - glm::vec3(0.5f, 0, 0)) < 1e-6f);
+  glm::vec3 p = closestPointOnTriangle({0.2f, 0.2f, 3}, a, b, c, &w);
+  CHECK(glm::length(p - glm::vec3(0.2f, 0.2f, 0)) < 1e-6f);
+  CHECK(w.x + w.y + w.z == Approx(1));
+  CHECK(glm::length(a * w.x + b * w.y + c * w.z - p) < 1e-6f);
+}
+
+TEST_CASE("mesh query finds closest points with barycentrics", "[query]") {
+  TriMesh m = cube();
+  std::string err;
+  auto q = MeshQuery::build(m, &err);
+  REQUIRE(q);
+  ClosestPoint cp = q->closest({0.5f, 0.5f, 3.0f});
+  REQUIRE(cp.found);
+  CHECK(cp.distance == Approx(2.0f));
+  CHECK(cp.point.z == Approx(1.0f));
+  const auto& t = m.triangles[cp.triangle];
+  glm::vec3 rebuilt = m.positions[t[0]] * cp.barycentric.x + m.positions[t[1]] * cp.barycentric.y +
+                      m.positions[t[2]] * cp.barycentric.z;
+  CHECK(glm::length(rebuilt - cp.point) < 1e-5f);
+  CHECK_FALSE(q->closest({0.5f, 0.5f, 3.0f}, 1.0f).found);
+}
+
+TEST_CASE("batched closest points equal the serial results", "[query]") {
+  auto q = MeshQuery::build(cube());
+  REQUIRE(q);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-2, 3);
+  std::vector<glm::vec3> pts(2000);
+  for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
+  auto batch = q->closest(pts);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    ClosestPoint s = q->closest(pts[i]);
+    REQUIRE(batch[i].found);
+    CHECK(batch[i].triangle == s.triangle);
+    CHECK(batch[i].distance == s.distance);
+  }
+}
+
+TEST_CASE("rays hit the first surface and inside() uses parity", "[query]") {
+  auto q = MeshQuery::build(cube());
+  REQUIRE(q);
+  RayHit h = q->intersect({0.5f, 0.5f, -1}, {0, 0, 2});
+  REQUIRE(h.hit);
+  CHECK(h.t == Approx(1.0f));
+  CHECK(h.normal.z == Approx(-1.0f));
+  CHECK_FALSE(q->intersect({0.5f, 0.5f, -1}, {0, 0, -1}).hit);
+  CHECK(q->inside({0.5f, 0.5f, 0.5f}));
+  CHECK(q->inside({0.01f, 0.99f, 0.5f}));
+  CHECK_FALSE(q->inside({1.5f, 0.5f, 0.5f}));
+  CHECK_FALSE(q->inside({-0.01f, 0.5f, 0.5f}));
+}
+
+TEST_CASE("several geometries keep their ids; bad indices are refused", "[query]") {
+  TriMesh a = cube(), b = cube();
+  for (auto& p : b.positions) p.x += 5;
+  auto q = MeshQuery::build({{&a.positions, &a.triangles}, {&b.positions, &b.triangles}});
+  REQUIRE(q);
+  CHECK(q->closest({6, 0.5f, 0.5f}).geometry == 1);
+  CHECK(q->closest({-1, 0.5f, 0.5f}).geometry == 0);
+  TriMesh bad = cube();
+  bad.triangles[0][1] = 99;
+  std::string err;
+  CHECK_FALSE(MeshQuery::build(bad, &err));
+  CHECK(err.find("out of range") != std::string::npos);
+}
