@@ -1,8 +1,12 @@
 add_library(bm_engine STATIC
   anatomy.cpp
   bone_names.cpp
+  builder/quad_kit.cpp
+  builder/quad_kit_holes.cpp
+  builder/quad_kit_mirror.cpp
   document.cpp
   mesh.cpp
+  mesh_checks.cpp
   part.cpp
 )
 target_include_directories(bm_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,8 @@ include(Catch)
 add_executable(test_engine
   engine/test_anatomy.cpp
   engine/test_bone_names.cpp
+  engine/test_mesh_checks.cpp
+  engine/builder/test_quad_kit.cpp
 )
 target_link_libraries(test_engine PRIVATE bm_engine Catch2::Catch2WithMain)
 catch_discover_tests(test_engine)

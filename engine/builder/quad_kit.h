@@ -169,7 +169,10 @@ struct SocketOptions {
   CrossSection section;     // halfWidth == halfHeight for a round socket
   int relaxHops = 2;        // vertices up to this many edges from the loop follow the move
   int relaxIterations = 30; // diffusion iterations of the loop's displacement
-  int smoothIterations = 3; // light Laplacian smoothing afterwards (loop fixed)
+  int smoothIterations = 3; // light tangential smoothing afterwards (loop fixed)
+  // Vertices that must not move besides the loop (e.g. a ring not yet bridged). Vertices on
+  // any other open boundary (other borders, other holes) are always kept fixed.
+  std::vector<std::uint32_t> locked;
 };
 struct SocketStats {
   float maxLoopMove = 0;    // largest move of a loop vertex onto the ring
@@ -179,8 +182,8 @@ struct SocketStats {
 
 // Pulls a hole's loop onto the socket ring: orderLikeRing, then loop[k] -> ringPoint(k), then the
 // vertices within relaxHops edges follow with a smoothly decaying share of the loop's displacement
-// (harmonic diffusion, loop fixed, the rest of the mesh fixed) and a light smoothing removes
-// kinks. After this `loop` is in the ring convention and a ring added with the same frame and
+// (harmonic diffusion, loop fixed, the rest of the mesh, other open boundaries and `locked`
+// fixed) and a light smoothing removes kinks. After this `loop` is in the ring convention and a ring added with the same frame and
 // section coincides with it vertex for vertex.
 SocketStats shapeSocket(QuadMesh& mesh, VertexLoop& loop, const SocketOptions& options);
 
@@ -240,16 +243,28 @@ struct MirrorPairing {
   std::vector<std::uint32_t> partner;
   int unmatched = 0;
   float maxError = 0;  // largest |mirror(p_i) - p_partner| among matched pairs
+  float tolerance = 0;
 };
 MirrorPairing pairMirrorVertices(const QuadMesh& mesh, float tolerance = 1e-4f);
 
 // Makes the mesh exactly mirror-symmetric: each pair gets the average of p_i and mirror(p_j),
-// vertices paired with themselves get x = 0. Topology untouched.
+// vertices matched with themselves (on the sagittal plane) get x = 0; unmatched vertices stay.
+// Topology untouched.
 void symmetrize(QuadMesh& mesh, const MirrorPairing& pairing);
 
 // The loop on the other side: result[k] = partner[loop[k]]. Pairs index for index with the
 // mirrored neighbour (bm::mirrored keeps vertex indices).
 VertexLoop mirrorLoop(const MirrorPairing& pairing, const VertexLoop& loop);
+
+// The frame's mirror image (x -> -x of centre, tangent and up). Its rings are the mirror images
+// of the frame's rings, but listed the other way round: ringPoint(mirrorFrame(f), k) equals
+// mirror(ringPoint(f, K - k)). A right socket shaped with the mirrored frame therefore lines up
+// with the mirror of the left socket after mirroredRingOrder(); or simply take
+// mirrorLoop(pairing, leftLoop) once the part is symmetric.
+RingFrame mirrorFrame(const RingFrame& frame);
+
+// result[k] = loop[(K - k) mod K]: the same start, the opposite direction.
+VertexLoop mirroredRingOrder(const VertexLoop& loop);
 
 // Removes unreferenced vertices, keeping the order of the rest. remap[old] = new index, or
 // kDropped. Call once when the part is finished; apply the remap to every loop you hold.
