@@ -10,3 +10,13 @@ add_executable(test_engine
 )
 target_link_libraries(test_engine PRIVATE bm_engine Catch2::Catch2WithMain)
 catch_discover_tests(test_engine)
+
+# render: headless EGL; BM_RENDER_TEST_OUT=DIR keeps the pictures for a person to look at.
+add_executable(test_render
+  render/fixtures.cpp
+  render/test_camera.cpp
+  render/test_scene_renderer.cpp
+)
+target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_render PRIVATE bm_render bm_engine PkgConfig::EPOXY PkgConfig::STB Catch2::Catch2WithMain)
+catch_discover_tests(test_render)

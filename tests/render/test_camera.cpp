@@ -1,0 +1,130 @@
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "render/camera.h"
+
+using namespace bm;
+using namespace bm::render;
+
+namespace {
+// Normalised device coordinates of a world point.
+glm::vec3 ndc(const OrbitCamera& cam, const glm::vec3& p, float aspect) {
+  glm::vec4 c = cam.projectionMatrix(aspect) * cam.viewMatrix() * glm::vec4(p, 1.0f);
+  return glm::vec3(c) / c.w;
+}
+Aabb unitBox() {
+  Aabb b;
+  b.extend(glm::vec3(-1, -0.5f, -2));
+  b.extend(glm::vec3(1, 0.5f, 2));
+  return b;
+}
+}  // namespace
+
+TEST_CASE("view names parse and print", "[render][camera]") {
+  for (NamedView v : {NamedView::Side, NamedView::Front, NamedView::Top, NamedView::ThreeQuarter})
+    CHECK(namedViewFromName(namedViewName(v)) == v);
+  CHECK(namedViewFromName("three-quarter") == NamedView::ThreeQuarter);
+  CHECK_FALSE(namedViewFromName("Side"));
+  CHECK_FALSE(namedViewFromName("back"));
+}
+
+TEST_CASE("camera basis is orthonormal in every named view, including straight down", "[render][camera]") {
+  for (NamedView v : {NamedView::Side, NamedView::Front, NamedView::Top, NamedView::ThreeQuarter}) {
+    OrbitCamera c = namedViewCamera(v);
+    CHECK(glm::length(c.forward()) == Approx(1.0f));
+    CHECK(glm::length(c.right()) == Approx(1.0f));
+    CHECK(glm::length(c.up()) == Approx(1.0f));
+    CHECK(std::abs(glm::dot(c.forward(), c.right())) < 1e-5f);
+    CHECK(std::abs(glm::dot(c.forward(), c.up())) < 1e-5f);
+  }
+}
+
+TEST_CASE("named views put the creature's axes where the conventions say", "[render][camera]") {
+  const float aspect = 4.0f / 3.0f;
+  SECTION("side: facing right (+Z to the right), up is up") {
+    OrbitCamera c = namedViewCamera(NamedView::Side);
+    frameBounds(c, unitBox(), aspect);
+    CHECK(ndc(c, {0, 0, 1}, aspect).x > 0.1f);
+    CHECK(ndc(c, {0, 1, 0}, aspect).y > 0.1f);
+    CHECK(std::abs(ndc(c, {1, 0, 0}, aspect).x) < 1e-4f);  // looking along X
+  }
+  SECTION("front: the creature's left (+X) on the image's right") {
+    OrbitCamera c = namedViewCamera(NamedView::Front);
+    frameBounds(c, unitBox(), aspect);
+    CHECK(ndc(c, {1, 0, 0}, aspect).x > 0.1f);
+    CHECK(ndc(c, {0, 1, 0}, aspect).y > 0.1f);
+    CHECK(glm::dot(c.forward(), glm::vec3(0, 0, -1)) == Approx(1.0f));
+  }
+  SECTION("top: facing right, left side up in the image") {
+    OrbitCamera c = namedViewCamera(NamedView::Top);
+    frameBounds(c, unitBox(), aspect);
+    CHECK(ndc(c, {0, 0, 1}, aspect).x > 0.1f);
+    CHECK(ndc(c, {1, 0, 0}, aspect).y > 0.1f);
+    CHECK(glm::dot(c.forward(), glm::vec3(0, -1, 0)) == Approx(1.0f));
+  }
+  SECTION("three-quarter: from front-right above, facing right, perspective") {
+    OrbitCamera c = namedViewCamera(NamedView::ThreeQuarter);
+    CHECK(c.projection == Projection::Perspective);
+    CHECK(c.eye().x < 0);
+    CHECK(c.eye().z > 0);
+    CHECK(c.eye().y > 0);
+    frameBounds(c, unitBox(), aspect);
+    CHECK(ndc(c, {0, 0, 2}, aspect).x > 0.1f);
+  }
+}
+
+TEST_CASE("frameBounds fits the box into 80% of the image and touches that limit", "[render][camera]") {
+  const float aspect = 1.5f;
+  for (NamedView v : {NamedView::Side, NamedView::Front, NamedView::Top, NamedView::ThreeQuarter}) {
+    for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
+      OrbitCamera c = namedViewCamera(v);
+      c.projection = p;
+      Aabb b = unitBox();
+      frameBounds(c, b, aspect, 0.8f);
+      float maxX = 0, maxY = 0;
+      for (int i = 0; i < 8; ++i) {
+        glm::vec3 q((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
+        glm::vec3 n = ndc(c, q, aspect);
+        maxX = std::max(maxX, std::abs(n.x));
+        maxY = std::max(maxY, std::abs(n.y));
+        CHECK(n.z > -1.0f);  // inside the clip planes
+        CHECK(n.z < 1.0f);
+      }
+      INFO(namedViewName(v) << (p == Projection::Perspective ? " perspective" : " orthographic"));
+      CHECK(maxX <= 0.8f + 1e-4f);
+      CHECK(maxY <= 0.8f + 1e-4f);
+      CHECK(std::max(maxX, maxY) == Approx(0.8f).margin(1e-3));
+    }
+  }
+}
+
+TEST_CASE("frameBounds leaves the camera alone for an empty box", "[render][camera]") {
+  OrbitCamera c = namedViewCamera(NamedView::Front);
+  OrbitCamera before = c;
+  frameBounds(c, Aabb{}, 1.0f);
+  CHECK(c.distance == before.distance);
+  CHECK(c.target == before.target);
+}
+
+TEST_CASE("rayFromPixel goes through the pixel it was made from", "[render][camera]") {
+  const int w = 640, h = 480;
+  const float aspect = static_cast<float>(w) / h;
+  for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
+    OrbitCamera c = namedViewCamera(NamedView::ThreeQuarter);
+    c.projection = p;
+    frameBounds(c, unitBox(), aspect);
+    Ray centre = rayFromPixel(c, {w / 2.0f, h / 2.0f}, w, h);
+    glm::vec3 toTarget = c.target - centre.origin;
+    // The centre ray passes through the target.
+    CHECK(glm::length(glm::cross(toTarget, centre.direction)) < 1e-3f * glm::length(toTarget));
+    CHECK(glm::length(centre.direction) == Approx(1.0f));
+    // A point along an off-centre ray lands back on that pixel.
+    glm::vec2 px(100.5f, 40.5f);
+    Ray r = rayFromPixel(c, px, w, h);
+    glm::vec3 n = ndc(c, r.origin + r.direction * c.distance, aspect);
+    CHECK((n.x + 1.0f) * 0.5f * w == Approx(px.x).margin(1e-2));
+    CHECK((1.0f - n.y) * 0.5f * h == Approx(px.y).margin(1e-2));
+  }
+}
