@@ -268,11 +268,12 @@ std::optional<std::uint32_t> findQuad(const QuadMesh& mesh, std::array<std::uint
 
 std::vector<std::uint32_t> tubeFaces(const QuadMesh& mesh, const Tube& tube, int firstRing,
                                      int ringSpans, int firstColumn, int columnSpans) {
-  assert(firstRing >= 0 && firstRing + ringSpans < static_cast<int>(tube.rings.size()));
   const int K = tube.ringSize();
   const auto vf = detail::vertexFaces(mesh);
   std::vector<std::uint32_t> out;
-  for (int r = firstRing; r < firstRing + ringSpans; ++r)
+  if (K == 0) return out;
+  const int lastRing = std::min(firstRing + ringSpans, static_cast<int>(tube.rings.size()) - 1);
+  for (int r = std::max(firstRing, 0); r < lastRing; ++r)
     for (int c = firstColumn; c < firstColumn + columnSpans; ++c) {
       const auto j0 = static_cast<std::size_t>(((c % K) + K) % K);
       const auto j1 = (j0 + 1) % static_cast<std::size_t>(K);
@@ -370,11 +371,10 @@ Cap addCap(QuadMesh& mesh, const VertexLoop& ring, const CapOptions& options) {
 
 std::vector<std::uint32_t> capFaces(const QuadMesh& mesh, const Cap& cap, int i0, int j0, int a,
                                     int b) {
-  assert(i0 >= 0 && j0 >= 0 && i0 + a <= cap.n && j0 + b <= cap.n);
   const auto vf = detail::vertexFaces(mesh);
   std::vector<std::uint32_t> out;
-  for (int j = j0; j < j0 + b; ++j)
-    for (int i = i0; i < i0 + a; ++i)
+  for (int j = std::max(j0, 0); j < std::min(j0 + b, cap.n); ++j)
+    for (int i = std::max(i0, 0); i < std::min(i0 + a, cap.n); ++i)
       if (auto f = quadWith(mesh, vf,
                             {cap.at(i, j), cap.at(i + 1, j), cap.at(i + 1, j + 1), cap.at(i, j + 1)}))
         out.push_back(*f);

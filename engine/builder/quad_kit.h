@@ -1,8 +1,7 @@
 // Quad skin kit: the construction moves every skin part is built from (rings, tubes, grid caps,
 // holes pulled onto round sockets, small extrusions, mirror pairing). Every move keeps the mesh
 // all quads, counter-clockwise seen from outside (docs/formats.md). Topology recipe: shared
-// design note animal-builder.md; the chosen conventions are written down here and in
-// docs/architecture.md.
+// design note animal-builder.md; the conventions chosen for it are the contract written here.
 //
 // Index stability. Moves only ever APPEND vertices; no move renumbers or deletes a vertex, so a
 // VertexLoop, Tube or Cap stays valid for the whole build. Cutting a hole leaves the vertices
@@ -107,7 +106,8 @@ Tube addTube(QuadMesh& mesh, const std::vector<RingFrame>& frames,
 
 // The quads of the tube's side patch: ring spans [firstRing, firstRing + ringSpans) and columns
 // [firstColumn, firstColumn + columnSpans) (mod K). Column j is the strip between ring vertices
-// j and j + 1. Faces already removed are skipped. Cost O(faces).
+// j and j + 1. Faces already removed are skipped; a ring range outside the tube gives nothing.
+// Cost O(faces).
 std::vector<std::uint32_t> tubeFaces(const QuadMesh& mesh, const Tube& tube, int firstRing,
                                      int ringSpans, int firstColumn, int columnSpans);
 
@@ -139,7 +139,8 @@ struct Cap {
 // and n^2 quads; no quad is degenerate or flipped for a convex-ish ring and height <= ~radius.
 Cap addCap(QuadMesh& mesh, const VertexLoop& ring, const CapOptions& options = {});
 
-// The quads of grid faces i in [i0, i0 + a), j in [j0, j0 + b). Cost O(faces).
+// The quads of grid faces i in [i0, i0 + a), j in [j0, j0 + b); removed faces and cells outside
+// the grid are skipped. Cost O(faces).
 std::vector<std::uint32_t> capFaces(const QuadMesh& mesh, const Cap& cap, int i0, int j0, int a,
                                     int b);
 

@@ -452,3 +452,34 @@ TEST_CASE("inside test on a sphere-like domed tube, with an open end capped by a
   CHECK(v > 0.52);
   CHECK(v < 0.72);
 }
+
+TEST_CASE("orderLikeRing restores the ring convention of a reversed, rotated loop", "[quad_kit]") {
+  QuadMesh m;
+  const RingFrame f{{0.1f, 0.2f, 0.3f}, {1, 0.5f, 0}, {0, 1, 0.2f}};
+  const CrossSection s{0.05f, 0.04f, 2.0f, 0};
+  const VertexLoop ring = addRing(m, f, s, 12);
+  VertexLoop shuffled(ring.rbegin(), ring.rend());
+  std::rotate(shuffled.begin(), shuffled.begin() + 5, shuffled.end());
+  orderLikeRing(m, shuffled, f, s);
+  CHECK(shuffled == ring);
+  // The mirrored frame's ring is the mirror image listed the other way round.
+  const RingFrame g = mirrorFrame(f);
+  for (int k = 0; k < 12; ++k)
+    CHECK(glm::length(ringPoint(g, s, 12, k) - mirror(ringPoint(f, s, 12, (12 - k) % 12))) < 1e-6f);
+}
+
+TEST_CASE("relaxation moves only the movable vertices and reports how far", "[quad_kit]") {
+  QuadMesh m;
+  const Tube tube = addTube(m, framesAlongZ(0, 0.4f, 5),
+                            std::vector<CrossSection>(5, {0.1f, 0.1f, 2.0f, 0}), 8);
+  m.positions[tube.rings[2][0]].y += 0.05f;  // a bump
+  const auto near = vertexNeighbourhood(m, {tube.rings[2][0]}, 1);
+  CHECK(near.size() == 4);  // two along its ring, one on each neighbouring ring
+  const auto before = m.positions;
+  RelaxOptions o;
+  o.iterations = 10;
+  const RelaxStats st = relaxVertices(m, {tube.rings[2][0]}, o);
+  CHECK(st.maxMove > 0.04f);
+  for (std::size_t i = 0; i < before.size(); ++i)
+    if (i != tube.rings[2][0]) CHECK(m.positions[i] == before[i]);
+}
