@@ -189,6 +189,22 @@ TEST_CASE("tube closed by two domed caps is a sound closed surface", "[quad_kit]
   }
 }
 
+TEST_CASE("domes stay sound on boxy, flat and tall settings", "[quad_kit]") {
+  for (float exponent : {1.5f, 2.0f, 4.0f})
+    for (float height : {0.0f, 0.1f, 0.3f})
+      for (int K : {12, 16, 24}) {
+        INFO("exponent " << exponent << " height " << height << " K " << K);
+        QuadMesh m;
+        const Tube tube = addTube(m, framesAlongZ(-0.2f, 0.2f, 3),
+                                  std::vector<CrossSection>(3, {0.3f, 0.18f, exponent, 0.02f}), K);
+        CapOptions opt;
+        opt.height = height;
+        addCap(m, tube.rings.back(), opt);
+        requireSoundPart(m, {tube.rings.front()});
+        CHECK(facesPointingInward(m, {0, 0.02f, -0.2f}, {0, 0.02f, 0.15f}) == 0);
+      }
+}
+
 TEST_CASE("a cap on a bare ring faces the given outward direction", "[quad_kit]") {
   QuadMesh m;
   const VertexLoop ring = addRing(m, {{0, 0, 0}, {0, 0, 1}, {0, 1, 0}}, {0.2f, 0.2f, 2, 0}, 16);
