@@ -8,6 +8,7 @@ add_library(bm_engine STATIC
   mesh.cpp
   mesh_checks.cpp
   part.cpp
+  validate.cpp
 )
 target_include_directories(bm_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bm_engine PUBLIC glm::glm PRIVATE OpenMeshCore embree Threads::Threads)

@@ -1,6 +1,12 @@
 add_library(bm_io STATIC
+  animal_file.cpp
   atomic_file.cpp
+  document_io.cpp
+  library.cpp
+  part_gltf.cpp
+  part_sidecar.cpp
   png.cpp
+  problem.cpp
 )
 target_include_directories(bm_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bm_io PUBLIC bm_engine PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB)

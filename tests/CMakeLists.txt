@@ -20,3 +20,11 @@ add_executable(test_render
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_render PRIVATE bm_render bm_engine PkgConfig::EPOXY PkgConfig::STB Catch2::Catch2WithMain)
 catch_discover_tests(test_render)
+
+# io: library loading, validation and writing. fixture_box (tests/data) is the test animal;
+# make_fixture regenerates the committed copy in tests/data/animals/fixture_box (test-only tool).
+add_library(bm_test_fixtures STATIC data/fixture_box.cpp)
+target_include_directories(bm_test_fixtures PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bm_test_fixtures PUBLIC bm_engine)
+add_executable(make_fixture data/make_fixture.cpp)
+target_link_libraries(make_fixture PRIVATE bm_test_fixtures bm_io)

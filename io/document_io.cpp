@@ -1,0 +1,161 @@
+#include "io/document_io.h"
+
+#include "io/json_fields.h"
+
+namespace bm::io {
+namespace fs = std::filesystem;
+namespace {
+
+using jsonf::Json;
+using jsonf::Reader;
+
+bool readSlot(const Json& j, const std::string& field, const Reader& r, Slot& out) {
+  std::string name;
+  if (!jsonf::asString(j, field, r, name)) return false;
+  auto s = slotFromName(name);
+  if (!s) {
+    r.error(field, "'" + name + "' is not a slot name; expected one of Head, Neck, Chest, Abdomen, Tail, "
+                                "Lt/RtUpperArm, Lt/RtForearm, Lt/RtManus, Lt/RtThigh, Lt/RtLowerLeg, Lt/RtPes");
+    return false;
+  }
+  out = *s;
+  return true;
+}
+
+bool readVec3(const Json& j, const std::string& field, const Reader& r, glm::vec3& out) {
+  if (!j.is_array() || j.size() != 3) {
+    r.error(field, std::string("expected an array of 3 numbers, found ") + jsonf::typeName(j) +
+                       (j.is_array() ? " of " + std::to_string(j.size()) : std::string()));
+    return false;
+  }
+  bool ok = true;
+  for (int i = 0; i < 3; ++i) ok &= jsonf::asFloat(j[i], jsonf::index(field, i), r, out[i]);
+  return ok;
+}
+
+bool readPlacement(const Json& j, const std::string& f, const Reader& r, PartPlacement& p) {
+  if (!jsonf::expectType(j, Json::value_t::object, "an object {slot, animal, ...}", f, r)) return false;
+  bool ok = true;
+  if (const Json* s = jsonf::member(j, "slot", f, r, true)) ok &= readSlot(*s, f + ".slot", r, p.slot);
+  else ok = false;
+  if (const Json* a = jsonf::member(j, "animal", f, r, true)) ok &= jsonf::asString(*a, f + ".animal", r, p.animal);
+  else ok = false;
+  if (const Json* s = jsonf::member(j, "snap", f, r, false)) ok &= jsonf::asBool(*s, f + ".snap", r, p.snap);
+  if (const Json* t = jsonf::member(j, "translate", f, r, false)) ok &= readVec3(*t, f + ".translate", r, p.translate);
+  if (const Json* t = jsonf::member(j, "rotate", f, r, false)) ok &= readVec3(*t, f + ".rotate", r, p.rotateDegrees);
+  if (const Json* s = jsonf::member(j, "scale", f, r, false)) {
+    if (jsonf::asFloat(*s, f + ".scale", r, p.scale) && (!(p.scale > 0) || p.scale > 1000)) {
+      r.error(f + ".scale", "scale " + s->dump() + "; expected a number in (0, 1000]");
+      ok = false;
+    } else if (!s->is_number()) {
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+Json vec3Json(const glm::vec3& v) {
+  return Json::array({jsonf::floatJson(v.x), jsonf::floatJson(v.y), jsonf::floatJson(v.z)});
+}
+
+}  // namespace
+
+LoadedDocument loadDocument(const fs::path& file) {
+  LoadedDocument out;
+  Reader r{file.string(), &out.problems};
+  Json doc;
+  if (!jsonf::readFile(file, doc, r) || !jsonf::checkHeader(doc, "beastmaster-creature", r)) return out;
+  Document d;
+  std::vector<fs::path> dirs;
+  bool ok = true;
+  if (const Json* lib = jsonf::member(doc, "library", "", r, false)) {
+    if (!jsonf::expectType(*lib, Json::value_t::array, "an array of folder names", "library", r)) {
+      ok = false;
+    } else {
+      for (size_t i = 0; i < lib->size(); ++i) {
+        std::string s;
+        if (!jsonf::asString((*lib)[i], jsonf::index("library", i), r, s)) {
+          ok = false;
+          continue;
+        }
+        fs::path p(s);
+        dirs.push_back(p.is_absolute() ? p : (file.parent_path() / p).lexically_normal());
+      }
+    }
+  }
+  if (const Json* parts = jsonf::member(doc, "parts", "", r, true)) {
+    if (!jsonf::expectType(*parts, Json::value_t::array, "an array of parts", "parts", r)) {
+      ok = false;
+    } else {
+      for (size_t i = 0; i < parts->size(); ++i) {
+        PartPlacement p;
+        if (readPlacement((*parts)[i], jsonf::index("parts", i), r, p)) d.parts.push_back(p);
+        else ok = false;
+      }
+    }
+  } else {
+    ok = false;
+  }
+  if (const Json* conns = jsonf::member(doc, "connections", "", r, false)) {
+    if (!jsonf::expectType(*conns, Json::value_t::array, "an array of {out, in}", "connections", r)) {
+      ok = false;
+    } else {
+      for (size_t i = 0; i < conns->size(); ++i) {
+        const Json& e = (*conns)[i];
+        std::string f = jsonf::index("connections", i);
+        if (!jsonf::expectType(e, Json::value_t::object, "an object {out, in}", f, r)) {
+          ok = false;
+          continue;
+        }
+        PartConnection c;
+        const Json* o = jsonf::member(e, "out", f, r, true);
+        const Json* in = jsonf::member(e, "in", f, r, true);
+        bool eok = o && in;
+        if (o) eok &= readSlot(*o, f + ".out", r, c.out);
+        if (in) eok &= readSlot(*in, f + ".in", r, c.in);
+        if (eok) d.connections.push_back(c);
+        ok &= eok;
+      }
+    }
+  }
+  if (ok) {
+    out.document = std::move(d);
+    out.libraryDirs = std::move(dirs);
+  }
+  return out;
+}
+
+WriteResult saveDocument(const fs::path& file, const Document& doc, const std::vector<fs::path>& libraryDirs) {
+  Json j = Json::object();
+  j["format"] = "beastmaster-creature";
+  j["version"] = 1;
+  if (!libraryDirs.empty()) {
+    Json lib = Json::array();
+    fs::path base = file.parent_path();
+    for (const fs::path& d : libraryDirs) {
+      // Relative to the document, so a folder of documents and animals can move as a whole.
+      fs::path rel = d.is_absolute() == base.is_absolute() || base.empty() ? d.lexically_relative(base.empty() ? "." : base) : fs::path();
+      lib.push_back(rel.empty() ? d.generic_string() : rel.generic_string());
+    }
+    j["library"] = lib;
+  }
+  Json parts = Json::array();
+  for (const PartPlacement& p : doc.parts) {
+    Json e = Json::object();
+    e["slot"] = std::string(slotName(p.slot));
+    e["animal"] = p.animal;
+    if (p.snap) e["snap"] = true;
+    if (p.translate != glm::vec3(0)) e["translate"] = vec3Json(p.translate);
+    if (p.rotateDegrees != glm::vec3(0)) e["rotate"] = vec3Json(p.rotateDegrees);
+    if (p.scale != 1.0f) e["scale"] = jsonf::floatJson(p.scale);
+    parts.push_back(e);
+  }
+  j["parts"] = parts;
+  Json conns = Json::array();
+  for (const PartConnection& c : doc.connections)
+    conns.push_back(Json{{"out", std::string(slotName(c.out))}, {"in", std::string(slotName(c.in))}});
+  j["connections"] = conns;
+  return writeFileAtomic(file, jsonf::dumpFile(j));
+}
+
+}  // namespace bm::io

@@ -1,0 +1,28 @@
+// A part's sidecar (<Slot>.json, docs/formats.md "Part sidecar"): borders, bone connection
+// lists and bone attributes. Internal to bm_io; library.h is the public way in.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/part.h"
+#include "io/problem.h"
+
+namespace bm::io {
+
+struct PartSidecar {
+  std::vector<Border> borders;
+  std::vector<ConnectionList> connections;
+  std::vector<Bone> bones;  // attributes only; meshes come from the glTF
+};
+
+// Reads and type-checks the sidecar of the part in `slot`. Returns false (with problems naming
+// `file` and the field) when any field is missing or of the wrong type; structural checks that
+// need the meshes (index ranges, border loops) are engine/validate.h's.
+bool readPartSidecar(const std::filesystem::path& file, Slot slot, PartSidecar& out, Problems& problems);
+
+// The sidecar JSON text of `part` (deterministic, insertion-ordered).
+std::string encodePartSidecar(const PartAsset& part);
+
+}  // namespace bm::io
