@@ -1,0 +1,75 @@
+// The evaluated creature: every placed part in creature space, after the connections ran.
+// Produced only by evaluate() (engine/creature/evaluate.h); treat as immutable once returned.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "engine/anatomy.h"
+#include "engine/document.h"
+#include "engine/mesh.h"
+#include "engine/part.h"
+
+namespace bm {
+
+struct BoneState {
+  std::string name;
+  const Bone* asset = nullptr;  // joints, binding, targets (an inserted vertebra: its template's)
+  TriMesh mesh;                 // creature space, current
+  bool inserted = false;        // a vertebra added by a type B connection
+  glm::vec3 joint(std::string_view jointName) const;  // mean of the joint's vertices, current
+  bool hasJoint(std::string_view jointName) const;
+};
+
+struct PartState {
+  Slot slot = Slot::Chest;
+  std::string animal;
+  const PartAsset* asset = nullptr;
+  glm::mat4 placement{1.0f};  // asset space -> creature space (snap, then the user transform)
+  glm::vec3 pivot{0};         // creature space
+  QuadMesh skin;              // creature space, current
+  std::vector<BoneState> bones;
+  std::vector<Locator> locators;  // creature space, current
+  std::uint64_t version = 0;      // bumped whenever anything above changes
+
+  BoneState* findBone(std::string_view name);
+  const BoneState* findBone(std::string_view name) const;
+  const Locator* findLocator(std::string_view name) const;
+  std::vector<std::string> boneNames() const;
+  // Moves skin, bones and locators by a rigid (or similarity) transform.
+  void transform(const glm::mat4& m);
+};
+
+struct BoneChange {
+  std::string bone;
+  std::string rule;         // e.g. "A (limb stretch)"
+  float lengthRatio = 1;    // new / old shaft length
+  float diameterRatio = 1;  // allometric
+};
+
+struct ConnectionStats {
+  PartConnection connection;
+  std::vector<std::string> rules;  // connection types used, e.g. "1 limb bone"
+  std::vector<BoneChange> bones;
+  int vertebraeAdded = 0;
+  int vertebraeRemoved = 0;
+  float largestJointGap = 0;  // metres, after the connection
+  double milliseconds = 0;
+  std::vector<std::string> notes;  // e.g. a connection list entry that had nothing to connect
+};
+
+struct CreatureState {
+  std::array<std::optional<PartState>, kSlotCount> parts;
+  std::vector<ConnectionStats> connections;  // one per document connection, in order
+
+  const PartState* part(Slot s) const { return parts[static_cast<int>(s)] ? &*parts[static_cast<int>(s)] : nullptr; }
+  PartState* part(Slot s) { return parts[static_cast<int>(s)] ? &*parts[static_cast<int>(s)] : nullptr; }
+};
+
+}  // namespace bm

@@ -1,0 +1,120 @@
+#include "engine/creature/placement.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+namespace bm {
+
+BorderFrame borderFrame(const QuadMesh& skin, const std::vector<std::uint32_t>& loop) {
+  BorderFrame f;
+  if (loop.size() < 3) return f;
+  for (std::uint32_t v : loop)
+    if (v >= skin.positions.size()) return f;
+  glm::vec3 c(0);
+  for (std::uint32_t v : loop) c += skin.positions[v];
+  c /= float(loop.size());
+  glm::vec3 n(0);
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const glm::vec3& a = skin.positions[loop[i]];
+    const glm::vec3& b = skin.positions[loop[(i + 1) % loop.size()]];
+    n += glm::cross(a - c, b - c);
+  }
+  float nl = glm::length(n);
+  if (!(nl > 0)) return f;
+  n /= nl;
+  glm::vec3 centroid(0);
+  for (const glm::vec3& p : skin.positions) centroid += p;
+  centroid /= float(skin.positions.size());
+  if (glm::dot(n, c - centroid) < 0) n = -n;
+  glm::vec3 d = skin.positions[loop[0]] - c;
+  d -= n * glm::dot(d, n);
+  float dl = glm::length(d);
+  if (!(dl > 0)) return f;
+  float r = 0;
+  for (std::uint32_t v : loop) r += glm::length(skin.positions[v] - c);
+  f.valid = true;
+  f.centre = c;
+  f.normal = n;
+  f.dorsal = d / dl;
+  f.radius = r / float(loop.size());
+  return f;
+}
+
+PartState instantiatePart(const PartAsset& asset, const PartPlacement& p) {
+  PartState s;
+  s.slot = asset.slot;
+  s.animal = asset.animal;
+  s.asset = &asset;
+  s.skin = asset.skin;
+  s.bones.reserve(asset.bones.size());
+  for (const Bone& b : asset.bones) s.bones.push_back({b.name, &b, b.mesh, false});
+  s.locators = asset.locators;
+  s.pivot = partPivot(asset);
+  s.transform(placementMatrix(p, s.pivot));
+  return s;
+}
+
+glm::mat4 snapTransform(const PartState& mover, const PartState& target) {
+  const Border* mb = mover.asset->findBorder(target.slot);
+  const Border* tb = target.asset->findBorder(mover.slot);
+  if (!mb || !tb) return glm::mat4(1.0f);
+  BorderFrame m = borderFrame(mover.skin, mb->loop);
+  BorderFrame t = borderFrame(target.skin, tb->loop);
+  if (!m.valid || !t.valid) return glm::mat4(1.0f);
+  // Orthonormal frames (dorsal, normal, side); the target's with its normal reversed.
+  glm::mat3 fm(m.dorsal, m.normal, glm::cross(m.dorsal, m.normal));
+  glm::vec3 tn = -t.normal;
+  glm::mat3 ft(t.dorsal, tn, glm::cross(t.dorsal, tn));
+  glm::mat3 r = ft * glm::transpose(fm);
+  glm::mat4 out(r);
+  glm::vec3 shift = t.centre - r * m.centre;
+  out[3] = glm::vec4(shift, 1.0f);
+  return out;
+}
+
+void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
+  for (auto& p : out.parts) p.reset();
+  // Instantiate without the user transform first: snapping happens before it.
+  for (const PartPlacement& p : doc.parts) {
+    const PartAsset* asset = lib.part(p.animal, p.slot);
+    if (!asset) continue;
+    PartPlacement rest = p;
+    rest.translate = glm::vec3(0);
+    rest.rotateDegrees = glm::vec3(0);
+    rest.scale = 1.0f;
+    out.parts[static_cast<int>(p.slot)] = instantiatePart(*asset, rest);
+  }
+  std::array<bool, kSlotCount> done{};
+  auto finish = [&](Slot s) {
+    int i = static_cast<int>(s);
+    if (done[i] || !out.parts[i]) return;
+    const PartPlacement* p = doc.find(s);
+    if (p->snap) {
+      for (const PartConnection& c : doc.connections) {
+        if (c.out != s && c.in != s) continue;
+        Slot other = c.out == s ? c.in : c.out;
+        if (const PartState* o = out.part(other)) out.parts[i]->transform(snapTransform(*out.parts[i], *o));
+        break;
+      }
+    }
+    out.parts[i]->transform(placementMatrix(*p, out.parts[i]->pivot));
+    done[i] = true;
+  };
+  // Parts snap in connection order, onto parts already placed where possible.
+  for (const PartConnection& c : doc.connections) {
+    const PartPlacement* pin = doc.find(c.in);
+    const PartPlacement* pout = doc.find(c.out);
+    if (pin && pout && pin->snap && !pout->snap) {
+      finish(c.out);
+      finish(c.in);
+    } else {
+      finish(c.in);
+      finish(c.out);
+    }
+  }
+  for (const PartPlacement& p : doc.parts) finish(p.slot);
+}
+
+}  // namespace bm

@@ -1,0 +1,40 @@
+// Placing parts in creature space: the pristine asset copied, snapped onto its socket when the
+// document asks, then moved by the artist's transform about its pivot (docs/formats.md).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "engine/creature/creature_state.h"
+
+namespace bm {
+
+// A border loop's centre, outward normal (away from the part's skin centroid, Newell's method)
+// and dorsal direction (towards loop[0], the dorsal-most vertex by the quad kit's convention,
+// made orthogonal to the normal). `valid` is false for a degenerate loop.
+struct BorderFrame {
+  bool valid = false;
+  glm::vec3 centre{0};
+  glm::vec3 normal{0, 0, 1};
+  glm::vec3 dorsal{0, 1, 0};
+  float radius = 0;  // mean distance of the loop's vertices from the centre
+};
+BorderFrame borderFrame(const QuadMesh& skin, const std::vector<std::uint32_t>& loop);
+
+// A copy of the asset in creature space with the placement's user transform but no snap.
+PartState instantiatePart(const PartAsset& asset, const PartPlacement& placement);
+
+// The rigid transform that brings `mover`'s border towards `target.slot` onto `target`'s border
+// towards `mover.slot`: centres together, normals opposed, dorsal directions aligned. Identity
+// when either border is missing or degenerate.
+glm::mat4 snapTransform(const PartState& mover, const PartState& target);
+
+// Places every part of the document: instantiate, then for parts with snap, snap onto the part of
+// their first connection (in connection order, so a part snaps onto an already placed one), then
+// apply the user transform about the snapped pivot.
+void placeParts(const Library& lib, const Document& doc, CreatureState& out);
+
+}  // namespace bm
