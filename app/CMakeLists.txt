@@ -6,6 +6,7 @@ add_executable(beastmaster
   cli/validate.cpp
   cli/animals.cpp
   cli/render.cpp
+  cli/build_animals.cpp
 )
 target_include_directories(beastmaster PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(beastmaster PRIVATE

@@ -1,9 +1,14 @@
 add_library(bm_engine STATIC
   anatomy.cpp
   bone_names.cpp
+  builder/bone_shapes.cpp
+  builder/build_animal.cpp
+  builder/connections.cpp
   builder/quad_kit.cpp
   builder/quad_kit_holes.cpp
   builder/quad_kit_mirror.cpp
+  builder/skeleton.cpp
+  builder/skin.cpp
   document.cpp
   mesh.cpp
   mesh_checks.cpp

@@ -6,6 +6,7 @@ add_library(bm_io STATIC
   part_gltf.cpp
   part_sidecar.cpp
   png.cpp
+  specimen_io.cpp
   problem.cpp
 )
 target_include_directories(bm_io PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,406 @@
+#include "engine/builder/skeleton.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <glm/geometric.hpp>
+
+#include "engine/builder/bone_shapes.h"
+
+namespace bm::builder {
+namespace {
+
+constexpr float kDeg = 3.14159265358979f / 180.0f;
+
+glm::vec3 unit(const glm::vec3& v) { return glm::normalize(v); }
+
+// Rotates v about the vertical by `deg` (positive turns +Z towards +X, i.e. laterally on the left).
+glm::vec3 yawed(const glm::vec3& v, float deg) {
+  const float c = std::cos(deg * kDeg), s = std::sin(deg * kDeg);
+  return {v.x * c + v.z * s, v.y, -v.x * s + v.z * c};
+}
+
+std::string twoDigits(const char* base, int i) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%s%02d", base, i);
+  return buf;
+}
+
+// How far a bone end stays back from the joint so the two bones meeting there lie on their own
+// sides of the cut through the joint (the bisecting plane of the two segments).
+float jointGap(float endRadius, const glm::vec3& a, const glm::vec3& b) {
+  const float cosTheta = std::clamp(glm::dot(a, b), -1.0f, 1.0f);
+  const float halfCos = std::max(std::sqrt((1 + cosTheta) / 2), 0.35f);
+  return endRadius * (0.35f + (1 / halfCos - 1));
+}
+
+// The reference digit: the one reaching furthest (it touches the ground).
+float digitReach(const LimbSpec& l, const DigitSpec& d) {
+  float r = d.metapodial;
+  for (float p : d.phalanges) r += p;
+  return r + l.fused.length;
+}
+
+// A limb chain from its proximal joint at the origin, for the ground solve.
+LimbLayout chain(const LimbSpec& l) {
+  LimbLayout out;
+  out.dir[0] = unit(l.upperDir);
+  out.dir[1] = unit(l.lowerDir);
+  out.dir[2] = unit(l.metapodialDir);
+  out.dir[3] = unit(l.phalanxDir);
+  const DigitSpec* ref = &l.digits.front();
+  for (const DigitSpec& d : l.digits)
+    if (digitReach(l, d) > digitReach(l, *ref)) ref = &d;
+  float phal = 0;
+  for (float p : ref->phalanges) phal += p;
+  out.joint[0] = glm::vec3(0);
+  out.joint[1] = out.joint[0] + out.dir[0] * l.upper.length;
+  out.joint[2] = out.joint[1] + out.dir[1] * l.lower.length;
+  out.joint[3] = out.joint[2] + out.dir[2] * (l.carpal + l.fused.length + ref->metapodial);
+  out.tip = out.joint[3] + out.dir[3] * phal;
+  return out;
+}
+
+void shift(LimbLayout& l, const glm::vec3& by) {
+  for (glm::vec3& j : l.joint) j += by;
+  l.tip += by;
+  l.girdleTop += by;
+}
+
+}  // namespace
+
+Layout layoutSkeleton(const Specimen& s) {
+  Layout L;
+  const SpineSpec& sp = s.spine;
+  L.fore = chain(s.fore);
+  L.hind = chain(s.hind);
+  const float trunkLen = sp.thoracicLength + sp.lumbarLength;
+  // Ground: the lowest toe tip (or knuckle) rests on a pad of skin.
+  auto lowest = [](const LimbLayout& l) { return std::min({l.tip.y, l.joint[3].y, l.joint[2].y}); };
+  const float hindPad = s.hind.girth[5] * 0.12f;
+  const float hipHeight = -lowest(L.hind) + hindPad;
+  glm::vec3 hip(s.hind.lateral, hipHeight, 0);
+  L.lumbosacral = glm::vec3(0, hipHeight + sp.pelvisRise, 0);
+  if (s.plan == BodyPlan::Quadruped) {
+    const float forePad = s.fore.girth[5] * 0.12f;
+    const float shoulderHeight = -lowest(L.fore) + forePad;
+    const float ctHeight = shoulderHeight + sp.shoulderDrop;
+    const float dy = std::clamp(ctHeight - L.lumbosacral.y, -0.9f * trunkLen, 0.9f * trunkLen);
+    const float dz = std::sqrt(trunkLen * trunkLen - dy * dy);
+    L.cervicothoracic = L.lumbosacral + glm::vec3(0, dy, dz);
+  } else {
+    const float p = sp.trunkPitch * kDeg;
+    L.cervicothoracic = L.lumbosacral + glm::vec3(0, std::sin(p), std::cos(p)) * trunkLen;
+  }
+  L.cranial = unit(L.cervicothoracic - L.lumbosacral);
+  L.dorsal = perpendicularTowards(L.cranial, glm::cross(L.cranial, glm::vec3(1, 0, 0)));
+  const glm::vec3 shoulder = glm::vec3(s.fore.lateral, 0, 0) + L.cervicothoracic - L.dorsal * sp.shoulderDrop -
+                             L.cranial * sp.shoulderBack;
+  shift(L.hind, hip);
+  shift(L.fore, glm::vec3(shoulder.x, shoulder.y, shoulder.z));
+  L.fore.girdleTop = L.fore.joint[0] + unit(s.fore.girdleDir) * s.fore.girdle.length;
+  L.sacrumEnd = L.lumbosacral - L.cranial * sp.sacrumLength;
+  const float np = sp.neckPitch * kDeg;
+  L.neckDir = glm::vec3(0, std::sin(np), std::cos(np));
+  L.atlas = L.cervicothoracic + L.neckDir * sp.neckLength;
+  const float hp = s.head.pitch * kDeg;
+  L.skullAxis = glm::vec3(0, -std::sin(hp), std::cos(hp));
+  L.skullUp = perpendicularTowards(L.skullAxis, glm::vec3(0, 1, 0));
+  L.skullBase = L.atlas + L.neckDir * (sp.centrum * 0.5f);
+  L.skullRear = L.skullBase - L.skullAxis * (s.head.baseAt * s.head.length) +
+                L.skullUp * (0.3f * s.head.craniumHeight);
+  // Tail: backwards from the sacrum, pitched down and curling.
+  glm::vec3 dir = -L.cranial;
+  const glm::vec3 down = -L.dorsal;
+  auto pitchDown = [&](const glm::vec3& d, float deg) {
+    const float a = deg * kDeg;
+    const glm::vec3 dn = perpendicularTowards(d, down);
+    return unit(d * std::cos(a) + dn * std::sin(a));
+  };
+  dir = pitchDown(dir, -sp.tailPitch);
+  L.tail.push_back(L.sacrumEnd);
+  const int n = std::max(sp.caudal, 1);
+  const float seg = sp.tailLength / static_cast<float>(n);
+  for (int i = 0; i < n; ++i) {
+    L.tail.push_back(L.tail.back() + dir * seg);
+    dir = pitchDown(dir, sp.tailCurl / static_cast<float>(n));
+  }
+  L.trunkFront = L.cervicothoracic + L.cranial * (0.25f * s.fore.girth[0]);
+  L.trunkRear = L.sacrumEnd - L.cranial * (0.3f * s.hind.girth[0]);
+  return L;
+}
+
+std::string mirroredName(const std::string& name) {
+  if (name.rfind("Lt", 0) == 0) return "Rt" + name.substr(2);
+  if (name.rfind("Rt", 0) == 0) return "Lt" + name.substr(2);
+  return name;
+}
+
+Bone mirroredBone(const Bone& b) {
+  Bone r = b;
+  r.name = mirroredName(b.name);
+  r.mesh = mirrored(b.mesh);
+  for (Joint& j : r.joints) j.name = mirroredName(j.name);
+  for (JointDiameter& j : r.jointDiameters) j.joint = mirroredName(j.joint);
+  return r;
+}
+
+namespace {
+
+float girthAt(const std::vector<GirthStation>& st, float at, float GirthStation::*field) {
+  if (at <= st.front().at) return st.front().*field;
+  for (std::size_t i = 0; i + 1 < st.size(); ++i)
+    if (at <= st[i + 1].at) {
+      const float u = (at - st[i].at) / (st[i + 1].at - st[i].at);
+      return st[i].*field + (st[i + 1].*field - st[i].*field) * u;
+    }
+  return st.back().*field;
+}
+
+// The limb bones of a left limb from its proximal joint down, into the three limb slots.
+void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, SlotBones& out) {
+  const Slot upperSlot = fore ? Slot::LtUpperArm : Slot::LtThigh;
+  const Slot lowerSlot = fore ? Slot::LtForearm : Slot::LtLowerLeg;
+  const Slot autoSlot = fore ? Slot::LtManus : Slot::LtPes;
+  const bool bird = s.plan == BodyPlan::Bird;
+  const glm::vec3 lateral(1, 0, 0);
+  const glm::vec3* d = ly.dir;
+  const glm::vec3 girdleDir = fore ? unit(s.fore.girdleDir) : glm::vec3(0, 1, 0);
+  // Upper bone.
+  {
+    const float dp = l.upper.diameter * 2.0f, dd = l.upper.diameter * 1.9f;
+    const glm::vec3 a = ly.joint[0] + d[0] * jointGap(dp / 2, -girdleDir, d[0]);
+    const glm::vec3 b = ly.joint[1] - d[0] * jointGap(dd / 2, d[0], d[1]);
+    out[static_cast<int>(upperSlot)].push_back(
+        longBone(fore ? "LtHumerus" : "LtFemur", a, b, dp, l.upper.diameter, dd, lateral));
+  }
+  // Lower bones: radius + ulna, tibia (tibiotarsus) + fibula.
+  const glm::vec3 caudal = perpendicularTowards(d[1], glm::vec3(0, 0, -1));
+  const glm::vec3 side = perpendicularTowards(d[1], lateral);
+  {
+    const float dp = l.lower.diameter * 1.8f, dd = l.lower.diameter * 1.8f;
+    const glm::vec3 a = ly.joint[1] + d[1] * jointGap(dp / 2, d[0], d[1]);
+    const glm::vec3 b = ly.joint[2] - d[1] * jointGap(dd / 2, d[1], d[2]);
+    const char* name = fore ? "LtRadius" : (bird ? "LtTibiotarsus" : "LtTibia");
+    out[static_cast<int>(lowerSlot)].push_back(longBone(name, a, b, dp, l.lower.diameter, dd, lateral));
+    if (l.second.length > 0) {
+      const float r2 = l.second.diameter * 0.8f;
+      const glm::vec3 off = (fore ? caudal * 0.7f + side * 0.5f : side * 0.8f + caudal * 0.4f) *
+                            (l.lower.diameter * 0.55f + r2);
+      const float len = std::min(l.second.length, glm::length(b - a));
+      const glm::vec3 a2 = a + off + d[1] * (0.02f * len);
+      out[static_cast<int>(lowerSlot)].push_back(longBone(fore ? "LtUlna" : "LtFibula", a2, a2 + d[1] * len,
+                                                          l.second.diameter * 1.6f, l.second.diameter,
+                                                          l.second.diameter * 1.5f, lateral));
+    }
+  }
+  // Autopod.
+  std::vector<Bone>& ap = out[static_cast<int>(autoSlot)];
+  const glm::vec3 across = perpendicularTowards(d[2], lateral);
+  glm::vec3 digitBase = ly.joint[2];
+  float lastGap = 0;
+  if (l.fused.length > 0) {
+    const float dp = l.fused.diameter * 1.8f, dd = l.fused.diameter * 1.9f;
+    const glm::vec3 a = ly.joint[2] + d[2] * jointGap(dp / 2, d[1], d[2]);
+    const glm::vec3 b = ly.joint[2] + d[2] * l.fused.length;
+    ap.push_back(longBone(fore ? "LtCarpometacarpus" : "LtTarsometatarsus", a, b, dp, l.fused.diameter, dd, lateral));
+    digitBase = ly.joint[2] + d[2] * l.fused.length;
+    lastGap = dd * 0.3f;
+  }
+  const float meanD = l.digits.front().diameter;
+  for (const DigitSpec& dg : l.digits) {
+    const glm::vec3 md = unit(yawed(d[2], dg.yaw));
+    const glm::vec3 pd = unit(yawed(d[3], dg.yaw));
+    glm::vec3 at = digitBase + across * dg.offset + glm::vec3(0, dg.raise, 0);
+    const float dia = dg.diameter;
+    if (l.carpal > 0) {
+      const float cd = std::max(dia * 1.9f, meanD * 1.6f);
+      const glm::vec3 a = at + md * jointGap(cd / 2, d[1], md);
+      const glm::vec3 b = at + md * l.carpal * 0.92f;
+      char name[32];
+      std::snprintf(name, sizeof name, "%s%d", fore ? "LtCarpal" : "LtTarsal", dg.digit);
+      ap.push_back(longBone(name, a, b, cd, cd * 0.8f, cd, lateral));
+      at = at + md * l.carpal;
+    } else {
+      at = at + pd * lastGap;
+    }
+    if (dg.metapodial > 0) {
+      const glm::vec3 a = at + md * (dia * 0.3f);
+      const glm::vec3 b = at + md * dg.metapodial - md * jointGap(dia * 0.8f, md, pd);
+      char name[32];
+      std::snprintf(name, sizeof name, "%s%d", fore ? "LtMetacarpal" : "LtMetatarsal", dg.digit);
+      ap.push_back(longBone(name, a, b, dia * 1.6f, dia, dia * 1.6f, lateral));
+      at = at + md * dg.metapodial;
+    }
+    float pdia = dia * 0.9f;
+    for (std::size_t k = 0; k < dg.phalanges.size(); ++k) {
+      const bool last = k + 1 == dg.phalanges.size();
+      const float len = dg.phalanges[k];
+      const glm::vec3 a = at + pd * (pdia * 0.35f);
+      const glm::vec3 b = at + pd * (len - (last ? 0.0f : pdia * 0.35f));
+      char name[32];
+      std::snprintf(name, sizeof name, "LtPhalanx%d_%d", dg.digit, static_cast<int>(k + 1));
+      LongBoneEnd end = LongBoneEnd::Knob;
+      if (last) end = l.tip == Tip::Claw ? LongBoneEnd::Claw : (l.tip == Tip::Hoof ? LongBoneEnd::Hoof : LongBoneEnd::Nail);
+      ap.push_back(longBone(name, a, b, pdia * 1.6f, pdia, pdia * 1.5f, lateral, end));
+      at = at + pd * len;
+      pdia *= 0.85f;
+    }
+  }
+}
+
+}  // namespace
+
+SlotBones buildBones(const Specimen& s, const Layout& L) {
+  SlotBones out;
+  const SpineSpec& sp = s.spine;
+  const bool bird = s.plan == BodyPlan::Bird;
+  auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return out[static_cast<int>(sl)]; };
+  const float c = sp.centrum;
+  // Neck: Cervical01 (atlas) at the head end.
+  {
+    const float len = sp.neckLength / static_cast<float>(sp.cervical);
+    for (int i = 1; i <= sp.cervical; ++i) {
+      const glm::vec3 centre = L.atlas - L.neckDir * (len * (static_cast<float>(i) - 0.5f));
+      const float dia = c * (0.85f + 0.15f * static_cast<float>(i) / static_cast<float>(sp.cervical));
+      const float spine = (i == 2 ? 0.9f : 0.35f) * dia * sp.neuralSpine;
+      slotVec(Slot::Neck).push_back(vertebra(twoDigits("Cervical", i), centre, L.neckDir,
+                                             glm::cross(L.neckDir, glm::vec3(1, 0, 0)), len * 0.92f, dia,
+                                             spine, dia * 0.7f));
+    }
+  }
+  // Thoracic series from the neck back, with a rib pair each.
+  const float tlen = sp.thoracicLength / static_cast<float>(sp.thoracic);
+  const glm::vec3 fr = L.trunkFront, re = L.trunkRear;
+  auto atOf = [&](const glm::vec3& p) {
+    return std::clamp(glm::dot(p - fr, re - fr) / glm::dot(re - fr, re - fr), 0.0f, 1.0f);
+  };
+  std::vector<glm::vec3> sternalTips;
+  for (int i = 1; i <= sp.thoracic; ++i) {
+    const glm::vec3 centre = L.cervicothoracic - L.cranial * (tlen * (static_cast<float>(i) - 0.5f));
+    const float u = static_cast<float>(i - 1) / std::max(sp.thoracic - 1, 1);
+    const float spine = c * (sp.withers * (1 - u) + sp.neuralSpine * u);
+    slotVec(Slot::Chest).push_back(
+        vertebra(twoDigits("Thoracic", i), centre, L.cranial, L.dorsal, tlen * 0.9f, c, spine, c * 0.5f));
+    if (i > s.ribPairs) continue;
+    const float at = atOf(centre);
+    const float width = girthAt(s.trunk, at, &GirthStation::width);
+    const float depth = girthAt(s.trunk, at, &GirthStation::depth);
+    const float above = girthAt(s.trunk, at, &GirthStation::above);
+    const float soft = 0.1f * width + 0.004f;
+    const float a = width / 2 - soft;
+    const float b = (depth - above - soft) / 2;
+    const glm::vec3 ctr = centre - L.dorsal * b;
+    const bool sternal = i <= s.sternalRibs;
+    // Ribs that float end higher; the front ones are shorter and more upright.
+    const float endPhi = sternal ? -90.0f : -90.0f + 60.0f * static_cast<float>(i - s.sternalRibs) /
+                                                         std::max(s.ribPairs - s.sternalRibs, 1);
+    std::vector<glm::vec3> path;
+    path.push_back(centre + glm::vec3(c * 0.55f, 0, 0) + L.dorsal * (c * 0.2f));
+    const int samples = 8;
+    for (int k = 0; k < samples; ++k) {
+      const float phi = (70.0f + (endPhi - 70.0f) * static_cast<float>(k) / (samples - 1)) * kDeg;
+      const float slant = b * 0.45f * (1 - std::sin(phi)) / 2;
+      glm::vec3 p = ctr + glm::vec3(a * std::cos(phi), 0, 0) + L.dorsal * (b * std::sin(phi)) - L.cranial * slant;
+      if (sternal && k == samples - 1) p.x = c * 0.35f;
+      path.push_back(p);
+    }
+    if (sternal) sternalTips.push_back(path.back());
+    Bone r = rib(twoDigits("LtRib", i), path, c * 0.45f, L.cranial);
+    slotVec(Slot::Chest).push_back(mirroredBone(r));
+    slotVec(Slot::Chest).push_back(std::move(r));
+  }
+  if (sternalTips.size() >= 2) {
+    glm::vec3 f = sternalTips.front(), b = sternalTips.back();
+    f.x = b.x = 0;
+    f += L.cranial * (c * 0.8f);
+    slotVec(Slot::Chest).push_back(sternum("Sternum", f, b, c * 0.9f, -L.dorsal, bird ? s.head.length * 0.9f : 0.0f));
+  }
+  // Scapulae (and coracoids for birds).
+  {
+    const glm::vec3 gdir = unit(s.fore.girdleDir);
+    const glm::vec3 glen = L.fore.joint[0] + gdir * jointGap(s.fore.upper.diameter, gdir, L.fore.dir[0]);
+    Bone sc = scapula("LtScapula", glen, L.fore.girdleTop, s.fore.girdleAcross, glm::vec3(1, 0, 0),
+                      s.fore.girdle.diameter, std::max(c * 0.25f, 0.002f));
+    slotVec(Slot::Chest).push_back(mirroredBone(sc));
+    slotVec(Slot::Chest).push_back(std::move(sc));
+    if (bird && !sternalTips.empty()) {
+      glm::vec3 foot = sternalTips.front() + L.cranial * (c * 0.8f);
+      foot.x = s.fore.lateral * 0.35f;
+      const glm::vec3 top = glen - gdir * 0.0f + glm::vec3(-s.fore.upper.diameter, 0, 0);
+      Bone co = longBone("LtCoracoid", top, foot, s.fore.upper.diameter * 1.4f, s.fore.upper.diameter * 0.8f,
+                         s.fore.upper.diameter * 1.6f, glm::vec3(1, 0, 0));
+      slotVec(Slot::Chest).push_back(mirroredBone(co));
+      slotVec(Slot::Chest).push_back(std::move(co));
+    }
+  }
+  // Abdomen: lumbar series, sacrum, pelvis.
+  if (sp.lumbar > 0) {
+    const float llen = sp.lumbarLength / static_cast<float>(sp.lumbar);
+    const glm::vec3 tl = L.cervicothoracic - L.cranial * sp.thoracicLength;
+    for (int i = 1; i <= sp.lumbar; ++i) {
+      const glm::vec3 centre = tl - L.cranial * (llen * (static_cast<float>(i) - 0.5f));
+      slotVec(Slot::Abdomen).push_back(vertebra(twoDigits("Lumbar", i), centre, L.cranial, L.dorsal, llen * 0.9f,
+                                                c * 1.05f, c * sp.neuralSpine, c * 1.1f));
+    }
+  }
+  {
+    const glm::vec3 centre = (L.lumbosacral + L.sacrumEnd) * 0.5f;
+    Bone sacrum = vertebra(bird ? "Synsacrum" : "Sacrum", centre, L.cranial, L.dorsal, sp.sacrumLength * 0.92f,
+                           c * 1.1f, c * sp.neuralSpine * 0.8f, c * 0.9f);
+    slotVec(Slot::Abdomen).push_back(std::move(sacrum));
+  }
+  {
+    const glm::vec3 acet = L.hind.joint[0] - glm::vec3(s.hind.upper.diameter * 1.35f, 0, 0);
+    glm::vec3 crest = L.lumbosacral + L.cranial * (sp.sacrumLength * 0.6f) + L.dorsal * (c * 0.6f);
+    crest.x = std::max(acet.x * 0.75f, c);
+    glm::vec3 isch = acet - L.cranial * (sp.pelvisRise * 1.1f + sp.sacrumLength * 0.5f) - L.dorsal * (sp.pelvisRise * 0.2f);
+    isch.x = acet.x * 0.6f;
+    glm::vec3 pub = acet - L.dorsal * (sp.pelvisRise * 0.45f) + L.cranial * (sp.pelvisRise * 0.1f);
+    pub.x = 0.0f;
+    slotVec(Slot::Abdomen).push_back(
+        pelvis("Pelvis", acet, crest, isch, pub, std::max(sp.pelvisRise * 0.9f, c * 1.5f), s.hind.upper.diameter * 1.8f));
+  }
+  // Tail (or coccyx).
+  {
+    const int n = static_cast<int>(L.tail.size()) - 1;
+    const Slot tailSlot = s.hasTailPart ? Slot::Tail : Slot::Abdomen;
+    for (int i = 1; i <= n; ++i) {
+      const glm::vec3 a = L.tail[static_cast<std::size_t>(i - 1)], b = L.tail[static_cast<std::size_t>(i)];
+      const float u = static_cast<float>(i - 1) / std::max(n - 1, 1);
+      const float dia = c * (0.85f - 0.55f * u);
+      const float len = glm::length(b - a);
+      const glm::vec3 cr = unit(a - b);
+      const bool last = i == n;
+      const std::string name = bird && last ? "Pygostyle" : twoDigits("Caudal", i);
+      slotVec(tailSlot).push_back(vertebra(name, (a + b) * 0.5f, cr, L.dorsal, len * 0.88f, dia,
+                                           (u < 0.4f ? dia * 0.5f : 0.0f) + (bird && last ? len : 0.0f),
+                                           u < 0.3f ? dia * 0.6f : 0.0f));
+    }
+  }
+  // Head.
+  {
+    SkullShape k;
+    k.length = s.head.length;
+    k.cranium = s.head.cranium;
+    k.craniumWidth = s.head.craniumWidth;
+    k.craniumHeight = s.head.craniumHeight;
+    k.snoutWidth = s.head.snoutWidth;
+    k.snoutHeight = s.head.snoutHeight;
+    k.hook = s.head.hook;
+    k.stop = s.head.stop;
+    slotVec(Slot::Head).push_back(skull("Skull", L.skullRear, L.skullAxis, L.skullUp, k, L.skullBase));
+    slotVec(Slot::Head).push_back(mandible("Mandible", L.skullRear, L.skullAxis, L.skullUp, k));
+  }
+  limbBones(s, s.fore, L.fore, true, out);
+  limbBones(s, s.hind, L.hind, false, out);
+  for (Slot sl : allSlots()) {
+    if (slotSide(sl) != Side::Right) continue;
+    for (const Bone& b : out[static_cast<int>(mirrorSlot(sl))]) out[static_cast<int>(sl)].push_back(mirroredBone(b));
+  }
+  if (!s.hasTailPart) out[static_cast<int>(Slot::Tail)].clear();
+  return out;
+}
+
+}  // namespace bm::builder

@@ -1,0 +1,555 @@
+#include "engine/builder/skin.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "engine/builder/bone_shapes.h"
+#include "engine/builder/quad_kit.h"
+#include "engine/mesh_checks.h"
+
+namespace bm::builder {
+namespace {
+
+struct Station {
+  RingFrame frame;
+  CrossSection section;
+};
+
+// A ring of a part's skin with the frame it was built on, for fitting the skin around bones.
+struct FitRing {
+  VertexLoop loop;
+  RingFrame frame;
+  float reach = 0;  // bone vertices within this axial distance belong to this ring
+};
+
+// One border being built: the loop, the plane of the cut and which side the neighbour is on.
+struct Cut {
+  Slot neighbour;
+  VertexLoop loop;
+  glm::vec3 centre{0}, towardsNeighbour{0};
+  float radius = 0;
+};
+
+struct Builder {
+  QuadMesh mesh;
+  std::vector<FitRing> fit;
+  std::vector<Cut> cuts;
+};
+
+glm::vec3 mirrorPoint(const glm::vec3& p) { return {-p.x, p.y, p.z}; }
+
+CrossSection circle(float diameter) {
+  CrossSection c;
+  c.halfWidth = c.halfHeight = std::max(diameter / 2, 1e-4f);
+  return c;
+}
+
+float lerp(float a, float b, float t) { return a + (b - a) * t; }
+
+float girthAt(const std::vector<GirthStation>& st, float at, float GirthStation::*field) {
+  if (at <= st.front().at) return st.front().*field;
+  for (std::size_t i = 0; i + 1 < st.size(); ++i)
+    if (at <= st[i + 1].at) return lerp(st[i].*field, st[i + 1].*field, (at - st[i].at) / (st[i + 1].at - st[i].at));
+  return st.back().*field;
+}
+
+// Adds a tube through the stations; records every ring for fitting. Returns the tube.
+Tube tube(Builder& b, const std::vector<Station>& st, int count) {
+  std::vector<RingFrame> frames;
+  std::vector<CrossSection> secs;
+  for (const Station& s : st) {
+    frames.push_back(s.frame);
+    secs.push_back(s.section);
+  }
+  Tube t = addTube(b.mesh, frames, secs, count);
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    float reach = 0;
+    if (i > 0) reach = std::max(reach, glm::length(st[i].frame.centre - st[i - 1].frame.centre) * 0.5f);
+    if (i + 1 < st.size()) reach = std::max(reach, glm::length(st[i + 1].frame.centre - st[i].frame.centre) * 0.5f);
+    if (i == 0 || i + 1 == st.size()) reach *= 2.0f;
+    b.fit.push_back({t.rings[i], st[i].frame, reach});
+  }
+  return t;
+}
+
+void addCut(Builder& b, Slot neighbour, const VertexLoop& loop, const RingFrame& f, float sign, float radius) {
+  Cut c;
+  c.neighbour = neighbour;
+  c.loop = loop;
+  c.centre = f.centre;
+  c.towardsNeighbour = glm::normalize(f.tangent) * sign;
+  c.radius = radius;
+  b.cuts.push_back(c);
+}
+
+// The frame's up carried along to a new tangent (parallel transport: no twist).
+RingFrame carried(const glm::vec3& centre, const glm::vec3& tangent, const glm::vec3& prevUp) {
+  return {centre, glm::normalize(tangent), perpendicularTowards(tangent, prevUp)};
+}
+
+// ----- the limb joint frames (left), shared by neighbouring parts -----------------------------
+
+struct LimbRings {
+  std::vector<Station> upper, lower, autopod;  // each starts and ends at a joint ring
+};
+
+LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, const Layout& L) {
+  const bool wing = fore && s.plan == BodyPlan::Bird;
+  const glm::vec3* d = ly.dir;
+  const std::vector<float>& g = l.girth;
+  // Out of the trunk: mostly lateral, leaning along the bone.
+  const glm::vec3 t0 = glm::normalize(glm::vec3(1, 0, 0) * 0.9f + d[0] * 0.6f);
+  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, L.cranial)};
+  auto section = [&](float dia, float chordFrac) {
+    CrossSection c = circle(dia);
+    if (wing && chordFrac > 0) {
+      c.halfHeight = std::max(l.chord * chordFrac / 2, c.halfWidth);
+      c.offset = -(c.halfHeight - c.halfWidth) * 0.6f;
+      c.halfWidth *= 0.6f;
+    }
+    return c;
+  };
+  LimbRings r;
+  const RingFrame fMidU = carried((ly.joint[0] + ly.joint[1]) * 0.5f, d[0], f0.up);
+  const RingFrame f1 = carried(ly.joint[1], d[0] + d[1], fMidU.up);
+  const RingFrame fMidL = carried((ly.joint[1] + ly.joint[2]) * 0.5f, d[1], f1.up);
+  const RingFrame f2 = carried(ly.joint[2], d[1] + d[2], fMidL.up);
+  r.upper = {{f0, circle(g[0])}, {fMidU, section(g[1], 0.6f)}, {f1, section(g[2], 0.8f)}};
+  r.lower = {{f1, section(g[2], 0.8f)}, {fMidL, section(g[3], 0.9f)}, {f2, section(g[4], 1.0f)}};
+  // The autopod: across the digits, flattened, ending in a rounded toe or hoof.
+  float spanAcross = 0;
+  for (const DigitSpec& dg : l.digits) spanAcross = std::max(spanAcross, std::fabs(dg.offset) + dg.diameter);
+  const float w = std::max(g[5], 2 * spanAcross + g[5] * 0.3f);
+  const RingFrame fMidM = carried((ly.joint[2] + ly.joint[3]) * 0.5f, d[2], f2.up);
+  const RingFrame f3 = carried(ly.joint[3], d[2] + d[3], fMidM.up);
+  glm::vec3 tip = ly.tip;
+  if (wing) tip = ly.tip + d[3] * l.span;
+  const RingFrame fToe = carried((ly.joint[3] + tip) * 0.5f, d[3], f3.up);
+  const RingFrame fTip = carried(tip, d[3], fToe.up);
+  auto flat = [&](float width, float height, float chordFrac) {
+    CrossSection c;
+    c.halfWidth = width / 2;  // along side: across the digits
+    c.halfHeight = height / 2;
+    c.exponent = 2.4f;
+    if (wing) {
+      c = section(g[5], chordFrac);
+    }
+    return c;
+  };
+  const float hoofy = l.tip == Tip::Hoof ? 1.35f : 1.0f;
+  r.autopod = {{f2, section(g[4], 1.0f)},
+               {fMidM, flat(w * 0.9f, g[5] * 0.85f, 1.0f)},
+               {f3, flat(w * hoofy, g[5] * 0.8f * hoofy, 0.9f)},
+               {fToe, flat(w * 1.05f * hoofy, g[5] * 0.6f * hoofy, 0.7f)},
+               {fTip, flat(w * 0.8f * hoofy, g[5] * 0.35f * hoofy, 0.3f)}};
+  return r;
+}
+
+// ----- trunk --------------------------------------------------------------------------------
+
+Station trunkStation(const Specimen& s, const Layout& L, const glm::vec3& spinePoint) {
+  const glm::vec3 fr = L.trunkFront, re = L.trunkRear;
+  const float at = std::clamp(glm::dot(spinePoint - fr, re - fr) / glm::dot(re - fr, re - fr), 0.0f, 1.0f);
+  const float w = girthAt(s.trunk, at, &GirthStation::width);
+  const float dep = girthAt(s.trunk, at, &GirthStation::depth);
+  const float above = girthAt(s.trunk, at, &GirthStation::above);
+  Station st;
+  st.frame = {spinePoint + L.dorsal * (above - dep / 2), L.cranial, L.dorsal};
+  st.section.halfWidth = w / 2;
+  st.section.halfHeight = dep / 2;
+  st.section.exponent = 2.3f;
+  return st;
+}
+
+// Picks the a x b cap patch, centred across, whose centre lies furthest along `towards`.
+std::pair<int, int> capPatch(const QuadMesh& m, const Cap& cap, int a, int b, const glm::vec3& towards) {
+  const int i0 = (cap.n - a) / 2;
+  int bestJ = 0;
+  float best = -1e30f;
+  for (int j0 = 0; j0 + b <= cap.n; ++j0) {
+    glm::vec3 c(0);
+    for (int i = i0; i <= i0 + a; ++i)
+      for (int j = j0; j <= j0 + b; ++j) c += m.positions[cap.at(i, j)];
+    const float v = glm::dot(c, towards);
+    if (v > best) {
+      best = v;
+      bestJ = j0;
+    }
+  }
+  return {i0, bestJ};
+}
+
+void finish(Builder& b, PartSkin& out) {
+  const auto remap = dropUnusedVertices(b.mesh);
+  for (Cut& c : b.cuts) remapLoop(remap, c.loop);
+  for (FitRing& f : b.fit) {
+    remapLoop(remap, f.loop);
+    f.loop.erase(std::remove(f.loop.begin(), f.loop.end(), kDropped), f.loop.end());
+  }
+  out.mesh = b.mesh;
+}
+
+}  // namespace
+
+namespace detail_skin {
+// Defined below: fits a part's skin around its bones (and its bones behind its cuts).
+void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats);
+}  // namespace detail_skin
+
+std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, SlotBones& bones, SkinStats* statsOut) {
+  std::array<PartSkin, kSlotCount> out;
+  std::array<Builder, kSlotCount> B;
+  SkinStats stats;
+  auto at = [&](Slot sl) -> Builder& { return B[static_cast<int>(sl)]; };
+  const SpineSpec& sp = s.spine;
+
+  const LimbRings fore = limbRings(s, s.fore, L.fore, true, L);
+  const LimbRings hind = limbRings(s, s.hind, L.hind, false, L);
+
+  // Spine-line points: the chest-abdomen cut at the thoracolumbar junction.
+  const glm::vec3 tl = L.cervicothoracic - L.cranial * sp.thoracicLength;
+  const Station border = trunkStation(s, L, tl);
+  // Neck rings.
+  const glm::vec3 neckUp = glm::cross(L.neckDir, glm::vec3(1, 0, 0));
+  const glm::vec3 neckBaseC = L.cervicothoracic + L.neckDir * (sp.neckLength * 0.12f) + neckUp * (s.neckTail.neckBase * 0.1f);
+  const RingFrame neckBase{neckBaseC, L.neckDir, neckUp};
+  const glm::vec3 headT = glm::normalize(L.neckDir + L.skullAxis);
+  const RingFrame headRing{L.atlas + L.neckDir * (sp.centrum * 0.5f) + perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0))) * (s.neckTail.neckTop * 0.1f),
+                           headT, perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0)))};
+  // Tail socket.
+  const glm::vec3 tailDir = glm::normalize(L.tail[1] - L.tail[0]);
+  const RingFrame tailRing{L.tail[0] + tailDir * (sp.centrum * 0.2f), tailDir, perpendicularTowards(tailDir, L.dorsal)};
+
+  // --- chest ---
+  {
+    Builder& b = at(Slot::Chest);
+    std::vector<Station> st;
+    const int rings = 8;
+    for (int i = 0; i < rings; ++i) {
+      const float u = static_cast<float>(i) / (rings - 1);
+      st.push_back(trunkStation(s, L, tl + (L.trunkFront - tl) * u));
+    }
+    st.front() = border;
+    Tube t = tube(b, st, 24);
+    addCut(b, Slot::Abdomen, t.rings.front(), border.frame, -1, border.section.halfWidth);
+    Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.fore.girth[0] * 0.2f, 0.01f)});
+    const auto [i0, j0] = capPatch(b.mesh, cap, 4, 4, L.dorsal + L.neckDir);
+    VertexLoop neckHole = cutCapHole(b.mesh, cap, i0, j0, 4, 4);
+    SocketOptions so;
+    so.frame = neckBase;
+    so.section = circle(s.neckTail.neckBase);
+    shapeSocket(b.mesh, neckHole, so);
+    addCut(b, Slot::Neck, neckHole, neckBase, 1, so.section.halfWidth);
+    VertexLoop lt = cutTubeHole(b.mesh, t, 4, 3, 6, 3);
+    VertexLoop rt = cutTubeHole(b.mesh, t, 4, 3, 15, 3);
+    SocketOptions sl;
+    sl.frame = fore.upper.front().frame;
+    sl.section = fore.upper.front().section;
+    shapeSocket(b.mesh, lt, sl);
+    SocketOptions sr = sl;
+    sr.frame = mirrorFrame(sl.frame);
+    shapeSocket(b.mesh, rt, sr);
+    const MirrorPairing pairing = pairMirrorVertices(b.mesh, 2e-3f);
+    symmetrize(b.mesh, pairing);
+    rt = mirrorLoop(pairing, lt);
+    placeRing(b.mesh, lt, sl.frame, sl.section);
+    for (std::size_t k = 0; k < lt.size(); ++k) b.mesh.positions[rt[k]] = mirrorPoint(b.mesh.positions[lt[k]]);
+    placeRing(b.mesh, neckHole, so.frame, so.section);
+    addCut(b, Slot::LtUpperArm, lt, sl.frame, 1, sl.section.halfWidth);
+    addCut(b, Slot::RtUpperArm, rt, sr.frame, 1, sl.section.halfWidth);
+  }
+  // --- abdomen ---
+  {
+    Builder& b = at(Slot::Abdomen);
+    std::vector<Station> st;
+    const int rings = 7;
+    for (int i = 0; i < rings; ++i) {
+      const float u = static_cast<float>(i) / (rings - 1);
+      st.push_back(trunkStation(s, L, tl + (L.trunkRear - tl) * u));
+    }
+    st.front() = border;
+    Tube t = tube(b, st, 24);
+    addCut(b, Slot::Chest, t.rings.front(), border.frame, 1, border.section.halfWidth);
+    Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth[0] * 0.3f, 0.01f)});
+    const auto [i0, j0] = capPatch(b.mesh, cap, 2, 2, L.dorsal * 2.0f + tailDir);
+    VertexLoop tailHole = cutCapHole(b.mesh, cap, i0, j0, 2, 2);
+    SocketOptions so;
+    so.frame = tailRing;
+    so.section = circle(s.neckTail.tailBase);
+    shapeSocket(b.mesh, tailHole, so);
+    // Thigh sockets on the sides, over the hip joints.
+    int ring0 = 1;
+    float bestD = 1e30f;
+    for (int r = 0; r + 3 < rings; ++r) {
+      const glm::vec3 mid = (st[static_cast<std::size_t>(r)].frame.centre + st[static_cast<std::size_t>(r + 3)].frame.centre) * 0.5f;
+      const float dd = std::fabs(glm::dot(mid - L.hind.joint[0], L.cranial));
+      if (r >= 1 && dd < bestD) {
+        bestD = dd;
+        ring0 = r;
+      }
+    }
+    VertexLoop lt = cutTubeHole(b.mesh, t, ring0, 3, 6, 3);
+    VertexLoop rt = cutTubeHole(b.mesh, t, ring0, 3, 15, 3);
+    SocketOptions sl;
+    sl.frame = hind.upper.front().frame;
+    sl.section = hind.upper.front().section;
+    shapeSocket(b.mesh, lt, sl);
+    SocketOptions sr = sl;
+    sr.frame = mirrorFrame(sl.frame);
+    shapeSocket(b.mesh, rt, sr);
+    const MirrorPairing pairing = pairMirrorVertices(b.mesh, 2e-3f);
+    symmetrize(b.mesh, pairing);
+    rt = mirrorLoop(pairing, lt);
+    placeRing(b.mesh, lt, sl.frame, sl.section);
+    for (std::size_t k = 0; k < lt.size(); ++k) b.mesh.positions[rt[k]] = mirrorPoint(b.mesh.positions[lt[k]]);
+    placeRing(b.mesh, tailHole, so.frame, so.section);
+    addCut(b, Slot::Tail, tailHole, tailRing, 1, so.section.halfWidth);
+    addCut(b, Slot::LtThigh, lt, sl.frame, 1, sl.section.halfWidth);
+    addCut(b, Slot::RtThigh, rt, sr.frame, 1, sl.section.halfWidth);
+  }
+  // --- neck ---
+  {
+    Builder& b = at(Slot::Neck);
+    std::vector<Station> st;
+    st.push_back({neckBase, circle(s.neckTail.neckBase)});
+    const int inner = 3;
+    RingFrame prev = neckBase;
+    for (int i = 1; i <= inner; ++i) {
+      const float u = static_cast<float>(i) / (inner + 1);
+      const glm::vec3 c = neckBase.centre + (headRing.centre - neckBase.centre) * u;
+      prev = carried(c, L.neckDir, prev.up);
+      CrossSection cs = circle(lerp(s.neckTail.neckBase, s.neckTail.neckTop, u));
+      cs.halfHeight *= 1.1f;
+      st.push_back({prev, cs});
+    }
+    st.push_back({headRing, circle(s.neckTail.neckTop)});
+    Tube t = tube(b, st, 16);
+    addCut(b, Slot::Chest, t.rings.front(), neckBase, -1, st.front().section.halfWidth);
+    addCut(b, Slot::Head, t.rings.back(), headRing, 1, st.back().section.halfWidth);
+  }
+  // --- head ---
+  {
+    Builder& b = at(Slot::Head);
+    const HeadSpec& h = s.head;
+    const float m = h.margin;
+    std::vector<Station> st;
+    st.push_back({headRing, circle(s.neckTail.neckTop)});
+    // Along the skull: cranium, the orbits, the muzzle, the tip.
+    const float cs[4] = {h.cranium * 0.55f, h.cranium * 0.95f, h.cranium + (1 - h.cranium) * 0.55f, 0.97f};
+    RingFrame prev = headRing;
+    glm::vec3 prevC = headRing.centre;
+    for (int i = 0; i < 4; ++i) {
+      const float u = cs[i];
+      const bool cran = u <= h.cranium;
+      const float drop = std::max(0.0f, h.craniumHeight - h.snoutHeight) * 0.3f;
+      const float y = cran ? 0.0f : -drop - h.hook * (u - h.cranium) / (1 - h.cranium);
+      glm::vec3 c = L.skullRear + L.skullAxis * (u * h.length) + L.skullUp * y;
+      if (i == 3) c += L.skullAxis * (h.length * 0.03f + m);
+      prev = carried(c, c - prevC, prev.up);
+      prevC = c;
+      CrossSection x;
+      const float taper = i == 3 ? 0.55f : 1.0f;
+      x.halfWidth = (cran ? h.craniumWidth : h.snoutWidth) / 2 * taper + m;
+      x.halfHeight = (cran ? h.craniumHeight : h.snoutHeight) / 2 * taper + m;
+      if (i == 1) x.halfHeight = lerp(h.craniumHeight, h.snoutHeight, 0.3f) / 2 + m + h.stop * 0.5f;
+      x.exponent = 2.2f;
+      st.push_back({prev, x});
+    }
+    Tube t = tube(b, st, 16);
+    addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
+    addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.6f});
+    // Ears (and horns): small extrusions on the cranium, mirrored columns 2 / 13.
+    auto lump = [&](int ring, int col, float len, float widthScale, const glm::vec3& dir, float pitchBack) {
+      for (int c2 : {col, 15 - col}) {
+        const auto faces = tubeFaces(b.mesh, t, ring, 1, c2, 1);
+        glm::vec3 d = dir;
+        if (c2 != col) d.x = -d.x;
+        ExtrudeOptions e;
+        e.direction = glm::normalize(d);
+        e.distance = len * 0.55f;
+        e.scale = widthScale;
+        ExtrudeResult r = extrudePatch(b.mesh, faces, e);
+        e.distance = len * 0.45f;
+        e.scale = 0.35f;
+        e.shift = -L.skullAxis * (len * pitchBack);
+        extrudePatch(b.mesh, faces, e);
+        (void)r;
+      }
+    };
+    if (h.earLength > 0) {
+      const float p = h.earPitch * 3.14159265f / 180.0f;
+      const glm::vec3 dir = L.skullUp * std::cos(p) + glm::vec3(0.45f, 0, 0) - L.skullAxis * std::sin(p);
+      lump(1, 2, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f);
+    }
+    if (h.hornLength > 0) lump(2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f);
+  }
+  // --- tail ---
+  if (s.hasTailPart) {
+    Builder& b = at(Slot::Tail);
+    std::vector<Station> st;
+    st.push_back({tailRing, circle(s.neckTail.tailBase)});
+    const int n = static_cast<int>(L.tail.size()) - 1;
+    const int rings = std::min(std::max(n / 2, 3), 10);
+    RingFrame prev = tailRing;
+    for (int i = 1; i <= rings; ++i) {
+      const float u = static_cast<float>(i) / rings;
+      const float fi = u * static_cast<float>(n);
+      const int k = std::min(static_cast<int>(fi), n - 1);
+      const float f = fi - static_cast<float>(k);
+      glm::vec3 c = L.tail[static_cast<std::size_t>(k)] + (L.tail[static_cast<std::size_t>(k + 1)] - L.tail[static_cast<std::size_t>(k)]) * f;
+      const glm::vec3 dir = glm::normalize(L.tail[static_cast<std::size_t>(k + 1)] - L.tail[static_cast<std::size_t>(k)]);
+      if (i == rings) c += dir * (s.neckTail.tailTip * 0.5f + s.neckTail.tailFan * 0.6f);
+      prev = carried(c, dir, prev.up);
+      CrossSection x = circle(lerp(s.neckTail.tailBase, s.neckTail.tailTip, u));
+      if (s.neckTail.tailFan > 0) x.halfWidth = std::max(x.halfWidth, s.neckTail.tailFan * 0.5f * u);
+      st.push_back({prev, x});
+    }
+    Tube t = tube(b, st, 8);
+    addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
+    addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
+  }
+  // --- limbs (left; the right are mirrors) ---
+  auto limb = [&](Slot sl, const std::vector<Station>& st, Slot prox, Slot dist) {
+    Builder& b = at(sl);
+    Tube t = tube(b, st, 12);
+    addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
+    if (dist != sl) addCut(b, dist, t.rings.back(), st.back().frame, 1, st.back().section.halfWidth);
+    else addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.8f});
+  };
+  limb(Slot::LtUpperArm, fore.upper, Slot::Chest, Slot::LtForearm);
+  limb(Slot::LtForearm, fore.lower, Slot::LtUpperArm, Slot::LtManus);
+  limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus);
+  limb(Slot::LtThigh, hind.upper, Slot::Abdomen, Slot::LtLowerLeg);
+  limb(Slot::LtLowerLeg, hind.lower, Slot::LtThigh, Slot::LtPes);
+  limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes);
+
+  for (Slot sl : allSlots()) {
+    if (slotSide(sl) == Side::Right) continue;
+    if (sl == Slot::Tail && !s.hasTailPart) continue;
+    Builder& b = at(sl);
+    finish(b, out[static_cast<int>(sl)]);
+    detail_skin::enclose(b, bones[static_cast<int>(sl)], stats);
+    PartSkin& ps = out[static_cast<int>(sl)];
+    ps.mesh = b.mesh;
+    for (Slot n : neighbours(sl))
+      for (const Cut& c : b.cuts)
+        if (c.neighbour == n) ps.borders.push_back({n, c.loop});
+  }
+  // Right parts: mirrors of the left, bones re-mirrored after the left ones were fitted.
+  for (Slot sl : allSlots()) {
+    if (slotSide(sl) != Side::Right) continue;
+    const PartSkin& left = out[static_cast<int>(mirrorSlot(sl))];
+    PartSkin& ps = out[static_cast<int>(sl)];
+    ps.mesh = mirrored(left.mesh);
+    for (const Border& bd : left.borders) ps.borders.push_back({mirrorSlot(bd.neighbour), bd.loop});
+    std::vector<Bone>& rb = bones[static_cast<int>(sl)];
+    rb.clear();
+    for (const Bone& lb : bones[static_cast<int>(mirrorSlot(sl))]) rb.push_back(mirroredBone(lb));
+  }
+  if (statsOut) *statsOut = stats;
+  return out;
+}
+
+namespace detail_skin {
+
+void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
+  QuadMesh& m = b.mesh;
+  std::vector<bool> fixed(m.positions.size(), false);
+  for (const Cut& c : b.cuts)
+    for (std::uint32_t v : c.loop) fixed[v] = true;
+  // 1. Bones stay on their own side of every cut, inside the border ring.
+  for (Bone& bone : bones) {
+    for (glm::vec3& p : bone.mesh.positions) {
+      for (const Cut& c : b.cuts) {
+        const glm::vec3 n = c.towardsNeighbour;
+        const glm::vec3 q = p - c.centre;
+        const float d = glm::dot(q, n);
+        const glm::vec3 radial = q - n * d;
+        const float r = glm::length(radial);
+        if (r > c.radius * 1.6f) continue;
+        const float margin = c.radius * 0.08f;
+        bool moved = false;
+        if (d > -margin) {
+          p -= n * (d + margin);
+          moved = true;
+        }
+        if (d > -4 * margin && r > c.radius * 0.85f) {
+          p -= radial * (1 - c.radius * 0.85f / r);
+          moved = true;
+        }
+        if (moved) ++stats.bonePointsClamped;
+      }
+    }
+  }
+  // 2. Rings widen wherever a bone vertex near them reaches past them.
+  for (const FitRing& f : b.fit) {
+    const RingBasis basis = ringBasis(f.frame);
+    const auto K = f.loop.size();
+    if (K < 3) continue;
+    std::vector<float> angle(K), radius(K);
+    for (std::size_t k = 0; k < K; ++k) {
+      const glm::vec3 q = m.positions[f.loop[k]] - f.frame.centre;
+      angle[k] = std::atan2(glm::dot(q, basis.side), glm::dot(q, basis.up));
+      radius[k] = glm::length(q - basis.tangent * glm::dot(q, basis.tangent));
+    }
+    std::vector<float> need(radius);
+    for (const Bone& bone : bones)
+      for (const glm::vec3& p : bone.mesh.positions) {
+        const glm::vec3 q = p - f.frame.centre;
+        const float ax = glm::dot(q, basis.tangent);
+        if (std::fabs(ax) > f.reach) continue;
+        const glm::vec3 rq = q - basis.tangent * ax;
+        const float rp = glm::length(rq);
+        const float ap = std::atan2(glm::dot(rq, basis.side), glm::dot(rq, basis.up));
+        for (std::size_t k = 0; k < K; ++k) {
+          float da = std::fabs(ap - angle[k]);
+          if (da > 3.14159265f) da = 2 * 3.14159265f - da;
+          if (da > 2.2f * 3.14159265f / static_cast<float>(K)) continue;
+          need[k] = std::max(need[k], (rp * 1.08f + 0.002f) / std::max(std::cos(da), 0.5f));
+        }
+      }
+    for (std::size_t k = 0; k < K; ++k) {
+      if (fixed[f.loop[k]] || need[k] <= radius[k] || radius[k] < 1e-6f) continue;
+      glm::vec3& v = m.positions[f.loop[k]];
+      const glm::vec3 q = v - f.frame.centre;
+      const float ax = glm::dot(q, basis.tangent);
+      const glm::vec3 rq = q - basis.tangent * ax;
+      v = f.frame.centre + basis.tangent * ax + rq * (need[k] / radius[k]);
+    }
+  }
+  // 3. Whatever is still outside: push the nearest free skin vertices out past it.
+  std::vector<glm::vec3> pts;
+  for (const Bone& bone : bones) pts.insert(pts.end(), bone.mesh.positions.begin(), bone.mesh.positions.end());
+  BorderLoops loops;
+  for (const Cut& c : b.cuts) loops.push_back(c.loop);
+  glm::vec3 centroid(0);
+  for (const glm::vec3& p : m.positions) centroid += p;
+  centroid /= static_cast<float>(std::max<std::size_t>(m.positions.size(), 1));
+  for (int iter = 0; iter < 6; ++iter) {
+    const TriMesh closed = capBorders(m, loops);
+    const auto outside = pointsOutside(closed, pts);
+    if (outside.empty()) break;
+    for (std::uint32_t i : outside) {
+      const glm::vec3 p = pts[i];
+      // The two nearest free vertices move out along their direction from the centroid.
+      std::vector<std::pair<float, std::uint32_t>> near;
+      for (std::uint32_t v = 0; v < m.positions.size(); ++v)
+        if (!fixed[v]) near.push_back({glm::length(m.positions[v] - p), v});
+      std::partial_sort(near.begin(), near.begin() + std::min<std::size_t>(3, near.size()), near.end());
+      for (std::size_t j = 0; j < std::min<std::size_t>(3, near.size()); ++j) {
+        glm::vec3& v = m.positions[near[j].second];
+        const glm::vec3 dir = glm::normalize(v - centroid);
+        const float need = glm::dot(p - centroid, dir) * 1.05f + 0.002f;
+        const float have = glm::dot(v - centroid, dir);
+        if (need > have) v += dir * (need - have);
+      }
+      ++stats.bonePointsPushed;
+    }
+  }
+}
+
+}  // namespace detail_skin
+
+}  // namespace bm::builder
