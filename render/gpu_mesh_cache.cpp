@@ -15,6 +15,7 @@ namespace bm::render {
 namespace {
 
 constexpr int kFingerprintSamples = 16;
+constexpr float kCreaseCosine = 0.5f;  // cos 60 degrees: see buildCpuMesh
 
 template <class Mesh>
 std::uint64_t fingerprint(const Mesh& m) {
@@ -44,32 +45,80 @@ struct CpuMesh {
 
 // Faces with an index out of range are skipped: the loaders validate, but a bad mesh must
 // never read past the vertex buffer on the GPU.
+//
+// Normals are smooth across edges flatter than the crease angle and split across sharper ones,
+// so organic skins shade smoothly (an 8-sided tail tube turns 45 degrees per face) while box
+// corners and tube caps stay crisp instead of shading like a blob. A GPU vertex is one
+// (position, normal) pair: corners of a vertex that agree on the normal share it.
 template <std::size_t N>
 CpuMesh buildCpuMesh(const std::vector<glm::vec3>& positions,
-                     const std::vector<std::array<std::uint32_t, N>>& faces) {
+                     const std::vector<std::array<std::uint32_t, N>>& allFaces) {
   CpuMesh c;
   const std::size_t n = positions.size();
-  std::vector<glm::vec3> normals(n, glm::vec3(0));
-  std::unordered_set<std::uint64_t> seen;
-  for (const auto& f : faces) {
-    if (std::any_of(f.begin(), f.end(), [n](std::uint32_t i) { return i >= n; })) continue;
-    // Area-weighted face normal: for a quad the cross product of its diagonals.
-    glm::vec3 fn = N == 4 ? glm::cross(positions[f[2]] - positions[f[0]], positions[f[3 % N]] - positions[f[1]])
-                          : glm::cross(positions[f[1]] - positions[f[0]], positions[f[2]] - positions[f[0]]);
-    for (std::uint32_t i : f) normals[i] += fn;
-    c.triangles.insert(c.triangles.end(), {f[0], f[1], f[2]});
-    if (N == 4) c.triangles.insert(c.triangles.end(), {f[0], f[2], f[3 % N]});
-    for (std::size_t k = 0; k < N; ++k) {
-      std::uint32_t a = f[k], b = f[(k + 1) % N];
-      std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-      if (seen.insert(key).second) c.edges.insert(c.edges.end(), {a, b});
-    }
+  std::vector<std::array<std::uint32_t, N>> faces;
+  faces.reserve(allFaces.size());
+  for (const auto& f : allFaces)
+    if (std::none_of(f.begin(), f.end(), [n](std::uint32_t i) { return i >= n; })) faces.push_back(f);
+
+  // Area-weighted face normals (for a quad, the cross product of its diagonals) and unit ones.
+  std::vector<glm::vec3> weighted(faces.size()), unit(faces.size());
+  std::vector<glm::vec3> smooth(n, glm::vec3(0));
+  for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+    const auto& f = faces[fi];
+    glm::vec3 w;
+    if constexpr (N == 4)
+      w = glm::cross(positions[f[2]] - positions[f[0]], positions[f[3]] - positions[f[1]]);
+    else
+      w = glm::cross(positions[f[1]] - positions[f[0]], positions[f[2]] - positions[f[0]]);
+    weighted[fi] = w;
+    float len = glm::length(w);
+    unit[fi] = len > 1e-20f ? w / len : glm::vec3(0);
+    for (std::uint32_t i : f) smooth[i] += w;
   }
-  c.vertices.reserve(n * 6);
-  for (std::size_t i = 0; i < n; ++i) {
-    float len = glm::length(normals[i]);
-    glm::vec3 nn = len > 1e-20f ? normals[i] / len : glm::vec3(0, 1, 0);
-    c.vertices.insert(c.vertices.end(), {positions[i].x, positions[i].y, positions[i].z, nn.x, nn.y, nn.z});
+  // Faces around each vertex (compressed rows).
+  std::vector<std::uint32_t> start(n + 1, 0), around(faces.size() * N);
+  for (const auto& f : faces)
+    for (std::uint32_t i : f) ++start[i + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t fi = 0; fi < faces.size(); ++fi)
+      for (std::uint32_t i : faces[fi]) around[fill[i]++] = static_cast<std::uint32_t>(fi);
+  }
+
+  std::vector<std::vector<std::pair<glm::vec3, std::uint32_t>>> emitted(n);  // normal -> GPU vertex
+  auto gpuVertex = [&](std::uint32_t v, const glm::vec3& normal) {
+    for (const auto& [nn, gi] : emitted[v])
+      if (glm::dot(nn, normal) > 0.9999f) return gi;
+    std::uint32_t gi = static_cast<std::uint32_t>(c.vertices.size() / 6);
+    const glm::vec3& p = positions[v];
+    c.vertices.insert(c.vertices.end(), {p.x, p.y, p.z, normal.x, normal.y, normal.z});
+    emitted[v].push_back({normal, gi});
+    return gi;
+  };
+  std::vector<std::uint32_t> corner(faces.size() * N);
+  for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+    for (std::size_t k = 0; k < N; ++k) {
+      std::uint32_t v = faces[fi][k];
+      glm::vec3 sum(0);
+      for (std::uint32_t a = start[v]; a < start[v + 1]; ++a)
+        if (glm::dot(unit[around[a]], unit[fi]) >= kCreaseCosine) sum += weighted[around[a]];
+      if (glm::length(sum) <= 1e-20f) sum = smooth[v];  // degenerate face: fall back to smooth
+      float len = glm::length(sum);
+      corner[fi * N + k] = gpuVertex(v, len > 1e-20f ? sum / len : glm::vec3(0, 1, 0));
+    }
+    const std::uint32_t* q = &corner[fi * N];
+    c.triangles.insert(c.triangles.end(), {q[0], q[1], q[2]});
+    if constexpr (N == 4) c.triangles.insert(c.triangles.end(), {q[0], q[2], q[3]});
+  }
+  // Wireframe edges between the positions (any GPU copy of a vertex sits at the same place).
+  std::unordered_set<std::uint64_t> seen;
+  for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+    for (std::size_t k = 0; k < N; ++k) {
+      std::uint32_t a = faces[fi][k], b = faces[fi][(k + 1) % N];
+      std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+      if (seen.insert(key).second) c.edges.insert(c.edges.end(), {corner[fi * N + k], corner[fi * N + (k + 1) % N]});
+    }
   }
   return c;
 }
@@ -117,6 +166,7 @@ const GpuMesh& GpuMeshCache::lookup(const Mesh& mesh) {
   if (fresh || e.version != mesh.version || e.vertexCount != mesh.positions.size() ||
       e.faceCount != faceCount(mesh) || e.fingerprint != fp) {
     upload(e.gpu, buildCpu(mesh));
+    e.gpu.bounds = bounds(mesh.positions);
     e.version = mesh.version;
     e.vertexCount = mesh.positions.size();
     e.faceCount = faceCount(mesh);

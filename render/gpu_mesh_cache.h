@@ -5,7 +5,7 @@
 // (all version 0) would otherwise hit.
 //
 // Contract: needs the owning GL context current for every call and for destruction. get() is
-// O(1) for an unchanged mesh and O(vertices + faces) when it uploads. Entries not used for
+// O(1) for an unchanged mesh and O(faces x valence) when it uploads. Entries not used for
 // `evictAfterFrames` calls of endFrame() are freed.
 #pragma once
 
@@ -18,11 +18,13 @@ namespace bm::render {
 
 struct GpuMesh {
   unsigned vao = 0;
-  unsigned vertexBuffer = 0;    // interleaved position, smooth normal (6 floats per vertex)
+  unsigned vertexBuffer = 0;    // interleaved position, normal (6 floats per vertex); a vertex is
+                                // split where faces meet at more than 60 degrees (crisp creases)
   unsigned triangleBuffer = 0;  // triangle indices (quads split as engine/mesh.h triangulate)
   unsigned edgeBuffer = 0;      // unique quad or triangle edges, as GL_LINES pairs
   int triangleIndexCount = 0;
   int edgeIndexCount = 0;
+  Aabb bounds;  // of the mesh's positions, in mesh space
 };
 
 struct GpuMeshCacheStats {

@@ -2,6 +2,7 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -41,6 +42,7 @@ uniform vec3 uColour;
 uniform float uAlpha;
 uniform int uMode;   // 0 clay, 1 flat colour, 2 x-ray clay
 uniform int uOrtho;
+uniform vec2 uDepthRange;  // view depths where the depth cue starts and ends
 out vec4 fragColour;
 void main() {
   if (uMode == 1) {
@@ -63,6 +65,10 @@ void main() {
   lit += pow(1.0 - facing, 4.0) * 0.10 * vec3(0.85, 0.9, 1.0);
   vec3 h = normalize(keyDir + v);
   lit += pow(max(dot(n, h), 0.0), 32.0) * 0.07;
+  // Depth cue: farther surfaces darker and cooler, so overlapping parts that face the same way
+  // (a near leg over the body in a side view) stay apart.
+  float t = clamp((-vPosition.z - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-6), 0.0, 1.0);
+  lit *= mix(vec3(1.12), vec3(0.50, 0.52, 0.58), t);
   vec3 colour = pow(clamp(lit, 0.0, 1.0), vec3(1.0 / 2.2));
   float alpha = uAlpha;
   if (uMode == 2) alpha = clamp(uAlpha * mix(0.55, 2.2, pow(1.0 - facing, 2.0)), 0.0, 1.0);
@@ -188,6 +194,7 @@ SceneRendererResult SceneRenderer::create() {
   sr->u_.alpha = glGetUniformLocation(prog, "uAlpha");
   sr->u_.mode = glGetUniformLocation(prog, "uMode");
   sr->u_.ortho = glGetUniformLocation(prog, "uOrtho");
+  sr->u_.depthRange = glGetUniformLocation(prog, "uDepthRange");
   r.renderer = std::move(sr);
   return r;
 }
@@ -262,6 +269,31 @@ RenderStats SceneRenderer::render(const DrawList& list, const OrbitCamera& camer
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied
   glEnable(GL_MULTISAMPLE);
+
+  // Depth cue over the depth of what is drawn, from each mesh's cached box: O(items), not
+  // O(vertices). Off: a range so far away that every surface gets the near tone.
+  {
+    const glm::vec3 eye = camera.eye(), fwd = camera.forward();
+    float lo = 1e30f, hi = -1e30f;
+    auto extend = [&](const GpuMesh& g, const glm::mat4& m) {
+      if (g.bounds.empty()) return;
+      for (int i = 0; i < 8; ++i) {
+        glm::vec3 p((i & 1) ? g.bounds.max.x : g.bounds.min.x, (i & 2) ? g.bounds.max.y : g.bounds.min.y,
+                    (i & 4) ? g.bounds.max.z : g.bounds.min.z);
+        float d = glm::dot(glm::vec3(m * glm::vec4(p, 1.0f)) - eye, fwd);
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+      }
+    };
+    if (o.depthCue) {
+      for (const SkinDrawItem& s : list.skins)
+        if (s.mesh) extend(cache_.get(*s.mesh), s.transform);
+      for (const BoneDrawItem& b : list.bones)
+        if (b.mesh) extend(cache_.get(*b.mesh), b.transform);
+    }
+    if (lo > hi) lo = hi = 1e30f;
+    glUniform2f(u_.depthRange, lo, std::max(hi, lo + 1e-4f));
+  }
 
   auto setItem = [&](const glm::mat4& model, const glm::vec3& colour, float alpha, int mode) {
     glm::mat4 mv = view * model;

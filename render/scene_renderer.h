@@ -3,7 +3,10 @@
 //
 // Looks (RenderOptions):
 //   clay        soft view-lit clay for skin (light warm grey, times each item's tint), so form
-//               and silhouette read at a glance; bones ivory.
+//               and silhouette read at a glance; bones ivory. Normals split at creases sharper
+//               than 60 degrees. A depth cue darkens and cools surfaces from the nearest
+//               to the farthest point of what is drawn (its meshes' boxes), so overlapping parts
+//               facing the same way stay apart.
 //   xray        skin drawn semi-transparent, clearest where it faces the viewer (one layer: a
 //               depth pre-pass keeps only the nearest surface), then bones on top, depth-tested
 //               only against each other.
@@ -66,6 +69,7 @@ struct RenderOptions {
   bool xray = false;
   bool wireframe = false;
   bool silhouette = false;
+  bool depthCue = true;
   bool showBones = true;  // outside x-ray, bones are depth-tested with the skin (hidden inside it)
   GridOptions grid;
   glm::vec4 background{0.93f, 0.93f, 0.94f, 1.0f};  // straight alpha; alpha 0: transparent
@@ -113,7 +117,7 @@ class SceneRenderer {
   SceneRenderer() = default;
   struct Uniforms {
     int modelView = -1, projection = -1, normalMatrix = -1, colour = -1, alpha = -1, mode = -1,
-        ortho = -1;
+        ortho = -1, depthRange = -1;
   };
   void drawGrid(const GridOptions& g, const glm::mat4& view, const glm::vec3& colour);
   unsigned program_ = 0;

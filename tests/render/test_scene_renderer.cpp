@@ -156,8 +156,10 @@ TEST_CASE("silhouette mode gives exactly two colours", "[render][gl]") {
 TEST_CASE("x-ray shows the bone inside the skin; without x-ray the skin hides it", "[render][gl]") {
   GlSession gl(320, 240);
   BallWithBone f;
+  // The depth cue spans what is drawn, so it would tone the bone differently alone.
   RenderOptions plain;
-  RenderOptions xray;
+  plain.depthCue = false;
+  RenderOptions xray = plain;
   xray.xray = true;
   // Same camera for all: framed on the skin.
   OrbitCamera cam = namedViewCamera(NamedView::ThreeQuarter);
@@ -301,6 +303,38 @@ TEST_CASE("meshes upload once and again only when they change", "[render][gl][ca
   CHECK(gl.renderer().meshCache().stats().entries == 2);
   gl.renderer().meshCache().forget(&f.skin);
   CHECK(gl.renderer().meshCache().stats().entries == 1);
+}
+
+TEST_CASE("creases stay crisp: a box face seen square-on is one flat tone", "[render][gl]") {
+  GlSession gl(200, 200);
+  TriMesh cube = test::box({-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f});
+  DrawList l;
+  l.bones.push_back({&cube});
+  RenderOptions o;
+  Image img = gl.render(l, NamedView::Front, o);
+  test::maybeSavePng("cube-front", img.width, img.height, img.rgba);
+  // The front face spans pixels 20..179; smooth normals across its 90-degree edges would shade
+  // it as a gradient from the centre to the rim.
+  const Rgba centre = img.at(100, 100);
+  for (auto [x, y] : {std::pair{30, 30}, {170, 30}, {30, 170}, {170, 170}, {100, 25}})
+    CHECK(sameRgb(img.at(x, y), centre, 1));
+}
+
+TEST_CASE("the depth cue tones the far one of two parts that face the camera alike", "[render][gl]") {
+  GlSession gl(320, 240);
+  QuadMesh nearPart = test::flatQuad(0.3f), farPart = test::flatQuad(0.3f);
+  for (glm::vec3& p : nearPart.positions) p += glm::vec3(-0.35f, 0, 0.5f);
+  for (glm::vec3& p : farPart.positions) p += glm::vec3(0.35f, 0, -0.5f);
+  DrawList l;
+  l.skins = {{&nearPart}, {&farPart}};
+  RenderOptions o;
+  o.depthCue = true;
+  Image cued = gl.render(l, NamedView::Front, o);
+  test::maybeSavePng("depth-cue", cued.width, cued.height, cued.rgba);
+  CHECK(luminance(cued.at(90, 120)) > luminance(cued.at(230, 120)) + 25);
+  o.depthCue = false;
+  Image flat = gl.render(l, NamedView::Front, o);
+  CHECK(sameRgb(flat.at(90, 120), flat.at(230, 120), 1));
 }
 
 TEST_CASE("per-item tint colours the clay", "[render][gl]") {
