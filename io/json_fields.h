@@ -134,7 +134,7 @@ inline bool asInt(const Json& j, const std::string& field, const Reader& r, std:
     return false;
   }
   if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) {
-    r.error(field, "value " + j.dump() + " is too large; expected at most " + std::to_string(hi));
+    r.error(field, "value " + j.dump() + " out of range; expected " + std::to_string(lo) + ".." + std::to_string(hi));
     return false;
   }
   std::int64_t v = j.get<std::int64_t>();

@@ -7,8 +7,9 @@ add_executable(test_engine
   engine/test_bone_names.cpp
   engine/test_mesh_checks.cpp
   engine/builder/test_quad_kit.cpp
+  engine/test_validate.cpp
 )
-target_link_libraries(test_engine PRIVATE bm_engine Catch2::Catch2WithMain)
+target_link_libraries(test_engine PRIVATE bm_engine bm_test_fixtures Catch2::Catch2WithMain)
 catch_discover_tests(test_engine)
 
 # render: headless EGL; BM_RENDER_TEST_OUT=DIR keeps the pictures for a person to look at.
@@ -28,3 +29,13 @@ target_include_directories(bm_test_fixtures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bm_test_fixtures PUBLIC bm_engine)
 add_executable(make_fixture data/make_fixture.cpp)
 target_link_libraries(make_fixture PRIVATE bm_test_fixtures bm_io)
+add_executable(test_io
+  io/test_part_files.cpp
+  io/test_library.cpp
+  io/test_malformed.cpp
+  io/test_document_io.cpp
+)
+target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_io PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(test_io PRIVATE bm_test_fixtures bm_io bm_engine nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
+catch_discover_tests(test_io)

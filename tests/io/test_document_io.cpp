@@ -1,0 +1,77 @@
+// Creature documents: save/load round trip, field types, versions, and the library check.
+#include "engine/document.h"
+#include "io/document_io.h"
+#include "io/library.h"
+#include "tests/io/io_test_util.h"
+
+using namespace bm;
+using namespace bm::iotest;
+
+namespace {
+Document sampleDocument() {
+  Document d;
+  PartPlacement chest;
+  chest.slot = Slot::Chest;
+  chest.animal = "fixture_box";
+  PartPlacement neck;
+  neck.slot = Slot::Neck;
+  neck.animal = "fixture_box";
+  neck.snap = true;
+  neck.translate = {0, 0.2f, 0.3f};
+  neck.rotateDegrees = {-20, 0, 0};
+  neck.scale = 1.25f;
+  d.parts = {chest, neck};
+  d.connections = {{Slot::Neck, Slot::Chest}};
+  return d;
+}
+}  // namespace
+
+TEST_CASE("a saved document loads back equal, library folders relative to it", "[io][document]") {
+  TempDir tmp;
+  fs::path file = tmp.path / "c.beast.json";
+  Document d = sampleDocument();
+  REQUIRE(io::saveDocument(file, d, {tmp.path / "animals"}).ok);
+  Json j = readJson(file);
+  REQUIRE(j["library"][0] == "animals");
+  REQUIRE(j["parts"][1]["translate"][1] == 0.2);
+  io::LoadedDocument back = io::loadDocument(file);
+  INFO(dump(back.problems));
+  REQUIRE(back.problems.empty());
+  REQUIRE(back.document == d);
+  REQUIRE(back.libraryDirs == std::vector<fs::path>{tmp.path / "animals"});
+}
+
+TEST_CASE("document fields of the wrong type name the field", "[io][document]") {
+  TempDir tmp;
+  fs::path file = tmp.path / "c.beast.json";
+  REQUIRE(io::saveDocument(file, sampleDocument()).ok);
+  Json j = readJson(file);
+  SECTION("translate") { j["parts"][1]["translate"] = {1, 2}; }
+  SECTION("slot") { j["parts"][0]["slot"] = "Wing"; }
+  SECTION("scale") { j["parts"][1]["scale"] = -1; }
+  SECTION("snap") { j["parts"][1]["snap"] = "yes"; }
+  SECTION("connection in") { j["connections"][0].erase("in"); }
+  SECTION("version") { j["version"] = 3; }
+  SECTION("format") { j["format"] = "beastmaster-animal"; }
+  writeJson(file, j);
+  io::LoadedDocument back = io::loadDocument(file);
+  INFO(dump(back.problems));
+  REQUIRE(io::hasErrors(back.problems));
+  REQUIRE(back.document.parts.empty());
+  const io::Problem& p = back.problems.front();
+  REQUIRE(p.file == file.string());
+  REQUIRE_FALSE(p.field.empty());
+  REQUIRE((p.field.rfind("parts[", 0) == 0 || p.field.rfind("connections[0]", 0) == 0 || p.field == "version" ||
+           p.field == "format"));
+}
+
+TEST_CASE("a document is checked against the fixture library", "[io][document]") {
+  io::LoadedLibrary lib = io::loadLibrary({fs::path(BM_TEST_DATA) / "animals"});
+  Document d = sampleDocument();
+  REQUIRE(checkDocument(lib.library, d).empty());
+  d.parts[1].animal = "unicorn";
+  d.connections.push_back({Slot::Head, Slot::Chest});
+  auto problems = checkDocument(lib.library, d);
+  REQUIRE(problems.size() >= 2);
+  REQUIRE(problems[0].field == "parts[1].animal");
+}
