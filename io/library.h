@@ -32,8 +32,10 @@ struct LoadedLibrary {
 LoadedLibrary loadLibrary(const std::vector<std::filesystem::path>& dirs);
 
 // Writes animal.json, and <Slot>.glb + <Slot>.json for each part, atomically, into `dir`
-// (created if missing). `measurementsJson` is written verbatim as animal.json's "measurements"
-// (may be empty).
+// (created if missing). `measurementsJson` (may be empty) must be a JSON object; it is embedded
+// as animal.json's "measurements". The animal is validated first (engine/validate.h) and nothing
+// is written when it has any problem: what this writes, loadAnimal reads back identical.
+// Part files of slots the animal does not have are removed from `dir`. Deterministic bytes.
 WriteResult writeAnimal(const Animal& animal, const std::filesystem::path& dir,
                         const std::string& measurementsJson = {});
 
