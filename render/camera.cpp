@@ -77,29 +77,67 @@ OrbitCamera namedViewCamera(NamedView v) {
 
 void framePoints(OrbitCamera& cam, const std::vector<glm::vec3>& points, float aspect, float fill) {
   if (points.empty()) return;
-  const Aabb box = bounds(points);
-  const glm::vec3 c = box.centre();
-  const glm::vec3 r = cam.right(), u = cam.up(), back = -cam.forward();
-  float radius = 1e-4f;
-  for (const glm::vec3& p : points) radius = std::max(radius, glm::length(p - c));
-  cam.target = c;
-  float needed = 0;  // perspective: eye distance; orthographic: half height
-  const float tanY = std::tan(glm::radians(cam.fovYDegrees) * 0.5f) * fill;
-  const float tanX = tanY * aspect;
-  for (const glm::vec3& p : points) {
-    glm::vec3 d = p - c;
-    float x = std::abs(glm::dot(d, r)), y = std::abs(glm::dot(d, u)), z = glm::dot(d, back);
-    if (cam.projection == Projection::Orthographic)
-      needed = std::max({needed, y / fill, x / (fill * aspect)});
-    else  // the point at depth z towards the eye must project inside the filled frustum
-      needed = std::max({needed, z + x / tanX, z + y / tanY});
-  }
+  const glm::vec3 c = bounds(points).centre();
+  const glm::vec3 r = cam.right(), u = cam.up(), f = cam.forward();
+  glm::vec3 target = c;
   if (cam.projection == Projection::Orthographic) {
-    cam.orthoHeight = std::max(needed * 2.0f, 1e-4f);
-    cam.distance = radius * 3.0f;
+    // The points' extent across the view, centred.
+    float x0 = 1e30f, x1 = -1e30f, y0 = 1e30f, y1 = -1e30f;
+    for (const glm::vec3& p : points) {
+      glm::vec3 d = p - c;
+      x0 = std::min(x0, glm::dot(d, r));
+      x1 = std::max(x1, glm::dot(d, r));
+      y0 = std::min(y0, glm::dot(d, u));
+      y1 = std::max(y1, glm::dot(d, u));
+    }
+    target = c + r * ((x0 + x1) * 0.5f) + u * ((y0 + y1) * 0.5f);
+    cam.orthoHeight = std::max(std::max(y1 - y0, (x1 - x0) / aspect) / fill, 1e-4f);
+    cam.target = target;
   } else {
-    cam.distance = std::max(needed, radius * 1.01f);
+    // Each frustum side plane constrains the eye linearly: a point at view offset (x, y) and
+    // depth z beyond the target fits inside the right side when x - a <= t (z + D), where a
+    // shifts the eye sideways and D is its distance. The tightest left/right pair gives
+    // a = (R - L) / 2 and D = (R + L) / (2 t) with R = max(x - t z), L = max(-x - t z);
+    // likewise up/down: an exact fit in O(points), not a bounding sphere.
+    const float tanY = std::tan(glm::radians(cam.fovYDegrees) * 0.5f) * fill;
+    const float tanX = tanY * aspect;
+    float R = -1e30f, L = -1e30f, U = -1e30f, B = -1e30f;
+    for (const glm::vec3& p : points) {
+      glm::vec3 d = p - c;
+      float x = glm::dot(d, r), y = glm::dot(d, u), z = glm::dot(d, f);
+      R = std::max(R, x - tanX * z);
+      L = std::max(L, -x - tanX * z);
+      U = std::max(U, y - tanY * z);
+      B = std::max(B, -y - tanY * z);
+    }
+    const float dx = (R + L) / (2.0f * tanX), dy = (U + B) / (2.0f * tanY);
+    float reach = 1e-4f;
+    for (const glm::vec3& p : points) reach = std::max(reach, glm::length(p - c));
+    const float D = std::max({dx, dy, reach * 1.01f});  // never inside the subject
+    // In the dimension that is not tight, perspective makes the near side look bigger: slide the
+    // eye sideways (at this distance) until the image extents are even. Each point's image
+    // coordinate falls as the eye slides towards it, so bisection finds the balance.
+    auto centreShift = [&](const glm::vec3& axis) {
+      float lo = -reach, hi = reach;
+      for (int it = 0; it < 40; ++it) {
+        float a = (lo + hi) * 0.5f, mn = 1e30f, mx = -1e30f;
+        for (const glm::vec3& p : points) {
+          glm::vec3 d = p - c;
+          float v = (glm::dot(d, axis) - a) / (glm::dot(d, f) + D);
+          mn = std::min(mn, v);
+          mx = std::max(mx, v);
+        }
+        (mn + mx > 0 ? lo : hi) = a;
+      }
+      return (lo + hi) * 0.5f;
+    };
+    target = c + r * centreShift(r) + u * centreShift(u);
+    cam.target = target;
+    cam.distance = D;
   }
+  float radius = 1e-4f;
+  for (const glm::vec3& p : points) radius = std::max(radius, glm::length(p - target));
+  if (cam.projection == Projection::Orthographic) cam.distance = radius * 3.0f;
   cam.nearClip = std::max(cam.distance - radius * 1.5f, cam.distance * 1e-3f);
   cam.farClip = cam.distance + radius * 1.5f;
 }

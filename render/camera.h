@@ -57,10 +57,10 @@ struct OrbitCamera {
 OrbitCamera namedViewCamera(NamedView v);
 
 // Moves target and distance (and orthoHeight) so that the points seen from the camera's current
-// direction fit inside `fill` of the image in both dimensions and touch that limit in one,
-// and sets the clip planes around them. The target becomes the centre of the points' box.
-// Leaves yaw, pitch and the projection kind alone; no points leave the camera as is.
-// O(points): pass mesh vertices for a tight fit (a box's corners frame a round body loosely).
+// direction fit inside `fill` of the image in both dimensions, touch that limit in one, and
+// sit centred in both, and sets the clip planes around them. The target moves within the view plane through the points' box
+// centre. Leaves yaw, pitch and the projection kind alone; no points leave the camera as is.
+// O(points) (perspective: 80 passes to centre): pass mesh vertices for a tight fit (a box's corners frame a round body loosely).
 void framePoints(OrbitCamera& cam, const std::vector<glm::vec3>& points, float aspect, float fill = 0.8f);
 // framePoints on the box's eight corners. O(1).
 void frameBounds(OrbitCamera& cam, const Aabb& box, float aspect, float fill = 0.8f);

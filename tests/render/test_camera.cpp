@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <vector>
+
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
@@ -75,27 +78,46 @@ TEST_CASE("named views put the creature's axes where the conventions say", "[ren
   }
 }
 
-TEST_CASE("frameBounds fits the box into 80% of the image and touches that limit", "[render][camera]") {
+TEST_CASE("framing fits the subject into 80% of the image, centred, touching that limit", "[render][camera]") {
   const float aspect = 1.5f;
+  // An irregular point set: a long body, a raised head, a tail down low.
+  std::vector<glm::vec3> pts = {{-0.2f, 0, -1}, {0.2f, 0.3f, 1}, {0, 0.9f, 1.4f}, {0.1f, -0.6f, -1.8f},
+                                {-0.3f, -0.8f, 0.5f}, {0.3f, -0.8f, -0.7f}};
+  Aabb box;
+  for (const glm::vec3& p : pts) box.extend(p);
+  std::vector<glm::vec3> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.emplace_back((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
+                         (i & 4) ? box.max.z : box.min.z);
   for (NamedView v : {NamedView::Side, NamedView::Front, NamedView::Top, NamedView::ThreeQuarter}) {
     for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
-      OrbitCamera c = namedViewCamera(v);
-      c.projection = p;
-      Aabb b = unitBox();
-      frameBounds(c, b, aspect, 0.8f);
-      float maxX = 0, maxY = 0;
-      for (int i = 0; i < 8; ++i) {
-        glm::vec3 q((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
-        glm::vec3 n = ndc(c, q, aspect);
-        maxX = std::max(maxX, std::abs(n.x));
-        maxY = std::max(maxY, std::abs(n.y));
-        CHECK(n.z > -1.0f);  // inside the clip planes
-        CHECK(n.z < 1.0f);
+      for (bool useBox : {false, true}) {
+        OrbitCamera c = namedViewCamera(v);
+        c.projection = p;
+        if (useBox) frameBounds(c, box, aspect, 0.8f);
+        else framePoints(c, pts, aspect, 0.8f);
+        const std::vector<glm::vec3>& subject = useBox ? corners : pts;
+        float x0 = 1, x1 = -1, y0 = 1, y1 = -1;
+        for (const glm::vec3& q : subject) {
+          glm::vec3 n = ndc(c, q, aspect);
+          x0 = std::min(x0, n.x);
+          x1 = std::max(x1, n.x);
+          y0 = std::min(y0, n.y);
+          y1 = std::max(y1, n.y);
+          CHECK(n.z > -1.0f);  // inside the clip planes
+          CHECK(n.z < 1.0f);
+        }
+        INFO(namedViewName(v) << (p == Projection::Perspective ? " perspective" : " orthographic")
+                              << (useBox ? " box" : " points"));
+        CHECK(x0 >= -0.8f - 1e-3f);
+        CHECK(x1 <= 0.8f + 1e-3f);
+        CHECK(y0 >= -0.8f - 1e-3f);
+        CHECK(y1 <= 0.8f + 1e-3f);
+        CHECK(std::max(x1 - x0, y1 - y0) == Approx(1.6f).margin(2e-3));
+        const float centring = 2e-3f;
+        CHECK(std::abs(x0 + x1) < centring);
+        CHECK(std::abs(y0 + y1) < centring);
       }
-      INFO(namedViewName(v) << (p == Projection::Perspective ? " perspective" : " orthographic"));
-      CHECK(maxX <= 0.8f + 1e-4f);
-      CHECK(maxY <= 0.8f + 1e-4f);
-      CHECK(std::max(maxX, maxY) == Approx(0.8f).margin(1e-3));
     }
   }
 }
