@@ -19,7 +19,8 @@
 namespace bm {
 
 struct BoneState {
-  std::string name;
+  std::uint32_t id = 0;  // stable within its part for a whole evaluation (names may be renumbered)
+  std::string name;      // current name; inserted or removed vertebrae renumber their series
   const Bone* asset = nullptr;  // joints, binding, targets (an inserted vertebra: its template's)
   TriMesh mesh;                 // creature space, current
   bool inserted = false;        // a vertebra added by a type B connection

@@ -49,7 +49,8 @@ PartState instantiatePart(const PartAsset& asset, const PartPlacement& p) {
   s.asset = &asset;
   s.skin = asset.skin;
   s.bones.reserve(asset.bones.size());
-  for (const Bone& b : asset.bones) s.bones.push_back({b.name, &b, b.mesh, false});
+  for (const Bone& b : asset.bones)
+    s.bones.push_back({static_cast<std::uint32_t>(s.bones.size()), b.name, &b, b.mesh, false});
   s.locators = asset.locators;
   s.pivot = partPivot(asset);
   s.transform(placementMatrix(p, s.pivot));

@@ -1,0 +1,55 @@
+// One connection's bone stage (thesis 4.3, 4.4): the out part's bone connection list for the in
+// part is expanded (generalized series at run time, Appendix B) into a bone plan, and each entry
+// is deformed by its connection type's rule:
+//   A  types 1, 2  engine/rules/limb_stretch.h (manus and pes first reposition every bone
+//                  relative to the start and end points, thesis 4.4.2)
+//   B  types 3, 4  engine/rules/vertebra_curve.h
+//   C  types 6, 8  ribs stretch sideways to the moved scapula; the pelvis moves in the sagittal
+//                  axes only (keeping its centre on the sagittal plane), then widens to the femur
+//   D  types 7, 9  every other bone of the part shifts rigidly in the sagittal axes only, one
+//                  vector per connection
+// Ribs follow their vertebra (type 5); bones with no rule of their own follow the nearest bone
+// that moved, rigidly. Only the out part changes, except for type 4 (head -> neck), where the
+// skull never moves and the neck's vertebrae run to it instead (thesis 3.2.3.4).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/creature/creature_state.h"
+#include "engine/rules/allometry.h"
+#include "engine/rules/vertebra_curve.h"
+
+namespace bm {
+
+struct BonePlanEntry {
+  ConnectionType type = ConnectionType::LimbBone;
+  std::vector<std::string> out;  // bones of the out part (a series expanded, in index order)
+  std::vector<std::string> in;   // bones of the in part
+  BoneTarget target;             // the first out bone's target entry for this in side
+};
+
+struct BonePlan {
+  std::vector<BonePlanEntry> entries;
+  std::vector<std::string> notes;  // entries that resolved to nothing, with why
+};
+
+// Expands out's connection list for in.slot. An in bone named in the list that the in part (of
+// another animal) lacks is found through the in part's locators for the out bone instead.
+BonePlan planBones(const PartState& out, const PartState& in);
+
+struct ConnectOptions {
+  AllometryOptions allometry;
+  VertebraCurveOptions vertebrae;
+};
+
+// Runs the bone stage of connection out -> in on `state`. Fills the bone parts of `stats`
+// (rules, bone changes, vertebrae added/removed, largest joint gap, notes).
+void connectBones(CreatureState& state, const PartConnection& c, const ConnectOptions& options,
+                  ConnectionStats& stats);
+
+// The part's lateral (left, +X at rest) axis in creature space, from its frame locators, or the
+// placement's image of +X when they are missing.
+glm::vec3 partLateralAxis(const PartState& part);
+
+}  // namespace bm

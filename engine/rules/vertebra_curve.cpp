@@ -1,0 +1,215 @@
+#include "engine/rules/vertebra_curve.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "engine/bone_names.h"
+#include "engine/rules/frames.h"
+#include "engine/rules/spine_curve.h"
+
+namespace bm {
+
+float vertebraLength(const BoneState& b) {
+  if (b.hasJoint("front") && b.hasJoint("back")) return glm::length(b.joint("front") - b.joint("back"));
+  Aabb box = bounds(b.mesh.positions);
+  return box.empty() ? 0 : glm::length(box.size()) * 0.5f;
+}
+
+glm::vec3 vertebraPoint(const BoneState& b) {
+  if (b.hasJoint("mid")) return b.joint("mid");
+  if (b.hasJoint("front") && b.hasJoint("back")) return 0.5f * (b.joint("front") + b.joint("back"));
+  return bounds(b.mesh.positions).centre();
+}
+
+namespace {
+
+// The direction a vertebra runs in spine order (from the far end of the chain towards the in
+// part): back -> front or front -> back, whichever agrees with the chain.
+glm::vec3 vertebraAxis(const BoneState& b, const glm::vec3& chainDir) {
+  if (!(b.hasJoint("front") && b.hasJoint("back"))) return chainDir;
+  glm::vec3 d = b.joint("front") - b.joint("back");
+  float l = glm::length(d);
+  if (!(l > 0)) return chainDir;
+  d /= l;
+  return glm::dot(d, chainDir) >= 0 ? d : -d;
+}
+
+std::string nextFreeName(const PartState& part, const std::string& prefix) {
+  int maxIndex = 0;
+  for (const BoneState& b : part.bones) {
+    auto n = parseBoneName(b.name);
+    if (n && formatBoneName({n->side, n->base, -1, -1}) == prefix && n->index > maxIndex) maxIndex = n->index;
+  }
+  auto base = parseBoneName(prefix + "01");
+  if (!base) return prefix + std::to_string(maxIndex + 1);
+  base->index = std::min(99, maxIndex + 1);
+  return formatBoneName(*base);
+}
+
+}  // namespace
+
+VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& in,
+                                     const VertebraCurveOptions& opt) {
+  VertebraCurveResult r;
+  if (in.outChain.empty() || in.inPoints.empty()) {
+    r.error = "no vertebrae to connect";
+    return r;
+  }
+  std::vector<BoneState*> chain;
+  for (const std::string& n : in.outChain) {
+    BoneState* b = out.findBone(n);
+    if (!b) {
+      r.error = "vertebra '" + n + "' is not in the " + std::string(slotName(out.slot)) + " part";
+      return r;
+    }
+    chain.push_back(b);
+  }
+  // Rest spacing of the out chain: mid-to-mid distance over the mean of the two lengths.
+  std::vector<float> len(chain.size());
+  for (size_t i = 0; i < chain.size(); ++i) len[i] = std::max(1e-5f, vertebraLength(*chain[i]));
+  float spacingRest = 1.0f;
+  if (chain.size() >= 2) {
+    float sumD = 0, sumL = 0;
+    for (size_t i = 0; i + 1 < chain.size(); ++i) {
+      sumD += glm::length(vertebraPoint(*chain[i + 1]) - vertebraPoint(*chain[i]));
+      sumL += 0.5f * (len[i] + len[i + 1]);
+    }
+    if (sumL > 0) spacingRest = std::clamp(sumD / sumL, 0.8f, 2.0f);
+  }
+
+  // The curve: out mids in order, then the in points.
+  // Out vertebrae that now lie beyond the in part's first point (a part pushed into its
+  // neighbour) would fold the curve back on itself: the curve skips them.
+  std::vector<glm::vec3> pts;
+  const glm::vec3 o1 = vertebraPoint(*chain.front());
+  const glm::vec3 toIn = in.inPoints.front() - o1;
+  const float reach = glm::length(toIn);
+  const glm::vec3 dirIn = reach > 1e-7f ? toIn / reach : glm::vec3(0, 0, 1);
+  for (size_t i = 0; i < chain.size(); ++i) {
+    glm::vec3 p = vertebraPoint(*chain[i]);
+    if (i == 0 || glm::dot(p - o1, dirIn) < reach * 0.98f) pts.push_back(p);
+  }
+  const size_t outPoints = pts.size();
+  for (const glm::vec3& p : in.inPoints) pts.push_back(p);
+  SpineCurve curve(pts, opt.samplesPerSegment);
+  const float total = curve.lengthAtPoint(outPoints);  // first out mid -> first in point
+
+  // Required length for the current chain, then how many to add or remove.
+  auto required = [&](const std::vector<float>& l) {
+    float s = 0;
+    for (size_t i = 0; i + 1 < l.size(); ++i) s += 0.5f * (l[i] + l[i + 1]);
+    s += 0.5f * (l.back() + in.inFirstLength);
+    return s * spacingRest;
+  };
+  const BoneState* templ = out.findBone(in.templateBone);
+  if (!templ) templ = chain[chain.size() / 2];
+  const float templLen = std::max(1e-5f, vertebraLength(*templ));
+  float extra = total - required(len);
+  int toAdd = 0, toRemove = 0;
+  if (extra > 0) {
+    toAdd = std::min(opt.maxInserted, int(std::floor(extra / (templLen * spacingRest) + 0.5f)));
+  } else {
+    toRemove = int(std::floor(-extra / (templLen * spacingRest) + 0.5f));
+  }
+
+  // Removal: from the junction end inwards, keeping the meeting vertebra, protected ones and
+  // at least minKept.
+  std::vector<std::string> removedNames;
+  if (toRemove > 0) {
+    for (size_t k = chain.size() >= 2 ? chain.size() - 2 : 0; toRemove > 0 && chain.size() > size_t(std::max(1, opt.minKept));) {
+      const std::string& name = chain[k]->name;
+      bool prot = std::find(in.protectedBones.begin(), in.protectedBones.end(), name) != in.protectedBones.end();
+      if (!prot && chain.size() >= 2) {
+        removedNames.push_back(name);
+        chain.erase(chain.begin() + long(k));
+        len.erase(len.begin() + long(k));
+        --toRemove;
+        ++r.removed;
+      }
+      if (k == 0) break;
+      --k;
+    }
+  }
+
+  // Insertion: copies of the template between the last out vertebra and the in part. Copies are
+  // appended to the part's bone list; pointers into it are refreshed afterwards.
+  std::vector<std::string> chainNames;
+  for (BoneState* b : chain) chainNames.push_back(b->name);
+  std::string prefix;
+  if (auto n = parseBoneName(templ->name)) prefix = formatBoneName({n->side, n->base, -1, -1});
+  std::uint32_t nextId = 0;
+  for (const BoneState& b : out.bones) nextId = std::max(nextId, b.id + 1);
+  // Whether series indices grow towards the junction (Cervical01 .. 07 towards the chest).
+  bool ascending = true;
+  if (chain.size() >= 2) {
+    auto f = parseBoneName(chain.front()->name), b = parseBoneName(chain.back()->name);
+    if (f && b && f->index >= 0 && b->index >= 0) ascending = f->index < b->index;
+  }
+  for (int i = 0; i < toAdd; ++i) {
+    BoneState copy = *templ;
+    copy.id = nextId++;
+    copy.inserted = true;
+    copy.name = nextFreeName(out, prefix);
+    chainNames.push_back(copy.name);
+    len.push_back(templLen);
+    out.bones.push_back(std::move(copy));
+    ++r.added;
+  }
+  if (!removedNames.empty()) {
+    out.bones.erase(std::remove_if(out.bones.begin(), out.bones.end(),
+                                   [&](const BoneState& b) {
+                                     return std::find(removedNames.begin(), removedNames.end(), b.name) !=
+                                            removedNames.end();
+                                   }),
+                    out.bones.end());
+  }
+  chain.clear();
+  for (const std::string& n : chainNames) chain.push_back(out.findBone(n));
+
+  // Even spacing that fills the curve exactly from the first out mid to the first in point.
+  float req = required(len);
+  r.spacing = req > 0 ? spacingRest * total / req : spacingRest;
+  const float m = req > 0 ? total / req : 1.0f;
+  float s = 0;
+  glm::vec3 chainDir = curve.tangentAt(0);
+  for (size_t i = 0; i < chain.size(); ++i) {
+    if (i > 0) s += 0.5f * (len[i - 1] + len[i]) * spacingRest * m;
+    BoneState& b = *chain[i];
+    glm::vec3 target = curve.pointAt(s);
+    glm::vec3 tangent = curve.tangentAt(s);
+    glm::vec3 from = vertebraPoint(b);
+    glm::vec3 axis = vertebraAxis(b, chainDir);
+    glm::quat q = rotationBetween(axis, tangent, glm::vec3(0, 1, 0));
+    for (glm::vec3& p : b.mesh.positions) p = target + q * (p - from);
+    ++b.mesh.version;
+    chainDir = tangent;
+    r.moved.push_back(b.name);
+  }
+  // Renumber the series in spine order so that later connections expand it in the right order.
+  if (!prefix.empty() && (r.added > 0 || r.removed > 0)) {
+    bool series = true;
+    for (BoneState* b : chain) {
+      auto n = parseBoneName(b->name);
+      series = series && n && formatBoneName({n->side, n->base, -1, -1}) == prefix && n->index >= 0;
+    }
+    if (series) {
+      auto base = parseBoneName(chain.front()->name);
+      const int n = static_cast<int>(chain.size());
+      for (int i = 0; i < n; ++i) {
+        base->index = std::min(99, ascending ? i + 1 : n - i);
+        chain[size_t(i)]->name = formatBoneName(*base);
+      }
+      r.moved.clear();
+      for (BoneState* b : chain) r.moved.push_back(b->name);
+    }
+  }
+  const float junction = 0.5f * (len.back() + in.inFirstLength) * spacingRest * m;
+  const float lastToIn = total - s;
+  r.gap = std::fabs(lastToIn - junction);
+  r.ok = true;
+  return r;
+}
+
+}  // namespace bm

@@ -1,0 +1,53 @@
+// Type B deformation (thesis 3.2.3.3, 4.4.1.2), for connection types 3 and 4: the vertebrae of the
+// connecting part slide along one spine curve through both parts' vertebrae (the head gives two
+// points: the skull base and the snout tip), keep their size, sit evenly along the curve and turn
+// tangent to it. Extra vertebrae, copied from the template vertebra, fill a gap that grew; going
+// beyond the thesis, vertebrae are removed when the gap shrank (never below `minKept`, and never
+// vertebrae that carry ribs). The in part's vertebrae and the skull stay where they are.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/creature/creature_state.h"
+
+namespace bm {
+
+struct VertebraCurveOptions {
+  int minKept = 1;              // out vertebrae that always remain
+  int maxInserted = 200;        // safety bound for absurd gaps
+  int samplesPerSegment = 24;   // arc-length table resolution of the spine curve
+};
+
+struct VertebraCurveInput {
+  // The out part's vertebrae in spine order, the one meeting the in part LAST.
+  std::vector<std::string> outChain;
+  // The in side's points in order from the junction outwards: vertebrae (their `mid` joints),
+  // or the skull's `base` then `tip`. At least one.
+  std::vector<glm::vec3> inPoints;
+  float inFirstLength = 0;     // length of the first in vertebra (0 for the skull)
+  std::string templateBone;    // a vertebra of outChain copied when vertebrae are inserted
+  std::vector<std::string> protectedBones;  // may not be removed (e.g. vertebrae with ribs)
+};
+
+struct VertebraCurveResult {
+  bool ok = false;
+  std::string error;
+  int added = 0;
+  int removed = 0;
+  float spacing = 1;          // multiplier on the rest spacing used to fill the curve exactly
+  float gap = 0;              // metres: spacing error at the junction after placement
+  std::vector<std::string> moved;  // out vertebrae placed on the curve (including inserted)
+};
+
+// Deforms `out` in place: moves and turns its vertebrae, inserts or erases BoneStates. Other
+// bones of the part are left for the caller (ribs follow their vertebra, etc.).
+// Cost: O(vertebrae x their vertices) plus the curve table.
+VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& in,
+                                     const VertebraCurveOptions& options = {});
+
+// Length of a vertebra (front to back joints) and its curve point (mid joint).
+float vertebraLength(const BoneState& b);
+glm::vec3 vertebraPoint(const BoneState& b);
+
+}  // namespace bm

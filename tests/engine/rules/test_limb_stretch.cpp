@@ -1,0 +1,117 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "engine/creature/evaluate.h"
+#include "engine/rules/allometry.h"
+#include "synthetic.h"
+
+using namespace bm;
+
+namespace {
+Document armDoc(glm::vec3 t, glm::vec3 r, float s) {
+  Document d;
+  d.parts.push_back({Slot::LtUpperArm, "synth"});
+  PartPlacement f{Slot::LtForearm, "synth"};
+  f.translate = t;
+  f.rotateDegrees = r;
+  f.scale = s;
+  d.parts.push_back(f);
+  d.connections.push_back({Slot::LtForearm, Slot::LtUpperArm});
+  return d;
+}
+
+float shaftRadius(const BoneState& b) {
+  // Mean distance of the shaft-bound vertices from the proximal -> distal axis.
+  glm::vec3 p = b.joint("proximal"), q = b.joint("distal"), ax = glm::normalize(q - p);
+  float sum = 0;
+  int n = 0;
+  for (size_t i = 0; i < b.mesh.positions.size(); ++i)
+    if (b.asset->binding[i] == 1) {
+      glm::vec3 d = b.mesh.positions[i] - p;
+      sum += glm::length(d - ax * glm::dot(d, ax));
+      ++n;
+    }
+  return sum / float(n);
+}
+}  // namespace
+
+TEST_CASE("type A: the radius stretches to the humerus and thickens allometrically", "[rules][typeA]") {
+  Library lib = test::synthLibrary();
+  Document doc = armDoc({0.05f, -0.15f, 0.02f}, {0, 0, 0}, 1.0f);
+  Evaluation ev = evaluate(lib, doc);
+  REQUIRE(ev.problems.empty());
+  REQUIRE(ev.state);
+  const PartState& fore = *ev.state->part(Slot::LtForearm);
+  const PartState& upper = *ev.state->part(Slot::LtUpperArm);
+  const BoneState& rad = fore.bones[0];
+  const Locator* connect = upper.findLocator("LtHumerus/LtRadius/connect");
+  REQUIRE(connect);
+  // The end meets the connection point.
+  CHECK(glm::length(rad.joint("proximal") - connect->position) < 1e-4f);
+  REQUIRE(ev.state->connections.size() == 1);
+  const ConnectionStats& st = ev.state->connections[0];
+  CHECK(st.largestJointGap < 1e-4f);
+  REQUIRE_FALSE(st.bones.empty());
+  // The base stayed where the artist put it.
+  const Bone& asset = *rad.asset;
+  glm::vec3 restDistal = asset.jointPosition(*asset.findJoint("distal")) + glm::vec3(0.05f, -0.15f, 0.02f);
+  CHECK(glm::length(rad.joint("distal") - restDistal) < 1e-5f);
+  // Length and diameter ratios follow d = d0 (l / l0)^(1 / 0.89).
+  float l0 = glm::length(asset.jointPosition(*asset.findJoint("distal")) - asset.jointPosition(*asset.findJoint("proximal")));
+  float l1 = glm::length(rad.joint("distal") - rad.joint("proximal"));
+  CHECK(st.bones[0].lengthRatio == Approx(l1 / l0).epsilon(1e-3));
+  CHECK(st.bones[0].diameterRatio == Approx(allometricDiameterRatio(l1 / l0)).epsilon(1e-4));
+  BoneState restCopy{0, "r", &asset, asset.mesh, false};
+  CHECK(shaftRadius(rad) == Approx(shaftRadius(restCopy) * st.bones[0].diameterRatio).epsilon(0.02));
+}
+
+TEST_CASE("type A: the in part stays bit for bit unchanged", "[rules][typeA]") {
+  Library lib = test::synthLibrary();
+  Evaluation ev = evaluate(lib, armDoc({0.1f, -0.2f, 0.1f}, {10, 20, 30}, 1.3f));
+  REQUIRE(ev.state);
+  const PartState& upper = *ev.state->part(Slot::LtUpperArm);
+  const Bone& hum = lib.animals[0].part(Slot::LtUpperArm)->bones[0];
+  REQUIRE(upper.bones[0].mesh.positions.size() == hum.mesh.positions.size());
+  for (size_t i = 0; i < hum.mesh.positions.size(); ++i) CHECK(upper.bones[0].mesh.positions[i] == hum.mesh.positions[i]);
+}
+
+TEST_CASE("type A: a shortened bone thins; the end is oriented by the alignment locators", "[rules][typeA]") {
+  Library lib = test::synthLibrary();
+  Evaluation ev = evaluate(lib, armDoc({0, 0.15f, 0}, {0, 0, 0}, 1.0f));
+  REQUIRE(ev.state);
+  const ConnectionStats& st = ev.state->connections[0];
+  REQUIRE_FALSE(st.bones.empty());
+  CHECK(st.bones[0].lengthRatio < 1.0f);
+  CHECK(st.bones[0].diameterRatio < st.bones[0].lengthRatio);
+  const PartState& fore = *ev.state->part(Slot::LtForearm);
+  const PartState& upper = *ev.state->part(Slot::LtUpperArm);
+  glm::vec3 e = fore.bones[0].joint("proximal");
+  glm::vec3 a1 = fore.bones[0].joint("proximalAlign1") - e;
+  glm::vec3 t1 = upper.findLocator("LtHumerus/LtRadius/align1")->position - upper.findLocator("LtHumerus/LtRadius/connect")->position;
+  CHECK(glm::dot(glm::normalize(a1), glm::normalize(t1)) > 0.999f);
+}
+
+TEST_CASE("type A: no NaN under random placements, scales and flips", "[rules][typeA][robust]") {
+  Library lib = test::synthLibrary();
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<float> pos(-3, 3), ang(-180, 180), sc(-3, 3);
+  for (int k = 0; k < 60; ++k) {
+    float s = std::pow(10.0f, sc(rng));
+    if (k == 0) s = 1e-3f;
+    if (k == 1) s = 999.0f;
+    glm::vec3 r(ang(rng), ang(rng), ang(rng));
+    if (k == 2) r = {180, 0, 0};
+    glm::vec3 t(pos(rng), pos(rng), pos(rng));
+    if (k == 3) t = glm::vec3(0);  // overlapping
+    if (k == 4) t = {500, 0, 0};   // far apart
+    Evaluation ev = evaluate(lib, armDoc(t, r, s));
+    REQUIRE(ev.state);
+    for (const BoneState& b : ev.state->part(Slot::LtForearm)->bones)
+      for (const glm::vec3& p : b.mesh.positions) REQUIRE((std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)));
+    CHECK(ev.state->connections[0].largestJointGap < 1e-3f * std::max(1.0f, glm::length(t)));
+  }
+}
