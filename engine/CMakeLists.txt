@@ -13,8 +13,22 @@ add_library(bm_engine STATIC
   mesh.cpp
   mesh_checks.cpp
   part.cpp
+  query/mesh_query.cpp
+  creature/creature_state.cpp
+  creature/evaluate.cpp
+  creature/placement.cpp
+  rules/allometry.cpp
+  rules/bone_plan.cpp
+  rules/connect_bones.cpp
+  rules/cross_section.cpp
+  rules/follow_rules.cpp
+  rules/frames.cpp
+  rules/limb_stretch.cpp
+  rules/manus_pes.cpp
+  rules/spine_curve.cpp
+  rules/vertebra_curve.cpp
   validate.cpp
 )
 target_include_directories(bm_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bm_engine PUBLIC glm::glm PRIVATE OpenMeshCore embree Threads::Threads)
+target_link_libraries(bm_engine PUBLIC glm::glm PRIVATE OpenMeshCore embree TBB::tbb Threads::Threads)
 target_compile_definitions(bm_engine PUBLIC GLM_ENABLE_EXPERIMENTAL)

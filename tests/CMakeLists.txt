@@ -5,6 +5,11 @@ include(Catch)
 add_executable(test_engine
   engine/test_anatomy.cpp
   engine/test_bone_names.cpp
+  engine/query/test_mesh_query.cpp
+  engine/rules/test_allometry.cpp
+  engine/rules/synthetic.cpp
+  engine/rules/test_limb_stretch.cpp
+  engine/rules/test_vertebra_curve.cpp
   engine/test_mesh_checks.cpp
   engine/builder/test_quad_kit.cpp
   engine/test_validate.cpp
@@ -21,6 +26,15 @@ add_executable(test_render
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_render PRIVATE bm_render bm_engine PkgConfig::EPOXY PkgConfig::STB Catch2::Catch2WithMain)
 catch_discover_tests(test_render)
+
+# app: the command layer and navigation, headless (window tests run under Xvfb via test.sh).
+add_executable(test_app
+  app/test_navigation.cpp
+  ${PROJECT_SOURCE_DIR}/app/editor/navigation.cpp
+)
+target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_app PRIVATE bm_render bm_engine Catch2::Catch2WithMain)
+catch_discover_tests(test_app)
 
 # io: library loading, validation and writing. fixture_box (tests/data) is the test animal;
 # make_fixture regenerates the committed copy in tests/data/animals/fixture_box (test-only tool).
@@ -39,3 +53,4 @@ target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_io PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(test_io PRIVATE bm_test_fixtures bm_io bm_engine nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 catch_discover_tests(test_io)
+
