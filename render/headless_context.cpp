@@ -42,7 +42,7 @@ HeadlessContextResult createHeadlessContext() {
   HeadlessContextResult r;
   auto fail = [&](const std::string& what) {
     r.error = "headless OpenGL (EGL surfaceless) is unavailable: " + what +
-              " (needs Mesa's libegl1 and libgl1-mesa-dri, see toolchain.md)";
+              " (needs Mesa EGL: apt-get install libegl1 libgl1-mesa-dri)";
     return std::move(r);
   };
 

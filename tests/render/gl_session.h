@@ -48,7 +48,8 @@ class GlSession {
     target_ = std::move(o.target);
   }
   ~GlSession() {
-    // GL objects go before their context.
+    // GL objects go before their context, deleted in it: another session may be current.
+    if (context_) context_->makeCurrent();
     target_.reset();
     renderer_.reset();
     context_.reset();

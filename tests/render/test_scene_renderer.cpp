@@ -362,3 +362,44 @@ TEST_CASE("offscreen targets refuse sizes out of range", "[render][gl]") {
   r.target->bind();
   CHECK(r.target->readRgba().size() == 33u * 17u * 4u);
 }
+
+TEST_CASE("two headless contexts live side by side; closing one leaves the other working", "[render][gl]") {
+  auto first = std::make_unique<GlSession>(32, 32);
+  GlSession second(48, 48);
+  first.reset();  // must not terminate the display under the second context
+  REQUIRE(second.context().makeCurrent());
+  QuadMesh ball = test::quadSphere(0.5f, 4);
+  DrawList l;
+  l.skins.push_back({&ball});
+  RenderOptions o;
+  Image img = second.render(l, NamedView::Front, o);
+  CHECK(sameRgb(img.at(0, 0), backgroundRgba(o)));
+  CHECK_FALSE(sameRgb(img.at(24, 24), backgroundRgba(o), 8));
+}
+
+TEST_CASE("the ground grid draws lines on the floor and only when asked", "[render][gl]") {
+  GlSession gl(320, 240);
+  BallWithBone f;
+  OrbitCamera cam = namedViewCamera(NamedView::ThreeQuarter);
+  framePoints(cam, f.list().worldPoints(), 320.0f / 240.0f);
+  RenderOptions o;
+  Image without = gl.render(f.list(), cam, o);
+  o.grid.show = true;
+  o.grid.height = -0.5f;
+  o.grid.halfExtent = 3.0f;
+  o.grid.spacing = 0.25f;
+  Image with = gl.render(f.list(), cam, o);
+  test::maybeSavePng("grid", with.width, with.height, with.rgba);
+  const Rgba bg = backgroundRgba(o);
+  int lines = 0, above = 0;
+  for (int y = 0; y < with.height; ++y)
+    for (int x = 0; x < with.width; ++x)
+      if (sameRgb(without.at(x, y), bg) && !sameRgb(with.at(x, y), bg, 2)) {
+        ++lines;
+        above += y < 20 ? 1 : 0;
+      }
+  CHECK(lines > 500);
+  CHECK(above == 0);  // the floor is below the horizon of a view from above
+  // The ball still covers its centre: the grid is depth-tested, not painted over.
+  CHECK(sameRgb(with.at(160, 120), without.at(160, 120), 1));
+}
