@@ -54,3 +54,13 @@ target_compile_definitions(test_io PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_
 target_link_libraries(test_io PRIVATE bm_test_fixtures bm_io bm_engine nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 catch_discover_tests(test_io)
 
+
+# builder: the built-in animals from assets/animals/*/specimen.json (needs io to read them).
+add_executable(test_builder
+  engine/builder/test_build_animal.cpp
+  io/test_specimen_io.cpp
+)
+target_include_directories(test_builder PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_builder PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
+target_link_libraries(test_builder PRIVATE bm_io bm_engine Catch2::Catch2WithMain)
+catch_discover_tests(test_builder)

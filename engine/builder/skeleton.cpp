@@ -212,7 +212,8 @@ void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool 
   for (const DigitSpec& dg : l.digits) {
     const glm::vec3 md = unit(yawed(d[2], dg.yaw));
     const glm::vec3 pd = unit(yawed(d[3], dg.yaw));
-    glm::vec3 at = digitBase + across * dg.offset + glm::vec3(0, dg.raise, 0);
+    // The carpal row is narrower than the spread of the digits: offsets fan out distally.
+    glm::vec3 at = digitBase + across * (dg.offset * (l.carpal > 0 ? 0.55f : 1.0f)) + glm::vec3(0, dg.raise, 0);
     const float dia = dg.diameter;
     if (l.carpal > 0) {
       const float cd = std::max(dia * 1.9f, meanD * 1.6f);
@@ -226,12 +227,13 @@ void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool 
       at = at + pd * lastGap;
     }
     if (dg.metapodial > 0) {
+      const glm::vec3 fan = l.carpal > 0 ? across * (dg.offset * 0.45f) : glm::vec3(0);
       const glm::vec3 a = at + md * (dia * 0.3f);
-      const glm::vec3 b = at + md * dg.metapodial - md * jointGap(dia * 0.8f, md, pd);
+      const glm::vec3 b = at + fan + md * dg.metapodial - md * jointGap(dia * 0.8f, md, pd);
       char name[32];
       std::snprintf(name, sizeof name, "%s%d", fore ? "LtMetacarpal" : "LtMetatarsal", dg.digit);
       ap.push_back(longBone(name, a, b, dia * 1.6f, dia, dia * 1.6f, lateral));
-      at = at + md * dg.metapodial;
+      at = at + fan + md * dg.metapodial;
     }
     float pdia = dia * 0.9f;
     for (std::size_t k = 0; k < dg.phalanges.size(); ++k) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -22,6 +23,7 @@ struct FitRing {
   VertexLoop loop;
   RingFrame frame;
   float reach = 0;  // bone vertices within this axial distance belong to this ring
+  int prev = -1, next = -1;  // neighbouring rings of the same tube (indices into Builder::fit)
 };
 
 // One border being built: the loop, the plane of the cut and which side the neighbour is on.
@@ -39,6 +41,15 @@ struct Builder {
 };
 
 glm::vec3 mirrorPoint(const glm::vec3& p) { return {-p.x, p.y, p.z}; }
+
+// Every left vertex's partner takes its mirror image; vertices on the plane get x = 0.
+void mirrorLeftHalf(QuadMesh& m, const MirrorPairing& pairing) {
+  for (std::uint32_t i = 0; i < m.positions.size(); ++i) {
+    const std::uint32_t j = pairing.partner[i];
+    if (j == i) m.positions[i].x = 0;
+    else if (m.positions[i].x > m.positions[j].x) m.positions[j] = mirrorPoint(m.positions[i]);
+  }
+}
 
 CrossSection circle(float diameter) {
   CrossSection c;
@@ -64,12 +75,15 @@ Tube tube(Builder& b, const std::vector<Station>& st, int count) {
     secs.push_back(s.section);
   }
   Tube t = addTube(b.mesh, frames, secs, count);
+  const int base = static_cast<int>(b.fit.size());
+  const int n = static_cast<int>(st.size());
   for (std::size_t i = 0; i < st.size(); ++i) {
     float reach = 0;
     if (i > 0) reach = std::max(reach, glm::length(st[i].frame.centre - st[i - 1].frame.centre) * 0.5f);
     if (i + 1 < st.size()) reach = std::max(reach, glm::length(st[i + 1].frame.centre - st[i].frame.centre) * 0.5f);
     if (i == 0 || i + 1 == st.size()) reach *= 2.0f;
-    b.fit.push_back({t.rings[i], st[i].frame, reach});
+    const int ii = static_cast<int>(i);
+    b.fit.push_back({t.rings[i], st[i].frame, reach, ii > 0 ? base + ii - 1 : -1, ii + 1 < n ? base + ii + 1 : -1});
   }
   return t;
 }
@@ -235,6 +249,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     Tube t = tube(b, st, 24);
     addCut(b, Slot::Abdomen, t.rings.front(), border.frame, -1, border.section.halfWidth);
     Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.fore.girth[0] * 0.2f, 0.01f)});
+    const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
     const auto [i0, j0] = capPatch(b.mesh, cap, 4, 4, L.dorsal + L.neckDir);
     VertexLoop neckHole = cutCapHole(b.mesh, cap, i0, j0, 4, 4);
     SocketOptions so;
@@ -244,15 +259,15 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     addCut(b, Slot::Neck, neckHole, neckBase, 1, so.section.halfWidth);
     VertexLoop lt = cutTubeHole(b.mesh, t, 4, 3, 6, 3);
     VertexLoop rt = cutTubeHole(b.mesh, t, 4, 3, 15, 3);
+    // Shape the left socket and copy the left half onto the right (pairing taken while the
+    // part is still symmetric), so the part stays an exact mirror image of itself.
     SocketOptions sl;
     sl.frame = fore.upper.front().frame;
     sl.section = fore.upper.front().section;
     shapeSocket(b.mesh, lt, sl);
     SocketOptions sr = sl;
     sr.frame = mirrorFrame(sl.frame);
-    shapeSocket(b.mesh, rt, sr);
-    const MirrorPairing pairing = pairMirrorVertices(b.mesh, 2e-3f);
-    symmetrize(b.mesh, pairing);
+    mirrorLeftHalf(b.mesh, pairing);
     rt = mirrorLoop(pairing, lt);
     placeRing(b.mesh, lt, sl.frame, sl.section);
     for (std::size_t k = 0; k < lt.size(); ++k) b.mesh.positions[rt[k]] = mirrorPoint(b.mesh.positions[lt[k]]);
@@ -273,6 +288,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     Tube t = tube(b, st, 24);
     addCut(b, Slot::Chest, t.rings.front(), border.frame, 1, border.section.halfWidth);
     Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth[0] * 0.3f, 0.01f)});
+    const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
     const auto [i0, j0] = capPatch(b.mesh, cap, 2, 2, L.dorsal * 2.0f + tailDir);
     VertexLoop tailHole = cutCapHole(b.mesh, cap, i0, j0, 2, 2);
     SocketOptions so;
@@ -292,15 +308,15 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     }
     VertexLoop lt = cutTubeHole(b.mesh, t, ring0, 3, 6, 3);
     VertexLoop rt = cutTubeHole(b.mesh, t, ring0, 3, 15, 3);
+    // Shape the left socket and copy the left half onto the right (pairing taken while the
+    // part is still symmetric), so the part stays an exact mirror image of itself.
     SocketOptions sl;
     sl.frame = hind.upper.front().frame;
     sl.section = hind.upper.front().section;
     shapeSocket(b.mesh, lt, sl);
     SocketOptions sr = sl;
     sr.frame = mirrorFrame(sl.frame);
-    shapeSocket(b.mesh, rt, sr);
-    const MirrorPairing pairing = pairMirrorVertices(b.mesh, 2e-3f);
-    symmetrize(b.mesh, pairing);
+    mirrorLeftHalf(b.mesh, pairing);
     rt = mirrorLoop(pairing, lt);
     placeRing(b.mesh, lt, sl.frame, sl.section);
     for (std::size_t k = 0; k < lt.size(); ++k) b.mesh.positions[rt[k]] = mirrorPoint(b.mesh.positions[lt[k]]);
@@ -475,7 +491,7 @@ void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
           p -= n * (d + margin);
           moved = true;
         }
-        if (d > -4 * margin && r > c.radius * 0.85f) {
+        if (d > -10 * margin && r > c.radius * 0.85f) {
           p -= radial * (1 - c.radius * 0.85f / r);
           moved = true;
         }
@@ -483,7 +499,14 @@ void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
       }
     }
   }
-  // 2. Rings widen wherever a bone vertex near them reaches past them.
+  // 2. Rings widen wherever a bone vertex between them and their neighbours reaches past the
+  // skin there (the skin between two rings is taken as their linear blend).
+  auto radiusAt = [&](const FitRing& f, std::size_t k) {
+    const RingBasis basis = ringBasis(f.frame);
+    const glm::vec3 q = m.positions[f.loop[k]] - f.frame.centre;
+    return glm::length(q - basis.tangent * glm::dot(q, basis.tangent));
+  };
+  for (int pass = 0; pass < 2; ++pass)
   for (const FitRing& f : b.fit) {
     const RingBasis basis = ringBasis(f.frame);
     const auto K = f.loop.size();
@@ -492,14 +515,22 @@ void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
     for (std::size_t k = 0; k < K; ++k) {
       const glm::vec3 q = m.positions[f.loop[k]] - f.frame.centre;
       angle[k] = std::atan2(glm::dot(q, basis.side), glm::dot(q, basis.up));
-      radius[k] = glm::length(q - basis.tangent * glm::dot(q, basis.tangent));
+      radius[k] = radiusAt(f, k);
     }
     std::vector<float> need(radius);
     for (const Bone& bone : bones)
       for (const glm::vec3& p : bone.mesh.positions) {
         const glm::vec3 q = p - f.frame.centre;
         const float ax = glm::dot(q, basis.tangent);
-        if (std::fabs(ax) > f.reach) continue;
+        const int other = ax >= 0 ? f.next : f.prev;
+        float t = 0, spacing = f.reach;
+        if (other >= 0) {
+          spacing = std::fabs(glm::dot(b.fit[static_cast<std::size_t>(other)].frame.centre - f.frame.centre, basis.tangent));
+          t = spacing > 1e-6f ? std::fabs(ax) / spacing : 1.0f;
+          if (t >= 0.999f) continue;
+        } else if (std::fabs(ax) > f.reach) {
+          continue;
+        }
         const glm::vec3 rq = q - basis.tangent * ax;
         const float rp = glm::length(rq);
         const float ap = std::atan2(glm::dot(rq, basis.side), glm::dot(rq, basis.up));
@@ -507,7 +538,19 @@ void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
           float da = std::fabs(ap - angle[k]);
           if (da > 3.14159265f) da = 2 * 3.14159265f - da;
           if (da > 2.2f * 3.14159265f / static_cast<float>(K)) continue;
-          need[k] = std::max(need[k], (rp * 1.08f + 0.002f) / std::max(std::cos(da), 0.5f));
+          const float want = (rp * 1.06f + 0.0015f) / std::max(std::cos(da), 0.5f);
+          // Against a free neighbour both rings take the bone; against a fixed border ring
+          // this ring takes more, so the blend between them still clears the bone.
+          float w = want;
+          if (other >= 0) {
+            const FitRing& o = b.fit[static_cast<std::size_t>(other)];
+            if (o.loop.size() == K && fixed[o.loop[k]]) {
+              const float ro = radiusAt(o, k);
+              const float tt = std::min(t, 0.5f);
+              w = std::min((want - tt * ro) / (1 - tt), want * 1.6f);
+            }
+          }
+          need[k] = std::max(need[k], w);
         }
       }
     for (std::size_t k = 0; k < K; ++k) {
@@ -527,7 +570,25 @@ void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
   glm::vec3 centroid(0);
   for (const glm::vec3& p : m.positions) centroid += p;
   centroid /= static_cast<float>(std::max<std::size_t>(m.positions.size(), 1));
-  for (int iter = 0; iter < 6; ++iter) {
+  for (int iter = 0; iter < 12; ++iter) {
+    // Folded quads (from sockets or pushes) are untangled within the surface first.
+    for (int u = 0; u < 8; ++u) {
+      const auto folded = degenerateQuads(m);
+      if (folded.empty()) break;
+      std::vector<std::uint32_t> movable;
+      for (std::uint32_t q : folded)
+        for (std::uint32_t v : m.quads[q])
+          if (!fixed[v]) movable.push_back(v);
+      const auto ring = vertexNeighbourhood(m, movable, 1 + u / 2);
+      for (std::uint32_t v : ring)
+        if (!fixed[v]) movable.push_back(v);
+      std::sort(movable.begin(), movable.end());
+      movable.erase(std::unique(movable.begin(), movable.end()), movable.end());
+      RelaxOptions ro;
+      ro.iterations = 4 + 2 * u;
+      ro.weight = 0.5f;
+      relaxVertices(m, movable, ro);
+    }
     const TriMesh closed = capBorders(m, loops);
     const auto outside = pointsOutside(closed, pts);
     if (outside.empty()) break;
@@ -548,6 +609,38 @@ void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
       ++stats.bonePointsPushed;
     }
   }
+  // A strongly bent quad is split along its other diagonal (its first vertex moves on by one):
+  // the same quad, the triangle pair that does not fold.
+  for (std::uint32_t q : degenerateQuads(m)) {
+    auto& f = m.quads[q];
+    const std::array<std::uint32_t, 4> old = f;
+    f = {old[1], old[2], old[3], old[0]};
+    QuadMesh one;
+    one.positions = m.positions;
+    one.quads = {f};
+    if (!degenerateQuads(one).empty()) f = old;
+  }
+  // 4. A bone vertex the skin could not reach (right at a border ring) moves towards the axis of
+  // its nearest ring instead.
+  const TriMesh closed = capBorders(m, loops);
+  for (Bone& bone : bones)
+    for (glm::vec3& p : bone.mesh.positions) {
+      if (pointInside(closed, p)) continue;
+      const FitRing* best = nullptr;
+      float bestD = 1e30f;
+      for (const FitRing& f : b.fit) {
+        const float d = glm::length(p - f.frame.centre);
+        if (d < bestD) {
+          bestD = d;
+          best = &f;
+        }
+      }
+      if (!best) continue;
+      const RingBasis basis = ringBasis(best->frame);
+      const glm::vec3 axisPoint = best->frame.centre + basis.tangent * glm::dot(p - best->frame.centre, basis.tangent);
+      for (int k = 0; k < 8 && !pointInside(closed, p); ++k) p = axisPoint + (p - axisPoint) * 0.85f;
+      ++stats.bonePointsClamped;
+    }
 }
 
 }  // namespace detail_skin

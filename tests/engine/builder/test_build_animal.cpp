@@ -1,0 +1,204 @@
+// The built-in animals: every part's skin is all quads and closed except at its borders, borders
+// have their kind's counts, no bone vertex lies outside its part's skin, the skeleton's counts
+// follow the specimen, left and right parts mirror exactly, and the build is deterministic (and
+// matches what is committed under assets/animals).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <set>
+
+#include "engine/bone_names.h"
+#include "engine/builder/build_animal.h"
+#include "engine/mesh_checks.h"
+#include "engine/validate.h"
+#include "io/library.h"
+#include "io/specimen_io.h"
+
+using namespace bm;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> specimenFiles() {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(fs::path(BM_ASSETS_DIR)))
+    if (fs::is_regular_file(e.path() / "specimen.json")) out.push_back(e.path() / "specimen.json");
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+builder::Specimen load(const fs::path& f) {
+  io::SpecimenReadResult r = io::readSpecimen(f);
+  for (const auto& p : r.problems) INFO(p.str());
+  REQUIRE(r.specimen);
+  return *r.specimen;
+}
+
+int countBase(const PartAsset* p, BoneBase base, Side side = Side::Center) {
+  if (!p) return 0;
+  int n = 0;
+  for (const Bone& b : p->bones) {
+    auto nm = parseBoneName(b.name);
+    if (nm && nm->base == base && (base != BoneBase::Rib || nm->side == side)) ++n;
+  }
+  return n;
+}
+
+BorderLoops loopsOf(const PartAsset& p) {
+  BorderLoops l;
+  for (const Border& b : p.borders) l.push_back(b.loop);
+  return l;
+}
+
+}  // namespace
+
+TEST_CASE("built-in animals: skins, borders, enclosure, counts, mirrors", "[builder]") {
+  const auto files = specimenFiles();
+  REQUIRE(!files.empty());
+  for (const fs::path& f : files) {
+    const builder::Specimen s = load(f);
+    INFO("animal " << s.id);
+    builder::BuildStats stats;
+    const Animal a = builder::buildAnimal(s, &stats);
+    CHECK(static_cast<int>(a.parts.size()) == (s.hasTailPart ? 17 : 16));
+    CHECK(stats.skinQuads > 500);
+    CHECK(stats.skinQuads < 5000);  // low resolution: the whole animal in the low thousands
+    for (const auto& part : a.parts) {
+      INFO("part " << slotName(part->slot));
+      const QuadTopologyReport topo = checkQuadTopology(part->skin);
+      INFO(topo.firstProblem);
+      CHECK(topo.ok());
+      CHECK(topo.unusedVertices == 0);
+      // One border per neighbour, with the kind's count.
+      CHECK(part->borders.size() == neighbours(part->slot).size());
+      for (const Border& b : part->borders) {
+        const auto kind = borderKind(part->slot, b.neighbour);
+        REQUIRE(kind);
+        CHECK(static_cast<int>(b.loop.size()) == borderVertexCount(*kind));
+      }
+      const ClosednessReport closed = checkClosedExceptBorders(part->skin, loopsOf(*part));
+      INFO(closed.firstProblem);
+      CHECK(closed.ok());
+      CHECK(degenerateQuads(part->skin).empty());
+      CHECK(enclosedVolume(part->skin, loopsOf(*part)) > 0);
+      // No bone vertex outside the skin (winding number against the skin closed at its borders).
+      const TriMesh surface = capBorders(part->skin, loopsOf(*part));
+      for (const Bone& b : part->bones) {
+        INFO("bone " << b.name);
+        CHECK(pointsOutside(surface, b.mesh.positions).empty());
+        CHECK(b.mesh.triangles.size() <= 600);
+      }
+      for (const PartProblem& p : validatePart(*part)) FAIL_CHECK(p.field << ": " << p.message);
+    }
+    for (const AnimalProblem& p : validateAnimal(a)) FAIL_CHECK(slotName(p.slot) << " " << p.problem.field << ": " << p.problem.message);
+    // Skeleton counts follow the specimen.
+    const bool bird = s.plan == builder::BodyPlan::Bird;
+    CHECK(countBase(a.part(Slot::Neck), BoneBase::Cervical) == s.spine.cervical);
+    CHECK(countBase(a.part(Slot::Chest), BoneBase::Thoracic) == s.spine.thoracic);
+    CHECK(countBase(a.part(Slot::Abdomen), BoneBase::Lumbar) == s.spine.lumbar);
+    CHECK(countBase(a.part(Slot::Chest), BoneBase::Rib, Side::Left) == s.ribPairs);
+    CHECK(countBase(a.part(Slot::Chest), BoneBase::Rib, Side::Right) == s.ribPairs);
+    const PartAsset* tailPart = s.hasTailPart ? a.part(Slot::Tail) : a.part(Slot::Abdomen);
+    CHECK(countBase(tailPart, BoneBase::Caudal) + countBase(tailPart, BoneBase::Pygostyle) == s.spine.caudal);
+    CHECK(countBase(a.part(Slot::Abdomen), BoneBase::Pelvis) == 1);
+    CHECK(countBase(a.part(Slot::Head), BoneBase::Skull) == 1);
+    CHECK(countBase(a.part(Slot::Head), BoneBase::Mandible) == 1);
+    CHECK(countBase(a.part(Slot::Chest), BoneBase::Scapula) == 2);
+    CHECK(countBase(a.part(Slot::Chest), BoneBase::Sternum) == 1);
+    if (!bird) CHECK(countBase(a.part(Slot::LtManus), BoneBase::Metacarpal) == static_cast<int>(s.fore.digits.size()));
+    if (!s.hasTailPart) CHECK(a.part(Slot::Tail) == nullptr);
+    // Left and right parts are exact mirrors.
+    for (Slot sl : allSlots()) {
+      if (slotSide(sl) != Side::Left) continue;
+      const PartAsset* l = a.part(sl);
+      const PartAsset* r = a.part(mirrorSlot(sl));
+      REQUIRE(l);
+      REQUIRE(r);
+      const QuadMesh m = mirrored(l->skin);
+      CHECK(m.positions == r->skin.positions);
+      CHECK(m.quads == r->skin.quads);
+      for (const PartProblem& p : validateMirror(*l, *r)) FAIL_CHECK(p.field << ": " << p.message);
+      REQUIRE(l->bones.size() == r->bones.size());
+      for (std::size_t i = 0; i < l->bones.size(); ++i) {
+        CHECK(mirrored(l->bones[i].mesh).positions == r->bones[i].mesh.positions);
+        CHECK(r->bones[i].name == swapSide(l->bones[i].name));
+      }
+    }
+  }
+}
+
+namespace {
+
+void requireSame(const Animal& a, const Animal& b) {
+  REQUIRE(a.parts.size() == b.parts.size());
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    const PartAsset& p = *a.parts[i];
+    const PartAsset* q = b.part(p.slot);
+    INFO("part " << slotName(p.slot));
+    REQUIRE(q);
+    CHECK(p.skin.positions == q->skin.positions);
+    CHECK(p.skin.quads == q->skin.quads);
+    REQUIRE(p.bones.size() == q->bones.size());
+    for (const Bone& bone : p.bones) {
+      const Bone* o = q->findBone(bone.name);
+      REQUIRE(o);
+      CHECK(bone.mesh.positions == o->mesh.positions);
+      CHECK(bone.mesh.triangles == o->mesh.triangles);
+      CHECK(bone.binding == o->binding);
+      CHECK(bone.joints.size() == o->joints.size());
+      CHECK(bone.targets.size() == o->targets.size());
+    }
+    CHECK(p.locators.size() == q->locators.size());
+    for (const Locator& l : p.locators) {
+      const Locator* o = q->findLocator(l.name);
+      REQUIRE(o);
+      CHECK(l.position == o->position);
+    }
+    for (const Border& bd : p.borders) {
+      const Border* o = q->findBorder(bd.neighbour);
+      REQUIRE(o);
+      CHECK(bd.loop == o->loop);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the build is deterministic and matches the committed animals", "[builder]") {
+  for (const fs::path& f : specimenFiles()) {
+    const builder::Specimen s = load(f);
+    INFO("animal " << s.id);
+    const Animal a = builder::buildAnimal(s);
+    const Animal b = builder::buildAnimal(s);
+    requireSame(a, b);
+    const io::LoadedAnimal loaded = io::loadAnimal(f.parent_path());
+    for (const auto& p : loaded.problems) INFO(p.str());
+    CHECK(!io::hasErrors(loaded.problems));
+    INFO("rebuild with: beastmaster build-animals --out assets/animals");
+    requireSame(a, loaded.animal);
+  }
+}
+
+TEST_CASE("locators exist for every cross-part connection", "[builder]") {
+  for (const fs::path& f : specimenFiles()) {
+    const builder::Specimen s = load(f);
+    const Animal a = builder::buildAnimal(s);
+    INFO("animal " << s.id);
+    for (const auto& part : a.parts) {
+      CHECK(part->findLocator("frame/pivot"));
+      CHECK(part->findLocator("frame/lateral"));
+      CHECK(part->findLocator("frame/cranial"));
+      for (const ConnectionList& c : part->connections) {
+        const PartAsset* in = a.part(c.in);
+        if (!in) continue;
+        // At least one connect locator in the in part names a bone of this part.
+        bool found = false;
+        for (const Locator& l : in->locators)
+          for (const Bone& b : part->bones)
+            if (l.name.find("/" + b.name + "/connect") != std::string::npos) found = true;
+        INFO(slotName(part->slot) << " -> " << slotName(c.in));
+        CHECK(found);
+      }
+    }
+  }
+}
