@@ -22,9 +22,14 @@ add_executable(test_render
   render/fixtures.cpp
   render/test_camera.cpp
   render/test_scene_renderer.cpp
+  render/test_render_command.cpp
 )
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_render PRIVATE bm_render bm_engine PkgConfig::EPOXY PkgConfig::STB Catch2::Catch2WithMain)
+# test_render_command runs the built `beastmaster render` on tests/data.
+add_dependencies(test_render beastmaster)
+target_compile_definitions(test_render PRIVATE
+  BM_BEASTMASTER_EXE="$<TARGET_FILE:beastmaster>" BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(test_render)
 
 # app: the command layer and navigation, headless (window tests run under Xvfb via test.sh).

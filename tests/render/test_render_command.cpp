@@ -1,0 +1,161 @@
+// `beastmaster render` end to end (app/cli/render.cpp): runs the built executable on the
+// committed fixture animal and reads the PNG back. Lives with the render tests because it is the
+// renderer's command; it needs headless EGL like the rest of them.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <stb_image.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int exitCode = -1;
+  std::string err;
+};
+
+fs::path scratch() {
+  fs::path d = fs::temp_directory_path() / ("bm_render_cmd_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Run run(const std::string& args) {
+  fs::path errFile = scratch() / "stderr.txt";
+  std::string cmd = std::string("'") + BM_BEASTMASTER_EXE + "' render " + args + " >/dev/null 2>'" +
+                    errFile.string() + "'";
+  int status = std::system(cmd.c_str());
+  Run r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = slurp(errFile);
+  return r;
+}
+
+struct Png {
+  int w = 0, h = 0;
+  std::vector<unsigned char> rgba;
+  const unsigned char* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * w + x) * 4]; }
+};
+
+Png readPng(const fs::path& p) {
+  Png out;
+  int n = 0;
+  unsigned char* data = stbi_load(p.string().c_str(), &out.w, &out.h, &n, 4);
+  REQUIRE(data);
+  out.rgba.assign(data, data + static_cast<size_t>(out.w) * out.h * 4);
+  stbi_image_free(data);
+  return out;
+}
+
+const std::string kFixture = std::string("'") + BM_TEST_DATA + "/animals/fixture_box'";
+
+}  // namespace
+
+TEST_CASE("render command: the fixture animal to a PNG", "[app][cli][render]") {
+  fs::path out = scratch() / "fixture.png";
+  fs::remove(out);
+  Run r = run(kFixture + " --png '" + out.string() + "' --size 200x150 --view side");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  Png img = readPng(out);
+  CHECK(img.w == 200);
+  CHECK(img.h == 150);
+  const unsigned char* corner = img.at(0, 0);
+  int object = 0;
+  for (int y = 0; y < img.h; ++y)
+    for (int x = 0; x < img.w; ++x) {
+      const unsigned char* p = img.at(x, y);
+      object += (std::abs(p[0] - corner[0]) + std::abs(p[1] - corner[1]) + std::abs(p[2] - corner[2])) > 6;
+    }
+  CHECK(object > img.w * img.h / 8);
+  CHECK(object < img.w * img.h * 8 / 10);
+  for (auto [x, y] : {std::pair{199, 0}, {0, 149}, {199, 149}}) {
+    const unsigned char* p = img.at(x, y);
+    CHECK((p[0] == corner[0] && p[1] == corner[1] && p[2] == corner[2]));
+  }
+}
+
+TEST_CASE("render command: silhouette has two colours, transparent has clear corners", "[app][cli][render]") {
+  fs::path sil = scratch() / "sil.png", tr = scratch() / "tr.png";
+  REQUIRE(run(kFixture + " --png '" + sil.string() + "' --size 160x120 --silhouette").exitCode == 0);
+  Png s = readPng(sil);
+  std::set<std::uint32_t> colours;
+  for (size_t i = 0; i < s.rgba.size(); i += 4)
+    colours.insert(s.rgba[i] | s.rgba[i + 1] << 8 | s.rgba[i + 2] << 16);
+  CHECK(colours.size() == 2);
+  REQUIRE(run(kFixture + " --png '" + tr.string() + "' --size 160x120 --transparent --xray --wireframe").exitCode == 0);
+  Png t = readPng(tr);
+  CHECK(t.at(0, 0)[3] == 0);
+  CHECK(t.at(159, 119)[3] == 0);
+}
+
+TEST_CASE("render command: a creature document with connections says they are not evaluated", "[app][cli][render]") {
+  fs::path doc = scratch() / "two.beast.json", out = scratch() / "doc.png";
+  std::ofstream(doc) << R"({ "format": "beastmaster-creature", "version": 1,
+    "library": [")" << BM_TEST_DATA << R"(/animals"],
+    "parts": [ { "slot": "Chest", "animal": "fixture_box" },
+               { "slot": "Neck", "animal": "fixture_box", "translate": [0, 0.1, 0], "rotate": [-30, 0, 0] } ],
+    "connections": [ { "out": "Neck", "in": "Chest" } ] })";
+  Run r = run("'" + doc.string() + "' --png '" + out.string() + "' --size 120x90");
+  INFO(r.err);
+  CHECK(r.exitCode == 0);
+  CHECK(r.err == "note: connections are not evaluated yet; parts are drawn as placed\n");
+  CHECK(fs::exists(out));
+}
+
+TEST_CASE("render command: errors are one line, non-zero, and leave no PNG", "[app][cli][render]") {
+  fs::path out = scratch() / "never.png";
+  fs::remove(out);
+  struct Case {
+    std::string args;
+    int code;
+    std::string says;
+  };
+  const std::string png = " --png '" + out.string() + "'";
+  for (const Case& c : {Case{kFixture + png + " --view back", 2, "expected side, front, top or three-quarter"},
+                        Case{kFixture + png + " --size 12", 2, "expected WIDTHxHEIGHT"},
+                        Case{kFixture + png + " --size 0x5", 2, "expected WIDTHxHEIGHT"},
+                        Case{kFixture, 2, "--png OUT.png is required"},
+                        Case{kFixture + png + " --shiny", 2, "unknown option '--shiny'"},
+                        Case{"'/no/such/animal'" + png, 1, "no such file or folder"},
+                        Case{std::string("'") + BM_TEST_DATA + "/README.md'" + png, 1, "expected an animal folder"},
+                        Case{kFixture + " --png '/no/such/dir/x.png'", 1, "/no/such/dir"}}) {
+    Run r = run(c.args);
+    INFO(c.args << "\n" << r.err);
+    CHECK(r.exitCode == c.code);
+    CHECK_THAT(r.err, Catch::StartsWith("beastmaster render: ") && Catch::Contains(c.says));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("render command: a failed render leaves the previous PNG untouched", "[app][cli][render]") {
+  fs::path out = scratch() / "keep.png";
+  std::ofstream(out, std::ios::binary) << "previous picture";
+  fs::path doc = scratch() / "bad.beast.json";
+  std::ofstream(doc) << R"({ "format": "beastmaster-creature", "version": 1,
+    "parts": [ { "slot": "Chest", "animal": "no_such_animal" } ] })";
+  Run r = run("'" + doc.string() + "' --png '" + out.string() + "'");
+  INFO(r.err);
+  CHECK(r.exitCode == 1);
+  CHECK_THAT(r.err, Catch::Contains("parts[0].animal") && Catch::Contains("no_such_animal"));
+  CHECK(slurp(out) == "previous picture");
+}
