@@ -115,8 +115,15 @@ struct SavedState {
   GLboolean depthTest, blend, multisample, polygonOffset, scissor, cullFace;
   GLboolean depthMask;
   GLboolean colourMask[4];
-  GLint program, vao;
+  GLint program, vao, depthFunc, blendSrcRgb, blendDstRgb, blendSrcAlpha, blendDstAlpha;
+  GLint viewport[4];
   SavedState() {
+    glGetIntegerv(GL_DEPTH_FUNC, &depthFunc);
+    glGetIntegerv(GL_BLEND_SRC_RGB, &blendSrcRgb);
+    glGetIntegerv(GL_BLEND_DST_RGB, &blendDstRgb);
+    glGetIntegerv(GL_BLEND_SRC_ALPHA, &blendSrcAlpha);
+    glGetIntegerv(GL_BLEND_DST_ALPHA, &blendDstAlpha);
+    glGetIntegerv(GL_VIEWPORT, viewport);
     depthTest = glIsEnabled(GL_DEPTH_TEST);
     blend = glIsEnabled(GL_BLEND);
     multisample = glIsEnabled(GL_MULTISAMPLE);
@@ -138,6 +145,10 @@ struct SavedState {
     set(GL_CULL_FACE, cullFace);
     glDepthMask(depthMask);
     glColorMask(colourMask[0], colourMask[1], colourMask[2], colourMask[3]);
+    glDepthFunc(static_cast<GLenum>(depthFunc));
+    glBlendFuncSeparate(static_cast<GLenum>(blendSrcRgb), static_cast<GLenum>(blendDstRgb),
+                        static_cast<GLenum>(blendSrcAlpha), static_cast<GLenum>(blendDstAlpha));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     glUseProgram(static_cast<GLuint>(program));
     glBindVertexArray(static_cast<GLuint>(vao));
   }

@@ -19,8 +19,9 @@
 //
 // Contract: create() and every call need a current GL 3.3 core context, the same one for the
 // renderer's lifetime; destroy it with that context current. Meshes are uploaded once and
-// re-uploaded only when they change (render/gpu_mesh_cache.h). render() leaves depth test,
-// blending and multisampling as it found them and the framebuffer binding untouched.
+// re-uploaded only when they change (render/gpu_mesh_cache.h). render() restores the GL state it
+// changes (capabilities, masks, depth and blend functions, viewport, program, vertex array),
+// except the clear colour and polygon offset values, and never changes the framebuffer binding.
 #pragma once
 
 #include <cstdint>
