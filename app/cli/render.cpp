@@ -55,25 +55,25 @@ std::string parseArgs(const Words& args, RenderRequest& r) {
   std::vector<std::string> positional;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&](const char* what) -> std::optional<std::string> {
+    // An option's value is the next word, unless that is another option.
+    auto value = [&]() -> std::optional<std::string> {
       if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) return std::nullopt;
-      (void)what;
       return args[++i];
     };
     if (a == "--png") {
-      auto v = value("path");
+      auto v = value();
       if (!v || v->empty()) return "--png needs the output file, e.g. --png out.png";
       r.png = *v;
       havePng = true;
     } else if (a == "--view") {
-      auto v = value("view");
+      auto v = value();
       auto view = v ? render::namedViewFromName(*v) : std::nullopt;
       if (!view)
         return "--view " + (v ? "'" + *v + "'" : std::string("without a value")) +
                ": expected side, front, top or three-quarter";
       r.view = *view;
     } else if (a == "--size") {
-      auto v = value("size");
+      auto v = value();
       std::string s = v.value_or("");
       size_t x = s.find('x');
       std::optional<int> w = x == std::string::npos ? std::nullopt : parseSide(s.substr(0, x));
