@@ -27,6 +27,12 @@ add_library(bm_engine STATIC
   rules/manus_pes.cpp
   rules/spine_curve.cpp
   rules/vertebra_curve.cpp
+  skin/extrude.cpp
+  skin/merge.cpp
+  skin/seam.cpp
+  skin/skin_follow.cpp
+  skin/skin_graph.cpp
+  skin/smooth.cpp
   validate.cpp
 )
 target_include_directories(bm_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -12,9 +12,15 @@ add_executable(test_engine
   engine/rules/test_vertebra_curve.cpp
   engine/test_mesh_checks.cpp
   engine/builder/test_quad_kit.cpp
+  engine/skin/test_extrude.cpp
+  engine/skin/test_merge.cpp
+  engine/skin/test_seam.cpp
+  engine/skin/test_skin_follow.cpp
+  engine/skin/test_smooth.cpp
   engine/test_validate.cpp
 )
 target_link_libraries(test_engine PRIVATE bm_engine bm_test_fixtures Catch2::Catch2WithMain)
+target_link_libraries(test_engine PRIVATE TBB::tbb)  # skin tests pin the thread count
 catch_discover_tests(test_engine)
 
 # render: headless EGL; BM_RENDER_TEST_OUT=DIR keeps the pictures for a person to look at.
