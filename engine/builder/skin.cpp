@@ -140,24 +140,39 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   const RingFrame f3 = carried(ly.joint[3], d[2] + d[3], fMidM.up);
   glm::vec3 tip = ly.tip;
   if (wing) tip = ly.tip + d[3] * l.span;
-  const RingFrame fToe = carried((ly.joint[3] + tip) * 0.5f, d[3], f3.up);
-  const RingFrame fTip = carried(tip, d[3], fToe.up);
+  const bool hoof = l.tip == Tip::Hoof;
+  // A hoof stands on its sole: its last rings turn to face the ground and widen.
+  const glm::vec3 toeDir = hoof ? glm::normalize(d[3] * 0.4f + glm::vec3(0, -1, 0)) : d[3];
+  const glm::vec3 toeC = hoof ? ly.joint[3] + (tip - ly.joint[3]) * 0.6f : (ly.joint[3] + tip) * 0.5f;
+  if (hoof) tip = glm::vec3(tip.x, std::min(tip.y, ly.joint[3].y) + g[5] * 0.05f, tip.z - g[5] * 0.1f);
+  const RingFrame fToe = carried(toeC, toeDir, f3.up);
+  const RingFrame fTip = carried(tip, toeDir, fToe.up);
   auto flat = [&](float width, float height, float chordFrac) {
     CrossSection c;
     c.halfWidth = width / 2;  // along side: across the digits
     c.halfHeight = height / 2;
     c.exponent = 2.4f;
-    if (wing) {
-      c = section(g[5], chordFrac);
-    }
+    if (wing) c = section(g[5], chordFrac);
     return c;
   };
-  const float hoofy = l.tip == Tip::Hoof ? 1.35f : 1.0f;
-  r.autopod = {{f2, section(g[4], 1.0f)},
-               {fMidM, flat(w * 0.9f, g[5] * 0.85f, 1.0f)},
-               {f3, flat(w * hoofy, g[5] * 0.8f * hoofy, 0.9f)},
-               {fToe, flat(w * 1.05f * hoofy, g[5] * 0.6f * hoofy, 0.7f)},
-               {fTip, flat(w * 0.8f * hoofy, g[5] * 0.35f * hoofy, 0.3f)}};
+  if (hoof) {
+    CrossSection toe = flat(w * 1.25f, g[5] * 1.3f, 0);
+    toe.exponent = 2.0f;
+    CrossSection sole = flat(w * 1.45f, g[5] * 1.55f, 0);
+    sole.exponent = 2.0f;
+    sole.offset = g[5] * 0.15f;
+    r.autopod = {{f2, section(g[4], 1.0f)},
+                 {fMidM, flat(w * 0.85f, g[5] * 0.85f, 1.0f)},
+                 {f3, flat(w * 1.0f, g[5] * 0.95f, 0.9f)},
+                 {fToe, toe},
+                 {fTip, sole}};
+  } else {
+    r.autopod = {{f2, section(g[4], 1.0f)},
+                 {fMidM, flat(w * 0.9f, g[5] * 0.85f, 1.0f)},
+                 {f3, flat(w, g[5] * 0.8f, 0.9f)},
+                 {fToe, flat(w * 1.05f, g[5] * 0.6f, 0.7f)},
+                 {fTip, flat(w * 0.8f, g[5] * 0.35f, 0.3f)}};
+  }
   return r;
 }
 
@@ -427,19 +442,19 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
   }
   // --- limbs (left; the right are mirrors) ---
-  auto limb = [&](Slot sl, const std::vector<Station>& st, Slot prox, Slot dist) {
+  auto limb = [&](Slot sl, const std::vector<Station>& st, Slot prox, Slot dist, float capScale = 0.8f) {
     Builder& b = at(sl);
     Tube t = tube(b, st, 12);
     addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
     if (dist != sl) addCut(b, dist, t.rings.back(), st.back().frame, 1, st.back().section.halfWidth);
-    else addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.8f});
+    else addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * capScale});
   };
   limb(Slot::LtUpperArm, fore.upper, Slot::Chest, Slot::LtForearm);
   limb(Slot::LtForearm, fore.lower, Slot::LtUpperArm, Slot::LtManus);
-  limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus);
+  limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
   limb(Slot::LtThigh, hind.upper, Slot::Abdomen, Slot::LtLowerLeg);
   limb(Slot::LtLowerLeg, hind.lower, Slot::LtThigh, Slot::LtPes);
-  limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes);
+  limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
 
   for (Slot sl : allSlots()) {
     if (slotSide(sl) == Side::Right) continue;
@@ -553,6 +568,19 @@ void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
           need[k] = std::max(need[k], w);
         }
       }
+    // Spread each widening to the ring neighbours so no single vertex spikes out (and twists).
+    std::vector<float> scale(K, 1.0f);
+    for (std::size_t k = 0; k < K; ++k)
+      if (radius[k] > 1e-6f) scale[k] = std::max(1.0f, need[k] / radius[k]);
+    for (int sweep = 0; sweep < 3; ++sweep) {
+      std::vector<float> next = scale;
+      for (std::size_t k = 0; k < K; ++k) {
+        const float nb = std::max(scale[(k + 1) % K], scale[(k + K - 1) % K]);
+        next[k] = std::max(scale[k], 1.0f + 0.7f * (nb - 1.0f));
+      }
+      scale = next;
+    }
+    for (std::size_t k = 0; k < K; ++k) need[k] = radius[k] * scale[k];
     for (std::size_t k = 0; k < K; ++k) {
       if (fixed[f.loop[k]] || need[k] <= radius[k] || radius[k] < 1e-6f) continue;
       glm::vec3& v = m.positions[f.loop[k]];
@@ -639,6 +667,7 @@ void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
       const RingBasis basis = ringBasis(best->frame);
       const glm::vec3 axisPoint = best->frame.centre + basis.tangent * glm::dot(p - best->frame.centre, basis.tangent);
       for (int k = 0; k < 8 && !pointInside(closed, p); ++k) p = axisPoint + (p - axisPoint) * 0.85f;
+      for (int k = 0; k < 12 && !pointInside(closed, p); ++k) p = centroid + (p - centroid) * 0.92f;
       ++stats.bonePointsClamped;
     }
 }
