@@ -42,6 +42,13 @@ std::vector<std::string> PartState::boneNames() const {
   return out;
 }
 
+PartState* CreatureState::edit(Slot s) {
+  std::shared_ptr<PartState>& p = parts[static_cast<int>(s)];
+  if (!p) return nullptr;
+  if (p.use_count() > 1) p = std::make_shared<PartState>(*p);
+  return p.get();
+}
+
 void PartState::transform(const glm::mat4& m) {
   auto apply = [&](glm::vec3& p) { p = glm::vec3(m * glm::vec4(p, 1.0f)); };
   for (glm::vec3& p : skin.positions) apply(p);

@@ -65,12 +65,18 @@ struct ConnectionStats {
   std::vector<std::string> notes;  // e.g. a connection list entry that had nothing to connect
 };
 
+// Parts are shared between the cached states of successive connections (copy on write): a copy
+// of a CreatureState copies 17 pointers, and edit() clones a part only when another state still
+// shares it. So caching the state after every connection costs only the parts that changed.
 struct CreatureState {
-  std::array<std::optional<PartState>, kSlotCount> parts;
+  std::array<std::shared_ptr<PartState>, kSlotCount> parts;
   std::vector<ConnectionStats> connections;  // one per document connection, in order
 
-  const PartState* part(Slot s) const { return parts[static_cast<int>(s)] ? &*parts[static_cast<int>(s)] : nullptr; }
-  PartState* part(Slot s) { return parts[static_cast<int>(s)] ? &*parts[static_cast<int>(s)] : nullptr; }
+  const PartState* part(Slot s) const { return parts[static_cast<int>(s)].get(); }
+  // The part for writing: cloned first when it is shared with another state. Null if absent.
+  PartState* edit(Slot s);
+  // The part as it is now, kept alive even after later edits replace it.
+  std::shared_ptr<const PartState> snapshot(Slot s) const { return parts[static_cast<int>(s)]; }
 };
 
 }  // namespace bm

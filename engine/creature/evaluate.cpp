@@ -53,10 +53,10 @@ void runConnection(CreatureState& st, const PartConnection& c, const EvaluateOpt
   auto t0 = std::chrono::steady_clock::now();
   ConnectionStats stats;
   stats.connection = c;
-  std::vector<BoneState> reference;
-  if (const PartState* out = st.part(c.out)) reference = out->bones;
+  // The out part before this connection: shared, not copied (the bone stage clones on write).
+  std::shared_ptr<const PartState> before = st.snapshot(c.out);
   connectBones(st, c, o.connect, stats);
-  if (skin) skin(st, c, reference, stats);
+  if (skin && before) skin(st, c, *before, stats);
   stats.milliseconds = msSince(t0);
   st.connections.push_back(std::move(stats));
 }
@@ -94,7 +94,7 @@ Evaluation Evaluator::evaluate(const Library& lib, const Document& doc, const Ev
       const PartPlacement* old = doc_.find(p.slot);
       if (old && *old == p) continue;
       const PartAsset* asset = lib.part(p.animal, p.slot);
-      if (asset) st->parts[static_cast<int>(p.slot)] = instantiatePart(*asset, p);
+      if (asset) st->parts[static_cast<int>(p.slot)] = std::make_shared<PartState>(instantiatePart(*asset, p));
     }
     for (Slot s : allSlots())
       if (!doc.find(s)) st->parts[static_cast<int>(s)].reset();

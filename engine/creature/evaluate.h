@@ -19,10 +19,11 @@ struct EvaluateOptions {
   ConnectOptions connect;
 };
 
-// The skin stage of one connection (issue 5), run after its bones; given the out part's bones
-// before the connection. May be empty: then the skin is left as placed.
-using SkinStage = void (*)(CreatureState& state, const PartConnection& c,
-                           const std::vector<BoneState>& referenceBones, ConnectionStats& stats);
+// The skin stage of one connection (issue 5), run after its bones; given the out part as it was
+// before the connection (its bones are the reference bones of thesis 4.5.1). May be null: then
+// the skin is left as placed.
+using SkinStage = void (*)(CreatureState& state, const PartConnection& c, const PartState& outBefore,
+                           ConnectionStats& stats);
 
 struct Evaluation {
   std::shared_ptr<const CreatureState> state;  // null when the document has errors

@@ -85,7 +85,7 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
     rest.translate = glm::vec3(0);
     rest.rotateDegrees = glm::vec3(0);
     rest.scale = 1.0f;
-    out.parts[static_cast<int>(p.slot)] = instantiatePart(*asset, rest);
+    out.parts[static_cast<int>(p.slot)] = std::make_shared<PartState>(instantiatePart(*asset, rest));
   }
   std::array<bool, kSlotCount> done{};
   auto finish = [&](Slot s) {
@@ -96,11 +96,11 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
       for (const PartConnection& c : doc.connections) {
         if (c.out != s && c.in != s) continue;
         Slot other = c.out == s ? c.in : c.out;
-        if (const PartState* o = out.part(other)) out.parts[i]->transform(snapTransform(*out.parts[i], *o));
+        if (const PartState* o = out.part(other)) out.edit(s)->transform(snapTransform(*out.part(s), *o));
         break;
       }
     }
-    out.parts[i]->transform(placementMatrix(*p, out.parts[i]->pivot));
+    out.edit(s)->transform(placementMatrix(*p, out.part(s)->pivot));
     done[i] = true;
   };
   // Parts snap in connection order, onto parts already placed where possible.

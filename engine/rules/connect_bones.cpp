@@ -189,12 +189,15 @@ glm::vec3 partLateralAxis(const PartState& part) {
 
 void connectBones(CreatureState& state, const PartConnection& c, const ConnectOptions& o,
                   ConnectionStats& st) {
-  PartState* out = state.part(c.out);
-  PartState* in = state.part(c.in);
-  if (!out || !in) return;
+  if (!state.part(c.out) || !state.part(c.in)) return;
+  // Snapshots of both parts before this connection (copy on write keeps them intact).
+  std::shared_ptr<const PartState> outBefore = state.snapshot(c.out);
+  std::shared_ptr<const PartState> inBefore = state.snapshot(c.in);
+  PartState* out = state.edit(c.out);
+  const PartState* in = state.part(c.in);
   BonePlan plan = planBones(*out, *in);
   for (const std::string& n : plan.notes) st.notes.push_back(n);
-  std::vector<BoneState> before = out->bones;
+  const std::vector<BoneState>& before = outBefore->bones;
   std::vector<std::string> moved;
   bool sagittalMode = false;
   glm::vec3 lateral = partLateralAxis(*out);
@@ -227,11 +230,12 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
         case ConnectionType::HeadToNeckVertebra: {
           addRule(e.type);
           std::vector<std::string> inMoved;
-          std::vector<BoneState> inBefore = in->bones;
-          runVertebrae(*in, *out, e, false, o, st, inMoved);
-          followMovedBones(*in, inBefore, inMoved, FollowMode::Nearest, partLateralAxis(*in), st);
-          moveLocatorsWithBones(*in, inBefore);
-          ++in->version;
+          PartState* neck = state.edit(c.in);
+          in = neck;
+          runVertebrae(*neck, *out, e, false, o, st, inMoved);
+          followMovedBones(*neck, inBefore->bones, inMoved, FollowMode::Nearest, partLateralAxis(*neck), st);
+          moveLocatorsWithBones(*neck, inBefore->bones);
+          ++neck->version;
           st.notes.push_back("head -> neck: the skull stays; the neck's vertebrae run to it");
           break;
         }

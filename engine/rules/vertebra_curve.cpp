@@ -147,8 +147,10 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     auto f = parseBoneName(chain.front()->name), b = parseBoneName(chain.back()->name);
     if (f && b && f->index >= 0 && b->index >= 0) ascending = f->index < b->index;
   }
+  // A copy: push_back below may move the part's bones (and `templ` with them).
+  const BoneState templCopy = *templ;
   for (int i = 0; i < toAdd; ++i) {
-    BoneState copy = *templ;
+    BoneState copy = templCopy;
     copy.id = nextId++;
     copy.inserted = true;
     copy.name = nextFreeName(out, prefix);

@@ -1,0 +1,113 @@
+// Bone-stage cost of each connection kind and of a whole 16-connection creature, on the shipped
+// animals. Run: build/tests/bench/bench_connect (BM_BUILD_BENCH=ON).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "engine/creature/evaluate.h"
+#include "io/library.h"
+
+using namespace bm;
+
+namespace {
+
+const Library& library() {
+  static io::LoadedLibrary lib = io::loadLibrary({BM_ASSETS_DIR});
+  if (lib.library.animals.empty()) {
+    std::fprintf(stderr, "bench_connect: no animals under %s\n", BM_ASSETS_DIR);
+    std::exit(1);
+  }
+  return lib.library;
+}
+
+std::string animal(int i) {
+  const auto& a = library().animals;
+  return a[static_cast<size_t>(i) % a.size()].info.id;
+}
+
+// Every part of one animal, each connecting to its proximal neighbour, moved a little so that
+// every rule has work to do.
+Document wholeCreature(const std::string& id) {
+  Document d;
+  for (Slot s : allSlots()) {
+    if (!library().part(id, s)) continue;
+    PartPlacement p{s, id};
+    if (s != Slot::Chest) p.translate = {0.0f, -0.02f, 0.03f};
+    d.parts.push_back(p);
+  }
+  const Slot order[] = {Slot::Neck, Slot::Head, Slot::Abdomen, Slot::Tail, Slot::LtUpperArm, Slot::RtUpperArm,
+                        Slot::LtForearm, Slot::RtForearm, Slot::LtManus, Slot::RtManus, Slot::LtThigh,
+                        Slot::RtThigh, Slot::LtLowerLeg, Slot::RtLowerLeg, Slot::LtPes, Slot::RtPes};
+  for (Slot s : order) {
+    auto prox = proximalSlot(s);
+    if (!prox || !d.find(s) || !d.find(*prox)) continue;
+    d.connections.push_back({s, *prox});
+  }
+  return d;
+}
+
+Document single(Slot out, const std::string& outAnimal, const std::string& inAnimal) {
+  Document d;
+  Slot in = *proximalSlot(out);
+  d.parts.push_back({in, inAnimal});
+  PartPlacement p{out, outAnimal};
+  p.translate = {0.0f, -0.03f, 0.05f};
+  d.parts.push_back(p);
+  d.connections.push_back({out, in});
+  return d;
+}
+
+void runDoc(benchmark::State& state, const Document& d) {
+  const Library& lib = library();
+  for (auto _ : state) {
+    Evaluation ev = evaluate(lib, d);
+    if (!ev.state) state.SkipWithError("document did not evaluate");
+    benchmark::DoNotOptimize(ev.state.get());
+  }
+}
+
+void BM_LimbStretch(benchmark::State& s) { runDoc(s, single(Slot::LtForearm, animal(0), animal(1))); }
+void BM_ScapulaToHumerus(benchmark::State& s) {
+  Document d;
+  d.parts = {{Slot::LtUpperArm, animal(1)}, {Slot::Chest, animal(0)}};
+  d.parts[0].translate = {0.03f, 0, 0};
+  d.connections = {{Slot::Chest, Slot::LtUpperArm}};
+  runDoc(s, d);
+}
+void BM_VertebraCurve(benchmark::State& s) { runDoc(s, single(Slot::Neck, animal(0), animal(1))); }
+void BM_PelvisToThigh(benchmark::State& s) {
+  Document d;
+  d.parts = {{Slot::LtThigh, animal(1)}, {Slot::Abdomen, animal(0)}};
+  d.parts[0].translate = {0.03f, 0, 0};
+  d.connections = {{Slot::Abdomen, Slot::LtThigh}};
+  runDoc(s, d);
+}
+void BM_ManusSpecialCase(benchmark::State& s) { runDoc(s, single(Slot::LtManus, animal(0), animal(1))); }
+void BM_WholeCreature(benchmark::State& s) { runDoc(s, wholeCreature(animal(static_cast<int>(s.range(0))))); }
+
+// An edit of the last connection only: the cache re-runs one connection.
+void BM_WholeCreatureCachedEdit(benchmark::State& state) {
+  const Library& lib = library();
+  Document d = wholeCreature(animal(0));
+  Evaluator e;
+  e.evaluate(lib, d);
+  float y = 0;
+  for (auto _ : state) {
+    y += 0.001f;
+    d.find(Slot::RtPes)->translate.y = -0.02f + (y - int(y * 10) / 10.0f);
+    Evaluation ev = e.evaluate(lib, d);
+    benchmark::DoNotOptimize(ev.state.get());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_LimbStretch)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScapulaToHumerus)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VertebraCurve)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PelvisToThigh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ManusSpecialCase)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholeCreature)->DenseRange(0, 0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholeCreatureCachedEdit)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

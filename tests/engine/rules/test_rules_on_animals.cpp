@@ -1,0 +1,152 @@
+// The bone rules on the shipped animals (assets/animals): what a user's first connections do.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "engine/bone_names.h"
+#include "engine/creature/evaluate.h"
+#include "engine/rules/connect_bones.h"
+#include "io/library.h"
+
+using namespace bm;
+
+namespace {
+const Library& lib() {
+  static io::LoadedLibrary l = io::loadLibrary({BM_ASSETS_DIR});
+  return l.library;
+}
+bool finite(const PartState& p) {
+  for (const BoneState& b : p.bones)
+    for (const glm::vec3& v : b.mesh.positions)
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
+  for (const glm::vec3& v : p.skin.positions)
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
+  return true;
+}
+glm::vec3 centroid(const TriMesh& m) {
+  glm::vec3 c(0);
+  for (const glm::vec3& p : m.positions) c += p;
+  return c / float(m.positions.size());
+}
+}  // namespace
+
+TEST_CASE("chest -> upper arm: the scapula meets the humerus, the spine shifts only sagittally, the ribs widen",
+          "[rules][animals][typeC][typeD]") {
+  REQUIRE(lib().find("dog"));
+  Document d;
+  d.parts = {{Slot::Chest, "dog"}, {Slot::LtUpperArm, "dog"}};
+  d.find(Slot::LtUpperArm)->translate = {0.05f, -0.03f, 0.02f};
+  d.connections = {{Slot::Chest, Slot::LtUpperArm}};
+  Evaluation ev = evaluate(lib(), d);
+  REQUIRE(ev.state);
+  const ConnectionStats& st = ev.state->connections[0];
+  INFO(st.notes.size());
+  CHECK(st.largestJointGap < 1e-4f);
+  const PartState& chest = *ev.state->part(Slot::Chest);
+  const PartState& arm = *ev.state->part(Slot::LtUpperArm);
+  REQUIRE(finite(chest));
+  const Locator* connect = arm.findLocator("LtHumerus/LtScapula/connect");
+  REQUIRE(connect);
+  CHECK(glm::length(chest.findBone("LtScapula")->joint("glenoid") - connect->position) < 1e-4f);
+  const PartAsset& rest = *lib().part("dog", Slot::Chest);
+  glm::vec3 lateral = partLateralAxis(chest);
+  bool sawVertebra = false, sawLeftRib = false;
+  for (const BoneState& b : chest.bones) {
+    auto n = parseBoneName(b.name);
+    REQUIRE(n);
+    const Bone* r = rest.findBone(b.name);
+    REQUIRE(r);
+    glm::vec3 delta = centroid(b.mesh) - centroid(r->mesh);
+    if (n->base == BoneBase::Thoracic) {
+      CHECK(std::fabs(glm::dot(delta, lateral)) < 1e-5f);  // type D: no sideways move
+      CHECK(glm::length(delta) > 1e-3f);
+      sawVertebra = true;
+    }
+    if (n->base == BoneBase::Rib && n->side == Side::Left) {
+      CHECK(glm::dot(delta, lateral) > 1e-3f);  // type C: the left ribs widen towards the scapula
+      sawLeftRib = true;
+    }
+    if (n->base == BoneBase::Rib && n->side == Side::Right) CHECK(std::fabs(glm::dot(delta, lateral)) < 1e-5f);
+  }
+  CHECK(sawVertebra);
+  CHECK(sawLeftRib);
+  // The in part is bit for bit what it is with no connection at all.
+  Document placed = d;
+  placed.connections.clear();
+  Evaluation ev0 = evaluate(lib(), placed);
+  const PartState& armRest = *ev0.state->part(Slot::LtUpperArm);
+  REQUIRE(arm.bones.size() == armRest.bones.size());
+  for (size_t i = 0; i < arm.bones.size(); ++i) CHECK(arm.bones[i].mesh.positions == armRest.bones[i].mesh.positions);
+  CHECK(arm.skin.positions == armRest.skin.positions);
+}
+
+TEST_CASE("abdomen -> thigh: the pelvis meets the femur and stays centred on the sagittal plane",
+          "[rules][animals][typeC]") {
+  Document d;
+  d.parts = {{Slot::Abdomen, "dog"}, {Slot::LtThigh, "dog"}};
+  d.find(Slot::LtThigh)->translate = {0.04f, 0.02f, -0.03f};
+  d.connections = {{Slot::Abdomen, Slot::LtThigh}};
+  Evaluation ev = evaluate(lib(), d);
+  REQUIRE(ev.state);
+  const PartState& abd = *ev.state->part(Slot::Abdomen);
+  REQUIRE(finite(abd));
+  const BoneState* pelvis = abd.findBone("Pelvis");
+  REQUIRE(pelvis);
+  const PartState& thigh = *ev.state->part(Slot::LtThigh);
+  glm::vec3 target = thigh.findLocator("LtFemur/Pelvis/connect") ? thigh.findLocator("LtFemur/Pelvis/connect")->position
+                                                                   : thigh.findBone("LtFemur")->joint("proximal");
+  CHECK(glm::length(pelvis->joint("LtAcetabulum") - target) < 1e-4f);
+  glm::vec3 lateral = partLateralAxis(abd);
+  const Bone* rest = lib().part("dog", Slot::Abdomen)->findBone("Pelvis");
+  glm::vec3 c0 = rest->jointPosition(*rest->findJoint("centre"));
+  // Sagittal move only; the one-sided widening drags the midline by well under a millimetre.
+  CHECK(std::fabs(glm::dot(pelvis->joint("centre") - c0, lateral)) < 5e-4f);
+  // The right acetabulum has not moved sideways: only the left side widened.
+  glm::vec3 r0 = rest->jointPosition(*rest->findJoint("RtAcetabulum"));
+  CHECK(std::fabs(glm::dot(pelvis->joint("RtAcetabulum") - r0, lateral)) < 1e-4f);
+}
+
+TEST_CASE("manus -> forearm on a scaled forearm: the special case reconnects every digit", "[rules][animals][manus]") {
+  Document d;
+  d.parts = {{Slot::LtForearm, "dog"}, {Slot::LtManus, "dog"}};
+  d.find(Slot::LtForearm)->scale = 1.5f;
+  d.connections = {{Slot::LtManus, Slot::LtForearm}};
+  Evaluation ev = evaluate(lib(), d);
+  REQUIRE(ev.state);
+  const ConnectionStats& st = ev.state->connections[0];
+  REQUIRE(finite(*ev.state->part(Slot::LtManus)));
+  CHECK(st.largestJointGap < 1e-4f);
+  CHECK(st.bones.size() >= 5);  // roots and digit chains
+  // The manus grew with the wrist: its bounds are larger than at rest.
+  Aabb a, b;
+  for (const BoneState& x : ev.state->part(Slot::LtManus)->bones) a.extend(bounds(x.mesh.positions));
+  for (const Bone& x : lib().part("dog", Slot::LtManus)->bones) b.extend(bounds(x.mesh.positions));
+  CHECK(glm::length(a.size()) > glm::length(b.size()) * 1.05f);
+}
+
+TEST_CASE("a whole dog, every part connected to its proximal neighbour, stays finite and joined",
+          "[rules][animals][creature]") {
+  Document d;
+  for (Slot s : allSlots()) {
+    if (!lib().part("dog", s)) continue;
+    PartPlacement p{s, "dog"};
+    if (s != Slot::Chest) p.translate = {0.0f, -0.01f, 0.02f};
+    d.parts.push_back(p);
+  }
+  for (Slot s : {Slot::Neck, Slot::Head, Slot::Abdomen, Slot::Tail, Slot::LtUpperArm, Slot::RtUpperArm,
+                 Slot::LtForearm, Slot::RtForearm, Slot::LtManus, Slot::RtManus, Slot::LtThigh, Slot::RtThigh,
+                 Slot::LtLowerLeg, Slot::RtLowerLeg, Slot::LtPes, Slot::RtPes})
+    d.connections.push_back({s, *proximalSlot(s)});
+  Evaluation ev = evaluate(lib(), d);
+  REQUIRE(ev.state);
+  REQUIRE(ev.state->connections.size() == 16);
+  for (Slot s : allSlots())
+    if (const PartState* p = ev.state->part(s)) CHECK(finite(*p));
+  for (const ConnectionStats& st : ev.state->connections) {
+    INFO(slotName(st.connection.out) << " -> " << slotName(st.connection.in));
+    CHECK(st.largestJointGap < 2e-3f);
+    CHECK_FALSE(st.rules.empty());
+  }
+}
