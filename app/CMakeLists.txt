@@ -6,6 +6,8 @@ add_executable(beastmaster
   cli/validate.cpp
   cli/animals.cpp
   cli/render.cpp
+  cli/assemble.cpp
+  cli/creature_scene.cpp
   cli/build_animals.cpp
 )
 target_include_directories(beastmaster PRIVATE ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,8 @@ add_library(bm_io STATIC
   part_gltf.cpp
   part_sidecar.cpp
   png.cpp
+  report_json.cpp
+  skeleton_gltf.cpp
   specimen_io.cpp
   problem.cpp
 )

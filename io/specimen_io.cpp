@@ -349,6 +349,7 @@ SpecimenReadResult parseSpecimen(const std::string& text, const std::string& fil
     r.number(*h, "snoutHeight", p, s.head.snoutHeight, true, 0.001f, 100);
     r.number(*h, "pitch", p, s.head.pitch, false, -90, 90);
     r.number(*h, "baseAt", p, s.head.baseAt, false, 0, 0.9f);
+    r.number(*h, "baseDrop", p, s.head.baseDrop, false, 0, 2);
     r.number(*h, "hook", p, s.head.hook, false, 0, 10);
     r.number(*h, "stop", p, s.head.stop, false, -10, 10);
     r.number(*h, "earLength", p, s.head.earLength, false, 0, 10);
@@ -452,6 +453,7 @@ std::string specimenToJson(const builder::Specimen& s) {
   h["snoutHeight"] = num(s.head.snoutHeight);
   h["pitch"] = num(s.head.pitch);
   h["baseAt"] = num(s.head.baseAt);
+  h["baseDrop"] = num(s.head.baseDrop);
   h["hook"] = num(s.head.hook);
   h["stop"] = num(s.head.stop);
   h["earLength"] = num(s.head.earLength);

@@ -109,7 +109,7 @@ Layout layoutSkeleton(const Specimen& s) {
   L.skullUp = perpendicularTowards(L.skullAxis, glm::vec3(0, 1, 0));
   L.skullBase = L.atlas + L.neckDir * (sp.centrum * 0.5f);
   L.skullRear = L.skullBase - L.skullAxis * (s.head.baseAt * s.head.length) +
-                L.skullUp * (0.3f * s.head.craniumHeight);
+                L.skullUp * (s.head.baseDrop * s.head.craniumHeight);
   // Tail: backwards from the sacrum, pitched down and curling.
   glm::vec3 dir = -L.cranial;
   const glm::vec3 down = -L.dorsal;
@@ -127,7 +127,10 @@ Layout layoutSkeleton(const Specimen& s) {
     dir = pitchDown(dir, sp.tailCurl / static_cast<float>(n));
   }
   L.trunkFront = L.cervicothoracic + L.cranial * (0.25f * s.fore.girth[0]);
-  L.trunkRear = L.sacrumEnd - L.cranial * (0.3f * s.hind.girth[0]);
+  // The trunk's skin ends behind the sacrum, and (erect bipeds) below the pubis.
+  const glm::vec3 pubis = hip - L.dorsal * (0.45f * sp.pelvisRise);
+  const float behind = glm::dot(L.sacrumEnd - pubis, L.cranial);
+  L.trunkRear = L.sacrumEnd - L.cranial * std::max(0.3f * s.hind.girth[0], behind + 0.3f * s.hind.girth[0]);
   return L;
 }
 

@@ -378,7 +378,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       const float y = cran ? 0.0f : -drop - h.hook * (u - h.cranium) / (1 - h.cranium);
       glm::vec3 c = L.skullRear + L.skullAxis * (u * h.length) + L.skullUp * y;
       if (i == 3) c += L.skullAxis * (h.length * 0.03f + m);
-      prev = carried(c, c - prevC, prev.up);
+      prev = carried(c, glm::normalize(c - prevC) + L.skullAxis, prev.up);
       prevC = c;
       CrossSection x;
       const float taper = i == 3 ? 0.55f : 1.0f;

@@ -93,6 +93,7 @@ struct HeadSpec {
   float snoutWidth = 0.05f, snoutHeight = 0.05f;
   float pitch = 10;          // degrees the skull axis points below horizontal
   float baseAt = 0.02f;      // where along the skull the condyles sit (human: under the cranium)
+  float baseDrop = 0.3f;     // how far below the skull axis they sit, in cranium heights
   float hook = 0;            // beak hook: how far the tip bends down, metres
   float stop = 0;            // dish / stop: forehead rise above the snout line, metres
   float earLength = 0, earWidth = 0, earPitch = 30;  // ears: 0 length = none
