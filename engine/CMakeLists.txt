@@ -16,6 +16,7 @@ add_library(bm_engine STATIC
   query/mesh_query.cpp
   creature/creature_state.cpp
   creature/evaluate.cpp
+  creature/pairing.cpp
   creature/placement.cpp
   rules/allometry.cpp
   rules/bone_plan.cpp
@@ -32,6 +33,7 @@ add_library(bm_engine STATIC
   skin/seam.cpp
   skin/skin_follow.cpp
   skin/skin_graph.cpp
+  skin/skin_stage.cpp
   skin/smooth.cpp
   validate.cpp
 )

@@ -54,6 +54,25 @@ struct BoneChange {
   float diameterRatio = 1;  // allometric
 };
 
+// What the skin stage did for one connection (issue 5; engine/skin/skin_stage.h).
+struct SkinStageStats {
+  bool ran = false;
+  std::string skinPart;           // the part whose skin moved to the other (normally the out part)
+  float seamGapBefore = 0;        // metres: largest paired-vertex distance before snapping
+  int verticesMoved = 0;          // by skin follow
+  float maxFollowDisplacement = 0;
+  int ringsAdded = 0;             // edge loops extruded for inserted vertebrae
+  float shortenedBy = 0;          // metres the border was pulled back for removed vertebrae
+  bool volumeMeasured = false;
+  double volumeBefore = 0, volumeAfter = 0;  // both parts welded at the seam, before / after smoothing
+  float smoothMaxMove = 0;
+  int boneVerticesOutside = 0;    // bone vertices of the moved part outside its skin afterwards
+  double followMs = 0, extrudeMs = 0, seamMs = 0, smoothMs = 0;
+  // Each seam pair: (vertex of the out part's skin, vertex of the in part's skin), coincident.
+  std::vector<std::array<std::uint32_t, 2>> seamPairs;
+  std::vector<std::string> problems;  // a stage that could not run, and why
+};
+
 struct ConnectionStats {
   PartConnection connection;
   std::vector<std::string> rules;  // connection types used, e.g. "1 limb bone"
@@ -63,6 +82,10 @@ struct ConnectionStats {
   float largestJointGap = 0;  // metres, after the connection
   double milliseconds = 0;
   std::vector<std::string> notes;  // e.g. a connection list entry that had nothing to connect
+  // The inserted vertebrae's path for the skin's extrusion: the last original out vertebra's
+  // curve point, each inserted one's, then the in part's first point (empty: none inserted).
+  std::vector<glm::vec3> extrusionPath;
+  SkinStageStats skin;
 };
 
 // Parts are shared between the cached states of successive connections (copy on write): a copy

@@ -55,8 +55,9 @@ void runConnection(CreatureState& st, const PartConnection& c, const EvaluateOpt
   stats.connection = c;
   // The out part before this connection: shared, not copied (the bone stage clones on write).
   std::shared_ptr<const PartState> before = st.snapshot(c.out);
+  std::shared_ptr<const PartState> inBefore = st.snapshot(c.in);
   connectBones(st, c, o.connect, stats);
-  if (skin && before) skin(st, c, *before, stats);
+  if (skin && before && inBefore) skin(st, c, *before, *inBefore, stats);
   stats.milliseconds = msSince(t0);
   st.connections.push_back(std::move(stats));
 }

@@ -23,7 +23,7 @@ struct EvaluateOptions {
 // before the connection (its bones are the reference bones of thesis 4.5.1). May be null: then
 // the skin is left as placed.
 using SkinStage = void (*)(CreatureState& state, const PartConnection& c, const PartState& outBefore,
-                           ConnectionStats& stats);
+                           const PartState& inBefore, ConnectionStats& stats);
 
 struct Evaluation {
   std::shared_ptr<const CreatureState> state;  // null when the document has errors

@@ -163,6 +163,7 @@ void runVertebrae(PartState& moving, const PartState& fixed, const BonePlanEntry
     return;
   }
   st.vertebraeAdded += r.added;
+  if (!r.insertedPath.empty()) st.extrusionPath = r.insertedPath;
   st.vertebraeRemoved += r.removed;
   st.largestJointGap = std::max(st.largestJointGap, r.gap);
   for (const std::string& n : r.moved) moved.push_back(n);

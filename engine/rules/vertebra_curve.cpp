@@ -207,6 +207,12 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
       for (BoneState* b : chain) r.moved.push_back(b->name);
     }
   }
+  if (r.added > 0) {
+    const size_t firstInserted = chain.size() - size_t(r.added);
+    if (firstInserted > 0) r.insertedPath.push_back(vertebraPoint(*chain[firstInserted - 1]));
+    for (size_t i = firstInserted; i < chain.size(); ++i) r.insertedPath.push_back(vertebraPoint(*chain[i]));
+    r.insertedPath.push_back(in.inPoints.front());
+  }
   const float junction = 0.5f * (len.back() + in.inFirstLength) * spacingRest * m;
   const float lastToIn = total - s;
   r.gap = std::fabs(lastToIn - junction);

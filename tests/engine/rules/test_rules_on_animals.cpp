@@ -8,6 +8,7 @@
 #include "engine/bone_names.h"
 #include "engine/creature/evaluate.h"
 #include "engine/rules/connect_bones.h"
+#include "engine/skin/skin_stage.h"
 #include "io/library.h"
 
 using namespace bm;
@@ -148,5 +149,38 @@ TEST_CASE("a whole dog, every part connected to its proximal neighbour, stays fi
     INFO(slotName(st.connection.out) << " -> " << slotName(st.connection.in));
     CHECK(st.largestJointGap < 2e-3f);
     CHECK_FALSE(st.rules.empty());
+  }
+}
+
+TEST_CASE("a whole dog with the skin stage: seams coincide, nothing is NaN", "[skin][animals][creature]") {
+  Document d;
+  for (Slot s : allSlots()) {
+    if (!lib().part("dog", s)) continue;
+    PartPlacement p{s, "dog"};
+    if (s != Slot::Chest) p.translate = {0.0f, -0.01f, 0.02f};
+    d.parts.push_back(p);
+  }
+  for (Slot s : {Slot::Neck, Slot::Head, Slot::Abdomen, Slot::Tail, Slot::LtUpperArm, Slot::RtUpperArm,
+                 Slot::LtForearm, Slot::RtForearm, Slot::LtManus, Slot::RtManus, Slot::LtThigh, Slot::RtThigh,
+                 Slot::LtLowerLeg, Slot::RtLowerLeg, Slot::LtPes, Slot::RtPes})
+    d.connections.push_back({s, *proximalSlot(s)});
+  Evaluation ev = evaluate(lib(), d, {}, &skinStage);
+  REQUIRE(ev.state);
+  for (Slot s : allSlots())
+    if (const PartState* p = ev.state->part(s)) CHECK(finite(*p));
+  for (const ConnectionStats& st : ev.state->connections) {
+    INFO(slotName(st.connection.out) << " -> " << slotName(st.connection.in));
+    REQUIRE(st.skin.ran);
+    CHECK(st.skin.problems.empty());
+    for (const std::string& pr : st.skin.problems) UNSCOPED_INFO(pr);
+    const PartState& out = *ev.state->part(st.connection.out);
+    const PartState& in = *ev.state->part(st.connection.in);
+    CHECK(st.skin.seamPairs.size() == size_t(borderVertexCount(*borderKind(st.connection.out, st.connection.in))));
+  }
+  // Every seam pair is coincident at the end (later connections never move earlier seams).
+  for (const ConnectionStats& st : ev.state->connections) {
+    const PartState& out = *ev.state->part(st.connection.out);
+    const PartState& in = *ev.state->part(st.connection.in);
+    for (const auto& p : st.skin.seamPairs) CHECK(glm::length(out.skin.positions[p[0]] - in.skin.positions[p[1]]) < 1e-5f);
   }
 }

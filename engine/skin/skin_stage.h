@@ -1,0 +1,34 @@
+// The skin stage of one connection (thesis 4.5), run by the Evaluator after the bone stage:
+//   1. skin follow: the moving part's skin follows its bones (reference = the part before the
+//      connection, bones matched by id; inserted vertebrae have no reference and are skipped),
+//      with the borders it already shares with other connected parts held still;
+//   2. extrusion along the inserted vertebrae's path, or shortening when vertebrae were removed;
+//   3. seam alignment: its border pairs one to one with the other part's and snaps onto it;
+//   4. smoothing across the seam with volume restore, all other borders locked.
+// The moving part is the out part, except for head -> neck (type 4), where the skull stays and
+// the neck moved: the neck's skin then moves to the head's.
+// Statistics go to ConnectionStats::skin. Never throws; a stage that cannot run is reported in
+// skin.problems and leaves the skin as the previous stage left it.
+#pragma once
+
+#include "engine/creature/creature_state.h"
+#include "engine/skin/smooth.h"
+
+namespace bm {
+
+struct SkinStageOptions {
+  SmoothOptions smooth;
+  bool measureBonesOutside = true;  // count bone vertices outside the moved skin (Embree rays)
+};
+
+void runSkinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,
+                  const PartState& inBefore, ConnectionStats& stats, const SkinStageOptions& options);
+
+// The Evaluator's SkinStage with default options.
+void skinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,
+               const PartState& inBefore, ConnectionStats& stats);
+
+// Bone vertices of `part` that lie outside its skin (each border loop capped by a fan).
+int boneVerticesOutsideSkin(const PartState& part);
+
+}  // namespace bm
