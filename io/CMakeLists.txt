@@ -2,6 +2,9 @@ add_library(bm_io STATIC
   animal_file.cpp
   atomic_file.cpp
   document_io.cpp
+  export_gltf.cpp
+  export_obj.cpp
+  export_stl.cpp
   library.cpp
   part_gltf.cpp
   part_sidecar.cpp

@@ -11,6 +11,11 @@ test_pkgs=(xvfb xauth xdotool imagemagick)
 
 want=("${build_pkgs[@]}")
 [ "${1:-build}" = test ] && want+=("${test_pkgs[@]}")
+# The Khronos glTF validator for the export tests, pinned by tests/tools/package-lock.json.
+tools="$(cd "$(dirname "$0")/.." && pwd)/tests/tools"
+if [ "${1:-build}" = test ] && command -v npm >/dev/null && [ ! -d "$tools/node_modules/gltf-validator" ]; then
+  npm ci --prefix "$tools" --no-audit --no-fund >/dev/null || echo "beastmaster: npm ci failed; the glTF validator test will be skipped" >&2
+fi
 
 missing=()
 for p in "${want[@]}"; do

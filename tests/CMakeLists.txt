@@ -59,10 +59,13 @@ add_executable(test_io
   io/test_library.cpp
   io/test_malformed.cpp
   io/test_document_io.cpp
+  io/test_export.cpp
 )
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_io PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(test_io PRIVATE bm_test_fixtures bm_io bm_engine nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
+target_compile_definitions(test_io PRIVATE BM_TEST_TOOLS="${CMAKE_CURRENT_SOURCE_DIR}/tools")  # export tests: glTF validator
+target_link_libraries(test_io PRIVATE TinyGLTF::TinyGLTF)  # export tests read the glb back
 catch_discover_tests(test_io)
 
 

@@ -1,0 +1,144 @@
+// glTF creature export (contract in export_gltf.h).
+#include "io/export_gltf.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <tiny_gltf.h>
+
+namespace bm::io {
+namespace {
+
+void appendBytes(std::vector<unsigned char>& buf, const void* p, std::size_t n) {
+  const auto* b = static_cast<const unsigned char*>(p);
+  buf.insert(buf.end(), b, b + n);
+}
+
+std::string checkMesh(const std::string& name, const QuadMesh* mesh) {
+  if (!mesh) return "part '" + name + "' has no mesh";
+  if (mesh->positions.empty() || mesh->quads.empty()) return "part '" + name + "' has an empty skin";
+  for (std::size_t v = 0; v < mesh->positions.size(); ++v) {
+    const auto& p = mesh->positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return "part '" + name + "': vertex " + std::to_string(v) + " has a non-finite coordinate";
+  }
+  for (const auto& q : mesh->quads)
+    for (std::uint32_t v : q)
+      if (v >= mesh->positions.size()) return "part '" + name + "': a quad uses vertex " + std::to_string(v) + ", out of range";
+  return {};
+}
+
+// Adds one triangulated skin as a mesh; returns the mesh index.
+int addSkin(tinygltf::Model& m, const std::string& name, const QuadMesh& skin) {
+  std::vector<unsigned char>& buf = m.buffers[0].data;
+  const Aabb box = bounds(skin.positions);
+  tinygltf::BufferView pv;
+  pv.buffer = 0;
+  pv.byteOffset = buf.size();
+  pv.byteLength = skin.positions.size() * 12;
+  pv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+  for (const glm::vec3& p : skin.positions) appendBytes(buf, &p.x, 12);
+  m.bufferViews.push_back(pv);
+  tinygltf::Accessor pa;
+  pa.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
+  pa.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  pa.type = TINYGLTF_TYPE_VEC3;
+  pa.count = skin.positions.size();
+  pa.minValues = {box.min.x, box.min.y, box.min.z};
+  pa.maxValues = {box.max.x, box.max.y, box.max.z};
+  m.accessors.push_back(pa);
+  const int posAcc = static_cast<int>(m.accessors.size()) - 1;
+
+  tinygltf::BufferView iv;
+  iv.buffer = 0;
+  iv.byteOffset = buf.size();
+  iv.byteLength = skin.quads.size() * 6 * 4;
+  iv.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
+  for (const auto& q : skin.quads)
+    for (std::uint32_t v : {q[0], q[1], q[2], q[0], q[2], q[3]}) appendBytes(buf, &v, 4);
+  m.bufferViews.push_back(iv);
+  tinygltf::Accessor ia;
+  ia.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
+  ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+  ia.type = TINYGLTF_TYPE_SCALAR;
+  ia.count = skin.quads.size() * 6;
+  m.accessors.push_back(ia);
+
+  tinygltf::Primitive prim;
+  prim.attributes["POSITION"] = posAcc;
+  prim.indices = static_cast<int>(m.accessors.size()) - 1;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Value::Object extras;
+  extras["quads"] = tinygltf::Value(true);  // consecutive triangle pairs are the quads
+  prim.extras = tinygltf::Value(extras);
+  tinygltf::Mesh mesh;
+  mesh.name = name;
+  mesh.primitives.push_back(prim);
+  m.meshes.push_back(mesh);
+  return static_cast<int>(m.meshes.size()) - 1;
+}
+
+}  // namespace
+
+bool encodeCreatureGlb(const std::vector<MergeInput>& parts, const GlbOptions& options, std::string& bytes,
+                       std::string& error) {
+  if (parts.empty()) {
+    error = "no parts to export";
+    return false;
+  }
+  for (const MergeInput& p : parts)
+    if (std::string e = checkMesh(p.name, p.mesh); !e.empty()) {
+      error = e;
+      return false;
+    }
+  tinygltf::Model m;
+  m.asset.version = "2.0";
+  m.asset.generator = "beastmaster";
+  m.buffers.emplace_back();
+  tinygltf::Scene scene;
+  scene.name = "creature";
+  for (const MergeInput& p : parts) {
+    tinygltf::Node n;
+    n.name = p.name;
+    n.mesh = addSkin(m, p.name + "/skin", *p.mesh);
+    m.nodes.push_back(n);
+    scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+  }
+  if (options.merged) {
+    const MergedSurface s = mergeParts(parts, options.welds);
+    if (!s.ok()) {
+      error = "merged mesh: " + s.error;
+      return false;
+    }
+    tinygltf::Node n;
+    n.name = options.mergedName;
+    n.mesh = addSkin(m, options.mergedName, s.mesh);
+    m.nodes.push_back(n);
+    scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+  }
+  m.buffers[0].data.resize((m.buffers[0].data.size() + 3) & ~std::size_t(3), 0);
+  m.scenes.push_back(scene);
+  m.defaultScene = 0;
+  std::ostringstream os;
+  tinygltf::TinyGLTF writer;
+  if (!writer.WriteGltfSceneToStream(&m, os, false, true)) {
+    error = "glTF encoding failed";
+    return false;
+  }
+  bytes = os.str();
+  return true;
+}
+
+WriteResult writeCreatureGlb(const std::filesystem::path& file, const std::vector<MergeInput>& parts,
+                             const GlbOptions& options) {
+  std::string bytes, error;
+  if (!encodeCreatureGlb(parts, options, bytes, error)) {
+    WriteResult r;
+    r.ok = false;
+    r.error = file.string() + ": " + error + "; nothing written";
+    return r;
+  }
+  return writeFileAtomic(file, bytes);
+}
+
+}  // namespace bm::io

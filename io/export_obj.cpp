@@ -1,0 +1,58 @@
+// OBJ export (contract in export_obj.h).
+#include "io/export_obj.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+namespace bm::io {
+namespace {
+
+std::string groupName(const std::string& name) {
+  std::string s = name.empty() ? std::string("part") : name;
+  for (char& c : s)
+    if (std::isspace(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+}  // namespace
+
+std::string encodeObj(const MergedSurface& surface) {
+  std::string out;
+  out.reserve(surface.mesh.positions.size() * 40 + surface.mesh.quads.size() * 32 + 64);
+  out += "# beastmaster creature skin: metres, +Y up, facing +Z; quads, one group per part\n";
+  char buf[128];
+  for (const auto& p : surface.mesh.positions) {
+    std::snprintf(buf, sizeof buf, "v %.9g %.9g %.9g\n", p.x, p.y, p.z);
+    out += buf;
+  }
+  for (const MergedGroup& g : surface.groups) {
+    out += "g " + groupName(g.name) + "\n";
+    for (std::uint32_t f = g.firstQuad; f < g.firstQuad + g.quadCount && f < surface.mesh.quads.size(); ++f) {
+      const auto& q = surface.mesh.quads[f];
+      std::snprintf(buf, sizeof buf, "f %u %u %u %u\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+      out += buf;
+    }
+  }
+  return out;
+}
+
+WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& surface) {
+  WriteResult r;
+  if (!surface.ok()) {
+    r.ok = false;
+    r.error = file.string() + ": cannot export the creature skin: " + surface.error;
+    return r;
+  }
+  for (std::size_t v = 0; v < surface.mesh.positions.size(); ++v) {
+    const auto& p = surface.mesh.positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      r.ok = false;
+      r.error = file.string() + ": vertex " + std::to_string(v) + " has a non-finite coordinate; nothing written";
+      return r;
+    }
+  }
+  return writeFileAtomic(file, encodeObj(surface));
+}
+
+}  // namespace bm::io

@@ -1,0 +1,57 @@
+// STL export (contract in export_stl.h).
+#include "io/export_stl.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <glm/geometric.hpp>
+
+namespace bm::io {
+namespace {
+
+void put(std::string& s, const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); }
+
+}  // namespace
+
+std::string encodeStl(const TriMesh& mesh) {
+  std::string s;
+  s.reserve(84 + mesh.triangles.size() * 50);
+  char header[80] = {};
+  std::strncpy(header, "beastmaster creature skin, metres, +Y up", sizeof header - 1);
+  put(s, header, 80);
+  const std::uint32_t n = static_cast<std::uint32_t>(mesh.triangles.size());
+  put(s, &n, 4);
+  for (const auto& t : mesh.triangles) {
+    const glm::vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    glm::vec3 nrm = glm::cross(b - a, c - a);
+    const float l = glm::length(nrm);
+    nrm = l > 0 ? nrm / l : glm::vec3(0.0f);
+    for (const glm::vec3& v : {nrm, a, b, c}) put(s, &v.x, 12);
+    const std::uint16_t attr = 0;
+    put(s, &attr, 2);
+  }
+  return s;
+}
+
+WriteResult writeStl(const std::filesystem::path& file, const QuadMesh& welded, StlStats* stats) {
+  WriteResult r;
+  for (std::size_t v = 0; v < welded.positions.size(); ++v) {
+    const auto& p = welded.positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      r.ok = false;
+      r.error = file.string() + ": vertex " + std::to_string(v) + " has a non-finite coordinate; nothing written";
+      return r;
+    }
+  }
+  QuadMesh capped = welded;
+  StlStats st;
+  st.caps = capWithQuads(capped);
+  CapStats fans;
+  const TriMesh closed = closedTriangles(capped, &fans);
+  st.caps.fanCaps = fans.fanCaps;
+  st.triangles = static_cast<int>(closed.triangles.size());
+  if (stats) *stats = st;
+  return writeFileAtomic(file, encodeStl(closed));
+}
+
+}  // namespace bm::io
