@@ -320,7 +320,7 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
     glm::vec3 f = sternalTips.front(), b = sternalTips.back();
     f.x = b.x = 0;
     f += L.cranial * (c * 0.8f);
-    slotVec(Slot::Chest).push_back(sternum("Sternum", f, b, c * 0.9f, -L.dorsal, bird ? s.head.length * 0.9f : 0.0f));
+    slotVec(Slot::Chest).push_back(sternum("Sternum", f, b, c * 0.9f, -L.dorsal, bird ? s.head.length * 0.3f : 0.0f));
   }
   // Scapulae (and coracoids for birds).
   {

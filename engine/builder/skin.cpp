@@ -115,13 +115,13 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   const std::vector<float>& g = l.girth;
   // Out of the trunk: mostly lateral, leaning along the bone.
   const glm::vec3 t0 = glm::normalize(glm::vec3(1, 0, 0) * 0.9f + d[0] * 0.6f);
-  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, L.cranial)};
+  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, wing ? glm::vec3(0, 0, 1) : L.cranial)};
   auto section = [&](float dia, float chordFrac) {
     CrossSection c = circle(dia);
     if (wing && chordFrac > 0) {
       c.halfHeight = std::max(l.chord * chordFrac / 2, c.halfWidth);
-      c.offset = -(c.halfHeight - c.halfWidth) * 0.6f;
-      c.halfWidth *= 0.6f;
+      c.offset = -(c.halfHeight - c.halfWidth) * 0.5f;
+      c.halfWidth *= 0.8f;
     }
     return c;
   };
@@ -130,8 +130,8 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   const RingFrame f1 = carried(ly.joint[1], d[0] + d[1], fMidU.up);
   const RingFrame fMidL = carried((ly.joint[1] + ly.joint[2]) * 0.5f, d[1], f1.up);
   const RingFrame f2 = carried(ly.joint[2], d[1] + d[2], fMidL.up);
-  r.upper = {{f0, circle(g[0])}, {fMidU, section(g[1], 0.6f)}, {f1, section(g[2], 0.8f)}};
-  r.lower = {{f1, section(g[2], 0.8f)}, {fMidL, section(g[3], 0.9f)}, {f2, section(g[4], 1.0f)}};
+  r.upper = {{f0, circle(g[0])}, {fMidU, section(g[1], 0.7f)}, {f1, section(g[2], 0.9f)}};
+  r.lower = {{f1, section(g[2], 0.9f)}, {fMidL, section(g[3], 1.0f)}, {f2, section(g[4], 1.0f)}};
   // The autopod: across the digits, flattened, ending in a rounded toe or hoof.
   float spanAcross = 0;
   for (const DigitSpec& dg : l.digits) spanAcross = std::max(spanAcross, std::fabs(dg.offset) + dg.diameter);
@@ -169,9 +169,9 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   } else {
     r.autopod = {{f2, section(g[4], 1.0f)},
                  {fMidM, flat(w * 0.9f, g[5] * 0.85f, 1.0f)},
-                 {f3, flat(w, g[5] * 0.8f, 0.9f)},
-                 {fToe, flat(w * 1.05f, g[5] * 0.6f, 0.7f)},
-                 {fTip, flat(w * 0.8f, g[5] * 0.35f, 0.3f)}};
+                 {f3, flat(w, g[5] * 0.8f, 1.0f)},
+                 {fToe, flat(w * 1.05f, g[5] * 0.6f, 0.9f)},
+                 {fTip, flat(w * 0.8f, g[5] * 0.35f, 0.6f)}};
   }
   return r;
 }
