@@ -68,7 +68,14 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
   }
   // Rest spacing of the out chain: mid-to-mid distance over the mean of the two lengths.
   std::vector<float> len(chain.size());
-  for (size_t i = 0; i < chain.size(); ++i) len[i] = std::max(1e-5f, vertebraLength(*chain[i]));
+  for (size_t i = 0; i < chain.size(); ++i) len[i] = vertebraLength(*chain[i]);
+  // A vertebra whose front and back joints (nearly) coincide has no usable length: it takes the
+  // chain's median, so that it neither fills the curve with hundreds of copies nor collapses.
+  std::vector<float> sorted = len;
+  std::sort(sorted.begin(), sorted.end());
+  const float median = std::max(1e-4f, sorted[sorted.size() / 2]);
+  for (float& l : len)
+    if (!(l > 0.25f * median)) l = median;
   float spacingRest = 1.0f;
   if (chain.size() >= 2) {
     float sumD = 0, sumL = 0;
@@ -105,7 +112,8 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
   };
   const BoneState* templ = out.findBone(in.templateBone);
   if (!templ) templ = chain[chain.size() / 2];
-  const float templLen = std::max(1e-5f, vertebraLength(*templ));
+  float templLen = vertebraLength(*templ);
+  if (!(templLen > 0.25f * median)) templLen = median;
   float extra = total - required(len);
   int toAdd = 0, toRemove = 0;
   if (extra > 0) {

@@ -17,7 +17,15 @@
 namespace bm {
 
 struct SkinStageOptions {
-  SmoothOptions smooth;
+  SmoothOptions smooth = [] {
+    SmoothOptions s;
+    s.outFalloff = true;
+    // One Jacobi step of the two-ring average already blends a seam on these low-resolution
+    // skins; more steps shrink thin limbs faster than volume restore brings them back (measured
+    // on the dog: lower leg + thigh lose 10% with one step, 30% with two or more).
+    s.iterations = 1;
+    return s;
+  }();
   bool measureBonesOutside = true;  // count bone vertices outside the moved skin (Embree rays)
 };
 

@@ -127,7 +127,7 @@ SmoothStats smoothSeam(QuadMesh& outSkin, QuadMesh& inSkin, const SeamPairing& p
   stats.envelope = e;
   std::vector<float> w(n, 0.0f);
   for (std::uint32_t c = 0; c < n; ++c) {
-    if (c < nOut) {
+    if (c < nOut && !options.outFalloff) {
       w[c] = 1.0f;
       continue;
     }

@@ -42,6 +42,10 @@ struct SmoothOptions {
   int jitterRays = 4;          // extra rays per direction around the vertex, 90 degrees apart for 4
   float jitterRadius = 0.05f;  // of the vertex's mean edge length
   bool measureVolume = true;   // merge both parts along the seam and measure before and after
+  // The thesis smooths the whole out part. On low-resolution parts (a 12-vertex limb ring) that
+  // shrinks thin parts to a line faster than volume restore can bring them back, so the skin
+  // stage applies the in part's falloff to the out part too (full within e of the seam).
+  bool outFalloff = false;
 };
 
 struct SmoothStats {
