@@ -60,6 +60,15 @@ int runBuildAnimals(const Words& args) {
       ++failures;
       continue;
     }
+    // Build from the specimen as it will be written (numbers rounded as specimen.json keeps
+    // them), so rebuilding from the written file gives the same bytes.
+    const io::SpecimenReadResult normal = io::parseSpecimen(io::specimenToJson(*r.specimen), spec.string());
+    if (!normal.specimen) {
+      std::fprintf(stderr, "%s: the specimen does not survive writing\n", spec.string().c_str());
+      ++failures;
+      continue;
+    }
+    r.specimen = normal.specimen;
     builder::BuildStats stats;
     const Animal animal = builder::buildAnimal(*r.specimen, &stats);
     const fs::path dir = out / r.specimen->id;

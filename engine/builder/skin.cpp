@@ -192,18 +192,19 @@ Station trunkStation(const Specimen& s, const Layout& L, const glm::vec3& spineP
   return st;
 }
 
-// Picks the a x b cap patch, centred across, whose centre lies furthest along `towards`.
-std::pair<int, int> capPatch(const QuadMesh& m, const Cap& cap, int a, int b, const glm::vec3& towards) {
+// Picks the a x b cap patch, centred across, whose centre lies nearest the socket's centre.
+std::pair<int, int> capPatch(const QuadMesh& m, const Cap& cap, int a, int b, const glm::vec3& target) {
   const int i0 = (cap.n - a) / 2;
   int bestJ = 0;
-  float best = -1e30f;
+  float best = 1e30f;
   for (int j0 = 0; j0 + b <= cap.n; ++j0) {
     glm::vec3 c(0);
+    int n = 0;
     for (int i = i0; i <= i0 + a; ++i)
-      for (int j = j0; j <= j0 + b; ++j) c += m.positions[cap.at(i, j)];
-    const float v = glm::dot(c, towards);
-    if (v > best) {
-      best = v;
+      for (int j = j0; j <= j0 + b; ++j, ++n) c += m.positions[cap.at(i, j)];
+    const float d = glm::length(c / static_cast<float>(n) - target);
+    if (d < best) {
+      best = d;
       bestJ = j0;
     }
   }
@@ -265,7 +266,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     addCut(b, Slot::Abdomen, t.rings.front(), border.frame, -1, border.section.halfWidth);
     Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.fore.girth[0] * 0.2f, 0.01f)});
     const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
-    const auto [i0, j0] = capPatch(b.mesh, cap, 4, 4, L.dorsal + L.neckDir);
+    const auto [i0, j0] = capPatch(b.mesh, cap, 4, 4, neckBase.centre);
     VertexLoop neckHole = cutCapHole(b.mesh, cap, i0, j0, 4, 4);
     SocketOptions so;
     so.frame = neckBase;
@@ -304,7 +305,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     addCut(b, Slot::Chest, t.rings.front(), border.frame, 1, border.section.halfWidth);
     Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth[0] * 0.3f, 0.01f)});
     const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
-    const auto [i0, j0] = capPatch(b.mesh, cap, 2, 2, L.dorsal * 2.0f + tailDir);
+    const auto [i0, j0] = capPatch(b.mesh, cap, 2, 2, tailRing.centre);
     VertexLoop tailHole = cutCapHole(b.mesh, cap, i0, j0, 2, 2);
     SocketOptions so;
     so.frame = tailRing;
