@@ -59,6 +59,8 @@ add_executable(test_io
   io/test_library.cpp
   io/test_malformed.cpp
   io/test_document_io.cpp
+  io/test_report_json.cpp
+  io/test_skeleton_gltf.cpp
   io/test_export.cpp
 )
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR})

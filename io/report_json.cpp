@@ -1,0 +1,163 @@
+#include "io/report_json.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "io/json_fields.h"
+
+namespace bm::io {
+namespace {
+
+using jsonf::Json;
+
+// 6 significant digits: ratios and gaps read as the engine's float precision, not as
+// 1.2000000476837158.
+Json number(double v, const char* format = "%.6g") {
+  if (!std::isfinite(v)) return nullptr;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return std::strtod(buf, nullptr);
+}
+
+Json millis(double ms) { return number(ms, "%.3f"); }
+
+Json strings(const std::vector<std::string>& v) {
+  Json a = Json::array();
+  for (const std::string& s : v) a.push_back(s);
+  return a;
+}
+
+std::string animalIn(const CreatureState& st, Slot s) {
+  const PartState* p = st.part(s);
+  return p ? p->animal : std::string();
+}
+
+// The skin stage's part of a connection (engine/skin/skin_stage.h). Seam pairs are counted, not
+// listed: they are vertex indices for the merge, not something to read.
+Json skinJson(const SkinStageStats& s) {
+  Json j = Json::object();
+  j["ran"] = s.ran;
+  j["part"] = s.skinPart;
+  j["seamGapBefore"] = number(s.seamGapBefore);
+  j["seamPairs"] = s.seamPairs.size();
+  j["verticesMoved"] = s.verticesMoved;
+  j["maxFollowDisplacement"] = number(s.maxFollowDisplacement);
+  j["ringsAdded"] = s.ringsAdded;
+  j["shortenedBy"] = number(s.shortenedBy);
+  if (s.volumeMeasured) {
+    j["volumeBefore"] = number(s.volumeBefore);
+    j["volumeAfter"] = number(s.volumeAfter);
+  } else {
+    j["volumeBefore"] = nullptr;
+    j["volumeAfter"] = nullptr;
+  }
+  j["smoothMaxMove"] = number(s.smoothMaxMove);
+  j["boneVerticesOutside"] = s.boneVerticesOutside;
+  Json ms = Json::object();
+  ms["follow"] = millis(s.followMs);
+  ms["extrude"] = millis(s.extrudeMs);
+  ms["seam"] = millis(s.seamMs);
+  ms["smooth"] = millis(s.smoothMs);
+  j["milliseconds"] = std::move(ms);
+  j["problems"] = strings(s.problems);
+  return j;
+}
+
+// The one place ConnectionStats becomes JSON (see the header).
+Json connectionJson(const CreatureState& st, const ConnectionStats& c) {
+  Json j = Json::object();
+  j["out"] = std::string(slotName(c.connection.out));
+  j["in"] = std::string(slotName(c.connection.in));
+  j["outAnimal"] = animalIn(st, c.connection.out);
+  j["inAnimal"] = animalIn(st, c.connection.in);
+  j["rules"] = strings(c.rules);
+  Json bones = Json::array();
+  for (const BoneChange& b : c.bones) {
+    Json e = Json::object();
+    e["bone"] = b.bone;
+    e["rule"] = b.rule;
+    e["lengthRatio"] = number(b.lengthRatio);
+    e["diameterRatio"] = number(b.diameterRatio);
+    bones.push_back(std::move(e));
+  }
+  j["bones"] = std::move(bones);
+  j["vertebraeAdded"] = c.vertebraeAdded;
+  j["vertebraeRemoved"] = c.vertebraeRemoved;
+  j["largestJointGap"] = number(c.largestJointGap);
+  j["milliseconds"] = millis(c.milliseconds);
+  j["notes"] = strings(c.notes);
+  j["skin"] = skinJson(c.skin);
+  return j;
+}
+
+}  // namespace
+
+std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportInfo& info) {
+  Json doc = Json::object();
+  doc["format"] = "beastmaster-assembly-report";
+  doc["version"] = 1;
+  doc["document"] = info.document;
+
+  Json parts = Json::array();
+  int boneCount = 0, insertedCount = 0;
+  for (Slot s : allSlots()) {
+    const PartState* p = st.part(s);
+    if (!p) continue;
+    int inserted = 0;
+    for (const BoneState& b : p->bones) inserted += b.inserted ? 1 : 0;
+    Json e = Json::object();
+    e["slot"] = std::string(slotName(s));
+    e["animal"] = p->animal;
+    e["bones"] = int(p->bones.size());
+    e["insertedBones"] = inserted;
+    parts.push_back(std::move(e));
+    boneCount += int(p->bones.size());
+    insertedCount += inserted;
+  }
+  doc["parts"] = std::move(parts);
+
+  Json conns = Json::array();
+  int changed = 0, added = 0, removed = 0, notes = 0, skinProblems = 0, outside = 0;
+  float gap = 0;
+  bool gapFinite = true;
+  double ms = 0;
+  for (const ConnectionStats& c : st.connections) {
+    conns.push_back(connectionJson(st, c));
+    changed += int(c.bones.size());
+    added += c.vertebraeAdded;
+    removed += c.vertebraeRemoved;
+    notes += int(c.notes.size());
+    skinProblems += int(c.skin.problems.size());
+    outside += c.skin.boneVerticesOutside;
+    if (!std::isfinite(c.largestJointGap)) gapFinite = false;
+    else gap = std::max(gap, c.largestJointGap);
+    ms += c.milliseconds;
+  }
+  doc["connections"] = std::move(conns);
+
+  Json totals = Json::object();
+  totals["parts"] = doc["parts"].size();
+  totals["bones"] = boneCount;
+  totals["insertedBones"] = insertedCount;
+  totals["connections"] = st.connections.size();
+  totals["bonesChanged"] = changed;
+  totals["vertebraeAdded"] = added;
+  totals["vertebraeRemoved"] = removed;
+  totals["largestJointGap"] = gapFinite ? number(gap) : Json(nullptr);
+  totals["notes"] = notes;
+  totals["skinProblems"] = skinProblems;
+  totals["boneVerticesOutside"] = outside;
+  totals["connectionMilliseconds"] = millis(ms);
+  totals["evaluationMilliseconds"] = millis(info.evaluationMilliseconds);
+  doc["totals"] = std::move(totals);
+  return jsonf::dumpFile(doc);
+}
+
+WriteResult writeAssemblyReport(const std::filesystem::path& file, const CreatureState& state,
+                                const AssemblyReportInfo& info) {
+  return writeFileAtomic(file, encodeAssemblyReport(state, info));
+}
+
+}  // namespace bm::io
