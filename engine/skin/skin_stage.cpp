@@ -153,4 +153,13 @@ void skinStage(CreatureState& state, const PartConnection& c, const PartState& o
   runSkinStage(state, c, outBefore, inBefore, stats, SkinStageOptions{});
 }
 
+void skinStageInteractive(CreatureState& state, const PartConnection& c, const PartState& outBefore,
+                          const PartState& inBefore, ConnectionStats& stats) {
+  SkinStageOptions o;
+  o.measureBonesOutside = false;
+  o.smooth.measureVolume = false;
+  o.smooth.restorePasses = 1;
+  runSkinStage(state, c, outBefore, inBefore, stats, o);
+}
+
 }  // namespace bm

@@ -32,9 +32,15 @@ struct SkinStageOptions {
 void runSkinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,
                   const PartState& inBefore, ConnectionStats& stats, const SkinStageOptions& options);
 
-// The Evaluator's SkinStage with default options.
+// The Evaluator's SkinStage with default options (every quality figure measured: for the
+// command line and its report).
 void skinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,
                const PartState& inBefore, ConnectionStats& stats);
+
+// The same for live editing: no bones-outside count, no volume measurement, one volume-restore
+// pass. The skin differs from skinStage's only by the second restore pass.
+void skinStageInteractive(CreatureState& state, const PartConnection& c, const PartState& outBefore,
+                          const PartState& inBefore, ConnectionStats& stats);
 
 // Bone vertices of `part` that lie outside its skin (each border loop capped by a fan).
 int boneVerticesOutsideSkin(const PartState& part);

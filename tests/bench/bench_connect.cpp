@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "engine/creature/evaluate.h"
+#include "engine/skin/skin_stage.h"
 #include "io/library.h"
 
 using namespace bm;
@@ -58,10 +59,10 @@ Document single(Slot out, const std::string& outAnimal, const std::string& inAni
   return d;
 }
 
-void runDoc(benchmark::State& state, const Document& d) {
+void runDoc(benchmark::State& state, const Document& d, SkinStage skin = nullptr) {
   const Library& lib = library();
   for (auto _ : state) {
-    Evaluation ev = evaluate(lib, d);
+    Evaluation ev = evaluate(lib, d, {}, skin);
     if (!ev.state) state.SkipWithError("document did not evaluate");
     benchmark::DoNotOptimize(ev.state.get());
   }
@@ -84,13 +85,15 @@ void BM_PelvisToThigh(benchmark::State& s) {
   runDoc(s, d);
 }
 void BM_ManusSpecialCase(benchmark::State& s) { runDoc(s, single(Slot::LtManus, animal(0), animal(1))); }
-void BM_WholeCreature(benchmark::State& s) { runDoc(s, wholeCreature(animal(static_cast<int>(s.range(0))))); }
+
+void BM_NeckWithSkin(benchmark::State& s) { runDoc(s, single(Slot::Neck, animal(0), animal(1)), &skinStage); }
+void BM_ForearmWithSkin(benchmark::State& s) { runDoc(s, single(Slot::LtForearm, animal(0), animal(1)), &skinStage); }
 
 // An edit of the last connection only: the cache re-runs one connection.
 void BM_WholeCreatureCachedEdit(benchmark::State& state) {
   const Library& lib = library();
-  Document d = wholeCreature(animal(0));
-  Evaluator e;
+  Document d = wholeCreature(library().find("dog") ? "dog" : animal(0));
+  Evaluator e(&skinStageInteractive);
   e.evaluate(lib, d);
   float y = 0;
   for (auto _ : state) {
@@ -108,6 +111,26 @@ BENCHMARK(BM_ScapulaToHumerus)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VertebraCurve)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PelvisToThigh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ManusSpecialCase)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_WholeCreature)->DenseRange(0, 0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeckWithSkin)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForearmWithSkin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WholeCreatureCachedEdit)->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+// Whole creatures for every shipped animal, by name: bones only, with the full skin stage (as
+// the command line runs it) and with the interactive skin stage (as the editor runs it).
+int main(int argc, char** argv) {
+  for (const Animal& a : library().animals) {
+    const std::string id = a.info.id;
+    benchmark::RegisterBenchmark(("WholeCreature/bones/" + id).c_str(),
+                                 [id](benchmark::State& s) { runDoc(s, wholeCreature(id)); })
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("WholeCreature/skin/" + id).c_str(),
+                                 [id](benchmark::State& s) { runDoc(s, wholeCreature(id), &skinStage); })
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("WholeCreature/interactive/" + id).c_str(),
+                                 [id](benchmark::State& s) { runDoc(s, wholeCreature(id), &skinStageInteractive); })
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
