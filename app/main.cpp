@@ -17,6 +17,9 @@ void printUsage(std::FILE* to) {
       "       beastmaster render PATH --png OUT.png [--view side|front|top|three-quarter]\n"
       "                   [--size WxH] [--xray] [--wireframe] [--silhouette] [--transparent]\n"
       "                                                render an animal folder or a creature document\n"
+      "       beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
+      "                   [--png OUT.png [--view V] [--size WxH] [--xray]]\n"
+      "                                                evaluate a creature document and write its outputs\n"
       "       beastmaster build-animals [SPEC...] --out DIR  build animals from specimen.json files\n"
       "       beastmaster help                         this text\n"
       "Library directories default to the shipped assets/animals (BEASTMASTER_LIBRARY overrides).\n",
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
   if (cmd == "validate") return bm::app::runValidate(rest);
   if (cmd == "animals") return bm::app::runAnimals(rest);
   if (cmd == "render") return bm::app::runRender(rest);
+  if (cmd == "assemble") return bm::app::runAssemble(rest);
   if (cmd == "build-animals") return bm::app::runBuildAnimals(rest);
   std::fprintf(stderr, "beastmaster: unknown command '%s' (try 'beastmaster help')\n", argv[1]);
   return 2;

@@ -53,7 +53,7 @@ add_library(bm_test_fixtures STATIC data/fixture_box.cpp)
 target_include_directories(bm_test_fixtures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bm_test_fixtures PUBLIC bm_engine)
 add_executable(make_fixture data/make_fixture.cpp)
-target_link_libraries(make_fixture PRIVATE bm_test_fixtures bm_io)
+target_link_libraries(make_fixture PRIVATE bm_test_fixtures bm_io nlohmann_json::nlohmann_json)
 add_executable(test_io
   io/test_part_files.cpp
   io/test_library.cpp
@@ -69,6 +69,79 @@ target_link_libraries(test_io PRIVATE bm_test_fixtures bm_io bm_engine nlohmann_
 target_compile_definitions(test_io PRIVATE BM_TEST_TOOLS="${CMAKE_CURRENT_SOURCE_DIR}/tools")  # export tests: glTF validator
 target_link_libraries(test_io PRIVATE TinyGLTF::TinyGLTF)  # export tests read the glb back
 catch_discover_tests(test_io)
+
+# cli: the beastmaster commands end to end, registered with CTest. tests/app/cli_check.cmake runs
+# one command and checks its exit code, its output and which files it wrote or left alone.
+# BEASTMASTER_LIBRARY keeps the default library on tests/data (fast, and the same everywhere).
+set(BM_CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(BM_CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+function(bm_cli_test name)
+  cmake_parse_arguments(T "STDERR_ONE_LINE" "CODE;STDOUT_REGEX;STDERR_REGEX" "ARGS;MAKES;NOT_MAKES" ${ARGN})
+  string(JOIN "|" args ${T_ARGS})
+  string(JOIN "|" makes ${T_MAKES})
+  string(JOIN "|" notMakes ${T_NOT_MAKES})
+  set(defs "-DEXE=$<TARGET_FILE:beastmaster>" "-DARGS=${args}" "-DCODE=${T_CODE}" "-DMAKES=${makes}"
+           "-DNOT_MAKES=${notMakes}")
+  if(DEFINED T_STDOUT_REGEX)
+    list(APPEND defs "-DSTDOUT_REGEX=${T_STDOUT_REGEX}")
+  endif()
+  if(DEFINED T_STDERR_REGEX)
+    list(APPEND defs "-DSTDERR_REGEX=${T_STDERR_REGEX}")
+  endif()
+  if(T_STDERR_ONE_LINE)
+    list(APPEND defs "-DSTDERR_ONE_LINE=ON")
+  endif()
+  add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_check.cmake)
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli ENVIRONMENT "BEASTMASTER_LIBRARY=${BM_CLI_DATA}/animals")
+endfunction()
+
+bm_cli_test(validate_fixture CODE 0 ARGS validate ${BM_CLI_DATA}/animals/fixture_box
+  STDOUT_REGEX "fixture_box \\(.*\\): OK\n.*1 animal\\(s\\) checked: 1 OK, 0 invalid; 0 error")
+# Each malformed folder (written by make_fixture --malformed) names its file and field.
+foreach(c IN ITEMS
+    "wrong_border_count|Tail\\.json: borders\\.Abdomen: 7 vertices; a AbdomenTail border has 8"
+    "bad_index|Tail\\.json: borders\\.Abdomen\\[2\\]: vertex 9999 out of range"
+    "truncated_glb|Tail\\.glb: header\\.length: file is truncated"
+    "buffer_uri_outside|Tail\\.gltf: buffers\\[0\\]\\.uri: .*leaves the animal's folder"
+    "unknown_version|animal\\.json: version: version 2 is newer than this build understands"
+    "misnamed_bone|Tail\\.json: bones\\.Caudal1: .*expected 'Caudal01'")
+  string(FIND "${c}" "|" bar)
+  string(SUBSTRING "${c}" 0 ${bar} case)
+  math(EXPR bar "${bar} + 1")
+  string(SUBSTRING "${c}" ${bar} -1 says)
+  bm_cli_test(validate_malformed_${case} CODE 1 ARGS validate ${BM_CLI_DATA}/malformed/${case}
+    STDOUT_REGEX "INVALID\n  [^\n]*/malformed/${case}/${says}")
+endforeach()
+bm_cli_test(animals_lists_fixture CODE 0 ARGS animals ${BM_CLI_DATA}/animals
+  STDOUT_REGEX "\nfixture_box +Fixture box +digitigrade +17/17\n")
+bm_cli_test(render_fixture CODE 0 ARGS render ${BM_CLI_DATA}/animals/fixture_box --png ${BM_CLI_OUT}/fixture.png
+  --size 160x120 MAKES ${BM_CLI_OUT}/fixture.png STDOUT_REGEX "wrote .*fixture\\.png \\(160x120")
+bm_cli_test(render_document_evaluated CODE 0
+  ARGS render ${BM_CLI_DATA}/documents/small_creature.beast.json --png ${BM_CLI_OUT}/creature.png --size 160x120
+  MAKES ${BM_CLI_OUT}/creature.png STDERR_REGEX "^$")
+bm_cli_test(assemble_small_creature CODE 0
+  ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --skeleton ${BM_CLI_OUT}/small.glb
+       --report ${BM_CLI_OUT}/small.report.json --png ${BM_CLI_OUT}/small.png --size 160x120 --view side
+  MAKES ${BM_CLI_OUT}/small.glb ${BM_CLI_OUT}/small.report.json ${BM_CLI_OUT}/small.png
+  STDOUT_REGEX "5 part\\(s\\), 4 connection\\(s\\).*\n  Neck \\(fixture_box\\) -> Chest \\(fixture_box\\): rules 3 .*wrote .*small\\.glb \\(21 bones in 5 parts\\)")
+# Bad documents: one line naming the file and the entry, exit 1, no output written.
+foreach(c IN ITEMS
+    "bad_slot|bad_slot\\.beast\\.json: parts\\[1\\]\\.slot: 'Wing' is not a slot name"
+    "bad_animal|bad_animal\\.beast\\.json: parts\\[1\\]\\.animal: unknown animal 'unicorn'"
+    "bad_connection|bad_connection\\.beast\\.json: connections\\[0\\]: Head -> Chest"
+    "bad_json|bad_json\\.beast\\.json: not valid JSON"
+    "no_such|no_such\\.beast\\.json: no such file")
+  string(FIND "${c}" "|" bar)
+  string(SUBSTRING "${c}" 0 ${bar} case)
+  math(EXPR bar "${bar} + 1")
+  string(SUBSTRING "${c}" ${bar} -1 says)
+  bm_cli_test(assemble_${case} CODE 1
+    ARGS assemble ${BM_CLI_DATA}/documents/${case}.beast.json --skeleton ${BM_CLI_OUT}/${case}.glb
+         --report ${BM_CLI_OUT}/${case}.json --png ${BM_CLI_OUT}/${case}.png
+    NOT_MAKES ${BM_CLI_OUT}/${case}.glb ${BM_CLI_OUT}/${case}.json ${BM_CLI_OUT}/${case}.png
+    STDERR_REGEX "^beastmaster assemble: [^\n]*${says}" STDERR_ONE_LINE)
+endforeach()
+bm_cli_test(assemble_usage CODE 2 ARGS assemble --skeleton STDERR_REGEX "^beastmaster assemble: --skeleton needs" STDERR_ONE_LINE)
 
 
 # builder: the built-in animals from assets/animals/*/specimen.json (needs io to read them).

@@ -14,6 +14,7 @@ using Words = std::vector<std::string>;
 int runValidate(const Words& args);
 int runAnimals(const Words& args);
 int runRender(const Words& args);
+int runAssemble(const Words& args);
 int runBuildAnimals(const Words& args);
 // Opens the editor window; returns 1 with one clear line when no display is available.
 int runEditor(const Words& args);

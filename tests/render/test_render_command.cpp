@@ -107,7 +107,7 @@ TEST_CASE("render command: silhouette has two colours, transparent has clear cor
   CHECK(t.at(159, 119)[3] == 0);
 }
 
-TEST_CASE("render command: a creature document with connections says they are not evaluated", "[app][cli][render]") {
+TEST_CASE("render command: a creature document is drawn evaluated, connections applied", "[app][cli][render]") {
   fs::path doc = scratch() / "two.beast.json", out = scratch() / "doc.png";
   std::ofstream(doc) << R"({ "format": "beastmaster-creature", "version": 1,
     "library": [")" << BM_TEST_DATA << R"(/animals"],
@@ -117,7 +117,7 @@ TEST_CASE("render command: a creature document with connections says they are no
   Run r = run("'" + doc.string() + "' --png '" + out.string() + "' --size 120x90");
   INFO(r.err);
   CHECK(r.exitCode == 0);
-  CHECK(r.err == "note: connections are not evaluated yet; parts are drawn as placed\n");
+  CHECK(r.err.empty());
   CHECK(fs::exists(out));
 }
 

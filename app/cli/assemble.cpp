@@ -1,0 +1,200 @@
+// beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]
+//                                    [--png OUT.png [--view V] [--size WxH] [--xray]]
+//
+// Evaluates a creature document (parts placed, connections applied in order: bones, then the skin
+// stage of engine/skin/skin_stage.h), prints one summary
+// line per connection and writes what was asked for: the skeleton glTF (io/skeleton_gltf.h), the
+// assembly report (io/report_json.h) and a picture. Every output is produced in memory first and
+// written only when all of them are ready, each atomically; a write that fails removes the
+// outputs this run had created (files that existed before are only ever replaced whole). Any
+// failure: one line on stderr naming the file and entry, exit 1 (2 for a usage error).
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "app/cli/creature_scene.h"
+#include "engine/skin/skin_stage.h"
+#include "io/png.h"
+#include "io/report_json.h"
+#include "io/skeleton_gltf.h"
+
+namespace bm::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct AssembleRequest {
+  fs::path document;
+  std::optional<fs::path> skeleton, report, png;
+  PictureOptions picture;
+  bool pictureOptionGiven = false;
+};
+
+int fail(const std::string& message, int code = 1) {
+  std::fprintf(stderr, "beastmaster assemble: %s\n", message.c_str());
+  return code;
+}
+
+const char* kUsage =
+    "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
+    "                            [--png OUT.png [--view side|front|top|three-quarter] [--size WxH] [--xray]]\n"
+    "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
+    "and writes the skeleton glTF, the assembly report (docs/formats.md) and a picture when asked.";
+
+std::string parseArgs(const Words& args, AssembleRequest& r) {
+  std::vector<std::string> positional;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::optional<std::string> {
+      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0 || args[i + 1].empty()) return std::nullopt;
+      return args[++i];
+    };
+    if (a == "--skeleton" || a == "--report" || a == "--png") {
+      auto v = value();
+      if (!v) return a + " needs the output file, e.g. " + a + (a == "--report" ? " report.json" : a == "--png" ? " out.png" : " skeleton.glb");
+      (a == "--skeleton" ? r.skeleton : a == "--report" ? r.report : r.png) = fs::path(*v);
+    } else if (a == "--view") {
+      auto v = value();
+      auto view = v ? render::namedViewFromName(*v) : std::nullopt;
+      if (!view)
+        return "--view " + (v ? "'" + *v + "'" : std::string("without a value")) +
+               ": expected side, front, top or three-quarter";
+      r.picture.view = *view;
+      r.pictureOptionGiven = true;
+    } else if (a == "--size") {
+      std::string s = value().value_or("");
+      auto size = parseImageSize(s);
+      if (!size)
+        return "--size '" + s + "': expected WIDTHxHEIGHT, each 1.." + std::to_string(kMaxImageSide) +
+               " pixels, e.g. 1024x768";
+      r.picture.width = size->first;
+      r.picture.height = size->second;
+      r.pictureOptionGiven = true;
+    } else if (a == "--xray") {
+      r.picture.xray = true;
+      r.pictureOptionGiven = true;
+    } else if (a.rfind("--", 0) == 0) {
+      return "unknown option '" + a + "' (see 'beastmaster assemble --help')";
+    } else {
+      positional.push_back(a);
+    }
+  }
+  if (positional.size() != 1)
+    return positional.empty() ? "expected CREATURE.json, a creature document"
+                              : "expected one CREATURE.json, got " + std::to_string(positional.size()) + ": '" +
+                                    positional[0] + "', '" + positional[1] + "', ...";
+  r.document = positional[0];
+  if (r.pictureOptionGiven && !r.png) return "--view, --size and --xray need --png OUT.png";
+  // No output may overwrite the document or another output.
+  std::vector<std::pair<std::string, fs::path>> files{{"CREATURE.json", r.document}};
+  if (r.skeleton) files.push_back({"--skeleton", *r.skeleton});
+  if (r.report) files.push_back({"--report", *r.report});
+  if (r.png) files.push_back({"--png", *r.png});
+  for (size_t i = 0; i < files.size(); ++i)
+    for (size_t j = i + 1; j < files.size(); ++j) {
+      std::error_code ec;
+      if (fs::weakly_canonical(files[i].second, ec) == fs::weakly_canonical(files[j].second, ec))
+        return files[j].first + " '" + files[j].second.string() + "' is the same file as " + files[i].first;
+    }
+  return {};
+}
+
+std::string joined(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (const std::string& e : v) s += (s.empty() ? "" : sep) + e;
+  return s;
+}
+
+void printSummary(const fs::path& file, const CreatureState& st, double ms) {
+  int parts = 0;
+  for (Slot s : allSlots()) parts += st.part(s) ? 1 : 0;
+  std::printf("%s: %d part(s), %zu connection(s), %.1f ms\n", file.string().c_str(), parts, st.connections.size(), ms);
+  for (const ConnectionStats& c : st.connections) {
+    const PartState* out = st.part(c.connection.out);
+    const PartState* in = st.part(c.connection.in);
+    std::printf("  %s (%s) -> %s (%s): rules %s; %zu bone(s) changed; vertebrae +%d -%d; largest gap %.4g m; %.2f ms\n",
+                std::string(slotName(c.connection.out)).c_str(), out ? out->animal.c_str() : "?",
+                std::string(slotName(c.connection.in)).c_str(), in ? in->animal.c_str() : "?",
+                c.rules.empty() ? "none" : joined(c.rules, ", ").c_str(), c.bones.size(), c.vertebraeAdded,
+                c.vertebraeRemoved, double(c.largestJointGap), c.milliseconds);
+    const SkinStageStats& k = c.skin;
+    if (k.ran) {
+      std::printf("    skin of %s: seam gap %.4g m closed over %zu pairs; %d vertices followed; %d rings added",
+                  k.skinPart.c_str(), double(k.seamGapBefore), k.seamPairs.size(), k.verticesMoved, k.ringsAdded);
+      if (k.volumeMeasured && k.volumeBefore > 0)
+        std::printf("; volume %+.1f%%", 100.0 * (k.volumeAfter - k.volumeBefore) / k.volumeBefore);
+      std::printf("\n");
+    }
+    for (const std::string& p : k.problems) std::printf("    skin problem: %s\n", p.c_str());
+    for (const std::string& n : c.notes) std::printf("    note: %s\n", n.c_str());
+  }
+}
+
+}  // namespace
+
+int runAssemble(const Words& args) {
+  for (const std::string& a : args)
+    if (a == "-h" || a == "--help") {
+      std::puts(kUsage);
+      return 0;
+    }
+  AssembleRequest req;
+  if (std::string e = parseArgs(args, req); !e.empty()) return fail(e, 2);
+  std::error_code ec;
+  if (!fs::is_regular_file(req.document, ec)) return fail(req.document.string() + ": no such file");
+
+  LoadedCreature creature;
+  if (std::string e = loadCreature(req.document, creature, skinStage); !e.empty()) return fail(e);
+  const CreatureState& state = *creature.evaluation.state;
+  printSummary(req.document, state, creature.evaluation.milliseconds);
+
+  // Everything in memory first, so that a failure here writes nothing.
+  std::string skeletonBytes, reportBytes, error;
+  io::SkeletonGlbStats skel;
+  if (req.skeleton && !io::encodeSkeletonGlb(state, skeletonBytes, error, &skel))
+    return fail(req.skeleton->string() + ": " + error);
+  if (req.report)
+    reportBytes = io::encodeAssemblyReport(state, {req.document.string(), creature.evaluation.milliseconds});
+  std::vector<std::uint8_t> rgba;
+  if (req.png) {
+    render::DrawList list = creatureDrawList(state);
+    if (std::string e = renderImage(list, req.picture, rgba); !e.empty()) return fail(e);
+  }
+
+  struct Output {
+    fs::path file;
+    bool existed;
+    std::string done;
+  };
+  std::vector<Output> written;
+  auto write = [&](const fs::path& file, const std::string& what, auto&& doWrite) -> bool {
+    bool existed = fs::exists(file, ec);
+    io::WriteResult w = doWrite();
+    if (!w) {
+      for (const Output& o : written)
+        if (!o.existed) fs::remove(o.file, ec);
+      fail(w.error);
+      return false;
+    }
+    written.push_back({file, existed, what});
+    return true;
+  };
+  if (req.skeleton &&
+      !write(*req.skeleton, std::to_string(skel.bones) + " bones in " + std::to_string(skel.parts) + " parts",
+             [&] { return io::writeFileAtomic(*req.skeleton, skeletonBytes); }))
+    return 1;
+  if (req.report && !write(*req.report, "assembly report", [&] { return io::writeFileAtomic(*req.report, reportBytes); }))
+    return 1;
+  if (req.png &&
+      !write(*req.png, std::to_string(req.picture.width) + "x" + std::to_string(req.picture.height) + ", " +
+                           std::string(render::namedViewName(req.picture.view)) + " view",
+             [&] { return io::writePng(*req.png, req.picture.width, req.picture.height, rgba); }))
+    return 1;
+  for (const Output& o : written) std::printf("wrote %s (%s)\n", o.file.string().c_str(), o.done.c_str());
+  return 0;
+}
+
+}  // namespace bm::app

@@ -1,0 +1,143 @@
+#include "app/cli/creature_scene.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "io/png.h"
+#include "render/headless_context.h"
+#include "render/offscreen.h"
+
+namespace bm::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool isUnder(const fs::path& file, const fs::path& dir) {
+  std::error_code ec;
+  fs::path f = fs::weakly_canonical(file, ec), d = fs::weakly_canonical(dir, ec);
+  auto fi = f.begin();
+  for (auto di = d.begin(); di != d.end(); ++di, ++fi)
+    if (fi == f.end() || *fi != *di) return false;
+  return true;
+}
+
+const io::Problem* firstErrorUnder(const io::Problems& problems, const fs::path& dir) {
+  for (const io::Problem& p : problems)
+    if (p.severity == io::Problem::Severity::Error && isUnder(p.file, dir)) return &p;
+  return nullptr;
+}
+
+// The first error of an animal folder named `id` under any library dir (it failed to load, so
+// the library has no folder for it).
+const io::Problem* whyAnimalMissing(const io::LoadedLibrary& lib, const std::string& id) {
+  for (const io::Problem& p : lib.problems)
+    if (p.severity == io::Problem::Severity::Error && p.file.find("/" + id + "/") != std::string::npos) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage skin) {
+  out.document = io::loadDocument(file);
+  for (const io::Problem& p : out.document.problems)
+    if (p.severity == io::Problem::Severity::Error) return p.str();
+  const Document& doc = out.document.document;
+  if (doc.parts.empty()) return file.string() + ": parts: the document has no parts";
+
+  // The document's folders first, then the defaults; a folder named twice is loaded once (a second
+  // load would report each of its animals as a duplicate id).
+  std::vector<fs::path> dirs, seen;
+  std::vector<fs::path> candidates = out.document.libraryDirs;
+  for (const fs::path& extra : defaultLibraryDirs()) candidates.push_back(extra);
+  for (const fs::path& d : candidates) {
+    std::error_code ec;
+    fs::path key = fs::weakly_canonical(d, ec);
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+    seen.push_back(key);
+    dirs.push_back(d);
+  }
+  out.library = std::make_unique<io::LoadedLibrary>(io::loadLibrary(dirs));
+  const io::LoadedLibrary& lib = *out.library;
+
+  for (const DocumentProblem& dp : checkDocument(lib.library, doc)) {
+    std::string line = file.string() + ": " + dp.field + ": " + dp.message;
+    // "parts[i].animal" of an animal that failed to load: say why it failed.
+    for (size_t i = 0; i < doc.parts.size(); ++i) {
+      std::string prefix = "parts[" + std::to_string(i) + "]";
+      if (dp.field.compare(0, prefix.size(), prefix) != 0 || lib.library.find(doc.parts[i].animal)) continue;
+      if (const io::Problem* p = whyAnimalMissing(lib, doc.parts[i].animal)) return line + " (" + p->str() + ")";
+    }
+    return line;
+  }
+  // Only the animals this document uses must load cleanly; a broken animal elsewhere in the
+  // library does not stop it.
+  for (const PartPlacement& pp : doc.parts)
+    if (auto it = lib.dirs.find(pp.animal); it != lib.dirs.end())
+      if (const io::Problem* p = firstErrorUnder(lib.problems, it->second)) return p->str();
+
+  out.evaluation = evaluate(lib.library, doc, {}, skin);
+  if (!out.evaluation.problems.empty()) {
+    const DocumentProblem& dp = out.evaluation.problems.front();
+    return file.string() + ": " + dp.field + ": " + dp.message;
+  }
+  if (!out.evaluation.state) return file.string() + ": the document could not be evaluated";
+  return {};
+}
+
+render::DrawList creatureDrawList(const CreatureState& state) {
+  render::DrawList list;
+  for (Slot s : allSlots()) {
+    const PartState* p = state.part(s);
+    if (!p) continue;
+    list.skins.push_back({&p->skin, glm::mat4(1.0f)});
+    for (const BoneState& b : p->bones) list.bones.push_back({&b.mesh, glm::mat4(1.0f)});
+  }
+  return list;
+}
+
+std::optional<std::pair<int, int>> parseImageSize(const std::string& s) {
+  auto side = [](const std::string& t) -> std::optional<int> {
+    if (t.empty() || t.size() > 5 || t.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    int v = std::stoi(t);
+    if (v < 1 || v > kMaxImageSide) return std::nullopt;
+    return v;
+  };
+  size_t x = s.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  std::optional<int> w = side(s.substr(0, x)), h = side(s.substr(x + 1));
+  if (!w || !h) return std::nullopt;
+  return std::pair{*w, *h};
+}
+
+std::string renderImage(const render::DrawList& list, const PictureOptions& o, std::vector<std::uint8_t>& rgba) {
+  render::HeadlessContextResult ctx = render::createHeadlessContext();
+  if (!ctx.context) return ctx.error;
+  // GL objects go before the context: everything below lives in this scope.
+  render::SceneRendererResult renderer = render::SceneRenderer::create();
+  if (!renderer.renderer) return renderer.error;
+  render::OffscreenResult target = render::createOffscreen({o.width, o.height, 4});
+  if (!target.target) return target.error;
+
+  render::OrbitCamera cam = render::namedViewCamera(o.view);
+  render::framePoints(cam, list.worldPoints(), float(o.width) / float(o.height));
+  render::RenderOptions ro;
+  ro.xray = o.xray;
+  ro.wireframe = o.wireframe;
+  ro.silhouette = o.silhouette;
+  if (o.transparent) ro.background.a = 0.0f;
+  target.target->bind();
+  render::RenderStats stats = renderer.renderer->render(list, cam, {0, 0, o.width, o.height}, ro);
+  if (!stats.glError.empty()) return "OpenGL reported " + stats.glError + " while drawing";
+  rgba = target.target->readRgba();
+  return {};
+}
+
+std::string renderPicture(const render::DrawList& list, const PictureOptions& o, const fs::path& png) {
+  std::vector<std::uint8_t> rgba;
+  if (std::string e = renderImage(list, o, rgba); !e.empty()) return e;
+  io::WriteResult w = io::writePng(png, o.width, o.height, rgba);
+  return w ? std::string() : w.error;
+}
+
+}  // namespace bm::app

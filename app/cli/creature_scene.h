@@ -1,0 +1,57 @@
+// What `render` and `assemble` share: a creature document loaded with its library and evaluated
+// (connections applied), the evaluated state as a draw list, and a headless picture of a draw
+// list written to a PNG. Every failure is one line naming the file and the entry.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/creature/evaluate.h"
+#include "engine/skin/skin_stage.h"
+#include "io/document_io.h"
+#include "io/library.h"
+#include "render/camera.h"
+#include "render/scene_renderer.h"
+
+namespace bm::app {
+
+struct LoadedCreature {
+  io::LoadedDocument document;
+  std::unique_ptr<io::LoadedLibrary> library;  // owns the assets the state points into
+  Evaluation evaluation;                       // evaluation.state is set when loading succeeded
+};
+
+// Loads `file`, the library from its "library" entries followed by defaultLibraryDirs(), and
+// evaluates it: bones, then `skin` as the skin stage of each connection (default: the engine's,
+// engine/skin/skin_stage.h; null leaves skins as placed). Only the animals
+// the document uses must load without errors. Returns an empty string on success, otherwise one
+// line: "file: field: message" for the document, or the animal file's problem.
+std::string loadCreature(const std::filesystem::path& file, LoadedCreature& out, SkinStage skin = skinStage);
+
+// Every placed part's skin and bones, already in creature space (identity transforms). Points
+// into `state`, which must outlive the list.
+render::DrawList creatureDrawList(const CreatureState& state);
+
+struct PictureOptions {
+  render::NamedView view = render::NamedView::ThreeQuarter;
+  int width = 1024, height = 768;
+  bool xray = false, wireframe = false, silhouette = false, transparent = false;
+};
+
+inline constexpr int kMaxImageSide = 16384;
+
+// "WxH" with each side 1..kMaxImageSide; nullopt otherwise.
+std::optional<std::pair<int, int>> parseImageSize(const std::string& s);
+
+// Renders `list` headless (EGL), framed on its vertices, into `rgba` (width*height*4 bytes, top
+// row first). Returns an empty string on success, otherwise one line saying what failed.
+std::string renderImage(const render::DrawList& list, const PictureOptions& o, std::vector<std::uint8_t>& rgba);
+
+// renderImage, then the PNG written atomically; nothing is written on failure.
+std::string renderPicture(const render::DrawList& list, const PictureOptions& o, const std::filesystem::path& png);
+
+}  // namespace bm::app

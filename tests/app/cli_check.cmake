@@ -1,0 +1,60 @@
+# Runs one beastmaster command for CTest (cmake -P) and checks everything it did, which CTest's
+# PASS_REGULAR_EXPRESSION alone cannot (it ignores the exit code):
+#   -DEXE=...              the beastmaster executable
+#   -DARGS=a|b|c           its arguments, '|'-separated
+#   -DCODE=n               the exit code expected
+#   -DSTDOUT_REGEX=re      optional: stdout must match
+#   -DSTDERR_REGEX=re      optional: stderr must match
+#   -DSTDERR_ONE_LINE=ON   optional: stderr is exactly one line
+#   -DMAKES=f|g            optional: files the command must create (removed before it runs)
+#   -DNOT_MAKES=f|g        optional: files that must not exist afterwards (removed before it runs)
+cmake_minimum_required(VERSION 3.16)
+
+foreach(v EXE ARGS CODE)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "cli_check.cmake: -D${v}=... is required")
+  endif()
+endforeach()
+string(REPLACE "|" ";" args "${ARGS}")
+string(REPLACE "|" ";" makes "${MAKES}")
+string(REPLACE "|" ";" notMakes "${NOT_MAKES}")
+foreach(f IN LISTS makes notMakes)
+  file(REMOVE "${f}")
+  get_filename_component(d "${f}" DIRECTORY)
+  file(MAKE_DIRECTORY "${d}")
+endforeach()
+
+execute_process(COMMAND "${EXE}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("$ beastmaster ${args}\n--- stdout\n${out}--- stderr\n${err}--- exit ${rc}")
+
+set(failures "")
+if(NOT rc STREQUAL "${CODE}")
+  string(APPEND failures "exit code ${rc}, expected ${CODE}\n")
+endif()
+if(DEFINED STDOUT_REGEX AND NOT out MATCHES "${STDOUT_REGEX}")
+  string(APPEND failures "stdout does not match '${STDOUT_REGEX}'\n")
+endif()
+if(DEFINED STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
+  string(APPEND failures "stderr does not match '${STDERR_REGEX}'\n")
+endif()
+if(STDERR_ONE_LINE AND NOT err MATCHES "^[^\n]+\n$")
+  string(APPEND failures "stderr is not exactly one line\n")
+endif()
+foreach(f IN LISTS makes)
+  if(NOT EXISTS "${f}")
+    string(APPEND failures "did not write ${f}\n")
+  else()
+    file(SIZE "${f}" size)
+    if(size EQUAL 0)
+      string(APPEND failures "wrote an empty ${f}\n")
+    endif()
+  endif()
+endforeach()
+foreach(f IN LISTS notMakes)
+  if(EXISTS "${f}")
+    string(APPEND failures "left ${f} behind\n")
+  endif()
+endforeach()
+if(failures)
+  message(FATAL_ERROR "${failures}")
+endif()
