@@ -152,8 +152,10 @@ void addConnections(const Specimen& s, std::array<PartAsset, kSlotCount>& parts,
   const std::string c1 = firstOf(neck, "Cervical"), cN = lastOf(neck, "Cervical");
   const std::string t1 = firstOf(chest, "Thoracic"), tN = lastOf(chest, "Thoracic");
   const std::string sacrum = bird ? "Synsacrum" : "Sacrum";
-  const std::string l1 = bird ? sacrum : firstOf(abd, "Lumbar");
-  const std::string abdFront = bird ? sacrum : "Lumbar*";
+  // Without lumbar vertebrae (birds, theropods) the sacrum is the abdomen's front vertebra.
+  const bool noLumbar = bird || s.spine.lumbar == 0;
+  const std::string l1 = noLumbar ? sacrum : firstOf(abd, "Lumbar");
+  const std::string abdFront = noLumbar ? sacrum : "Lumbar*";
   const std::string ca1 = s.hasTailPart ? firstOf(tail, "Caudal") : "Caudal01";
 
   // Spine and head.
@@ -164,7 +166,7 @@ void addConnections(const Specimen& s, std::array<PartAsset, kSlotCount>& parts,
   k.link(Slot::Chest, Slot::Abdomen, "Thoracic*", abdFront, tN, l1, "back", CT::VertebraToVertebraOrHead, D2P, tN);
   k.link(Slot::Chest, Slot::Abdomen, "Sternum", abdFront, "Sternum", l1, "back",
          CT::PelvisOrSternumToAbdomenVertebra, D2P);
-  if (bird) k.link(Slot::Abdomen, Slot::Chest, sacrum, "Thoracic*", sacrum, tN, "front", CT::VertebraToVertebraOrHead, P2D, sacrum);
+  if (noLumbar) k.link(Slot::Abdomen, Slot::Chest, sacrum, "Thoracic*", sacrum, tN, "front", CT::VertebraToVertebraOrHead, P2D, sacrum);
   else k.link(Slot::Abdomen, Slot::Chest, "Lumbar*", "Thoracic*", l1, tN, "front", CT::VertebraToVertebraOrHead, P2D, l1);
   k.link(Slot::Abdomen, Slot::Tail, sacrum, "Caudal*", sacrum, ca1, "back", CT::VertebraToVertebraOrHead, D2P, sacrum);
   k.link(Slot::Tail, Slot::Abdomen, "Caudal*", sacrum, ca1, sacrum, "front", CT::VertebraToVertebraOrHead, P2D, ca1);

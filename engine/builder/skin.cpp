@@ -303,7 +303,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     st.front() = border;
     Tube t = tube(b, st, 24);
     addCut(b, Slot::Chest, t.rings.front(), border.frame, 1, border.section.halfWidth);
-    Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth[0] * 0.3f, 0.01f)});
+    Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth[0] * (s.plan == BodyPlan::Biped ? 0.3f : 0.15f), 0.01f)});
     const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
     const auto [i0, j0] = capPatch(b.mesh, cap, 2, 2, tailRing.centre);
     VertexLoop tailHole = cutCapHole(b.mesh, cap, i0, j0, 2, 2);
