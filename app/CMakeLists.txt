@@ -1,8 +1,33 @@
+# The editor's headless layer: the document model, commands, undo, files, picking and gizmo
+# math. No GLFW, no ImGui: tests/app links it without a window.
+add_library(bm_editor_model STATIC
+  editor/navigation.cpp
+  editor/model/connect_commands.cpp
+  editor/model/document_files.cpp
+  editor/model/editor_model.cpp
+  editor/model/export_commands.cpp
+  editor/model/gizmo.cpp
+  editor/model/history.cpp
+  editor/model/part_commands.cpp
+  editor/model/picking.cpp
+)
+target_include_directories(bm_editor_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bm_editor_model PUBLIC bm_render bm_io bm_engine)
+
 add_executable(beastmaster
   main.cpp
   cli/library_dirs.cpp
-  editor/editor.cpp
-  editor/navigation.cpp
+  editor/actions.cpp
+  editor/actions_panel.cpp
+  editor/dialogs.cpp
+  editor/editor_app.cpp
+  editor/menu_bar.cpp
+  editor/part_selectors_panel.cpp
+  editor/scene.cpp
+  editor/screenshot.cpp
+  editor/silhouette.cpp
+  editor/transform_panel.cpp
+  editor/viewport.cpp
   cli/validate.cpp
   cli/animals.cpp
   cli/render.cpp
@@ -13,6 +38,6 @@ add_executable(beastmaster
 target_include_directories(beastmaster PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(beastmaster PRIVATE
   BM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(beastmaster PRIVATE bm_render bm_io bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
+target_link_libraries(beastmaster PRIVATE bm_editor_model bm_render bm_io bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
 # The ImGui backend headers live beside the prebuilt library (toolchain.md).
 target_include_directories(beastmaster PRIVATE /usr/include/imgui/backends)

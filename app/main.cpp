@@ -11,7 +11,8 @@ namespace {
 
 void printUsage(std::FILE* to) {
   std::fputs(
-      "usage: beastmaster [CREATURE.beast.json]       open the editor\n"
+      "usage: beastmaster [CREATURE.beast.json]       open the editor (on that document)\n"
+      "                   [--screenshot-on-exit PNG] [--frame-times]\n"
       "       beastmaster animals [DIR...]             list animals and the parts each has\n"
       "       beastmaster validate [DIR...]            check animal libraries; exit 1 on any error\n"
       "       beastmaster render PATH --png OUT.png [--view side|front|top|three-quarter]\n"
@@ -32,7 +33,13 @@ int main(int argc, char** argv) {
   bm::app::Words rest;
   for (int i = 2; i < argc; ++i) rest.emplace_back(argv[i]);
   std::string_view cmd = argc > 1 ? argv[1] : "";
-  if (cmd.empty()) return bm::app::runEditor({});
+  // No command, a document path or an editor option (--screenshot-on-exit, --frame-times): the editor.
+  if (cmd.empty() || cmd.rfind("--", 0) == 0 && cmd != "--help" && cmd != "--version" ||
+      cmd.find('/') != std::string_view::npos || cmd.find(".json") != std::string_view::npos) {
+    bm::app::Words all;
+    for (int i = 1; i < argc; ++i) all.emplace_back(argv[i]);
+    return bm::app::runEditor(all);
+  }
   if (cmd == "help" || cmd == "--help" || cmd == "-h") {
     printUsage(stdout);
     return 0;

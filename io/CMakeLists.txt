@@ -9,6 +9,7 @@ add_library(bm_io STATIC
   part_gltf.cpp
   part_sidecar.cpp
   png.cpp
+  settings_io.cpp
   report_json.cpp
   skeleton_gltf.cpp
   specimen_io.cpp

@@ -18,6 +18,7 @@ add_executable(test_engine
   engine/skin/test_skin_follow.cpp
   engine/skin/test_smooth.cpp
   engine/test_validate.cpp
+  engine/creature/test_pairing.cpp
 )
 target_link_libraries(test_engine PRIVATE bm_engine bm_test_fixtures Catch2::Catch2WithMain)
 target_link_libraries(test_engine PRIVATE TBB::tbb)  # skin tests pin the thread count
@@ -41,10 +42,13 @@ catch_discover_tests(test_render)
 # app: the command layer and navigation, headless (window tests run under Xvfb via test.sh).
 add_executable(test_app
   app/test_navigation.cpp
-  ${PROJECT_SOURCE_DIR}/app/editor/navigation.cpp
+  app/test_commands.cpp
+  app/test_files.cpp
+  app/test_gizmo.cpp
 )
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(test_app PRIVATE bm_render bm_engine Catch2::Catch2WithMain)
+target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(test_app PRIVATE bm_editor_model Catch2::Catch2WithMain)
 catch_discover_tests(test_app)
 
 # io: library loading, validation and writing. fixture_box (tests/data) is the test animal;
@@ -62,6 +66,7 @@ add_executable(test_io
   io/test_report_json.cpp
   io/test_skeleton_gltf.cpp
   io/test_export.cpp
+  io/test_settings_io.cpp
 )
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_io PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

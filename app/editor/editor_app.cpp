@@ -1,0 +1,253 @@
+// The editor window: start-up (settings, library, document or crash recovery), the frame loop
+// and shutdown. Panels live in their own files and share only the EditorApp context.
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "app/cli/commands.h"
+#include "app/editor/editor_app.h"
+#include "engine/skin/skin_stage.h"
+#include "io/atomic_file.h"
+
+namespace bm::app {
+namespace fs = std::filesystem;
+namespace {
+
+std::string g_glfwError;
+void onGlfwError(int code, const char* what) { g_glfwError = std::to_string(code) + ": " + (what ? what : ""); }
+
+std::vector<std::string> g_dropped;
+void onDrop(GLFWwindow*, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+void onClose(GLFWwindow* w) {
+  glfwSetWindowShouldClose(w, GLFW_FALSE);
+  if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) requestQuit(*app);
+}
+
+void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+  if (action == GLFW_RELEASE) return;
+  if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w)))
+    app->keyPresses.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+}
+
+double nowSeconds() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+bool parseArgs(const Words& args, EditorOptions& o) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--screenshot-on-exit" && i + 1 < args.size()) o.screenshotOnExit = args[++i];
+    else if (a == "--frame-times") o.reportFrameTimes = true;
+    else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "beastmaster: unknown editor option '%s' (try 'beastmaster help')\n", a.c_str());
+      return false;
+    } else if (o.openFile.empty()) o.openFile = a;
+    else {
+      std::fprintf(stderr, "beastmaster: one document at a time ('%s' is extra)\n", a.c_str());
+      return false;
+    }
+  }
+  if (const char* l = std::getenv("BM_EDITOR_LAYOUT"); l && *l) o.layoutFile = l;
+  return true;
+}
+
+void writeLayout(EditorApp& app, std::string& last) {
+  if (app.options.layoutFile.empty()) return;
+  std::ostringstream ss;
+  for (const auto& [name, r] : app.layout) ss << name << ' ' << int(r[0]) << ' ' << int(r[1]) << ' ' << int(r[2]) << ' ' << int(r[3]) << '\n';
+  ss << "status " << (app.statusIsError ? "error " : "ok ") << app.status.substr(0, app.status.find('\n')) << '\n';
+  ss << "undo " << app.model.history.undoCount() << '\n';
+  if (ss.str() != last) {
+    last = ss.str();
+    io::writeFileAtomic(app.options.layoutFile, last);
+  }
+  app.layout.clear();
+}
+
+void startUp(EditorApp& app) {
+  app.settingsFile = io::configDir().empty() ? fs::path() : io::configDir() / "settings.json";
+  if (!app.settingsFile.empty()) {
+    io::LoadedSettings s = io::loadSettings(app.settingsFile);
+    app.settings = s.settings;
+    if (!s.problems.empty()) app.say(s.problems.front().str(), true);
+  }
+  app.view.navigation = app.settings.navigation == "blender" ? NavigationStyle::Blender : NavigationStyle::Maya;
+  app.model.mirror = app.settings.mirror;
+  app.model.snapToSocket = app.settings.snapToSocket;
+  app.autosave.dir = io::stateDir();
+
+  app.baseLibraryDirs = defaultLibraryDirs();
+  app.lib = io::loadLibrary(app.baseLibraryDirs);
+  app.model.library = &app.lib.library;
+  std::string msg = std::to_string(app.lib.library.animals.size()) + " animals loaded";
+  if (!app.lib.problems.empty())
+    msg += "; " + std::to_string(app.lib.problems.size()) + " problems (run 'beastmaster validate' for the report)";
+  if (app.status.empty()) app.say(msg);
+  buildSilhouette(app);
+
+  if (!app.options.openFile.empty()) openFile(app, app.options.openFile);
+  if (auto rec = pendingRecovery(app.autosave)) {
+    PendingQuestion q;
+    q.title = "Recover unsaved work?";
+    q.text = "The last session ended without saving" +
+             (rec->source.empty() ? std::string(" a new creature") : " changes to " + rec->source.string()) +
+             ". Recover that work?";
+    Recovery r = *rec;
+    q.answers.push_back({"Recover", [&app, r] {
+                           reportResult(app, recover(app.model, app.file, r));
+                           app.view.frameRequested = true;
+                         }});
+    q.answers.push_back({"Discard", [&app] {
+                           clearAutosave(app.autosave);
+                           app.say("discarded the unsaved work of the last session");
+                         }});
+    app.question = std::move(q);
+  }
+}
+
+}  // namespace
+
+void EditorApp::recordItem(const std::string& name) {
+  if (options.layoutFile.empty()) return;
+  ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  layout[name] = {a.x, a.y, b.x - a.x, b.y - a.y};
+}
+
+void EditorApp::recordPoint(const std::string& name, glm::vec2 p) {
+  if (options.layoutFile.empty()) return;
+  layout[name] = {p.x, p.y, 0, 0};
+}
+
+int runEditor(const Words& args) {
+  EditorApp app;
+  if (!parseArgs(args, app.options)) return 2;
+  if (!app.options.openFile.empty() && !fs::is_regular_file(app.options.openFile)) {
+    std::fprintf(stderr, "beastmaster: %s is not a file\n", app.options.openFile.c_str());
+    return 2;
+  }
+  glfwSetErrorCallback(onGlfwError);
+  if (!glfwInit()) {
+    std::fprintf(stderr,
+                 "beastmaster: cannot open a window (no display: %s); the headless commands "
+                 "work without one: beastmaster help\n",
+                 g_glfwError.c_str());
+    return 1;
+  }
+  {
+    io::LoadedSettings s = io::configDir().empty() ? io::LoadedSettings{} : io::loadSettings(io::configDir() / "settings.json");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    app.window = glfwCreateWindow(s.settings.windowWidth, s.settings.windowHeight, "beastmaster", nullptr, nullptr);
+  }
+  if (!app.window) {
+    std::fprintf(stderr, "beastmaster: cannot create an OpenGL 3.3 window (%s)\n", g_glfwError.c_str());
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(app.window);
+  glfwSwapInterval(app.options.reportFrameTimes ? 0 : 1);
+  glfwSetWindowUserPointer(app.window, &app);
+  glfwSetDropCallback(app.window, onDrop);
+  glfwSetWindowCloseCallback(app.window, onClose);
+  glfwSetKeyCallback(app.window, onKey);  // before ImGui's backend, which chains to it
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; settings live in our own file
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(app.window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  auto created = render::SceneRenderer::create();
+  if (!created.renderer) {
+    std::fprintf(stderr, "beastmaster: the renderer failed to start: %s\n", created.error.c_str());
+    return 1;
+  }
+  app.renderer = std::move(created.renderer);
+  app.evaluator = Evaluator(skinStage);
+  startUp(app);
+
+  std::string lastLayout;
+  while (!app.quitConfirmed) {
+    glfwPollEvents();
+    double t0 = nowSeconds();
+    for (const std::string& f : g_dropped) openFile(app, f);
+    g_dropped.clear();
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+
+    drawMenuBar(app);
+    ImGui::SetNextWindowPos(ImVec2(0, Layout::kMenuHeight));
+    ImGui::SetNextWindowSize(ImVec2(Layout::kPanelWidth, io.DisplaySize.y - Layout::kMenuHeight - Layout::kStatusHeight));
+    ImGui::Begin("##creature", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoBringToFrontOnFocus);
+    drawPartSelectors(app);
+    drawActionsPanel(app);
+    drawTransformPanel(app);
+    ImGui::End();
+    handleShortcuts(app);
+    app.keyPresses.clear();
+    drawViewport(app);
+    drawDialogs(app);
+    drawStatusBar(app);
+    refreshEvaluation(app);
+
+    ImGui::Render();
+    int fbw = 0, fbh = 0;
+    glfwGetFramebufferSize(app.window, &fbw, &fbh);
+    glViewport(0, 0, fbw, fbh);
+    glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    renderScene(app);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (app.quitConfirmed && !app.options.screenshotOnExit.empty()) app.windowShot = app.options.screenshotOnExit;
+    if (!app.windowShot.empty()) {
+      reportResult(app, writeWindowPng(app, app.windowShot));
+      app.windowShot.clear();
+    }
+    writeLayout(app, lastLayout);
+    if (app.options.reportFrameTimes) glFinish();
+    double t1 = nowSeconds();
+    glfwSwapBuffers(app.window);
+    if (std::string e = autosaveIfDue(app.model, app.file, app.autosave, t1); !e.empty()) app.say(e, true);
+
+    app.frameMs = 0.9 * app.frameMs + 0.1 * (t1 - t0) * 1000.0;
+    if (app.frameCount++ > 10) app.frameMsSum += (t1 - t0) * 1000.0;
+  }
+  if (app.options.reportFrameTimes && app.frameCount > 11)
+    std::printf("frame time: mean %.2f ms over %d frames (last evaluation %.1f ms)\n",
+                app.frameMsSum / (app.frameCount - 11), app.frameCount - 11, app.lastEvaluationMs);
+
+  int ww = 0, wh = 0;
+  glfwGetWindowSize(app.window, &ww, &wh);
+  if (ww >= 320 && wh >= 240) {
+    app.settings.windowWidth = ww;
+    app.settings.windowHeight = wh;
+  }
+  saveSettingsNow(app);
+  clearAutosave(app.autosave);  // a clean exit: nothing to recover
+
+  destroySilhouette(app);
+  app.renderer.reset();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(app.window);
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace bm::app

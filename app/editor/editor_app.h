@@ -1,0 +1,188 @@
+// The editor's one explicit context: everything a panel may read or change, passed by reference
+// to each panel's draw function (one file per panel). The headless part (model/) holds the
+// document, history and selection; this adds the window, the GL objects and the view.
+#pragma once
+
+#define GLFW_INCLUDE_NONE
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/editor/model/document_files.h"
+#include "app/editor/model/editor_model.h"
+#include "app/editor/model/gizmo.h"
+#include "app/editor/model/picking.h"
+#include "app/editor/navigation.h"
+#include "engine/creature/evaluate.h"
+#include "io/library.h"
+#include "io/settings_io.h"
+#include "render/scene_renderer.h"
+
+namespace bm::app {
+
+// Fixed layout (pixels, window coordinates) so that xdotool tests can find every widget.
+struct Layout {
+  static constexpr float kMenuHeight = 20;
+  static constexpr float kStatusHeight = 26;
+  static constexpr float kPanelWidth = 640;
+};
+
+struct EditorOptions {
+  std::filesystem::path openFile;            // `beastmaster FILE`
+  std::filesystem::path screenshotOnExit;    // --screenshot-on-exit PNG: the window's last frame
+  std::filesystem::path layoutFile;          // BM_EDITOR_LAYOUT: widget rectangles for tests
+  bool reportFrameTimes = false;             // --frame-times: mean frame time on exit (stdout)
+};
+
+// A gizmo drag in progress: the snapshot it started from and what it moves.
+struct ActiveDrag {
+  GizmoDrag drag;
+  EditorSnapshot base;
+  std::vector<Slot> slots;  // parts moved
+  bool live = false;        // Shift: only the clicked part moves; connections re-run
+  glm::mat4 delta{1.0f};
+};
+
+struct ViewState {
+  render::OrbitCamera camera = render::namedViewCamera(render::NamedView::ThreeQuarter);
+  render::RenderOptions options;
+  NavigationStyle navigation = NavigationStyle::Maya;
+  DragKind drag = DragKind::None;
+  glm::vec2 lastMouse{0};
+  bool frameRequested = true;
+  bool frameSelection = false;
+  render::Viewport viewport;  // GL coordinates of the 3D view
+  float x = 0, y = 0, width = 1, height = 1;  // the same in window coordinates (y down)
+  bool clickPending = false;
+  glm::vec2 clickAt{0};
+};
+
+// A modal question waiting for an answer.
+struct PendingQuestion {
+  std::string title, text;
+  std::vector<std::pair<std::string, std::function<void()>>> answers;
+};
+
+struct EditorApp {
+  EditorOptions options;
+  GLFWwindow* window = nullptr;
+  std::unique_ptr<render::SceneRenderer> renderer;
+
+  std::vector<std::filesystem::path> baseLibraryDirs;
+  io::LoadedLibrary lib;
+  EditorModel model;
+  DocumentFile file;
+  Autosave autosave;
+  io::EditorSettings settings;
+  std::filesystem::path settingsFile;
+
+  Evaluator evaluator;
+  Evaluation evaluation;
+  std::uint64_t evaluatedRevision = ~0ull;
+  std::shared_ptr<const CreatureState> shown;  // last good state
+  EditorSnapshot shownSnapshot;                // the snapshot `shown` came from
+  double lastEvaluationMs = 0;
+  PartPicker picker;
+  bool pickerStale = true;
+
+  ViewState view;
+  Gizmo gizmo;
+  std::optional<ActiveDrag> activeDrag;
+  static constexpr double kFrameBudgetMs = 12;  // live re-connection runs every frame below this
+
+  // Silhouette for the part selectors (the first animal drawn flat), and where each slot lands.
+  unsigned silhouetteTexture = 0;
+  int silhouetteWidth = 0, silhouetteHeight = 0;
+  std::map<Slot, glm::vec2> silhouetteAnchor;  // pixel in the silhouette image
+
+  // The numeric transform panel's values while a field is being dragged (committed on release).
+  struct NumericEdit {
+    std::optional<Slot> slot;
+    glm::vec3 translate{0}, rotate{0};
+    float scale = 1;
+  } numeric;
+  struct ScreenshotDialog {
+    int width = 1600, height = 1200;
+    int view = 0;  // 0 current, 1 side, 2 front, 3 top, 4 three-quarter
+    bool transparent = false, silhouette = false;
+  } screenshotDialog;
+
+  std::string status;
+  bool statusIsError = false;
+  float progress = -1;  // 0..1 shown in the status line; < 0: none
+  std::optional<PendingQuestion> question;
+  std::string pathDialog;  // "open", "saveas", "export-obj", ... (empty: none)
+  char pathBuffer[1024] = {};
+  // Key presses since the last frame, from our own GLFW callback: ImGui 1.86 has no input queue,
+  // so a press and release within one frame would be lost (xdotool types that fast).
+  struct KeyPress {
+    int key = 0;
+    bool ctrl = false, shift = false;
+  };
+  std::vector<KeyPress> keyPresses;
+  std::filesystem::path windowShot;  // read the window back after this frame renders (F12, tests)
+  bool quitConfirmed = false;
+
+  // Frame timing (ms), for the status line and --frame-times.
+  double frameMs = 0, frameMsSum = 0;
+  int frameCount = 0;
+
+  // Widget rectangles for tests (BM_EDITOR_LAYOUT), rewritten when they change.
+  std::map<std::string, std::array<float, 4>> layout;
+  void recordItem(const std::string& name);
+  void recordPoint(const std::string& name, glm::vec2 p);
+
+  void say(const std::string& message, bool error = false) {
+    status = message;
+    statusIsError = error;
+  }
+};
+
+// Panels and their actions (one file each).
+void drawMenuBar(EditorApp& app);
+void drawPartSelectors(EditorApp& app);
+void drawActionsPanel(EditorApp& app);
+void drawTransformPanel(EditorApp& app);
+void drawViewport(EditorApp& app);  // input, picking, gizmo; the 3D render happens after ImGui
+void drawDialogs(EditorApp& app);
+void drawStatusBar(EditorApp& app);
+void handleShortcuts(EditorApp& app);
+
+// Actions shared by menus, keys and drag-and-drop (actions.cpp).
+void reportResult(EditorApp& app, const CommandResult& r);
+void openFile(EditorApp& app, const std::filesystem::path& file);  // asks about unsaved work
+void saveFile(EditorApp& app, const std::filesystem::path& file = {});
+void newFile(EditorApp& app);
+void requestQuit(EditorApp& app);
+void askIfUnsaved(EditorApp& app, const std::string& what, std::function<void()> then);
+void rememberRecent(EditorApp& app, const std::filesystem::path& file);
+void saveSettingsNow(EditorApp& app);
+
+// Evaluation and drawing (scene.cpp).
+void refreshEvaluation(EditorApp& app);
+render::DrawList sceneDrawList(const EditorApp& app);
+glm::vec3 selectionTint(int order);
+void renderScene(EditorApp& app);
+
+// Silhouette (silhouette.cpp) and pictures (screenshot.cpp).
+void buildSilhouette(EditorApp& app);
+void destroySilhouette(EditorApp& app);
+struct ScreenshotRequest {
+  std::filesystem::path file;
+  int width = 1600, height = 1200;
+  render::NamedView view = render::NamedView::ThreeQuarter;
+  bool useCurrentView = true;
+  bool transparent = false;
+  bool silhouette = false;
+};
+CommandResult writeScreenshot(EditorApp& app, const ScreenshotRequest& r);
+CommandResult writeWindowPng(EditorApp& app, const std::filesystem::path& file);
+
+}  // namespace bm::app

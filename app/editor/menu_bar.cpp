@@ -1,0 +1,153 @@
+// The menu bar (File, Edit, View, Export) and the keyboard shortcuts; both call the same
+// actions.
+#include <imgui.h>
+
+#include "app/editor/editor_app.h"
+#include "app/editor/model/connect_commands.h"
+
+namespace bm::app {
+namespace {
+
+void setView(EditorApp& app, render::NamedView v) {
+  render::OrbitCamera named = render::namedViewCamera(v);
+  app.view.camera.yawDegrees = named.yawDegrees;
+  app.view.camera.pitchDegrees = named.pitchDegrees;
+  app.view.camera.projection = named.projection;
+  app.view.frameRequested = true;
+}
+
+void openPathDialog(EditorApp& app, const std::string& kind, const std::string& initial) {
+  app.pathDialog = kind;
+  std::snprintf(app.pathBuffer, sizeof app.pathBuffer, "%s", initial.c_str());
+}
+
+std::string suggested(const EditorApp& app, const char* ext) {
+  std::filesystem::path p = app.file.path.empty() ? std::filesystem::current_path() / "creature.beast.json" : app.file.path;
+  std::string stem = p.filename().string();
+  if (auto dot = stem.find('.'); dot != std::string::npos) stem = stem.substr(0, dot);
+  return (p.parent_path() / (stem + ext)).string();
+}
+
+}  // namespace
+
+void drawMenuBar(EditorApp& app) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) newFile(app);
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) openPathDialog(app, "open", suggested(app, ".beast.json"));
+    if (ImGui::BeginMenu("Open Recent", !app.settings.recentFiles.empty())) {
+      for (const std::string& f : app.settings.recentFiles)
+        if (ImGui::MenuItem(f.c_str())) openFile(app, f);
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save", "Ctrl+S")) {
+      if (app.file.path.empty()) openPathDialog(app, "saveas", suggested(app, ".beast.json"));
+      else saveFile(app);
+    }
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) openPathDialog(app, "saveas", suggested(app, ".beast.json"));
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(app);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    std::string u = "Undo " + app.model.history.undoLabel(), r = "Redo " + app.model.history.redoLabel();
+    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, app.model.history.canUndo())) reportResult(app, undo(app.model));
+    if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, app.model.history.canRedo())) reportResult(app, redo(app.model));
+    ImGui::Separator();
+    if (ImGui::MenuItem("Connect", "C")) reportResult(app, connectSelection(app.model));
+    if (ImGui::MenuItem("Unlink, keep shape")) reportResult(app, unlinkSelected(app.model));
+    if (ImGui::MenuItem("Reset deformation")) reportResult(app, resetDeformation(app.model));
+    if (ImGui::MenuItem("Reset entirely")) reportResult(app, resetEntirely(app.model));
+    ImGui::MenuItem("Mirror", "M", &app.model.mirror);
+    ImGui::MenuItem("Snap new parts to socket", nullptr, &app.model.snapToSocket);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Front", "1")) setView(app, render::NamedView::Front);
+    if (ImGui::MenuItem("Side", "3")) setView(app, render::NamedView::Side);
+    if (ImGui::MenuItem("Top", "7")) setView(app, render::NamedView::Top);
+    if (ImGui::MenuItem("Three-quarter", "0")) setView(app, render::NamedView::ThreeQuarter);
+    bool ortho = app.view.camera.projection == render::Projection::Orthographic;
+    if (ImGui::MenuItem("Orthographic", "5", &ortho))
+      app.view.camera.projection = ortho ? render::Projection::Orthographic : render::Projection::Perspective;
+    if (ImGui::MenuItem("Frame selected", "F")) app.view.frameRequested = app.view.frameSelection = true;
+    if (ImGui::MenuItem("Frame all", "A")) app.view.frameRequested = true;
+    ImGui::Separator();
+    ImGui::MenuItem("Grid", "G", &app.view.options.grid.show);
+    if (ImGui::MenuItem("X-ray bones", "X", &app.view.options.xray)) app.pickerStale = true;
+    ImGui::MenuItem("Wireframe", "Z", &app.view.options.wireframe);
+    ImGui::MenuItem("Silhouette", "S", &app.view.options.silhouette);
+    ImGui::Separator();
+    bool maya = app.view.navigation == NavigationStyle::Maya;
+    if (ImGui::MenuItem("Maya navigation (Alt + mouse)", nullptr, maya)) {
+      app.view.navigation = NavigationStyle::Maya;
+      saveSettingsNow(app);
+    }
+    if (ImGui::MenuItem("Blender navigation (middle mouse)", nullptr, !maya)) {
+      app.view.navigation = NavigationStyle::Blender;
+      saveSettingsNow(app);
+    }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Export")) {
+    if (ImGui::MenuItem("OBJ (welded quads, part groups)...")) openPathDialog(app, "export-obj", suggested(app, ".obj"));
+    if (ImGui::MenuItem("glb (a node per part + merged)...")) openPathDialog(app, "export-glb", suggested(app, ".glb"));
+    if (ImGui::MenuItem("STL (closed, for printing)...")) openPathDialog(app, "export-stl", suggested(app, ".stl"));
+    if (ImGui::MenuItem("Screenshot PNG...")) openPathDialog(app, "screenshot", suggested(app, ".png"));
+    ImGui::EndMenu();
+  }
+  std::string title = (app.file.path.empty() ? std::string("untitled") : app.file.path.filename().string()) +
+                      (isDirty(app.model, app.file) ? " *" : "");
+  ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 12);
+  ImGui::TextUnformatted(title.c_str());
+  ImGui::EndMainMenuBar();
+}
+
+void handleShortcuts(EditorApp& app) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (app.question || !app.pathDialog.empty()) return;
+  for (const EditorApp::KeyPress& k : app.keyPresses) {
+    auto is = [&](int key) { return k.key == key; };
+    if (k.ctrl) {
+      if (is(GLFW_KEY_Z)) reportResult(app, k.shift ? redo(app.model) : undo(app.model));
+      if (is(GLFW_KEY_Y)) reportResult(app, redo(app.model));
+      if (is(GLFW_KEY_S)) {
+        if (k.shift || app.file.path.empty()) openPathDialog(app, "saveas", suggested(app, ".beast.json"));
+        else saveFile(app);
+      }
+      if (is(GLFW_KEY_O)) openPathDialog(app, "open", suggested(app, ".beast.json"));
+      if (is(GLFW_KEY_N)) newFile(app);
+      if (is(GLFW_KEY_Q)) requestQuit(app);
+      continue;
+    }
+    if (is(GLFW_KEY_F12))
+      app.windowShot = app.options.screenshotOnExit.empty() ? "beastmaster-window.png" : app.options.screenshotOnExit;
+    if (io.WantTextInput) continue;
+    if (is(GLFW_KEY_W)) app.gizmo.mode = GizmoMode::Translate;
+    if (is(GLFW_KEY_E)) app.gizmo.mode = GizmoMode::Rotate;
+    if (is(GLFW_KEY_R)) app.gizmo.mode = GizmoMode::Scale;
+    if (is(GLFW_KEY_L)) app.gizmo.space = app.gizmo.space == GizmoSpace::World ? GizmoSpace::Local : GizmoSpace::World;
+    if (is(GLFW_KEY_C)) reportResult(app, connectSelection(app.model));
+    if (is(GLFW_KEY_M)) app.model.mirror = !app.model.mirror;
+    if (is(GLFW_KEY_F)) app.view.frameRequested = app.view.frameSelection = true;
+    if (is(GLFW_KEY_A)) app.view.frameRequested = true;
+    if (is(GLFW_KEY_X)) {
+      app.view.options.xray = !app.view.options.xray;
+      app.pickerStale = true;
+    }
+    if (is(GLFW_KEY_Z)) app.view.options.wireframe = !app.view.options.wireframe;
+    if (is(GLFW_KEY_S)) app.view.options.silhouette = !app.view.options.silhouette;
+    if (is(GLFW_KEY_G)) app.view.options.grid.show = !app.view.options.grid.show;
+    if (is(GLFW_KEY_ESCAPE)) clearSelection(app.model);
+    if (is(GLFW_KEY_1) || is(GLFW_KEY_KP_1)) setView(app, render::NamedView::Front);
+    if (is(GLFW_KEY_3) || is(GLFW_KEY_KP_3)) setView(app, render::NamedView::Side);
+    if (is(GLFW_KEY_7) || is(GLFW_KEY_KP_7)) setView(app, render::NamedView::Top);
+    if (is(GLFW_KEY_0) || is(GLFW_KEY_KP_0)) setView(app, render::NamedView::ThreeQuarter);
+    if (is(GLFW_KEY_5) || is(GLFW_KEY_KP_5))
+      app.view.camera.projection = app.view.camera.projection == render::Projection::Orthographic
+                                       ? render::Projection::Perspective
+                                       : render::Projection::Orthographic;
+  }
+}
+
+}  // namespace bm::app

@@ -1,0 +1,107 @@
+#include "app/editor/model/connect_commands.h"
+
+#include <algorithm>
+
+#include "engine/creature/pairing.h"
+
+namespace bm::app {
+namespace {
+
+std::string name(Slot s) { return std::string(slotName(s)); }
+
+bool contains(const std::vector<PartConnection>& v, const PartConnection& c) {
+  return std::find(v.begin(), v.end(), c) != v.end();
+}
+
+// The first selected part and, with mirror on, its mirror when that is placed.
+std::vector<Slot> targets(const EditorModel& m) {
+  std::vector<Slot> out;
+  if (m.selection.empty()) return out;
+  Slot s = m.selection.front();
+  out.push_back(s);
+  if (m.mirror && mirrorSlot(s) != s && m.current.doc.find(mirrorSlot(s))) out.push_back(mirrorSlot(s));
+  return out;
+}
+
+}  // namespace
+
+CommandResult connectSelection(EditorModel& m) {
+  auto groups = selectionGroups(m);
+  if (groups.size() < 2) return {false, "Connect: select two parts (click one, Shift-click the other); the first connects to the second"};
+  PairingResult pr = findPairing(m.current.doc, groups[0], groups[1]);
+  if (!pr.connection) return {false, "Connect: " + pr.message};
+  EditorSnapshot next = m.current;
+  const PartConnection c = *pr.connection;
+  next.doc.connections.push_back(c);
+  std::string msg = "connected " + name(c.out) + " to " + name(c.in);
+  if (m.mirror) {
+    PartConnection mc{mirrorSlot(c.out), mirrorSlot(c.in)};
+    bool present = next.doc.find(mc.out) && next.doc.find(mc.in);
+    bool already = contains(next.doc.connections, mc) || contains(next.doc.connections, {mc.in, mc.out});
+    if (!(mc == c) && present && !already && connectionAllowed(mc.out, mc.in)) {
+      next.doc.connections.push_back(mc);
+      msg += " and " + name(mc.out) + " to " + name(mc.in);
+    }
+  }
+  if (pr.candidates > 1) msg += " (" + pr.message + ")";
+  commit(m, std::move(next), msg);
+  // Both groups are one now: keep the first selected part as the selection.
+  m.selection.resize(1);
+  return {true, msg};
+}
+
+CommandResult unlinkSelected(EditorModel& m) {
+  auto ts = targets(m);
+  if (ts.empty()) return {false, "Unlink: select the part to unlink"};
+  EditorSnapshot next = m.current;
+  int n = 0;
+  for (Slot s : ts)
+    for (const PartConnection& c : next.doc.connections)
+      if ((c.out == s || c.in == s) && !contains(next.unlinked, c)) {
+        next.unlinked.push_back(c);
+        ++n;
+      }
+  if (n == 0) return {false, "Unlink: " + name(ts[0]) + " is not linked to any part"};
+  std::string msg = "unlinked " + name(ts[0]) + " (shape kept)";
+  commit(m, std::move(next), msg);
+  return {true, msg};
+}
+
+namespace {
+CommandResult resetPart(EditorModel& m, bool placementToo) {
+  auto ts = targets(m);
+  const char* what = placementToo ? "Reset" : "Reset deformation";
+  if (ts.empty()) return {false, std::string(what) + ": select a part"};
+  EditorSnapshot next = m.current;
+  for (Slot s : ts) {
+    auto isOut = [&](const PartConnection& c) { return c.out == s; };
+    auto& cs = next.doc.connections;
+    cs.erase(std::remove_if(cs.begin(), cs.end(), isOut), cs.end());
+    next.unlinked.erase(std::remove_if(next.unlinked.begin(), next.unlinked.end(), isOut), next.unlinked.end());
+    if (placementToo)
+      if (PartPlacement* p = next.doc.find(s)) {
+        p->translate = glm::vec3(0);
+        p->rotateDegrees = glm::vec3(0);
+        p->scale = 1;
+        p->snap = false;
+      }
+  }
+  std::string msg = std::string(placementToo ? "reset " : "reset the deformation of ") + name(ts[0]);
+  if (!commit(m, std::move(next), msg))
+    return {false, std::string(what) + ": " + name(ts[0]) +
+                       (placementToo ? " is already as imported" : " is not deformed by any connection")};
+  return {true, msg};
+}
+}  // namespace
+
+CommandResult resetDeformation(EditorModel& m) { return resetPart(m, false); }
+CommandResult resetEntirely(EditorModel& m) { return resetPart(m, true); }
+
+bool dragTouchesConnections(const EditorSnapshot& s, const std::vector<Slot>& slots) {
+  auto moved = [&](Slot x) { return std::find(slots.begin(), slots.end(), x) != slots.end(); };
+  for (const PartConnection& c : s.doc.connections)
+    if (moved(c.out) != moved(c.in)) return true;
+  return false;
+}
+
+}  // namespace bm::app

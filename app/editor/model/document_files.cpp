@@ -1,0 +1,108 @@
+#include "app/editor/model/document_files.h"
+
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "io/document_io.h"
+
+namespace bm::app {
+namespace fs = std::filesystem;
+
+bool isDirty(const EditorModel& m, const DocumentFile& f) { return m.current != f.saved; }
+
+void newDocument(EditorModel& m, DocumentFile& f) {
+  reset(m, m.library, {});
+  f = DocumentFile{};
+}
+
+OpenedDocument readDocument(const fs::path& file, const Library& lib) {
+  OpenedDocument out;
+  io::LoadedDocument loaded = io::loadDocument(file);
+  if (io::hasErrors(loaded.problems)) {
+    for (const io::Problem& p : loaded.problems)
+      if (p.severity == io::Problem::Severity::Error) out.error += (out.error.empty() ? "" : "\n") + p.str();
+    return out;
+  }
+  std::vector<DocumentProblem> problems = checkDocument(lib, loaded.document);
+  if (!problems.empty()) {
+    for (const DocumentProblem& p : problems)
+      out.error += (out.error.empty() ? "" : "\n") + file.string() + ": " + p.field + ": " + p.message;
+    return out;
+  }
+  out.snapshot = EditorSnapshot{loaded.document, {}};
+  out.libraryDirs = loaded.libraryDirs;
+  return out;
+}
+
+CommandResult openDocument(EditorModel& m, DocumentFile& f, const fs::path& file) {
+  if (!m.library) return {false, "no animal library is loaded"};
+  OpenedDocument d = readDocument(file, *m.library);
+  if (!d.snapshot) return {false, "could not open " + file.string() + ":\n" + d.error};
+  reset(m, m.library, *d.snapshot);
+  f.path = file;
+  f.saved = *d.snapshot;
+  f.libraryDirs = d.libraryDirs;
+  return {true, "opened " + file.string()};
+}
+
+CommandResult saveDocument(EditorModel& m, DocumentFile& f, const fs::path& file) {
+  fs::path target = file.empty() ? f.path : file;
+  if (target.empty()) return {false, "Save: choose a file name (Save As)"};
+  io::WriteResult w = io::saveDocument(target, m.current.doc, f.libraryDirs);
+  if (!w) return {false, "could not save: " + w.error};
+  f.path = target;
+  // Unlinked marks are editor-only: what was saved is the document; keep them as they are.
+  f.saved = m.current;
+  return {true, "saved " + target.string()};
+}
+
+std::string autosaveIfDue(const EditorModel& m, const DocumentFile& f, Autosave& a, double now, bool force) {
+  if (a.dir.empty()) return {};
+  if (!isDirty(m, f) || m.revision == a.savedRevision) return {};
+  if (!force && now - a.lastSeconds < Autosave::kIntervalSeconds) return {};
+  a.lastSeconds = now;
+  std::error_code ec;
+  fs::create_directories(a.dir, ec);
+  if (ec) return "autosave: cannot create " + a.dir.string() + ": " + ec.message();
+  if (io::WriteResult w = io::saveDocument(a.file(), m.current.doc, f.libraryDirs); !w) return "autosave: " + w.error;
+  if (io::WriteResult w = io::writeFileAtomic(a.sourceFile(), f.path.string()); !w) return "autosave: " + w.error;
+  a.savedRevision = m.revision;
+  return {};
+}
+
+void clearAutosave(const Autosave& a) {
+  if (a.dir.empty()) return;
+  std::error_code ec;
+  fs::remove(a.file(), ec);
+  fs::remove(a.sourceFile(), ec);
+}
+
+std::optional<Recovery> pendingRecovery(const Autosave& a) {
+  std::error_code ec;
+  if (a.dir.empty() || !fs::exists(a.file(), ec)) return std::nullopt;
+  Recovery r;
+  r.autosaveFile = a.file();
+  std::ifstream in(a.sourceFile());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.source = ss.str();
+  return r;
+}
+
+CommandResult recover(EditorModel& m, DocumentFile& f, const Recovery& r) {
+  if (!m.library) return {false, "no animal library is loaded"};
+  OpenedDocument d = readDocument(r.autosaveFile, *m.library);
+  if (!d.snapshot) return {false, "could not recover: " + d.error};
+  reset(m, m.library, *d.snapshot);
+  f = DocumentFile{};
+  f.path = r.source;
+  f.libraryDirs = d.libraryDirs;
+  // The saved version is whatever the source holds now (nothing for a new document): the
+  // recovered work counts as unsaved until saved.
+  if (!r.source.empty())
+    if (OpenedDocument s = readDocument(r.source, *m.library); s.snapshot) f.saved = *s.snapshot;
+  return {true, "recovered unsaved work" + (r.source.empty() ? std::string() : " on " + r.source.string())};
+}
+
+}  // namespace bm::app

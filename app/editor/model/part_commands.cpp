@@ -1,0 +1,182 @@
+#include "app/editor/model/part_commands.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/creature/placement.h"
+
+namespace bm::app {
+namespace {
+
+const glm::mat4 kMirrorX = glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1));
+
+void removeSlot(EditorSnapshot& s, Slot slot) {
+  auto& parts = s.doc.parts;
+  parts.erase(std::remove_if(parts.begin(), parts.end(), [&](const PartPlacement& p) { return p.slot == slot; }),
+              parts.end());
+  auto touches = [&](const PartConnection& c) { return c.out == slot || c.in == slot; };
+  auto& cs = s.doc.connections;
+  cs.erase(std::remove_if(cs.begin(), cs.end(), touches), cs.end());
+  s.unlinked.erase(std::remove_if(s.unlinked.begin(), s.unlinked.end(), touches), s.unlinked.end());
+}
+
+// Where a new part lands with snap to socket: the placement that puts its border on its
+// neighbour's.
+void snapNewPart(const Library& lib, const EditorSnapshot& snap, PartPlacement& p, const CreatureState* state) {
+  const PartAsset* asset = lib.part(p.animal, p.slot);
+  if (!asset) return;
+  std::vector<Slot> order;
+  if (auto prox = proximalSlot(p.slot)) order.push_back(*prox);
+  for (Slot n : neighbours(p.slot))
+    if (std::find(order.begin(), order.end(), n) == order.end()) order.push_back(n);
+  for (Slot n : order) {
+    const PartPlacement* np = snap.doc.find(n);
+    if (!np) continue;
+    PartState target;
+    if (const PartState* live = state ? state->part(n) : nullptr; live && live->animal == np->animal) {
+      target = *live;
+    } else if (const PartAsset* na = lib.part(np->animal, n)) {
+      target = instantiatePart(*na, *np);
+    } else {
+      continue;
+    }
+    PartPlacement rest = p;
+    rest.translate = glm::vec3(0);
+    rest.rotateDegrees = glm::vec3(0);
+    rest.scale = 1;
+    PartState mover = instantiatePart(*asset, rest);
+    glm::mat4 t = snapTransform(mover, target);
+    p = composePlacement(rest, partPivot(*asset), t);
+    return;
+  }
+}
+
+}  // namespace
+
+glm::vec3 eulerDegreesXYZ(const glm::mat3& m) {
+  // m = Rz(c) Ry(b) Rx(a); glm is column-major, m[col][row].
+  float sb = std::clamp(-m[0][2], -1.0f, 1.0f);
+  float a, b = std::asin(sb), c;
+  if (std::abs(sb) < 0.99999f) {
+    a = std::atan2(m[1][2], m[2][2]);
+    c = std::atan2(m[0][1], m[0][0]);
+  } else {  // gimbal lock: put everything in Z
+    a = 0;
+    c = std::atan2(-m[1][0], m[1][1]);
+  }
+  return glm::degrees(glm::vec3(a, b, c));
+}
+
+PartPlacement composePlacement(const PartPlacement& p, const glm::vec3& q, const glm::mat4& delta) {
+  glm::mat4 u = placementMatrix(p, q);
+  glm::mat4 w = delta * u;
+  glm::mat3 lin(w);
+  float s = std::cbrt(glm::determinant(lin));
+  PartPlacement out = p;
+  if (!(s > 0) || !std::isfinite(s)) return p;  // reflections and degenerate scales are refused
+  out.scale = s;
+  out.rotateDegrees = eulerDegreesXYZ(lin / s);
+  out.translate = glm::vec3(w * glm::vec4(q, 1.0f)) - q;
+  return out;
+}
+
+PartPlacement mirroredPlacement(const PartPlacement& p) {
+  PartPlacement out = p;
+  out.slot = mirrorSlot(p.slot);
+  out.translate.x = -p.translate.x;
+  out.rotateDegrees.y = -p.rotateDegrees.y;
+  out.rotateDegrees.z = -p.rotateDegrees.z;
+  return out;
+}
+
+glm::vec3 preUserPivot(const Library& lib, const EditorSnapshot& snap, Slot slot, const CreatureState* state) {
+  const PartPlacement* p = snap.doc.find(slot);
+  if (!p) return glm::vec3(0);
+  if (const PartState* ps = state ? state->part(slot) : nullptr; ps && ps->animal == p->animal && p->snap)
+    return ps->pivot - p->translate;
+  const PartAsset* a = lib.part(p->animal, slot);
+  return a ? partPivot(*a) : glm::vec3(0);
+}
+
+CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, const CreatureState* state) {
+  if (!m.library) return {false, "no animal library is loaded"};
+  std::vector<Slot> slots{slot};
+  if (m.mirror && mirrorSlot(slot) != slot) slots.push_back(mirrorSlot(slot));
+  EditorSnapshot next = m.current;
+  std::string label = std::string(slotName(slot)) + ": " + (animal.empty() ? "None" : animal);
+  for (Slot s : slots) {
+    if (animal.empty()) {
+      removeSlot(next, s);
+      continue;
+    }
+    if (!m.library->part(animal, s)) {
+      const Animal* a = m.library->find(animal);
+      return {false, a ? "the " + a->info.name + " has no " + std::string(slotName(s))
+                       : "no animal '" + animal + "' in the library"};
+    }
+    if (PartPlacement* p = next.doc.find(s)) {
+      p->animal = animal;  // placement kept (thesis 4.6)
+      continue;
+    }
+    PartPlacement p;
+    p.slot = s;
+    p.animal = animal;
+    // The mirror side of a part already placed takes its reflection; otherwise snap.
+    const PartPlacement* other = next.doc.find(mirrorSlot(s));
+    if (mirrorSlot(s) != s && other && std::find(slots.begin(), slots.end(), mirrorSlot(s)) != slots.end()) {
+      PartPlacement mp = mirroredPlacement(*other);
+      p.translate = mp.translate;
+      p.rotateDegrees = mp.rotateDegrees;
+      p.scale = mp.scale;
+    } else if (m.snapToSocket) {
+      snapNewPart(*m.library, next, p, state);
+    }
+    next.doc.parts.push_back(p);
+  }
+  if (!commit(m, std::move(next), label)) return {true, ""};
+  return {true, label};
+}
+
+CommandResult setPlacementValues(EditorModel& m, Slot slot, const glm::vec3& translate,
+                                 const glm::vec3& rotateDegrees, float scale) {
+  if (!(scale > 0) || scale > 1000) return {false, "scale must be in (0, 1000]"};
+  EditorSnapshot next = m.current;
+  PartPlacement* p = next.doc.find(slot);
+  if (!p) return {false, std::string(slotName(slot)) + " has no part"};
+  p->translate = translate;
+  p->rotateDegrees = rotateDegrees;
+  p->scale = scale;
+  if (m.mirror && mirrorSlot(slot) != slot)
+    if (PartPlacement* q = next.doc.find(mirrorSlot(slot))) {
+      PartPlacement mp = mirroredPlacement(*p);
+      q->translate = mp.translate;
+      q->rotateDegrees = mp.rotateDegrees;
+      q->scale = mp.scale;
+    }
+  commit(m, std::move(next), "transform " + std::string(slotName(slot)));
+  return {true, ""};
+}
+
+EditorSnapshot transformedSnapshot(const EditorSnapshot& base, const Library& lib, const std::vector<Slot>& slots,
+                                   const glm::mat4& delta, bool mirror, const CreatureState* state) {
+  EditorSnapshot next = base;
+  std::vector<Slot> moved;
+  auto move = [&](Slot s, const glm::mat4& d) {
+    if (std::find(moved.begin(), moved.end(), s) != moved.end()) return;
+    PartPlacement* p = next.doc.find(s);
+    if (!p) return;
+    *p = composePlacement(*p, preUserPivot(lib, base, s, state), d);
+    moved.push_back(s);
+  };
+  for (Slot s : slots) move(s, delta);
+  if (mirror) {
+    glm::mat4 md = kMirrorX * delta * kMirrorX;
+    for (Slot s : slots)
+      if (mirrorSlot(s) != s) move(mirrorSlot(s), md);
+  }
+  return next;
+}
+
+}  // namespace bm::app

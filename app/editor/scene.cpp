@@ -1,0 +1,98 @@
+// What the viewport shows: evaluate(library, document), re-run only when the document changed,
+// drawn with selection tints; during a plain gizmo drag the last state is drawn moved by the
+// drag (no evaluation until release), during a live (Shift) drag connections re-run every frame
+// while that fits the frame budget.
+#include <chrono>
+
+#include "app/editor/editor_app.h"
+#include "app/editor/model/part_commands.h"
+
+namespace bm::app {
+
+glm::vec3 selectionTint(int order) {
+  static const glm::vec3 tints[] = {{1.0f, 0.55f, 0.25f}, {0.35f, 0.62f, 1.0f}, {0.45f, 0.85f, 0.4f},
+                                    {0.8f, 0.45f, 0.9f}};
+  if (order < 0) return glm::vec3(1.0f);
+  return tints[order % 4];
+}
+
+void refreshEvaluation(EditorApp& app) {
+  if (!app.model.library) return;
+  EditorSnapshot preview;
+  const EditorSnapshot* target = &app.model.current;
+  if (app.activeDrag) {
+    if (!app.activeDrag->live || app.lastEvaluationMs > EditorApp::kFrameBudgetMs) return;
+    preview = transformedSnapshot(app.activeDrag->base, *app.model.library, app.activeDrag->slots,
+                                  app.activeDrag->delta, app.model.mirror, app.shown.get());
+    target = &preview;
+  }
+  if (app.shown && target->doc == app.shownSnapshot.doc) return;
+  Evaluation e = app.evaluator.evaluate(*app.model.library, target->doc);
+  app.lastEvaluationMs = e.milliseconds;
+  if (!e.state) {
+    std::string msg = "the creature cannot be evaluated:";
+    for (const DocumentProblem& p : e.problems) msg += " " + p.field + ": " + p.message + ";";
+    app.say(msg, true);
+    app.shownSnapshot = *target;  // do not retry every frame
+    return;
+  }
+  app.evaluation = e;
+  app.shown = e.state;
+  app.shownSnapshot = *target;
+  app.pickerStale = true;
+}
+
+render::DrawList sceneDrawList(const EditorApp& app) {
+  render::DrawList list;
+  if (!app.shown) return list;
+  // Which parts move with the drag without re-evaluation.
+  bool rigidPreview = app.activeDrag && (!app.activeDrag->live || app.lastEvaluationMs > EditorApp::kFrameBudgetMs);
+  auto dragged = [&](Slot s) {
+    if (!rigidPreview) return false;
+    for (Slot d : app.activeDrag->slots)
+      if (d == s || (app.model.mirror && mirrorSlot(d) == s)) return true;
+    return false;
+  };
+  static const glm::mat4 mirrorX = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
+                                             glm::vec4(0, 0, 0, 1));
+  for (Slot s : allSlots()) {
+    const PartState* p = app.shown->part(s);
+    if (!p || !app.model.current.doc.find(s)) continue;
+    glm::mat4 t(1.0f);
+    if (dragged(s)) {
+      bool direct = false;
+      for (Slot d : app.activeDrag->slots) direct |= d == s;
+      t = direct ? app.activeDrag->delta : mirrorX * app.activeDrag->delta * mirrorX;
+    }
+    glm::vec3 tint = selectionTint(selectionIndexOf(app.model, s));
+    list.skins.push_back({&p->skin, t, tint});
+    for (const BoneState& b : p->bones) list.bones.push_back({&b.mesh, t, glm::vec3(1.0f)});
+  }
+  return list;
+}
+
+void renderScene(EditorApp& app) {
+  render::DrawList list = sceneDrawList(app);
+  float aspect = float(app.view.viewport.width) / float(app.view.viewport.height);
+  if (app.view.frameRequested && !list.skins.empty()) {
+    render::DrawList framed;
+    if (app.view.frameSelection && !app.model.selection.empty()) {
+      for (const auto& item : list.skins)
+        for (Slot s : allSlots())
+          if (app.shown->part(s) && &app.shown->part(s)->skin == item.mesh && selectionIndexOf(app.model, s) >= 0)
+            framed.skins.push_back(item);
+    }
+    render::framePoints(app.view.camera, (framed.skins.empty() ? list : framed).worldPoints(), aspect);
+    app.view.frameRequested = false;
+    app.view.frameSelection = false;
+  }
+  if (app.view.options.grid.show && app.shown) {
+    Aabb b = list.worldBounds();
+    if (!b.empty()) app.view.options.grid.height = b.min.y;
+  }
+  render::RenderOptions o = app.view.options;
+  o.background = {0.17f, 0.17f, 0.19f, 1.0f};
+  app.renderer->render(list, app.view.camera, app.view.viewport, o);
+}
+
+}  // namespace bm::app

@@ -1,0 +1,74 @@
+// Gizmo mode and space, the numeric transform of the first selected part, and which way live
+// re-connection runs (every frame or on release) given the last evaluation time.
+#include <imgui.h>
+
+#include "app/editor/editor_app.h"
+#include "app/editor/model/part_commands.h"
+
+namespace bm::app {
+
+void drawTransformPanel(EditorApp& app) {
+  ImGui::Separator();
+  int mode = static_cast<int>(app.gizmo.mode);
+  ImGui::TextUnformatted("Gizmo");
+  ImGui::SameLine();
+  ImGui::RadioButton("Move (W)", &mode, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Rotate (E)", &mode, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("Scale (R)", &mode, 2);
+  app.gizmo.mode = static_cast<GizmoMode>(mode);
+  ImGui::SameLine();
+  int space = static_cast<int>(app.gizmo.space);
+  ImGui::RadioButton("World", &space, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Local (L)", &space, 1);
+  app.gizmo.space = static_cast<GizmoSpace>(space);
+  ImGui::TextDisabled("Ctrl snaps (5 cm, 15 deg, 0.1x). Shift-drag: live re-connection.");
+  bool everyFrame = app.lastEvaluationMs <= EditorApp::kFrameBudgetMs;
+  ImGui::Text("Evaluation %.1f ms: a live drag re-connects %s", app.lastEvaluationMs,
+              everyFrame ? "every frame" : "on release (too slow for a frame)");
+
+  if (app.model.selection.empty()) {
+    app.numeric.slot.reset();
+    return;
+  }
+  Slot slot = app.model.selection[0];
+  const PartPlacement* p = app.model.current.doc.find(slot);
+  if (!p) return;
+  auto& n = app.numeric;
+  if (!ImGui::IsAnyItemActive() || n.slot != slot) {
+    n.slot = slot;
+    n.translate = p->translate;
+    n.rotate = p->rotateDegrees;
+    n.scale = p->scale;
+  }
+  ImGui::Text("%s (%s)", std::string(slotName(slot)).c_str(), p->animal.c_str());
+  bool commitNow = false;
+  ImGui::SetNextItemWidth(330);
+  ImGui::DragFloat3("Translate m", &n.translate.x, 0.005f, -100, 100, "%.3f");
+  commitNow |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::SetNextItemWidth(330);
+  ImGui::DragFloat3("Rotate deg", &n.rotate.x, 0.5f, -360, 360, "%.1f");
+  commitNow |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::SetNextItemWidth(330);
+  ImGui::DragFloat("Scale", &n.scale, 0.005f, 0.01f, 1000, "%.3f");
+  commitNow |= ImGui::IsItemDeactivatedAfterEdit();
+  if (commitNow) reportResult(app, setPlacementValues(app.model, slot, n.translate, n.rotate, n.scale));
+  bool snapped = p->snap;
+  if (ImGui::Checkbox("Snap onto its first connection's socket", &snapped)) {
+    EditorSnapshot next = app.model.current;
+    next.doc.find(slot)->snap = snapped;
+    commit(app.model, next, std::string(snapped ? "snap " : "unsnap ") + std::string(slotName(slot)));
+  }
+
+  // What the last evaluation did to this part's connections.
+  if (app.shown)
+    for (const ConnectionStats& c : app.shown->connections)
+      if (c.connection.out == slot)
+        ImGui::TextDisabled("%s -> %s: %zu bones changed, %+d vertebrae, %.1f ms",
+                            std::string(slotName(c.connection.out)).c_str(), std::string(slotName(c.connection.in)).c_str(),
+                            c.bones.size(), c.vertebraeAdded - c.vertebraeRemoved, c.milliseconds);
+}
+
+}  // namespace bm::app

@@ -1,0 +1,238 @@
+// The command layer behind every editor button, without a window: part selectors, transforms,
+// connect and the three disconnect modes, mirror, snap, undo and redo, selection groups.
+#include <catch2/catch.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "app/editor/model/connect_commands.h"
+#include "app/editor/model/part_commands.h"
+#include "engine/creature/evaluate.h"
+#include "engine/creature/placement.h"
+#include "tests/app/app_test_util.h"
+
+using namespace bm;
+using namespace bm::app;
+using namespace bm::apptest;
+
+namespace {
+struct Fixture {
+  TempDir tmp;
+  io::LoadedLibrary lib = twoAnimalLibrary(tmp);
+  EditorModel m;
+  Fixture() {
+    m.library = &lib.library;
+    m.snapToSocket = false;
+  }
+};
+
+bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-4f) { return glm::length(a - b) < eps; }
+}  // namespace
+
+TEST_CASE("choosing an animal imports the part; None removes it and its connections", "[commands]") {
+  Fixture f;
+  REQUIRE(setPart(f.m, Slot::Chest, "fixture_box").ok);
+  REQUIRE(setPart(f.m, Slot::Neck, "fixture_box").ok);
+  REQUIRE(f.m.current.doc.find(Slot::Neck));
+  f.m.current.doc.connections.push_back({Slot::Neck, Slot::Chest});
+  REQUIRE(setPart(f.m, Slot::Neck, "").ok);
+  CHECK_FALSE(f.m.current.doc.find(Slot::Neck));
+  CHECK(f.m.current.doc.connections.empty());
+  CHECK(checkDocument(f.lib.library, f.m.current.doc).empty());
+}
+
+TEST_CASE("an animal without the part is refused and nothing changes", "[commands]") {
+  Fixture f;
+  REQUIRE(setPart(f.m, Slot::Chest, "fixture_box").ok);
+  EditorSnapshot before = f.m.current;
+  CommandResult r = setPart(f.m, Slot::Tail, "fixture_two");
+  CHECK_FALSE(r.ok);
+  CHECK(r.message.find("Tail") != std::string::npos);
+  CHECK(f.m.current == before);
+  CHECK_FALSE(setPart(f.m, Slot::Tail, "no_such_animal").ok);
+  CHECK(f.m.history.undoCount() == 1);
+}
+
+TEST_CASE("switching a slot to another animal keeps the placement (thesis 4.6)", "[commands]") {
+  Fixture f;
+  REQUIRE(setPart(f.m, Slot::Head, "fixture_box").ok);
+  REQUIRE(setPlacementValues(f.m, Slot::Head, {0.1f, 0.2f, 0.3f}, {10, 20, 30}, 1.5f).ok);
+  REQUIRE(setPart(f.m, Slot::Head, "fixture_two").ok);
+  const PartPlacement* p = f.m.current.doc.find(Slot::Head);
+  REQUIRE(p);
+  CHECK(p->animal == "fixture_two");
+  CHECK(near(p->translate, {0.1f, 0.2f, 0.3f}));
+  CHECK(near(p->rotateDegrees, {10, 20, 30}));
+  CHECK(p->scale == Approx(1.5f));
+}
+
+TEST_CASE("undo and redo walk whole snapshots; a new step clears redo", "[commands][undo]") {
+  Fixture f;
+  EditorSnapshot empty = f.m.current;
+  setPart(f.m, Slot::Chest, "fixture_box");
+  EditorSnapshot one = f.m.current;
+  setPart(f.m, Slot::Neck, "fixture_box");
+  EditorSnapshot two = f.m.current;
+  CHECK(undo(f.m).ok);
+  CHECK(f.m.current == one);
+  CHECK(undo(f.m).ok);
+  CHECK(f.m.current == empty);
+  CHECK_FALSE(undo(f.m).ok);
+  CHECK(redo(f.m).ok);
+  CHECK(redo(f.m).ok);
+  CHECK(f.m.current == two);
+  CHECK_FALSE(redo(f.m).ok);
+  undo(f.m);
+  setPart(f.m, Slot::Head, "fixture_box");
+  CHECK_FALSE(f.m.history.canRedo());
+  std::uint64_t rev = f.m.revision;
+  undo(f.m);
+  CHECK(f.m.revision > rev);
+}
+
+TEST_CASE("clicking selects the whole connected group; order is kept", "[commands][selection]") {
+  Fixture f;
+  for (Slot s : {Slot::Head, Slot::Neck, Slot::Chest, Slot::Abdomen}) setPart(f.m, s, "fixture_box");
+  f.m.current.doc.connections = {{Slot::Head, Slot::Neck}};
+  selectPart(f.m, Slot::Head, false);
+  CHECK(selectionGroups(f.m) == std::vector<std::vector<Slot>>{{Slot::Head, Slot::Neck}});
+  selectPart(f.m, Slot::Chest, true);
+  CHECK(selectionIndexOf(f.m, Slot::Neck) == 0);
+  CHECK(selectionIndexOf(f.m, Slot::Chest) == 1);
+  CHECK(selectionIndexOf(f.m, Slot::Abdomen) == -1);
+  selectPart(f.m, Slot::Neck, true);  // toggles its group off
+  CHECK(f.m.selection == std::vector<Slot>{Slot::Chest});
+}
+
+TEST_CASE("Connect: first selected group connects to the second; a clear message when none", "[commands][connect]") {
+  Fixture f;
+  for (Slot s : {Slot::Head, Slot::Neck, Slot::Chest}) setPart(f.m, s, "fixture_box");
+  selectPart(f.m, Slot::Head, false);
+  selectPart(f.m, Slot::Chest, true);
+  EditorSnapshot before = f.m.current;
+  CommandResult bad = connectSelection(f.m);
+  CHECK_FALSE(bad.ok);
+  CHECK(bad.message.find("no valid connection") != std::string::npos);
+  CHECK(f.m.current == before);
+  selectPart(f.m, Slot::Neck, false);
+  selectPart(f.m, Slot::Chest, true);
+  REQUIRE(connectSelection(f.m).ok);
+  CHECK(f.m.current.doc.connections == std::vector<PartConnection>{{Slot::Neck, Slot::Chest}});
+  selectPart(f.m, Slot::Head, false);
+  selectPart(f.m, Slot::Chest, true);  // the chest's group is now neck + chest
+  REQUIRE(connectSelection(f.m).ok);
+  CHECK(f.m.current.doc.connections.back() == PartConnection{Slot::Head, Slot::Neck});
+  CHECK(checkDocument(f.lib.library, f.m.current.doc).empty());
+  CHECK_FALSE(connectSelection(f.m).ok);  // one group selected now
+}
+
+TEST_CASE("mirror repeats Connect and part choices on the other side", "[commands][mirror]") {
+  Fixture f;
+  f.m.mirror = true;
+  setPart(f.m, Slot::Chest, "fixture_box");
+  setPart(f.m, Slot::LtUpperArm, "fixture_box");
+  CHECK(f.m.current.doc.find(Slot::RtUpperArm));
+  selectPart(f.m, Slot::LtUpperArm, false);
+  selectPart(f.m, Slot::Chest, true);
+  REQUIRE(connectSelection(f.m).ok);
+  CHECK(f.m.current.doc.connections ==
+        std::vector<PartConnection>{{Slot::LtUpperArm, Slot::Chest}, {Slot::RtUpperArm, Slot::Chest}});
+  selectPart(f.m, Slot::LtUpperArm, false);
+  REQUIRE(resetDeformation(f.m).ok);
+  CHECK(f.m.current.doc.connections.empty());
+  setPlacementValues(f.m, Slot::LtUpperArm, {0.1f, 0.2f, 0.3f}, {5, 6, 7}, 1.0f);
+  const PartPlacement* rt = f.m.current.doc.find(Slot::RtUpperArm);
+  CHECK(near(rt->translate, {-0.1f, 0.2f, 0.3f}));
+  CHECK(near(rt->rotateDegrees, {5, -6, -7}));
+}
+
+TEST_CASE("disconnect modes: unlink keeps the shape, reset deformation keeps the placement, reset entirely", "[commands][disconnect]") {
+  Fixture f;
+  for (Slot s : {Slot::Head, Slot::Neck, Slot::Chest}) setPart(f.m, s, "fixture_box");
+  setPlacementValues(f.m, Slot::Neck, {0, 0.05f, 0.02f}, {0, 0, 10}, 1.1f);
+  f.m.current.doc.connections = {{Slot::Neck, Slot::Chest}, {Slot::Head, Slot::Neck}};
+  Evaluation connected = evaluate(f.lib.library, f.m.current.doc);
+  REQUIRE(connected.state);
+
+  SECTION("unlink: connections kept, groups split, shape unchanged") {
+    selectPart(f.m, Slot::Neck, false);
+    REQUIRE(unlinkSelected(f.m).ok);
+    CHECK(f.m.current.doc.connections.size() == 2);
+    CHECK(groupOf(f.m.current, Slot::Neck) == std::vector<Slot>{Slot::Neck});
+    CHECK(groupOf(f.m.current, Slot::Head) == std::vector<Slot>{Slot::Head});
+    Evaluation after = evaluate(f.lib.library, f.m.current.doc);
+    CHECK(after.state->part(Slot::Neck)->skin.positions == connected.state->part(Slot::Neck)->skin.positions);
+    CHECK_FALSE(unlinkSelected(f.m).ok);  // nothing left to unlink
+  }
+  SECTION("reset deformation: the connection it is out of goes, the placement stays") {
+    selectPart(f.m, Slot::Neck, false);
+    REQUIRE(resetDeformation(f.m).ok);
+    CHECK(f.m.current.doc.connections == std::vector<PartConnection>{{Slot::Head, Slot::Neck}});
+    CHECK(f.m.current.doc.find(Slot::Neck)->scale == Approx(1.1f));
+    CHECK_FALSE(resetDeformation(f.m).ok);
+  }
+  SECTION("reset entirely: placement back to as imported too") {
+    selectPart(f.m, Slot::Neck, false);
+    REQUIRE(resetEntirely(f.m).ok);
+    const PartPlacement* n = f.m.current.doc.find(Slot::Neck);
+    CHECK(n->translate == glm::vec3(0));
+    CHECK(n->rotateDegrees == glm::vec3(0));
+    CHECK(n->scale == 1.0f);
+    CHECK(undo(f.m).ok);
+    CHECK(f.m.current.doc.connections.size() == 2);
+  }
+}
+
+TEST_CASE("a gizmo delta moves every part of the group rigidly about its pivot", "[commands][transform]") {
+  Fixture f;
+  setPart(f.m, Slot::Neck, "fixture_box");
+  setPart(f.m, Slot::Chest, "fixture_box");
+  setPlacementValues(f.m, Slot::Neck, {0.1f, 0, 0}, {0, 30, 0}, 1.2f);
+  Evaluation before = evaluate(f.lib.library, f.m.current.doc);
+  glm::mat4 delta = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, -0.2f, 0.1f)) *
+                    glm::rotate(glm::mat4(1.0f), glm::radians(40.0f), glm::normalize(glm::vec3(1, 2, 3))) *
+                    glm::scale(glm::mat4(1.0f), glm::vec3(0.8f));
+  EditorSnapshot moved = transformedSnapshot(f.m.current, f.lib.library, {Slot::Neck, Slot::Chest}, delta, false);
+  Evaluation after = evaluate(f.lib.library, moved.doc);
+  for (Slot s : {Slot::Neck, Slot::Chest}) {
+    const auto& a = before.state->part(s)->skin.positions;
+    const auto& b = after.state->part(s)->skin.positions;
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) REQUIRE(near(glm::vec3(delta * glm::vec4(a[i], 1)), b[i], 1e-4f));
+  }
+}
+
+TEST_CASE("Euler degrees round trip through placementMatrix", "[commands][transform]") {
+  for (glm::vec3 e : {glm::vec3(10, 20, 30), glm::vec3(-80, 45, 170), glm::vec3(0, 89.9f, 0), glm::vec3(0, 0, 0)}) {
+    PartPlacement p;
+    p.rotateDegrees = e;
+    glm::mat3 r(placementMatrix(p, glm::vec3(0)));
+    PartPlacement q;
+    q.rotateDegrees = eulerDegreesXYZ(r);
+    glm::mat3 r2(placementMatrix(q, glm::vec3(0)));
+    for (int c = 0; c < 3; ++c) CHECK(glm::length(r[c] - r2[c]) < 1e-3f);
+  }
+}
+
+TEST_CASE("snap to socket: a new part lands with its border on its neighbour's", "[commands][snap]") {
+  Fixture f;
+  f.m.snapToSocket = true;
+  setPart(f.m, Slot::Chest, "fixture_box");
+  setPlacementValues(f.m, Slot::Chest, {0.3f, 0.1f, 0}, {0, 25, 0}, 1.0f);
+  REQUIRE(setPart(f.m, Slot::Neck, "fixture_box").ok);
+  Evaluation e = evaluate(f.lib.library, f.m.current.doc);
+  REQUIRE(e.state);
+  const PartState* neck = e.state->part(Slot::Neck);
+  const PartState* chest = e.state->part(Slot::Chest);
+  BorderFrame nb = borderFrame(neck->skin, neck->asset->findBorder(Slot::Chest)->loop);
+  BorderFrame cb = borderFrame(chest->skin, chest->asset->findBorder(Slot::Neck)->loop);
+  CHECK(glm::length(nb.centre - cb.centre) < 1e-3f);
+  CHECK(glm::dot(nb.normal, cb.normal) < -0.99f);
+}
+
+TEST_CASE("live re-connection applies when a drag separates connected parts", "[commands][live]") {
+  EditorSnapshot s;
+  s.doc.connections = {{Slot::Head, Slot::Neck}};
+  CHECK(dragTouchesConnections(s, {Slot::Head}));
+  CHECK_FALSE(dragTouchesConnections(s, {Slot::Head, Slot::Neck}));
+  CHECK_FALSE(dragTouchesConnections(s, {Slot::Chest}));
+}
