@@ -35,6 +35,7 @@ add_library(bm_engine STATIC
   skin/skin_graph.cpp
   skin/skin_stage.cpp
   skin/smooth.cpp
+  skin/subdivide.cpp
   validate.cpp
 )
 target_include_directories(bm_engine PUBLIC ${PROJECT_SOURCE_DIR})

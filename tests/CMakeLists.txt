@@ -17,6 +17,7 @@ add_executable(test_engine
   engine/skin/test_seam.cpp
   engine/skin/test_skin_follow.cpp
   engine/skin/test_smooth.cpp
+  engine/skin/test_subdivide.cpp
   engine/test_validate.cpp
   engine/creature/test_pairing.cpp
 )
@@ -164,6 +165,7 @@ add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp)
 target_include_directories(test_rules_animals PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_rules_animals PRIVATE bm_io bm_engine Catch2::Catch2WithMain)
+target_sources(test_rules_animals PRIVATE engine/skin/test_subdivide_on_animals.cpp)  # a subdivided dog assembles
 catch_discover_tests(test_rules_animals)
 
 if(BM_BUILD_BENCH)
