@@ -82,6 +82,8 @@ Layout layoutSkeleton(const Specimen& s) {
   const float hipHeight = -lowest(L.hind) + hindPad;
   glm::vec3 hip(s.hind.lateral, hipHeight, 0);
   L.lumbosacral = glm::vec3(0, hipHeight + sp.pelvisRise, 0);
+  // Without lumbar vertebrae (birds, theropods) the hips sit under the middle of a long sacrum.
+  const float sacrumAhead = sp.lumbar == 0 && s.plan != BodyPlan::Bird ? 0.5f * sp.sacrumLength : 0.0f;
   if (s.plan == BodyPlan::Quadruped) {
     const float forePad = s.fore.girth[5] * 0.12f;
     const float shoulderHeight = -lowest(L.fore) + forePad;
@@ -91,6 +93,7 @@ Layout layoutSkeleton(const Specimen& s) {
     L.cervicothoracic = L.lumbosacral + glm::vec3(0, dy, dz);
   } else {
     const float p = sp.trunkPitch * kDeg;
+    L.lumbosacral += glm::vec3(0, std::sin(p), std::cos(p)) * sacrumAhead;
     L.cervicothoracic = L.lumbosacral + glm::vec3(0, std::sin(p), std::cos(p)) * trunkLen;
   }
   L.cranial = unit(L.cervicothoracic - L.lumbosacral);
@@ -360,7 +363,10 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
     const glm::vec3 acet = L.hind.joint[0] - glm::vec3(s.hind.upper.diameter * 1.35f, 0, 0);
     glm::vec3 crest = L.lumbosacral + L.cranial * (sp.sacrumLength * 0.6f) + L.dorsal * (c * 0.6f);
     crest.x = std::max(acet.x * 0.75f, c);
-    glm::vec3 isch = acet - L.cranial * (sp.pelvisRise * 1.1f + sp.sacrumLength * 0.5f) - L.dorsal * (sp.pelvisRise * 0.2f);
+    // The ischium reaches back to about the end of the sacrum (the rump's skin ends behind it).
+    const float ischBack = std::min(sp.pelvisRise * 1.1f + sp.sacrumLength * 0.5f,
+                                    glm::dot(acet - L.sacrumEnd, L.cranial) + 0.3f * sp.pelvisRise);
+    glm::vec3 isch = acet - L.cranial * ischBack - L.dorsal * (sp.pelvisRise * 0.2f);
     isch.x = acet.x * 0.6f;
     glm::vec3 pub = acet - L.dorsal * (sp.pelvisRise * 0.45f) + L.cranial * (sp.pelvisRise * 0.1f);
     pub.x = 0.0f;
