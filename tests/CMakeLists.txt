@@ -51,6 +51,12 @@ target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(test_app PRIVATE bm_editor_model Catch2::Catch2WithMain)
 catch_discover_tests(test_app)
+# The real window, driven by xdotool (needs DISPLAY: ./test.sh runs ctest under xvfb-run; the
+# script fails with a clear message without one). It leaves the window screenshot in gui_out/.
+add_test(NAME gui_editor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_test.sh $<TARGET_FILE:beastmaster>
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_out)
+set_tests_properties(gui_editor PROPERTIES LABELS gui TIMEOUT 180)
+# /app-gui
 
 # io: library loading, validation and writing. fixture_box (tests/data) is the test animal;
 # make_fixture regenerates the committed copy in tests/data/animals/fixture_box (test-only tool).

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# A real editor window under X (Xvfb in CI: ./test.sh runs ctest under xvfb-run), driven by
+# xdotool: open a document, choose an animal in a selector, click two parts in the viewport,
+# Connect, drag a gizmo handle, undo, redo, save, quit; then check the saved document and the
+# window screenshot the app took on exit (--screenshot-on-exit). Widget and part positions come
+# from the app's layout file (BM_EDITOR_LAYOUT), so nothing here hard-codes pixels.
+# usage: gui_test.sh BEASTMASTER_EXE SOURCE_DIR [OUT_DIR]
+set -euo pipefail
+EXE=$1
+SRC=$2
+OUT=${3:-$(mktemp -d)}
+if [ -z "${DISPLAY:-}" ]; then
+  echo "gui_test: DISPLAY is not set: this test needs an X server (run it under xvfb-run, as ./test.sh does)" >&2
+  exit 1
+fi
+for tool in xdotool python3; do
+  command -v $tool >/dev/null || { echo "gui_test: $tool is not installed" >&2; exit 1; }
+done
+rm -rf "$OUT" && mkdir -p "$OUT"
+export XDG_CONFIG_HOME=$OUT/config XDG_STATE_HOME=$OUT/state BM_EDITOR_LAYOUT=$OUT/layout.txt
+export BEASTMASTER_LIBRARY=$SRC/assets/animals/dog
+DOC=$OUT/creature.beast.json
+cat > "$DOC" <<'JSON'
+{ "format": "beastmaster-creature", "version": 1,
+  "parts": [ { "slot": "Chest", "animal": "dog" },
+             { "slot": "Neck", "animal": "dog", "translate": [0, 0.04, 0.12] } ] }
+JSON
+
+"$EXE" "$DOC" --screenshot-on-exit "$OUT/window.png" --frame-times > "$OUT/stdout.txt" 2> "$OUT/stderr.txt" &
+PID=$!
+trap 'kill $PID 2>/dev/null || true' EXIT
+fail() { echo "gui_test: $*" >&2; echo "--- layout:" >&2; cat "$BM_EDITOR_LAYOUT" >&2 || true; cat "$OUT/stderr.txt" >&2; exit 1; }
+wait_for() {  # wait_for REGEX [seconds]: until the layout file has a matching line
+  local t=$(( ${2:-20} * 10 ))
+  for ((i = 0; i < t; i++)); do
+    grep -qE "$1" "$BM_EDITOR_LAYOUT" 2>/dev/null && return 0
+    kill -0 $PID 2>/dev/null || fail "the editor exited early"
+    sleep 0.1
+  done
+  fail "timed out waiting for '$1'"
+}
+centre() {  # centre NAME: "x y" of a widget rectangle or point in the layout file
+  awk -v n="$1" '$1 == n { printf "%d %d\n", $2 + $4 / 2, $3 + $5 / 2 }' "$BM_EDITOR_LAYOUT"
+}
+click() { xdotool mousemove --window "$WID" $1 $2 click 1; sleep 0.4; }
+keys() { for k in "$@"; do xdotool keydown "$k"; done; sleep 0.3; for ((i = $#; i > 0; i--)); do xdotool keyup "${!i}"; done; sleep 0.4; }
+
+wait_for '^part:Neck '
+WID=$(xdotool search --name '^beastmaster$' | head -1)
+[ -n "$WID" ] || fail "no window titled beastmaster"
+wait_for '^status ok opened '
+
+# Choose the dog's head in the Head selector.
+click $(centre combo:Head)
+wait_for '^item:Head:dog '
+click $(centre item:Head:dog)
+wait_for '^status ok Head: dog'
+
+# Click the neck, Shift-click the chest, Connect.
+click $(centre part:Neck)
+wait_for '^status ok selected Neck$'
+xdotool keydown shift; sleep 0.3
+click $(centre part:Chest)
+xdotool keyup shift; sleep 0.3
+wait_for '^status ok selected Neck, then Chest'
+click $(centre button:Connect)
+wait_for '^status ok connected Neck to Chest'
+
+# Drag the gizmo's X handle 80 pixels to the right.
+wait_for '^gizmo:X '
+read -r GX GY < <(centre gizmo:X)
+xdotool mousemove --window "$WID" $GX $GY; sleep 0.3
+xdotool mousedown 1; sleep 0.3
+for dx in 20 40 60 80; do xdotool mousemove --window "$WID" $((GX + dx)) $GY; sleep 0.2; done
+xdotool mouseup 1; sleep 0.5
+wait_for '^status ok move Neck group'
+wait_for '^undo 3$'
+
+keys ctrl z
+wait_for '^status ok undid move Neck group'
+keys ctrl y
+wait_for '^status ok redid move Neck group'
+keys ctrl s
+wait_for '^status ok saved '
+keys ctrl q
+for ((i = 0; i < 100; i++)); do kill -0 $PID 2>/dev/null || break; sleep 0.1; done
+kill -0 $PID 2>/dev/null && fail "the editor did not quit on Ctrl+Q"
+wait $PID || fail "the editor exited with an error"
+trap - EXIT
+
+python3 - "$DOC" <<'PY' || fail "the saved document is not what the session made"
+import json, sys
+d = json.load(open(sys.argv[1]))
+parts = {p["slot"]: p for p in d["parts"]}
+assert set(parts) == {"Chest", "Neck", "Head"}, parts.keys()
+assert parts["Head"]["animal"] == "dog"
+assert {"out": "Neck", "in": "Chest"} in d["connections"], d["connections"]
+moved = parts["Chest"].get("translate", [0, 0, 0])
+assert abs(moved[0]) > 0.01, "the drag moved the chest with its group: %r" % moved
+assert abs(parts["Neck"]["translate"][0] - moved[0]) < 1e-4, "the neck moved with its group"
+print("saved document OK:", len(parts), "parts,", len(d["connections"]), "connection(s), moved x by %.3f m" % moved[0])
+PY
+[ -s "$OUT/window.png" ] || fail "no window screenshot"
+cat "$OUT/stdout.txt"
+echo "gui_test: OK (window screenshot: $OUT/window.png)"
