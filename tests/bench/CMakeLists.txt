@@ -10,3 +10,8 @@ target_link_libraries(bench_connect PRIVATE bm_io bm_engine benchmark::benchmark
 add_executable(bench_skin bench_skin.cpp)
 target_include_directories(bench_skin PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_skin PRIVATE bm_engine benchmark::benchmark)
+
+add_executable(bench_subdivide bench_subdivide.cpp)
+target_include_directories(bench_subdivide PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_subdivide PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
+target_link_libraries(bench_subdivide PRIVATE bm_io bm_engine benchmark::benchmark)
