@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <set>
 
+#include <glm/geometric.hpp>
+
 #include "engine/bone_names.h"
 #include "engine/builder/build_animal.h"
 #include "engine/mesh_checks.h"
@@ -200,5 +202,26 @@ TEST_CASE("locators exist for every cross-part connection", "[builder]") {
         CHECK(found);
       }
     }
+  }
+}
+
+TEST_CASE("neighbouring parts' borders coincide vertex for vertex at rest", "[builder]") {
+  for (const fs::path& f : specimenFiles()) {
+    const builder::Specimen s = load(f);
+    const Animal a = builder::buildAnimal(s);
+    INFO("animal " << s.id);
+    for (const auto& part : a.parts)
+      for (const Border& b : part->borders) {
+        const PartAsset* other = a.part(b.neighbour);
+        if (!other) continue;  // the human's tail border has no tail to meet
+        const Border* back = other->findBorder(part->slot);
+        INFO(slotName(part->slot) << " <-> " << slotName(b.neighbour));
+        REQUIRE(back);
+        REQUIRE(back->loop.size() == b.loop.size());
+        float worst = 0;
+        for (std::size_t k = 0; k < b.loop.size(); ++k)
+          worst = std::max(worst, glm::length(part->skin.positions[b.loop[k]] - other->skin.positions[back->loop[k]]));
+        CHECK(worst < 1e-5f);
+      }
   }
 }
