@@ -28,6 +28,7 @@ add_library(bm_engine STATIC
   rules/manus_pes.cpp
   rules/spine_curve.cpp
   rules/vertebra_curve.cpp
+  skin/creature_surface.cpp
   skin/extrude.cpp
   skin/merge.cpp
   skin/seam.cpp

@@ -1,4 +1,5 @@
 // beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]
+//                                    [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl]
 //                                    [--png OUT.png [--view V] [--size WxH] [--xray]]
 //
 // Evaluates a creature document (parts placed, connections applied in order: bones, then the skin
@@ -16,7 +17,11 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/creature_scene.h"
+#include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
+#include "io/export_gltf.h"
+#include "io/export_obj.h"
+#include "io/export_stl.h"
 #include "io/png.h"
 #include "io/report_json.h"
 #include "io/skeleton_gltf.h"
@@ -28,7 +33,8 @@ namespace {
 
 struct AssembleRequest {
   fs::path document;
-  std::optional<fs::path> skeleton, report, png;
+  std::optional<fs::path> skeleton, report, png, obj, glb, stl;
+  bool merged = false;
   PictureOptions picture;
   bool pictureOptionGiven = false;
 };
@@ -40,9 +46,12 @@ int fail(const std::string& message, int code = 1) {
 
 const char* kUsage =
     "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
+    "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl]\n"
     "                            [--png OUT.png [--view side|front|top|three-quarter] [--size WxH] [--xray]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
-    "and writes the skeleton glTF, the assembly report (docs/formats.md) and a picture when asked.";
+    "and writes what is asked for: the skeleton glTF, the assembly report (docs/formats.md), the skin\n"
+    "as OBJ (welded, quads, one group per part), glb (a node per part; --merged adds one welded mesh)\n"
+    "or STL (welded and closed), and a picture.";
 
 std::string parseArgs(const Words& args, AssembleRequest& r) {
   std::vector<std::string> positional;
@@ -52,10 +61,17 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
       if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0 || args[i + 1].empty()) return std::nullopt;
       return args[++i];
     };
-    if (a == "--skeleton" || a == "--report" || a == "--png") {
+    if (a == "--skeleton" || a == "--report" || a == "--png" || a == "--obj" || a == "--glb" || a == "--stl") {
       auto v = value();
-      if (!v) return a + " needs the output file, e.g. " + a + (a == "--report" ? " report.json" : a == "--png" ? " out.png" : " skeleton.glb");
-      (a == "--skeleton" ? r.skeleton : a == "--report" ? r.report : r.png) = fs::path(*v);
+      if (!v)
+        return a + " needs the output file, e.g. " + a + " " +
+               (a == "--report" ? "report.json" : a == "--png" ? "out.png" : a == "--obj" ? "creature.obj"
+                : a == "--glb" ? "creature.glb" : a == "--stl" ? "creature.stl" : "skeleton.glb");
+      auto& slot = a == "--skeleton" ? r.skeleton : a == "--report" ? r.report : a == "--png" ? r.png
+                 : a == "--obj" ? r.obj : a == "--glb" ? r.glb : r.stl;
+      slot = fs::path(*v);
+    } else if (a == "--merged") {
+      r.merged = true;
     } else if (a == "--view") {
       auto v = value();
       auto view = v ? render::namedViewFromName(*v) : std::nullopt;
@@ -88,11 +104,15 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
                                     positional[0] + "', '" + positional[1] + "', ...";
   r.document = positional[0];
   if (r.pictureOptionGiven && !r.png) return "--view, --size and --xray need --png OUT.png";
+  if (r.merged && !r.glb) return "--merged needs --glb OUT.glb";
   // No output may overwrite the document or another output.
   std::vector<std::pair<std::string, fs::path>> files{{"CREATURE.json", r.document}};
   if (r.skeleton) files.push_back({"--skeleton", *r.skeleton});
   if (r.report) files.push_back({"--report", *r.report});
   if (r.png) files.push_back({"--png", *r.png});
+  if (r.obj) files.push_back({"--obj", *r.obj});
+  if (r.glb) files.push_back({"--glb", *r.glb});
+  if (r.stl) files.push_back({"--stl", *r.stl});
   for (size_t i = 0; i < files.size(); ++i)
     for (size_t j = i + 1; j < files.size(); ++j) {
       std::error_code ec;
@@ -158,6 +178,21 @@ int runAssemble(const Words& args) {
     return fail(req.skeleton->string() + ": " + error);
   if (req.report)
     reportBytes = io::encodeAssemblyReport(state, {req.document.string(), creature.evaluation.milliseconds});
+  // The skin: welded once for OBJ and STL, per part (plus merged) for glb.
+  std::string objBytes, glbBytes;
+  MergedSurface surface;
+  if (req.obj || req.stl) {
+    surface = mergeCreature(state);
+    if (!surface.ok()) return fail("welding the skin: " + surface.error);
+    if (req.obj) objBytes = io::encodeObj(surface);
+  }
+  if (req.glb) {
+    CreatureSurfaceInput in = creatureSurfaceInput(state);
+    io::GlbOptions go;
+    go.merged = req.merged;
+    go.welds = in.welds;
+    if (!io::encodeCreatureGlb(in.parts, go, glbBytes, error)) return fail(req.glb->string() + ": " + error);
+  }
   std::vector<std::uint8_t> rgba;
   if (req.png) {
     render::DrawList list = creatureDrawList(state);
@@ -187,6 +222,14 @@ int runAssemble(const Words& args) {
              [&] { return io::writeFileAtomic(*req.skeleton, skeletonBytes); }))
     return 1;
   if (req.report && !write(*req.report, "assembly report", [&] { return io::writeFileAtomic(*req.report, reportBytes); }))
+    return 1;
+  if (req.obj && !write(*req.obj, "welded skin, quads, a group per part", [&] { return io::writeFileAtomic(*req.obj, objBytes); }))
+    return 1;
+  if (req.glb && !write(*req.glb, req.merged ? "a node per part and a merged mesh" : "a node per part",
+                        [&] { return io::writeFileAtomic(*req.glb, glbBytes); }))
+    return 1;
+  io::StlStats stl;
+  if (req.stl && !write(*req.stl, "welded and closed", [&] { return io::writeStl(*req.stl, surface.mesh, &stl); }))
     return 1;
   if (req.png &&
       !write(*req.png, std::to_string(req.picture.width) + "x" + std::to_string(req.picture.height) + ", " +

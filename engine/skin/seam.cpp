@@ -26,6 +26,16 @@ std::string checkLoop(const QuadMesh& mesh, const std::vector<std::uint32_t>& lo
   return {};
 }
 
+// +1 when a face runs the directed edge a -> b, -1 when one runs b -> a, 0 when neither.
+int faceDirection(const QuadMesh& mesh, std::uint32_t a, std::uint32_t b) {
+  for (const auto& q : mesh.quads)
+    for (int k = 0; k < 4; ++k) {
+      if (q[k] == a && q[(k + 1) % 4] == b) return 1;
+      if (q[k] == b && q[(k + 1) % 4] == a) return -1;
+    }
+  return 0;
+}
+
 glm::vec3 unitOrZero(const glm::vec3& v) {
   const float l = glm::length(v);
   return l > 0 ? v / l : glm::vec3(0.0f);
@@ -77,6 +87,32 @@ SeamPairing pairBorders(const QuadMesh& outSkin, const std::vector<std::uint32_t
   };
   bool rev = back > fwd;
   if (std::abs(back - fwd) <= options.directionTieTolerance) rev = total(true) < total(false);
+
+  // Beyond the thesis: the direction is a matter of topology, not of geometry. Welding the two
+  // parts gives a consistently oriented surface only when each paired edge is run one way by
+  // the out part's faces and the other way by the in part's, so when both borders are open
+  // boundaries that fixes the direction; the start is then the rotation with the least total
+  // squared distance (more robust than the single closest pair when the borders are far apart
+  // or turned). The thesis's rule stays for borders whose faces do not tell.
+  const int fo = faceDirection(outSkin, outLoop[0], outLoop[1]);
+  const int fi = faceDirection(inSkin, inLoop[0], inLoop[1]);
+  if (fo != 0 && fi != 0) {
+    rev = fo == fi;
+    double bestTotal = std::numeric_limits<double>::infinity();
+    for (std::size_t start = 0; start < K; ++start) {
+      double s = 0;
+      for (std::size_t j = 0; j < K; ++j) {
+        const std::size_t ip = rev ? (start + K - j) % K : (start + j) % K;
+        const glm::vec3 d = outP(j) - inP(ip);
+        s += glm::dot(d, d);
+      }
+      if (s < bestTotal) {
+        bestTotal = s;
+        so = 0;
+        si = start;
+      }
+    }
+  }
 
   p.reversed = rev;
   p.inPosition.assign(K, 0);

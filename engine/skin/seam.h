@@ -5,7 +5,10 @@
 // in loop is the one whose first edge from the start points most like the out loop's first
 // edge (largest dot product of the unit edge directions). When the two dot products are within
 // `directionTieTolerance` (a border seen edge-on), the direction with the smaller total squared
-// distance over all pairs decides. Loops must have the same length (>= 3) and in-range, distinct
+// distance over all pairs decides. Beyond the thesis: when both loops are open boundaries of
+// their skins, the direction is the one that keeps the welded surface consistently oriented
+// (each paired edge run oppositely by the two parts' faces) and the start is the rotation with
+// the least total squared distance. Loops must have the same length (>= 3) and in-range, distinct
 // indices; anything else gives an invalid pairing with a message, and nothing moves.
 //
 // Cost O(K^2) for K-vertex loops (K is 8-24: a scan is cheaper than any index). Never throws.

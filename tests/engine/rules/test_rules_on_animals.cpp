@@ -8,6 +8,8 @@
 #include "engine/bone_names.h"
 #include "engine/creature/evaluate.h"
 #include "engine/rules/connect_bones.h"
+#include "engine/mesh_checks.h"
+#include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
 #include "io/library.h"
 
@@ -182,5 +184,41 @@ TEST_CASE("a whole dog with the skin stage: seams coincide, nothing is NaN", "[s
     const PartState& out = *ev.state->part(st.connection.out);
     const PartState& in = *ev.state->part(st.connection.in);
     for (const auto& p : st.skin.seamPairs) CHECK(glm::length(out.skin.positions[p[0]] - in.skin.positions[p[1]]) < 1e-5f);
+  }
+}
+
+TEST_CASE("the merged skin of a whole creature is a closed 2-manifold of quads", "[skin][animals][merge]") {
+  for (const char* id : {"dog", "horse", "eagle"}) {
+    if (!lib().find(id)) continue;
+    INFO(id);
+    Document d;
+    for (Slot s : allSlots())
+      if (lib().part(id, s)) d.parts.push_back({s, id});
+    for (Slot s : {Slot::Neck, Slot::Abdomen, Slot::Tail, Slot::LtUpperArm, Slot::RtUpperArm, Slot::LtForearm,
+                   Slot::RtForearm, Slot::LtManus, Slot::RtManus, Slot::LtThigh, Slot::RtThigh, Slot::LtLowerLeg,
+                   Slot::RtLowerLeg, Slot::LtPes, Slot::RtPes})
+      d.connections.push_back({s, *proximalSlot(s)});
+    d.connections.push_back({Slot::Neck, Slot::Head});
+    d.find(Slot::Head)->translate = {0, 0.05f, 0.08f};
+    Evaluation ev = evaluate(lib(), d, {}, &skinStage);
+    REQUIRE(ev.state);
+    MergedSurface m = mergeCreature(*ev.state);
+    REQUIRE(m.ok());
+    CHECK(m.droppedQuads == 0);
+    QuadTopologyReport topo = checkQuadTopology(m.mesh);
+    INFO(topo.firstProblem);
+    CHECK(topo.ok());
+    CHECK(boundaryLoops(m.mesh).empty());
+    // Every part's bones stay inside the merged skin.
+    TriMesh closed = triangulate(m.mesh);
+    int outside = 0, total = 0;
+    for (Slot s : allSlots())
+      if (const PartState* p = ev.state->part(s))
+        for (const BoneState& b : p->bones) {
+          total += int(b.mesh.positions.size());
+          outside += int(pointsOutside(closed, b.mesh.positions).size());
+        }
+    INFO(outside << " of " << total << " bone vertices outside");
+    CHECK(outside < total / 50);  // under 2 %
   }
 }

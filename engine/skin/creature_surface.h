@@ -1,0 +1,24 @@
+// The evaluated creature's skin as one surface for export (product.md, "Output contracts"):
+// every placed part in slot order, each connection's seam pairs welded (engine/skin/merge.h).
+#pragma once
+
+#include <vector>
+
+#include "engine/creature/creature_state.h"
+#include "engine/skin/merge.h"
+
+namespace bm {
+
+struct CreatureSurfaceInput {
+  std::vector<Slot> slots;         // the parts, in slot order
+  std::vector<MergeInput> parts;   // their skins (pointing into the state), named by slot
+  std::vector<Weld> welds;         // every connection's seam pairs
+};
+
+// Points into `state`, which must outlive the result. O(parts + seam pairs).
+CreatureSurfaceInput creatureSurfaceInput(const CreatureState& state);
+
+// mergeParts over creatureSurfaceInput: the welded skin with one group per part.
+MergedSurface mergeCreature(const CreatureState& state);
+
+}  // namespace bm
