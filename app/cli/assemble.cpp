@@ -1,5 +1,5 @@
 // beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]
-//                                    [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl]
+//                                    [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]
 //                                    [--png OUT.png [--view V] [--size WxH] [--xray]]
 //
 // Evaluates a creature document (parts placed, connections applied in order: bones, then the skin
@@ -10,6 +10,7 @@
 // outputs this run had created (files that existed before are only ever replaced whole). Any
 // failure: one line on stderr naming the file and entry, exit 1 (2 for a usage error).
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -19,6 +20,7 @@
 #include "app/cli/creature_scene.h"
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
+#include "engine/skin/subdivide.h"
 #include "io/export_gltf.h"
 #include "io/export_obj.h"
 #include "io/export_stl.h"
@@ -35,6 +37,7 @@ struct AssembleRequest {
   fs::path document;
   std::optional<fs::path> skeleton, report, png, obj, glb, stl;
   bool merged = false;
+  int subdivide = 0;
   PictureOptions picture;
   bool pictureOptionGiven = false;
 };
@@ -46,12 +49,13 @@ int fail(const std::string& message, int code = 1) {
 
 const char* kUsage =
     "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
-    "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl]\n"
+    "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
     "                            [--png OUT.png [--view side|front|top|three-quarter] [--size WxH] [--xray]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
     "and writes what is asked for: the skeleton glTF, the assembly report (docs/formats.md), the skin\n"
     "as OBJ (welded, quads, one group per part), glb (a node per part; --merged adds one welded mesh)\n"
-    "or STL (welded and closed), and a picture.";
+    "or STL (welded and closed), and a picture. --subdivide N Catmull-Clark subdivides every part's\n"
+    "skin N times (0-4) before assembly, for a sculpting base mesh.";
 
 std::string parseArgs(const Words& args, AssembleRequest& r) {
   std::vector<std::string> positional;
@@ -72,6 +76,13 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
       slot = fs::path(*v);
     } else if (a == "--merged") {
       r.merged = true;
+    } else if (a == "--subdivide") {
+      std::string s = value().value_or("");
+      char* end = nullptr;
+      long n = s.empty() ? -1 : std::strtol(s.c_str(), &end, 10);
+      if (s.empty() || *end != '\0' || n < 0 || n > kMaxSubdivideLevels)
+        return "--subdivide '" + s + "': expected a number of levels from 0 to " + std::to_string(kMaxSubdivideLevels);
+      r.subdivide = int(n);
     } else if (a == "--view") {
       auto v = value();
       auto view = v ? render::namedViewFromName(*v) : std::nullopt;
@@ -167,7 +178,7 @@ int runAssemble(const Words& args) {
   if (!fs::is_regular_file(req.document, ec)) return fail(req.document.string() + ": no such file");
 
   LoadedCreature creature;
-  if (std::string e = loadCreature(req.document, creature, skinStage); !e.empty()) return fail(e);
+  if (std::string e = loadCreature(req.document, creature, skinStage, req.subdivide); !e.empty()) return fail(e);
   const CreatureState& state = *creature.evaluation.state;
   printSummary(req.document, state, creature.evaluation.milliseconds);
 

@@ -1,5 +1,7 @@
 #include "app/cli/creature_scene.h"
 
+#include "engine/skin/subdivide.h"
+
 #include <algorithm>
 #include <vector>
 
@@ -38,7 +40,7 @@ const io::Problem* whyAnimalMissing(const io::LoadedLibrary& lib, const std::str
 
 }  // namespace
 
-std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage skin) {
+std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage skin, int subdivide) {
   out.document = io::loadDocument(file);
   for (const io::Problem& p : out.document.problems)
     if (p.severity == io::Problem::Severity::Error) return p.str();
@@ -76,7 +78,14 @@ std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage sk
     if (auto it = lib.dirs.find(pp.animal); it != lib.dirs.end())
       if (const io::Problem* p = firstErrorUnder(lib.problems, it->second)) return p->str();
 
-  out.evaluation = evaluate(lib.library, doc, {}, skin);
+  const Library* assembleFrom = &lib.library;
+  if (subdivide > 0) {
+    std::vector<std::string> problems;
+    out.subdivided = std::make_unique<Library>(subdividedLibrary(lib.library, subdivide, &problems));
+    if (!problems.empty()) return file.string() + ": --subdivide " + std::to_string(subdivide) + ": " + problems.front();
+    assembleFrom = out.subdivided.get();
+  }
+  out.evaluation = evaluate(*assembleFrom, doc, {}, skin);
   if (!out.evaluation.problems.empty()) {
     const DocumentProblem& dp = out.evaluation.problems.front();
     return file.string() + ": " + dp.field + ": " + dp.message;

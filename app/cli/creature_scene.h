@@ -22,6 +22,7 @@ namespace bm::app {
 struct LoadedCreature {
   io::LoadedDocument document;
   std::unique_ptr<io::LoadedLibrary> library;  // owns the assets the state points into
+  std::unique_ptr<Library> subdivided;         // with --subdivide: the library the state points into
   Evaluation evaluation;                       // evaluation.state is set when loading succeeded
 };
 
@@ -30,7 +31,10 @@ struct LoadedCreature {
 // engine/skin/skin_stage.h; null leaves skins as placed). Only the animals
 // the document uses must load without errors. Returns an empty string on success, otherwise one
 // line: "file: field: message" for the document, or the animal file's problem.
-std::string loadCreature(const std::filesystem::path& file, LoadedCreature& out, SkinStage skin = skinStage);
+// `subdivide` > 0 Catmull-Clark subdivides every part's skin that many times before assembly
+// (engine/skin/subdivide.h).
+std::string loadCreature(const std::filesystem::path& file, LoadedCreature& out, SkinStage skin = skinStage,
+                         int subdivide = 0);
 
 // Every placed part's skin and bones, already in creature space (identity transforms). Points
 // into `state`, which must outlive the list.

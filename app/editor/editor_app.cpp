@@ -173,7 +173,8 @@ int runEditor(const Words& args) {
     return 1;
   }
   app.renderer = std::move(created.renderer);
-  app.evaluator = Evaluator(skinStage);
+  // The interactive skin stage: no report-only measurements, so live re-connection fits a frame.
+  app.evaluator = Evaluator(skinStageInteractive);
   startUp(app);
 
   std::string lastLayout;
