@@ -54,6 +54,7 @@ Json skinJson(const SkinStageStats& s) {
     j["volumeAfter"] = nullptr;
   }
   j["smoothMaxMove"] = number(s.smoothMaxMove);
+  j["encloseRounds"] = s.encloseRounds;
   j["boneVerticesOutside"] = s.boneVerticesOutside;
   Json ms = Json::object();
   ms["follow"] = millis(s.followMs);

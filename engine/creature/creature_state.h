@@ -66,7 +66,8 @@ struct SkinStageStats {
   bool volumeMeasured = false;
   double volumeBefore = 0, volumeAfter = 0;  // both parts welded at the seam, before / after smoothing
   float smoothMaxMove = 0;
-  int boneVerticesOutside = 0;    // bone vertices of the moved part outside its skin afterwards
+  int encloseRounds = 0;          // rounds of pushing the skin back out over bones (0: none needed)
+  int boneVerticesOutside = 0;    // bone vertices of the moved part outside its connected group's welded skin
   double followMs = 0, extrudeMs = 0, seamMs = 0, smoothMs = 0;
   // Each seam pair: (vertex of the out part's skin, vertex of the in part's skin), coincident.
   std::vector<std::array<std::uint32_t, 2>> seamPairs;

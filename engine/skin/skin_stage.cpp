@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <memory>
 
 #include <glm/geometric.hpp>
 
@@ -9,6 +11,7 @@
 #include "engine/mesh_checks.h"
 #include "engine/query/mesh_query.h"
 #include "engine/skin/extrude.h"
+#include "engine/skin/merge.h"
 #include "engine/skin/seam.h"
 #include "engine/skin/skin_follow.h"
 
@@ -54,6 +57,112 @@ int boneVerticesOutsideSkin(const PartState& part) {
   return outside;
 }
 
+namespace {
+// The moved part's bone vertices outside the skin of its connected group: every part joined to
+// it by the connections so far (this one included), welded at their seams, the open borders
+// closed by fans. A vertebra that reaches into the neighbouring part is inside, as it should be.
+// The closed skin of the mover's connected group (see boneVerticesOutsideGroup).
+std::unique_ptr<MeshQuery> groupSurface(const CreatureState& st, const ConnectionStats& current, Slot moverSlot);
+
+int boneVerticesOutsideGroup(const CreatureState& st, const ConnectionStats& current, Slot moverSlot) {
+  auto q = groupSurface(st, current, moverSlot);
+  if (!q) return boneVerticesOutsideSkin(*st.part(moverSlot));
+  int outside = 0;
+  for (const BoneState& b : st.part(moverSlot)->bones)
+    for (const glm::vec3& p : b.mesh.positions)
+      if (!q->inside(p)) ++outside;
+  return outside;
+}
+
+std::unique_ptr<MeshQuery> groupSurface(const CreatureState& st, const ConnectionStats& current, Slot moverSlot) {
+  std::vector<const ConnectionStats*> edges;
+  for (const ConnectionStats& c : st.connections) edges.push_back(&c);
+  edges.push_back(&current);
+  std::vector<Slot> group{moverSlot};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const ConnectionStats* c : edges)
+      for (auto [a, b] : {std::pair{c->connection.out, c->connection.in}, std::pair{c->connection.in, c->connection.out}})
+        if (std::find(group.begin(), group.end(), a) != group.end() &&
+            std::find(group.begin(), group.end(), b) == group.end() && st.part(b)) {
+          group.push_back(b);
+          grew = true;
+        }
+  }
+  std::vector<MergeInput> parts;
+  for (Slot s : group) parts.push_back({std::string(slotName(s)), &st.part(s)->skin});
+  auto index = [&](Slot s) { return std::uint32_t(std::find(group.begin(), group.end(), s) - group.begin()); };
+  std::vector<Weld> welds;
+  for (const ConnectionStats* c : edges)
+    for (const auto& p : c->skin.seamPairs) welds.push_back({index(c->connection.out), p[0], index(c->connection.in), p[1]});
+  MergedSurface m = mergeParts(parts, welds);
+  if (!m.ok()) return nullptr;
+  return MeshQuery::build(closedTriangles(m.mesh));
+}
+
+// Smoothing pulls the skin in a little around the seam, and on these low-resolution skins a bone
+// end just under the surface then pokes through. Each bone vertex of the two parts that ended
+// outside the group's skin pushes the skin triangle nearest to it out past itself by `margin`
+// (the largest push wins per skin vertex; seam partners move together; locked vertices stay).
+// A few rounds, each re-testing. Returns the rounds that moved anything.
+int encloseBones(CreatureState& st, const ConnectionStats& current, Slot moverSlot, PartState& mover,
+                 PartState& fixed, const SeamPairing& pairing, const std::vector<std::uint32_t>& moverLocked,
+                 const std::vector<std::uint32_t>& fixedLocked, float margin) {
+  std::vector<std::uint32_t> partnerOfMover(mover.skin.positions.size(), UINT32_MAX);
+  std::vector<std::uint32_t> partnerOfFixed(fixed.skin.positions.size(), UINT32_MAX);
+  for (const SeamPair& p : pairing.pairs) {
+    partnerOfMover[p.out] = p.in;
+    partnerOfFixed[p.in] = p.out;
+  }
+  std::vector<bool> lockM(mover.skin.positions.size(), false), lockF(fixed.skin.positions.size(), false);
+  for (std::uint32_t v : moverLocked) lockM[v] = true;
+  for (std::uint32_t v : fixedLocked) lockF[v] = true;
+  int rounds = 0;
+  for (int round = 0; round < 8; ++round) {
+    auto group = groupSurface(st, current, moverSlot);
+    if (!group) break;
+    std::vector<glm::vec3> outside;
+    for (const PartState* p : {&mover, &fixed})
+      for (const BoneState& b : p->bones)
+        for (const glm::vec3& v : b.mesh.positions)
+          if (!group->inside(v)) outside.push_back(v);
+    if (outside.empty()) break;
+    TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
+    auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
+    if (!skins) break;
+    std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
+    auto bigger = [](glm::vec3& acc, const glm::vec3& d) {
+      if (glm::dot(d, d) > glm::dot(acc, acc)) acc = d;
+    };
+    for (const glm::vec3& p : outside) {
+      ClosestPoint c = skins->closest(p);
+      if (!c.found || !(c.distance > 0)) continue;
+      glm::vec3 push = (p - c.point) / c.distance * (c.distance + margin);
+      const TriMesh& t = c.geometry == 0 ? tm : tf;
+      for (std::uint32_t v : t.triangles[c.triangle]) bigger(c.geometry == 0 ? pushM[v] : pushF[v], push);
+    }
+    bool moved = false;
+    for (size_t v = 0; v < pushM.size(); ++v) {
+      if (lockM[v] || glm::dot(pushM[v], pushM[v]) == 0) continue;
+      mover.skin.positions[v] += pushM[v];
+      if (partnerOfMover[v] != UINT32_MAX) fixed.skin.positions[partnerOfMover[v]] = mover.skin.positions[v];
+      moved = true;
+    }
+    for (size_t v = 0; v < pushF.size(); ++v) {
+      if (lockF[v] || glm::dot(pushF[v], pushF[v]) == 0) continue;
+      if (partnerOfFixed[v] != UINT32_MAX) continue;  // seam vertices move with the mover's
+      fixed.skin.positions[v] += pushF[v];
+      moved = true;
+    }
+    if (!moved) break;
+    ++mover.skin.version;
+    ++fixed.skin.version;
+    ++rounds;
+  }
+  return rounds;
+}
+}  // namespace
+
 void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& outBefore,
                   const PartState& inBefore, ConnectionStats& stats, const SkinStageOptions& o) {
   SkinStageStats& ss = stats.skin;
@@ -78,8 +187,9 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   // 1. Skin follow against the bones as they were before this connection.
   auto t0 = std::chrono::steady_clock::now();
   std::vector<const TriMesh*> ref, cur;
+  // Bones matched by id: a vertebra inserted by an earlier connection has a reference state and
+  // takes part; one inserted by this connection has none (the extrusion covers it).
   for (const BoneState& b : mover->bones) {
-    if (b.inserted) continue;
     for (const BoneState& r : moverBefore.bones)
       if (r.id == b.id && r.mesh.positions.size() == b.mesh.positions.size()) {
         ref.push_back(&r.mesh);
@@ -143,9 +253,17 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
     if (swap) ss.seamPairs.push_back({p.in, p.out});
     else ss.seamPairs.push_back({p.out, p.in});
   }
+  // 5. Bones stay under the skin.
+  if (o.encloseBones) {
+    auto t5 = std::chrono::steady_clock::now();
+    const float margin = 0.02f * std::max(target.radius, 1e-3f);
+    ss.encloseRounds = encloseBones(st, stats, moverSlot, *mover, *fixed, pairing, bordersExcept(*mover, fixedSlot),
+                                    bordersExcept(*fixed, moverSlot), margin);
+    ss.smoothMs += msSince(t5);
+  }
   ++mover->version;
   ++fixed->version;
-  if (o.measureBonesOutside) ss.boneVerticesOutside = boneVerticesOutsideSkin(*mover);
+  if (o.measureBonesOutside) ss.boneVerticesOutside = boneVerticesOutsideGroup(st, stats, moverSlot);
 }
 
 void skinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,
@@ -157,6 +275,7 @@ void skinStageInteractive(CreatureState& state, const PartConnection& c, const P
                           const PartState& inBefore, ConnectionStats& stats) {
   SkinStageOptions o;
   o.measureBonesOutside = false;
+  o.encloseBones = false;  // a report-quality step; the drag shows the smoothed skin as it is
   o.smooth.measureVolume = false;
   o.smooth.restorePasses = 1;
   runSkinStage(state, c, outBefore, inBefore, stats, o);

@@ -4,7 +4,9 @@
 //      with the borders it already shares with other connected parts held still;
 //   2. extrusion along the inserted vertebrae's path, or shortening when vertebrae were removed;
 //   3. seam alignment: its border pairs one to one with the other part's and snaps onto it;
-//   4. smoothing across the seam with volume restore, all other borders locked.
+//   4. smoothing across the seam with volume restore, all other borders locked;
+//   5. beyond the thesis: where smoothing let a bone of either part poke through, the nearest
+//      skin is pushed back out past it (a few rounds, seam pairs kept together).
 // The moving part is the out part, except for head -> neck (type 4), where the skull stays and
 // the neck moved: the neck's skin then moves to the head's.
 // Statistics go to ConnectionStats::skin. Never throws; a stage that cannot run is reported in
@@ -27,6 +29,7 @@ struct SkinStageOptions {
     return s;
   }();
   bool measureBonesOutside = true;  // count bone vertices outside the moved skin (Embree rays)
+  bool encloseBones = true;         // push the skin back out where smoothing let a bone through
 };
 
 void runSkinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,

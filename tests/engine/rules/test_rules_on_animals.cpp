@@ -11,6 +11,7 @@
 #include "engine/mesh_checks.h"
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
+#include "io/document_io.h"
 #include "io/library.h"
 
 using namespace bm;
@@ -220,5 +221,37 @@ TEST_CASE("the merged skin of a whole creature is a closed 2-manifold of quads",
         }
     INFO(outside << " of " << total << " bone vertices outside");
     CHECK(outside < total / 50);  // under 2 %
+  }
+}
+
+TEST_CASE("the example creatures assemble closed, with coincident seams and the bones under the skin",
+          "[skin][examples]") {
+  for (const char* name : {"griffin", "long_necked_dog", "horse_on_cat_legs"}) {
+    INFO(name);
+    io::LoadedDocument ld = io::loadDocument(std::string(BM_ASSETS_DIR) + "/../examples/" + name + ".beast.json");
+    REQUIRE(ld.problems.empty());
+    Evaluation ev = evaluate(lib(), ld.document, {}, &skinStage);
+    REQUIRE(ev.state);
+    int boneVertices = 0, outside = 0;
+    for (const ConnectionStats& st : ev.state->connections) {
+      INFO(slotName(st.connection.out) << " -> " << slotName(st.connection.in));
+      CHECK(st.skin.problems.empty());
+      outside += st.skin.boneVerticesOutside;
+      for (const auto& pr : st.skin.seamPairs)
+        CHECK(glm::length(ev.state->part(st.connection.out)->skin.positions[pr[0]] -
+                          ev.state->part(st.connection.in)->skin.positions[pr[1]]) < 1e-5f);
+    }
+    for (Slot s : allSlots())
+      if (const PartState* p = ev.state->part(s)) {
+        CHECK(finite(*p));
+        for (const BoneState& b : p->bones) boneVertices += int(b.mesh.positions.size());
+      }
+    MergedSurface m = mergeCreature(*ev.state);
+    REQUIRE(m.ok());
+    CHECK(checkQuadTopology(m.mesh).ok());
+    CHECK(boundaryLoops(m.mesh).empty());
+    // The skin stage pushes the skin back out where smoothing let a bone through; a stray vertex
+    // or two may remain (reported per connection), never more than 0.1 %.
+    CHECK(outside * 1000 <= boneVertices);
   }
 }
