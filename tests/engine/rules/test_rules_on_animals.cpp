@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 
 #include <glm/geometric.hpp>
 
@@ -254,4 +255,38 @@ TEST_CASE("the example creatures assemble closed, with coincident seams and the 
     // or two may remain (reported per connection), never more than 0.1 %.
     CHECK(outside * 1000 <= boneVertices);
   }
+}
+
+TEST_CASE("every connection kind survives random placements: tiny and huge scales, far apart, overlapping, flipped",
+          "[rules][animals][robust]") {
+  const std::vector<std::string> ids = lib().animalsWith(Slot::Chest);
+  REQUIRE_FALSE(ids.empty());
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<float> pos(-2, 2), ang(-180, 180), lg(-2, 2);
+  std::uniform_int_distribution<size_t> pick(0, ids.size() - 1);
+  int runs = 0;
+  for (Slot out : allSlots()) {
+    for (Slot in : neighbours(out)) {
+      for (int k = 0; k < 3; ++k) {
+        const std::string a = ids[pick(rng)], b = ids[pick(rng)];
+        if (!lib().part(a, out) || !lib().part(b, in)) continue;
+        Document d;
+        d.parts = {{in, b}, {out, a}};
+        PartPlacement& p = d.parts[1];
+        switch (k) {
+          case 0: p.translate = {pos(rng), pos(rng), pos(rng)}; p.rotateDegrees = {ang(rng), ang(rng), ang(rng)}; break;
+          case 1: p.scale = std::pow(10.0f, lg(rng)); p.rotateDegrees = {180, 0, 0}; break;
+          default: p.snap = true; p.scale = k % 2 ? 0.01f : 1.0f; break;  // overlapping, at the socket
+        }
+        d.connections = {{out, in}};
+        INFO(a << " " << slotName(out) << " -> " << b << " " << slotName(in) << " case " << k);
+        Evaluation ev = evaluate(lib(), d, {}, &skinStage);
+        REQUIRE(ev.state);
+        CHECK(finite(*ev.state->part(out)));
+        CHECK(finite(*ev.state->part(in)));
+        ++runs;
+      }
+    }
+  }
+  CHECK(runs > 60);
 }
