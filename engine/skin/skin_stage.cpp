@@ -64,14 +64,37 @@ namespace {
 // The closed skin of the mover's connected group (see boneVerticesOutsideGroup).
 std::unique_ptr<MeshQuery> groupSurface(const CreatureState& st, const ConnectionStats& current, Slot moverSlot);
 
-int boneVerticesOutsideGroup(const CreatureState& st, const ConnectionStats& current, Slot moverSlot) {
-  auto q = groupSurface(st, current, moverSlot);
-  if (!q) return boneVerticesOutsideSkin(*st.part(moverSlot));
-  int outside = 0;
-  for (const BoneState& b : st.part(moverSlot)->bones)
-    for (const glm::vec3& p : b.mesh.positions)
-      if (!q->inside(p)) ++outside;
+// Bone vertices of `parts` outside the group's skin. First against the two parts of this seam
+// welded together (cheap, and enough almost always); only the vertices outside that are tested
+// against the whole connected group (a vertebra may reach into a third part).
+std::vector<glm::vec3> bonesOutside(const CreatureState& st, const ConnectionStats& current, Slot moverSlot,
+                                    const PartState& mover, const PartState& fixed,
+                                    const std::vector<const PartState*>& parts) {
+  std::vector<MergeInput> two{{"mover", &mover.skin}, {"fixed", &fixed.skin}};
+  std::vector<Weld> welds;
+  const bool moverIsOut = current.connection.out == moverSlot;
+  for (const auto& p : current.skin.seamPairs)
+    welds.push_back(moverIsOut ? Weld{0, p[0], 1, p[1]} : Weld{0, p[1], 1, p[0]});
+  MergedSurface local = mergeParts(two, welds);
+  std::vector<glm::vec3> candidates;
+  auto q = local.ok() ? MeshQuery::build(closedTriangles(local.mesh)) : nullptr;
+  for (const PartState* p : parts)
+    for (const BoneState& b : p->bones)
+      for (const glm::vec3& v : b.mesh.positions)
+        if (!q || !q->inside(v)) candidates.push_back(v);
+  if (candidates.empty()) return candidates;
+  auto group = groupSurface(st, current, moverSlot);
+  if (!group) return candidates;
+  std::vector<glm::vec3> outside;
+  for (const glm::vec3& v : candidates)
+    if (!group->inside(v)) outside.push_back(v);
   return outside;
+}
+
+int boneVerticesOutsideGroup(const CreatureState& st, const ConnectionStats& current, Slot moverSlot,
+                             const PartState& fixed) {
+  const PartState& mover = *st.part(moverSlot);
+  return static_cast<int>(bonesOutside(st, current, moverSlot, mover, fixed, {&mover}).size());
 }
 
 std::unique_ptr<MeshQuery> groupSurface(const CreatureState& st, const ConnectionStats& current, Slot moverSlot) {
@@ -119,13 +142,7 @@ int encloseBones(CreatureState& st, const ConnectionStats& current, Slot moverSl
   for (std::uint32_t v : fixedLocked) lockF[v] = true;
   int rounds = 0;
   for (int round = 0; round < 8; ++round) {
-    auto group = groupSurface(st, current, moverSlot);
-    if (!group) break;
-    std::vector<glm::vec3> outside;
-    for (const PartState* p : {&mover, &fixed})
-      for (const BoneState& b : p->bones)
-        for (const glm::vec3& v : b.mesh.positions)
-          if (!group->inside(v)) outside.push_back(v);
+    std::vector<glm::vec3> outside = bonesOutside(st, current, moverSlot, mover, fixed, {&mover, &fixed});
     if (outside.empty()) break;
     TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
     auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
@@ -138,8 +155,10 @@ int encloseBones(CreatureState& st, const ConnectionStats& current, Slot moverSl
       ClosestPoint c = skins->closest(p);
       if (!c.found || !(c.distance > 0)) continue;
       glm::vec3 push = (p - c.point) / c.distance * (c.distance + margin);
-      const TriMesh& t = c.geometry == 0 ? tm : tf;
-      for (std::uint32_t v : t.triangles[c.triangle]) bigger(c.geometry == 0 ? pushM[v] : pushF[v], push);
+      // The whole quad of the nearest triangle (triangles 2k and 2k + 1 are quad k) moves, so a
+      // bone end under a quad's middle clears it in one round.
+      const QuadMesh& q = c.geometry == 0 ? mover.skin : fixed.skin;
+      for (std::uint32_t v : q.quads[c.triangle / 2]) bigger(c.geometry == 0 ? pushM[v] : pushF[v], push);
     }
     bool moved = false;
     for (size_t v = 0; v < pushM.size(); ++v) {
@@ -256,14 +275,14 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   // 5. Bones stay under the skin.
   if (o.encloseBones) {
     auto t5 = std::chrono::steady_clock::now();
-    const float margin = 0.02f * std::max(target.radius, 1e-3f);
+    const float margin = 0.04f * std::max(target.radius, 1e-3f);
     ss.encloseRounds = encloseBones(st, stats, moverSlot, *mover, *fixed, pairing, bordersExcept(*mover, fixedSlot),
                                     bordersExcept(*fixed, moverSlot), margin);
     ss.smoothMs += msSince(t5);
   }
   ++mover->version;
   ++fixed->version;
-  if (o.measureBonesOutside) ss.boneVerticesOutside = boneVerticesOutsideGroup(st, stats, moverSlot);
+  if (o.measureBonesOutside) ss.boneVerticesOutside = boneVerticesOutsideGroup(st, stats, moverSlot, *fixed);
 }
 
 void skinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,
