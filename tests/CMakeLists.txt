@@ -46,6 +46,7 @@ add_executable(test_app
   app/test_commands.cpp
   app/test_files.cpp
   app/test_gizmo.cpp
+  app/test_export.cpp
 )
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -154,7 +155,6 @@ foreach(c IN ITEMS
     STDERR_REGEX "^beastmaster assemble: [^\n]*${says}" STDERR_ONE_LINE)
 endforeach()
 bm_cli_test(assemble_usage CODE 2 ARGS assemble --skeleton STDERR_REGEX "^beastmaster assemble: --skeleton needs" STDERR_ONE_LINE)
-
 
 # builder: the built-in animals from assets/animals/*/specimen.json (needs io to read them).
 add_executable(test_builder

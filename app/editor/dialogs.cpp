@@ -27,9 +27,13 @@ void runPathAction(EditorApp& app, const std::string& kind, const std::filesyste
     return reportResult(app, writeScreenshot(app, r));
   }
   if (!app.shown) return app.say("Export: nothing to export", true);
-  ExportFormat f = kind == "export-obj" ? ExportFormat::Obj : kind == "export-glb" ? ExportFormat::Glb : ExportFormat::Stl;
+  ExportFormat f = kind == "export-obj"        ? ExportFormat::Obj
+                   : kind == "export-glb"      ? ExportFormat::Glb
+                   : kind == "export-skeleton" ? ExportFormat::Skeleton
+                                               : ExportFormat::Stl;
   app.progress = 0.5f;
-  reportResult(app, exportCreature(*app.shown, f, path));
+  reportResult(app, app.model.library ? exportDocument(*app.model.library, app.shownSnapshot.doc, *app.shown, f, path)
+                                      : exportCreature(*app.shown, f, path));
   app.progress = -1;
 }
 

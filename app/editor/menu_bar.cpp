@@ -93,6 +93,7 @@ void drawMenuBar(EditorApp& app) {
     if (ImGui::MenuItem("OBJ (welded quads, part groups)...")) openPathDialog(app, "export-obj", suggested(app, ".obj"));
     if (ImGui::MenuItem("glb (a node per part + merged)...")) openPathDialog(app, "export-glb", suggested(app, ".glb"));
     if (ImGui::MenuItem("STL (closed, for printing)...")) openPathDialog(app, "export-stl", suggested(app, ".stl"));
+    if (ImGui::MenuItem("Skeleton glb (a node per bone)...")) openPathDialog(app, "export-skeleton", suggested(app, "_skeleton.glb"));
     if (ImGui::MenuItem("Screenshot PNG...")) openPathDialog(app, "screenshot", suggested(app, ".png"));
     ImGui::EndMenu();
   }

@@ -10,8 +10,14 @@
 
 namespace bm::app {
 
-enum class ExportFormat { Obj, Glb, Stl };
+enum class ExportFormat { Obj, Glb, Stl, Skeleton };
 
 CommandResult exportCreature(const CreatureState& state, ExportFormat format, const std::filesystem::path& file);
+
+// Exports what the command line would write for this document: evaluated again with the full skin
+// stage (bones kept under the skin, engine/skin/skin_stage.h) rather than the interactive one the
+// viewport shows. Falls back to `shown` when that evaluation fails.
+CommandResult exportDocument(const Library& lib, const Document& doc, const CreatureState& shown,
+                             ExportFormat format, const std::filesystem::path& file);
 
 }  // namespace bm::app
