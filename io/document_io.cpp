@@ -1,5 +1,7 @@
 #include "io/document_io.h"
 
+#include <algorithm>
+
 #include "io/json_fields.h"
 
 namespace bm::io {
@@ -66,6 +68,7 @@ LoadedDocument loadDocument(const fs::path& file) {
   Json doc;
   if (!jsonf::readFile(file, doc, r) || !jsonf::checkHeader(doc, "beastmaster-creature", r)) return out;
   Document d;
+  std::vector<PartConnection> unlinkedConnections;
   std::vector<fs::path> dirs;
   bool ok = true;
   if (const Json* lib = jsonf::member(doc, "library", "", r, false)) {
@@ -113,7 +116,13 @@ LoadedDocument loadDocument(const fs::path& file) {
         bool eok = o && in;
         if (o) eok &= readSlot(*o, f + ".out", r, c.out);
         if (in) eok &= readSlot(*in, f + ".in", r, c.in);
+        bool unlinked = false;
+        if (const Json* u = jsonf::member(e, "unlinked", f, r, false)) {
+          if (jsonf::expectType(*u, Json::value_t::boolean, "true or false", f + ".unlinked", r)) unlinked = u->get<bool>();
+          else eok = false;
+        }
         if (eok) d.connections.push_back(c);
+        if (eok && unlinked) unlinkedConnections.push_back(c);
         ok &= eok;
       }
     }
@@ -121,11 +130,13 @@ LoadedDocument loadDocument(const fs::path& file) {
   if (ok) {
     out.document = std::move(d);
     out.libraryDirs = std::move(dirs);
+    out.unlinked = std::move(unlinkedConnections);
   }
   return out;
 }
 
-WriteResult saveDocument(const fs::path& file, const Document& doc, const std::vector<fs::path>& libraryDirs) {
+WriteResult saveDocument(const fs::path& file, const Document& doc, const std::vector<fs::path>& libraryDirs,
+                         const std::vector<PartConnection>& unlinked) {
   Json j = Json::object();
   j["format"] = "beastmaster-creature";
   j["version"] = 1;
@@ -152,8 +163,11 @@ WriteResult saveDocument(const fs::path& file, const Document& doc, const std::v
   }
   j["parts"] = parts;
   Json conns = Json::array();
-  for (const PartConnection& c : doc.connections)
-    conns.push_back(Json{{"out", std::string(slotName(c.out))}, {"in", std::string(slotName(c.in))}});
+  for (const PartConnection& c : doc.connections) {
+    Json e{{"out", std::string(slotName(c.out))}, {"in", std::string(slotName(c.in))}};
+    if (std::find(unlinked.begin(), unlinked.end(), c) != unlinked.end()) e["unlinked"] = true;
+    conns.push_back(e);
+  }
   j["connections"] = conns;
   return writeFileAtomic(file, jsonf::dumpFile(j));
 }

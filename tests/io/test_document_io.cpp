@@ -1,4 +1,7 @@
 // Creature documents: save/load round trip, field types, versions, and the library check.
+#include <fstream>
+#include <unistd.h>
+
 #include "engine/document.h"
 #include "io/document_io.h"
 #include "io/library.h"
@@ -74,4 +77,27 @@ TEST_CASE("a document is checked against the fixture library", "[io][document]")
   auto problems = checkDocument(lib.library, d);
   REQUIRE(problems.size() >= 2);
   REQUIRE(problems[0].field == "parts[1].animal");
+}
+
+TEST_CASE("unlinked connections are saved and read back", "[io][document]") {
+  fs::path dir = fs::temp_directory_path() / ("bm_unlinked_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  Document d;
+  d.parts = {{Slot::Chest, "fixture_box"}, {Slot::Neck, "fixture_box"}, {Slot::Head, "fixture_box"}};
+  d.connections = {{Slot::Neck, Slot::Chest}, {Slot::Neck, Slot::Head}};
+  REQUIRE(io::saveDocument(dir / "u.beast.json", d, {}, {{Slot::Neck, Slot::Head}}));
+  io::LoadedDocument back = io::loadDocument(dir / "u.beast.json");
+  REQUIRE(back.problems.empty());
+  CHECK(back.document == d);
+  REQUIRE(back.unlinked.size() == 1);
+  CHECK(back.unlinked[0] == PartConnection{Slot::Neck, Slot::Head});
+  // A mistyped flag names the field.
+  {
+    std::ofstream f(dir / "bad.beast.json");
+    f << R"({"format":"beastmaster-creature","version":1,"parts":[{"slot":"Chest","animal":"a"},{"slot":"Neck","animal":"a"}],"connections":[{"out":"Neck","in":"Chest","unlinked":"yes"}]})";
+  }
+  io::LoadedDocument bad = io::loadDocument(dir / "bad.beast.json");
+  REQUIRE_FALSE(bad.problems.empty());
+  CHECK(bad.problems[0].field == "connections[0].unlinked");
+  fs::remove_all(dir);
 }

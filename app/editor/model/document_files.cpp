@@ -30,7 +30,7 @@ OpenedDocument readDocument(const fs::path& file, const Library& lib) {
       out.error += (out.error.empty() ? "" : "\n") + file.string() + ": " + p.field + ": " + p.message;
     return out;
   }
-  out.snapshot = EditorSnapshot{loaded.document, {}};
+  out.snapshot = EditorSnapshot{loaded.document, loaded.unlinked};
   out.libraryDirs = loaded.libraryDirs;
   return out;
 }
@@ -49,10 +49,9 @@ CommandResult openDocument(EditorModel& m, DocumentFile& f, const fs::path& file
 CommandResult saveDocument(EditorModel& m, DocumentFile& f, const fs::path& file) {
   fs::path target = file.empty() ? f.path : file;
   if (target.empty()) return {false, "Save: choose a file name (Save As)"};
-  io::WriteResult w = io::saveDocument(target, m.current.doc, f.libraryDirs);
+  io::WriteResult w = io::saveDocument(target, m.current.doc, f.libraryDirs, m.current.unlinked);
   if (!w) return {false, "could not save: " + w.error};
   f.path = target;
-  // Unlinked marks are editor-only: what was saved is the document; keep them as they are.
   f.saved = m.current;
   return {true, "saved " + target.string()};
 }
@@ -65,7 +64,8 @@ std::string autosaveIfDue(const EditorModel& m, const DocumentFile& f, Autosave&
   std::error_code ec;
   fs::create_directories(a.dir, ec);
   if (ec) return "autosave: cannot create " + a.dir.string() + ": " + ec.message();
-  if (io::WriteResult w = io::saveDocument(a.file(), m.current.doc, f.libraryDirs); !w) return "autosave: " + w.error;
+  if (io::WriteResult w = io::saveDocument(a.file(), m.current.doc, f.libraryDirs, m.current.unlinked); !w)
+    return "autosave: " + w.error;
   if (io::WriteResult w = io::writeFileAtomic(a.sourceFile(), f.path.string()); !w) return "autosave: " + w.error;
   a.savedRevision = m.revision;
   return {};
