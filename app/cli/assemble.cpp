@@ -206,7 +206,7 @@ int runAssemble(const Words& args) {
   }
   std::vector<std::uint8_t> rgba;
   if (req.png) {
-    render::DrawList list = creatureDrawList(state);
+    render::DrawList list = creatureDrawList(state, creature.welded.ok() ? &creature.welded.mesh : nullptr);
     if (std::string e = renderImage(list, req.picture, rgba); !e.empty()) return fail(e);
   }
 

@@ -1,5 +1,6 @@
 #include "app/cli/creature_scene.h"
 
+#include "engine/skin/creature_surface.h"
 #include "engine/skin/subdivide.h"
 
 #include <algorithm>
@@ -91,15 +92,17 @@ std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage sk
     return file.string() + ": " + dp.field + ": " + dp.message;
   }
   if (!out.evaluation.state) return file.string() + ": the document could not be evaluated";
+  out.welded = mergeCreature(*out.evaluation.state);
   return {};
 }
 
-render::DrawList creatureDrawList(const CreatureState& state) {
+render::DrawList creatureDrawList(const CreatureState& state, const QuadMesh* welded) {
   render::DrawList list;
+  if (welded) list.skins.push_back({welded, glm::mat4(1.0f)});
   for (Slot s : allSlots()) {
     const PartState* p = state.part(s);
     if (!p) continue;
-    list.skins.push_back({&p->skin, glm::mat4(1.0f)});
+    if (!welded) list.skins.push_back({&p->skin, glm::mat4(1.0f)});
     for (const BoneState& b : p->bones) list.bones.push_back({&b.mesh, glm::mat4(1.0f)});
   }
   return list;

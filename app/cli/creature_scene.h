@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/creature/evaluate.h"
+#include "engine/skin/merge.h"
 #include "engine/skin/skin_stage.h"
 #include "io/document_io.h"
 #include "io/library.h"
@@ -21,6 +22,7 @@ namespace bm::app {
 
 struct LoadedCreature {
   io::LoadedDocument document;
+  MergedSurface welded;  // the evaluated skin welded at its seams, for pictures (see creatureDrawList)
   std::unique_ptr<io::LoadedLibrary> library;  // owns the assets the state points into
   std::unique_ptr<Library> subdivided;         // with --subdivide: the library the state points into
   Evaluation evaluation;                       // evaluation.state is set when loading succeeded
@@ -37,8 +39,10 @@ std::string loadCreature(const std::filesystem::path& file, LoadedCreature& out,
                          int subdivide = 0);
 
 // Every placed part's skin and bones, already in creature space (identity transforms). Points
-// into `state`, which must outlive the list.
-render::DrawList creatureDrawList(const CreatureState& state);
+// into `state`, which must outlive the list. With `welded` (the skin welded at its seams,
+// engine/skin/creature_surface.h) that one mesh is drawn instead of the parts' skins, so shading
+// runs smoothly across the seams instead of showing each part's edge.
+render::DrawList creatureDrawList(const CreatureState& state, const QuadMesh* welded = nullptr);
 
 struct PictureOptions {
   render::NamedView view = render::NamedView::ThreeQuarter;

@@ -132,7 +132,7 @@ int runRender(const Words& args) {
     if (req.input.extension() != ".json")
       return fail(req.input.string() + ": expected an animal folder or a creature document (*.json)");
     if (std::string e = loadCreature(req.input, creature); !e.empty()) return fail(e);
-    list = creatureDrawList(*creature.evaluation.state);
+    list = creatureDrawList(*creature.evaluation.state, creature.welded.ok() ? &creature.welded.mesh : nullptr);
     parts = creature.document.document.parts.size();
   } else {
     return fail(req.input.string() + ": no such file or folder");
