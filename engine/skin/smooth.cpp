@@ -194,7 +194,11 @@ SmoothStats smoothSeam(QuadMesh& outSkin, QuadMesh& inSkin, const SeamPairing& p
           const float l = glm::length(s);
           joinedNormal[c] = l > 0 ? s / l : normal[c];
         }
-      std::vector<glm::vec3> offset(n, glm::vec3(0.0f));
+      // Signed distances along each vertex's own normal. They are averaged as numbers, not as
+      // vectors: around a thin tube the neighbours' normals point every way round, and averaging
+      // the offset vectors cancelled them, so thin limbs lost a quarter of their volume.
+      std::vector<float> offset(n, 0.0f);
+      std::vector<std::uint8_t> valid(n, 0);
       std::vector<std::uint8_t> missed(n, 0);
       forEachVertex(n, [&](std::uint32_t c) {
         const float moved = glm::length(j.p[c] - original[c]);
@@ -229,7 +233,8 @@ SmoothStats smoothSeam(QuadMesh& outSkin, QuadMesh& inSkin, const SeamPairing& p
           missed[c] = 1;
           return;
         }
-        offset[c] = nrm * static_cast<float>(sum / hits);
+        offset[c] = static_cast<float>(sum / hits);
+        valid[c] = 1;
       });
       if (pass == 0)
         for (std::uint8_t m : missed) stats.restoreMisses += m;
@@ -237,10 +242,15 @@ SmoothStats smoothSeam(QuadMesh& outSkin, QuadMesh& inSkin, const SeamPairing& p
       // offset is measured from where the weighted smoothing left the vertex.
       forEachVertex(n, [&](std::uint32_t c) {
         next[c] = j.p[c];
-        if (!(w[c] > 0)) return;
-        glm::dvec3 s(offset[c]);
-        for (auto k = ring.begin(c); k != ring.end(c); ++k) s += glm::dvec3(offset[*k]);
-        next[c] = j.p[c] + glm::vec3(s / static_cast<double>(ring.size(c) + 1));
+        if (!(w[c] > 0) || !valid[c]) return;
+        double s = offset[c];
+        int count = 1;
+        for (auto k = ring.begin(c); k != ring.end(c); ++k)
+          if (valid[*k]) {
+            s += offset[*k];
+            ++count;
+          }
+        next[c] = j.p[c] + joinedNormal[c] * static_cast<float>(s / count);
       });
       std::swap(j.p, next);
     }

@@ -13,8 +13,9 @@
 //    and from `jitterRays` points around it in its tangent plane (robust at edges and corners,
 //    as the thesis did with four), against the pre-smoothed surface of both parts (Embree, via
 //    engine/query). The mean signed hit distance along the normal is the vertex's offset; the
-//    offsets are averaged over the same neighbourhoods (so the roughness is not brought back)
-//    and applied to the vertices that moved. Beyond the thesis, the step runs `restorePasses`
+//    offsets are averaged as signed distances over the same neighbourhoods (so the roughness is
+//    not brought back; averaged as vectors they cancel round a thin tube) and applied along each
+//    vertex's own normal to the vertices that moved. Beyond the thesis, the step runs `restorePasses`
 //    times (each against the same pre-smoothed surface): one pass leaves a few percent of the
 //    volume lost to the two-ring averaging, two passes well under one percent on tubes. A vertex whose rays all miss gets offset zero.
 // 5. Each seam pair is set to the mean of its two positions (coincident again).
