@@ -26,6 +26,7 @@ struct SkinStageOptions {
     // skins; more steps shrink thin limbs faster than volume restore brings them back (measured
     // on the dog: lower leg + thigh lose 10% with one step, 30% with two or more).
     s.iterations = 1;
+    s.maxStepFraction = 0.35f;
     return s;
   }();
   bool measureBonesOutside = true;  // count bone vertices outside the moved skin (Embree rays)

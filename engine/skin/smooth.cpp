@@ -167,7 +167,21 @@ SmoothStats smoothSeam(QuadMesh& outSkin, QuadMesh& inSkin, const SeamPairing& p
       glm::dvec3 s(0.0);
       for (auto k = ring.begin(c); k != ring.end(c); ++k) s += glm::dvec3(j.p[*k]);
       const glm::vec3 mean(s / static_cast<double>(ring.size(c)));
-      next[c] = j.p[c] + w[c] * (mean - j.p[c]);
+      glm::vec3 step = w[c] * (mean - j.p[c]);
+      // A step longer than a fraction of the vertex's own edges crosses a thin part (a bent knee
+      // of 12 vertices round): there the two-ring mean lies inside, and no ray finds the way back.
+      if (options.maxStepFraction > 0) {
+        float edge = 0;
+        int edges = 0;
+        j.forEdgeNeighbour(c, [&](std::uint32_t k) {
+          edge += glm::length(j.p[k] - j.p[c]);
+          ++edges;
+        });
+        const float limit = options.maxStepFraction * (edges ? edge / float(edges) : 0.0f);
+        const float len = glm::length(step);
+        if (edges && len > limit && len > 0) step *= limit / len;
+      }
+      next[c] = j.p[c] + step;
     });
     std::swap(j.p, next);
   }

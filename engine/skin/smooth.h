@@ -47,6 +47,9 @@ struct SmoothOptions {
   // shrinks thin parts to a line faster than volume restore can bring them back, so the skin
   // stage applies the in part's falloff to the out part too (full within e of the seam).
   bool outFalloff = false;
+  // Each smoothing step moves a vertex at most this fraction of its mean edge length (0: no
+  // limit, the thesis). Keeps the seam blend local on coarse, thin parts.
+  float maxStepFraction = 0;
 };
 
 struct SmoothStats {

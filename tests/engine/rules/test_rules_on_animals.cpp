@@ -238,6 +238,9 @@ TEST_CASE("the example creatures assemble closed, with coincident seams and the 
       INFO(slotName(st.connection.out) << " -> " << slotName(st.connection.in));
       CHECK(st.skin.problems.empty());
       outside += st.skin.boneVerticesOutside;
+      // Smoothing keeps the volume of the two parts it blends (within 10 %; most lose under 3 %).
+      REQUIRE(st.skin.volumeMeasured);
+      CHECK(std::fabs(st.skin.volumeAfter - st.skin.volumeBefore) < 0.1 * st.skin.volumeBefore);
       for (const auto& pr : st.skin.seamPairs)
         CHECK(glm::length(ev.state->part(st.connection.out)->skin.positions[pr[0]] -
                           ev.state->part(st.connection.in)->skin.positions[pr[1]]) < 1e-5f);
