@@ -130,8 +130,9 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   const RingFrame f1 = carried(ly.joint[1], d[0] + d[1], fMidU.up);
   const RingFrame fMidL = carried((ly.joint[1] + ly.joint[2]) * 0.5f, d[1], f1.up);
   const RingFrame f2 = carried(ly.joint[2], d[1] + d[2], fMidL.up);
-  r.upper = {{f0, circle(g[0])}, {fMidU, section(g[1], 0.7f)}, {f1, section(g[2], 0.9f)}};
-  r.lower = {{f1, section(g[2], 0.9f)}, {fMidL, section(g[3], 1.0f)}, {f2, section(g[4], 1.0f)}};
+  // A wing is broadest across the forearm (the secondaries) and tapers to a pointed hand.
+  r.upper = {{f0, circle(g[0])}, {fMidU, section(g[1], 0.75f)}, {f1, section(g[2], 0.95f)}};
+  r.lower = {{f1, section(g[2], 0.95f)}, {fMidL, section(g[3], 1.0f)}, {f2, section(g[4], 0.95f)}};
   // The autopod: across the digits, flattened, ending in a rounded toe or hoof.
   float spanAcross = 0;
   for (const DigitSpec& dg : l.digits) spanAcross = std::max(spanAcross, std::fabs(dg.offset) + dg.diameter);
@@ -167,11 +168,11 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
                  {fToe, toe},
                  {fTip, sole}};
   } else {
-    r.autopod = {{f2, section(g[4], 1.0f)},
-                 {fMidM, flat(w * 0.9f, g[5] * 0.85f, 1.0f)},
-                 {f3, flat(w, g[5] * 0.8f, 1.0f)},
-                 {fToe, flat(w * 1.05f, g[5] * 0.6f, 0.9f)},
-                 {fTip, flat(w * 0.8f, g[5] * 0.35f, 0.6f)}};
+    r.autopod = {{f2, section(g[4], 0.95f)},
+                 {fMidM, flat(w * 0.9f, g[5] * 0.85f, 0.85f)},
+                 {f3, flat(w, g[5] * 0.8f, 0.7f)},
+                 {fToe, flat(w * 1.05f, g[5] * 0.6f, 0.5f)},
+                 {fTip, flat(w * 0.8f, g[5] * 0.35f, 0.2f)}};
   }
   return r;
 }
