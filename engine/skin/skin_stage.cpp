@@ -160,6 +160,9 @@ int encloseBones(CreatureState& st, const ConnectionStats& current, Slot moverSl
       const QuadMesh& q = c.geometry == 0 ? mover.skin : fixed.skin;
       for (std::uint32_t v : q.quads[c.triangle / 2]) bigger(c.geometry == 0 ? pushM[v] : pushF[v], push);
     }
+    // A push on a seam vertex of the fixed part goes to its partner on the mover (they move as one).
+    for (size_t v = 0; v < pushF.size(); ++v)
+      if (partnerOfFixed[v] != UINT32_MAX && glm::dot(pushF[v], pushF[v]) > 0) bigger(pushM[partnerOfFixed[v]], pushF[v]);
     bool moved = false;
     for (size_t v = 0; v < pushM.size(); ++v) {
       if (lockM[v] || glm::dot(pushM[v], pushM[v]) == 0) continue;
