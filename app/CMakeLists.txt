@@ -6,10 +6,12 @@ add_library(bm_editor_model STATIC
   editor/model/document_files.cpp
   editor/model/editor_model.cpp
   editor/model/export_commands.cpp
+  editor/model/file_paths.cpp
   editor/model/gizmo.cpp
   editor/model/history.cpp
   editor/model/part_commands.cpp
   editor/model/picking.cpp
+  editor/model/whole_animal.cpp
 )
 target_include_directories(bm_editor_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bm_editor_model PUBLIC bm_render bm_io bm_engine)

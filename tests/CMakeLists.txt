@@ -47,6 +47,7 @@ add_executable(test_app
   app/test_files.cpp
   app/test_gizmo.cpp
   app/test_export.cpp
+  app/test_newcomer.cpp
 )
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

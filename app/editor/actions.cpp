@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "app/editor/editor_app.h"
+#include "app/editor/model/whole_animal.h"
 #include "io/document_io.h"
 
 namespace bm::app {
@@ -38,7 +39,7 @@ void askIfUnsaved(EditorApp& app, const std::string& what, std::function<void()>
   q.answers.push_back({"Save first", [&app, then] {
                          if (app.file.path.empty()) {
                            app.say("Save As first: the creature has no file name yet", true);
-                           app.pathDialog = "saveas";
+                           openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
                            return;
                          }
                          saveFile(app);
@@ -69,7 +70,7 @@ void openFile(EditorApp& app, const fs::path& file) {
     reportResult(app, r);
     if (r.ok) {
       rememberRecent(app, file);
-      app.view.frameRequested = true;
+      app.view.autoFrame = app.view.frameRequested = true;
       clearAutosave(app.autosave);
     }
   });
@@ -87,9 +88,42 @@ void saveFile(EditorApp& app, const fs::path& file) {
 void newFile(EditorApp& app) {
   askIfUnsaved(app, "Start a new creature", [&app] {
     newDocument(app.model, app.file);
-    app.say("new creature");
+    app.view.autoFrame = app.view.frameRequested = true;
+    app.say("new creature: pick an animal for each slot on the left, or start from a whole animal");
     clearAutosave(app.autosave);
   });
+}
+
+void newFromAnimal(EditorApp& app, const std::string& animal) {
+  askIfUnsaved(app, "Start a new creature", [&app, animal] {
+    newDocument(app.model, app.file);
+    clearAutosave(app.autosave);
+    CommandResult r = placeWholeAnimal(app.model, animal);
+    if (r.ok) {
+      r.message += ". Change any slot on the left; click a part to select its group (Ctrl+Z undoes)";
+      app.view.autoFrame = app.view.frameRequested = true;
+    }
+    reportResult(app, r);
+  });
+}
+
+void openPathDialog(EditorApp& app, const std::string& kind, const std::string& initial) {
+  app.pathDialog = kind;
+  app.pathListingKey.clear();
+  std::snprintf(app.pathBuffer, sizeof app.pathBuffer, "%s", initial.c_str());
+}
+
+std::string suggestedPath(const EditorApp& app, const char* ext) {
+  fs::path p = app.file.path.empty() ? fs::current_path() / "creature.beast.json" : absolutePath(app.file.path);
+  std::string stem = p.filename().string();
+  if (auto dot = stem.find('.'); dot != std::string::npos) stem = stem.substr(0, dot);
+  return (p.parent_path() / (stem + ext)).string();
+}
+
+std::string openFolder(const EditorApp& app) {
+  fs::path dir = app.file.path.empty() ? examplesFolder(app.baseLibraryDirs) : absolutePath(app.file.path).parent_path();
+  if (dir.empty()) dir = fs::current_path();
+  return (dir / "").string();
 }
 
 void requestQuit(EditorApp& app) {

@@ -11,7 +11,10 @@ void drawActionsPanel(EditorApp& app) {
   ImGui::Separator();
   auto groups = selectionGroups(app.model);
   if (groups.empty()) {
-    ImGui::TextDisabled("Click a part to select its group; Shift-click a second group.");
+    if (app.model.current.doc.parts.size() < 2)
+      ImGui::TextDisabled("Pick animals above; then click a part in the view, Shift-click its neighbour, Connect.");
+    else
+      ImGui::TextDisabled("Click a part to select its group; Shift-click a second group, then Connect.");
   } else {
     for (std::size_t i = 0; i < groups.size() && i < 4; ++i) {
       glm::vec3 t = selectionTint(int(i));

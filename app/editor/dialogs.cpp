@@ -1,13 +1,58 @@
 // Modal dialogs: a path prompt (open, save as, export, screenshot; there is no native file
-// dialog in our packages, and a typed path works everywhere), and yes/no/cancel questions
-// (unsaved work, crash recovery).
+// dialog in our packages, and a typed path works everywhere) that lists the folder the path
+// points into (click a file to take its name, double-click to use it, click a folder to go in)
+// and says the full path that will be written; and yes/no/cancel questions (unsaved work, crash
+// recovery).
 #include <imgui.h>
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/export_commands.h"
 
 namespace bm::app {
+namespace fs = std::filesystem;
 namespace {
+
+const char* extensionOf(const std::string& kind) {
+  if (kind == "open" || kind == "saveas") return ".beast.json";
+  if (kind == "export-obj") return ".obj";
+  if (kind == "export-stl") return ".stl";
+  if (kind == "screenshot") return ".png";
+  return ".glb";  // export-glb, export-skeleton
+}
+
+// The folder listing under the path field; returns a path to use at once (double-click) or empty.
+fs::path drawListing(EditorApp& app) {
+  const std::string& kind = app.pathDialog;
+  std::string key = fs::path(app.pathBuffer).parent_path().string() + "|" + kind;
+  std::error_code ec;
+  if (fs::is_directory(app.pathBuffer, ec)) key = std::string(app.pathBuffer) + "|" + kind;
+  if (key != app.pathListingKey) {
+    app.pathListing = listFolder(app.pathBuffer, extensionOf(kind));
+    app.pathListingKey = key;
+  }
+  const FolderListing& l = app.pathListing;
+  ImGui::TextDisabled("In %s:", l.folder.c_str());
+  fs::path use;
+  ImGui::BeginChild("##listing", ImVec2(0, 180), true);
+  if (!l.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1), "%s", l.error.c_str());
+  auto setBuffer = [&](const fs::path& p) { std::snprintf(app.pathBuffer, sizeof app.pathBuffer, "%s", p.c_str()); };
+  if (l.folder.has_parent_path() && l.folder != l.folder.root_path() && ImGui::Selectable("../", false))
+    setBuffer(l.folder.parent_path() / "");
+  for (const fs::path& d : l.folders)
+    if (ImGui::Selectable((d.string() + "/").c_str(), false)) setBuffer(l.folder / d / "");
+  std::string name = fs::path(app.pathBuffer).filename().string();
+  for (const fs::path& f : l.files) {
+    if (ImGui::Selectable(f.c_str(), f == name, ImGuiSelectableFlags_AllowDoubleClick)) {
+      setBuffer(l.folder / f);
+      if (ImGui::IsMouseDoubleClicked(0)) use = l.folder / f;
+    }
+    app.recordItem("file:" + f.string());
+  }
+  if (l.error.empty() && l.files.empty())
+    ImGui::TextDisabled("(no %s files here)", extensionOf(kind));
+  ImGui::EndChild();
+  return use;
+}
 
 void runPathAction(EditorApp& app, const std::string& kind, const std::filesystem::path& path) {
   if (kind == "open") return openFile(app, path);
@@ -48,11 +93,25 @@ void drawDialogs(EditorApp& app) {
   }
   if (ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove)) {
     const std::string& k = app.pathDialog;
-    ImGui::TextUnformatted(k == "open" ? "Open a creature document" : k == "saveas" ? "Save the creature as"
+    bool writes = k != "open";
+    ImGui::TextUnformatted(k == "open" ? "Open a creature document (.beast.json)" : k == "saveas" ? "Save the creature as"
                            : k == "screenshot" ? "Screenshot to PNG" : "Export to");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(-1);
     bool enter = ImGui::InputText("##path", app.pathBuffer, sizeof app.pathBuffer, ImGuiInputTextFlags_EnterReturnsTrue);
+    app.recordItem("dialog:path");
+    fs::path use = k.empty() ? fs::path() : drawListing(app);
+    fs::path target = writes ? withExtension(app.pathBuffer, extensionOf(k)) : fs::path(app.pathBuffer);
+    std::error_code ec;
+    bool isFolder = app.pathBuffer[0] && fs::is_directory(app.pathBuffer, ec);
+    if (!app.pathBuffer[0] || isFolder) {
+      ImGui::TextDisabled(writes ? "Type a file name after the folder" : "Pick a file above, or type its path");
+    } else if (writes) {
+      bool exists = fs::exists(target, ec);
+      ImGui::TextWrapped("Writes %s%s", absolutePath(target).c_str(), exists ? " (replaces the file there)" : "");
+    } else if (!fs::is_regular_file(target, ec)) {
+      ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1), "No such file: %s", absolutePath(target).c_str());
+    }
     if (k == "screenshot") {
       auto& d = app.screenshotDialog;
       ImGui::SetNextItemWidth(200);
@@ -66,11 +125,16 @@ void drawDialogs(EditorApp& app) {
       ImGui::SameLine();
       ImGui::Checkbox("Flat silhouette", &d.silhouette);
     }
-    if (ImGui::Button("OK", ImVec2(120, 0)) || enter) {
+    bool ok = ImGui::Button(k == "open" ? "Open" : k == "saveas" ? "Save" : "Write", ImVec2(120, 0));
+    app.recordItem("dialog:ok");
+    if (!use.empty()) target = use;
+    if ((ok || enter || !use.empty()) && app.pathBuffer[0] && !isFolder) {
       std::string kind = app.pathDialog;
       app.pathDialog.clear();
       ImGui::CloseCurrentPopup();
-      if (app.pathBuffer[0]) runPathAction(app, kind, app.pathBuffer);
+      runPathAction(app, kind, target);
+    } else if ((ok || enter) && isFolder) {
+      app.pathListingKey.clear();  // Enter on a folder goes into it
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(120, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {

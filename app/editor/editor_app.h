@@ -17,6 +17,7 @@
 
 #include "app/editor/model/document_files.h"
 #include "app/editor/model/editor_model.h"
+#include "app/editor/model/file_paths.h"
 #include "app/editor/model/gizmo.h"
 #include "app/editor/model/picking.h"
 #include "app/editor/navigation.h"
@@ -58,6 +59,8 @@ struct ViewState {
   glm::vec2 lastMouse{0};
   bool frameRequested = true;
   bool frameSelection = false;
+  // Re-frame as parts are chosen until the artist moves the camera (then the view is theirs).
+  bool autoFrame = true;
   render::Viewport viewport;  // GL coordinates of the 3D view
   float x = 0, y = 0, width = 1, height = 1;  // the same in window coordinates (y down)
   bool clickPending = false;
@@ -120,6 +123,8 @@ struct EditorApp {
   std::optional<PendingQuestion> question;
   std::string pathDialog;  // "open", "saveas", "export-obj", ... (empty: none)
   char pathBuffer[1024] = {};
+  FolderListing pathListing;    // the folder the typed path points into
+  std::string pathListingKey;   // which folder and extension pathListing is of
   // Key presses since the last frame, from our own GLFW callback: ImGui 1.86 has no input queue,
   // so a press and release within one frame would be lost (xdotool types that fast).
   struct KeyPress {
@@ -160,6 +165,11 @@ void reportResult(EditorApp& app, const CommandResult& r);
 void openFile(EditorApp& app, const std::filesystem::path& file);  // asks about unsaved work
 void saveFile(EditorApp& app, const std::filesystem::path& file = {});
 void newFile(EditorApp& app);
+void newFromAnimal(EditorApp& app, const std::string& animal);  // asks about unsaved work
+// Opens the typed-path dialog `kind` ("open", "saveas", "export-obj", ...) at `initial`.
+void openPathDialog(EditorApp& app, const std::string& kind, const std::string& initial);
+std::string suggestedPath(const EditorApp& app, const char* ext);  // beside the document, or here
+std::string openFolder(const EditorApp& app);  // the document's folder, else the examples
 void requestQuit(EditorApp& app);
 void askIfUnsaved(EditorApp& app, const std::string& what, std::function<void()> then);
 void rememberRecent(EditorApp& app, const std::filesystem::path& file);

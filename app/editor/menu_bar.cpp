@@ -16,35 +16,29 @@ void setView(EditorApp& app, render::NamedView v) {
   app.view.frameRequested = true;
 }
 
-void openPathDialog(EditorApp& app, const std::string& kind, const std::string& initial) {
-  app.pathDialog = kind;
-  std::snprintf(app.pathBuffer, sizeof app.pathBuffer, "%s", initial.c_str());
-}
-
-std::string suggested(const EditorApp& app, const char* ext) {
-  std::filesystem::path p = app.file.path.empty() ? std::filesystem::current_path() / "creature.beast.json" : app.file.path;
-  std::string stem = p.filename().string();
-  if (auto dot = stem.find('.'); dot != std::string::npos) stem = stem.substr(0, dot);
-  return (p.parent_path() / (stem + ext)).string();
-}
-
 }  // namespace
 
 void drawMenuBar(EditorApp& app) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("New", "Ctrl+N")) newFile(app);
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) openPathDialog(app, "open", suggested(app, ".beast.json"));
+    if (ImGui::BeginMenu("New from animal")) {
+      for (const Animal& a : app.lib.library.animals)
+        if (ImGui::MenuItem(a.info.name.c_str())) newFromAnimal(app, a.info.id);
+      ImGui::EndMenu();
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every part of one animal, already connected");
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) openPathDialog(app, "open", openFolder(app));
     if (ImGui::BeginMenu("Open Recent", !app.settings.recentFiles.empty())) {
       for (const std::string& f : app.settings.recentFiles)
         if (ImGui::MenuItem(f.c_str())) openFile(app, f);
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Save", "Ctrl+S")) {
-      if (app.file.path.empty()) openPathDialog(app, "saveas", suggested(app, ".beast.json"));
+      if (app.file.path.empty()) openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
       else saveFile(app);
     }
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) openPathDialog(app, "saveas", suggested(app, ".beast.json"));
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(app);
     ImGui::EndMenu();
@@ -90,11 +84,11 @@ void drawMenuBar(EditorApp& app) {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Export")) {
-    if (ImGui::MenuItem("OBJ (welded quads, part groups)...")) openPathDialog(app, "export-obj", suggested(app, ".obj"));
-    if (ImGui::MenuItem("glb (a node per part + merged)...")) openPathDialog(app, "export-glb", suggested(app, ".glb"));
-    if (ImGui::MenuItem("STL (closed, for printing)...")) openPathDialog(app, "export-stl", suggested(app, ".stl"));
-    if (ImGui::MenuItem("Skeleton glb (a node per bone)...")) openPathDialog(app, "export-skeleton", suggested(app, "_skeleton.glb"));
-    if (ImGui::MenuItem("Screenshot PNG...")) openPathDialog(app, "screenshot", suggested(app, ".png"));
+    if (ImGui::MenuItem("OBJ (welded quads, part groups)...")) openPathDialog(app, "export-obj", suggestedPath(app, ".obj"));
+    if (ImGui::MenuItem("glb (a node per part + merged)...")) openPathDialog(app, "export-glb", suggestedPath(app, ".glb"));
+    if (ImGui::MenuItem("STL (closed, for printing)...")) openPathDialog(app, "export-stl", suggestedPath(app, ".stl"));
+    if (ImGui::MenuItem("Skeleton glb (a node per bone)...")) openPathDialog(app, "export-skeleton", suggestedPath(app, "_skeleton.glb"));
+    if (ImGui::MenuItem("Screenshot PNG...")) openPathDialog(app, "screenshot", suggestedPath(app, ".png"));
     ImGui::EndMenu();
   }
   std::string title = (app.file.path.empty() ? std::string("untitled") : app.file.path.filename().string()) +
@@ -113,10 +107,10 @@ void handleShortcuts(EditorApp& app) {
       if (is(GLFW_KEY_Z)) reportResult(app, k.shift ? redo(app.model) : undo(app.model));
       if (is(GLFW_KEY_Y)) reportResult(app, redo(app.model));
       if (is(GLFW_KEY_S)) {
-        if (k.shift || app.file.path.empty()) openPathDialog(app, "saveas", suggested(app, ".beast.json"));
+        if (k.shift || app.file.path.empty()) openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
         else saveFile(app);
       }
-      if (is(GLFW_KEY_O)) openPathDialog(app, "open", suggested(app, ".beast.json"));
+      if (is(GLFW_KEY_O)) openPathDialog(app, "open", openFolder(app));
       if (is(GLFW_KEY_N)) newFile(app);
       if (is(GLFW_KEY_Q)) requestQuit(app);
       continue;

@@ -2,7 +2,8 @@
 // listing the installed animals that have that part, plus None. A line runs from each left-side
 // (and centre) selector to its place on the silhouette; left selectors carry a blue circle,
 // right ones a red circle, as in the thesis. Front parts sit right of the silhouette (the
-// creature faces right), hind parts left.
+// creature faces right), hind parts left. Each selector is the slot in words over a combo that
+// shows the whole animal name. "Start from a whole animal" fills every slot at once.
 #include <imgui.h>
 
 #include "app/editor/editor_app.h"
@@ -11,10 +12,13 @@
 namespace bm::app {
 namespace {
 
+// Two lines per selector: the slot's name in words, then a combo wide enough for the longest
+// animal name ("Tyrannosaurus rex"). The silhouette keeps its aspect, centred between columns.
 constexpr float kTop = Layout::kMenuHeight + 30;
-constexpr float kRow = 25;
-constexpr float kColumnWidth = 165;
-constexpr float kImageX = 175, kImageW = 290, kImageH = 9 * kRow;
+constexpr float kRow = 40, kLabelH = 15;
+constexpr float kColumnWidth = 170;
+constexpr float kImageX = 182, kImageW = 276, kImageH = kImageW * 450.0f / 580.0f;
+constexpr float kImageY = kTop + (9 * kRow - kImageH) * 0.5f;
 
 const Slot kLeftColumn[] = {Slot::Tail,     Slot::Abdomen,    Slot::Chest,      Slot::LtThigh, Slot::RtThigh,
                             Slot::LtLowerLeg, Slot::RtLowerLeg, Slot::LtPes,    Slot::RtPes};
@@ -29,37 +33,61 @@ ImU32 sideColour(Slot s) {
   }
 }
 
+// "Left upper arm", "Right pes (foot)": what a newcomer reads; documents keep "LtUpperArm".
+std::string slotWords(Slot s) {
+  static const char* regions[] = {"Head", "Neck", "Chest", "Abdomen", "Tail", "upper arm", "forearm",
+                                  "manus (hand)", "thigh", "lower leg", "pes (foot)"};
+  const char* r = regions[static_cast<int>(slotRegion(s))];
+  switch (slotSide(s)) {
+    case Side::Left: return std::string("Left ") + r;
+    case Side::Right: return std::string("Right ") + r;
+    default: return r;
+  }
+}
+
 void selector(EditorApp& app, Slot slot, float x, float y, bool rightColumn) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImVec2 win = ImGui::GetWindowPos();
-  float circleX = rightColumn ? x + kColumnWidth - 8 : x + 6;
+  float circleX = rightColumn ? x + kColumnWidth - 6 : x + 6;
   float comboX = rightColumn ? x : x + 14;
-  ImGui::SetCursorScreenPos(ImVec2(win.x + comboX, y));
   const PartPlacement* placed = app.model.current.doc.find(slot);
-  std::string preview = std::string(slotName(slot)) + ": ";
+  ImGui::SetCursorScreenPos(ImVec2(win.x + comboX + 2, y));
+  if (placed) ImGui::TextUnformatted(slotWords(slot).c_str());
+  else ImGui::TextDisabled("%s", slotWords(slot).c_str());
+  ImGui::SetCursorScreenPos(ImVec2(win.x + comboX, y + kLabelH));
+  std::string preview = "None";
   if (placed) {
     const Animal* a = app.lib.library.find(placed->animal);
-    preview += a ? a->info.name : placed->animal;
-  } else {
-    preview += "None";
+    preview = a ? a->info.name : placed->animal;
   }
   ImGui::SetNextItemWidth(kColumnWidth - 16);
   std::string id = "##" + std::string(slotName(slot));
   bool selected = selectionIndexOf(app.model, slot) >= 0;
   if (selected) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.45f, 0.32f, 0.18f, 1.0f));
-  bool open = ImGui::BeginCombo(id.c_str(), preview.c_str());
+  bool open = ImGui::BeginCombo(id.c_str(), preview.c_str(), ImGuiComboFlags_HeightLarge);  // no scrolling
   if (selected) ImGui::PopStyleColor();
   app.recordItem("combo:" + std::string(slotName(slot)));
+  if (!open && ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s (%s): choose the animal this part comes from; None removes it", slotWords(slot).c_str(),
+                      std::string(slotName(slot)).c_str());
   ImVec2 mid = ImGui::GetItemRectMin();
   mid.y = (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y) * 0.5f;
   if (open) {
-    if (ImGui::Selectable("None", !placed)) reportResult(app, setPart(app.model, slot, "", app.shown.get()));
+    bool wasEmpty = app.model.current.doc.parts.empty();
+    auto choose = [&](const std::string& animalId) {
+      CommandResult r = setPart(app.model, slot, animalId, app.shown.get());
+      reportResult(app, r);
+      if (r.ok && !animalId.empty() && app.view.autoFrame) app.view.frameRequested = true;
+      if (r.ok && wasEmpty && !animalId.empty())
+        app.say(r.message + ". Next: pick animals for the neighbouring slots, then click a part and Shift-click "
+                            "its neighbour to Connect");
+    };
+    if (ImGui::Selectable("None", !placed)) choose("");
     app.recordItem("item:" + std::string(slotName(slot)) + ":None");
     for (const std::string& animalId : app.lib.library.animalsWith(slot)) {
       const Animal* a = app.lib.library.find(animalId);
       std::string label = (a ? a->info.name : animalId) + "##" + animalId;
-      if (ImGui::Selectable(label.c_str(), placed && placed->animal == animalId))
-        reportResult(app, setPart(app.model, slot, animalId, app.shown.get()));
+      if (ImGui::Selectable(label.c_str(), placed && placed->animal == animalId)) choose(animalId);
       app.recordItem("item:" + std::string(slotName(slot)) + ":" + animalId);
     }
     ImGui::EndCombo();
@@ -70,7 +98,7 @@ void selector(EditorApp& app, Slot slot, float x, float y, bool rightColumn) {
     auto it = app.silhouetteAnchor.find(slot);
     if (it != app.silhouetteAnchor.end()) {
       float ax = win.x + kImageX + it->second.x * kImageW / float(app.silhouetteWidth);
-      float ay = kTop + it->second.y * kImageH / float(app.silhouetteHeight);
+      float ay = kImageY + it->second.y * kImageH / float(app.silhouetteHeight);
       float sx = rightColumn ? win.x + x - 2 : win.x + x + kColumnWidth + 2;
       dl->AddLine(ImVec2(sx, mid.y), ImVec2(ax, ay), IM_COL32(200, 200, 120, 200), 1.5f);
       dl->AddCircleFilled(ImVec2(ax, ay), 3.0f, IM_COL32(230, 230, 140, 255));
@@ -78,23 +106,40 @@ void selector(EditorApp& app, Slot slot, float x, float y, bool rightColumn) {
   }
 }
 
+// "Whole animal": every slot from one animal, connected (File > New from animal).
+void wholeAnimalCombo(EditorApp& app) {
+  ImGui::SetNextItemWidth(190);
+  if (ImGui::BeginCombo("##whole", "Start from a whole animal")) {
+    for (const Animal& a : app.lib.library.animals) {
+      if (ImGui::Selectable((a.info.name + "##whole" + a.info.id).c_str())) newFromAnimal(app, a.info.id);
+      app.recordItem("whole:" + a.info.id);
+    }
+    ImGui::EndCombo();
+  }
+  app.recordItem("combo:whole");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A new creature with every part of one animal, already connected: a quick start to change");
+}
+
 }  // namespace
 
 void drawPartSelectors(EditorApp& app) {
-  ImGui::SetCursorScreenPos(ImVec2(ImGui::GetWindowPos().x + 8, Layout::kMenuHeight + 6));
+  ImVec2 win = ImGui::GetWindowPos();
+  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, Layout::kMenuHeight + 6));
   ImGui::TextUnformatted("Parts");
   ImGui::SameLine();
-  ImGui::TextDisabled("(%zu animals installed)", app.lib.library.animals.size());
-  ImVec2 win = ImGui::GetWindowPos();
+  ImGui::TextDisabled("pick an animal for each slot (%zu installed)", app.lib.library.animals.size());
+  ImGui::SameLine(Layout::kPanelWidth - 198);
+  wholeAnimalCombo(app);
   if (app.silhouetteTexture) {
-    ImGui::SetCursorScreenPos(ImVec2(win.x + kImageX, kTop));
+    ImGui::SetCursorScreenPos(ImVec2(win.x + kImageX, kImageY));
     ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(app.silhouetteTexture)),
                  ImVec2(kImageW, kImageH));
   }
   for (std::size_t i = 0; i < std::size(kLeftColumn); ++i) selector(app, kLeftColumn[i], 4, kTop + i * kRow, false);
   for (std::size_t i = 0; i < std::size(kRightColumn); ++i)
-    selector(app, kRightColumn[i], kImageX + kImageW + 6, kTop + i * kRow, true);
-  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, kTop + kImageH + 8));
+    selector(app, kRightColumn[i], Layout::kPanelWidth - kColumnWidth - 4, kTop + i * kRow, true);
+  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, kTop + 9 * kRow + 4));
 }
 
 }  // namespace bm::app

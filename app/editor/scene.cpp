@@ -2,6 +2,7 @@
 // drawn with selection tints; during a plain gizmo drag the last state is drawn moved by the
 // drag (no evaluation until release), during a live (Shift) drag connections re-run every frame
 // while that fits the frame budget.
+#include <algorithm>
 #include <chrono>
 
 #include "app/editor/editor_app.h"
@@ -15,6 +16,27 @@ glm::vec3 selectionTint(int order) {
   if (order < 0) return glm::vec3(1.0f);
   return tints[order % 4];
 }
+
+namespace {
+// A creature still being built is framed with the room its animals fill at rest (the corners
+// of each used animal's whole-body box), so one chosen chest is not a screen-filling close-up
+// and the next parts land in view without the camera jumping.
+void addAnimalRoom(const EditorApp& app, std::vector<glm::vec3>& points) {
+  std::vector<std::string> seen;
+  for (const PartPlacement& p : app.model.current.doc.parts) {
+    if (std::find(seen.begin(), seen.end(), p.animal) != seen.end()) continue;
+    seen.push_back(p.animal);
+    const Animal* a = app.lib.library.find(p.animal);
+    if (!a) continue;
+    Aabb box;
+    for (const auto& part : a->parts) box.extend(bounds(part->skin.positions));
+    if (box.empty()) continue;
+    for (int i = 0; i < 8; ++i)
+      points.emplace_back((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
+                          (i & 4) ? box.max.z : box.min.z);
+  }
+}
+}  // namespace
 
 void refreshEvaluation(EditorApp& app) {
   if (!app.model.library) return;
@@ -82,7 +104,10 @@ void renderScene(EditorApp& app) {
           if (app.shown->part(s) && &app.shown->part(s)->skin == item.mesh && selectionIndexOf(app.model, s) >= 0)
             framed.skins.push_back(item);
     }
-    render::framePoints(app.view.camera, (framed.skins.empty() ? list : framed).worldPoints(), aspect);
+    std::vector<glm::vec3> points = (framed.skins.empty() ? list : framed).worldPoints();
+    if (framed.skins.empty()) addAnimalRoom(app, points);
+    // 0.7 of the view: the whole creature with a margin.
+    render::framePoints(app.view.camera, points, aspect, 0.7f);
     app.view.frameRequested = false;
     app.view.frameSelection = false;
   }

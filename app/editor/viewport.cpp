@@ -94,6 +94,22 @@ void recordPartPoints(EditorApp& app) {
   }
 }
 
+// An empty document is not a blank screen: say how to start, centred in the view.
+void drawEmptyHint(EditorApp& app) {
+  if (!app.model.current.doc.parts.empty()) return;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const char* lines[] = {"Pick an animal for each slot on the left, or File > Open an example",
+                         "(or start from a whole animal: top right of the parts panel, or File > New from animal)"};
+  float y = app.view.y + app.view.height * 0.5f - 16;
+  for (int i = 0; i < 2; ++i) {
+    ImVec2 size = ImGui::CalcTextSize(lines[i]);
+    ImVec2 at(app.view.x + (app.view.width - size.x) * 0.5f, y);
+    dl->AddText(at, i == 0 ? IM_COL32(225, 225, 225, 255) : IM_COL32(150, 150, 155, 255), lines[i]);
+    y += size.y + 8;
+  }
+  app.recordPoint("hint", glm::vec2(app.view.x + app.view.width * 0.5f, app.view.y + app.view.height * 0.5f));
+}
+
 }  // namespace
 
 void drawViewport(EditorApp& app) {
@@ -122,9 +138,14 @@ void drawViewport(EditorApp& app) {
       (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(1) || ImGui::IsMouseClicked(2)))
     app.view.drag = dragKindFor(app.view.navigation, b, mods);
   if (!b.left && !b.middle && !b.right) app.view.drag = DragKind::None;
-  if (app.view.drag != DragKind::None)
+  if (app.view.drag != DragKind::None) {
     applyDrag(app.view.camera, app.view.drag, mouse - app.view.lastMouse, int(app.view.height));
-  if (free && io.MouseWheel != 0.0f) applyWheel(app.view.camera, io.MouseWheel);
+    app.view.autoFrame = false;  // the artist took the camera
+  }
+  if (free && io.MouseWheel != 0.0f) {
+    applyWheel(app.view.camera, io.MouseWheel);
+    app.view.autoFrame = false;
+  }
   app.view.lastMouse = mouse;
 
   bool haveGizmo = placeGizmo(app);
@@ -185,6 +206,7 @@ void drawViewport(EditorApp& app) {
     drawGizmo(app, app.gizmo, hot);
   }
   recordPartPoints(app);
+  drawEmptyHint(app);
 }
 
 }  // namespace bm::app

@@ -23,13 +23,39 @@ std::vector<Slot> targets(const EditorModel& m) {
   return out;
 }
 
+// After "no part of the first group borders a part of the second": what the artist can do
+// instead, naming the slots that do border the first group.
+std::string nextStepHint(const EditorModel& m, const std::vector<Slot>& first) {
+  std::vector<Slot> placed, missing;
+  for (Slot s : first)
+    for (Slot n : neighbours(s)) {
+      if (std::find(first.begin(), first.end(), n) != first.end()) continue;
+      auto& list = m.current.doc.find(n) ? placed : missing;
+      if (std::find(list.begin(), list.end(), n) == list.end()) list.push_back(n);
+    }
+  auto join = [](const std::vector<Slot>& v) {
+    std::string out;
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i == 0 ? "" : i + 1 == v.size() ? " or " : ", ") + name(v[i]);
+    return out;
+  };
+  if (!placed.empty()) return ". Shift-click a part it borders instead: " + join(placed);
+  if (!missing.empty()) return ". It borders " + join(missing) + ": choose an animal for one of them first";
+  return "";
+}
+
 }  // namespace
 
 CommandResult connectSelection(EditorModel& m) {
   auto groups = selectionGroups(m);
-  if (groups.size() < 2) return {false, "Connect: select two parts (click one, Shift-click the other); the first connects to the second"};
+  if (groups.empty())
+    return {false, "Connect: click the part that should deform, then Shift-click the part it connects to"};
+  if (groups.size() < 2)
+    return {false, "Connect: now Shift-click the part that " + name(m.selection[0]) + " should connect to"};
   PairingResult pr = findPairing(m.current.doc, groups[0], groups[1]);
-  if (!pr.connection) return {false, "Connect: " + pr.message};
+  if (!pr.connection) {
+    bool notBordering = pr.message.find("borders a part") != std::string::npos;
+    return {false, "Connect: " + pr.message + (notBordering ? nextStepHint(m, groups[0]) : "")};
+  }
   EditorSnapshot next = m.current;
   const PartConnection c = *pr.connection;
   next.doc.connections.push_back(c);
@@ -47,7 +73,7 @@ CommandResult connectSelection(EditorModel& m) {
   commit(m, std::move(next), msg);
   // Both groups are one now: keep the first selected part as the selection.
   m.selection.resize(1);
-  return {true, msg};
+  return {true, msg + ": " + name(c.out) + " now deforms to meet " + name(c.in) + " and moves with it (Ctrl+Z undoes)"};
 }
 
 CommandResult unlinkSelected(EditorModel& m) {

@@ -53,6 +53,28 @@ void snapNewPart(const Library& lib, const EditorSnapshot& snap, PartPlacement& 
   }
 }
 
+bool atRest(const PartPlacement& p) {
+  return p.translate == glm::vec3(0) && p.rotateDegrees == glm::vec3(0) && p.scale == 1.0f;
+}
+
+// A part chosen before the part it hangs from had nowhere to snap and sits where its own animal
+// has it (often inside another part). When that proximal part arrives, such a part, untouched
+// (at rest) and unconnected, snaps onto it, and so on outwards.
+void resnapWaitingParts(const Library& lib, EditorSnapshot& snap, Slot arrived) {
+  for (Slot n : neighbours(arrived)) {
+    if (proximalSlot(n) != arrived) continue;
+    PartPlacement* p = snap.doc.find(n);
+    if (!p || !atRest(*p)) continue;
+    bool connected = std::any_of(snap.doc.connections.begin(), snap.doc.connections.end(),
+                                 [&](const PartConnection& c) { return c.out == n || c.in == n; });
+    if (connected) continue;
+    PartPlacement moved = *p;
+    snapNewPart(lib, snap, moved, nullptr);
+    *p = moved;
+    resnapWaitingParts(lib, snap, n);
+  }
+}
+
 }  // namespace
 
 glm::vec3 eulerDegreesXYZ(const glm::mat3& m) {
@@ -134,6 +156,7 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
       snapNewPart(*m.library, next, p, state);
     }
     next.doc.parts.push_back(p);
+    if (m.snapToSocket) resnapWaitingParts(*m.library, next, s);
   }
   if (!commit(m, std::move(next), label)) return {true, ""};
   return {true, label};

@@ -19,7 +19,8 @@ namespace bm::app {
 // it is in). Switching the animal of a placed part keeps its placement (thesis 4.6). A new part
 // with snapToSocket on lands on the socket of the neighbour it hangs from (its proximal part, else
 // any placed neighbour), baked into its translate/rotate; `state` (the current evaluation, may be
-// null) gives that neighbour's present shape. Fails when the animal lacks the part.
+// null) gives that neighbour's present shape; parts that hang from the new one and were placed
+// before it (still at rest, unconnected) snap onto it too. Fails when the animal lacks the part.
 CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal,
                       const CreatureState* state = nullptr);
 

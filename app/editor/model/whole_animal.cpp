@@ -1,0 +1,41 @@
+#include "app/editor/model/whole_animal.h"
+
+#include <algorithm>
+
+namespace bm::app {
+
+std::vector<PartConnection> wholeAnimalConnections(const std::vector<Slot>& present) {
+  auto has = [&](Slot s) { return std::find(present.begin(), present.end(), s) != present.end(); };
+  std::vector<PartConnection> out;
+  for (Slot s : allSlots()) {
+    std::optional<Slot> p = proximalSlot(s);
+    if (!p || !has(s) || !has(*p)) continue;
+    if (s == Slot::Head) out.push_back({Slot::Neck, Slot::Head});  // the neck meets the skull
+    else out.push_back({s, *p});
+  }
+  return out;
+}
+
+CommandResult placeWholeAnimal(EditorModel& m, const std::string& animal) {
+  if (!m.library) return {false, "no animal library is loaded"};
+  const Animal* a = m.library->find(animal);
+  if (!a) return {false, "no animal '" + animal + "' in the library"};
+  EditorSnapshot next;
+  std::vector<Slot> present;
+  for (Slot s : allSlots()) {
+    if (!a->part(s)) continue;
+    PartPlacement p;
+    p.slot = s;
+    p.animal = animal;
+    next.doc.parts.push_back(p);
+    present.push_back(s);
+  }
+  next.doc.connections = wholeAnimalConnections(present);
+  std::string label = "whole " + a->info.name;
+  m.selection.clear();
+  if (!commit(m, std::move(next), label)) return {true, "the creature is already the whole " + a->info.name};
+  return {true, label + ": " + std::to_string(present.size()) + " parts, " +
+                    std::to_string(m.current.doc.connections.size()) + " connections"};
+}
+
+}  // namespace bm::app
