@@ -103,6 +103,18 @@ RingFrame carried(const glm::vec3& centre, const glm::vec3& tangent, const glm::
   return {centre, glm::normalize(tangent), perpendicularTowards(tangent, prevUp)};
 }
 
+// The skin ring where the neck meets the head, shared by both parts. A skull reaching well behind
+// its condyles (the human occiput) widens this ring backwards, so the back of the head is rounded
+// over the bone rather than drawn to a cone by the enclosure.
+CrossSection headRingSection(const Specimen& s) {
+  CrossSection c = circle(s.neckTail.neckTop);
+  const float occiput = std::max(0.0f, s.head.baseAt * s.head.length - 0.25f * s.neckTail.neckTop);
+  // Backwards over the occiput and forwards to fill the throat under the jaw.
+  c.halfHeight += occiput * 0.75f;
+  c.offset = -occiput * 0.1f;
+  return c;
+}
+
 // ----- the limb joint frames (left), shared by neighbouring parts -----------------------------
 
 struct LimbRings {
@@ -354,10 +366,15 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       const glm::vec3 c = neckBase.centre + (headRing.centre - neckBase.centre) * u;
       prev = carried(c, L.neckDir, prev.up);
       CrossSection cs = circle(lerp(s.neckTail.neckBase, s.neckTail.neckTop, u));
+      const CrossSection top = headRingSection(s);
+      if (top.halfHeight > top.halfWidth) {  // blend towards a widened head ring
+        cs.halfHeight = lerp(s.neckTail.neckBase / 2, top.halfHeight, u);
+        cs.offset = top.offset * u;
+      }
       cs.halfHeight *= 1.1f;
       st.push_back({prev, cs});
     }
-    st.push_back({headRing, circle(s.neckTail.neckTop)});
+    st.push_back({headRing, headRingSection(s)});
     Tube t = tube(b, st, 16);
     addCut(b, Slot::Chest, t.rings.front(), neckBase, -1, st.front().section.halfWidth);
     addCut(b, Slot::Head, t.rings.back(), headRing, 1, st.back().section.halfWidth);
@@ -368,7 +385,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     const HeadSpec& h = s.head;
     const float m = h.margin;
     std::vector<Station> st;
-    st.push_back({headRing, circle(s.neckTail.neckTop)});
+    st.push_back({headRing, headRingSection(s)});
     // Along the skull: cranium, the orbits, the muzzle, the tip.
     const float cs[4] = {h.cranium * 0.55f, h.cranium * 0.95f, h.cranium + (1 - h.cranium) * 0.55f, 0.97f};
     RingFrame prev = headRing;
@@ -392,7 +409,19 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     }
     Tube t = tube(b, st, 16);
     addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
-    addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.6f});
+    const Cap face = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.6f});
+    if (h.nose > 0) {
+      // A wedge out of the middle of the face, a little below the skull axis, tapering forwards
+      // and down. The patch is centred across, so the head stays its own mirror image.
+      const glm::vec3 target = st.back().frame.centre - L.skullUp * (st.back().section.halfHeight * 0.25f);
+      const auto [i0, j0] = capPatch(b.mesh, face, 2, 1, target);
+      ExtrudeOptions e;
+      e.direction = glm::normalize(L.skullAxis - L.skullUp * 0.35f);
+      e.distance = h.nose;
+      e.scale = 0.45f;
+      e.shift = -L.skullUp * (h.nose * 0.4f);
+      extrudePatch(b.mesh, capFaces(b.mesh, face, i0, j0, 2, 1), e);
+    }
     // Ears (and horns): small extrusions on the cranium, mirrored columns 2 / 13.
     auto lump = [&](int ring, int col, float len, float widthScale, const glm::vec3& dir, float pitchBack) {
       for (int c2 : {col, 15 - col}) {
