@@ -8,6 +8,7 @@ add_library(bm_io STATIC
   library.cpp
   part_gltf.cpp
   part_sidecar.cpp
+  gltf_mesh.cpp
   png.cpp
   settings_io.cpp
   report_json.cpp

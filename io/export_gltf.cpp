@@ -6,13 +6,10 @@
 
 #include <tiny_gltf.h>
 
+#include "io/gltf_mesh.h"
+
 namespace bm::io {
 namespace {
-
-void appendBytes(std::vector<unsigned char>& buf, const void* p, std::size_t n) {
-  const auto* b = static_cast<const unsigned char*>(p);
-  buf.insert(buf.end(), b, b + n);
-}
 
 std::string checkMesh(const std::string& name, const QuadMesh* mesh) {
   if (!mesh) return "part '" + name + "' has no mesh";
@@ -30,52 +27,7 @@ std::string checkMesh(const std::string& name, const QuadMesh* mesh) {
 
 // Adds one triangulated skin as a mesh; returns the mesh index.
 int addSkin(tinygltf::Model& m, const std::string& name, const QuadMesh& skin) {
-  std::vector<unsigned char>& buf = m.buffers[0].data;
-  const Aabb box = bounds(skin.positions);
-  tinygltf::BufferView pv;
-  pv.buffer = 0;
-  pv.byteOffset = buf.size();
-  pv.byteLength = skin.positions.size() * 12;
-  pv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
-  for (const glm::vec3& p : skin.positions) appendBytes(buf, &p.x, 12);
-  m.bufferViews.push_back(pv);
-  tinygltf::Accessor pa;
-  pa.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
-  pa.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-  pa.type = TINYGLTF_TYPE_VEC3;
-  pa.count = skin.positions.size();
-  pa.minValues = {box.min.x, box.min.y, box.min.z};
-  pa.maxValues = {box.max.x, box.max.y, box.max.z};
-  m.accessors.push_back(pa);
-  const int posAcc = static_cast<int>(m.accessors.size()) - 1;
-
-  tinygltf::BufferView iv;
-  iv.buffer = 0;
-  iv.byteOffset = buf.size();
-  iv.byteLength = skin.quads.size() * 6 * 4;
-  iv.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
-  for (const auto& q : skin.quads)
-    for (std::uint32_t v : {q[0], q[1], q[2], q[0], q[2], q[3]}) appendBytes(buf, &v, 4);
-  m.bufferViews.push_back(iv);
-  tinygltf::Accessor ia;
-  ia.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
-  ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-  ia.type = TINYGLTF_TYPE_SCALAR;
-  ia.count = skin.quads.size() * 6;
-  m.accessors.push_back(ia);
-
-  tinygltf::Primitive prim;
-  prim.attributes["POSITION"] = posAcc;
-  prim.indices = static_cast<int>(m.accessors.size()) - 1;
-  prim.mode = TINYGLTF_MODE_TRIANGLES;
-  tinygltf::Value::Object extras;
-  extras["quads"] = tinygltf::Value(true);  // consecutive triangle pairs are the quads
-  prim.extras = tinygltf::Value(extras);
-  tinygltf::Mesh mesh;
-  mesh.name = name;
-  mesh.primitives.push_back(prim);
-  m.meshes.push_back(mesh);
-  return static_cast<int>(m.meshes.size()) - 1;
+  return gltf::addTriangleMesh(m, name, skin.positions, gltf::quadTriangleIndices(skin), true);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include "io/gltf_mesh.h"
+
 namespace bm::io {
 namespace fs = std::filesystem;
 namespace {
@@ -563,64 +565,6 @@ bool extractPart(const tinygltf::Model& m, Slot slot, const Ctx& c, PartGeometry
 
 // ---- Writing ------------------------------------------------------------------------------
 
-void appendBytes(std::vector<unsigned char>& buf, const void* p, size_t n) {
-  const auto* b = static_cast<const unsigned char*>(p);
-  buf.insert(buf.end(), b, b + n);
-}
-
-// Adds a triangle mesh (positions + uint32 indices) and returns its mesh index.
-int addMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
-            const std::vector<std::uint32_t>& indices, bool quads) {
-  std::vector<unsigned char>& buf = m.buffers[0].data;
-  Aabb box = bounds(positions);
-  tinygltf::BufferView pv;
-  pv.buffer = 0;
-  pv.byteOffset = buf.size();
-  pv.byteLength = positions.size() * 12;
-  pv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
-  for (const glm::vec3& p : positions) appendBytes(buf, &p.x, 12);
-  m.bufferViews.push_back(pv);
-  tinygltf::Accessor pa;
-  pa.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
-  pa.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-  pa.type = TINYGLTF_TYPE_VEC3;
-  pa.count = positions.size();
-  if (!positions.empty()) {
-    pa.minValues = {box.min.x, box.min.y, box.min.z};
-    pa.maxValues = {box.max.x, box.max.y, box.max.z};
-  }
-  m.accessors.push_back(pa);
-  int posAcc = static_cast<int>(m.accessors.size()) - 1;
-
-  tinygltf::BufferView iv;
-  iv.buffer = 0;
-  iv.byteOffset = buf.size();
-  iv.byteLength = indices.size() * 4;
-  iv.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
-  appendBytes(buf, indices.data(), indices.size() * 4);
-  m.bufferViews.push_back(iv);
-  tinygltf::Accessor ia;
-  ia.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
-  ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-  ia.type = TINYGLTF_TYPE_SCALAR;
-  ia.count = indices.size();
-  m.accessors.push_back(ia);
-
-  tinygltf::Primitive prim;
-  prim.attributes["POSITION"] = posAcc;
-  prim.indices = static_cast<int>(m.accessors.size()) - 1;
-  prim.mode = TINYGLTF_MODE_TRIANGLES;
-  if (quads) {
-    tinygltf::Value::Object extras;
-    extras["quads"] = tinygltf::Value(true);
-    prim.extras = tinygltf::Value(extras);
-  }
-  tinygltf::Mesh mesh;
-  mesh.name = name;
-  mesh.primitives.push_back(prim);
-  m.meshes.push_back(mesh);
-  return static_cast<int>(m.meshes.size()) - 1;
-}
 
 }  // namespace
 
@@ -713,23 +657,15 @@ bool encodePartGlb(const PartAsset& part, std::string& bytes, std::string& error
   root.name = slotStr;
   m.nodes.push_back(root);
 
-  std::vector<std::uint32_t> idx;
-  idx.reserve(part.skin.quads.size() * 6);
-  for (const auto& q : part.skin.quads) {
-    for (std::uint32_t v : {q[0], q[1], q[2], q[0], q[2], q[3]}) idx.push_back(v);
-  }
   tinygltf::Node skin;
   skin.name = slotStr + "/skin";
-  skin.mesh = addMesh(m, skin.name, part.skin.positions, idx, true);
+  skin.mesh = gltf::addTriangleMesh(m, skin.name, part.skin.positions, gltf::quadTriangleIndices(part.skin), true);
   m.nodes.push_back(skin);
 
   for (const Bone& b : part.bones) {
-    idx.clear();
-    for (const auto& t : b.mesh.triangles)
-      for (std::uint32_t v : t) idx.push_back(v);
     tinygltf::Node n;
     n.name = slotStr + "/bone/" + b.name;
-    n.mesh = addMesh(m, n.name, b.mesh.positions, idx, false);
+    n.mesh = gltf::addTriangleMesh(m, n.name, b.mesh.positions, gltf::triangleIndices(b.mesh), false);
     m.nodes.push_back(n);
   }
   for (const Locator& l : part.locators) {

@@ -8,6 +8,7 @@
 #include <glm/mat3x3.hpp>
 #include <tiny_gltf.h>
 
+#include "io/gltf_mesh.h"
 #include "io/part_gltf.h"
 
 namespace bm::io {
@@ -53,59 +54,12 @@ constexpr JointPair kPairs[] = {
     {"head", "tip", false},        {"dorsal", "glenoid", false},
 };
 
-void appendBytes(std::vector<unsigned char>& buf, const void* p, size_t n) {
-  const auto* b = static_cast<const unsigned char*>(p);
-  buf.insert(buf.end(), b, b + n);
-}
-
 // Adds the bone's mesh, positions relative to `base`; returns the mesh index.
 int addBoneMesh(tinygltf::Model& m, const std::string& name, const TriMesh& mesh, const glm::vec3& base) {
-  std::vector<unsigned char>& buf = m.buffers[0].data;
   std::vector<glm::vec3> rel;
   rel.reserve(mesh.positions.size());
   for (const glm::vec3& p : mesh.positions) rel.push_back(p - base);
-  Aabb box = bounds(rel);  // of the very floats written, as the validator checks
-
-  tinygltf::BufferView pv;
-  pv.buffer = 0;
-  pv.byteOffset = buf.size();
-  pv.byteLength = rel.size() * 12;
-  pv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
-  for (const glm::vec3& p : rel) appendBytes(buf, &p.x, 12);
-  m.bufferViews.push_back(pv);
-  tinygltf::Accessor pa;
-  pa.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
-  pa.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-  pa.type = TINYGLTF_TYPE_VEC3;
-  pa.count = rel.size();
-  pa.minValues = {box.min.x, box.min.y, box.min.z};
-  pa.maxValues = {box.max.x, box.max.y, box.max.z};
-  m.accessors.push_back(pa);
-  int posAcc = static_cast<int>(m.accessors.size()) - 1;
-
-  tinygltf::BufferView iv;
-  iv.buffer = 0;
-  iv.byteOffset = buf.size();
-  iv.byteLength = mesh.triangles.size() * 12;
-  iv.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
-  for (const auto& t : mesh.triangles) appendBytes(buf, t.data(), 12);
-  m.bufferViews.push_back(iv);
-  tinygltf::Accessor ia;
-  ia.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
-  ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-  ia.type = TINYGLTF_TYPE_SCALAR;
-  ia.count = mesh.triangles.size() * 3;
-  m.accessors.push_back(ia);
-
-  tinygltf::Primitive prim;
-  prim.attributes["POSITION"] = posAcc;
-  prim.indices = static_cast<int>(m.accessors.size()) - 1;
-  prim.mode = TINYGLTF_MODE_TRIANGLES;
-  tinygltf::Mesh gm;
-  gm.name = name;
-  gm.primitives.push_back(prim);
-  m.meshes.push_back(gm);
-  return static_cast<int>(m.meshes.size()) - 1;
+  return gltf::addTriangleMesh(m, name, rel, gltf::triangleIndices(mesh), false);
 }
 
 // Why the bone's mesh cannot be written; empty when it can.

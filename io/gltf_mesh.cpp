@@ -1,0 +1,80 @@
+#include "io/gltf_mesh.h"
+
+namespace bm::io::gltf {
+namespace {
+void appendBytes(std::vector<unsigned char>& buf, const void* p, size_t n) {
+  const auto* b = static_cast<const unsigned char*>(p);
+  buf.insert(buf.end(), b, b + n);
+}
+}  // namespace
+
+int addTriangleMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
+                    const std::vector<std::uint32_t>& indices, bool quadPairs) {
+  std::vector<unsigned char>& buf = m.buffers[0].data;
+  const Aabb box = bounds(positions);  // of the very floats written, as the validator checks
+  tinygltf::BufferView pv;
+  pv.buffer = 0;
+  pv.byteOffset = buf.size();
+  pv.byteLength = positions.size() * 12;
+  pv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+  for (const glm::vec3& p : positions) appendBytes(buf, &p.x, 12);
+  m.bufferViews.push_back(pv);
+  tinygltf::Accessor pa;
+  pa.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
+  pa.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  pa.type = TINYGLTF_TYPE_VEC3;
+  pa.count = positions.size();
+  if (!positions.empty()) {
+    pa.minValues = {box.min.x, box.min.y, box.min.z};
+    pa.maxValues = {box.max.x, box.max.y, box.max.z};
+  }
+  m.accessors.push_back(pa);
+  const int posAcc = static_cast<int>(m.accessors.size()) - 1;
+
+  tinygltf::BufferView iv;
+  iv.buffer = 0;
+  iv.byteOffset = buf.size();
+  iv.byteLength = indices.size() * 4;
+  iv.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
+  appendBytes(buf, indices.data(), indices.size() * 4);
+  m.bufferViews.push_back(iv);
+  tinygltf::Accessor ia;
+  ia.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
+  ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+  ia.type = TINYGLTF_TYPE_SCALAR;
+  ia.count = indices.size();
+  m.accessors.push_back(ia);
+
+  tinygltf::Primitive prim;
+  prim.attributes["POSITION"] = posAcc;
+  prim.indices = static_cast<int>(m.accessors.size()) - 1;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  if (quadPairs) {
+    tinygltf::Value::Object extras;
+    extras["quads"] = tinygltf::Value(true);
+    prim.extras = tinygltf::Value(extras);
+  }
+  tinygltf::Mesh mesh;
+  mesh.name = name;
+  mesh.primitives.push_back(prim);
+  m.meshes.push_back(mesh);
+  return static_cast<int>(m.meshes.size()) - 1;
+}
+
+std::vector<std::uint32_t> quadTriangleIndices(const QuadMesh& mesh) {
+  std::vector<std::uint32_t> idx;
+  idx.reserve(mesh.quads.size() * 6);
+  for (const auto& q : mesh.quads)
+    for (std::uint32_t v : {q[0], q[1], q[2], q[0], q[2], q[3]}) idx.push_back(v);
+  return idx;
+}
+
+std::vector<std::uint32_t> triangleIndices(const TriMesh& mesh) {
+  std::vector<std::uint32_t> idx;
+  idx.reserve(mesh.triangles.size() * 3);
+  for (const auto& t : mesh.triangles)
+    for (std::uint32_t v : t) idx.push_back(v);
+  return idx;
+}
+
+}  // namespace bm::io::gltf

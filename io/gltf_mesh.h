@@ -1,0 +1,27 @@
+// Internal to bm_io: the one place glTF triangle meshes are assembled for writing (part files,
+// creature exports, skeletons), so every writer lays out buffers the same way and satisfies the
+// Khronos validator (POSITION accessors carry min and max).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <tiny_gltf.h>
+
+#include "engine/mesh.h"
+
+namespace bm::io::gltf {
+
+// Appends the positions (float VEC3) and uint32 indices to buffer 0 (which must exist) and adds
+// a mesh with one TRIANGLES primitive; `quadPairs` sets the primitive's extras.quads: consecutive
+// triangle pairs are the quads (docs/formats.md). Returns the mesh index. Deterministic bytes.
+int addTriangleMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
+                    const std::vector<std::uint32_t>& indices, bool quadPairs);
+
+// Quad k as triangles 2k = (a, b, c) and 2k + 1 = (a, c, d), the split engine/mesh.h uses.
+std::vector<std::uint32_t> quadTriangleIndices(const QuadMesh& mesh);
+std::vector<std::uint32_t> triangleIndices(const TriMesh& mesh);
+
+}  // namespace bm::io::gltf
