@@ -1,6 +1,6 @@
 // beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]
 //                                    [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]
-//                                    [--png OUT.png [--view V] [--size WxH] [--xray]]
+//                                    [--png OUT.png [--view V] [--size WxH] [--xray] [--wireframe] [--silhouette] [--transparent]]
 //
 // Evaluates a creature document (parts placed, connections applied in order: bones, then the skin
 // stage of engine/skin/skin_stage.h), prints one summary
@@ -50,7 +50,8 @@ int fail(const std::string& message, int code = 1) {
 const char* kUsage =
     "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
     "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
-    "                            [--png OUT.png [--view side|front|top|three-quarter] [--size WxH] [--xray]]\n"
+    "                            [--png OUT.png [--view side|front|top|three-quarter] [--size WxH]\n"
+    "                             [--xray] [--wireframe] [--silhouette] [--transparent]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
     "and writes what is asked for: the skeleton glTF, the assembly report (docs/formats.md), the skin\n"
     "as OBJ (welded, quads, one group per part), glb (a node per part; --merged adds one welded mesh)\n"
@@ -83,25 +84,8 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
       if (s.empty() || *end != '\0' || n < 0 || n > kMaxSubdivideLevels)
         return "--subdivide '" + s + "': expected a number of levels from 0 to " + std::to_string(kMaxSubdivideLevels);
       r.subdivide = int(n);
-    } else if (a == "--view") {
-      auto v = value();
-      auto view = v ? render::namedViewFromName(*v) : std::nullopt;
-      if (!view)
-        return "--view " + (v ? "'" + *v + "'" : std::string("without a value")) +
-               ": expected side, front, top or three-quarter";
-      r.picture.view = *view;
-      r.pictureOptionGiven = true;
-    } else if (a == "--size") {
-      std::string s = value().value_or("");
-      auto size = parseImageSize(s);
-      if (!size)
-        return "--size '" + s + "': expected WIDTHxHEIGHT, each 1.." + std::to_string(kMaxImageSide) +
-               " pixels, e.g. 1024x768";
-      r.picture.width = size->first;
-      r.picture.height = size->second;
-      r.pictureOptionGiven = true;
-    } else if (a == "--xray") {
-      r.picture.xray = true;
+    } else if (std::string err; parsePictureOption(args, i, r.picture, err)) {
+      if (!err.empty()) return err;
       r.pictureOptionGiven = true;
     } else if (a.rfind("--", 0) == 0) {
       return "unknown option '" + a + "' (see 'beastmaster assemble --help')";
@@ -114,7 +98,7 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
                               : "expected one CREATURE.json, got " + std::to_string(positional.size()) + ": '" +
                                     positional[0] + "', '" + positional[1] + "', ...";
   r.document = positional[0];
-  if (r.pictureOptionGiven && !r.png) return "--view, --size and --xray need --png OUT.png";
+  if (r.pictureOptionGiven && !r.png) return "--view, --size, --xray, --wireframe, --silhouette and --transparent need --png OUT.png";
   if (r.merged && !r.glb) return "--merged needs --glb OUT.glb";
   // No output may overwrite the document or another output.
   std::vector<std::pair<std::string, fs::path>> files{{"CREATURE.json", r.document}};

@@ -108,6 +108,41 @@ render::DrawList creatureDrawList(const CreatureState& state, const QuadMesh* we
   return list;
 }
 
+bool parsePictureOption(const std::vector<std::string>& args, size_t& i, PictureOptions& o, std::string& error) {
+  const std::string& a = args[i];
+  auto value = [&]() -> std::optional<std::string> {
+    if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0 || args[i + 1].empty()) return std::nullopt;
+    return args[++i];
+  };
+  if (a == "--view") {
+    auto v = value();
+    auto view = v ? render::namedViewFromName(*v) : std::nullopt;
+    if (!view)
+      error = "--view " + (v ? "'" + *v + "'" : std::string("without a value")) +
+              ": expected side, front, top or three-quarter";
+    else
+      o.view = *view;
+    return true;
+  }
+  if (a == "--size") {
+    std::string s = value().value_or("");
+    auto size = parseImageSize(s);
+    if (!size) {
+      error = "--size '" + s + "': expected WIDTHxHEIGHT, each 1.." + std::to_string(kMaxImageSide) +
+              " pixels, e.g. 1024x768";
+    } else {
+      o.width = size->first;
+      o.height = size->second;
+    }
+    return true;
+  }
+  bool* flag = a == "--xray" ? &o.xray : a == "--wireframe" ? &o.wireframe : a == "--silhouette" ? &o.silhouette
+             : a == "--transparent" ? &o.transparent : nullptr;
+  if (!flag) return false;
+  *flag = true;
+  return true;
+}
+
 std::optional<std::pair<int, int>> parseImageSize(const std::string& s) {
   auto side = [](const std::string& t) -> std::optional<int> {
     if (t.empty() || t.size() > 5 || t.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;

@@ -55,6 +55,12 @@ inline constexpr int kMaxImageSide = 16384;
 // "WxH" with each side 1..kMaxImageSide; nullopt otherwise.
 std::optional<std::pair<int, int>> parseImageSize(const std::string& s);
 
+// The picture options render and assemble share: --view V, --size WxH, --xray, --wireframe,
+// --silhouette, --transparent. If args[i] is one of them, applies it (consuming its value, so i
+// may advance) and returns true; `error` is set when its value is wrong. Returns false for any
+// other word.
+bool parsePictureOption(const std::vector<std::string>& args, size_t& i, PictureOptions& o, std::string& error);
+
 // Renders `list` headless (EGL), framed on its vertices, into `rgba` (width*height*4 bytes, top
 // row first). Returns an empty string on success, otherwise one line saying what failed.
 std::string renderImage(const render::DrawList& list, const PictureOptions& o, std::vector<std::uint8_t>& rgba);

@@ -50,30 +50,8 @@ std::string parseArgs(const Words& args, RenderRequest& r) {
       if (!v || v->empty()) return "--png needs the output file, e.g. --png out.png";
       r.png = *v;
       havePng = true;
-    } else if (a == "--view") {
-      auto v = value();
-      auto view = v ? render::namedViewFromName(*v) : std::nullopt;
-      if (!view)
-        return "--view " + (v ? "'" + *v + "'" : std::string("without a value")) +
-               ": expected side, front, top or three-quarter";
-      r.picture.view = *view;
-    } else if (a == "--size") {
-      auto v = value();
-      std::string s = v.value_or("");
-      auto size = parseImageSize(s);
-      if (!size)
-        return "--size '" + s + "': expected WIDTHxHEIGHT, each 1.." + std::to_string(kMaxImageSide) +
-               " pixels, e.g. 1024x768";
-      r.picture.width = size->first;
-      r.picture.height = size->second;
-    } else if (a == "--xray") {
-      r.picture.xray = true;
-    } else if (a == "--wireframe") {
-      r.picture.wireframe = true;
-    } else if (a == "--silhouette") {
-      r.picture.silhouette = true;
-    } else if (a == "--transparent") {
-      r.picture.transparent = true;
+    } else if (std::string err; parsePictureOption(args, i, r.picture, err)) {
+      if (!err.empty()) return err;
     } else if (a.rfind("--", 0) == 0) {
       return "unknown option '" + a + "' (see 'beastmaster help')";
     } else {
