@@ -154,10 +154,8 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   glm::vec3 tip = ly.tip;
   if (wing) tip = ly.tip + d[3] * l.span;
   const bool hoof = l.tip == Tip::Hoof;
-  // A hoof stands on its sole: its last rings turn to face the ground and widen.
-  const glm::vec3 toeDir = hoof ? glm::normalize(d[3] * 0.4f + glm::vec3(0, -1, 0)) : d[3];
-  const glm::vec3 toeC = hoof ? ly.joint[3] + (tip - ly.joint[3]) * 0.6f : (ly.joint[3] + tip) * 0.5f;
-  if (hoof) tip = glm::vec3(tip.x, std::min(tip.y, ly.joint[3].y) + g[5] * 0.05f, tip.z - g[5] * 0.1f);
+  const glm::vec3 toeDir = d[3];
+  const glm::vec3 toeC = (ly.joint[3] + tip) * 0.5f;
   const RingFrame fToe = carried(toeC, toeDir, f3.up);
   const RingFrame fTip = carried(tip, toeDir, fToe.up);
   auto flat = [&](float width, float height, float chordFrac) {
@@ -169,16 +167,30 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
     return c;
   };
   if (hoof) {
-    CrossSection toe = flat(w * 1.25f, g[5] * 1.3f, 0);
-    toe.exponent = 2.0f;
-    CrossSection sole = flat(w * 1.45f, g[5] * 1.55f, 0);
-    sole.exponent = 2.0f;
-    sole.offset = g[5] * 0.15f;
+    // A hoof: the pastern slopes down from the fetlock to the coronet, below which the hoof
+    // widens like a truncated cone to a flat sole on the ground, the toe ahead of the heel.
+    const glm::vec3 down(0, -1, 0);
+    const float soleY = std::min(tip.y, ly.joint[3].y) + g[5] * 0.02f;
+    const float hoofHeight = g[5] * 1.1f;
+    const float drop = std::max(ly.joint[3].y - tip.y, 1e-4f);
+    const float tc = std::clamp((ly.joint[3].y - (soleY + hoofHeight)) / drop, 0.3f, 0.85f);
+    const glm::vec3 along = tip - ly.joint[3];
+    const RingFrame fPastern = carried(ly.joint[3] + along * (tc * 0.5f), d[3], f3.up);
+    const glm::vec3 coronet = ly.joint[3] + along * tc;
+    const RingFrame fCoronet = carried(coronet, glm::normalize(d[3] + down * 1.5f), fPastern.up);
+    const glm::vec3 soleC(tip.x, soleY, coronet.z + (tip.z - coronet.z) * 0.45f);
+    const RingFrame fSole = carried(soleC, down, fCoronet.up);
+    auto round = [&](float width, float height) {
+      CrossSection c = flat(width, height, 0);
+      c.exponent = 2.0f;
+      return c;
+    };
     r.autopod = {{f2, section(g[4], 1.0f)},
                  {fMidM, flat(w * 0.85f, g[5] * 0.85f, 1.0f)},
                  {f3, flat(w * 1.0f, g[5] * 0.95f, 0.9f)},
-                 {fToe, toe},
-                 {fTip, sole}};
+                 {fPastern, round(w * 0.9f, g[5] * 0.9f)},
+                 {fCoronet, round(w * 1.2f, g[5] * 1.2f)},
+                 {fSole, round(w * 1.6f, g[5] * 1.75f)}};
   } else {
     r.autopod = {{f2, section(g[4], 0.95f)},
                  {fMidM, flat(w * 0.9f, g[5] * 0.85f, 0.85f)},
