@@ -83,7 +83,7 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
       sumD += glm::length(vertebraPoint(*chain[i + 1]) - vertebraPoint(*chain[i]));
       sumL += 0.5f * (len[i] + len[i + 1]);
     }
-    if (sumL > 0) spacingRest = std::clamp(sumD / sumL, 0.8f, 2.0f);
+    if (sumL > 0) spacingRest = std::clamp(sumD / sumL, 0.5f, 10.0f);
   }
 
   // The curve: out mids in order, then the in points.
@@ -117,9 +117,9 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
   float extra = total - required(len);
   int toAdd = 0, toRemove = 0;
   if (extra > 0) {
-    toAdd = std::min(opt.maxInserted, int(std::floor(extra / (templLen * spacingRest) + 0.5f)));
+    toAdd = std::min(opt.maxInserted, int(std::floor(extra / (templLen * spacingRest) + 1.0f - opt.changeThreshold)));
   } else {
-    toRemove = int(std::floor(-extra / (templLen * spacingRest) + 0.5f));
+    toRemove = int(std::floor(-extra / (templLen * spacingRest) + 1.0f - opt.changeThreshold));
   }
 
   // Removal: from the junction end inwards, keeping the meeting vertebra, protected ones and

@@ -17,6 +17,11 @@ struct VertebraCurveOptions {
   int minKept = 1;              // out vertebrae that always remain
   int maxInserted = 200;        // safety bound for absurd gaps
   int samplesPerSegment = 24;   // arc-length table resolution of the spine curve
+  // A vertebra is added (or removed) once the gap grew (or shrank) by this fraction of a
+  // vertebra; below it the spacing absorbs the difference. Above one half, so that connecting an
+  // animal's own parts where they sit (whose junction is a little wider than their spacing) keeps
+  // the count, and a drag does not flicker between two counts.
+  float changeThreshold = 0.8f;
 };
 
 struct VertebraCurveInput {
