@@ -99,6 +99,9 @@ void drawDialogs(EditorApp& app) {
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(-1);
     bool enter = ImGui::InputText("##path", app.pathBuffer, sizeof app.pathBuffer, ImGuiInputTextFlags_EnterReturnsTrue);
+    // Enter also when the field lost focus (opened from a menu, or after clicking the listing).
+    for (const EditorApp::KeyPress& kp : app.keyPresses)
+      enter |= !ImGui::IsWindowAppearing() && (kp.key == GLFW_KEY_ENTER || kp.key == GLFW_KEY_KP_ENTER);
     app.recordItem("dialog:path");
     fs::path use = k.empty() ? fs::path() : drawListing(app);
     fs::path target = writes ? withExtension(app.pathBuffer, extensionOf(k)) : fs::path(app.pathBuffer);
@@ -118,7 +121,7 @@ void drawDialogs(EditorApp& app) {
       ImGui::InputInt2("Size (px)", &d.width);
       d.width = std::clamp(d.width, 16, 8192);
       d.height = std::clamp(d.height, 16, 8192);
-      const char* views[] = {"Current view", "Side", "Front", "Top", "Three-quarter"};
+      const char* views[] = {"Current direction", "Side", "Front", "Top", "Three-quarter"};
       ImGui::SetNextItemWidth(200);
       ImGui::Combo("View", &d.view, views, 5);
       ImGui::Checkbox("Transparent background", &d.transparent);
@@ -132,7 +135,7 @@ void drawDialogs(EditorApp& app) {
       std::string kind = app.pathDialog;
       app.pathDialog.clear();
       ImGui::CloseCurrentPopup();
-      runPathAction(app, kind, target);
+      runPathAction(app, kind, absolutePath(target));
     } else if ((ok || enter) && isFolder) {
       app.pathListingKey.clear();  // Enter on a folder goes into it
     }

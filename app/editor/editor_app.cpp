@@ -200,9 +200,9 @@ int runEditor(const Words& args) {
     drawTransformPanel(app);
     ImGui::End();
     handleShortcuts(app);
-    app.keyPresses.clear();
     drawViewport(app);
-    drawDialogs(app);
+    drawDialogs(app);  // reads keyPresses too (Enter)
+    app.keyPresses.clear();
     drawStatusBar(app);
     refreshEvaluation(app);
 

@@ -20,14 +20,15 @@ void setView(EditorApp& app, render::NamedView v) {
 
 void drawMenuBar(EditorApp& app) {
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
+  bool fileOpen = ImGui::BeginMenu("File");
+  app.recordItem("menu:File");
+  if (fileOpen) {
     if (ImGui::MenuItem("New", "Ctrl+N")) newFile(app);
     if (ImGui::BeginMenu("New from animal")) {
       for (const Animal& a : app.lib.library.animals)
         if (ImGui::MenuItem(a.info.name.c_str())) newFromAnimal(app, a.info.id);
       ImGui::EndMenu();
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every part of one animal, already connected");
     if (ImGui::MenuItem("Open...", "Ctrl+O")) openPathDialog(app, "open", openFolder(app));
     if (ImGui::BeginMenu("Open Recent", !app.settings.recentFiles.empty())) {
       for (const std::string& f : app.settings.recentFiles)
@@ -83,12 +84,16 @@ void drawMenuBar(EditorApp& app) {
     }
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Export")) {
+  bool exportOpen = ImGui::BeginMenu("Export");
+  app.recordItem("menu:Export");
+  if (exportOpen) {
     if (ImGui::MenuItem("OBJ (welded quads, part groups)...")) openPathDialog(app, "export-obj", suggestedPath(app, ".obj"));
+    app.recordItem("menu:Export:OBJ");
     if (ImGui::MenuItem("glb (a node per part + merged)...")) openPathDialog(app, "export-glb", suggestedPath(app, ".glb"));
     if (ImGui::MenuItem("STL (closed, for printing)...")) openPathDialog(app, "export-stl", suggestedPath(app, ".stl"));
     if (ImGui::MenuItem("Skeleton glb (a node per bone)...")) openPathDialog(app, "export-skeleton", suggestedPath(app, "_skeleton.glb"));
     if (ImGui::MenuItem("Screenshot PNG...")) openPathDialog(app, "screenshot", suggestedPath(app, ".png"));
+    app.recordItem("menu:Export:Screenshot");
     ImGui::EndMenu();
   }
   std::string title = (app.file.path.empty() ? std::string("untitled") : app.file.path.filename().string()) +
@@ -100,6 +105,9 @@ void drawMenuBar(EditorApp& app) {
 
 void handleShortcuts(EditorApp& app) {
   ImGuiIO& io = ImGui::GetIO();
+  for (const EditorApp::KeyPress& k : app.keyPresses)  // works over dialogs too: they are worth showing
+    if (k.key == GLFW_KEY_F12)
+      app.windowShot = app.options.screenshotOnExit.empty() ? "beastmaster-window.png" : app.options.screenshotOnExit;
   if (app.question || !app.pathDialog.empty()) return;
   for (const EditorApp::KeyPress& k : app.keyPresses) {
     auto is = [&](int key) { return k.key == key; };
@@ -115,8 +123,6 @@ void handleShortcuts(EditorApp& app) {
       if (is(GLFW_KEY_Q)) requestQuit(app);
       continue;
     }
-    if (is(GLFW_KEY_F12))
-      app.windowShot = app.options.screenshotOnExit.empty() ? "beastmaster-window.png" : app.options.screenshotOnExit;
     if (io.WantTextInput) continue;
     if (is(GLFW_KEY_W)) app.gizmo.mode = GizmoMode::Translate;
     if (is(GLFW_KEY_E)) app.gizmo.mode = GizmoMode::Rotate;

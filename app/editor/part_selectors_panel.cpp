@@ -3,7 +3,7 @@
 // (and centre) selector to its place on the silhouette; left selectors carry a blue circle,
 // right ones a red circle, as in the thesis. Front parts sit right of the silhouette (the
 // creature faces right), hind parts left. Each selector is the slot in words over a combo that
-// shows the whole animal name. "Start from a whole animal" fills every slot at once.
+// shows the whole animal name. "From a whole animal" fills every slot at once.
 #include <imgui.h>
 
 #include "app/editor/editor_app.h"
@@ -109,7 +109,7 @@ void selector(EditorApp& app, Slot slot, float x, float y, bool rightColumn) {
 // "Whole animal": every slot from one animal, connected (File > New from animal).
 void wholeAnimalCombo(EditorApp& app) {
   ImGui::SetNextItemWidth(190);
-  if (ImGui::BeginCombo("##whole", "Start from a whole animal")) {
+  if (ImGui::BeginCombo("##whole", "From a whole animal")) {
     for (const Animal& a : app.lib.library.animals) {
       if (ImGui::Selectable((a.info.name + "##whole" + a.info.id).c_str())) newFromAnimal(app, a.info.id);
       app.recordItem("whole:" + a.info.id);

@@ -18,23 +18,21 @@ glm::vec3 selectionTint(int order) {
 }
 
 namespace {
-// A creature still being built is framed with the room its animals fill at rest (the corners
-// of each used animal's whole-body box), so one chosen chest is not a screen-filling close-up
-// and the next parts land in view without the camera jumping.
+// A creature still being built is framed with the room of the body it is built on (the corners
+// of the whole-body box of the chest's animal, else the first part's), so one chosen chest is not
+// a screen-filling close-up and the next parts land in view without the camera jumping.
 void addAnimalRoom(const EditorApp& app, std::vector<glm::vec3>& points) {
-  std::vector<std::string> seen;
-  for (const PartPlacement& p : app.model.current.doc.parts) {
-    if (std::find(seen.begin(), seen.end(), p.animal) != seen.end()) continue;
-    seen.push_back(p.animal);
-    const Animal* a = app.lib.library.find(p.animal);
-    if (!a) continue;
-    Aabb box;
-    for (const auto& part : a->parts) box.extend(bounds(part->skin.positions));
-    if (box.empty()) continue;
-    for (int i = 0; i < 8; ++i)
-      points.emplace_back((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
-                          (i & 4) ? box.max.z : box.min.z);
-  }
+  const auto& parts = app.model.current.doc.parts;
+  if (parts.empty()) return;
+  const PartPlacement* body = app.model.current.doc.find(Slot::Chest);
+  const Animal* a = app.lib.library.find(body ? body->animal : parts.front().animal);
+  if (!a) return;
+  Aabb box;
+  for (const auto& part : a->parts) box.extend(bounds(part->skin.positions));
+  if (box.empty()) return;
+  for (int i = 0; i < 8; ++i)
+    points.emplace_back((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
+                        (i & 4) ? box.max.z : box.min.z);
 }
 }  // namespace
 

@@ -19,12 +19,10 @@ CommandResult writeScreenshot(EditorApp& app, const ScreenshotRequest& r) {
       list.skins.push_back({&p->skin, glm::mat4(1.0f), glm::vec3(1.0f)});
       for (const BoneState& b : p->bones) list.bones.push_back({&b.mesh, glm::mat4(1.0f), glm::vec3(1.0f)});
     }
-  render::OrbitCamera cam = app.view.camera;
-  float aspect = float(r.width) / float(r.height);
-  if (!r.useCurrentView) {
-    cam = render::namedViewCamera(r.view);
-    render::framePoints(cam, list.worldPoints(), aspect);
-  }
+  // The current view's direction and projection, or a named view; either way framed on the
+  // creature itself at the picture's aspect (the viewport's framing leaves room to build in).
+  render::OrbitCamera cam = r.useCurrentView ? app.view.camera : render::namedViewCamera(r.view);
+  render::framePoints(cam, list.worldPoints(), float(r.width) / float(r.height));
   render::RenderOptions o = app.view.options;
   o.silhouette = r.silhouette;
   o.grid.show = false;

@@ -99,7 +99,7 @@ void drawEmptyHint(EditorApp& app) {
   if (!app.model.current.doc.parts.empty()) return;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const char* lines[] = {"Pick an animal for each slot on the left, or File > Open an example",
-                         "(or start from a whole animal: top right of the parts panel, or File > New from animal)"};
+                         "(or start from a whole animal: From a whole animal, top right of the parts, or File > New from animal)"};
   float y = app.view.y + app.view.height * 0.5f - 16;
   for (int i = 0; i < 2; ++i) {
     ImVec2 size = ImGui::CalcTextSize(lines[i]);

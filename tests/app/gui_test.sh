@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A real editor window under X (Xvfb in CI: ./test.sh runs ctest under xvfb-run), driven by
 # xdotool: open a document, choose an animal in a selector, click two parts in the viewport,
-# Connect, drag a gizmo handle, undo, redo, save, quit; then check the saved document and the
+# Connect, drag a gizmo handle, undo, redo, save, reopen from the Open dialog's listing, export
+# OBJ from the Export menu, quit; then check the saved document, the OBJ and the
 # window screenshot the app took on exit (--screenshot-on-exit). Widget and part positions come
 # from the app's layout file (BM_EDITOR_LAYOUT), so nothing here hard-codes pixels.
 # usage: gui_test.sh BEASTMASTER_EXE SOURCE_DIR [OUT_DIR]
@@ -82,6 +83,21 @@ keys ctrl y
 wait_for '^status ok redid move Neck group'
 keys ctrl s
 wait_for '^status ok saved '
+
+# Reopen it from the Open dialog's listing of the document's folder, then Export > OBJ (Enter
+# takes the suggested path beside the document).
+keys ctrl o
+wait_for '^file:creature.beast.json '
+click $(centre file:creature.beast.json)
+click $(centre dialog:ok)
+wait_for '^status ok opened .*creature.beast.json'
+wait_for '^undo 0$'
+click $(centre menu:Export)
+wait_for '^menu:Export:OBJ '
+click $(centre menu:Export:OBJ)
+wait_for '^dialog:path '
+keys Return
+wait_for '^status ok exported .*creature.obj'
 keys ctrl q
 for ((i = 0; i < 100; i++)); do kill -0 $PID 2>/dev/null || break; sleep 0.1; done
 kill -0 $PID 2>/dev/null && fail "the editor did not quit on Ctrl+Q"
@@ -101,5 +117,6 @@ assert abs(parts["Neck"]["translate"][0] - moved[0]) < 1e-4, "the neck moved wit
 print("saved document OK:", len(parts), "parts,", len(d["connections"]), "connection(s), moved x by %.3f m" % moved[0])
 PY
 [ -s "$OUT/window.png" ] || fail "no window screenshot"
+grep -q '^f ' "$OUT/creature.obj" || fail "the OBJ export has no faces"
 cat "$OUT/stdout.txt"
 echo "gui_test: OK (window screenshot: $OUT/window.png)"
