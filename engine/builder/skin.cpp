@@ -446,7 +446,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
         e.scale = widthScale;
         ExtrudeResult r = extrudePatch(b.mesh, faces, e);
         e.distance = len * 0.45f;
-        e.scale = 0.35f;
+        e.scale = 0.2f;  // tapering to a point: a triangular ear, a pointed horn
         e.shift = -L.skullAxis * (len * pitchBack);
         extrudePatch(b.mesh, faces, e);
         (void)r;
