@@ -54,6 +54,16 @@ TEST_CASE("New from animal places every part at rest, connected, as one undo ste
   CHECK(has(d.connections, {Slot::LtPes, Slot::LtLowerLeg}));
   CHECK(has(d.connections, {Slot::RtThigh, Slot::Abdomen}));
   CHECK(checkDocument(f.lib.library, d).empty());
+  // Every part but the chest snaps, and its first connection is the one to its proximal part.
+  for (const PartPlacement& p : d.parts) {
+    CHECK(p.snap == (p.slot != Slot::Chest));
+    if (p.slot == Slot::Chest) continue;
+    auto first = std::find_if(d.connections.begin(), d.connections.end(),
+                              [&](const PartConnection& c) { return c.out == p.slot || c.in == p.slot; });
+    REQUIRE(first != d.connections.end());
+    Slot other = first->out == p.slot ? first->in : first->out;
+    CHECK(other == *proximalSlot(p.slot));
+  }
   Evaluation e = evaluate(f.lib.library, d);
   REQUIRE(e.state);
   CHECK(groupOf(f.m.current, Slot::LtPes).size() == 17);  // one group: a click selects it all

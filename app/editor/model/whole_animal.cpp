@@ -6,8 +6,17 @@ namespace bm::app {
 
 std::vector<PartConnection> wholeAnimalConnections(const std::vector<Slot>& present) {
   auto has = [&](Slot s) { return std::find(present.begin(), present.end(), s) != present.end(); };
+  // Proximal first (chest outwards), so that each part's first connection is the one to the part
+  // it hangs from: that is the one its snap follows.
+  auto depth = [](Slot s) {
+    int d = 0;
+    for (std::optional<Slot> p = proximalSlot(s); p; p = proximalSlot(*p)) ++d;
+    return d;
+  };
+  std::vector<Slot> order(allSlots().begin(), allSlots().end());
+  std::stable_sort(order.begin(), order.end(), [&](Slot a, Slot b) { return depth(a) < depth(b); });
   std::vector<PartConnection> out;
-  for (Slot s : allSlots()) {
+  for (Slot s : order) {
     std::optional<Slot> p = proximalSlot(s);
     if (!p || !has(s) || !has(*p)) continue;
     if (s == Slot::Head) out.push_back({Slot::Neck, Slot::Head});  // the neck meets the skull
@@ -27,6 +36,7 @@ CommandResult placeWholeAnimal(EditorModel& m, const std::string& animal) {
     PartPlacement p;
     p.slot = s;
     p.animal = animal;
+    p.snap = s != Slot::Chest;  // a part switched to another animal later lands on its socket
     next.doc.parts.push_back(p);
     present.push_back(s);
   }
