@@ -19,7 +19,11 @@ void drawActionsPanel(EditorApp& app) {
     for (std::size_t i = 0; i < groups.size() && i < 4; ++i) {
       glm::vec3 t = selectionTint(int(i));
       std::string names;
-      for (Slot s : groups[i]) names += (names.empty() ? "" : " + ") + std::string(slotName(s));
+      if (groups[i].size() > 4)
+        names = std::string(slotName(app.model.selection[i])) + " with " + std::to_string(groups[i].size() - 1) +
+                " connected parts";
+      else
+        for (Slot s : groups[i]) names += (names.empty() ? "" : " + ") + std::string(slotName(s));
       ImGui::TextColored(ImVec4(t.r, t.g, t.b, 1), "%s %s", i == 0 ? "1st (connects, deforms):" : i == 1 ? "2nd (stays):" : "next:",
                          names.c_str());
     }

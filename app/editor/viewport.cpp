@@ -171,9 +171,15 @@ void drawViewport(EditorApp& app) {
         std::string msg = "selected";
         for (std::size_t i = 0; i < groups.size(); ++i) {
           msg += i == 0 ? " " : ", then ";
+          if (groups[i].size() > 4) {  // a whole body: name the clicked part, count the rest
+            msg += std::string(slotName(app.model.selection[i])) + " with " + std::to_string(groups[i].size() - 1) +
+                   " connected parts";
+            continue;
+          }
           for (std::size_t k = 0; k < groups[i].size(); ++k)
             msg += (k ? "+" : "") + std::string(slotName(groups[i][k]));
         }
+        if (groups.size() == 1) msg += ". Shift-click another part to connect to it, or drag the gizmo";
         app.say(groups.empty() ? "selection cleared" : msg);
       } else if (!add) {
         clearSelection(app.model);

@@ -59,7 +59,7 @@ wait_for '^status ok Head: dog'
 
 # Click the neck, Shift-click the chest, Connect.
 click $(centre part:Neck)
-wait_for '^status ok selected Neck$'
+wait_for '^status ok selected Neck(\.|$)'
 xdotool keydown shift; sleep 0.3
 click $(centre part:Chest)
 xdotool keyup shift; sleep 0.3
