@@ -234,19 +234,16 @@ void addConnections(const Specimen& s, std::array<PartAsset, kSlotCount>& parts,
         const auto n = parseBoneName(b.name);
         if (!n) continue;
         std::string prev;
-        char buf[48];
+        const bool manus = r == Region::Manus;
         if (n->base == BoneBase::Metacarpal || n->base == BoneBase::Metatarsal) {
-          std::snprintf(buf, sizeof buf, "%s%s%d", sd.c_str(), n->base == BoneBase::Metacarpal ? "Carpal" : "Tarsal", n->index);
-          prev = buf;
+          prev = formatBoneName({n->side, n->base == BoneBase::Metacarpal ? BoneBase::Carpal : BoneBase::Tarsal, n->index, -1});
         } else if (n->base == BoneBase::Phalanx) {
-          if (n->sub > 1) std::snprintf(buf, sizeof buf, "%sPhalanx%d_%d", sd.c_str(), n->index, n->sub - 1);
-          else std::snprintf(buf, sizeof buf, "%s%s%d", sd.c_str(), r == Region::Manus ? "Metacarpal" : "Metatarsal", n->index);
-          prev = buf;
+          if (n->sub > 1) prev = formatBoneName({n->side, BoneBase::Phalanx, n->index, n->sub - 1});
+          else prev = formatBoneName({n->side, manus ? BoneBase::Metacarpal : BoneBase::Metatarsal, n->index, -1});
           if (!ap.findBone(prev) && n->sub == 1) {
             prev = sd + (r == Region::Manus ? "Carpometacarpus" : "Tarsometatarsus");
             if (!ap.findBone(prev)) {
-              std::snprintf(buf, sizeof buf, "%s%s%d", sd.c_str(), r == Region::Manus ? "Carpal" : "Tarsal", n->index);
-              prev = buf;
+              prev = formatBoneName({n->side, manus ? BoneBase::Carpal : BoneBase::Tarsal, n->index, -1});
             }
           }
         }
@@ -260,9 +257,8 @@ void addConnections(const Specimen& s, std::array<PartAsset, kSlotCount>& parts,
     const auto n = parseBoneName(b.name);
     if (!n) continue;
     if (n->base == BoneBase::Rib) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "Thoracic%02d", n->index);
-      k.target(b, buf, CT::RibsToChestVertebra, ChainDirection::ProximalToDistal, {}, "head");
+      const std::string vertebra = formatBoneName({Side::Center, BoneBase::Thoracic, n->index, -1});
+      k.target(b, vertebra, CT::RibsToChestVertebra, ChainDirection::ProximalToDistal, {}, "head");
       k.target(b, std::string(sideName(n->side)) + "Scapula", CT::RibsToScapula, ChainDirection::ProximalToDistal, {}, "tip");
     } else if (n->base == BoneBase::Thoracic) {
       k.target(b, "LtScapula", CT::VertebraToScapulaOrPelvis, ChainDirection::ProximalToDistal);

@@ -1,11 +1,13 @@
 #include "engine/builder/skeleton.h"
 
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include <glm/geometric.hpp>
 
+#include "engine/bone_names.h"
 #include "engine/builder/bone_shapes.h"
 
 namespace bm::builder {
@@ -22,9 +24,7 @@ glm::vec3 yawed(const glm::vec3& v, float deg) {
 }
 
 std::string twoDigits(const char* base, int i) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%s%02d", base, i);
-  return buf;
+  return std::string(base) + (i < 10 ? "0" : "") + std::to_string(i);
 }
 
 // How far a bone end stays back from the joint so the two bones meeting there lie on their own
@@ -225,8 +225,7 @@ void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool 
       const float cd = std::max(dia * 1.9f, meanD * 1.6f);
       const glm::vec3 a = at + md * jointGap(cd / 2, d[1], md);
       const glm::vec3 b = at + md * l.carpal * 0.92f;
-      char name[32];
-      std::snprintf(name, sizeof name, "%s%d", fore ? "LtCarpal" : "LtTarsal", dg.digit);
+      const std::string name = formatBoneName({Side::Left, fore ? BoneBase::Carpal : BoneBase::Tarsal, dg.digit, -1});
       ap.push_back(longBone(name, a, b, cd, cd * 0.8f, cd, lateral));
       at = at + md * l.carpal;
     } else {
@@ -236,8 +235,7 @@ void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool 
       const glm::vec3 fan = l.carpal > 0 ? across * (dg.offset * 0.45f) : glm::vec3(0);
       const glm::vec3 a = at + md * (dia * 0.3f);
       const glm::vec3 b = at + fan + md * dg.metapodial - md * jointGap(dia * 0.8f, md, pd);
-      char name[32];
-      std::snprintf(name, sizeof name, "%s%d", fore ? "LtMetacarpal" : "LtMetatarsal", dg.digit);
+      const std::string name = formatBoneName({Side::Left, fore ? BoneBase::Metacarpal : BoneBase::Metatarsal, dg.digit, -1});
       ap.push_back(longBone(name, a, b, dia * 1.6f, dia, dia * 1.6f, lateral));
       at = at + fan + md * dg.metapodial;
     }
@@ -247,8 +245,7 @@ void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool 
       const float len = dg.phalanges[k];
       const glm::vec3 a = at + pd * (pdia * 0.35f);
       const glm::vec3 b = at + pd * (len - (last ? 0.0f : pdia * 0.35f));
-      char name[32];
-      std::snprintf(name, sizeof name, "LtPhalanx%d_%d", dg.digit, static_cast<int>(k + 1));
+      const std::string name = formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, static_cast<int>(k + 1)});
       LongBoneEnd end = LongBoneEnd::Knob;
       if (last) end = l.tip == Tip::Claw ? LongBoneEnd::Claw : (l.tip == Tip::Hoof ? LongBoneEnd::Hoof : LongBoneEnd::Nail);
       ap.push_back(longBone(name, a, b, pdia * 1.6f, pdia, pdia * 1.5f, lateral, end));
