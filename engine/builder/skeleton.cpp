@@ -1,6 +1,5 @@
 #include "engine/builder/skeleton.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
