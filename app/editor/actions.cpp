@@ -110,6 +110,7 @@ void newFromAnimal(EditorApp& app, const std::string& animal) {
 void openPathDialog(EditorApp& app, const std::string& kind, const std::string& initial) {
   app.pathDialog = kind;
   app.pathListingKey.clear();
+  app.pathSelectName = true;
   std::snprintf(app.pathBuffer, sizeof app.pathBuffer, "%s", initial.c_str());
 }
 
@@ -121,7 +122,12 @@ std::string suggestedPath(const EditorApp& app, const char* ext) {
 }
 
 std::string openFolder(const EditorApp& app) {
-  fs::path dir = app.file.path.empty() ? examplesFolder(app.baseLibraryDirs) : absolutePath(app.file.path).parent_path();
+  // The document's folder, else the last one worked in, else (a newcomer) the examples.
+  fs::path dir = !app.file.path.empty()             ? absolutePath(app.file.path).parent_path()
+                 : !app.settings.recentFiles.empty() ? absolutePath(app.settings.recentFiles.front()).parent_path()
+                                                     : examplesFolder(app.baseLibraryDirs);
+  std::error_code ec;
+  if (!dir.empty() && !fs::is_directory(dir, ec)) dir = examplesFolder(app.baseLibraryDirs);
   if (dir.empty()) dir = fs::current_path();
   return (dir / "").string();
 }

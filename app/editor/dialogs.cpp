@@ -98,10 +98,27 @@ void drawDialogs(EditorApp& app) {
                            : k == "screenshot" ? "Screenshot to PNG" : "Export to");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(-1);
-    bool enter = ImGui::InputText("##path", app.pathBuffer, sizeof app.pathBuffer, ImGuiInputTextFlags_EnterReturnsTrue);
+    // Typing replaces the file name (its stem) and keeps the folder and extension.
+    auto selectName = [](ImGuiInputTextCallbackData* d) {
+      auto* a = static_cast<EditorApp*>(d->UserData);
+      if (!a->pathSelectName) return 0;
+      a->pathSelectName = false;
+      std::string text(d->Buf, d->BufTextLen);
+      std::size_t slash = text.find_last_of('/');
+      int start = slash == std::string::npos ? 0 : int(slash) + 1;
+      std::size_t dot = text.find('.', start);
+      d->SelectionStart = start;
+      d->SelectionEnd = d->CursorPos = dot == std::string::npos ? d->BufTextLen : int(dot);
+      return 0;
+    };
+    bool enter = ImGui::InputText("##path", app.pathBuffer, sizeof app.pathBuffer,
+                                  ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackAlways, selectName, &app);
     // Enter also when the field lost focus (opened from a menu, or after clicking the listing).
-    for (const EditorApp::KeyPress& kp : app.keyPresses)
+    bool escape = ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
+    for (const EditorApp::KeyPress& kp : app.keyPresses) {
       enter |= !ImGui::IsWindowAppearing() && (kp.key == GLFW_KEY_ENTER || kp.key == GLFW_KEY_KP_ENTER);
+      escape |= kp.key == GLFW_KEY_ESCAPE;
+    }
     app.recordItem("dialog:path");
     fs::path use = k.empty() ? fs::path() : drawListing(app);
     fs::path target = writes ? withExtension(app.pathBuffer, extensionOf(k)) : fs::path(app.pathBuffer);
@@ -140,7 +157,7 @@ void drawDialogs(EditorApp& app) {
       app.pathListingKey.clear();  // Enter on a folder goes into it
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(120, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+    if (ImGui::Button("Cancel", ImVec2(120, 0)) || escape) {
       app.pathDialog.clear();
       ImGui::CloseCurrentPopup();
     }

@@ -123,6 +123,7 @@ struct EditorApp {
   std::optional<PendingQuestion> question;
   std::string pathDialog;  // "open", "saveas", "export-obj", ... (empty: none)
   char pathBuffer[1024] = {};
+  bool pathSelectName = false;  // on the dialog's first active frame: select the name, not the folder
   FolderListing pathListing;    // the folder the typed path points into
   std::string pathListingKey;   // which folder and extension pathListing is of
   // Key presses since the last frame, from our own GLFW callback: ImGui 1.86 has no input queue,
@@ -169,7 +170,7 @@ void newFromAnimal(EditorApp& app, const std::string& animal);  // asks about un
 // Opens the typed-path dialog `kind` ("open", "saveas", "export-obj", ...) at `initial`.
 void openPathDialog(EditorApp& app, const std::string& kind, const std::string& initial);
 std::string suggestedPath(const EditorApp& app, const char* ext);  // beside the document, or here
-std::string openFolder(const EditorApp& app);  // the document's folder, else the examples
+std::string openFolder(const EditorApp& app);  // the document's, else the last used folder, else the examples
 void requestQuit(EditorApp& app);
 void askIfUnsaved(EditorApp& app, const std::string& what, std::function<void()> then);
 void rememberRecent(EditorApp& app, const std::filesystem::path& file);
