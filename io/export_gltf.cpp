@@ -2,7 +2,6 @@
 #include "io/export_gltf.h"
 
 #include <cmath>
-#include <sstream>
 
 #include <tiny_gltf.h>
 
@@ -71,13 +70,7 @@ bool encodeCreatureGlb(const std::vector<MergeInput>& parts, const GlbOptions& o
   m.buffers[0].data.resize((m.buffers[0].data.size() + 3) & ~std::size_t(3), 0);
   m.scenes.push_back(scene);
   m.defaultScene = 0;
-  std::ostringstream os;
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&m, os, false, true)) {
-    error = "glTF encoding failed";
-    return false;
-  }
-  bytes = os.str();
+  if (!gltf::encodeGlb(m, bytes, error)) return false;
   return true;
 }
 

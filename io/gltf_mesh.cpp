@@ -1,5 +1,7 @@
 #include "io/gltf_mesh.h"
 
+#include <sstream>
+
 namespace bm::io::gltf {
 namespace {
 void appendBytes(std::vector<unsigned char>& buf, const void* p, size_t n) {
@@ -59,6 +61,17 @@ int addTriangleMesh(tinygltf::Model& m, const std::string& name, const std::vect
   mesh.primitives.push_back(prim);
   m.meshes.push_back(mesh);
   return static_cast<int>(m.meshes.size()) - 1;
+}
+
+bool encodeGlb(tinygltf::Model& model, std::string& bytes, std::string& error) {
+  std::ostringstream os;
+  tinygltf::TinyGLTF writer;
+  if (!writer.WriteGltfSceneToStream(&model, os, false, true)) {
+    error = "glTF encoding failed";
+    return false;
+  }
+  bytes = os.str();
+  return true;
 }
 
 std::vector<std::uint32_t> quadTriangleIndices(const QuadMesh& mesh) {

@@ -20,6 +20,9 @@ namespace bm::io::gltf {
 int addTriangleMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
                     const std::vector<std::uint32_t>& indices, bool quadPairs);
 
+// The model as binary glTF bytes (deterministic). False with `error` set when tinygltf fails.
+bool encodeGlb(tinygltf::Model& model, std::string& bytes, std::string& error);
+
 // Quad k as triangles 2k = (a, b, c) and 2k + 1 = (a, c, d), the split engine/mesh.h uses.
 std::vector<std::uint32_t> quadTriangleIndices(const QuadMesh& mesh);
 std::vector<std::uint32_t> triangleIndices(const TriMesh& mesh);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
@@ -686,13 +685,7 @@ bool encodePartGlb(const PartAsset& part, std::string& bytes, std::string& error
   m.scenes.push_back(scene);
   m.defaultScene = 0;
 
-  std::ostringstream os;
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&m, os, false, true)) {
-    error = "glTF encoding failed";
-    return false;
-  }
-  bytes = os.str();
+  if (!gltf::encodeGlb(m, bytes, error)) return false;
   return true;
 }
 

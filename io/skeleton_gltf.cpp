@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -168,13 +167,7 @@ bool encodeSkeletonGlb(const CreatureState& state, std::string& bytes, std::stri
   m.scenes.push_back(scene);
   m.defaultScene = 0;
 
-  std::ostringstream os;
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&m, os, false, true)) {
-    error = "glTF encoding failed";
-    return false;
-  }
-  bytes = os.str();
+  if (!gltf::encodeGlb(m, bytes, error)) return false;
   st.bytes = bytes.size();
   if (stats) *stats = st;
   return true;

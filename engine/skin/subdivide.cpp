@@ -20,8 +20,8 @@ namespace {
 using OmMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
 using Loops = std::vector<std::vector<std::uint32_t>>;
 
-// The engine never prints; OpenMesh reports a face it cannot add on omerr (std::cerr). We check
-// add_face's result instead.
+// The engine never prints; OpenMesh reports a face it cannot add on its error stream (omerr).
+// We check add_face's result instead and keep that stream quiet.
 void silenceOpenMesh() {
   static const bool silenced = [] {
     ::omerr().disable();
