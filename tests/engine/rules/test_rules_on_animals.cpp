@@ -30,6 +30,22 @@ bool finite(const PartState& p) {
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
   return true;
 }
+// Every part of the dog, each moved a little from where it sits and connected to its proximal
+// neighbour (the head too: Head -> Neck, type 4).
+Document wholeDogMovedApart() {
+  Document d;
+  for (Slot s : allSlots()) {
+    if (!lib().part("dog", s)) continue;
+    PartPlacement p{s, "dog"};
+    if (s != Slot::Chest) p.translate = {0.0f, -0.01f, 0.02f};
+    d.parts.push_back(p);
+  }
+  for (Slot s : {Slot::Neck, Slot::Head, Slot::Abdomen, Slot::Tail, Slot::LtUpperArm, Slot::RtUpperArm,
+                 Slot::LtForearm, Slot::RtForearm, Slot::LtManus, Slot::RtManus, Slot::LtThigh, Slot::RtThigh,
+                 Slot::LtLowerLeg, Slot::RtLowerLeg, Slot::LtPes, Slot::RtPes})
+    d.connections.push_back({s, *proximalSlot(s)});
+  return d;
+}
 glm::vec3 centroid(const TriMesh& m) {
   glm::vec3 c(0);
   for (const glm::vec3& p : m.positions) c += p;
@@ -133,17 +149,7 @@ TEST_CASE("manus -> forearm on a scaled forearm: the special case reconnects eve
 
 TEST_CASE("a whole dog, every part connected to its proximal neighbour, stays finite and joined",
           "[rules][animals][creature]") {
-  Document d;
-  for (Slot s : allSlots()) {
-    if (!lib().part("dog", s)) continue;
-    PartPlacement p{s, "dog"};
-    if (s != Slot::Chest) p.translate = {0.0f, -0.01f, 0.02f};
-    d.parts.push_back(p);
-  }
-  for (Slot s : {Slot::Neck, Slot::Head, Slot::Abdomen, Slot::Tail, Slot::LtUpperArm, Slot::RtUpperArm,
-                 Slot::LtForearm, Slot::RtForearm, Slot::LtManus, Slot::RtManus, Slot::LtThigh, Slot::RtThigh,
-                 Slot::LtLowerLeg, Slot::RtLowerLeg, Slot::LtPes, Slot::RtPes})
-    d.connections.push_back({s, *proximalSlot(s)});
+  Document d = wholeDogMovedApart();
   Evaluation ev = evaluate(lib(), d);
   REQUIRE(ev.state);
   REQUIRE(ev.state->connections.size() == 16);
@@ -157,17 +163,7 @@ TEST_CASE("a whole dog, every part connected to its proximal neighbour, stays fi
 }
 
 TEST_CASE("a whole dog with the skin stage: seams coincide, nothing is NaN", "[skin][animals][creature]") {
-  Document d;
-  for (Slot s : allSlots()) {
-    if (!lib().part("dog", s)) continue;
-    PartPlacement p{s, "dog"};
-    if (s != Slot::Chest) p.translate = {0.0f, -0.01f, 0.02f};
-    d.parts.push_back(p);
-  }
-  for (Slot s : {Slot::Neck, Slot::Head, Slot::Abdomen, Slot::Tail, Slot::LtUpperArm, Slot::RtUpperArm,
-                 Slot::LtForearm, Slot::RtForearm, Slot::LtManus, Slot::RtManus, Slot::LtThigh, Slot::RtThigh,
-                 Slot::LtLowerLeg, Slot::RtLowerLeg, Slot::LtPes, Slot::RtPes})
-    d.connections.push_back({s, *proximalSlot(s)});
+  Document d = wholeDogMovedApart();
   Evaluation ev = evaluate(lib(), d, {}, &skinStage);
   REQUIRE(ev.state);
   for (Slot s : allSlots())
