@@ -22,6 +22,7 @@
 #include "app/editor/model/picking.h"
 #include "app/editor/navigation.h"
 #include "engine/creature/evaluate.h"
+#include "engine/skin/merge.h"
 #include "io/library.h"
 #include "io/settings_io.h"
 #include "render/scene_renderer.h"
@@ -90,6 +91,7 @@ struct EditorApp {
   Evaluation evaluation;
   std::uint64_t evaluatedRevision = ~0ull;
   std::shared_ptr<const CreatureState> shown;  // last good state
+  MergedSurface shownWelded;                   // its skin welded at the seams (drawn when nothing is tinted)
   EditorSnapshot shownSnapshot;                // the snapshot `shown` came from
   double lastEvaluationMs = 0;
   PartPicker picker;

@@ -7,6 +7,7 @@
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/part_commands.h"
+#include "engine/skin/creature_surface.h"
 
 namespace bm::app {
 
@@ -58,6 +59,7 @@ void refreshEvaluation(EditorApp& app) {
   }
   app.evaluation = e;
   app.shown = e.state;
+  app.shownWelded = mergeCreature(*e.state);
   app.shownSnapshot = *target;
   app.pickerStale = true;
 }
@@ -73,6 +75,12 @@ render::DrawList sceneDrawList(const EditorApp& app) {
       if (d == s || (app.model.mirror && mirrorSlot(d) == s)) return true;
     return false;
   };
+  // With nothing tinted or moved rigidly, the welded skin is drawn: its normals run across the
+  // seams, so the creature reads as one surface (parts are picked from the state, not from this).
+  bool anyTint = false;
+  for (Slot s : allSlots()) anyTint |= app.shown->part(s) && selectionIndexOf(app.model, s) >= 0;
+  const bool welded = !rigidPreview && !anyTint && app.shownWelded.ok() && !app.shownWelded.mesh.quads.empty();
+  if (welded) list.skins.push_back({&app.shownWelded.mesh, glm::mat4(1.0f), glm::vec3(1.0f)});
   static const glm::mat4 mirrorX = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
                                              glm::vec4(0, 0, 0, 1));
   for (Slot s : allSlots()) {
@@ -85,7 +93,7 @@ render::DrawList sceneDrawList(const EditorApp& app) {
       t = direct ? app.activeDrag->delta : mirrorX * app.activeDrag->delta * mirrorX;
     }
     glm::vec3 tint = selectionTint(selectionIndexOf(app.model, s));
-    list.skins.push_back({&p->skin, t, tint});
+    if (!welded) list.skins.push_back({&p->skin, t, tint});
     for (const BoneState& b : p->bones) list.bones.push_back({&b.mesh, t, glm::vec3(1.0f)});
   }
   return list;
