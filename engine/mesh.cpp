@@ -1,6 +1,7 @@
 #include "engine/mesh.h"
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 namespace bm {
 
@@ -31,6 +32,21 @@ TriMesh triangulate(const QuadMesh& m) {
   }
   t.version = m.version;
   return t;
+}
+
+std::vector<glm::vec3> vertexNormals(const QuadMesh& mesh) {
+  std::vector<glm::vec3> n(mesh.positions.size(), glm::vec3(0.0f));
+  for (const auto& q : mesh.quads) {
+    const glm::vec3& a = mesh.positions[q[0]];
+    const glm::vec3 fn = glm::cross(mesh.positions[q[1]] - a, mesh.positions[q[2]] - a) +
+                         glm::cross(mesh.positions[q[2]] - a, mesh.positions[q[3]] - a);
+    for (std::uint32_t v : q) n[v] += fn;
+  }
+  for (auto& v : n) {
+    const float l = glm::length(v);
+    if (l > 0.0f) v /= l;
+  }
+  return n;
 }
 
 QuadMesh mirrored(const QuadMesh& m) {

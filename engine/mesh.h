@@ -41,6 +41,10 @@ Aabb bounds(const std::vector<glm::vec3>& points);
 // glTF part files use, so that quads can be rebuilt from consecutive triangle pairs.
 TriMesh triangulate(const QuadMesh& m);
 
+// Unit area-weighted vertex normals (each quad's normal from its two triangles); zero for an
+// unused vertex. O(V + F).
+std::vector<glm::vec3> vertexNormals(const QuadMesh& m);
+
 // Mirrors across the sagittal plane (x -> -x) and reverses each face so it still faces out.
 // Vertex i of the result is the mirror of vertex i of the input.
 QuadMesh mirrored(const QuadMesh& m);

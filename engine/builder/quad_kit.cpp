@@ -84,21 +84,6 @@ VertexLoop patchBoundary(const QuadMesh& mesh, const std::vector<std::uint32_t>&
   return loop;
 }
 
-std::vector<glm::vec3> vertexNormals(const QuadMesh& mesh) {
-  std::vector<glm::vec3> n(mesh.positions.size(), glm::vec3(0.0f));
-  for (const auto& q : mesh.quads) {
-    const glm::vec3& a = mesh.positions[q[0]];
-    const glm::vec3 fn = glm::cross(mesh.positions[q[1]] - a, mesh.positions[q[2]] - a) +
-                         glm::cross(mesh.positions[q[2]] - a, mesh.positions[q[3]] - a);
-    for (std::uint32_t v : q) n[v] += fn;
-  }
-  for (auto& v : n) {
-    const float l = glm::length(v);
-    if (l > 0.0f) v /= l;
-  }
-  return n;
-}
-
 glm::vec3 newellNormal(const QuadMesh& mesh, const VertexLoop& loop) {
   glm::vec3 n(0.0f);
   for (std::size_t k = 0; k < loop.size(); ++k)
@@ -415,7 +400,7 @@ RelaxStats relaxVertices(QuadMesh& mesh, const std::vector<std::uint32_t>& movab
   for (std::uint32_t v : movable) start.push_back(mesh.positions[v]);
   for (int it = 0; it < options.iterations; ++it) {
     const std::vector<glm::vec3> normals =
-        options.tangentialOnly ? detail::vertexNormals(mesh) : std::vector<glm::vec3>{};
+        options.tangentialOnly ? bm::vertexNormals(mesh) : std::vector<glm::vec3>{};
     std::vector<glm::vec3> next;
     next.reserve(movable.size());
     for (std::uint32_t v : movable) {

@@ -21,7 +21,6 @@ VertexLoop patchBoundary(const QuadMesh& mesh, const std::vector<std::uint32_t>&
                          bool requireInterior);
 
 // Area-weighted vertex normals (zero for unreferenced vertices), from the quads' two triangles.
-std::vector<glm::vec3> vertexNormals(const QuadMesh& mesh);
 
 // Newell normal of a closed polygon (length = twice its vector area).
 glm::vec3 newellNormal(const QuadMesh& mesh, const VertexLoop& loop);

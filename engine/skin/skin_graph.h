@@ -25,7 +25,6 @@ struct Adjacency {
 Adjacency edgeAdjacency(const QuadMesh& mesh);
 
 // Area-weighted vertex normals of the quads (unit; zero for unused vertices).
-std::vector<glm::vec3> vertexNormals(const QuadMesh& mesh);
 
 inline double millisecondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

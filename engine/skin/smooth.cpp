@@ -198,8 +198,8 @@ SmoothStats smoothSeam(QuadMesh& outSkin, QuadMesh& inSkin, const SeamPairing& p
       QuadMesh so = outSkin, si = inSkin;
       std::copy(j.p.begin(), j.p.begin() + nOut, so.positions.begin());
       std::copy(j.p.begin() + nOut, j.p.end(), si.positions.begin());
-      std::vector<glm::vec3> normal = skin::vertexNormals(so);
-      const std::vector<glm::vec3> inNormal = skin::vertexNormals(si);
+      std::vector<glm::vec3> normal = vertexNormals(so);
+      const std::vector<glm::vec3> inNormal = vertexNormals(si);
       normal.insert(normal.end(), inNormal.begin(), inNormal.end());
       std::vector<glm::vec3> joinedNormal(normal);
       for (std::uint32_t c = 0; c < n; ++c)
