@@ -11,26 +11,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/common/temp_dir.h"
+
+#include "app/editor/model/editor_model.h"
 #include "io/library.h"
 
 namespace bm::apptest {
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string templ = (fs::temp_directory_path() / "bm_app_test_XXXXXX").string();
-    char* p = ::mkdtemp(templ.data());
-    REQUIRE(p != nullptr);
-    path = p;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
+using testutil::TempDir;
 
 inline fs::path fixtureDir() { return fs::path(BM_TEST_DATA) / "animals" / "fixture_box"; }
 
@@ -45,6 +34,18 @@ inline io::LoadedLibrary twoAnimalLibrary(const TempDir& tmp) {
   REQUIRE(lib.library.find("fixture_two"));
   return lib;
 }
+
+// An editor model on the two-animal library, with snap to socket off so that placements are
+// exactly what a test sets.
+struct ModelFixture {
+  TempDir tmp;
+  io::LoadedLibrary lib = twoAnimalLibrary(tmp);
+  app::EditorModel m;
+  ModelFixture() {
+    m.library = &lib.library;
+    m.snapToSocket = false;
+  }
+};
 
 inline std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -15,15 +15,7 @@ using namespace bm::app;
 using namespace bm::apptest;
 
 namespace {
-struct Fixture {
-  TempDir tmp;
-  io::LoadedLibrary lib = twoAnimalLibrary(tmp);
-  EditorModel m;
-  Fixture() {
-    m.library = &lib.library;
-    m.snapToSocket = false;
-  }
-};
+using Fixture = ModelFixture;
 
 bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-4f) { return glm::length(a - b) < eps; }
 }  // namespace

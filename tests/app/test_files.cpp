@@ -11,15 +11,8 @@ using namespace bm::app;
 using namespace bm::apptest;
 
 namespace {
-struct Fixture {
-  TempDir tmp;
-  io::LoadedLibrary lib = twoAnimalLibrary(tmp);
-  EditorModel m;
+struct Fixture : ModelFixture {
   DocumentFile f;
-  Fixture() {
-    m.library = &lib.library;
-    m.snapToSocket = false;
-  }
   void build() {
     setPart(m, Slot::Chest, "fixture_box");
     setPart(m, Slot::Neck, "fixture_two");

@@ -20,15 +20,7 @@ using namespace bm::app;
 using namespace bm::apptest;
 
 namespace {
-struct Fixture {
-  TempDir tmp;
-  io::LoadedLibrary lib = twoAnimalLibrary(tmp);
-  EditorModel m;
-  Fixture() {
-    m.library = &lib.library;
-    m.snapToSocket = false;
-  }
-};
+using Fixture = ModelFixture;
 
 bool has(const std::vector<PartConnection>& v, PartConnection c) { return std::find(v.begin(), v.end(), c) != v.end(); }
 

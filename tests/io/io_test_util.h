@@ -10,6 +10,8 @@
 #include <string>
 
 #include <catch2/catch.hpp>
+
+#include "tests/common/temp_dir.h"
 #include <nlohmann/json.hpp>
 
 #include "io/problem.h"
@@ -20,21 +22,7 @@ namespace fs = std::filesystem;
 
 inline fs::path fixtureDir() { return fs::path(BM_TEST_DATA) / "animals" / "fixture_box"; }
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string templ = (fs::temp_directory_path() / "bm_io_test_XXXXXX").string();
-    char* p = ::mkdtemp(templ.data());
-    REQUIRE(p != nullptr);
-    path = p;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
+using testutil::TempDir;
 
 inline std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

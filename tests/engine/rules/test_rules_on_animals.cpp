@@ -171,10 +171,8 @@ TEST_CASE("a whole dog with the skin stage: seams coincide, nothing is NaN", "[s
   for (const ConnectionStats& st : ev.state->connections) {
     INFO(slotName(st.connection.out) << " -> " << slotName(st.connection.in));
     REQUIRE(st.skin.ran);
-    CHECK(st.skin.problems.empty());
     for (const std::string& pr : st.skin.problems) UNSCOPED_INFO(pr);
-    const PartState& out = *ev.state->part(st.connection.out);
-    const PartState& in = *ev.state->part(st.connection.in);
+    CHECK(st.skin.problems.empty());
     CHECK(st.skin.seamPairs.size() == size_t(borderVertexCount(*borderKind(st.connection.out, st.connection.in))));
   }
   // Every seam pair is coincident at the end (later connections never move earlier seams).
