@@ -1,0 +1,200 @@
+// The skin builder's fitting step (contract in skin_detail.h).
+#include "engine/builder/skin_detail.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "engine/mesh_checks.h"
+
+namespace bm::builder::skin_detail {
+
+void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
+  QuadMesh& m = b.mesh;
+  std::vector<bool> fixed(m.positions.size(), false);
+  for (const Cut& c : b.cuts)
+    for (std::uint32_t v : c.loop) fixed[v] = true;
+  // 1. Bones stay on their own side of every cut, inside the border ring.
+  for (Bone& bone : bones) {
+    for (glm::vec3& p : bone.mesh.positions) {
+      for (const Cut& c : b.cuts) {
+        const glm::vec3 n = c.towardsNeighbour;
+        const glm::vec3 q = p - c.centre;
+        const float d = glm::dot(q, n);
+        const glm::vec3 radial = q - n * d;
+        const float r = glm::length(radial);
+        if (r > c.radius * 1.6f) continue;
+        const float margin = c.radius * 0.08f;
+        bool moved = false;
+        if (d > -margin) {
+          p -= n * (d + margin);
+          moved = true;
+        }
+        if (d > -10 * margin && r > c.radius * 0.85f) {
+          p -= radial * (1 - c.radius * 0.85f / r);
+          moved = true;
+        }
+        if (moved) ++stats.bonePointsClamped;
+      }
+    }
+  }
+  // 2. Rings widen wherever a bone vertex between them and their neighbours reaches past the
+  // skin there (the skin between two rings is taken as their linear blend).
+  auto radiusAt = [&](const FitRing& f, std::size_t k) {
+    const RingBasis basis = ringBasis(f.frame);
+    const glm::vec3 q = m.positions[f.loop[k]] - f.frame.centre;
+    return glm::length(q - basis.tangent * glm::dot(q, basis.tangent));
+  };
+  for (int pass = 0; pass < 2; ++pass)
+  for (const FitRing& f : b.fit) {
+    const RingBasis basis = ringBasis(f.frame);
+    const auto K = f.loop.size();
+    if (K < 3) continue;
+    std::vector<float> angle(K), radius(K);
+    for (std::size_t k = 0; k < K; ++k) {
+      const glm::vec3 q = m.positions[f.loop[k]] - f.frame.centre;
+      angle[k] = std::atan2(glm::dot(q, basis.side), glm::dot(q, basis.up));
+      radius[k] = radiusAt(f, k);
+    }
+    std::vector<float> need(radius);
+    for (const Bone& bone : bones)
+      for (const glm::vec3& p : bone.mesh.positions) {
+        const glm::vec3 q = p - f.frame.centre;
+        const float ax = glm::dot(q, basis.tangent);
+        const int other = ax >= 0 ? f.next : f.prev;
+        float t = 0, spacing = f.reach;
+        if (other >= 0) {
+          spacing = std::fabs(glm::dot(b.fit[static_cast<std::size_t>(other)].frame.centre - f.frame.centre, basis.tangent));
+          t = spacing > 1e-6f ? std::fabs(ax) / spacing : 1.0f;
+          if (t >= 0.999f) continue;
+        } else if (std::fabs(ax) > f.reach) {
+          continue;
+        }
+        const glm::vec3 rq = q - basis.tangent * ax;
+        const float rp = glm::length(rq);
+        const float ap = std::atan2(glm::dot(rq, basis.side), glm::dot(rq, basis.up));
+        for (std::size_t k = 0; k < K; ++k) {
+          float da = std::fabs(ap - angle[k]);
+          if (da > 3.14159265f) da = 2 * 3.14159265f - da;
+          if (da > 2.2f * 3.14159265f / static_cast<float>(K)) continue;
+          const float want = (rp * 1.06f + 0.0015f) / std::max(std::cos(da), 0.5f);
+          // Against a free neighbour both rings take the bone; against a fixed border ring
+          // this ring takes more, so the blend between them still clears the bone.
+          float w = want;
+          if (other >= 0) {
+            const FitRing& o = b.fit[static_cast<std::size_t>(other)];
+            if (o.loop.size() == K && fixed[o.loop[k]]) {
+              const float ro = radiusAt(o, k);
+              const float tt = std::min(t, 0.5f);
+              w = std::min((want - tt * ro) / (1 - tt), want * 1.6f);
+            }
+          }
+          need[k] = std::max(need[k], w);
+        }
+      }
+    // Spread each widening to the ring neighbours so no single vertex spikes out (and twists).
+    std::vector<float> scale(K, 1.0f);
+    for (std::size_t k = 0; k < K; ++k)
+      if (radius[k] > 1e-6f) scale[k] = std::max(1.0f, need[k] / radius[k]);
+    for (int sweep = 0; sweep < 3; ++sweep) {
+      std::vector<float> next = scale;
+      for (std::size_t k = 0; k < K; ++k) {
+        const float nb = std::max(scale[(k + 1) % K], scale[(k + K - 1) % K]);
+        next[k] = std::max(scale[k], 1.0f + 0.7f * (nb - 1.0f));
+      }
+      scale = next;
+    }
+    for (std::size_t k = 0; k < K; ++k) need[k] = radius[k] * scale[k];
+    for (std::size_t k = 0; k < K; ++k) {
+      if (fixed[f.loop[k]] || need[k] <= radius[k] || radius[k] < 1e-6f) continue;
+      glm::vec3& v = m.positions[f.loop[k]];
+      const glm::vec3 q = v - f.frame.centre;
+      const float ax = glm::dot(q, basis.tangent);
+      const glm::vec3 rq = q - basis.tangent * ax;
+      v = f.frame.centre + basis.tangent * ax + rq * (need[k] / radius[k]);
+    }
+  }
+  // 3. Whatever is still outside: push the nearest free skin vertices out past it.
+  std::vector<glm::vec3> pts;
+  for (const Bone& bone : bones) pts.insert(pts.end(), bone.mesh.positions.begin(), bone.mesh.positions.end());
+  BorderLoops loops;
+  for (const Cut& c : b.cuts) loops.push_back(c.loop);
+  glm::vec3 centroid(0);
+  for (const glm::vec3& p : m.positions) centroid += p;
+  centroid /= static_cast<float>(std::max<std::size_t>(m.positions.size(), 1));
+  for (int iter = 0; iter < 12; ++iter) {
+    // Folded quads (from sockets or pushes) are untangled within the surface first.
+    for (int u = 0; u < 8; ++u) {
+      const auto folded = degenerateQuads(m);
+      if (folded.empty()) break;
+      std::vector<std::uint32_t> movable;
+      for (std::uint32_t q : folded)
+        for (std::uint32_t v : m.quads[q])
+          if (!fixed[v]) movable.push_back(v);
+      const auto ring = vertexNeighbourhood(m, movable, 1 + u / 2);
+      for (std::uint32_t v : ring)
+        if (!fixed[v]) movable.push_back(v);
+      std::sort(movable.begin(), movable.end());
+      movable.erase(std::unique(movable.begin(), movable.end()), movable.end());
+      RelaxOptions ro;
+      ro.iterations = 4 + 2 * u;
+      ro.weight = 0.5f;
+      relaxVertices(m, movable, ro);
+    }
+    const TriMesh closed = capBorders(m, loops);
+    const auto outside = pointsOutside(closed, pts);
+    if (outside.empty()) break;
+    for (std::uint32_t i : outside) {
+      const glm::vec3 p = pts[i];
+      // The two nearest free vertices move out along their direction from the centroid.
+      std::vector<std::pair<float, std::uint32_t>> near;
+      for (std::uint32_t v = 0; v < m.positions.size(); ++v)
+        if (!fixed[v]) near.push_back({glm::length(m.positions[v] - p), v});
+      std::partial_sort(near.begin(), near.begin() + std::min<std::size_t>(3, near.size()), near.end());
+      for (std::size_t j = 0; j < std::min<std::size_t>(3, near.size()); ++j) {
+        glm::vec3& v = m.positions[near[j].second];
+        const glm::vec3 dir = glm::normalize(v - centroid);
+        const float need = glm::dot(p - centroid, dir) * 1.05f + 0.002f;
+        const float have = glm::dot(v - centroid, dir);
+        if (need > have) v += dir * (need - have);
+      }
+      ++stats.bonePointsPushed;
+    }
+  }
+  // A strongly bent quad is split along its other diagonal (its first vertex moves on by one):
+  // the same quad, the triangle pair that does not fold.
+  for (std::uint32_t q : degenerateQuads(m)) {
+    auto& f = m.quads[q];
+    const std::array<std::uint32_t, 4> old = f;
+    f = {old[1], old[2], old[3], old[0]};
+    QuadMesh one;
+    one.positions = m.positions;
+    one.quads = {f};
+    if (!degenerateQuads(one).empty()) f = old;
+  }
+  // 4. A bone vertex the skin could not reach (right at a border ring) moves towards the axis of
+  // its nearest ring instead.
+  const TriMesh closed = capBorders(m, loops);
+  for (Bone& bone : bones)
+    for (glm::vec3& p : bone.mesh.positions) {
+      if (pointInside(closed, p)) continue;
+      const FitRing* best = nullptr;
+      float bestD = 1e30f;
+      for (const FitRing& f : b.fit) {
+        const float d = glm::length(p - f.frame.centre);
+        if (d < bestD) {
+          bestD = d;
+          best = &f;
+        }
+      }
+      if (!best) continue;
+      const RingBasis basis = ringBasis(best->frame);
+      const glm::vec3 axisPoint = best->frame.centre + basis.tangent * glm::dot(p - best->frame.centre, basis.tangent);
+      for (int k = 0; k < 8 && !pointInside(closed, p); ++k) p = axisPoint + (p - axisPoint) * 0.85f;
+      for (int k = 0; k < 12 && !pointInside(closed, p); ++k) p = centroid + (p - centroid) * 0.92f;
+      ++stats.bonePointsClamped;
+    }
+}
+
+}  // namespace bm::builder::skin_detail
