@@ -82,7 +82,16 @@ ManusPesResult connectManusPes(PartState& out, const PartState& in, const BonePl
   // Relative repositioning: each bone's base joint to its mapped place, rigidly.
   glm::vec3 a = preEnd - start, b = postEnd - start;
   float la = glm::length(a), lb = glm::length(b);
-  if (la > 1e-6f && lb > 1e-6f) {
+  if (la > 1e-6f && lb > 1e-6f && lb < 0.5f * la) {
+    // The wrist came down to (or past) the knuckles, as when the forearm above grew: keeping the
+    // start point would crush or turn over the hand, so it moves with the wrist, shape kept.
+    const glm::vec3 d = postEnd - preEnd;
+    for (BoneState& bone : out.bones) {
+      for (glm::vec3& p : bone.mesh.positions) p += d;
+      ++bone.mesh.version;
+    }
+    r.notes.push_back("the wrist came within half the hand's length of the knuckles: the hand moved with it");
+  } else if (la > 1e-6f && lb > 1e-6f) {
     glm::quat q = rotationBetween(a / la, b / lb, glm::vec3(0, 1, 0));
     float s = lb / la;
     for (BoneState& bone : out.bones) {

@@ -8,6 +8,9 @@
 // The thesis maps each axis separately (a per-axis ratio), which divides by near-zero spans for a
 // foot that is upright or flat; here the map is the similarity that takes start -> start and
 // old end -> new end (smallest rotation and uniform scale), which keeps the hand's proportions.
+// When the new end comes within half the old distance of the start (a forearm above that grew
+// pushes the wrist down onto the knuckles), the hand moves rigidly with the wrist instead of
+// being crushed or turned over.
 #pragma once
 
 #include <string>
