@@ -181,7 +181,7 @@ TriMesh prism(const glm::vec3& base, const glm::vec3& top, const glm::vec3& side
 
 Bone vertebra(const std::string& name, const glm::vec3& c, const glm::vec3& cranial,
               const glm::vec3& dorsalHint, float length, float diameter, float spineHeight,
-              float transverse) {
+              float transverse, float lean) {
   const glm::vec3 t = glm::normalize(cranial);
   const glm::vec3 dorsal = perpendicularTowards(t, dorsalHint);
   const glm::vec3 side = glm::cross(dorsal, t);
@@ -211,8 +211,7 @@ Bone vertebra(const std::string& name, const glm::vec3& c, const glm::vec3& cran
   bone.binding = bindAlong(m, front, back, 0.2f, 0.8f);
   const auto before = m.positions.size();
   if (spineHeight > 0.05f * r) {
-    // The neural arch and spine lean back a little, as in the thoracic series.
-    appendMesh(m, prism(c + dorsal * (0.7f * r), c + dorsal * (r + spineHeight) - t * (0.25f * spineHeight),
+    appendMesh(m, prism(c + dorsal * (0.7f * r), c + dorsal * (r + spineHeight) - t * (lean * spineHeight),
                         side, 0.18f * r, 0.35f * length, 0.12f * r, 0.2f * length));
   }
   if (transverse > 0.05f * r) {

@@ -54,10 +54,11 @@ Bone longBone(const std::string& name, const glm::vec3& proximal, const glm::vec
 
 // A vertebra centred at `centre`, its body along `cranial` (front = cranial end), with a neural
 // spine of height `spineHeight` along `dorsal` and transverse processes of reach `transverse`.
-// Joints front, mid, back.
+// The spine's tip lies `lean` x its height behind its base (negative: ahead). Joints front, mid,
+// back.
 Bone vertebra(const std::string& name, const glm::vec3& centre, const glm::vec3& cranial,
               const glm::vec3& dorsal, float length, float diameter, float spineHeight,
-              float transverse);
+              float transverse, float lean = 0.25f);
 
 // A curved rib: a tube along `path` (head at the vertebra first), tapering. Joints head, mid, tip.
 Bone rib(const std::string& name, const std::vector<glm::vec3>& path, float diameter,

@@ -63,6 +63,7 @@ Animal buildAnimal(const Specimen& s, BuildStats* statsOut) {
   }
   stats.bonePointsPushed = ss.bonePointsPushed;
   stats.bonePointsClamped = ss.bonePointsClamped;
+  stats.clampedBones = ss.clampedBones;
   if (statsOut) *statsOut = stats;
   return a;
 }

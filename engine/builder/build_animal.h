@@ -5,6 +5,9 @@
 // (docs/formats.md). Deterministic: the same specimen always gives the same bytes.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "engine/builder/specimen.h"
 #include "engine/part.h"
 
@@ -16,6 +19,7 @@ struct BuildStats {
   int boneTriangles = 0;   // over all parts
   int bonePointsPushed = 0;
   int bonePointsClamped = 0;
+  std::vector<std::string> clampedBones;  // "<slot>/<bone>" lying across a cut (SkinStats)
 };
 
 Animal buildAnimal(const Specimen& s, BuildStats* stats = nullptr);

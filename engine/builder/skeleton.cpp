@@ -106,6 +106,18 @@ Layout layoutSkeleton(const Specimen& s) {
   const float np = sp.neckPitch * kDeg;
   L.neckDir = glm::vec3(0, std::sin(np), std::cos(np));
   L.atlas = L.cervicothoracic + L.neckDir * sp.neckLength;
+  // The neck leaves the chest a little up from the C/T point, and always ahead of the scapulae's
+  // tops where they lie within reach of the neck's ring.
+  float neckCut = std::min(sp.neckLength * 0.12f, s.fore.girth[0] * 0.35f);
+  {
+    const glm::vec3 q = L.fore.girdleTop - L.cervicothoracic;
+    const glm::vec3 radial = q - L.neckDir * glm::dot(q, L.neckDir);
+    if (glm::length(radial) < 1.6f * 0.5f * s.neckTail.neckBase)
+      neckCut = std::max(neckCut, glm::dot(q, L.neckDir) + 0.5f * s.fore.girdle.diameter + 0.02f * s.neckTail.neckBase);
+  }
+  neckCut = std::min(neckCut, 0.4f * sp.neckLength);
+  L.neckCut = L.cervicothoracic + L.neckDir * neckCut;
+  L.thoracolumbar = L.cervicothoracic - L.cranial * sp.thoracicLength;
   const float hp = s.head.pitch * kDeg;
   L.skullAxis = glm::vec3(0, -std::sin(hp), std::cos(hp));
   L.skullUp = perpendicularTowards(L.skullAxis, glm::vec3(0, 1, 0));
@@ -127,6 +139,16 @@ Layout layoutSkeleton(const Specimen& s) {
   for (int i = 0; i < n; ++i) {
     L.tail.push_back(L.tail.back() + dir * seg);
     dir = pitchDown(dir, sp.tailCurl / static_cast<float>(n));
+  }
+  L.tailCutDir = unit(L.tail[1] - L.tail[0]);
+  if (s.hasTailPart) {
+    const float seg = glm::length(L.tail[1] - L.tail[0]);
+    L.tailCut = L.tail[0] + L.tailCutDir * std::min(0.03f * seg, 0.2f * sp.centrum);
+  } else {
+    // The ring keeps the tail root's direction and moves out beyond the coccyx's tip.
+    float beyond = 0;
+    for (const glm::vec3& p : L.tail) beyond = std::max(beyond, glm::dot(p - L.tail[0], L.tailCutDir));
+    L.tailCut = L.tail[0] + L.tailCutDir * (beyond + 0.3f * sp.centrum);
   }
   L.trunkFront = L.cervicothoracic + L.cranial * (0.25f * s.fore.girth[0]);
   // The trunk's skin ends behind the sacrum, and (erect bipeds) below the pubis.
@@ -218,7 +240,11 @@ void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool 
     const glm::vec3 md = unit(yawed(d[2], dg.yaw));
     const glm::vec3 pd = unit(yawed(d[3], dg.yaw));
     // The carpal row is narrower than the spread of the digits: offsets fan out distally.
-    glm::vec3 at = digitBase + across * (dg.offset * (l.carpal > 0 ? 0.55f : 1.0f)) + glm::vec3(0, dg.raise, 0);
+    // A raised digit (a dewclaw) keeps its carpal in the row at the wrist, which is the cut, and
+    // rises along its metapodial; without a carpal row it starts raised.
+    const glm::vec3 raise(0, dg.raise, 0);
+    glm::vec3 lift = l.carpal > 0 ? raise : glm::vec3(0);
+    glm::vec3 at = digitBase + across * (dg.offset * (l.carpal > 0 ? 0.55f : 1.0f)) + (raise - lift);
     const float dia = dg.diameter;
     if (l.carpal > 0) {
       const float cd = std::max(dia * 1.9f, meanD * 1.6f);
@@ -233,11 +259,13 @@ void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool 
     if (dg.metapodial > 0) {
       const glm::vec3 fan = l.carpal > 0 ? across * (dg.offset * 0.45f) : glm::vec3(0);
       const glm::vec3 a = at + md * (dia * 0.3f);
-      const glm::vec3 b = at + fan + md * dg.metapodial - md * jointGap(dia * 0.8f, md, pd);
+      const glm::vec3 b = at + fan + lift + md * dg.metapodial - md * jointGap(dia * 0.8f, md, pd);
       const std::string name = formatBoneName({Side::Left, fore ? BoneBase::Metacarpal : BoneBase::Metatarsal, dg.digit, -1});
       ap.push_back(longBone(name, a, b, dia * 1.6f, dia, dia * 1.6f, lateral));
-      at = at + fan + md * dg.metapodial;
+      at = at + fan + lift + md * dg.metapodial;
+      lift = glm::vec3(0);
     }
+    at += lift;
     float pdia = dia * 0.9f;
     for (std::size_t k = 0; k < dg.phalanges.size(); ++k) {
       const bool last = k + 1 == dg.phalanges.size();
@@ -262,9 +290,9 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
   const bool bird = s.plan == BodyPlan::Bird;
   auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return out[static_cast<int>(sl)]; };
   const float c = sp.centrum;
-  // Neck: Cervical01 (atlas) at the head end.
+  // Neck: Cervical01 (atlas) at the head end, the last cervical ending at the neck's cut.
   {
-    const float len = sp.neckLength / static_cast<float>(sp.cervical);
+    const float len = glm::length(L.atlas - L.neckCut) / static_cast<float>(sp.cervical);
     for (int i = 1; i <= sp.cervical; ++i) {
       const glm::vec3 centre = L.atlas - L.neckDir * (len * (static_cast<float>(i) - 0.5f));
       const float dia = c * (0.85f + 0.15f * static_cast<float>(i) / static_cast<float>(sp.cervical));
@@ -274,19 +302,26 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
                                              spine, dia * 0.7f));
     }
   }
-  // Thoracic series from the neck back, with a rib pair each.
-  const float tlen = sp.thoracicLength / static_cast<float>(sp.thoracic);
+  // Thoracic series from the neck's cut back to the chest-abdomen cut, with a rib pair each. The
+  // spines lean back as far as the anticlinal vertebra near the end of the series, and the last
+  // ones stand upright, so none reaches across the cut behind.
+  const glm::vec3 thoracicAxis = unit(L.neckCut - L.thoracolumbar);
+  const float tlen = glm::length(L.neckCut - L.thoracolumbar) / static_cast<float>(sp.thoracic);
   const glm::vec3 fr = L.trunkFront, re = L.trunkRear;
   auto atOf = [&](const glm::vec3& p) {
     return std::clamp(glm::dot(p - fr, re - fr) / glm::dot(re - fr, re - fr), 0.0f, 1.0f);
   };
   std::vector<glm::vec3> sternalTips;
   for (int i = 1; i <= sp.thoracic; ++i) {
-    const glm::vec3 centre = L.cervicothoracic - L.cranial * (tlen * (static_cast<float>(i) - 0.5f));
+    const glm::vec3 centre = L.neckCut - thoracicAxis * (tlen * (static_cast<float>(i) - 0.5f));
     const float u = static_cast<float>(i - 1) / std::max(sp.thoracic - 1, 1);
-    const float spine = c * (sp.withers * (1 - u) + sp.neuralSpine * u);
-    slotVec(Slot::Chest).push_back(
-        vertebra(twoDigits("Thoracic", i), centre, L.cranial, L.dorsal, tlen * 0.9f, c, spine, c * 0.5f));
+    // The withers peak a few vertebrae back; the first spines, under the neck's cut, are shorter
+    // and lean back steeply.
+    const float rise = std::min(1.0f, 0.6f + 0.4f * u / 0.2f);
+    const float spine = c * rise * (sp.withers * (1 - u) + sp.neuralSpine * u);
+    const float lean = u < 0.2f ? 0.9f - 2.0f * u : 0.5f * std::max(0.0f, 1 - (u - 0.2f) / 0.6f);
+    slotVec(Slot::Chest).push_back(vertebra(twoDigits("Thoracic", i), centre, thoracicAxis, L.dorsal, tlen * 0.9f, c,
+                                            spine, c * 0.5f, lean));
     if (i > s.ribPairs) continue;
     const float at = atOf(centre);
     const float width = girthAt(s.trunk, at, &GirthStation::width);
@@ -300,12 +335,14 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
     // Ribs that float end higher; the front ones are shorter and more upright.
     const float endPhi = sternal ? -90.0f : -90.0f + 60.0f * static_cast<float>(i - s.sternalRibs) /
                                                          std::max(s.ribPairs - s.sternalRibs, 1);
+    const float slantRoom = std::max(0.0f, glm::dot(centre - L.thoracolumbar, L.cranial) - c * 0.45f);
     std::vector<glm::vec3> path;
     path.push_back(centre + glm::vec3(c * 0.55f, 0, 0) + L.dorsal * (c * 0.2f));
     const int samples = 8;
     for (int k = 0; k < samples; ++k) {
       const float phi = (70.0f + (endPhi - 70.0f) * static_cast<float>(k) / (samples - 1)) * kDeg;
-      const float slant = b * 0.45f * (1 - std::sin(phi)) / 2;
+      // Ribs slant back towards their ventral ends, the last ones no further than the cut.
+      const float slant = std::min(b * 0.45f * (1 - std::sin(phi)) / 2, slantRoom);
       glm::vec3 p = ctr + glm::vec3(a * std::cos(phi), 0, 0) + L.dorsal * (b * std::sin(phi)) - L.cranial * slant;
       if (sternal && k == samples - 1) p.x = c * 0.35f;
       path.push_back(p);
@@ -342,11 +379,11 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
   // Abdomen: lumbar series, sacrum, pelvis.
   if (sp.lumbar > 0) {
     const float llen = sp.lumbarLength / static_cast<float>(sp.lumbar);
-    const glm::vec3 tl = L.cervicothoracic - L.cranial * sp.thoracicLength;
     for (int i = 1; i <= sp.lumbar; ++i) {
-      const glm::vec3 centre = tl - L.cranial * (llen * (static_cast<float>(i) - 0.5f));
+      // Lumbar spines lean a little forwards, the first one upright next to the cut.
+      const glm::vec3 centre = L.thoracolumbar - L.cranial * (llen * (static_cast<float>(i) - 0.5f));
       slotVec(Slot::Abdomen).push_back(vertebra(twoDigits("Lumbar", i), centre, L.cranial, L.dorsal, llen * 0.9f,
-                                                c * 1.05f, c * sp.neuralSpine, c * 1.1f));
+                                                c * 1.05f, c * sp.neuralSpine, c * 1.1f, i == 1 ? 0.0f : -0.1f));
     }
   }
   {
@@ -357,17 +394,26 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
   }
   {
     const glm::vec3 acet = L.hind.joint[0] - glm::vec3(s.hind.upper.diameter * 1.35f, 0, 0);
+    const float blade = std::max(sp.pelvisRise * 0.9f, c * 1.5f);
     glm::vec3 crest = L.lumbosacral + L.cranial * (sp.sacrumLength * 0.6f) + L.dorsal * (c * 0.6f);
     crest.x = std::max(acet.x * 0.75f, c);
-    // The ischium reaches back to about the end of the sacrum (the rump's skin ends behind it).
-    const float ischBack = std::min(sp.pelvisRise * 1.1f + sp.sacrumLength * 0.5f,
+    // The ilium's blade stays behind the chest's cut (long in birds and theropods).
+    const float room = glm::dot(L.thoracolumbar - crest, L.cranial) - 0.6f * blade;
+    if (room < 0) crest += L.cranial * room;
+    // The ischium reaches back to about the end of the sacrum (the rump's skin ends behind it),
+    // never past the tail's cut.
+    const float towardsTail = -glm::dot(L.cranial, L.tailCutDir);
+    const float k = glm::dot(acet - L.dorsal * (sp.pelvisRise * 0.2f) - L.tailCut, L.tailCutDir);
+    const float ischLimit = towardsTail > 1e-3f ? (-0.35f * blade - k) / towardsTail : 1e30f;
+    const float ischRest = std::min(sp.pelvisRise * 1.1f + sp.sacrumLength * 0.5f,
                                     glm::dot(acet - L.sacrumEnd, L.cranial) + 0.3f * sp.pelvisRise);
+    const float ischBack = std::clamp(ischLimit, 0.5f * ischRest, ischRest);
     glm::vec3 isch = acet - L.cranial * ischBack - L.dorsal * (sp.pelvisRise * 0.2f);
     isch.x = acet.x * 0.6f;
     glm::vec3 pub = acet - L.dorsal * (sp.pelvisRise * 0.45f) + L.cranial * (sp.pelvisRise * 0.1f);
     pub.x = 0.0f;
     slotVec(Slot::Abdomen).push_back(
-        pelvis("Pelvis", acet, crest, isch, pub, std::max(sp.pelvisRise * 0.9f, c * 1.5f), s.hind.upper.diameter * 1.8f));
+        pelvis("Pelvis", acet, crest, isch, pub, blade, s.hind.upper.diameter * 1.8f));
   }
   // Tail (or coccyx).
   {

@@ -28,6 +28,13 @@ struct Layout {
   glm::vec3 dorsal{0, 1, 0};   // the trunk's dorsal direction
   glm::vec3 cervicothoracic{0}, lumbosacral{0}, sacrumEnd{0}, atlas{0};
   glm::vec3 neckDir{0, 0, 1};
+  // Where the neck's skin meets the chest's on the vertebral axis, a little up the neck from
+  // the cervicothoracic point (the neck leaves the chest's front there). The column's C/T joint
+  // is put there, so no vertebra lies in both parts; thoracolumbar: the chest-abdomen cut.
+  glm::vec3 neckCut{0}, thoracolumbar{0};
+  // The abdomen-tail cut on the tail's axis: just behind the sacrum-caudal joint, or behind the
+  // coccyx of an animal without a tail part (its abdomen keeps the tail border).
+  glm::vec3 tailCut{0}, tailCutDir{0, 0, -1};
   glm::vec3 skullRear{0}, skullAxis{0, 0, 1}, skullUp{0, 1, 0}, skullBase{0};
   std::vector<glm::vec3> tail;  // the tail's centre line from the sacrum end to the last caudal
   glm::vec3 trunkFront{0}, trunkRear{0};  // the trunk skin's ends along the spine line

@@ -266,18 +266,17 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   const LimbRings hind = limbRings(s, s.hind, L.hind, false, L);
 
   // Spine-line points: the chest-abdomen cut at the thoracolumbar junction.
-  const glm::vec3 tl = L.cervicothoracic - L.cranial * sp.thoracicLength;
+  const glm::vec3 tl = L.thoracolumbar;
   const Station border = trunkStation(s, L, tl);
   // Neck rings.
   const glm::vec3 neckUp = glm::cross(L.neckDir, glm::vec3(1, 0, 0));
-  const glm::vec3 neckBaseC = L.cervicothoracic + L.neckDir * (sp.neckLength * 0.12f) + neckUp * (s.neckTail.neckBase * 0.1f);
+  const glm::vec3 neckBaseC = L.neckCut + neckUp * (s.neckTail.neckBase * 0.1f);
   const RingFrame neckBase{neckBaseC, L.neckDir, neckUp};
   const glm::vec3 headT = glm::normalize(L.neckDir + L.skullAxis);
   const RingFrame headRing{L.atlas + L.neckDir * (sp.centrum * 0.5f) + perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0))) * (s.neckTail.neckTop * 0.1f),
                            headT, perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0)))};
   // Tail socket.
-  const glm::vec3 tailDir = glm::normalize(L.tail[1] - L.tail[0]);
-  const RingFrame tailRing{L.tail[0] + tailDir * (sp.centrum * 0.2f), tailDir, perpendicularTowards(tailDir, L.dorsal)};
+  const RingFrame tailRing{L.tailCut, L.tailCutDir, perpendicularTowards(L.tailCutDir, L.dorsal)};
 
   // --- chest ---
   {
@@ -478,7 +477,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     if (sl == Slot::Tail && !s.hasTailPart) continue;
     Builder& b = at(sl);
     finish(b, out[static_cast<int>(sl)]);
-    skin_detail::enclose(b, bones[static_cast<int>(sl)], stats);
+    skin_detail::enclose(b, sl, bones[static_cast<int>(sl)], stats);
     PartSkin& ps = out[static_cast<int>(sl)];
     ps.mesh = b.mesh;
     for (Slot n : neighbours(sl))

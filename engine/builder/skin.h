@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "engine/builder/skeleton.h"
@@ -23,6 +24,9 @@ struct PartSkin {
 struct SkinStats {
   int bonePointsPushed = 0;   // bone vertices the skin had to be pushed out for
   int bonePointsClamped = 0;  // bone vertices moved back from a border cut
+  // "<slot>/<bone>" of every bone with a vertex moved back from a cut or towards a ring's axis:
+  // a bone there lies across a cut, which the layout should not allow (a check, not a repair).
+  std::vector<std::string> clampedBones;
 };
 
 // Builds the skins of the present slots, then makes each enclose its part's bones: bone

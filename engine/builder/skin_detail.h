@@ -42,6 +42,6 @@ struct Builder {
 
 // Fits a part's skin around its bones: bones kept on their own side of every cut and inside the
 // border ring, rings widened where a bone reaches past the skin, then checked (engine/mesh_checks.h).
-void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats);
+void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats);
 
 }  // namespace bm::builder::skin_detail

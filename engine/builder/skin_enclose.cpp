@@ -10,34 +10,46 @@
 
 namespace bm::builder::skin_detail {
 
-void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
+void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) {
   QuadMesh& m = b.mesh;
   std::vector<bool> fixed(m.positions.size(), false);
   for (const Cut& c : b.cuts)
     for (std::uint32_t v : c.loop) fixed[v] = true;
   // 1. Bones stay on their own side of every cut, inside the border ring.
-  for (Bone& bone : bones) {
-    for (glm::vec3& p : bone.mesh.positions) {
-      for (const Cut& c : b.cuts) {
+  std::vector<std::vector<glm::vec3>> before;
+  for (const Bone& bone : bones) before.push_back(bone.mesh.positions);
+  // A bone moved by more than a tenth of its size lay across a cut or outside the skin's reach.
+  auto report = [&](const std::vector<Bone>& bs, std::vector<std::vector<glm::vec3>>& was, const char* where) {
+    for (std::size_t i = 0; i < bs.size(); ++i) {
+      const auto& now = bs[i].mesh.positions;
+      glm::vec3 lo(1e30f), hi(-1e30f);
+      float moved = 0;
+      for (std::size_t k = 0; k < now.size(); ++k) {
+        lo = glm::min(lo, was[i][k]);
+        hi = glm::max(hi, was[i][k]);
+        moved = std::max(moved, glm::length(now[k] - was[i][k]));
+      }
+      const float size = glm::length(hi - lo);
+      if (size > 0 && moved > 0.1f * size)
+        stats.clampedBones.push_back(std::string(slotName(slot)) + "/" + bs[i].name + " by " +
+                                     std::to_string(static_cast<int>(std::lround(100 * moved / size))) + "% " + where);
+      was[i] = now;
+    }
+  };
+  for (const Cut& c : b.cuts) {
+    for (Bone& bone : bones)
+      for (glm::vec3& p : bone.mesh.positions) {
         const glm::vec3 n = c.towardsNeighbour;
         const glm::vec3 q = p - c.centre;
         const float d = glm::dot(q, n);
         const glm::vec3 radial = q - n * d;
         const float r = glm::length(radial);
-        if (r > c.radius * 1.6f) continue;
-        const float margin = c.radius * 0.08f;
-        bool moved = false;
-        if (d > -margin) {
-          p -= n * (d + margin);
-          moved = true;
-        }
-        if (d > -10 * margin && r > c.radius * 0.85f) {
-          p -= radial * (1 - c.radius * 0.85f / r);
-          moved = true;
-        }
-        if (moved) ++stats.bonePointsClamped;
+        if (r > c.radius * 1.6f || d <= -c.radius * 0.005f) continue;
+        p -= n * (d + c.radius * 0.005f);
+        if (r > c.radius * 0.85f) p -= radial * (1 - c.radius * 0.85f / r);
+        ++stats.bonePointsClamped;
       }
-    }
+    report(bones, before, ("across the " + std::string(slotName(c.neighbour)) + " cut").c_str());
   }
   // 2. Rings widen wherever a bone vertex between them and their neighbours reaches past the
   // skin there (the skin between two rings is taken as their linear blend).
@@ -195,6 +207,7 @@ void enclose(Builder& b, std::vector<Bone>& bones, SkinStats& stats) {
       for (int k = 0; k < 12 && !pointInside(closed, p); ++k) p = centroid + (p - centroid) * 0.92f;
       ++stats.bonePointsClamped;
     }
+  report(bones, before, "outside the skin");
 }
 
 }  // namespace bm::builder::skin_detail

@@ -31,7 +31,7 @@ struct DigitSpec {
   std::vector<float> phalanges;  // lengths
   float offset = 0;              // across the autopod, metres, + lateral
   float yaw = 0;                 // degrees about the vertical, + lateral (bird hallux 180)
-  float raise = 0;               // metres the digit starts above the others (dewclaw)
+  float raise = 0;               // metres the digit's knuckle sits above the others (dewclaw)
 };
 
 // The last phalanx shape: a claw, a hoof or a flat nail/pad.

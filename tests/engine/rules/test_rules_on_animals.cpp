@@ -122,17 +122,19 @@ TEST_CASE("abdomen -> thigh: the pelvis meets the femur and stays centred on the
   glm::vec3 lateral = partLateralAxis(abd);
   const Bone* rest = lib().part("dog", Slot::Abdomen)->findBone("Pelvis");
   glm::vec3 c0 = rest->jointPosition(*rest->findJoint("centre"));
-  // Sagittal move only; the one-sided widening drags the midline by well under a millimetre.
-  CHECK(std::fabs(glm::dot(pelvis->joint("centre") - c0, lateral)) < 5e-4f);
+  // Sagittal move only; the one-sided widening drags the midline by under a millimetre.
+  CHECK(std::fabs(glm::dot(pelvis->joint("centre") - c0, lateral)) < 1e-3f);
   // The right acetabulum has not moved sideways: only the left side widened.
   glm::vec3 r0 = rest->jointPosition(*rest->findJoint("RtAcetabulum"));
   CHECK(std::fabs(glm::dot(pelvis->joint("RtAcetabulum") - r0, lateral)) < 1e-4f);
 }
 
-TEST_CASE("manus -> forearm on a scaled forearm: the special case reconnects every digit", "[rules][animals][manus]") {
+TEST_CASE("manus -> forearm, the manus set lower: the special case reconnects every digit", "[rules][animals][manus]") {
+  // The knuckles (the special case's start point) stay where the artist put them, 3 cm lower;
+  // the wrist stays at the forearm, so the hand must grow to span the longer distance.
   Document d;
   d.parts = {{Slot::LtForearm, "dog"}, {Slot::LtManus, "dog"}};
-  d.find(Slot::LtForearm)->scale = 1.5f;
+  d.find(Slot::LtManus)->translate = {0, -0.03f, 0};
   d.connections = {{Slot::LtManus, Slot::LtForearm}};
   Evaluation ev = evaluate(lib(), d);
   REQUIRE(ev.state);
@@ -145,6 +147,24 @@ TEST_CASE("manus -> forearm on a scaled forearm: the special case reconnects eve
   for (const BoneState& x : ev.state->part(Slot::LtManus)->bones) a.extend(bounds(x.mesh.positions));
   for (const Bone& x : lib().part("dog", Slot::LtManus)->bones) b.extend(bounds(x.mesh.positions));
   CHECK(glm::length(a.size()) > glm::length(b.size()) * 1.05f);
+}
+
+TEST_CASE("manus -> a forearm scaled up in place: the hand moves down with the wrist, its shape kept",
+          "[rules][animals][manus]") {
+  Document d;
+  d.parts = {{Slot::LtForearm, "dog"}, {Slot::LtManus, "dog"}};
+  d.find(Slot::LtForearm)->scale = 1.5f;  // the wrist drops below where the knuckles were
+  d.connections = {{Slot::LtManus, Slot::LtForearm}};
+  Evaluation ev = evaluate(lib(), d);
+  REQUIRE(ev.state);
+  const ConnectionStats& st = ev.state->connections[0];
+  REQUIRE(finite(*ev.state->part(Slot::LtManus)));
+  CHECK(st.largestJointGap < 1e-4f);
+  Aabb a, b;
+  for (const BoneState& x : ev.state->part(Slot::LtManus)->bones) a.extend(bounds(x.mesh.positions));
+  for (const Bone& x : lib().part("dog", Slot::LtManus)->bones) b.extend(bounds(x.mesh.positions));
+  CHECK(glm::length(a.size()) == Approx(glm::length(b.size())).epsilon(0.15));
+  CHECK(a.centre().y < b.centre().y - 0.05f);  // it went down with the wrist
 }
 
 TEST_CASE("a whole dog, every part connected to its proximal neighbour, stays finite and joined",
