@@ -457,7 +457,7 @@ std::vector<SkullStation> skullStations(const SkullShape& k) {
 }  // namespace
 
 Bone skull(const std::string& name, const glm::vec3& rear, const glm::vec3& axisIn,
-           const glm::vec3& upIn, const SkullShape& k, const glm::vec3& base) {
+           const glm::vec3& upIn, const SkullShape& k, const glm::vec3& base, const glm::vec3& baseInward) {
   const glm::vec3 axis = glm::normalize(axisIn);
   const glm::vec3 up = perpendicularTowards(axis, upIn);
   const glm::vec3 side = glm::cross(up, axis);
@@ -481,14 +481,23 @@ Bone skull(const std::string& name, const glm::vec3& rear, const glm::vec3& axis
   }
   Bone bone;
   bone.name = name;
-  // Base: the ring vertices nearest the condyles.
-  std::vector<std::pair<float, std::uint32_t>> byDist;
-  for (std::uint32_t i = 0; i < l.mesh.positions.size(); ++i)
-    byDist.push_back({glm::length(l.mesh.positions[i] - base), i});
-  std::sort(byDist.begin(), byDist.end());
+  // The occipital condyles: a small block from inside the cranium's underside out to `base`,
+  // where the atlas meets it; its end pole is the base joint, so the joint sits exactly there
+  // and nothing of the skull reaches past it towards the neck.
   std::vector<std::uint32_t> baseVerts;
-  for (int i = 0; i < 3; ++i) baseVerts.push_back(byDist[static_cast<std::size_t>(i)].second);
-  std::sort(baseVerts.begin(), baseVerts.end());
+  {
+    const glm::vec3 inward = glm::normalize(baseInward);
+    LoftSection c0, c1;
+    c0.side = c1.side = perpendicularTowards(inward, side);
+    c0.up = c1.up = glm::cross(inward, c0.side);
+    c0.halfWidth = c1.halfWidth = k.craniumWidth * 0.12f;
+    c0.halfHeight = c1.halfHeight = k.craniumWidth * 0.05f;
+    c0.centre = base + inward * (0.4f * c0.halfHeight);
+    c1.centre = base + inward * (k.craniumWidth * 0.35f);
+    const Loft condyles = loft({c0, c1}, 6);
+    baseVerts.push_back(condyles.firstPole + static_cast<std::uint32_t>(l.mesh.positions.size()));
+    appendMesh(l.mesh, condyles.mesh);
+  }
   bone.joints.push_back({"base", baseVerts});
   bone.joints.push_back({"tip", {l.lastPole}});
   for (const glm::vec3& p : l.mesh.positions)

@@ -83,14 +83,16 @@ Bone pelvis(const std::string& name, const glm::vec3& acetabulum, const glm::vec
             const glm::vec3& ischium, const glm::vec3& pubis, float blade, float cup);
 
 // A skull along `axis` from its rear (`rear`) to the snout or beak tip: a rounded cranium, a
-// tapering snout, orbit hollows and (birds) a hooked beak. Joints base (at `base`), tip.
+// tapering snout, orbit hollows and (birds) a hooked beak. Joints base (at `base`: the tip of the
+// occipital condyles, which reach from inside the cranium towards the atlas against
+// `baseInward`, the head cut's normal pointing into the head), tip.
 struct SkullShape {
   float length = 0.2f, cranium = 0.5f;
   float craniumWidth = 0.1f, craniumHeight = 0.08f, snoutWidth = 0.05f, snoutHeight = 0.05f;
   float hook = 0, stop = 0;
 };
 Bone skull(const std::string& name, const glm::vec3& rear, const glm::vec3& axis,
-           const glm::vec3& up, const SkullShape& shape, const glm::vec3& base);
+           const glm::vec3& up, const SkullShape& shape, const glm::vec3& base, const glm::vec3& baseInward);
 
 // The mandible: two rami from the jaw joints under the cranium to the chin. Joints base, tip.
 Bone mandible(const std::string& name, const glm::vec3& rear, const glm::vec3& axis,

@@ -121,7 +121,12 @@ Layout layoutSkeleton(const Specimen& s) {
   const float hp = s.head.pitch * kDeg;
   L.skullAxis = glm::vec3(0, -std::sin(hp), std::cos(hp));
   L.skullUp = perpendicularTowards(L.skullAxis, glm::vec3(0, 1, 0));
-  L.skullBase = L.atlas + L.neckDir * (sp.centrum * 0.5f);
+  // The occipital condyles sit a little over one intervertebral gap ahead of the atlas, so the
+  // skull joint is spaced like the joints of the neck; the head's cut falls in that gap (at
+  // L.atlas, the atlas' front end).
+  const float cervicalLength = glm::length(L.atlas - L.neckCut) / static_cast<float>(std::max(sp.cervical, 1));
+  L.skullBase = L.atlas + L.neckDir * (0.1f * cervicalLength);
+  L.headCutDir = unit(L.neckDir + L.skullAxis);
   L.skullRear = L.skullBase - L.skullAxis * (s.head.baseAt * s.head.length) +
                 L.skullUp * (s.head.baseDrop * s.head.craniumHeight);
   // Tail: backwards from the sacrum, pitched down and curling.
@@ -443,7 +448,7 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
     k.snoutHeight = s.head.snoutHeight;
     k.hook = s.head.hook;
     k.stop = s.head.stop;
-    slotVec(Slot::Head).push_back(skull("Skull", L.skullRear, L.skullAxis, L.skullUp, k, L.skullBase));
+    slotVec(Slot::Head).push_back(skull("Skull", L.skullRear, L.skullAxis, L.skullUp, k, L.skullBase, L.headCutDir));
     slotVec(Slot::Head).push_back(mandible("Mandible", L.skullRear, L.skullAxis, L.skullUp, k));
   }
   limbBones(s, s.fore, L.fore, true, out);

@@ -36,6 +36,7 @@ struct Layout {
   // coccyx of an animal without a tail part (its abdomen keeps the tail border).
   glm::vec3 tailCut{0}, tailCutDir{0, 0, -1};
   glm::vec3 skullRear{0}, skullAxis{0, 0, 1}, skullUp{0, 1, 0}, skullBase{0};
+  glm::vec3 headCutDir{0, 0, 1};  // the neck-head cut's normal, into the head
   std::vector<glm::vec3> tail;  // the tail's centre line from the sacrum end to the last caudal
   glm::vec3 trunkFront{0}, trunkRear{0};  // the trunk skin's ends along the spine line
   LimbLayout fore, hind;

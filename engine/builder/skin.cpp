@@ -272,8 +272,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   const glm::vec3 neckUp = glm::cross(L.neckDir, glm::vec3(1, 0, 0));
   const glm::vec3 neckBaseC = L.neckCut + neckUp * (s.neckTail.neckBase * 0.1f);
   const RingFrame neckBase{neckBaseC, L.neckDir, neckUp};
-  const glm::vec3 headT = glm::normalize(L.neckDir + L.skullAxis);
-  const RingFrame headRing{L.atlas + L.neckDir * (sp.centrum * 0.5f) + perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0))) * (s.neckTail.neckTop * 0.1f),
+  const glm::vec3 headT = L.headCutDir;
+  const RingFrame headRing{L.atlas + perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0))) * (s.neckTail.neckTop * 0.1f),
                            headT, perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0)))};
   // Tail socket.
   const RingFrame tailRing{L.tailCut, L.tailCutDir, perpendicularTowards(L.tailCutDir, L.dorsal)};

@@ -309,16 +309,14 @@ TEST_CASE("every connection kind survives random placements: tiny and huge scale
 }
 
 TEST_CASE("connecting an animal's own spine where it sits keeps its vertebra count", "[rules][animals][typeB]") {
-  for (const char* id : {"dog", "cat", "horse"}) {
+  for (const char* id : {"dog", "cat", "horse", "bear", "eagle", "crocodile", "giraffe", "human", "trex"}) {
     if (!lib().find(id)) continue;
     INFO(id);
     Document d;
     for (Slot s : allSlots())
       if (lib().part(id, s)) d.parts.push_back({s, id});
-    // Neck -> Head and Abdomen -> Chest are left out: at those junctions the parts sit further
-    // apart than the spacing model expects, and the cat's neck (at the skull) and the horse's
-    // lumbar spine (at the chest) gain one vertebra (a known limitation, noted on issue 4).
-    d.connections = {{Slot::Neck, Slot::Chest}, {Slot::Tail, Slot::Abdomen}};
+    d.connections = {{Slot::Neck, Slot::Chest}, {Slot::Abdomen, Slot::Chest}, {Slot::Neck, Slot::Head}};
+    if (lib().part(id, Slot::Tail)) d.connections.push_back({Slot::Tail, Slot::Abdomen});
     Evaluation ev = evaluate(lib(), d);
     REQUIRE(ev.state);
     for (const ConnectionStats& st : ev.state->connections) {
