@@ -225,3 +225,26 @@ TEST_CASE("neighbouring parts' borders coincide vertex for vertex at rest", "[bu
       }
   }
 }
+
+TEST_CASE("built-in animals: the vertebral column's cuts fall at joints (no vertebra or skull moved back from a cut)",
+          "[builder][animals]") {
+  // The builder moves any bone vertex that lies across a cut back onto its part's side and
+  // reports the bones it moved by over a tenth of their size (BuildStats::clampedBones). For the
+  // spine the layout puts every cut in an intervertebral gap, so none may be reported there.
+  for (const fs::path& f : specimenFiles()) {
+    const builder::Specimen s = load(f);
+    INFO("animal " << s.id);
+    builder::BuildStats stats;
+    builder::buildAnimal(s, &stats);
+    for (const std::string& entry : stats.clampedBones) {
+      const std::string bone = entry.substr(entry.find('/') + 1);
+      auto name = parseBoneName(bone.substr(0, bone.find(' ')));
+      INFO(entry);
+      const bool columnOrSkull = (name && (name->base == BoneBase::Cervical || name->base == BoneBase::Lumbar ||
+                                           name->base == BoneBase::Caudal)) ||
+                                 bone.rfind("Sacrum", 0) == 0 || bone.rfind("Synsacrum", 0) == 0 ||
+                                 bone.rfind("Mandible", 0) == 0 || bone.rfind("Thoracic01 ", 0) == 0;
+      CHECK_FALSE(columnOrSkull);
+    }
+  }
+}
