@@ -355,6 +355,7 @@ SpecimenReadResult parseSpecimen(const std::string& text, const std::string& fil
     r.number(*h, "earLength", p, s.head.earLength, false, 0, 10);
     r.number(*h, "earWidth", p, s.head.earWidth, false, 0, 10);
     r.number(*h, "earPitch", p, s.head.earPitch, false, -180, 180);
+    r.number(*h, "earRound", p, s.head.earRound, false, 0, 1);
     r.number(*h, "hornLength", p, s.head.hornLength, false, 0, 10);
     r.number(*h, "nose", p, s.head.nose, false, 0, 10);
     r.number(*h, "margin", p, s.head.margin, false, 0, 1);
@@ -460,6 +461,7 @@ std::string specimenToJson(const builder::Specimen& s) {
   h["earLength"] = num(s.head.earLength);
   h["earWidth"] = num(s.head.earWidth);
   h["earPitch"] = num(s.head.earPitch);
+  h["earRound"] = num(s.head.earRound);
   h["hornLength"] = num(s.head.hornLength);
   if (s.head.nose > 0) h["nose"] = num(s.head.nose);  // written only where there is one
   h["margin"] = num(s.head.margin);

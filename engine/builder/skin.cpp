@@ -408,7 +408,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       extrudePatch(b.mesh, capFaces(b.mesh, face, i0, j0, 2, 1), e);
     }
     // Ears (and horns): small extrusions on the cranium, mirrored columns 2 / 13.
-    auto lump = [&](int ring, int col, float len, float widthScale, const glm::vec3& dir, float pitchBack) {
+    auto lump = [&](int ring, int col, float len, float widthScale, const glm::vec3& dir, float pitchBack,
+                    float round) {
       for (int c2 : {col, 15 - col}) {
         const auto faces = tubeFaces(b.mesh, t, ring, 1, c2, 1);
         glm::vec3 d = dir;
@@ -418,19 +419,27 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
         e.distance = len * 0.55f;
         e.scale = widthScale;
         ExtrudeResult r = extrudePatch(b.mesh, faces, e);
-        e.distance = len * 0.45f;
-        e.scale = 0.2f;  // tapering to a point: a triangular ear, a pointed horn
+        // Tapering to a point (a triangular ear, a pointed horn) or, for a round ear, to a
+        // blunt top in two steps.
+        e.distance = len * 0.45f * (1 - 0.55f * round);
+        e.scale = 0.2f + 0.6f * round;
         e.shift = -L.skullAxis * (len * pitchBack);
         extrudePatch(b.mesh, faces, e);
+        if (round > 0) {
+          e.distance = len * 0.2f * round;
+          e.scale = 0.45f;
+          e.shift = glm::vec3(0);
+          extrudePatch(b.mesh, faces, e);
+        }
         (void)r;
       }
     };
     if (h.earLength > 0) {
       const float p = h.earPitch * 3.14159265f / 180.0f;
       const glm::vec3 dir = L.skullUp * std::cos(p) + glm::vec3(0.45f, 0, 0) - L.skullAxis * std::sin(p);
-      lump(1, 2, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f);
+      lump(1, 2, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f, h.earRound);
     }
-    if (h.hornLength > 0) lump(2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f);
+    if (h.hornLength > 0) lump(2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
   }
   // --- tail ---
   if (s.hasTailPart) {

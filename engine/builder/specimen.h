@@ -97,6 +97,7 @@ struct HeadSpec {
   float hook = 0;            // beak hook: how far the tip bends down, metres
   float stop = 0;            // dish / stop: forehead rise above the snout line, metres
   float earLength = 0, earWidth = 0, earPitch = 30;  // ears: 0 length = none
+  float earRound = 0;        // ear tips: 0 pointed (dog, cat, horse) .. 1 round (bear)
   float hornLength = 0;      // ossicones / horns
   float nose = 0;            // a nose standing out of a flat face (human), metres; 0: none
   float margin = 0.01f;      // soft tissue over the skull
