@@ -40,8 +40,9 @@ struct Builder {
   std::vector<Cut> cuts;
 };
 
-// Fits a part's skin around its bones: bones kept on their own side of every cut and inside the
-// border ring, rings widened where a bone reaches past the skin, then checked (engine/mesh_checks.h).
+// Fits a part's skin around its bones: bones kept on their own side of every cut (any bone moved
+// by over a tenth of its size is named in stats.clampedBones), rings widened where a bone reaches
+// past the skin, then checked (engine/mesh_checks.h).
 void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats);
 
 }  // namespace bm::builder::skin_detail

@@ -15,7 +15,8 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
   std::vector<bool> fixed(m.positions.size(), false);
   for (const Cut& c : b.cuts)
     for (std::uint32_t v : c.loop) fixed[v] = true;
-  // 1. Bones stay on their own side of every cut, inside the border ring.
+  // 1. Bones stay on their own side of every cut (moved back along its normal only: a bone beside
+  // the ring, like a rib under a limb socket, keeps its shape).
   std::vector<std::vector<glm::vec3>> before;
   for (const Bone& bone : bones) before.push_back(bone.mesh.positions);
   // A bone moved by more than a tenth of its size lay across a cut or outside the skin's reach.
@@ -46,7 +47,6 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
         const float r = glm::length(radial);
         if (r > c.radius * 1.6f || d <= -c.radius * 0.005f) continue;
         p -= n * (d + c.radius * 0.005f);
-        if (r > c.radius * 0.85f) p -= radial * (1 - c.radius * 0.85f / r);
         ++stats.bonePointsClamped;
       }
     report(bones, before, ("across the " + std::string(slotName(c.neighbour)) + " cut").c_str());
