@@ -126,7 +126,10 @@ Layout layoutSkeleton(const Specimen& s) {
   // L.atlas, the atlas' front end).
   const float cervicalLength = glm::length(L.atlas - L.neckCut) / static_cast<float>(std::max(sp.cervical, 1));
   L.skullBase = L.atlas + L.neckDir * (0.1f * cervicalLength);
-  L.headCutDir = unit(L.neckDir + L.skullAxis);
+  // The head's cut faces between the neck and the skull; where the neck enters from below the
+  // cranium (condyles far along the skull: a human) it faces along the neck, level under the head.
+  const float under = std::clamp(s.head.baseAt / 0.4f, 0.0f, 1.0f);
+  L.headCutDir = unit(L.neckDir + L.skullAxis * (1 - 0.8f * under));
   L.skullRear = L.skullBase - L.skullAxis * (s.head.baseAt * s.head.length) +
                 L.skullUp * (s.head.baseDrop * s.head.craniumHeight);
   // Tail: backwards from the sacrum, pitched down and curling.
@@ -360,7 +363,7 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
   if (sternalTips.size() >= 2) {
     glm::vec3 f = sternalTips.front(), b = sternalTips.back();
     f.x = b.x = 0;
-    f += L.cranial * (c * 0.8f);
+    f += L.cranial * (c * 0.5f);  // the manubrium, a little ahead of the first sternal ribs
     slotVec(Slot::Chest).push_back(sternum("Sternum", f, b, c * 0.9f, -L.dorsal, bird ? s.head.length * 0.3f : 0.0f));
   }
   // Scapulae (and coracoids for birds).
