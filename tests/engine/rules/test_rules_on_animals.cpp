@@ -129,6 +129,24 @@ TEST_CASE("abdomen -> thigh: the pelvis meets the femur and stays centred on the
   CHECK(std::fabs(glm::dot(pelvis->joint("RtAcetabulum") - r0, lateral)) < 1e-4f);
 }
 
+namespace {
+// The dog's manus connected to its forearm: the connection's stats, and the bounds of the
+// manus bones after and at rest.
+struct ManusResult {
+  ConnectionStats stats;
+  Aabb after, rest;
+};
+ManusResult connectDogManus(const Document& d) {
+  Evaluation ev = evaluate(lib(), d);
+  REQUIRE(ev.state);
+  REQUIRE(finite(*ev.state->part(Slot::LtManus)));
+  ManusResult r{ev.state->connections[0], {}, {}};
+  for (const BoneState& x : ev.state->part(Slot::LtManus)->bones) r.after.extend(bounds(x.mesh.positions));
+  for (const Bone& x : lib().part("dog", Slot::LtManus)->bones) r.rest.extend(bounds(x.mesh.positions));
+  return r;
+}
+}  // namespace
+
 TEST_CASE("manus -> forearm, the manus set lower: the special case reconnects every digit", "[rules][animals][manus]") {
   // The knuckles (the special case's start point) stay where the artist put them, 3 cm lower;
   // the wrist stays at the forearm, so the hand must grow to span the longer distance.
@@ -136,17 +154,11 @@ TEST_CASE("manus -> forearm, the manus set lower: the special case reconnects ev
   d.parts = {{Slot::LtForearm, "dog"}, {Slot::LtManus, "dog"}};
   d.find(Slot::LtManus)->translate = {0, -0.03f, 0};
   d.connections = {{Slot::LtManus, Slot::LtForearm}};
-  Evaluation ev = evaluate(lib(), d);
-  REQUIRE(ev.state);
-  const ConnectionStats& st = ev.state->connections[0];
-  REQUIRE(finite(*ev.state->part(Slot::LtManus)));
-  CHECK(st.largestJointGap < 1e-4f);
-  CHECK(st.bones.size() >= 5);  // roots and digit chains
+  const ManusResult r = connectDogManus(d);
+  CHECK(r.stats.largestJointGap < 1e-4f);
+  CHECK(r.stats.bones.size() >= 5);  // roots and digit chains
   // The manus grew with the wrist: its bounds are larger than at rest.
-  Aabb a, b;
-  for (const BoneState& x : ev.state->part(Slot::LtManus)->bones) a.extend(bounds(x.mesh.positions));
-  for (const Bone& x : lib().part("dog", Slot::LtManus)->bones) b.extend(bounds(x.mesh.positions));
-  CHECK(glm::length(a.size()) > glm::length(b.size()) * 1.05f);
+  CHECK(glm::length(r.after.size()) > glm::length(r.rest.size()) * 1.05f);
 }
 
 TEST_CASE("manus -> a forearm scaled up in place: the hand moves down with the wrist, its shape kept",
@@ -155,16 +167,10 @@ TEST_CASE("manus -> a forearm scaled up in place: the hand moves down with the w
   d.parts = {{Slot::LtForearm, "dog"}, {Slot::LtManus, "dog"}};
   d.find(Slot::LtForearm)->scale = 1.5f;  // the wrist drops below where the knuckles were
   d.connections = {{Slot::LtManus, Slot::LtForearm}};
-  Evaluation ev = evaluate(lib(), d);
-  REQUIRE(ev.state);
-  const ConnectionStats& st = ev.state->connections[0];
-  REQUIRE(finite(*ev.state->part(Slot::LtManus)));
-  CHECK(st.largestJointGap < 1e-4f);
-  Aabb a, b;
-  for (const BoneState& x : ev.state->part(Slot::LtManus)->bones) a.extend(bounds(x.mesh.positions));
-  for (const Bone& x : lib().part("dog", Slot::LtManus)->bones) b.extend(bounds(x.mesh.positions));
-  CHECK(glm::length(a.size()) == Approx(glm::length(b.size())).epsilon(0.15));
-  CHECK(a.centre().y < b.centre().y - 0.05f);  // it went down with the wrist
+  const ManusResult r = connectDogManus(d);
+  CHECK(r.stats.largestJointGap < 1e-4f);
+  CHECK(glm::length(r.after.size()) == Approx(glm::length(r.rest.size())).epsilon(0.15));
+  CHECK(r.after.centre().y < r.rest.centre().y - 0.05f);  // it went down with the wrist
 }
 
 TEST_CASE("a whole dog, every part connected to its proximal neighbour, stays finite and joined",
