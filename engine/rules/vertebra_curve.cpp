@@ -84,6 +84,9 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
       sumL += 0.5f * (len[i] + len[i + 1]);
     }
     if (sumL > 0) spacingRest = std::clamp(sumD / sumL, 0.5f, 10.0f);
+  } else if (in.inPoints.size() >= 2 && in.inFirstLength > 0) {
+    // A lone vertebra (a bird's synsacrum) has no spacing of its own: the in series' is taken.
+    spacingRest = std::clamp(glm::length(in.inPoints[1] - in.inPoints[0]) / in.inFirstLength, 0.5f, 10.0f);
   }
 
   // The curve: out mids in order, then the in points.
@@ -180,8 +183,8 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
 
   // Even spacing that fills the curve exactly from the first out mid to the first in point.
   float req = required(len);
-  r.spacing = req > 0 ? spacingRest * total / req : spacingRest;
   const float m = req > 0 ? total / req : 1.0f;
+  r.spacing = m;
   float s = 0;
   glm::vec3 chainDir = curve.tangentAt(0);
   for (size_t i = 0; i < chain.size(); ++i) {

@@ -3,7 +3,9 @@
 // points: the skull base and the snout tip), keep their size, sit evenly along the curve and turn
 // tangent to it. Extra vertebrae, copied from the template vertebra, fill a gap that grew; going
 // beyond the thesis, vertebrae are removed when the gap shrank (never below `minKept`, and never
-// vertebrae that carry ribs). The in part's vertebrae and the skull stay where they are.
+// vertebrae that carry ribs). The in part's vertebrae and the skull stay where they are. The rest
+// spacing (mid-to-mid distance over the mean length) is the out chain's own; a lone out vertebra
+// (a bird's synsacrum) takes the in series'.
 #pragma once
 
 #include <string>
@@ -40,7 +42,7 @@ struct VertebraCurveResult {
   std::string error;
   int added = 0;
   int removed = 0;
-  float spacing = 1;          // multiplier on the rest spacing used to fill the curve exactly
+  float spacing = 1;          // multiplier on the rest spacing used to fill the curve exactly (1: as at rest)
   float gap = 0;              // metres: spacing error at the junction after placement
   std::vector<std::string> moved;  // out vertebrae placed on the curve (including inserted)
   std::vector<glm::vec3> insertedPath;  // see ConnectionStats::extrusionPath

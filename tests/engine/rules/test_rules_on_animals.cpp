@@ -329,6 +329,9 @@ TEST_CASE("connecting an animal's own spine where it sits keeps its vertebra cou
       INFO(slotName(st.connection.out) << " -> " << slotName(st.connection.in));
       CHECK(st.vertebraeAdded == 0);
       CHECK(st.vertebraeRemoved == 0);
+      // Nor are the vertebrae spread apart or pushed together.
+      for (const auto& b : st.bones)
+        if (b.rule == "B (vertebra curve)") CHECK(b.lengthRatio == Approx(1.0f).margin(0.05f));
     }
   }
 }
