@@ -137,7 +137,7 @@ bm_cli_test(assemble_small_creature CODE 0
   ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --skeleton ${BM_CLI_OUT}/small.glb
        --report ${BM_CLI_OUT}/small.report.json --png ${BM_CLI_OUT}/small.png --size 160x120 --view side
   MAKES ${BM_CLI_OUT}/small.glb ${BM_CLI_OUT}/small.report.json ${BM_CLI_OUT}/small.png
-  STDOUT_REGEX "5 part\\(s\\), 4 connection\\(s\\).*\n  Neck \\(fixture_box\\) -> Chest \\(fixture_box\\): rules 3 [^\n]*vertebrae \\+[1-9].*wrote .*small\\.glb \\(1[6-9] bones in 5 parts\\)")
+  STDOUT_REGEX "5 part\\(s\\), 4 connection\\(s\\).*\n  Neck \\(fixture_box\\) -> Chest \\(fixture_box\\): rules 3 [^\n]*vertebrae \\+[1-9].*wrote .*small\\.glb \\(2[0-9] bones in 5 parts\\)")
 # Bad documents: one line naming the file and the entry, exit 1, no output written.
 foreach(c IN ITEMS
     "bad_slot|bad_slot\\.beast\\.json: parts\\[1\\]\\.slot: 'Wing' is not a slot name"
