@@ -16,12 +16,6 @@ constexpr float kDeg = 3.14159265358979f / 180.0f;
 
 glm::vec3 unit(const glm::vec3& v) { return glm::normalize(v); }
 
-// Rotates v about the vertical by `deg` (positive turns +Z towards +X, i.e. laterally on the left).
-glm::vec3 yawed(const glm::vec3& v, float deg) {
-  const float c = std::cos(deg * kDeg), s = std::sin(deg * kDeg);
-  return {v.x * c + v.z * s, v.y, -v.x * s + v.z * c};
-}
-
 std::string twoDigits(const char* base, int i) {
   return std::string(base) + (i < 10 ? "0" : "") + std::to_string(i);
 }
@@ -164,6 +158,11 @@ Layout layoutSkeleton(const Specimen& s) {
   const float behind = glm::dot(L.sacrumEnd - pubis, L.cranial);
   L.trunkRear = L.sacrumEnd - L.cranial * std::max(0.3f * s.hind.girth[0], behind + 0.3f * s.hind.girth[0]);
   return L;
+}
+
+glm::vec3 yawed(const glm::vec3& v, float deg) {
+  const float c = std::cos(deg * kDeg), s = std::sin(deg * kDeg);
+  return {v.x * c + v.z * s, v.y, -v.x * s + v.z * c};
 }
 
 std::string mirroredName(const std::string& name) {

@@ -44,6 +44,10 @@ struct Layout {
 
 Layout layoutSkeleton(const Specimen& s);
 
+// Rotates v about the vertical by `deg` (positive turns +Z towards +X, i.e. laterally on the
+// left): the direction of a digit yawed by DigitSpec::yaw.
+glm::vec3 yawed(const glm::vec3& v, float deg);
+
 // Bones per slot (index = static_cast<int>(Slot)), without targets. A specimen without a tail
 // part puts its caudals (a coccyx) into the abdomen.
 using SlotBones = std::array<std::vector<Bone>, kSlotCount>;

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/bone_names.h"
 #include "engine/builder/bone_shapes.h"
 #include "engine/builder/quad_kit.h"
 #include "engine/builder/skin_detail.h"
@@ -170,6 +171,14 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
                  {fPastern, round(w * 0.9f, g[5] * 0.9f)},
                  {fCoronet, round(w * 1.2f, g[5] * 1.2f)},
                  {fSole, round(w * 1.6f, g[5] * 1.75f)}};
+  } else if (!fore && s.plan == BodyPlan::Bird) {
+    // A bird's foot: the tarsometatarsus ends in a pad at the toes' bases; the toes themselves
+    // are lifted out of the pad (birdToes), the hallux backwards.
+    const RingFrame fPad = carried(ly.joint[3] + d[3] * (g[5] * 0.3f), d[3], f3.up);
+    r.autopod = {{f2, section(g[4], 0.95f)},
+                 {fMidM, flat(w * 0.9f, g[5] * 0.85f, 0.85f)},
+                 {f3, flat(w, g[5] * 0.9f, 0.7f)},
+                 {fPad, flat(w * 0.9f, g[5] * 0.7f, 0.5f)}};
   } else {
     r.autopod = {{f2, section(g[4], 0.95f)},
                  {fMidM, flat(w * 0.9f, g[5] * 0.85f, 0.85f)},
@@ -178,6 +187,159 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
                  {fTip, flat(w * 0.8f, g[5] * 0.35f, 0.2f)}};
   }
   return r;
+}
+
+// A bird's toes out of the foot's pad, following the toes' bones. Each digit takes a patch of the
+// pad (one or two quads of its end cap or of its last two tube segments) that faces the toe's way,
+// is as wide as the root of the toe's bone and lies nearest where the toe leaves; patches are all
+// chosen before any is lifted and never share a quad. The patch is then lifted joint by joint along
+// the digit's phalanges, each top set round to a size that holds the bone, and ends in a talon over
+// the claw.
+void birdToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& pesBones) {
+  QuadMesh& m = b.mesh;
+  std::vector<std::vector<std::uint32_t>> patches;
+  for (int j = 0; j < cap.n; ++j)
+    for (int i = 0; i < cap.n; ++i) {
+      patches.push_back(capFaces(m, cap, i, j, 1, 1));
+      if (i + 1 < cap.n) patches.push_back(capFaces(m, cap, i, j, 2, 1));
+      if (j + 1 < cap.n) patches.push_back(capFaces(m, cap, i, j, 1, 2));
+    }
+  // The last two tube segments: the pad's sides and the back of the foot above it (the hallux).
+  const int last = static_cast<int>(t.rings.size()) - 2;
+  for (int c = 0; c < t.ringSize(); ++c) {
+    patches.push_back(tubeFaces(m, t, last, 1, c, 1));
+    patches.push_back(tubeFaces(m, t, last - 1, 1, c, 1));
+    patches.push_back(tubeFaces(m, t, last - 1, 2, c, 1));
+  }
+  struct PatchInfo {
+    glm::vec3 centre{0}, normal{0};
+    float reach = 0;  // the nearest rim vertex's distance from the centre
+  };
+  auto infoOf = [&](const std::vector<std::uint32_t>& faces) {
+    PatchInfo pi;
+    std::vector<std::uint32_t> vs;
+    for (std::uint32_t q : faces) {
+      const auto& f = m.quads[q];
+      vs.insert(vs.end(), f.begin(), f.end());
+      pi.normal += glm::cross(m.positions[f[2]] - m.positions[f[0]], m.positions[f[3]] - m.positions[f[1]]);
+    }
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    for (std::uint32_t v : vs) pi.centre += m.positions[v];
+    pi.centre /= static_cast<float>(vs.size());
+    pi.normal = glm::normalize(pi.normal);
+    pi.reach = 1e30f;
+    for (std::uint32_t v : vs) {
+      const glm::vec3 d = m.positions[v] - pi.centre;
+      pi.reach = std::min(pi.reach, glm::length(d - pi.normal * glm::dot(d, pi.normal)));
+    }
+    return pi;
+  };
+  std::vector<PatchInfo> info;
+  for (const auto& p : patches) info.push_back(infoOf(p));
+  auto findBone = [&](const std::string& name) -> const Bone* {
+    for (const Bone& bn : pesBones)
+      if (bn.name == name) return &bn;
+    return nullptr;
+  };
+  struct Step {
+    glm::vec3 at;
+    float radius;
+  };
+  struct Toe {
+    std::vector<std::uint32_t> faces;
+    std::vector<Step> steps;
+  };
+  std::vector<Toe> toes;
+  std::vector<std::uint32_t> taken;  // quads already given to a toe
+  for (const DigitSpec& dg : l.digits) {
+    std::vector<const Bone*> ph;
+    for (int k = 1; k <= static_cast<int>(dg.phalanges.size()); ++k)
+      if (const Bone* bn = findBone(formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, k}))) ph.push_back(bn);
+    if (ph.empty()) continue;
+    const glm::vec3 start = ph.front()->jointPosition(*ph.front()->findJoint("proximal"));
+    // The claw's point: the last phalanx's vertex furthest along the toe.
+    const glm::vec3 roughDir = glm::normalize(ph.back()->jointPosition(*ph.back()->findJoint("distal")) - start);
+    glm::vec3 tip = start;
+    for (const glm::vec3& p : ph.back()->mesh.positions)
+      if (glm::dot(p - start, roughDir) > glm::dot(tip - start, roughDir)) tip = p;
+    Toe toe;
+    float rootReach = 0;
+    for (std::size_t k = 0; k < ph.size(); ++k) {
+      const glm::vec3 a = ph[k]->jointPosition(*ph[k]->findJoint("proximal"));
+      const glm::vec3 e = k + 1 < ph.size() ? ph[k]->jointPosition(*ph[k]->findJoint("distal")) : tip;
+      const glm::vec3 ax = glm::normalize(e - a);
+      float rb = 0;  // the bone's reach from its own axis
+      for (const glm::vec3& p : ph[k]->mesh.positions) {
+        const glm::vec3 q = p - a;
+        rb = std::max(rb, glm::length(q - ax * glm::dot(q, ax)));
+      }
+      if (k == 0) rootReach = rb;
+      const float r = rb * 1.3f + 0.002f;
+      if (k + 1 < ph.size()) toe.steps.push_back({e, r});
+      else {
+        toe.steps.push_back({a + (e - a) * 0.5f, r});
+        toe.steps.push_back({e + ax * 0.002f, r * 0.25f});  // the talon over the claw
+      }
+    }
+    const glm::vec3 dir = glm::normalize(tip - start);
+    const glm::vec3 target = start + dir * (0.1f * glm::length(tip - start));
+    // The nearest free patch facing the toe's way (a toe lifted from one facing elsewhere would
+    // run through the pad) and wide enough for its root: squarely if there is one, else roughly.
+    std::size_t best = patches.size();
+    for (float facing : {0.7f, 0.3f}) {
+      for (float wide : {0.8f, 0.0f}) {
+        float bestD = 1e30f;
+        for (std::size_t k = 0; k < patches.size(); ++k) {
+          bool free = true;
+          for (std::uint32_t q : patches[k]) free = free && std::find(taken.begin(), taken.end(), q) == taken.end();
+          if (!free || glm::dot(info[k].normal, dir) < facing || info[k].reach < wide * rootReach) continue;
+          const float dist = glm::length(info[k].centre - target);
+          if (dist < bestD) bestD = dist, best = k;
+        }
+        if (best != patches.size()) break;
+      }
+      if (best != patches.size()) break;
+    }
+    if (best == patches.size()) continue;
+    toe.faces = patches[best];
+    taken.insert(taken.end(), toe.faces.begin(), toe.faces.end());
+    toes.push_back(toe);
+  }
+  // Lifts the toe's patch to `to` and sets its top rim round (radius r across the step), the rim
+  // keeping its order around the toe, so the wall does not twist.
+  auto lift = [&](const std::vector<std::uint32_t>& faces, const glm::vec3& to, float r) {
+    glm::vec3 from(0);
+    int n = 0;
+    for (std::uint32_t q : faces)
+      for (std::uint32_t v : m.quads[q]) from += m.positions[v], ++n;
+    from /= static_cast<float>(n);
+    const glm::vec3 dir = glm::normalize(to - from);
+    ExtrudeOptions e;
+    e.direction = dir;
+    e.distance = glm::length(to - from);
+    const ExtrudeResult res = extrudePatch(m, faces, e);
+    const auto& rim = res.newVertices;
+    if (rim.size() < 3) return;
+    const glm::vec3 side = perpendicularTowards(dir, glm::vec3(1, 0, 0.01f));
+    const glm::vec3 up = glm::cross(dir, side);
+    auto angleOf = [&](std::uint32_t v) {
+      const glm::vec3 p = m.positions[v] - to;
+      return std::atan2(glm::dot(p, up), glm::dot(p, side));
+    };
+    const float a0 = angleOf(rim[0]);
+    float turn = angleOf(rim[1]) - a0;
+    while (turn > 3.14159265f) turn -= 2 * 3.14159265f;
+    while (turn < -3.14159265f) turn += 2 * 3.14159265f;
+    const float step = (turn >= 0 ? 1.0f : -1.0f) * 2 * 3.14159265f / static_cast<float>(rim.size());
+    for (std::size_t k = 0; k < rim.size(); ++k) {
+      const float a = a0 + step * static_cast<float>(k);
+      m.positions[rim[k]] = to + (side * std::cos(a) + up * std::sin(a)) * r;
+      b.shaped.push_back(rim[k]);
+    }
+  };
+  for (const Toe& toe : toes)
+    for (const Step& st : toe.steps) lift(toe.faces, st.at, st.radius);
 }
 
 // ----- trunk --------------------------------------------------------------------------------
@@ -245,6 +407,8 @@ LimbSockets addLimbSockets(Builder& b, const Tube& t, int ring0, const Station& 
 void finish(Builder& b, PartSkin& out) {
   const auto remap = dropUnusedVertices(b.mesh);
   for (Cut& c : b.cuts) remapLoop(remap, c.loop);
+  remapLoop(remap, b.shaped);
+  b.shaped.erase(std::remove(b.shaped.begin(), b.shaped.end(), kDropped), b.shaped.end());
   for (FitRing& f : b.fit) {
     remapLoop(remap, f.loop);
     f.loop.erase(std::remove(f.loop.begin(), f.loop.end(), kDropped), f.loop.end());
@@ -471,15 +635,21 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     Builder& b = at(sl);
     Tube t = tube(b, st, 12);
     addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
+    Cap cap;
     if (dist != sl) addCut(b, dist, t.rings.back(), st.back().frame, 1, st.back().section.halfWidth);
-    else addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * capScale});
+    else cap = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * capScale});
+    return std::make_pair(t, cap);
   };
   limb(Slot::LtUpperArm, fore.upper, Slot::Chest, Slot::LtForearm);
   limb(Slot::LtForearm, fore.lower, Slot::LtUpperArm, Slot::LtManus);
   limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
   limb(Slot::LtThigh, hind.upper, Slot::Abdomen, Slot::LtLowerLeg);
   limb(Slot::LtLowerLeg, hind.lower, Slot::LtThigh, Slot::LtPes);
-  limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
+  {
+    const auto [t, cap] =
+        limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
+    if (s.plan == BodyPlan::Bird) birdToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+  }
 
   for (Slot sl : allSlots()) {
     if (slotSide(sl) == Side::Right) continue;

@@ -38,6 +38,7 @@ struct Builder {
   QuadMesh mesh;
   std::vector<FitRing> fit;
   std::vector<Cut> cuts;
+  std::vector<std::uint32_t> shaped;  // vertices placed one by one (bird toes): never relaxed
 };
 
 // Fits a part's skin around its bones: bones kept on their own side of every cut (any bone moved

@@ -15,6 +15,8 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
   std::vector<bool> fixed(m.positions.size(), false);
   for (const Cut& c : b.cuts)
     for (std::uint32_t v : c.loop) fixed[v] = true;
+  std::vector<bool> shaped(m.positions.size(), false);
+  for (std::uint32_t v : b.shaped) shaped[v] = true;
   // 1. Bones stay on their own side of every cut (moved back along its normal only: a bone beside
   // the ring, like a rib under a limb socket, keeps its shape).
   std::vector<std::vector<glm::vec3>> before;
@@ -143,10 +145,10 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
       std::vector<std::uint32_t> movable;
       for (std::uint32_t q : folded)
         for (std::uint32_t v : m.quads[q])
-          if (!fixed[v]) movable.push_back(v);
+          if (!fixed[v] && !shaped[v]) movable.push_back(v);
       const auto ring = vertexNeighbourhood(m, movable, 1 + u / 2);
       for (std::uint32_t v : ring)
-        if (!fixed[v]) movable.push_back(v);
+        if (!fixed[v] && !shaped[v]) movable.push_back(v);
       std::sort(movable.begin(), movable.end());
       movable.erase(std::unique(movable.begin(), movable.end()), movable.end());
       RelaxOptions ro;
@@ -162,7 +164,7 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
       // The two nearest free vertices move out along their direction from the centroid.
       std::vector<std::pair<float, std::uint32_t>> near;
       for (std::uint32_t v = 0; v < m.positions.size(); ++v)
-        if (!fixed[v]) near.push_back({glm::length(m.positions[v] - p), v});
+        if (!fixed[v] && !shaped[v]) near.push_back({glm::length(m.positions[v] - p), v});
       std::partial_sort(near.begin(), near.begin() + std::min<std::size_t>(3, near.size()), near.end());
       for (std::size_t j = 0; j < std::min<std::size_t>(3, near.size()); ++j) {
         glm::vec3& v = m.positions[near[j].second];
