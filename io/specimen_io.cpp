@@ -149,6 +149,7 @@ void readLimb(Reader& r, const json& obj, const std::string& key, builder::LimbS
   else if (tip == "hoof") limb.tip = Tip::Hoof;
   else if (tip == "nail") limb.tip = Tip::Nail;
   else r.error(p + "tip", "expected claw, hoof or nail, got '" + tip + "'");
+  r.boolean(*l, "separateToes", p, limb.separateToes);
   r.vec3(*l, "girdleDir", p, limb.girdleDir);
   r.vec3(*l, "girdleAcross", p, limb.girdleAcross);
   r.vec3(*l, "upperDir", p, limb.upperDir);
@@ -234,6 +235,7 @@ ordered_json limbJson(const builder::LimbSpec& l, bool fore) {
   if (l.fused.length > 0) j["fused"] = bone(l.fused);
   j["carpal"] = num(l.carpal);
   j["tip"] = tipName(l.tip);
+  if (l.separateToes) j["separateToes"] = true;
   j["girdleDir"] = vec(l.girdleDir);
   j["girdleAcross"] = vec(l.girdleAcross);
   j["upperDir"] = vec(l.upperDir);

@@ -171,14 +171,22 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
                  {fPastern, round(w * 0.9f, g[5] * 0.9f)},
                  {fCoronet, round(w * 1.2f, g[5] * 1.2f)},
                  {fSole, round(w * 1.6f, g[5] * 1.75f)}};
-  } else if (!fore && s.plan == BodyPlan::Bird) {
-    // A bird's foot: the tarsometatarsus ends in a pad at the toes' bases; the toes themselves
-    // are lifted out of the pad (birdToes), the hallux backwards.
+  } else if (l.separateToes && !wing) {
+    // The metapodials end in a pad at the toes' bases; the toes themselves are lifted out of the
+    // pad (liftToes), a bird's hallux backwards.
+    // Splayed metapodials (a crocodile's) spread the knuckles wider than the digits' offsets.
+    float spanMid = spanAcross, spanKnuckles = spanAcross;
+    for (const DigitSpec& dg : l.digits) {
+      const float sideways = std::fabs(std::sin(dg.yaw * 3.14159265f / 180.0f)) * dg.metapodial;
+      spanMid = std::max(spanMid, std::fabs(dg.offset) + 0.5f * sideways + dg.diameter);
+      spanKnuckles = std::max(spanKnuckles, std::fabs(dg.offset) + sideways + 1.2f * dg.diameter);
+    }
+    const float wMid = std::max(w, 2 * spanMid + g[5] * 0.3f), wKnuckles = std::max(w, 2 * spanKnuckles + g[5] * 0.3f);
     const RingFrame fPad = carried(ly.joint[3] + d[3] * (g[5] * 0.3f), d[3], f3.up);
     r.autopod = {{f2, section(g[4], 0.95f)},
-                 {fMidM, flat(w * 0.9f, g[5] * 0.85f, 0.85f)},
-                 {f3, flat(w, g[5] * 0.9f, 0.7f)},
-                 {fPad, flat(w * 0.9f, g[5] * 0.7f, 0.5f)}};
+                 {fMidM, flat(wMid * 0.9f, g[5] * 0.85f, 0.85f)},
+                 {f3, flat(wKnuckles, g[5] * 0.9f, 0.7f)},
+                 {fPad, flat(wKnuckles * 0.9f, g[5] * 0.7f, 0.5f)}};
   } else {
     r.autopod = {{f2, section(g[4], 0.95f)},
                  {fMidM, flat(w * 0.9f, g[5] * 0.85f, 0.85f)},
@@ -189,13 +197,13 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   return r;
 }
 
-// A bird's toes out of the foot's pad, following the toes' bones. Each digit takes a patch of the
+// Separate toes (LimbSpec::separateToes) out of the autopod's pad, following the toes' bones. Each digit takes a patch of the
 // pad (one or two quads of its end cap or of its last two tube segments) that faces the toe's way,
 // is as wide as the root of the toe's bone and lies nearest where the toe leaves; patches are all
 // chosen before any is lifted and never share a quad. The patch is then lifted joint by joint along
 // the digit's phalanges, each top set round to a size that holds the bone, and ends in a talon over
 // the claw.
-void birdToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& pesBones) {
+void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones) {
   QuadMesh& m = b.mesh;
   std::vector<std::vector<std::uint32_t>> patches;
   for (int j = 0; j < cap.n; ++j)
@@ -238,7 +246,7 @@ void birdToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, cons
   std::vector<PatchInfo> info;
   for (const auto& p : patches) info.push_back(infoOf(p));
   auto findBone = [&](const std::string& name) -> const Bone* {
-    for (const Bone& bn : pesBones)
+    for (const Bone& bn : autopodBones)
       if (bn.name == name) return &bn;
     return nullptr;
   };
@@ -642,13 +650,18 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   };
   limb(Slot::LtUpperArm, fore.upper, Slot::Chest, Slot::LtForearm);
   limb(Slot::LtForearm, fore.lower, Slot::LtUpperArm, Slot::LtManus);
-  limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
+  {
+    const auto [t, cap] =
+        limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
+    if (s.fore.separateToes && s.plan != BodyPlan::Bird)
+      liftToes(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+  }
   limb(Slot::LtThigh, hind.upper, Slot::Abdomen, Slot::LtLowerLeg);
   limb(Slot::LtLowerLeg, hind.lower, Slot::LtThigh, Slot::LtPes);
   {
     const auto [t, cap] =
         limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
-    if (s.plan == BodyPlan::Bird) birdToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+    if (s.hind.separateToes) liftToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
   }
 
   for (Slot sl : allSlots()) {
