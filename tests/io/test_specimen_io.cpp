@@ -19,6 +19,11 @@ TEST_CASE("specimen.json round-trips to the same bytes", "[specimen]") {
   const io::SpecimenReadResult again = io::parseSpecimen(text, "again");
   REQUIRE(again.specimen);
   CHECK(io::specimenToJson(*again.specimen) == text);
+  CHECK_FALSE(r.specimen->hind.separateToes);
+  const io::SpecimenReadResult eagle = io::readSpecimen(std::filesystem::path(BM_ASSETS_DIR) / "eagle" / "specimen.json");
+  REQUIRE(eagle.specimen);
+  CHECK(eagle.specimen->hind.separateToes);
+  CHECK(io::specimenToJson(*eagle.specimen).find("\"separateToes\": true") != std::string::npos);
 }
 
 TEST_CASE("specimen.json errors name the file and field", "[specimen]") {
@@ -62,6 +67,11 @@ TEST_CASE("specimen.json errors name the file and field", "[specimen]") {
     auto res = replaced("\"version\": 1", "\"version\": 7");
     CHECK(!res.specimen);
     CHECK(hasField(res, "version"));
+  }
+  {
+    auto res = replaced("\"tip\": \"claw\"", "\"tip\": \"claw\", \"separateToes\": \"yes\"");
+    CHECK(!res.specimen);
+    CHECK(hasField(res, "fore.separateToes"));
   }
   CHECK(!io::parseSpecimen("{ not json", "bad.json").specimen);
   CHECK(!io::readSpecimen("/nonexistent/specimen.json").specimen);

@@ -248,3 +248,31 @@ TEST_CASE("built-in animals: the vertebral column's cuts fall at joints (no vert
     }
   }
 }
+
+TEST_CASE("built-in animals: separate toes reach every claw (the eagle's foot)", "[builder][animals]") {
+  // With separateToes each toe is lifted along its bones, so the skin reaches out to every
+  // claw's point (a paw-shaped slab would leave the hallux, pointing back, far from any skin).
+  const builder::Specimen s = load(fs::path(BM_ASSETS_DIR) / "eagle" / "specimen.json");
+  REQUIRE(s.hind.separateToes);
+  const Animal a = builder::buildAnimal(s);
+  const PartAsset* pes = nullptr;
+  for (const auto& p : a.parts)
+    if (p->slot == Slot::LtPes) pes = p.get();
+  REQUIRE(pes);
+  for (const builder::DigitSpec& dg : s.hind.digits) {
+    const std::string name = formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, static_cast<int>(dg.phalanges.size())});
+    INFO(name);
+    const Bone* claw = pes->findBone(name);
+    REQUIRE(claw);
+    // The claw's point: its vertex furthest from the digit's first phalanx.
+    const Bone* first = pes->findBone(formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, 1}));
+    REQUIRE(first);
+    const glm::vec3 root = first->jointPosition(*first->findJoint("proximal"));
+    glm::vec3 tip = root;
+    for (const glm::vec3& p : claw->mesh.positions)
+      if (glm::length(p - root) > glm::length(tip - root)) tip = p;
+    float nearest = 1e30f;
+    for (const glm::vec3& v : pes->skin.positions) nearest = std::min(nearest, glm::length(v - tip));
+    CHECK(nearest < 3 * dg.diameter);
+  }
+}
