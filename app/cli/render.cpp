@@ -14,6 +14,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/creature_scene.h"
+#include "engine/skin/creature_surface.h"
 #include "io/library.h"
 #include "render/camera.h"
 #include "render/scene_renderer.h"
@@ -67,9 +68,11 @@ std::string parseArgs(const Words& args, RenderRequest& r) {
   return {};
 }
 
-// What gets drawn for an animal folder: its parts (kept alive here) in their own space.
+// What gets drawn for an animal folder: its parts (kept alive here) in their own space, the
+// skin welded where the parts' borders meet so the animal reads as one surface.
 struct AnimalScene {
   io::LoadedAnimal animal;
+  MergedSurface welded;
   render::DrawList list;
 };
 
@@ -84,8 +87,10 @@ std::string loadAnimalScene(const fs::path& dir, AnimalScene& scene) {
                                             dir.string() + "')"
                                       : "");
   if (scene.animal.animal.parts.empty()) return dir.string() + ": the animal has no parts to draw";
+  scene.welded = mergeAnimal(scene.animal.animal);
+  if (scene.welded.ok()) scene.list.skins.push_back({&scene.welded.mesh, glm::mat4(1.0f)});
   for (const auto& part : scene.animal.animal.parts) {
-    scene.list.skins.push_back({&part->skin, glm::mat4(1.0f)});
+    if (!scene.welded.ok()) scene.list.skins.push_back({&part->skin, glm::mat4(1.0f)});
     for (const Bone& b : part->bones) scene.list.bones.push_back({&b.mesh, glm::mat4(1.0f)});
   }
   return {};

@@ -123,7 +123,11 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   const RingFrame fMidL = carried((ly.joint[1] + ly.joint[2]) * 0.5f, d[1], f1.up);
   const RingFrame f2 = carried(ly.joint[2], d[1] + d[2], fMidL.up);
   // A wing is broadest across the forearm (the secondaries) and tapers to a pointed hand.
-  r.upper = {{f0, circle(g[0])}, {fMidU, section(g[1], 0.75f)}, {f1, section(g[2], 0.95f)}};
+  // A quadruped's thigh leaves the trunk broad from front to back, the buttock and the stifle's
+  // fold running into the flank, rather than as a round stalk.
+  CrossSection root = circle(g[0]);
+  if (!fore && s.plan == BodyPlan::Quadruped) root.halfHeight *= 1.3f;
+  r.upper = {{f0, root}, {fMidU, section(g[1], 0.75f)}, {f1, section(g[2], 0.95f)}};
   r.lower = {{f1, section(g[2], 0.95f)}, {fMidL, section(g[3], 1.0f)}, {f2, section(g[4], 0.95f)}};
   // The autopod: across the digits, flattened, ending in a rounded toe or hoof.
   float spanAcross = 0;

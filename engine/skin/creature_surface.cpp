@@ -29,4 +29,30 @@ MergedSurface mergeCreature(const CreatureState& state) {
   return mergeParts(in.parts, in.welds);
 }
 
+MergedSurface mergeAnimal(const Animal& animal, float tolerance) {
+  std::vector<const PartAsset*> parts;
+  std::vector<MergeInput> inputs;
+  for (Slot s : allSlots())
+    if (const PartAsset* p = animal.part(s)) {
+      parts.push_back(p);
+      inputs.push_back({std::string(slotName(s)), &p->skin});
+    }
+  std::vector<Weld> welds;
+  for (std::uint32_t a = 0; a < parts.size(); ++a)
+    for (std::uint32_t b = a + 1; b < parts.size(); ++b) {
+      const Border* ab = parts[a]->findBorder(parts[b]->slot);
+      const Border* ba = parts[b]->findBorder(parts[a]->slot);
+      if (!ab || !ba) continue;
+      for (std::uint32_t va : ab->loop) {
+        const glm::vec3& p = parts[a]->skin.positions[va];
+        for (std::uint32_t vb : ba->loop)
+          if (glm::length(parts[b]->skin.positions[vb] - p) <= tolerance) {
+            welds.push_back({a, va, b, vb});
+            break;
+          }
+      }
+    }
+  return mergeParts(inputs, welds);
+}
+
 }  // namespace bm

@@ -21,4 +21,10 @@ CreatureSurfaceInput creatureSurfaceInput(const CreatureState& state);
 // mergeParts over creatureSurfaceInput: the welded skin with one group per part.
 MergedSurface mergeCreature(const CreatureState& state);
 
+// A library animal's parts as they sit, in slot order, welded wherever two neighbours' borders
+// meet: each vertex of a part's border to a neighbour is welded to the neighbour's border vertex
+// within `tolerance` metres of it (at rest the built-in animals' borders coincide vertex for
+// vertex). O(parts x border vertices^2), border loops being a few dozen vertices.
+MergedSurface mergeAnimal(const Animal& animal, float tolerance = 1e-5f);
+
 }  // namespace bm

@@ -12,6 +12,7 @@
 #include "engine/bone_names.h"
 #include "engine/builder/build_animal.h"
 #include "engine/mesh_checks.h"
+#include "engine/skin/creature_surface.h"
 #include "engine/validate.h"
 #include "io/library.h"
 #include "io/specimen_io.h"
@@ -274,5 +275,26 @@ TEST_CASE("built-in animals: separate toes reach every claw (the eagle's foot)",
     float nearest = 1e30f;
     for (const glm::vec3& v : pes->skin.positions) nearest = std::min(nearest, glm::length(v - tip));
     CHECK(nearest < 3 * dg.diameter);
+  }
+}
+
+TEST_CASE("built-in animals: the parts weld into one closed surface where they sit", "[builder][animals]") {
+  // mergeAnimal (engine/skin/creature_surface.h), which the gallery pictures draw: at rest every
+  // border meets its neighbour's vertex for vertex, so the welded skin has no open loop left
+  // (the human's tail border, with no tail part, stays open).
+  for (const fs::path& f : specimenFiles()) {
+    const builder::Specimen s = load(f);
+    INFO("animal " << s.id);
+    const Animal a = builder::buildAnimal(s);
+    const MergedSurface m = mergeAnimal(a);
+    REQUIRE(m.ok());
+    CHECK(m.droppedQuads == 0);
+    CHECK(m.largestWeldGap < 1e-5f);
+    int expected = 0;
+    for (const auto& p : a.parts)
+      for (const Border& b : p->borders)
+        if (a.part(b.neighbour) && p->slot < b.neighbour) expected += static_cast<int>(b.loop.size());
+    CHECK(m.weldedVertices == expected);
+    CHECK(boundaryLoops(m.mesh).size() == (s.hasTailPart ? 0u : 1u));
   }
 }
