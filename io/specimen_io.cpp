@@ -150,6 +150,7 @@ void readLimb(Reader& r, const json& obj, const std::string& key, builder::LimbS
   else if (tip == "nail") limb.tip = Tip::Nail;
   else r.error(p + "tip", "expected claw, hoof or nail, got '" + tip + "'");
   r.boolean(*l, "separateToes", p, limb.separateToes);
+  r.number(*l, "claw", p, limb.claw, false, 0, 10);
   r.vec3(*l, "girdleDir", p, limb.girdleDir);
   r.vec3(*l, "girdleAcross", p, limb.girdleAcross);
   r.vec3(*l, "upperDir", p, limb.upperDir);
@@ -236,6 +237,7 @@ ordered_json limbJson(const builder::LimbSpec& l, bool fore) {
   j["carpal"] = num(l.carpal);
   j["tip"] = tipName(l.tip);
   if (l.separateToes) j["separateToes"] = true;
+  if (l.claw > 0) j["claw"] = num(l.claw);
   j["girdleDir"] = vec(l.girdleDir);
   j["girdleAcross"] = vec(l.girdleAcross);
   j["upperDir"] = vec(l.upperDir);

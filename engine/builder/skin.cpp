@@ -354,6 +354,70 @@ void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, cons
     for (const Step& st : toe.steps) lift(toe.faces, st.at, st.radius);
 }
 
+// Claws as small lumps on a paw (LimbSpec::claw, without separate toes): each digit's claw point takes
+// the quad of the paw's end cap or last tube segment nearest it (one quad per claw, all chosen
+// before any is lifted), lifted forward and down in two tapering steps, inset first so that
+// neighbouring claws stand apart.
+void clawLumps(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones) {
+  QuadMesh& m = b.mesh;
+  std::vector<std::uint32_t> candidates = capFaces(m, cap, 0, 0, cap.n, cap.n);
+  const int last = static_cast<int>(t.rings.size()) - 2;
+  for (std::uint32_t q : tubeFaces(m, t, last, 1, 0, t.ringSize())) candidates.push_back(q);
+  auto centreOf = [&](std::uint32_t q) {
+    glm::vec3 c(0);
+    for (std::uint32_t v : m.quads[q]) c += m.positions[v];
+    return c * 0.25f;
+  };
+  struct Claw {
+    std::uint32_t face;
+    glm::vec3 dir;
+    float length;
+  };
+  std::vector<Claw> claws;
+  std::vector<bool> used(candidates.size(), false);
+  float widest = 0;  // the stoutest digit has the full claw, the others in proportion
+  for (const DigitSpec& dg : l.digits) widest = std::max(widest, dg.diameter);
+  for (const DigitSpec& dg : l.digits) {
+    const std::string name = formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, static_cast<int>(dg.phalanges.size())});
+    const Bone* bone = nullptr;
+    for (const Bone& bn : autopodBones)
+      if (bn.name == name) bone = &bn;
+    // A raised digit (a dewclaw) ends inside the paw's side, away from the paw's end.
+    if (!bone || dg.phalanges.empty() || dg.raise > 0) continue;
+    const glm::vec3 a = bone->jointPosition(*bone->findJoint("proximal"));
+    const glm::vec3 e = bone->jointPosition(*bone->findJoint("distal"));
+    const glm::vec3 dir = glm::normalize(e - a);
+    glm::vec3 tip = a;
+    for (const glm::vec3& p : bone->mesh.positions)
+      if (glm::dot(p - a, dir) > glm::dot(tip - a, dir)) tip = p;
+    std::size_t best = candidates.size();
+    float bestD = 1e30f;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      // Only a quad facing roughly the claw's way, so the lump leaves the paw outwards.
+      const auto& q = m.quads[candidates[k]];
+      const glm::vec3 normal = glm::cross(m.positions[q[2]] - m.positions[q[0]], m.positions[q[3]] - m.positions[q[1]]);
+      if (used[k] || glm::dot(normal, dir) < 0.5f * glm::length(normal)) continue;
+      const float d = glm::length(centreOf(candidates[k]) - tip);
+      if (d < bestD) bestD = d, best = k;
+    }
+    if (best == candidates.size()) continue;
+    used[best] = true;
+    claws.push_back({candidates[best], dir, l.claw * dg.diameter / widest});
+  }
+  const glm::vec3 down(0, -1, 0);
+  for (const Claw& c : claws) {
+    for (std::uint32_t v : m.quads[c.face]) b.shaped.push_back(v);  // the claw's base
+    ExtrudeOptions e;  // out of the paw along the quad's own normal first
+    e.distance = c.length * 0.4f;
+    e.scale = 0.45f;
+    for (std::uint32_t v : extrudePatch(m, {c.face}, e).newVertices) b.shaped.push_back(v);
+    e.direction = glm::normalize(c.dir + down * 0.9f);
+    e.distance = c.length * 0.6f;
+    e.scale = 0.2f;  // to a point
+    for (std::uint32_t v : extrudePatch(m, {c.face}, e).newVertices) b.shaped.push_back(v);
+  }
+}
+
 // ----- trunk --------------------------------------------------------------------------------
 
 Station trunkStation(const Specimen& s, const Layout& L, const glm::vec3& spinePoint) {
@@ -659,6 +723,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
         limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
     if (s.fore.separateToes && s.plan != BodyPlan::Bird)
       liftToes(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+    else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird)
+      clawLumps(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
   }
   limb(Slot::LtThigh, hind.upper, Slot::Abdomen, Slot::LtLowerLeg);
   limb(Slot::LtLowerLeg, hind.lower, Slot::LtThigh, Slot::LtPes);
@@ -666,6 +732,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     const auto [t, cap] =
         limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
     if (s.hind.separateToes) liftToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+    else if (s.hind.claw > 0) clawLumps(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
   }
 
   for (Slot sl : allSlots()) {

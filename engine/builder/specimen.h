@@ -49,6 +49,9 @@ struct LimbSpec {
   // The skin of the autopod: false, a paw, hand or hoof around all the digits; true, a pad at the
   // digits' bases with each toe lifted out of it along its bones (birds' feet, a crocodile's).
   bool separateToes = false;
+  // Visible claws on a paw (without separate toes): their length in metres; 0, none (a cat's
+  // are retracted).
+  float claw = 0;
   // Directions of the girdle (glenoid -> dorsal border), upper, lower, metapodial and phalanx
   // segments at rest; normalised by the builder. Left limb; the right is its mirror.
   glm::vec3 girdleDir{0, 1, -0.5f};

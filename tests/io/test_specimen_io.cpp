@@ -20,6 +20,7 @@ TEST_CASE("specimen.json round-trips to the same bytes", "[specimen]") {
   REQUIRE(again.specimen);
   CHECK(io::specimenToJson(*again.specimen) == text);
   CHECK_FALSE(r.specimen->hind.separateToes);
+  CHECK(r.specimen->fore.claw == Approx(0.012f));
   const io::SpecimenReadResult eagle = io::readSpecimen(std::filesystem::path(BM_ASSETS_DIR) / "eagle" / "specimen.json");
   REQUIRE(eagle.specimen);
   CHECK(eagle.specimen->hind.separateToes);
@@ -72,6 +73,11 @@ TEST_CASE("specimen.json errors name the file and field", "[specimen]") {
     auto res = replaced("\"tip\": \"claw\"", "\"tip\": \"claw\", \"separateToes\": \"yes\"");
     CHECK(!res.specimen);
     CHECK(hasField(res, "fore.separateToes"));
+  }
+  {
+    auto res = replaced("\"claw\": 0.012", "\"claw\": -1");
+    CHECK(!res.specimen);
+    CHECK(hasField(res, "fore.claw"));
   }
   CHECK(!io::parseSpecimen("{ not json", "bad.json").specimen);
   CHECK(!io::readSpecimen("/nonexistent/specimen.json").specimen);
