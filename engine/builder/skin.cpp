@@ -84,10 +84,13 @@ RingFrame carried(const glm::vec3& centre, const glm::vec3& tangent, const glm::
 }
 
 // The skin ring where the neck meets the head, shared by both parts. A skull reaching well behind
-// its condyles (the human occiput) widens this ring backwards, so the back of the head is rounded
-// over the bone rather than drawn to a cone by the enclosure.
+// its condyles widens this ring backwards, so the back of the head is rounded over the bone
+// rather than drawn to a cone by the enclosure; a head carried upright on the neck (a human's)
+// has its own skin round the occiput and keeps the neck round.
 CrossSection headRingSection(const Specimen& s) {
   CrossSection c = circle(s.neckTail.neckTop);
+  // A head carried on top of the neck covers its own occiput (see the upright head below).
+  if (std::clamp(s.head.baseAt / 0.4f, 0.0f, 1.0f) > 0.5f) return c;
   const float occiput = std::max(0.0f, s.head.baseAt * s.head.length - 0.25f * s.neckTail.neckTop);
   // Backwards over the occiput and forwards to fill the throat under the jaw.
   c.halfHeight += occiput * 0.75f;
@@ -605,7 +608,52 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     addCut(b, Slot::Head, t.rings.back(), headRing, 1, st.back().section.halfWidth);
   }
   // --- head ---
-  {
+  if (std::clamp(s.head.baseAt / 0.4f, 0.0f, 1.0f) > 0.5f) {
+    // A head carried on top of the neck (a human's, its condyles under the middle of the
+    // cranium): the skin rises from the neck as an upright tube round the whole skull, the jaw
+    // first, then the cranium's equator, closed by the crown; the face is the tube's front,
+    // the nose lifted out of it.
+    Builder& b = at(Slot::Head);
+    const HeadSpec& h = s.head;
+    const float m = h.margin;
+    const glm::vec3 mid = L.skullRear + L.skullAxis * (0.5f * h.length);
+    const float halfLength = 0.5f * h.length + m;
+    std::vector<Station> st;
+    st.push_back({headRing, headRingSection(s)});
+    RingFrame prev = headRing;
+    prev = carried(mid - L.skullUp * (0.3f * h.craniumHeight), L.skullUp, prev.up);
+    CrossSection jaw;
+    jaw.halfWidth = std::max(h.snoutWidth, 0.8f * h.craniumWidth) / 2 + m;
+    jaw.halfHeight = 0.92f * halfLength;
+    jaw.exponent = 2.2f;
+    st.push_back({prev, jaw});
+    prev = carried(mid + L.skullUp * (0.1f * h.craniumHeight), L.skullUp, prev.up);
+    CrossSection equator;
+    equator.halfWidth = h.craniumWidth / 2 + m;
+    equator.halfHeight = halfLength;
+    equator.exponent = 2.2f;
+    st.push_back({prev, equator});
+    Tube t = tube(b, st, 16);
+    addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
+    addCap(b.mesh, t.rings.back(), {0.45f * h.craniumHeight + m});
+    if (h.nose > 0) {
+      // The nose: the two front quads of the face (between jaw and equator), either side of the
+      // midline vertex furthest forward, lifted forwards and down.
+      const VertexLoop& ring = t.rings[1];
+      const int n = static_cast<int>(ring.size());
+      int front = 0;
+      for (int k = 1; k < n; ++k)
+        if (glm::dot(b.mesh.positions[ring[static_cast<std::size_t>(k)]], L.skullAxis) >
+            glm::dot(b.mesh.positions[ring[static_cast<std::size_t>(front)]], L.skullAxis))
+          front = k;
+      ExtrudeOptions e;
+      e.direction = glm::normalize(L.skullAxis - L.skullUp * 0.35f);
+      e.distance = h.nose;
+      e.scale = 0.45f;
+      e.shift = -L.skullUp * (h.nose * 0.4f);
+      extrudePatch(b.mesh, tubeFaces(b.mesh, t, 1, 1, (front + n - 1) % n, 2), e);
+    }
+  } else {
     Builder& b = at(Slot::Head);
     const HeadSpec& h = s.head;
     const float m = h.margin;

@@ -238,6 +238,7 @@ TEST_CASE("built-in animals: the vertebral column's cuts fall at joints (no vert
     builder::BuildStats stats;
     builder::buildAnimal(s, &stats);
     for (const std::string& entry : stats.clampedBones) {
+      if (entry.find(" across the ") == std::string::npos) continue;  // a skin-fit report, not a cut
       const std::string bone = entry.substr(entry.find('/') + 1);
       auto name = parseBoneName(bone.substr(0, bone.find(' ')));
       INFO(entry);
