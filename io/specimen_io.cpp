@@ -151,6 +151,8 @@ void readLimb(Reader& r, const json& obj, const std::string& key, builder::LimbS
   else r.error(p + "tip", "expected claw, hoof or nail, got '" + tip + "'");
   r.boolean(*l, "separateToes", p, limb.separateToes);
   r.number(*l, "claw", p, limb.claw, false, 0, 10);
+  if (fore) r.number(*l, "clavicle", p, limb.clavicle, false, 0, 10);
+  else r.number(*l, "patella", p, limb.patella, false, 0, 10);
   r.vec3(*l, "girdleDir", p, limb.girdleDir);
   r.vec3(*l, "girdleAcross", p, limb.girdleAcross);
   r.vec3(*l, "upperDir", p, limb.upperDir);
@@ -238,6 +240,8 @@ ordered_json limbJson(const builder::LimbSpec& l, bool fore) {
   j["tip"] = tipName(l.tip);
   if (l.separateToes) j["separateToes"] = true;
   if (l.claw > 0) j["claw"] = num(l.claw);
+  if (fore && l.clavicle > 0) j["clavicle"] = num(l.clavicle);
+  if (!fore && l.patella > 0) j["patella"] = num(l.patella);
   j["girdleDir"] = vec(l.girdleDir);
   j["girdleAcross"] = vec(l.girdleAcross);
   j["upperDir"] = vec(l.upperDir);

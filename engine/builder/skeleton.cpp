@@ -229,6 +229,17 @@ void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool 
                                                           l.second.diameter * 1.5f, lateral));
     }
   }
+  // The kneecap: in front of the knee, just below the cut through it (it belongs to the lower
+  // leg, whose ligament holds it), a short knob facing forwards.
+  if (!fore && l.patella > 0) {
+    const glm::vec3 front = unit(d[0] - d[1]);  // the knee's convex side
+    const float len = l.patella, dia = 0.6f * l.patella;
+    const float reach = 0.8f * std::max(l.upper.diameter * 0.95f, l.lower.diameter * 0.9f) + 0.4f * dia;
+    // Along the tibia from just below the joint, so the whole knob lies on the lower leg's side.
+    const glm::vec3 top = ly.joint[1] + front * reach + d[1] * (0.25f * dia);
+    out[static_cast<int>(lowerSlot)].push_back(
+        longBone("LtPatella", top, top + d[1] * len, dia * 0.9f, dia, dia * 0.7f, lateral));
+  }
   // Autopod.
   std::vector<Bone>& ap = out[static_cast<int>(autoSlot)];
   const glm::vec3 across = perpendicularTowards(d[2], lateral);
@@ -359,10 +370,12 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
     slotVec(Slot::Chest).push_back(mirroredBone(r));
     slotVec(Slot::Chest).push_back(std::move(r));
   }
+  glm::vec3 manubrium(0);
   if (sternalTips.size() >= 2) {
     glm::vec3 f = sternalTips.front(), b = sternalTips.back();
     f.x = b.x = 0;
     f += L.cranial * (c * 0.5f);  // the manubrium, a little ahead of the first sternal ribs
+    manubrium = f;
     slotVec(Slot::Chest).push_back(sternum("Sternum", f, b, c * 0.9f, -L.dorsal, bird ? s.head.length * 0.3f : 0.0f));
   }
   // Scapulae (and coracoids for birds).
@@ -381,6 +394,25 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
                          s.fore.upper.diameter * 1.6f, glm::vec3(1, 0, 0));
       slotVec(Slot::Chest).push_back(mirroredBone(co));
       slotVec(Slot::Chest).push_back(std::move(co));
+    }
+    // Clavicles from the manubrium to the acromion, above and a little inside the shoulder; a
+    // bird's are fused into the furcula, whose arms meet in front of the keel.
+    const float cd = s.fore.clavicle;
+    if (cd > 0 && sternalTips.size() >= 2) {
+      const glm::vec3 acromion = glen + L.dorsal * (1.2f * s.fore.upper.diameter) - glm::vec3(0.3f * s.fore.upper.diameter, 0, 0);
+      if (bird) {
+        const glm::vec3 apex = manubrium + L.cranial * (c * 1.5f) - L.dorsal * (c * 0.5f);
+        Bone half = longBone("Furcula", acromion, apex, cd * 1.6f, cd, cd * 1.2f, glm::vec3(1, 0, 0));
+        Bone furcula = half;
+        appendMesh(furcula.mesh, mirrored(half.mesh));
+        furcula.binding.insert(furcula.binding.end(), half.binding.begin(), half.binding.end());
+        slotVec(Slot::Chest).push_back(std::move(furcula));
+      } else {
+        const glm::vec3 medial = manubrium + glm::vec3(c * 0.8f, 0, 0) + L.dorsal * (c * 0.3f);
+        Bone cl = longBone("LtClavicle", medial, acromion, cd * 1.5f, cd, cd * 1.4f, L.dorsal);
+        slotVec(Slot::Chest).push_back(mirroredBone(cl));
+        slotVec(Slot::Chest).push_back(std::move(cl));
+      }
     }
   }
   // Abdomen: lumbar series, sacrum, pelvis.

@@ -52,6 +52,10 @@ struct LimbSpec {
   // Visible claws on a paw (without separate toes): their length in metres; 0, none (a cat's
   // are retracted).
   float claw = 0;
+  // Forelimb: the clavicle's shaft diameter, from the manubrium to the acromion (a bird's are
+  // fused into a furcula); 0, none (dogs, cats, horses). Hind limb: the patella's length; 0, none
+  // (crocodiles, theropods).
+  float clavicle = 0, patella = 0;
   // Directions of the girdle (glenoid -> dorsal border), upper, lower, metapodial and phalanx
   // segments at rest; normalised by the builder. Left limb; the right is its mirror.
   glm::vec3 girdleDir{0, 1, -0.5f};

@@ -37,12 +37,13 @@ builder::Specimen load(const fs::path& f) {
   return *r.specimen;
 }
 
+// Bones of `base` in the part; with a side, only that side's.
 int countBase(const PartAsset* p, BoneBase base, Side side = Side::Center) {
   if (!p) return 0;
   int n = 0;
   for (const Bone& b : p->bones) {
     auto nm = parseBoneName(b.name);
-    if (nm && nm->base == base && (base != BoneBase::Rib || nm->side == side)) ++n;
+    if (nm && nm->base == base && (side == Side::Center || nm->side == side)) ++n;
   }
   return n;
 }
@@ -297,5 +298,24 @@ TEST_CASE("built-in animals: the parts weld into one closed surface where they s
         if (a.part(b.neighbour) && p->slot < b.neighbour) expected += static_cast<int>(b.loop.size());
     CHECK(m.weldedVertices == expected);
     CHECK(boundaryLoops(m.mesh).size() == (s.hasTailPart ? 0u : 1u));
+  }
+}
+
+TEST_CASE("built-in animals: kneecaps and collarbones where the specimen has them", "[builder][animals]") {
+  for (const fs::path& f : specimenFiles()) {
+    const builder::Specimen s = load(f);
+    INFO("animal " << s.id);
+    const Animal a = builder::buildAnimal(s);
+    for (Slot leg : {Slot::LtLowerLeg, Slot::RtLowerLeg}) {
+      const PartAsset* p = a.part(leg);
+      REQUIRE(p);
+      CHECK(countBase(p, BoneBase::Patella, slotSide(leg)) == (s.hind.patella > 0 ? 1 : 0));
+    }
+    const PartAsset* chest = a.part(Slot::Chest);
+    REQUIRE(chest);
+    const bool bird = s.plan == builder::BodyPlan::Bird;
+    CHECK(countBase(chest, BoneBase::Furcula) == (bird && s.fore.clavicle > 0 ? 1 : 0));
+    for (Side side : {Side::Left, Side::Right})
+      CHECK(countBase(chest, BoneBase::Clavicle, side) == (!bird && s.fore.clavicle > 0 ? 1 : 0));
   }
 }
