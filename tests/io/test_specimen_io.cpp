@@ -44,40 +44,26 @@ TEST_CASE("specimen.json errors name the file and field", "[specimen]") {
       if (p.field == field && p.file == "bad.json") return true;
     return false;
   };
-  {
-    auto res = replaced("\"stance\": \"digitigrade\"", "\"stance\": \"hopping\"");
+  // Each edit of the dog's normal form, and the field its error must name.
+  const struct {
+    const char* from;
+    const char* to;
+    const char* field;
+  } cases[] = {
+      {"\"stance\": \"digitigrade\"", "\"stance\": \"hopping\"", "stance"},
+      {"\"thoracic\": 13", "\"thoracic\": \"many\"", "spine.thoracic"},
+      {"\"ribPairs\": 13", "\"ribPairs\": 14", "ribPairs"},
+      {"\"format\": \"beastmaster-specimen\"", "\"format\": \"other\"", "format"},
+      {"\"version\": 1", "\"version\": 7", "version"},
+      {"\"tip\": \"claw\"", "\"tip\": \"claw\", \"separateToes\": \"yes\"", "fore.separateToes"},
+      {"\"claw\": 0.012", "\"claw\": -1", "fore.claw"},
+      {"\"patella\": 0.022", "\"patella\": \"big\"", "hind.patella"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.to);
+    const auto res = replaced(c.from, c.to);
     CHECK(!res.specimen);
-    CHECK(hasField(res, "stance"));
-  }
-  {
-    auto res = replaced("\"thoracic\": 13", "\"thoracic\": \"many\"");
-    CHECK(!res.specimen);
-    CHECK(hasField(res, "spine.thoracic"));
-  }
-  {
-    auto res = replaced("\"ribPairs\": 13", "\"ribPairs\": 14");
-    CHECK(!res.specimen);
-    CHECK(hasField(res, "ribPairs"));
-  }
-  {
-    auto res = replaced("\"format\": \"beastmaster-specimen\"", "\"format\": \"other\"");
-    CHECK(!res.specimen);
-    CHECK(hasField(res, "format"));
-  }
-  {
-    auto res = replaced("\"version\": 1", "\"version\": 7");
-    CHECK(!res.specimen);
-    CHECK(hasField(res, "version"));
-  }
-  {
-    auto res = replaced("\"tip\": \"claw\"", "\"tip\": \"claw\", \"separateToes\": \"yes\"");
-    CHECK(!res.specimen);
-    CHECK(hasField(res, "fore.separateToes"));
-  }
-  {
-    auto res = replaced("\"claw\": 0.012", "\"claw\": -1");
-    CHECK(!res.specimen);
-    CHECK(hasField(res, "fore.claw"));
+    CHECK(hasField(res, c.field));
   }
   CHECK(!io::parseSpecimen("{ not json", "bad.json").specimen);
   CHECK(!io::readSpecimen("/nonexistent/specimen.json").specimen);
