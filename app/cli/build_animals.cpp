@@ -82,11 +82,11 @@ int runBuildAnimals(const Words& args) {
     std::printf("%s: %d parts, %d skin quads, %d bone triangles -> %s\n", r.specimen->id.c_str(), stats.parts,
                 stats.skinQuads, stats.boneTriangles, dir.string().c_str());
     if (!stats.clampedBones.empty()) {
-      // Not fatal (the part is still valid), but the specimen's layout puts a bone across a cut.
+      // Not fatal (the parts are valid), but the specimen's layout put these bones across a cut
+      // or beyond the skin's reach, and the builder had to move them to fit.
       std::string list;
       for (const std::string& b : stats.clampedBones) list += (list.empty() ? "" : ", ") + b;
-      std::fprintf(stderr, "%s: warning: %d bone vertices lay across a cut and were moved back (%s)\n",
-                   spec.string().c_str(), stats.bonePointsClamped, list.c_str());
+      std::fprintf(stderr, "%s: warning: bones moved to fit the parts (%s)\n", spec.string().c_str(), list.c_str());
     }
   }
   return failures ? 1 : 0;
