@@ -1,6 +1,8 @@
 #include "engine/creature/placement.h"
 
 #include <cmath>
+#include <functional>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -87,34 +89,36 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
     rest.scale = 1.0f;
     out.parts[static_cast<int>(p.slot)] = std::make_shared<PartState>(instantiatePart(*asset, rest));
   }
-  std::array<bool, kSlotCount> done{};
-  auto finish = [&](Slot s) {
-    int i = static_cast<int>(s);
-    if (done[i] || !out.parts[i]) return;
-    const PartPlacement* p = doc.find(s);
-    if (p->snap) {
-      for (const PartConnection& c : doc.connections) {
-        if (c.out != s && c.in != s) continue;
-        Slot other = c.out == s ? c.in : c.out;
-        if (const PartState* o = out.part(other)) out.edit(s)->transform(snapTransform(*out.part(s), *o));
-        break;
-      }
+  // A snapping part snaps onto the connected neighbour on its trunk side (its proximal slot: a
+  // head onto its neck, a neck onto its chest), or, with none connected there, onto the part of
+  // its first connection; that part is placed first, so a chain of snapping parts (an eagle's
+  // head and neck on a dog) ends up on the trunk whatever order the connections come in.
+  std::array<int, kSlotCount> state{};  // 0 not yet, 1 being placed, 2 placed
+  auto snapTarget = [&](Slot s) -> std::optional<Slot> {
+    const std::optional<Slot> prox = proximalSlot(s);
+    std::optional<Slot> first;
+    for (const PartConnection& c : doc.connections) {
+      if (c.out != s && c.in != s) continue;
+      const Slot other = c.out == s ? c.in : c.out;
+      if (!out.part(other)) continue;
+      if (prox && other == *prox) return other;
+      if (!first) first = other;
     }
-    out.edit(s)->transform(placementMatrix(*p, out.part(s)->pivot));
-    done[i] = true;
+    return first;
   };
-  // Parts snap in connection order, onto parts already placed where possible.
-  for (const PartConnection& c : doc.connections) {
-    const PartPlacement* pin = doc.find(c.in);
-    const PartPlacement* pout = doc.find(c.out);
-    if (pin && pout && pin->snap && !pout->snap) {
-      finish(c.out);
-      finish(c.in);
-    } else {
-      finish(c.in);
-      finish(c.out);
-    }
-  }
+  std::function<void(Slot)> finish = [&](Slot s) {
+    const int i = static_cast<int>(s);
+    if (state[i] != 0 || !out.parts[i]) return;
+    state[i] = 1;
+    const PartPlacement* p = doc.find(s);
+    if (p->snap)
+      if (const std::optional<Slot> other = snapTarget(s)) {
+        finish(*other);  // a part in the middle of being placed (a cycle) is taken as it is
+        out.edit(s)->transform(snapTransform(*out.part(s), *out.part(*other)));
+      }
+    out.edit(s)->transform(placementMatrix(*p, out.part(s)->pivot));
+    state[i] = 2;
+  };
   for (const PartPlacement& p : doc.parts) finish(p.slot);
 }
 

@@ -32,8 +32,9 @@ PartState instantiatePart(const PartAsset& asset, const PartPlacement& placement
 // when either border is missing or degenerate.
 glm::mat4 snapTransform(const PartState& mover, const PartState& target);
 
-// Places every part of the document: instantiate, then for parts with snap, snap onto the part of
-// their first connection (in connection order, so a part snaps onto an already placed one), then
+// Places every part of the document: instantiate, then for parts with snap, snap onto the connected
+// neighbour on the trunk side (proximalSlot), or else the part of their first connection, placing
+// that one first (so chains of snapping parts land on the trunk in any connection order), then
 // apply the user transform about the snapped pivot.
 void placeParts(const Library& lib, const Document& doc, CreatureState& out);
 

@@ -8,6 +8,7 @@
 
 #include "engine/bone_names.h"
 #include "engine/creature/evaluate.h"
+#include "engine/creature/placement.h"
 #include "engine/rules/connect_bones.h"
 #include "engine/mesh_checks.h"
 #include "engine/skin/creature_surface.h"
@@ -334,4 +335,29 @@ TEST_CASE("connecting an animal's own spine where it sits keeps its vertebra cou
         if (b.rule == "B (vertebra curve)") CHECK(b.lengthRatio == Approx(1.0f).margin(0.05f));
     }
   }
+}
+
+TEST_CASE("snapping parts land on the trunk whatever order their connections come in", "[placement][animals]") {
+  // An eagle's head and neck on a dog, the head's connection listed first: the neck snaps onto
+  // the chest (its proximal neighbour), the head onto the snapped neck. (They used to snap onto
+  // each other where the eagle has them, and connecting then grew the neck by 117 vertebrae.)
+  Document d;
+  d.parts = {{Slot::Chest, "dog"}, {Slot::Head, "eagle"}, {Slot::Neck, "eagle"}};
+  d.find(Slot::Head)->snap = true;
+  d.find(Slot::Neck)->snap = true;
+  d.connections = {{Slot::Head, Slot::Neck}, {Slot::Neck, Slot::Chest}};
+  CreatureState st;
+  placeParts(lib(), d, st);
+  auto centreOf = [&](Slot part, Slot towards) {
+    const PartState* p = st.part(part);
+    REQUIRE(p);
+    const Border* b = p->asset->findBorder(towards);
+    REQUIRE(b);
+    return borderFrame(p->skin, b->loop).centre;
+  };
+  CHECK(glm::length(centreOf(Slot::Neck, Slot::Chest) - centreOf(Slot::Chest, Slot::Neck)) < 1e-3f);
+  CHECK(glm::length(centreOf(Slot::Head, Slot::Neck) - centreOf(Slot::Neck, Slot::Head)) < 1e-3f);
+  Evaluation ev = evaluate(lib(), d);
+  REQUIRE(ev.state);
+  for (const ConnectionStats& c : ev.state->connections) CHECK(c.vertebraeAdded == 0);
 }
