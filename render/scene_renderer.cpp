@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -161,8 +162,18 @@ std::vector<glm::vec3> DrawList::worldPoints() const {
   auto add = [&out](const std::vector<glm::vec3>& ps, const glm::mat4& m) {
     for (const glm::vec3& p : ps) out.emplace_back(m * glm::vec4(p, 1.0f));
   };
-  for (const SkinDrawItem& s : skins)
-    if (s.mesh) add(s.mesh->positions, s.transform);
+  for (const SkinDrawItem& s : skins) {
+    if (!s.mesh) continue;
+    if (s.quadCount == 0) {
+      add(s.mesh->positions, s.transform);
+      continue;
+    }
+    // A range: the corners of its quads (a vertex shared by two quads counts twice; bounds and
+    // framing do not mind).
+    const std::size_t end = std::min<std::size_t>(s.mesh->quads.size(), std::size_t(s.firstQuad) + s.quadCount);
+    for (std::size_t q = s.firstQuad; q < end; ++q)
+      for (std::uint32_t v : s.mesh->quads[q]) out.emplace_back(s.transform * glm::vec4(s.mesh->positions[v], 1.0f));
+  }
   for (const BoneDrawItem& s : bones)
     if (s.mesh) add(s.mesh->positions, s.transform);
   return out;
@@ -331,7 +342,18 @@ RenderStats SceneRenderer::render(const DrawList& list, const OrbitCamera& camer
       if (!s.mesh) continue;
       const GpuMesh& g = cache_.get(*s.mesh);
       setItem(s.transform, flat ? *flat : o.clayColour * s.tint, alpha, mode);
-      drawTriangles(g);
+      if (s.quadCount == 0) {
+        drawTriangles(g);
+        continue;
+      }
+      // A range of quads: each quad is two triangles, in quad order (gpu_mesh_cache.h).
+      const long long first = 6ll * s.firstQuad;
+      const long long count = std::min<long long>(6ll * s.quadCount, g.triangleIndexCount - first);
+      if (count <= 0) continue;
+      glBindVertexArray(g.vao);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first * 4)));
+      stats.trianglesDrawn += static_cast<int>(count / 3);
     }
   };
   auto drawBones = [&](int mode, const glm::vec3* flat) {
@@ -344,8 +366,10 @@ RenderStats SceneRenderer::render(const DrawList& list, const OrbitCamera& camer
     }
   };
   auto drawWire = [&]() {
+    std::vector<const QuadMesh*> drawn;  // items that share a mesh (ranges of it) draw it once
     for (const SkinDrawItem& s : list.skins) {
-      if (!s.mesh) continue;
+      if (!s.mesh || std::find(drawn.begin(), drawn.end(), s.mesh) != drawn.end()) continue;
+      drawn.push_back(s.mesh);
       setItem(s.transform, o.wireColour, 1.0f, 1);
       drawEdges(cache_.get(*s.mesh));
     }

@@ -44,6 +44,10 @@ struct SkinDrawItem {
   const QuadMesh* mesh = nullptr;
   glm::mat4 transform{1.0f};  // mesh space -> world space (placement)
   glm::vec3 tint{1.0f};       // multiplies the clay colour: selection and hover colours
+  // Only quads [firstQuad, firstQuad + quadCount) of the mesh (0: all): one part's group of a
+  // welded skin, tinted on its own while the normals still run smoothly across the seams. Several
+  // items may share a mesh; its wireframe is drawn once.
+  std::uint32_t firstQuad = 0, quadCount = 0;
 };
 
 struct BoneDrawItem {

@@ -91,7 +91,7 @@ struct EditorApp {
   Evaluation evaluation;
   std::uint64_t evaluatedRevision = ~0ull;
   std::shared_ptr<const CreatureState> shown;  // last good state
-  MergedSurface shownWelded;                   // its skin welded at the seams (drawn when nothing is tinted)
+  MergedSurface shownWelded;                   // its skin welded at the seams (drawn, a tint per part group, unless parts move rigidly)
   EditorSnapshot shownSnapshot;                // the snapshot `shown` came from
   double lastEvaluationMs = 0;
   PartPicker picker;

@@ -75,12 +75,16 @@ render::DrawList sceneDrawList(const EditorApp& app) {
       if (d == s || (app.model.mirror && mirrorSlot(d) == s)) return true;
     return false;
   };
-  // With nothing tinted or moved rigidly, the welded skin is drawn: its normals run across the
-  // seams, so the creature reads as one surface (parts are picked from the state, not from this).
-  bool anyTint = false;
-  for (Slot s : allSlots()) anyTint |= app.shown->part(s) && selectionIndexOf(app.model, s) >= 0;
-  const bool welded = !rigidPreview && !anyTint && app.shownWelded.ok() && !app.shownWelded.mesh.quads.empty();
-  if (welded) list.skins.push_back({&app.shownWelded.mesh, glm::mat4(1.0f), glm::vec3(1.0f)});
+  // Unless parts move rigidly, the welded skin is drawn, each part's group of quads with its own
+  // selection tint: its normals run across the seams, so the creature reads as one surface,
+  // selected or not (parts are picked from the state, not from this).
+  const bool welded = !rigidPreview && app.shownWelded.ok() && !app.shownWelded.mesh.quads.empty();
+  if (welded)
+    for (const MergedGroup& g : app.shownWelded.groups) {
+      const std::optional<Slot> s = slotFromName(g.name);
+      const glm::vec3 tint = s ? selectionTint(selectionIndexOf(app.model, *s)) : glm::vec3(1.0f);
+      if (g.quadCount > 0) list.skins.push_back({&app.shownWelded.mesh, glm::mat4(1.0f), tint, g.firstQuad, g.quadCount});
+    }
   static const glm::mat4 mirrorX = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
                                              glm::vec4(0, 0, 0, 1));
   for (Slot s : allSlots()) {
@@ -103,13 +107,11 @@ void renderScene(EditorApp& app) {
   render::DrawList list = sceneDrawList(app);
   float aspect = float(app.view.viewport.width) / float(app.view.viewport.height);
   if (app.view.frameRequested && !list.skins.empty()) {
-    render::DrawList framed;
-    if (app.view.frameSelection && !app.model.selection.empty()) {
-      for (const auto& item : list.skins)
-        for (Slot s : allSlots())
-          if (app.shown->part(s) && &app.shown->part(s)->skin == item.mesh && selectionIndexOf(app.model, s) >= 0)
-            framed.skins.push_back(item);
-    }
+    render::DrawList framed;  // the selected parts' own skins (the drawn one may be welded)
+    if (app.view.frameSelection && !app.model.selection.empty())
+      for (Slot s : allSlots())
+        if (const PartState* p = app.shown->part(s); p && selectionIndexOf(app.model, s) >= 0)
+          framed.skins.push_back({&p->skin});
     std::vector<glm::vec3> points = (framed.skins.empty() ? list : framed).worldPoints();
     if (framed.skins.empty()) addAnimalRoom(app, points);
     // 0.7 of the view: the whole creature with a margin.

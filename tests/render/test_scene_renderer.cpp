@@ -403,3 +403,38 @@ TEST_CASE("the ground grid draws lines on the floor and only when asked", "[rend
   // The ball still covers its centre: the grid is depth-tested, not painted over.
   CHECK(sameRgb(with.at(160, 120), without.at(160, 120), 1));
 }
+
+TEST_CASE("quad ranges of one mesh draw with their own tints, the rest of it not at all", "[render][gl]") {
+  // Two flat quads side by side in one mesh, as a welded skin holds two parts' groups.
+  GlSession gl(320, 240);
+  QuadMesh left = test::flatQuad(0.3f), right = test::flatQuad(0.3f);
+  for (glm::vec3& p : left.positions) p += glm::vec3(-0.35f, 0, 0);
+  for (glm::vec3& p : right.positions) p += glm::vec3(0.35f, 0, 0);
+  QuadMesh both = left;
+  const auto base = static_cast<std::uint32_t>(both.positions.size());
+  both.positions.insert(both.positions.end(), right.positions.begin(), right.positions.end());
+  for (auto q : right.quads) {
+    for (auto& v : q) v += base;
+    both.quads.push_back(q);
+  }
+  const auto leftQuads = static_cast<std::uint32_t>(left.quads.size());
+  DrawList l;
+  l.skins.push_back({&both, glm::mat4(1.0f), glm::vec3(1.0f, 0.3f, 0.3f), 0, leftQuads});
+  l.skins.push_back({&both, glm::mat4(1.0f), glm::vec3(0.3f, 0.3f, 1.0f), leftQuads,
+                     static_cast<std::uint32_t>(right.quads.size())});
+  RenderOptions o;
+  o.depthCue = false;
+  Image img = gl.render(l, NamedView::Front, o);
+  test::maybeSavePng("quad-ranges", img.width, img.height, img.rgba);
+  const Rgba a = img.at(90, 120), b = img.at(230, 120);
+  CHECK(a[0] > a[2] + 30);  // the left group reddish
+  CHECK(b[2] > b[0] + 30);  // the right one bluish
+  // Only the first range: the right quad is not drawn (a speck of bone at its far corner keeps
+  // the framing as it was).
+  l.skins.pop_back();
+  const TriMesh speck = test::box({0.63f, 0.28f, -0.01f}, {0.65f, 0.3f, 0.01f});
+  l.bones.push_back({&speck});
+  Image one = gl.render(l, NamedView::Front, o);
+  CHECK(sameRgb(one.at(230, 120), backgroundRgba(o), 1));
+  CHECK(!sameRgb(one.at(90, 120), backgroundRgba(o), 1));
+}
