@@ -9,6 +9,7 @@ add_library(bm_engine STATIC
   builder/quad_kit_mirror.cpp
   builder/skeleton.cpp
   builder/skin.cpp
+  builder/skin_digits.cpp
   builder/skin_enclose.cpp
   document.cpp
   mesh.cpp

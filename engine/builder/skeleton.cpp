@@ -16,6 +16,12 @@ constexpr float kDeg = 3.14159265358979f / 180.0f;
 
 glm::vec3 unit(const glm::vec3& v) { return glm::normalize(v); }
 
+// Rotates v about the vertical by `deg` (positive turns +Z towards +X, i.e. laterally on the left).
+glm::vec3 yawed(const glm::vec3& v, float deg) {
+  const float c = std::cos(deg * kDeg), s = std::sin(deg * kDeg);
+  return {v.x * c + v.z * s, v.y, -v.x * s + v.z * c};
+}
+
 std::string twoDigits(const char* base, int i) {
   return std::string(base) + (i < 10 ? "0" : "") + std::to_string(i);
 }
@@ -123,6 +129,7 @@ Layout layoutSkeleton(const Specimen& s) {
   // The head's cut faces between the neck and the skull; where the neck enters from below the
   // cranium (condyles far along the skull: a human) it faces along the neck, level under the head.
   const float under = std::clamp(s.head.baseAt / 0.4f, 0.0f, 1.0f);
+  L.headOnTop = under > 0.5f;
   L.headCutDir = unit(L.neckDir + L.skullAxis * (1 - 0.8f * under));
   L.skullRear = L.skullBase - L.skullAxis * (s.head.baseAt * s.head.length) +
                 L.skullUp * (s.head.baseDrop * s.head.craniumHeight);
@@ -158,11 +165,6 @@ Layout layoutSkeleton(const Specimen& s) {
   const float behind = glm::dot(L.sacrumEnd - pubis, L.cranial);
   L.trunkRear = L.sacrumEnd - L.cranial * std::max(0.3f * s.hind.girth[0], behind + 0.3f * s.hind.girth[0]);
   return L;
-}
-
-glm::vec3 yawed(const glm::vec3& v, float deg) {
-  const float c = std::cos(deg * kDeg), s = std::sin(deg * kDeg);
-  return {v.x * c + v.z * s, v.y, -v.x * s + v.z * c};
 }
 
 std::string mirroredName(const std::string& name) {

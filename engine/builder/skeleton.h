@@ -37,16 +37,15 @@ struct Layout {
   glm::vec3 tailCut{0}, tailCutDir{0, 0, -1};
   glm::vec3 skullRear{0}, skullAxis{0, 0, 1}, skullUp{0, 1, 0}, skullBase{0};
   glm::vec3 headCutDir{0, 0, 1};  // the neck-head cut's normal, into the head
+  // The head is carried on top of the neck, its condyles under the middle of the cranium (a
+  // human's): the head's skin then rises round the whole skull (engine/builder/skin.cpp).
+  bool headOnTop = false;
   std::vector<glm::vec3> tail;  // the tail's centre line from the sacrum end to the last caudal
   glm::vec3 trunkFront{0}, trunkRear{0};  // the trunk skin's ends along the spine line
   LimbLayout fore, hind;
 };
 
 Layout layoutSkeleton(const Specimen& s);
-
-// Rotates v about the vertical by `deg` (positive turns +Z towards +X, i.e. laterally on the
-// left): the direction of a digit yawed by DigitSpec::yaw.
-glm::vec3 yawed(const glm::vec3& v, float deg);
 
 // Bones per slot (index = static_cast<int>(Slot)), without targets. A specimen without a tail
 // part puts its caudals (a coccyx) into the abdomen.

@@ -6,7 +6,6 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/bone_names.h"
 #include "engine/builder/bone_shapes.h"
 #include "engine/builder/quad_kit.h"
 #include "engine/builder/skin_detail.h"
@@ -87,10 +86,10 @@ RingFrame carried(const glm::vec3& centre, const glm::vec3& tangent, const glm::
 // its condyles widens this ring backwards, so the back of the head is rounded over the bone
 // rather than drawn to a cone by the enclosure; a head carried upright on the neck (a human's)
 // has its own skin round the occiput and keeps the neck round.
-CrossSection headRingSection(const Specimen& s) {
+CrossSection headRingSection(const Specimen& s, const Layout& L) {
   CrossSection c = circle(s.neckTail.neckTop);
   // A head carried on top of the neck covers its own occiput (see the upright head below).
-  if (std::clamp(s.head.baseAt / 0.4f, 0.0f, 1.0f) > 0.5f) return c;
+  if (L.headOnTop) return c;
   const float occiput = std::max(0.0f, s.head.baseAt * s.head.length - 0.25f * s.neckTail.neckTop);
   // Backwards over the occiput and forwards to fill the throat under the jaw.
   c.halfHeight += occiput * 0.75f;
@@ -204,223 +203,6 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   return r;
 }
 
-// Separate toes (LimbSpec::separateToes) out of the autopod's pad, following the toes' bones. Each digit takes a patch of the
-// pad (one or two quads of its end cap or of its last two tube segments) that faces the toe's way,
-// is as wide as the root of the toe's bone and lies nearest where the toe leaves; patches are all
-// chosen before any is lifted and never share a quad. The patch is then lifted joint by joint along
-// the digit's phalanges, each top set round to a size that holds the bone, and ends in a talon over
-// the claw.
-void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones) {
-  QuadMesh& m = b.mesh;
-  std::vector<std::vector<std::uint32_t>> patches;
-  for (int j = 0; j < cap.n; ++j)
-    for (int i = 0; i < cap.n; ++i) {
-      patches.push_back(capFaces(m, cap, i, j, 1, 1));
-      if (i + 1 < cap.n) patches.push_back(capFaces(m, cap, i, j, 2, 1));
-      if (j + 1 < cap.n) patches.push_back(capFaces(m, cap, i, j, 1, 2));
-    }
-  // The last two tube segments: the pad's sides and the back of the foot above it (the hallux).
-  const int last = static_cast<int>(t.rings.size()) - 2;
-  for (int c = 0; c < t.ringSize(); ++c) {
-    patches.push_back(tubeFaces(m, t, last, 1, c, 1));
-    patches.push_back(tubeFaces(m, t, last - 1, 1, c, 1));
-    patches.push_back(tubeFaces(m, t, last - 1, 2, c, 1));
-  }
-  struct PatchInfo {
-    glm::vec3 centre{0}, normal{0};
-    float reach = 0;  // the nearest rim vertex's distance from the centre
-  };
-  auto infoOf = [&](const std::vector<std::uint32_t>& faces) {
-    PatchInfo pi;
-    std::vector<std::uint32_t> vs;
-    for (std::uint32_t q : faces) {
-      const auto& f = m.quads[q];
-      vs.insert(vs.end(), f.begin(), f.end());
-      pi.normal += glm::cross(m.positions[f[2]] - m.positions[f[0]], m.positions[f[3]] - m.positions[f[1]]);
-    }
-    std::sort(vs.begin(), vs.end());
-    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
-    for (std::uint32_t v : vs) pi.centre += m.positions[v];
-    pi.centre /= static_cast<float>(vs.size());
-    pi.normal = glm::normalize(pi.normal);
-    pi.reach = 1e30f;
-    for (std::uint32_t v : vs) {
-      const glm::vec3 d = m.positions[v] - pi.centre;
-      pi.reach = std::min(pi.reach, glm::length(d - pi.normal * glm::dot(d, pi.normal)));
-    }
-    return pi;
-  };
-  std::vector<PatchInfo> info;
-  for (const auto& p : patches) info.push_back(infoOf(p));
-  auto findBone = [&](const std::string& name) -> const Bone* {
-    for (const Bone& bn : autopodBones)
-      if (bn.name == name) return &bn;
-    return nullptr;
-  };
-  struct Step {
-    glm::vec3 at;
-    float radius;
-  };
-  struct Toe {
-    std::vector<std::uint32_t> faces;
-    std::vector<Step> steps;
-  };
-  std::vector<Toe> toes;
-  std::vector<std::uint32_t> taken;  // quads already given to a toe
-  for (const DigitSpec& dg : l.digits) {
-    std::vector<const Bone*> ph;
-    for (int k = 1; k <= static_cast<int>(dg.phalanges.size()); ++k)
-      if (const Bone* bn = findBone(formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, k}))) ph.push_back(bn);
-    if (ph.empty()) continue;
-    const glm::vec3 start = ph.front()->jointPosition(*ph.front()->findJoint("proximal"));
-    // The claw's point: the last phalanx's vertex furthest along the toe.
-    const glm::vec3 roughDir = glm::normalize(ph.back()->jointPosition(*ph.back()->findJoint("distal")) - start);
-    glm::vec3 tip = start;
-    for (const glm::vec3& p : ph.back()->mesh.positions)
-      if (glm::dot(p - start, roughDir) > glm::dot(tip - start, roughDir)) tip = p;
-    Toe toe;
-    float rootReach = 0;
-    for (std::size_t k = 0; k < ph.size(); ++k) {
-      const glm::vec3 a = ph[k]->jointPosition(*ph[k]->findJoint("proximal"));
-      const glm::vec3 e = k + 1 < ph.size() ? ph[k]->jointPosition(*ph[k]->findJoint("distal")) : tip;
-      const glm::vec3 ax = glm::normalize(e - a);
-      float rb = 0;  // the bone's reach from its own axis
-      for (const glm::vec3& p : ph[k]->mesh.positions) {
-        const glm::vec3 q = p - a;
-        rb = std::max(rb, glm::length(q - ax * glm::dot(q, ax)));
-      }
-      if (k == 0) rootReach = rb;
-      const float r = rb * 1.3f + 0.002f;
-      if (k + 1 < ph.size()) toe.steps.push_back({e, r});
-      else {
-        toe.steps.push_back({a + (e - a) * 0.5f, r});
-        toe.steps.push_back({e + ax * 0.002f, r * 0.25f});  // the talon over the claw
-      }
-    }
-    const glm::vec3 dir = glm::normalize(tip - start);
-    const glm::vec3 target = start + dir * (0.1f * glm::length(tip - start));
-    // The nearest free patch facing the toe's way (a toe lifted from one facing elsewhere would
-    // run through the pad) and wide enough for its root: squarely if there is one, else roughly.
-    std::size_t best = patches.size();
-    for (float facing : {0.7f, 0.3f}) {
-      for (float wide : {0.8f, 0.0f}) {
-        float bestD = 1e30f;
-        for (std::size_t k = 0; k < patches.size(); ++k) {
-          bool free = true;
-          for (std::uint32_t q : patches[k]) free = free && std::find(taken.begin(), taken.end(), q) == taken.end();
-          if (!free || glm::dot(info[k].normal, dir) < facing || info[k].reach < wide * rootReach) continue;
-          const float dist = glm::length(info[k].centre - target);
-          if (dist < bestD) bestD = dist, best = k;
-        }
-        if (best != patches.size()) break;
-      }
-      if (best != patches.size()) break;
-    }
-    if (best == patches.size()) continue;
-    toe.faces = patches[best];
-    taken.insert(taken.end(), toe.faces.begin(), toe.faces.end());
-    toes.push_back(toe);
-  }
-  // Lifts the toe's patch to `to` and sets its top rim round (radius r across the step), the rim
-  // keeping its order around the toe, so the wall does not twist.
-  auto lift = [&](const std::vector<std::uint32_t>& faces, const glm::vec3& to, float r) {
-    glm::vec3 from(0);
-    int n = 0;
-    for (std::uint32_t q : faces)
-      for (std::uint32_t v : m.quads[q]) from += m.positions[v], ++n;
-    from /= static_cast<float>(n);
-    const glm::vec3 dir = glm::normalize(to - from);
-    ExtrudeOptions e;
-    e.direction = dir;
-    e.distance = glm::length(to - from);
-    const ExtrudeResult res = extrudePatch(m, faces, e);
-    const auto& rim = res.newVertices;
-    if (rim.size() < 3) return;
-    const glm::vec3 side = perpendicularTowards(dir, glm::vec3(1, 0, 0.01f));
-    const glm::vec3 up = glm::cross(dir, side);
-    auto angleOf = [&](std::uint32_t v) {
-      const glm::vec3 p = m.positions[v] - to;
-      return std::atan2(glm::dot(p, up), glm::dot(p, side));
-    };
-    const float a0 = angleOf(rim[0]);
-    float turn = angleOf(rim[1]) - a0;
-    while (turn > 3.14159265f) turn -= 2 * 3.14159265f;
-    while (turn < -3.14159265f) turn += 2 * 3.14159265f;
-    const float step = (turn >= 0 ? 1.0f : -1.0f) * 2 * 3.14159265f / static_cast<float>(rim.size());
-    for (std::size_t k = 0; k < rim.size(); ++k) {
-      const float a = a0 + step * static_cast<float>(k);
-      m.positions[rim[k]] = to + (side * std::cos(a) + up * std::sin(a)) * r;
-      b.shaped.push_back(rim[k]);
-    }
-  };
-  for (const Toe& toe : toes)
-    for (const Step& st : toe.steps) lift(toe.faces, st.at, st.radius);
-}
-
-// Claws as small lumps on a paw (LimbSpec::claw, without separate toes): each digit's claw point takes
-// the quad of the paw's end cap or last tube segment nearest it (one quad per claw, all chosen
-// before any is lifted), lifted forward and down in two tapering steps, inset first so that
-// neighbouring claws stand apart.
-void clawLumps(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones) {
-  QuadMesh& m = b.mesh;
-  std::vector<std::uint32_t> candidates = capFaces(m, cap, 0, 0, cap.n, cap.n);
-  const int last = static_cast<int>(t.rings.size()) - 2;
-  for (std::uint32_t q : tubeFaces(m, t, last, 1, 0, t.ringSize())) candidates.push_back(q);
-  auto centreOf = [&](std::uint32_t q) {
-    glm::vec3 c(0);
-    for (std::uint32_t v : m.quads[q]) c += m.positions[v];
-    return c * 0.25f;
-  };
-  struct Claw {
-    std::uint32_t face;
-    glm::vec3 dir;
-    float length;
-  };
-  std::vector<Claw> claws;
-  std::vector<bool> used(candidates.size(), false);
-  float widest = 0;  // the stoutest digit has the full claw, the others in proportion
-  for (const DigitSpec& dg : l.digits) widest = std::max(widest, dg.diameter);
-  for (const DigitSpec& dg : l.digits) {
-    const std::string name = formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, static_cast<int>(dg.phalanges.size())});
-    const Bone* bone = nullptr;
-    for (const Bone& bn : autopodBones)
-      if (bn.name == name) bone = &bn;
-    // A raised digit (a dewclaw) ends inside the paw's side, away from the paw's end.
-    if (!bone || dg.phalanges.empty() || dg.raise > 0) continue;
-    const glm::vec3 a = bone->jointPosition(*bone->findJoint("proximal"));
-    const glm::vec3 e = bone->jointPosition(*bone->findJoint("distal"));
-    const glm::vec3 dir = glm::normalize(e - a);
-    glm::vec3 tip = a;
-    for (const glm::vec3& p : bone->mesh.positions)
-      if (glm::dot(p - a, dir) > glm::dot(tip - a, dir)) tip = p;
-    std::size_t best = candidates.size();
-    float bestD = 1e30f;
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      // Only a quad facing roughly the claw's way, so the lump leaves the paw outwards.
-      const auto& q = m.quads[candidates[k]];
-      const glm::vec3 normal = glm::cross(m.positions[q[2]] - m.positions[q[0]], m.positions[q[3]] - m.positions[q[1]]);
-      if (used[k] || glm::dot(normal, dir) < 0.5f * glm::length(normal)) continue;
-      const float d = glm::length(centreOf(candidates[k]) - tip);
-      if (d < bestD) bestD = d, best = k;
-    }
-    if (best == candidates.size()) continue;
-    used[best] = true;
-    claws.push_back({candidates[best], dir, l.claw * dg.diameter / widest});
-  }
-  const glm::vec3 down(0, -1, 0);
-  for (const Claw& c : claws) {
-    for (std::uint32_t v : m.quads[c.face]) b.shaped.push_back(v);  // the claw's base
-    ExtrudeOptions e;  // out of the paw along the quad's own normal first
-    e.distance = c.length * 0.4f;
-    e.scale = 0.45f;
-    for (std::uint32_t v : extrudePatch(m, {c.face}, e).newVertices) b.shaped.push_back(v);
-    e.direction = glm::normalize(c.dir + down * 0.9f);
-    e.distance = c.length * 0.6f;
-    e.scale = 0.2f;  // to a point
-    for (std::uint32_t v : extrudePatch(m, {c.face}, e).newVertices) b.shaped.push_back(v);
-  }
-}
-
 // ----- trunk --------------------------------------------------------------------------------
 
 Station trunkStation(const Specimen& s, const Layout& L, const glm::vec3& spinePoint) {
@@ -503,8 +285,6 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   std::array<Builder, kSlotCount> B;
   SkinStats stats;
   auto at = [&](Slot sl) -> Builder& { return B[static_cast<int>(sl)]; };
-  const SpineSpec& sp = s.spine;
-
   const LimbRings fore = limbRings(s, s.fore, L.fore, true, L);
   const LimbRings hind = limbRings(s, s.hind, L.hind, false, L);
 
@@ -594,7 +374,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       const glm::vec3 c = neckBase.centre + (headRing.centre - neckBase.centre) * u;
       prev = carried(c, L.neckDir, prev.up);
       CrossSection cs = circle(lerp(s.neckTail.neckBase, s.neckTail.neckTop, u));
-      const CrossSection top = headRingSection(s);
+      const CrossSection top = headRingSection(s, L);
       if (top.halfHeight > top.halfWidth) {  // blend towards a widened head ring
         cs.halfHeight = lerp(s.neckTail.neckBase / 2, top.halfHeight, u);
         cs.offset = top.offset * u;
@@ -602,13 +382,13 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       cs.halfHeight *= 1.1f;
       st.push_back({prev, cs});
     }
-    st.push_back({headRing, headRingSection(s)});
+    st.push_back({headRing, headRingSection(s, L)});
     Tube t = tube(b, st, 16);
     addCut(b, Slot::Chest, t.rings.front(), neckBase, -1, st.front().section.halfWidth);
     addCut(b, Slot::Head, t.rings.back(), headRing, 1, st.back().section.halfWidth);
   }
   // --- head ---
-  if (std::clamp(s.head.baseAt / 0.4f, 0.0f, 1.0f) > 0.5f) {
+  if (L.headOnTop) {
     // A head carried on top of the neck (a human's, its condyles under the middle of the
     // cranium): the skin rises from the neck as an upright tube round the whole skull, the jaw
     // first, then the cranium's equator, closed by the crown; the face is the tube's front,
@@ -619,7 +399,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     const glm::vec3 mid = L.skullRear + L.skullAxis * (0.5f * h.length);
     const float halfLength = 0.5f * h.length + m;
     std::vector<Station> st;
-    st.push_back({headRing, headRingSection(s)});
+    st.push_back({headRing, headRingSection(s, L)});
     RingFrame prev = headRing;
     prev = carried(mid - L.skullUp * (0.3f * h.craniumHeight), L.skullUp, prev.up);
     CrossSection jaw;
@@ -658,7 +438,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     const HeadSpec& h = s.head;
     const float m = h.margin;
     std::vector<Station> st;
-    st.push_back({headRing, headRingSection(s)});
+    st.push_back({headRing, headRingSection(s, L)});
     // Along the skull: cranium, the orbits, the muzzle, the tip.
     const float cs[4] = {h.cranium * 0.55f, h.cranium * 0.95f, h.cranium + (1 - h.cranium) * 0.55f, 0.97f};
     RingFrame prev = headRing;
@@ -770,17 +550,17 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     const auto [t, cap] =
         limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
     if (s.fore.separateToes && s.plan != BodyPlan::Bird)
-      liftToes(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+      skin_detail::liftToes(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
     else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird)
-      clawLumps(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+      skin_detail::clawLumps(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
   }
   limb(Slot::LtThigh, hind.upper, Slot::Abdomen, Slot::LtLowerLeg);
   limb(Slot::LtLowerLeg, hind.lower, Slot::LtThigh, Slot::LtPes);
   {
     const auto [t, cap] =
         limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
-    if (s.hind.separateToes) liftToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
-    else if (s.hind.claw > 0) clawLumps(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+    if (s.hind.separateToes) skin_detail::liftToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+    else if (s.hind.claw > 0) skin_detail::clawLumps(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
   }
 
   for (Slot sl : allSlots()) {

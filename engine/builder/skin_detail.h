@@ -1,5 +1,6 @@
-// Internal to the skin builder (engine/builder/skin.cpp and skin_enclose.cpp): a part's skin
-// while it is being built, and the step that fits it around the part's bones.
+// Internal to the skin builder (engine/builder/skin.cpp, skin_digits.cpp and skin_enclose.cpp): a
+// part's skin while it is being built, the digits lifted out of an autopod, and the step that fits
+// the skin around the part's bones.
 #pragma once
 
 #include <vector>
@@ -38,8 +39,21 @@ struct Builder {
   QuadMesh mesh;
   std::vector<FitRing> fit;
   std::vector<Cut> cuts;
-  std::vector<std::uint32_t> shaped;  // vertices placed one by one (bird toes): never relaxed
+  std::vector<std::uint32_t> shaped;  // vertices placed one by one (toes, claws): never relaxed
 };
+
+// Separate toes (LimbSpec::separateToes) out of an autopod tube `t` closed by `cap` (its pad),
+// following the toes' bones in `autopodBones`. Each digit takes a patch of the pad (one or two
+// quads of its end cap or of its last two tube segments) that faces the toe's way, is as wide as
+// the root of the toe's bone and lies nearest where the toe leaves; patches are all chosen before
+// any is lifted and never share a quad. The patch is then lifted joint by joint along the digit's
+// phalanges, each top set round to a size that holds the bone, and ends in a talon over the claw.
+// The lifted vertices go into b.shaped.
+void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones);
+
+// Claws as small lumps (LimbSpec::claw) on a paw's tube `t` closed by `cap`, one per digit but a
+// raised one (a dewclaw); the lumps' vertices go into b.shaped.
+void clawLumps(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones);
 
 // Fits a part's skin around its bones: bones kept on their own side of every cut (any bone moved
 // by over a tenth of its size is named in stats.clampedBones), rings widened where a bone reaches
