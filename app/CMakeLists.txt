@@ -5,6 +5,7 @@ add_library(bm_editor_model STATIC
   editor/model/connect_commands.cpp
   editor/model/document_files.cpp
   editor/model/editor_model.cpp
+  editor/model/evaluation_status.cpp
   editor/model/export_commands.cpp
   editor/model/file_paths.cpp
   editor/model/gizmo.cpp

@@ -23,6 +23,7 @@ add_library(bm_engine STATIC
   rules/allometry.cpp
   rules/bone_plan.cpp
   rules/connect_bones.cpp
+  rules/connection_joints.cpp
   rules/cross_section.cpp
   rules/follow_rules.cpp
   rules/frames.cpp

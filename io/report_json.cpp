@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "engine/creature/evaluate.h"
 #include "io/json_fields.h"
 
 namespace bm::io {
@@ -66,8 +67,26 @@ Json skinJson(const SkinStageStats& s) {
   return j;
 }
 
+// The joints of one connection in the final state (engine checkJoints), and the largest opening.
+Json jointsJson(const std::vector<JointCheck>& all, int connection, float& opening) {
+  Json a = Json::array();
+  opening = 0;
+  for (const JointCheck& j : all) {
+    if (j.connection != connection) continue;
+    Json e = Json::object();
+    e["joint"] = j.name;
+    e["made"] = number(j.made);
+    e["now"] = number(j.now);
+    e["holds"] = j.holds;
+    a.push_back(std::move(e));
+    opening = std::isfinite(j.now) ? std::max(opening, std::fabs(j.now - j.made)) : INFINITY;
+  }
+  return a;
+}
+
 // The one place ConnectionStats becomes JSON (see the header).
-Json connectionJson(const CreatureState& st, const ConnectionStats& c) {
+Json connectionJson(const CreatureState& st, const ConnectionStats& c, const std::vector<JointCheck>& joints,
+                    int index, float& gap) {
   Json j = Json::object();
   j["out"] = std::string(slotName(c.connection.out));
   j["in"] = std::string(slotName(c.connection.in));
@@ -86,7 +105,12 @@ Json connectionJson(const CreatureState& st, const ConnectionStats& c) {
   j["bones"] = std::move(bones);
   j["vertebraeAdded"] = c.vertebraeAdded;
   j["vertebraeRemoved"] = c.vertebraeRemoved;
-  j["largestJointGap"] = number(c.largestJointGap);
+  // The final state's gap: what the rule left when it ran plus how far a later step opened it.
+  float opening = 0;
+  j["joints"] = jointsJson(joints, index, opening);
+  gap = c.largestJointGap + opening;
+  j["largestJointGap"] = number(gap);
+  j["rejoins"] = c.rejoins;
   j["milliseconds"] = millis(c.milliseconds);
   j["notes"] = strings(c.notes);
   j["skin"] = skinJson(c.skin);
@@ -124,16 +148,21 @@ std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportIn
   float gap = 0;
   bool gapFinite = true;
   double ms = 0;
-  for (const ConnectionStats& c : st.connections) {
-    conns.push_back(connectionJson(st, c));
+  const std::vector<JointCheck> joints = checkJoints(st);
+  int holding = 0;
+  for (const JointCheck& j : joints) holding += j.holds ? 1 : 0;
+  for (size_t k = 0; k < st.connections.size(); ++k) {
+    const ConnectionStats& c = st.connections[k];
+    float cgap = 0;
+    conns.push_back(connectionJson(st, c, joints, int(k), cgap));
     changed += int(c.bones.size());
     added += c.vertebraeAdded;
     removed += c.vertebraeRemoved;
     notes += int(c.notes.size());
     skinProblems += int(c.skin.problems.size());
     outside += c.skin.boneVerticesOutside;
-    if (!std::isfinite(c.largestJointGap)) gapFinite = false;
-    else gap = std::max(gap, c.largestJointGap);
+    if (!std::isfinite(cgap)) gapFinite = false;
+    else gap = std::max(gap, cgap);
     ms += c.milliseconds;
   }
   doc["connections"] = std::move(conns);
@@ -147,6 +176,8 @@ std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportIn
   totals["vertebraeAdded"] = added;
   totals["vertebraeRemoved"] = removed;
   totals["largestJointGap"] = gapFinite ? number(gap) : Json(nullptr);
+  totals["joints"] = joints.size();
+  totals["jointsHolding"] = holding;
   totals["notes"] = notes;
   totals["skinProblems"] = skinProblems;
   totals["boneVerticesOutside"] = outside;

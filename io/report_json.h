@@ -1,8 +1,9 @@
 // The assembly report (docs/formats.md, "Assembly report"): what `beastmaster assemble --report`
 // writes. Per connection, in document order: the two parts, the rule types used, every bone a
-// rule changed with its length and diameter ratios, vertebrae added and removed, the largest
-// joint gap left, milliseconds and notes, and what the skin stage did (ConnectionStats::skin);
-// then totals over the whole creature.
+// rule changed with its length and diameter ratios, vertebrae added and removed, each joint it
+// made measured in the final state (engine checkJoints) and the largest gap there, milliseconds
+// and notes, and what the skin stage did (ConnectionStats::skin); then totals over the whole
+// creature.
 //
 // Every field of bm::ConnectionStats goes into its connection's object here, in one place
 // (connectionJson in report_json.cpp): a stage that adds a field to ConnectionStats adds it

@@ -48,9 +48,11 @@ add_executable(test_app
   app/test_gizmo.cpp
   app/test_export.cpp
   app/test_newcomer.cpp
+  app/test_cache_truth.cpp
 )
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_app PRIVATE bm_editor_model Catch2::Catch2WithMain)
 catch_discover_tests(test_app)
 # The real window, driven by xdotool (needs DISPLAY: ./test.sh runs ctest under xvfb-run; the
@@ -168,7 +170,7 @@ target_link_libraries(test_builder PRIVATE bm_io bm_engine Catch2::Catch2WithMai
 catch_discover_tests(test_builder)
 
 # The bone rules on the shipped animals (reads assets/animals through io).
-add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp)
+add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp engine/creature/test_joints_hold.cpp)
 target_include_directories(test_rules_animals PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_rules_animals PRIVATE bm_io bm_engine Catch2::Catch2WithMain)

@@ -123,6 +123,17 @@ std::string joined(const std::vector<std::string>& v, const char* sep) {
   return s;
 }
 
+// The final-state joint check: how many hold, and each that does not.
+void printJoints(const std::vector<JointCheck>& joints) {
+  int holding = 0;
+  for (const JointCheck& j : joints) holding += j.holds ? 1 : 0;
+  std::printf("  joints: %d of %zu hold in the final state\n", holding, joints.size());
+  for (const JointCheck& j : joints)
+    if (!j.holds)
+      std::printf("    open: connections[%d] %s: %.4g m apart, %.4g m when made\n", j.connection, j.name.c_str(),
+                  double(j.now), double(j.made));
+}
+
 void printSummary(const fs::path& file, const CreatureState& st, double ms) {
   int parts = 0;
   for (Slot s : allSlots()) parts += st.part(s) ? 1 : 0;
@@ -165,6 +176,7 @@ int runAssemble(const Words& args) {
   if (std::string e = loadCreature(req.document, creature, skinStage, req.subdivide); !e.empty()) return fail(e);
   const CreatureState& state = *creature.evaluation.state;
   printSummary(req.document, state, creature.evaluation.milliseconds);
+  printJoints(creature.evaluation.joints);
 
   // Everything in memory first, so that a failure here writes nothing.
   std::string skeletonBytes, reportBytes, error;

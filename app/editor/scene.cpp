@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "app/editor/editor_app.h"
+#include "app/editor/model/evaluation_status.h"
 #include "app/editor/model/part_commands.h"
 #include "engine/skin/creature_surface.h"
 
@@ -57,6 +58,9 @@ void refreshEvaluation(EditorApp& app) {
     app.shownSnapshot = *target;  // do not retry every frame
     return;
   }
+  // Open joints and rule warnings join what the last command said (only when not dragging).
+  if (!app.activeDrag)
+    if (const std::string w = evaluationWarning(e); !w.empty()) app.say(app.status + (app.status.empty() ? "" : " | ") + "warning: " + w, true);
   app.evaluation = e;
   app.shown = e.state;
   app.shownWelded = mergeCreature(*e.state);

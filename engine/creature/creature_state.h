@@ -74,6 +74,23 @@ struct SkinStageStats {
   std::vector<std::string> problems;  // a stage that could not run, and why
 };
 
+// One end of a joint a connection made: a joint of a bone, found by the bone's id (stable while
+// series are renumbered), or a locator of the part.
+struct JointEnd {
+  Slot slot = Slot::Chest;
+  std::uint32_t bone = 0;  // BoneState::id
+  std::string joint;       // the bone's joint; empty: `locator` instead
+  std::string locator;
+};
+
+// A joint a connection made (engine/rules/connection_joints.h), measured in any later state: the
+// distance between its two ends, which must stay what it was when the connection made it.
+struct JointProbe {
+  std::string name;      // "LtHumerus -> LtScapula"
+  JointEnd a, b;
+  float madeDistance = 0;  // metres, right after the connection's bone stage
+};
+
 struct ConnectionStats {
   PartConnection connection;
   std::vector<std::string> rules;  // connection types used, e.g. "1 limb bone"
@@ -81,6 +98,8 @@ struct ConnectionStats {
   int vertebraeAdded = 0;
   int vertebraeRemoved = 0;
   float largestJointGap = 0;  // metres, after the connection
+  std::vector<JointProbe> joints;  // the joints this connection made (its final check: evaluate.h)
+  int rejoins = 0;                 // times a later connection's move made it run again
   double milliseconds = 0;
   std::vector<std::string> notes;  // e.g. a connection list entry that had nothing to connect
   // The inserted vertebrae's path for the skin's extrusion: the last original out vertebra's

@@ -1,11 +1,19 @@
 #include "engine/creature/evaluate.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "engine/creature/placement.h"
+#include "engine/rules/connection_joints.h"
 
 namespace bm {
 namespace {
+
+// Passes of re-running opened joints after one connection: a chain hanging on a moved part
+// (neck, then head) needs one pass per link; more means two dependents keep moving each other,
+// which the final joint check then reports.
+constexpr int kMaxRejoinPasses = 4;
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -13,102 +21,184 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 bool involves(const PartConnection& c, Slot s) { return c.out == s || c.in == s; }
 
-// The first connection whose result may differ between the cached document and the new one,
-// or -1 when even placement must be redone. Returns connections.size() when all are reusable.
-int firstDirty(const Document& a, const Document& b) {
-  // A snap depends on the partner's placement: any snap change or any change to a snapping part
-  // redoes placement altogether (cheap: copies of the assets).
-  std::vector<Slot> changed;
-  for (Slot s : allSlots()) {
-    const PartPlacement* pa = a.find(s);
-    const PartPlacement* pb = b.find(s);
-    if (!pa && !pb) continue;
-    if (!pa || !pb || !(*pa == *pb)) {
-      if ((pa && pa->snap) || (pb && pb->snap)) return -1;
-      if (!pa || !pb || pa->animal != pb->animal) return -1;
-      changed.push_back(s);
-    }
-  }
-  size_t n = std::min(a.connections.size(), b.connections.size());
-  size_t first = n;
-  for (size_t k = 0; k < n; ++k)
-    if (!(a.connections[k] == b.connections[k])) {
-      first = k;
-      break;
-    }
-  if (a.connections.size() != b.connections.size()) first = std::min(first, n);
-  // A moved part changes every connection from the first that involves it.
-  for (Slot s : changed)
-    for (size_t k = 0; k < b.connections.size() && k < first; ++k)
-      if (involves(b.connections[k], s)) {
-        first = k;
-        break;
-      }
-  // Placement itself must be redone when a changed part is used before `first`, which the loop
-  // above rules out; parts not involved earlier are re-placed on the cached copy below.
-  return static_cast<int>(first);
+bool sameBones(const std::vector<BoneState>& a, const std::vector<BoneState>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].asset != b[i].asset || a[i].mesh.positions != b[i].mesh.positions) return false;
+  return true;
 }
 
-void runConnection(CreatureState& st, const PartConnection& c, const EvaluateOptions& o, SkinStage skin) {
-  auto t0 = std::chrono::steady_clock::now();
-  ConnectionStats stats;
+bool sameLocators(const std::vector<Locator>& a, const std::vector<Locator>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].name != b[i].name || a[i].position != b[i].position) return false;
+  return true;
+}
+
+// Whether two placements of a slot are the same, bit for bit (the honest test: a snapped part's
+// place depends on its partner and on the connection list, so no document field says it).
+bool samePlaced(const PartState* a, const PartState* b) {
+  if (!a || !b) return a == b;
+  return a->asset == b->asset && a->placement == b->placement && a->pivot == b->pivot &&
+         a->skin.positions == b->skin.positions && sameBones(a->bones, b->bones) &&
+         sameLocators(a->locators, b->locators);
+}
+
+// Whether a linked connection before `k` already has `c.out` as its out part: its joints there
+// must hold, so the rules of `c` may not move the part as a whole (ConnectContext).
+ConnectContext contextFor(const std::vector<PartConnection>& cs, size_t k) {
+  ConnectContext ctx;
+  for (size_t j = 0; j < k; ++j)
+    if (!cs[j].unlinked && cs[j].out == cs[k].out) ctx.outHoldsJoints = true;
+  return ctx;
+}
+
+// The unlink hold: the move that brings the out part back to where it sat relative to the in part
+// when the connection was unlinked; nullopt when both still sit there exactly.
+std::optional<glm::mat4> holdMove(const CreatureState& st, const PartConnection& c) {
+  if (!c.unlinked || !c.hold) return std::nullopt;
+  const PartState* out = st.part(c.out);
+  const PartState* in = st.part(c.in);
+  if (!out || !in) return std::nullopt;
+  if (out->placement == c.hold->outPlacement && in->placement == c.hold->inPlacement) return std::nullopt;
+  return in->placement * glm::inverse(c.hold->inPlacement) * c.hold->outPlacement * glm::inverse(out->placement);
+}
+
+// One connection's bone and skin stages (held where it was unlinked, if it was).
+void connectOne(CreatureState& st, const PartConnection& c, const ConnectContext& ctx, const EvaluateOptions& o,
+                SkinStage skin, ConnectionStats& stats) {
   stats.connection = c;
-  // The out part before this connection: shared, not copied (the bone stage clones on write).
+  const std::optional<glm::mat4> hold = holdMove(st, c);
+  const glm::mat4 placement = st.part(c.out) ? st.part(c.out)->placement : glm::mat4(1.0f);
+  if (hold) st.edit(c.out)->transform(*hold);
+  // The parts before this connection: shared, not copied (the stages clone on write).
   std::shared_ptr<const PartState> before = st.snapshot(c.out);
   std::shared_ptr<const PartState> inBefore = st.snapshot(c.in);
-  connectBones(st, c, o.connect, stats);
+  connectBones(st, c, o.connect, stats, ctx);
+  if (!c.unlinked) stats.joints = connectionJoints(st, c);
   if (skin && before && inBefore) skin(st, c, *before, *inBefore, stats);
+  if (hold) {
+    PartState* out = st.edit(c.out);
+    out->transform(glm::inverse(*hold));
+    out->placement = placement;  // exactly as placed, not as the round trip leaves it
+  }
+}
+
+bool opened(const CreatureState& st, const ConnectionStats& s) {
+  for (const JointProbe& p : s.joints)
+    if (auto d = jointDistance(st, p); d && std::fabs(*d - p.madeDistance) > kJointHoldTolerance) return true;
+  return false;
+}
+
+// Connection k has run: earlier linked connections whose joints it opened run again, in document
+// order (a neck hanging on a chest that just moved follows it, then the head on that neck). The
+// out part of k keeps its own earlier joints by its rules (ConnectContext), so it is not re-run.
+void rejoin(CreatureState& st, const std::vector<PartConnection>& cs, size_t k, const EvaluateOptions& o,
+            SkinStage skin) {
+  for (int pass = 0; pass < kMaxRejoinPasses; ++pass) {
+    bool any = false;
+    for (size_t j = 0; j < k; ++j) {
+      if (cs[j].unlinked || cs[j].out == cs[k].out || !opened(st, st.connections[j])) continue;
+      ConnectionStats again;
+      connectOne(st, cs[j], contextFor(cs, j), o, skin, again);
+      ConnectionStats& made = st.connections[j];
+      made.joints = std::move(again.joints);
+      made.vertebraeAdded += again.vertebraeAdded;
+      made.vertebraeRemoved += again.vertebraeRemoved;
+      made.skin = std::move(again.skin);
+      made.milliseconds += again.milliseconds;
+      ++made.rejoins;
+      any = true;
+    }
+    if (!any) return;
+  }
+}
+
+void runConnection(CreatureState& st, const std::vector<PartConnection>& cs, size_t k, const EvaluateOptions& o,
+                   SkinStage skin) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ConnectionStats stats;
+  connectOne(st, cs[k], contextFor(cs, k), o, skin, stats);
   stats.milliseconds = msSince(t0);
   st.connections.push_back(std::move(stats));
+  rejoin(st, cs, k, o, skin);
 }
 
 }  // namespace
 
+bool operator==(const EvaluateOptions& a, const EvaluateOptions& b) {
+  const AllometryOptions &x = a.connect.allometry, &y = b.connect.allometry;
+  const VertebraCurveOptions &v = a.connect.vertebrae, &w = b.connect.vertebrae;
+  return x.exponent == y.exponent && x.slicing.heightTolerance == y.slicing.heightTolerance &&
+         v.minKept == w.minKept && v.maxInserted == w.maxInserted && v.samplesPerSegment == w.samplesPerSegment &&
+         v.changeThreshold == w.changeThreshold;
+}
+
+std::vector<JointCheck> checkJoints(const CreatureState& state) {
+  std::vector<JointCheck> out;
+  for (size_t k = 0; k < state.connections.size(); ++k)
+    for (const JointProbe& p : state.connections[k].joints) {
+      JointCheck j{static_cast<int>(k), p.name, p.madeDistance, std::numeric_limits<float>::quiet_NaN(), false};
+      if (auto d = jointDistance(state, p)) {
+        j.now = *d;
+        j.holds = std::fabs(*d - p.madeDistance) <= kJointHoldTolerance;
+      }
+      out.push_back(std::move(j));
+    }
+  return out;
+}
+
 void Evaluator::clear() {
   lib_ = nullptr;
-  doc_ = Document{};
+  connections_.clear();
+  placed_.reset();
   after_.clear();
 }
 
+size_t Evaluator::reusablePrefix(const Library& lib, const Document& doc, const EvaluateOptions& o,
+                                 const CreatureState& placed) const {
+  if (lib_ != &lib || !placed_ || !(options_ == o)) return 0;
+  size_t first = std::min({connections_.size(), doc.connections.size(), after_.size()});
+  for (size_t k = 0; k < first; ++k)
+    if (!(connections_[k] == doc.connections[k])) first = k;
+  for (Slot s : allSlots()) {
+    if (samePlaced(placed_->part(s), placed.part(s))) continue;
+    for (size_t k = 0; k < first; ++k)
+      if (involves(doc.connections[k], s)) first = k;
+  }
+  return first;
+}
+
 Evaluation Evaluator::evaluate(const Library& lib, const Document& doc, const EvaluateOptions& o) {
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   Evaluation ev;
   ev.problems = checkDocument(lib, doc);
   if (!ev.problems.empty()) {
     ev.milliseconds = msSince(t0);
     return ev;
   }
-  int start = -1;
-  if (lib_ == &lib && !after_.empty()) start = firstDirty(doc_, doc);
-  std::shared_ptr<CreatureState> st;
-  if (start < 0) {
-    st = std::make_shared<CreatureState>();
-    placeParts(lib, doc, *st);
-    after_.assign(1, st);
-    start = 0;
-  } else {
-    after_.resize(static_cast<size_t>(start) + 1);
-    st = std::make_shared<CreatureState>(*after_.back());
-    st->connections.resize(static_cast<size_t>(start));
-    // Parts whose placement changed but which no connection before `start` touched: place anew.
-    for (const PartPlacement& p : doc.parts) {
-      const PartPlacement* old = doc_.find(p.slot);
-      if (old && *old == p) continue;
-      const PartAsset* asset = lib.part(p.animal, p.slot);
-      if (asset) st->parts[static_cast<int>(p.slot)] = std::make_shared<PartState>(instantiatePart(*asset, p));
-    }
-    for (Slot s : allSlots())
-      if (!doc.find(s)) st->parts[static_cast<int>(s)].reset();
-    if (start == 0) after_[0] = std::make_shared<CreatureState>(*st);
+  auto placed = std::make_shared<CreatureState>();
+  placeParts(lib, doc, *placed);
+  const size_t start = reusablePrefix(lib, doc, o, *placed);
+  auto st = std::make_shared<CreatureState>(start == 0 ? *placed : *after_[start - 1]);
+  // Parts that no connection before `start` touched are as placed: this placement's copies.
+  for (Slot s : allSlots()) {
+    bool touched = false;
+    for (size_t k = 0; k < start; ++k) touched |= involves(doc.connections[k], s);
+    if (!touched) st->parts[static_cast<int>(s)] = placed->parts[static_cast<int>(s)];
   }
-  for (size_t k = static_cast<size_t>(start); k < doc.connections.size(); ++k) {
-    runConnection(*st, doc.connections[k], o, skin_);
-    after_.push_back(std::make_shared<CreatureState>(*st));
+  after_.resize(start);
+  for (size_t k = start; k < doc.connections.size(); ++k) {
+    runConnection(*st, doc.connections, k, o, skin_);
+    after_.push_back(std::make_shared<CreatureState>(*st));  // shares parts; st clones on write
     ++ev.connectionsRun;
   }
   lib_ = &lib;
-  doc_ = doc;
+  options_ = o;
+  connections_ = doc.connections;
+  placed_ = placed;
   ev.state = st;
+  ev.joints = checkJoints(*st);
   ev.milliseconds = msSince(t0);
   return ev;
 }

@@ -14,18 +14,6 @@
 namespace bm {
 namespace {
 
-// Head 0 ... Tail 4: which of two spine parts lies towards the head.
-int cranialRank(Slot s) {
-  switch (s) {
-    case Slot::Head: return 0;
-    case Slot::Neck: return 1;
-    case Slot::Chest: return 2;
-    case Slot::Abdomen: return 3;
-    case Slot::Tail: return 4;
-    default: return 2;
-  }
-}
-
 std::optional<glm::vec3> locator(const PartState& p, const std::string& name) {
   if (const Locator* l = p.findLocator(name)) return l->position;
   return std::nullopt;
@@ -86,12 +74,6 @@ void runLimb(PartState& out, const PartState& in, const BonePlanEntry& e, const 
     st.largestJointGap = std::max(st.largestJointGap, r.gap);
     moved.push_back(name);
   }
-}
-
-// The spine chain of `part` for series entry names, ordered so the vertebra meeting `toward` is last.
-std::vector<std::string> orderedChain(std::vector<std::string> names, Slot part, Slot toward) {
-  if (cranialRank(toward) < cranialRank(part)) std::reverse(names.begin(), names.end());
-  return names;
 }
 
 // The in side's curve points from the junction outwards.
@@ -176,6 +158,22 @@ std::string typeLabel(ConnectionType t) {
 
 }  // namespace
 
+int cranialRank(Slot s) {
+  switch (s) {
+    case Slot::Head: return 0;
+    case Slot::Neck: return 1;
+    case Slot::Chest: return 2;
+    case Slot::Abdomen: return 3;
+    case Slot::Tail: return 4;
+    default: return 2;
+  }
+}
+
+std::vector<std::string> orderedChain(std::vector<std::string> names, Slot part, Slot toward) {
+  if (cranialRank(toward) < cranialRank(part)) std::reverse(names.begin(), names.end());
+  return names;
+}
+
 glm::vec3 partLateralAxis(const PartState& part) {
   const Locator* pivot = part.findLocator("frame/pivot");
   const Locator* lat = part.findLocator("frame/lateral");
@@ -189,7 +187,7 @@ glm::vec3 partLateralAxis(const PartState& part) {
 }
 
 void connectBones(CreatureState& state, const PartConnection& c, const ConnectOptions& o,
-                  ConnectionStats& st) {
+                  ConnectionStats& st, const ConnectContext& ctx) {
   if (!state.part(c.out) || !state.part(c.in)) return;
   // Snapshots of both parts before this connection (copy on write keeps them intact).
   std::shared_ptr<const PartState> outBefore = state.snapshot(c.out);
@@ -242,7 +240,8 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
         }
         case ConnectionType::PelvisToThigh: {
           addRule(e.type);
-          if (moveAndWidenPelvis(*out, *in, e, lateral, st)) moved.insert(moved.end(), e.out.begin(), e.out.end());
+          if (moveAndWidenPelvis(*out, *in, e, lateral, ctx.outHoldsJoints, st))
+            moved.insert(moved.end(), e.out.begin(), e.out.end());
           sagittalMode = true;
           break;
         }
@@ -259,7 +258,12 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
     addRule(c.out == Slot::Chest ? ConnectionType::RibsToChestVertebra
                                  : ConnectionType::PelvisOrSternumToAbdomenVertebra);
   }
-  followMovedBones(*out, before, moved, sagittalMode ? FollowMode::SagittalShift : FollowMode::Nearest, lateral, st);
+  FollowMode mode = FollowMode::Nearest;
+  if (sagittalMode) mode = ctx.outHoldsJoints ? FollowMode::SideOnly : FollowMode::SagittalShift;
+  if (sagittalMode && ctx.outHoldsJoints)
+    st.notes.push_back(std::string(slotName(c.out)) +
+                       " already holds another joint: only this side deforms (no shift of the whole part)");
+  followMovedBones(*out, before, moved, mode, lateral, st);
   moveLocatorsWithBones(*out, before);
   ++out->version;
 }

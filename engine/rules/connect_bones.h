@@ -43,10 +43,25 @@ struct ConnectOptions {
   VertebraCurveOptions vertebrae;
 };
 
+// What the evaluator knows of a connection's place in the document.
+struct ConnectContext {
+  // A linked connection before this one has the same out part, so that part already holds a
+  // joint with another part: the rules may not move it as a whole (no type D shift of the whole
+  // chest, no sagittal move of the whole pelvis); only the connecting side deforms.
+  bool outHoldsJoints = false;
+};
+
 // Runs the bone stage of connection out -> in on `state`. Fills the bone parts of `stats`
 // (rules, bone changes, vertebrae added/removed, largest joint gap, notes).
 void connectBones(CreatureState& state, const PartConnection& c, const ConnectOptions& options,
-                  ConnectionStats& stats);
+                  ConnectionStats& stats, const ConnectContext& context = {});
+
+// Head 0 ... Tail 4: which of two spine parts lies towards the head (limb slots rank as the chest).
+int cranialRank(Slot s);
+
+// A spine chain of `part` from series entry names, ordered so that the vertebra meeting the
+// part in slot `toward` comes last.
+std::vector<std::string> orderedChain(std::vector<std::string> names, Slot part, Slot toward);
 
 // The part's lateral (left, +X at rest) axis in creature space, from its frame locators, or the
 // placement's image of +X when they are missing.

@@ -78,12 +78,14 @@ void followMovedBones(PartState& part, const std::vector<BoneState>& before,
   }
 
   // Type D: one sagittal vector for the whole part.
-  glm::vec3 mean(0);
-  for (const Mover& m : movers) mean += m.delta;
-  mean /= float(movers.size());
-  glm::vec3 sagittal = mean - lateral * glm::dot(mean, lateral);
-  for (BoneState& b : part.bones)
-    if (!isMoved(b)) translate(b, sagittal);
+  if (mode == FollowMode::SagittalShift) {
+    glm::vec3 mean(0);
+    for (const Mover& m : movers) mean += m.delta;
+    mean /= float(movers.size());
+    glm::vec3 sagittal = mean - lateral * glm::dot(mean, lateral);
+    for (BoneState& b : part.bones)
+      if (!isMoved(b)) translate(b, sagittal);
+  }
 
   // Type C: ribs on a moved scapula's side stretch sideways by the scapula's lateral move.
   for (const Mover& m : movers) {
@@ -147,7 +149,7 @@ void moveLocatorsWithBones(PartState& part, const std::vector<BoneState>& before
 }
 
 bool moveAndWidenPelvis(PartState& out, const PartState& in, const BonePlanEntry& e,
-                        const glm::vec3& lateral, ConnectionStats& stats) {
+                        const glm::vec3& lateral, bool held, ConnectionStats& stats) {
   BoneState* pelvis = out.findBone(e.out.front());
   if (!pelvis) return false;
   const std::string jointName = e.target.joint.empty() ? std::string(sideName(slotSide(in.slot))) + "Acetabulum"
@@ -170,8 +172,12 @@ bool moveAndWidenPelvis(PartState& out, const PartState& in, const BonePlanEntry
   glm::vec3 v = target - acetabulum;
   float latMove = glm::dot(v, lateral);
   glm::vec3 sagittal = v - lateral * latMove;
-  for (glm::vec3& p : pelvis->mesh.positions) p += sagittal;
-  acetabulum += sagittal;
+  // Held: the side carries the whole move; else the pelvis moves sagittally, the side widens.
+  const glm::vec3 sideMove = held ? v : lateral * latMove;
+  if (!held) {
+    for (glm::vec3& p : pelvis->mesh.positions) p += sagittal;
+    acetabulum += sagittal;
+  }
   glm::vec3 centre = pelvis->hasJoint("centre") ? pelvis->joint("centre") : centroid(pelvis->mesh);
   float xa = glm::dot(acetabulum - centre, lateral);
   if (std::fabs(xa) > 1e-6f) {
@@ -179,7 +185,7 @@ bool moveAndWidenPelvis(PartState& out, const PartState& in, const BonePlanEntry
       float x = glm::dot(p - centre, lateral) / xa;  // 0 at the midline, 1 at this acetabulum
       float t = std::clamp(x, 0.0f, 1.0f);
       float w = t * t * (3 - 2 * t);
-      p += lateral * (latMove * w);
+      p += sideMove * w;
     }
   }
   ++pelvis->mesh.version;

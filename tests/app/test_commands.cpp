@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/editor/model/connect_commands.h"
+#include "app/editor/model/evaluation_status.h"
 #include "app/editor/model/part_commands.h"
 #include "engine/creature/evaluate.h"
 #include "engine/creature/placement.h"
@@ -18,6 +19,12 @@ namespace {
 using Fixture = ModelFixture;
 
 bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-4f) { return glm::length(a - b) < eps; }
+float maxDistance(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
+  if (a.size() != b.size()) return 1e30f;
+  float m = 0;
+  for (size_t i = 0; i < a.size(); ++i) m = std::max(m, glm::length(a[i] - b[i]));
+  return m;
+}
 }  // namespace
 
 TEST_CASE("choosing an animal imports the part; None removes it and its connections", "[commands]") {
@@ -152,8 +159,36 @@ TEST_CASE("disconnect modes: unlink keeps the shape, reset deformation keeps the
     CHECK(groupOf(f.m.current, Slot::Neck) == std::vector<Slot>{Slot::Neck});
     CHECK(groupOf(f.m.current, Slot::Head) == std::vector<Slot>{Slot::Head});
     Evaluation after = evaluate(f.lib.library, f.m.current.doc);
-    CHECK(after.state->part(Slot::Neck)->skin.positions == connected.state->part(Slot::Neck)->skin.positions);
+    // Unlinking replaces the neck's snap by the place it gave: float rounding only.
+    CHECK(maxDistance(after.state->part(Slot::Neck)->skin.positions, connected.state->part(Slot::Neck)->skin.positions) <
+          1e-5f);
     CHECK_FALSE(unlinkSelected(f.m).ok);  // nothing left to unlink
+  }
+  SECTION("unlinked, both parts move freely and the neck keeps its deformed shape (thesis 4.6)") {
+    selectPart(f.m, Slot::Neck, false);
+    REQUIRE(unlinkSelected(f.m).ok);
+    const Evaluation unlinked = evaluate(f.lib.library, f.m.current.doc);
+    const std::vector<glm::vec3>& shape = unlinked.state->part(Slot::Neck)->skin.positions;
+    // The chest moves away: the neck stays where it is, deformed as it was.
+    f.m.current.doc.find(Slot::Chest)->translate += glm::vec3(0.3f, 0, 0);
+    Evaluation chestMoved = evaluate(f.lib.library, f.m.current.doc);
+    CHECK(maxDistance(chestMoved.state->part(Slot::Neck)->skin.positions, shape) < 1e-5f);
+    // The neck moves: its deformed shape moves with it, rigidly (it does not stretch back).
+    f.m.current.doc.find(Slot::Neck)->translate += glm::vec3(0, 0.2f, 0);
+    Evaluation neckMoved = evaluate(f.lib.library, f.m.current.doc);
+    std::vector<glm::vec3> shifted = shape;
+    for (glm::vec3& p : shifted) p += glm::vec3(0, 0.2f, 0);
+    CHECK(maxDistance(neckMoved.state->part(Slot::Neck)->skin.positions, shifted) < 1e-5f);
+    // Connect again: the connection is linked anew and runs from where the parts are now.
+    selectPart(f.m, Slot::Neck, false);
+    selectPart(f.m, Slot::Chest, true);
+    REQUIRE(connectSelection(f.m).ok);
+    int linkedNeckChest = 0;
+    for (const PartConnection& c : f.m.current.doc.connections) {
+      CHECK_FALSE((c.joins({Slot::Neck, Slot::Chest}) && c.unlinked));
+      linkedNeckChest += c.joins({Slot::Neck, Slot::Chest}) && !c.unlinked;
+    }
+    CHECK(linkedNeckChest == 1);
   }
   SECTION("reset deformation: the connection it is out of goes, the placement stays") {
     selectPart(f.m, Slot::Neck, false);
@@ -227,4 +262,15 @@ TEST_CASE("live re-connection applies when a drag separates connected parts", "[
   CHECK(dragTouchesConnections(s, {Slot::Head}));
   CHECK_FALSE(dragTouchesConnections(s, {Slot::Head, Slot::Neck}));
   CHECK_FALSE(dragTouchesConnections(s, {Slot::Chest}));
+}
+
+TEST_CASE("the status line names joints left open and the rules' warnings", "[commands][status]") {
+  Evaluation ev;
+  CHECK(evaluationWarning(ev).empty());
+  ev.joints = {{0, "LtHumerus -> LtScapula", 0.0f, 0.002f, false}, {1, "Cervical07 -> Thoracic01", 0.03f, 0.03f, true}};
+  const std::string w = evaluationWarning(ev);
+  CHECK(w.find("LtHumerus -> LtScapula open by 2.0 mm") != std::string::npos);
+  CHECK(w.find("Cervical07") == std::string::npos);
+  for (int i = 0; i < 4; ++i) ev.joints.push_back({2, "J" + std::to_string(i), 0.0f, 0.01f, false});
+  CHECK(evaluationWarning(ev).find("and 3 more joints open") != std::string::npos);
 }
