@@ -26,10 +26,34 @@ struct PartPlacement {
   bool operator==(const PartPlacement& o) const;
 };
 
+// Disconnect mode 1 (thesis 4.6, "unlink, keeping the shape"): where the two parts were placed
+// when the connection was unlinked (PartState::placement, asset -> creature space). The
+// connection is then evaluated with the out part brought back to where it sat relative to the in
+// part at that moment, and its result moved with the out part: the shape is kept and both parts
+// move freely (docs/architecture.md, "Evaluation contract").
+struct UnlinkHold {
+  glm::mat4 outPlacement{1.0f};
+  glm::mat4 inPlacement{1.0f};
+  bool operator==(const UnlinkHold& o) const {
+    return outPlacement == o.outPlacement && inPlacement == o.inPlacement;
+  }
+};
+
 struct PartConnection {
+  PartConnection() = default;
+  PartConnection(Slot o, Slot i) : out(o), in(i) {}
   Slot out = Slot::Neck;  // the connecting part: only it deforms
   Slot in = Slot::Chest;  // the connected-to part: stays put
-  bool operator==(const PartConnection& o) const { return out == o.out && in == o.in; }
+  // Unlinked (disconnect mode 1): the two parts no longer select and move as one group. Without
+  // a hold (a document of format 1 that only said "unlinked": true) the connection follows its
+  // parts as a linked one does, until the editor holds it where it is.
+  bool unlinked = false;
+  std::optional<UnlinkHold> hold;
+  // The same joint, linked or not.
+  bool joins(const PartConnection& o) const { return out == o.out && in == o.in; }
+  bool operator==(const PartConnection& o) const {
+    return joins(o) && unlinked == o.unlinked && hold == o.hold;
+  }
 };
 
 struct Document {

@@ -60,6 +60,41 @@ Json vec3Json(const glm::vec3& v) {
   return Json::array({jsonf::floatJson(v.x), jsonf::floatJson(v.y), jsonf::floatJson(v.z)});
 }
 
+// A 4x4 matrix as 16 numbers, column by column (glm's order).
+Json matrixJson(const glm::mat4& m) {
+  Json a = Json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) a.push_back(jsonf::floatJson(m[c][r]));
+  return a;
+}
+
+bool readMatrix(const Json& j, const std::string& field, const Reader& r, glm::mat4& out) {
+  if (!jsonf::expectType(j, Json::value_t::array, "an array of 16 numbers", field, r)) return false;
+  if (j.size() != 16) {
+    r.error(field, "an array of 16 numbers (a 4x4 matrix, column by column); found " + std::to_string(j.size()));
+    return false;
+  }
+  bool ok = true;
+  for (int i = 0; i < 16; ++i) ok &= jsonf::asFloat(j[size_t(i)], jsonf::index(field, size_t(i)), r, out[i / 4][i % 4]);
+  return ok;
+}
+
+// "hold": {"out": [16], "in": [16]}: where an unlinked connection's parts sat (UnlinkHold).
+bool readHold(const Json& j, const std::string& field, const Reader& r, PartConnection& c) {
+  if (!jsonf::expectType(j, Json::value_t::object, "an object {out, in}", field, r)) return false;
+  const Json* o = jsonf::member(j, "out", field, r, true);
+  const Json* i = jsonf::member(j, "in", field, r, true);
+  UnlinkHold h;
+  if (!o || !i || !readMatrix(*o, field + ".out", r, h.outPlacement) || !readMatrix(*i, field + ".in", r, h.inPlacement))
+    return false;
+  if (!c.unlinked) {
+    r.error(field, "a hold belongs to an unlinked connection (\"unlinked\": true)");
+    return false;
+  }
+  c.hold = h;
+  return true;
+}
+
 }  // namespace
 
 LoadedDocument loadDocument(const fs::path& file) {
@@ -68,7 +103,6 @@ LoadedDocument loadDocument(const fs::path& file) {
   Json doc;
   if (!jsonf::readFile(file, doc, r) || !jsonf::checkHeader(doc, "beastmaster-creature", r)) return out;
   Document d;
-  std::vector<PartConnection> unlinkedConnections;
   std::vector<fs::path> dirs;
   bool ok = true;
   if (const Json* lib = jsonf::member(doc, "library", "", r, false)) {
@@ -116,13 +150,12 @@ LoadedDocument loadDocument(const fs::path& file) {
         bool eok = o && in;
         if (o) eok &= readSlot(*o, f + ".out", r, c.out);
         if (in) eok &= readSlot(*in, f + ".in", r, c.in);
-        bool unlinked = false;
         if (const Json* u = jsonf::member(e, "unlinked", f, r, false)) {
-          if (jsonf::expectType(*u, Json::value_t::boolean, "true or false", f + ".unlinked", r)) unlinked = u->get<bool>();
+          if (jsonf::expectType(*u, Json::value_t::boolean, "true or false", f + ".unlinked", r)) c.unlinked = u->get<bool>();
           else eok = false;
         }
+        if (const Json* h = jsonf::member(e, "hold", f, r, false)) eok &= readHold(*h, f + ".hold", r, c);
         if (eok) d.connections.push_back(c);
-        if (eok && unlinked) unlinkedConnections.push_back(c);
         ok &= eok;
       }
     }
@@ -130,13 +163,11 @@ LoadedDocument loadDocument(const fs::path& file) {
   if (ok) {
     out.document = std::move(d);
     out.libraryDirs = std::move(dirs);
-    out.unlinked = std::move(unlinkedConnections);
   }
   return out;
 }
 
-WriteResult saveDocument(const fs::path& file, const Document& doc, const std::vector<fs::path>& libraryDirs,
-                         const std::vector<PartConnection>& unlinked) {
+WriteResult saveDocument(const fs::path& file, const Document& doc, const std::vector<fs::path>& libraryDirs) {
   Json j = Json::object();
   j["format"] = "beastmaster-creature";
   j["version"] = 1;
@@ -165,7 +196,8 @@ WriteResult saveDocument(const fs::path& file, const Document& doc, const std::v
   Json conns = Json::array();
   for (const PartConnection& c : doc.connections) {
     Json e{{"out", std::string(slotName(c.out))}, {"in", std::string(slotName(c.in))}};
-    if (std::find(unlinked.begin(), unlinked.end(), c) != unlinked.end()) e["unlinked"] = true;
+    if (c.unlinked) e["unlinked"] = true;
+    if (c.hold) e["hold"] = Json{{"out", matrixJson(c.hold->outPlacement)}, {"in", matrixJson(c.hold->inPlacement)}};
     conns.push_back(e);
   }
   j["connections"] = conns;

@@ -6,9 +6,10 @@
 namespace bm {
 namespace {
 
+// Linked either way; an unlinked connection may be made again (it is then linked anew).
 bool connectedEitherWay(const Document& doc, Slot a, Slot b) {
   for (const PartConnection& c : doc.connections)
-    if ((c.out == a && c.in == b) || (c.out == b && c.in == a)) return true;
+    if (!c.unlinked && ((c.out == a && c.in == b) || (c.out == b && c.in == a))) return true;
   return false;
 }
 
@@ -64,13 +65,13 @@ PairingResult findPairing(const Document& doc, const std::vector<Slot>& first,
   return r;
 }
 
-std::vector<Slot> connectedGroup(const Document& doc, Slot s, const std::vector<PartConnection>& ignore) {
+std::vector<Slot> connectedGroup(const Document& doc, Slot s) {
   std::array<bool, kSlotCount> in{};
   in[static_cast<int>(s)] = true;
   for (bool grew = true; grew;) {
     grew = false;
     for (const PartConnection& c : doc.connections) {
-      if (std::find(ignore.begin(), ignore.end(), c) != ignore.end()) continue;
+      if (c.unlinked) continue;
       bool a = in[static_cast<int>(c.out)], b = in[static_cast<int>(c.in)];
       if (a != b) {
         in[static_cast<int>(c.out)] = in[static_cast<int>(c.in)] = true;

@@ -1,8 +1,8 @@
 // Which two parts a Connect joins (thesis 4.3): the artist selects two groups of parts that are
 // already connected among themselves; only one part of each group actually connects. The out
 // part (the one that deforms) comes from the first group, the in part from the second; they must
-// be neighbouring slots, both placed, and not already connected to each other in either
-// direction.
+// be neighbouring slots, both placed, and not already linked to each other in either direction
+// (an unlinked connection between them may be made again).
 #pragma once
 
 #include <optional>
@@ -25,9 +25,8 @@ struct PairingResult {
 PairingResult findPairing(const Document& doc, const std::vector<Slot>& first,
                           const std::vector<Slot>& second);
 
-// The slots connected to `s` through the document's connections (s included), in slot order:
-// what clicking a part selects. `ignore` lists connections that do not join groups.
-std::vector<Slot> connectedGroup(const Document& doc, Slot s,
-                                 const std::vector<PartConnection>& ignore = {});
+// The slots connected to `s` through the document's linked connections (s included), in slot
+// order: what clicking a part selects. Unlinked connections (disconnect mode 1) do not join.
+std::vector<Slot> connectedGroup(const Document& doc, Slot s);
 
 }  // namespace bm

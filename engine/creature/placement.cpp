@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/gtx/euler_angles.hpp>
 
 namespace bm {
 
@@ -120,6 +121,38 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
     state[i] = 2;
   };
   for (const PartPlacement& p : doc.parts) finish(p.slot);
+}
+
+PartPlacement withoutSnap(const PartPlacement& p, const PartAsset& asset, const glm::mat4& placement) {
+  PartPlacement out = p;
+  out.snap = false;
+  const glm::mat3 a(placement);
+  const float det = glm::determinant(a);
+  const float s = det > 0 ? std::cbrt(det) : 1.0f;
+  const glm::mat3 r = a / s;
+  float z = 0, y = 0, x = 0;
+  glm::extractEulerAngleZYX(glm::mat4(r), z, y, x);  // r = Rz(z) Ry(y) Rx(x), as placementMatrix
+  out.rotateDegrees = glm::degrees(glm::vec3(x, y, z));
+  out.scale = s;
+  const glm::vec3 pivot = partPivot(asset);
+  out.translate = glm::vec3(placement[3]) - pivot + a * pivot;
+  return out;
+}
+
+void holdUnlinked(const Library& lib, Document& doc) {
+  std::vector<Slot> free;
+  for (const PartConnection& c : doc.connections)
+    if (c.unlinked && !c.hold) free.insert(free.end(), {c.out, c.in});
+  if (free.empty()) return;
+  CreatureState placed;
+  placeParts(lib, doc, placed);
+  for (Slot s : free)
+    if (PartPlacement* p = doc.find(s); p && p->snap && placed.part(s))
+      *p = withoutSnap(*p, *placed.part(s)->asset, placed.part(s)->placement);
+  placeParts(lib, doc, placed);
+  for (PartConnection& c : doc.connections)
+    if (c.unlinked && !c.hold && placed.part(c.out) && placed.part(c.in))
+      c.hold = UnlinkHold{placed.part(c.out)->placement, placed.part(c.in)->placement};
 }
 
 }  // namespace bm

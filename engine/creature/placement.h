@@ -38,4 +38,14 @@ glm::mat4 snapTransform(const PartState& mover, const PartState& target);
 // apply the user transform about the snapped pivot.
 void placeParts(const Library& lib, const Document& doc, CreatureState& out);
 
+// The same place without snap: the translate, rotation and scale that put the part where
+// `placement` (its PartState::placement after placeParts, a rotation times a uniform scale plus
+// a shift) puts it. Exact up to float rounding (about 1e-7 of the part's distance from the origin).
+PartPlacement withoutSnap(const PartPlacement& p, const PartAsset& asset, const glm::mat4& placement);
+
+// Disconnect mode 1 (UnlinkHold): every unlinked connection without a hold is held where its
+// parts are placed now; their snap is first replaced by the place it gave (withoutSnap), so that
+// moving one part no longer moves the other.
+void holdUnlinked(const Library& lib, Document& doc);
+
 }  // namespace bm

@@ -2,7 +2,26 @@
 
 #include <algorithm>
 
+#include <glm/geometric.hpp>
+
 namespace bm {
+namespace {
+
+// An unlinked connection's parts move freely: its seam is welded only while they still meet
+// (every pair within this distance, metres: float noise after a hold's round trip is ~1e-7).
+constexpr float kUnlinkedSeamTolerance = 1e-5f;
+
+bool seamMeets(const CreatureState& state, const ConnectionStats& c) {
+  const PartState* out = state.part(c.connection.out);
+  const PartState* in = state.part(c.connection.in);
+  for (const auto& pr : c.skin.seamPairs)
+    if (pr[0] >= out->skin.positions.size() || pr[1] >= in->skin.positions.size() ||
+        glm::length(out->skin.positions[pr[0]] - in->skin.positions[pr[1]]) > kUnlinkedSeamTolerance)
+      return false;
+  return true;
+}
+
+}  // namespace
 
 CreatureSurfaceInput creatureSurfaceInput(const CreatureState& state) {
   CreatureSurfaceInput in;
@@ -18,6 +37,7 @@ CreatureSurfaceInput creatureSurfaceInput(const CreatureState& state) {
   for (const ConnectionStats& c : state.connections) {
     int a = index(c.connection.out), b = index(c.connection.in);
     if (a < 0 || b < 0) continue;
+    if (c.connection.unlinked && !seamMeets(state, c)) continue;  // unlinked and moved apart
     for (const auto& pr : c.skin.seamPairs)
       in.welds.push_back({std::uint32_t(a), pr[0], std::uint32_t(b), pr[1]});
   }

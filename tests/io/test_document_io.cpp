@@ -85,12 +85,25 @@ TEST_CASE("unlinked connections are saved and read back", "[io][document]") {
   Document d;
   d.parts = {{Slot::Chest, "fixture_box"}, {Slot::Neck, "fixture_box"}, {Slot::Head, "fixture_box"}};
   d.connections = {{Slot::Neck, Slot::Chest}, {Slot::Neck, Slot::Head}};
-  REQUIRE(io::saveDocument(dir / "u.beast.json", d, {}, {{Slot::Neck, Slot::Head}}));
+  d.connections[1].unlinked = true;
+  // The hold's matrices round-trip bit for bit (an inexact one would move the part on reopening).
+  glm::mat4 out(1.0f), in(1.0f);
+  out[3] = glm::vec4(0.1f, 1.0f / 3.0f, -2e-7f, 1.0f);
+  in[0][1] = 0.70710677f;
+  d.connections[1].hold = UnlinkHold{out, in};
+  REQUIRE(io::saveDocument(dir / "u.beast.json", d));
   io::LoadedDocument back = io::loadDocument(dir / "u.beast.json");
   REQUIRE(back.problems.empty());
   CHECK(back.document == d);
-  REQUIRE(back.unlinked.size() == 1);
-  CHECK(back.unlinked[0] == PartConnection{Slot::Neck, Slot::Head});
+  CHECK(back.document.connections[1].unlinked);
+  CHECK_FALSE(back.document.connections[0].unlinked);
+  {
+    std::ofstream f(dir / "badhold.beast.json");
+    f << R"({"format":"beastmaster-creature","version":1,"parts":[{"slot":"Chest","animal":"a"},{"slot":"Neck","animal":"a"}],"connections":[{"out":"Neck","in":"Chest","unlinked":true,"hold":{"out":[1,2],"in":[]}}]})";
+  }
+  io::LoadedDocument badHold = io::loadDocument(dir / "badhold.beast.json");
+  REQUIRE_FALSE(badHold.problems.empty());
+  CHECK(badHold.problems[0].field == "connections[0].hold.out");
   // A mistyped flag names the field.
   {
     std::ofstream f(dir / "bad.beast.json");

@@ -3,14 +3,28 @@
 #include <algorithm>
 
 #include "engine/creature/pairing.h"
+#include "engine/creature/placement.h"
 
 namespace bm::app {
 namespace {
 
 std::string name(Slot s) { return std::string(slotName(s)); }
 
-bool contains(const std::vector<PartConnection>& v, const PartConnection& c) {
-  return std::find(v.begin(), v.end(), c) != v.end();
+bool linked(const std::vector<PartConnection>& v, const PartConnection& c) {
+  return std::find_if(v.begin(), v.end(), [&](const PartConnection& x) { return x.joins(c) && !x.unlinked; }) !=
+         v.end();
+}
+
+// Connect: a new connection goes last; one that was unlinked (either way) is dropped and made
+// anew, so it runs from the parts where they are now (thesis 4.6: connect again from the shape).
+void addOrRelink(Document& doc, const PartConnection& c) {
+  auto& cs = doc.connections;
+  cs.erase(std::remove_if(cs.begin(), cs.end(),
+                          [&](const PartConnection& x) {
+                            return x.unlinked && (x.joins(c) || x.joins({c.in, c.out}));
+                          }),
+           cs.end());
+  cs.push_back({c.out, c.in});
 }
 
 // The first selected part and, with mirror on, its mirror when that is placed.
@@ -58,14 +72,14 @@ CommandResult connectSelection(EditorModel& m) {
   }
   EditorSnapshot next = m.current;
   const PartConnection c = *pr.connection;
-  next.doc.connections.push_back(c);
+  addOrRelink(next.doc, c);
   std::string msg = "connected " + name(c.out) + " to " + name(c.in);
   if (m.mirror) {
     PartConnection mc{mirrorSlot(c.out), mirrorSlot(c.in)};
     bool present = next.doc.find(mc.out) && next.doc.find(mc.in);
-    bool already = contains(next.doc.connections, mc) || contains(next.doc.connections, {mc.in, mc.out});
-    if (!(mc == c) && present && !already && connectionAllowed(mc.out, mc.in)) {
-      next.doc.connections.push_back(mc);
+    bool already = linked(next.doc.connections, mc) || linked(next.doc.connections, {mc.in, mc.out});
+    if (!mc.joins(c) && present && !already && connectionAllowed(mc.out, mc.in)) {
+      addOrRelink(next.doc, mc);
       msg += " and " + name(mc.out) + " to " + name(mc.in);
     }
   }
@@ -82,12 +96,13 @@ CommandResult unlinkSelected(EditorModel& m) {
   EditorSnapshot next = m.current;
   int n = 0;
   for (Slot s : ts)
-    for (const PartConnection& c : next.doc.connections)
-      if ((c.out == s || c.in == s) && !contains(next.unlinked, c)) {
-        next.unlinked.push_back(c);
+    for (PartConnection& c : next.doc.connections)
+      if ((c.out == s || c.in == s) && !c.unlinked) {
+        c.unlinked = true;
         ++n;
       }
   if (n == 0) return {false, "Unlink: " + name(ts[0]) + " is not linked to any part"};
+  if (m.library) holdUnlinked(*m.library, next.doc);
   std::string msg = "unlinked " + name(ts[0]) + " (shape kept)";
   commit(m, std::move(next), msg);
   return {true, msg};
@@ -103,7 +118,6 @@ CommandResult resetPart(EditorModel& m, bool placementToo) {
     auto isOut = [&](const PartConnection& c) { return c.out == s; };
     auto& cs = next.doc.connections;
     cs.erase(std::remove_if(cs.begin(), cs.end(), isOut), cs.end());
-    next.unlinked.erase(std::remove_if(next.unlinked.begin(), next.unlinked.end(), isOut), next.unlinked.end());
     if (placementToo)
       if (PartPlacement* p = next.doc.find(s)) {
         p->translate = glm::vec3(0);

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "engine/creature/placement.h"
 #include "io/document_io.h"
 
 namespace bm::app {
@@ -30,7 +31,9 @@ OpenedDocument readDocument(const fs::path& file, const Library& lib) {
       out.error += (out.error.empty() ? "" : "\n") + file.string() + ": " + p.field + ": " + p.message;
     return out;
   }
-  out.snapshot = EditorSnapshot{loaded.document, loaded.unlinked};
+  // A format-1 document's unlinked connections without a hold are held where they are now.
+  holdUnlinked(lib, loaded.document);
+  out.snapshot = EditorSnapshot{loaded.document};
   out.libraryDirs = loaded.libraryDirs;
   return out;
 }
@@ -49,7 +52,7 @@ CommandResult openDocument(EditorModel& m, DocumentFile& f, const fs::path& file
 CommandResult saveDocument(EditorModel& m, DocumentFile& f, const fs::path& file) {
   fs::path target = file.empty() ? f.path : file;
   if (target.empty()) return {false, "Save: choose a file name (Save As)"};
-  io::WriteResult w = io::saveDocument(target, m.current.doc, f.libraryDirs, m.current.unlinked);
+  io::WriteResult w = io::saveDocument(target, m.current.doc, f.libraryDirs);
   if (!w) return {false, "could not save: " + w.error};
   f.path = target;
   f.saved = m.current;
@@ -64,7 +67,7 @@ std::string autosaveIfDue(const EditorModel& m, const DocumentFile& f, Autosave&
   std::error_code ec;
   fs::create_directories(a.dir, ec);
   if (ec) return "autosave: cannot create " + a.dir.string() + ": " + ec.message();
-  if (io::WriteResult w = io::saveDocument(a.file(), m.current.doc, f.libraryDirs, m.current.unlinked); !w)
+  if (io::WriteResult w = io::saveDocument(a.file(), m.current.doc, f.libraryDirs); !w)
     return "autosave: " + w.error;
   if (io::WriteResult w = io::writeFileAtomic(a.sourceFile(), f.path.string()); !w) return "autosave: " + w.error;
   a.savedRevision = m.revision;

@@ -41,7 +41,7 @@ CommandResult redo(EditorModel& m) {
 }
 
 std::vector<Slot> groupOf(const EditorSnapshot& snap, Slot s) {
-  return connectedGroup(snap.doc, s, snap.unlinked);
+  return connectedGroup(snap.doc, s);
 }
 
 std::vector<std::vector<Slot>> selectionGroups(const EditorModel& m) {

@@ -19,7 +19,6 @@ void removeSlot(EditorSnapshot& s, Slot slot) {
   auto touches = [&](const PartConnection& c) { return c.out == slot || c.in == slot; };
   auto& cs = s.doc.connections;
   cs.erase(std::remove_if(cs.begin(), cs.end(), touches), cs.end());
-  s.unlinked.erase(std::remove_if(s.unlinked.begin(), s.unlinked.end(), touches), s.unlinked.end());
 }
 
 // Where a new part lands with snap to socket: the placement that puts its border on its

@@ -64,10 +64,11 @@ TEST_CASE("among several valid pairs the anatomical one wins", "[pairing]") {
   CHECK(r.message.find("2 possible") != std::string::npos);
 }
 
-TEST_CASE("connected groups follow connections, skipping ignored ones", "[pairing]") {
+TEST_CASE("connected groups follow linked connections, not unlinked ones", "[pairing]") {
   Document d = withParts({Slot::Head, Slot::Neck, Slot::Chest, Slot::Tail});
   d.connections = {{Slot::Head, Slot::Neck}, {Slot::Neck, Slot::Chest}};
   CHECK(connectedGroup(d, Slot::Head) == std::vector<Slot>{Slot::Head, Slot::Neck, Slot::Chest});
   CHECK(connectedGroup(d, Slot::Tail) == std::vector<Slot>{Slot::Tail});
-  CHECK(connectedGroup(d, Slot::Head, {{Slot::Neck, Slot::Chest}}) == std::vector<Slot>{Slot::Head, Slot::Neck});
+  d.connections[1].unlinked = true;
+  CHECK(connectedGroup(d, Slot::Head) == std::vector<Slot>{Slot::Head, Slot::Neck});
 }
