@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -24,6 +25,10 @@ glm::vec3 vertebraPoint(const BoneState& b) {
 }
 
 namespace {
+
+// The chain overshot the in part's first point where its next step turns away from that point
+// by more than acos(-kOvershootCos) (0: a right angle; a chain at rest heads straight at it).
+constexpr float kOvershootCos = 0.0f;
 
 // The direction a vertebra runs in spine order (from the far end of the chain towards the in
 // part): back -> front or front -> back, whichever agrees with the chain.
@@ -97,9 +102,21 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
   const glm::vec3 toIn = in.inPoints.front() - o1;
   const float reach = glm::length(toIn);
   const glm::vec3 dirIn = reach > 1e-7f ? toIn / reach : glm::vec3(0, 0, 1);
+  // Compression: walking the chain from its far end towards the junction, once the chain runs
+  // on away from the in part's first point (it would have to turn back by more than a right
+  // angle to reach it), the rest was pushed into the in part: the curve skips those vertebrae and
+  // they are removed first. (A hanging tail pushed forward into the abdomen kept them, folded the
+  // curve back on itself and grew the chain.)
+  std::vector<std::string> pushedInNames;
   for (size_t i = 0; i < chain.size(); ++i) {
     glm::vec3 p = vertebraPoint(*chain[i]);
-    if (i == 0 || glm::dot(p - o1, dirIn) < reach * 0.98f) pts.push_back(p);
+    bool pushed = !pushedInNames.empty();
+    if (!pushed && i > 0) {
+      const glm::vec3 along = p - vertebraPoint(*chain[i - 1]), toFirstIn = in.inPoints.front() - p;
+      pushed = glm::dot(along, toFirstIn) < -kOvershootCos * glm::length(along) * glm::length(toFirstIn);
+    }
+    if (pushed) pushedInNames.push_back(chain[i]->name);
+    if (i == 0 || (!pushed && glm::dot(p - o1, dirIn) < reach * 0.98f)) pts.push_back(p);
   }
   const size_t outPoints = pts.size();
   for (const glm::vec3& p : in.inPoints) pts.push_back(p);
@@ -123,6 +140,10 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     toAdd = std::min(opt.maxInserted, int(std::floor(extra / (templLen * spacingRest) + 1.0f - opt.changeThreshold)));
   } else {
     toRemove = int(std::floor(-extra / (templLen * spacingRest) + 1.0f - opt.changeThreshold));
+  }
+  if (!pushedInNames.empty()) {
+    toAdd = 0;  // a chain pushed into its neighbour is compressed, never grown
+    toRemove = std::max(toRemove, int(pushedInNames.size()));
   }
 
   // Removal: from the junction end inwards, keeping the meeting vertebra, protected ones and
