@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/builder/quad_kit.h"
+
 namespace bm {
 
 CreatureSurfaceInput creatureSurfaceInput(const CreatureState& state) {
@@ -24,9 +26,45 @@ CreatureSurfaceInput creatureSurfaceInput(const CreatureState& state) {
   return in;
 }
 
+namespace {
+
+// Closes, with a flat quad grid, every border of a part whose neighbouring slot holds no part,
+// and puts the cap's quads at the end of that part's group (the groups stay contiguous).
+void capMissingNeighbours(const CreatureState& state, const CreatureSurfaceInput& in, MergedSurface& m) {
+  std::vector<std::vector<std::array<std::uint32_t, 4>>> caps(in.slots.size());
+  for (std::size_t i = 0; i < in.slots.size(); ++i)
+    for (const Border& b : state.part(in.slots[i])->asset->borders) {
+      if (state.part(b.neighbour) || b.loop.size() < 4 || b.loop.size() % 4 != 0) continue;
+      builder::VertexLoop loop;
+      for (std::uint32_t v : b.loop) loop.push_back(m.vertexOf[i][v]);
+      const std::size_t before = m.mesh.quads.size();
+      builder::CapOptions opt;
+      opt.height = 0.0f;
+      builder::addCap(m.mesh, loop, opt);
+      caps[i].insert(caps[i].end(), m.mesh.quads.begin() + long(before), m.mesh.quads.end());
+      m.mesh.quads.resize(before);
+    }
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  quads.reserve(m.mesh.quads.size());
+  for (std::size_t i = 0; i < m.groups.size(); ++i) {
+    MergedGroup& g = m.groups[i];
+    const auto first = m.mesh.quads.begin() + long(g.firstQuad);
+    g.firstQuad = static_cast<std::uint32_t>(quads.size());
+    quads.insert(quads.end(), first, first + long(g.quadCount));
+    quads.insert(quads.end(), caps[i].begin(), caps[i].end());
+    g.quadCount = static_cast<std::uint32_t>(quads.size()) - g.firstQuad;
+  }
+  m.mesh.quads = std::move(quads);
+  ++m.mesh.version;
+}
+
+}  // namespace
+
 MergedSurface mergeCreature(const CreatureState& state) {
   CreatureSurfaceInput in = creatureSurfaceInput(state);
-  return mergeParts(in.parts, in.welds);
+  MergedSurface m = mergeParts(in.parts, in.welds);
+  if (m.ok()) capMissingNeighbours(state, in, m);
+  return m;
 }
 
 MergedSurface mergeAnimal(const Animal& animal, float tolerance) {

@@ -18,7 +18,10 @@ struct CreatureSurfaceInput {
 // Points into `state`, which must outlive the result. O(parts + seam pairs).
 CreatureSurfaceInput creatureSurfaceInput(const CreatureState& state);
 
-// mergeParts over creatureSurfaceInput: the welded skin with one group per part.
+// mergeParts over creatureSurfaceInput: the welded skin with one group per part. A border whose
+// neighbouring slot holds no part (a human's abdomen towards the tail it lacks) is closed by a
+// flat quad grid in that part's group, so a creature missing a part has no hole there; borders
+// towards a part that is present but not connected stay open. Cost O(V + F).
 MergedSurface mergeCreature(const CreatureState& state);
 
 // A library animal's parts as they sit, in slot order, welded wherever two neighbours' borders
