@@ -31,6 +31,7 @@ add_library(bm_engine STATIC
   rules/spine_curve.cpp
   rules/vertebra_curve.cpp
   skin/creature_surface.cpp
+  skin/enclose_bones.cpp
   skin/extrude.cpp
   skin/merge.cpp
   skin/seam.cpp

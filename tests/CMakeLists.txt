@@ -173,6 +173,7 @@ target_include_directories(test_rules_animals PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_rules_animals PRIVATE bm_io bm_engine Catch2::Catch2WithMain)
 target_sources(test_rules_animals PRIVATE engine/skin/test_subdivide_on_animals.cpp)  # a subdivided dog assembles
+target_sources(test_rules_animals PRIVATE engine/skin/test_skin_on_animals.cpp)  # closed skins, bones under them, locality
 catch_discover_tests(test_rules_animals)
 
 if(BM_BUILD_BENCH)

@@ -8,10 +8,8 @@
 #include <glm/geometric.hpp>
 
 #include "engine/creature/placement.h"
-#include "engine/mesh_checks.h"
-#include "engine/query/mesh_query.h"
+#include "engine/skin/enclose_bones.h"
 #include "engine/skin/extrude.h"
-#include "engine/skin/merge.h"
 #include "engine/skin/seam.h"
 #include "engine/skin/skin_follow.h"
 
@@ -42,147 +40,13 @@ std::vector<std::uint32_t> bordersExcept(const PartState& p, Slot keepOpen) {
   return v;
 }
 
-}  // namespace
+// Margin the skin keeps beyond a bone vertex or another part's skin, as a share of the seam's
+// radius (4 %: clear of the bone after the next connection's smoothing, invisible at rest).
+constexpr float kEncloseMarginOfRadius = 0.04f;
+// Deepest overlap with another part's skin that is separated, as a share of the seam's radius
+// (a built thigh dips about half its radius into the trunk; deeper overlaps are placed on purpose).
+constexpr float kSeparationDepthOfRadius = 1.0f;
 
-int boneVerticesOutsideSkin(const PartState& part) {
-  BorderLoops loops;
-  for (const Border& b : part.asset->borders) loops.push_back(b.loop);
-  TriMesh closed = capBorders(part.skin, loops);
-  auto q = MeshQuery::build(closed);
-  if (!q) return 0;
-  int outside = 0;
-  for (const BoneState& b : part.bones)
-    for (const glm::vec3& p : b.mesh.positions)
-      if (!q->inside(p)) ++outside;
-  return outside;
-}
-
-namespace {
-// The moved part's bone vertices outside the skin of its connected group: every part joined to
-// it by the connections so far (this one included), welded at their seams, the open borders
-// closed by fans. A vertebra that reaches into the neighbouring part is inside, as it should be.
-// The closed skin of the mover's connected group (see boneVerticesOutsideGroup).
-std::unique_ptr<MeshQuery> groupSurface(const CreatureState& st, const ConnectionStats& current, Slot moverSlot);
-
-// Bone vertices of `parts` outside the group's skin. First against the two parts of this seam
-// welded together (cheap, and enough almost always); only the vertices outside that are tested
-// against the whole connected group (a vertebra may reach into a third part).
-std::vector<glm::vec3> bonesOutside(const CreatureState& st, const ConnectionStats& current, Slot moverSlot,
-                                    const PartState& mover, const PartState& fixed,
-                                    const std::vector<const PartState*>& parts) {
-  std::vector<MergeInput> two{{"mover", &mover.skin}, {"fixed", &fixed.skin}};
-  std::vector<Weld> welds;
-  const bool moverIsOut = current.connection.out == moverSlot;
-  for (const auto& p : current.skin.seamPairs)
-    welds.push_back(moverIsOut ? Weld{0, p[0], 1, p[1]} : Weld{0, p[1], 1, p[0]});
-  MergedSurface local = mergeParts(two, welds);
-  std::vector<glm::vec3> candidates;
-  auto q = local.ok() ? MeshQuery::build(closedTriangles(local.mesh)) : nullptr;
-  for (const PartState* p : parts)
-    for (const BoneState& b : p->bones)
-      for (const glm::vec3& v : b.mesh.positions)
-        if (!q || !q->inside(v)) candidates.push_back(v);
-  if (candidates.empty()) return candidates;
-  auto group = groupSurface(st, current, moverSlot);
-  if (!group) return candidates;
-  std::vector<glm::vec3> outside;
-  for (const glm::vec3& v : candidates)
-    if (!group->inside(v)) outside.push_back(v);
-  return outside;
-}
-
-int boneVerticesOutsideGroup(const CreatureState& st, const ConnectionStats& current, Slot moverSlot,
-                             const PartState& fixed) {
-  const PartState& mover = *st.part(moverSlot);
-  return static_cast<int>(bonesOutside(st, current, moverSlot, mover, fixed, {&mover}).size());
-}
-
-std::unique_ptr<MeshQuery> groupSurface(const CreatureState& st, const ConnectionStats& current, Slot moverSlot) {
-  std::vector<const ConnectionStats*> edges;
-  for (const ConnectionStats& c : st.connections) edges.push_back(&c);
-  edges.push_back(&current);
-  std::vector<Slot> group{moverSlot};
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (const ConnectionStats* c : edges)
-      for (auto [a, b] : {std::pair{c->connection.out, c->connection.in}, std::pair{c->connection.in, c->connection.out}})
-        if (std::find(group.begin(), group.end(), a) != group.end() &&
-            std::find(group.begin(), group.end(), b) == group.end() && st.part(b)) {
-          group.push_back(b);
-          grew = true;
-        }
-  }
-  std::vector<MergeInput> parts;
-  for (Slot s : group) parts.push_back({std::string(slotName(s)), &st.part(s)->skin});
-  auto index = [&](Slot s) { return std::uint32_t(std::find(group.begin(), group.end(), s) - group.begin()); };
-  std::vector<Weld> welds;
-  for (const ConnectionStats* c : edges)
-    for (const auto& p : c->skin.seamPairs) welds.push_back({index(c->connection.out), p[0], index(c->connection.in), p[1]});
-  MergedSurface m = mergeParts(parts, welds);
-  if (!m.ok()) return nullptr;
-  return MeshQuery::build(closedTriangles(m.mesh));
-}
-
-// Smoothing pulls the skin in a little around the seam, and on these low-resolution skins a bone
-// end just under the surface then pokes through. Each bone vertex of the two parts that ended
-// outside the group's skin pushes the skin triangle nearest to it out past itself by `margin`
-// (the largest push wins per skin vertex; seam partners move together; locked vertices stay).
-// A few rounds, each re-testing. Returns the rounds that moved anything.
-int encloseBones(CreatureState& st, const ConnectionStats& current, Slot moverSlot, PartState& mover,
-                 PartState& fixed, const SeamPairing& pairing, const std::vector<std::uint32_t>& moverLocked,
-                 const std::vector<std::uint32_t>& fixedLocked, float margin) {
-  std::vector<std::uint32_t> partnerOfMover(mover.skin.positions.size(), UINT32_MAX);
-  std::vector<std::uint32_t> partnerOfFixed(fixed.skin.positions.size(), UINT32_MAX);
-  for (const SeamPair& p : pairing.pairs) {
-    partnerOfMover[p.out] = p.in;
-    partnerOfFixed[p.in] = p.out;
-  }
-  std::vector<bool> lockM(mover.skin.positions.size(), false), lockF(fixed.skin.positions.size(), false);
-  for (std::uint32_t v : moverLocked) lockM[v] = true;
-  for (std::uint32_t v : fixedLocked) lockF[v] = true;
-  int rounds = 0;
-  for (int round = 0; round < 8; ++round) {
-    std::vector<glm::vec3> outside = bonesOutside(st, current, moverSlot, mover, fixed, {&mover, &fixed});
-    if (outside.empty()) break;
-    TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
-    auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
-    if (!skins) break;
-    std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
-    auto bigger = [](glm::vec3& acc, const glm::vec3& d) {
-      if (glm::dot(d, d) > glm::dot(acc, acc)) acc = d;
-    };
-    for (const glm::vec3& p : outside) {
-      ClosestPoint c = skins->closest(p);
-      if (!c.found || !(c.distance > 0)) continue;
-      glm::vec3 push = (p - c.point) / c.distance * (c.distance + margin);
-      // The whole quad of the nearest triangle (triangles 2k and 2k + 1 are quad k) moves, so a
-      // bone end under a quad's middle clears it in one round.
-      const QuadMesh& q = c.geometry == 0 ? mover.skin : fixed.skin;
-      for (std::uint32_t v : q.quads[c.triangle / 2]) bigger(c.geometry == 0 ? pushM[v] : pushF[v], push);
-    }
-    // A push on a seam vertex of the fixed part goes to its partner on the mover (they move as one).
-    for (size_t v = 0; v < pushF.size(); ++v)
-      if (partnerOfFixed[v] != UINT32_MAX && glm::dot(pushF[v], pushF[v]) > 0) bigger(pushM[partnerOfFixed[v]], pushF[v]);
-    bool moved = false;
-    for (size_t v = 0; v < pushM.size(); ++v) {
-      if (lockM[v] || glm::dot(pushM[v], pushM[v]) == 0) continue;
-      mover.skin.positions[v] += pushM[v];
-      if (partnerOfMover[v] != UINT32_MAX) fixed.skin.positions[partnerOfMover[v]] = mover.skin.positions[v];
-      moved = true;
-    }
-    for (size_t v = 0; v < pushF.size(); ++v) {
-      if (lockF[v] || glm::dot(pushF[v], pushF[v]) == 0) continue;
-      if (partnerOfFixed[v] != UINT32_MAX) continue;  // seam vertices move with the mover's
-      fixed.skin.positions[v] += pushF[v];
-      moved = true;
-    }
-    if (!moved) break;
-    ++mover.skin.version;
-    ++fixed.skin.version;
-    ++rounds;
-  }
-  return rounds;
-}
 }  // namespace
 
 void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& outBefore,
@@ -275,17 +139,21 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
     if (swap) ss.seamPairs.push_back({p.in, p.out});
     else ss.seamPairs.push_back({p.out, p.in});
   }
-  // 5. Bones stay under the skin.
+  // 5. Bones stay under the skin (engine/skin/enclose_bones.h).
   if (o.encloseBones) {
     auto t5 = std::chrono::steady_clock::now();
-    const float margin = 0.04f * std::max(target.radius, 1e-3f);
-    ss.encloseRounds = encloseBones(st, stats, moverSlot, *mover, *fixed, pairing, bordersExcept(*mover, fixedSlot),
-                                    bordersExcept(*fixed, moverSlot), margin);
+    const float radius = std::max(target.radius, 1e-3f);
+    EncloseOptions eo;
+    eo.margin = kEncloseMarginOfRadius * radius;
+    eo.maxSeparationDepth = kSeparationDepthOfRadius * radius;
+    EnclosedPair pair{mover, fixed, &pairing, bordersExcept(*mover, fixedSlot), bordersExcept(*fixed, moverSlot)};
+    const EncloseStats es = keepBonesUnderSkin(st, pair, eo);
+    ss.encloseRounds = es.separationRounds + es.enclosureRounds;
     ss.smoothMs += msSince(t5);
   }
   ++mover->version;
   ++fixed->version;
-  if (o.measureBonesOutside) ss.boneVerticesOutside = boneVerticesOutsideGroup(st, stats, moverSlot, *fixed);
+  if (o.measureBonesOutside) ss.boneVerticesOutside = boneVerticesOutsideSkins(st, {moverSlot});
 }
 
 void skinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,

@@ -5,8 +5,10 @@
 //   2. extrusion along the inserted vertebrae's path, or shortening when vertebrae were removed;
 //   3. seam alignment: its border pairs one to one with the other part's and snaps onto it;
 //   4. smoothing across the seam with volume restore, all other borders locked;
-//   5. beyond the thesis: where smoothing let a bone of either part poke through, the nearest
-//      skin is pushed back out past it (a few rounds, seam pairs kept together).
+//   5. beyond the thesis, bones stay under the skin (engine/skin/enclose_bones.h): the mover's
+//      skin is moved out of other parts' skins it dips into, and where a bone of either part lies
+//      under no skin the nearest skin of the two is pushed back out past it. Only the two parts
+//      of the connection change.
 // The moving part is the out part, except for head -> neck (type 4), where the skull stays and
 // the neck moved: the neck's skin then moves to the head's.
 // Statistics go to ConnectionStats::skin. Never throws; a stage that cannot run is reported in
@@ -14,6 +16,7 @@
 #pragma once
 
 #include "engine/creature/creature_state.h"
+#include "engine/skin/enclose_bones.h"  // boneVerticesOutsideSkin(s), the measure
 #include "engine/skin/smooth.h"
 
 namespace bm {
@@ -29,7 +32,7 @@ struct SkinStageOptions {
     s.maxStepFraction = 0.35f;
     return s;
   }();
-  bool measureBonesOutside = true;  // count bone vertices outside the moved skin (Embree rays)
+  bool measureBonesOutside = true;  // count the mover's bone vertices under no part's skin (Embree rays)
   bool encloseBones = true;         // push the skin back out where smoothing let a bone through
 };
 
@@ -45,8 +48,5 @@ void skinStage(CreatureState& state, const PartConnection& c, const PartState& o
 // pass. The skin differs from skinStage's only by the second restore pass.
 void skinStageInteractive(CreatureState& state, const PartConnection& c, const PartState& outBefore,
                           const PartState& inBefore, ConnectionStats& stats);
-
-// Bone vertices of `part` that lie outside its skin (each border loop capped by a fan).
-int boneVerticesOutsideSkin(const PartState& part);
 
 }  // namespace bm

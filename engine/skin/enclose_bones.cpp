@@ -1,0 +1,218 @@
+// Keeping the bones under the skin (contract in enclose_bones.h).
+#include "engine/skin/enclose_bones.h"
+
+#include <memory>
+
+#include <glm/geometric.hpp>
+
+#include "engine/mesh_checks.h"
+#include "engine/query/mesh_query.h"
+
+namespace bm {
+namespace {
+
+// A part's skin closed by a fan over each of its borders, for inside tests.
+struct ClosedSkin {
+  const PartState* part = nullptr;
+  std::unique_ptr<MeshQuery> query;
+};
+
+ClosedSkin closeSkin(const PartState& p) {
+  BorderLoops loops;
+  for (const Border& b : p.asset->borders) loops.push_back(b.loop);
+  return {&p, MeshQuery::build(capBorders(p.skin, loops))};
+}
+
+Aabb partBox(const PartState& p) {
+  Aabb box = bounds(p.skin.positions);
+  for (const BoneState& b : p.bones) box.extend(bounds(b.mesh.positions));
+  return box;
+}
+
+bool boxesMeet(const Aabb& a, const Aabb& b, float pad) {
+  for (int i = 0; i < 3; ++i)
+    if (a.min[i] > b.max[i] + pad || b.min[i] > a.max[i] + pad) return false;
+  return true;
+}
+
+// Closed skins of the state's parts other than `skipA` and `skipB` whose box meets `region`.
+std::vector<ClosedSkin> skinsNear(const CreatureState& st, const Aabb& region, float pad, const PartState* skipA,
+                                  const PartState* skipB) {
+  std::vector<ClosedSkin> out;
+  for (Slot s : allSlots()) {
+    const PartState* p = st.part(s);
+    if (!p || p == skipA || p == skipB || p->skin.quads.empty()) continue;
+    if (!boxesMeet(region, bounds(p->skin.positions), pad)) continue;
+    ClosedSkin c = closeSkin(*p);
+    if (c.query) out.push_back(std::move(c));
+  }
+  return out;
+}
+
+bool insideAny(const std::vector<const MeshQuery*>& skins, const glm::vec3& p) {
+  for (const MeshQuery* q : skins)
+    if (q->inside(p)) return true;
+  return false;
+}
+
+void keepLarger(glm::vec3& acc, const glm::vec3& d) {
+  if (glm::dot(d, d) > glm::dot(acc, acc)) acc = d;
+}
+
+std::vector<bool> borderMask(const PartState& p) {
+  std::vector<bool> on(p.skin.positions.size(), false);
+  for (const Border& b : p.asset->borders)
+    for (std::uint32_t v : b.loop)
+      if (v < on.size()) on[v] = true;
+  return on;
+}
+
+// Step 1: one round of moving the mover's skin out of the other skins. Returns vertices moved.
+int separateOnce(PartState& mover, const std::vector<ClosedSkin>& others, const std::vector<bool>& onBorder,
+                 const EncloseOptions& o) {
+  std::vector<glm::vec3> push(mover.skin.positions.size(), glm::vec3(0));
+  for (std::size_t v = 0; v < push.size(); ++v) {
+    if (onBorder[v]) continue;
+    const glm::vec3 x = mover.skin.positions[v];
+    for (const ClosedSkin& other : others) {
+      if (!other.query->inside(x)) continue;
+      const ClosestPoint c = other.query->closest(x, o.maxSeparationDepth);
+      if (!c.found || !(c.distance > 0)) continue;
+      keepLarger(push[v], (c.point - x) / c.distance * (c.distance + o.margin));
+    }
+  }
+  int moved = 0;
+  for (std::size_t v = 0; v < push.size(); ++v)
+    if (glm::dot(push[v], push[v]) > 0) {
+      mover.skin.positions[v] += push[v];
+      ++moved;
+    }
+  if (moved) ++mover.skin.version;
+  return moved;
+}
+
+std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts,
+                                    const std::vector<const MeshQuery*>& skins) {
+  std::vector<glm::vec3> outside;
+  for (const PartState* p : parts)
+    for (const BoneState& b : p->bones)
+      for (const glm::vec3& v : b.mesh.positions)
+        if (!insideAny(skins, v)) outside.push_back(v);
+  return outside;
+}
+
+// Step 2: one round of pushing the two parts' skin out past the bone vertices outside every
+// skin. Returns whether anything moved.
+bool encloseOnce(EnclosedPair& pair, const std::vector<ClosedSkin>& others, const std::vector<std::uint32_t>& partnerOfMover,
+                 const std::vector<std::uint32_t>& partnerOfFixed, const std::vector<bool>& lockM,
+                 const std::vector<bool>& lockF, float margin) {
+  PartState& mover = *pair.mover;
+  PartState& fixed = *pair.fixed;
+  ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
+  if (!cm.query || !cf.query) return false;
+  std::vector<const MeshQuery*> all{cm.query.get(), cf.query.get()};
+  for (const ClosedSkin& c : others) all.push_back(c.query.get());
+  const std::vector<glm::vec3> outside = bonesOutside({&mover, &fixed}, all);
+  if (outside.empty()) return false;
+  TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
+  auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
+  if (!skins) return false;
+  std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
+  for (const glm::vec3& p : outside) {
+    ClosestPoint c = skins->closest(p);
+    if (!c.found || !(c.distance > 0)) continue;
+    const glm::vec3 push = (p - c.point) / c.distance * (c.distance + margin);
+    // The whole quad of the nearest triangle (triangles 2k and 2k + 1 are quad k) moves, so a
+    // bone end under a quad's middle clears it in one round.
+    const QuadMesh& q = c.geometry == 0 ? mover.skin : fixed.skin;
+    for (std::uint32_t v : q.quads[c.triangle / 2]) keepLarger(c.geometry == 0 ? pushM[v] : pushF[v], push);
+  }
+  // A push on a seam vertex of the fixed part goes to its partner on the mover (they move as one).
+  for (std::size_t v = 0; v < pushF.size(); ++v)
+    if (partnerOfFixed[v] != UINT32_MAX && glm::dot(pushF[v], pushF[v]) > 0) keepLarger(pushM[partnerOfFixed[v]], pushF[v]);
+  bool moved = false;
+  for (std::size_t v = 0; v < pushM.size(); ++v) {
+    if (lockM[v] || glm::dot(pushM[v], pushM[v]) == 0) continue;
+    mover.skin.positions[v] += pushM[v];
+    if (partnerOfMover[v] != UINT32_MAX) fixed.skin.positions[partnerOfMover[v]] = mover.skin.positions[v];
+    moved = true;
+  }
+  for (std::size_t v = 0; v < pushF.size(); ++v) {
+    if (lockF[v] || glm::dot(pushF[v], pushF[v]) == 0) continue;
+    if (partnerOfFixed[v] != UINT32_MAX) continue;  // seam vertices move with the mover's
+    fixed.skin.positions[v] += pushF[v];
+    moved = true;
+  }
+  if (moved) {
+    ++mover.skin.version;
+    ++fixed.skin.version;
+  }
+  return moved;
+}
+
+}  // namespace
+
+EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, const EncloseOptions& o) {
+  EncloseStats stats;
+  if (!pair.mover || !pair.fixed || !pair.pairing) return stats;
+  PartState& mover = *pair.mover;
+  PartState& fixed = *pair.fixed;
+  Aabb region = partBox(mover);
+  region.extend(partBox(fixed));
+  const float pad = o.maxSeparationDepth + o.margin;
+
+  // 1. The mover's skin out of every other skin it dips into (the fixed part's included).
+  {
+    std::vector<ClosedSkin> others = skinsNear(st, partBox(mover), pad, &mover, &fixed);
+    ClosedSkin cf = closeSkin(fixed);
+    if (cf.query) others.push_back(std::move(cf));
+    const std::vector<bool> onBorder = borderMask(mover);
+    for (int round = 0; round < o.separationRounds; ++round) {
+      const int moved = separateOnce(mover, others, onBorder, o);
+      if (!moved) break;
+      stats.skinVerticesSeparated += moved;
+      ++stats.separationRounds;
+    }
+  }
+
+  // 2. Bone vertices inside no skin push the two parts' skin out past themselves.
+  std::vector<std::uint32_t> partnerOfMover(mover.skin.positions.size(), UINT32_MAX);
+  std::vector<std::uint32_t> partnerOfFixed(fixed.skin.positions.size(), UINT32_MAX);
+  for (const SeamPair& p : pair.pairing->pairs) {
+    partnerOfMover[p.out] = p.in;
+    partnerOfFixed[p.in] = p.out;
+  }
+  std::vector<bool> lockM(mover.skin.positions.size(), false), lockF(fixed.skin.positions.size(), false);
+  for (std::uint32_t v : pair.moverLocked) lockM[v] = true;
+  for (std::uint32_t v : pair.fixedLocked) lockF[v] = true;
+  const std::vector<ClosedSkin> others = skinsNear(st, region, o.margin, &mover, &fixed);
+  for (int round = 0; round < o.enclosureRounds; ++round) {
+    if (!encloseOnce(pair, others, partnerOfMover, partnerOfFixed, lockM, lockF, o.margin)) break;
+    ++stats.enclosureRounds;
+  }
+  stats.boneVerticesOutside = boneVerticesOutsideSkins(st, {mover.slot, fixed.slot});
+  return stats;
+}
+
+int boneVerticesOutsideSkins(const CreatureState& st, const std::vector<Slot>& parts) {
+  std::vector<const PartState*> ps;
+  Aabb region;
+  for (Slot s : parts)
+    if (const PartState* p = st.part(s)) {
+      ps.push_back(p);
+      region.extend(partBox(*p));
+    }
+  if (ps.empty()) return 0;
+  const std::vector<ClosedSkin> skins = skinsNear(st, region, 0.0f, nullptr, nullptr);
+  std::vector<const MeshQuery*> qs;
+  for (const ClosedSkin& c : skins) qs.push_back(c.query.get());
+  return static_cast<int>(bonesOutside(ps, qs).size());
+}
+
+int boneVerticesOutsideSkin(const PartState& part) {
+  ClosedSkin c = closeSkin(part);
+  if (!c.query) return 0;
+  return static_cast<int>(bonesOutside({&part}, {c.query.get()}).size());
+}
+
+}  // namespace bm

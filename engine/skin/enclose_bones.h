@@ -1,0 +1,68 @@
+// Keeping the bones under the skin (beyond the thesis; architecture.md, "Bones stay under the
+// skin"). On these low-resolution skins one smoothing step can let a bone end just under the
+// surface poke through, and a built part's skin can dip into another part's (an eagle's thigh
+// into its chest), so that the welded surface covers a bone twice and an inside test by ray
+// parity calls it outside. After a connection's smoothing, on that connection's two parts only:
+//
+// 1. Separation: every vertex of the mover's skin that is not on one of its borders and lies
+//    inside another part's skin, at most `maxSeparationDepth` deep, moves out to that skin's
+//    nearest point plus `margin`. Deeper overlaps (a part placed inside another on purpose) are
+//    left as they are. A few rounds, each re-testing.
+// 2. Enclosure: every bone vertex of the two parts that lies inside no part's skin pushes the
+//    skin quad of the two parts nearest to it out past itself by `margin` (the largest push wins
+//    per skin vertex; seam partners move together; `locked` vertices never move). A few rounds.
+//
+// "Inside a part's skin" is always against that part's own skin closed by a fan over each border
+// (engine/mesh_checks.h capBorders), never against a welded group: a vertebra reaching into the
+// next part is inside that part, two overlapping parts do not cancel, and the answer for the two
+// parts does not depend on which other connections ran. Other parts are only read, and only those
+// whose skin's bounding box meets the two parts'; the result is the same for the same geometry of
+// the parts that overlap, so removing an unrelated connection changes nothing here.
+//
+// Deterministic (serial loops over vertices in index order; Embree queries are exact per call).
+// Cost per round O((V + B) log F) over the two parts' skin vertices V, bone vertices B and the
+// overlapping parts' faces F, plus a BVH build per overlapping part. Never throws or prints.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/creature/creature_state.h"
+#include "engine/skin/seam.h"
+
+namespace bm {
+
+struct EncloseOptions {
+  float margin = 1e-3f;             // metres the skin ends up beyond a bone vertex or another skin
+  float maxSeparationDepth = 0.05f; // metres; deeper overlaps are left alone
+  int separationRounds = 3;
+  int enclosureRounds = 8;
+};
+
+struct EncloseStats {
+  int separationRounds = 0;       // rounds that moved anything
+  int skinVerticesSeparated = 0;  // mover skin vertices moved out of another part (counted per round)
+  int enclosureRounds = 0;
+  int boneVerticesOutside = 0;    // bone vertices of the two parts outside every skin, at the end
+};
+
+// The two parts of one connection after its seam was paired and smoothed.
+struct EnclosedPair {
+  PartState* mover = nullptr;  // the part whose skin moved to the other's (skin_stage.h)
+  PartState* fixed = nullptr;
+  const SeamPairing* pairing = nullptr;       // mover = pair.out, fixed = pair.in
+  std::vector<std::uint32_t> moverLocked;     // skin vertices that never move (other borders)
+  std::vector<std::uint32_t> fixedLocked;
+};
+
+// `state` supplies the other parts (read only); the two parts are edited through `pair`.
+EncloseStats keepBonesUnderSkin(const CreatureState& state, EnclosedPair& pair, const EncloseOptions& options);
+
+// Bone vertices of `parts` that lie inside no skin of `state` (each part's skin closed by fans
+// over its borders). The count the skin stage reports and tests hold at zero.
+int boneVerticesOutsideSkins(const CreatureState& state, const std::vector<Slot>& parts);
+
+// Bone vertices of `part` that lie outside its own skin (each border loop capped by a fan).
+int boneVerticesOutsideSkin(const PartState& part);
+
+}  // namespace bm

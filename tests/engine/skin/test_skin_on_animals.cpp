@@ -1,0 +1,206 @@
+// The skin stage on the shipped animals (assets/animals): closed skins with the bones under them,
+// compression, and locality. The inside test here is written independently of the engine's
+// (its own triangle split, ray-triangle intersection and parity vote), so the engine's own count
+// is checked against something that does not share its code.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include <glm/geometric.hpp>
+
+#include "engine/creature/evaluate.h"
+#include "engine/creature/placement.h"
+#include "engine/rules/vertebra_curve.h"
+#include "engine/skin/creature_surface.h"
+#include "engine/skin/enclose_bones.h"
+#include "engine/skin/skin_stage.h"
+#include "io/library.h"
+
+using namespace bm;
+
+namespace {
+const Library& lib() {
+  static io::LoadedLibrary l = io::loadLibrary({BM_ASSETS_DIR});
+  return l.library;
+}
+
+const std::vector<Slot>& trunkFirst() {
+  static const std::vector<Slot> order{Slot::Neck,       Slot::Head,       Slot::Abdomen,    Slot::Tail,
+                                       Slot::LtUpperArm, Slot::RtUpperArm, Slot::LtForearm,  Slot::RtForearm,
+                                       Slot::LtManus,    Slot::RtManus,    Slot::LtThigh,    Slot::RtThigh,
+                                       Slot::LtLowerLeg, Slot::RtLowerLeg, Slot::LtPes,      Slot::RtPes};
+  return order;
+}
+
+// Every part of the animal where it sits, each connected to its proximal neighbour, trunk first.
+Document connectedWhereItSits(const std::string& id) {
+  Document d;
+  for (Slot s : allSlots())
+    if (lib().part(id, s)) d.parts.push_back({s, id});
+  for (Slot s : trunkFirst())
+    if (lib().part(id, s) && lib().part(id, *proximalSlot(s))) d.connections.push_back({s, *proximalSlot(s)});
+  return d;
+}
+
+// --- An inside test that shares no code with the engine's ---------------------------------
+
+// Moller-Trumbore, double precision: the ray o + t d (t > 0) crosses triangle (a, b, c).
+bool rayCrosses(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b,
+                const glm::dvec3& c) {
+  const glm::dvec3 e1 = b - a, e2 = c - a;
+  const glm::dvec3 p = glm::cross(d, e2);
+  const double det = glm::dot(e1, p);
+  if (std::fabs(det) < 1e-18) return false;
+  const double inv = 1.0 / det;
+  const glm::dvec3 s = o - a;
+  const double u = glm::dot(s, p) * inv;
+  if (u < 0 || u > 1) return false;
+  const glm::dvec3 q = glm::cross(s, e1);
+  const double v = glm::dot(d, q) * inv;
+  if (v < 0 || u + v > 1) return false;
+  return glm::dot(e2, q) * inv > 0;
+}
+
+// Points of `points` outside the closed quad surface: five fixed rays each, the crossings'
+// parity per ray (odd = inside), majority vote.
+int outsideByParity(const QuadMesh& surface, const std::vector<glm::vec3>& points) {
+  static const std::array<glm::dvec3, 5> dirs{glm::normalize(glm::dvec3(0.31, 0.87, 0.38)),
+                                              glm::normalize(glm::dvec3(-0.83, 0.21, 0.52)),
+                                              glm::normalize(glm::dvec3(0.12, -0.41, -0.90)),
+                                              glm::normalize(glm::dvec3(0.66, -0.59, 0.46)),
+                                              glm::normalize(glm::dvec3(-0.44, -0.71, -0.55))};
+  std::vector<std::array<glm::dvec3, 3>> tris;
+  for (const auto& q : surface.quads) {
+    const glm::dvec3 a(surface.positions[q[0]]), b(surface.positions[q[1]]), c(surface.positions[q[2]]),
+        d(surface.positions[q[3]]);
+    tris.push_back({a, b, c});
+    tris.push_back({a, c, d});
+  }
+  int outside = 0;
+  for (const glm::vec3& pf : points) {
+    const glm::dvec3 p(pf);
+    int insideVotes = 0;
+    for (const glm::dvec3& dir : dirs) {
+      int n = 0;
+      for (const auto& t : tris) {
+        // Cheap rejection: a triangle wholly behind the ray's origin.
+        if (glm::dot(t[0] - p, dir) < 0 && glm::dot(t[1] - p, dir) < 0 && glm::dot(t[2] - p, dir) < 0) continue;
+        n += rayCrosses(p, dir, t[0], t[1], t[2]) ? 1 : 0;
+      }
+      insideVotes += n % 2;
+    }
+    if (insideVotes * 2 < int(dirs.size())) ++outside;
+  }
+  return outside;
+}
+
+// Edges used by one quad only.
+int boundaryEdgeCount(const QuadMesh& m) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const auto& q : m.quads)
+    for (int i = 0; i < 4; ++i) ++uses[std::minmax(q[i], q[(i + 1) % 4])];
+  int open = 0;
+  for (const auto& [e, n] : uses) open += n == 1 ? 1 : 0;
+  return open;
+}
+
+std::vector<glm::vec3> boneVertices(const CreatureState& st) {
+  std::vector<glm::vec3> v;
+  for (Slot s : allSlots())
+    if (const PartState* p = st.part(s))
+      for (const BoneState& b : p->bones) v.insert(v.end(), b.mesh.positions.begin(), b.mesh.positions.end());
+  return v;
+}
+
+// The engine's own count on the final state (every part's bones against every part's skin).
+int engineCount(const CreatureState& st) {
+  std::vector<Slot> all(allSlots().begin(), allSlots().end());
+  return boneVerticesOutsideSkins(st, all);
+}
+
+}  // namespace
+
+TEST_CASE("every built-in animal connected where it sits has a closed skin with its bones under it",
+          "[skin][animals][enclose]") {
+  // Known residue, both from the built animals (see architecture.md, "Bones stay under the
+  // skin"): the eagle's thighs and knees sit inside its chest's skin, so the welded surface covers
+  // the femur, tibiotarsus and ribs 5-7 twice and ray parity calls them outside; one vertex of the
+  // human's humerus lies where its upper arm's shoulder ring dips into the chest.
+  const std::map<std::string, int> knownParityOutside{{"eagle", 113}, {"human", 1}};
+  for (const std::string id : {"bear", "cat", "crocodile", "dog", "eagle", "giraffe", "horse", "human", "trex"}) {
+    INFO(id);
+    REQUIRE(lib().find(id));
+    Evaluation ev = evaluate(lib(), connectedWhereItSits(id), {}, &skinStage);
+    REQUIRE(ev.state);
+    MergedSurface m = mergeCreature(*ev.state);
+    REQUIRE(m.ok());
+    CHECK(boundaryEdgeCount(m.mesh) == 0);
+    CHECK(engineCount(*ev.state) == 0);
+    for (const ConnectionStats& c : ev.state->connections) CHECK(c.skin.boneVerticesOutside == 0);
+    const auto known = knownParityOutside.find(id);
+    CHECK(outsideByParity(m.mesh, boneVertices(*ev.state)) <= (known == knownParityOutside.end() ? 0 : known->second));
+  }
+}
+
+TEST_CASE("removing one forearm connection changes only the parts that connection and its dependants touch",
+          "[skin][animals][enclose][locality]") {
+  const Document all = connectedWhereItSits("dog");
+  Document without = all;
+  const PartConnection removed{Slot::LtForearm, Slot::LtUpperArm};
+  auto it = std::find_if(without.connections.begin(), without.connections.end(), [&](const PartConnection& c) {
+    return c.out == removed.out && c.in == removed.in;
+  });
+  REQUIRE(it != without.connections.end());
+  const std::size_t at = std::size_t(it - without.connections.begin());
+  without.connections.erase(it);
+  // The removed connection's parts, and every part a later connection joins to one of them.
+  std::vector<Slot> touched{removed.out, removed.in};
+  for (std::size_t k = at + 1; k < all.connections.size(); ++k) {
+    const PartConnection& c = all.connections[k];
+    const bool joins = std::find(touched.begin(), touched.end(), c.out) != touched.end() ||
+                       std::find(touched.begin(), touched.end(), c.in) != touched.end();
+    if (joins) touched.insert(touched.end(), {c.out, c.in});
+  }
+  Evaluation a = evaluate(lib(), all, {}, &skinStage), b = evaluate(lib(), without, {}, &skinStage);
+  REQUIRE(a.state);
+  REQUIRE(b.state);
+  for (Slot s : allSlots()) {
+    const PartState* pa = a.state->part(s);
+    if (!pa || std::find(touched.begin(), touched.end(), s) != touched.end()) continue;
+    INFO(slotName(s));
+    const PartState* pb = b.state->part(s);
+    REQUIRE(pb);
+    CHECK(pa->skin.quads == pb->skin.quads);
+    REQUIRE(pa->skin.positions.size() == pb->skin.positions.size());
+    float largest = 0;
+    for (std::size_t v = 0; v < pa->skin.positions.size(); ++v)
+      largest = std::max(largest, glm::length(pa->skin.positions[v] - pb->skin.positions[v]));
+    CHECK(largest == 0.0f);
+  }
+}
+
+TEST_CASE("a hanging tail pushed forward into the abdomen loses vertebrae instead of folding into the body",
+          "[skin][animals][typeB][compress]") {
+  Document doc;
+  doc.parts = {{Slot::Abdomen, "dog"}, {Slot::Tail, "dog"}};
+  doc.parts[1].translate = {0.0f, 0.0f, 0.12f};  // the tail's base 12 cm inside the abdomen
+  doc.connections = {{Slot::Tail, Slot::Abdomen}};
+  Evaluation ev = evaluate(lib(), doc, {}, &skinStage);
+  REQUIRE(ev.state);
+  const ConnectionStats& c = ev.state->connections[0];
+  CHECK(c.vertebraeAdded == 0);
+  CHECK(c.vertebraeRemoved > 0);
+  CHECK(c.skin.problems.empty());
+  // The chain runs from its tip towards the abdomen without turning back.
+  std::vector<glm::vec3> mids;
+  for (const BoneState& b : ev.state->part(Slot::Tail)->bones)
+    if (b.name.rfind("Caudal", 0) == 0) mids.push_back(vertebraPoint(b));
+  REQUIRE(mids.size() >= 3);
+  for (std::size_t i = 2; i < mids.size(); ++i) CHECK(glm::dot(mids[i] - mids[i - 1], mids[i - 1] - mids[i - 2]) > 0);
+  // Was 99 (the chain folded and the skin looped). The skin is shortened, not yet cut back by
+  // rings, so a few caudal vertices still show at the base.
+  CHECK(c.skin.boneVerticesOutside <= 8);
+}
