@@ -148,13 +148,14 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
 
   // Removal: from the junction end inwards, keeping the meeting vertebra, protected ones and
   // at least minKept.
-  std::vector<std::string> removedNames;
+  // By id: a name may repeat while a series is being renumbered.
+  std::vector<std::uint32_t> removedIds;
   if (toRemove > 0) {
     for (size_t k = chain.size() >= 2 ? chain.size() - 2 : 0; toRemove > 0 && chain.size() > size_t(std::max(1, opt.minKept));) {
       const std::string& name = chain[k]->name;
       bool prot = std::find(in.protectedBones.begin(), in.protectedBones.end(), name) != in.protectedBones.end();
       if (!prot && chain.size() >= 2) {
-        removedNames.push_back(name);
+        removedIds.push_back(chain[k]->id);
         chain.erase(chain.begin() + long(k));
         len.erase(len.begin() + long(k));
         --toRemove;
@@ -167,8 +168,8 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
 
   // Insertion: copies of the template between the last out vertebra and the in part. Copies are
   // appended to the part's bone list; pointers into it are refreshed afterwards.
-  std::vector<std::string> chainNames;
-  for (BoneState* b : chain) chainNames.push_back(b->name);
+  std::vector<std::uint32_t> chainIds;
+  for (BoneState* b : chain) chainIds.push_back(b->id);
   std::string prefix;
   if (auto n = parseBoneName(templ->name)) prefix = formatBoneName({n->side, n->base, -1, -1});
   std::uint32_t nextId = 0;
@@ -186,21 +187,22 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     copy.id = nextId++;
     copy.inserted = true;
     copy.name = nextFreeName(out, prefix);
-    chainNames.push_back(copy.name);
+    chainIds.push_back(copy.id);
     len.push_back(templLen);
     out.bones.push_back(std::move(copy));
     ++r.added;
   }
-  if (!removedNames.empty()) {
+  if (!removedIds.empty()) {
     out.bones.erase(std::remove_if(out.bones.begin(), out.bones.end(),
                                    [&](const BoneState& b) {
-                                     return std::find(removedNames.begin(), removedNames.end(), b.name) !=
-                                            removedNames.end();
+                                     return std::find(removedIds.begin(), removedIds.end(), b.id) != removedIds.end();
                                    }),
                     out.bones.end());
   }
   chain.clear();
-  for (const std::string& n : chainNames) chain.push_back(out.findBone(n));
+  for (std::uint32_t id : chainIds)
+    for (BoneState& bone : out.bones)
+      if (bone.id == id) chain.push_back(&bone);
 
   // Even spacing that fills the curve exactly from the first out mid to the first in point.
   float req = required(len);

@@ -1,6 +1,8 @@
 // Keeping the bones under the skin (contract in enclose_bones.h).
 #include "engine/skin/enclose_bones.h"
 
+#include <algorithm>
+
 #include <memory>
 
 #include <glm/geometric.hpp>
@@ -35,13 +37,24 @@ bool boxesMeet(const Aabb& a, const Aabb& b, float pad) {
   return true;
 }
 
-// Closed skins of the state's parts other than `skipA` and `skipB` whose box meets `region`.
+// Whether `s` is in a connection already evaluated: only those parts may shape this one, so that
+// a connection's result depends on nothing a later connection or an unconnected part holds (the
+// evaluation cache relies on it, docs/architecture.md "Evaluation contract").
+bool connectedSoFar(const CreatureState& st, Slot s) {
+  for (const ConnectionStats& c : st.connections)
+    if (c.connection.out == s || c.connection.in == s) return true;
+  return false;
+}
+
+// Closed skins of the state's connected parts other than `skipA` and `skipB` whose box meets
+// `region`; `also` are read even when not yet connected (the connection's own two parts).
 std::vector<ClosedSkin> skinsNear(const CreatureState& st, const Aabb& region, float pad, const PartState* skipA,
-                                  const PartState* skipB) {
+                                  const PartState* skipB, const std::vector<Slot>& also = {}) {
   std::vector<ClosedSkin> out;
   for (Slot s : allSlots()) {
     const PartState* p = st.part(s);
     if (!p || p == skipA || p == skipB || p->skin.quads.empty()) continue;
+    if (!connectedSoFar(st, s) && std::find(also.begin(), also.end(), s) == also.end()) continue;
     if (!boxesMeet(region, bounds(p->skin.positions), pad)) continue;
     ClosedSkin c = closeSkin(*p);
     if (c.query) out.push_back(std::move(c));
@@ -203,7 +216,7 @@ int boneVerticesOutsideSkins(const CreatureState& st, const std::vector<Slot>& p
       region.extend(partBox(*p));
     }
   if (ps.empty()) return 0;
-  const std::vector<ClosedSkin> skins = skinsNear(st, region, 0.0f, nullptr, nullptr);
+  const std::vector<ClosedSkin> skins = skinsNear(st, region, 0.0f, nullptr, nullptr, parts);
   std::vector<const MeshQuery*> qs;
   for (const ClosedSkin& c : skins) qs.push_back(c.query.get());
   return static_cast<int>(bonesOutside(ps, qs).size());

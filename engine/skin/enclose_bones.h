@@ -16,8 +16,10 @@
 // (engine/mesh_checks.h capBorders), never against a welded group: a vertebra reaching into the
 // next part is inside that part, two overlapping parts do not cancel, and the answer for the two
 // parts does not depend on which other connections ran. Other parts are only read, and only those
-// whose skin's bounding box meets the two parts'; the result is the same for the same geometry of
-// the parts that overlap, so removing an unrelated connection changes nothing here.
+// already in an evaluated connection whose skin's bounding box meets the two parts' (a part not
+// yet connected never shapes this connection, which the evaluation cache relies on); the result
+// is the same for the same geometry of the parts that overlap, so removing an unrelated
+// connection changes nothing here.
 //
 // Deterministic (serial loops over vertices in index order; Embree queries are exact per call).
 // Cost per round O((V + B) log F) over the two parts' skin vertices V, bone vertices B and the

@@ -135,6 +135,7 @@ void runSequence(unsigned seed, int steps, SkinStage skin) {
   placeWholeAnimal(m, "dog");
   Evaluator cached(skin);
   int differences = 0, evaluated = 0;
+  std::string seen;
   for (int i = 0; i < steps; ++i) {
     d.step();
     Evaluation c = cached.evaluate(animals(), m.current.doc);
@@ -143,12 +144,10 @@ void runSequence(unsigned seed, int steps, SkinStage skin) {
     if (!c.state) continue;
     ++evaluated;
     const std::string diff = testutil::stateDifference(*c.state, *f.state);
-    if (!diff.empty()) {
-      ++differences;
-      UNSCOPED_INFO("seed " << seed << " step " << i << ": " << diff);
-    }
+    if (!diff.empty() && ++differences <= 5) seen += "step " + std::to_string(i) + ": " + diff + "\n";
   }
   CHECK(evaluated > steps / 2);
+  INFO("seed " << seed << ", first differences:\n" << seen);
   CHECK(differences == 0);
 }
 
