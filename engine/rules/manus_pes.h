@@ -3,7 +3,9 @@
 // the non-thumb phalanges, which stays) and the end point (the joint that meets the in part:
 // before, where it is; after, the in part's connection point). Then each root bone connects to the
 // in part and every other bone to the bone proximal to it, by type A, so digits lengthen or
-// shorten to the new spacing.
+// shorten to the new spacing. A digit bone's end goes to its neighbour's joint plus the joint
+// space it had there before the connection (turned and scaled with the hand), never onto the
+// joint itself: at rest nothing moves.
 //
 // The thesis maps each axis separately (a per-axis ratio), which divides by near-zero spans for a
 // foot that is upright or flat; here the map is the similarity that takes start -> start and

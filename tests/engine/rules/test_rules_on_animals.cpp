@@ -361,3 +361,67 @@ TEST_CASE("snapping parts land on the trunk whatever order their connections com
   REQUIRE(ev.state);
   for (const ConnectionStats& c : ev.state->connections) CHECK(c.vertebraeAdded == 0);
 }
+
+namespace {
+// The largest displacement of any bone vertex of `part` between two states, relative to that
+// bone's size (its rest bounding-box diagonal), with the bone it happened in. Bones are matched
+// by id; a bone added or removed counts as infinitely moved.
+struct Displacement {
+  float relative = 0, metres = 0;
+  std::string bone;
+};
+Displacement largestBoneDisplacement(const PartState& now, const PartState& rest) {
+  Displacement d;
+  for (const BoneState& r : rest.bones) {
+    const BoneState* b = nullptr;
+    for (const BoneState& x : now.bones)
+      if (x.id == r.id) b = &x;
+    if (!b || b->mesh.positions.size() != r.mesh.positions.size()) return {1e30f, 1e30f, r.name + " (gone)"};
+    const float size = std::max(1e-9f, glm::length(bounds(r.mesh.positions).size()));
+    for (size_t i = 0; i < r.mesh.positions.size(); ++i) {
+      const float m = glm::length(b->mesh.positions[i] - r.mesh.positions[i]);
+      if (m / size > d.relative) d = {m / size, m, r.name};
+    }
+  }
+  if (now.bones.size() != rest.bones.size()) d = {1e30f, 1e30f, "(bones added)"};
+  return d;
+}
+}  // namespace
+
+TEST_CASE("every built-in animal's limb parts and girdles connected where they sit change no bone",
+          "[rules][animals][rest]") {
+  // Each limb part to its proximal neighbour (types 1, and the manus / pes special case), and the
+  // girdles to the limbs (type 2 chest -> upper arm, type 8 abdomen -> thigh), one at a time.
+  std::vector<PartConnection> connections;
+  for (Slot s : allSlots()) {
+    const Region r = slotRegion(s);
+    if (r == Region::Head || r == Region::Neck || r == Region::Chest || r == Region::Abdomen || r == Region::Tail)
+      continue;
+    connections.push_back({s, *proximalSlot(s)});
+    if (r == Region::UpperArm || r == Region::Thigh) connections.push_back({*proximalSlot(s), s});
+  }
+  // 1e-4 of the bone's size: float noise of a no-op, far below any visible change.
+  constexpr float kTolerance = 1e-4f;
+  int runs = 0;
+  for (const Animal& animal : lib().animals) {
+    const std::string& id = animal.info.id;
+    for (const PartConnection& c : connections) {
+      if (!lib().part(id, c.out) || !lib().part(id, c.in)) continue;
+      Document d;
+      d.parts = {{c.in, id}, {c.out, id}};
+      Document placed = d;
+      d.connections = {c};
+      Evaluation ev = evaluate(lib(), d), ev0 = evaluate(lib(), placed);
+      REQUIRE(ev.state);
+      REQUIRE(ev0.state);
+      for (Slot s : {c.out, c.in}) {
+        const Displacement m = largestBoneDisplacement(*ev.state->part(s), *ev0.state->part(s));
+        INFO(id << " " << slotName(c.out) << " -> " << slotName(c.in) << ": " << slotName(s) << " " << m.bone
+                << " moved " << m.metres << " m, " << m.relative << " of its size");
+        CHECK(m.relative < kTolerance);
+      }
+      ++runs;
+    }
+  }
+  CHECK(runs >= 9 * 12);
+}
