@@ -10,6 +10,12 @@
 namespace bm {
 namespace {
 
+// A shaft whose vertices span less than this fraction of the bone's length along its axis is one
+// ring: float noise in its heights, not a length to stretch.
+constexpr float kFlatShaftFraction = 1e-3f;
+// A shortened shaft keeps at least a tenth of its length, so that it never folds through itself.
+constexpr float kMinShaftScale = 0.1f;
+
 glm::vec3 jointOf(const BoneState& b, const std::string& name) { return b.joint(name); }
 
 int jointIndex(const Bone& b, const std::string& name) {
@@ -90,14 +96,17 @@ LimbStretchResult stretchLimbBone(BoneState& bone, const LimbStretchInput& in) {
       sMin = std::min(sMin, t);
       sMax = std::max(sMax, t);
     }
+  // A shaft of one ring (heights equal but for float noise) has no length to stretch: dividing
+  // by its noise scattered the ring along the bone. It keeps its fraction of the bone's length.
   const float dL = L1 - L0;
+  const bool flatShaft = !(sMax - sMin > kFlatShaftFraction * L0);
   float k = 1;
-  if (sMax > sMin) k = std::max(0.1f, (sMax - sMin + dL) / (sMax - sMin));
+  if (!flatShaft) k = std::max(kMinShaftScale, (sMax - sMin + dL) / (sMax - sMin));
   std::vector<bool> shaftSel(pos.size(), false);
   for (size_t v = 0; v < pos.size(); ++v) {
     if (isShaft(v)) {
       float t = glm::dot(pos[v] - base, axis1);
-      pos[v] += axis1 * ((t - sMin) * (k - 1));
+      pos[v] += axis1 * (flatShaft ? t * (L1 / L0 - 1) : (t - sMin) * (k - 1));
       shaftSel[v] = true;
     }
   }

@@ -7,6 +7,7 @@
 
 #include "engine/creature/evaluate.h"
 #include "engine/rules/allometry.h"
+#include "engine/rules/limb_stretch.h"
 #include "synthetic.h"
 
 using namespace bm;
@@ -114,4 +115,39 @@ TEST_CASE("type A: no NaN under random placements, scales and flips", "[rules][t
       for (const glm::vec3& p : b.mesh.positions) REQUIRE((std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)));
     CHECK(ev.state->connections[0].largestJointGap < 1e-3f * std::max(1.0f, glm::length(t)));
   }
+}
+
+TEST_CASE("type A: a shaft that is one ring of vertices stays one ring, at its place along the stretched bone",
+          "[rules][typeA]") {
+  // A bone lying obliquely, so that the ring's heights along the axis differ by float noise only.
+  const glm::vec3 p0(0.31f, 0.77f, 0.29f), p1(0.52f, 0.41f, 0.18f);
+  Bone asset = test::longBone("LtRadius", p0, p1, 0.015f);
+  // Rings 2..6 of 9 are the shaft; keep ring 4 only, the others go to the nearer end.
+  const int sides = 8;
+  std::vector<std::uint32_t> ring;
+  for (size_t v = 0; v < asset.binding.size() && v < size_t(9 * sides); ++v) {
+    const int r = int(v) / sides;
+    if (r == 4) ring.push_back(std::uint32_t(v));
+    else if (asset.binding[v] == 1) asset.binding[v] = r < 4 ? 0 : 2;
+  }
+  for (Joint& j : asset.joints)
+    if (j.name == "shaft") j.vertices = ring;
+  BoneState bone{0, asset.name, &asset, asset.mesh, false};
+  const float fraction0 = glm::dot(bone.joint("shaft") - p1, p0 - p1) / glm::dot(p0 - p1, p0 - p1);
+
+  LimbStretchInput in;
+  in.chain = ChainDirection::DistalToProximal;  // the base is the distal end, which stays
+  in.connect = p1 + glm::vec3(0.1f, 0.5f, 0.2f);
+  LimbStretchResult r = stretchLimbBone(bone, in);
+  REQUIRE(r.ok);
+  const glm::vec3 axis = glm::normalize(in.connect - p1);
+  const float length = glm::length(in.connect - p1);
+  float lo = 1e30f, hi = -1e30f;
+  for (std::uint32_t v : ring) {
+    const float h = glm::dot(bone.mesh.positions[v] - p1, axis);
+    lo = std::min(lo, h);
+    hi = std::max(hi, h);
+  }
+  CHECK(hi - lo < 1e-5f * length);  // it was scattered along a quarter of the bone
+  CHECK(0.5f * (lo + hi) / length == Approx(fraction0).margin(1e-3));
 }
