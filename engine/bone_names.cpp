@@ -134,7 +134,7 @@ std::optional<BoneName> parseBoneName(std::string_view s) {
     return v;
   };
   if (!s.empty() && std::isdigit(static_cast<unsigned char>(s[0]))) {
-    n.index = readNumber(2);
+    n.index = readNumber(3);
     if (n.index < 0) return std::nullopt;
   }
   if (!s.empty() && s[0] == '_') {
@@ -150,7 +150,8 @@ std::string formatBoneName(const BoneName& n) {
   std::string out(sideName(n.side));
   out += boneBaseName(n.base);
   if (n.index >= 0) {
-    // Series (vertebrae, ribs) use two digits; digit numbers of the hand and foot use one.
+    // Series (vertebrae, ribs) use two digits (three from 100); digit numbers of the hand and
+    // foot use one.
     bool digitNumbered = n.base == BoneBase::Metacarpal || n.base == BoneBase::Metatarsal ||
                          n.base == BoneBase::Phalanx || n.base == BoneBase::Carpal ||
                          n.base == BoneBase::Tarsal;
@@ -206,7 +207,7 @@ std::vector<std::string> expandSeries(std::string_view prefix, const std::vector
     if (name.size() <= prefix.size() || std::string_view(name).substr(0, prefix.size()) != prefix)
       continue;
     std::string_view rest = std::string_view(name).substr(prefix.size());
-    bool digits = !rest.empty() && rest.size() <= 2 &&
+    bool digits = !rest.empty() && rest.size() <= 3 &&
                   std::all_of(rest.begin(), rest.end(),
                               [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
     if (!digits) continue;

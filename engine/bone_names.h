@@ -3,11 +3,13 @@
 //   name   := [side] base [index] ["_" sub]
 //   side   := "Lt" | "Rt"            required in sided slots and for paired chest bones
 //   base   := one of the BoneBase names below, PascalCase
-//   index  := 1 or 2 digits          series position (vertebrae, ribs, carpals) or digit number
+//   index  := 1 to 3 digits          series position (vertebrae, ribs, carpals) or digit number
 //   sub    := 1 digit                phalanx number within a digit (Phalanx3_2)
 //
 // Examples: Skull, Mandible, Cervical03, Thoracic12, Sacrum, Caudal07, LtRib05, LtScapula,
 // Sternum, Pelvis, LtHumerus, LtRadius, LtCarpal2, LtMetacarpal3, LtPhalanx3_1, LtFemur.
+// Series indices have two digits, three from 100 (a neck that gained 200 vertebrae: Cervical150);
+// a series sorts by its number (expandSeries), not as text.
 //
 // A generalized series entry (thesis Appendix B) names a whole numbered series: "Cervical*" or
 // "LtRib*" stands for every bone of the part whose name is that prefix plus an index, in index
@@ -49,6 +51,10 @@ bool boneBaseIsSided(BoneBase b);
 bool boneBaseAllowedIn(BoneBase b, Region r);
 // Whether the base takes a series index (Cervical03, LtRib05) or a digit number (LtMetacarpal3).
 bool boneBaseTakesIndex(BoneBase b);
+
+// The largest series index a name can carry (three digits): room for a part's own series plus
+// the 200 vertebrae a type B connection may insert (VertebraCurveOptions::maxInserted).
+inline constexpr int kMaxSeriesIndex = 999;
 
 struct BoneName {
   Side side = Side::Center;

@@ -49,7 +49,7 @@ std::string nextFreeName(const PartState& part, const std::string& prefix) {
   }
   auto base = parseBoneName(prefix + "01");
   if (!base) return prefix + std::to_string(maxIndex + 1);
-  base->index = std::min(99, maxIndex + 1);
+  base->index = std::min(kMaxSeriesIndex, maxIndex + 1);
   return formatBoneName(*base);
 }
 
@@ -232,7 +232,7 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
       auto base = parseBoneName(chain.front()->name);
       const int n = static_cast<int>(chain.size());
       for (int i = 0; i < n; ++i) {
-        base->index = std::min(99, ascending ? i + 1 : n - i);
+        base->index = std::min(kMaxSeriesIndex, ascending ? i + 1 : n - i);
         chain[size_t(i)]->name = formatBoneName(*base);
       }
       r.moved.clear();

@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/bone_names.h"
 #include "engine/creature/evaluate.h"
 #include "engine/rules/spine_curve.h"
 #include "engine/rules/vertebra_curve.h"
@@ -131,4 +132,26 @@ TEST_CASE("evaluation is deterministic and the cache reruns only what changed", 
   CHECK_FALSE(ev.state);
   REQUIRE_FALSE(ev.problems.empty());
   CHECK(ev.problems[0].field.find("connections[2]") == 0);
+}
+
+TEST_CASE("type B: a neck that gains over a hundred vertebrae names every one, in spine order", "[rules][typeB]") {
+  Library lib = test::synthLibrary();
+  // About 8 m of neck at 6 cm spacing: the bound of 200 insertions is not reached.
+  Evaluation ev = evaluate(lib, spineDoc(Slot::Neck, Slot::Chest, {0, 0, 8.0f}));
+  REQUIRE(ev.state);
+  const ConnectionStats& st = ev.state->connections[0];
+  REQUIRE(st.vertebraeAdded > 100);
+  CHECK(st.vertebraeAdded < 200);
+  const PartState& neck = *ev.state->part(Slot::Neck);
+  const std::vector<std::string> names = neck.boneNames();
+  for (const std::string& n : names) {
+    INFO(n);
+    CHECK(checkBoneName(n, Slot::Neck).empty());  // parseable and canonical
+  }
+  // One name per vertebra, and the series expands head to chest (index grows towards the chest).
+  const std::vector<std::string> series = expandSeries("Cervical", names);
+  REQUIRE(series.size() == neck.bones.size());
+  for (size_t i = 0; i < series.size(); ++i) CHECK(series[i] == formatBoneName({Side::Center, BoneBase::Cervical, int(i) + 1, -1}));
+  for (size_t i = 0; i + 1 < series.size(); ++i)
+    CHECK(vertebraPoint(*neck.findBone(series[i])).z > vertebraPoint(*neck.findBone(series[i + 1])).z);
 }
