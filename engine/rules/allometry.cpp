@@ -9,6 +9,10 @@ float allometricDiameterRatio(float lengthRatio, float exponent) {
   return std::pow(lengthRatio, 1.0f / exponent);
 }
 
+bool outsideAllometricFit(float lengthRatio) {
+  return lengthRatio > kAllometricFitLengthRatio || lengthRatio < 1.0f / kAllometricFitLengthRatio;
+}
+
 AllometryStats applyAllometry(TriMesh& mesh, const glm::vec3& axisOrigin, const glm::vec3& axisDir,
                               const std::vector<bool>& selected, float lengthRatio,
                               const AllometryOptions& options) {

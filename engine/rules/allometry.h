@@ -23,6 +23,12 @@ struct AllometryOptions {
 // d / d0 for a length ratio l / l0 > 0.
 float allometricDiameterRatio(float lengthRatio, float exponent = 0.89f);
 
+// A bone stretched beyond this factor (or shrunk below its inverse) is far outside the data the
+// fit comes from ("cannot be used for extrapolations beyond the data", thesis 3.3): its thickness
+// is a guess, and the connection notes it.
+inline constexpr float kAllometricFitLengthRatio = 3.0f;
+bool outsideAllometricFit(float lengthRatio);
+
 struct AllometryStats {
   float lengthRatio = 1;
   float diameterRatio = 1;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include <glm/geometric.hpp>
@@ -152,6 +153,21 @@ void runVertebrae(PartState& moving, const PartState& fixed, const BonePlanEntry
   st.bones.push_back({std::string(slotName(moving.slot)) + " vertebrae", "B (vertebra curve)", r.spacing, 1.0f});
 }
 
+// Notes every limb bone (rule A, the one that thickens allometrically) from `first` on that was
+// stretched or shrunk far outside the allometric fit.
+void noteStretchesOutsideFit(ConnectionStats& st, size_t first) {
+  for (size_t i = first; i < st.bones.size(); ++i) {
+    const BoneChange& b = st.bones[i];
+    if (b.rule.rfind("A ", 0) != 0 || !outsideAllometricFit(b.lengthRatio)) continue;
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "%s: length x%.2f is outside the allometric fit (x%.2f to x%.0f); its thickness x%.2f is extrapolated",
+                  b.bone.c_str(), double(b.lengthRatio), double(1.0f / kAllometricFitLengthRatio),
+                  double(kAllometricFitLengthRatio), double(b.diameterRatio));
+    st.notes.push_back(text);
+  }
+}
+
 std::string typeLabel(ConnectionType t) {
   return std::to_string(static_cast<int>(t)) + " " + std::string(connectionTypeName(t));
 }
@@ -194,6 +210,7 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
   std::shared_ptr<const PartState> inBefore = state.snapshot(c.in);
   PartState* out = state.edit(c.out);
   const PartState* in = state.part(c.in);
+  const size_t firstChange = st.bones.size();
   BonePlan plan = planBones(*out, *in);
   for (const std::string& n : plan.notes) st.notes.push_back(n);
   const std::vector<BoneState>& before = outBefore->bones;
@@ -266,6 +283,7 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
   followMovedBones(*out, before, moved, mode, lateral, st);
   moveLocatorsWithBones(*out, before);
   ++out->version;
+  noteStretchesOutsideFit(st, firstChange);
 }
 
 }  // namespace bm

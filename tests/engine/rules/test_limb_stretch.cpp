@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -150,4 +152,35 @@ TEST_CASE("type A: a shaft that is one ring of vertices stays one ring, at its p
   }
   CHECK(hi - lo < 1e-5f * length);  // it was scattered along a quarter of the bone
   CHECK(0.5f * (lo + hi) / length == Approx(fraction0).margin(1e-3));
+}
+
+TEST_CASE("type A: a stretch far outside the allometric fit is noted with the bone and its ratio", "[rules][typeA]") {
+  Library lib = test::synthLibrary();
+  auto notesFor = [&](glm::vec3 t) {
+    Evaluation ev = evaluate(lib, armDoc(t, {0, 0, 0}, 1.0f));
+    REQUIRE(ev.state);
+    const ConnectionStats& st = ev.state->connections[0];
+    REQUIRE_FALSE(st.bones.empty());
+    return std::make_pair(st.bones[0].lengthRatio, st.notes);
+  };
+  auto mentions = [](const std::vector<std::string>& notes, const std::string& what) {
+    return std::any_of(notes.begin(), notes.end(), [&](const std::string& n) {
+      return n.find("LtRadius") != std::string::npos && n.find(what) != std::string::npos &&
+             n.find("allometric fit") != std::string::npos;
+    });
+  };
+  // The radius, 0.29 m, pulled 0.7 m down from the elbow: about x3.4.
+  auto [longRatio, longNotes] = notesFor({0, -0.7f, 0});
+  CHECK(longRatio > 3.0f);
+  char ratio[16];
+  std::snprintf(ratio, sizeof ratio, "x%.2f", double(longRatio));
+  CHECK(mentions(longNotes, ratio));
+  // Pushed up to 8 cm from the elbow: under x1/3.
+  auto [shortRatio, shortNotes] = notesFor({0, 0.22f, 0});
+  CHECK(shortRatio < 1.0f / 3.0f);
+  CHECK(mentions(shortNotes, "x0."));
+  // A moderate stretch (x1.5) is not noted.
+  auto [midRatio, midNotes] = notesFor({0, -0.15f, 0});
+  CHECK(midRatio > 1.2f);
+  CHECK_FALSE(mentions(midNotes, "x"));
 }
