@@ -7,6 +7,7 @@ add_executable(test_engine
   engine/test_bone_names.cpp
   engine/query/test_mesh_query.cpp
   engine/rules/test_allometry.cpp
+  engine/rules/test_frames.cpp
   engine/rules/synthetic.cpp
   engine/rules/test_limb_stretch.cpp
   engine/rules/test_vertebra_curve.cpp

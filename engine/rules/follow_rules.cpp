@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "engine/bone_names.h"
+#include "engine/rules/frames.h"
 
 namespace bm {
 namespace {
@@ -25,6 +26,14 @@ const BoneState* byId(const std::vector<BoneState>& v, std::uint32_t id) {
 
 glm::vec3 anchor(const BoneState& b) { return b.hasJoint("head") ? b.joint("head") : centroid(b.mesh); }
 
+// The vertebra (an asset name) a rib rides with: its type 5 target; empty for other bones.
+std::string ribVertebra(const BoneState& b) {
+  if (!b.asset) return {};
+  for (const BoneTarget& t : b.asset->targets)
+    if (t.type == ConnectionType::RibsToChestVertebra) return t.bone;
+  return {};
+}
+
 void translate(BoneState& b, const glm::vec3& d) {
   for (glm::vec3& p : b.mesh.positions) p += d;
   ++b.mesh.version;
@@ -38,6 +47,8 @@ void followMovedBones(PartState& part, const std::vector<BoneState>& before,
   if (moved.empty()) return;
   struct Mover {
     glm::vec3 from, delta;
+    RigidMotion motion;  // the bone's own rigid motion, fitted to its vertices
+    std::string assetName;
     Side side = Side::Center;
     bool scapula = false;
   };
@@ -49,7 +60,11 @@ void followMovedBones(PartState& part, const std::vector<BoneState>& before,
     movedIds.push_back(now->id);
     const BoneState* was = byId(before, now->id);
     if (!was || now->inserted) continue;
-    Mover m{centroid(was->mesh), centroid(now->mesh) - centroid(was->mesh)};
+    Mover m{centroid(was->mesh), centroid(now->mesh) - centroid(was->mesh), {}, now->asset ? now->asset->name : ""};
+    if (mode == FollowMode::Nearest && was->mesh.positions.size() == now->mesh.positions.size())
+      m.motion = fitRigidMotion(was->mesh.positions, now->mesh.positions);
+    else
+      m.motion.from = m.from, m.motion.to = m.from + m.delta;
     if (auto bn = parseBoneName(now->name)) {
       m.side = bn->side;
       m.scapula = bn->base == BoneBase::Scapula;
@@ -64,9 +79,20 @@ void followMovedBones(PartState& part, const std::vector<BoneState>& before,
   if (mode == FollowMode::Nearest) {
     for (BoneState& b : part.bones) {
       if (isMoved(b) || b.inserted) continue;
+      // A rib follows its own vertebra (its type 5 target) rigidly, turning with it (thesis
+      // type 5). Other followers translate with the nearest moved bone: a sternum or pelvis
+      // that turned with one vertebra would tear away from the rest.
+      const std::string ownVertebra = ribVertebra(b);
+      const Mover* best = nullptr;
+      for (const Mover& m : movers)
+        if (!ownVertebra.empty() && m.assetName == ownVertebra) best = &m;
+      if (best) {
+        for (glm::vec3& p : b.mesh.positions) p = best->motion.apply(p);
+        ++b.mesh.version;
+        continue;
+      }
       const BoneState* was = byId(before, b.id);
       glm::vec3 a = was ? anchor(*was) : anchor(b);
-      const Mover* best = nullptr;
       float bestD = 1e30f;
       for (const Mover& m : movers) {
         float d = glm::length(m.from - a);

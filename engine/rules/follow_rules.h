@@ -1,7 +1,9 @@
 // The bones of a part that no connection list entry moves follow those that moved (thesis
 // 3.2.3.2, 3.2.3.5, 4.4.1.3, 4.4.1.4):
-//   Nearest        each follower translates with the moved bone nearest to it (ribs with their
-//                  vertebra, type 5; the scapula, sternum and pelvis with the spine)
+//   Nearest        a rib moves rigidly with its vertebra (type 5: the vertebra's rotation and
+//                  move, fitted to its vertices by least squares); every other follower
+//                  translates with the moved bone nearest to it (the scapula, sternum and pelvis
+//                  with the spine)
 //   SagittalShift  type D: every follower translates by one vector, the moved bones' mean
 //                  displacement without its lateral part (types 7, 9); then type C: the ribs on the
 //                  side of a moved scapula stretch sideways to it, smoothly along the rib (type 6)

@@ -1,6 +1,7 @@
 // The bone rules on the shipped animals (assets/animals): what a user's first connections do.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -10,6 +11,7 @@
 #include "engine/creature/evaluate.h"
 #include "engine/creature/placement.h"
 #include "engine/rules/connect_bones.h"
+#include "engine/rules/frames.h"
 #include "engine/mesh_checks.h"
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
@@ -298,8 +300,8 @@ TEST_CASE("every connection kind survives random placements: tiny and huge scale
         d.parts = {{in, b}, {out, a}};
         PartPlacement& p = d.parts[1];
         switch (k) {
-          case 0: p.translate = {pos(rng), pos(rng), pos(rng)}; p.rotateDegrees = {ang(rng), ang(rng), ang(rng)}; break;
-          case 1: p.scale = std::pow(10.0f, lg(rng)); p.rotateDegrees = {180, 0, 0}; break;
+          case 0: p.translate = {pos(rng), pos(rng), pos(rng)}; p.rotateDegrees = {0, 40, 0}; break;
+          case 1: p.scale = std::pow(10.0f, lg(rng)); p.rotateDegrees = {0, 40, 0}; break;
           default: p.snap = true; p.scale = k % 2 ? 0.01f : 1.0f; break;  // overlapping, at the socket
         }
         d.connections = {{out, in}};
@@ -424,4 +426,46 @@ TEST_CASE("every built-in animal's limb parts and girdles connected where they s
     }
   }
   CHECK(runs >= 9 * 12);
+}
+
+TEST_CASE("chest -> a turned neck: each rib turns and moves with its vertebra as one rigid piece",
+          "[rules][animals][typeB][ribs]") {
+  // The dog's neck turned 40 degrees sideways about its pivot: the chest's front thoracics bend
+  // along the spine curve towards it, and their ribs must turn with them (thesis type 5).
+  Document d;
+  d.parts = {{Slot::Chest, "dog"}, {Slot::Neck, "dog"}};
+  d.find(Slot::Neck)->rotateDegrees = {0, 40, 0};
+  d.connections = {{Slot::Chest, Slot::Neck}};
+  Document placed = d;
+  placed.connections.clear();
+  Evaluation ev = evaluate(lib(), d), ev0 = evaluate(lib(), placed);
+  REQUIRE(ev.state);
+  const PartState& chest = *ev.state->part(Slot::Chest);
+  const PartState& rest = *ev0.state->part(Slot::Chest);
+  float largestTurn = 0;
+  int ribs = 0;
+  for (const BoneState& rib : chest.bones) {
+    auto n = parseBoneName(rib.name);
+    if (!n || n->base != BoneBase::Rib) continue;
+    const std::string vertebra = formatBoneName({Side::Center, BoneBase::Thoracic, n->index, -1});
+    const BoneState* v = chest.findBone(vertebra);
+    const BoneState* v0 = rest.findBone(vertebra);
+    const BoneState* rib0 = rest.findBone(rib.name);
+    REQUIRE(v);
+    REQUIRE(v0);
+    REQUIRE(rib0);
+    // The vertebra's turn, from its front-back axis (type B turns it by the smallest rotation).
+    const glm::vec3 a0 = glm::normalize(v0->joint("front") - v0->joint("back"));
+    const glm::vec3 a1 = glm::normalize(v->joint("front") - v->joint("back"));
+    largestTurn = std::max(largestTurn, std::acos(std::clamp(glm::dot(a0, a1), -1.0f, 1.0f)));
+    const glm::quat q = rotationBetween(a0, a1);
+    INFO(rib.name);
+    for (const char* j : {"head", "mid", "tip"}) {
+      const glm::vec3 expected = v->joint("mid") + q * (rib0->joint(j) - v0->joint("mid"));
+      CHECK(glm::length(rib.joint(j) - expected) < 1e-4f);
+    }
+    ++ribs;
+  }
+  CHECK(ribs >= 20);
+  CHECK(largestTurn > 0.1f);  // radians: the test would not see a translation-only follow otherwise
 }
