@@ -26,11 +26,18 @@ const BoneState* byId(const std::vector<BoneState>& v, std::uint32_t id) {
 
 glm::vec3 anchor(const BoneState& b) { return b.hasJoint("head") ? b.joint("head") : centroid(b.mesh); }
 
-// The vertebra (an asset name) a rib rides with: its type 5 target; empty for other bones.
+// The current name of the vertebra a rib rides with: its type 5 target's series with the rib's
+// own index (type B renumbers ribs with their vertebrae, and an inserted rib's target names its
+// template's vertebra); empty for other bones.
 std::string ribVertebra(const BoneState& b) {
-  if (!b.asset) return {};
+  auto rib = parseBoneName(b.name);
+  if (!b.asset || !rib || rib->base != BoneBase::Rib) return {};
   for (const BoneTarget& t : b.asset->targets)
-    if (t.type == ConnectionType::RibsToChestVertebra) return t.bone;
+    if (t.type == ConnectionType::RibsToChestVertebra) {
+      auto v = parseBoneName(t.bone);
+      if (!v) return {};
+      return formatBoneName({Side::Center, v->base, rib->index, -1});
+    }
   return {};
 }
 
@@ -48,7 +55,7 @@ void followMovedBones(PartState& part, const std::vector<BoneState>& before,
   struct Mover {
     glm::vec3 from, delta;
     RigidMotion motion;  // the bone's own rigid motion, fitted to its vertices
-    std::string assetName;
+    std::string name;
     Side side = Side::Center;
     bool scapula = false;
   };
@@ -59,8 +66,8 @@ void followMovedBones(PartState& part, const std::vector<BoneState>& before,
     if (!now) continue;
     movedIds.push_back(now->id);
     const BoneState* was = byId(before, now->id);
-    if (!was || now->inserted) continue;
-    Mover m{centroid(was->mesh), centroid(now->mesh) - centroid(was->mesh), {}, now->asset ? now->asset->name : ""};
+    if (!was) continue;  // inserted by this connection: placed by its rule
+    Mover m{centroid(was->mesh), centroid(now->mesh) - centroid(was->mesh), {}, now->name};
     if (mode == FollowMode::Nearest && was->mesh.positions.size() == now->mesh.positions.size())
       m.motion = fitRigidMotion(was->mesh.positions, now->mesh.positions);
     else
@@ -78,14 +85,14 @@ void followMovedBones(PartState& part, const std::vector<BoneState>& before,
 
   if (mode == FollowMode::Nearest) {
     for (BoneState& b : part.bones) {
-      if (isMoved(b) || b.inserted) continue;
+      if (isMoved(b) || !byId(before, b.id)) continue;  // new bones are placed by their rule
       // A rib follows its own vertebra (its type 5 target) rigidly, turning with it (thesis
       // type 5). Other followers translate with the nearest moved bone: a sternum or pelvis
       // that turned with one vertebra would tear away from the rest.
       const std::string ownVertebra = ribVertebra(b);
       const Mover* best = nullptr;
       for (const Mover& m : movers)
-        if (!ownVertebra.empty() && m.assetName == ownVertebra) best = &m;
+        if (!ownVertebra.empty() && m.name == ownVertebra) best = &m;
       if (best) {
         for (glm::vec3& p : b.mesh.positions) p = best->motion.apply(p);
         ++b.mesh.version;

@@ -53,6 +53,64 @@ std::string nextFreeName(const PartState& part, const std::string& prefix) {
   return formatBoneName(*base);
 }
 
+// The ribs of a thoracic vertebra: the part's ribs with its index (LtRib05 and RtRib05 for
+// Thoracic05). Empty for other vertebrae. Pointers last until the part's bone list changes.
+std::vector<BoneState*> ribsOf(PartState& part, const std::string& vertebra) {
+  std::vector<BoneState*> ribs;
+  auto v = parseBoneName(vertebra);
+  if (!v || v->base != BoneBase::Thoracic || v->index < 0) return ribs;
+  for (BoneState& b : part.bones) {
+    auto n = parseBoneName(b.name);
+    if (n && n->base == BoneBase::Rib && n->index == v->index) ribs.push_back(&b);
+  }
+  return ribs;
+}
+
+BoneState* boneById(PartState& part, std::uint32_t id) {
+  for (BoneState& b : part.bones)
+    if (b.id == id) return &b;
+  return nullptr;
+}
+
+// Copies of the template's ribs for an inserted vertebra, named with its index and placed as the
+// template's are on the template; appended to the part. Returns their ids.
+std::vector<std::uint32_t> copyRibs(PartState& out, const std::vector<BoneState>& templateRibs,
+                                    const std::string& vertebra, std::uint32_t& nextId) {
+  std::vector<std::uint32_t> ids;
+  auto v = parseBoneName(vertebra);
+  if (!v) return ids;
+  for (const BoneState& rib : templateRibs) {
+    auto n = parseBoneName(rib.name);
+    if (!n) continue;
+    n->index = v->index;
+    BoneState copy = rib;
+    copy.id = nextId++;
+    copy.inserted = true;
+    copy.name = formatBoneName(*n);
+    ids.push_back(copy.id);
+    out.bones.push_back(std::move(copy));
+  }
+  return ids;
+}
+
+// Renumbers the chain (a whole series, in spine order) 1..n, ascending or descending towards the
+// junction, and each thoracic's ribs with it, so that rib and vertebra indices keep matching.
+void renumberSeries(PartState& out, const std::vector<BoneState*>& chain, bool ascending) {
+  std::vector<std::vector<BoneState*>> ribs;
+  for (BoneState* b : chain) ribs.push_back(ribsOf(out, b->name));  // before any name changes
+  auto base = parseBoneName(chain.front()->name);
+  const int n = static_cast<int>(chain.size());
+  for (int i = 0; i < n; ++i) {
+    base->index = std::min(kMaxSeriesIndex, ascending ? i + 1 : n - i);
+    chain[size_t(i)]->name = formatBoneName(*base);
+    for (BoneState* rib : ribs[size_t(i)]) {
+      auto rn = parseBoneName(rib->name);
+      rn->index = base->index;
+      rib->name = formatBoneName(*rn);
+    }
+  }
+}
+
 }  // namespace
 
 VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& in,
@@ -179,8 +237,12 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     auto f = parseBoneName(chain.front()->name), b = parseBoneName(chain.back()->name);
     if (f && b && f->index >= 0 && b->index >= 0) ascending = f->index < b->index;
   }
-  // A copy: push_back below may move the part's bones (and `templ` with them).
+  // Copies: push_back below may move the part's bones (and `templ` with them). A thoracic
+  // template's ribs are copied with it, onto each inserted vertebra.
   const BoneState templCopy = *templ;
+  std::vector<BoneState> templRibs;
+  for (const BoneState* rib : ribsOf(out, templ->name)) templRibs.push_back(*rib);
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> insertedRibs;  // vertebra id -> rib ids
   for (int i = 0; i < toAdd; ++i) {
     BoneState copy = templCopy;
     copy.id = nextId++;
@@ -188,7 +250,10 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     copy.name = nextFreeName(out, prefix);
     chainNames.push_back(copy.name);
     len.push_back(templLen);
+    const std::string name = copy.name;
+    const std::uint32_t id = copy.id;
     out.bones.push_back(std::move(copy));
+    if (!templRibs.empty()) insertedRibs.push_back({id, copyRibs(out, templRibs, name, nextId)});
     ++r.added;
   }
   if (!removedNames.empty()) {
@@ -218,6 +283,14 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     glm::quat q = rotationBetween(axis, tangent, glm::vec3(0, 1, 0));
     for (glm::vec3& p : b.mesh.positions) p = target + q * (p - from);
     ++b.mesh.version;
+    // An inserted vertebra's ribs go with it (the others follow theirs afterwards, type 5).
+    for (const auto& [vertebra, ribs] : insertedRibs)
+      if (vertebra == b.id)
+        for (std::uint32_t id : ribs)
+          if (BoneState* rib = boneById(out, id)) {
+            for (glm::vec3& p : rib->mesh.positions) p = target + q * (p - from);
+            ++rib->mesh.version;
+          }
     chainDir = tangent;
     r.moved.push_back(b.name);
   }
@@ -229,12 +302,7 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
       series = series && n && formatBoneName({n->side, n->base, -1, -1}) == prefix && n->index >= 0;
     }
     if (series) {
-      auto base = parseBoneName(chain.front()->name);
-      const int n = static_cast<int>(chain.size());
-      for (int i = 0; i < n; ++i) {
-        base->index = std::min(kMaxSeriesIndex, ascending ? i + 1 : n - i);
-        chain[size_t(i)]->name = formatBoneName(*base);
-      }
+      renumberSeries(out, chain, ascending);
       r.moved.clear();
       for (BoneState* b : chain) r.moved.push_back(b->name);
     }

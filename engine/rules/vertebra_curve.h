@@ -5,7 +5,8 @@
 // beyond the thesis, vertebrae are removed when the gap shrank (never below `minKept`, and never
 // vertebrae that carry ribs). The in part's vertebrae and the skull stay where they are. The rest
 // spacing (mid-to-mid distance over the mean length) is the out chain's own; a lone out vertebra
-// (a bird's synsacrum) takes the in series'.
+// (a bird's synsacrum) takes the in series'. A thoracic template's ribs (same index) are copied
+// onto every inserted vertebra, and ribs are renumbered with their vertebrae.
 #pragma once
 
 #include <string>
@@ -49,7 +50,8 @@ struct VertebraCurveResult {
 };
 
 // Deforms `out` in place: moves and turns its vertebrae, inserts or erases BoneStates. Other
-// bones of the part are left for the caller (ribs follow their vertebra, etc.).
+// bones of the part are left for the caller (ribs follow their vertebra, etc.), except the rib
+// copies of inserted vertebrae, which are placed with them (marked `inserted`, not in `moved`).
 // Cost: O(vertebrae x their vertices) plus the curve table.
 VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& in,
                                      const VertebraCurveOptions& options = {});

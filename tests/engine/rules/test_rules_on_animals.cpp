@@ -469,3 +469,58 @@ TEST_CASE("chest -> a turned neck: each rib turns and moves with its vertebra as
   CHECK(ribs >= 20);
   CHECK(largestTurn > 0.1f);  // radians: the test would not see a translation-only follow otherwise
 }
+
+TEST_CASE("chest -> a neck moved away: each inserted thoracic carries copies of its template's ribs, named with it",
+          "[rules][animals][typeB][ribs]") {
+  Document d;
+  d.parts = {{Slot::Chest, "dog"}, {Slot::Neck, "dog"}};
+  d.find(Slot::Neck)->translate = {0, 0.02f, 0.12f};
+  d.connections = {{Slot::Chest, Slot::Neck}};
+  Evaluation ev = evaluate(lib(), d);
+  REQUIRE(ev.state);
+  const ConnectionStats& st = ev.state->connections[0];
+  REQUIRE(st.vertebraeAdded >= 2);
+  const PartState& chest = *ev.state->part(Slot::Chest);
+  const PartAsset& rest = *lib().part("dog", Slot::Chest);
+  const std::vector<std::string> names = chest.boneNames();
+  const std::vector<std::string> thoracics = expandSeries("Thoracic", names);
+  CHECK(thoracics.size() == 13u + size_t(st.vertebraeAdded));
+  // Every thoracic has its pair of ribs, under its own index, and every name is used once.
+  for (const std::string& n : names) CHECK(std::count(names.begin(), names.end(), n) == 1);
+  CHECK(expandSeries("LtRib", names).size() == thoracics.size());
+  CHECK(expandSeries("RtRib", names).size() == thoracics.size());
+  // An inserted thoracic's ribs sit on it as the template's (Thoracic01's) sit on it at rest.
+  const Bone& t0 = *rest.findBone("Thoracic01");
+  int inserted = 0;
+  for (const BoneState& v : chest.bones) {
+    if (!v.inserted || parseBoneName(v.name)->base != BoneBase::Thoracic) continue;
+    ++inserted;
+    const int index = parseBoneName(v.name)->index;
+    INFO(v.name);
+    const glm::vec3 a0 = glm::normalize(t0.jointPosition(*t0.findJoint("front")) - t0.jointPosition(*t0.findJoint("back")));
+    const glm::vec3 a1 = glm::normalize(v.joint("front") - v.joint("back"));
+    const glm::quat q = rotationBetween(a0, a1);
+    for (Side side : {Side::Left, Side::Right}) {
+      const BoneState* rib = chest.findBone(formatBoneName({side, BoneBase::Rib, index, -1}));
+      REQUIRE(rib);
+      CHECK(rib->inserted);
+      const Bone& rib0 = *rest.findBone(formatBoneName({side, BoneBase::Rib, 1, -1}));
+      for (const char* j : {"head", "tip"}) {
+        const glm::vec3 expected =
+            v.joint("mid") + q * (rib0.jointPosition(*rib0.findJoint(j)) - t0.jointPosition(*t0.findJoint("mid")));
+        CHECK(glm::length(rib->joint(j) - expected) < 1e-4f);
+      }
+    }
+  }
+  CHECK(inserted == st.vertebraeAdded);
+  // The original ribs were renumbered with their vertebrae: each rib's head still sits by the
+  // thoracic with its index.
+  for (const BoneState& rib : chest.bones) {
+    auto n = parseBoneName(rib.name);
+    if (n->base != BoneBase::Rib) continue;
+    const BoneState* v = chest.findBone(formatBoneName({Side::Center, BoneBase::Thoracic, n->index, -1}));
+    REQUIRE(v);
+    INFO(rib.name);
+    CHECK(glm::length(rib.joint("head") - v->joint("mid")) < 0.05f);
+  }
+}
