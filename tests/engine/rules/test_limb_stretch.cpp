@@ -1,12 +1,15 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <glm/geometric.hpp>
 
 #include "engine/creature/evaluate.h"
 #include "engine/rules/allometry.h"
+#include "engine/rules/limb_stretch.h"
 #include "synthetic.h"
 
 using namespace bm;
@@ -114,4 +117,70 @@ TEST_CASE("type A: no NaN under random placements, scales and flips", "[rules][t
       for (const glm::vec3& p : b.mesh.positions) REQUIRE((std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)));
     CHECK(ev.state->connections[0].largestJointGap < 1e-3f * std::max(1.0f, glm::length(t)));
   }
+}
+
+TEST_CASE("type A: a shaft that is one ring of vertices stays one ring, at its place along the stretched bone",
+          "[rules][typeA]") {
+  // A bone lying obliquely, so that the ring's heights along the axis differ by float noise only.
+  const glm::vec3 p0(0.31f, 0.77f, 0.29f), p1(0.52f, 0.41f, 0.18f);
+  Bone asset = test::longBone("LtRadius", p0, p1, 0.015f);
+  // Rings 2..6 of 9 are the shaft; keep ring 4 only, the others go to the nearer end.
+  const int sides = 8;
+  std::vector<std::uint32_t> ring;
+  for (size_t v = 0; v < asset.binding.size() && v < size_t(9 * sides); ++v) {
+    const int r = int(v) / sides;
+    if (r == 4) ring.push_back(std::uint32_t(v));
+    else if (asset.binding[v] == 1) asset.binding[v] = r < 4 ? 0 : 2;
+  }
+  for (Joint& j : asset.joints)
+    if (j.name == "shaft") j.vertices = ring;
+  BoneState bone{0, asset.name, &asset, asset.mesh, false};
+  const float fraction0 = glm::dot(bone.joint("shaft") - p1, p0 - p1) / glm::dot(p0 - p1, p0 - p1);
+
+  LimbStretchInput in;
+  in.chain = ChainDirection::DistalToProximal;  // the base is the distal end, which stays
+  in.connect = p1 + glm::vec3(0.1f, 0.5f, 0.2f);
+  LimbStretchResult r = stretchLimbBone(bone, in);
+  REQUIRE(r.ok);
+  const glm::vec3 axis = glm::normalize(in.connect - p1);
+  const float length = glm::length(in.connect - p1);
+  float lo = 1e30f, hi = -1e30f;
+  for (std::uint32_t v : ring) {
+    const float h = glm::dot(bone.mesh.positions[v] - p1, axis);
+    lo = std::min(lo, h);
+    hi = std::max(hi, h);
+  }
+  CHECK(hi - lo < 1e-5f * length);  // it was scattered along a quarter of the bone
+  CHECK(0.5f * (lo + hi) / length == Approx(fraction0).margin(1e-3));
+}
+
+TEST_CASE("type A: a stretch far outside the allometric fit is noted with the bone and its ratio", "[rules][typeA]") {
+  Library lib = test::synthLibrary();
+  auto notesFor = [&](glm::vec3 t) {
+    Evaluation ev = evaluate(lib, armDoc(t, {0, 0, 0}, 1.0f));
+    REQUIRE(ev.state);
+    const ConnectionStats& st = ev.state->connections[0];
+    REQUIRE_FALSE(st.bones.empty());
+    return std::make_pair(st.bones[0].lengthRatio, st.notes);
+  };
+  auto mentions = [](const std::vector<std::string>& notes, const std::string& what) {
+    return std::any_of(notes.begin(), notes.end(), [&](const std::string& n) {
+      return n.find("LtRadius") != std::string::npos && n.find(what) != std::string::npos &&
+             n.find("allometric fit") != std::string::npos;
+    });
+  };
+  // The radius, 0.29 m, pulled 0.7 m down from the elbow: about x3.4.
+  auto [longRatio, longNotes] = notesFor({0, -0.7f, 0});
+  CHECK(longRatio > 3.0f);
+  char ratio[16];
+  std::snprintf(ratio, sizeof ratio, "x%.2f", double(longRatio));
+  CHECK(mentions(longNotes, ratio));
+  // Pushed up to 8 cm from the elbow: under x1/3.
+  auto [shortRatio, shortNotes] = notesFor({0, 0.22f, 0});
+  CHECK(shortRatio < 1.0f / 3.0f);
+  CHECK(mentions(shortNotes, "x0."));
+  // A moderate stretch (x1.5) is not noted.
+  auto [midRatio, midNotes] = notesFor({0, -0.15f, 0});
+  CHECK(midRatio > 1.2f);
+  CHECK_FALSE(mentions(midNotes, "x"));
 }

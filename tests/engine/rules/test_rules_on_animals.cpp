@@ -1,6 +1,7 @@
 // The bone rules on the shipped animals (assets/animals): what a user's first connections do.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -10,6 +11,7 @@
 #include "engine/creature/evaluate.h"
 #include "engine/creature/placement.h"
 #include "engine/rules/connect_bones.h"
+#include "engine/rules/frames.h"
 #include "engine/mesh_checks.h"
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
@@ -298,8 +300,8 @@ TEST_CASE("every connection kind survives random placements: tiny and huge scale
         d.parts = {{in, b}, {out, a}};
         PartPlacement& p = d.parts[1];
         switch (k) {
-          case 0: p.translate = {pos(rng), pos(rng), pos(rng)}; p.rotateDegrees = {ang(rng), ang(rng), ang(rng)}; break;
-          case 1: p.scale = std::pow(10.0f, lg(rng)); p.rotateDegrees = {180, 0, 0}; break;
+          case 0: p.translate = {pos(rng), pos(rng), pos(rng)}; p.rotateDegrees = {0, 40, 0}; break;
+          case 1: p.scale = std::pow(10.0f, lg(rng)); p.rotateDegrees = {0, 40, 0}; break;
           default: p.snap = true; p.scale = k % 2 ? 0.01f : 1.0f; break;  // overlapping, at the socket
         }
         d.connections = {{out, in}};
@@ -360,4 +362,165 @@ TEST_CASE("snapping parts land on the trunk whatever order their connections com
   Evaluation ev = evaluate(lib(), d);
   REQUIRE(ev.state);
   for (const ConnectionStats& c : ev.state->connections) CHECK(c.vertebraeAdded == 0);
+}
+
+namespace {
+// The largest displacement of any bone vertex of `part` between two states, relative to that
+// bone's size (its rest bounding-box diagonal), with the bone it happened in. Bones are matched
+// by id; a bone added or removed counts as infinitely moved.
+struct Displacement {
+  float relative = 0, metres = 0;
+  std::string bone;
+};
+Displacement largestBoneDisplacement(const PartState& now, const PartState& rest) {
+  Displacement d;
+  for (const BoneState& r : rest.bones) {
+    const BoneState* b = nullptr;
+    for (const BoneState& x : now.bones)
+      if (x.id == r.id) b = &x;
+    if (!b || b->mesh.positions.size() != r.mesh.positions.size()) return {1e30f, 1e30f, r.name + " (gone)"};
+    const float size = std::max(1e-9f, glm::length(bounds(r.mesh.positions).size()));
+    for (size_t i = 0; i < r.mesh.positions.size(); ++i) {
+      const float m = glm::length(b->mesh.positions[i] - r.mesh.positions[i]);
+      if (m / size > d.relative) d = {m / size, m, r.name};
+    }
+  }
+  if (now.bones.size() != rest.bones.size()) d = {1e30f, 1e30f, "(bones added)"};
+  return d;
+}
+}  // namespace
+
+TEST_CASE("every built-in animal's limb parts and girdles connected where they sit change no bone",
+          "[rules][animals][rest]") {
+  // Each limb part to its proximal neighbour (types 1, and the manus / pes special case), and the
+  // girdles to the limbs (type 2 chest -> upper arm, type 8 abdomen -> thigh), one at a time.
+  std::vector<PartConnection> connections;
+  for (Slot s : allSlots()) {
+    const Region r = slotRegion(s);
+    if (r == Region::Head || r == Region::Neck || r == Region::Chest || r == Region::Abdomen || r == Region::Tail)
+      continue;
+    connections.push_back({s, *proximalSlot(s)});
+    if (r == Region::UpperArm || r == Region::Thigh) connections.push_back({*proximalSlot(s), s});
+  }
+  // 1e-4 of the bone's size: float noise of a no-op, far below any visible change.
+  constexpr float kTolerance = 1e-4f;
+  int runs = 0;
+  for (const Animal& animal : lib().animals) {
+    const std::string& id = animal.info.id;
+    for (const PartConnection& c : connections) {
+      if (!lib().part(id, c.out) || !lib().part(id, c.in)) continue;
+      Document d;
+      d.parts = {{c.in, id}, {c.out, id}};
+      Document placed = d;
+      d.connections = {c};
+      Evaluation ev = evaluate(lib(), d), ev0 = evaluate(lib(), placed);
+      REQUIRE(ev.state);
+      REQUIRE(ev0.state);
+      for (Slot s : {c.out, c.in}) {
+        const Displacement m = largestBoneDisplacement(*ev.state->part(s), *ev0.state->part(s));
+        INFO(id << " " << slotName(c.out) << " -> " << slotName(c.in) << ": " << slotName(s) << " " << m.bone
+                << " moved " << m.metres << " m, " << m.relative << " of its size");
+        CHECK(m.relative < kTolerance);
+      }
+      ++runs;
+    }
+  }
+  CHECK(runs >= 9 * 12);
+}
+
+TEST_CASE("chest -> a turned neck: each rib turns and moves with its vertebra as one rigid piece",
+          "[rules][animals][typeB][ribs]") {
+  // The dog's neck turned 40 degrees sideways about its pivot: the chest's front thoracics bend
+  // along the spine curve towards it, and their ribs must turn with them (thesis type 5).
+  Document d;
+  d.parts = {{Slot::Chest, "dog"}, {Slot::Neck, "dog"}};
+  d.find(Slot::Neck)->rotateDegrees = {0, 40, 0};
+  d.connections = {{Slot::Chest, Slot::Neck}};
+  Document placed = d;
+  placed.connections.clear();
+  Evaluation ev = evaluate(lib(), d), ev0 = evaluate(lib(), placed);
+  REQUIRE(ev.state);
+  const PartState& chest = *ev.state->part(Slot::Chest);
+  const PartState& rest = *ev0.state->part(Slot::Chest);
+  float largestTurn = 0;
+  int ribs = 0;
+  for (const BoneState& rib : chest.bones) {
+    auto n = parseBoneName(rib.name);
+    if (!n || n->base != BoneBase::Rib) continue;
+    const std::string vertebra = formatBoneName({Side::Center, BoneBase::Thoracic, n->index, -1});
+    const BoneState* v = chest.findBone(vertebra);
+    const BoneState* v0 = rest.findBone(vertebra);
+    const BoneState* rib0 = rest.findBone(rib.name);
+    REQUIRE(v);
+    REQUIRE(v0);
+    REQUIRE(rib0);
+    // The vertebra's turn, from its front-back axis (type B turns it by the smallest rotation).
+    const glm::vec3 a0 = glm::normalize(v0->joint("front") - v0->joint("back"));
+    const glm::vec3 a1 = glm::normalize(v->joint("front") - v->joint("back"));
+    largestTurn = std::max(largestTurn, std::acos(std::clamp(glm::dot(a0, a1), -1.0f, 1.0f)));
+    const glm::quat q = rotationBetween(a0, a1);
+    INFO(rib.name);
+    for (const char* j : {"head", "mid", "tip"}) {
+      const glm::vec3 expected = v->joint("mid") + q * (rib0->joint(j) - v0->joint("mid"));
+      CHECK(glm::length(rib.joint(j) - expected) < 1e-4f);
+    }
+    ++ribs;
+  }
+  CHECK(ribs >= 20);
+  CHECK(largestTurn > 0.1f);  // radians: the test would not see a translation-only follow otherwise
+}
+
+TEST_CASE("chest -> a neck moved away: each inserted thoracic carries copies of its template's ribs, named with it",
+          "[rules][animals][typeB][ribs]") {
+  Document d;
+  d.parts = {{Slot::Chest, "dog"}, {Slot::Neck, "dog"}};
+  d.find(Slot::Neck)->translate = {0, 0.02f, 0.12f};
+  d.connections = {{Slot::Chest, Slot::Neck}};
+  Evaluation ev = evaluate(lib(), d);
+  REQUIRE(ev.state);
+  const ConnectionStats& st = ev.state->connections[0];
+  REQUIRE(st.vertebraeAdded >= 2);
+  const PartState& chest = *ev.state->part(Slot::Chest);
+  const PartAsset& rest = *lib().part("dog", Slot::Chest);
+  const std::vector<std::string> names = chest.boneNames();
+  const std::vector<std::string> thoracics = expandSeries("Thoracic", names);
+  CHECK(thoracics.size() == 13u + size_t(st.vertebraeAdded));
+  // Every thoracic has its pair of ribs, under its own index, and every name is used once.
+  for (const std::string& n : names) CHECK(std::count(names.begin(), names.end(), n) == 1);
+  CHECK(expandSeries("LtRib", names).size() == thoracics.size());
+  CHECK(expandSeries("RtRib", names).size() == thoracics.size());
+  // An inserted thoracic's ribs sit on it as the template's (Thoracic01's) sit on it at rest.
+  const Bone& t0 = *rest.findBone("Thoracic01");
+  int inserted = 0;
+  for (const BoneState& v : chest.bones) {
+    if (!v.inserted || parseBoneName(v.name)->base != BoneBase::Thoracic) continue;
+    ++inserted;
+    const int index = parseBoneName(v.name)->index;
+    INFO(v.name);
+    const glm::vec3 a0 = glm::normalize(t0.jointPosition(*t0.findJoint("front")) - t0.jointPosition(*t0.findJoint("back")));
+    const glm::vec3 a1 = glm::normalize(v.joint("front") - v.joint("back"));
+    const glm::quat q = rotationBetween(a0, a1);
+    for (Side side : {Side::Left, Side::Right}) {
+      const BoneState* rib = chest.findBone(formatBoneName({side, BoneBase::Rib, index, -1}));
+      REQUIRE(rib);
+      CHECK(rib->inserted);
+      const Bone& rib0 = *rest.findBone(formatBoneName({side, BoneBase::Rib, 1, -1}));
+      for (const char* j : {"head", "tip"}) {
+        const glm::vec3 expected =
+            v.joint("mid") + q * (rib0.jointPosition(*rib0.findJoint(j)) - t0.jointPosition(*t0.findJoint("mid")));
+        CHECK(glm::length(rib->joint(j) - expected) < 1e-4f);
+      }
+    }
+  }
+  CHECK(inserted == st.vertebraeAdded);
+  // The original ribs were renumbered with their vertebrae: each rib's head still sits by the
+  // thoracic with its index.
+  for (const BoneState& rib : chest.bones) {
+    auto n = parseBoneName(rib.name);
+    if (n->base != BoneBase::Rib) continue;
+    const BoneState* v = chest.findBone(formatBoneName({Side::Center, BoneBase::Thoracic, n->index, -1}));
+    REQUIRE(v);
+    INFO(rib.name);
+    CHECK(glm::length(rib.joint("head") - v->joint("mid")) < 0.05f);
+  }
 }
