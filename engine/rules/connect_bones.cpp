@@ -161,7 +161,7 @@ void noteStretchesOutsideFit(ConnectionStats& st, size_t first) {
     if (b.rule.rfind("A ", 0) != 0 || !outsideAllometricFit(b.lengthRatio)) continue;
     char text[200];
     std::snprintf(text, sizeof text,
-                  "%s: length x%.2f is outside the allometric fit (x%.2f to x%.0f); its thickness x%.2f is extrapolated",
+                  "warning: %s: length x%.2f is outside the allometric fit (x%.2f to x%.0f); its thickness x%.2f is extrapolated",
                   b.bone.c_str(), double(b.lengthRatio), double(1.0f / kAllometricFitLengthRatio),
                   double(kAllometricFitLengthRatio), double(b.diameterRatio));
     st.notes.push_back(text);
