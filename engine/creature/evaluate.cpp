@@ -21,6 +21,13 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 bool involves(const PartConnection& c, Slot s) { return c.out == s || c.in == s; }
 
+// Whether connection `c` may read part `s`: its own parts, any part an earlier connection
+// involves (the skin stage keeps bones under every connected skin), and the pair's anatomical
+// neighbours (where their bones reach at rest). engine/skin/enclose_bones.cpp reads no other.
+bool mayRead(const PartConnection& c, Slot s) {
+  return involves(c, s) || connectionAllowed(c.out, s) || connectionAllowed(c.in, s);
+}
+
 bool sameBones(const std::vector<BoneState>& a, const std::vector<BoneState>& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i)
@@ -164,7 +171,7 @@ size_t Evaluator::reusablePrefix(const Library& lib, const Document& doc, const 
   for (Slot s : allSlots()) {
     if (samePlaced(placed_->part(s), placed.part(s))) continue;
     for (size_t k = 0; k < first; ++k)
-      if (involves(doc.connections[k], s)) first = k;
+      if (mayRead(doc.connections[k], s)) first = k;
   }
   return first;
 }

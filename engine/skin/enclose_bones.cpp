@@ -37,24 +37,27 @@ bool boxesMeet(const Aabb& a, const Aabb& b, float pad) {
   return true;
 }
 
-// Whether `s` is in a connection already evaluated: only those parts may shape this one, so that
-// a connection's result depends on nothing a later connection or an unconnected part holds (the
-// evaluation cache relies on it, docs/architecture.md "Evaluation contract").
-bool connectedSoFar(const CreatureState& st, Slot s) {
+// Whether part `s` may shape a connection of `pair`: it is in a connection already evaluated, or
+// it is one of the pair or their anatomical neighbours (where their bones reach at rest). Nothing
+// else is read, so that a connection's result depends only on what the evaluation cache knows it
+// depends on (connectionReads, docs/architecture.md "Evaluation contract").
+bool mayShape(const CreatureState& st, Slot s, const std::vector<Slot>& pair) {
   for (const ConnectionStats& c : st.connections)
     if (c.connection.out == s || c.connection.in == s) return true;
+  for (Slot p : pair)
+    if (p == s || connectionAllowed(p, s)) return true;
   return false;
 }
 
-// Closed skins of the state's connected parts other than `skipA` and `skipB` whose box meets
-// `region`; `also` are read even when not yet connected (the connection's own two parts).
+// Closed skins of the parts that may shape `pair` (mayShape), other than `skipA` and `skipB`,
+// whose box meets `region`.
 std::vector<ClosedSkin> skinsNear(const CreatureState& st, const Aabb& region, float pad, const PartState* skipA,
-                                  const PartState* skipB, const std::vector<Slot>& also = {}) {
+                                  const PartState* skipB, const std::vector<Slot>& pair) {
   std::vector<ClosedSkin> out;
   for (Slot s : allSlots()) {
     const PartState* p = st.part(s);
     if (!p || p == skipA || p == skipB || p->skin.quads.empty()) continue;
-    if (!connectedSoFar(st, s) && std::find(also.begin(), also.end(), s) == also.end()) continue;
+    if (!mayShape(st, s, pair)) continue;
     if (!boxesMeet(region, bounds(p->skin.positions), pad)) continue;
     ClosedSkin c = closeSkin(*p);
     if (c.query) out.push_back(std::move(c));
@@ -176,7 +179,7 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
 
   // 1. The mover's skin out of every other skin it dips into (the fixed part's included).
   {
-    std::vector<ClosedSkin> others = skinsNear(st, partBox(mover), pad, &mover, &fixed);
+    std::vector<ClosedSkin> others = skinsNear(st, partBox(mover), pad, &mover, &fixed, {mover.slot, fixed.slot});
     ClosedSkin cf = closeSkin(fixed);
     if (cf.query) others.push_back(std::move(cf));
     const std::vector<bool> onBorder = borderMask(mover);
@@ -198,7 +201,7 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
   std::vector<bool> lockM(mover.skin.positions.size(), false), lockF(fixed.skin.positions.size(), false);
   for (std::uint32_t v : pair.moverLocked) lockM[v] = true;
   for (std::uint32_t v : pair.fixedLocked) lockF[v] = true;
-  const std::vector<ClosedSkin> others = skinsNear(st, region, o.margin, &mover, &fixed);
+  const std::vector<ClosedSkin> others = skinsNear(st, region, o.margin, &mover, &fixed, {mover.slot, fixed.slot});
   for (int round = 0; round < o.enclosureRounds; ++round) {
     if (!encloseOnce(pair, others, partnerOfMover, partnerOfFixed, lockM, lockF, o.margin)) break;
     ++stats.enclosureRounds;
