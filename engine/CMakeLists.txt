@@ -29,6 +29,9 @@ add_library(bm_engine STATIC
   rules/frames.cpp
   rules/limb_stretch.cpp
   rules/manus_pes.cpp
+  rules/pelvis_stretch.cpp
+  rules/rib_stretch.cpp
+  rules/sagittal_shift.cpp
   rules/spine_curve.cpp
   rules/vertebra_curve.cpp
   skin/creature_surface.cpp

@@ -16,6 +16,13 @@ void Aabb::extend(const Aabb& b) {
   extend(b.max);
 }
 
+glm::vec3 meanPoint(const std::vector<glm::vec3>& points) {
+  glm::vec3 c(0);
+  if (points.empty()) return c;
+  for (const glm::vec3& p : points) c += p;
+  return c / float(points.size());
+}
+
 Aabb bounds(const std::vector<glm::vec3>& points) {
   Aabb b;
   for (const glm::vec3& p : points) b.extend(p);

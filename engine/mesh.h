@@ -36,6 +36,8 @@ struct Aabb {
 };
 
 Aabb bounds(const std::vector<glm::vec3>& points);
+// The mean of the points (their centroid); the origin when there are none.
+glm::vec3 meanPoint(const std::vector<glm::vec3>& points);
 
 // Splits each quad (a,b,c,d) into (a,b,c) and (a,c,d): the convention every exporter and the
 // glTF part files use, so that quads can be rebuilt from consecutive triangle pairs.

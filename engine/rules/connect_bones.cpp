@@ -11,6 +11,7 @@
 #include "engine/rules/follow_rules.h"
 #include "engine/rules/limb_stretch.h"
 #include "engine/rules/manus_pes.h"
+#include "engine/rules/pelvis_stretch.h"
 
 namespace bm {
 namespace {

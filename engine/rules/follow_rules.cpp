@@ -7,16 +7,13 @@
 
 #include "engine/bone_names.h"
 #include "engine/rules/frames.h"
+#include "engine/rules/rib_stretch.h"
+#include "engine/rules/sagittal_shift.h"
 
 namespace bm {
 namespace {
 
-glm::vec3 centroid(const TriMesh& m) {
-  glm::vec3 c(0);
-  if (m.positions.empty()) return c;
-  for (const glm::vec3& p : m.positions) c += p;
-  return c / float(m.positions.size());
-}
+glm::vec3 centroid(const TriMesh& m) { return meanPoint(m.positions); }
 
 const BoneState* byId(const std::vector<BoneState>& v, std::uint32_t id) {
   for (const BoneState& b : v)
@@ -110,41 +107,16 @@ void followMovedBones(PartState& part, const std::vector<BoneState>& before,
     return;
   }
 
-  // Type D: one sagittal vector for the whole part.
   if (mode == FollowMode::SagittalShift) {
-    glm::vec3 mean(0);
-    for (const Mover& m : movers) mean += m.delta;
-    mean /= float(movers.size());
-    glm::vec3 sagittal = mean - lateral * glm::dot(mean, lateral);
-    for (BoneState& b : part.bones)
-      if (!isMoved(b)) translate(b, sagittal);
+    std::vector<glm::vec3> deltas;
+    for (const Mover& m : movers) deltas.push_back(m.delta);
+    shiftSagittally(part, deltas, lateral, movedIds);
   }
 
-  // Type C: ribs on a moved scapula's side stretch sideways by the scapula's lateral move.
-  for (const Mover& m : movers) {
-    if (!m.scapula) continue;
-    float lat = glm::dot(m.delta, lateral);
-    if (std::fabs(lat) < 1e-7f) continue;
-    int ribs = 0;
-    for (BoneState& b : part.bones) {
-      auto bn = parseBoneName(b.name);
-      if (!bn || bn->base != BoneBase::Rib || bn->side != m.side) continue;
-      glm::vec3 head = b.hasJoint("head") ? b.joint("head") : centroid(b.mesh);
-      glm::vec3 tip = b.hasJoint("tip") ? b.joint("tip") : head;
-      glm::vec3 chord = tip - head;
-      float cl2 = glm::dot(chord, chord);
-      // Smooth binding falloff towards both ends of the rib (thesis 4.4.1.3).
-      for (glm::vec3& p : b.mesh.positions) {
-        float t = cl2 > 0 ? std::clamp(glm::dot(p - head, chord) / cl2, 0.0f, 1.0f) : 0.5f;
-        float w = std::sin(3.14159265f * t);
-        p += lateral * (lat * w);
-      }
-      ++b.mesh.version;
-      ++ribs;
-    }
-    if (ribs > 0)
+  // Type C: the ribs on a moved scapula's side stretch sideways with it.
+  for (const Mover& m : movers)
+    if (m.scapula && stretchRibsSideways(part, m.side, glm::dot(m.delta, lateral), lateral) > 0)
       stats.bones.push_back({std::string(sideName(m.side)) + "Rib*", "C (transverse stretch)", 1.0f, 1.0f});
-  }
 }
 
 void moveLocatorsWithBones(PartState& part, const std::vector<BoneState>& before) {
@@ -179,54 +151,6 @@ void moveLocatorsWithBones(PartState& part, const std::vector<BoneState>& before
     if (!was->mesh.positions.empty()) l.position += now->mesh.positions[best] - was->mesh.positions[best];
   }
   ++part.version;
-}
-
-bool moveAndWidenPelvis(PartState& out, const PartState& in, const BonePlanEntry& e,
-                        const glm::vec3& lateral, bool held, ConnectionStats& stats) {
-  BoneState* pelvis = out.findBone(e.out.front());
-  if (!pelvis) return false;
-  const std::string jointName = e.target.joint.empty() ? std::string(sideName(slotSide(in.slot))) + "Acetabulum"
-                                                       : e.target.joint;
-  if (!pelvis->hasJoint(jointName)) {
-    stats.notes.push_back(pelvis->name + " has no joint " + jointName);
-    return false;
-  }
-  glm::vec3 acetabulum = pelvis->joint(jointName);
-  glm::vec3 target;
-  const std::string inBone = e.in.front();
-  if (const Locator* l = in.findLocator(inBone + "/" + pelvis->name + "/connect")) {
-    target = l->position;
-  } else if (const BoneState* femur = in.findBone(inBone); femur && femur->hasJoint("proximal")) {
-    target = femur->joint("proximal");
-  } else {
-    stats.notes.push_back("no hip joint on " + inBone + " for the pelvis to meet");
-    return false;
-  }
-  glm::vec3 v = target - acetabulum;
-  float latMove = glm::dot(v, lateral);
-  glm::vec3 sagittal = v - lateral * latMove;
-  // Held: the side carries the whole move; else the pelvis moves sagittally, the side widens.
-  const glm::vec3 sideMove = held ? v : lateral * latMove;
-  if (!held) {
-    for (glm::vec3& p : pelvis->mesh.positions) p += sagittal;
-    acetabulum += sagittal;
-  }
-  glm::vec3 centre = pelvis->hasJoint("centre") ? pelvis->joint("centre") : centroid(pelvis->mesh);
-  float xa = glm::dot(acetabulum - centre, lateral);
-  if (std::fabs(xa) > 1e-6f) {
-    for (glm::vec3& p : pelvis->mesh.positions) {
-      float x = glm::dot(p - centre, lateral) / xa;  // 0 at the midline, 1 at this acetabulum
-      float t = std::clamp(x, 0.0f, 1.0f);
-      float w = t * t * (3 - 2 * t);
-      p += sideMove * w;
-    }
-  }
-  ++pelvis->mesh.version;
-  float gap = glm::length(pelvis->joint(jointName) - target);
-  stats.largestJointGap = std::max(stats.largestJointGap, gap);
-  float width0 = std::fabs(xa) * 2, width1 = std::fabs(xa + latMove) * 2;
-  stats.bones.push_back({pelvis->name, "C (pelvis to thigh)", width0 > 0 ? width1 / width0 : 1.0f, 1.0f});
-  return true;
 }
 
 }  // namespace bm

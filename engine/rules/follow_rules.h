@@ -1,5 +1,6 @@
 // The bones of a part that no connection list entry moves follow those that moved (thesis
-// 3.2.3.2, 3.2.3.5, 4.4.1.3, 4.4.1.4):
+// 3.2.3.2, 3.2.3.5, 4.4.1.3, 4.4.1.4). Type 5 lives here; D in sagittal_shift.h, C in
+// rib_stretch.h (type 8's pelvis in pelvis_stretch.h):
 //   Nearest        a rib moves rigidly with its vertebra (type 5: the vertebra's rotation and
 //                  move, fitted to its vertices by least squares); every other follower
 //                  translates with the moved bone nearest to it (the scapula, sternum and pelvis
@@ -32,13 +33,6 @@ void followMovedBones(PartState& part, const std::vector<BoneState>& before,
 // (frame locators by the mean displacement of all bones).
 void moveLocatorsWithBones(PartState& part, const std::vector<BoneState>& before);
 
-// Type 8: the pelvis moves in the sagittal axes only so that its acetabulum lines up with the
-// femur, keeping its centre on the sagittal plane, then widens sideways on that side only, with
-// the sacroiliac region kept (weight 0 at the midline rising smoothly to 1 at the acetabulum).
-// `held` (the abdomen already holds another joint, ConnectContext): no move of the whole
-// pelvis; this side carries the whole displacement with the same weight, so the midline and the
-// other acetabulum stay.
-bool moveAndWidenPelvis(PartState& out, const PartState& in, const BonePlanEntry& e,
-                        const glm::vec3& lateral, bool held, ConnectionStats& stats);
+
 
 }  // namespace bm

@@ -158,7 +158,7 @@ TEST_CASE("the editor's cached evaluation equals a fresh one after every random 
 }
 
 TEST_CASE("with the full skin stage too, as exports evaluate", "[cache][random]") {
-  runSequence(7u, std::max(1, stepCount() / 15), skinStage);
+  runSequence(7u, std::max(1, stepCount() / 40), skinStage);  // about 0.6 s a step
 }
 
 namespace {
