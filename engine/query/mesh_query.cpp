@@ -1,5 +1,6 @@
 #include "engine/query/mesh_query.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -28,6 +29,24 @@ std::string deviceErrorText() {
     case RTC_ERROR_CANCELLED: return "cancelled";
     default: return "unknown Embree error";
   }
+}
+
+bool usable(const glm::vec3& p) {
+  return std::fabs(p.x) <= kMaxQueryCoordinate && std::fabs(p.y) <= kMaxQueryCoordinate &&
+         std::fabs(p.z) <= kMaxQueryCoordinate;  // false for NaN too
+}
+
+// Why the geometry cannot go into a scene; empty when it can.
+std::string geometryProblem(const std::vector<glm::vec3>& positions,
+                            const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  for (size_t i = 0; i < positions.size(); ++i)
+    if (!usable(positions[i]))
+      return "vertex " + std::to_string(i) + " is not finite or beyond " + std::to_string(double(kMaxQueryCoordinate)) +
+             " m";
+  for (const auto& t : triangles)
+    for (std::uint32_t v : t)
+      if (v >= positions.size()) return "triangle index out of range";
+  return {};
 }
 
 }  // namespace
@@ -117,12 +136,10 @@ std::unique_ptr<MeshQuery> MeshQuery::build(const std::vector<MeshQueryInput>& i
     Geometry g;
     if (in.positions) g.positions = *in.positions;
     if (in.triangles) g.triangles = *in.triangles;
-    for (const auto& t : g.triangles)
-      for (std::uint32_t v : t)
-        if (v >= g.positions.size()) {
-          if (error) *error = "triangle index out of range";
-          return nullptr;
-        }
+    if (std::string why = geometryProblem(g.positions, g.triangles); !why.empty()) {
+      if (error) *error = "geometry " + std::to_string(q->geometries_.size()) + ": " + why;
+      return nullptr;
+    }
     RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
     // Embree allocates its own (padded) copies; an empty geometry still gets one element so the
     // geometry ids stay aligned with the input order.
@@ -157,6 +174,7 @@ MeshQuery::~MeshQuery() {
 }
 
 ClosestPoint MeshQuery::closest(const glm::vec3& p, float maxDistance) const {
+  if (!usable(p) || std::isnan(maxDistance)) return {};
   MeshQueryAccess::Search s{this, {}};
   RTCPointQuery query;
   query.x = p.x;
@@ -183,9 +201,12 @@ std::vector<ClosestPoint> MeshQuery::closest(const std::vector<glm::vec3>& point
 
 RayHit MeshQuery::intersect(const glm::vec3& origin, const glm::vec3& direction, float tNear,
                             float tFar) const {
+  if (!usable(origin) || !usable(direction) || std::isnan(tNear) || std::isnan(tFar)) return {};
   float len = glm::length(direction);
-  if (!(len > 0)) return {};
+  if (!(len > 0) || !std::isfinite(len)) return {};
   glm::vec3 d = direction / len;
+  tNear = std::max(tNear, 0.0f);
+  if (!(tNear <= kMaxQueryCoordinate) || tFar < tNear) return {};
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;

@@ -24,6 +24,11 @@
 
 namespace bm {
 
+// Embree asserts (ray.valid()) on a ray whose origin or direction is past about 1.8e18 or not a
+// number; inputs past this limit are refused here instead: build() fails naming the vertex,
+// closest() finds nothing and intersect() hits nothing. Far beyond any creature (metres).
+inline constexpr float kMaxQueryCoordinate = 1e15f;
+
 struct MeshQueryInput {
   const std::vector<glm::vec3>* positions = nullptr;
   const std::vector<std::array<std::uint32_t, 3>>* triangles = nullptr;
@@ -50,7 +55,8 @@ struct RayHit {
 class MeshQuery {
  public:
   // Copies the positions and triangles it needs, so the inputs may change afterwards.
-  // Returns null and sets `error` when Embree fails (out of memory, bad indices).
+  // Returns null and sets `error` when Embree fails (out of memory), an index is out of range
+  // or a vertex is not finite or beyond kMaxQueryCoordinate.
   static std::unique_ptr<MeshQuery> build(const std::vector<MeshQueryInput>& geometries,
                                           std::string* error = nullptr);
   static std::unique_ptr<MeshQuery> build(const TriMesh& mesh, std::string* error = nullptr);
@@ -58,13 +64,16 @@ class MeshQuery {
   MeshQuery(const MeshQuery&) = delete;
   MeshQuery& operator=(const MeshQuery&) = delete;
 
-  // The closest point on any triangle within `maxDistance` of p (found = false if none).
+  // The closest point on any triangle within `maxDistance` of p (found = false if none, and for
+  // a p or maxDistance that is not a number or beyond kMaxQueryCoordinate).
   ClosestPoint closest(const glm::vec3& p,
                        float maxDistance = std::numeric_limits<float>::infinity()) const;
   std::vector<ClosestPoint> closest(const std::vector<glm::vec3>& points,
                                     float maxDistance = std::numeric_limits<float>::infinity()) const;
 
   // The first hit along origin + t * direction for t in [tNear, tFar]; direction need not be unit.
+  // No hit for an origin or direction not finite or beyond kMaxQueryCoordinate, or a t range
+  // that is not a number.
   RayHit intersect(const glm::vec3& origin, const glm::vec3& direction, float tNear = 0,
                    float tFar = std::numeric_limits<float>::infinity()) const;
 

@@ -92,3 +92,33 @@ TEST_CASE("several geometries keep their ids; bad indices are refused", "[query]
   CHECK_FALSE(MeshQuery::build(bad, &err));
   CHECK(err.find("out of range") != std::string::npos);
 }
+
+// Issue 11: Embree asserted (ray.valid()) on rays from 1e20 or NaN; the query refuses them.
+TEST_CASE("queries from huge or non-finite points find nothing instead of aborting", "[query]") {
+  auto q = MeshQuery::build(cube());
+  REQUIRE(q);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (glm::vec3 p : {glm::vec3(1e20f, 0, 0), glm::vec3(0, -3e38f, 0), glm::vec3(nan, 0, 0), glm::vec3(0, 0, inf),
+                      glm::vec3(0, kMaxQueryCoordinate * 2, 0)}) {
+    CHECK_FALSE(q->intersect(p, {0, 0, 1}).hit);
+    CHECK_FALSE(q->closest(p).found);
+    CHECK_FALSE(q->inside(p));
+  }
+  CHECK_FALSE(q->intersect({0.5f, 0.5f, -1}, {0, 0, 1e20f}).hit);
+  CHECK_FALSE(q->intersect({0.5f, 0.5f, -1}, {0, 0, nan}).hit);
+  CHECK_FALSE(q->intersect({0.5f, 0.5f, -1}, {0, 0, 1}, nan).hit);
+  // At the limit the query still runs (the cube is far away, so nothing is hit or inside).
+  CHECK_FALSE(q->intersect({0, kMaxQueryCoordinate, 0}, {0, 0, 1}).hit);
+  CHECK(q->closest({0, kMaxQueryCoordinate, 0}).found);
+  CHECK(q->intersect({0.5f, 0.5f, -1}, {0, 0, 1}).hit);
+}
+
+TEST_CASE("a mesh with a huge or non-finite vertex is refused at build, naming the vertex", "[query]") {
+  for (float v : {1e20f, std::numeric_limits<float>::quiet_NaN()}) {
+    TriMesh m = cube();
+    m.positions[5].y = v;
+    std::string err;
+    CHECK_FALSE(MeshQuery::build(m, &err));
+    CHECK(err.find("vertex 5 is not finite or beyond") != std::string::npos);
+  }
+}
