@@ -1,5 +1,9 @@
 #include "engine/document.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace bm {
@@ -21,6 +25,45 @@ PartPlacement* Document::find(Slot s) {
   return nullptr;
 }
 
+namespace {
+
+std::string number(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", double(v));
+  return buf;
+}
+
+// Every axis finite and within `limit`; one problem naming the first axis that is not.
+void checkAxes(const glm::vec3& v, float limit, const std::string& field, const char* unit,
+               std::vector<DocumentProblem>& out) {
+  for (int k = 0; k < 3; ++k)
+    if (!(std::fabs(v[k]) <= limit)) {
+      out.push_back({field + "[" + std::to_string(k) + "]",
+                     number(v[k]) + " " + unit + "; expected at most " + number(limit) + " either way"});
+      return;
+    }
+}
+
+void checkPlacement(const PartPlacement& p, const std::string& field, std::vector<DocumentProblem>& out) {
+  checkAxes(p.translate, kMaxTranslateMetres, field + ".translate", "m", out);
+  checkAxes(p.rotateDegrees, kMaxRotateDegrees, field + ".rotate", "degrees", out);
+  if (!(p.scale >= kMinScale && p.scale <= kMaxScale))
+    out.push_back({field + ".scale", "scale " + number(p.scale) + "; expected " + number(kMinScale) + " to " +
+                                         number(kMaxScale)});
+}
+
+void checkHold(const UnlinkHold& h, const std::string& field, std::vector<DocumentProblem>& out) {
+  for (const auto& [m, name] : {std::pair{&h.outPlacement, "out"}, std::pair{&h.inPlacement, "in"}})
+    for (int i = 0; i < 16; ++i)
+      if (!(std::fabs((*m)[i / 4][i % 4]) <= kMaxHoldEntry)) {
+        out.push_back({field + ".hold." + name + "[" + std::to_string(i) + "]",
+                       number((*m)[i / 4][i % 4]) + "; expected at most " + number(kMaxHoldEntry) + " either way"});
+        return;
+      }
+}
+
+}  // namespace
+
 std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& doc) {
   std::vector<DocumentProblem> out;
   bool seen[kSlotCount] = {};
@@ -38,9 +81,12 @@ std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& d
       out.push_back({field + ".animal", "animal '" + p.animal + "' has no " +
                                             std::string(slotName(p.slot)) + " part"});
     }
-    if (!(p.scale > 0.0f) || p.scale > 1000.0f)
-      out.push_back({field + ".scale", "scale must be > 0 and at most 1000"});
+    checkPlacement(p, field, out);
   }
+  // The first connection of each unordered pair of slots, so a repeat is found in O(1).
+  int firstOfPair[kSlotCount][kSlotCount];
+  for (auto& row : firstOfPair)
+    for (int& v : row) v = -1;
   for (size_t i = 0; i < doc.connections.size(); ++i) {
     const PartConnection& c = doc.connections[i];
     std::string field = "connections[" + std::to_string(i) + "]";
@@ -49,11 +95,20 @@ std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& d
     if (!doc.find(c.in)) out.push_back({field + ".in", desc + ": no part in slot " + std::string(slotName(c.in))});
     if (!connectionAllowed(c.out, c.in))
       out.push_back({field, desc + ": these slots do not share a joint, no rule connects them"});
-    for (size_t j = 0; j < i; ++j) {
-      const PartConnection& d = doc.connections[j];
-      if ((d.out == c.out && d.in == c.in) || (d.out == c.in && d.in == c.out))
-        out.push_back({field, desc + ": these parts are already connected by connections[" + std::to_string(j) + "]"});
-    }
+    int a = std::min(static_cast<int>(c.out), static_cast<int>(c.in));
+    int b = std::max(static_cast<int>(c.out), static_cast<int>(c.in));
+    if (firstOfPair[a][b] >= 0)
+      out.push_back({field, desc + ": these parts are already connected by connections[" +
+                                std::to_string(firstOfPair[a][b]) + "]"});
+    else
+      firstOfPair[a][b] = static_cast<int>(i);
+    if (c.hold) checkHold(*c.hold, field, out);
+  }
+  if (out.size() > kMaxDocumentProblems) {
+    size_t more = out.size() - kMaxDocumentProblems;
+    std::string from = out[kMaxDocumentProblems].field;
+    out.resize(kMaxDocumentProblems);
+    out.push_back({from, "and " + std::to_string(more) + " more problem(s) from here on, not listed"});
   }
   return out;
 }

@@ -15,6 +15,18 @@
 
 namespace bm {
 
+// What a document may hold (docs/formats.md, "Creature document"). Past these the evaluation
+// would run on numbers it cannot represent (Embree refuses coordinates near 1e18) or on counts
+// that only a broken file has; the loader and checkDocument refuse them first.
+inline constexpr float kMaxTranslateMetres = 1000.0f;  // |translate| per axis: 100 times the largest animal
+inline constexpr float kMinScale = 0.001f;             // a millimetre bone would shrink under float precision
+inline constexpr float kMaxScale = 1000.0f;            // with kMaxTranslateMetres keeps parts within 1e6 m
+inline constexpr float kMaxRotateDegrees = 36000.0f;   // |rotate| per axis: a hundred turns; the editor keeps +-180
+inline constexpr float kMaxHoldEntry = 1e7f;  // |entry| of a hold matrix: placements within the limits above stay under 2e5
+inline constexpr std::size_t kMaxDocumentParts = kSlotCount;  // one per slot
+inline constexpr std::size_t kMaxDocumentConnections = 16;    // one per pair of neighbouring slots (16 joints)
+inline constexpr std::size_t kMaxDocumentProblems = 50;       // then one line says how many more
+
 struct PartPlacement {
   Slot slot = Slot::Chest;
   std::string animal;
@@ -72,7 +84,9 @@ struct DocumentProblem {
 };
 
 // Checks the document against the library: known animals that have the slot, one part per
-// slot, connections between parts that exist, allowed by the anatomy, and not repeated.
+// slot, placements within the limits above, connections between parts that exist, allowed by
+// the anatomy, and not repeated. Linear in the document's size; at most kMaxDocumentProblems
+// problems, then one saying how many more were found.
 std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& doc);
 
 // The part's pivot: the centre of its proximal border; the chest's pivot is its skin centroid.

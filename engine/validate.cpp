@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <unordered_map>
 
@@ -26,6 +27,34 @@ std::string num(size_t v) { return std::to_string(v); }
 
 std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
 std::uint64_t undirectedKey(std::uint32_t a, std::uint32_t b) { return a < b ? edgeKey(a, b) : edgeKey(b, a); }
+
+bool withinPartLimit(const glm::vec3& p) {
+  return std::fabs(p.x) <= kMaxPartCoordinateMetres && std::fabs(p.y) <= kMaxPartCoordinateMetres &&
+         std::fabs(p.z) <= kMaxPartCoordinateMetres;  // false for NaN too
+}
+
+std::string coordinateMessage(const glm::vec3& p) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "(%g, %g, %g)", double(p.x), double(p.y), double(p.z));
+  return std::string(buf) + " is not finite or beyond " + std::to_string(int(kMaxPartCoordinateMetres)) +
+         " m from the animal's origin; expected metres";
+}
+
+// The first vertex of each mesh past the limit (one problem per mesh is enough to see it).
+void checkCoordinates(const PartAsset& part, Sink& s) {
+  const std::string slot(slotName(part.slot));
+  auto mesh = [&](const std::vector<glm::vec3>& positions, const std::string& field) {
+    for (size_t i = 0; i < positions.size(); ++i)
+      if (!withinPartLimit(positions[i])) {
+        s.mesh(field + ".POSITION[" + num(i) + "]", coordinateMessage(positions[i]));
+        return;
+      }
+  };
+  mesh(part.skin.positions, slot + "/skin");
+  for (const Bone& b : part.bones) mesh(b.mesh.positions, slot + "/bone/" + b.name);
+  for (const Locator& l : part.locators)
+    if (!withinPartLimit(l.position)) s.mesh(slot + "/locator/" + l.name + ".translation", coordinateMessage(l.position));
+}
 
 // Undirected edge -> number of quads using it (1: open boundary, 2: interior).
 std::unordered_map<std::uint64_t, int> checkSkin(const PartAsset& part, Sink& s) {
@@ -275,6 +304,7 @@ std::string swapSide(const std::string& name) {
 std::vector<PartProblem> validatePart(const PartAsset& part) {
   std::vector<PartProblem> out;
   Sink s{out};
+  checkCoordinates(part, s);
   auto edges = checkSkin(part, s);
   checkBorders(part, edges, s);
   std::set<std::string> names;

@@ -11,6 +11,10 @@
 
 namespace bm {
 
+// Part geometry is in metres, in the animal's own space: no animal reaches past this from its
+// origin (a blue whale is 30 m), so a larger coordinate is a unit mistake or garbage.
+inline constexpr float kMaxPartCoordinateMetres = 100.0f;
+
 // Which of a part's two files a problem is about.
 enum class PartFile : std::uint8_t { Mesh, Sidecar };
 
@@ -20,7 +24,8 @@ struct PartProblem {
   std::string message;
 };
 
-// Everything checkable within one part: skin quads (indices in range, four distinct vertices,
+// Everything checkable within one part: every skin, bone and locator coordinate finite and
+// within kMaxPartCoordinateMetres; skin quads (indices in range, four distinct vertices,
 // consistently oriented, no edge in more than two quads); one border per neighbour slot and no
 // others, each of its kind's vertex count, indices in range, no repeats, a closed loop of skin
 // edges on the open boundary; bone names by convention for the slot and unique; bone meshes;

@@ -1,6 +1,7 @@
 #include "io/document_io.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "io/json_fields.h"
 
@@ -24,15 +25,33 @@ bool readSlot(const Json& j, const std::string& field, const Reader& r, Slot& ou
   return true;
 }
 
-bool readVec3(const Json& j, const std::string& field, const Reader& r, glm::vec3& out) {
+// Three numbers, each within +-limit.
+bool readVec3(const Json& j, const std::string& field, float limit, const char* unit, const Reader& r,
+              glm::vec3& out) {
   if (!j.is_array() || j.size() != 3) {
     r.error(field, std::string("expected an array of 3 numbers, found ") + jsonf::typeName(j) +
                        (j.is_array() ? " of " + std::to_string(j.size()) : std::string()));
     return false;
   }
   bool ok = true;
-  for (int i = 0; i < 3; ++i) ok &= jsonf::asFloat(j[i], jsonf::index(field, i), r, out[i]);
+  for (int i = 0; i < 3; ++i) {
+    std::string f = jsonf::index(field, i);
+    if (!jsonf::asFloat(j[i], f, r, out[i])) {
+      ok = false;
+    } else if (!(std::fabs(out[i]) <= limit)) {
+      r.error(f, j[i].dump() + " " + unit + "; expected at most " + jsonf::floatJson(limit).dump() + " either way");
+      ok = false;
+    }
+  }
   return ok;
+}
+
+// An array of at most `limit` entries, or a problem saying why not.
+bool expectArray(const Json& j, const char* what, const char* field, size_t limit, const char* why, const Reader& r) {
+  if (!jsonf::expectType(j, Json::value_t::array, what, field, r)) return false;
+  if (j.size() <= limit) return true;
+  r.error(field, std::to_string(j.size()) + " entries; expected at most " + std::to_string(limit) + " (" + why + ")");
+  return false;
 }
 
 bool readPlacement(const Json& j, const std::string& f, const Reader& r, PartPlacement& p) {
@@ -43,13 +62,16 @@ bool readPlacement(const Json& j, const std::string& f, const Reader& r, PartPla
   if (const Json* a = jsonf::member(j, "animal", f, r, true)) ok &= jsonf::asString(*a, f + ".animal", r, p.animal);
   else ok = false;
   if (const Json* s = jsonf::member(j, "snap", f, r, false)) ok &= jsonf::asBool(*s, f + ".snap", r, p.snap);
-  if (const Json* t = jsonf::member(j, "translate", f, r, false)) ok &= readVec3(*t, f + ".translate", r, p.translate);
-  if (const Json* t = jsonf::member(j, "rotate", f, r, false)) ok &= readVec3(*t, f + ".rotate", r, p.rotateDegrees);
+  if (const Json* t = jsonf::member(j, "translate", f, r, false))
+    ok &= readVec3(*t, f + ".translate", kMaxTranslateMetres, "metres", r, p.translate);
+  if (const Json* t = jsonf::member(j, "rotate", f, r, false))
+    ok &= readVec3(*t, f + ".rotate", kMaxRotateDegrees, "degrees", r, p.rotateDegrees);
   if (const Json* s = jsonf::member(j, "scale", f, r, false)) {
-    if (jsonf::asFloat(*s, f + ".scale", r, p.scale) && (!(p.scale > 0) || p.scale > 1000)) {
-      r.error(f + ".scale", "scale " + s->dump() + "; expected a number in (0, 1000]");
+    if (!jsonf::asFloat(*s, f + ".scale", r, p.scale)) {
       ok = false;
-    } else if (!s->is_number()) {
+    } else if (!(p.scale >= kMinScale && p.scale <= kMaxScale)) {
+      r.error(f + ".scale", "scale " + s->dump() + "; expected a number from " + jsonf::floatJson(kMinScale).dump() +
+                                " to " + jsonf::floatJson(kMaxScale).dump());
       ok = false;
     }
   }
@@ -75,7 +97,16 @@ bool readMatrix(const Json& j, const std::string& field, const Reader& r, glm::m
     return false;
   }
   bool ok = true;
-  for (int i = 0; i < 16; ++i) ok &= jsonf::asFloat(j[size_t(i)], jsonf::index(field, size_t(i)), r, out[i / 4][i % 4]);
+  for (int i = 0; i < 16; ++i) {
+    std::string f = jsonf::index(field, size_t(i));
+    float& v = out[i / 4][i % 4];
+    if (!jsonf::asFloat(j[size_t(i)], f, r, v)) {
+      ok = false;
+    } else if (!(std::fabs(v) <= kMaxHoldEntry)) {
+      r.error(f, j[size_t(i)].dump() + "; expected at most " + jsonf::floatJson(kMaxHoldEntry).dump() + " either way");
+      ok = false;
+    }
+  }
   return ok;
 }
 
@@ -101,12 +132,12 @@ LoadedDocument loadDocument(const fs::path& file) {
   LoadedDocument out;
   Reader r{file.string(), &out.problems};
   Json doc;
-  if (!jsonf::readFile(file, doc, r) || !jsonf::checkHeader(doc, "beastmaster-creature", r)) return out;
+  if (!jsonf::readFile(file, doc, r, kMaxDocumentBytes) || !jsonf::checkHeader(doc, "beastmaster-creature", r)) return out;
   Document d;
   std::vector<fs::path> dirs;
   bool ok = true;
   if (const Json* lib = jsonf::member(doc, "library", "", r, false)) {
-    if (!jsonf::expectType(*lib, Json::value_t::array, "an array of folder names", "library", r)) {
+    if (!expectArray(*lib, "an array of folder names", "library", kMaxLibraryEntries, "folders to search", r)) {
       ok = false;
     } else {
       for (size_t i = 0; i < lib->size(); ++i) {
@@ -121,7 +152,7 @@ LoadedDocument loadDocument(const fs::path& file) {
     }
   }
   if (const Json* parts = jsonf::member(doc, "parts", "", r, true)) {
-    if (!jsonf::expectType(*parts, Json::value_t::array, "an array of parts", "parts", r)) {
+    if (!expectArray(*parts, "an array of parts", "parts", kMaxDocumentParts, "one per slot", r)) {
       ok = false;
     } else {
       for (size_t i = 0; i < parts->size(); ++i) {
@@ -134,7 +165,8 @@ LoadedDocument loadDocument(const fs::path& file) {
     ok = false;
   }
   if (const Json* conns = jsonf::member(doc, "connections", "", r, false)) {
-    if (!jsonf::expectType(*conns, Json::value_t::array, "an array of {out, in}", "connections", r)) {
+    if (!expectArray(*conns, "an array of {out, in}", "connections", kMaxDocumentConnections,
+                     "one per pair of neighbouring slots", r)) {
       ok = false;
     } else {
       for (size_t i = 0; i < conns->size(); ++i) {
@@ -167,7 +199,7 @@ LoadedDocument loadDocument(const fs::path& file) {
   return out;
 }
 
-WriteResult saveDocument(const fs::path& file, const Document& doc, const std::vector<fs::path>& libraryDirs) {
+std::string encodeDocument(const fs::path& file, const Document& doc, const std::vector<fs::path>& libraryDirs) {
   Json j = Json::object();
   j["format"] = "beastmaster-creature";
   j["version"] = 1;
@@ -201,7 +233,11 @@ WriteResult saveDocument(const fs::path& file, const Document& doc, const std::v
     conns.push_back(e);
   }
   j["connections"] = conns;
-  return writeFileAtomic(file, jsonf::dumpFile(j));
+  return jsonf::dumpFile(j);
+}
+
+WriteResult saveDocument(const fs::path& file, const Document& doc, const std::vector<fs::path>& libraryDirs) {
+  return writeFileAtomic(file, encodeDocument(file, doc, libraryDirs));
 }
 
 }  // namespace bm::io

@@ -57,23 +57,46 @@ inline const char* typeName(const Json& j) {
   }
 }
 
-// Reads and parses a whole file; false (with a problem naming the file) on any failure.
-inline bool readFile(const std::filesystem::path& path, Json& out, const Reader& r) {
+// Why `path` cannot be read as a file: missing, a folder, or not a regular file (a FIFO would
+// block the reader); empty when it can.
+inline std::string unreadableFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st)) return "no such file";
+  if (std::filesystem::is_directory(st)) return "is a folder, not a file";
+  if (!std::filesystem::is_regular_file(st)) return "is not a regular file (a FIFO, socket or device); not read";
+  return {};
+}
+
+// Reads and parses a whole file of at most `maxBytes`; false (with a problem naming the file) on
+// any failure, including anything after the JSON value but whitespace.
+inline bool readFile(const std::filesystem::path& path, Json& out, const Reader& r,
+                     std::uintmax_t maxBytes = kMaxJsonFileBytes) {
+  if (std::string why = unreadableFile(path); !why.empty()) {
+    r.error("", why);
+    return false;
+  }
   std::error_code ec;
   std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) {
     r.error("", "cannot read the file (" + ec.message() + ")");
     return false;
   }
-  if (size > kMaxJsonFileBytes) {
-    r.error("", "file is " + std::to_string(size) + " bytes; expected at most " +
-                    std::to_string(kMaxJsonFileBytes) + " for a JSON file");
+  if (size > maxBytes) {
+    r.error("", "file is " + std::to_string(size) + " bytes; expected at most " + std::to_string(maxBytes) +
+                    " for this kind of file");
     return false;
   }
   std::ifstream in(path, std::ios::binary);
   std::string text(static_cast<size_t>(size), '\0');
   if (!in || !in.read(text.data(), static_cast<std::streamsize>(size))) {
     r.error("", "cannot read the file");
+    return false;
+  }
+  // nlohmann's parser stops at a NUL byte as at the end of the input, so "{...}\0garbage" would
+  // parse; JSON text has no NUL anywhere.
+  if (size_t nul = text.find('\0'); nul != std::string::npos) {
+    r.error("", "not valid JSON: a NUL byte at offset " + std::to_string(nul) + " (JSON is text)");
     return false;
   }
   try {

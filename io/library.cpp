@@ -87,6 +87,33 @@ bool isRegularFile(const fs::path& p) {
   return fs::is_regular_file(p, ec);
 }
 
+enum class FileState { Missing, Usable, Refused };
+
+// Whether the animal's file `p` can be read: a regular file that stays inside the animal's folder
+// after symbolic links are followed. One that exists but cannot be read gets a problem naming it.
+FileState animalFileState(const fs::path& p, const fs::path& canonicalDir, Problems& problems) {
+  std::error_code ec;
+  fs::file_status st = fs::status(p, ec);
+  if (!fs::exists(st)) return FileState::Missing;
+  if (!fs::is_regular_file(st)) {
+    problems.push_back(error(p, "", fs::is_directory(st) ? "is a folder, not a file"
+                                                         : "is not a regular file (a FIFO, socket or device); not read"));
+    return FileState::Refused;
+  }
+  fs::path real = fs::canonical(p, ec);
+  auto d = canonicalDir.begin();
+  auto q = real.begin();
+  bool inside = !ec && !canonicalDir.empty();
+  for (; inside && d != canonicalDir.end(); ++d, ++q)
+    inside = d->empty() || (q != real.end() && *q == *d);
+  if (!inside) {
+    problems.push_back(error(p, "", "is a symbolic link to '" + real.string() +
+                                        "', outside the animal's folder; part files must be inside it (not read)"));
+    return FileState::Refused;
+  }
+  return FileState::Usable;
+}
+
 }  // namespace
 
 LoadedAnimal loadAnimal(const fs::path& dir) {
@@ -104,20 +131,24 @@ LoadedAnimal loadAnimal(const fs::path& dir) {
     out.problems.push_back(error(dir, "", "folder name '" + id + "' is not a valid animal id; expected [a-z0-9_-]+"));
     infoOk = false;
   }
+  const fs::path canonicalDir = fs::canonical(dir, ec);
   fs::path animalFile = dir / "animal.json";
-  if (!isRegularFile(animalFile)) {
+  FileState info = animalFileState(animalFile, canonicalDir, out.problems);
+  if (info == FileState::Missing)
     out.problems.push_back(error(animalFile, "", "missing; every animal folder needs an animal.json"));
-    infoOk = false;
-  } else {
-    infoOk &= readAnimalFile(animalFile, out.animal.info, out.problems);
-  }
+  if (info != FileState::Usable) infoOk = false;
+  else infoOk &= readAnimalFile(animalFile, out.animal.info, out.problems);
 
   // Which files belong to which slot; anything else is pointed out.
   std::vector<std::pair<Slot, PartFiles>> found;
   for (Slot s : allSlots()) {
     std::string name(slotName(s));
     fs::path glb = dir / (name + ".glb"), gltf = dir / (name + ".gltf"), json = dir / (name + ".json");
-    bool hasGlb = isRegularFile(glb), hasGltf = isRegularFile(gltf), hasJson = isRegularFile(json);
+    FileState sGlb = animalFileState(glb, canonicalDir, out.problems);
+    FileState sGltf = animalFileState(gltf, canonicalDir, out.problems);
+    FileState sJson = animalFileState(json, canonicalDir, out.problems);
+    if (sGlb == FileState::Refused || sGltf == FileState::Refused || sJson == FileState::Refused) continue;
+    bool hasGlb = sGlb == FileState::Usable, hasGltf = sGltf == FileState::Usable, hasJson = sJson == FileState::Usable;
     if (hasGlb && hasGltf) {
       out.problems.push_back(error(gltf, "", "both " + name + ".glb and " + name + ".gltf exist; expected one"));
       continue;

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include <nlohmann/json.hpp>
+#include <glm/common.hpp>
 #include <tiny_gltf.h>
 
 #include "io/gltf_mesh.h"
@@ -178,14 +179,71 @@ bool checkGlbContainer(const std::vector<unsigned char>& b, const Ctx& c, std::s
   return true;
 }
 
+// asset.version "2.x" (glTF 2.0 section 5.2: a reader refuses another major version).
+bool checkAssetVersion(const json& j, const Ctx& c) {
+  auto asset = j.find("asset");
+  if (asset == j.end() || !asset->is_object()) {
+    c.error("asset", "missing; a glTF file needs asset.version \"2.0\"");
+    return false;
+  }
+  auto v = asset->find("version");
+  if (v == asset->end() || !v->is_string() || v->get<std::string>().rfind("2.", 0) != 0) {
+    c.error("asset.version", (v == asset->end() ? std::string("missing") : v->dump()) +
+                                 "; expected \"2.0\" (this reader reads glTF 2)");
+    return false;
+  }
+  return true;
+}
+
+// The byte offsets, lengths and strides of accessors and buffer views: non-negative integers,
+// strides 4..252 in steps of 4 (glTF 2.0 3.6.2.4), checked before tinygltf stores them unsigned.
+bool checkByteFields(const json& j, const Ctx& c) {
+  bool ok = true;
+  auto check = [&](const json& obj, const char* key, const std::string& f, std::int64_t lo, std::int64_t hi,
+                   std::int64_t step) {
+    auto it = obj.find(key);
+    if (it == obj.end()) return;
+    bool good = it->is_number_integer() && it->get<std::int64_t>() >= lo && it->get<std::int64_t>() <= hi &&
+                it->get<std::int64_t>() % step == 0;
+    if (!good) {
+      c.error(f + "." + key, it->dump() + "; expected an integer from " + std::to_string(lo) + " to " +
+                                 std::to_string(hi) + (step > 1 ? ", a multiple of " + std::to_string(step) : ""));
+      ok = false;
+    }
+  };
+  const std::int64_t maxBytes = static_cast<std::int64_t>(kMaxBufferBytes);
+  for (const char* arr : {"accessors", "bufferViews"}) {
+    auto a = j.find(arr);
+    if (a == j.end() || !a->is_array()) continue;
+    for (size_t i = 0; i < a->size(); ++i) {
+      const json& e = (*a)[i];
+      if (!e.is_object()) continue;
+      std::string f = std::string(arr) + "[" + std::to_string(i) + "]";
+      check(e, "byteOffset", f, 0, maxBytes, 1);
+      if (std::string(arr) == "bufferViews") {
+        check(e, "byteLength", f, 1, maxBytes, 1);
+        check(e, "byteStride", f, 4, 252, 4);
+      }
+    }
+  }
+  return ok;
+}
+
 // Refuses absurd sizes and escaping URIs by reading the JSON ourselves first.
 bool prescan(const std::string& text, const fs::path& animalDir, const Ctx& c) {
+  // The JSON parsers stop at a NUL byte as at the end of the input; the glTF JSON is padded
+  // with spaces, never NULs.
+  if (size_t nul = text.find('\0'); nul != std::string::npos) {
+    c.error("", "the glTF JSON has a NUL byte at offset " + std::to_string(nul) + "; expected JSON text (padded with spaces)");
+    return false;
+  }
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
     c.error("", "the glTF JSON is not valid JSON");
     return false;
   }
-  bool ok = true;
+  bool ok = checkAssetVersion(j, c);
+  ok &= checkByteFields(j, c);
   auto arrayOf = [&](const char* key) -> const json* {
     auto it = j.find(key);
     if (it == j.end()) return nullptr;
@@ -258,6 +316,9 @@ bool prescan(const std::string& text, const fs::path& animalDir, const Ctx& c) {
 
 // ---- Extracting our part from the model --------------------------------------------------
 
+// Relative slack for POSITION min/max against the data (float rounding by other writers).
+constexpr double kBoundsTolerance = 1e-6;
+
 struct AccessorData {
   const unsigned char* base = nullptr;
   size_t stride = 0;
@@ -319,6 +380,14 @@ bool accessorData(const tinygltf::Model& m, int index, int wantType, const std::
     c.error(vf + ".byteStride", "stride " + std::to_string(stride) + " is smaller than an element");
     return false;
   }
+  // glTF 2.0 3.6.2.4: every element starts on a multiple of its component size, or floats read
+  // from a shifted view are garbage.
+  if (a.byteOffset % comp != 0 || (v.byteOffset + a.byteOffset) % comp != 0 || stride % comp != 0) {
+    c.error(af + ".byteOffset", "accessor at byte " + std::to_string(a.byteOffset) + " of a view at byte " +
+                                    std::to_string(v.byteOffset) + " (stride " + std::to_string(stride) +
+                                    ") is not aligned to its " + std::to_string(comp) + "-byte components");
+    return false;
+  }
   if (a.count > 0) {
     std::uint64_t need = std::uint64_t(a.byteOffset) + std::uint64_t(stride) * (a.count - 1) + elem;
     if (need > v.byteLength) {
@@ -331,6 +400,38 @@ bool accessorData(const tinygltf::Model& m, int index, int wantType, const std::
   out.stride = stride;
   out.count = a.count;
   out.componentType = a.componentType;
+  return true;
+}
+
+// POSITION's min and max (required by glTF 2.0 3.7.2.1) are the data's bounds, so a file whose
+// floats are not what its writer meant (a shifted view, garbage) is caught.
+bool checkBounds(const tinygltf::Accessor& a, const std::string& af, const std::vector<glm::vec3>& data,
+                 const Ctx& c) {
+  if (data.empty()) return true;
+  if (a.minValues.size() != 3 || a.maxValues.size() != 3) {
+    c.error(af + (a.minValues.size() != 3 ? ".min" : ".max"), "missing or not 3 numbers; a POSITION accessor must give its bounds");
+    return false;
+  }
+  glm::vec3 lo = data[0], hi = data[0];
+  for (const glm::vec3& p : data) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  for (int k = 0; k < 3; ++k) {
+    // Bounds written as doubles of the same floats match exactly; allow for writers that round.
+    auto near = [](double bound, float actual) {
+      return std::fabs(bound - double(actual)) <= kBoundsTolerance * (1.0 + std::fabs(double(actual)));
+    };
+    const char* axis = k == 0 ? "[0]" : k == 1 ? "[1]" : "[2]";
+    if (!near(a.minValues[k], lo[k]) || !near(a.maxValues[k], hi[k])) {
+      bool minWrong = !near(a.minValues[k], lo[k]);
+      c.error(af + (minWrong ? ".min" : ".max") + axis,
+              std::to_string(minWrong ? a.minValues[k] : a.maxValues[k]) + " but the data's " +
+                  (minWrong ? "smallest" : "largest") + " is " + std::to_string(minWrong ? lo[k] : hi[k]) +
+                  "; expected the exact bounds of the positions");
+      return false;
+    }
+  }
   return true;
 }
 
@@ -357,7 +458,7 @@ bool readPositions(const tinygltf::Model& m, const tinygltf::Primitive& p, const
     }
     out[i] = {xyz[0], xyz[1], xyz[2]};
   }
-  return true;
+  return checkBounds(m.accessors[it->second], "accessors[" + std::to_string(it->second) + "]", out, c);
 }
 
 bool readIndices(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& field,
@@ -429,6 +530,42 @@ bool isIdentity(const tinygltf::Node& n, bool allowTranslation) {
          allEq(n.matrix, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
 }
 
+// A part's nodes are one level deep: the root lists every other node once and no other node has
+// children, so a child index out of range, a repeated child, the root as its own child and any
+// cycle are refused.
+bool checkNodeTree(const tinygltf::Model& m, int root, const Ctx& c) {
+  bool ok = true;
+  const int n = static_cast<int>(m.nodes.size());
+  for (int i = 0; i < n; ++i) {
+    const std::vector<int>& ch = m.nodes[i].children;
+    const std::string f = "nodes[" + std::to_string(i) + "].children";
+    if (i != root && !ch.empty()) {
+      c.error(f, "node '" + m.nodes[i].name + "' has children; only the root node '" + m.nodes[root].name +
+                     "' has any (a part's nodes are one level deep)");
+      ok = false;
+      continue;
+    }
+    std::vector<bool> seen(static_cast<size_t>(n), false);
+    for (size_t k = 0; k < ch.size(); ++k) {
+      const int x = ch[k];
+      const std::string cf = f + "[" + std::to_string(k) + "]";
+      if (x < 0 || x >= n) {
+        c.error(cf, "node " + std::to_string(x) + " does not exist (the file has " + std::to_string(n) + " nodes)");
+        ok = false;
+      } else if (x == root) {
+        c.error(cf, "the root node lists itself as a child; a node tree has no cycles");
+        ok = false;
+      } else if (seen[static_cast<size_t>(x)]) {
+        c.error(cf, "node " + std::to_string(x) + " is listed twice");
+        ok = false;
+      } else {
+        seen[static_cast<size_t>(x)] = true;
+      }
+    }
+  }
+  return ok;
+}
+
 bool extractPart(const tinygltf::Model& m, Slot slot, const Ctx& c, PartGeometry& out) {
   const std::string slotStr(slotName(slot));
   const std::string prefix = slotStr + "/";
@@ -449,6 +586,7 @@ bool extractPart(const tinygltf::Model& m, Slot slot, const Ctx& c, PartGeometry
     c.error("nodes[" + std::to_string(root) + "]", "the root node must have an identity transform");
     return false;
   }
+  if (!checkNodeTree(m, root, c)) return false;
   std::vector<bool> isChild(m.nodes.size(), false);
   for (int ch : m.nodes[root].children)
     if (ch >= 0 && ch < static_cast<int>(m.nodes.size())) isChild[ch] = true;

@@ -79,6 +79,7 @@ add_executable(test_io
   io/test_skeleton_gltf.cpp
   io/test_export.cpp
   io/test_settings_io.cpp
+  io/test_format_limits.cpp
 )
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_io PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -159,6 +160,26 @@ foreach(c IN ITEMS
     STDERR_REGEX "^beastmaster assemble: [^\n]*${says}" STDERR_ONE_LINE)
 endforeach()
 bm_cli_test(assemble_usage CODE 2 ARGS assemble --skeleton STDERR_REGEX "^beastmaster assemble: --skeleton needs" STDERR_ONE_LINE)
+
+# Issue 11. What validates evaluates: a huge coordinate is refused by the loader (it aborted in
+# Embree), and a document at every placement limit assembles.
+bm_cli_test(assemble_huge_translate_refused CODE 1
+  ARGS assemble ${BM_CLI_DATA}/documents/huge_translate.beast.json --skeleton ${BM_CLI_OUT}/huge.glb
+  NOT_MAKES ${BM_CLI_OUT}/huge.glb
+  STDERR_REGEX "huge_translate\\.beast\\.json: parts\\[1\\]\\.translate\\[0\\]: 1e\\+20 metres; expected at most 1000" STDERR_ONE_LINE)
+bm_cli_test(validate_huge_translate_refused CODE 1 ARGS validate ${BM_CLI_DATA}/documents/huge_translate.beast.json
+  STDOUT_REGEX "huge_translate\\.beast\\.json: INVALID\n  [^\n]*parts\\[1\\]\\.translate\\[0\\]")
+bm_cli_test(assemble_at_placement_limits CODE 0
+  ARGS assemble ${BM_CLI_DATA}/documents/at_limits.beast.json --skeleton ${BM_CLI_OUT}/limits.glb
+       --report ${BM_CLI_OUT}/limits.json --stl ${BM_CLI_OUT}/limits.stl
+  MAKES ${BM_CLI_OUT}/limits.glb ${BM_CLI_OUT}/limits.json ${BM_CLI_OUT}/limits.stl)
+# Render sizes: each side at most 8192, at most 8192 x 4096 pixels.
+bm_cli_test(render_size_side_past_limit CODE 2 ARGS render ${BM_CLI_DATA}/animals/fixture_box --png ${BM_CLI_OUT}/big.png
+  --size 8193x8 NOT_MAKES ${BM_CLI_OUT}/big.png STDERR_REGEX "--size '8193x8': expected WIDTHxHEIGHT, each 1\\.\\.8192")
+bm_cli_test(render_size_pixels_past_limit CODE 2 ARGS render ${BM_CLI_DATA}/animals/fixture_box --png ${BM_CLI_OUT}/big.png
+  --size 8192x4097 NOT_MAKES ${BM_CLI_OUT}/big.png STDERR_REGEX "at most 33554432 in all")
+bm_cli_test(render_size_side_at_limit CODE 0 ARGS render ${BM_CLI_DATA}/animals/fixture_box --png ${BM_CLI_OUT}/wide.png
+  --size 8192x2 MAKES ${BM_CLI_OUT}/wide.png)
 
 # builder: the built-in animals from assets/animals/*/specimen.json (needs io to read them).
 add_executable(test_builder

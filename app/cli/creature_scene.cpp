@@ -129,7 +129,7 @@ bool parsePictureOption(const std::vector<std::string>& args, size_t& i, Picture
     auto size = parseImageSize(s);
     if (!size) {
       error = "--size '" + s + "': expected WIDTHxHEIGHT, each 1.." + std::to_string(kMaxImageSide) +
-              " pixels, e.g. 1024x768";
+              " pixels and at most " + std::to_string(kMaxImagePixels) + " in all, e.g. 1024x768";
     } else {
       o.width = size->first;
       o.height = size->second;
@@ -153,7 +153,7 @@ std::optional<std::pair<int, int>> parseImageSize(const std::string& s) {
   size_t x = s.find('x');
   if (x == std::string::npos) return std::nullopt;
   std::optional<int> w = side(s.substr(0, x)), h = side(s.substr(x + 1));
-  if (!w || !h) return std::nullopt;
+  if (!w || !h || long(*w) * long(*h) > kMaxImagePixels) return std::nullopt;
   return std::pair{*w, *h};
 }
 

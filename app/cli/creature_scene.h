@@ -50,9 +50,12 @@ struct PictureOptions {
   bool xray = false, wireframe = false, silhouette = false, transparent = false;
 };
 
-inline constexpr int kMaxImageSide = 16384;
+// Pictures are for looking at: past these the offscreen target and the PNG take gigabytes and
+// minutes (16384 x 16384 RGBA is 1 GiB of pixels before encoding).
+inline constexpr int kMaxImageSide = 8192;
+inline constexpr long kMaxImagePixels = 8192L * 4096L;  // 128 MiB of RGBA
 
-// "WxH" with each side 1..kMaxImageSide; nullopt otherwise.
+// "WxH" with each side 1..kMaxImageSide and at most kMaxImagePixels in all; nullopt otherwise.
 std::optional<std::pair<int, int>> parseImageSize(const std::string& s);
 
 // The picture options render and assemble share: --view V, --size WxH, --xray, --wireframe,
