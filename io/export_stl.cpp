@@ -33,14 +33,12 @@ std::string encodeStl(const TriMesh& mesh) {
   return s;
 }
 
-WriteResult writeStl(const std::filesystem::path& file, const QuadMesh& welded, StlStats* stats) {
-  WriteResult r;
+bool encodeClosedStl(const QuadMesh& welded, std::string& bytes, std::string& error, StlStats* stats) {
   for (std::size_t v = 0; v < welded.positions.size(); ++v) {
     const auto& p = welded.positions[v];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      r.ok = false;
-      r.error = file.string() + ": vertex " + std::to_string(v) + " has a non-finite coordinate; nothing written";
-      return r;
+      error = "vertex " + std::to_string(v) + " has a non-finite coordinate; nothing written";
+      return false;
     }
   }
   QuadMesh capped = welded;
@@ -51,7 +49,14 @@ WriteResult writeStl(const std::filesystem::path& file, const QuadMesh& welded, 
   st.caps.fanCaps = fans.fanCaps;
   st.triangles = static_cast<int>(closed.triangles.size());
   if (stats) *stats = st;
-  return writeFileAtomic(file, encodeStl(closed));
+  bytes = encodeStl(closed);
+  return true;
+}
+
+WriteResult writeStl(const std::filesystem::path& file, const QuadMesh& welded, StlStats* stats) {
+  std::string bytes, error;
+  if (!encodeClosedStl(welded, bytes, error, stats)) return {false, file.string() + ": " + error};
+  return writeFileAtomic(file, bytes);
 }
 
 }  // namespace bm::io

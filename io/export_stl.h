@@ -23,7 +23,10 @@ struct StlStats {
 std::string encodeStl(const TriMesh& mesh);
 
 // Caps the welded skin's open borders (capWithQuads, then fans for what is left), triangulates
-// and writes it atomically. Refuses non-finite coordinates.
+// and encodes it. Refuses (false, `error` naming the vertex) non-finite coordinates.
+bool encodeClosedStl(const QuadMesh& welded, std::string& bytes, std::string& error, StlStats* stats = nullptr);
+
+// encodeClosedStl, written atomically.
 WriteResult writeStl(const std::filesystem::path& file, const QuadMesh& welded, StlStats* stats = nullptr);
 
 }  // namespace bm::io

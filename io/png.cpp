@@ -12,13 +12,23 @@ void appendBytes(void* ctx, void* data, int size) {
 }
 }  // namespace
 
+bool encodePng(int width, int height, const std::vector<std::uint8_t>& rgba, std::string& bytes, std::string& error) {
+  if (width <= 0 || height <= 0 || rgba.size() != static_cast<size_t>(width) * height * 4) {
+    error = "image size does not match its pixels";
+    return false;
+  }
+  bytes.clear();
+  if (!stbi_write_png_to_func(appendBytes, &bytes, width, height, 4, rgba.data(), width * 4)) {
+    error = "PNG encoding failed";
+    return false;
+  }
+  return true;
+}
+
 WriteResult writePng(const std::filesystem::path& target, int width, int height,
                      const std::vector<std::uint8_t>& rgba) {
-  if (width <= 0 || height <= 0 || rgba.size() != static_cast<size_t>(width) * height * 4)
-    return {false, target.string() + ": image size does not match its pixels"};
-  std::string bytes;
-  if (!stbi_write_png_to_func(appendBytes, &bytes, width, height, 4, rgba.data(), width * 4))
-    return {false, target.string() + ": PNG encoding failed"};
+  std::string bytes, error;
+  if (!encodePng(width, height, rgba, bytes, error)) return {false, target.string() + ": " + error};
   return writeFileAtomic(target, bytes);
 }
 

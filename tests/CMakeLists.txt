@@ -79,6 +79,7 @@ add_executable(test_io
   io/test_skeleton_gltf.cpp
   io/test_export.cpp
   io/test_settings_io.cpp
+  io/test_writes.cpp
   io/test_format_limits.cpp
 )
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR})
