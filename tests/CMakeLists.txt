@@ -95,12 +95,13 @@ catch_discover_tests(test_io)
 set(BM_CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(BM_CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 function(bm_cli_test name)
-  cmake_parse_arguments(T "STDERR_ONE_LINE" "CODE;STDOUT_REGEX;STDERR_REGEX" "ARGS;MAKES;NOT_MAKES" ${ARGN})
-  string(JOIN "|" args ${T_ARGS})
-  string(JOIN "|" makes ${T_MAKES})
-  string(JOIN "|" notMakes ${T_NOT_MAKES})
-  set(defs "-DEXE=$<TARGET_FILE:beastmaster>" "-DARGS=${args}" "-DCODE=${T_CODE}" "-DMAKES=${makes}"
-           "-DNOT_MAKES=${notMakes}")
+  cmake_parse_arguments(T "STDERR_ONE_LINE" "CODE;STDOUT_REGEX;STDERR_REGEX;LIBRARY"
+                        "ARGS;MAKES;NOT_MAKES;COPIES;UNCHANGED;FIFOS;NO_TEMPORARIES" ${ARGN})
+  set(defs "-DEXE=$<TARGET_FILE:beastmaster>" "-DCODE=${T_CODE}")
+  foreach(list ARGS MAKES NOT_MAKES COPIES UNCHANGED FIFOS NO_TEMPORARIES)
+    string(JOIN "|" joined ${T_${list}})
+    list(APPEND defs "-D${list}=${joined}")
+  endforeach()
   if(DEFINED T_STDOUT_REGEX)
     list(APPEND defs "-DSTDOUT_REGEX=${T_STDOUT_REGEX}")
   endif()
@@ -111,7 +112,10 @@ function(bm_cli_test name)
     list(APPEND defs "-DSTDERR_ONE_LINE=ON")
   endif()
   add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_check.cmake)
-  set_tests_properties(cli_${name} PROPERTIES LABELS cli ENVIRONMENT "BEASTMASTER_LIBRARY=${BM_CLI_DATA}/animals")
+  if(NOT DEFINED T_LIBRARY)
+    set(T_LIBRARY ${BM_CLI_DATA}/animals)
+  endif()
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli ENVIRONMENT "BEASTMASTER_LIBRARY=${T_LIBRARY}")
 endfunction()
 
 bm_cli_test(validate_fixture CODE 0 ARGS validate ${BM_CLI_DATA}/animals/fixture_box
@@ -181,6 +185,51 @@ bm_cli_test(render_size_pixels_past_limit CODE 2 ARGS render ${BM_CLI_DATA}/anim
   --size 8192x4097 NOT_MAKES ${BM_CLI_OUT}/big.png STDERR_REGEX "at most 33554432 in all")
 bm_cli_test(render_size_side_at_limit CODE 0 ARGS render ${BM_CLI_DATA}/animals/fixture_box --png ${BM_CLI_OUT}/wide.png
   --size 8192x2 MAKES ${BM_CLI_OUT}/wide.png)
+# Outputs that are inputs are refused, and nothing is touched (on copies: main destroyed them).
+# Each test copies the fixture library and the small document into its own folder.
+macro(bm_cli_copies dir)
+  set(BM_CLI_COPY ${BM_CLI_OUT}/${dir})
+  set(BM_CLI_COPIES ${BM_CLI_DATA}/animals>${BM_CLI_COPY}/animals
+      ${BM_CLI_DATA}/documents/small_creature.beast.json>${BM_CLI_COPY}/documents/small.beast.json)
+endmacro()
+bm_cli_copies(copy_render_doc)
+bm_cli_test(render_png_onto_its_document_refused CODE 1 COPIES ${BM_CLI_COPIES}
+  ARGS render ${BM_CLI_COPY}/documents/small.beast.json --png ${BM_CLI_COPY}/documents/small.beast.json --size 16x16
+  UNCHANGED ${BM_CLI_COPY}/documents/small.beast.json STDERR_REGEX "small\\.beast\\.json: is the creature document" STDERR_ONE_LINE)
+bm_cli_copies(copy_assemble_lib)
+bm_cli_test(assemble_report_into_library_refused CODE 1 COPIES ${BM_CLI_COPIES}
+  ARGS assemble ${BM_CLI_COPY}/documents/small.beast.json --skeleton ${BM_CLI_COPY}/lib.glb
+       --report ${BM_CLI_COPY}/animals/fixture_box/Head.json
+  UNCHANGED ${BM_CLI_COPY}/animals/fixture_box/Head.json NOT_MAKES ${BM_CLI_COPY}/lib.glb
+  STDERR_REGEX "Head\\.json: is in the animal library folder" STDERR_ONE_LINE)
+bm_cli_copies(copy_render_animal)
+bm_cli_test(render_png_into_animal_folder_refused CODE 1 COPIES ${BM_CLI_COPIES}
+  ARGS render ${BM_CLI_COPY}/animals/fixture_box --png ${BM_CLI_COPY}/animals/fixture_box/Head.glb --size 16x16
+  UNCHANGED ${BM_CLI_COPY}/animals/fixture_box/Head.glb STDERR_REGEX "Head\\.glb: is in the animal folder being read")
+# All or nothing: a failing output (folder missing) is found before anything is written, so an
+# existing output keeps its bytes and mode; and no temporary is left.
+bm_cli_test(assemble_failing_output_writes_nothing CODE 1
+  COPIES ${BM_CLI_DATA}/documents/bad_json.beast.json>${BM_CLI_OUT}/keep/a.obj
+  ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --obj ${BM_CLI_OUT}/keep/a.obj
+       --skeleton ${BM_CLI_OUT}/keep/a.glb --stl ${BM_CLI_OUT}/no_such_folder/a.stl
+  UNCHANGED ${BM_CLI_OUT}/keep/a.obj NOT_MAKES ${BM_CLI_OUT}/keep/a.glb NO_TEMPORARIES ${BM_CLI_OUT}/keep
+  STDERR_REGEX "no_such_folder/a\\.stl: folder '[^']*no_such_folder' does not exist" STDERR_ONE_LINE)
+bm_cli_test(assemble_writes_all_outputs_without_temporaries CODE 0
+  ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --obj ${BM_CLI_OUT}/all/a.obj
+       --skeleton ${BM_CLI_OUT}/all/a.glb --stl ${BM_CLI_OUT}/all/a.stl --report ${BM_CLI_OUT}/all/a.json
+  MAKES ${BM_CLI_OUT}/all/a.obj ${BM_CLI_OUT}/all/a.glb ${BM_CLI_OUT}/all/a.stl ${BM_CLI_OUT}/all/a.json
+  NO_TEMPORARIES ${BM_CLI_OUT}/all)
+# Inputs: a library folder the document names must exist; a missing default one is a warning; a
+# FIFO is not a missing file (and reading it would block).
+bm_cli_test(assemble_missing_library_folder_refused CODE 1
+  ARGS assemble ${BM_CLI_DATA}/documents/missing_library.beast.json
+  STDERR_REGEX "missing_library\\.beast\\.json: library\\[1\\]: folder '[^']*no_such_folder' not found" STDERR_ONE_LINE)
+bm_cli_test(assemble_missing_default_library_warns CODE 0 LIBRARY ${BM_CLI_DATA}/animals:${BM_CLI_OUT}/no_such_library
+  ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json
+  STDERR_REGEX "warning: library folder '[^']*no_such_library' \\(BEASTMASTER_LIBRARY\\) not found")
+bm_cli_test(assemble_fifo_is_not_a_missing_file CODE 1 FIFOS ${BM_CLI_OUT}/fifo.beast.json
+  ARGS assemble ${BM_CLI_OUT}/fifo.beast.json
+  STDERR_REGEX "fifo\\.beast\\.json: is not a regular file \\(a FIFO" STDERR_ONE_LINE)
 
 # builder: the built-in animals from assets/animals/*/specimen.json (needs io to read them).
 add_executable(test_builder

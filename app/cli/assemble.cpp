@@ -6,9 +6,10 @@
 // stage of engine/skin/skin_stage.h), prints one summary
 // line per connection and writes what was asked for: the skeleton glTF (io/skeleton_gltf.h), the
 // assembly report (io/report_json.h) and a picture. Every output is produced in memory first and
-// written only when all of them are ready, each atomically; a write that fails removes the
-// outputs this run had created (files that existed before are only ever replaced whole). Any
-// failure: one line on stderr naming the file and entry, exit 1 (2 for a usage error).
+// written only when all of them are ready, all or nothing (io/atomic_file.h): every output is
+// checked first (its folder exists, it is not an input: the document or a file in a loaded
+// library folder), and a failure leaves every earlier file as it was. Any failure: one line on
+// stderr naming the file and entry, exit 1 (2 for a usage error).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -159,6 +160,65 @@ void printSummary(const fs::path& file, const CreatureState& st, double ms) {
   }
 }
 
+// The outputs asked for, in the order they are reported.
+std::vector<fs::path> requestedOutputs(const AssembleRequest& r) {
+  std::vector<fs::path> files;
+  for (const std::optional<fs::path>* f : {&r.skeleton, &r.report, &r.obj, &r.glb, &r.stl, &r.png})
+    if (*f) files.push_back(**f);
+  return files;
+}
+
+// Every requested output encoded into `out` (nothing written); an error line, or empty.
+std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& creature, io::OutputSet& out,
+                          std::vector<std::string>& done) {
+  const CreatureState& state = *creature.evaluation.state;
+  std::string bytes, error;
+  if (req.skeleton) {
+    io::SkeletonGlbStats skel;
+    if (!io::encodeSkeletonGlb(state, bytes, error, &skel)) return req.skeleton->string() + ": " + error;
+    out.add(*req.skeleton, std::move(bytes));
+    done.push_back(std::to_string(skel.bones) + " bones in " + std::to_string(skel.parts) + " parts");
+  }
+  if (req.report) {
+    out.add(*req.report, io::encodeAssemblyReport(state, {req.document.string(), creature.evaluation.milliseconds}));
+    done.push_back("assembly report");
+  }
+  // The skin: welded once for OBJ and STL, per part (plus merged) for glb.
+  MergedSurface surface;
+  if (req.obj || req.stl) {
+    surface = mergeCreature(state);
+    if (!surface.ok()) return "welding the skin: " + surface.error;
+  }
+  if (req.obj) {
+    out.add(*req.obj, io::encodeObj(surface));
+    done.push_back("welded skin, quads, a group per part");
+  }
+  if (req.glb) {
+    CreatureSurfaceInput in = creatureSurfaceInput(state);
+    io::GlbOptions go;
+    go.merged = req.merged;
+    go.welds = in.welds;
+    if (!io::encodeCreatureGlb(in.parts, go, bytes, error)) return req.glb->string() + ": " + error;
+    out.add(*req.glb, std::move(bytes));
+    done.push_back(req.merged ? "a node per part and a merged mesh" : "a node per part");
+  }
+  if (req.stl) {
+    if (!io::encodeClosedStl(surface.mesh, bytes, error)) return req.stl->string() + ": " + error;
+    out.add(*req.stl, std::move(bytes));
+    done.push_back("welded and closed");
+  }
+  if (req.png) {
+    std::vector<std::uint8_t> rgba;
+    render::DrawList list = creatureDrawList(state, creature.welded.ok() ? &creature.welded.mesh : nullptr);
+    if (std::string e = renderImage(list, req.picture, rgba); !e.empty()) return e;
+    if (!io::encodePng(req.picture.width, req.picture.height, rgba, bytes, error)) return req.png->string() + ": " + error;
+    out.add(*req.png, std::move(bytes));
+    done.push_back(std::to_string(req.picture.width) + "x" + std::to_string(req.picture.height) + ", " +
+                   std::string(render::namedViewName(req.picture.view)) + " view");
+  }
+  return {};
+}
+
 }  // namespace
 
 int runAssemble(const Words& args) {
@@ -169,81 +229,27 @@ int runAssemble(const Words& args) {
     }
   AssembleRequest req;
   if (std::string e = parseArgs(args, req); !e.empty()) return fail(e, 2);
-  std::error_code ec;
-  if (!fs::is_regular_file(req.document, ec)) return fail(req.document.string() + ": no such file");
+  if (std::string e = inputFileProblem(req.document); !e.empty()) return fail(e);
 
+  // Every output's folder and name is checked before any work, and again once the library
+  // folders (inputs too) are known.
+  const std::vector<fs::path> files = requestedOutputs(req);
+  io::OutputSet outputs;
+  protectInputs(outputs, req.document, {});
+  if (std::string e = checkOutputs(outputs, files); !e.empty()) return fail(e);
   LoadedCreature creature;
   if (std::string e = loadCreature(req.document, creature, skinStage, req.subdivide); !e.empty()) return fail(e);
-  const CreatureState& state = *creature.evaluation.state;
-  printSummary(req.document, state, creature.evaluation.milliseconds);
+  for (const std::string& w : creature.warnings) std::fprintf(stderr, "beastmaster assemble: warning: %s\n", w.c_str());
+  protectInputs(outputs, req.document, creature.libraryDirs);
+  if (std::string e = checkOutputs(outputs, files); !e.empty()) return fail(e);
+  printSummary(req.document, *creature.evaluation.state, creature.evaluation.milliseconds);
   printJoints(creature.evaluation.joints);
 
-  // Everything in memory first, so that a failure here writes nothing.
-  std::string skeletonBytes, reportBytes, error;
-  io::SkeletonGlbStats skel;
-  if (req.skeleton && !io::encodeSkeletonGlb(state, skeletonBytes, error, &skel))
-    return fail(req.skeleton->string() + ": " + error);
-  if (req.report)
-    reportBytes = io::encodeAssemblyReport(state, {req.document.string(), creature.evaluation.milliseconds});
-  // The skin: welded once for OBJ and STL, per part (plus merged) for glb.
-  std::string objBytes, glbBytes;
-  MergedSurface surface;
-  if (req.obj || req.stl) {
-    surface = mergeCreature(state);
-    if (!surface.ok()) return fail("welding the skin: " + surface.error);
-    if (req.obj) objBytes = io::encodeObj(surface);
-  }
-  if (req.glb) {
-    CreatureSurfaceInput in = creatureSurfaceInput(state);
-    io::GlbOptions go;
-    go.merged = req.merged;
-    go.welds = in.welds;
-    if (!io::encodeCreatureGlb(in.parts, go, glbBytes, error)) return fail(req.glb->string() + ": " + error);
-  }
-  std::vector<std::uint8_t> rgba;
-  if (req.png) {
-    render::DrawList list = creatureDrawList(state, creature.welded.ok() ? &creature.welded.mesh : nullptr);
-    if (std::string e = renderImage(list, req.picture, rgba); !e.empty()) return fail(e);
-  }
-
-  struct Output {
-    fs::path file;
-    bool existed;
-    std::string done;
-  };
-  std::vector<Output> written;
-  auto write = [&](const fs::path& file, const std::string& what, auto&& doWrite) -> bool {
-    bool existed = fs::exists(file, ec);
-    io::WriteResult w = doWrite();
-    if (!w) {
-      for (const Output& o : written)
-        if (!o.existed) fs::remove(o.file, ec);
-      fail(w.error);
-      return false;
-    }
-    written.push_back({file, existed, what});
-    return true;
-  };
-  if (req.skeleton &&
-      !write(*req.skeleton, std::to_string(skel.bones) + " bones in " + std::to_string(skel.parts) + " parts",
-             [&] { return io::writeFileAtomic(*req.skeleton, skeletonBytes); }))
-    return 1;
-  if (req.report && !write(*req.report, "assembly report", [&] { return io::writeFileAtomic(*req.report, reportBytes); }))
-    return 1;
-  if (req.obj && !write(*req.obj, "welded skin, quads, a group per part", [&] { return io::writeFileAtomic(*req.obj, objBytes); }))
-    return 1;
-  if (req.glb && !write(*req.glb, req.merged ? "a node per part and a merged mesh" : "a node per part",
-                        [&] { return io::writeFileAtomic(*req.glb, glbBytes); }))
-    return 1;
-  io::StlStats stl;
-  if (req.stl && !write(*req.stl, "welded and closed", [&] { return io::writeStl(*req.stl, surface.mesh, &stl); }))
-    return 1;
-  if (req.png &&
-      !write(*req.png, std::to_string(req.picture.width) + "x" + std::to_string(req.picture.height) + ", " +
-                           std::string(render::namedViewName(req.picture.view)) + " view",
-             [&] { return io::writePng(*req.png, req.picture.width, req.picture.height, rgba); }))
-    return 1;
-  for (const Output& o : written) std::printf("wrote %s (%s)\n", o.file.string().c_str(), o.done.c_str());
+  // Everything in memory first, then written all or nothing.
+  std::vector<std::string> done;
+  if (std::string e = encodeOutputs(req, creature, outputs, done); !e.empty()) return fail(e);
+  if (io::WriteResult w = outputs.commit(); !w) return fail(w.error);
+  for (size_t i = 0; i < files.size(); ++i) std::printf("wrote %s (%s)\n", files[i].string().c_str(), done[i].c_str());
   return 0;
 }
 

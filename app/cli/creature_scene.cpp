@@ -52,7 +52,17 @@ std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage sk
   // load would report each of its animals as a duplicate id).
   std::vector<fs::path> dirs, seen;
   std::vector<fs::path> candidates = out.document.libraryDirs;
-  for (const fs::path& extra : defaultLibraryDirs()) candidates.push_back(extra);
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    std::error_code ec;
+    if (!fs::is_directory(candidates[i], ec))
+      return file.string() + ": library[" + std::to_string(i) + "]: folder '" + candidates[i].string() +
+             "' not found (relative to the document)";
+  }
+  for (const fs::path& extra : defaultLibraryDirs()) {
+    std::error_code ec;
+    if (fs::is_directory(extra, ec)) candidates.push_back(extra);
+    else out.warnings.push_back("library folder '" + extra.string() + "' (BEASTMASTER_LIBRARY) not found; skipped");
+  }
   for (const fs::path& d : candidates) {
     std::error_code ec;
     fs::path key = fs::weakly_canonical(d, ec);
@@ -60,6 +70,7 @@ std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage sk
     seen.push_back(key);
     dirs.push_back(d);
   }
+  out.libraryDirs = dirs;
   out.library = std::make_unique<io::LoadedLibrary>(io::loadLibrary(dirs));
   const io::LoadedLibrary& lib = *out.library;
 
@@ -141,6 +152,27 @@ bool parsePictureOption(const std::vector<std::string>& args, size_t& i, Picture
   if (!flag) return false;
   *flag = true;
   return true;
+}
+
+std::string inputFileProblem(const fs::path& file) {
+  std::error_code ec;
+  fs::file_status st = fs::status(file, ec);
+  if (!fs::exists(st)) return file.string() + ": no such file";
+  if (fs::is_directory(st)) return file.string() + ": is a folder; expected a creature document";
+  if (!fs::is_regular_file(st)) return file.string() + ": is not a regular file (a FIFO, socket or device); not read";
+  return {};
+}
+
+void protectInputs(io::OutputSet& outputs, const fs::path& input, const std::vector<fs::path>& libraryDirs) {
+  std::error_code ec;
+  outputs.protect(input, fs::is_directory(input, ec) ? "in the animal folder being read" : "the creature document");
+  for (const fs::path& d : libraryDirs) outputs.protect(d, "in the animal library folder");
+}
+
+std::string checkOutputs(const io::OutputSet& outputs, const std::vector<fs::path>& files) {
+  for (const fs::path& f : files)
+    if (std::string why = outputs.check(f); !why.empty()) return why;
+  return {};
 }
 
 std::optional<std::pair<int, int>> parseImageSize(const std::string& s) {

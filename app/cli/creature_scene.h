@@ -13,6 +13,7 @@
 #include "engine/creature/evaluate.h"
 #include "engine/skin/merge.h"
 #include "engine/skin/skin_stage.h"
+#include "io/atomic_file.h"
 #include "io/document_io.h"
 #include "io/library.h"
 #include "render/camera.h"
@@ -26,12 +27,27 @@ struct LoadedCreature {
   std::unique_ptr<io::LoadedLibrary> library;  // owns the assets the state points into
   std::unique_ptr<Library> subdivided;         // with --subdivide: the library the state points into
   Evaluation evaluation;                       // evaluation.state is set when loading succeeded
+  std::vector<std::filesystem::path> libraryDirs;  // every library folder loaded (inputs: never written)
+  std::vector<std::string> warnings;               // e.g. a BEASTMASTER_LIBRARY folder that does not exist
 };
+
+// Why `file` cannot be read as a command's input, as one line ("F: no such file", "F: is not a
+// regular file (a FIFO ...)"); empty when it can.
+std::string inputFileProblem(const std::filesystem::path& file);
+
+// Marks the command's inputs in `outputs`: `input` (the document or animal folder) and every
+// folder of `libraryDirs`, so that no output replaces any file under them.
+void protectInputs(io::OutputSet& outputs, const std::filesystem::path& input,
+                   const std::vector<std::filesystem::path>& libraryDirs);
+
+// The first of `files` that `outputs` refuses to write, as one line; empty when all can be.
+std::string checkOutputs(const io::OutputSet& outputs, const std::vector<std::filesystem::path>& files);
 
 // Loads `file`, the library from its "library" entries followed by defaultLibraryDirs(), and
 // evaluates it: bones, then `skin` as the skin stage of each connection (default: the engine's,
 // engine/skin/skin_stage.h; null leaves skins as placed). Only the animals
-// the document uses must load without errors. Returns an empty string on success, otherwise one
+// the document uses must load without errors. A document "library" folder that does not exist
+// is an error; a default one (BEASTMASTER_LIBRARY) that does not exist is a warning. Returns an empty string on success, otherwise one
 // line: "file: field: message" for the document, or the animal file's problem.
 // `subdivide` > 0 Catmull-Clark subdivides every part's skin that many times before assembly
 // (engine/skin/subdivide.h).

@@ -5,7 +5,8 @@
 // a creature document, evaluated: parts placed, then the connections applied in order
 // (app/cli/creature_scene.h, shared with `assemble`). Renders headless through EGL and writes the
 // PNG atomically: on any error it prints one line to stderr, exits non-zero and leaves no PNG
-// behind.
+// behind. The PNG may not replace what is read: the document, the animal folder or any file in
+// a loaded library folder.
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "app/cli/creature_scene.h"
 #include "engine/skin/creature_surface.h"
 #include "io/library.h"
+#include "io/png.h"
 #include "render/camera.h"
 #include "render/scene_renderer.h"
 
@@ -107,20 +109,34 @@ int runRender(const Words& args) {
   LoadedCreature creature;  // owns what a document's draw list points into
   render::DrawList list;
   size_t parts = 0;
-  if (fs::is_directory(req.input, ec)) {
+  const bool folder = fs::is_directory(req.input, ec);
+  if (!folder && !fs::exists(fs::status(req.input, ec))) return fail(req.input.string() + ": no such file or folder");
+  if (!folder)
+    if (std::string e = inputFileProblem(req.input); !e.empty()) return fail(e);
+  // The PNG may replace none of what is read: checked before the work and once the library is known.
+  io::OutputSet outputs;
+  protectInputs(outputs, req.input, {});
+  if (std::string e = checkOutputs(outputs, {req.png}); !e.empty()) return fail(e);
+  if (folder) {
     if (std::string e = loadAnimalScene(req.input, animal); !e.empty()) return fail(e);
     list = animal.list;
     parts = animal.animal.animal.parts.size();
-  } else if (fs::is_regular_file(req.input, ec)) {
+  } else {
     if (req.input.extension() != ".json")
       return fail(req.input.string() + ": expected an animal folder or a creature document (*.json)");
     if (std::string e = loadCreature(req.input, creature); !e.empty()) return fail(e);
+    for (const std::string& w : creature.warnings) std::fprintf(stderr, "beastmaster render: warning: %s\n", w.c_str());
+    protectInputs(outputs, req.input, creature.libraryDirs);
+    if (std::string e = checkOutputs(outputs, {req.png}); !e.empty()) return fail(e);
     list = creatureDrawList(*creature.evaluation.state, creature.welded.ok() ? &creature.welded.mesh : nullptr);
     parts = creature.document.document.parts.size();
-  } else {
-    return fail(req.input.string() + ": no such file or folder");
   }
-  if (std::string e = renderPicture(list, req.picture, req.png); !e.empty()) return fail(e);
+  std::vector<std::uint8_t> rgba;
+  std::string bytes, error;
+  if (std::string e = renderImage(list, req.picture, rgba); !e.empty()) return fail(e);
+  if (!io::encodePng(req.picture.width, req.picture.height, rgba, bytes, error)) return fail(req.png.string() + ": " + error);
+  outputs.add(req.png, std::move(bytes));
+  if (io::WriteResult w = outputs.commit(); !w) return fail(w.error);
   std::printf("wrote %s (%dx%d, %s view, %zu parts)\n", req.png.string().c_str(), req.picture.width,
               req.picture.height, std::string(render::namedViewName(req.picture.view)).c_str(), parts);
   return 0;

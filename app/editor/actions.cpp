@@ -77,7 +77,7 @@ void openFile(EditorApp& app, const fs::path& file) {
 }
 
 void saveFile(EditorApp& app, const fs::path& file) {
-  CommandResult r = saveDocument(app.model, app.file, file);
+  CommandResult r = saveDocument(app.model, app.file, file, app.baseLibraryDirs);
   reportResult(app, r);
   if (r.ok) {
     rememberRecent(app, app.file.path);

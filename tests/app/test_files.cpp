@@ -1,5 +1,8 @@
 // Files behind the File menu: save/open round trip, broken documents leave the work alone,
 // dirty tracking, autosave and recovery after a crash.
+#include <fstream>
+#include <iterator>
+
 #include <catch2/catch.hpp>
 
 #include "app/editor/model/document_files.h"
@@ -97,4 +100,48 @@ TEST_CASE("autosave writes only unsaved changes and recovers them after a crash"
   CHECK(isDirty(next, nf));  // recovered work is unsaved until saved
   clearAutosave(a);
   CHECK_FALSE(pendingRecovery(a));
+}
+
+TEST_CASE("save keeps the mode of the file it replaces and refuses a read-only one", "[files][write]") {
+  Fixture x;
+  x.build();
+  fs::path file = x.tmp.path / "private.beast.json";
+  REQUIRE(saveDocument(x.m, x.f, file).ok);
+  fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write);
+  setPlacementValues(x.m, Slot::Neck, {0, 0.1f, 0.3f}, {-20, 0, 0}, 1.25f);
+  REQUIRE(saveDocument(x.m, x.f).ok);
+  CHECK(fs::status(file).permissions() == (fs::perms::owner_read | fs::perms::owner_write));
+  fs::permissions(file, fs::perms::owner_read | fs::perms::group_read);
+  setPlacementValues(x.m, Slot::Neck, {0, 0.3f, 0.3f}, {-20, 0, 0}, 1.25f);
+  CommandResult r = saveDocument(x.m, x.f);
+  CHECK_FALSE(r.ok);
+  CHECK(r.message.find("read-only") != std::string::npos);
+  CHECK(isDirty(x.m, x.f));
+}
+
+TEST_CASE("save as into an animal library folder is refused and writes nothing", "[files][write]") {
+  Fixture x;
+  x.build();
+  fs::path lib = x.tmp.path / "animals";
+  fs::create_directories(lib / "dog");
+  fs::path head = lib / "dog" / "Head.json";
+  std::ofstream(head) << "the dog's head";
+  CommandResult r = saveDocument(x.m, x.f, head, {lib});
+  CHECK_FALSE(r.ok);
+  CHECK(r.message.find("in the animal library folder") != std::string::npos);
+  std::ifstream in(head);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(text == "the dog's head");
+  CHECK(x.f.path.empty());
+}
+
+TEST_CASE("autosave writes the document and its source together and leaves no temporary", "[files][autosave]") {
+  Fixture x;
+  x.build();
+  Autosave a;
+  a.dir = x.tmp.path / "state";
+  REQUIRE(autosaveIfDue(x.m, x.f, a, 100.0, true).empty());
+  CHECK(fs::exists(a.file()));
+  CHECK(fs::exists(a.sourceFile()));
+  for (const auto& e : fs::directory_iterator(a.dir)) CHECK(e.path().filename().string()[0] != '.');
 }

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <utility>
 
 #include "engine/creature/placement.h"
 #include "io/document_io.h"
@@ -49,10 +50,15 @@ CommandResult openDocument(EditorModel& m, DocumentFile& f, const fs::path& file
   return {true, "opened " + file.string()};
 }
 
-CommandResult saveDocument(EditorModel& m, DocumentFile& f, const fs::path& file) {
+CommandResult saveDocument(EditorModel& m, DocumentFile& f, const fs::path& file,
+                           const std::vector<fs::path>& libraryFolders) {
   fs::path target = file.empty() ? f.path : file;
   if (target.empty()) return {false, "Save: choose a file name (Save As)"};
-  io::WriteResult w = io::saveDocument(target, m.current.doc, f.libraryDirs);
+  io::OutputSet out;
+  for (const std::vector<fs::path>* dirs : {&std::as_const(f.libraryDirs), &libraryFolders})
+    for (const fs::path& d : *dirs) out.protect(d, "in the animal library folder");
+  out.add(target, io::encodeDocument(target, m.current.doc, f.libraryDirs));
+  io::WriteResult w = out.commit();
   if (!w) return {false, "could not save: " + w.error};
   f.path = target;
   f.saved = m.current;
@@ -67,9 +73,10 @@ std::string autosaveIfDue(const EditorModel& m, const DocumentFile& f, Autosave&
   std::error_code ec;
   fs::create_directories(a.dir, ec);
   if (ec) return "autosave: cannot create " + a.dir.string() + ": " + ec.message();
-  if (io::WriteResult w = io::saveDocument(a.file(), m.current.doc, f.libraryDirs); !w)
-    return "autosave: " + w.error;
-  if (io::WriteResult w = io::writeFileAtomic(a.sourceFile(), f.path.string()); !w) return "autosave: " + w.error;
+  io::OutputSet out;
+  out.add(a.file(), io::encodeDocument(a.file(), m.current.doc, f.libraryDirs));
+  out.add(a.sourceFile(), f.path.string());
+  if (io::WriteResult w = out.commit(); !w) return "autosave: " + w.error;
   a.savedRevision = m.revision;
   return {};
 }

@@ -37,8 +37,10 @@ OpenedDocument readDocument(const std::filesystem::path& file, const Library& li
 CommandResult openDocument(EditorModel& m, DocumentFile& f, const std::filesystem::path& file);
 
 // Saves to `file` (Save As) or to f.path when `file` is empty (Save); on success f.path and
-// f.saved follow.
-CommandResult saveDocument(EditorModel& m, DocumentFile& f, const std::filesystem::path& file = {});
+// f.saved follow. Written as io/atomic_file.h writes (mode kept, stale temporaries cleaned); a
+// target in one of `libraryFolders` or the document's own library folders is refused.
+CommandResult saveDocument(EditorModel& m, DocumentFile& f, const std::filesystem::path& file = {},
+                           const std::vector<std::filesystem::path>& libraryFolders = {});
 
 struct Autosave {
   std::filesystem::path dir;      // empty: autosave off (no XDG state or home folder)
@@ -50,6 +52,7 @@ struct Autosave {
 };
 // Writes the autosave when the model has unsaved changes newer than the last autosave and the
 // interval has passed (`nowSeconds` any monotonic clock); returns an error message or empty.
+// The document and its source file are written together, all or nothing.
 std::string autosaveIfDue(const EditorModel& m, const DocumentFile& f, Autosave& a, double nowSeconds,
                           bool force = false);
 // Removes the autosave files (clean exit, save, discarded recovery).
