@@ -256,15 +256,18 @@ WriteResult writeAnimal(const Animal& animal, const fs::path& dir, const std::st
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return fail("cannot create the folder (" + ec.message() + ")");
+  // One output set: every part or none (io/atomic_file.h). animal.json is renamed last, so a
+  // folder only becomes a (new) animal once all its parts are in place.
+  OutputSet out;
   for (const auto& p : animal.parts) {
     std::string name(slotName(p->slot));
     std::string glb;
     if (!encodePartGlb(*p, glb, why)) return fail(name + ".glb: " + why);
-    if (WriteResult r = writeFileAtomic(dir / (name + ".glb"), glb); !r) return r;
-    if (WriteResult r = writeFileAtomic(dir / (name + ".json"), encodePartSidecar(*p)); !r) return r;
+    out.add(dir / (name + ".glb"), std::move(glb));
+    out.add(dir / (name + ".json"), encodePartSidecar(*p));
   }
-  // animal.json last: a folder only becomes a (new) animal once all its parts are in place.
-  if (WriteResult r = writeFileAtomic(dir / "animal.json", text); !r) return r;
+  out.add(dir / "animal.json", text);
+  if (WriteResult r = out.commit(); !r) return r;
   // Parts the animal no longer has would otherwise be loaded with it.
   for (Slot s : allSlots()) {
     if (slots.count(s)) continue;
