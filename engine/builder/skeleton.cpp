@@ -81,8 +81,12 @@ Layout layoutSkeleton(const Specimen& s) {
   const float hipHeight = -lowest(L.hind) + hindPad;
   glm::vec3 hip(s.hind.lateral, hipHeight, 0);
   L.lumbosacral = glm::vec3(0, hipHeight + sp.pelvisRise, 0);
-  // Without lumbar vertebrae (birds, theropods) the hips sit under the middle of a long sacrum.
-  const float sacrumAhead = sp.lumbar == 0 && s.plan != BodyPlan::Bird ? 0.5f * sp.sacrumLength : 0.0f;
+  // Without lumbar vertebrae (birds, theropods) the hips sit under the middle of a long sacrum,
+  // well behind the last ribs: a bird's femur runs forwards from there, and its thigh and knee
+  // then lie beside the abdomen instead of inside the chest (hips at the synsacrum's front put
+  // the eagle's thighs 4 cm inside its chest's skin, its femur and last ribs under two skins).
+  constexpr float kHipAlongSacrum = 0.5f;
+  const float sacrumAhead = sp.lumbar == 0 ? kHipAlongSacrum * sp.sacrumLength : 0.0f;
   if (s.plan == BodyPlan::Quadruped) {
     const float forePad = s.fore.girth[5] * 0.12f;
     const float shoulderHeight = -lowest(L.fore) + forePad;

@@ -346,13 +346,16 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
     so.frame = tailRing;
     so.section = circle(s.neckTail.tailBase);
     shapeSocket(b.mesh, tailHole, so);
-    // Thigh sockets on the sides, over the hip joints.
-    int ring0 = 1;
+    // Thigh sockets on the sides, over the hip joints, a band of quads behind the chest's ring.
+    // A bird's femur leans its thigh's ring forwards, and shaping the socket onto it folds a band
+    // of fewer than three rows against the chest's border ring (the eagle's abdomen).
+    const int kFirstSocketRing = s.plan == BodyPlan::Bird ? 3 : 1;
+    int ring0 = kFirstSocketRing;
     float bestD = 1e30f;
     for (int r = 0; r + 3 < rings; ++r) {
       const glm::vec3 mid = (st[static_cast<std::size_t>(r)].frame.centre + st[static_cast<std::size_t>(r + 3)].frame.centre) * 0.5f;
       const float dd = std::fabs(glm::dot(mid - L.hind.joint[0], L.cranial));
-      if (r >= 1 && dd < bestD) {
+      if (r >= kFirstSocketRing && dd < bestD) {
         bestD = dd;
         ring0 = r;
       }
