@@ -319,3 +319,30 @@ TEST_CASE("built-in animals: kneecaps and collarbones where the specimen has the
       CHECK(countBase(chest, BoneBase::Clavicle, side) == (!bird && s.fore.clavicle > 0 ? 1 : 0));
   }
 }
+
+TEST_CASE("built-in animals: the welded skin covers every bone vertex an odd number of times where they sit",
+          "[builder][animals]") {
+  // A bone under two parts' skins is covered twice by the welded surface, and a ray parity test
+  // calls it outside: the eagle's femur and last ribs were, when its thighs lay inside its chest,
+  // and a vertex of the human's humerus, where the upper arm's shoulder ring met the chest wall.
+  for (const fs::path& f : specimenFiles()) {
+    const builder::Specimen s = load(f);
+    INFO("animal " << s.id);
+    const Animal a = builder::buildAnimal(s);
+    const MergedSurface m = mergeAnimal(a);
+    REQUIRE(m.ok());
+    TriMesh welded;
+    welded.positions = m.mesh.positions;
+    for (const auto& q : m.mesh.quads) {
+      welded.triangles.push_back({q[0], q[1], q[2]});
+      welded.triangles.push_back({q[0], q[2], q[3]});
+    }
+    for (const auto& p : a.parts)
+      for (const Bone& b : p->bones) {
+        INFO(slotName(p->slot) << "/" << b.name);
+        int evenlyCovered = 0;
+        for (const glm::vec3& v : b.mesh.positions) evenlyCovered += std::lround(windingNumber(welded, v)) % 2 == 0 ? 1 : 0;
+        CHECK(evenlyCovered == 0);
+      }
+  }
+}

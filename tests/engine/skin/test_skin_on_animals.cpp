@@ -125,12 +125,6 @@ int engineCount(const CreatureState& st) {
 
 TEST_CASE("every built-in animal connected where it sits has a closed skin with its bones under it",
           "[skin][animals][enclose]") {
-  // Known residue, both from the built animals (see architecture.md, "Bones stay under the
-  // skin"): the eagle's thighs and knees sit inside its chest's skin, so the welded surface covers
-  // the femur, tibiotarsus and ribs 5-7 twice and ray parity calls them outside; one vertex of the
-  // human's humerus lies where its upper arm's shoulder ring dips into the chest.
-  // Issue 10 stays open until the builder fixes both; the counts only hold them from growing.
-  const std::map<std::string, int> knownParityOutside{{"eagle", 124}, {"human", 1}};
   for (const std::string id : {"bear", "cat", "crocodile", "dog", "eagle", "giraffe", "horse", "human", "trex"}) {
     INFO(id);
     REQUIRE(lib().find(id));
@@ -141,8 +135,7 @@ TEST_CASE("every built-in animal connected where it sits has a closed skin with 
     CHECK(boundaryEdgeCount(m.mesh) == 0);
     CHECK(engineCount(*ev.state) == 0);
     for (const ConnectionStats& c : ev.state->connections) CHECK(c.skin.boneVerticesOutside == 0);
-    const auto known = knownParityOutside.find(id);
-    CHECK(outsideByParity(m.mesh, boneVertices(*ev.state)) <= (known == knownParityOutside.end() ? 0 : known->second));
+    CHECK(outsideByParity(m.mesh, boneVertices(*ev.state)) == 0);
   }
 }
 
