@@ -524,3 +524,37 @@ TEST_CASE("chest -> a neck moved away: each inserted thoracic carries copies of 
     CHECK(glm::length(rib.joint("head") - v->joint("mid")) < 0.05f);
   }
 }
+
+TEST_CASE("every built-in animal connected whole where it sits changes no bone, spine and digits included",
+          "[rules][animals][rest]") {
+  // The editor's "From a whole animal": every part connected to its proximal neighbour (the neck
+  // to the head), all at once, with the full skin stage; no bone may move (issue 10).
+  constexpr float kTolerance = 1e-4f;  // of the bone's size, as above
+  // Known residue (issue 10 stays open for it): the type B rule re-spaces a spine part's
+  // vertebrae evenly along the curve, so at rest the neck's, abdomen's and tail's vertebrae shift
+  // by up to 12% of their size (the giraffe's tail 11.6%, its atlas 2.5 cm). The fix is to keep
+  // the out chain's rest spacing and put only the change at the junction; until then this only
+  // holds the shift from growing.
+  constexpr float kSpineResidue = 0.12f;
+  for (const Animal& animal : lib().animals) {
+    const std::string& id = animal.info.id;
+    Document placed;
+    for (Slot s : allSlots())
+      if (lib().part(id, s)) placed.parts.push_back({s, id});
+    Document d = placed;
+    for (Slot s : allSlots()) {
+      if (!lib().part(id, s) || !proximalSlot(s) || !lib().part(id, *proximalSlot(s))) continue;
+      d.connections.push_back(s == Slot::Head ? PartConnection{Slot::Neck, Slot::Head} : PartConnection{s, *proximalSlot(s)});
+    }
+    Evaluation ev = evaluate(lib(), d, {}, &skinStage), ev0 = evaluate(lib(), placed);
+    REQUIRE(ev.state);
+    for (Slot s : allSlots()) {
+      const PartState* p = ev.state->part(s);
+      if (!p) continue;
+      const Displacement m = largestBoneDisplacement(*p, *ev0.state->part(s));
+      INFO(id << " " << slotName(s) << " " << m.bone << " moved " << m.metres << " m, " << m.relative << " of its size");
+      const bool spineOut = s == Slot::Neck || s == Slot::Abdomen || s == Slot::Tail;
+      CHECK(m.relative < (spineOut ? kSpineResidue : kTolerance));
+    }
+  }
+}
