@@ -11,6 +11,7 @@ endif()
 
 option(BM_BUILD_TESTS "Build the tests" ON)
 option(BM_BUILD_BENCH "Build the Google Benchmark programs (tests/bench)" OFF)
+option(BM_WERROR "Treat warnings as errors (scripts/build.sh turns it on when CI=true)" OFF)
 
 # Every dependency is a Debian package (docs/architecture.md); nothing is downloaded.
 find_package(PkgConfig REQUIRED)
@@ -27,6 +28,14 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(BM_WERROR)
+  add_compile_options(-Werror)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 false positives at -O2 inside library code inlined into ours (OpenMesh's property
+    # vectors, std::vector assigned from an initializer list): still printed, not fatal.
+    add_compile_options(-Wno-error=maybe-uninitialized -Wno-error=nonnull)
+  endif()
+endif()
 
 # Targets are the layers; the arrow only points down: app -> render, io -> engine.
 add_subdirectory(engine)

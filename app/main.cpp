@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) rest.emplace_back(argv[i]);
   std::string_view cmd = argc > 1 ? argv[1] : "";
   // No command, a document path or an editor option (--screenshot-on-exit, --frame-times): the editor.
-  if (cmd.empty() || cmd.rfind("--", 0) == 0 && cmd != "--help" && cmd != "--version" ||
+  if (cmd.empty() || (cmd.rfind("--", 0) == 0 && cmd != "--help" && cmd != "--version") ||
       cmd.find('/') != std::string_view::npos || cmd.find(".json") != std::string_view::npos) {
     bm::app::Words all;
     for (int i = 1; i < argc; ++i) all.emplace_back(argv[i]);

@@ -124,10 +124,10 @@ TEST_CASE("connection targets across parts", "[validate]") {
   Animal a = testdata::makeFixtureBox();
   PartAsset p = *a.part(Slot::Chest);
   p.connections[0].entries[0].in = "Cervical*";
-  p.bones[0].targets.push_back({"Cervical*", ConnectionType::VertebraToVertebraOrHead});
+  p.bones[0].targets.push_back({"Cervical*", ConnectionType::VertebraToVertebraOrHead, ChainDirection::ProximalToDistal, "", ""});
   REQUIRE(validateConnectionTargets(p, a).empty());
   p.connections[0].entries[0].in = "Lumbar*";
-  p.bones[0].targets.push_back({"Lumbar*", ConnectionType::VertebraToVertebraOrHead});
+  p.bones[0].targets.push_back({"Lumbar*", ConnectionType::VertebraToVertebraOrHead, ChainDirection::ProximalToDistal, "", ""});
   REQUIRE_PROBLEM(validateConnectionTargets(p, a), PartFile::Sidecar, "connections.Neck[0].in", "series 'Lumbar*' matches no bone");
 }
 
