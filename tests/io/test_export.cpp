@@ -1,5 +1,6 @@
 // Exporters: OBJ, STL and glb of a merged creature skin, read back by our own parsers, by
-// tinygltf, and by independent tools (assimp, the Khronos glTF validator) when present.
+// tinygltf, and by independent tools (assimp, the Khronos glTF validator), which the tests
+// require: scripts/deps.sh test installs them.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -110,9 +111,10 @@ TEST_CASE("OBJ export keeps quads, one group per part, welded", "[io][export]") 
   CHECK(groups == std::vector<std::string>{"Neck", "Chest", "Tail"});
   CHECK(facesPerGroup["Chest"] == c.body.mesh.quads.size());
 
-  if (!haveCommand("assimp")) {
-    WARN("assimp not installed (package assimp-utils): independent OBJ read-back skipped");
-    return;
+  // The independent read-back is part of the test: without the tool it fails (scripts/deps.sh test installs it).
+  {
+    INFO("assimp not installed (package assimp-utils; scripts/deps.sh test installs it)");
+    REQUIRE(haveCommand("assimp"));
   }
   int st = 0;
   const std::string info = run("assimp info '" + file.string() + "' -r 2>&1", &st);
@@ -203,23 +205,23 @@ TEST_CASE("glb export: a node per part, a merged mesh, and it validates", "[io][
     totalT += expectT[i];
   }
 
-  if (haveCommand("assimp")) {
-    int st = 0;
-    const std::string info = run("assimp info '" + file.string() + "' -r 2>&1", &st);
-    REQUIRE(st == 0);
-    CHECK(assimpField(info, "Meshes:") == 4);
-    CHECK(assimpField(info, "Vertices:") == static_cast<long>(totalV));
-    CHECK(assimpField(info, "Faces:") == static_cast<long>(totalT));
-  } else {
-    WARN("assimp not installed (package assimp-utils): independent glb read-back skipped");
-  }
-
-  const fs::path tools(BM_TEST_TOOLS);
-  if (!fs::exists(tools / "node_modules" / "gltf-validator") || !haveCommand("node")) {
-    WARN("Khronos glTF validator not installed (scripts/deps.sh test runs npm ci --prefix tests/tools): skipped");
-    return;
+  {
+    INFO("assimp not installed (package assimp-utils; scripts/deps.sh test installs it)");
+    REQUIRE(haveCommand("assimp"));
   }
   int st = 0;
+  const std::string info = run("assimp info '" + file.string() + "' -r 2>&1", &st);
+  REQUIRE(st == 0);
+  CHECK(assimpField(info, "Meshes:") == 4);
+  CHECK(assimpField(info, "Vertices:") == static_cast<long>(totalV));
+  CHECK(assimpField(info, "Faces:") == static_cast<long>(totalT));
+
+  const fs::path tools(BM_TEST_TOOLS);
+  {
+    INFO("Khronos glTF validator not installed (scripts/deps.sh test runs npm ci --prefix tests/tools)");
+    REQUIRE(fs::exists(tools / "node_modules" / "gltf-validator"));
+    REQUIRE(haveCommand("node"));
+  }
   const std::string report = run("node '" + (tools / "validate_gltf.js").string() + "' '" + file.string() + "' 2>&1", &st);
   INFO(report);
   REQUIRE(st == 0);

@@ -196,9 +196,10 @@ TEST_CASE("skeleton glTF: same state, same bytes; bad states are refused and wri
 
 TEST_CASE("skeleton glTF: the Khronos validator reports no errors", "[io][skeleton][validator]") {
   fs::path validator = fs::path(BM_TEST_TOOLS) / "node_modules" / "gltf-validator";
-  if (!fs::exists(validator) || std::system("node --version > /dev/null 2>&1") != 0) {
-    WARN("skipped: no node or no " << validator.string() << " (scripts/deps.sh test installs it)");
-    return;
+  {
+    INFO("no node or no " << validator.string() << " (scripts/deps.sh test installs it)");
+    REQUIRE(fs::exists(validator));
+    REQUIRE(std::system("node --version > /dev/null 2>&1") == 0);
   }
   auto st = evaluatedFixtureCreature();
   TempDir tmp;
