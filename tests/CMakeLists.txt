@@ -1,7 +1,8 @@
 find_package(Catch2 2 CONFIG REQUIRED)
 include(Catch)
 
-# One test executable per layer; files mirror the source tree.
+# One test executable per layer; files mirror the source tree. Each carries a CTest label (its
+# layer), so the sanitizer build (CMakePresets.json) runs the executables it builds and no others.
 add_executable(test_engine
   engine/test_anatomy.cpp
   engine/test_bone_names.cpp
@@ -24,7 +25,7 @@ add_executable(test_engine
 )
 target_link_libraries(test_engine PRIVATE bm_engine bm_test_fixtures Catch2::Catch2WithMain)
 target_link_libraries(test_engine PRIVATE TBB::tbb)  # skin tests pin the thread count
-catch_discover_tests(test_engine)
+catch_discover_tests(test_engine PROPERTIES LABELS engine)
 
 # render: headless EGL; BM_RENDER_TEST_OUT=DIR keeps the pictures for a person to look at.
 add_executable(test_render
@@ -39,7 +40,7 @@ target_link_libraries(test_render PRIVATE bm_render bm_engine PkgConfig::EPOXY P
 add_dependencies(test_render beastmaster)
 target_compile_definitions(test_render PRIVATE
   BM_BEASTMASTER_EXE="$<TARGET_FILE:beastmaster>" BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-catch_discover_tests(test_render)
+catch_discover_tests(test_render PROPERTIES LABELS render)
 
 # app: the command layer and navigation, headless (window tests run under Xvfb via test.sh).
 add_executable(test_app
@@ -55,7 +56,7 @@ target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_app PRIVATE bm_editor_model Catch2::Catch2WithMain)
-catch_discover_tests(test_app)
+catch_discover_tests(test_app PROPERTIES LABELS app)
 # The real window, driven by xdotool (needs DISPLAY: ./test.sh runs ctest under xvfb-run; the
 # script fails with a clear message without one). It leaves the window screenshot in gui_out/.
 add_test(NAME gui_editor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_test.sh $<TARGET_FILE:beastmaster>
@@ -87,7 +88,7 @@ target_compile_definitions(test_io PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_
 target_link_libraries(test_io PRIVATE bm_test_fixtures bm_io bm_engine nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 target_compile_definitions(test_io PRIVATE BM_TEST_TOOLS="${CMAKE_CURRENT_SOURCE_DIR}/tools")  # export tests: glTF validator
 target_link_libraries(test_io PRIVATE TinyGLTF::TinyGLTF)  # export tests read the glb back
-catch_discover_tests(test_io)
+catch_discover_tests(test_io PROPERTIES LABELS io)
 
 # cli: the beastmaster commands end to end, registered with CTest. tests/app/cli_check.cmake runs
 # one command and checks its exit code, its output and which files it wrote or left alone.
@@ -239,7 +240,7 @@ add_executable(test_builder
 target_include_directories(test_builder PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_builder PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_builder PRIVATE bm_io bm_engine Catch2::Catch2WithMain)
-catch_discover_tests(test_builder)
+catch_discover_tests(test_builder PROPERTIES LABELS builder)
 
 # The bone rules on the shipped animals (reads assets/animals through io).
 add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp engine/creature/test_joints_hold.cpp)
@@ -248,7 +249,7 @@ target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_S
 target_link_libraries(test_rules_animals PRIVATE bm_io bm_engine Catch2::Catch2WithMain)
 target_sources(test_rules_animals PRIVATE engine/skin/test_subdivide_on_animals.cpp)  # a subdivided dog assembles
 target_sources(test_rules_animals PRIVATE engine/skin/test_skin_on_animals.cpp)  # closed skins, bones under them, locality
-catch_discover_tests(test_rules_animals)
+catch_discover_tests(test_rules_animals PROPERTIES LABELS rules_animals)
 
 if(BM_BUILD_BENCH)
   add_subdirectory(bench)
