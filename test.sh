@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
-# Set-up command 2: installs what is missing, builds, and runs every test.
+# Set-up command 2: installs what is missing, builds, and runs every test: the release build's
+# tests, then the sanitizer build's (ASan + UBSan, scripts/sanitize.sh) and a short run of every
+# fuzzer with a fixed seed (scripts/fuzz.sh). docs/performance.md says what each part costs.
 set -euo pipefail
 cd "$(dirname "$0")"
+# Seconds per fuzz target in the short run, two targets at a time: 6 targets take about 2.5 min.
+fuzz_seconds=${BM_FUZZ_SECONDS:-45}
+fuzz_seed=1  # fixed, so a run that fails is the same run on every machine
+
 scripts/deps.sh test
 scripts/build.sh
-cd build
-# Window tests need an X server: with none, the whole run goes under Xvfb.
+# Window tests need an X server: with none, the release tests run under Xvfb.
 if [ -z "${DISPLAY:-}" ]; then
-  exec xvfb-run -a -s '-screen 0 1600x900x24' ctest --output-on-failure -j2
+  (cd build && xvfb-run -a -s '-screen 0 1600x900x24' ctest --output-on-failure -j2)
+else
+  (cd build && ctest --output-on-failure -j2)
 fi
-exec ctest --output-on-failure -j2
+scripts/sanitize.sh
+scripts/fuzz.sh "$fuzz_seconds" "$fuzz_seed"
