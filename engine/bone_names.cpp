@@ -126,7 +126,7 @@ std::optional<BoneName> parseBoneName(std::string_view s) {
     size_t k = 0;
     int v = 0;
     while (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) {
-      v = v * 10 + (s[k] - '0');
+      if (static_cast<int>(k) < maxDigits) v = v * 10 + (s[k] - '0');  // more digits: refused below, never overflows
       ++k;
     }
     if (k == 0 || static_cast<int>(k) > maxDigits) return -2;

@@ -15,6 +15,10 @@ TEST_CASE("bone names parse and format canonically", "[bones]") {
   CHECK_FALSE(parseBoneName("Wing").has_value());
   CHECK_FALSE(parseBoneName("LtRib1234").has_value());
   CHECK_FALSE(parseBoneName("Phalanx_2").has_value());
+  // Found by fuzz_sidecar under UBSan: the digits were summed into an int before their count was
+  // checked, so a long number overflowed (tests/fuzz/regressions/fuzz_sidecar/).
+  CHECK_FALSE(parseBoneName("Cervical555555555555").has_value());
+  CHECK_FALSE(parseBoneName("Phalanx1_99999999999").has_value());
 }
 
 TEST_CASE("bone names are checked against the slot", "[bones]") {
