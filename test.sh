@@ -8,13 +8,24 @@ cd "$(dirname "$0")"
 fuzz_seconds=${BM_FUZZ_SECONDS:-45}
 fuzz_seed=1  # fixed, so a run that fails is the same run on every machine
 
+step_start=$SECONDS
+step() {  # prints how long the step before took, for docs/performance.md
+  echo "test.sh: $1 took $((SECONDS - step_start)) s"
+  step_start=$SECONDS
+}
+
 scripts/deps.sh test
+step "installing what was missing"
 scripts/build.sh
+step "the release build"
 # Window tests need an X server: with none, the release tests run under Xvfb.
 if [ -z "${DISPLAY:-}" ]; then
   (cd build && xvfb-run -a -s '-screen 0 1600x900x24' ctest --output-on-failure -j2)
 else
   (cd build && ctest --output-on-failure -j2)
 fi
+step "the release tests"
 scripts/sanitize.sh
+step "the sanitizer build and its tests"
 scripts/fuzz.sh "$fuzz_seconds" "$fuzz_seed"
+step "the fuzz run"
