@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const auto again = fuzz::scratchDir() / "again.beast.json";
-  if (!io::saveDocument(again, d.document, d.libraryDirs, d.unlinked).ok) {
+  if (!io::saveDocument(again, d.document, d.libraryDirs).ok) {
     std::fprintf(stderr, "bm fuzz: a loaded document could not be saved\n");
     std::abort();
   }

@@ -12,26 +12,38 @@
 #include <string>
 #include <string_view>
 
+#include <unistd.h>
+
 #include "engine/anatomy.h"
 
 namespace bm::fuzz {
 
-// The scratch folder of this process, removed at exit. Aborts (a harness bug, not a finding)
-// when it cannot be made.
+// The scratch folder of this process, bm_fuzz_<pid>, removed at a normal exit. A crash (the
+// point of fuzzing) skips that, so each new process first removes the folders of processes that
+// are gone. Aborts (a harness bug, not a finding) when the folder cannot be made.
 inline const std::filesystem::path& scratchDir() {
   static const std::filesystem::path dir = [] {
+    namespace fs = std::filesystem;
     std::error_code ec;
-    std::filesystem::path base = std::filesystem::is_directory("/dev/shm", ec) ? std::filesystem::path("/dev/shm")
-                                                                                : std::filesystem::temp_directory_path();
-    std::string templ = (base / "bm_fuzz_XXXXXX").string();
-    if (!::mkdtemp(templ.data())) {
-      std::perror("bm fuzz: cannot make a scratch folder");
+    const fs::path base = fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm") : fs::temp_directory_path();
+    const std::string prefix = "bm_fuzz_";
+    for (const auto& e : fs::directory_iterator(base, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size()) continue;
+      const std::string pid = name.substr(prefix.size());
+      if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+      if (!fs::exists(fs::path("/proc") / pid, ec)) fs::remove_all(e.path(), ec);
+    }
+    static fs::path made = base / (prefix + std::to_string(::getpid()));
+    fs::remove_all(made, ec);
+    if (!fs::create_directory(made, ec)) {
+      std::fprintf(stderr, "bm fuzz: cannot make the scratch folder %s (%s)\n", made.string().c_str(),
+                   ec.message().c_str());
       std::abort();
     }
-    static std::filesystem::path made = templ;
     std::atexit([] {
       std::error_code e;
-      std::filesystem::remove_all(made, e);
+      fs::remove_all(made, e);
     });
     return made;
   }();
