@@ -61,7 +61,8 @@ catch_discover_tests(test_app PROPERTIES LABELS app)
 # script fails with a clear message without one). It leaves the window screenshot in gui_out/.
 add_test(NAME gui_editor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_test.sh $<TARGET_FILE:beastmaster>
   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_out)
-set_tests_properties(gui_editor PROPERTIES LABELS gui TIMEOUT 180)
+# Alone: under load its xdotool waits time out (seen at a load average of 8).
+set_tests_properties(gui_editor PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
 # /app-gui
 
 # io: library loading, validation and writing. fixture_box (tests/data) is the test animal;
