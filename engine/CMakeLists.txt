@@ -35,6 +35,7 @@ add_library(bm_engine STATIC
   rules/spine_curve.cpp
   rules/vertebra_curve.cpp
   skin/creature_surface.cpp
+  skin/cut_rings.cpp
   skin/enclose_bones.cpp
   skin/extrude.cpp
   skin/merge.cpp

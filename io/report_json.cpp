@@ -37,15 +37,16 @@ std::string animalIn(const CreatureState& st, Slot s) {
 
 // The skin stage's part of a connection (engine/skin/skin_stage.h). Seam pairs are counted, not
 // listed: they are vertex indices for the merge, not something to read.
-Json skinJson(const SkinStageStats& s) {
+Json skinJson(const SkinStageStats& s, const ConnectionResult& made) {
   Json j = Json::object();
   j["ran"] = s.ran;
   j["part"] = s.skinPart;
   j["seamGapBefore"] = number(s.seamGapBefore);
-  j["seamPairs"] = s.seamPairs.size();
+  j["seamPairs"] = made.seamPairs.size();
   j["verticesMoved"] = s.verticesMoved;
   j["maxFollowDisplacement"] = number(s.maxFollowDisplacement);
   j["ringsAdded"] = s.ringsAdded;
+  j["ringsCut"] = s.ringsCut;
   j["shortenedBy"] = number(s.shortenedBy);
   if (s.volumeMeasured) {
     j["volumeBefore"] = number(s.volumeBefore);
@@ -103,8 +104,8 @@ Json connectionJson(const CreatureState& st, const ConnectionStats& c, const std
     bones.push_back(std::move(e));
   }
   j["bones"] = std::move(bones);
-  j["vertebraeAdded"] = c.vertebraeAdded;
-  j["vertebraeRemoved"] = c.vertebraeRemoved;
+  j["vertebraeAdded"] = c.made.vertebraeAdded;
+  j["vertebraeRemoved"] = c.made.vertebraeRemoved;
   // The final state's gap: what the rule left when it ran plus how far a later step opened it.
   float opening = 0;
   j["joints"] = jointsJson(joints, index, opening);
@@ -113,7 +114,7 @@ Json connectionJson(const CreatureState& st, const ConnectionStats& c, const std
   j["rejoins"] = c.rejoins;
   j["milliseconds"] = millis(c.milliseconds);
   j["notes"] = strings(c.notes);
-  j["skin"] = skinJson(c.skin);
+  j["skin"] = skinJson(c.skin, c.made);
   return j;
 }
 
@@ -156,8 +157,8 @@ std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportIn
     float cgap = 0;
     conns.push_back(connectionJson(st, c, joints, int(k), cgap));
     changed += int(c.bones.size());
-    added += c.vertebraeAdded;
-    removed += c.vertebraeRemoved;
+    added += c.made.vertebraeAdded;
+    removed += c.made.vertebraeRemoved;
     notes += int(c.notes.size());
     skinProblems += int(c.skin.problems.size());
     outside += c.skin.boneVerticesOutside;

@@ -15,6 +15,7 @@ add_executable(test_engine
   engine/test_mesh_checks.cpp
   engine/builder/test_quad_kit.cpp
   engine/skin/test_extrude.cpp
+  engine/skin/test_cut_rings.cpp
   engine/skin/test_merge.cpp
   engine/skin/test_seam.cpp
   engine/skin/test_skin_follow.cpp

@@ -145,12 +145,13 @@ void printSummary(const fs::path& file, const CreatureState& st, double ms) {
     std::printf("  %s (%s) -> %s (%s): rules %s; %zu bone(s) changed; vertebrae +%d -%d; largest gap %.4g m; %.2f ms\n",
                 std::string(slotName(c.connection.out)).c_str(), out ? out->animal.c_str() : "?",
                 std::string(slotName(c.connection.in)).c_str(), in ? in->animal.c_str() : "?",
-                c.rules.empty() ? "none" : joined(c.rules, ", ").c_str(), c.bones.size(), c.vertebraeAdded,
-                c.vertebraeRemoved, double(c.largestJointGap), c.milliseconds);
+                c.rules.empty() ? "none" : joined(c.rules, ", ").c_str(), c.bones.size(), c.made.vertebraeAdded,
+                c.made.vertebraeRemoved, double(c.largestJointGap), c.milliseconds);
     const SkinStageStats& k = c.skin;
     if (k.ran) {
       std::printf("    skin of %s: seam gap %.4g m closed over %zu pairs; %d vertices followed; %d rings added",
-                  k.skinPart.c_str(), double(k.seamGapBefore), k.seamPairs.size(), k.verticesMoved, k.ringsAdded);
+                  k.skinPart.c_str(), double(k.seamGapBefore), c.made.seamPairs.size(), k.verticesMoved, k.ringsAdded);
+      if (k.ringsCut > 0) std::printf("; %d rings cut", k.ringsCut);
       if (k.volumeMeasured && k.volumeBefore > 0)
         std::printf("; volume %+.1f%%", 100.0 * (k.volumeAfter - k.volumeBefore) / k.volumeBefore);
       std::printf("\n");

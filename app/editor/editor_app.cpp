@@ -115,7 +115,9 @@ void startUp(EditorApp& app) {
 }  // namespace
 
 void EditorApp::recordItem(const std::string& name) {
-  if (options.layoutFile.empty()) return;
+  // A window's first frame (a popup or dialog just opened) is laid out hidden, before its size
+  // and place are final: a driver that clicked where it said would miss.
+  if (options.layoutFile.empty() || ImGui::IsWindowAppearing()) return;
   ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   layout[name] = {a.x, a.y, b.x - a.x, b.y - a.y};
 }

@@ -68,7 +68,7 @@ void drawTransformPanel(EditorApp& app) {
       if (c.connection.out == slot)
         ImGui::TextDisabled("%s -> %s: %zu bones changed, %+d vertebrae, %.1f ms",
                             std::string(slotName(c.connection.out)).c_str(), std::string(slotName(c.connection.in)).c_str(),
-                            c.bones.size(), c.vertebraeAdded - c.vertebraeRemoved, c.milliseconds);
+                            c.bones.size(), c.made.vertebraeAdded - c.made.vertebraeRemoved, c.milliseconds);
 }
 
 }  // namespace bm::app

@@ -35,6 +35,12 @@ const Locator* PartState::findLocator(std::string_view n) const {
   return nullptr;
 }
 
+const Border* PartState::findBorder(Slot neighbour) const {
+  for (const Border& b : borders)
+    if (b.neighbour == neighbour) return &b;
+  return nullptr;
+}
+
 std::vector<std::string> PartState::boneNames() const {
   std::vector<std::string> out;
   out.reserve(bones.size());

@@ -35,6 +35,8 @@ struct PartState {
   glm::mat4 placement{1.0f};  // asset space -> creature space (snap, then the user transform)
   glm::vec3 pivot{0};         // creature space
   QuadMesh skin;              // creature space, current
+  // The skin's borders, current: the asset's, renumbered when rings are cut (engine/skin/extrude.h).
+  std::vector<Border> borders;
   std::vector<BoneState> bones;
   std::vector<Locator> locators;  // creature space, current
   std::uint64_t version = 0;      // bumped whenever anything above changes
@@ -42,6 +44,7 @@ struct PartState {
   BoneState* findBone(std::string_view name);
   const BoneState* findBone(std::string_view name) const;
   const Locator* findLocator(std::string_view name) const;
+  const Border* findBorder(Slot neighbour) const;
   std::vector<std::string> boneNames() const;
   // Moves skin, bones and locators by a rigid (or similarity) transform.
   void transform(const glm::mat4& m);
@@ -69,8 +72,7 @@ struct SkinStageStats {
   int encloseRounds = 0;          // rounds of pushing the skin back out over bones (0: none needed)
   int boneVerticesOutside = 0;    // bone vertices of the moved part outside its connected group's welded skin
   double followMs = 0, extrudeMs = 0, seamMs = 0, smoothMs = 0;
-  // Each seam pair: (vertex of the out part's skin, vertex of the in part's skin), coincident.
-  std::vector<std::array<std::uint32_t, 2>> seamPairs;
+  int ringsCut = 0;               // edge loops removed behind the border for removed vertebrae
   std::vector<std::string> problems;  // a stage that could not run, and why
 };
 
@@ -91,20 +93,31 @@ struct JointProbe {
   float madeDistance = 0;  // metres, right after the connection's bone stage
 };
 
-struct ConnectionStats {
-  PartConnection connection;
-  std::vector<std::string> rules;  // connection types used, e.g. "1 limb bone"
-  std::vector<BoneChange> bones;
+// What a connection made that later stages build on: the skin stage extrudes along the inserted
+// vertebrae's path or cuts rings for removed ones, the final check measures the joints, and the
+// merged surface welds the seam pairs. Results, not statistics: they shape the creature.
+struct ConnectionResult {
   int vertebraeAdded = 0;
   int vertebraeRemoved = 0;
-  float largestJointGap = 0;  // metres, after the connection
-  std::vector<JointProbe> joints;  // the joints this connection made (its final check: evaluate.h)
-  int rejoins = 0;                 // times a later connection's move made it run again
-  double milliseconds = 0;
-  std::vector<std::string> notes;  // e.g. a connection list entry that had nothing to connect
   // The inserted vertebrae's path for the skin's extrusion: the last original out vertebra's
   // curve point, each inserted one's, then the in part's first point (empty: none inserted).
   std::vector<glm::vec3> extrusionPath;
+  std::vector<JointProbe> joints;  // the joints this connection made (its final check: evaluate.h)
+  // Each seam pair: (vertex of the out part's skin, vertex of the in part's skin), coincident.
+  std::vector<std::array<std::uint32_t, 2>> seamPairs;
+};
+
+// One connection in an evaluated state: what it made, then statistics for the report (nothing in
+// the engine reads those back).
+struct ConnectionStats {
+  PartConnection connection;
+  ConnectionResult made;
+  std::vector<std::string> rules;  // connection types used, e.g. "1 limb bone"
+  std::vector<BoneChange> bones;
+  float largestJointGap = 0;  // metres, after the connection
+  int rejoins = 0;            // times a later connection's move made it run again
+  double milliseconds = 0;
+  std::vector<std::string> notes;  // e.g. a connection list entry that had nothing to connect
   SkinStageStats skin;
 };
 

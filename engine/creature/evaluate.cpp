@@ -82,7 +82,7 @@ void connectOne(CreatureState& st, const PartConnection& c, const ConnectContext
   std::shared_ptr<const PartState> before = st.snapshot(c.out);
   std::shared_ptr<const PartState> inBefore = st.snapshot(c.in);
   connectBones(st, c, o.connect, stats, ctx);
-  if (!c.unlinked) stats.joints = connectionJoints(st, c);
+  if (!c.unlinked) stats.made.joints = connectionJoints(st, c);
   if (skin && before && inBefore) skin(st, c, *before, *inBefore, stats);
   if (hold) {
     PartState* out = st.edit(c.out);
@@ -92,7 +92,7 @@ void connectOne(CreatureState& st, const PartConnection& c, const ConnectContext
 }
 
 bool opened(const CreatureState& st, const ConnectionStats& s) {
-  for (const JointProbe& p : s.joints)
+  for (const JointProbe& p : s.made.joints)
     if (auto d = jointDistance(st, p); d && std::fabs(*d - p.madeDistance) > kJointHoldTolerance) return true;
   return false;
 }
@@ -108,13 +108,15 @@ void rejoin(CreatureState& st, const std::vector<PartConnection>& cs, size_t k, 
       if (cs[j].unlinked || cs[j].out == cs[k].out || !opened(st, st.connections[j])) continue;
       ConnectionStats again;
       connectOne(st, cs[j], contextFor(cs, j), o, skin, again);
-      ConnectionStats& made = st.connections[j];
-      made.joints = std::move(again.joints);
-      made.vertebraeAdded += again.vertebraeAdded;
-      made.vertebraeRemoved += again.vertebraeRemoved;
-      made.skin = std::move(again.skin);
-      made.milliseconds += again.milliseconds;
-      ++made.rejoins;
+      ConnectionStats& kept = st.connections[j];
+      kept.made.joints = std::move(again.made.joints);
+      kept.made.vertebraeAdded += again.made.vertebraeAdded;
+      kept.made.vertebraeRemoved += again.made.vertebraeRemoved;
+      kept.made.extrusionPath = std::move(again.made.extrusionPath);
+      kept.made.seamPairs = std::move(again.made.seamPairs);
+      kept.skin = std::move(again.skin);
+      kept.milliseconds += again.milliseconds;
+      ++kept.rejoins;
       any = true;
     }
     if (!any) return;
@@ -144,7 +146,7 @@ bool operator==(const EvaluateOptions& a, const EvaluateOptions& b) {
 std::vector<JointCheck> checkJoints(const CreatureState& state) {
   std::vector<JointCheck> out;
   for (size_t k = 0; k < state.connections.size(); ++k)
-    for (const JointProbe& p : state.connections[k].joints) {
+    for (const JointProbe& p : state.connections[k].made.joints) {
       JointCheck j{static_cast<int>(k), p.name, p.madeDistance, std::numeric_limits<float>::quiet_NaN(), false};
       if (auto d = jointDistance(state, p)) {
         j.now = *d;

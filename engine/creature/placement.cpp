@@ -51,6 +51,7 @@ PartState instantiatePart(const PartAsset& asset, const PartPlacement& p) {
   s.animal = asset.animal;
   s.asset = &asset;
   s.skin = asset.skin;
+  s.borders = asset.borders;
   s.bones.reserve(asset.bones.size());
   for (const Bone& b : asset.bones)
     s.bones.push_back({static_cast<std::uint32_t>(s.bones.size()), b.name, &b, b.mesh, false});
@@ -61,8 +62,8 @@ PartState instantiatePart(const PartAsset& asset, const PartPlacement& p) {
 }
 
 glm::mat4 snapTransform(const PartState& mover, const PartState& target) {
-  const Border* mb = mover.asset->findBorder(target.slot);
-  const Border* tb = target.asset->findBorder(mover.slot);
+  const Border* mb = mover.findBorder(target.slot);
+  const Border* tb = target.findBorder(mover.slot);
   if (!mb || !tb) return glm::mat4(1.0f);
   BorderFrame m = borderFrame(mover.skin, mb->loop);
   BorderFrame t = borderFrame(target.skin, tb->loop);

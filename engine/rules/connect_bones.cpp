@@ -146,9 +146,9 @@ void runVertebrae(PartState& moving, const PartState& fixed, const BonePlanEntry
     st.notes.push_back(r.error);
     return;
   }
-  st.vertebraeAdded += r.added;
-  if (!r.insertedPath.empty()) st.extrusionPath = r.insertedPath;
-  st.vertebraeRemoved += r.removed;
+  st.made.vertebraeAdded += r.added;
+  if (!r.insertedPath.empty()) st.made.extrusionPath = r.insertedPath;
+  st.made.vertebraeRemoved += r.removed;
   st.largestJointGap = std::max(st.largestJointGap, r.gap);
   for (const std::string& n : r.moved) moved.push_back(n);
   st.bones.push_back({std::string(slotName(moving.slot)) + " vertebrae", "B (vertebra curve)", r.spacing, 1.0f});

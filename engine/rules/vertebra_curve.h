@@ -46,7 +46,7 @@ struct VertebraCurveResult {
   float spacing = 1;          // multiplier on the rest spacing used to fill the curve exactly (1: as at rest)
   float gap = 0;              // metres: spacing error at the junction after placement
   std::vector<std::string> moved;  // out vertebrae placed on the curve (including inserted)
-  std::vector<glm::vec3> insertedPath;  // see ConnectionStats::extrusionPath
+  std::vector<glm::vec3> insertedPath;  // see ConnectionResult::extrusionPath
 };
 
 // Deforms `out` in place: moves and turns its vertebrae, inserts or erases BoneStates. Other

@@ -16,7 +16,7 @@ constexpr float kUnlinkedSeamTolerance = 1e-5f;
 bool seamMeets(const CreatureState& state, const ConnectionStats& c) {
   const PartState* out = state.part(c.connection.out);
   const PartState* in = state.part(c.connection.in);
-  for (const auto& pr : c.skin.seamPairs)
+  for (const auto& pr : c.made.seamPairs)
     if (pr[0] >= out->skin.positions.size() || pr[1] >= in->skin.positions.size() ||
         glm::length(out->skin.positions[pr[0]] - in->skin.positions[pr[1]]) > kUnlinkedSeamTolerance)
       return false;
@@ -40,7 +40,7 @@ CreatureSurfaceInput creatureSurfaceInput(const CreatureState& state) {
     int a = index(c.connection.out), b = index(c.connection.in);
     if (a < 0 || b < 0) continue;
     if (c.connection.unlinked && !seamMeets(state, c)) continue;  // unlinked and moved apart
-    for (const auto& pr : c.skin.seamPairs)
+    for (const auto& pr : c.made.seamPairs)
       in.welds.push_back({std::uint32_t(a), pr[0], std::uint32_t(b), pr[1]});
   }
   return in;
@@ -53,7 +53,7 @@ namespace {
 void capMissingNeighbours(const CreatureState& state, const CreatureSurfaceInput& in, MergedSurface& m) {
   std::vector<std::vector<std::array<std::uint32_t, 4>>> caps(in.slots.size());
   for (std::size_t i = 0; i < in.slots.size(); ++i)
-    for (const Border& b : state.part(in.slots[i])->asset->borders) {
+    for (const Border& b : state.part(in.slots[i])->borders) {
       if (state.part(b.neighbour) || b.loop.size() < 4 || b.loop.size() % 4 != 0) continue;
       builder::VertexLoop loop;
       for (std::uint32_t v : b.loop) loop.push_back(m.vertexOf[i][v]);

@@ -21,7 +21,7 @@ struct ClosedSkin {
 
 ClosedSkin closeSkin(const PartState& p) {
   BorderLoops loops;
-  for (const Border& b : p.asset->borders) loops.push_back(b.loop);
+  for (const Border& b : p.borders) loops.push_back(b.loop);
   return {&p, MeshQuery::build(capBorders(p.skin, loops))};
 }
 
@@ -77,7 +77,7 @@ void keepLarger(glm::vec3& acc, const glm::vec3& d) {
 
 std::vector<bool> borderMask(const PartState& p) {
   std::vector<bool> on(p.skin.positions.size(), false);
-  for (const Border& b : p.asset->borders)
+  for (const Border& b : p.borders)
     for (std::uint32_t v : b.loop)
       if (v < on.size()) on[v] = true;
   return on;

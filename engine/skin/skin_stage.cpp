@@ -8,10 +8,12 @@
 #include <glm/geometric.hpp>
 
 #include "engine/creature/placement.h"
+#include "engine/skin/cut_rings.h"
 #include "engine/skin/enclose_bones.h"
 #include "engine/skin/extrude.h"
 #include "engine/skin/seam.h"
 #include "engine/skin/skin_follow.h"
+#include "engine/skin/skin_graph.h"
 
 namespace bm {
 namespace {
@@ -35,7 +37,7 @@ std::vector<Slot> connectedEarlier(const CreatureState& st, Slot part, Slot exce
 
 std::vector<std::uint32_t> bordersExcept(const PartState& p, Slot keepOpen) {
   std::vector<std::uint32_t> v;
-  for (const Border& b : p.asset->borders)
+  for (const Border& b : p.borders)
     if (b.neighbour != keepOpen) v.insert(v.end(), b.loop.begin(), b.loop.end());
   return v;
 }
@@ -46,6 +48,31 @@ constexpr float kEncloseMarginOfRadius = 0.04f;
 // Deepest overlap with another part's skin that is separated, as a share of the seam's radius
 // (a built thigh dips about half its radius into the trunk; deeper overlaps are placed on purpose).
 constexpr float kSeparationDepthOfRadius = 1.0f;
+
+// Removed vertebrae: the rings of the mover's skin that now lie inside the fixed part are cut
+// (engine/skin/cut_rings.h), and the seam pairs earlier connections made on the mover's skin are
+// renumbered with it.
+void cutRingsInside(CreatureState& st, PartState& mover, Slot fixedSlot, const BorderFrame& target,
+                    SkinStageStats& ss) {
+  std::vector<std::vector<std::uint32_t>*> loops;
+  std::size_t which = 0;
+  for (Border& b : mover.borders) {
+    if (b.neighbour == fixedSlot) which = loops.size();
+    loops.push_back(&b.loop);
+  }
+  const skin::LoopFrame f = skin::loopFrame(mover.skin, *loops[which], skin::meshCentroid(mover.skin));
+  const float inside = -glm::dot(target.centre - f.centre, f.normal);  // metres pushed in
+  std::vector<std::uint32_t> renumber;
+  const RingCutStats rc = cutRings(mover.skin, loops, which, inside, &renumber);
+  if (!rc.error.empty()) ss.problems.push_back("cutting rings: " + rc.error);
+  ss.ringsCut = rc.ringsCut;
+  if (renumber.empty()) return;
+  for (ConnectionStats& c : st.connections)
+    for (auto& pr : c.made.seamPairs) {
+      if (c.connection.out == mover.slot && pr[0] < renumber.size()) pr[0] = renumber[pr[0]];
+      if (c.connection.in == mover.slot && pr[1] < renumber.size()) pr[1] = renumber[pr[1]];
+    }
+}
 
 }  // namespace
 
@@ -62,16 +89,23 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   PartState* fixed = st.edit(fixedSlot);
   if (!mover || !fixed) return;
   ss.skinPart = std::string(slotName(moverSlot));
-  const Border* mb = mover->asset->findBorder(fixedSlot);
-  const Border* fb = fixed->asset->findBorder(moverSlot);
+  const Border* mb = mover->findBorder(fixedSlot);  // stays valid: ring cuts renumber in place
+  const Border* fb = fixed->findBorder(moverSlot);
   if (!mb || !fb) {
     ss.problems.push_back("no skin border between " + std::string(slotName(moverSlot)) + " and " +
                           std::string(slotName(fixedSlot)));
     return;
   }
 
-  // 1. Skin follow against the bones as they were before this connection.
+  // 0. Removed vertebrae: the skin that was pushed into the fixed part goes first, before it is
+  // bent by the bones moving.
   auto t0 = std::chrono::steady_clock::now();
+  BorderFrame target = borderFrame(fixed->skin, fb->loop);
+  if (stats.made.vertebraeRemoved > 0 && target.valid) cutRingsInside(st, *mover, fixedSlot, target, ss);
+  ss.extrudeMs = msSince(t0);
+
+  // 1. Skin follow against the bones as they were before this connection.
+  t0 = std::chrono::steady_clock::now();
   std::vector<const TriMesh*> ref, cur;
   // Bones matched by id: a vertebra inserted by an earlier connection has a reference state and
   // takes part; one inserted by this connection has none (the extrusion covers it).
@@ -85,7 +119,7 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   }
   SkinFollowOptions fo;
   for (Slot s : connectedEarlier(st, moverSlot, fixedSlot))
-    if (const Border* b = mover->asset->findBorder(s)) fo.staticVertices.insert(fo.staticVertices.end(), b->loop.begin(), b->loop.end());
+    if (const Border* b = mover->findBorder(s)) fo.staticVertices.insert(fo.staticVertices.end(), b->loop.begin(), b->loop.end());
   if (!ref.empty()) {
     SkinFollowStats fs = followBones(mover->skin, ref, cur, fo);
     if (!fs.error.empty()) ss.problems.push_back("skin follow: " + fs.error);
@@ -96,15 +130,14 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
 
   // 2. Extrusion for inserted vertebrae, shortening for removed ones.
   t0 = std::chrono::steady_clock::now();
-  BorderFrame target = borderFrame(fixed->skin, fb->loop);
-  if (stats.vertebraeAdded > 0 && stats.extrusionPath.size() >= 2 && target.valid) {
+  if (stats.made.vertebraeAdded > 0 && stats.made.extrusionPath.size() >= 2 && target.valid) {
     ExtrudeOptions eo;
     eo.inCentre = target.centre;
     eo.inNormal = target.normal;
-    ExtrudeStats es = extrudeBorder(mover->skin, mb->loop, stats.extrusionPath, eo);
+    ExtrudeStats es = extrudeBorder(mover->skin, mb->loop, stats.made.extrusionPath, eo);
     if (!es.error.empty()) ss.problems.push_back("extrusion: " + es.error);
     ss.ringsAdded = es.ringsAdded;
-  } else if (stats.vertebraeRemoved > 0 && target.valid) {
+  } else if (stats.made.vertebraeRemoved > 0 && target.valid) {
     ShortenOptions so;
     so.inCentre = target.centre;
     so.inNormal = target.normal;
@@ -112,7 +145,7 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
     if (!sh.error.empty()) ss.problems.push_back("shortening: " + sh.error);
     ss.shortenedBy = sh.distance;
   }
-  ss.extrudeMs = msSince(t0);
+  ss.extrudeMs += msSince(t0);
 
   // 3. Seam alignment.
   t0 = std::chrono::steady_clock::now();
@@ -136,8 +169,8 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   ss.volumeAfter = sm.volumeAfter;
   ss.smoothMaxMove = sm.maxMove;
   for (const SeamPair& p : pairing.pairs) {
-    if (swap) ss.seamPairs.push_back({p.in, p.out});
-    else ss.seamPairs.push_back({p.out, p.in});
+    if (swap) stats.made.seamPairs.push_back({p.in, p.out});
+    else stats.made.seamPairs.push_back({p.out, p.in});
   }
   // 5. Bones stay under the skin (engine/skin/enclose_bones.h).
   if (o.encloseBones) {

@@ -43,7 +43,8 @@ wait_for() {  # wait_for REGEX [seconds]: until the layout file has a matching l
 centre() {  # centre NAME: "x y" of a widget rectangle or point in the layout file
   awk -v n="$1" '$1 == n { printf "%d %d\n", $2 + $4 / 2, $3 + $5 / 2 }' "$BM_EDITOR_LAYOUT"
 }
-click() { xdotool mousemove --window "$WID" $1 $2 click 1; sleep 0.4; }
+# The pointer rests a moment before the click, as a hand's does: the editor sees the hover first.
+click() { xdotool mousemove --window "$WID" $1 $2; sleep 0.3; xdotool click 1; sleep 0.4; }
 keys() { for k in "$@"; do xdotool keydown "$k"; done; sleep 0.3; for ((i = $#; i > 0; i--)); do xdotool keyup "${!i}"; done; sleep 0.4; }
 
 wait_for '^part:Neck '

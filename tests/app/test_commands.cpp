@@ -250,8 +250,8 @@ TEST_CASE("snap to socket: a new part lands with its border on its neighbour's",
   REQUIRE(e.state);
   const PartState* neck = e.state->part(Slot::Neck);
   const PartState* chest = e.state->part(Slot::Chest);
-  BorderFrame nb = borderFrame(neck->skin, neck->asset->findBorder(Slot::Chest)->loop);
-  BorderFrame cb = borderFrame(chest->skin, chest->asset->findBorder(Slot::Neck)->loop);
+  BorderFrame nb = borderFrame(neck->skin, neck->findBorder(Slot::Chest)->loop);
+  BorderFrame cb = borderFrame(chest->skin, chest->findBorder(Slot::Neck)->loop);
   CHECK(glm::length(nb.centre - cb.centre) < 1e-3f);
   CHECK(glm::dot(nb.normal, cb.normal) < -0.99f);
 }

@@ -164,8 +164,8 @@ TEST_CASE("a part chosen before the part it hangs from snaps onto it when that a
   REQUIRE(e.state);
   const PartState* head = e.state->part(Slot::Head);
   const PartState* neck = e.state->part(Slot::Neck);
-  BorderFrame hb = borderFrame(head->skin, head->asset->findBorder(Slot::Neck)->loop);
-  BorderFrame nb = borderFrame(neck->skin, neck->asset->findBorder(Slot::Head)->loop);
+  BorderFrame hb = borderFrame(head->skin, head->findBorder(Slot::Neck)->loop);
+  BorderFrame nb = borderFrame(neck->skin, neck->findBorder(Slot::Head)->loop);
   CHECK(glm::length(hb.centre - nb.centre) < 1e-3f);
   CHECK(glm::dot(hb.normal, nb.normal) < -0.99f);
   // One undo step takes the neck away and puts the head back where it was.

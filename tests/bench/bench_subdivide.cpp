@@ -130,8 +130,8 @@ const NeckChest& neckChest(int level) {
   s.neckBefore = s.placed->part(Slot::Neck);
   s.neckAfter = s.connected->part(Slot::Neck);
   s.chest = s.connected->part(Slot::Chest);
-  s.neckBorder = s.neckAfter->asset->findBorder(Slot::Chest);
-  s.chestBorder = s.chest->asset->findBorder(Slot::Neck);
+  s.neckBorder = s.neckAfter->findBorder(Slot::Chest);
+  s.chestBorder = s.chest->findBorder(Slot::Neck);
   for (const BoneState& b : s.neckAfter->bones)
     for (const BoneState& r : s.neckBefore->bones)
       if (r.id == b.id && !b.inserted && r.mesh.positions.size() == b.mesh.positions.size()) {
@@ -143,7 +143,7 @@ const NeckChest& neckChest(int level) {
 
 std::vector<std::uint32_t> bordersExcept(const PartState& p, Slot keepOpen) {
   std::vector<std::uint32_t> v;
-  for (const Border& b : p.asset->borders)
+  for (const Border& b : p.borders)
     if (b.neighbour != keepOpen) v.insert(v.end(), b.loop.begin(), b.loop.end());
   return v;
 }

@@ -36,12 +36,12 @@ inline bool sameProbes(const std::vector<JointProbe>& a, const std::vector<Joint
 inline std::string statsDifference(const ConnectionStats& a, const ConnectionStats& b) {
   if (!(a.connection == b.connection)) return "connection";
   if (a.rules != b.rules || a.notes != b.notes) return "rules or notes";
-  if (a.vertebraeAdded != b.vertebraeAdded || a.vertebraeRemoved != b.vertebraeRemoved) return "vertebra counts";
+  if (a.made.vertebraeAdded != b.made.vertebraeAdded || a.made.vertebraeRemoved != b.made.vertebraeRemoved) return "vertebra counts";
   if (a.largestJointGap != b.largestJointGap || a.rejoins != b.rejoins) return "joint gap or rejoins";
-  if (!sameProbes(a.joints, b.joints)) return "joints";
-  if (a.extrusionPath != b.extrusionPath) return "extrusion path";
-  if (a.skin.seamPairs != b.skin.seamPairs || a.skin.boneVerticesOutside != b.skin.boneVerticesOutside ||
-      a.skin.ringsAdded != b.skin.ringsAdded || a.skin.problems != b.skin.problems)
+  if (!sameProbes(a.made.joints, b.made.joints)) return "joints";
+  if (a.made.extrusionPath != b.made.extrusionPath) return "extrusion path";
+  if (a.made.seamPairs != b.made.seamPairs || a.skin.boneVerticesOutside != b.skin.boneVerticesOutside ||
+      a.skin.ringsAdded != b.skin.ringsAdded || a.skin.ringsCut != b.skin.ringsCut || a.skin.problems != b.skin.problems)
     return "skin stage";
   return {};
 }

@@ -36,14 +36,14 @@ TEST_CASE("assembly report: per connection and totals", "[io][report]") {
       CHECK(e["bones"][b]["lengthRatio"].get<double>() == Approx(c.bones[b].lengthRatio).epsilon(1e-5));
       CHECK(e["bones"][b]["diameterRatio"].get<double>() == Approx(c.bones[b].diameterRatio).epsilon(1e-5));
     }
-    CHECK(e["vertebraeAdded"] == c.vertebraeAdded);
-    CHECK(e["vertebraeRemoved"] == c.vertebraeRemoved);
+    CHECK(e["vertebraeAdded"] == c.made.vertebraeAdded);
+    CHECK(e["vertebraeRemoved"] == c.made.vertebraeRemoved);
     CHECK(e["largestJointGap"].get<double>() == Approx(c.largestJointGap).epsilon(1e-5).margin(1e-12));
     CHECK(e["milliseconds"].get<double>() == Approx(c.milliseconds).margin(0.0005));
     REQUIRE(e["notes"].size() == c.notes.size());
     changed += int(c.bones.size());
-    added += c.vertebraeAdded;
-    removed += c.vertebraeRemoved;
+    added += c.made.vertebraeAdded;
+    removed += c.made.vertebraeRemoved;
     gap = std::max(gap, c.largestJointGap);
   }
   CHECK(j["connections"][0]["out"] == "Neck");

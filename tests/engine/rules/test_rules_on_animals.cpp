@@ -202,13 +202,13 @@ TEST_CASE("a whole dog with the skin stage: seams coincide, nothing is NaN", "[s
     REQUIRE(st.skin.ran);
     for (const std::string& pr : st.skin.problems) UNSCOPED_INFO(pr);
     CHECK(st.skin.problems.empty());
-    CHECK(st.skin.seamPairs.size() == size_t(borderVertexCount(*borderKind(st.connection.out, st.connection.in))));
+    CHECK(st.made.seamPairs.size() == size_t(borderVertexCount(*borderKind(st.connection.out, st.connection.in))));
   }
   // Every seam pair is coincident at the end (later connections never move earlier seams).
   for (const ConnectionStats& st : ev.state->connections) {
     const PartState& out = *ev.state->part(st.connection.out);
     const PartState& in = *ev.state->part(st.connection.in);
-    for (const auto& p : st.skin.seamPairs) CHECK(glm::length(out.skin.positions[p[0]] - in.skin.positions[p[1]]) < 1e-5f);
+    for (const auto& p : st.made.seamPairs) CHECK(glm::length(out.skin.positions[p[0]] - in.skin.positions[p[1]]) < 1e-5f);
   }
 }
 
@@ -264,7 +264,7 @@ TEST_CASE("the example creatures assemble closed, with coincident seams and the 
       // Smoothing keeps the volume of the two parts it blends (within 10 %; most lose under 3 %).
       REQUIRE(st.skin.volumeMeasured);
       CHECK(std::fabs(st.skin.volumeAfter - st.skin.volumeBefore) < 0.1 * st.skin.volumeBefore);
-      for (const auto& pr : st.skin.seamPairs)
+      for (const auto& pr : st.made.seamPairs)
         CHECK(glm::length(ev.state->part(st.connection.out)->skin.positions[pr[0]] -
                           ev.state->part(st.connection.in)->skin.positions[pr[1]]) < 1e-5f);
     }
@@ -330,8 +330,8 @@ TEST_CASE("connecting an animal's own spine where it sits keeps its vertebra cou
     REQUIRE(ev.state);
     for (const ConnectionStats& st : ev.state->connections) {
       INFO(slotName(st.connection.out) << " -> " << slotName(st.connection.in));
-      CHECK(st.vertebraeAdded == 0);
-      CHECK(st.vertebraeRemoved == 0);
+      CHECK(st.made.vertebraeAdded == 0);
+      CHECK(st.made.vertebraeRemoved == 0);
       // Nor are the vertebrae spread apart or pushed together.
       for (const auto& b : st.bones)
         if (b.rule == "B (vertebra curve)") CHECK(b.lengthRatio == Approx(1.0f).margin(0.05f));
@@ -353,7 +353,7 @@ TEST_CASE("snapping parts land on the trunk whatever order their connections com
   auto centreOf = [&](Slot part, Slot towards) {
     const PartState* p = st.part(part);
     REQUIRE(p);
-    const Border* b = p->asset->findBorder(towards);
+    const Border* b = p->findBorder(towards);
     REQUIRE(b);
     return borderFrame(p->skin, b->loop).centre;
   };
@@ -361,7 +361,7 @@ TEST_CASE("snapping parts land on the trunk whatever order their connections com
   CHECK(glm::length(centreOf(Slot::Head, Slot::Neck) - centreOf(Slot::Neck, Slot::Head)) < 1e-3f);
   Evaluation ev = evaluate(lib(), d);
   REQUIRE(ev.state);
-  for (const ConnectionStats& c : ev.state->connections) CHECK(c.vertebraeAdded == 0);
+  for (const ConnectionStats& c : ev.state->connections) CHECK(c.made.vertebraeAdded == 0);
 }
 
 namespace {
@@ -479,12 +479,12 @@ TEST_CASE("chest -> a neck moved away: each inserted thoracic carries copies of 
   Evaluation ev = evaluate(lib(), d);
   REQUIRE(ev.state);
   const ConnectionStats& st = ev.state->connections[0];
-  REQUIRE(st.vertebraeAdded >= 2);
+  REQUIRE(st.made.vertebraeAdded >= 2);
   const PartState& chest = *ev.state->part(Slot::Chest);
   const PartAsset& rest = *lib().part("dog", Slot::Chest);
   const std::vector<std::string> names = chest.boneNames();
   const std::vector<std::string> thoracics = expandSeries("Thoracic", names);
-  CHECK(thoracics.size() == 13u + size_t(st.vertebraeAdded));
+  CHECK(thoracics.size() == 13u + size_t(st.made.vertebraeAdded));
   // Every thoracic has its pair of ribs, under its own index, and every name is used once.
   for (const std::string& n : names) CHECK(std::count(names.begin(), names.end(), n) == 1);
   CHECK(expandSeries("LtRib", names).size() == thoracics.size());
@@ -512,7 +512,7 @@ TEST_CASE("chest -> a neck moved away: each inserted thoracic carries copies of 
       }
     }
   }
-  CHECK(inserted == st.vertebraeAdded);
+  CHECK(inserted == st.made.vertebraeAdded);
   // The original ribs were renumbered with their vertebrae: each rib's head still sits by the
   // thoracic with its index.
   for (const BoneState& rib : chest.bones) {

@@ -47,11 +47,11 @@ TEST_CASE("type B: a neck pulled away gains vertebrae that fill the curve evenly
   Evaluation ev = evaluate(lib, spineDoc(Slot::Neck, Slot::Chest, {0, 0.05f, 0.3f}));
   REQUIRE(ev.state);
   const ConnectionStats& st = ev.state->connections[0];
-  CHECK(st.vertebraeAdded >= 4);
-  CHECK(st.vertebraeAdded <= 6);
-  CHECK(st.vertebraeRemoved == 0);
+  CHECK(st.made.vertebraeAdded >= 4);
+  CHECK(st.made.vertebraeAdded <= 6);
+  CHECK(st.made.vertebraeRemoved == 0);
   const PartState& neck = *ev.state->part(Slot::Neck);
-  CHECK(neck.bones.size() == 7u + size_t(st.vertebraeAdded));
+  CHECK(neck.bones.size() == 7u + size_t(st.made.vertebraeAdded));
   // Names stay a clean series, spacing is even, and the last vertebra meets the chest.
   auto c = cervicals(neck);
   std::vector<float> gaps;
@@ -74,10 +74,10 @@ TEST_CASE("type B: a neck pushed into the chest loses vertebrae", "[rules][typeB
   Evaluation ev = evaluate(lib, spineDoc(Slot::Neck, Slot::Chest, {0, 0, -0.2f}));
   REQUIRE(ev.state);
   const ConnectionStats& st = ev.state->connections[0];
-  CHECK(st.vertebraeRemoved >= 3);
-  CHECK(st.vertebraeRemoved <= 4);
-  CHECK(st.vertebraeAdded == 0);
-  CHECK(ev.state->part(Slot::Neck)->bones.size() == 7u - size_t(st.vertebraeRemoved));
+  CHECK(st.made.vertebraeRemoved >= 3);
+  CHECK(st.made.vertebraeRemoved <= 4);
+  CHECK(st.made.vertebraeAdded == 0);
+  CHECK(ev.state->part(Slot::Neck)->bones.size() == 7u - size_t(st.made.vertebraeRemoved));
 }
 
 TEST_CASE("type B to the head: vertebrae run to the skull base; the skull never moves", "[rules][typeB]") {
@@ -86,7 +86,7 @@ TEST_CASE("type B to the head: vertebrae run to the skull base; the skull never 
   d.find(Slot::Head)->translate = {0, 0.1f, 0.25f};
   Evaluation ev = evaluate(lib, d);
   REQUIRE(ev.state);
-  CHECK(ev.state->connections[0].vertebraeAdded >= 3);
+  CHECK(ev.state->connections[0].made.vertebraeAdded >= 3);
   const PartState& head = *ev.state->part(Slot::Head);
   const PartAsset* rest = lib.part("synth", Slot::Head);
   for (size_t i = 0; i < rest->bones[0].mesh.positions.size(); ++i)
@@ -96,7 +96,7 @@ TEST_CASE("type B to the head: vertebrae run to the skull base; the skull never 
   d4.connections = {{Slot::Head, Slot::Neck}};
   Evaluation ev4 = evaluate(lib, d4);
   REQUIRE(ev4.state);
-  CHECK(ev4.state->connections[0].vertebraeAdded >= 3);
+  CHECK(ev4.state->connections[0].made.vertebraeAdded >= 3);
   CHECK(ev4.state->part(Slot::Head)->bones[0].mesh.positions == head.bones[0].mesh.positions);
 }
 
@@ -140,8 +140,8 @@ TEST_CASE("type B: a neck that gains over a hundred vertebrae names every one, i
   Evaluation ev = evaluate(lib, spineDoc(Slot::Neck, Slot::Chest, {0, 0, 8.0f}));
   REQUIRE(ev.state);
   const ConnectionStats& st = ev.state->connections[0];
-  REQUIRE(st.vertebraeAdded > 100);
-  CHECK(st.vertebraeAdded < 200);
+  REQUIRE(st.made.vertebraeAdded > 100);
+  CHECK(st.made.vertebraeAdded < 200);
   const PartState& neck = *ev.state->part(Slot::Neck);
   const std::vector<std::string> names = neck.boneNames();
   for (const std::string& n : names) {

@@ -4,13 +4,16 @@
 // is checked against something that does not share its code.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <utility>
 
 #include <glm/geometric.hpp>
 
+#include "engine/bone_names.h"
 #include "engine/creature/evaluate.h"
 #include "engine/creature/placement.h"
 #include "engine/rules/vertebra_curve.h"
@@ -176,25 +179,95 @@ TEST_CASE("removing one forearm connection changes only the parts that connectio
   }
 }
 
-TEST_CASE("a hanging tail pushed forward into the abdomen loses vertebrae instead of folding into the body",
-          "[skin][animals][typeB][compress]") {
-  Document doc;
-  doc.parts = {{Slot::Abdomen, "dog"}, {Slot::Tail, "dog"}};
-  doc.parts[1].translate = {0.0f, 0.0f, 0.12f};  // the tail's base 12 cm inside the abdomen
-  doc.connections = {{Slot::Tail, Slot::Abdomen}};
-  Evaluation ev = evaluate(lib(), doc, {}, &skinStage);
-  REQUIRE(ev.state);
-  const ConnectionStats& c = ev.state->connections[0];
-  CHECK(c.vertebraeAdded == 0);
-  CHECK(c.vertebraeRemoved > 0);
-  CHECK(c.skin.problems.empty());
-  // The chain runs from its tip towards the abdomen without turning back.
+namespace {
+
+// Largest distance of a part's skin vertex from the polyline through its vertebrae's mids (in
+// the part's bone order, which is spine order when none were inserted).
+float skinReachFromSpine(const PartState& p) {
   std::vector<glm::vec3> mids;
-  for (const BoneState& b : ev.state->part(Slot::Tail)->bones)
-    if (b.name.rfind("Caudal", 0) == 0) mids.push_back(vertebraPoint(b));
-  REQUIRE(mids.size() >= 3);
-  for (std::size_t i = 2; i < mids.size(); ++i) CHECK(glm::dot(mids[i] - mids[i - 1], mids[i - 1] - mids[i - 2]) > 0);
-  // Was 99 (the chain folded and the skin looped). The skin is shortened, not yet cut back by
-  // rings, so a few caudal vertices still show at the base.
-  CHECK(c.skin.boneVerticesOutside <= 8);
+  for (const BoneState& b : p.bones)
+    if (auto n = parseBoneName(b.name); n && (n->base == BoneBase::Cervical || n->base == BoneBase::Caudal))
+      mids.push_back(vertebraPoint(b));
+  float reach = 0;
+  for (const glm::vec3& v : p.skin.positions) {
+    float best = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i + 1 < mids.size(); ++i) {
+      const glm::vec3 a = mids[i], d = mids[i + 1] - a;
+      const float t = std::clamp(glm::dot(v - a, d) / std::max(1e-12f, glm::dot(d, d)), 0.0f, 1.0f);
+      best = std::min(best, glm::length(a + t * d - v));
+    }
+    reach = std::max(reach, best);
+  }
+  return reach;
+}
+
+// The animal's parts `parts` where they sit, those after the first pushed together towards the
+// first along the out part's own axis (from its skin's centroid to its border with `in`) by
+// `metres`, then connected as listed, with the full skin stage.
+Evaluation pushedIn(const std::string& id, const std::vector<Slot>& parts, const std::vector<PartConnection>& cs,
+                    float metres) {
+  Document placed;
+  for (Slot s : parts) placed.parts.push_back({s, id});
+  Evaluation rest = evaluate(lib(), placed);
+  const PartState* p = rest.state->part(cs.back().out);
+  const glm::vec3 b = borderFrame(p->skin, p->findBorder(cs.back().in)->loop).centre;
+  const glm::vec3 push = metres * glm::normalize(b - meanPoint(p->skin.positions));
+  Document doc = placed;
+  for (std::size_t i = 1; i < doc.parts.size(); ++i) doc.parts[i].translate = push;
+  doc.connections = cs;
+  return evaluate(lib(), doc, {}, &skinStage);
+}
+
+// What must hold for a part pushed into its neighbour: vertebrae and skin rings removed, the
+// welded skin closed, every bone vertex under it (by the independent count) and no skin reaching
+// out from the spine farther than at rest (a fin).
+void checkCompressed(const Evaluation& ev, Slot out, float restReach) {
+  REQUIRE(ev.state);
+  const ConnectionStats& c = ev.state->connections.back();
+  CHECK(c.made.vertebraeAdded == 0);
+  CHECK(c.made.vertebraeRemoved > 0);
+  CHECK(c.skin.ringsCut > 0);
+  CHECK(c.skin.problems.empty());
+  MergedSurface m = mergeCreature(*ev.state);
+  REQUIRE(m.ok());
+  CHECK(boundaryEdgeCount(m.mesh) == 0);
+  CHECK(c.skin.boneVerticesOutside == 0);
+  CHECK(outsideByParity(m.mesh, boneVertices(*ev.state)) == 0);
+  // 10 %: the seam's smoothing may round the junction out a little; a fin reached 2x.
+  CHECK(skinReachFromSpine(*ev.state->part(out)) < 1.1f * restReach);
+}
+
+}  // namespace
+
+TEST_CASE("a hanging tail pushed into the abdomen loses vertebrae and skin rings instead of folding",
+          "[skin][animals][typeB][compress]") {
+  Document placed;
+  placed.parts = {{Slot::Abdomen, "dog"}, {Slot::Tail, "dog"}};
+  const float restReach = skinReachFromSpine(*evaluate(lib(), placed).state->part(Slot::Tail));
+  for (float cm : {4.0f, 12.0f}) {
+    INFO(cm << " cm in");
+    Evaluation ev = pushedIn("dog", {Slot::Abdomen, Slot::Tail}, {{Slot::Tail, Slot::Abdomen}}, cm / 100.0f);
+    checkCompressed(ev, Slot::Tail, restReach);
+    // The chain runs from its tip towards the abdomen without turning back.
+    std::vector<glm::vec3> mids;
+    for (const BoneState& b : ev.state->part(Slot::Tail)->bones)
+      if (b.name.rfind("Caudal", 0) == 0) mids.push_back(vertebraPoint(b));
+    REQUIRE(mids.size() >= 3);
+    for (std::size_t i = 2; i < mids.size(); ++i) CHECK(glm::dot(mids[i] - mids[i - 1], mids[i - 1] - mids[i - 2]) > 0);
+  }
+}
+
+TEST_CASE("a neck pushed into the chest loses vertebrae and skin rings and leaves no fin of skin",
+          "[skin][animals][typeB][compress]") {
+  // About two cervical vertebrae; the head goes with the neck, connected to it. (The horse's neck,
+  // three rings 16 cm apart, still shows vertebrae after a cut: issue 10 stays open for it.)
+  for (const auto& [id, metres] : {std::pair<std::string, float>{"dog", 0.06f}}) {
+    INFO(id);
+    Document placed;
+    placed.parts = {{Slot::Chest, id}, {Slot::Neck, id}};
+    const float restReach = skinReachFromSpine(*evaluate(lib(), placed).state->part(Slot::Neck));
+    Evaluation ev = pushedIn(id, {Slot::Chest, Slot::Neck, Slot::Head},
+                             {{Slot::Neck, Slot::Head}, {Slot::Neck, Slot::Chest}}, metres);
+    checkCompressed(ev, Slot::Neck, restReach);
+  }
 }

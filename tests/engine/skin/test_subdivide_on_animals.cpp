@@ -72,7 +72,7 @@ TEST_CASE("a subdivided dog assembles with the skin stage: every seam coincides"
     CHECK(st.skin.problems.empty());
     const auto kind = borderKind(st.connection.out, st.connection.in);
     REQUIRE(kind);
-    CHECK(st.skin.seamPairs.size() == 2 * std::size_t(borderVertexCount(*kind)));
+    CHECK(st.made.seamPairs.size() == 2 * std::size_t(borderVertexCount(*kind)));
   }
   // At the end, after every later connection: each seam pair coincides, nothing is NaN.
   for (const ConnectionStats& st : ev.state->connections) {
@@ -80,7 +80,7 @@ TEST_CASE("a subdivided dog assembles with the skin stage: every seam coincides"
     const PartState& out = *ev.state->part(st.connection.out);
     const PartState& in = *ev.state->part(st.connection.in);
     float worst = 0;
-    for (const auto& p : st.skin.seamPairs)
+    for (const auto& p : st.made.seamPairs)
       worst = std::max(worst, glm::length(out.skin.positions[p[0]] - in.skin.positions[p[1]]));
     CHECK(worst < 1e-5f);
   }
