@@ -2,8 +2,9 @@
 // artist makes through the editor's commands (move, rotate, scale, snap on and off, swap an
 // animal, add and remove parts, connect, the three disconnect modes, delete and reorder
 // connections, mirror, undo, redo, a whole animal), and after every step the editor's cached
-// Evaluator must give exactly what a fresh evaluation of the same document gives.
-// BM_CACHE_STEPS=10000 runs the long version (docs/performance.md).
+// Evaluator must give exactly what a fresh evaluation of the same document gives, with every
+// coordinate finite. BM_CACHE_STEPS=10000 runs the long version (docs/performance.md; under the
+// sanitizers, docs/robustness.md).
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -18,6 +19,7 @@
 #include "engine/skin/skin_stage.h"
 #include "io/document_io.h"
 #include "io/library.h"
+#include "tests/common/finite_state.h"
 #include "tests/common/same_state.h"
 
 using namespace bm;
@@ -134,8 +136,8 @@ void runSequence(unsigned seed, int steps, SkinStage skin) {
   REQUIRE(d.ids.size() >= 3);
   placeWholeAnimal(m, "dog");
   Evaluator cached(skin);
-  int differences = 0, evaluated = 0;
-  std::string seen;
+  int differences = 0, evaluated = 0, nonFinite = 0;
+  std::string seen, firstNaN;
   for (int i = 0; i < steps; ++i) {
     d.step();
     Evaluation c = cached.evaluate(animals(), m.current.doc);
@@ -145,10 +147,13 @@ void runSequence(unsigned seed, int steps, SkinStage skin) {
     ++evaluated;
     const std::string diff = testutil::stateDifference(*c.state, *f.state);
     if (!diff.empty() && ++differences <= 5) seen += "step " + std::to_string(i) + ": " + diff + "\n";
+    if (std::string nan = testutil::firstNonFinite(*c.state); !nan.empty() && nonFinite++ == 0)
+      firstNaN = "step " + std::to_string(i) + ": " + nan;
   }
   CHECK(evaluated > steps / 2);
-  INFO("seed " << seed << ", first differences:\n" << seen);
+  INFO("seed " << seed << ", first differences:\n" << seen << "first non-finite coordinate: " << firstNaN);
   CHECK(differences == 0);
+  CHECK(nonFinite == 0);
 }
 
 }  // namespace
