@@ -11,7 +11,7 @@ seconds=${1:-45}
 seed=${2:-1}
 shift $(( $# < 2 ? $# : 2 ))
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(fuzz_document fuzz_sidecar fuzz_animal_file fuzz_specimen fuzz_part_gltf fuzz_evaluate)
+[ ${#targets[@]} -eq 0 ] && targets=(fuzz_document fuzz_sidecar fuzz_animal_file fuzz_specimen fuzz_part_gltf fuzz_evaluate fuzz_part_evaluate)
 jobs=${BM_FUZZ_JOBS:-2}  # one fuzzer per core
 # An input slower than this is a finding (a hang or a blow-up): the slowest seed, a whole fixture
 # creature evaluated under the sanitizers, takes under a second.
@@ -30,9 +30,11 @@ run_one() {
   local t=$1 out=$build/fuzz/$1
   mkdir -p "$out/corpus"
   rm -f "$out"/crash-* "$out"/leak-* "$out"/timeout-* "$out"/oom-* "$out"/slow-unit-*
-  # Dictionaries of the formats' words (tests/fuzz/*.dict); the end-to-end target reads documents.
+  # Dictionaries of the formats' words (tests/fuzz/*.dict); the end-to-end targets read a
+  # document and a part glTF.
   local words=${t#fuzz_} dict=()
   [ "$words" = evaluate ] && words=document
+  [ "$words" = part_evaluate ] && words=part_gltf
   [ -f "tests/fuzz/$words.dict" ] && dict=(-dict="tests/fuzz/$words.dict")
   # New inputs go to corpus/ (kept between runs); the seeds are read only.
   if "$build/tests/fuzz/$t" -seed="$seed" -max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb="$rss_mb" \

@@ -1,7 +1,8 @@
 # libFuzzer targets for every loader and one end to end (docs/robustness.md). Built only with
 # -DBM_FUZZ=ON and clang: `cmake --preset sanitize` (CMakePresets.json), or scripts/fuzz.sh.
 enable_testing()
-set(BM_FUZZ_TARGETS fuzz_document fuzz_sidecar fuzz_animal_file fuzz_specimen fuzz_part_gltf fuzz_evaluate)
+set(BM_FUZZ_TARGETS fuzz_document fuzz_sidecar fuzz_animal_file fuzz_specimen fuzz_part_gltf fuzz_evaluate
+    fuzz_part_evaluate)
 foreach(t IN LISTS BM_FUZZ_TARGETS)
   add_executable(${t} ${t}.cpp)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -61,3 +62,5 @@ bm_fuzz_seeds(fuzz_sidecar "(${slots})\\.json" 8192 ${shipped})  # 124 of 175 fi
 bm_fuzz_seeds(fuzz_animal_file "animal\\.json" ${any} ${shipped})
 bm_fuzz_seeds(fuzz_specimen "specimen\\.json" ${any} ${shipped})
 bm_fuzz_seeds(fuzz_part_gltf "(${slots})\\.(glb|gltf)" 16384 ${shipped})  # 105 of 175 files, every slot
+# The fixture animal's own parts: the creature they are evaluated in is made of them.
+bm_fuzz_seeds(fuzz_part_evaluate "(${slots})\\.glb" ${any} ${PROJECT_SOURCE_DIR}/tests/data/animals/fixture_box)
