@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "engine/creature/placement.h"
+#include "io/atomic_file.h"
 #include "io/document_io.h"
 
 namespace bm::app {
@@ -90,7 +91,11 @@ void clearAutosave(const Autosave& a) {
 
 std::optional<Recovery> pendingRecovery(const Autosave& a) {
   std::error_code ec;
-  if (a.dir.empty() || !fs::exists(a.file(), ec)) return std::nullopt;
+  if (a.dir.empty()) return std::nullopt;
+  // An autosave killed between its two renames left a journal: finish it first, so that the
+  // document and its source are of the same autosave (io/atomic_file.h).
+  if (fs::is_directory(a.dir, ec)) io::cleanStaleTemporaries(a.dir);
+  if (!fs::exists(a.file(), ec)) return std::nullopt;
   Recovery r;
   r.autosaveFile = a.file();
   std::ifstream in(a.sourceFile());

@@ -62,7 +62,9 @@ struct Recovery {
   std::filesystem::path autosaveFile;
   std::filesystem::path source;  // the document it was an unsaved version of; may be empty
 };
-// The recovery on offer at start-up, if the last session left an autosave behind.
+// The recovery on offer at start-up, if the last session left an autosave behind. An autosave
+// that was killed while it wrote is first finished or dropped (io::cleanStaleTemporaries), so
+// the document and the source offered are always of the same autosave.
 std::optional<Recovery> pendingRecovery(const Autosave& a);
 // Loads the autosave into the model as unsaved changes to `source` (so Save writes there).
 CommandResult recover(EditorModel& m, DocumentFile& f, const Recovery& r);
