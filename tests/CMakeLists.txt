@@ -233,6 +233,16 @@ bm_cli_test(assemble_fifo_is_not_a_missing_file CODE 1 FIFOS ${BM_CLI_OUT}/fifo.
   ARGS assemble ${BM_CLI_OUT}/fifo.beast.json
   STDERR_REGEX "fifo\\.beast\\.json: is not a regular file \\(a FIFO" STDERR_ONE_LINE)
 
+# kill -9 at every point of the write phase of assemble, Save and autosave (issue 11): a child
+# traced with ptrace is killed at system call stops spread over its writes (tests/app/write_killer.h).
+add_executable(test_kill_writes app/test_kill_writes.cpp)
+target_include_directories(test_kill_writes PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_kill_writes PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  BM_BEASTMASTER_EXE="$<TARGET_FILE:beastmaster>")
+target_link_libraries(test_kill_writes PRIVATE bm_editor_model Catch2::Catch2WithMain)
+add_dependencies(test_kill_writes beastmaster)
+catch_discover_tests(test_kill_writes PROPERTIES LABELS cli)
+
 # builder: the built-in animals from assets/animals/*/specimen.json (needs io to read them).
 add_executable(test_builder
   engine/builder/test_build_animal.cpp
