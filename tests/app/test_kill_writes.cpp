@@ -77,6 +77,7 @@ Tally killTrials(const fs::path& dir, const Files& old, const Files& fresh, cons
   REQUIRE(whole.exitCode == 0);
   REQUIRE(whole.writeStops > 0);  // the write phase was found
   REQUIRE(stateOf(dir, old, fresh) == SetState::New);
+  REQUIRE(hiddenFiles(dir).empty());
   Tally t;
   t.trials = std::min(kMaxTrials, whole.writeStops);
   for (int i = 0; i < t.trials; ++i) {
