@@ -242,7 +242,7 @@ target_compile_definitions(test_kill_writes PRIVATE BM_TEST_DATA="${CMAKE_CURREN
   BM_BEASTMASTER_EXE="$<TARGET_FILE:beastmaster>")
 target_link_libraries(test_kill_writes PRIVATE bm_editor_model Catch2::Catch2WithMain)
 add_dependencies(test_kill_writes beastmaster)
-catch_discover_tests(test_kill_writes PROPERTIES LABELS cli)
+catch_discover_tests(test_kill_writes PROPERTIES LABELS cli RUN_SERIAL TRUE)
 
 # builder: the built-in animals from assets/animals/*/specimen.json (needs io to read them).
 add_executable(test_builder

@@ -46,6 +46,18 @@ inline bool createsTemporary(pid_t pid, const __ptrace_syscall_info& info) {
   return name.size() > 5 && name[0] == '.' && name.compare(name.size() - 4, 4, ".tmp") == 0;
 }
 
+// Calls whose number varies from run to run with the machine's load and the worker threads'
+// timing (waits, memory): not kill points, so that stop k is the same point of every run.
+inline bool countsAsWriteStop(unsigned long long nr) {
+  switch (nr) {
+    case SYS_futex: case SYS_sched_yield: case SYS_nanosleep: case SYS_clock_nanosleep: case SYS_madvise:
+    case SYS_mmap: case SYS_munmap: case SYS_mprotect: case SYS_brk: case SYS_mremap:
+      return false;
+    default:
+      return true;
+  }
+}
+
 // Starts `child` (run in a forked process, which it must not return from) under ptrace and
 // kills it at write stop `killAt` (< 0: never). Returns once the child is gone and reaped.
 inline TracedRun traceAndKill(const std::function<void()>& child, int killAt) {
@@ -63,6 +75,7 @@ inline TracedRun traceAndKill(const std::function<void()>& child, int killAt) {
   REQUIRE(::ptrace(PTRACE_SETOPTIONS, pid, nullptr, PTRACE_O_TRACESYSGOOD | PTRACE_O_EXITKILL) == 0);
   TracedRun run;
   bool writing = false;
+  unsigned long long lastCall = 0;  // the call whose entry or exit this stop is
   int signal = 0;
   for (;;) {
     REQUIRE(::ptrace(PTRACE_SYSCALL, pid, nullptr, reinterpret_cast<void*>(long(signal))) == 0);
@@ -79,7 +92,8 @@ inline TracedRun traceAndKill(const std::function<void()>& child, int killAt) {
     __ptrace_syscall_info info{};
     REQUIRE(::ptrace(PTRACE_GET_SYSCALL_INFO, pid, reinterpret_cast<void*>(sizeof info), &info) > 0);
     writing = writing || createsTemporary(pid, info);
-    if (!writing) continue;
+    if (info.op == PTRACE_SYSCALL_INFO_ENTRY) lastCall = info.entry.nr;
+    if (!writing || !countsAsWriteStop(lastCall)) continue;
     if (run.writeStops++ == killAt) {
       ::kill(pid, SIGKILL);
       REQUIRE(::waitpid(pid, &status, 0) == pid);
