@@ -23,7 +23,8 @@ void printUsage(std::FILE* to) {
       "                   [--png OUT.png [--view V] [--size WxH] [--xray] [--silhouette] ...]\n"
       "                                                evaluate a creature document and write its outputs\n"
       "       beastmaster build-animals [SPEC...] --out DIR  build animals from specimen.json files\n"
-      "       beastmaster help                         this text\n"
+      "       beastmaster version                      the version (also --version)\n"
+      "       beastmaster help                         this text; COMMAND --help tells more of one\n"
       "Library directories default to the shipped assets/animals (BEASTMASTER_LIBRARY overrides).\n",
       to);
 }
@@ -41,11 +42,17 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) all.emplace_back(argv[i]);
     return bm::app::runEditor(all);
   }
-  if (cmd == "help" || cmd == "--help" || cmd == "-h") {
+  if ((cmd == "help" || cmd == "--help" || cmd == "-h") && rest.empty()) {
     printUsage(stdout);
     return 0;
   }
-  if (cmd == "--version") {
+  std::string named;  // help COMMAND: that command's own --help
+  if (cmd == "help") {
+    named = rest[0];
+    cmd = named;
+    rest = {"--help"};
+  }
+  if (cmd == "--version" || cmd == "version") {
     std::puts("beastmaster " BM_VERSION);
     return 0;
   }
@@ -54,6 +61,6 @@ int main(int argc, char** argv) {
   if (cmd == "render") return bm::app::runRender(rest);
   if (cmd == "assemble") return bm::app::runAssemble(rest);
   if (cmd == "build-animals") return bm::app::runBuildAnimals(rest);
-  std::fprintf(stderr, "beastmaster: unknown command '%s' (try 'beastmaster help')\n", argv[1]);
+  std::fprintf(stderr, "beastmaster: unknown command '%s' (try 'beastmaster help')\n", std::string(cmd).c_str());
   return 2;
 }

@@ -121,6 +121,16 @@ function(bm_cli_test name)
   set_tests_properties(cli_${name} PROPERTIES LABELS cli ENVIRONMENT "BEASTMASTER_LIBRARY=${T_LIBRARY}")
 endfunction()
 
+# One grammar (issue 15): every subcommand explains itself with --help, and an unknown option is
+# named together with the command.
+foreach(cmd validate animals render assemble build-animals)
+  bm_cli_test(${cmd}_help CODE 0 ARGS ${cmd} --help STDOUT_REGEX "^usage: beastmaster ${cmd} ")
+  bm_cli_test(${cmd}_unknown_option CODE 2 ARGS ${cmd} --no-such-option
+              STDERR_REGEX "^beastmaster ${cmd}: unknown option '--no-such-option' .*beastmaster ${cmd} --help" STDERR_ONE_LINE)
+endforeach()
+bm_cli_test(help_on_a_command CODE 0 ARGS help render STDOUT_REGEX "^usage: beastmaster render ")
+bm_cli_test(version_command CODE 0 ARGS version STDOUT_REGEX "^beastmaster [0-9]+\\.[0-9]+")
+bm_cli_test(version_option CODE 0 ARGS --version STDOUT_REGEX "^beastmaster [0-9]+\\.[0-9]+")
 bm_cli_test(validate_fixture CODE 0 ARGS validate ${BM_CLI_DATA}/animals/fixture_box
   STDOUT_REGEX "fixture_box \\(.*\\): OK\n.*1 animal\\(s\\) checked: 1 OK, 0 invalid; 0 error")
 # Each malformed folder (written by make_fixture --malformed) names its file and field.

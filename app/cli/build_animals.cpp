@@ -34,7 +34,7 @@ int runBuildAnimals(const Words& args) {
       continue;
     }
     if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "beastmaster build-animals: unknown option '%s' (try --help)\n", a.c_str());
+      std::fprintf(stderr, "beastmaster build-animals: unknown option '%s' (try 'beastmaster build-animals --help')\n", a.c_str());
       return 2;
     }
     specs.emplace_back(a);

@@ -56,7 +56,7 @@ std::string parseArgs(const Words& args, RenderRequest& r) {
     } else if (std::string err; parsePictureOption(args, i, r.picture, err)) {
       if (!err.empty()) return err;
     } else if (a.rfind("--", 0) == 0) {
-      return "unknown option '" + a + "' (see 'beastmaster help')";
+      return "unknown option '" + a + "' (see 'beastmaster render --help')";
     } else {
       positional.push_back(a);
     }
@@ -100,7 +100,20 @@ std::string loadAnimalScene(const fs::path& dir, AnimalScene& scene) {
 
 }  // namespace
 
+const char* kUsage =
+    "usage: beastmaster render PATH --png OUT.png [--view side|front|top|three-quarter]\n"
+    "                          [--size WxH] [--xray] [--wireframe] [--silhouette] [--transparent]\n"
+    "Renders an animal folder (its parts as they sit) or a creature document (evaluated as\n"
+    "'assemble' does) headless into a PNG. --size defaults to the view's own; --xray shows the bones\n"
+    "through the skin, --wireframe the skin's quads, --silhouette a black shape on white for\n"
+    "drawing over, --transparent an alpha background.";
+
 int runRender(const Words& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::puts(kUsage);
+      return 0;
+    }
   RenderRequest req;
   if (std::string e = parseArgs(args, req); !e.empty()) return fail(e, 2);
 
