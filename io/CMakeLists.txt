@@ -3,6 +3,7 @@ add_library(bm_io STATIC
   atomic_file.cpp
   document_io.cpp
   export_gltf.cpp
+  export_frame.cpp
   export_obj.cpp
   export_stl.cpp
   library.cpp

@@ -17,12 +17,13 @@ std::string groupName(const std::string& name) {
 
 }  // namespace
 
-std::string encodeObj(const MergedSurface& surface) {
+std::string encodeObj(const MergedSurface& surface, const ExportFrame& frame) {
   std::string out;
   out.reserve(surface.mesh.positions.size() * 40 + surface.mesh.quads.size() * 32 + 64);
-  out += "# beastmaster creature skin: metres, +Y up, facing +Z; quads, one group per part\n";
+  out += "# beastmaster creature skin: " + describeFrame(frame) + "; quads, one group per part\n";
   char buf[128];
-  for (const auto& p : surface.mesh.positions) {
+  for (const auto& creature : surface.mesh.positions) {
+    const glm::vec3 p = toFrame(creature, frame);
     std::snprintf(buf, sizeof buf, "v %.9g %.9g %.9g\n", p.x, p.y, p.z);
     out += buf;
   }
@@ -37,7 +38,7 @@ std::string encodeObj(const MergedSurface& surface) {
   return out;
 }
 
-WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& surface) {
+WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& surface, const ExportFrame& frame) {
   WriteResult r;
   if (!surface.ok()) {
     r.ok = false;
@@ -52,7 +53,7 @@ WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& sur
       return r;
     }
   }
-  return writeFileAtomic(file, encodeObj(surface));
+  return writeFileAtomic(file, encodeObj(surface, frame));
 }
 
 }  // namespace bm::io

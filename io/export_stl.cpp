@@ -13,11 +13,11 @@ void put(std::string& s, const void* p, std::size_t n) { s.append(static_cast<co
 
 }  // namespace
 
-std::string encodeStl(const TriMesh& mesh) {
+std::string encodeStl(const TriMesh& mesh, const std::string& text) {
   std::string s;
   s.reserve(84 + mesh.triangles.size() * 50);
   char header[80] = {};
-  std::strncpy(header, "beastmaster creature skin, metres, +Y up", sizeof header - 1);
+  std::strncpy(header, text.c_str(), sizeof header - 1);
   put(s, header, 80);
   const std::uint32_t n = static_cast<std::uint32_t>(mesh.triangles.size());
   put(s, &n, 4);
@@ -33,7 +33,8 @@ std::string encodeStl(const TriMesh& mesh) {
   return s;
 }
 
-bool encodeClosedStl(const QuadMesh& welded, std::string& bytes, std::string& error, StlStats* stats) {
+bool encodeClosedStl(const QuadMesh& welded, std::string& bytes, std::string& error, StlStats* stats,
+                     const ExportFrame& frame) {
   for (std::size_t v = 0; v < welded.positions.size(); ++v) {
     const auto& p = welded.positions[v];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
@@ -41,7 +42,7 @@ bool encodeClosedStl(const QuadMesh& welded, std::string& bytes, std::string& er
       return false;
     }
   }
-  QuadMesh capped = welded;
+  QuadMesh capped = inFrame(welded, frame);
   StlStats st;
   st.caps = capWithQuads(capped);
   CapStats fans;
@@ -49,13 +50,14 @@ bool encodeClosedStl(const QuadMesh& welded, std::string& bytes, std::string& er
   st.caps.fanCaps = fans.fanCaps;
   st.triangles = static_cast<int>(closed.triangles.size());
   if (stats) *stats = st;
-  bytes = encodeStl(closed);
+  bytes = encodeStl(closed, "beastmaster creature skin, " + describeFrame(frame));
   return true;
 }
 
-WriteResult writeStl(const std::filesystem::path& file, const QuadMesh& welded, StlStats* stats) {
+WriteResult writeStl(const std::filesystem::path& file, const QuadMesh& welded, StlStats* stats,
+                     const ExportFrame& frame) {
   std::string bytes, error;
-  if (!encodeClosedStl(welded, bytes, error, stats)) return {false, file.string() + ": " + error};
+  if (!encodeClosedStl(welded, bytes, error, stats, frame)) return {false, file.string() + ": " + error};
   return writeFileAtomic(file, bytes);
 }
 

@@ -23,6 +23,7 @@
 #include "engine/skin/skin_stage.h"
 #include "engine/skin/subdivide.h"
 #include "io/export_gltf.h"
+#include "io/export_frame.h"
 #include "io/export_obj.h"
 #include "io/export_stl.h"
 #include "io/png.h"
@@ -39,6 +40,8 @@ struct AssembleRequest {
   std::optional<fs::path> skeleton, report, png, obj, glb, stl;
   bool merged = false;
   int subdivide = 0;
+  std::optional<io::UpAxis> up;  // --up / --units: OBJ and STL (glb keeps glTF's Y-up metres)
+  std::optional<io::Unit> unit;
   PictureOptions picture;
   bool pictureOptionGiven = false;
 };
@@ -48,16 +51,26 @@ int fail(const std::string& message, int code = 1) {
   return code;
 }
 
+// The frame of an OBJ or STL file: the format's default, with what --up and --units say.
+io::ExportFrame frameFor(const AssembleRequest& r, io::ExportFrame f) {
+  if (r.up) f.up = *r.up;
+  if (r.unit) f.unit = *r.unit;
+  return f;
+}
+
 const char* kUsage =
     "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
     "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
+    "                            [--up y|z] [--units m|cm|mm]\n"
     "                            [--png OUT.png [--view side|front|top|three-quarter] [--size WxH]\n"
     "                             [--xray] [--wireframe] [--silhouette] [--transparent]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
     "and writes what is asked for: the skeleton glTF, the assembly report (docs/formats.md), the skin\n"
     "as OBJ (welded, quads, one group per part), glb (a node per part; --merged adds one welded mesh)\n"
     "or STL (welded and closed), and a picture. --subdivide N Catmull-Clark subdivides every part's\n"
-    "skin N times (0-4) before assembly, for a sculpting base mesh.";
+    "skin N times (0-4) before assembly, for a sculpting base mesh. --up and --units set the frame of\n"
+    "the OBJ and STL files (defaults: OBJ y and m; STL z and mm, as slicers and Blender read it); glb\n"
+    "is always glTF's +Y up in metres.";
 
 std::string parseArgs(const Words& args, AssembleRequest& r) {
   std::vector<std::string> positional;
@@ -78,6 +91,12 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
       slot = fs::path(*v);
     } else if (a == "--merged") {
       r.merged = true;
+    } else if (a == "--up") {
+      std::string w = value().value_or("");
+      if (!(r.up = io::parseUpAxis(w))) return "--up '" + w + "': expected y or z";
+    } else if (a == "--units") {
+      std::string w = value().value_or("");
+      if (!(r.unit = io::parseUnit(w))) return "--units '" + w + "': expected m, cm or mm";
     } else if (a == "--subdivide") {
       std::string s = value().value_or("");
       char* end = nullptr;
@@ -101,6 +120,7 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
   r.document = positional[0];
   if (r.pictureOptionGiven && !r.png) return "--view, --size, --xray, --wireframe, --silhouette and --transparent need --png OUT.png";
   if (r.merged && !r.glb) return "--merged needs --glb OUT.glb";
+  if ((r.up || r.unit) && !r.obj && !r.stl) return "--up and --units set the frame of --obj and --stl: give one of them";
   // No output may overwrite the document or another output.
   std::vector<std::pair<std::string, fs::path>> files{{"CREATURE.json", r.document}};
   if (r.skeleton) files.push_back({"--skeleton", *r.skeleton});
@@ -191,7 +211,7 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     if (!surface.ok()) return "welding the skin: " + surface.error;
   }
   if (req.obj) {
-    out.add(*req.obj, io::encodeObj(surface));
+    out.add(*req.obj, io::encodeObj(surface, frameFor(req, io::ExportFrame{})));
     done.push_back("welded skin, quads, a group per part");
   }
   if (req.glb) {
@@ -204,7 +224,7 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     done.push_back(req.merged ? "a node per part and a merged mesh" : "a node per part");
   }
   if (req.stl) {
-    if (!io::encodeClosedStl(surface.mesh, bytes, error)) return req.stl->string() + ": " + error;
+    if (!io::encodeClosedStl(surface.mesh, bytes, error, nullptr, frameFor(req, io::kStlDefaultFrame))) return req.stl->string() + ": " + error;
     out.add(*req.stl, std::move(bytes));
     done.push_back("welded and closed");
   }

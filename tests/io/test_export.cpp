@@ -16,6 +16,7 @@
 #include "engine/mesh_checks.h"
 #include "engine/skin/merge.h"
 #include "engine/skin/seam.h"
+#include "io/export_frame.h"
 #include "io/export_gltf.h"
 #include "io/export_obj.h"
 #include "io/export_stl.h"
@@ -133,6 +134,58 @@ TEST_CASE("OBJ export refuses a bad surface and leaves no file", "[io][export]")
   CHECK_FALSE(r.ok);
   CHECK(r.error.find("bad.obj") != std::string::npos);
   CHECK_FALSE(fs::exists(dir.path / "bad.obj"));
+}
+
+namespace {
+
+// assimp's "Minimum point (x y z)" or "Maximum point (x y z)".
+glm::vec3 assimpPoint(const std::string& info, const std::string& field) {
+  const auto at = info.find(field);
+  REQUIRE(at != std::string::npos);
+  glm::vec3 p;
+  REQUIRE(std::sscanf(info.c_str() + at + field.size(), " (%f %f %f)", &p.x, &p.y, &p.z) == 3);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("STL stands on Z in millimetres by default, and any mesh export takes --up and --units", "[io][export]") {
+  const Creature c = creature();
+  const MergedSurface s = mergeParts(c.parts(), c.welds);
+  REQUIRE(s.ok());
+  CHECK(io::toFrame({1, 2, 3}, io::kStlDefaultFrame) == glm::vec3(1000, -3000, 2000));
+  CHECK(io::toFrame({1, 2, 3}, {io::UpAxis::Y, io::Unit::Centimetre}) == glm::vec3(100, 200, 300));
+  // A turn and a positive scale keep the outside out: the enclosed volume scales by 1e9.
+  const TriMesh tri = closedTriangles(s.mesh), mm = closedTriangles(io::inFrame(s.mesh, io::kStlDefaultFrame));
+  CHECK(enclosedVolume(mm) == Approx(1e9 * enclosedVolume(tri)).epsilon(1e-3));
+
+  iotest::TempDir dir;
+  REQUIRE(io::writeStl(dir.path / "c.stl", s.mesh).ok);
+  REQUIRE(io::writeObj(dir.path / "c.obj", s).ok);
+  REQUIRE(io::writeObj(dir.path / "z.obj", s, {io::UpAxis::Z, io::Unit::Millimetre}).ok);
+  CHECK(iotest::readText(dir.path / "c.stl").rfind("beastmaster creature skin, millimetres, +Z up", 0) == 0);
+  CHECK(iotest::readText(dir.path / "z.obj").find("millimetres, +Z up") != std::string::npos);
+  // Read back by assimp, which we did not write: the STL's height (Z) is the OBJ's Y in mm, its
+  // depth (Y) the OBJ's Z turned, and an OBJ asked for Z up in mm matches the STL.
+  {
+    INFO("assimp not installed (package assimp-utils; scripts/deps.sh test installs it)");
+    REQUIRE(haveCommand("assimp"));
+  }
+  int st = 0;
+  auto box = [&](const char* name) {
+    const std::string info = run("assimp info '" + (dir.path / name).string() + "' 2>&1", &st);
+    REQUIRE(st == 0);
+    return std::pair<glm::vec3, glm::vec3>{assimpPoint(info, "Minimum point"), assimpPoint(info, "Maximum point")};
+  };
+  const auto [stlMin, stlMax] = box("c.stl");
+  const auto [objMin, objMax] = box("c.obj");
+  const auto [zMin, zMax] = box("z.obj");
+  CHECK(stlMin.z == Approx(1000 * objMin.y).margin(0.01));
+  CHECK(stlMax.z == Approx(1000 * objMax.y).margin(0.01));
+  CHECK(stlMin.y == Approx(-1000 * objMax.z).margin(0.01));
+  CHECK(stlMax.x == Approx(1000 * objMax.x).margin(0.01));
+  CHECK(glm::length(zMin - stlMin) < 0.01f);
+  CHECK(glm::length(zMax - stlMax) < 0.01f);
 }
 
 TEST_CASE("STL export is welded and closed", "[io][export]") {
