@@ -15,12 +15,35 @@ std::string groupName(const std::string& name) {
   return s;
 }
 
+// Clay tints for the parts' materials, in group order: light, and far enough apart that
+// neighbouring parts read as different in a viewport.
+constexpr float kTints[][3] = {{0.80f, 0.72f, 0.62f}, {0.66f, 0.74f, 0.80f}, {0.74f, 0.80f, 0.66f},
+                               {0.82f, 0.68f, 0.70f}, {0.72f, 0.68f, 0.82f}, {0.80f, 0.78f, 0.60f}};
+
 }  // namespace
 
-std::string encodeObj(const MergedSurface& surface, const ExportFrame& frame) {
+std::filesystem::path mtlPathFor(const std::filesystem::path& obj) {
+  std::filesystem::path m = obj;
+  return m.replace_extension(".mtl");
+}
+
+std::string encodeMtl(const MergedSurface& surface) {
+  std::string out = "# beastmaster creature skin materials: one per part\n";
+  char buf[160];
+  for (std::size_t i = 0; i < surface.groups.size(); ++i) {
+    const float* t = kTints[i % (sizeof kTints / sizeof kTints[0])];
+    std::snprintf(buf, sizeof buf, "newmtl %s\nKd %.3f %.3f %.3f\nKa 0 0 0\nKs 0.05 0.05 0.05\nNs 20\nd 1\nillum 2\n\n",
+                  groupName(surface.groups[i].name).c_str(), t[0], t[1], t[2]);
+    out += buf;
+  }
+  return out;
+}
+
+std::string encodeObj(const MergedSurface& surface, const ExportFrame& frame, const std::string& mtl) {
   std::string out;
   out.reserve(surface.mesh.positions.size() * 40 + surface.mesh.quads.size() * 32 + 64);
   out += "# beastmaster creature skin: " + describeFrame(frame) + "; quads, one group per part\n";
+  if (!mtl.empty()) out += "mtllib " + mtl + "\n";
   char buf[128];
   for (const auto& creature : surface.mesh.positions) {
     const glm::vec3 p = toFrame(creature, frame);
@@ -29,6 +52,7 @@ std::string encodeObj(const MergedSurface& surface, const ExportFrame& frame) {
   }
   for (const MergedGroup& g : surface.groups) {
     out += "g " + groupName(g.name) + "\n";
+    if (!mtl.empty()) out += "usemtl " + groupName(g.name) + "\n";
     for (std::uint32_t f = g.firstQuad; f < g.firstQuad + g.quadCount && f < surface.mesh.quads.size(); ++f) {
       const auto& q = surface.mesh.quads[f];
       std::snprintf(buf, sizeof buf, "f %u %u %u %u\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
@@ -38,7 +62,8 @@ std::string encodeObj(const MergedSurface& surface, const ExportFrame& frame) {
   return out;
 }
 
-WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& surface, const ExportFrame& frame) {
+WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& surface, const ExportFrame& frame,
+                     bool withMtl) {
   WriteResult r;
   if (!surface.ok()) {
     r.ok = false;
@@ -53,7 +78,11 @@ WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& sur
       return r;
     }
   }
-  return writeFileAtomic(file, encodeObj(surface, frame));
+  OutputSet out;
+  const std::filesystem::path mtl = mtlPathFor(file);
+  out.add(file, encodeObj(surface, frame, withMtl ? mtl.filename().string() : std::string()));
+  if (withMtl) out.add(mtl, encodeMtl(surface));
+  return out.commit();
 }
 
 }  // namespace bm::io

@@ -12,13 +12,22 @@
 
 namespace bm::io {
 
-// The OBJ text: a comment line, every vertex ("v x y z", 9 significant digits), then per group
-// "g <name>" and its quads ("f a b c d", 1-based). Group names have whitespace replaced by '_'.
-// Deterministic.
-std::string encodeObj(const MergedSurface& surface, const ExportFrame& frame = {});
+// The OBJ text: a comment line, "mtllib <mtl>" when `mtl` is given, every vertex ("v x y z", 9
+// significant digits), then per group "g <name>", "usemtl <name>" (with an mtl) and its quads
+// ("f a b c d", 1-based). Group names have whitespace replaced by '_'. The material per part is
+// what keeps the parts apart in Blender's default OBJ import, which drops groups. Deterministic.
+std::string encodeObj(const MergedSurface& surface, const ExportFrame& frame = {}, const std::string& mtl = {});
 
-// encodeObj through writeFileAtomic. Refuses (ok = false, nothing written) a surface that is
-// not ok() or has a non-finite coordinate, naming the file and the vertex.
-WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& surface, const ExportFrame& frame = {});
+// The material library beside it: one "newmtl <name>" per group, each its own clay tint.
+std::string encodeMtl(const MergedSurface& surface);
+
+// The .mtl file written next to `obj` (same name, extension .mtl).
+std::filesystem::path mtlPathFor(const std::filesystem::path& obj);
+
+// The OBJ and (with `withMtl`) its .mtl through one OutputSet, both or neither. Refuses (ok =
+// false, nothing written) a surface that is not ok() or has a non-finite coordinate, naming the
+// file and the vertex.
+WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& surface, const ExportFrame& frame = {},
+                     bool withMtl = true);
 
 }  // namespace bm::io

@@ -39,6 +39,7 @@ struct AssembleRequest {
   fs::path document;
   std::optional<fs::path> skeleton, report, png, obj, glb, stl;
   bool merged = false;
+  bool mtl = true;  // --obj writes its .mtl beside it unless --no-mtl
   int subdivide = 0;
   std::optional<io::UpAxis> up;  // --up / --units: OBJ and STL (glb keeps glTF's Y-up metres)
   std::optional<io::Unit> unit;
@@ -61,12 +62,12 @@ io::ExportFrame frameFor(const AssembleRequest& r, io::ExportFrame f) {
 const char* kUsage =
     "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
     "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
-    "                            [--up y|z] [--units m|cm|mm]\n"
+    "                            [--up y|z] [--units m|cm|mm] [--no-mtl]\n"
     "                            [--png OUT.png [--view side|front|top|three-quarter] [--size WxH]\n"
     "                             [--xray] [--wireframe] [--silhouette] [--transparent]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
     "and writes what is asked for: the skeleton glTF, the assembly report (docs/formats.md), the skin\n"
-    "as OBJ (welded, quads, one group per part), glb (a node per part; --merged adds one welded mesh)\n"
+    "as OBJ (welded, quads, one group and material per part, with OUT.mtl beside it unless --no-mtl), glb (a node per part; --merged adds one welded mesh)\n"
     "or STL (welded and closed), and a picture. --subdivide N Catmull-Clark subdivides every part's\n"
     "skin N times (0-4) before assembly, for a sculpting base mesh. --up and --units set the frame of\n"
     "the OBJ and STL files (defaults: OBJ y and m; STL z and mm, as slicers and Blender read it); glb\n"
@@ -91,6 +92,8 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
       slot = fs::path(*v);
     } else if (a == "--merged") {
       r.merged = true;
+    } else if (a == "--no-mtl") {
+      r.mtl = false;
     } else if (a == "--up") {
       std::string w = value().value_or("");
       if (!(r.up = io::parseUpAxis(w))) return "--up '" + w + "': expected y or z";
@@ -120,6 +123,7 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
   r.document = positional[0];
   if (r.pictureOptionGiven && !r.png) return "--view, --size, --xray, --wireframe, --silhouette and --transparent need --png OUT.png";
   if (r.merged && !r.glb) return "--merged needs --glb OUT.glb";
+  if (!r.mtl && !r.obj) return "--no-mtl needs --obj OUT.obj";
   if ((r.up || r.unit) && !r.obj && !r.stl) return "--up and --units set the frame of --obj and --stl: give one of them";
   // No output may overwrite the document or another output.
   std::vector<std::pair<std::string, fs::path>> files{{"CREATURE.json", r.document}};
@@ -127,6 +131,7 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
   if (r.report) files.push_back({"--report", *r.report});
   if (r.png) files.push_back({"--png", *r.png});
   if (r.obj) files.push_back({"--obj", *r.obj});
+  if (r.obj && r.mtl) files.push_back({"--obj's material library", io::mtlPathFor(*r.obj)});
   if (r.glb) files.push_back({"--glb", *r.glb});
   if (r.stl) files.push_back({"--stl", *r.stl});
   for (size_t i = 0; i < files.size(); ++i)
@@ -184,8 +189,10 @@ void printSummary(const fs::path& file, const CreatureState& st, double ms) {
 // The outputs asked for, in the order they are reported.
 std::vector<fs::path> requestedOutputs(const AssembleRequest& r) {
   std::vector<fs::path> files;
-  for (const std::optional<fs::path>* f : {&r.skeleton, &r.report, &r.obj, &r.glb, &r.stl, &r.png})
+  for (const std::optional<fs::path>* f : {&r.skeleton, &r.report, &r.obj, &r.glb, &r.stl, &r.png}) {
     if (*f) files.push_back(**f);
+    if (f == &r.obj && r.obj && r.mtl) files.push_back(io::mtlPathFor(*r.obj));
+  }
   return files;
 }
 
@@ -211,8 +218,13 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     if (!surface.ok()) return "welding the skin: " + surface.error;
   }
   if (req.obj) {
-    out.add(*req.obj, io::encodeObj(surface, frameFor(req, io::ExportFrame{})));
-    done.push_back("welded skin, quads, a group per part");
+    const fs::path mtl = io::mtlPathFor(*req.obj);
+    out.add(*req.obj, io::encodeObj(surface, frameFor(req, io::ExportFrame{}), req.mtl ? mtl.filename().string() : ""));
+    done.push_back("welded skin, quads, a group and material per part");
+    if (req.mtl) {
+      out.add(mtl, io::encodeMtl(surface));
+      done.push_back("a material per part for the OBJ");
+    }
   }
   if (req.glb) {
     CreatureSurfaceInput in = creatureSurfaceInput(state);

@@ -123,6 +123,21 @@ TEST_CASE("OBJ export keeps quads, one group per part, welded", "[io][export]") 
   CHECK(assimpField(info, "Faces:") == static_cast<long>(s.mesh.quads.size()));
   CHECK(assimpField(info, "Meshes:") == 3);
   CHECK(info.find("polygon") != std::string::npos);  // raw import: the quads stayed quads
+  // A material per part, from the .mtl written beside it (Blender's default import keeps these).
+  REQUIRE(fs::exists(dir.path / "creature.mtl"));
+  CHECK(assimpField(info, "Materials:") == 1 + 3);  // assimp lists its own DefaultMaterial first
+  for (const char* part : {"'Neck'", "'Chest'", "'Tail'"}) CHECK(info.find(part) != std::string::npos);
+}
+
+TEST_CASE("OBJ export without its material library writes the OBJ alone", "[io][export]") {
+  const Creature c = creature();
+  const MergedSurface s = mergeParts(c.parts(), c.welds);
+  iotest::TempDir dir;
+  REQUIRE(io::writeObj(dir.path / "bare.obj", s, {}, false).ok);
+  CHECK_FALSE(fs::exists(dir.path / "bare.mtl"));
+  const std::string text = iotest::readText(dir.path / "bare.obj");
+  CHECK(text.find("mtllib") == std::string::npos);
+  CHECK(text.find("usemtl") == std::string::npos);
 }
 
 TEST_CASE("OBJ export refuses a bad surface and leaves no file", "[io][export]") {
