@@ -44,3 +44,26 @@ target_compile_definitions(beastmaster PRIVATE
 target_link_libraries(beastmaster PRIVATE bm_editor_model bm_render bm_io bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
 # The ImGui backend headers live beside the prebuilt library (toolchain.md).
 target_include_directories(beastmaster PRIVATE /usr/include/imgui/backends)
+
+# The man page, from the program's own help texts (app/desktop/make_man.cmake).
+set(BM_MAN_PAGE ${CMAKE_CURRENT_BINARY_DIR}/beastmaster.1)
+add_custom_command(OUTPUT ${BM_MAN_PAGE}
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:beastmaster> -DVERSION=${PROJECT_VERSION} -DOUT=${BM_MAN_PAGE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/desktop/make_man.cmake
+  DEPENDS beastmaster ${CMAKE_CURRENT_SOURCE_DIR}/desktop/make_man.cmake VERBATIM)
+add_custom_target(beastmaster_man ALL DEPENDS ${BM_MAN_PAGE})
+
+# Installed like a desktop application: the program, its animals and examples (found from
+# <prefix>/bin as ../share/beastmaster, app/cli/library_dirs.cpp), the desktop entry, AppStream
+# metadata, the MIME type of *.beast.json, the icon and the man page.
+include(GNUInstallDirs)
+set(BM_APP_ID org.beastmaster.Beastmaster)
+install(TARGETS beastmaster RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/animals ${PROJECT_SOURCE_DIR}/assets/examples
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/beastmaster)
+install(FILES desktop/${BM_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES desktop/${BM_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+install(FILES desktop/${BM_APP_ID}.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
+install(FILES desktop/beastmaster.png DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps
+        RENAME ${BM_APP_ID}.png)
+install(FILES ${BM_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

@@ -3,14 +3,14 @@
 # usage: scripts/deps.sh build|test
 # As root it runs apt-get; otherwise it prints the exact apt line to run and fails.
 # `test` also installs the outside checkers the tests run (they fail, not skip, without them):
-# the Khronos glTF validator from npm into tests/tools, assimp, and clang for the sanitizer build
-# and the fuzzers (docs/robustness.md).
+# the Khronos glTF validator from npm into tests/tools, assimp, the desktop-entry and AppStream
+# validators, and clang for the sanitizer build and the fuzzers (docs/robustness.md).
 set -euo pipefail
 
 build_pkgs=(build-essential cmake pkg-config
   libglfw3-dev libimgui-dev libglm-dev libopenmesh-dev libembree-dev libtinygltf-dev
   nlohmann-json3-dev catch2 libstb-dev libepoxy-dev libegl-dev libegl1 libgl1-mesa-dri)
-test_pkgs=(xvfb xauth xdotool imagemagick assimp-utils clang libclang-rt-14-dev)
+test_pkgs=(xvfb xauth xdotool imagemagick assimp-utils clang libclang-rt-14-dev desktop-file-utils appstream)
 
 mode=${1:-build}
 want=("${build_pkgs[@]}")

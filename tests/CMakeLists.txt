@@ -248,6 +248,13 @@ bm_cli_test(assemble_fifo_is_not_a_missing_file CODE 1 FIFOS ${BM_CLI_OUT}/fifo.
   ARGS assemble ${BM_CLI_OUT}/fifo.beast.json
   STDERR_REGEX "fifo\\.beast\\.json: is not a regular file \\(a FIFO" STDERR_ONE_LINE)
 
+# cmake --install into a temporary prefix: the installed program finds its animals; the desktop
+# entry and AppStream metadata pass their validators (tests/app/install_check.cmake).
+add_test(NAME install_into_a_prefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_prefix
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/app/install_check.cmake)
+set_tests_properties(install_into_a_prefix PROPERTIES LABELS cli)
+
 # kill -9 at every point of the write phase of assemble, Save and autosave (issue 11): a child
 # traced with ptrace is killed at system call stops spread over its writes (tests/app/write_killer.h).
 add_executable(test_kill_writes app/test_kill_writes.cpp)
