@@ -4,6 +4,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -127,6 +128,24 @@ void EditorApp::recordPoint(const std::string& name, glm::vec2 p) {
   layout[name] = {p.x, p.y, 0, 0};
 }
 
+namespace {
+
+// Frames left out of --frame-times: the first ones load the library and fill the driver's caches.
+constexpr int kWarmUpFrames = 11;
+
+// --frame-times: median, 95th percentile and worst frame, so that a few slow frames (an
+// evaluation, a dialog opening) show instead of vanishing in a mean.
+void printFrameTimes(EditorApp& app) {
+  std::vector<double>& t = app.frameTimes;
+  if (t.empty()) return;
+  std::sort(t.begin(), t.end());
+  auto at = [&](double q) { return t[std::min(t.size() - 1, static_cast<std::size_t>(q * double(t.size())))]; };
+  std::printf("frame time: median %.2f ms, p95 %.2f ms, max %.2f ms over %zu frames (last evaluation %.1f ms)\n",
+              at(0.5), at(0.95), t.back(), t.size(), app.lastEvaluationMs);
+}
+
+}  // namespace
+
 int runEditor(const Words& args) {
   EditorApp app;
   if (!parseArgs(args, app.options)) return 2;
@@ -228,11 +247,9 @@ int runEditor(const Words& args) {
     if (std::string e = autosaveIfDue(app.model, app.file, app.autosave, t1); !e.empty()) app.say(e, true);
 
     app.frameMs = 0.9 * app.frameMs + 0.1 * (t1 - t0) * 1000.0;
-    if (app.frameCount++ > 10) app.frameMsSum += (t1 - t0) * 1000.0;
+    if (app.frameCount++ >= kWarmUpFrames && app.options.reportFrameTimes) app.frameTimes.push_back((t1 - t0) * 1000.0);
   }
-  if (app.options.reportFrameTimes && app.frameCount > 11)
-    std::printf("frame time: mean %.2f ms over %d frames (last evaluation %.1f ms)\n",
-                app.frameMsSum / (app.frameCount - 11), app.frameCount - 11, app.lastEvaluationMs);
+  if (app.options.reportFrameTimes) printFrameTimes(app);
 
   int ww = 0, wh = 0;
   glfwGetWindowSize(app.window, &ww, &wh);

@@ -139,8 +139,9 @@ struct EditorApp {
   bool quitConfirmed = false;
 
   // Frame timing (ms), for the status line and --frame-times.
-  double frameMs = 0, frameMsSum = 0;
+  double frameMs = 0;
   int frameCount = 0;
+  std::vector<double> frameTimes;  // ms per frame after the first few (--frame-times)
 
   // Widget rectangles for tests (BM_EDITOR_LAYOUT), rewritten when they change.
   std::map<std::string, std::array<float, 4>> layout;

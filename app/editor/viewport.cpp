@@ -196,7 +196,8 @@ void drawViewport(EditorApp& app) {
     float amount = gizmoAmount(d.drag, gv, mouse, io.KeyCtrl);
     const char* unit = d.drag.gizmo.mode == GizmoMode::Translate ? " m" : d.drag.gizmo.mode == GizmoMode::Rotate ? " deg" : "x";
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%s %.3f%s%s", d.live ? "live re-connection:" : "moving:", amount, unit,
+    const char* doing = d.drag.gizmo.mode == GizmoMode::Translate ? "moving:" : d.drag.gizmo.mode == GizmoMode::Rotate ? "rotating:" : "scaling:";
+    std::snprintf(buf, sizeof buf, "%s %.3f%s%s", d.live ? "live re-connection:" : doing, amount, unit,
                   d.live ? (app.lastEvaluationMs <= EditorApp::kFrameBudgetMs ? " (re-evaluated every frame)"
                                                                                : " (re-evaluated on release)")
                          : "");

@@ -119,5 +119,7 @@ print("saved document OK:", len(parts), "parts,", len(d["connections"]), "connec
 PY
 [ -s "$OUT/window.png" ] || fail "no window screenshot"
 grep -q '^f ' "$OUT/creature.obj" || fail "the OBJ export has no faces"
+grep -q '^newmtl Neck' "$OUT/creature.mtl" || fail "the OBJ export has no material library with the parts"
+grep -qE '^frame time: median [0-9.]+ ms, p95 [0-9.]+ ms, max [0-9.]+ ms' "$OUT/stdout.txt" || fail "--frame-times printed no median, p95 and max"
 cat "$OUT/stdout.txt"
 echo "gui_test: OK (window screenshot: $OUT/window.png)"
