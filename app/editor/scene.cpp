@@ -128,7 +128,10 @@ void renderScene(EditorApp& app) {
     if (!b.empty()) app.view.options.grid.height = b.min.y;
   }
   render::RenderOptions o = app.view.options;
-  o.background = {0.17f, 0.17f, 0.19f, 1.0f};
+  // The viewport's dark grey, except in silhouette mode: a black shape on paper, as the
+  // silhouette render and the sheet an artist draws over (dark grey on dark grey did not read).
+  o.background = o.silhouette ? glm::vec4(0.96f, 0.95f, 0.93f, 1.0f) : glm::vec4(0.17f, 0.17f, 0.19f, 1.0f);
+  if (o.silhouette) o.silhouetteColour = {0.02f, 0.02f, 0.03f};
   app.renderer->render(list, app.view.camera, app.view.viewport, o);
 }
 
