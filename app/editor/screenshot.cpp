@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "app/editor/editor_app.h"
+#include "app/editor/model/file_paths.h"
 #include "io/png.h"
 #include "render/offscreen.h"
 
@@ -33,7 +34,7 @@ CommandResult writeScreenshot(EditorApp& app, const ScreenshotRequest& r) {
   target.target.reset();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (io::WriteResult w = io::writePng(r.file, r.width, r.height, rgba); !w) return {false, "Screenshot: " + w.error};
-  return {true, "wrote " + r.file.string() + " (" + std::to_string(r.width) + "x" + std::to_string(r.height) + ")"};
+  return {true, "wrote " + displayPath(r.file) + " (" + std::to_string(r.width) + "x" + std::to_string(r.height) + ")"};
 }
 
 CommandResult writeWindowPng(EditorApp& app, const std::filesystem::path& file) {
@@ -49,7 +50,7 @@ CommandResult writeWindowPng(EditorApp& app, const std::filesystem::path& file) 
     std::copy_n(&rgba[std::size_t(h - 1 - y) * w * 4], std::size_t(w) * 4, &flipped[std::size_t(y) * w * 4]);
   for (std::size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;
   if (io::WriteResult r = io::writePng(file, w, h, flipped); !r) return {false, "window screenshot: " + r.error};
-  return {true, "wrote " + file.string()};
+  return {true, "wrote " + displayPath(file)};
 }
 
 }  // namespace bm::app

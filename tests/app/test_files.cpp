@@ -1,11 +1,13 @@
 // Files behind the File menu: save/open round trip, broken documents leave the work alone,
 // dirty tracking, autosave and recovery after a crash.
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 
 #include <catch2/catch.hpp>
 
 #include "app/editor/model/document_files.h"
+#include "app/editor/model/file_paths.h"
 #include "app/editor/model/part_commands.h"
 #include "tests/app/app_test_util.h"
 
@@ -144,4 +146,18 @@ TEST_CASE("autosave writes the document and its source together and leaves no te
   CHECK(fs::exists(a.file()));
   CHECK(fs::exists(a.sourceFile()));
   for (const auto& e : fs::directory_iterator(a.dir)) CHECK(e.path().filename().string()[0] != '.');
+}
+
+TEST_CASE("paths in the status line show the home folder as ~", "[files][paths]") {
+  const char* was = std::getenv("HOME");
+  const std::string saved = was ? was : "";
+  ::setenv("HOME", "/home/ann/", 1);
+  CHECK(displayPath("/home/ann/creatures/griffin.beast.json") == "~/creatures/griffin.beast.json");
+  CHECK(displayPath("/home/ann") == "~");
+  CHECK(displayPath("/home/anna/x.obj") == "/home/anna/x.obj");  // another folder that starts alike
+  CHECK(displayPath("/tmp/x.obj") == "/tmp/x.obj");
+  ::setenv("HOME", "/", 1);
+  CHECK(displayPath("/tmp/x.obj") == "/tmp/x.obj");  // a root home shortens nothing
+  if (was) ::setenv("HOME", saved.c_str(), 1);
+  else ::unsetenv("HOME");
 }

@@ -5,6 +5,7 @@
 #include <system_error>
 #include <utility>
 
+#include "app/editor/model/file_paths.h"
 #include "engine/creature/placement.h"
 #include "io/atomic_file.h"
 #include "io/document_io.h"
@@ -43,12 +44,12 @@ OpenedDocument readDocument(const fs::path& file, const Library& lib) {
 CommandResult openDocument(EditorModel& m, DocumentFile& f, const fs::path& file) {
   if (!m.library) return {false, "no animal library is loaded"};
   OpenedDocument d = readDocument(file, *m.library);
-  if (!d.snapshot) return {false, "could not open " + file.string() + ":\n" + d.error};
+  if (!d.snapshot) return {false, "could not open " + displayPath(file) + ":\n" + d.error};
   reset(m, m.library, *d.snapshot);
   f.path = file;
   f.saved = *d.snapshot;
   f.libraryDirs = d.libraryDirs;
-  return {true, "opened " + file.string()};
+  return {true, "opened " + displayPath(file)};
 }
 
 CommandResult saveDocument(EditorModel& m, DocumentFile& f, const fs::path& file,
@@ -63,7 +64,7 @@ CommandResult saveDocument(EditorModel& m, DocumentFile& f, const fs::path& file
   if (!w) return {false, "could not save: " + w.error};
   f.path = target;
   f.saved = m.current;
-  return {true, "saved " + target.string()};
+  return {true, "saved " + displayPath(target)};
 }
 
 std::string autosaveIfDue(const EditorModel& m, const DocumentFile& f, Autosave& a, double now, bool force) {
@@ -117,7 +118,7 @@ CommandResult recover(EditorModel& m, DocumentFile& f, const Recovery& r) {
   // recovered work counts as unsaved until saved.
   if (!r.source.empty())
     if (OpenedDocument s = readDocument(r.source, *m.library); s.snapshot) f.saved = *s.snapshot;
-  return {true, "recovered unsaved work" + (r.source.empty() ? std::string() : " on " + r.source.string())};
+  return {true, "recovered unsaved work" + (r.source.empty() ? std::string() : " on " + displayPath(r.source))};
 }
 
 }  // namespace bm::app

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "app/editor/model/file_paths.h"
 #include "engine/creature/evaluate.h"
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
@@ -29,7 +30,7 @@ CommandResult exportCreature(const CreatureState& state, ExportFormat format, co
     w = format == ExportFormat::Obj ? io::writeObj(file, merged) : io::writeStl(file, merged.mesh);
   }
   if (!w) return {false, "Export failed: " + w.error};
-  return {true, "exported " + file.string()};
+  return {true, "exported " + displayPath(file)};
 }
 
 CommandResult exportDocument(const Library& lib, const Document& doc, const CreatureState& shown,

@@ -1,6 +1,7 @@
 #include "app/editor/model/file_paths.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <system_error>
 
 namespace bm::app {
@@ -64,6 +65,21 @@ fs::path examplesFolder(const std::vector<fs::path>& libraryDirs) {
     if (fs::is_directory(e, ec)) return e;
   }
   return {};
+}
+
+}  // namespace bm::app
+
+namespace bm::app {
+
+std::string displayPath(const std::filesystem::path& p) {
+  const std::string abs = absolutePath(p).string();
+  const char* home = std::getenv("HOME");
+  if (!home || !*home) return abs;
+  std::string h = absolutePath(home).string();
+  while (h.size() > 1 && h.back() == '/') h.pop_back();
+  if (h == "/" || abs.compare(0, h.size(), h) != 0) return abs;
+  if (abs.size() == h.size()) return "~";
+  return abs[h.size()] == '/' ? "~" + abs.substr(h.size()) : abs;
 }
 
 }  // namespace bm::app

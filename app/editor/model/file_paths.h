@@ -29,6 +29,10 @@ std::filesystem::path withExtension(const std::filesystem::path& typed, const st
 // Absolute and normalised, for saying exactly which file is written.
 std::filesystem::path absolutePath(const std::filesystem::path& p);
 
+// `p` as people read it: absolute, with the home folder ($HOME) shown as "~" ("~/creatures/a.beast.json").
+// Paths outside the home folder are shown whole.
+std::string displayPath(const std::filesystem::path& p);
+
 // The first "examples" folder beside one of the animal library folders (assets/animals ->
 // assets/examples), or empty.
 std::filesystem::path examplesFolder(const std::vector<std::filesystem::path>& libraryDirs);
