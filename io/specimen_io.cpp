@@ -1,5 +1,6 @@
 #include "io/specimen_io.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -16,6 +17,10 @@ using builder::Tip;
 
 constexpr const char* kFormat = "beastmaster-specimen";
 constexpr int kVersion = 1;
+
+// No measurement (metres, degrees) or direction component comes near this; a larger number is
+// garbage, and one past float range would read as infinity (and be written back as null).
+constexpr double kMaxSpecimenNumber = 1e9;
 
 // Walks a JSON object, recording a problem for each missing or mistyped field. Optional fields
 // keep the struct's default when absent.
@@ -37,7 +42,7 @@ class Reader {
   }
 
   void number(const json& obj, const std::string& key, const std::string& prefix, float& out,
-              bool required = false, float min = -1e9f, float max = 1e9f) {
+              bool required = false, float min = -kMaxSpecimenNumber, float max = kMaxSpecimenNumber) {
     const std::string path = prefix + key;
     const json* v = member(obj, key, path, required);
     if (!v) return;
@@ -85,9 +90,9 @@ class Reader {
     const std::string path = prefix + key;
     const json* v = member(obj, key, path, false);
     if (!v) return;
-    if (!v->is_array() || v->size() != 3 || !(*v)[0].is_number() || !(*v)[1].is_number() ||
-        !(*v)[2].is_number())
-      return error(path, "expected [x, y, z] numbers");
+    auto component = [](const json& c) { return c.is_number() && std::fabs(c.get<double>()) <= kMaxSpecimenNumber; };
+    if (!v->is_array() || v->size() != 3 || !component((*v)[0]) || !component((*v)[1]) || !component((*v)[2]))
+      return error(path, "expected [x, y, z] numbers, each in [-1e+09, 1e+09]");
     glm::vec3 r((*v)[0].get<float>(), (*v)[1].get<float>(), (*v)[2].get<float>());
     if (r.x * r.x + r.y * r.y + r.z * r.z < 1e-12f) return error(path, "expected a non-zero direction");
     out = r;
@@ -102,8 +107,10 @@ class Reader {
     out.clear();
     for (std::size_t i = 0; i < v->size(); ++i) {
       const json& e = (*v)[i];
-      if (!e.is_number() || e.get<double>() < min) {
-        error(path + "[" + std::to_string(i) + "]", "expected a number >= " + std::to_string(min));
+      if (!e.is_number() || e.get<double>() < min || e.get<double>() > kMaxSpecimenNumber) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "expected a number in [%g, %g]", double(min), kMaxSpecimenNumber);
+        error(path + "[" + std::to_string(i) + "]", buf);
         continue;
       }
       out.push_back(e.get<float>());

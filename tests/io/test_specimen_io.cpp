@@ -68,3 +68,43 @@ TEST_CASE("specimen.json errors name the file and field", "[specimen]") {
   CHECK(!io::parseSpecimen("{ not json", "bad.json").specimen);
   CHECK(!io::readSpecimen("/nonexistent/specimen.json").specimen);
 }
+
+// fuzz_specimen (issue 11): a direction component or a list entry past float range read as
+// infinity and was written back as null, so the normal form did not read back. Numbers are
+// limited to 1e9 in magnitude everywhere in a specimen; at the limit they read and round-trip.
+TEST_CASE("specimen.json numbers past 1e9 are refused, in directions and lists too", "[specimen][limits]") {
+  const auto file = std::filesystem::path(BM_ASSETS_DIR) / "dog" / "specimen.json";
+  const io::SpecimenReadResult r = io::readSpecimen(file);
+  REQUIRE(r.specimen);
+  const std::string text = io::specimenToJson(*r.specimen);
+  auto withPhalanxDirX = [&](const std::string& x) {
+    std::string t = text;
+    const std::string key = "\"phalanxDir\": [";
+    const auto at = t.find(key);
+    REQUIRE(at != std::string::npos);
+    const auto comma = t.find(',', at);
+    t.replace(at + key.size(), comma - at - key.size(), x);
+    return io::parseSpecimen(t, "limit.json");
+  };
+  const io::SpecimenReadResult atLimit = withPhalanxDirX("1e9");
+  REQUIRE(atLimit.specimen);
+  const std::string normal = io::specimenToJson(*atLimit.specimen);
+  const io::SpecimenReadResult back = io::parseSpecimen(normal, "again.json");
+  REQUIRE(back.specimen);
+  CHECK(io::specimenToJson(*back.specimen) == normal);
+  for (const char* past : {"1.0001e9", "-1.0001e9", "8.9e45"}) {
+    INFO(past);
+    const io::SpecimenReadResult res = withPhalanxDirX(past);
+    CHECK(!res.specimen);
+    REQUIRE(!res.problems.empty());
+    CHECK(res.problems.front().field == "fore.phalanxDir");
+  }
+  std::string girth = text;
+  const auto at = girth.find("\"girth\": [");
+  REQUIRE(at != std::string::npos);
+  girth.insert(at + 10, "1e40, ");
+  const io::SpecimenReadResult res = io::parseSpecimen(girth, "limit.json");
+  CHECK(!res.specimen);
+  REQUIRE(!res.problems.empty());
+  CHECK(res.problems.front().field == "fore.girth[0]");
+}
