@@ -66,6 +66,15 @@ long tagPid(const std::string& tag) {
   return isHex16(tag.substr(dash + 1)) ? std::stol(pid) : -1;
 }
 
+// Absolute first: weakly_canonical keeps a relative path relative when no part of it exists yet,
+// so "a.obj" (new) and "b.glb" (existing) would name one folder two ways.
+fs::path canonicalPath(const fs::path& p) {
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec);
+  fs::path c = fs::weakly_canonical(ec ? p : a, ec);
+  return ec ? a : c;
+}
+
 // The tag of one of our temporaries or journals ("" when the name is not ours).
 std::string ourTag(const std::string& name, bool& journal) {
   journal = name.rfind(kJournalPrefix, 0) == 0 && name.size() > std::strlen(kJournalPrefix) + std::strlen(kJournalSuffix) &&
@@ -163,9 +172,7 @@ int cleanStaleTemporaries(const fs::path& dir) {
 }
 
 void OutputSet::protect(const fs::path& input, std::string what) {
-  std::error_code ec;
-  fs::path c = fs::weakly_canonical(input, ec);
-  protected_.push_back({ec ? input.lexically_normal() : c, std::move(what)});
+  protected_.push_back({canonicalPath(input), std::move(what)});
 }
 
 std::string OutputSet::check(const fs::path& target) const {
@@ -182,7 +189,7 @@ std::string OutputSet::check(const fs::path& target) const {
     return name + ": exists and is not a regular file (a FIFO, socket or device); not replaced";
   if (fs::exists(st) && (static_cast<unsigned>(st.permissions()) & 0222) == 0)
     return name + ": is read-only; not replaced (make it writable to allow it)";
-  fs::path canon = fs::weakly_canonical(target, ec);
+  fs::path canon = canonicalPath(target);
   for (const Protected& p : protected_) {
     bool same = isWithin(canon, p.path) || (fs::exists(st) && fs::equivalent(target, p.path, ec));
     if (same)
@@ -199,7 +206,7 @@ WriteResult OutputSet::commit() {
   for (const Pending& p : files_) {
     if (std::string why = check(p.target); !why.empty()) return {false, why};
     std::error_code ec;
-    fs::path c = fs::weakly_canonical(p.target, ec);
+    fs::path c = canonicalPath(p.target);
     if (std::find(canon.begin(), canon.end(), c) != canon.end()) return fail(p.target, "named twice as an output");
     canon.push_back(c);
     fs::path d = folderOf(c);

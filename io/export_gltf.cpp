@@ -29,6 +29,21 @@ int addSkin(tinygltf::Model& m, const std::string& name, const QuadMesh& skin) {
   return gltf::addTriangleMesh(m, name, skin.positions, gltf::quadTriangleIndices(skin), true);
 }
 
+// The welded surface as one mesh, a primitive per part over the shared vertices, with normals
+// (a vertex no quad uses, which a normal of zero would make invalid, points up).
+int addMergedSkin(tinygltf::Model& m, const std::string& name, const MergedSurface& s) {
+  std::vector<glm::vec3> normals = vertexNormals(s.mesh);
+  for (glm::vec3& n : normals)
+    if (n == glm::vec3(0.0f)) n = {0, 1, 0};
+  std::vector<gltf::PartIndices> parts;
+  for (const MergedGroup& g : s.groups) {
+    QuadMesh range;
+    range.quads.assign(s.mesh.quads.begin() + long(g.firstQuad), s.mesh.quads.begin() + long(g.firstQuad + g.quadCount));
+    parts.push_back({g.name, gltf::quadTriangleIndices(range)});
+  }
+  return gltf::addPartedMesh(m, name, s.mesh.positions, normals, parts);
+}
+
 }  // namespace
 
 bool encodeCreatureGlb(const std::vector<MergeInput>& parts, const GlbOptions& options, std::string& bytes,
@@ -48,14 +63,8 @@ bool encodeCreatureGlb(const std::vector<MergeInput>& parts, const GlbOptions& o
   m.buffers.emplace_back();
   tinygltf::Scene scene;
   scene.name = "creature";
-  for (const MergeInput& p : parts) {
-    tinygltf::Node n;
-    n.name = p.name;
-    n.mesh = addSkin(m, p.name + "/skin", *p.mesh);
-    m.nodes.push_back(n);
-    scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
-  }
   if (options.merged) {
+    // Only the welded surface: a second copy per part would put every vertex in the file twice.
     const MergedSurface s = mergeParts(parts, options.welds);
     if (!s.ok()) {
       error = "merged mesh: " + s.error;
@@ -63,9 +72,17 @@ bool encodeCreatureGlb(const std::vector<MergeInput>& parts, const GlbOptions& o
     }
     tinygltf::Node n;
     n.name = options.mergedName;
-    n.mesh = addSkin(m, options.mergedName, s.mesh);
+    n.mesh = addMergedSkin(m, options.mergedName, s);
     m.nodes.push_back(n);
-    scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+    scene.nodes.push_back(0);
+  } else {
+    for (const MergeInput& p : parts) {
+      tinygltf::Node n;
+      n.name = p.name;
+      n.mesh = addSkin(m, p.name + "/skin", *p.mesh);
+      m.nodes.push_back(n);
+      scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+    }
   }
   m.buffers[0].data.resize((m.buffers[0].data.size() + 3) & ~std::size_t(3), 0);
   m.scenes.push_back(scene);

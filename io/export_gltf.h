@@ -1,7 +1,8 @@
 // glTF 2.0 binary (.glb) export of the creature skin (product.md): one named node per part,
 // Y-up metres, triangulated (glTF has no quads; each quad becomes (a,b,c), (a,c,d), so the
 // quads can be rebuilt), POSITION accessors with min/max as the Khronos validator requires.
-// With `merged`, one more node ("merged") holds the welded surface of all parts.
+// With `merged`, instead, one node ("merged") holds the welded surface as one mesh: every vertex
+// once, with a normal, and each part a primitive with a material named after it.
 #pragma once
 
 #include <filesystem>

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/part_tint.h"
+
 namespace bm::io {
 namespace {
 
@@ -14,11 +16,6 @@ std::string groupName(const std::string& name) {
     if (std::isspace(static_cast<unsigned char>(c))) c = '_';
   return s;
 }
-
-// Clay tints for the parts' materials, in group order: light, and far enough apart that
-// neighbouring parts read as different in a viewport.
-constexpr float kTints[][3] = {{0.80f, 0.72f, 0.62f}, {0.66f, 0.74f, 0.80f}, {0.74f, 0.80f, 0.66f},
-                               {0.82f, 0.68f, 0.70f}, {0.72f, 0.68f, 0.82f}, {0.80f, 0.78f, 0.60f}};
 
 }  // namespace
 
@@ -31,7 +28,7 @@ std::string encodeMtl(const MergedSurface& surface) {
   std::string out = "# beastmaster creature skin materials: one per part\n";
   char buf[160];
   for (std::size_t i = 0; i < surface.groups.size(); ++i) {
-    const float* t = kTints[i % (sizeof kTints / sizeof kTints[0])];
+    const std::array<float, 3> t = partTint(i);
     std::snprintf(buf, sizeof buf, "newmtl %s\nKd %.3f %.3f %.3f\nKa 0 0 0\nKs 0.05 0.05 0.05\nNs 20\nd 1\nillum 2\n\n",
                   groupName(surface.groups[i].name).c_str(), t[0], t[1], t[2]);
     out += buf;

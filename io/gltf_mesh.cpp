@@ -2,13 +2,73 @@
 
 #include <sstream>
 
+#include "io/part_tint.h"
+
 namespace bm::io::gltf {
 namespace {
 void appendBytes(std::vector<unsigned char>& buf, const void* p, size_t n) {
   const auto* b = static_cast<const unsigned char*>(p);
   buf.insert(buf.end(), b, b + n);
 }
+// Appends `bytes` as a buffer view of buffer 0 and an accessor over it; returns the accessor.
+int addAccessor(tinygltf::Model& m, const void* data, size_t bytes, int target, int componentType, int type,
+                size_t count) {
+  std::vector<unsigned char>& buf = m.buffers[0].data;
+  tinygltf::BufferView v;
+  v.buffer = 0;
+  v.byteOffset = buf.size();
+  v.byteLength = bytes;
+  v.target = target;
+  appendBytes(buf, data, bytes);
+  m.bufferViews.push_back(v);
+  tinygltf::Accessor a;
+  a.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
+  a.componentType = componentType;
+  a.type = type;
+  a.count = count;
+  m.accessors.push_back(a);
+  return static_cast<int>(m.accessors.size()) - 1;
+}
+
 }  // namespace
+
+int addPartedMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
+                  const std::vector<glm::vec3>& normals, const std::vector<PartIndices>& parts) {
+  const int pos = addAccessor(m, positions.data(), positions.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER,
+                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, positions.size());
+  const Aabb box = bounds(positions);  // of the very floats written, as the validator checks
+  if (!positions.empty()) {
+    m.accessors[size_t(pos)].minValues = {box.min.x, box.min.y, box.min.z};
+    m.accessors[size_t(pos)].maxValues = {box.max.x, box.max.y, box.max.z};
+  }
+  const int nrm = addAccessor(m, normals.data(), normals.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER,
+                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, normals.size());
+  tinygltf::Mesh mesh;
+  mesh.name = name;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    tinygltf::Material mat;
+    mat.name = parts[i].name;
+    const std::array<float, 3> t = partTint(i);
+    mat.pbrMetallicRoughness.baseColorFactor = {t[0], t[1], t[2], 1.0};
+    mat.pbrMetallicRoughness.metallicFactor = 0.0;
+    mat.pbrMetallicRoughness.roughnessFactor = 0.8;
+    m.materials.push_back(mat);
+    tinygltf::Primitive prim;
+    prim.attributes["POSITION"] = pos;
+    prim.attributes["NORMAL"] = nrm;
+    prim.indices = addAccessor(m, parts[i].indices.data(), parts[i].indices.size() * 4,
+                               TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                               TINYGLTF_TYPE_SCALAR, parts[i].indices.size());
+    prim.material = static_cast<int>(m.materials.size()) - 1;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    tinygltf::Value::Object extras;
+    extras["quads"] = tinygltf::Value(true);
+    prim.extras = tinygltf::Value(extras);
+    mesh.primitives.push_back(prim);
+  }
+  m.meshes.push_back(mesh);
+  return static_cast<int>(m.meshes.size()) - 1;
+}
 
 int addTriangleMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
                     const std::vector<std::uint32_t>& indices, bool quadPairs) {

@@ -67,8 +67,9 @@ const char* kUsage =
     "                             [--xray] [--wireframe] [--silhouette] [--transparent]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
     "and writes what is asked for: the skeleton glTF, the assembly report (docs/formats.md), the skin\n"
-    "as OBJ (welded, quads, one group and material per part, with OUT.mtl beside it unless --no-mtl), glb (a node per part; --merged adds one welded mesh)\n"
-    "or STL (welded and closed), and a picture. --subdivide N Catmull-Clark subdivides every part's\n"
+    "as OBJ (welded, quads, one group and material per part, OUT.mtl beside it unless --no-mtl), glb\n"
+    "(a node per part; --merged: instead one welded mesh with a primitive per part) or STL (welded\n"
+    "and closed), and a picture. --subdivide N Catmull-Clark subdivides every part's\n"
     "skin N times (0-4) before assembly, for a sculpting base mesh. --up and --units set the frame of\n"
     "the OBJ and STL files (defaults: OBJ y and m; STL z and mm, as slicers and Blender read it); glb\n"
     "is always glTF's +Y up in metres.";
@@ -233,7 +234,7 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     go.welds = in.welds;
     if (!io::encodeCreatureGlb(in.parts, go, bytes, error)) return req.glb->string() + ": " + error;
     out.add(*req.glb, std::move(bytes));
-    done.push_back(req.merged ? "a node per part and a merged mesh" : "a node per part");
+    done.push_back(req.merged ? "one welded mesh with normals, a primitive and material per part" : "a node per part");
   }
   if (req.stl) {
     if (!io::encodeClosedStl(surface.mesh, bytes, error, nullptr, frameFor(req, io::kStlDefaultFrame))) return req.stl->string() + ": " + error;

@@ -241,29 +241,51 @@ TEST_CASE("STL export is welded and closed", "[io][export]") {
   CHECK(enclosedVolume(back) > 0);
 }
 
-TEST_CASE("glb export: a node per part, a merged mesh, and it validates", "[io][export]") {
+namespace {
+
+// The Khronos validator's JSON report of `file` (fails the test when the tool is missing).
+std::string validatorReport(const fs::path& file) {
+  const fs::path tools(BM_TEST_TOOLS);
+  {
+    INFO("Khronos glTF validator not installed (scripts/deps.sh test runs npm ci --prefix tests/tools)");
+    REQUIRE(fs::exists(tools / "node_modules" / "gltf-validator"));
+    REQUIRE(haveCommand("node"));
+  }
+  int st = 0;
+  const std::string report = run("node '" + (tools / "validate_gltf.js").string() + "' '" + file.string() + "' 2>&1", &st);
+  INFO(report);
+  REQUIRE(st == 0);
+  return report;
+}
+
+std::string assimpInfo(const fs::path& file) {
+  {
+    INFO("assimp not installed (package assimp-utils; scripts/deps.sh test installs it)");
+    REQUIRE(haveCommand("assimp"));
+  }
+  int st = 0;
+  const std::string info = run("assimp info '" + file.string() + "' -r 2>&1", &st);
+  REQUIRE(st == 0);
+  return info;
+}
+
+}  // namespace
+
+TEST_CASE("glb export: a node per part, and it validates", "[io][export]") {
   const Creature c = creature();
-  io::GlbOptions o;
-  o.merged = true;
-  o.welds = c.welds;
   iotest::TempDir dir;
   const fs::path file = dir.path / "creature.glb";
-  REQUIRE(io::writeCreatureGlb(file, c.parts(), o).ok);
-
+  REQUIRE(io::writeCreatureGlb(file, c.parts(), {}).ok);
   tinygltf::TinyGLTF loader;
   tinygltf::Model m;
   std::string err, warn;
   REQUIRE(loader.LoadBinaryFromFile(&m, &err, &warn, file.string()));
-  REQUIRE(m.nodes.size() == 4);
+  REQUIRE(m.nodes.size() == 3);
   CHECK(m.nodes[0].name == "Neck");
-  CHECK(m.nodes[3].name == "merged");
-  const MergedSurface s = mergeParts(c.parts(), c.welds);
-  const std::size_t expectV[4] = {c.neck.mesh.positions.size(), c.body.mesh.positions.size(),
-                                  c.tail.mesh.positions.size(), s.mesh.positions.size()};
-  const std::size_t expectT[4] = {c.neck.mesh.quads.size() * 2, c.body.mesh.quads.size() * 2,
-                                  c.tail.mesh.quads.size() * 2, s.mesh.quads.size() * 2};
+  const std::size_t expectV[3] = {c.neck.mesh.positions.size(), c.body.mesh.positions.size(), c.tail.mesh.positions.size()};
+  const std::size_t expectT[3] = {c.neck.mesh.quads.size() * 2, c.body.mesh.quads.size() * 2, c.tail.mesh.quads.size() * 2};
   std::size_t totalV = 0, totalT = 0;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 3; ++i) {
     const auto& prim = m.meshes[m.nodes[i].mesh].primitives.at(0);
     const auto& pos = m.accessors[prim.attributes.at("POSITION")];
     CHECK(pos.count == expectV[i]);
@@ -272,29 +294,49 @@ TEST_CASE("glb export: a node per part, a merged mesh, and it validates", "[io][
     totalV += expectV[i];
     totalT += expectT[i];
   }
-
-  {
-    INFO("assimp not installed (package assimp-utils; scripts/deps.sh test installs it)");
-    REQUIRE(haveCommand("assimp"));
-  }
-  int st = 0;
-  const std::string info = run("assimp info '" + file.string() + "' -r 2>&1", &st);
-  REQUIRE(st == 0);
-  CHECK(assimpField(info, "Meshes:") == 4);
+  const std::string info = assimpInfo(file);
+  CHECK(assimpField(info, "Meshes:") == 3);
   CHECK(assimpField(info, "Vertices:") == static_cast<long>(totalV));
   CHECK(assimpField(info, "Faces:") == static_cast<long>(totalT));
-
-  const fs::path tools(BM_TEST_TOOLS);
-  {
-    INFO("Khronos glTF validator not installed (scripts/deps.sh test runs npm ci --prefix tests/tools)");
-    REQUIRE(fs::exists(tools / "node_modules" / "gltf-validator"));
-    REQUIRE(haveCommand("node"));
-  }
-  const std::string report = run("node '" + (tools / "validate_gltf.js").string() + "' '" + file.string() + "' 2>&1", &st);
-  INFO(report);
-  REQUIRE(st == 0);
+  const std::string report = validatorReport(file);
   CHECK(report.find("\"errors\":0,") != std::string::npos);
   CHECK(report.find("\"vertices\":" + std::to_string(totalV)) != std::string::npos);
+}
+
+TEST_CASE("glb export --merged: one welded mesh, each vertex once with a normal, a primitive per part", "[io][export]") {
+  const Creature c = creature();
+  io::GlbOptions o;
+  o.merged = true;
+  o.welds = c.welds;
+  iotest::TempDir dir;
+  const fs::path file = dir.path / "creature.glb";
+  REQUIRE(io::writeCreatureGlb(file, c.parts(), o).ok);
+  const MergedSurface s = mergeParts(c.parts(), c.welds);
+
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model m;
+  std::string err, warn;
+  REQUIRE(loader.LoadBinaryFromFile(&m, &err, &warn, file.string()));
+  REQUIRE(m.nodes.size() == 1);  // no second copy of the skin per part
+  CHECK(m.nodes[0].name == "merged");
+  REQUIRE(m.meshes.size() == 1);
+  const auto& prims = m.meshes[0].primitives;
+  REQUIRE(prims.size() == 3);
+  std::size_t triangles = 0;
+  for (std::size_t i = 0; i < prims.size(); ++i) {
+    CHECK(prims[i].attributes.at("POSITION") == prims[0].attributes.at("POSITION"));  // shared, welded
+    CHECK(m.accessors[prims[i].attributes.at("NORMAL")].count == s.mesh.positions.size());
+    CHECK(m.materials[size_t(prims[i].material)].name == s.groups[i].name);
+    triangles += m.accessors[prims[i].indices].count / 3;
+  }
+  CHECK(m.accessors[prims[0].attributes.at("POSITION")].count == s.mesh.positions.size());
+  CHECK(triangles == s.mesh.quads.size() * 2);
+  // Read by tools we did not write: no coincident duplicate vertices, valid, normals accepted.
+  const std::string info = assimpInfo(file);
+  CHECK(assimpField(info, "Meshes:") == 3);  // assimp splits a mesh per primitive, over one vertex list each
+  const std::string report = validatorReport(file);
+  CHECK(report.find("\"errors\":0,") != std::string::npos);
+  CHECK(report.find("\"warnings\":0,") != std::string::npos);
 }
 
 TEST_CASE("glb export refuses empty or broken parts and leaves no file", "[io][export]") {

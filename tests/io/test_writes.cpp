@@ -109,6 +109,26 @@ TEST_CASE("an output set writes every file and leaves no temporary or journal", 
   REQUIRE(hiddenFiles(tmp.path / "other").empty());
 }
 
+TEST_CASE("relative outputs in the current folder, some new and some replaced, are one folder", "[io][write]") {
+  // weakly_canonical keeps a new relative name relative: "a.obj" (new) and "b.glb" (existing)
+  // named the folder two ways, and the second journal of the same set already existed.
+  TempDir tmp;
+  const fs::path was = fs::current_path();
+  fs::current_path(tmp.path);
+  writeText(tmp.path / "b.glb", "old");
+  io::OutputSet set;
+  set.add("a.obj", "A");
+  set.add("a.mtl", "M");
+  set.add("b.glb", "B");
+  const io::WriteResult r = set.commit();
+  fs::current_path(was);
+  INFO(r.error);
+  REQUIRE(r.ok);
+  CHECK(readText(tmp.path / "a.obj") == "A");
+  CHECK(readText(tmp.path / "b.glb") == "B");
+  CHECK(hiddenFiles(tmp.path).empty());
+}
+
 TEST_CASE("the same output named twice is refused", "[io][write]") {
   TempDir tmp;
   io::OutputSet set;
