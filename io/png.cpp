@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include <stb_image.h>
 #include <stb_image_write.h>
 
 namespace bm::io {
@@ -30,6 +31,19 @@ WriteResult writePng(const std::filesystem::path& target, int width, int height,
   std::string bytes, error;
   if (!encodePng(width, height, rgba, bytes, error)) return {false, target.string() + ": " + error};
   return writeFileAtomic(target, bytes);
+}
+
+bool readPng(const std::filesystem::path& file, int& width, int& height, std::vector<std::uint8_t>& rgba,
+             std::string& error) {
+  int channels = 0;
+  stbi_uc* pixels = stbi_load(file.c_str(), &width, &height, &channels, 4);
+  if (!pixels) {
+    error = file.string() + ": cannot read the PNG (" + std::string(stbi_failure_reason()) + ")";
+    return false;
+  }
+  rgba.assign(pixels, pixels + std::size_t(width) * std::size_t(height) * 4);
+  stbi_image_free(pixels);
+  return true;
 }
 
 }  // namespace bm::io

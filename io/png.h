@@ -1,4 +1,4 @@
-// PNG writing (through stb), atomically.
+// PNG writing (through stb), atomically, and reading one (the window icon).
 #pragma once
 
 #include <cstdint>
@@ -17,5 +17,10 @@ bool encodePng(int width, int height, const std::vector<std::uint8_t>& rgba, std
 // encodePng, written atomically.
 WriteResult writePng(const std::filesystem::path& target, int width, int height,
                      const std::vector<std::uint8_t>& rgba);
+
+// The pixels of a PNG file as RGBA (width*height*4 bytes, top row first); false with `error`
+// naming the file when it cannot be read or decoded.
+bool readPng(const std::filesystem::path& file, int& width, int& height, std::vector<std::uint8_t>& rgba,
+             std::string& error);
 
 }  // namespace bm::io

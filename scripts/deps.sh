@@ -10,7 +10,7 @@ set -euo pipefail
 build_pkgs=(build-essential cmake pkg-config
   libglfw3-dev libimgui-dev libglm-dev libopenmesh-dev libembree-dev libtinygltf-dev
   nlohmann-json3-dev catch2 libstb-dev libepoxy-dev libegl-dev libegl1 libgl1-mesa-dri)
-test_pkgs=(xvfb xauth xdotool imagemagick assimp-utils clang libclang-rt-14-dev desktop-file-utils appstream)
+test_pkgs=(xvfb xauth xdotool x11-utils imagemagick assimp-utils clang libclang-rt-14-dev desktop-file-utils appstream)
 
 mode=${1:-build}
 want=("${build_pkgs[@]}")

@@ -7,12 +7,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include "app/cli/commands.h"
 #include "app/editor/editor_app.h"
 #include "engine/skin/skin_stage.h"
 #include "io/atomic_file.h"
+#include "io/png.h"
 
 namespace bm::app {
 namespace fs = std::filesystem;
@@ -130,6 +133,24 @@ void EditorApp::recordPoint(const std::string& name, glm::vec2 p) {
 
 namespace {
 
+// The application icon: installed beside the program (<prefix>/share/icons), else the source
+// tree's. A window without one is no error.
+void setWindowIcon(GLFWwindow* window) {
+  std::error_code exeError, ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", exeError);
+  for (const std::filesystem::path& f :
+       {(exeError ? std::filesystem::path() : exe.parent_path()) / "../share/icons/hicolor/256x256/apps/org.beastmaster.Beastmaster.png",
+        std::filesystem::path(BM_SOURCE_DIR) / "app/desktop/beastmaster.png"}) {
+    int w = 0, h = 0;
+    std::vector<std::uint8_t> rgba;
+    std::string error;
+    if (!std::filesystem::is_regular_file(f, ec) || !io::readPng(f, w, h, rgba, error)) continue;
+    GLFWimage image{w, h, rgba.data()};
+    glfwSetWindowIcon(window, 1, &image);
+    return;
+  }
+}
+
 // Frames left out of --frame-times: the first ones load the library and fill the driver's caches.
 constexpr int kWarmUpFrames = 11;
 
@@ -167,6 +188,9 @@ int runEditor(const Words& args) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_SAMPLES, 4);
+    // The desktop entry's StartupWMClass, so a dock groups the window under the installed icon.
+    glfwWindowHintString(GLFW_X11_CLASS_NAME, "beastmaster");
+    glfwWindowHintString(GLFW_X11_INSTANCE_NAME, "beastmaster");
     app.window = glfwCreateWindow(s.settings.windowWidth, s.settings.windowHeight, "beastmaster", nullptr, nullptr);
   }
   if (!app.window) {
@@ -174,6 +198,7 @@ int runEditor(const Words& args) {
     glfwTerminate();
     return 1;
   }
+  setWindowIcon(app.window);
   glfwMakeContextCurrent(app.window);
   glfwSwapInterval(app.options.reportFrameTimes ? 0 : 1);
   glfwSetWindowUserPointer(app.window, &app);

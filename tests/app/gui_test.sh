@@ -14,7 +14,7 @@ if [ -z "${DISPLAY:-}" ]; then
   echo "gui_test: DISPLAY is not set: this test needs an X server (run it under xvfb-run, as ./test.sh does)" >&2
   exit 1
 fi
-for tool in xdotool python3; do
+for tool in xdotool xprop python3; do
   command -v $tool >/dev/null || { echo "gui_test: $tool is not installed" >&2; exit 1; }
 done
 rm -rf "$OUT" && mkdir -p "$OUT"
@@ -50,6 +50,9 @@ keys() { for k in "$@"; do xdotool keydown "$k"; done; sleep 0.3; for ((i = $#; 
 wait_for '^part:Neck '
 WID=$(xdotool search --name '^beastmaster$' | head -1)
 [ -n "$WID" ] || fail "no window titled beastmaster"
+# The window says who it is: the class the desktop entry names, and the application icon.
+xprop -id "$WID" WM_CLASS | grep -q '"beastmaster", "beastmaster"' || fail "the window's WM_CLASS is not beastmaster"
+xprop -id "$WID" -notype -f _NET_WM_ICON 32c ' $0 x $1' _NET_WM_ICON | grep -q ' 256 x 256$' || fail "the window has no 256 x 256 icon"
 wait_for '^status ok opened '
 
 # Choose the dog's head in the Head selector.
