@@ -52,11 +52,14 @@ bool samePlaced(const PartState* a, const PartState* b) {
 }
 
 // Whether a linked connection before `k` already has `c.out` as its out part: its joints there
-// must hold, so the rules of `c` may not move the part as a whole (ConnectContext).
-ConnectContext contextFor(const std::vector<PartConnection>& cs, size_t k) {
+// must hold, so the rules of `c` may not move the part as a whole; and each part's own animal's
+// part in the other's slot, where its neighbour sat at rest (ConnectContext).
+ConnectContext contextFor(const Library& lib, const CreatureState& st, const std::vector<PartConnection>& cs, size_t k) {
   ConnectContext ctx;
   for (size_t j = 0; j < k; ++j)
     if (!cs[j].unlinked && cs[j].out == cs[k].out) ctx.outHoldsJoints = true;
+  if (const PartState* out = st.part(cs[k].out)) ctx.outOwnIn = lib.part(out->animal, cs[k].in);
+  if (const PartState* in = st.part(cs[k].in)) ctx.inOwnOut = lib.part(in->animal, cs[k].out);
   return ctx;
 }
 
@@ -100,14 +103,14 @@ bool opened(const CreatureState& st, const ConnectionStats& s) {
 // Connection k has run: earlier linked connections whose joints it opened run again, in document
 // order (a neck hanging on a chest that just moved follows it, then the head on that neck). The
 // out part of k keeps its own earlier joints by its rules (ConnectContext), so it is not re-run.
-void rejoin(CreatureState& st, const std::vector<PartConnection>& cs, size_t k, const EvaluateOptions& o,
-            SkinStage skin) {
+void rejoin(const Library& lib, CreatureState& st, const std::vector<PartConnection>& cs, size_t k,
+            const EvaluateOptions& o, SkinStage skin) {
   for (int pass = 0; pass < kMaxRejoinPasses; ++pass) {
     bool any = false;
     for (size_t j = 0; j < k; ++j) {
       if (cs[j].unlinked || cs[j].out == cs[k].out || !opened(st, st.connections[j])) continue;
       ConnectionStats again;
-      connectOne(st, cs[j], contextFor(cs, j), o, skin, again);
+      connectOne(st, cs[j], contextFor(lib, st, cs, j), o, skin, again);
       ConnectionStats& kept = st.connections[j];
       kept.made.joints = std::move(again.made.joints);
       kept.made.vertebraeAdded += again.made.vertebraeAdded;
@@ -123,14 +126,14 @@ void rejoin(CreatureState& st, const std::vector<PartConnection>& cs, size_t k, 
   }
 }
 
-void runConnection(CreatureState& st, const std::vector<PartConnection>& cs, size_t k, const EvaluateOptions& o,
-                   SkinStage skin) {
+void runConnection(const Library& lib, CreatureState& st, const std::vector<PartConnection>& cs, size_t k,
+                   const EvaluateOptions& o, SkinStage skin) {
   const auto t0 = std::chrono::steady_clock::now();
   ConnectionStats stats;
-  connectOne(st, cs[k], contextFor(cs, k), o, skin, stats);
+  connectOne(st, cs[k], contextFor(lib, st, cs, k), o, skin, stats);
   stats.milliseconds = msSince(t0);
   st.connections.push_back(std::move(stats));
-  rejoin(st, cs, k, o, skin);
+  rejoin(lib, st, cs, k, o, skin);
 }
 
 }  // namespace
@@ -198,7 +201,7 @@ Evaluation Evaluator::evaluate(const Library& lib, const Document& doc, const Ev
   }
   after_.resize(start);
   for (size_t k = start; k < doc.connections.size(); ++k) {
-    runConnection(*st, doc.connections, k, o, skin_);
+    runConnection(lib, *st, doc.connections, k, o, skin_);
     after_.push_back(std::make_shared<CreatureState>(*st));  // shares parts; st clones on write
     ++ev.connectionsRun;
   }

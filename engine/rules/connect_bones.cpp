@@ -108,8 +108,46 @@ std::vector<glm::vec3> inCurvePoints(const PartState& in, std::vector<std::strin
   return pts;
 }
 
+// The moving part's own neighbour `own` (an asset of the moving part's animal, in the fixed part's
+// slot) as it would sit with the moving part: its bones by the moving part's placement.
+PartState ownNeighbourAtRest(const PartAsset& own, const PartState& moving) {
+  PartState p;
+  p.slot = own.slot;
+  p.asset = &own;
+  for (const Bone& b : own.bones) {
+    BoneState s;
+    s.name = b.name;
+    s.asset = &b;
+    s.mesh = b.mesh;
+    for (glm::vec3& v : s.mesh.positions) v = glm::vec3(moving.placement * glm::vec4(v, 1.0f));
+    p.bones.push_back(std::move(s));
+  }
+  return p;
+}
+
+// The own neighbour's bones of the series named in `names` (another animal's part may have more or
+// fewer of them): its bones of the same bases, in the order the bases first appear, by index.
+std::vector<std::string> sameSeries(const std::vector<std::string>& names, const PartState& own) {
+  std::vector<BoneBase> bases;
+  for (const std::string& n : names)
+    if (auto b = parseBoneName(n); b && std::find(bases.begin(), bases.end(), b->base) == bases.end())
+      bases.push_back(b->base);
+  std::vector<std::pair<std::pair<size_t, int>, std::string>> found;
+  for (const BoneState& b : own.bones) {
+    auto n = parseBoneName(b.name);
+    if (!n) continue;
+    auto at = std::find(bases.begin(), bases.end(), n->base);
+    if (at != bases.end()) found.push_back({{size_t(at - bases.begin()), n->index}, b.name});
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::string> out;
+  for (auto& f : found) out.push_back(f.second);
+  return out;
+}
+
 void runVertebrae(PartState& moving, const PartState& fixed, const BonePlanEntry& e, bool movingIsOut,
-                  const ConnectOptions& o, ConnectionStats& st, std::vector<std::string>& moved) {
+                  const ConnectOptions& o, const PartAsset* ownNeighbour, ConnectionStats& st,
+                  std::vector<std::string>& moved) {
   // Type 4 runs the neck's own series; type 3 the out part's.
   std::vector<std::string> outNames = movingIsOut ? e.out : e.in;
   std::vector<std::string> inNames = movingIsOut ? e.in : e.out;
@@ -122,6 +160,13 @@ void runVertebrae(PartState& moving, const PartState& fixed, const BonePlanEntry
   if (vi.inPoints.empty()) {
     st.notes.push_back("no in vertebrae to run the spine curve to");
     return;
+  }
+  vi.restPlacement = moving.placement;
+  if (ownNeighbour) {
+    float unused = 0;
+    const PartState own = ownNeighbourAtRest(*ownNeighbour, moving);
+    const std::vector<std::string> ownNames = sameSeries(inNames, own);
+    if (!ownNames.empty()) vi.restInPoints = inCurvePoints(own, ownNames, moving.slot, outEnd, &unused);
   }
   vi.templateBone = e.target.templateBone;
   if (!movingIsOut) {
@@ -242,14 +287,14 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
           break;
         case ConnectionType::VertebraToVertebraOrHead:
           addRule(e.type);
-          runVertebrae(*out, *in, e, true, o, st, moved);
+          runVertebrae(*out, *in, e, true, o, ctx.outOwnIn, st, moved);
           break;
         case ConnectionType::HeadToNeckVertebra: {
           addRule(e.type);
           std::vector<std::string> inMoved;
           PartState* neck = state.edit(c.in);
           in = neck;
-          runVertebrae(*neck, *out, e, false, o, st, inMoved);
+          runVertebrae(*neck, *out, e, false, o, ctx.inOwnOut, st, inMoved);
           followMovedBones(*neck, inBefore->bones, inMoved, FollowMode::Nearest, partLateralAxis(*neck), st);
           moveLocatorsWithBones(*neck, inBefore->bones);
           ++neck->version;

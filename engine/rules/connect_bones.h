@@ -49,6 +49,11 @@ struct ConnectContext {
   // joint with another part: the rules may not move it as a whole (no type D shift of the whole
   // chest, no sagittal move of the whole pelvis); only the connecting side deforms.
   bool outHoldsJoints = false;
+  // The out part's own animal's part for the in slot, and the in part's own animal's part for the
+  // out slot (null: that animal has none): where the moving part's neighbour sat at rest, so that
+  // a spine keeps its own junction (engine/rules/vertebra_curve.h).
+  const PartAsset* outOwnIn = nullptr;
+  const PartAsset* inOwnOut = nullptr;
 };
 
 // Runs the bone stage of connection out -> in on `state`. Fills the bone parts of `stats`

@@ -53,8 +53,10 @@ Mat4d jacobiEigen(Mat4d& a) {
 
 
 glm::quat rotationBetween(const glm::vec3& from, const glm::vec3& to, const glm::vec3& hint) {
+  // The half-way quaternion is exact down to the smallest angles (no snap to identity: a snap at
+  // 4e-4 rad turned a vertebra whose tilt sat on either side of it by that much); only nearly
+  // opposite vectors, whose cross product vanishes, need an axis of their own.
   float c = glm::dot(from, to);
-  if (c > 1.0f - 1e-7f) return glm::quat(1, 0, 0, 0);
   if (c < -1.0f + 1e-7f) {
     glm::vec3 axis = glm::cross(from, hint);
     if (glm::length(axis) < 1e-4f) axis = glm::cross(from, glm::vec3(1, 0, 0));

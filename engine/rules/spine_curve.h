@@ -22,15 +22,18 @@ class SpineCurve {
   // Arc length at control point i (0 at the first point).
   float lengthAtPoint(size_t i) const;
   // Position and unit tangent at arc length s; beyond either end the curve continues straight.
+  // The tangent is continuous in s (interpolated between the samples' tangents).
   glm::vec3 pointAt(float s) const;
   glm::vec3 tangentAt(float s) const;
   size_t pointCount() const { return points_.size(); }
 
  private:
-  glm::vec3 evalSegment(size_t seg, float t) const;
+  glm::vec3 evalSegment(size_t seg, float t) const;  // relative to points_[seg]
+  glm::vec3 segmentTangent(size_t seg, float t) const;
   std::vector<glm::vec3> points_;
   std::vector<glm::vec3> samples_;   // dense polyline along the spline
   std::vector<float> cumulative_;    // arc length at each sample
+  std::vector<glm::vec3> sampleTangents_;  // unit tangent at each sample
   std::vector<size_t> pointSample_;  // sample index of each control point
 };
 

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -111,6 +114,191 @@ void renumberSeries(PartState& out, const std::vector<BoneState*>& chain, bool a
   }
 }
 
+// The out chain's measures now: each vertebra's length (a degenerate one takes the median) and
+// the spacing (mid-to-mid distance over the mean of the two lengths), for vertebrae that have no
+// rest place (inserted ones) and for the counts.
+struct ChainMeasures {
+  std::vector<float> len;
+  float median = 1e-4f;
+  float spacing = 1.0f;
+};
+
+ChainMeasures chainMeasures(const std::vector<BoneState*>& chain, const VertebraCurveInput& in) {
+  ChainMeasures r;
+  for (const BoneState* b : chain) r.len.push_back(vertebraLength(*b));
+  // A vertebra whose front and back joints (nearly) coincide has no usable length: it takes the
+  // chain's median, so that it neither fills the curve with hundreds of copies nor collapses.
+  std::vector<float> sorted = r.len;
+  std::sort(sorted.begin(), sorted.end());
+  r.median = std::max(1e-4f, sorted[sorted.size() / 2]);
+  for (float& l : r.len)
+    if (!(l > 0.25f * r.median)) l = r.median;
+  if (chain.size() >= 2) {
+    float sumD = 0, sumL = 0;
+    for (size_t i = 0; i + 1 < chain.size(); ++i) {
+      sumD += glm::length(vertebraPoint(*chain[i + 1]) - vertebraPoint(*chain[i]));
+      sumL += 0.5f * (r.len[i] + r.len[i + 1]);
+    }
+    if (sumL > 0) r.spacing = std::clamp(sumD / sumL, 0.5f, 10.0f);
+  } else if (in.inPoints.size() >= 2 && in.inFirstLength > 0) {
+    // A lone vertebra (a bird's synsacrum) has no spacing of its own: the in series' is taken.
+    r.spacing = std::clamp(glm::length(in.inPoints[1] - in.inPoints[0]) / in.inFirstLength, 0.5f, 10.0f);
+  }
+  return r;
+}
+
+// Which of the out mids `mids` (in spine order) a curve to `firstIn` takes, and which were pushed
+// into the in part. Walking the chain from its far end towards the junction, once the chain runs
+// on away from the in part's first point (it would have to turn back by more than a right angle
+// to reach it), the rest was pushed into the in part: the curve skips those vertebrae and they are
+// removed first (a hanging tail pushed forward into the abdomen kept them, folded the curve back
+// on itself and grew the chain). A vertebra lying beyond the in point along the chain is skipped
+// too. The first always takes part.
+struct CurveTake {
+  std::vector<bool> take, pushed;
+};
+
+CurveTake curveTake(const std::vector<glm::vec3>& mids, const glm::vec3& firstIn) {
+  CurveTake c;
+  const glm::vec3 o1 = mids.front();
+  const glm::vec3 toIn = firstIn - o1;
+  const float reach = glm::length(toIn);
+  const glm::vec3 dirIn = reach > 1e-7f ? toIn / reach : glm::vec3(0, 0, 1);
+  bool pushedSeen = false;
+  for (size_t i = 0; i < mids.size(); ++i) {
+    bool pushed = pushedSeen;
+    if (!pushed && i > 0) {
+      const glm::vec3 along = mids[i] - mids[i - 1], toFirstIn = firstIn - mids[i];
+      pushed = glm::dot(along, toFirstIn) < -kOvershootCos * glm::length(along) * glm::length(toFirstIn);
+    }
+    pushedSeen = pushed;
+    c.pushed.push_back(pushed);
+    c.take.push_back(i == 0 || (!pushed && glm::dot(mids[i] - o1, dirIn) < reach * 0.98f));
+  }
+  return c;
+}
+
+// The control points of a curve through the taken mids, then the in points; `index[i]` is mid
+// i's control point, or -1. Null when the curve would drop a point (two coincide).
+struct CurveOfChain {
+  std::unique_ptr<SpineCurve> curve;
+  std::vector<int> index;
+  size_t outPoints = 0;
+};
+
+CurveOfChain curveOfChain(const std::vector<glm::vec3>& mids, const std::vector<bool>& take,
+                          const std::vector<glm::vec3>& inPoints, int samplesPerSegment) {
+  CurveOfChain c;
+  std::vector<glm::vec3> pts;
+  for (size_t i = 0; i < mids.size(); ++i) {
+    c.index.push_back(take[i] ? static_cast<int>(pts.size()) : -1);
+    if (take[i]) pts.push_back(mids[i]);
+  }
+  c.outPoints = pts.size();
+  for (const glm::vec3& p : inPoints) pts.push_back(p);
+  const size_t expected = pts.size();
+  c.curve = std::make_unique<SpineCurve>(std::move(pts), samplesPerSegment);
+  if (c.curve->pointCount() != expected) c.index.assign(mids.size(), -1);
+  return c;
+}
+
+glm::vec3 applyPoint(const glm::mat4& m, const glm::vec3& p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
+
+// vertebraPoint of an asset bone at rest, in creature space by `m`.
+glm::vec3 restMid(const Bone& b, const glm::mat4& m) {
+  if (const Joint* j = b.findJoint("mid")) return applyPoint(m, b.jointPosition(*j));
+  const Joint *f = b.findJoint("front"), *k = b.findJoint("back");
+  if (f && k) return applyPoint(m, 0.5f * (b.jointPosition(*f) + b.jointPosition(*k)));
+  return applyPoint(m, bounds(b.mesh.positions).centre());
+}
+
+// The asset bone's back -> front direction at rest in creature space by `m` (zero if it has none).
+glm::vec3 restAxis(const Bone& b, const glm::mat4& m) {
+  const Joint *f = b.findJoint("front"), *k = b.findJoint("back");
+  if (!f || !k) return glm::vec3(0);
+  const glm::vec3 d = glm::vec3(m * glm::vec4(b.jointPosition(*f) - b.jointPosition(*k), 0.0f));
+  const float l = glm::length(d);
+  return l > 1e-9f ? d / l : glm::vec3(0);
+}
+
+// Where a vertebra of the out chain sat at rest: on the curve through the chain as its own animal
+// built it (the out part's placement applied to its asset) and the out part's own neighbour as it
+// sat, with its tilt to that curve. Inserted vertebrae have none.
+struct RestVertebra {
+  float arc = 0;
+  glm::quat tilt{1, 0, 0, 0};  // rest curve tangent -> the vertebra's own axis
+  int restIndex = -1;          // control point on the rest curve
+  std::optional<BoneName> name;  // the asset's (original) name
+};
+
+struct RestChain {
+  std::map<std::uint32_t, RestVertebra> byId;
+  float junction = 0;  // arc from the last rest vertebra to the neighbour's first point
+};
+
+RestChain restChain(const std::vector<BoneState*>& chain, const VertebraCurveInput& in, float nominalJunction,
+                    int samplesPerSegment) {
+  RestChain r;
+  r.junction = nominalJunction;
+  std::vector<const BoneState*> known;
+  std::vector<glm::vec3> mids;
+  for (const BoneState* b : chain)
+    if (!b->inserted && b->asset) {
+      known.push_back(b);
+      mids.push_back(restMid(*b->asset, in.restPlacement));
+    }
+  if (known.empty()) return r;
+  std::vector<glm::vec3> restIn = in.restInPoints;
+  if (restIn.empty()) {
+    // The own neighbour is unknown: one at the nominal junction, straight on from the last vertebra.
+    glm::vec3 dir = restAxis(*known.back()->asset, in.restPlacement);
+    if (mids.size() >= 2 && glm::dot(dir, mids.back() - mids[mids.size() - 2]) < 0) dir = -dir;
+    if (glm::length(dir) == 0) dir = mids.size() >= 2 ? glm::normalize(mids.back() - mids[mids.size() - 2]) : glm::vec3(0, 0, 1);
+    restIn = {mids.back() + dir * nominalJunction};
+  }
+  const CurveTake take = curveTake(mids, restIn.front());
+  const CurveOfChain c = curveOfChain(mids, take.take, restIn, samplesPerSegment);
+  const SpineCurve& curve = *c.curve;
+  int lastIndex = -1;
+  for (size_t i = 0; i < known.size(); ++i) {
+    const int k = c.index[i];
+    if (k < 0) continue;
+    RestVertebra v;
+    v.restIndex = k;
+    v.arc = curve.lengthAtPoint(size_t(k));
+    const glm::vec3 tangent = curve.tangentAt(v.arc);
+    glm::vec3 axis = restAxis(*known[i]->asset, in.restPlacement);
+    if (glm::dot(axis, tangent) < 0) axis = -axis;
+    if (glm::length(axis) > 0) v.tilt = rotationBetween(tangent, axis, glm::vec3(0, 1, 0));
+    v.name = parseBoneName(known[i]->asset->name);
+    r.byId[known[i]->id] = v;
+    lastIndex = k;
+  }
+  if (lastIndex >= 0 && size_t(lastIndex) + 1 == c.outPoints)
+    r.junction = curve.lengthAtPoint(c.outPoints) - curve.lengthAtPoint(size_t(lastIndex));
+  return r;
+}
+
+// The curve length between two neighbours of the final chain: their rest gap when they were
+// neighbours at rest, else the nominal one for their lengths.
+float gapBetween(const BoneState& a, const BoneState& b, float la, float lb, const RestChain& rest, float spacing) {
+  const float nominal = 0.5f * (la + lb) * spacing;
+  auto ra = rest.byId.find(a.id), rb = rest.byId.find(b.id);
+  if (ra == rest.byId.end() || rb == rest.byId.end() || rb->second.restIndex != ra->second.restIndex + 1) return nominal;
+  const auto &na = ra->second.name, &nb = rb->second.name;
+  // Consecutive on the rest curve but not in their series: a vertebra between them was removed.
+  if (na && nb && na->base == nb->base && na->index >= 0 && nb->index >= 0 && std::abs(na->index - nb->index) != 1)
+    return nominal;
+  return rb->second.arc - ra->second.arc;
+}
+
+float chainLength(const std::vector<BoneState*>& chain, const std::vector<float>& len, const RestChain& rest,
+                  float spacing) {
+  float s = rest.junction;
+  for (size_t i = 0; i + 1 < chain.size(); ++i) s += gapBetween(*chain[i], *chain[i + 1], len[i], len[i + 1], rest, spacing);
+  return s;
+}
+
 }  // namespace
 
 VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& in,
@@ -129,70 +317,29 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     }
     chain.push_back(b);
   }
-  // Rest spacing of the out chain: mid-to-mid distance over the mean of the two lengths.
-  std::vector<float> len(chain.size());
-  for (size_t i = 0; i < chain.size(); ++i) len[i] = vertebraLength(*chain[i]);
-  // A vertebra whose front and back joints (nearly) coincide has no usable length: it takes the
-  // chain's median, so that it neither fills the curve with hundreds of copies nor collapses.
-  std::vector<float> sorted = len;
-  std::sort(sorted.begin(), sorted.end());
-  const float median = std::max(1e-4f, sorted[sorted.size() / 2]);
-  for (float& l : len)
-    if (!(l > 0.25f * median)) l = median;
-  float spacingRest = 1.0f;
-  if (chain.size() >= 2) {
-    float sumD = 0, sumL = 0;
-    for (size_t i = 0; i + 1 < chain.size(); ++i) {
-      sumD += glm::length(vertebraPoint(*chain[i + 1]) - vertebraPoint(*chain[i]));
-      sumL += 0.5f * (len[i] + len[i + 1]);
-    }
-    if (sumL > 0) spacingRest = std::clamp(sumD / sumL, 0.5f, 10.0f);
-  } else if (in.inPoints.size() >= 2 && in.inFirstLength > 0) {
-    // A lone vertebra (a bird's synsacrum) has no spacing of its own: the in series' is taken.
-    spacingRest = std::clamp(glm::length(in.inPoints[1] - in.inPoints[0]) / in.inFirstLength, 0.5f, 10.0f);
-  }
+  ChainMeasures measures = chainMeasures(chain, in);
+  std::vector<float>& len = measures.len;
+  const float spacingRest = measures.spacing, median = measures.median;
+  const RestChain rest =
+      restChain(chain, in, 0.5f * (len.back() + in.inFirstLength) * spacingRest, opt.samplesPerSegment);
 
-  // The curve: out mids in order, then the in points.
-  // Out vertebrae that now lie beyond the in part's first point (a part pushed into its
-  // neighbour) would fold the curve back on itself: the curve skips them.
-  std::vector<glm::vec3> pts;
-  const glm::vec3 o1 = vertebraPoint(*chain.front());
-  const glm::vec3 toIn = in.inPoints.front() - o1;
-  const float reach = glm::length(toIn);
-  const glm::vec3 dirIn = reach > 1e-7f ? toIn / reach : glm::vec3(0, 0, 1);
-  // Compression: walking the chain from its far end towards the junction, once the chain runs
-  // on away from the in part's first point (it would have to turn back by more than a right
-  // angle to reach it), the rest was pushed into the in part: the curve skips those vertebrae and
-  // they are removed first. (A hanging tail pushed forward into the abdomen kept them, folded the
-  // curve back on itself and grew the chain.)
+  // The curve: the out mids that take part, then the in points.
+  std::vector<glm::vec3> mids;
+  for (const BoneState* b : chain) mids.push_back(vertebraPoint(*b));
+  const CurveTake take = curveTake(mids, in.inPoints.front());
   std::vector<std::string> pushedInNames;
-  for (size_t i = 0; i < chain.size(); ++i) {
-    glm::vec3 p = vertebraPoint(*chain[i]);
-    bool pushed = !pushedInNames.empty();
-    if (!pushed && i > 0) {
-      const glm::vec3 along = p - vertebraPoint(*chain[i - 1]), toFirstIn = in.inPoints.front() - p;
-      pushed = glm::dot(along, toFirstIn) < -kOvershootCos * glm::length(along) * glm::length(toFirstIn);
-    }
-    if (pushed) pushedInNames.push_back(chain[i]->name);
-    if (i == 0 || (!pushed && glm::dot(p - o1, dirIn) < reach * 0.98f)) pts.push_back(p);
-  }
-  const size_t outPoints = pts.size();
-  for (const glm::vec3& p : in.inPoints) pts.push_back(p);
-  SpineCurve curve(pts, opt.samplesPerSegment);
-  const float total = curve.lengthAtPoint(outPoints);  // first out mid -> first in point
+  for (size_t i = 0; i < chain.size(); ++i)
+    if (take.pushed[i]) pushedInNames.push_back(chain[i]->name);
+  const CurveOfChain cc = curveOfChain(mids, take.take, in.inPoints, opt.samplesPerSegment);
+  const SpineCurve& curve = *cc.curve;
+  const float total = curve.lengthAtPoint(cc.outPoints);  // first out mid -> first in point
 
-  // Required length for the current chain, then how many to add or remove.
-  auto required = [&](const std::vector<float>& l) {
-    float s = 0;
-    for (size_t i = 0; i + 1 < l.size(); ++i) s += 0.5f * (l[i] + l[i + 1]);
-    s += 0.5f * (l.back() + in.inFirstLength);
-    return s * spacingRest;
-  };
+  // How many to add or remove: the curve against the chain's rest length and junction.
   const BoneState* templ = out.findBone(in.templateBone);
   if (!templ) templ = chain[chain.size() / 2];
   float templLen = vertebraLength(*templ);
   if (!(templLen > 0.25f * median)) templLen = median;
-  float extra = total - required(len);
+  float extra = total - chainLength(chain, len, rest, spacingRest);
   int toAdd = 0, toRemove = 0;
   if (extra > 0) {
     toAdd = std::min(opt.maxInserted, int(std::floor(extra / (templLen * spacingRest) + 1.0f - opt.changeThreshold)));
@@ -203,7 +350,6 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     toAdd = 0;  // a chain pushed into its neighbour is compressed, never grown
     toRemove = std::max(toRemove, int(pushedInNames.size()));
   }
-
   // Removal: from the junction end inwards, keeping the meeting vertebra, protected ones and
   // at least minKept.
   // By id: a name may repeat while a series is being renumbered.
@@ -269,20 +415,21 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     for (BoneState& bone : out.bones)
       if (bone.id == id) chain.push_back(&bone);
 
-  // Even spacing that fills the curve exactly from the first out mid to the first in point.
-  float req = required(len);
-  const float m = req > 0 ? total / req : 1.0f;
+  // The rest gaps and junction, scaled by one factor to fill the curve exactly from the first out
+  // mid to the first in point; each vertebra keeps its rest tilt to the curve. Connected where
+  // it sits, the curve is the rest curve and nothing moves.
+  const float m = total / std::max(chainLength(chain, len, rest, spacingRest), 1e-9f);
   r.spacing = m;
   float s = 0;
   glm::vec3 chainDir = curve.tangentAt(0);
   for (size_t i = 0; i < chain.size(); ++i) {
-    if (i > 0) s += 0.5f * (len[i - 1] + len[i]) * spacingRest * m;
+    if (i > 0) s += gapBetween(*chain[i - 1], *chain[i], len[i - 1], len[i], rest, spacingRest) * m;
     BoneState& b = *chain[i];
-    glm::vec3 target = curve.pointAt(s);
+    const glm::vec3 target = curve.pointAt(s), from = vertebraPoint(b);
     glm::vec3 tangent = curve.tangentAt(s);
-    glm::vec3 from = vertebraPoint(b);
-    glm::vec3 axis = vertebraAxis(b, chainDir);
-    glm::quat q = rotationBetween(axis, tangent, glm::vec3(0, 1, 0));
+    const glm::vec3 axis = vertebraAxis(b, chainDir);
+    if (auto it = rest.byId.find(b.id); it != rest.byId.end()) tangent = it->second.tilt * tangent;
+    const glm::quat q = rotationBetween(axis, tangent, glm::vec3(0, 1, 0));
     for (glm::vec3& p : b.mesh.positions) p = target + q * (p - from);
     ++b.mesh.version;
     // An inserted vertebra's ribs go with it (the others follow theirs afterwards, type 5).
@@ -293,7 +440,7 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
             for (glm::vec3& p : rib->mesh.positions) p = target + q * (p - from);
             ++rib->mesh.version;
           }
-    chainDir = tangent;
+    chainDir = curve.tangentAt(s);
     r.moved.push_back(b.name);
   }
   // Renumber the series in spine order so that later connections expand it in the right order.
@@ -315,7 +462,7 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     for (size_t i = firstInserted; i < chain.size(); ++i) r.insertedPath.push_back(vertebraPoint(*chain[i]));
     r.insertedPath.push_back(in.inPoints.front());
   }
-  const float junction = 0.5f * (len.back() + in.inFirstLength) * spacingRest * m;
+  const float junction = rest.junction * m;
   const float lastToIn = total - s;
   r.gap = std::fabs(lastToIn - junction);
   r.ok = true;

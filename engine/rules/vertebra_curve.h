@@ -1,16 +1,25 @@
 // Type B deformation (thesis 3.2.3.3, 4.4.1.2), for connection types 3 and 4: the vertebrae of the
 // connecting part slide along one spine curve through both parts' vertebrae (the head gives two
-// points: the skull base and the snout tip), keep their size, sit evenly along the curve and turn
-// tangent to it. Extra vertebrae, copied from the template vertebra, fill a gap that grew; going
-// beyond the thesis, vertebrae are removed when the gap shrank (never below `minKept`, and never
-// vertebrae that carry ribs). The in part's vertebrae and the skull stay where they are. The rest
-// spacing (mid-to-mid distance over the mean length) is the out chain's own; a lone out vertebra
-// (a bird's synsacrum) takes the in series'. A thoracic template's ribs (same index) are copied
-// onto every inserted vertebra, and ribs are renumbered with their vertebrae.
+// points: the skull base and the snout tip), keep their size and follow the curve. Extra
+// vertebrae, copied from the template vertebra, fill a gap that grew; going beyond the thesis,
+// vertebrae are removed when the gap shrank (never below `minKept`, and never vertebrae that
+// carry ribs). The in part's vertebrae and the skull stay where they are.
+//
+// Going beyond the thesis too, the chain keeps its own rest: the gaps between its vertebrae along
+// the curve, its junction to the neighbour and each vertebra's tilt to the curve are those of the
+// rest curve (through the chain as its animal built it and that animal's own neighbour part as it
+// sat), scaled by one factor so the chain fills the curve to the in part. So an animal's spine
+// connected where it sits does not move, and a chain stretched or turned moves as a whole.
+// Inserted vertebrae, and gaps across a removed one, take the nominal gap (the chain's spacing
+// times the mean of the two lengths; mid-to-mid distance over the mean length); a lone out
+// vertebra (a bird's synsacrum) takes the in series' spacing. A thoracic template's ribs (same
+// index) are copied onto every inserted vertebra, and ribs are renumbered with their vertebrae.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include <glm/mat4x4.hpp>
 
 #include "engine/creature/creature_state.h"
 
@@ -36,6 +45,11 @@ struct VertebraCurveInput {
   float inFirstLength = 0;     // length of the first in vertebra (0 for the skull)
   std::string templateBone;    // a vertebra of outChain copied when vertebrae are inserted
   std::vector<std::string> protectedBones;  // may not be removed (e.g. vertebrae with ribs)
+  // The out part's placement (asset -> creature space), which puts its vertebrae's rest places,
+  // and the points of its own animal's neighbour part in the in slot (as inPoints) by the same
+  // placement. Empty: unknown; a neighbour at the nominal junction, straight on, stands in.
+  glm::mat4 restPlacement{1.0f};
+  std::vector<glm::vec3> restInPoints;
 };
 
 struct VertebraCurveResult {

@@ -390,7 +390,7 @@ Displacement largestBoneDisplacement(const PartState& now, const PartState& rest
 }
 }  // namespace
 
-TEST_CASE("every built-in animal's limb parts and girdles connected where they sit change no bone",
+TEST_CASE("every built-in animal's limb, girdle and spine parts connected where they sit change no bone",
           "[rules][animals][rest]") {
   // Each limb part to its proximal neighbour (types 1, and the manus / pes special case), and the
   // girdles to the limbs (type 2 chest -> upper arm, type 8 abdomen -> thigh), one at a time.
@@ -402,6 +402,11 @@ TEST_CASE("every built-in animal's limb parts and girdles connected where they s
     connections.push_back({s, *proximalSlot(s)});
     if (r == Region::UpperArm || r == Region::Thigh) connections.push_back({*proximalSlot(s), s});
   }
+  // The spine both ways (type B, and type 4 head -> neck): each chain keeps its own rest junction.
+  const Slot spine[] = {Slot::Head, Slot::Neck, Slot::Chest, Slot::Abdomen, Slot::Tail};
+  for (Slot a : spine)
+    for (Slot b : spine)
+      if (connectionAllowed(a, b)) connections.push_back({a, b});
   // 1e-4 of the bone's size: float noise of a no-op, far below any visible change.
   constexpr float kTolerance = 1e-4f;
   int runs = 0;
@@ -425,7 +430,7 @@ TEST_CASE("every built-in animal's limb parts and girdles connected where they s
       ++runs;
     }
   }
-  CHECK(runs >= 9 * 12);
+  CHECK(runs >= 9 * 18);
 }
 
 TEST_CASE("chest -> a turned neck: each rib turns and moves with its vertebra as one rigid piece",
@@ -530,12 +535,6 @@ TEST_CASE("every built-in animal connected whole where it sits changes no bone, 
   // The editor's "From a whole animal": every part connected to its proximal neighbour (the neck
   // to the head), all at once, with the full skin stage; no bone may move (issue 10).
   constexpr float kTolerance = 1e-4f;  // of the bone's size, as above
-  // Known residue (issue 10 stays open for it): the type B rule re-spaces a spine part's
-  // vertebrae evenly along the curve, so at rest the neck's, abdomen's and tail's vertebrae shift
-  // by up to 12% of their size (the giraffe's tail 11.6%, its atlas 2.5 cm). The fix is to keep
-  // the out chain's rest spacing and put only the change at the junction; until then this only
-  // holds the shift from growing.
-  constexpr float kSpineResidue = 0.12f;
   for (const Animal& animal : lib().animals) {
     const std::string& id = animal.info.id;
     Document placed;
@@ -553,8 +552,8 @@ TEST_CASE("every built-in animal connected whole where it sits changes no bone, 
       if (!p) continue;
       const Displacement m = largestBoneDisplacement(*p, *ev0.state->part(s));
       INFO(id << " " << slotName(s) << " " << m.bone << " moved " << m.metres << " m, " << m.relative << " of its size");
-      const bool spineOut = s == Slot::Neck || s == Slot::Abdomen || s == Slot::Tail;
-      CHECK(m.relative < (spineOut ? kSpineResidue : kTolerance));
+      CHECK(m.relative < kTolerance);
     }
   }
 }
+
