@@ -258,4 +258,32 @@ double enclosedVolume(const QuadMesh& mesh, const BorderLoops& borders) {
   return enclosedVolume(capBorders(mesh, borders));
 }
 
+namespace {
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+}  // namespace
+
+QuadQuality quadQuality(const QuadMesh& mesh) {
+  QuadQuality q;
+  q.quads = mesh.quads.size();
+  if (mesh.quads.empty()) return q;
+  std::vector<double> area, aspect;
+  for (const auto& f : mesh.quads) {
+    const glm::dvec3 p[4] = {mesh.positions[f[0]], mesh.positions[f[1]], mesh.positions[f[2]], mesh.positions[f[3]]};
+    area.push_back(0.5 * (glm::length(glm::cross(p[1] - p[0], p[2] - p[0])) + glm::length(glm::cross(p[2] - p[0], p[3] - p[0]))));
+    const double u = 0.5 * (glm::length(p[1] - p[0]) + glm::length(p[2] - p[3]));
+    const double v = 0.5 * (glm::length(p[3] - p[0]) + glm::length(p[2] - p[1]));
+    aspect.push_back(std::max(u, v) / std::max(std::min(u, v), 1e-12));
+  }
+  const double p5 = percentile(area, 0.05), p95 = percentile(area, 0.95);
+  q.areaP95OverP5 = p95 / std::max(p5, 1e-18);
+  q.areaLargestOverSmallest = *std::max_element(area.begin(), area.end()) / std::max(*std::min_element(area.begin(), area.end()), 1e-18);
+  q.aspectP90 = percentile(aspect, 0.90);
+  return q;
+}
+
 }  // namespace bm

@@ -54,6 +54,17 @@ ClosednessReport checkClosedExceptBorders(const QuadMesh& mesh, const BorderLoop
 // or whose two triangles face opposite ways (a folded quad). Skips bad faces.
 std::vector<std::uint32_t> degenerateQuads(const QuadMesh& mesh, float minArea = 1e-10f);
 
+// How evenly a quad mesh is sized, as a sculptor judges a base mesh (issue 12): the spread of quad
+// areas and how far quads are from square. A quad's area is that of its two triangles (0-1-2,
+// 0-2-3); its aspect is the longer over the shorter of its two mean opposite-edge lengths.
+struct QuadQuality {
+  std::size_t quads = 0;
+  double areaP95OverP5 = 0;       // 95th over 5th percentile of quad area
+  double areaLargestOverSmallest = 0;
+  double aspectP90 = 0;           // 90th percentile of aspect (1: square)
+};
+QuadQuality quadQuality(const QuadMesh& mesh);
+
 // The skin as a closed triangle surface: the quads' triangles (the (a,b,c), (a,c,d) split)
 // plus, for each border loop, a fan to the loop's centroid (one appended vertex per loop),
 // oriented against the faces beside it so the surface stays consistently oriented.

@@ -45,6 +45,51 @@ float girthAt(const std::vector<GirthStation>& st, float at, float GirthStation:
   return st.back().*field;
 }
 
+// Rings along a tube are spaced like the edges around it, so its quads come out about square
+// (a sculptor's base mesh; a limb with one ring between its joints gave quads 5x longer than wide).
+constexpr float kRingSpacingOfEdge = 1.0f;
+
+// Perimeter of a cross-section, by Ramanujan's ellipse formula (a superellipse of exponent up to
+// ~2.5 is within a few per cent of it, enough to space rings).
+float perimeter(const CrossSection& c) {
+  const float a = c.halfWidth, b = c.halfHeight;
+  return 3.14159265f * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
+}
+
+CrossSection lerpSection(const CrossSection& a, const CrossSection& b, float t) {
+  CrossSection c;
+  c.halfWidth = lerp(a.halfWidth, b.halfWidth, t);
+  c.halfHeight = lerp(a.halfHeight, b.halfHeight, t);
+  c.exponent = lerp(a.exponent, b.exponent, t);
+  c.offset = lerp(a.offset, b.offset, t);
+  return c;
+}
+
+// The stations with rings inserted in spans [0, spans) (all when negative) wherever two stations
+// lie further apart than kRingSpacingOfEdge edges of a `count` ring: centres on the straight line
+// between the two, tangent and section blended, up carried along (no twist). The given stations
+// are kept as they are.
+std::vector<Station> refined(const std::vector<Station>& st, int count, int spans = -1) {
+  std::vector<Station> out{st.front()};
+  for (std::size_t i = 0; i + 1 < st.size(); ++i) {
+    const Station &a = st[i], &b = st[i + 1];
+    const float len = glm::length(b.frame.centre - a.frame.centre);
+    const float edge = 0.5f * (perimeter(a.section) + perimeter(b.section)) / static_cast<float>(count);
+    const bool refine = spans < 0 || static_cast<int>(i) < spans;
+    const int inserted = refine && edge > 0 ? std::max(0, static_cast<int>(std::ceil(len / (edge * kRingSpacingOfEdge))) - 1) : 0;
+    for (int k = 1; k <= inserted; ++k) {
+      const float t = static_cast<float>(k) / static_cast<float>(inserted + 1);
+      const glm::vec3 tangent = glm::normalize(a.frame.tangent) * (1 - t) + glm::normalize(b.frame.tangent) * t;
+      Station m;
+      m.frame = {a.frame.centre + (b.frame.centre - a.frame.centre) * t, tangent, perpendicularTowards(tangent, out.back().frame.up)};
+      m.section = lerpSection(a.section, b.section, t);
+      out.push_back(m);
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
 // Adds a tube through the stations; records every ring for fitting. Returns the tube.
 Tube tube(Builder& b, const std::vector<Station>& st, int count) {
   std::vector<RingFrame> frames;
@@ -386,6 +431,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       st.push_back({prev, cs});
     }
     st.push_back({headRing, headRingSection(s, L)});
+    st = refined(st, 16);
     Tube t = tube(b, st, 16);
     addCut(b, Slot::Chest, t.rings.front(), neckBase, -1, st.front().section.halfWidth);
     addCut(b, Slot::Head, t.rings.back(), headRing, 1, st.back().section.halfWidth);
@@ -533,13 +579,17 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       if (s.neckTail.tailFan > 0) x.halfWidth = std::max(x.halfWidth, s.neckTail.tailFan * 0.5f * u);
       st.push_back({prev, x});
     }
+    st = refined(st, 8);
     Tube t = tube(b, st, 8);
     addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
     addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
   }
   // --- limbs (left; the right are mirrors) ---
-  auto limb = [&](Slot sl, const std::vector<Station>& st, Slot prox, Slot dist, float capScale = 0.8f) {
+  // An autopod's last two spans (the toes' pad, a hoof) keep their rings: toes and claws are
+  // lifted out of them.
+  auto limb = [&](Slot sl, const std::vector<Station>& given, Slot prox, Slot dist, float capScale = 0.8f) {
     Builder& b = at(sl);
+    const std::vector<Station> st = refined(given, 12, dist == sl ? static_cast<int>(given.size()) - 3 : -1);
     Tube t = tube(b, st, 12);
     addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
     Cap cap;
