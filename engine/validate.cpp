@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <unordered_map>
+
+#include <glm/geometric.hpp>
 
 #include "engine/bone_names.h"
 
@@ -383,6 +386,58 @@ std::vector<PartProblem> validateMirror(const PartAsset& left, const PartAsset& 
   return out;
 }
 
+namespace {
+
+struct CellKey {
+  long long x, y, z;
+  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct CellHash {
+  std::size_t operator()(const CellKey& k) const {
+    return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+  }
+};
+CellKey cellOf(const glm::vec3& p, float cell) {
+  return {static_cast<long long>(std::floor(p.x / cell)), static_cast<long long>(std::floor(p.y / cell)),
+          static_cast<long long>(std::floor(p.z / cell))};
+}
+
+}  // namespace
+
+std::vector<PartProblem> validateCentreSymmetry(const PartAsset& part) {
+  if (slotSide(part.slot) != Side::Center) return {};
+  const std::vector<glm::vec3>& v = part.skin.positions;
+  const float cell = kCentreSymmetryMetres;
+  std::unordered_map<CellKey, std::vector<std::uint32_t>, CellHash> grid;
+  for (std::uint32_t i = 0; i < v.size(); ++i) grid[cellOf(v[i], cell)].push_back(i);
+  int without = 0;
+  std::uint32_t worst = 0;
+  float worstDistance = 0;
+  for (std::uint32_t i = 0; i < v.size(); ++i) {
+    const glm::vec3 image(-v[i].x, v[i].y, v[i].z);
+    const CellKey c = cellOf(image, cell);
+    float nearest = std::numeric_limits<float>::infinity();
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz)
+          if (auto it = grid.find({c.x + dx, c.y + dy, c.z + dz}); it != grid.end())
+            for (std::uint32_t j : it->second) nearest = std::min(nearest, glm::length(v[j] - image));
+    if (nearest <= kCentreSymmetryMetres) continue;
+    ++without;
+    // Beyond the grid's reach the distance is not known: the nearest vertex overall.
+    if (!std::isfinite(nearest))
+      for (const glm::vec3& p : v) nearest = std::min(nearest, glm::length(p - image));
+    if (nearest > worstDistance) worstDistance = nearest, worst = i;
+  }
+  if (without == 0) return {};
+  char text[240];
+  std::snprintf(text, sizeof text,
+                "a centre part should be its own mirror image: %d of %zu vertices have no mirror image within %.1f mm "
+                "(the worst, vertex %u, %.1f mm)",
+                without, v.size(), double(kCentreSymmetryMetres * 1000), worst, double(worstDistance * 1000));
+  return {{PartFile::Mesh, std::string(slotName(part.slot)) + "/skin", text, true}};
+}
+
 std::vector<AnimalProblem> validateAnimal(const Animal& animal) {
   std::vector<AnimalProblem> out;
   for (const auto& p : animal.parts) {
@@ -392,6 +447,7 @@ std::vector<AnimalProblem> validateAnimal(const Animal& animal) {
     if (slotSide(p->slot) == Side::Right)
       if (const PartAsset* left = animal.part(mirrorSlot(p->slot)))
         for (PartProblem& pp : validateMirror(*left, *p)) out.push_back({p->slot, std::move(pp)});
+    for (PartProblem& pp : validateCentreSymmetry(*p)) out.push_back({p->slot, std::move(pp)});
   }
   return out;
 }

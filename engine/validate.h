@@ -22,6 +22,7 @@ struct PartProblem {
   PartFile file = PartFile::Sidecar;
   std::string field;
   std::string message;
+  bool warning = false;  // reported, but the part is still usable
 };
 
 // Everything checkable within one part: every skin, bone and locator coordinate finite and
@@ -48,7 +49,16 @@ struct AnimalProblem {
   PartProblem problem;
 };
 
-// validatePart for every part, then connection targets and left/right mirroring.
+// A centre part (head, neck, chest, abdomen, tail) must be its own mirror image (x -> -x): every
+// skin vertex has a mirror image among the skin's vertices within this distance.
+inline constexpr float kCentreSymmetryMetres = 5e-4f;
+
+// For a centre part: one warning naming how many skin vertices have no mirror image within
+// kCentreSymmetryMetres, the worst of them and how far its image is from the nearest vertex.
+// Nothing for a left or right part. Cost O(V) expected (a hash grid).
+std::vector<PartProblem> validateCentreSymmetry(const PartAsset& part);
+
+// validatePart for every part, then connection targets, left/right mirroring and centre symmetry.
 std::vector<AnimalProblem> validateAnimal(const Animal& animal);
 
 // "LtRadius" -> "RtRadius" and back; other names are returned unchanged.

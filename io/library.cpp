@@ -68,7 +68,8 @@ std::shared_ptr<PartAsset> readPart(const fs::path& dir, const std::string& id, 
 
 void report(const std::vector<PartProblem>& found, const PartFiles& files, Problems& problems) {
   for (const PartProblem& p : found)
-    problems.push_back(error(p.file == PartFile::Mesh ? files.mesh : files.sidecar, p.field, p.message));
+    problems.push_back({p.warning ? Problem::Severity::Warning : Problem::Severity::Error,
+                        (p.file == PartFile::Mesh ? files.mesh : files.sidecar).string(), p.field, p.message});
 }
 
 std::string animalIdOf(const fs::path& dir) {
@@ -192,7 +193,9 @@ LoadedAnimal loadAnimal(const fs::path& dir) {
         std::vector<PartProblem> m = validateMirror(*left, *part);
         cross.insert(cross.end(), m.begin(), m.end());
       }
+    std::vector<PartProblem> symmetry = validateCentreSymmetry(*part);
     report(cross, files, out.problems);
+    report(symmetry, files, out.problems);
     if (cross.empty() && infoOk) out.animal.parts.push_back(part);
   }
   std::sort(out.problems.begin(), out.problems.end(), [](const Problem& a, const Problem& b) {
@@ -244,6 +247,8 @@ WriteResult writeAnimal(const Animal& animal, const fs::path& dir, const std::st
   }
   // Refuse to write what the loader would refuse to read.
   std::vector<AnimalProblem> problems = validateAnimal(animal);
+  problems.erase(std::remove_if(problems.begin(), problems.end(), [](const AnimalProblem& p) { return p.problem.warning; }),
+                 problems.end());
   if (!problems.empty()) {
     std::string msg = "not written: " + std::to_string(problems.size()) + " problem(s), first: ";
     const AnimalProblem& p = problems.front();

@@ -253,6 +253,13 @@ MirrorPairing pairMirrorVertices(const QuadMesh& mesh, float tolerance = 1e-4f);
 // Topology untouched.
 void symmetrize(QuadMesh& mesh, const MirrorPairing& pairing);
 
+// Gives each quad's mirror image (the quad on the partners of its vertices) the mirrored vertex
+// order, so that both are split into triangles along mirrored diagonals (a quad (a, b, c, d)
+// splits along a-c; its image becomes (a', d', c', b')) and shade alike. Quads that are their own
+// image (across the sagittal plane) and quads without one are left. The higher-indexed quad of a
+// pair keeps its order. O(F log F).
+void alignMirrorDiagonals(QuadMesh& mesh, const MirrorPairing& pairing);
+
 // The loop on the other side: result[k] = partner[loop[k]]. Pairs index for index with the
 // mirrored neighbour (bm::mirrored keeps vertex indices).
 VertexLoop mirrorLoop(const MirrorPairing& pairing, const VertexLoop& loop);

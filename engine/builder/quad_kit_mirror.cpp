@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <map>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -118,6 +119,28 @@ std::vector<std::uint32_t> dropUnusedVertices(QuadMesh& mesh) {
 
 void remapLoop(const std::vector<std::uint32_t>& remap, VertexLoop& loop) {
   for (auto& v : loop) v = remap[v];
+}
+
+void alignMirrorDiagonals(QuadMesh& mesh, const MirrorPairing& pairing) {
+  auto key = [](std::array<std::uint32_t, 4> q) {
+    std::sort(q.begin(), q.end());
+    return q;
+  };
+  std::map<std::array<std::uint32_t, 4>, std::uint32_t> byVertices;
+  for (std::uint32_t f = 0; f < mesh.quads.size(); ++f) byVertices[key(mesh.quads[f])] = f;
+  for (std::uint32_t f = 0; f < mesh.quads.size(); ++f) {
+    const auto& q = mesh.quads[f];
+    const std::array<std::uint32_t, 4> image{pairing.partner[q[0]], pairing.partner[q[3]], pairing.partner[q[2]],
+                                             pairing.partner[q[1]]};
+    auto it = byVertices.find(key(image));
+    if (it == byVertices.end() || it->second <= f) continue;
+    // Only a cyclic shift of the image (the same orientation) is replaced.
+    const auto& other = mesh.quads[it->second];
+    bool shift = false;
+    for (int r = 0; r < 4 && !shift; ++r)
+      shift = other[0] == image[r] && other[1] == image[(r + 1) % 4] && other[2] == image[(r + 2) % 4];
+    if (shift) mesh.quads[f] = {pairing.partner[other[0]], pairing.partner[other[3]], pairing.partner[other[2]], pairing.partner[other[1]]};
+  }
 }
 
 }  // namespace bm::builder

@@ -10,8 +10,45 @@
 
 namespace bm::builder::skin_detail {
 
+namespace {
+
+// Vertex pairs matched this close (metres) in the symmetric part count as mirror images.
+constexpr float kMirrorTolerance = 1e-4f;
+
+// Makes each mirror pair of `pairing` (taken on `start`, when the part was symmetric) mirror
+// images again: both take the mean of the one and the other's mirror image (the bones are
+// symmetric too, so a push made on one side only is a rounding tie, and the next round of the
+// fitting makes up what the mean gave back); vertices on the sagittal plane keep x = 0.
+void keepMirrored(QuadMesh& m, const std::vector<glm::vec3>& start, const MirrorPairing& pairing) {
+  for (std::uint32_t i = 0; i < m.positions.size(); ++i) {
+    const std::uint32_t j = pairing.partner[i];
+    if (j == i) {
+      if (std::fabs(start[i].x) <= kMirrorTolerance) m.positions[i].x = 0;
+      continue;
+    }
+    if (j < i) continue;
+    const glm::vec3 a = m.positions[i], b = m.positions[j];
+    glm::vec3 mean = 0.5f * (a + glm::vec3(-b.x, b.y, b.z));
+    // Kept on i's own side: a pair that swapped sides would fold the quads between them.
+    if (mean.x * start[i].x < 0) mean.x = -mean.x;
+    m.positions[i] = mean;
+    m.positions[j] = {-mean.x, mean.y, mean.z};
+  }
+}
+
+}  // namespace
+
 void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) {
   QuadMesh& m = b.mesh;
+  // A centre part is built mirror-symmetric; the fitting below moves vertices one by one, so each
+  // mirror pair is made whole again after every step (issue 12: central parts symmetric to 0.5 mm).
+  const bool centre = slotSide(slot) == Side::Center;
+  const MirrorPairing pairing = centre ? pairMirrorVertices(m, kMirrorTolerance) : MirrorPairing{};
+  if (centre) alignMirrorDiagonals(m, pairing);
+  const std::vector<glm::vec3> start = m.positions;
+  auto mirrored = [&] {
+    if (centre) keepMirrored(m, start, pairing);
+  };
   std::vector<bool> fixed(m.positions.size(), false);
   for (const Cut& c : b.cuts)
     for (std::uint32_t v : c.loop) fixed[v] = true;
@@ -129,6 +166,7 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
       v = f.frame.centre + basis.tangent * ax + rq * (need[k] / radius[k]);
     }
   }
+  mirrored();
   // 3. Whatever is still outside: push the nearest free skin vertices out past it.
   std::vector<glm::vec3> pts;
   for (const Bone& bone : bones) pts.insert(pts.end(), bone.mesh.positions.begin(), bone.mesh.positions.end());
@@ -137,8 +175,8 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
   glm::vec3 centroid(0);
   for (const glm::vec3& p : m.positions) centroid += p;
   centroid /= static_cast<float>(std::max<std::size_t>(m.positions.size(), 1));
-  for (int iter = 0; iter < 12; ++iter) {
-    // Folded quads (from sockets or pushes) are untangled within the surface first.
+  // Folded quads (from sockets or pushes) are untangled within the surface.
+  auto untangle = [&] {
     for (int u = 0; u < 8; ++u) {
       const auto folded = degenerateQuads(m);
       if (folded.empty()) break;
@@ -155,12 +193,22 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
       ro.iterations = 4 + 2 * u;
       ro.weight = 0.5f;
       relaxVertices(m, movable, ro);
+      mirrored();
     }
+  };
+  for (int iter = 0; iter < 12; ++iter) {
+    untangle();
     const TriMesh closed = capBorders(m, loops);
     const auto outside = pointsOutside(closed, pts);
     if (outside.empty()) break;
+    // A centre part's bones are symmetric: each push is made on both sides, so that keeping the
+    // part mirrored does not halve it.
+    std::vector<glm::vec3> push;
     for (std::uint32_t i : outside) {
-      const glm::vec3 p = pts[i];
+      push.push_back(pts[i]);
+      if (centre) push.push_back({-pts[i].x, pts[i].y, pts[i].z});
+    }
+    for (const glm::vec3& p : push) {
       // The two nearest free vertices move out along their direction from the centroid.
       std::vector<std::pair<float, std::uint32_t>> near;
       for (std::uint32_t v = 0; v < m.positions.size(); ++v)
@@ -175,7 +223,9 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
       }
       ++stats.bonePointsPushed;
     }
+    mirrored();
   }
+  untangle();  // the last round's pushes may have folded a quad
   // A strongly bent quad is split along its other diagonal (its first vertex moves on by one):
   // the same quad, the triangle pair that does not fold.
   for (std::uint32_t q : degenerateQuads(m)) {

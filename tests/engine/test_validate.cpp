@@ -156,3 +156,34 @@ TEST_CASE("swapSide", "[validate]") {
   REQUIRE(swapSide("RtPhalanx3_1") == "LtPhalanx3_1");
   REQUIRE(swapSide("Skull") == "Skull");
 }
+
+TEST_CASE("a centre part that is not its own mirror image gets a warning naming how far off it is", "[validate]") {
+  PartAsset chest = part(Slot::Chest);
+  CHECK(validateCentreSymmetry(chest).empty());
+  // A vertex off the sagittal plane moved 1 mm sideways: it and its partner lose their images.
+  std::uint32_t v = 0;
+  while (std::fabs(chest.skin.positions[v].x) < 1e-3f) ++v;
+  chest.skin.positions[v].x += 1e-3f * (chest.skin.positions[v].x > 0 ? 1 : -1);
+  const std::vector<PartProblem> ps = validateCentreSymmetry(chest);
+  REQUIRE(ps.size() == 1);
+  CHECK(ps[0].warning);
+  CHECK(ps[0].file == PartFile::Mesh);
+  CHECK(ps[0].field == "Chest/skin");
+  CHECK(ps[0].message.find("2 of " + std::to_string(chest.skin.positions.size()) + " vertices") != std::string::npos);
+  CHECK(ps[0].message.find("1.0 mm") != std::string::npos);
+  // The move within the tolerance passes; a left part is never checked for it.
+  chest.skin.positions[v].x -= 0.8e-3f * (chest.skin.positions[v].x > 0 ? 1 : -1);
+  CHECK(validateCentreSymmetry(chest).empty());
+  PartAsset arm = part(Slot::LtUpperArm);
+  for (glm::vec3& p : arm.skin.positions) p.x += 0.5f;
+  CHECK(validateCentreSymmetry(arm).empty());
+  // validateAnimal reports it among the animal's problems, as a warning.
+  Animal a = testdata::makeFixtureBox();
+  auto shifted = std::make_shared<PartAsset>(*a.part(Slot::Head));
+  for (glm::vec3& p : shifted->skin.positions) p.x += 0.01f;
+  for (auto& p : a.parts)
+    if (p->slot == Slot::Head) p = shifted;
+  bool found = false;
+  for (const AnimalProblem& p : validateAnimal(a)) found |= p.slot == Slot::Head && p.problem.warning;
+  CHECK(found);
+}

@@ -499,3 +499,28 @@ TEST_CASE("relaxation moves only the movable vertices and reports how far", "[qu
   for (std::size_t i = 0; i < before.size(); ++i)
     if (i != tube.rings[2][0]) CHECK(m.positions[i] == before[i]);
 }
+
+TEST_CASE("alignMirrorDiagonals splits a quad and its mirror image along mirrored diagonals", "[quad_kit]") {
+  // Two bent quads, mirror images across x = 0, the right one listed from another corner.
+  QuadMesh m;
+  m.positions = {{0.1f, 0, 0}, {0.3f, 0, 0}, {0.3f, 0.2f, 0.05f}, {0.1f, 0.2f, 0},
+                 {-0.1f, 0, 0}, {-0.3f, 0, 0}, {-0.3f, 0.2f, 0.05f}, {-0.1f, 0.2f, 0}};
+  m.quads = {{0, 1, 2, 3}, {5, 4, 7, 6}};
+  const MirrorPairing pairing = pairMirrorVertices(m);
+  REQUIRE(pairing.unmatched == 0);
+  auto diagonal = [](const std::array<std::uint32_t, 4>& q) { return std::minmax(q[0], q[2]); };
+  auto mirroredDiagonal = [&](const std::array<std::uint32_t, 4>& q) {
+    return std::minmax(pairing.partner[q[0]], pairing.partner[q[2]]);
+  };
+  CHECK(mirroredDiagonal(m.quads[0]) != diagonal(m.quads[1]));
+  const auto before = m.quads;
+  alignMirrorDiagonals(m, pairing);
+  CHECK(mirroredDiagonal(m.quads[0]) == diagonal(m.quads[1]));
+  // The same quads, the same orientation: each is a cyclic shift of what it was.
+  for (int f = 0; f < 2; ++f) {
+    bool shift = false;
+    for (int r = 0; r < 4; ++r)
+      shift |= m.quads[f][0] == before[f][r] && m.quads[f][1] == before[f][(r + 1) % 4] && m.quads[f][2] == before[f][(r + 2) % 4];
+    CHECK(shift);
+  }
+}
