@@ -45,6 +45,7 @@ add_library(bm_engine STATIC
   skin/skin_stage.cpp
   skin/smooth.cpp
   skin/subdivide.cpp
+  skin/limit_surface.cpp
   validate.cpp
 )
 target_include_directories(bm_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -367,7 +367,7 @@ RenderStats SceneRenderer::render(const DrawList& list, const OrbitCamera& camer
   };
   auto drawWire = [&]() {
     std::vector<const QuadMesh*> drawn;  // items that share a mesh (ranges of it) draw it once
-    for (const SkinDrawItem& s : list.skins) {
+    for (const SkinDrawItem& s : list.cages.empty() ? list.skins : list.cages) {
       if (!s.mesh || std::find(drawn.begin(), drawn.end(), s.mesh) != drawn.end()) continue;
       drawn.push_back(s.mesh);
       setItem(s.transform, o.wireColour, 1.0f, 1);

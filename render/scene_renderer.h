@@ -59,6 +59,9 @@ struct BoneDrawItem {
 struct DrawList {
   std::vector<SkinDrawItem> skins;
   std::vector<BoneDrawItem> bones;
+  // The quad cages of skins drawn smooth (engine/skin/limit_surface.h): the wireframe draws
+  // these edges instead of the drawn skins', so it shows the mesh an artist exports.
+  std::vector<SkinDrawItem> cages;
   std::vector<glm::vec3> worldPoints() const;  // every vertex through its transform; O(vertices)
   Aabb worldBounds() const;                     // their box; O(vertices)
 };

@@ -21,6 +21,7 @@ add_executable(test_engine
   engine/skin/test_skin_follow.cpp
   engine/skin/test_smooth.cpp
   engine/skin/test_subdivide.cpp
+  engine/skin/test_limit_surface.cpp
   engine/test_validate.cpp
   engine/creature/test_pairing.cpp
 )
@@ -40,7 +41,8 @@ target_link_libraries(test_render PRIVATE bm_render bm_engine PkgConfig::EPOXY P
 # test_render_command runs the built `beastmaster render` on tests/data.
 add_dependencies(test_render beastmaster)
 target_compile_definitions(test_render PRIVATE
-  BM_BEASTMASTER_EXE="$<TARGET_FILE:beastmaster>" BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  BM_BEASTMASTER_EXE="$<TARGET_FILE:beastmaster>" BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  BM_ANIMALS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 catch_discover_tests(test_render PROPERTIES LABELS render)
 
 # app: the command layer and navigation, headless (window tests run under Xvfb via test.sh).

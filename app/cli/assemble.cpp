@@ -1,6 +1,6 @@
 // beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]
 //                                    [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]
-//                                    [--png OUT.png [--view V] [--size WxH] [--xray] [--wireframe] [--silhouette] [--transparent]]
+//                                    [--png OUT.png [--view V] [--size WxH] [--smooth N] [--xray] [--wireframe] [--silhouette] [--transparent]]
 //
 // Evaluates a creature document (parts placed, connections applied in order: bones, then the skin
 // stage of engine/skin/skin_stage.h), prints one summary
@@ -64,7 +64,7 @@ const char* kUsage =
     "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
     "                            [--up y|z] [--units m|cm|mm] [--no-mtl]\n"
     "                            [--png OUT.png [--view side|front|top|three-quarter] [--size WxH]\n"
-    "                             [--xray] [--wireframe] [--silhouette] [--transparent]]\n"
+    "                             [--smooth 0-3] [--xray] [--wireframe] [--silhouette] [--transparent]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
     "and writes what is asked for: the skeleton glTF, the assembly report (docs/formats.md), the skin\n"
     "as OBJ (welded, quads, one group and material per part, OUT.mtl beside it unless --no-mtl), glb\n"
@@ -72,7 +72,8 @@ const char* kUsage =
     "and closed), and a picture. --subdivide N Catmull-Clark subdivides every part's\n"
     "skin N times (0-4) before assembly, for a sculpting base mesh. --up and --units set the frame of\n"
     "the OBJ and STL files (defaults: OBJ y and m; STL z and mm, as slicers and Blender read it); glb\n"
-    "is always glTF's +Y up in metres.";
+    "is always glTF's +Y up in metres. The picture takes render's options (see 'beastmaster render\n"
+    "--help'); --smooth N draws the skin's limit surface after N levels (default 2).";
 
 std::string parseArgs(const Words& args, AssembleRequest& r) {
   std::vector<std::string> positional;
@@ -122,7 +123,7 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
                               : "expected one CREATURE.json, got " + std::to_string(positional.size()) + ": '" +
                                     positional[0] + "', '" + positional[1] + "', ...";
   r.document = positional[0];
-  if (r.pictureOptionGiven && !r.png) return "--view, --size, --xray, --wireframe, --silhouette and --transparent need --png OUT.png";
+  if (r.pictureOptionGiven && !r.png) return "--view, --size, --smooth, --xray, --wireframe, --silhouette and --transparent need --png OUT.png";
   if (r.merged && !r.glb) return "--merged needs --glb OUT.glb";
   if (!r.mtl && !r.obj) return "--no-mtl needs --obj OUT.obj";
   if ((r.up || r.unit) && !r.obj && !r.stl) return "--up and --units set the frame of --obj and --stl: give one of them";

@@ -1,9 +1,11 @@
 #include "app/cli/creature_scene.h"
 
 #include "engine/skin/creature_surface.h"
+#include "engine/skin/limit_surface.h"
 #include "engine/skin/subdivide.h"
 
 #include <algorithm>
+#include <memory>
 #include <vector>
 
 #include "app/cli/commands.h"
@@ -147,6 +149,15 @@ bool parsePictureOption(const std::vector<std::string>& args, size_t& i, Picture
     }
     return true;
   }
+  if (a == "--smooth") {
+    const std::string v = value().value_or("");
+    if (v.size() != 1 || v[0] < '0' || v[0] > char('0' + kMaxSmoothLevels))
+      error = "--smooth '" + v + "': expected the Catmull-Clark levels of the smooth view, 0 (the cage) to " +
+              std::to_string(kMaxSmoothLevels);
+    else
+      o.smooth = v[0] - '0';
+    return true;
+  }
   bool* flag = a == "--xray" ? &o.xray : a == "--wireframe" ? &o.wireframe : a == "--silhouette" ? &o.silhouette
              : a == "--transparent" ? &o.transparent : nullptr;
   if (!flag) return false;
@@ -189,7 +200,40 @@ std::optional<std::pair<int, int>> parseImageSize(const std::string& s) {
   return std::pair{*w, *h};
 }
 
-std::string renderImage(const render::DrawList& list, const PictureOptions& o, std::vector<std::uint8_t>& rgba) {
+namespace {
+
+// `list` with every skin mesh replaced by its limit surface after `levels` (kept in `smooth`), each
+// item's quad range scaled with it (quad k's children are 4k..4k+3), and the cages kept for the
+// wireframe.
+render::DrawList smoothed(const render::DrawList& list, int levels, std::vector<std::unique_ptr<QuadMesh>>& smooth) {
+  if (levels <= 0) return list;
+  render::DrawList out = list;
+  out.cages = list.skins;
+  std::vector<std::pair<const QuadMesh*, const QuadMesh*>> made;
+  const std::uint32_t scale = 1u << (2 * levels);
+  for (render::SkinDrawItem& s : out.skins) {
+    if (!s.mesh) continue;
+    auto it = std::find_if(made.begin(), made.end(), [&](const auto& m) { return m.first == s.mesh; });
+    if (it == made.end()) {
+      smooth.push_back(std::make_unique<QuadMesh>(limitSurface(*s.mesh, levels)));
+      made.push_back({s.mesh, smooth.back().get()});
+      it = made.end() - 1;
+    }
+    const bool subdivided = it->second->quads.size() == std::size_t(scale) * s.mesh->quads.size();
+    s.mesh = it->second;
+    if (subdivided) {
+      s.firstQuad *= scale;
+      s.quadCount *= scale;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string renderImage(const render::DrawList& given, const PictureOptions& o, std::vector<std::uint8_t>& rgba) {
+  std::vector<std::unique_ptr<QuadMesh>> smooth;
+  const render::DrawList list = smoothed(given, o.smooth, smooth);
   render::HeadlessContextResult ctx = render::createHeadlessContext();
   if (!ctx.context) return ctx.error;
   // GL objects go before the context: everything below lives in this scope.
@@ -199,7 +243,8 @@ std::string renderImage(const render::DrawList& list, const PictureOptions& o, s
   if (!target.target) return target.error;
 
   render::OrbitCamera cam = render::namedViewCamera(o.view);
-  render::framePoints(cam, list.worldPoints(), float(o.width) / float(o.height));
+  // Framed on the cage, so that a picture does not move with its smooth level.
+  render::framePoints(cam, given.worldPoints(), float(o.width) / float(o.height));
   render::RenderOptions ro;
   ro.xray = o.xray;
   ro.wireframe = o.wireframe;

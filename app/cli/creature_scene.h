@@ -64,6 +64,10 @@ struct PictureOptions {
   render::NamedView view = render::NamedView::ThreeQuarter;
   int width = 1024, height = 768;
   bool xray = false, wireframe = false, silhouette = false, transparent = false;
+  // Catmull-Clark levels of the smooth view (engine/skin/limit_surface.h), 0 = the cage. Two:
+  // the silhouette no longer shows the cage's facets and a picture still draws in well under a
+  // second.
+  int smooth = 2;
 };
 
 // Pictures are for looking at: past these the offscreen target and the PNG take gigabytes and
@@ -74,14 +78,15 @@ inline constexpr long kMaxImagePixels = 8192L * 4096L;  // 128 MiB of RGBA
 // "WxH" with each side 1..kMaxImageSide and at most kMaxImagePixels in all; nullopt otherwise.
 std::optional<std::pair<int, int>> parseImageSize(const std::string& s);
 
-// The picture options render and assemble share: --view V, --size WxH, --xray, --wireframe,
-// --silhouette, --transparent. If args[i] is one of them, applies it (consuming its value, so i
+// The picture options render and assemble share: --view V, --size WxH, --smooth N, --xray,
+// --wireframe, --silhouette, --transparent. If args[i] is one of them, applies it (consuming its value, so i
 // may advance) and returns true; `error` is set when its value is wrong. Returns false for any
 // other word.
 bool parsePictureOption(const std::vector<std::string>& args, size_t& i, PictureOptions& o, std::string& error);
 
 // Renders `list` headless (EGL), framed on its vertices, into `rgba` (width*height*4 bytes, top
-// row first). Returns an empty string on success, otherwise one line saying what failed.
+// row first). Its skins are drawn as their limit surfaces after o.smooth levels; the wireframe
+// shows their cages. Returns an empty string on success, otherwise one line saying what failed.
 std::string renderImage(const render::DrawList& list, const PictureOptions& o, std::vector<std::uint8_t>& rgba);
 
 // renderImage, then the PNG written atomically; nothing is written on failure.

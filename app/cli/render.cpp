@@ -1,5 +1,5 @@
 // beastmaster render PATH --png OUT.png [--view side|front|top|three-quarter] [--size WxH]
-//                        [--xray] [--wireframe] [--silhouette] [--transparent]
+//                        [--smooth 0-3] [--xray] [--wireframe] [--silhouette] [--transparent]
 //
 // PATH is an animal folder (every part in its default placement, i.e. the animal's own space) or
 // a creature document, evaluated: parts placed, then the connections applied in order
@@ -102,11 +102,13 @@ std::string loadAnimalScene(const fs::path& dir, AnimalScene& scene) {
 
 const char* kUsage =
     "usage: beastmaster render PATH --png OUT.png [--view side|front|top|three-quarter]\n"
-    "                          [--size WxH] [--xray] [--wireframe] [--silhouette] [--transparent]\n"
+    "                          [--size WxH] [--smooth 0-3] [--xray] [--wireframe] [--silhouette]\n"
+    "                          [--transparent]\n"
     "Renders an animal folder (its parts as they sit) or a creature document (evaluated as\n"
-    "'assemble' does) headless into a PNG. --size defaults to the view's own; --xray shows the bones\n"
-    "through the skin, --wireframe the skin's quads, --silhouette a black shape on white for\n"
-    "drawing over, --transparent an alpha background.";
+    "'assemble' does) headless into a PNG. --size defaults to the view's own; --smooth N draws the\n"
+    "skin's Catmull-Clark limit surface after N levels (default 2; 0: the quad cage as it is);\n"
+    "--xray shows the bones through the skin, --wireframe the cage's quads over it, --silhouette a\n"
+    "black shape on white for drawing over, --transparent an alpha background.";
 
 int runRender(const Words& args) {
   for (const std::string& a : args)

@@ -107,6 +107,43 @@ TEST_CASE("render command: silhouette has two colours, transparent has clear cor
   CHECK(t.at(159, 119)[3] == 0);
 }
 
+TEST_CASE("render command: --smooth draws the limit surface, inside the cage's silhouette", "[app][cli][render]") {
+  // The horse's cage: its Catmull-Clark limit surface is rounder and lies within the cage (a
+  // convex-ish cage's limit does), so its silhouette covers fewer pixels, nearly all of them
+  // cage pixels; the picture is framed on the cage at every level.
+  const std::string horse = std::string("'") + BM_ANIMALS_DIR + "/horse'";
+  auto silhouette = [&](const std::string& smooth) {
+    fs::path png = scratch() / ("smooth" + smooth + ".png");
+    Run r = run(horse + " --png '" + png.string() + "' --size 200x150 --view side --silhouette --smooth " + smooth);
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    Png img = readPng(png);
+    std::vector<bool> shape;
+    for (size_t i = 0; i < img.rgba.size(); i += 4) shape.push_back(img.rgba[i] < 128);
+    return shape;
+  };
+  const std::vector<bool> cage = silhouette("0"), two = silhouette("2"), three = silhouette("3");
+  int cageArea = 0, twoArea = 0, threeArea = 0, twoOutside = 0;
+  for (size_t i = 0; i < cage.size(); ++i) {
+    cageArea += cage[i];
+    twoArea += two[i];
+    threeArea += three[i];
+    twoOutside += two[i] && !cage[i];
+  }
+  CHECK(twoArea < cageArea * 99 / 100);  // about 3% fewer for the horse
+  CHECK(twoOutside < cageArea / 100);
+  // Levels 2 and 3 approximate the same limit surface.
+  CHECK(std::abs(twoArea - threeArea) < cageArea / 50);
+  // Past the levels offered: a one-line error, no picture.
+  fs::path never = scratch() / "smooth4.png";
+  fs::remove(never);
+  Run bad = run(kFixture + " --png '" + never.string() + "' --smooth 4");
+  CHECK(bad.exitCode == 2);
+  CHECK(bad.err.find("--smooth '4': expected the Catmull-Clark levels of the smooth view, 0 (the cage) to 3") !=
+        std::string::npos);
+  CHECK_FALSE(fs::exists(never));
+}
+
 TEST_CASE("render command: a creature document is drawn evaluated, connections applied", "[app][cli][render]") {
   fs::path doc = scratch() / "two.beast.json", out = scratch() / "doc.png";
   std::ofstream(doc) << R"({ "format": "beastmaster-creature", "version": 1,
