@@ -251,6 +251,7 @@ int runEditor(const Words& args) {
     app.keyPresses.clear();
     drawStatusBar(app);
     refreshEvaluation(app);
+    refreshSmooth(app);
 
     ImGui::Render();
     int fbw = 0, fbh = 0;

@@ -66,6 +66,10 @@ struct ViewState {
   float x = 0, y = 0, width = 1, height = 1;  // the same in window coordinates (y down)
   bool clickPending = false;
   glm::vec2 clickAt{0};
+  // Catmull-Clark levels of the smooth view (engine/skin/limit_surface.h), 0: the cage. One keeps
+  // a settled edit under a frame or two (a level costs ~11 ms on the dog's welded skin, the next
+  // 65 ms); while parts are dragged the cage is drawn.
+  int smoothLevels = 1;
 };
 
 // A modal question waiting for an answer.
@@ -91,6 +95,8 @@ struct EditorApp {
   Evaluation evaluation;
   std::uint64_t evaluatedRevision = ~0ull;
   std::shared_ptr<const CreatureState> shown;  // last good state
+  QuadMesh shownSmooth;       // shownWelded's limit surface at shownSmoothLevels (empty: none)
+  int shownSmoothLevels = 0;
   MergedSurface shownWelded;                   // its skin welded at the seams (drawn, a tint per part group, unless parts move rigidly)
   EditorSnapshot shownSnapshot;                // the snapshot `shown` came from
   double lastEvaluationMs = 0;
@@ -181,6 +187,9 @@ void saveSettingsNow(EditorApp& app);
 
 // Evaluation and drawing (scene.cpp).
 void refreshEvaluation(EditorApp& app);
+// The smooth view of the shown welded skin at the view's level, made again when the skin or the
+// level changed; none while parts are dragged.
+void refreshSmooth(EditorApp& app);
 render::DrawList sceneDrawList(const EditorApp& app);
 glm::vec3 selectionTint(int order);
 void renderScene(EditorApp& app);

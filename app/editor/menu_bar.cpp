@@ -4,6 +4,7 @@
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/connect_commands.h"
+#include "engine/skin/limit_surface.h"
 
 namespace bm::app {
 namespace {
@@ -71,6 +72,13 @@ void drawMenuBar(EditorApp& app) {
     ImGui::MenuItem("Grid", "G", &app.view.options.grid.show);
     if (ImGui::MenuItem("X-ray bones", "X", &app.view.options.xray)) app.pickerStale = true;
     ImGui::MenuItem("Wireframe", "Z", &app.view.options.wireframe);
+    if (ImGui::BeginMenu("Smooth surface")) {
+      static const char* const kLevels[] = {"Cage (no smoothing)", "1 level", "2 levels", "3 levels"};
+      static const char* const kKeys[] = {"Ctrl+0", "Ctrl+1", "Ctrl+2", "Ctrl+3"};
+      for (int l = 0; l <= kMaxSmoothLevels; ++l)
+        if (ImGui::MenuItem(kLevels[l], kKeys[l], app.view.smoothLevels == l)) app.view.smoothLevels = l;
+      ImGui::EndMenu();
+    }
     ImGui::MenuItem("Silhouette", "S", &app.view.options.silhouette);
     ImGui::Separator();
     bool maya = app.view.navigation == NavigationStyle::Maya;
@@ -121,6 +129,8 @@ void handleShortcuts(EditorApp& app) {
       if (is(GLFW_KEY_O)) openPathDialog(app, "open", openFolder(app));
       if (is(GLFW_KEY_N)) newFile(app);
       if (is(GLFW_KEY_Q)) requestQuit(app);
+      for (int l = 0; l <= kMaxSmoothLevels; ++l)
+        if (is(GLFW_KEY_0 + l) || is(GLFW_KEY_KP_0 + l)) app.view.smoothLevels = l;
       continue;
     }
     if (io.WantTextInput) continue;

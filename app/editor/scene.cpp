@@ -9,6 +9,7 @@
 #include "app/editor/model/evaluation_status.h"
 #include "app/editor/model/part_commands.h"
 #include "engine/skin/creature_surface.h"
+#include "engine/skin/limit_surface.h"
 
 namespace bm::app {
 
@@ -64,8 +65,22 @@ void refreshEvaluation(EditorApp& app) {
   app.evaluation = e;
   app.shown = e.state;
   app.shownWelded = mergeCreature(*e.state);
+  app.shownSmooth = QuadMesh{};
+  app.shownSmoothLevels = 0;
   app.shownSnapshot = *target;
   app.pickerStale = true;
+}
+
+void refreshSmooth(EditorApp& app) {
+  const int want = app.activeDrag || !app.shownWelded.ok() ? 0 : app.view.smoothLevels;
+  if (want == app.shownSmoothLevels) return;
+  app.shownSmooth = want > 0 ? limitSurface(app.shownWelded.mesh, want) : QuadMesh{};
+  app.shownSmoothLevels = want;
+  // A subdivision that was refused comes back as the cage: drawn as the cage.
+  if (app.shownSmooth.quads.size() != (std::size_t(1) << (2 * want)) * app.shownWelded.mesh.quads.size()) {
+    app.shownSmooth = QuadMesh{};
+    app.shownSmoothLevels = want;
+  }
 }
 
 render::DrawList sceneDrawList(const EditorApp& app) {
@@ -82,12 +97,19 @@ render::DrawList sceneDrawList(const EditorApp& app) {
   // Unless parts move rigidly, the welded skin is drawn, each part's group of quads with its own
   // selection tint: its normals run across the seams, so the creature reads as one surface,
   // selected or not (parts are picked from the state, not from this).
+  // The smooth view draws the welded skin's limit surface (quad k's children are 4k..4k+3, so
+  // each group's range scales) and its wireframe the cage.
   const bool welded = !rigidPreview && app.shownWelded.ok() && !app.shownWelded.mesh.quads.empty();
+  const bool smooth = welded && app.shownSmoothLevels > 0 && !app.shownSmooth.quads.empty();
+  const std::uint32_t scale = smooth ? 1u << (2 * app.shownSmoothLevels) : 1u;
   if (welded)
     for (const MergedGroup& g : app.shownWelded.groups) {
       const std::optional<Slot> s = slotFromName(g.name);
       const glm::vec3 tint = s ? selectionTint(selectionIndexOf(app.model, *s)) : glm::vec3(1.0f);
-      if (g.quadCount > 0) list.skins.push_back({&app.shownWelded.mesh, glm::mat4(1.0f), tint, g.firstQuad, g.quadCount});
+      if (g.quadCount == 0) continue;
+      list.skins.push_back({smooth ? &app.shownSmooth : &app.shownWelded.mesh, glm::mat4(1.0f), tint,
+                            g.firstQuad * scale, g.quadCount * scale});
+      if (smooth) list.cages.push_back({&app.shownWelded.mesh, glm::mat4(1.0f)});
     }
   static const glm::mat4 mirrorX = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
                                              glm::vec4(0, 0, 0, 1));
