@@ -295,18 +295,3 @@ TEST_CASE("every built-in animal's welded skin has quads near square", "[skin][a
     CHECK(q.areaP95OverP5 <= kAreaP95OverP5);
   }
 }
-#include <chrono>
-#include "engine/skin/limit_surface.h"
-TEST_CASE("SCRATCH limit time", "[scratch]") {
-  for (const char* id : {"dog", "giraffe"}) {
-    Document placed;
-    for (Slot s : allSlots()) placed.parts.push_back({s, id});
-    MergedSurface m = mergeCreature(*evaluate(lib(), placed).state);
-    for (int l = 1; l <= 3; ++l) {
-      auto t0 = std::chrono::steady_clock::now();
-      QuadMesh q = limitSurface(m.mesh, l);
-      double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("%s level %d: %zu quads in %.1f ms\n", id, l, q.quads.size(), ms);
-    }
-  }
-}
