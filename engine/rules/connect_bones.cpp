@@ -108,32 +108,15 @@ std::vector<glm::vec3> inCurvePoints(const PartState& in, std::vector<std::strin
   return pts;
 }
 
-// The moving part's own neighbour `own` (an asset of the moving part's animal, in the fixed part's
-// slot) as it would sit with the moving part: its bones by the moving part's placement.
-PartState ownNeighbourAtRest(const PartAsset& own, const PartState& moving) {
-  PartState p;
-  p.slot = own.slot;
-  p.asset = &own;
-  for (const Bone& b : own.bones) {
-    BoneState s;
-    s.name = b.name;
-    s.asset = &b;
-    s.mesh = b.mesh;
-    for (glm::vec3& v : s.mesh.positions) v = glm::vec3(moving.placement * glm::vec4(v, 1.0f));
-    p.bones.push_back(std::move(s));
-  }
-  return p;
-}
-
 // The own neighbour's bones of the series named in `names` (another animal's part may have more or
 // fewer of them): its bones of the same bases, in the order the bases first appear, by index.
-std::vector<std::string> sameSeries(const std::vector<std::string>& names, const PartState& own) {
+std::vector<std::string> sameSeries(const std::vector<std::string>& names, const PartAsset& own) {
   std::vector<BoneBase> bases;
   for (const std::string& n : names)
     if (auto b = parseBoneName(n); b && std::find(bases.begin(), bases.end(), b->base) == bases.end())
       bases.push_back(b->base);
   std::vector<std::pair<std::pair<size_t, int>, std::string>> found;
-  for (const BoneState& b : own.bones) {
+  for (const Bone& b : own.bones) {
     auto n = parseBoneName(b.name);
     if (!n) continue;
     auto at = std::find(bases.begin(), bases.end(), n->base);
@@ -143,6 +126,24 @@ std::vector<std::string> sameSeries(const std::vector<std::string>& names, const
   std::vector<std::string> out;
   for (auto& f : found) out.push_back(f.second);
   return out;
+}
+
+// The bones `names` of the moving part's own neighbour `own` (an asset of the moving part's
+// animal, in the fixed part's slot) as they would sit with the moving part: by its placement.
+PartState ownNeighbourAtRest(const PartAsset& own, const std::vector<std::string>& names, const PartState& moving) {
+  PartState p;
+  p.slot = own.slot;
+  p.asset = &own;
+  for (const std::string& n : names)
+    if (const Bone* b = own.findBone(n)) {
+      BoneState s;
+      s.name = b->name;
+      s.asset = b;
+      s.mesh.positions.reserve(b->mesh.positions.size());
+      for (const glm::vec3& v : b->mesh.positions) s.mesh.positions.push_back(glm::vec3(moving.placement * glm::vec4(v, 1.0f)));
+      p.bones.push_back(std::move(s));
+    }
+  return p;
 }
 
 void runVertebrae(PartState& moving, const PartState& fixed, const BonePlanEntry& e, bool movingIsOut,
@@ -164,9 +165,9 @@ void runVertebrae(PartState& moving, const PartState& fixed, const BonePlanEntry
   vi.restPlacement = moving.placement;
   if (ownNeighbour) {
     float unused = 0;
-    const PartState own = ownNeighbourAtRest(*ownNeighbour, moving);
-    const std::vector<std::string> ownNames = sameSeries(inNames, own);
-    if (!ownNames.empty()) vi.restInPoints = inCurvePoints(own, ownNames, moving.slot, outEnd, &unused);
+    const std::vector<std::string> ownNames = sameSeries(inNames, *ownNeighbour);
+    if (!ownNames.empty())
+      vi.restInPoints = inCurvePoints(ownNeighbourAtRest(*ownNeighbour, ownNames, moving), ownNames, moving.slot, outEnd, &unused);
   }
   vi.templateBone = e.target.templateBone;
   if (!movingIsOut) {
