@@ -38,6 +38,49 @@ void keepMirrored(QuadMesh& m, const std::vector<glm::vec3>& start, const Mirror
 
 }  // namespace
 
+namespace {
+
+// A ring widened over a joint's bone head fades into its neighbours along the tube, so the
+// bulge reads as the joint's mass rather than a bead on a pole (with rings as close as the edges
+// around them, one widened ring was a bead): each vertex keeps at least this share of its
+// neighbouring rings' widening, over kFadeRings rings each way.
+constexpr float kAlongTubeFade = 0.6f;
+constexpr int kFadeRings = 2;
+
+template <class RadiusAt>
+void fadeAlongTubes(Builder& b, const std::vector<std::vector<float>>& startRadius, RadiusAt radiusAt,
+                    const std::vector<bool>& fixed, const std::vector<bool>& shaped) {
+  const std::size_t n = b.fit.size();
+  std::vector<std::vector<float>> widen(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < b.fit[i].loop.size(); ++k)
+      widen[i].push_back(startRadius[i][k] > 1e-6f ? std::max(1.0f, radiusAt(b.fit[i], k) / startRadius[i][k]) : 1.0f);
+  for (int sweep = 0; sweep < kFadeRings; ++sweep) {
+    std::vector<std::vector<float>> next = widen;
+    for (std::size_t i = 0; i < n; ++i)
+      for (int other : {b.fit[i].prev, b.fit[i].next}) {
+        if (other < 0 || b.fit[std::size_t(other)].loop.size() != b.fit[i].loop.size()) continue;
+        for (std::size_t k = 0; k < widen[i].size(); ++k)
+          next[i][k] = std::max(next[i][k], 1.0f + kAlongTubeFade * (widen[std::size_t(other)][k] - 1.0f));
+      }
+    widen = std::move(next);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const FitRing& f = b.fit[i];
+    const RingBasis basis = ringBasis(f.frame);
+    for (std::size_t k = 0; k < f.loop.size(); ++k) {
+      const float now = radiusAt(f, k), want = startRadius[i][k] * widen[i][k];
+      if (fixed[f.loop[k]] || shaped[f.loop[k]] || now < 1e-6f || want <= now) continue;
+      glm::vec3& v = b.mesh.positions[f.loop[k]];
+      const glm::vec3 q = v - f.frame.centre;
+      const float ax = glm::dot(q, basis.tangent);
+      v = f.frame.centre + basis.tangent * ax + (q - basis.tangent * ax) * (want / now);
+    }
+  }
+}
+
+}  // namespace
+
 void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) {
   QuadMesh& m = b.mesh;
   // A centre part is built mirror-symmetric; the fitting below moves vertices one by one, so each
@@ -97,6 +140,9 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
     const glm::vec3 q = m.positions[f.loop[k]] - f.frame.centre;
     return glm::length(q - basis.tangent * glm::dot(q, basis.tangent));
   };
+  std::vector<std::vector<float>> startRadius(b.fit.size());
+  for (std::size_t i = 0; i < b.fit.size(); ++i)
+    for (std::size_t k = 0; k < b.fit[i].loop.size(); ++k) startRadius[i].push_back(radiusAt(b.fit[i], k));
   for (int pass = 0; pass < 2; ++pass)
   for (const FitRing& f : b.fit) {
     const RingBasis basis = ringBasis(f.frame);
@@ -166,6 +212,7 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
       v = f.frame.centre + basis.tangent * ax + rq * (need[k] / radius[k]);
     }
   }
+  fadeAlongTubes(b, startRadius, radiusAt, fixed, shaped);
   mirrored();
   // 3. Whatever is still outside: push the nearest free skin vertices out past it.
   std::vector<glm::vec3> pts;
