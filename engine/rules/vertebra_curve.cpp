@@ -299,6 +299,122 @@ float chainLength(const std::vector<BoneState*>& chain, const std::vector<float>
   return s;
 }
 
+// Removes up to `count` vertebrae from the junction end inwards, keeping the meeting vertebra,
+// protected ones (with ribs) and at least minKept; from `chain`, `len` and the part's bones (by
+// id: a name may repeat while a series is being renumbered). Returns how many went.
+int removeNearJunction(PartState& out, std::vector<BoneState*>& chain, std::vector<float>& len,
+                       const VertebraCurveInput& in, const VertebraCurveOptions& opt, int count) {
+  std::vector<std::uint32_t> removedIds;
+  if (count > 0)
+    for (size_t k = chain.size() >= 2 ? chain.size() - 2 : 0; count > 0 && chain.size() > size_t(std::max(1, opt.minKept));) {
+      const std::string& name = chain[k]->name;
+      const bool prot = std::find(in.protectedBones.begin(), in.protectedBones.end(), name) != in.protectedBones.end();
+      if (!prot && chain.size() >= 2) {
+        removedIds.push_back(chain[k]->id);
+        chain.erase(chain.begin() + long(k));
+        len.erase(len.begin() + long(k));
+        --count;
+      }
+      if (k == 0) break;
+      --k;
+    }
+  if (removedIds.empty()) return 0;
+  std::vector<std::uint32_t> kept;
+  for (BoneState* b : chain) kept.push_back(b->id);
+  out.bones.erase(std::remove_if(out.bones.begin(), out.bones.end(),
+                                 [&](const BoneState& b) {
+                                   return std::find(removedIds.begin(), removedIds.end(), b.id) != removedIds.end();
+                                 }),
+                  out.bones.end());
+  chain.clear();
+  for (std::uint32_t id : kept) chain.push_back(boneById(out, id));
+  return static_cast<int>(removedIds.size());
+}
+
+// What insertion made: the series' name prefix and direction, and each inserted vertebra's rib copies.
+struct Insertion {
+  std::string prefix;     // "Cervical" for Cervical01..
+  bool ascending = true;  // whether indices grow towards the junction (Cervical01 .. 07 towards the chest)
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> ribs;  // vertebra id -> rib ids
+};
+
+// Appends `count` copies of the template to the part and to the end of the chain (between the last
+// out vertebra and the in part); a thoracic template's ribs are copied onto each. `chain` is
+// refreshed (push_back may move the part's bones).
+Insertion insertCopies(PartState& out, std::vector<BoneState*>& chain, std::vector<float>& len,
+                       const BoneState& templ, float templLen, int count) {
+  Insertion ins;
+  std::vector<std::uint32_t> chainIds;
+  for (BoneState* b : chain) chainIds.push_back(b->id);
+  if (auto n = parseBoneName(templ.name)) ins.prefix = formatBoneName({n->side, n->base, -1, -1});
+  std::uint32_t nextId = 0;
+  for (const BoneState& b : out.bones) nextId = std::max(nextId, b.id + 1);
+  if (chain.size() >= 2) {
+    auto f = parseBoneName(chain.front()->name), b = parseBoneName(chain.back()->name);
+    if (f && b && f->index >= 0 && b->index >= 0) ins.ascending = f->index < b->index;
+  }
+  const BoneState templCopy = templ;  // `templ` may move with the part's bones below
+  std::vector<BoneState> templRibs;
+  for (const BoneState* rib : ribsOf(out, templ.name)) templRibs.push_back(*rib);
+  for (int i = 0; i < count; ++i) {
+    BoneState copy = templCopy;
+    copy.id = nextId++;
+    copy.inserted = true;
+    copy.name = nextFreeName(out, ins.prefix);
+    chainIds.push_back(copy.id);
+    len.push_back(templLen);
+    const std::string name = copy.name;
+    const std::uint32_t id = copy.id;
+    out.bones.push_back(std::move(copy));
+    if (!templRibs.empty()) ins.ribs.push_back({id, copyRibs(out, templRibs, name, nextId)});
+  }
+  chain.clear();
+  for (std::uint32_t id : chainIds) chain.push_back(boneById(out, id));
+  return ins;
+}
+
+// Places the chain along the curve: the rest gaps and junction scaled by `m`, each vertebra
+// keeping its rest tilt to the curve (inserted ones tangent to it), an inserted vertebra's ribs
+// moved with it. Returns the last vertebra's arc length; `moved` gets every name.
+float placeOnCurve(PartState& out, const std::vector<BoneState*>& chain, const std::vector<float>& len,
+                   const RestChain& rest, float spacing, const SpineCurve& curve, float m,
+                   const std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>>& insertedRibs,
+                   std::vector<std::string>& moved) {
+  float s = 0;
+  glm::vec3 chainDir = curve.tangentAt(0);
+  for (size_t i = 0; i < chain.size(); ++i) {
+    if (i > 0) s += gapBetween(*chain[i - 1], *chain[i], len[i - 1], len[i], rest, spacing) * m;
+    BoneState& b = *chain[i];
+    const glm::vec3 target = curve.pointAt(s), from = vertebraPoint(b);
+    glm::vec3 tangent = curve.tangentAt(s);
+    const glm::vec3 axis = vertebraAxis(b, chainDir);
+    if (auto it = rest.byId.find(b.id); it != rest.byId.end()) tangent = it->second.tilt * tangent;
+    const glm::quat q = rotationBetween(axis, tangent, glm::vec3(0, 1, 0));
+    std::vector<BoneState*> pieces{&b};
+    // An inserted vertebra's ribs go with it (the others follow theirs afterwards, type 5).
+    for (const auto& [vertebra, ribs] : insertedRibs)
+      if (vertebra == b.id)
+        for (std::uint32_t id : ribs)
+          if (BoneState* rib = boneById(out, id)) pieces.push_back(rib);
+    for (BoneState* piece : pieces) {
+      for (glm::vec3& p : piece->mesh.positions) p = target + q * (p - from);
+      ++piece->mesh.version;
+    }
+    chainDir = curve.tangentAt(s);
+    moved.push_back(b.name);
+  }
+  return s;
+}
+
+// Whether every vertebra of the chain is an indexed member of the series `prefix`.
+bool wholeSeries(const std::vector<BoneState*>& chain, const std::string& prefix) {
+  for (const BoneState* b : chain) {
+    auto n = parseBoneName(b->name);
+    if (!n || formatBoneName({n->side, n->base, -1, -1}) != prefix || n->index < 0) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& in,
@@ -350,111 +466,17 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     toAdd = 0;  // a chain pushed into its neighbour is compressed, never grown
     toRemove = std::max(toRemove, int(pushedInNames.size()));
   }
-  // Removal: from the junction end inwards, keeping the meeting vertebra, protected ones and
-  // at least minKept.
-  // By id: a name may repeat while a series is being renumbered.
-  std::vector<std::uint32_t> removedIds;
-  if (toRemove > 0) {
-    for (size_t k = chain.size() >= 2 ? chain.size() - 2 : 0; toRemove > 0 && chain.size() > size_t(std::max(1, opt.minKept));) {
-      const std::string& name = chain[k]->name;
-      bool prot = std::find(in.protectedBones.begin(), in.protectedBones.end(), name) != in.protectedBones.end();
-      if (!prot && chain.size() >= 2) {
-        removedIds.push_back(chain[k]->id);
-        chain.erase(chain.begin() + long(k));
-        len.erase(len.begin() + long(k));
-        --toRemove;
-        ++r.removed;
-      }
-      if (k == 0) break;
-      --k;
-    }
-  }
-
-  // Insertion: copies of the template between the last out vertebra and the in part. Copies are
-  // appended to the part's bone list; pointers into it are refreshed afterwards.
-  std::vector<std::uint32_t> chainIds;
-  for (BoneState* b : chain) chainIds.push_back(b->id);
-  std::string prefix;
-  if (auto n = parseBoneName(templ->name)) prefix = formatBoneName({n->side, n->base, -1, -1});
-  std::uint32_t nextId = 0;
-  for (const BoneState& b : out.bones) nextId = std::max(nextId, b.id + 1);
-  // Whether series indices grow towards the junction (Cervical01 .. 07 towards the chest).
-  bool ascending = true;
-  if (chain.size() >= 2) {
-    auto f = parseBoneName(chain.front()->name), b = parseBoneName(chain.back()->name);
-    if (f && b && f->index >= 0 && b->index >= 0) ascending = f->index < b->index;
-  }
-  // Copies: push_back below may move the part's bones (and `templ` with them). A thoracic
-  // template's ribs are copied with it, onto each inserted vertebra.
-  const BoneState templCopy = *templ;
-  std::vector<BoneState> templRibs;
-  for (const BoneState* rib : ribsOf(out, templ->name)) templRibs.push_back(*rib);
-  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> insertedRibs;  // vertebra id -> rib ids
-  for (int i = 0; i < toAdd; ++i) {
-    BoneState copy = templCopy;
-    copy.id = nextId++;
-    copy.inserted = true;
-    copy.name = nextFreeName(out, prefix);
-    chainIds.push_back(copy.id);
-    len.push_back(templLen);
-    const std::string name = copy.name;
-    const std::uint32_t id = copy.id;
-    out.bones.push_back(std::move(copy));
-    if (!templRibs.empty()) insertedRibs.push_back({id, copyRibs(out, templRibs, name, nextId)});
-    ++r.added;
-  }
-  if (!removedIds.empty()) {
-    out.bones.erase(std::remove_if(out.bones.begin(), out.bones.end(),
-                                   [&](const BoneState& b) {
-                                     return std::find(removedIds.begin(), removedIds.end(), b.id) != removedIds.end();
-                                   }),
-                    out.bones.end());
-  }
-  chain.clear();
-  for (std::uint32_t id : chainIds)
-    for (BoneState& bone : out.bones)
-      if (bone.id == id) chain.push_back(&bone);
-
-  // The rest gaps and junction, scaled by one factor to fill the curve exactly from the first out
-  // mid to the first in point; each vertebra keeps its rest tilt to the curve. Connected where
-  // it sits, the curve is the rest curve and nothing moves.
+  r.removed = removeNearJunction(out, chain, len, in, opt, toRemove);
+  const Insertion ins = insertCopies(out, chain, len, *templ, templLen, toAdd);
+  r.added = toAdd;
   const float m = total / std::max(chainLength(chain, len, rest, spacingRest), 1e-9f);
   r.spacing = m;
-  float s = 0;
-  glm::vec3 chainDir = curve.tangentAt(0);
-  for (size_t i = 0; i < chain.size(); ++i) {
-    if (i > 0) s += gapBetween(*chain[i - 1], *chain[i], len[i - 1], len[i], rest, spacingRest) * m;
-    BoneState& b = *chain[i];
-    const glm::vec3 target = curve.pointAt(s), from = vertebraPoint(b);
-    glm::vec3 tangent = curve.tangentAt(s);
-    const glm::vec3 axis = vertebraAxis(b, chainDir);
-    if (auto it = rest.byId.find(b.id); it != rest.byId.end()) tangent = it->second.tilt * tangent;
-    const glm::quat q = rotationBetween(axis, tangent, glm::vec3(0, 1, 0));
-    for (glm::vec3& p : b.mesh.positions) p = target + q * (p - from);
-    ++b.mesh.version;
-    // An inserted vertebra's ribs go with it (the others follow theirs afterwards, type 5).
-    for (const auto& [vertebra, ribs] : insertedRibs)
-      if (vertebra == b.id)
-        for (std::uint32_t id : ribs)
-          if (BoneState* rib = boneById(out, id)) {
-            for (glm::vec3& p : rib->mesh.positions) p = target + q * (p - from);
-            ++rib->mesh.version;
-          }
-    chainDir = curve.tangentAt(s);
-    r.moved.push_back(b.name);
-  }
+  const float s = placeOnCurve(out, chain, len, rest, spacingRest, curve, m, ins.ribs, r.moved);
   // Renumber the series in spine order so that later connections expand it in the right order.
-  if (!prefix.empty() && (r.added > 0 || r.removed > 0)) {
-    bool series = true;
-    for (BoneState* b : chain) {
-      auto n = parseBoneName(b->name);
-      series = series && n && formatBoneName({n->side, n->base, -1, -1}) == prefix && n->index >= 0;
-    }
-    if (series) {
-      renumberSeries(out, chain, ascending);
-      r.moved.clear();
-      for (BoneState* b : chain) r.moved.push_back(b->name);
-    }
+  if (!ins.prefix.empty() && (r.added > 0 || r.removed > 0) && wholeSeries(chain, ins.prefix)) {
+    renumberSeries(out, chain, ins.ascending);
+    r.moved.clear();
+    for (BoneState* bone : chain) r.moved.push_back(bone->name);
   }
   if (r.added > 0) {
     const size_t firstInserted = chain.size() - size_t(r.added);
