@@ -1,6 +1,7 @@
 #include "engine/builder/skin.h"
 
 #include <algorithm>
+#include <initializer_list>
 #include <cmath>
 #include <string>
 
@@ -248,6 +249,43 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   return r;
 }
 
+// A limb joint's skin ring is a border, which the fitting may not widen: a ring narrower than the
+// bone heads at the joint left the rings beside it widened and itself a groove, and the limb read
+// as beads on a pole. Each joint ring is made at least this much wider than the widest bone
+// vertex near its plane (a 12-gon's edge midpoints lie at 0.97 of its radius), plus kJointSkin.
+constexpr float kJointRingOverBone = 1.1f;
+constexpr float kJointSkin = 0.0015f;  // metres of skin over the bone at a joint, as the fitting keeps
+// Bone vertices within this share of the ring's girth of its plane count as the joint's.
+constexpr float kJointSlabOfGirth = 0.5f;
+
+// The girth a joint ring needs to hold the bones of `slots` (both parts meeting there) within a
+// slab about the plane through `centre` normal to `tangent`.
+float girthForBones(const SlotBones& bones, std::initializer_list<Slot> slots, const glm::vec3& centre,
+                    const glm::vec3& tangent, float girth) {
+  const glm::vec3 t = glm::normalize(tangent);
+  float radius = 0;
+  for (Slot sl : slots)
+    for (const Bone& b : bones[static_cast<int>(sl)])
+      for (const glm::vec3& p : b.mesh.positions) {
+        const glm::vec3 q = p - centre;
+        const float along = glm::dot(q, t);
+        if (std::fabs(along) > kJointSlabOfGirth * girth) continue;
+        radius = std::max(radius, glm::length(q - t * along));
+      }
+  return std::max(girth, 2 * (radius * kJointRingOverBone + kJointSkin));
+}
+
+// The limb's girths with its elbow or knee and wrist or ankle rings wide enough for their bones
+// (a bird's wing keeps its own: its rings are shaped by the chord).
+LimbSpec withJointGirths(const Specimen& s, LimbSpec l, const LimbLayout& ly, bool fore, const SlotBones& bones) {
+  if (fore && s.plan == BodyPlan::Bird) return l;
+  const Slot upper = fore ? Slot::LtUpperArm : Slot::LtThigh, lower = fore ? Slot::LtForearm : Slot::LtLowerLeg;
+  const Slot autopod = fore ? Slot::LtManus : Slot::LtPes;
+  l.girth[2] = girthForBones(bones, {upper, lower}, ly.joint[1], ly.dir[0] + ly.dir[1], l.girth[2]);
+  l.girth[4] = girthForBones(bones, {lower, autopod}, ly.joint[2], ly.dir[1] + ly.dir[2], l.girth[4]);
+  return l;
+}
+
 // ----- trunk --------------------------------------------------------------------------------
 
 Station trunkStation(const Specimen& s, const Layout& L, const glm::vec3& spinePoint) {
@@ -330,8 +368,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   std::array<Builder, kSlotCount> B;
   SkinStats stats;
   auto at = [&](Slot sl) -> Builder& { return B[static_cast<int>(sl)]; };
-  const LimbRings fore = limbRings(s, s.fore, L.fore, true, L);
-  const LimbRings hind = limbRings(s, s.hind, L.hind, false, L);
+  const LimbRings fore = limbRings(s, withJointGirths(s, s.fore, L.fore, true, bones), L.fore, true, L);
+  const LimbRings hind = limbRings(s, withJointGirths(s, s.hind, L.hind, false, bones), L.hind, false, L);
 
   // Spine-line points: the chest-abdomen cut at the thoracolumbar junction.
   const glm::vec3 tl = L.thoracolumbar;

@@ -44,8 +44,8 @@ namespace {
 // bulge reads as the joint's mass rather than a bead on a pole (with rings as close as the edges
 // around them, one widened ring was a bead): each vertex keeps at least this share of its
 // neighbouring rings' widening, over kFadeRings rings each way.
-constexpr float kAlongTubeFade = 0.6f;
-constexpr int kFadeRings = 2;
+constexpr float kAlongTubeFade = 0.75f;
+constexpr int kFadeRings = 3;
 
 template <class RadiusAt>
 void fadeAlongTubes(Builder& b, const std::vector<std::vector<float>>& startRadius, RadiusAt radiusAt,

@@ -278,7 +278,7 @@ TEST_CASE("every built-in animal's welded skin has quads near square", "[skin][a
   // Rings along every neck, tail and limb tube are spaced like the edges around them
   // (kRingSpacingOfEdge in engine/builder/skin.cpp). Issue 12 asks for aspect p90 <= 2.5 and area
   // p95/p5 <= 10 with 4,000-12,000 quads; these bounds hold what the builder reaches today
-  // (aspect p90 1.7-2.7, 1,500-4,300 quads; the area spread is still up to 82, from toes and
+  // (aspect p90 1.8-2.7, 1,500-4,000 quads; the area spread is still up to 70, from toes and
   // claws) so that it can only get better.
   constexpr double kAspectP90 = 2.8, kAreaP95OverP5 = 90;
   constexpr std::size_t kMinQuads = 1500;
