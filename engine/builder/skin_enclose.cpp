@@ -81,73 +81,134 @@ void fadeAlongTubes(Builder& b, const std::vector<std::vector<float>>& startRadi
 
 }  // namespace
 
-void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) {
-  QuadMesh& m = b.mesh;
-  // A centre part is built mirror-symmetric; the fitting below moves vertices one by one, so each
+namespace {
+
+// One part's fitting, step by step (enclose below): what it reads and the state it keeps.
+struct Fitting {
+  Builder& b;
+  QuadMesh& m;
+  Slot slot;
+  std::vector<Bone>& bones;
+  SkinStats& stats;
+  // A centre part is built mirror-symmetric; the fitting moves vertices one by one, so each
   // mirror pair is made whole again after every step (issue 12: central parts symmetric to 0.5 mm).
-  const bool centre = slotSide(slot) == Side::Center;
-  const MirrorPairing pairing = centre ? pairMirrorVertices(m, kMirrorTolerance) : MirrorPairing{};
-  if (centre) alignMirrorDiagonals(m, pairing);
-  const std::vector<glm::vec3> start = m.positions;
-  auto mirrored = [&] {
-    if (centre) keepMirrored(m, start, pairing);
-  };
-  std::vector<bool> fixed(m.positions.size(), false);
-  for (const Cut& c : b.cuts)
-    for (std::uint32_t v : c.loop) fixed[v] = true;
-  std::vector<bool> shaped(m.positions.size(), false);
-  for (std::uint32_t v : b.shaped) shaped[v] = true;
-  // 1. Bones stay on their own side of every cut (moved back along its normal only: a bone beside
-  // the ring, like a rib under a limb socket, keeps its shape).
-  std::vector<std::vector<glm::vec3>> before;
-  for (const Bone& bone : bones) before.push_back(bone.mesh.positions);
-  // A bone moved by more than a tenth of its size lay across a cut or outside the skin's reach.
-  auto report = [&](const std::vector<Bone>& bs, std::vector<std::vector<glm::vec3>>& was, const char* where) {
-    for (std::size_t i = 0; i < bs.size(); ++i) {
-      const auto& now = bs[i].mesh.positions;
-      glm::vec3 lo(1e30f), hi(-1e30f);
-      float moved = 0;
-      for (std::size_t k = 0; k < now.size(); ++k) {
-        lo = glm::min(lo, was[i][k]);
-        hi = glm::max(hi, was[i][k]);
-        moved = std::max(moved, glm::length(now[k] - was[i][k]));
-      }
-      const float size = glm::length(hi - lo);
-      if (size > 0 && moved > 0.1f * size)
-        stats.clampedBones.push_back(std::string(slotName(slot)) + "/" + bs[i].name + " by " +
-                                     std::to_string(static_cast<int>(std::lround(100 * moved / size))) + "% " + where);
-      was[i] = now;
+  bool centre;
+  MirrorPairing pairing;
+  std::vector<glm::vec3> start;
+  std::vector<bool> fixed, shaped;  // border vertices, vertices placed one by one (toes, claws)
+  std::vector<std::vector<glm::vec3>> before;  // bones as they were, for the report
+  BorderLoops loops;
+  glm::vec3 centroid{0};
+
+  Fitting(Builder& builder, Slot s, std::vector<Bone>& bs, SkinStats& st)
+      : b(builder), m(builder.mesh), slot(s), bones(bs), stats(st), centre(slotSide(s) == Side::Center) {
+    if (centre) {
+      pairing = pairMirrorVertices(m, kMirrorTolerance);
+      alignMirrorDiagonals(m, pairing);
     }
-  };
-  for (const Cut& c : b.cuts) {
-    for (Bone& bone : bones)
-      for (glm::vec3& p : bone.mesh.positions) {
-        const glm::vec3 n = c.towardsNeighbour;
-        const glm::vec3 q = p - c.centre;
-        const float d = glm::dot(q, n);
-        const glm::vec3 radial = q - n * d;
-        const float r = glm::length(radial);
-        if (r > c.radius * 1.6f || d <= -c.radius * 0.005f) continue;
-        p -= n * (d + c.radius * 0.005f);
-        ++stats.bonePointsClamped;
-      }
-    report(bones, before, ("across the " + std::string(slotName(c.neighbour)) + " cut").c_str());
+    start = m.positions;
+    fixed.assign(m.positions.size(), false);
+    for (const Cut& c : b.cuts)
+      for (std::uint32_t v : c.loop) fixed[v] = true;
+    shaped.assign(m.positions.size(), false);
+    for (std::uint32_t v : b.shaped) shaped[v] = true;
+    for (const Bone& bone : bones) before.push_back(bone.mesh.positions);
+    for (const Cut& c : b.cuts) loops.push_back(c.loop);
   }
-  // 2. Rings widen wherever a bone vertex between them and their neighbours reaches past the
-  // skin there (the skin between two rings is taken as their linear blend).
-  auto radiusAt = [&](const FitRing& f, std::size_t k) {
+
+  void mirrored() {
+    if (centre) keepMirrored(m, start, pairing);
+  }
+
+  float radiusAt(const FitRing& f, std::size_t k) const {
     const RingBasis basis = ringBasis(f.frame);
     const glm::vec3 q = m.positions[f.loop[k]] - f.frame.centre;
     return glm::length(q - basis.tangent * glm::dot(q, basis.tangent));
-  };
-  std::vector<std::vector<float>> startRadius(b.fit.size());
-  for (std::size_t i = 0; i < b.fit.size(); ++i)
-    for (std::size_t k = 0; k < b.fit[i].loop.size(); ++k) startRadius[i].push_back(radiusAt(b.fit[i], k));
-  for (int pass = 0; pass < 2; ++pass)
-  for (const FitRing& f : b.fit) {
+  }
+
+  // Names every bone moved by more than a tenth of its size since the last report: it lay across
+  // a cut or outside the skin's reach.
+  void report(const char* where) {
+    for (std::size_t i = 0; i < bones.size(); ++i) {
+      const auto& now = bones[i].mesh.positions;
+      glm::vec3 lo(1e30f), hi(-1e30f);
+      float moved = 0;
+      for (std::size_t k = 0; k < now.size(); ++k) {
+        lo = glm::min(lo, before[i][k]);
+        hi = glm::max(hi, before[i][k]);
+        moved = std::max(moved, glm::length(now[k] - before[i][k]));
+      }
+      const float size = glm::length(hi - lo);
+      if (size > 0 && moved > 0.1f * size)
+        stats.clampedBones.push_back(std::string(slotName(slot)) + "/" + bones[i].name + " by " +
+                                     std::to_string(static_cast<int>(std::lround(100 * moved / size))) + "% " + where);
+      before[i] = now;
+    }
+  }
+
+  // 1. Bones stay on their own side of every cut (moved back along its normal only: a bone beside
+  // the ring, like a rib under a limb socket, keeps its shape).
+  void keepBonesBehindCuts() {
+    for (const Cut& c : b.cuts) {
+      for (Bone& bone : bones)
+        for (glm::vec3& p : bone.mesh.positions) {
+          const glm::vec3 n = c.towardsNeighbour;
+          const glm::vec3 q = p - c.centre;
+          const float d = glm::dot(q, n);
+          const glm::vec3 radial = q - n * d;
+          const float r = glm::length(radial);
+          if (r > c.radius * 1.6f || d <= -c.radius * 0.005f) continue;
+          p -= n * (d + c.radius * 0.005f);
+          ++stats.bonePointsClamped;
+        }
+      report(("across the " + std::string(slotName(c.neighbour)) + " cut").c_str());
+    }
+  }
+
+  // How far ring `f`'s vertex k must reach for bone vertex p (0: p is not this ring's).
+  void needFor(const FitRing& f, const RingBasis& basis, const glm::vec3& p, const std::vector<float>& angle,
+               std::vector<float>& need) const {
+    const std::size_t K = f.loop.size();
+    const glm::vec3 q = p - f.frame.centre;
+    const float ax = glm::dot(q, basis.tangent);
+    const int other = ax >= 0 ? f.next : f.prev;
+    float t = 0, spacing = f.reach;
+    if (other >= 0) {
+      spacing = std::fabs(glm::dot(b.fit[static_cast<std::size_t>(other)].frame.centre - f.frame.centre, basis.tangent));
+      t = spacing > 1e-6f ? std::fabs(ax) / spacing : 1.0f;
+      if (t >= 0.999f) return;
+    } else if (std::fabs(ax) > f.reach) {
+      return;
+    }
+    const glm::vec3 rq = q - basis.tangent * ax;
+    const float rp = glm::length(rq);
+    const float ap = std::atan2(glm::dot(rq, basis.side), glm::dot(rq, basis.up));
+    for (std::size_t k = 0; k < K; ++k) {
+      float da = std::fabs(ap - angle[k]);
+      if (da > 3.14159265f) da = 2 * 3.14159265f - da;
+      if (da > 2.2f * 3.14159265f / static_cast<float>(K)) continue;
+      const float want = (rp * 1.06f + 0.0015f) / std::max(std::cos(da), 0.5f);
+      // Against a free neighbour both rings take the bone; against a fixed border ring
+      // this ring takes more, so the blend between them still clears the bone.
+      float w = want;
+      if (other >= 0) {
+        const FitRing& o = b.fit[static_cast<std::size_t>(other)];
+        if (o.loop.size() == K && fixed[o.loop[k]]) {
+          const float ro = radiusAt(o, k);
+          const float tt = std::min(t, 0.5f);
+          w = std::min((want - tt * ro) / (1 - tt), want * 1.6f);
+        }
+      }
+      need[k] = std::max(need[k], w);
+    }
+  }
+
+  // Ring `f` widened to what its bones need, each widening spread to the ring neighbours so no
+  // single vertex spikes out (and twists).
+  void widenRing(const FitRing& f) {
     const RingBasis basis = ringBasis(f.frame);
     const auto K = f.loop.size();
-    if (K < 3) continue;
+    if (K < 3) return;
     std::vector<float> angle(K), radius(K);
     for (std::size_t k = 0; k < K; ++k) {
       const glm::vec3 q = m.positions[f.loop[k]] - f.frame.centre;
@@ -156,41 +217,7 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
     }
     std::vector<float> need(radius);
     for (const Bone& bone : bones)
-      for (const glm::vec3& p : bone.mesh.positions) {
-        const glm::vec3 q = p - f.frame.centre;
-        const float ax = glm::dot(q, basis.tangent);
-        const int other = ax >= 0 ? f.next : f.prev;
-        float t = 0, spacing = f.reach;
-        if (other >= 0) {
-          spacing = std::fabs(glm::dot(b.fit[static_cast<std::size_t>(other)].frame.centre - f.frame.centre, basis.tangent));
-          t = spacing > 1e-6f ? std::fabs(ax) / spacing : 1.0f;
-          if (t >= 0.999f) continue;
-        } else if (std::fabs(ax) > f.reach) {
-          continue;
-        }
-        const glm::vec3 rq = q - basis.tangent * ax;
-        const float rp = glm::length(rq);
-        const float ap = std::atan2(glm::dot(rq, basis.side), glm::dot(rq, basis.up));
-        for (std::size_t k = 0; k < K; ++k) {
-          float da = std::fabs(ap - angle[k]);
-          if (da > 3.14159265f) da = 2 * 3.14159265f - da;
-          if (da > 2.2f * 3.14159265f / static_cast<float>(K)) continue;
-          const float want = (rp * 1.06f + 0.0015f) / std::max(std::cos(da), 0.5f);
-          // Against a free neighbour both rings take the bone; against a fixed border ring
-          // this ring takes more, so the blend between them still clears the bone.
-          float w = want;
-          if (other >= 0) {
-            const FitRing& o = b.fit[static_cast<std::size_t>(other)];
-            if (o.loop.size() == K && fixed[o.loop[k]]) {
-              const float ro = radiusAt(o, k);
-              const float tt = std::min(t, 0.5f);
-              w = std::min((want - tt * ro) / (1 - tt), want * 1.6f);
-            }
-          }
-          need[k] = std::max(need[k], w);
-        }
-      }
-    // Spread each widening to the ring neighbours so no single vertex spikes out (and twists).
+      for (const glm::vec3& p : bone.mesh.positions) needFor(f, basis, p, angle, need);
     std::vector<float> scale(K, 1.0f);
     for (std::size_t k = 0; k < K; ++k)
       if (radius[k] > 1e-6f) scale[k] = std::max(1.0f, need[k] / radius[k]);
@@ -212,18 +239,22 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
       v = f.frame.centre + basis.tangent * ax + rq * (need[k] / radius[k]);
     }
   }
-  fadeAlongTubes(b, startRadius, radiusAt, fixed, shaped);
-  mirrored();
-  // 3. Whatever is still outside: push the nearest free skin vertices out past it.
-  std::vector<glm::vec3> pts;
-  for (const Bone& bone : bones) pts.insert(pts.end(), bone.mesh.positions.begin(), bone.mesh.positions.end());
-  BorderLoops loops;
-  for (const Cut& c : b.cuts) loops.push_back(c.loop);
-  glm::vec3 centroid(0);
-  for (const glm::vec3& p : m.positions) centroid += p;
-  centroid /= static_cast<float>(std::max<std::size_t>(m.positions.size(), 1));
+
+  // 2. Rings widen wherever a bone vertex between them and their neighbours reaches past the
+  // skin there (the skin between two rings is taken as their linear blend), then fade along
+  // their tubes.
+  void widenRings() {
+    std::vector<std::vector<float>> startRadius(b.fit.size());
+    for (std::size_t i = 0; i < b.fit.size(); ++i)
+      for (std::size_t k = 0; k < b.fit[i].loop.size(); ++k) startRadius[i].push_back(radiusAt(b.fit[i], k));
+    for (int pass = 0; pass < 2; ++pass)
+      for (const FitRing& f : b.fit) widenRing(f);
+    fadeAlongTubes(b, startRadius, [&](const FitRing& f, std::size_t k) { return radiusAt(f, k); }, fixed, shaped);
+    mirrored();
+  }
+
   // Folded quads (from sockets or pushes) are untangled within the surface.
-  auto untangle = [&] {
+  void untangle() {
     for (int u = 0; u < 8; ++u) {
       const auto folded = degenerateQuads(m);
       if (folded.empty()) break;
@@ -242,71 +273,97 @@ void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) 
       relaxVertices(m, movable, ro);
       mirrored();
     }
-  };
-  for (int iter = 0; iter < 12; ++iter) {
-    untangle();
-    const TriMesh closed = capBorders(m, loops);
-    const auto outside = pointsOutside(closed, pts);
-    if (outside.empty()) break;
-    // A centre part's bones are symmetric: each push is made on both sides, so that keeping the
-    // part mirrored does not halve it.
-    std::vector<glm::vec3> push;
-    for (std::uint32_t i : outside) {
-      push.push_back(pts[i]);
-      if (centre) push.push_back({-pts[i].x, pts[i].y, pts[i].z});
-    }
-    for (const glm::vec3& p : push) {
-      // The two nearest free vertices move out along their direction from the centroid.
-      std::vector<std::pair<float, std::uint32_t>> near;
-      for (std::uint32_t v = 0; v < m.positions.size(); ++v)
-        if (!fixed[v] && !shaped[v]) near.push_back({glm::length(m.positions[v] - p), v});
-      std::partial_sort(near.begin(), near.begin() + std::min<std::size_t>(3, near.size()), near.end());
-      for (std::size_t j = 0; j < std::min<std::size_t>(3, near.size()); ++j) {
-        glm::vec3& v = m.positions[near[j].second];
-        const glm::vec3 dir = glm::normalize(v - centroid);
-        const float need = glm::dot(p - centroid, dir) * 1.05f + 0.002f;
-        const float have = glm::dot(v - centroid, dir);
-        if (need > have) v += dir * (need - have);
-      }
-      ++stats.bonePointsPushed;
-    }
-    mirrored();
   }
-  untangle();  // the last round's pushes may have folded a quad
+
+  // The three nearest free vertices move out along their direction from the centroid past p.
+  void pushOutPast(const glm::vec3& p) {
+    std::vector<std::pair<float, std::uint32_t>> near;
+    for (std::uint32_t v = 0; v < m.positions.size(); ++v)
+      if (!fixed[v] && !shaped[v]) near.push_back({glm::length(m.positions[v] - p), v});
+    std::partial_sort(near.begin(), near.begin() + std::min<std::size_t>(3, near.size()), near.end());
+    for (std::size_t j = 0; j < std::min<std::size_t>(3, near.size()); ++j) {
+      glm::vec3& v = m.positions[near[j].second];
+      const glm::vec3 dir = glm::normalize(v - centroid);
+      const float need = glm::dot(p - centroid, dir) * 1.05f + 0.002f;
+      const float have = glm::dot(v - centroid, dir);
+      if (need > have) v += dir * (need - have);
+    }
+    ++stats.bonePointsPushed;
+  }
+
+  // 3. Whatever is still outside: push the nearest free skin vertices out past it.
+  void pushOutRemaining() {
+    std::vector<glm::vec3> pts;
+    for (const Bone& bone : bones) pts.insert(pts.end(), bone.mesh.positions.begin(), bone.mesh.positions.end());
+    centroid = glm::vec3(0);
+    for (const glm::vec3& p : m.positions) centroid += p;
+    centroid /= static_cast<float>(std::max<std::size_t>(m.positions.size(), 1));
+    for (int iter = 0; iter < 12; ++iter) {
+      untangle();
+      const TriMesh closed = capBorders(m, loops);
+      const auto outside = pointsOutside(closed, pts);
+      if (outside.empty()) break;
+      // A centre part's bones are symmetric: each push is made on both sides, so that keeping
+      // the part mirrored does not halve it.
+      for (std::uint32_t i : outside) {
+        pushOutPast(pts[i]);
+        if (centre) pushOutPast({-pts[i].x, pts[i].y, pts[i].z});
+      }
+      mirrored();
+    }
+    untangle();  // the last round's pushes may have folded a quad
+  }
+
   // A strongly bent quad is split along its other diagonal (its first vertex moves on by one):
   // the same quad, the triangle pair that does not fold.
-  for (std::uint32_t q : degenerateQuads(m)) {
-    auto& f = m.quads[q];
-    const std::array<std::uint32_t, 4> old = f;
-    f = {old[1], old[2], old[3], old[0]};
-    QuadMesh one;
-    one.positions = m.positions;
-    one.quads = {f};
-    if (!degenerateQuads(one).empty()) f = old;
+  void splitBentQuads() {
+    for (std::uint32_t q : degenerateQuads(m)) {
+      auto& f = m.quads[q];
+      const std::array<std::uint32_t, 4> old = f;
+      f = {old[1], old[2], old[3], old[0]};
+      QuadMesh one;
+      one.positions = m.positions;
+      one.quads = {f};
+      if (!degenerateQuads(one).empty()) f = old;
+    }
   }
+
   // 4. A bone vertex the skin could not reach (right at a border ring) moves towards the axis of
   // its nearest ring instead.
-  const TriMesh closed = capBorders(m, loops);
-  for (Bone& bone : bones)
-    for (glm::vec3& p : bone.mesh.positions) {
-      if (pointInside(closed, p)) continue;
-      const FitRing* best = nullptr;
-      float bestD = 1e30f;
-      for (const FitRing& f : b.fit) {
-        const float d = glm::length(p - f.frame.centre);
-        if (d < bestD) {
-          bestD = d;
-          best = &f;
+  void pullStrayBones() {
+    const TriMesh closed = capBorders(m, loops);
+    for (Bone& bone : bones)
+      for (glm::vec3& p : bone.mesh.positions) {
+        if (pointInside(closed, p)) continue;
+        const FitRing* best = nullptr;
+        float bestD = 1e30f;
+        for (const FitRing& f : b.fit) {
+          const float d = glm::length(p - f.frame.centre);
+          if (d < bestD) {
+            bestD = d;
+            best = &f;
+          }
         }
+        if (!best) continue;
+        const RingBasis basis = ringBasis(best->frame);
+        const glm::vec3 axisPoint = best->frame.centre + basis.tangent * glm::dot(p - best->frame.centre, basis.tangent);
+        for (int k = 0; k < 8 && !pointInside(closed, p); ++k) p = axisPoint + (p - axisPoint) * 0.85f;
+        for (int k = 0; k < 12 && !pointInside(closed, p); ++k) p = centroid + (p - centroid) * 0.92f;
+        ++stats.bonePointsClamped;
       }
-      if (!best) continue;
-      const RingBasis basis = ringBasis(best->frame);
-      const glm::vec3 axisPoint = best->frame.centre + basis.tangent * glm::dot(p - best->frame.centre, basis.tangent);
-      for (int k = 0; k < 8 && !pointInside(closed, p); ++k) p = axisPoint + (p - axisPoint) * 0.85f;
-      for (int k = 0; k < 12 && !pointInside(closed, p); ++k) p = centroid + (p - centroid) * 0.92f;
-      ++stats.bonePointsClamped;
-    }
-  report(bones, before, "outside the skin");
+    report("outside the skin");
+  }
+};
+
+}  // namespace
+
+void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) {
+  Fitting fit(b, slot, bones, stats);
+  fit.keepBonesBehindCuts();
+  fit.widenRings();
+  fit.pushOutRemaining();
+  fit.splitBentQuads();
+  fit.pullStrayBones();
 }
 
 }  // namespace bm::builder::skin_detail
