@@ -430,11 +430,15 @@ std::vector<PartProblem> validateCentreSymmetry(const PartAsset& part) {
     if (nearest > worstDistance) worstDistance = nearest, worst = i;
   }
   if (without == 0) return {};
-  char text[240];
-  std::snprintf(text, sizeof text,
-                "a centre part should be its own mirror image: %d of %zu vertices have no mirror image within %.1f mm "
-                "(the worst, vertex %u, %.1f mm)",
-                without, v.size(), double(kCentreSymmetryMetres * 1000), worst, double(worstDistance * 1000));
+  // Millimetres to a tenth.
+  auto mm = [](float metres) {
+    const long tenths = std::lround(double(metres) * 1e4);
+    return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + " mm";
+  };
+  const std::string text = "a centre part should be its own mirror image: " + std::to_string(without) + " of " +
+                           std::to_string(v.size()) + " vertices have no mirror image within " +
+                           mm(kCentreSymmetryMetres) + " (the worst, vertex " + std::to_string(worst) + ", " +
+                           mm(worstDistance) + ")";
   return {{PartFile::Mesh, std::string(slotName(part.slot)) + "/skin", text, true}};
 }
 

@@ -17,6 +17,41 @@ void setView(EditorApp& app, render::NamedView v) {
   app.view.frameRequested = true;
 }
 
+// The View menu: named views, framing, display modes, the smooth surface and the navigation style.
+void drawViewMenu(EditorApp& app) {
+  if (ImGui::MenuItem("Front", "1")) setView(app, render::NamedView::Front);
+  if (ImGui::MenuItem("Side", "3")) setView(app, render::NamedView::Side);
+  if (ImGui::MenuItem("Top", "7")) setView(app, render::NamedView::Top);
+  if (ImGui::MenuItem("Three-quarter", "0")) setView(app, render::NamedView::ThreeQuarter);
+  bool ortho = app.view.camera.projection == render::Projection::Orthographic;
+  if (ImGui::MenuItem("Orthographic", "5", &ortho))
+    app.view.camera.projection = ortho ? render::Projection::Orthographic : render::Projection::Perspective;
+  if (ImGui::MenuItem("Frame selected", "F")) app.view.frameRequested = app.view.frameSelection = true;
+  if (ImGui::MenuItem("Frame all", "A")) app.view.frameRequested = true;
+  ImGui::Separator();
+  ImGui::MenuItem("Grid", "G", &app.view.options.grid.show);
+  if (ImGui::MenuItem("X-ray bones", "X", &app.view.options.xray)) app.pickerStale = true;
+  ImGui::MenuItem("Wireframe", "Z", &app.view.options.wireframe);
+  if (ImGui::BeginMenu("Smooth surface")) {
+    static const char* const kLevels[] = {"Cage (no smoothing)", "1 level", "2 levels", "3 levels"};
+    static const char* const kKeys[] = {"Ctrl+0", "Ctrl+1", "Ctrl+2", "Ctrl+3"};
+    for (int l = 0; l <= kMaxSmoothLevels; ++l)
+      if (ImGui::MenuItem(kLevels[l], kKeys[l], app.view.smoothLevels == l)) app.view.smoothLevels = l;
+    ImGui::EndMenu();
+  }
+  ImGui::MenuItem("Silhouette", "S", &app.view.options.silhouette);
+  ImGui::Separator();
+  bool maya = app.view.navigation == NavigationStyle::Maya;
+  if (ImGui::MenuItem("Maya navigation (Alt + mouse)", nullptr, maya)) {
+    app.view.navigation = NavigationStyle::Maya;
+    saveSettingsNow(app);
+  }
+  if (ImGui::MenuItem("Blender navigation (middle mouse)", nullptr, !maya)) {
+    app.view.navigation = NavigationStyle::Blender;
+    saveSettingsNow(app);
+  }
+}
+
 }  // namespace
 
 void drawMenuBar(EditorApp& app) {
@@ -59,37 +94,7 @@ void drawMenuBar(EditorApp& app) {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Front", "1")) setView(app, render::NamedView::Front);
-    if (ImGui::MenuItem("Side", "3")) setView(app, render::NamedView::Side);
-    if (ImGui::MenuItem("Top", "7")) setView(app, render::NamedView::Top);
-    if (ImGui::MenuItem("Three-quarter", "0")) setView(app, render::NamedView::ThreeQuarter);
-    bool ortho = app.view.camera.projection == render::Projection::Orthographic;
-    if (ImGui::MenuItem("Orthographic", "5", &ortho))
-      app.view.camera.projection = ortho ? render::Projection::Orthographic : render::Projection::Perspective;
-    if (ImGui::MenuItem("Frame selected", "F")) app.view.frameRequested = app.view.frameSelection = true;
-    if (ImGui::MenuItem("Frame all", "A")) app.view.frameRequested = true;
-    ImGui::Separator();
-    ImGui::MenuItem("Grid", "G", &app.view.options.grid.show);
-    if (ImGui::MenuItem("X-ray bones", "X", &app.view.options.xray)) app.pickerStale = true;
-    ImGui::MenuItem("Wireframe", "Z", &app.view.options.wireframe);
-    if (ImGui::BeginMenu("Smooth surface")) {
-      static const char* const kLevels[] = {"Cage (no smoothing)", "1 level", "2 levels", "3 levels"};
-      static const char* const kKeys[] = {"Ctrl+0", "Ctrl+1", "Ctrl+2", "Ctrl+3"};
-      for (int l = 0; l <= kMaxSmoothLevels; ++l)
-        if (ImGui::MenuItem(kLevels[l], kKeys[l], app.view.smoothLevels == l)) app.view.smoothLevels = l;
-      ImGui::EndMenu();
-    }
-    ImGui::MenuItem("Silhouette", "S", &app.view.options.silhouette);
-    ImGui::Separator();
-    bool maya = app.view.navigation == NavigationStyle::Maya;
-    if (ImGui::MenuItem("Maya navigation (Alt + mouse)", nullptr, maya)) {
-      app.view.navigation = NavigationStyle::Maya;
-      saveSettingsNow(app);
-    }
-    if (ImGui::MenuItem("Blender navigation (middle mouse)", nullptr, !maya)) {
-      app.view.navigation = NavigationStyle::Blender;
-      saveSettingsNow(app);
-    }
+    drawViewMenu(app);
     ImGui::EndMenu();
   }
   bool exportOpen = ImGui::BeginMenu("Export");
