@@ -20,6 +20,7 @@ add_library(bm_engine STATIC
   creature/evaluate.cpp
   creature/pairing.cpp
   creature/placement.cpp
+  creature/size_match.cpp
   rules/allometry.cpp
   rules/bone_plan.cpp
   rules/connect_bones.cpp

@@ -4,7 +4,7 @@
 //
 // { "format": "beastmaster-settings", "version": 1, "navigation": "maya" | "blender",
 //   "recentFiles": ["/abs/a.beast.json", ...], "window": [width, height],
-//   "snapToSocket": true, "mirror": false }
+//   "snapToSocket": true, "matchSizes": true, "mirror": false }
 #pragma once
 
 #include <filesystem>
@@ -22,11 +22,12 @@ struct EditorSettings {
   int windowWidth = 1400;
   int windowHeight = 860;
   bool snapToSocket = true;
+  bool matchSizes = true;
   bool mirror = false;
   bool operator==(const EditorSettings& o) const {
     return navigation == o.navigation && recentFiles == o.recentFiles &&
            windowWidth == o.windowWidth && windowHeight == o.windowHeight &&
-           snapToSocket == o.snapToSocket && mirror == o.mirror;
+           snapToSocket == o.snapToSocket && matchSizes == o.matchSizes && mirror == o.mirror;
   }
 };
 inline constexpr std::size_t kMaxRecentFiles = 10;

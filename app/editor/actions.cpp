@@ -18,6 +18,7 @@ void saveSettingsNow(EditorApp& app) {
   app.settings.navigation = app.view.navigation == NavigationStyle::Blender ? "blender" : "maya";
   app.settings.mirror = app.model.mirror;
   app.settings.snapToSocket = app.model.snapToSocket;
+  app.settings.matchSizes = app.model.matchSizes;
   if (io::WriteResult w = io::saveSettings(app.settingsFile, app.settings); !w) app.say("settings: " + w.error, true);
 }
 

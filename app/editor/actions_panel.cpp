@@ -41,6 +41,9 @@ void drawActionsPanel(EditorApp& app) {
   ImGui::SameLine();
   ImGui::Checkbox("Snap new parts", &app.model.snapToSocket);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("A new part lands on the socket of the part it hangs from");
+  ImGui::Checkbox("Size new parts to their socket", &app.model.matchSizes);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A new or swapped part is scaled so it is as wide as its socket; the parts hanging from it follow");
   ImGui::TextUnformatted("Disconnect the 1st selected part:");
   if (ImGui::Button("Unlink, keep shape", ImVec2(170, 0))) reportResult(app, unlinkSelected(app.model));
   if (ImGui::IsItemHovered())

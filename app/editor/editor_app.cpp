@@ -85,6 +85,7 @@ void startUp(EditorApp& app) {
   app.view.navigation = app.settings.navigation == "blender" ? NavigationStyle::Blender : NavigationStyle::Maya;
   app.model.mirror = app.settings.mirror;
   app.model.snapToSocket = app.settings.snapToSocket;
+  app.model.matchSizes = app.settings.matchSizes;
   app.autosave.dir = io::stateDir();
 
   app.baseLibraryDirs = defaultLibraryDirs();

@@ -91,6 +91,7 @@ void drawMenuBar(EditorApp& app) {
     if (ImGui::MenuItem("Reset entirely")) reportResult(app, resetEntirely(app.model));
     ImGui::MenuItem("Mirror", "M", &app.model.mirror);
     ImGui::MenuItem("Snap new parts to socket", nullptr, &app.model.snapToSocket);
+    ImGui::MenuItem("Size new parts to socket", nullptr, &app.model.matchSizes);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {

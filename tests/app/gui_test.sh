@@ -19,7 +19,7 @@ for tool in xdotool xprop python3; do
 done
 rm -rf "$OUT" && mkdir -p "$OUT"
 export XDG_CONFIG_HOME=$OUT/config XDG_STATE_HOME=$OUT/state BM_EDITOR_LAYOUT=$OUT/layout.txt
-export BEASTMASTER_LIBRARY=$SRC/assets/animals/dog
+export BEASTMASTER_LIBRARY=$SRC/assets/animals/dog:$SRC/assets/animals/eagle
 DOC=$OUT/creature.beast.json
 cat > "$DOC" <<'JSON'
 { "format": "beastmaster-creature", "version": 1,
@@ -55,11 +55,11 @@ xprop -id "$WID" WM_CLASS | grep -q '"beastmaster", "beastmaster"' || fail "the 
 xprop -id "$WID" -notype -f _NET_WM_ICON 32c ' $0 x $1' _NET_WM_ICON | grep -q ' 256 x 256$' || fail "the window has no 256 x 256 icon"
 wait_for '^status ok opened '
 
-# Choose the dog's head in the Head selector.
+# Choose the eagle's head in the Head selector: it arrives sized to the dog's neck.
 click $(centre combo:Head)
-wait_for '^item:Head:dog '
-click $(centre item:Head:dog)
-wait_for '^status ok Head: dog'
+wait_for '^item:Head:eagle '
+click $(centre item:Head:eagle)
+wait_for '^status ok Head: eagle, sized [0-9.]+x to fit the Neck'
 
 # Click the neck, Shift-click the chest, Connect.
 click $(centre part:Neck)
@@ -113,7 +113,9 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 parts = {p["slot"]: p for p in d["parts"]}
 assert set(parts) == {"Chest", "Neck", "Head"}, parts.keys()
-assert parts["Head"]["animal"] == "dog"
+assert parts["Head"]["animal"] == "eagle"
+# The eagle's neck ring is far narrower than the dog's: size matching scaled the head up.
+assert parts["Head"].get("scale", 1) > 1.5, "the eagle head was not sized to the dog's neck: %r" % parts["Head"]
 assert {"out": "Neck", "in": "Chest"} in d["connections"], d["connections"]
 moved = parts["Chest"].get("translate", [0, 0, 0])
 assert abs(moved[0]) > 0.01, "the drag moved the chest with its group: %r" % moved

@@ -27,6 +27,7 @@ struct EditorModel {
   // decides which part connects to which). The group of each is connectedGroup().
   std::vector<Slot> selection;
   bool snapToSocket = true;  // new parts land on the socket of the part they hang from
+  bool matchSizes = true;    // a part that arrives is scaled to its socket (engine/creature/size_match.h)
   bool mirror = false;       // every action is repeated on the other side
   std::uint64_t revision = 0;  // bumped by every change of `current`
 };

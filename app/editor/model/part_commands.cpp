@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/creature/placement.h"
+#include "engine/creature/size_match.h"
 
 namespace bm::app {
 namespace {
@@ -47,14 +49,15 @@ void snapNewPart(const Library& lib, const EditorSnapshot& snap, PartPlacement& 
     rest.scale = 1;
     PartState mover = instantiatePart(*asset, rest);
     glm::mat4 t = snapTransform(mover, target);
+    const float scale = p.scale;  // about the pivot, the border centre: it stays on the socket
     p = composePlacement(rest, partPivot(*asset), t);
+    p.scale = scale;
     return;
   }
 }
 
-bool atRest(const PartPlacement& p) {
-  return p.translate == glm::vec3(0) && p.rotateDegrees == glm::vec3(0) && p.scale == 1.0f;
-}
+// Not moved or turned since it was chosen (its scale is size matching's, see fitArrival).
+bool atRest(const PartPlacement& p) { return p.translate == glm::vec3(0) && p.rotateDegrees == glm::vec3(0); }
 
 // A part chosen before the part it hangs from had nowhere to snap and sits where its own animal
 // has it (often inside another part). When that proximal part arrives, such a part, untouched
@@ -72,6 +75,59 @@ void resnapWaitingParts(const Library& lib, EditorSnapshot& snap, Slot arrived) 
     *p = moved;
     resnapWaitingParts(lib, snap, n);
   }
+}
+
+// A part the artist left on its socket, give or take a nudge: its border centre within this
+// fraction of the socket's radius from the socket's centre.
+constexpr float kSeatedOfRadius = 0.1f;
+
+bool seated(const CreatureState& placed, Slot s) {
+  const std::optional<Slot> prox = proximalSlot(s);
+  const PartState* part = placed.part(s);
+  const PartState* socket = prox ? placed.part(*prox) : nullptr;
+  if (!part || !socket) return false;
+  const Border* mb = part->findBorder(*prox);
+  const Border* sb = socket->findBorder(s);
+  if (!mb || !sb) return false;
+  const BorderFrame m = borderFrame(part->skin, mb->loop), t = borderFrame(socket->skin, sb->loop);
+  return m.valid && t.valid && glm::length(m.centre - t.centre) <= kSeatedOfRadius * t.radius;
+}
+
+// After size matching moved sockets (or another animal's part took a slot): each part of `slots`
+// (nearest the chest first) that sat on its socket in `before` and does not snap by itself is put
+// back on it, keeping its new scale.
+void keepSeated(const Library& lib, const Document& before, EditorSnapshot& next, const std::vector<Slot>& slots) {
+  CreatureState was;
+  placeParts(lib, before, was);
+  for (Slot s : slots) {
+    PartPlacement* p = next.doc.find(s);
+    if (!p || p->snap || !seated(was, s)) continue;
+    PartPlacement q = *p;
+    snapNewPart(lib, next, q, nullptr);
+    *p = q;
+  }
+}
+
+// What a part's arrival in `slot` resizes (with size matching on) and re-seats: the part, and the
+// parts hanging from it.
+void fitArrival(const EditorModel& m, EditorSnapshot& next, Slot slot, bool swapped) {
+  const Library& lib = *m.library;
+  const Document& before = m.current.doc;
+  if (m.matchSizes) matchSizes(lib, before, next.doc, slot);
+  std::vector<Slot> moved;
+  if (swapped) moved.push_back(slot);
+  for (Slot s : partsHangingFrom(next.doc, slot)) moved.push_back(s);
+  keepSeated(lib, before, next, moved);
+}
+
+// ", sized 1.65x to fit the Neck" when the part arrived at another scale than its own.
+std::string sizeNote(const Document& doc, Slot slot) {
+  const PartPlacement* p = doc.find(slot);
+  const std::optional<Slot> ref = sizeReference(doc, slot);
+  if (!p || !ref || std::abs(p->scale - 1.0f) < 0.005f) return "";
+  char x[32];
+  std::snprintf(x, sizeof x, "%.2fx", double(p->scale));
+  return std::string(", sized ") + x + " to fit the " + std::string(slotName(*ref));
 }
 
 }  // namespace
@@ -127,6 +183,7 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
   if (m.mirror && mirrorSlot(slot) != slot) slots.push_back(mirrorSlot(slot));
   EditorSnapshot next = m.current;
   std::string label = std::string(slotName(slot)) + ": " + (animal.empty() ? "None" : animal);
+  std::vector<std::pair<Slot, bool>> arrived;  // and whether it replaced another animal's part
   for (Slot s : slots) {
     if (animal.empty()) {
       removeSlot(next, s);
@@ -138,9 +195,11 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
                        : "no animal '" + animal + "' in the library"};
     }
     if (PartPlacement* p = next.doc.find(s)) {
-      p->animal = animal;  // placement kept (thesis 4.6)
+      if (p->animal != animal) arrived.emplace_back(s, true);
+      p->animal = animal;  // placement kept (thesis 4.6), then resized to its socket
       continue;
     }
+    arrived.emplace_back(s, false);
     PartPlacement p;
     p.slot = s;
     p.animal = animal;
@@ -155,10 +214,14 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
       snapNewPart(*m.library, next, p, state);
     }
     next.doc.parts.push_back(p);
+  }
+  for (const auto& [s, swapped] : arrived) {
+    fitArrival(m, next, s, swapped);
     if (m.snapToSocket) resnapWaitingParts(*m.library, next, s);
   }
+  const std::string sized = arrived.empty() ? "" : sizeNote(next.doc, arrived.front().first);
   if (!commit(m, std::move(next), label)) return {true, ""};
-  return {true, label};
+  return {true, label + sized};
 }
 
 CommandResult setPlacementValues(EditorModel& m, Slot slot, const glm::vec3& translate,

@@ -1,0 +1,77 @@
+#include "engine/creature/size_match.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "engine/creature/placement.h"
+
+namespace bm {
+namespace {
+
+// True when `slot` hangs from `root` (root's part is on its chain towards the chest).
+bool hangsFrom(Slot slot, Slot root) {
+  for (std::optional<Slot> p = proximalSlot(slot); p; p = proximalSlot(*p))
+    if (*p == root) return true;
+  return false;
+}
+
+int depth(Slot s) {
+  int d = 0;
+  for (std::optional<Slot> p = proximalSlot(s); p; p = proximalSlot(*p)) ++d;
+  return d;
+}
+
+}  // namespace
+
+std::vector<Slot> partsHangingFrom(const Document& doc, Slot root) {
+  std::vector<Slot> out;
+  for (const PartPlacement& p : doc.parts)
+    if (hangsFrom(p.slot, root)) out.push_back(p.slot);
+  std::stable_sort(out.begin(), out.end(), [](Slot a, Slot b) { return depth(a) < depth(b); });
+  return out;
+}
+
+float borderRadius(const PartAsset& asset, Slot neighbour) {
+  for (const Border& b : asset.borders)
+    if (b.neighbour == neighbour) {
+      const BorderFrame f = borderFrame(asset.skin, b.loop);
+      return f.valid ? f.radius : 0.0f;
+    }
+  return 0.0f;
+}
+
+std::optional<Slot> sizeReference(const Document& doc, Slot slot) {
+  if (std::optional<Slot> prox = proximalSlot(slot); prox && doc.find(*prox)) return prox;
+  for (Slot n : neighbours(slot))
+    if (doc.find(n)) return n;
+  return std::nullopt;
+}
+
+std::optional<float> socketScale(const Library& lib, const Document& doc, Slot slot) {
+  const PartPlacement* p = doc.find(slot);
+  const std::optional<Slot> ref = sizeReference(doc, slot);
+  if (!p || !ref) return std::nullopt;
+  const PartPlacement* rp = doc.find(*ref);
+  const PartAsset* own = lib.part(p->animal, slot);
+  const PartAsset* other = lib.part(rp->animal, *ref);
+  if (!own || !other) return std::nullopt;
+  const float mine = borderRadius(*own, *ref), socket = borderRadius(*other, slot) * rp->scale;
+  if (!(mine > 0) || !(socket > 0)) return std::nullopt;
+  return std::clamp(socket / mine, kMinScale, kMaxScale);
+}
+
+void matchSizes(const Library& lib, const Document& before, Document& doc, Slot arrived) {
+  // Each hanging part's scale over its socket scale, measured before anything is resized.
+  std::vector<std::pair<Slot, float>> relative;
+  for (Slot s : partsHangingFrom(doc, arrived)) {
+    const PartPlacement* was = before.find(s);
+    const std::optional<float> fit = socketScale(lib, before, s);
+    relative.emplace_back(s, was && fit ? was->scale / *fit : 1.0f);
+  }
+  if (std::optional<float> fit = socketScale(lib, doc, arrived)) doc.find(arrived)->scale = *fit;
+  for (const auto& [s, ratio] : relative)
+    if (std::optional<float> fit = socketScale(lib, doc, s))
+      doc.find(s)->scale = std::clamp(*fit * ratio, kMinScale, kMaxScale);
+}
+
+}  // namespace bm

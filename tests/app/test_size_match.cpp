@@ -1,0 +1,168 @@
+// Size matching (issue 13 item 1): a part that arrives in a slot meets its socket at the socket's
+// width, the parts hanging from it follow in proportion, and the newcomer's walkthrough (a dog
+// with a golden eagle's head, neck and arms and a Nile crocodile's tail) comes out in proportion
+// without any scaling by hand. Widths are measured here on the placed skins (placeParts), not
+// from the scales size matching wrote.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "app/editor/model/part_commands.h"
+#include "app/editor/model/whole_animal.h"
+#include "engine/creature/evaluate.h"
+#include "engine/creature/placement.h"
+#include "engine/creature/size_match.h"
+#include "io/document_io.h"
+#include "io/library.h"
+
+using namespace bm;
+using namespace bm::app;
+
+namespace {
+
+const Library& animals() {
+  static io::LoadedLibrary l = io::loadLibrary({BM_ASSETS_DIR});
+  return l.library;
+}
+
+// A border and its socket agree in width to this fraction (float rounding of the scale and of
+// the ring radius: the rings are the same width by construction).
+constexpr float kWidthTolerance = 1e-3f;
+
+BorderFrame placedBorder(const CreatureState& placed, Slot s, Slot towards) {
+  const PartState* p = placed.part(s);
+  const Border* b = p ? p->findBorder(towards) : nullptr;
+  return b ? borderFrame(p->skin, b->loop) : BorderFrame{};
+}
+
+// Every placed part's border towards its size reference against that reference's socket:
+// widths as ratio (own / socket), for parts that have one.
+std::vector<std::pair<Slot, float>> widthRatios(const Document& doc) {
+  CreatureState placed;
+  placeParts(animals(), doc, placed);
+  std::vector<std::pair<Slot, float>> out;
+  for (const PartPlacement& p : doc.parts) {
+    const std::optional<Slot> ref = sizeReference(doc, p.slot);
+    if (!ref) continue;
+    const BorderFrame own = placedBorder(placed, p.slot, *ref), socket = placedBorder(placed, *ref, p.slot);
+    if (own.valid && socket.valid) out.emplace_back(p.slot, own.radius / socket.radius);
+  }
+  return out;
+}
+
+float extent(const PartState& p, int axis) {
+  float lo = 1e9f, hi = -1e9f;
+  for (const glm::vec3& v : p.skin.positions) lo = std::min(lo, v[axis]), hi = std::max(hi, v[axis]);
+  return hi - lo;
+}
+
+struct Walkthrough {
+  EditorModel m;
+  Walkthrough() {
+    m.library = &animals();
+    m.snapToSocket = true;
+  }
+  void set(Slot s, const char* animal) {
+    CommandResult r = setPart(m, s, animal);
+    INFO(slotName(s) << " -> " << animal << ": " << r.message);
+    REQUIRE(r.ok);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("The newcomer's dog with eagle head, neck and wings and a crocodile tail comes out in proportion",
+          "[size]") {
+  Walkthrough w;
+  REQUIRE(placeWholeAnimal(w.m, "dog").ok);
+  w.m.mirror = true;
+  w.set(Slot::Head, "eagle");
+  w.set(Slot::Neck, "eagle");
+  for (Slot s : {Slot::LtUpperArm, Slot::LtForearm, Slot::LtManus}) w.set(s, "eagle");
+  w.set(Slot::Tail, "crocodile");
+  const Document& doc = w.m.current.doc;
+  for (const auto& [slot, ratio] : widthRatios(doc)) {
+    INFO(slotName(slot) << " is " << ratio << " times as wide as its socket");
+    CHECK(std::abs(ratio - 1) < kWidthTolerance);
+  }
+  // The eagle's chain keeps the eagle's proportions: head and neck at one scale, arm parts too.
+  CHECK(doc.find(Slot::Head)->scale == Approx(doc.find(Slot::Neck)->scale).epsilon(1e-3));
+  CHECK(doc.find(Slot::RtManus)->scale == Approx(doc.find(Slot::RtUpperArm)->scale).epsilon(1e-3));
+  CHECK(doc.find(Slot::LtForearm)->scale == Approx(doc.find(Slot::RtForearm)->scale).epsilon(1e-6));
+
+  Evaluation e = evaluate(animals(), doc);
+  REQUIRE(e.state);
+  const CreatureState& s = *e.state;
+  // What the walkthrough saw before: a tail longer than the whole dog and as thick as its hips,
+  // and an eagle head that was a stub on the dog's neck.
+  const float body = extent(*s.part(Slot::Chest), 2) + extent(*s.part(Slot::Abdomen), 2);
+  CHECK(extent(*s.part(Slot::Tail), 2) < body);
+  CHECK(extent(*s.part(Slot::Tail), 0) < 0.5f * extent(*s.part(Slot::Abdomen), 0));
+  CHECK(extent(*s.part(Slot::Head), 0) > 0.6f * extent(*s.part(Slot::Neck), 0));
+  for (const JointCheck& j : e.joints) {
+    INFO(j.name);
+    CHECK(j.holds);
+  }
+}
+
+TEST_CASE("Any part that arrives in a slot meets its socket's width, hanging parts follow, undo restores",
+          "[size]") {
+  const std::vector<std::string> ids = [] {
+    std::vector<std::string> v;
+    for (const Animal& a : animals().animals) v.push_back(a.info.id);
+    return v;
+  }();
+  std::mt19937 rng(13);
+  auto pick = [&](size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng); };
+  for (int round = 0; round < 6; ++round) {
+    Walkthrough w;
+    REQUIRE(placeWholeAnimal(w.m, ids[pick(ids.size())]).ok);
+    w.m.mirror = round % 2 == 0;
+    for (int step = 0; step < 8; ++step) {
+      const Slot slot = allSlots()[pick(kSlotCount)];
+      const std::string& animal = ids[pick(ids.size())];
+      if (!animals().part(animal, slot)) continue;
+      // A hand-made scale on a part hanging from the slot is kept relative to its socket.
+      const std::vector<Slot> hanging = partsHangingFrom(w.m.current.doc, slot);
+      EditorSnapshot before = w.m.current;
+      const std::optional<float> fitBefore =
+          hanging.empty() ? std::nullopt : socketScale(animals(), before.doc, hanging.back());
+      w.set(slot, animal.c_str());
+      INFO("round " << round << " step " << step << ": " << slotName(slot) << " -> " << animal);
+      const Document& doc = w.m.current.doc;
+      for (const auto& [s, ratio] : widthRatios(doc))
+        if (s == slot || std::find(hanging.begin(), hanging.end(), s) != hanging.end()) {
+          INFO(slotName(s) << " is " << ratio << " times as wide as its socket");
+          CHECK(std::abs(ratio - 1) < kWidthTolerance);
+        }
+      if (fitBefore && before.doc.find(slot)->animal != animal) {
+        const float kept = doc.find(hanging.back())->scale / *socketScale(animals(), doc, hanging.back());
+        CHECK(kept == Approx(before.doc.find(hanging.back())->scale / *fitBefore).epsilon(1e-4));
+      }
+      if (step == 4) {  // undo takes the whole resize back, and the document keeps it
+        const EditorSnapshot after = w.m.current;
+        REQUIRE(undo(w.m).ok);
+        CHECK(w.m.current == before);
+        REQUIRE(redo(w.m).ok);
+        CHECK(w.m.current == after);
+      }
+    }
+  }
+}
+
+TEST_CASE("Parts chosen one by one stay on their sockets when the part they hang from is swapped", "[size]") {
+  Walkthrough w;
+  for (Slot s : {Slot::Chest, Slot::Neck, Slot::Head}) w.set(s, "dog");
+  REQUIRE_FALSE(w.m.current.doc.find(Slot::Head)->snap);  // baked: the path under test
+  w.set(Slot::Neck, "giraffe");
+  CreatureState placed;
+  placeParts(animals(), w.m.current.doc, placed);
+  for (Slot s : {Slot::Neck, Slot::Head}) {
+    const Slot prox = *proximalSlot(s);
+    const BorderFrame own = placedBorder(placed, s, prox), socket = placedBorder(placed, prox, s);
+    INFO(slotName(s));
+    REQUIRE(own.valid);
+    CHECK(glm::length(own.centre - socket.centre) < 1e-3f * socket.radius + 1e-5f);
+    CHECK(own.radius == Approx(socket.radius).epsilon(kWidthTolerance));
+  }
+}
