@@ -9,7 +9,7 @@
 namespace bm {
 
 bool PartPlacement::operator==(const PartPlacement& o) const {
-  return slot == o.slot && animal == o.animal && snap == o.snap && translate == o.translate &&
+  return slot == o.slot && animal == o.animal && snap == o.snap && align == o.align && translate == o.translate &&
          rotateDegrees == o.rotateDegrees && scale == o.scale;
 }
 

@@ -27,10 +27,18 @@ inline constexpr std::size_t kMaxDocumentParts = kSlotCount;  // one per slot
 inline constexpr std::size_t kMaxDocumentConnections = 16;    // one per pair of neighbouring slots (16 joints)
 inline constexpr std::size_t kMaxDocumentProblems = 50;       // then one line says how many more
 
+// How a snapping part is turned as it lands on its socket (issue 13 item 3).
+enum class SnapAlign {
+  Socket,   // its border faces the socket's: normals opposed, dorsal sides together (documents before it)
+  Posture,  // it keeps the orientation it has in its own animal, relative to the part it hangs
+            // from (legs keep pointing down under an upright chest, wings keep their spread)
+};
+
 struct PartPlacement {
   Slot slot = Slot::Chest;
   std::string animal;
   bool snap = false;             // first move rigidly onto the socket of its first connection
+  SnapAlign align = SnapAlign::Socket;  // how it turns as it snaps (here and in the editor's snapping)
   glm::vec3 translate{0};        // metres
   glm::vec3 rotateDegrees{0};    // about X, then Y, then Z
   float scale = 1.0f;            // uniform, about the pivot

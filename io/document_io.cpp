@@ -54,6 +54,17 @@ bool expectArray(const Json& j, const char* what, const char* field, size_t limi
   return false;
 }
 
+bool readAlign(const Json& j, const std::string& f, const Reader& r, SnapAlign& out) {
+  std::string s;
+  if (!jsonf::asString(j, f, r, s)) return false;
+  if (s == "socket" || s == "posture") {
+    out = s == "posture" ? SnapAlign::Posture : SnapAlign::Socket;
+    return true;
+  }
+  r.error(f, "align " + j.dump() + "; expected \"socket\" or \"posture\"");
+  return false;
+}
+
 bool readPlacement(const Json& j, const std::string& f, const Reader& r, PartPlacement& p) {
   if (!jsonf::expectType(j, Json::value_t::object, "an object {slot, animal, ...}", f, r)) return false;
   bool ok = true;
@@ -62,6 +73,7 @@ bool readPlacement(const Json& j, const std::string& f, const Reader& r, PartPla
   if (const Json* a = jsonf::member(j, "animal", f, r, true)) ok &= jsonf::asString(*a, f + ".animal", r, p.animal);
   else ok = false;
   if (const Json* s = jsonf::member(j, "snap", f, r, false)) ok &= jsonf::asBool(*s, f + ".snap", r, p.snap);
+  if (const Json* a = jsonf::member(j, "align", f, r, false)) ok &= readAlign(*a, f + ".align", r, p.align);
   if (const Json* t = jsonf::member(j, "translate", f, r, false))
     ok &= readVec3(*t, f + ".translate", kMaxTranslateMetres, "metres", r, p.translate);
   if (const Json* t = jsonf::member(j, "rotate", f, r, false))
@@ -219,6 +231,7 @@ std::string encodeDocument(const fs::path& file, const Document& doc, const std:
     e["slot"] = std::string(slotName(p.slot));
     e["animal"] = p.animal;
     if (p.snap) e["snap"] = true;
+    if (p.align == SnapAlign::Posture) e["align"] = "posture";
     if (p.translate != glm::vec3(0)) e["translate"] = vec3Json(p.translate);
     if (p.rotateDegrees != glm::vec3(0)) e["rotate"] = vec3Json(p.rotateDegrees);
     if (p.scale != 1.0f) e["scale"] = jsonf::floatJson(p.scale);

@@ -4,7 +4,7 @@
 //
 // { "format": "beastmaster-settings", "version": 1, "navigation": "maya" | "blender",
 //   "recentFiles": ["/abs/a.beast.json", ...], "window": [width, height],
-//   "snapToSocket": true, "matchSizes": true, "mirror": false }
+//   "snapToSocket": true, "matchSizes": true, "keepPosture": true, "mirror": false }
 #pragma once
 
 #include <filesystem>
@@ -23,11 +23,13 @@ struct EditorSettings {
   int windowHeight = 860;
   bool snapToSocket = true;
   bool matchSizes = true;
+  bool keepPosture = true;
   bool mirror = false;
   bool operator==(const EditorSettings& o) const {
     return navigation == o.navigation && recentFiles == o.recentFiles &&
            windowWidth == o.windowWidth && windowHeight == o.windowHeight &&
-           snapToSocket == o.snapToSocket && matchSizes == o.matchSizes && mirror == o.mirror;
+           snapToSocket == o.snapToSocket && matchSizes == o.matchSizes &&
+           keepPosture == o.keepPosture && mirror == o.mirror;
   }
 };
 inline constexpr std::size_t kMaxRecentFiles = 10;

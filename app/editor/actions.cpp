@@ -19,6 +19,7 @@ void saveSettingsNow(EditorApp& app) {
   app.settings.mirror = app.model.mirror;
   app.settings.snapToSocket = app.model.snapToSocket;
   app.settings.matchSizes = app.model.matchSizes;
+  app.settings.keepPosture = app.model.keepPosture;
   if (io::WriteResult w = io::saveSettings(app.settingsFile, app.settings); !w) app.say("settings: " + w.error, true);
 }
 

@@ -44,6 +44,11 @@ void drawActionsPanel(EditorApp& app) {
   ImGui::Checkbox("Size new parts to their socket", &app.model.matchSizes);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("A new or swapped part is scaled so it is as wide as its socket; the parts hanging from it follow");
+  ImGui::SameLine();
+  ImGui::Checkbox("Keep posture", &app.model.keepPosture);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A new part keeps the pose it has in its own animal (legs down, wings spread);\n"
+                      "off: it turns to face its socket");
   ImGui::TextUnformatted("Disconnect the 1st selected part:");
   if (ImGui::Button("Unlink, keep shape", ImVec2(170, 0))) reportResult(app, unlinkSelected(app.model));
   if (ImGui::IsItemHovered())

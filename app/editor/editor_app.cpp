@@ -86,6 +86,7 @@ void startUp(EditorApp& app) {
   app.model.mirror = app.settings.mirror;
   app.model.snapToSocket = app.settings.snapToSocket;
   app.model.matchSizes = app.settings.matchSizes;
+  app.model.keepPosture = app.settings.keepPosture;
   app.autosave.dir = io::stateDir();
 
   app.baseLibraryDirs = defaultLibraryDirs();

@@ -92,6 +92,7 @@ void drawMenuBar(EditorApp& app) {
     ImGui::MenuItem("Mirror", "M", &app.model.mirror);
     ImGui::MenuItem("Snap new parts to socket", nullptr, &app.model.snapToSocket);
     ImGui::MenuItem("Size new parts to socket", nullptr, &app.model.matchSizes);
+    ImGui::MenuItem("New parts keep their posture", nullptr, &app.model.keepPosture);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {

@@ -61,13 +61,30 @@ PartState instantiatePart(const PartAsset& asset, const PartPlacement& p) {
   return s;
 }
 
-glm::mat4 snapTransform(const PartState& mover, const PartState& target) {
+namespace {
+
+// The rotation of a placement (a rotation times a uniform scale plus a shift).
+glm::mat3 rotationOf(const glm::mat4& placement) {
+  const glm::mat3 a(placement);
+  const float det = glm::determinant(a);
+  return det > 0 ? a / std::cbrt(det) : glm::mat3(1.0f);
+}
+
+}  // namespace
+
+glm::mat4 snapTransform(const PartState& mover, const PartState& target, SnapAlign align) {
   const Border* mb = mover.findBorder(target.slot);
   const Border* tb = target.findBorder(mover.slot);
   if (!mb || !tb) return glm::mat4(1.0f);
   BorderFrame m = borderFrame(mover.skin, mb->loop);
   BorderFrame t = borderFrame(target.skin, tb->loop);
   if (!m.valid || !t.valid) return glm::mat4(1.0f);
+  if (align == SnapAlign::Posture) {
+    const glm::mat3 r = rotationOf(target.placement) * glm::transpose(rotationOf(mover.placement));
+    glm::mat4 out(r);
+    out[3] = glm::vec4(t.centre - r * m.centre, 1.0f);
+    return out;
+  }
   // Orthonormal frames (dorsal, normal, side); the target's with its normal reversed.
   glm::mat3 fm(m.dorsal, m.normal, glm::cross(m.dorsal, m.normal));
   glm::vec3 tn = -t.normal;
@@ -116,7 +133,7 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
     if (p->snap)
       if (const std::optional<Slot> other = snapTarget(s)) {
         finish(*other);  // a part in the middle of being placed (a cycle) is taken as it is
-        out.edit(s)->transform(snapTransform(*out.part(s), *out.part(*other)));
+        out.edit(s)->transform(snapTransform(*out.part(s), *out.part(*other), p->align));
       }
     out.edit(s)->transform(placementMatrix(*p, out.part(s)->pivot));
     state[i] = 2;
@@ -130,7 +147,7 @@ PartPlacement withoutSnap(const PartPlacement& p, const PartAsset& asset, const 
   const glm::mat3 a(placement);
   const float det = glm::determinant(a);
   const float s = det > 0 ? std::cbrt(det) : 1.0f;
-  const glm::mat3 r = a / s;
+  const glm::mat3 r = rotationOf(placement);
   float z = 0, y = 0, x = 0;
   glm::extractEulerAngleZYX(glm::mat4(r), z, y, x);  // r = Rz(z) Ry(y) Rx(x), as placementMatrix
   out.rotateDegrees = glm::degrees(glm::vec3(x, y, z));

@@ -28,9 +28,11 @@ BorderFrame borderFrame(const QuadMesh& skin, const std::vector<std::uint32_t>& 
 PartState instantiatePart(const PartAsset& asset, const PartPlacement& placement);
 
 // The rigid transform that brings `mover`'s border towards `target.slot` onto `target`'s border
-// towards `mover.slot`: centres together, normals opposed, dorsal directions aligned. Identity
-// when either border is missing or degenerate.
-glm::mat4 snapTransform(const PartState& mover, const PartState& target);
+// towards `mover.slot`: centres together, and with SnapAlign::Socket normals opposed and dorsal
+// directions aligned, with SnapAlign::Posture the mover turned as the target is turned from its
+// own asset (`mover` at its asset's orientation keeps its animal's posture). Identity when
+// either border is missing or degenerate.
+glm::mat4 snapTransform(const PartState& mover, const PartState& target, SnapAlign align = SnapAlign::Socket);
 
 // Places every part of the document: instantiate, then for parts with snap, snap onto the connected
 // neighbour on the trunk side (proximalSlot), or else the part of their first connection, placing

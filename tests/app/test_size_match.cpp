@@ -166,3 +166,87 @@ TEST_CASE("Parts chosen one by one stay on their sockets when the part they hang
     CHECK(own.radius == Approx(socket.radius).epsilon(kWidthTolerance));
   }
 }
+
+namespace {
+
+glm::mat3 rotationOf(const glm::mat4& placement) {
+  const glm::mat3 a(placement);
+  return a / std::cbrt(glm::determinant(a));
+}
+
+glm::vec3 centroid(const PartState& p) {
+  glm::vec3 c(0);
+  for (const glm::vec3& v : p.skin.positions) c += v;
+  return c / float(p.skin.positions.size());
+}
+
+// A human with a dog's abdomen, hind legs and tail, the walkthrough's centaur-like case.
+Document dogLegsOnHuman(bool keepPosture) {
+  Walkthrough w;
+  w.m.keepPosture = keepPosture;
+  REQUIRE(placeWholeAnimal(w.m, "human").ok);
+  w.m.mirror = true;
+  for (Slot s : {Slot::Abdomen, Slot::LtThigh, Slot::LtLowerLeg, Slot::LtPes}) w.set(s, "dog");
+  return w.m.current.doc;
+}
+
+}  // namespace
+
+TEST_CASE("Kept posture: a snapped part turns as the part it hangs from, on its socket, in any chimera",
+          "[size][posture]") {
+  std::mt19937 rng(31);
+  std::vector<std::string> ids;
+  for (const Animal& a : animals().animals) ids.push_back(a.info.id);
+  auto pick = [&](size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng); };
+  for (int round = 0; round < 6; ++round) {
+    Walkthrough w;
+    REQUIRE(placeWholeAnimal(w.m, ids[pick(ids.size())]).ok);
+    for (int step = 0; step < 6; ++step) {
+      const Slot slot = allSlots()[pick(kSlotCount)];
+      const std::string& animal = ids[pick(ids.size())];
+      if (animals().part(animal, slot)) w.set(slot, animal.c_str());
+    }
+    CreatureState placed;
+    placeParts(animals(), w.m.current.doc, placed);
+    for (const PartPlacement& p : w.m.current.doc.parts) {
+      const std::optional<Slot> prox = proximalSlot(p.slot);
+      if (!p.snap || !prox || !placed.part(*prox)) continue;
+      INFO("round " << round << ": " << slotName(p.slot) << " (" << p.animal << ")");
+      REQUIRE(p.align == SnapAlign::Posture);
+      const glm::mat3 d = rotationOf(placed.part(p.slot)->placement) - rotationOf(placed.part(*prox)->placement);
+      for (int c = 0; c < 3; ++c) CHECK(glm::length(d[c]) < 1e-5f);
+      const BorderFrame own = placedBorder(placed, p.slot, *prox), socket = placedBorder(placed, *prox, p.slot);
+      CHECK(glm::length(own.centre - socket.centre) < 1e-5f * (1 + socket.radius));
+    }
+  }
+}
+
+TEST_CASE("Kept posture is the animal's own at rest and keeps legs down under an upright chest", "[size][posture]") {
+  for (const Animal& a : animals().animals) {  // a whole animal sits where its builder put it
+    Walkthrough w;
+    REQUIRE(placeWholeAnimal(w.m, a.info.id).ok);
+    CreatureState placed;
+    placeParts(animals(), w.m.current.doc, placed);
+    for (const PartPlacement& p : w.m.current.doc.parts) {
+      const PartAsset* asset = animals().part(a.info.id, p.slot);
+      const PartState* s = placed.part(p.slot);
+      INFO(a.info.id << " " << slotName(p.slot));
+      float worst = 0;
+      for (size_t i = 0; i < asset->skin.positions.size(); ++i)
+        worst = std::max(worst, glm::length(s->skin.positions[i] - asset->skin.positions[i]));
+      CHECK(worst < 1e-5f);
+    }
+  }
+  // The human chest's abdomen socket faces down. Turned to face it, the dog's abdomen stands on
+  // end and its legs point forward (the "sitting" look); kept, they hang below the hips.
+  for (bool keep : {true, false}) {
+    const Document doc = dogLegsOnHuman(keep);
+    CreatureState placed;
+    placeParts(animals(), doc, placed);
+    const glm::vec3 hip = centroid(*placed.part(Slot::LtThigh)), foot = centroid(*placed.part(Slot::LtPes));
+    const glm::vec3 leg = glm::normalize(foot - hip);
+    INFO((keep ? "kept posture" : "socket alignment") << ": leg direction " << leg.x << " " << leg.y << " " << leg.z);
+    if (keep) CHECK(leg.y < -0.7f);
+    else CHECK(leg.y > -0.5f);
+  }
+}

@@ -20,6 +20,7 @@ Document sampleDocument() {
   neck.slot = Slot::Neck;
   neck.animal = "fixture_box";
   neck.snap = true;
+  neck.align = SnapAlign::Posture;
   neck.translate = {0, 0.2f, 0.3f};
   neck.rotateDegrees = {-20, 0, 0};
   neck.scale = 1.25f;
@@ -37,6 +38,8 @@ TEST_CASE("a saved document loads back equal, library folders relative to it", "
   Json j = readJson(file);
   REQUIRE(j["library"][0] == "animals");
   REQUIRE(j["parts"][1]["translate"][1] == 0.2);
+  REQUIRE(j["parts"][1]["align"] == "posture");
+  REQUIRE_FALSE(j["parts"][0].contains("align"));  // the default, socket, is not written
   io::LoadedDocument back = io::loadDocument(file);
   INFO(dump(back.problems));
   REQUIRE(back.problems.empty());
@@ -53,6 +56,8 @@ TEST_CASE("document fields of the wrong type name the field", "[io][document]") 
   SECTION("slot") { j["parts"][0]["slot"] = "Wing"; }
   SECTION("scale") { j["parts"][1]["scale"] = -1; }
   SECTION("snap") { j["parts"][1]["snap"] = "yes"; }
+  SECTION("align") { j["parts"][1]["align"] = "gravity"; }
+  SECTION("align type") { j["parts"][1]["align"] = true; }
   SECTION("connection in") { j["connections"][0].erase("in"); }
   SECTION("version") { j["version"] = 3; }
   SECTION("format") { j["format"] = "beastmaster-animal"; }

@@ -28,6 +28,7 @@ struct EditorModel {
   std::vector<Slot> selection;
   bool snapToSocket = true;  // new parts land on the socket of the part they hang from
   bool matchSizes = true;    // a part that arrives is scaled to its socket (engine/creature/size_match.h)
+  bool keepPosture = true;   // a part that arrives snaps keeping its own animal's posture (SnapAlign)
   bool mirror = false;       // every action is repeated on the other side
   std::uint64_t revision = 0;  // bumped by every change of `current`
 };

@@ -48,7 +48,7 @@ void snapNewPart(const Library& lib, const EditorSnapshot& snap, PartPlacement& 
     rest.rotateDegrees = glm::vec3(0);
     rest.scale = 1;
     PartState mover = instantiatePart(*asset, rest);
-    glm::mat4 t = snapTransform(mover, target);
+    glm::mat4 t = snapTransform(mover, target, p.align);
     const float scale = p.scale;  // about the pivot, the border centre: it stays on the socket
     p = composePlacement(rest, partPivot(*asset), t);
     p.scale = scale;
@@ -194,15 +194,19 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
       return {false, a ? "the " + a->info.name + " has no " + std::string(slotName(s))
                        : "no animal '" + animal + "' in the library"};
     }
+    const SnapAlign align = m.keepPosture ? SnapAlign::Posture : SnapAlign::Socket;
     if (PartPlacement* p = next.doc.find(s)) {
-      if (p->animal != animal) arrived.emplace_back(s, true);
+      if (p->animal == animal) continue;
+      arrived.emplace_back(s, true);
       p->animal = animal;  // placement kept (thesis 4.6), then resized to its socket
+      p->align = align;
       continue;
     }
     arrived.emplace_back(s, false);
     PartPlacement p;
     p.slot = s;
     p.animal = animal;
+    p.align = align;
     // The mirror side of a part already placed takes its reflection; otherwise snap.
     const PartPlacement* other = next.doc.find(mirrorSlot(s));
     if (mirrorSlot(s) != s && other && std::find(slots.begin(), slots.end(), mirrorSlot(s)) != slots.end()) {

@@ -37,6 +37,7 @@ CommandResult placeWholeAnimal(EditorModel& m, const std::string& animal) {
     p.slot = s;
     p.animal = animal;
     p.snap = s != Slot::Chest;  // a part switched to another animal later lands on its socket
+    if (m.keepPosture) p.align = SnapAlign::Posture;  // the same at rest; kept by later swaps
     next.doc.parts.push_back(p);
     present.push_back(s);
   }
