@@ -96,6 +96,23 @@ glm::mat4 snapTransform(const PartState& mover, const PartState& target, SnapAli
   return out;
 }
 
+std::optional<Slot> snapTarget(const Library& lib, const Document& doc, Slot s) {
+  auto placed = [&](Slot other) {
+    const PartPlacement* p = doc.find(other);
+    return p && lib.part(p->animal, other);
+  };
+  const std::optional<Slot> prox = proximalSlot(s);
+  std::optional<Slot> first;
+  for (const PartConnection& c : doc.connections) {
+    if (c.out != s && c.in != s) continue;
+    const Slot other = c.out == s ? c.in : c.out;
+    if (!placed(other)) continue;
+    if (prox && other == *prox) return other;
+    if (!first) first = other;
+  }
+  return first;
+}
+
 void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
   for (auto& p : out.parts) p.reset();
   // Instantiate without the user transform first: snapping happens before it.
@@ -113,25 +130,13 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
   // its first connection; that part is placed first, so a chain of snapping parts (an eagle's
   // head and neck on a dog) ends up on the trunk whatever order the connections come in.
   std::array<int, kSlotCount> state{};  // 0 not yet, 1 being placed, 2 placed
-  auto snapTarget = [&](Slot s) -> std::optional<Slot> {
-    const std::optional<Slot> prox = proximalSlot(s);
-    std::optional<Slot> first;
-    for (const PartConnection& c : doc.connections) {
-      if (c.out != s && c.in != s) continue;
-      const Slot other = c.out == s ? c.in : c.out;
-      if (!out.part(other)) continue;
-      if (prox && other == *prox) return other;
-      if (!first) first = other;
-    }
-    return first;
-  };
   std::function<void(Slot)> finish = [&](Slot s) {
     const int i = static_cast<int>(s);
     if (state[i] != 0 || !out.parts[i]) return;
     state[i] = 1;
     const PartPlacement* p = doc.find(s);
     if (p->snap)
-      if (const std::optional<Slot> other = snapTarget(s)) {
+      if (const std::optional<Slot> other = snapTarget(lib, doc, s)) {
         finish(*other);  // a part in the middle of being placed (a cycle) is taken as it is
         out.edit(s)->transform(snapTransform(*out.part(s), *out.part(*other), p->align));
       }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -33,6 +34,11 @@ PartState instantiatePart(const PartAsset& asset, const PartPlacement& placement
 // own asset (`mover` at its asset's orientation keeps its animal's posture). Identity when
 // either border is missing or degenerate.
 glm::mat4 snapTransform(const PartState& mover, const PartState& target, SnapAlign align = SnapAlign::Socket);
+
+// The part `s` snaps onto when it snaps: the connected neighbour on its trunk side (its proximal
+// slot) when that part is placed, else the partner of its first connection whose part is
+// placed; nullopt when none is.
+std::optional<Slot> snapTarget(const Library& lib, const Document& doc, Slot s);
 
 // Places every part of the document: instantiate, then for parts with snap, snap onto the connected
 // neighbour on the trunk side (proximalSlot), or else the part of their first connection, placing

@@ -7,6 +7,8 @@
 
 #include <random>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "app/editor/model/part_commands.h"
 #include "app/editor/model/whole_animal.h"
 #include "engine/creature/evaluate.h"
@@ -248,5 +250,46 @@ TEST_CASE("Kept posture is the animal's own at rest and keeps legs down under an
     INFO((keep ? "kept posture" : "socket alignment") << ": leg direction " << leg.x << " " << leg.y << " " << leg.z);
     if (keep) CHECK(leg.y < -0.7f);
     else CHECK(leg.y > -0.5f);
+  }
+}
+
+TEST_CASE("Moving a connected group moves every part of it by the same motion, snapped parts included",
+          "[size][group]") {
+  std::mt19937 rng(7);
+  std::vector<std::string> ids;
+  for (const Animal& a : animals().animals) ids.push_back(a.info.id);
+  auto pick = [&](size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng); };
+  auto uniform = [&](float a, float b) { return std::uniform_real_distribution<float>(a, b)(rng); };
+  for (int round = 0; round < 8; ++round) {
+    Walkthrough w;
+    REQUIRE(placeWholeAnimal(w.m, ids[pick(ids.size())]).ok);
+    w.m.mirror = round % 2 == 1;
+    for (int step = 0; step < 4; ++step) {
+      const Slot slot = allSlots()[pick(kSlotCount)];
+      if (animals().part(ids[pick(ids.size())], slot)) w.set(slot, ids[pick(ids.size())].c_str());
+    }
+    CreatureState before;
+    placeParts(animals(), w.m.current.doc, before);
+    // A turn about a random axis, a shift and a scale about a point near the creature.
+    const glm::vec3 axis = glm::normalize(glm::vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)) + 1e-3f);
+    const glm::vec3 at(uniform(-0.5f, 0.5f), uniform(0, 1), uniform(-0.5f, 0.5f));
+    const glm::mat4 delta = glm::translate(glm::mat4(1.0f), at + glm::vec3(uniform(-1, 1), 0, uniform(-1, 1))) *
+                            glm::rotate(glm::mat4(1.0f), uniform(-2, 2), axis) *
+                            glm::scale(glm::mat4(1.0f), glm::vec3(uniform(0.7f, 1.4f))) *
+                            glm::translate(glm::mat4(1.0f), -at);
+    const std::vector<Slot> group = groupOf(w.m.current, Slot::Chest);
+    const EditorSnapshot moved = transformedSnapshot(w.m.current, animals(), group, delta, w.m.mirror, &before);
+    CreatureState after;
+    placeParts(animals(), moved.doc, after);
+    for (Slot s : group) {
+      const PartState* a = before.part(s);
+      const PartState* b = after.part(s);
+      if (!a) continue;
+      INFO("round " << round << ": " << slotName(s) << " (" << a->animal << ")");
+      float worst = 0;
+      for (size_t i = 0; i < a->skin.positions.size(); ++i)
+        worst = std::max(worst, glm::length(glm::vec3(delta * glm::vec4(a->skin.positions[i], 1)) - b->skin.positions[i]));
+      CHECK(worst < 1e-4f);
+    }
   }
 }

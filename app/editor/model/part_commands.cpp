@@ -248,22 +248,63 @@ CommandResult setPlacementValues(EditorModel& m, Slot slot, const glm::vec3& tra
   return {true, ""};
 }
 
+namespace {
+
+// Where `part` meets `socket` in `state`: the socket's border centre; `fallback` (the part's
+// snapped pivot, the same point when it snaps onto the part it hangs from) without a state.
+glm::vec3 socketCentre(const CreatureState* state, Slot socket, Slot part, const glm::vec3& fallback) {
+  const PartState* t = state ? state->part(socket) : nullptr;
+  const Border* b = t ? t->findBorder(part) : nullptr;
+  const BorderFrame f = b ? borderFrame(t->skin, b->loop) : BorderFrame{};
+  return f.valid ? f.centre : fallback;
+}
+
+// How a snapped part is carried when its socket's part moves by `socketDelta`: the snap is
+// rigid, so it follows the socket's centre `c` and turn, but not its scale.
+glm::mat4 carriedBy(const glm::mat4& socketDelta, const glm::vec3& c) {
+  const glm::mat3 lin(socketDelta);
+  const glm::mat3 r = lin / std::cbrt(glm::determinant(lin));
+  glm::mat4 out(r);
+  out[3] = glm::vec4(glm::vec3(socketDelta * glm::vec4(c, 1.0f)) - r * c, 1.0f);
+  return out;
+}
+
+}  // namespace
+
+PartPlacement followPlacement(const PartPlacement& p, const glm::vec3& q, const glm::mat4& delta,
+                              const glm::mat4& socketDelta) {
+  const glm::mat4 w = delta * placementMatrix(p, q) * glm::inverse(socketDelta);
+  const glm::mat3 lin(w);
+  const float s = std::cbrt(glm::determinant(lin));
+  if (!(s > 0) || !std::isfinite(s)) return p;
+  PartPlacement out = p;
+  const glm::vec3 pivot = glm::vec3(socketDelta * glm::vec4(q, 1.0f));  // the snapped pivot, moved
+  out.scale = s;
+  out.rotateDegrees = eulerDegreesXYZ(lin / s);
+  out.translate = glm::vec3(w * glm::vec4(pivot, 1.0f)) - pivot;
+  return out;
+}
+
 EditorSnapshot transformedSnapshot(const EditorSnapshot& base, const Library& lib, const std::vector<Slot>& slots,
                                    const glm::mat4& delta, bool mirror, const CreatureState* state) {
-  EditorSnapshot next = base;
-  std::vector<Slot> moved;
-  auto move = [&](Slot s, const glm::mat4& d) {
-    if (std::find(moved.begin(), moved.end(), s) != moved.end()) return;
-    PartPlacement* p = next.doc.find(s);
-    if (!p) return;
-    *p = composePlacement(*p, preUserPivot(lib, base, s, state), d);
-    moved.push_back(s);
-  };
-  for (Slot s : slots) move(s, delta);
-  if (mirror) {
-    glm::mat4 md = kMirrorX * delta * kMirrorX;
+  // Each moved slot's motion: `delta`, or its reflection for the mirror side of a sided slot.
+  std::array<std::optional<glm::mat4>, kSlotCount> motion;
+  for (Slot s : slots) motion[static_cast<int>(s)] = delta;
+  if (mirror)
     for (Slot s : slots)
-      if (mirrorSlot(s) != s) move(mirrorSlot(s), md);
+      if (Slot m = mirrorSlot(s); m != s && !motion[static_cast<int>(m)])
+        motion[static_cast<int>(m)] = kMirrorX * delta * kMirrorX;
+  EditorSnapshot next = base;
+  for (Slot s : allSlots()) {
+    const std::optional<glm::mat4>& d = motion[static_cast<int>(s)];
+    PartPlacement* p = next.doc.find(s);
+    if (!d || !p) continue;
+    const glm::vec3 q = preUserPivot(lib, base, s, state);
+    // A snapping part is carried by its socket: when that moves too, only the difference is its own.
+    const std::optional<Slot> socket = p->snap ? snapTarget(lib, base.doc, s) : std::nullopt;
+    const std::optional<glm::mat4>& moves = socket ? motion[static_cast<int>(*socket)] : std::nullopt;
+    *p = moves ? followPlacement(*p, q, *d, carriedBy(*moves, socketCentre(state, *socket, s, q)))
+               : composePlacement(*p, q, *d);
   }
   return next;
 }

@@ -38,6 +38,11 @@ EditorSnapshot transformedSnapshot(const EditorSnapshot& base, const Library& li
 
 // The placement whose user transform is `delta` after `p`'s, about the pre-user pivot `q`.
 PartPlacement composePlacement(const PartPlacement& p, const glm::vec3& q, const glm::mat4& delta);
+// The placement of a snapping part whose socket moves by `socketDelta` (carrying the part with
+// it) such that the part moves by `delta` in all: `delta` after p's user transform, with the
+// socket's motion taken back out. About the pre-user pivot `q`.
+PartPlacement followPlacement(const PartPlacement& p, const glm::vec3& q, const glm::mat4& delta,
+                              const glm::mat4& socketDelta);
 // Euler degrees (X, then Y, then Z, as documents store them) of a rotation matrix.
 glm::vec3 eulerDegreesXYZ(const glm::mat3& r);
 // The reflection of a placement in X = 0 (what the mirror slot gets).
