@@ -12,6 +12,7 @@ add_library(bm_editor_model STATIC
   editor/model/history.cpp
   editor/model/part_commands.cpp
   editor/model/picking.cpp
+  editor/model/stand_command.cpp
   editor/model/whole_animal.cpp
 )
 target_include_directories(bm_editor_model PUBLIC ${PROJECT_SOURCE_DIR})

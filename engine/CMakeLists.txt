@@ -21,6 +21,7 @@ add_library(bm_engine STATIC
   creature/pairing.cpp
   creature/placement.cpp
   creature/size_match.cpp
+  creature/stand.cpp
   rules/allometry.cpp
   rules/bone_plan.cpp
   rules/connect_bones.cpp

@@ -64,7 +64,7 @@ LoadedSettings loadSettings(const fs::path& file) {
       problem("window", "expected [width, height] in pixels, 320x240 to 16384x16384, found " + it->dump());
     }
   }
-  for (auto [key, field] : {std::pair<const char*, bool*>{"snapToSocket", &s.snapToSocket}, {"matchSizes", &s.matchSizes}, {"keepPosture", &s.keepPosture},
+  for (auto [key, field] : {std::pair<const char*, bool*>{"snapToSocket", &s.snapToSocket}, {"matchSizes", &s.matchSizes}, {"keepPosture", &s.keepPosture}, {"autoStand", &s.autoStand},
                      {"mirror", &s.mirror}}) {
     if (auto it = j.find(key); it != j.end()) {
       if (it->is_boolean()) *field = it->get<bool>();
@@ -84,6 +84,7 @@ WriteResult saveSettings(const fs::path& file, const EditorSettings& s) {
   j["snapToSocket"] = s.snapToSocket;
   j["matchSizes"] = s.matchSizes;
   j["keepPosture"] = s.keepPosture;
+  j["autoStand"] = s.autoStand;
   j["mirror"] = s.mirror;
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);

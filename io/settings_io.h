@@ -4,7 +4,8 @@
 //
 // { "format": "beastmaster-settings", "version": 1, "navigation": "maya" | "blender",
 //   "recentFiles": ["/abs/a.beast.json", ...], "window": [width, height],
-//   "snapToSocket": true, "matchSizes": true, "keepPosture": true, "mirror": false }
+//   "snapToSocket": true, "matchSizes": true, "keepPosture": true, "autoStand": true,
+//   "mirror": false }
 #pragma once
 
 #include <filesystem>
@@ -24,12 +25,13 @@ struct EditorSettings {
   bool snapToSocket = true;
   bool matchSizes = true;
   bool keepPosture = true;
+  bool autoStand = true;
   bool mirror = false;
   bool operator==(const EditorSettings& o) const {
     return navigation == o.navigation && recentFiles == o.recentFiles &&
            windowWidth == o.windowWidth && windowHeight == o.windowHeight &&
            snapToSocket == o.snapToSocket && matchSizes == o.matchSizes &&
-           keepPosture == o.keepPosture && mirror == o.mirror;
+           keepPosture == o.keepPosture && autoStand == o.autoStand && mirror == o.mirror;
   }
 };
 inline constexpr std::size_t kMaxRecentFiles = 10;

@@ -20,6 +20,7 @@ void saveSettingsNow(EditorApp& app) {
   app.settings.snapToSocket = app.model.snapToSocket;
   app.settings.matchSizes = app.model.matchSizes;
   app.settings.keepPosture = app.model.keepPosture;
+  app.settings.autoStand = app.model.autoStand;
   if (io::WriteResult w = io::saveSettings(app.settingsFile, app.settings); !w) app.say("settings: " + w.error, true);
 }
 

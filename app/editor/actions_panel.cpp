@@ -4,6 +4,7 @@
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/connect_commands.h"
+#include "app/editor/model/stand_command.h"
 
 namespace bm::app {
 
@@ -49,6 +50,13 @@ void drawActionsPanel(EditorApp& app) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("A new part keeps the pose it has in its own animal (legs down, wings spread);\n"
                       "off: it turns to face its socket");
+  if (ImGui::Button("Stand (Shift+G)", ImVec2(150, 0))) reportResult(app, standCreature(app.model));
+  app.recordItem("button:Stand");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Turns and lifts the creature so that all its feet meet the ground");
+  ImGui::SameLine();
+  ImGui::Checkbox("Keep standing", &app.model.autoStand);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("After New from animal and after a part arrives, the creature stands as it stood");
   ImGui::TextUnformatted("Disconnect the 1st selected part:");
   if (ImGui::Button("Unlink, keep shape", ImVec2(170, 0))) reportResult(app, unlinkSelected(app.model));
   if (ImGui::IsItemHovered())

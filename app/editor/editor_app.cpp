@@ -87,6 +87,8 @@ void startUp(EditorApp& app) {
   app.model.snapToSocket = app.settings.snapToSocket;
   app.model.matchSizes = app.settings.matchSizes;
   app.model.keepPosture = app.settings.keepPosture;
+  app.model.autoStand = app.settings.autoStand;
+  app.view.options.grid.show = true;  // the ground the creature stands on (G hides it)
   app.autosave.dir = io::stateDir();
 
   app.baseLibraryDirs = defaultLibraryDirs();

@@ -4,6 +4,7 @@
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/connect_commands.h"
+#include "app/editor/model/stand_command.h"
 #include "engine/skin/limit_surface.h"
 
 namespace bm::app {
@@ -93,6 +94,8 @@ void drawMenuBar(EditorApp& app) {
     ImGui::MenuItem("Snap new parts to socket", nullptr, &app.model.snapToSocket);
     ImGui::MenuItem("Size new parts to socket", nullptr, &app.model.matchSizes);
     ImGui::MenuItem("New parts keep their posture", nullptr, &app.model.keepPosture);
+    if (ImGui::MenuItem("Stand on the ground", "Shift+G")) reportResult(app, standCreature(app.model));
+    ImGui::MenuItem("Keep standing after changes", nullptr, &app.model.autoStand);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -155,7 +158,8 @@ void handleShortcuts(EditorApp& app) {
     }
     if (is(GLFW_KEY_Z)) app.view.options.wireframe = !app.view.options.wireframe;
     if (is(GLFW_KEY_S)) app.view.options.silhouette = !app.view.options.silhouette;
-    if (is(GLFW_KEY_G)) app.view.options.grid.show = !app.view.options.grid.show;
+    if (is(GLFW_KEY_G) && k.shift) reportResult(app, standCreature(app.model));
+    else if (is(GLFW_KEY_G)) app.view.options.grid.show = !app.view.options.grid.show;
     if (is(GLFW_KEY_ESCAPE)) clearSelection(app.model);
     if (is(GLFW_KEY_1) || is(GLFW_KEY_KP_1)) setView(app, render::NamedView::Front);
     if (is(GLFW_KEY_3) || is(GLFW_KEY_KP_3)) setView(app, render::NamedView::Side);

@@ -21,6 +21,16 @@ glm::vec3 selectionTint(int order) {
 }
 
 namespace {
+// The ground grid reaches this far past the creature's furthest point from the origin, and at
+// least this far (metres): a cat's grid is still a floor, a giraffe's reaches past its nose.
+constexpr float kGridPastCreature = 1.25f;
+constexpr float kMinGridHalfExtent = 1.0f;
+
+float gridHalfExtent(const Aabb& b) {
+  const float reach = std::max({std::abs(b.min.x), std::abs(b.max.x), std::abs(b.min.z), std::abs(b.max.z)});
+  return std::max(kMinGridHalfExtent, kGridPastCreature * reach);
+}
+
 // A creature still being built is framed with the room of the body it is built on (the corners
 // of the whole-body box of the chest's animal, else the first part's), so one chosen chest is not
 // a screen-filling close-up and the next parts land in view without the camera jumping.
@@ -146,8 +156,10 @@ void renderScene(EditorApp& app) {
     app.view.frameSelection = false;
   }
   if (app.view.options.grid.show && app.shown) {
+    // The ground Stand puts the feet on (y = 0), reaching past the creature.
     Aabb b = list.worldBounds();
-    if (!b.empty()) app.view.options.grid.height = b.min.y;
+    app.view.options.grid.height = 0;
+    if (!b.empty()) app.view.options.grid.halfExtent = gridHalfExtent(b);
   }
   render::RenderOptions o = app.view.options;
   // The viewport's dark grey, except in silhouette mode: a black shape on paper, as the

@@ -35,8 +35,8 @@ inline io::LoadedLibrary twoAnimalLibrary(const TempDir& tmp) {
   return lib;
 }
 
-// An editor model on the two-animal library, with snap to socket off so that placements are
-// exactly what a test sets.
+// An editor model on the two-animal library, with snap to socket and standing off so that
+// placements are exactly what a test sets.
 struct ModelFixture {
   TempDir tmp;
   io::LoadedLibrary lib = twoAnimalLibrary(tmp);
@@ -44,6 +44,7 @@ struct ModelFixture {
   ModelFixture() {
     m.library = &lib.library;
     m.snapToSocket = false;
+    m.autoStand = false;
   }
 };
 

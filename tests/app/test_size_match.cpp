@@ -10,10 +10,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/editor/model/part_commands.h"
+#include "app/editor/model/stand_command.h"
 #include "app/editor/model/whole_animal.h"
 #include "engine/creature/evaluate.h"
 #include "engine/creature/placement.h"
 #include "engine/creature/size_match.h"
+#include "engine/creature/stand.h"
 #include "io/document_io.h"
 #include "io/library.h"
 
@@ -292,4 +294,126 @@ TEST_CASE("Moving a connected group moves every part of it by the same motion, s
       CHECK(worst < 1e-4f);
     }
   }
+}
+
+namespace {
+
+// The lowest point of each foot the creature stands on, placed.
+std::vector<float> footHeights(const Document& doc) {
+  CreatureState placed;
+  placeParts(animals(), doc, placed);
+  std::vector<float> out;
+  for (Slot s : {Slot::LtPes, Slot::RtPes, Slot::LtManus, Slot::RtManus})
+    if (const PartPlacement* p = doc.find(s); p && standsOn(animals(), p->animal, s)) {
+      float lo = 1e9f;
+      for (const glm::vec3& v : placed.part(s)->skin.positions) lo = std::min(lo, v.y);
+      out.push_back(lo);
+    }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Every built-in animal stands on its own feet, and Stand leaves it as it is", "[stand]") {
+  for (const Animal& a : animals().animals) {
+    INFO(a.info.id);
+    Walkthrough w;
+    REQUIRE(placeWholeAnimal(w.m, a.info.id).ok);
+    for (const PartPlacement& p : w.m.current.doc.parts) CHECK(p.translate == glm::vec3(0));
+    const std::vector<float> feet = footHeights(w.m.current.doc);
+    CHECK(feet.size() == (a.info.stance == Stance::Avian || a.info.id == "human" || a.info.id == "trex" ? 2u : 4u));
+    for (float y : feet) CHECK(std::abs(y) < 1e-4f);
+    const EditorSnapshot before = w.m.current;
+    CommandResult r = standCreature(w.m);
+    CHECK(r.ok);
+    CHECK(w.m.current == before);
+  }
+}
+
+TEST_CASE("Stand puts every foot of a chimera on the ground, once for all, and undo takes it back", "[stand]") {
+  std::mt19937 rng(5);
+  std::vector<std::string> ids;
+  for (const Animal& a : animals().animals) ids.push_back(a.info.id);
+  auto pick = [&](size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng); };
+  for (int round = 0; round < 10; ++round) {
+    Walkthrough w;
+    w.m.autoStand = false;  // the chimera as it comes, floating feet and all
+    REQUIRE(placeWholeAnimal(w.m, ids[pick(ids.size())]).ok);
+    w.m.mirror = round % 3 != 0;
+    for (int step = 0; step < 6; ++step) {
+      const Slot slot = allSlots()[pick(kSlotCount)];
+      const std::string& animal = ids[pick(ids.size())];
+      if (animals().part(animal, slot)) w.set(slot, animal.c_str());
+    }
+    INFO("round " << round);
+    const EditorSnapshot before = w.m.current;
+    CommandResult r = standCreature(w.m);
+    const std::vector<float> feet = footHeights(w.m.current.doc);
+    if (feet.empty()) {
+      CHECK_FALSE(r.ok);
+      CHECK(w.m.current == before);
+      continue;
+    }
+    REQUIRE(r.ok);
+    float lowest = 1e9f, highest = -1e9f;
+    for (float y : feet) lowest = std::min(lowest, y), highest = std::max(highest, y);
+    CHECK(std::abs(lowest) < 1e-4f);  // on the ground, none below it
+    if (w.m.mirror) CHECK(highest < 2e-3f);  // mirrored feet lie in one plane: every one meets it
+    EditorModel twice = w.m;  // standing again moves nothing: no foot, and no sliding along the ground
+    standCreature(twice);
+    const std::vector<float> again = footHeights(twice.current.doc);
+    if (w.m.mirror) {  // (uneven sides stand on the plane fitted through their feet)
+      for (size_t i = 0; i < feet.size(); ++i) CHECK(again[i] == Approx(feet[i]).margin(1e-4));
+      CreatureState a, b;
+      placeParts(animals(), w.m.current.doc, a);
+      placeParts(animals(), twice.current.doc, b);
+      CHECK(glm::length(centroid(*a.part(Slot::Chest)) - centroid(*b.part(Slot::Chest))) < 1e-4f);
+    }
+    REQUIRE(undo(w.m).ok);
+    CHECK(w.m.current == before);
+  }
+}
+
+TEST_CASE("Keep standing: a part that arrives keeps the creature standing as it stood", "[stand]") {
+  Walkthrough w;
+  REQUIRE(placeWholeAnimal(w.m, "horse").ok);
+  w.m.mirror = true;
+  for (Slot s : {Slot::LtUpperArm, Slot::LtForearm, Slot::LtManus}) w.set(s, "cat");  // short forelegs
+  for (float y : footHeights(w.m.current.doc)) CHECK(std::abs(y) < 2e-3f);
+  // Reared up by hand (turned 30 degrees nose up about the hind feet), then another head: the
+  // creature stays reared, its hind feet where they were.
+  const glm::mat4 rear = glm::rotate(glm::mat4(1.0f), glm::radians(-30.0f), glm::vec3(1, 0, 0));
+  w.m.current = movedWhole(animals(), w.m.current, rear);
+  const std::vector<float> reared = footHeights(w.m.current.doc);
+  w.set(Slot::Head, "giraffe");
+  const std::vector<float> after = footHeights(w.m.current.doc);
+  REQUIRE(after.size() == reared.size());
+  for (size_t i = 0; i < after.size(); ++i) CHECK(after[i] == Approx(reared[i]).margin(2e-3));
+  w.m.autoStand = false;
+  w.set(Slot::LtManus, "horse");  // without it, the other forefoot leaves the feet uneven
+  const std::vector<float> uneven = footHeights(w.m.current.doc);
+  CHECK(*std::max_element(uneven.begin(), uneven.end()) - *std::min_element(uneven.begin(), uneven.end()) > 0.01f);
+}
+
+TEST_CASE("Stand levels a creature tilted by hand and keeps the way it faces", "[stand]") {
+  Walkthrough w;
+  REQUIRE(placeWholeAnimal(w.m, "dog").ok);
+  const glm::mat4 face = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 1, 0));
+  const glm::mat4 tilt = glm::rotate(glm::mat4(1.0f), glm::radians(25.0f), glm::vec3(1, 0, 0.3f)) *
+                         glm::translate(glm::mat4(1.0f), glm::vec3(0, 0.4f, 0));
+  const EditorSnapshot facing = movedWhole(animals(), w.m.current, face);
+  w.m.current = movedWhole(animals(), facing, tilt);
+  REQUIRE(standCreature(w.m).ok);
+  CreatureState want, got;
+  placeParts(animals(), facing.doc, want);
+  placeParts(animals(), w.m.current.doc, got);
+  for (const PartPlacement& p : facing.doc.parts) {
+    INFO(slotName(p.slot));
+    const glm::vec3 d = centroid(*got.part(p.slot)) - centroid(*want.part(p.slot));
+    CHECK(std::abs(d.y) < 1e-4f);  // level and on the ground again
+  }
+  // Facing +X as turned (the heading is read off the tilted forward axis: a tilt about a slanted
+  // axis turns that a degree or two).
+  const glm::vec3 f = glm::vec3(got.part(Slot::Chest)->placement * glm::vec4(0, 0, 1, 0));
+  CHECK(f.x == Approx(1).margin(1e-3));
 }

@@ -29,6 +29,7 @@ struct EditorModel {
   bool snapToSocket = true;  // new parts land on the socket of the part they hang from
   bool matchSizes = true;    // a part that arrives is scaled to its socket (engine/creature/size_match.h)
   bool keepPosture = true;   // a part that arrives snaps keeping its own animal's posture (SnapAlign)
+  bool autoStand = true;     // New from animal and arriving parts keep the creature standing (stand_command.h)
   bool mirror = false;       // every action is repeated on the other side
   std::uint64_t revision = 0;  // bumped by every change of `current`
 };

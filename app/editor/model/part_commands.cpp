@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/editor/model/stand_command.h"
 #include "engine/creature/placement.h"
 #include "engine/creature/size_match.h"
 
@@ -223,6 +224,7 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
     fitArrival(m, next, s, swapped);
     if (m.snapToSocket) resnapWaitingParts(*m.library, next, s);
   }
+  if (m.autoStand && !arrived.empty()) keepStanding(*m.library, m.current.doc, next);
   const std::string sized = arrived.empty() ? "" : sizeNote(next.doc, arrived.front().first);
   if (!commit(m, std::move(next), label)) return {true, ""};
   return {true, label + sized};

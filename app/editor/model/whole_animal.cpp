@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "app/editor/model/stand_command.h"
+#include "engine/creature/stand.h"
+
 namespace bm::app {
 
 std::vector<PartConnection> wholeAnimalConnections(const std::vector<Slot>& present) {
@@ -42,6 +45,8 @@ CommandResult placeWholeAnimal(EditorModel& m, const std::string& animal) {
     present.push_back(s);
   }
   next.doc.connections = wholeAnimalConnections(present);
+  if (m.autoStand)
+    if (const StandResult s = standMotion(*m.library, next.doc); s.motion) next = movedWhole(*m.library, next, *s.motion);
   std::string label = "whole " + a->info.name;
   m.selection.clear();
   if (!commit(m, std::move(next), label)) return {true, "the creature is already the whole " + a->info.name};
