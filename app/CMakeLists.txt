@@ -17,6 +17,19 @@ add_library(bm_editor_model STATIC
 target_include_directories(bm_editor_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bm_editor_model PUBLIC bm_render bm_io bm_engine)
 
+# The desktop around the editor: its file dialogs (the XDG portal through sd-bus, zenity,
+# kdialog) and the user's folders. No engine, io, render or window dependency.
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+add_library(bm_platform STATIC
+  platform/child_process.cpp
+  platform/command_dialog.cpp
+  platform/file_dialog.cpp
+  platform/portal_dialog.cpp
+  platform/user_dirs.cpp
+)
+target_include_directories(bm_platform PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bm_platform PRIVATE PkgConfig::SYSTEMD)
+
 add_executable(beastmaster
   main.cpp
   cli/library_dirs.cpp

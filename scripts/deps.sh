@@ -9,8 +9,11 @@ set -euo pipefail
 
 build_pkgs=(build-essential cmake pkg-config
   libglfw3-dev libimgui-dev libglm-dev libopenmesh-dev libembree-dev libtinygltf-dev
-  nlohmann-json3-dev catch2 libstb-dev libepoxy-dev libegl-dev libegl1 libgl1-mesa-dri)
-test_pkgs=(xvfb xauth xdotool x11-utils imagemagick assimp-utils clang libclang-rt-14-dev desktop-file-utils appstream)
+  nlohmann-json3-dev catch2 libstb-dev libepoxy-dev libegl-dev libegl1 libgl1-mesa-dri libsystemd-dev)
+# The file dialog tests: a private session bus and a fake portal in GLib's D-Bus (dbus-daemon,
+# python3-gi), xdg-user-dir to check our reading of user-dirs.dirs, and a real zenity window.
+test_pkgs=(xvfb xauth xdotool x11-utils imagemagick assimp-utils clang libclang-rt-14-dev desktop-file-utils appstream
+  dbus-daemon python3-gi gir1.2-glib-2.0 xdg-user-dirs zenity)
 
 mode=${1:-build}
 want=("${build_pkgs[@]}")

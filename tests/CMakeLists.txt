@@ -61,6 +61,17 @@ target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE
   BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_app PRIVATE bm_editor_model Catch2::Catch2WithMain)
 catch_discover_tests(test_app PROPERTIES LABELS app)
+# The desktop file dialogs (app/platform): command lines, child processes, the fallback order,
+# the documents folder; the portal's messages against a fake portal on a private session bus
+# (GLib's D-Bus in Debian's python3-gi, so /usr/bin/python3), and a bus with no portal.
+add_executable(test_file_dialogs app/test_file_dialogs.cpp app/test_portal_dialog.cpp)
+target_include_directories(test_file_dialogs PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_file_dialogs PRIVATE bm_platform nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
+catch_discover_tests(test_file_dialogs PROPERTIES LABELS app)
+add_test(NAME portal_dialogs COMMAND dbus-run-session -- /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/fake_portal.py
+  $<TARGET_FILE:test_file_dialogs> "[portal]")
+add_test(NAME portal_absent COMMAND dbus-run-session -- $<TARGET_FILE:test_file_dialogs> "[noportal]")
+set_tests_properties(portal_dialogs portal_absent PROPERTIES LABELS app TIMEOUT 60)
 # The real window, driven by xdotool (needs DISPLAY: ./test.sh runs ctest under xvfb-run; the
 # script fails with a clear message without one). It leaves the window screenshot in gui_out/.
 add_test(NAME gui_editor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_test.sh $<TARGET_FILE:beastmaster>
