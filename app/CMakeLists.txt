@@ -37,6 +37,7 @@ add_executable(beastmaster
   editor/actions_panel.cpp
   editor/dialogs.cpp
   editor/editor_app.cpp
+  editor/file_dialogs.cpp
   editor/menu_bar.cpp
   editor/part_selectors_panel.cpp
   editor/scene.cpp
@@ -44,6 +45,7 @@ add_executable(beastmaster
   editor/silhouette.cpp
   editor/transform_panel.cpp
   editor/viewport.cpp
+  editor/x11_window.cpp
   cli/validate.cpp
   cli/animals.cpp
   cli/render.cpp
@@ -54,7 +56,7 @@ add_executable(beastmaster
 target_include_directories(beastmaster PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(beastmaster PRIVATE
   BM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(beastmaster PRIVATE bm_editor_model bm_render bm_io bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
+target_link_libraries(beastmaster PRIVATE bm_editor_model bm_platform bm_render bm_io bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
 # The ImGui backend headers live beside the prebuilt library (toolchain.md).
 target_include_directories(beastmaster PRIVATE /usr/include/imgui/backends)
 

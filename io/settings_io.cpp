@@ -65,7 +65,7 @@ LoadedSettings loadSettings(const fs::path& file) {
     }
   }
   for (auto [key, field] : {std::pair<const char*, bool*>{"snapToSocket", &s.snapToSocket}, {"matchSizes", &s.matchSizes}, {"keepPosture", &s.keepPosture},
-                     {"mirror", &s.mirror}}) {
+                     {"mirror", &s.mirror}, {"nativeDialogs", &s.nativeDialogs}}) {
     if (auto it = j.find(key); it != j.end()) {
       if (it->is_boolean()) *field = it->get<bool>();
       else problem(key, "expected true or false, found " + it->dump());
@@ -85,6 +85,7 @@ WriteResult saveSettings(const fs::path& file, const EditorSettings& s) {
   j["matchSizes"] = s.matchSizes;
   j["keepPosture"] = s.keepPosture;
   j["mirror"] = s.mirror;
+  j["nativeDialogs"] = s.nativeDialogs;
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
   if (ec) return {false, file.parent_path().string() + ": cannot create the folder: " + ec.message()};

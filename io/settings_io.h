@@ -4,7 +4,8 @@
 //
 // { "format": "beastmaster-settings", "version": 1, "navigation": "maya" | "blender",
 //   "recentFiles": ["/abs/a.beast.json", ...], "window": [width, height],
-//   "snapToSocket": true, "matchSizes": true, "keepPosture": true, "mirror": false }
+//   "snapToSocket": true, "matchSizes": true, "keepPosture": true, "mirror": false,
+//   "nativeDialogs": true }
 #pragma once
 
 #include <filesystem>
@@ -25,11 +26,12 @@ struct EditorSettings {
   bool matchSizes = true;
   bool keepPosture = true;
   bool mirror = false;
+  bool nativeDialogs = true;  // the desktop's file dialogs (portal, zenity, kdialog) when there is one
   bool operator==(const EditorSettings& o) const {
     return navigation == o.navigation && recentFiles == o.recentFiles &&
            windowWidth == o.windowWidth && windowHeight == o.windowHeight &&
            snapToSocket == o.snapToSocket && matchSizes == o.matchSizes &&
-           keepPosture == o.keepPosture && mirror == o.mirror;
+           keepPosture == o.keepPosture && mirror == o.mirror && nativeDialogs == o.nativeDialogs;
   }
 };
 inline constexpr std::size_t kMaxRecentFiles = 10;

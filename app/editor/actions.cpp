@@ -4,6 +4,7 @@
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/whole_animal.h"
+#include "app/platform/user_dirs.h"
 #include "io/document_io.h"
 
 namespace bm::app {
@@ -109,15 +110,9 @@ void newFromAnimal(EditorApp& app, const std::string& animal) {
   });
 }
 
-void openPathDialog(EditorApp& app, const std::string& kind, const std::string& initial) {
-  app.pathDialog = kind;
-  app.pathListingKey.clear();
-  app.pathSelectName = true;
-  std::snprintf(app.pathBuffer, sizeof app.pathBuffer, "%s", initial.c_str());
-}
-
 std::string suggestedPath(const EditorApp& app, const char* ext) {
-  fs::path p = app.file.path.empty() ? fs::current_path() / "creature.beast.json" : absolutePath(app.file.path);
+  fs::path p = app.file.path.empty() ? platform::documentsFolderForWriting() / "creature.beast.json"
+                                     : absolutePath(app.file.path);
   std::string stem = p.filename().string();
   if (auto dot = stem.find('.'); dot != std::string::npos) stem = stem.substr(0, dot);
   return (p.parent_path() / (stem + ext)).string();
@@ -130,7 +125,8 @@ std::string openFolder(const EditorApp& app) {
                                                      : examplesFolder(app.baseLibraryDirs);
   std::error_code ec;
   if (!dir.empty() && !fs::is_directory(dir, ec)) dir = examplesFolder(app.baseLibraryDirs);
-  if (dir.empty()) dir = fs::current_path();
+  if (dir.empty()) dir = platform::documentsFolder();
+  if (!fs::is_directory(dir, ec)) dir = dir.parent_path();  // no documents folder yet: the home folder
   return (dir / "").string();
 }
 

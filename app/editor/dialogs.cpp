@@ -1,8 +1,9 @@
-// Modal dialogs: a path prompt (open, save as, export, screenshot; there is no native file
-// dialog in our packages, and a typed path works everywhere) that lists the folder the path
-// points into (click a file to take its name, double-click to use it, click a folder to go in)
-// and says the full path that will be written; and yes/no/cancel questions (unsaved work, crash
-// recovery).
+// Modal dialogs: a path prompt (open, save as, export, screenshot; the fallback when the
+// desktop has no file dialog of its own or they are off, file_dialogs.cpp, and what the tests
+// drive) that lists the folder the path points into (click a file to take its name,
+// double-click to use it, click a folder to go in) and says the full path that will be
+// written; after the desktop's dialog chose an export's path, the same prompt shows that path
+// and the options; and yes/no/cancel questions (unsaved work, crash recovery).
 #include <imgui.h>
 
 #include "app/editor/editor_app.h"
@@ -12,13 +13,7 @@ namespace bm::app {
 namespace fs = std::filesystem;
 namespace {
 
-const char* extensionOf(const std::string& kind) {
-  if (kind == "open" || kind == "saveas") return ".beast.json";
-  if (kind == "export-obj") return ".obj";
-  if (kind == "export-stl") return ".stl";
-  if (kind == "screenshot") return ".png";
-  return ".glb";  // export-glb, export-skeleton
-}
+const char* extensionOf(const std::string& kind) { return pathKindExtension(kind); }
 
 // The folder listing under the path field; returns a path to use at once (double-click) or empty.
 fs::path drawListing(EditorApp& app) {
@@ -31,7 +26,7 @@ fs::path drawListing(EditorApp& app) {
     app.pathListingKey = key;
   }
   const FolderListing& l = app.pathListing;
-  ImGui::TextDisabled("In %s:", l.folder.c_str());
+  ImGui::TextDisabled("In %s:", displayPath(l.folder).c_str());
   fs::path use;
   ImGui::BeginChild("##listing", ImVec2(0, 180), true);
   if (!l.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1), "%s", l.error.c_str());
@@ -85,6 +80,7 @@ void runPathAction(EditorApp& app, const std::string& kind, const std::filesyste
 }  // namespace
 
 void drawDialogs(EditorApp& app) {
+  drawNativeDialog(app);
   ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
   if (!app.pathDialog.empty()) {
     ImGui::OpenPopup("File");
@@ -96,8 +92,9 @@ void drawDialogs(EditorApp& app) {
     bool writes = k != "open";
     ImGui::TextUnformatted(k == "open" ? "Open a creature document (.beast.json)" : k == "saveas" ? "Save the creature as"
                            : k == "screenshot" ? "Screenshot to PNG" : "Export to");
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    ImGui::SetNextItemWidth(-1);
+    bool change = app.pathChosen && drawChosenPath(app);  // chosen in the desktop's dialog
+    if (ImGui::IsWindowAppearing() && !app.pathChosen) ImGui::SetKeyboardFocusHere();
+    if (!app.pathChosen) ImGui::SetNextItemWidth(-1);
     // Typing replaces the file name (its stem) and keeps the folder and extension.
     auto selectName = [](ImGuiInputTextCallbackData* d) {
       auto* a = static_cast<EditorApp*>(d->UserData);
@@ -111,7 +108,7 @@ void drawDialogs(EditorApp& app) {
       d->SelectionEnd = d->CursorPos = dot == std::string::npos ? d->BufTextLen : int(dot);
       return 0;
     };
-    bool enter = ImGui::InputText("##path", app.pathBuffer, sizeof app.pathBuffer,
+    bool enter = !app.pathChosen && ImGui::InputText("##path", app.pathBuffer, sizeof app.pathBuffer,
                                   ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackAlways, selectName, &app);
     // Enter also when the field lost focus (opened from a menu, or after clicking the listing).
     bool escape = ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
@@ -119,8 +116,8 @@ void drawDialogs(EditorApp& app) {
       enter |= !ImGui::IsWindowAppearing() && (kp.key == GLFW_KEY_ENTER || kp.key == GLFW_KEY_KP_ENTER);
       escape |= kp.key == GLFW_KEY_ESCAPE;
     }
-    app.recordItem("dialog:path");
-    fs::path use = k.empty() ? fs::path() : drawListing(app);
+    if (!app.pathChosen) app.recordItem("dialog:path");
+    fs::path use = k.empty() || app.pathChosen ? fs::path() : drawListing(app);
     fs::path target = writes ? withExtension(app.pathBuffer, extensionOf(k)) : fs::path(app.pathBuffer);
     std::error_code ec;
     bool isFolder = app.pathBuffer[0] && fs::is_directory(app.pathBuffer, ec);
@@ -128,9 +125,9 @@ void drawDialogs(EditorApp& app) {
       ImGui::TextDisabled(writes ? "Type a file name after the folder" : "Pick a file above, or type its path");
     } else if (writes) {
       bool exists = fs::exists(target, ec);
-      ImGui::TextWrapped("Writes %s%s", absolutePath(target).c_str(), exists ? " (replaces the file there)" : "");
+      ImGui::TextWrapped("Writes %s%s", displayPath(target).c_str(), exists ? " (replaces the file there)" : "");
     } else if (!fs::is_regular_file(target, ec)) {
-      ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1), "No such file: %s", absolutePath(target).c_str());
+      ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1), "No such file: %s", displayPath(target).c_str());
     }
     if (k == "screenshot") {
       auto& d = app.screenshotDialog;
@@ -157,9 +154,11 @@ void drawDialogs(EditorApp& app) {
       app.pathListingKey.clear();  // Enter on a folder goes into it
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(120, 0)) || escape) {
+    if (ImGui::Button("Cancel", ImVec2(120, 0)) || escape || change) {
+      std::string kind = app.pathDialog, path = app.pathBuffer;
       app.pathDialog.clear();
       ImGui::CloseCurrentPopup();
+      if (change) openPathDialog(app, kind, path);
     }
     ImGui::EndPopup();
   }

@@ -21,6 +21,7 @@
 #include "app/editor/model/gizmo.h"
 #include "app/editor/model/picking.h"
 #include "app/editor/navigation.h"
+#include "app/platform/file_dialog.h"
 #include "engine/creature/evaluate.h"
 #include "engine/skin/merge.h"
 #include "io/library.h"
@@ -134,6 +135,14 @@ struct EditorApp {
   bool pathSelectName = false;  // on the dialog's first active frame: select the name, not the folder
   FolderListing pathListing;    // the folder the typed path points into
   std::string pathListingKey;   // which folder and extension pathListing is of
+  bool pathChosen = false;      // the path came from the desktop's dialog: show it, not the field
+  // The desktop's file dialog while it is open (file_dialogs.cpp): the editor keeps drawing and
+  // asks it for its outcome once a frame.
+  struct NativeDialog {
+    std::unique_ptr<platform::FileDialog> dialog;
+    std::string kind, initial;  // what openPathDialog was asked for
+    bool saidMissing = false;   // the status line said once that there is none
+  } native;
   // Key presses since the last frame, from our own GLFW callback: ImGui 1.86 has no input queue,
   // so a press and release within one frame would be lost (xdotool types that fast).
   struct KeyPress {
@@ -176,9 +185,19 @@ void openFile(EditorApp& app, const std::filesystem::path& file);  // asks about
 void saveFile(EditorApp& app, const std::filesystem::path& file = {});
 void newFile(EditorApp& app);
 void newFromAnimal(EditorApp& app, const std::string& animal);  // asks about unsaved work
-// Opens the typed-path dialog `kind` ("open", "saveas", "export-obj", ...) at `initial`.
+// File dialogs (file_dialogs.cpp). openPathDialog asks for a file of `kind` ("open", "saveas",
+// "export-obj", ...) starting at `initial`: in the desktop's dialog when there is one and they
+// are on (BM_NATIVE_DIALOGS, else the settings), else in our typed-path dialog (dialogs.cpp).
+// Exports and screenshots then show their options with the chosen path; a cancel changes nothing.
 void openPathDialog(EditorApp& app, const std::string& kind, const std::string& initial);
-std::string suggestedPath(const EditorApp& app, const char* ext);  // beside the document, or here
+void openTypedPathDialog(EditorApp& app, const std::string& kind, const std::string& initial);
+bool nativeDialogsOn(const EditorApp& app);
+const char* pathKindExtension(const std::string& kind);  // ".beast.json", ".obj", ...
+void drawNativeDialog(EditorApp& app);      // polls the open one; a modal "waiting" note meanwhile
+bool drawChosenPath(EditorApp& app);        // the chosen path and "Change..." (true: clicked)
+void drawFileDialogsMenuItem(EditorApp& app);  // File > Desktop file dialogs
+std::filesystem::path windowShotPath();     // F12: a new name in the documents folder
+std::string suggestedPath(const EditorApp& app, const char* ext);  // beside the document, or in the documents folder
 std::string openFolder(const EditorApp& app);  // the document's, else the last used folder, else the examples
 void requestQuit(EditorApp& app);
 void askIfUnsaved(EditorApp& app, const std::string& what, std::function<void()> then);

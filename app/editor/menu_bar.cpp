@@ -77,6 +77,7 @@ void drawMenuBar(EditorApp& app) {
     }
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
     ImGui::Separator();
+    drawFileDialogsMenuItem(app);
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(app);
     ImGui::EndMenu();
   }
@@ -122,8 +123,8 @@ void handleShortcuts(EditorApp& app) {
   ImGuiIO& io = ImGui::GetIO();
   for (const EditorApp::KeyPress& k : app.keyPresses)  // works over dialogs too: they are worth showing
     if (k.key == GLFW_KEY_F12)
-      app.windowShot = app.options.screenshotOnExit.empty() ? "beastmaster-window.png" : app.options.screenshotOnExit;
-  if (app.question || !app.pathDialog.empty()) return;
+      app.windowShot = app.options.screenshotOnExit.empty() ? windowShotPath() : app.options.screenshotOnExit;
+  if (app.question || !app.pathDialog.empty() || app.native.dialog) return;
   for (const EditorApp::KeyPress& k : app.keyPresses) {
     auto is = [&](int key) { return k.key == key; };
     if (k.ctrl) {

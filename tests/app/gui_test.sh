@@ -20,6 +20,7 @@ done
 rm -rf "$OUT" && mkdir -p "$OUT"
 export XDG_CONFIG_HOME=$OUT/config XDG_STATE_HOME=$OUT/state BM_EDITOR_LAYOUT=$OUT/layout.txt
 export BEASTMASTER_LIBRARY=$SRC/assets/animals/dog:$SRC/assets/animals/eagle
+export BM_NATIVE_DIALOGS=0  # our typed-path dialogs (gui_native_dialogs_test.sh drives the desktop's)
 DOC=$OUT/creature.beast.json
 cat > "$DOC" <<'JSON'
 { "format": "beastmaster-creature", "version": 1,

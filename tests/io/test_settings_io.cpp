@@ -14,6 +14,7 @@ TEST_CASE("settings save and load back equal", "[io][settings]") {
   s.windowHeight = 700;
   s.mirror = true;
   s.snapToSocket = false;
+  s.nativeDialogs = false;
   fs::path file = tmp.path / "sub" / "settings.json";
   REQUIRE(io::saveSettings(file, s).ok);
   io::LoadedSettings back = io::loadSettings(file);
@@ -31,13 +32,14 @@ TEST_CASE("a missing settings file gives the defaults without a problem", "[io][
 TEST_CASE("wrong settings fields fall back to defaults and are named", "[io][settings]") {
   TempDir tmp;
   fs::path file = tmp.path / "settings.json";
-  std::ofstream(file) << R"({"navigation": "houdini", "window": [10, 10], "mirror": "yes", "recentFiles": ["/x", 3]})";
+  std::ofstream(file) << R"({"navigation": "houdini", "window": [10, 10], "mirror": "yes", "recentFiles": ["/x", 3], "nativeDialogs": 0})";
   io::LoadedSettings s = io::loadSettings(file);
   CHECK(s.settings.navigation == "maya");
   CHECK(s.settings.windowWidth == io::EditorSettings{}.windowWidth);
   CHECK(s.settings.mirror == false);
   CHECK(s.settings.recentFiles == std::vector<std::string>{"/x"});
-  REQUIRE(s.problems.size() == 4);
+  CHECK(s.settings.nativeDialogs == true);
+  REQUIRE(s.problems.size() == 5);
   CHECK(s.problems[0].field == "navigation");
   std::ofstream(file) << "not json";
   CHECK(io::loadSettings(file).problems.size() == 1);
