@@ -309,7 +309,7 @@ DialogOutcome PortalDialog::poll() {
 
 PortalDialog::~PortalDialog() {
   // Still open: ask the portal to close it (Request.Close, no answer awaited).
-  if (outcome_.state == DialogState::Pending && !handle_.empty()) {
+  if (outcome_.state == DialogState::Pending && call_) {
     sd_bus_message* close = nullptr;
     if (sd_bus_message_new_method_call(bus_.get(), &close, kPortalName, handle_.c_str(), kRequest, "Close") >= 0) {
       sd_bus_message_set_expect_reply(close, 0);

@@ -39,11 +39,11 @@ std::unique_ptr<platform::FileDialog> startPortal(const platform::FileDialogRequ
 }  // namespace
 
 TEST_CASE("portal: SaveFile carries the title, the parent window and every option", "[.portal]") {
-  plan({{"reply", "handle"}, {"code", 0}, {"uris", {"file:///home/artist/My%20Creatures/griffin%C3%A9.obj"}}, {"delay", 0.3}});
+  plan({{"reply", "handle"}, {"code", 0}, {"uris", {"file:///home/artist/My%20Creatures/griffin%C3%A9.obj"}}, {"delay", 1.0}});
   platform::FileDialogRequest q = exportRequest();
   auto d = startPortal(q);
   auto t0 = std::chrono::steady_clock::now();
-  CHECK(d->poll().state == DialogState::Pending);  // the answer comes 300 ms later
+  CHECK(d->poll().state == DialogState::Pending);  // the answer comes a second later
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(50));
   platform::DialogOutcome o = waitFor(*d);
   REQUIRE(o.state == DialogState::Chosen);
