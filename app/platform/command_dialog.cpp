@@ -111,7 +111,7 @@ std::vector<std::string> kdialogArguments(const fs::path& program, const FileDia
   a.push_back(r.save ? "--getsavefilename" : "--getopenfilename");
   a.push_back(startArgument(r));
   std::string filter;
-  for (const FileFilter& f : r.filters) filter += (filter.empty() ? "" : "\n") + joined(f.patterns) + "|" + f.name;
+  for (const FileFilter& f : r.filters) filter += (filter.empty() ? "" : "\n") + f.name + " (" + joined(f.patterns) + ")";
   if (!filter.empty()) a.push_back(filter);
   if (r.parentWindow) {
     a.push_back("--attach");

@@ -20,7 +20,8 @@ std::filesystem::path findProgram(const std::string& program, const std::string&
 std::vector<std::string> zenityArguments(const std::filesystem::path& program, const FileDialogRequest& r);
 
 // argv for kdialog: --title, --getopenfilename FOLDER/ or --getsavefilename FOLDER/NAME, then
-// the filters in KDE's form ("*.a *.b|Name" lines), --attach WINDOW.
+// the filters in Qt's form, one a line ("Name (*.a *.b)": kdialog 22.12 shows KDE's older
+// "*.a|Name" form by its pattern only), --attach WINDOW.
 std::vector<std::string> kdialogArguments(const std::filesystem::path& program, const FileDialogRequest& r);
 
 // The path a dialog program printed (its first line, without the newline), or nullopt with

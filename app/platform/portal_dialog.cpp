@@ -245,26 +245,22 @@ int PortalDialog::onReply(sd_bus_message* m, void* self, sd_bus_error*) {
   return 0;
 }
 
-int PortalDialog::onResponse(sd_bus_message* m, void* self, sd_bus_error*) {
-  auto* d = static_cast<PortalDialog*>(self);
-  std::uint32_t code = 2;
-  std::string uri;
-  bool sawUris = false;
+// Reads Response(u code, a{sv} results): the code and the first of results["uris"], if any.
+int readResponse(sd_bus_message* m, std::uint32_t& code, std::optional<std::string>& firstUri) {
   int r = sd_bus_message_read(m, "u", &code);
   if (r >= 0) r = sd_bus_message_enter_container(m, 'a', "{sv}");
-  while (r > 0 && (r = sd_bus_message_enter_container(m, 'e', "sv")) > 0) {
+  while (r >= 0 && (r = sd_bus_message_enter_container(m, 'e', "sv")) > 0) {
     const char* key = nullptr;
-    r = sd_bus_message_read(m, "s", &key);
     const char* contents = nullptr;
-    if (r >= 0 && std::strcmp(key, "uris") == 0 && sd_bus_message_peek_type(m, nullptr, &contents) >= 0 &&
-        contents && std::strcmp(contents, "as") == 0) {
+    r = sd_bus_message_read(m, "s", &key);
+    if (r >= 0) r = sd_bus_message_peek_type(m, nullptr, &contents);
+    if (r >= 0 && std::strcmp(key, "uris") == 0 && contents && std::strcmp(contents, "as") == 0) {
       char** uris = nullptr;
       r = sd_bus_message_enter_container(m, 'v', "as");
       if (r >= 0) r = sd_bus_message_read_strv(m, &uris);
       if (r >= 0) r = sd_bus_message_exit_container(m);
-      sawUris = true;
       for (char** u = uris; u && *u; ++u) {
-        if (uri.empty()) uri = *u;
+        if (!firstUri) firstUri = *u;
         std::free(*u);
       }
       std::free(uris);
@@ -272,15 +268,26 @@ int PortalDialog::onResponse(sd_bus_message* m, void* self, sd_bus_error*) {
       r = sd_bus_message_skip(m, "v");
     }
     if (r >= 0) r = sd_bus_message_exit_container(m);
-    if (r >= 0) r = 1;
   }
-  if (r < 0) return d->finish(DialogState::Failed, "the desktop portal's answer could not be read: " + errnoText(r)), 0;
-  // 1: cancelled; 2: ended some other way (the window closed): neither changes anything.
-  if (code != 0) return d->finish(DialogState::Cancelled), 0;
-  std::string error = sawUris ? "" : "the desktop portal answered with no file";
-  std::optional<std::filesystem::path> p = uri.empty() ? std::nullopt : pathFromFileUri(uri, error);
-  if (!p) return d->finish(DialogState::Failed, error.empty() ? "the desktop portal answered with no file" : error), 0;
-  d->finish(DialogState::Chosen, {}, *p);
+  return r;
+}
+
+int PortalDialog::onResponse(sd_bus_message* m, void* self, sd_bus_error*) {
+  auto* d = static_cast<PortalDialog*>(self);
+  std::uint32_t code = 2;
+  std::optional<std::string> uri;
+  if (int r = readResponse(m, code, uri); r < 0) {
+    d->finish(DialogState::Failed, "the desktop portal's answer could not be read: " + errnoText(r));
+  } else if (code != 0) {
+    d->finish(DialogState::Cancelled);  // 1: cancelled; 2: ended some other way (its window closed)
+  } else if (!uri) {
+    d->finish(DialogState::Failed, "the desktop portal answered with no file");
+  } else {
+    std::string error;
+    std::optional<std::filesystem::path> p = pathFromFileUri(*uri, error);
+    if (p) d->finish(DialogState::Chosen, {}, *p);
+    else d->finish(DialogState::Failed, error);
+  }
   return 0;
 }
 

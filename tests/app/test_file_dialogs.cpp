@@ -38,7 +38,7 @@ TEST_CASE("kdialog's command line for a save and an open dialog", "[dialogs]") {
   q.filters.push_back({"Wavefront", {"*.obj", "*.OBJ"}});
   CHECK(platform::kdialogArguments("/usr/bin/kdialog", q) ==
         Args{"/usr/bin/kdialog", "--title", "beastmaster: Export OBJ", "--getsavefilename",
-             "/home/artist/My Creatures/griffin.obj", "*.obj|OBJ meshes\n*.obj *.OBJ|Wavefront", "--attach",
+             "/home/artist/My Creatures/griffin.obj", "OBJ meshes (*.obj)\nWavefront (*.obj *.OBJ)", "--attach",
              std::to_string(0x2a00007)});
   q.save = false;
   q.filters.clear();

@@ -90,6 +90,17 @@ TEST_CASE("portal: cancelled, or closed some other way, changes nothing", "[.por
   }
 }
 
+TEST_CASE("portal: an answer with no file, or one not on this computer, fails with why", "[.portal]") {
+  plan({{"reply", "handle"}, {"code", 0}, {"uris", Json::array()}});
+  platform::DialogOutcome o = waitFor(*startPortal(exportRequest()));
+  CHECK(o.state == DialogState::Failed);
+  CHECK(o.error == "the desktop portal answered with no file");
+  plan({{"reply", "handle"}, {"code", 0}, {"uris", {"sftp://server/home/a.obj"}}});
+  o = waitFor(*startPortal(exportRequest()));
+  CHECK(o.state == DialogState::Failed);
+  CHECK(o.error == "not a local file: sftp://server/home/a.obj");
+}
+
 TEST_CASE("portal: no file chooser on this desktop hands over to zenity", "[.portal]") {
   plan({{"reply", "error"}});
   FakePrograms fake;
