@@ -6,6 +6,8 @@
 // and the options; and yes/no/cancel questions (unsaved work, crash recovery).
 #include <imgui.h>
 
+#include <cstdlib>
+
 #include "app/editor/editor_app.h"
 #include "app/editor/model/export_commands.h"
 
@@ -98,6 +100,11 @@ void drawDialogs(EditorApp& app) {
     // Typing replaces the file name (its stem) and keeps the folder and extension.
     auto selectName = [](ImGuiInputTextCallbackData* d) {
       auto* a = static_cast<EditorApp*>(d->UserData);
+      const char* home = std::getenv("HOME");  // a typed "~/" is the home folder, as in a shell
+      if (d->BufTextLen >= 2 && d->Buf[0] == '~' && d->Buf[1] == '/' && home && *home) {
+        d->DeleteChars(0, 1);
+        d->InsertChars(0, home);
+      }
       if (!a->pathSelectName) return 0;
       a->pathSelectName = false;
       std::string text(d->Buf, d->BufTextLen);

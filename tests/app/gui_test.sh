@@ -2,8 +2,8 @@
 # A real editor window under X (Xvfb in CI: ./test.sh runs ctest under xvfb-run), driven by
 # xdotool: open a document, choose an animal in a selector, click two parts in the viewport,
 # Connect, drag a gizmo handle, undo, redo, save, reopen from the Open dialog's listing, export
-# OBJ from the Export menu, quit; then check the saved document, the OBJ and the
-# window screenshot the app took on exit (--screenshot-on-exit). Widget and part positions come
+# OBJ from the Export menu, a screenshot typed as ~/typed, quit; then check the saved document,
+# the OBJ and the window screenshot the app took on exit (--screenshot-on-exit). Widget and part positions come
 # from the app's layout file (BM_EDITOR_LAYOUT), so nothing here hard-codes pixels.
 # usage: gui_test.sh BEASTMASTER_EXE SOURCE_DIR [OUT_DIR]
 set -euo pipefail
@@ -17,8 +17,8 @@ fi
 for tool in xdotool xprop python3; do
   command -v $tool >/dev/null || { echo "gui_test: $tool is not installed" >&2; exit 1; }
 done
-rm -rf "$OUT" && mkdir -p "$OUT"
-export XDG_CONFIG_HOME=$OUT/config XDG_STATE_HOME=$OUT/state BM_EDITOR_LAYOUT=$OUT/layout.txt
+rm -rf "$OUT" && mkdir -p "$OUT/home"
+export HOME=$OUT/home XDG_CONFIG_HOME=$OUT/config XDG_STATE_HOME=$OUT/state BM_EDITOR_LAYOUT=$OUT/layout.txt
 export BEASTMASTER_LIBRARY=$SRC/assets/animals/dog:$SRC/assets/animals/eagle
 export BM_NATIVE_DIALOGS=0  # our typed-path dialogs (gui_native_dialogs_test.sh drives the desktop's)
 DOC=$OUT/creature.beast.json
@@ -103,6 +103,16 @@ click $(centre menu:Export:OBJ)
 wait_for '^dialog:path '
 keys Return
 wait_for '^status ok exported .*creature.obj'
+# A typed "~/" is the home folder: Export > Screenshot to ~/typed (the extension added).
+click $(centre menu:Export)
+wait_for '^menu:Export:Screenshot '
+click $(centre menu:Export:Screenshot)
+wait_for '^dialog:path '
+keys ctrl a
+xdotool type --delay 60 '~/typed'; sleep 0.4
+keys Return
+wait_for '^status ok wrote ~/typed.png'
+[ -s "$HOME/typed.png" ] || fail "the screenshot typed as ~/typed is not in the home folder"
 keys ctrl q
 for ((i = 0; i < 100; i++)); do kill -0 $PID 2>/dev/null || break; sleep 0.1; done
 kill -0 $PID 2>/dev/null && fail "the editor did not quit on Ctrl+Q"
