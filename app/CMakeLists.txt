@@ -18,6 +18,19 @@ add_library(bm_editor_model STATIC
 target_include_directories(bm_editor_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bm_editor_model PUBLIC bm_render bm_io bm_engine)
 
+# The desktop around the editor: its file dialogs (the XDG portal through sd-bus, zenity,
+# kdialog) and the user's folders. No engine, io, render or window dependency.
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+add_library(bm_platform STATIC
+  platform/child_process.cpp
+  platform/command_dialog.cpp
+  platform/file_dialog.cpp
+  platform/portal_dialog.cpp
+  platform/user_dirs.cpp
+)
+target_include_directories(bm_platform PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bm_platform PRIVATE PkgConfig::SYSTEMD)
+
 add_executable(beastmaster
   main.cpp
   cli/library_dirs.cpp
@@ -25,6 +38,7 @@ add_executable(beastmaster
   editor/actions_panel.cpp
   editor/dialogs.cpp
   editor/editor_app.cpp
+  editor/file_dialogs.cpp
   editor/menu_bar.cpp
   editor/part_selectors_panel.cpp
   editor/scene.cpp
@@ -32,6 +46,7 @@ add_executable(beastmaster
   editor/silhouette.cpp
   editor/transform_panel.cpp
   editor/viewport.cpp
+  editor/x11_window.cpp
   cli/validate.cpp
   cli/animals.cpp
   cli/render.cpp
@@ -42,7 +57,7 @@ add_executable(beastmaster
 target_include_directories(beastmaster PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(beastmaster PRIVATE
   BM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(beastmaster PRIVATE bm_editor_model bm_render bm_io bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
+target_link_libraries(beastmaster PRIVATE bm_editor_model bm_platform bm_render bm_io bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
 # The ImGui backend headers live beside the prebuilt library (toolchain.md).
 target_include_directories(beastmaster PRIVATE /usr/include/imgui/backends)
 

@@ -64,8 +64,10 @@ LoadedSettings loadSettings(const fs::path& file) {
       problem("window", "expected [width, height] in pixels, 320x240 to 16384x16384, found " + it->dump());
     }
   }
-  for (auto [key, field] : {std::pair<const char*, bool*>{"snapToSocket", &s.snapToSocket}, {"matchSizes", &s.matchSizes}, {"keepPosture", &s.keepPosture}, {"autoStand", &s.autoStand},
-                     {"mirror", &s.mirror}}) {
+  const std::pair<const char*, bool*> flags[] = {
+      {"snapToSocket", &s.snapToSocket}, {"matchSizes", &s.matchSizes}, {"keepPosture", &s.keepPosture},
+      {"autoStand", &s.autoStand},       {"mirror", &s.mirror},         {"nativeDialogs", &s.nativeDialogs}};
+  for (auto [key, field] : flags) {
     if (auto it = j.find(key); it != j.end()) {
       if (it->is_boolean()) *field = it->get<bool>();
       else problem(key, "expected true or false, found " + it->dump());
@@ -86,6 +88,7 @@ WriteResult saveSettings(const fs::path& file, const EditorSettings& s) {
   j["keepPosture"] = s.keepPosture;
   j["autoStand"] = s.autoStand;
   j["mirror"] = s.mirror;
+  j["nativeDialogs"] = s.nativeDialogs;
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
   if (ec) return {false, file.parent_path().string() + ": cannot create the folder: " + ec.message()};

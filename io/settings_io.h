@@ -5,7 +5,7 @@
 // { "format": "beastmaster-settings", "version": 1, "navigation": "maya" | "blender",
 //   "recentFiles": ["/abs/a.beast.json", ...], "window": [width, height],
 //   "snapToSocket": true, "matchSizes": true, "keepPosture": true, "autoStand": true,
-//   "mirror": false }
+//   "mirror": false, "nativeDialogs": true }
 #pragma once
 
 #include <filesystem>
@@ -27,11 +27,13 @@ struct EditorSettings {
   bool keepPosture = true;
   bool autoStand = true;
   bool mirror = false;
+  bool nativeDialogs = true;  // the desktop's file dialogs (portal, zenity, kdialog) when there is one
   bool operator==(const EditorSettings& o) const {
     return navigation == o.navigation && recentFiles == o.recentFiles &&
            windowWidth == o.windowWidth && windowHeight == o.windowHeight &&
            snapToSocket == o.snapToSocket && matchSizes == o.matchSizes &&
-           keepPosture == o.keepPosture && autoStand == o.autoStand && mirror == o.mirror;
+           keepPosture == o.keepPosture && autoStand == o.autoStand && mirror == o.mirror &&
+           nativeDialogs == o.nativeDialogs;
   }
 };
 inline constexpr std::size_t kMaxRecentFiles = 10;
