@@ -6,6 +6,7 @@ add_library(bm_io STATIC
   export_frame.cpp
   export_obj.cpp
   export_stl.cpp
+  font_file.cpp
   library.cpp
   part_gltf.cpp
   part_sidecar.cpp

@@ -1,9 +1,14 @@
 add_library(bm_render STATIC
   camera.cpp
   gpu_mesh_cache.cpp
+  ground.cpp
   headless_context.cpp
+  line_art.cpp
   offscreen.cpp
+  picture.cpp
   scene_renderer.cpp
+  text.cpp
+  turnaround.cpp
 )
 target_include_directories(bm_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bm_render PUBLIC bm_engine PRIVATE PkgConfig::EPOXY)
+target_link_libraries(bm_render PUBLIC bm_engine PRIVATE PkgConfig::EPOXY PkgConfig::STB)

@@ -15,9 +15,10 @@ struct ViewName {
   NamedView view;
   std::string_view name;
 };
-constexpr std::array<ViewName, 4> kViewNames = {{
+constexpr std::array<ViewName, 5> kViewNames = {{
     {NamedView::Side, "side"},
     {NamedView::Front, "front"},
+    {NamedView::Back, "back"},
     {NamedView::Top, "top"},
     {NamedView::ThreeQuarter, "three-quarter"},
 }};
@@ -28,6 +29,8 @@ std::optional<NamedView> namedViewFromName(std::string_view name) {
     if (v.name == name) return v.view;
   return std::nullopt;
 }
+
+const char* namedViewList() { return "side, front, back, top or three-quarter"; }
 
 std::string_view namedViewName(NamedView view) {
   for (const ViewName& v : kViewNames)
@@ -65,10 +68,11 @@ OrbitCamera namedViewCamera(NamedView v) {
   switch (v) {
     case NamedView::Side: c.yawDegrees = -90; c.pitchDegrees = 0; break;
     case NamedView::Front: c.yawDegrees = 0; c.pitchDegrees = 0; break;
+    case NamedView::Back: c.yawDegrees = 180; c.pitchDegrees = 0; break;
     case NamedView::Top: c.yawDegrees = -90; c.pitchDegrees = 90; break;
     case NamedView::ThreeQuarter:
       c.yawDegrees = -40;
-      c.pitchDegrees = 20;
+      c.pitchDegrees = 15;
       c.projection = Projection::Perspective;
       break;
   }

@@ -25,11 +25,14 @@ enum class Projection { Perspective, Orthographic };
 // The standard views (conventions: +Y up, facing +Z, left = +X):
 //   Side: from the creature's right (-X), the creature faces right in the image (+Z to the right).
 //   Front: from in front (+Z), its left (+X) on the image's right.
+//   Back: from behind (-Z), its right (-X) on the image's right.
 //   Top: from above, the creature faces right, its left (+X) up in the image (a plan view under
 //        the side view).
-//   ThreeQuarter: front-right and above (yaw -40, pitch 20), facing right and towards the viewer.
-enum class NamedView { Side, Front, Top, ThreeQuarter };
-std::optional<NamedView> namedViewFromName(std::string_view name);  // "side", "three-quarter"...
+//   ThreeQuarter: front-right and a little above (yaw -40, pitch 15), facing right and towards the
+//        viewer: the head in view over the shoulder, not hidden behind the body or a raised wing.
+enum class NamedView { Side, Front, Back, Top, ThreeQuarter };
+std::optional<NamedView> namedViewFromName(std::string_view name);  // "side", "back", "three-quarter"...
+const char* namedViewList();  // "side, front, back, top or three-quarter", for messages
 std::string_view namedViewName(NamedView v);
 
 struct OrbitCamera {

@@ -126,4 +126,16 @@ std::vector<std::uint8_t> OffscreenTarget::readRgba(bool unpremultiply) {
   return out;
 }
 
+std::vector<float> OffscreenTarget::readDepth() {
+  if (samples_ > 1) return {};
+  const size_t w = static_cast<size_t>(width_), h = static_cast<size_t>(height_);
+  std::vector<float> rows(w * h), out(w * h);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, rows.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  for (size_t y = 0; y < h; ++y) std::memcpy(&out[y * w], &rows[(h - 1 - y) * w], w * sizeof(float));
+  return out;
+}
+
 }  // namespace bm::render

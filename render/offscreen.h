@@ -39,6 +39,10 @@ class OffscreenTarget {
   // The rendered picture. `unpremultiply`: the renderer blends premultiplied colour, which is
   // what a transparent background needs undone before writing straight-alpha PNG.
   std::vector<std::uint8_t> readRgba(bool unpremultiply = true);
+  // The depth buffer as window depths, 0 at the near plane to 1 at the far one (and where
+  // nothing was drawn), width*height floats, top row first. Only a single-sampled target's
+  // depth can be read: empty when samples() > 1. Leaves the default framebuffer bound.
+  std::vector<float> readDepth();
 
  private:
   friend OffscreenResult createOffscreen(const OffscreenOptions& options);

@@ -41,9 +41,10 @@ in vec3 vNormal;
 in vec3 vPosition;
 uniform vec3 uColour;
 uniform float uAlpha;
-uniform int uMode;   // 0 clay, 1 flat colour, 2 x-ray clay
+uniform int uMode;   // 0 clay, 1 flat colour, 2 x-ray clay, 3 view-space normal
 uniform int uOrtho;
 uniform vec2 uDepthRange;  // view depths where the depth cue starts and ends
+uniform vec3 uTone;        // the sRGB range the lit tones are squeezed into, and a contrast power
 out vec4 fragColour;
 void main() {
   if (uMode == 1) {
@@ -52,6 +53,10 @@ void main() {
   }
   vec3 n = normalize(vNormal);
   if (!gl_FrontFacing) n = -n;  // open skins show their inside the same way
+  if (uMode == 3) {
+    fragColour = vec4(n * 0.5 + 0.5, 1.0);
+    return;
+  }
   vec3 v = uOrtho == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-vPosition);
   vec3 base = pow(uColour, vec3(2.2));
   vec3 keyDir = normalize(vec3(-0.5, 0.65, 0.58));
@@ -70,7 +75,7 @@ void main() {
   // (a near leg over the body in a side view) stay apart.
   float t = clamp((-vPosition.z - uDepthRange.x) / max(uDepthRange.y - uDepthRange.x, 1e-6), 0.0, 1.0);
   lit *= mix(vec3(1.12), vec3(0.50, 0.52, 0.58), t);
-  vec3 colour = pow(clamp(lit, 0.0, 1.0), vec3(1.0 / 2.2));
+  vec3 colour = uTone.x + (uTone.y - uTone.x) * pow(clamp(lit, 0.0, 1.0), vec3(uTone.z / 2.2));
   float alpha = uAlpha;
   if (uMode == 2) alpha = clamp(uAlpha * mix(0.55, 2.2, pow(1.0 - facing, 2.0)), 0.0, 1.0);
   fragColour = vec4(colour * alpha, alpha);
@@ -217,6 +222,7 @@ SceneRendererResult SceneRenderer::create() {
   sr->u_.mode = glGetUniformLocation(prog, "uMode");
   sr->u_.ortho = glGetUniformLocation(prog, "uOrtho");
   sr->u_.depthRange = glGetUniformLocation(prog, "uDepthRange");
+  sr->u_.tone = glGetUniformLocation(prog, "uTone");
   r.renderer = std::move(sr);
   return r;
 }
@@ -285,6 +291,7 @@ RenderStats SceneRenderer::render(const DrawList& list, const OrbitCamera& camer
   glUseProgram(program_);
   glUniformMatrix4fv(u_.projection, 1, GL_FALSE, glm::value_ptr(proj));
   glUniform1i(u_.ortho, camera.projection == Projection::Orthographic ? 1 : 0);
+  glUniform3f(u_.tone, o.tone.x, o.tone.y, o.toneContrast);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);  // skins are open at their borders: their insides must draw
@@ -376,9 +383,14 @@ RenderStats SceneRenderer::render(const DrawList& list, const OrbitCamera& camer
   };
   for (const SkinDrawItem& s : list.skins) stats.skinsDrawn += s.mesh ? 1 : 0;
 
-  if (o.silhouette) {
-    // No per-sample coverage: edge pixels are either shape or background, never a blend.
+  if (o.normals) {
+    // Exact values per pixel: a blend of two normals is no surface's normal.
     glDisable(GL_MULTISAMPLE);
+    glDisable(GL_BLEND);
+    drawSkins(1.0f, 3, nullptr);
+    if (o.showBones) drawBones(3, nullptr);
+  } else if (o.silhouette) {
+    // Opaque and flat; the target's multisampling blends the outline with the background.
     glDisable(GL_BLEND);
     drawSkins(1.0f, 1, &o.silhouetteColour);
     drawBones(1, &o.silhouetteColour);

@@ -11,8 +11,10 @@
 //               depth pre-pass keeps only the nearest surface), then bones on top, depth-tested
 //               only against each other.
 //   wireframe   the QuadMesh's quad edges over the skin (never the triangle diagonals).
-//   silhouette  every item in one flat dark colour on the background, no multisample blending,
-//               so the picture has exactly two colours.
+//   silhouette  every item in one flat dark colour on the background; edges anti-aliased by the
+//               target's multisampling (blends of the two colours, only along the outline).
+//   normals     every surface's view-space normal as its colour (n * 0.5 + 0.5, alpha 1), no
+//               blending or multisampling: the input of the line-art pass (render/line_art.h).
 //   grid        a ground grid on the plane y = grid.height.
 // The background may be transparent (alpha 0); colours are blended premultiplied, so read the
 // target back with unpremultiply (OffscreenTarget::readRgba does by default).
@@ -30,6 +32,7 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -77,6 +80,7 @@ struct RenderOptions {
   bool xray = false;
   bool wireframe = false;
   bool silhouette = false;
+  bool normals = false;  // wins over every other look
   bool depthCue = true;
   bool showBones = true;  // outside x-ray, bones are depth-tested with the skin (hidden inside it)
   GridOptions grid;
@@ -86,6 +90,10 @@ struct RenderOptions {
   glm::vec3 wireColour{0.22f, 0.22f, 0.25f};
   glm::vec3 silhouetteColour{0.12f, 0.12f, 0.14f};
   float xraySkinAlpha = 0.35f;  // faces the viewer at about half this, grazing edges opaque
+  // The lit tones (sRGB, 0 black to 1 white) squeezed into [tone.x, tone.y]: the whole range in
+  // the viewport; a mid-tone band in pictures on light paper (render/picture.h).
+  glm::vec2 tone{0.0f, 1.0f};
+  float toneContrast = 1.0f;  // > 1 spreads the light tones before squeezing (t^contrast)
   bool clear = true;  // false: draw over what the framebuffer holds (e.g. a panel background)
 };
 
@@ -125,7 +133,7 @@ class SceneRenderer {
   SceneRenderer() = default;
   struct Uniforms {
     int modelView = -1, projection = -1, normalMatrix = -1, colour = -1, alpha = -1, mode = -1,
-        ortho = -1, depthRange = -1;
+        ortho = -1, depthRange = -1, tone = -1;
   };
   void drawGrid(const GridOptions& g, const glm::mat4& view, const glm::vec3& colour);
   unsigned program_ = 0;

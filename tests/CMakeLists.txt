@@ -35,14 +35,16 @@ add_executable(test_render
   render/test_camera.cpp
   render/test_scene_renderer.cpp
   render/test_render_command.cpp
+  render/test_pictures.cpp
 )
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(test_render PRIVATE bm_render bm_engine PkgConfig::EPOXY PkgConfig::STB Catch2::Catch2WithMain)
+# test_pictures draws the example creatures: io loads them.
+target_link_libraries(test_render PRIVATE bm_render bm_io bm_engine PkgConfig::EPOXY PkgConfig::STB Catch2::Catch2WithMain)
 # test_render_command runs the built `beastmaster render` on tests/data.
 add_dependencies(test_render beastmaster)
 target_compile_definitions(test_render PRIVATE
   BM_BEASTMASTER_EXE="$<TARGET_FILE:beastmaster>" BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  BM_ANIMALS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
+  BM_ANIMALS_DIR="${PROJECT_SOURCE_DIR}/assets/animals" BM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 catch_discover_tests(test_render PROPERTIES LABELS render)
 
 # app: the command layer and navigation, headless (window tests run under Xvfb via test.sh).

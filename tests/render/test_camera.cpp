@@ -26,15 +26,16 @@ Aabb unitBox() {
 }  // namespace
 
 TEST_CASE("view names parse and print", "[render][camera]") {
-  for (NamedView v : {NamedView::Side, NamedView::Front, NamedView::Top, NamedView::ThreeQuarter})
+  for (NamedView v : {NamedView::Side, NamedView::Front, NamedView::Back, NamedView::Top, NamedView::ThreeQuarter})
     CHECK(namedViewFromName(namedViewName(v)) == v);
   CHECK(namedViewFromName("three-quarter") == NamedView::ThreeQuarter);
+  CHECK(namedViewFromName("back") == NamedView::Back);
   CHECK_FALSE(namedViewFromName("Side"));
-  CHECK_FALSE(namedViewFromName("back"));
+  CHECK_FALSE(namedViewFromName("rear"));
 }
 
 TEST_CASE("camera basis is orthonormal in every named view, including straight down", "[render][camera]") {
-  for (NamedView v : {NamedView::Side, NamedView::Front, NamedView::Top, NamedView::ThreeQuarter}) {
+  for (NamedView v : {NamedView::Side, NamedView::Front, NamedView::Back, NamedView::Top, NamedView::ThreeQuarter}) {
     OrbitCamera c = namedViewCamera(v);
     CHECK(glm::length(c.forward()) == Approx(1.0f));
     CHECK(glm::length(c.right()) == Approx(1.0f));
@@ -59,6 +60,13 @@ TEST_CASE("named views put the creature's axes where the conventions say", "[ren
     CHECK(ndc(c, {1, 0, 0}, aspect).x > 0.1f);
     CHECK(ndc(c, {0, 1, 0}, aspect).y > 0.1f);
     CHECK(glm::dot(c.forward(), glm::vec3(0, 0, -1)) == Approx(1.0f));
+  }
+  SECTION("back: from behind, the creature's right (-X) on the image's right") {
+    OrbitCamera c = namedViewCamera(NamedView::Back);
+    frameBounds(c, unitBox(), aspect);
+    CHECK(ndc(c, {-1, 0, 0}, aspect).x > 0.1f);
+    CHECK(ndc(c, {0, 1, 0}, aspect).y > 0.1f);
+    CHECK(glm::dot(c.forward(), glm::vec3(0, 0, 1)) == Approx(1.0f));
   }
   SECTION("top: facing right, left side up in the image") {
     OrbitCamera c = namedViewCamera(NamedView::Top);

@@ -139,7 +139,7 @@ TEST_CASE("side view shows the creature facing right", "[render][gl]") {
   CHECK(right > 4 * left);
 }
 
-TEST_CASE("silhouette mode gives exactly two colours", "[render][gl]") {
+TEST_CASE("silhouette mode: one flat colour, blended with the background only along the outline", "[render][gl]") {
   GlSession gl(320, 240);
   BallWithBone f;
   RenderOptions o;
@@ -147,10 +147,30 @@ TEST_CASE("silhouette mode gives exactly two colours", "[render][gl]") {
   o.wireframe = true;  // ignored in silhouette
   Image img = gl.render(f.list(), NamedView::ThreeQuarter, o);
   test::maybeSavePng("silhouette", img.width, img.height, img.rgba);
-  std::set<std::uint32_t> colours = img.colours();
-  CHECK(colours.size() == 2);
-  CHECK(sameRgb(img.at(0, 0), backgroundRgba(o)));
-  CHECK(luminance(img.at(160, 120)) < 40);
+  const Rgba bg = backgroundRgba(o), shape = img.at(160, 120);
+  CHECK(sameRgb(img.at(0, 0), bg));
+  CHECK(luminance(shape) < 40);
+  // Every other colour is a blend of the two (the multisampled outline), and lies on the edge:
+  // a pure background and a pure shape pixel within two pixels of it.
+  int blends = 0;
+  for (int y = 2; y + 2 < img.height; ++y)
+    for (int x = 2; x + 2 < img.width; ++x) {
+      const Rgba p = img.at(x, y);
+      if (sameRgb(p, bg) || sameRgb(p, shape)) continue;
+      ++blends;
+      const float t = (luminance(bg) - luminance(p)) / (luminance(bg) - luminance(shape));
+      for (int c = 0; c < 3; ++c) CHECK(std::abs(p[c] - (bg[c] + t * (shape[c] - bg[c]))) < 3.0f);
+      bool nearBg = false, nearShape = false;
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+          nearBg = nearBg || sameRgb(img.at(x + dx, y + dy), bg);
+          nearShape = nearShape || sameRgb(img.at(x + dx, y + dy), shape);
+        }
+      CHECK((nearBg && nearShape));
+    }
+  // About one blended pixel per pixel of outline (the ball is about 190 pixels across).
+  CHECK(blends > 300);
+  CHECK(blends < 1500);
 }
 
 TEST_CASE("x-ray shows the bone inside the skin; without x-ray the skin hides it", "[render][gl]") {
