@@ -1,6 +1,6 @@
 // beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]
 //                                    [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]
-//                                    [--png OUT.png [--view V] [--size WxH] [--smooth N] [--xray] [--wireframe] [--silhouette] [--transparent]]
+//                                    [--png OUT.png [render's picture options]]
 //
 // Evaluates a creature document (parts placed, connections applied in order: bones, then the skin
 // stage of engine/skin/skin_stage.h), prints one summary
@@ -63,8 +63,8 @@ const char* kUsage =
     "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
     "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
     "                            [--up y|z] [--units m|cm|mm] [--no-mtl]\n"
-    "                            [--png OUT.png [--view side|front|top|three-quarter] [--size WxH]\n"
-    "                             [--smooth 0-3] [--xray] [--wireframe] [--silhouette] [--transparent]]\n"
+    "                            [--png OUT.png [render's picture options: --view V, --yaw DEG, --lineart,\n"
+    "                             --turnaround, ...]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
     "and writes what is asked for: the skeleton glTF, the assembly report (docs/formats.md), the skin\n"
     "as OBJ (welded, quads, one group and material per part, OUT.mtl beside it unless --no-mtl), glb\n"
@@ -123,7 +123,8 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
                               : "expected one CREATURE.json, got " + std::to_string(positional.size()) + ": '" +
                                     positional[0] + "', '" + positional[1] + "', ...";
   r.document = positional[0];
-  if (r.pictureOptionGiven && !r.png) return "--view, --size, --smooth, --xray, --wireframe, --silhouette and --transparent need --png OUT.png";
+  if (r.pictureOptionGiven && !r.png) return "the picture options (--view, --size, --lineart, ...) need --png OUT.png";
+  if (std::string e = checkPictureOptions(r.picture); !e.empty()) return e;
   if (r.merged && !r.glb) return "--merged needs --glb OUT.glb";
   if (!r.mtl && !r.obj) return "--no-mtl needs --obj OUT.obj";
   if ((r.up || r.unit) && !r.obj && !r.stl) return "--up and --units set the frame of --obj and --stl: give one of them";
@@ -243,13 +244,14 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     done.push_back("welded and closed");
   }
   if (req.png) {
-    std::vector<std::uint8_t> rgba;
+    Image image;
     render::DrawList list = creatureDrawList(state, creature.welded.ok() ? &creature.welded.mesh : nullptr);
-    if (std::string e = renderImage(list, req.picture, rgba); !e.empty()) return e;
-    if (!io::encodePng(req.picture.width, req.picture.height, rgba, bytes, error)) return req.png->string() + ": " + error;
+    PictureOptions picture = req.picture;
+    picture.title = documentTitle(req.document);
+    if (std::string e = renderImage(list, picture, image); !e.empty()) return e;
+    if (!io::encodePng(image.width, image.height, image.rgba, bytes, error)) return req.png->string() + ": " + error;
     out.add(*req.png, std::move(bytes));
-    done.push_back(std::to_string(req.picture.width) + "x" + std::to_string(req.picture.height) + ", " +
-                   std::string(render::namedViewName(req.picture.view)) + " view");
+    done.push_back(std::to_string(image.width) + "x" + std::to_string(image.height) + ", " + describePicture(picture));
   }
   return {};
 }

@@ -5,13 +5,22 @@
 #include "engine/skin/subdivide.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include "app/cli/commands.h"
 #include "io/png.h"
 #include "render/headless_context.h"
 #include "render/offscreen.h"
+#include "render/picture.h"
+#include "render/text.h"
+#include "render/turnaround.h"
+#include "io/font_file.h"
 
 namespace bm::app {
 namespace fs = std::filesystem;
@@ -121,6 +130,22 @@ render::DrawList creatureDrawList(const CreatureState& state, const QuadMesh* we
   return list;
 }
 
+namespace {
+
+// Angles and fields of view the options take, in degrees.
+constexpr float kMaxYaw = 360.0f;
+constexpr float kMinFov = 5.0f, kMaxFov = 120.0f;  // a long lens to a wide one
+
+std::optional<float> parseDegrees(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  char* end = nullptr;
+  const float v = std::strtof(s.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
 bool parsePictureOption(const std::vector<std::string>& args, size_t& i, PictureOptions& o, std::string& error) {
   const std::string& a = args[i];
   auto value = [&]() -> std::optional<std::string> {
@@ -131,22 +156,39 @@ bool parsePictureOption(const std::vector<std::string>& args, size_t& i, Picture
     auto v = value();
     auto view = v ? render::namedViewFromName(*v) : std::nullopt;
     if (!view)
-      error = "--view " + (v ? "'" + *v + "'" : std::string("without a value")) +
-              ": expected side, front, top or three-quarter";
+      error = "--view " + (v ? "'" + *v + "'" : std::string("without a value")) + ": expected " +
+              render::namedViewList();
     else
       o.view = *view;
+    return true;
+  }
+  if (a == "--yaw" || a == "--pitch" || a == "--fov") {
+    const std::string v = value().value_or("");
+    const std::optional<float> d = parseDegrees(v);
+    if (a == "--yaw" && (!d || std::abs(*d) > kMaxYaw))
+      error = "--yaw '" + v + "': expected degrees around the creature, -360 to 360 (0 looks at its face, -90 at its right side)";
+    else if (a == "--pitch" && (!d || std::abs(*d) > 90.0f))
+      error = "--pitch '" + v + "': expected degrees above the horizon, -90 to 90 (90 looks straight down)";
+    else if (a == "--fov" && (!d || *d < kMinFov || *d > kMaxFov))
+      error = "--fov '" + v + "': expected the vertical field of view in degrees, 5 to 120";
+    else
+      (a == "--yaw" ? o.yaw : a == "--pitch" ? o.pitch : o.fov) = *d;
+    return true;
+  }
+  if (a == "--ortho" || a == "--perspective") {
+    const render::Projection p = a == "--ortho" ? render::Projection::Orthographic : render::Projection::Perspective;
+    if (o.projection && *o.projection != p) error = "--ortho and --perspective: give one of them";
+    o.projection = p;
     return true;
   }
   if (a == "--size") {
     std::string s = value().value_or("");
     auto size = parseImageSize(s);
-    if (!size) {
+    if (!size)
       error = "--size '" + s + "': expected WIDTHxHEIGHT, each 1.." + std::to_string(kMaxImageSide) +
               " pixels and at most " + std::to_string(kMaxImagePixels) + " in all, e.g. 1024x768";
-    } else {
-      o.width = size->first;
-      o.height = size->second;
-    }
+    else
+      o.size = size;
     return true;
   }
   if (a == "--smooth") {
@@ -158,11 +200,62 @@ bool parsePictureOption(const std::vector<std::string>& args, size_t& i, Picture
       o.smooth = v[0] - '0';
     return true;
   }
+  if (a == "--no-ground") {
+    o.ground = false;
+    return true;
+  }
   bool* flag = a == "--xray" ? &o.xray : a == "--wireframe" ? &o.wireframe : a == "--silhouette" ? &o.silhouette
-             : a == "--transparent" ? &o.transparent : nullptr;
+             : a == "--lineart" ? &o.lineArt : a == "--transparent" ? &o.transparent
+             : a == "--turnaround" ? &o.turnaround : nullptr;
   if (!flag) return false;
   *flag = true;
   return true;
+}
+
+std::string checkPictureOptions(const PictureOptions& o) {
+  if (o.silhouette && o.lineArt) return "--silhouette and --lineart are two looks: give one of them";
+  if ((o.silhouette || o.lineArt) && (o.xray || o.wireframe))
+    return std::string(o.lineArt ? "--lineart" : "--silhouette") + " draws " +
+           (o.lineArt ? "lines only" : "a flat shape") + ": --xray and --wireframe are for the clay view";
+  if (o.fov && o.projection == render::Projection::Orthographic)
+    return "--fov is the perspective's field of view: it does not go with --ortho";
+  return {};
+}
+
+render::OrbitCamera pictureCamera(const PictureOptions& o) {
+  render::OrbitCamera cam = render::namedViewCamera(o.view);
+  if (o.yaw) cam.yawDegrees = *o.yaw;
+  if (o.pitch) cam.pitchDegrees = *o.pitch;
+  if (o.fov) cam.projection = render::Projection::Perspective;  // a field of view asks for perspective
+  if (o.projection) cam.projection = *o.projection;
+  if (o.fov) cam.fovYDegrees = *o.fov;
+  return cam;
+}
+
+std::string documentTitle(const fs::path& input) {
+  fs::path p = input;
+  if (p.filename().empty()) p = p.parent_path();  // "dog/"
+  std::string name = p.filename().string();
+  for (const char* ext : {".beast.json", ".json"})
+    if (name.size() > std::strlen(ext) && name.compare(name.size() - std::strlen(ext), std::string::npos, ext) == 0) {
+      name.resize(name.size() - std::strlen(ext));
+      break;
+    }
+  return name;
+}
+
+std::string describePicture(const PictureOptions& o) {
+  if (o.turnaround) return "turnaround sheet";
+  if (!o.yaw && !o.pitch && !o.fov && !o.projection) return std::string(render::namedViewName(o.view)) + " view";
+  const render::OrbitCamera c = pictureCamera(o);
+  auto deg = [](float v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", double(v));
+    return std::string(b);
+  };
+  return "yaw " + deg(c.yawDegrees) + ", pitch " + deg(c.pitchDegrees) + ", " +
+         (c.projection == render::Projection::Orthographic ? "orthographic" : "perspective, fov " + deg(c.fovYDegrees)) +
+         " view";
 }
 
 std::string inputFileProblem(const fs::path& file) {
@@ -231,37 +324,70 @@ render::DrawList smoothed(const render::DrawList& list, int levels, std::vector<
 
 }  // namespace
 
-std::string renderImage(const render::DrawList& given, const PictureOptions& o, std::vector<std::uint8_t>& rgba) {
+namespace {
+
+// The turnaround sheet of `list` (framed on `points`), every cell in `cells`'s look.
+std::string renderSheet(render::SceneRenderer& renderer, const render::DrawList& list,
+                        const std::vector<glm::vec3>& points, const PictureOptions& o, const render::PictureSpec& cells,
+                        Image& out) {
+  io::FontFile font = io::loadLabelFont();
+  if (!font.error.empty()) return "--turnaround: " + font.error;
+  std::string error;
+  std::unique_ptr<render::Typeface> typeface = render::Typeface::fromTtf(std::move(font.bytes), error);
+  if (!typeface) return "--turnaround: " + font.path.string() + ": " + error;
+  render::TurnaroundSpec spec;
+  spec.cells = cells;
+  spec.typeface = typeface.get();
+  spec.title = o.title;
+  PictureOptions fifth = o;
+  fifth.turnaround = false;
+  const std::string d = describePicture(fifth);  // "three-quarter view", "yaw -30, pitch 15, ... view"
+  spec.fifthLabel = d.substr(0, d.size() - std::string(" view").size());
+  if (o.size) std::tie(spec.width, spec.height) = *o.size;
+  else spec.width = o.longSide;
+  render::Sheet sheet;
+  if (std::string e = render::renderTurnaround(renderer, list, points, spec, sheet); !e.empty()) return e;
+  out.width = sheet.image.width;
+  out.height = sheet.image.height;
+  out.rgba = std::move(sheet.image.rgba);
+  return {};
+}
+
+}  // namespace
+
+std::string renderImageWith(render::SceneRenderer& renderer, const render::DrawList& given, const PictureOptions& o,
+                            Image& out) {
   std::vector<std::unique_ptr<QuadMesh>> smooth;
   const render::DrawList list = smoothed(given, o.smooth, smooth);
+  render::PictureSpec spec;
+  spec.look = o.lineArt ? render::PictureLook::LineArt : o.silhouette ? render::PictureLook::Silhouette
+                                                                      : render::PictureLook::Clay;
+  spec.xray = o.xray;
+  spec.wireframe = o.wireframe;
+  spec.ground = o.ground;
+  spec.transparent = o.transparent;
+  spec.camera = pictureCamera(o);
+  if (o.turnaround) return renderSheet(renderer, list, given.worldPoints(), o, spec, out);
+  // Framed on the cage, so that a picture does not move with its smooth level.
+  const std::vector<glm::vec3> points =
+      render::pictureFramePoints(given.worldPoints(), o.ground && spec.look == render::PictureLook::Clay);
+  const auto [w, h] =
+      o.size ? *o.size : render::fittedPictureSize(spec.camera, points, o.longSide > 0 ? o.longSide : kPictureLongSide);
+  spec.width = w;
+  spec.height = h;
+  render::framePicture(spec.camera, points, w, h);
+  out.width = w;
+  out.height = h;
+  return render::renderPicture(renderer, list, spec, out.rgba);
+}
+
+std::string renderImage(const render::DrawList& list, const PictureOptions& o, Image& out) {
   render::HeadlessContextResult ctx = render::createHeadlessContext();
   if (!ctx.context) return ctx.error;
   // GL objects go before the context: everything below lives in this scope.
   render::SceneRendererResult renderer = render::SceneRenderer::create();
   if (!renderer.renderer) return renderer.error;
-  render::OffscreenResult target = render::createOffscreen({o.width, o.height, 4});
-  if (!target.target) return target.error;
-
-  render::OrbitCamera cam = render::namedViewCamera(o.view);
-  // Framed on the cage, so that a picture does not move with its smooth level.
-  render::framePoints(cam, given.worldPoints(), float(o.width) / float(o.height));
-  render::RenderOptions ro;
-  ro.xray = o.xray;
-  ro.wireframe = o.wireframe;
-  ro.silhouette = o.silhouette;
-  if (o.transparent) ro.background.a = 0.0f;
-  target.target->bind();
-  render::RenderStats stats = renderer.renderer->render(list, cam, {0, 0, o.width, o.height}, ro);
-  if (!stats.glError.empty()) return "OpenGL reported " + stats.glError + " while drawing";
-  rgba = target.target->readRgba();
-  return {};
-}
-
-std::string renderPicture(const render::DrawList& list, const PictureOptions& o, const fs::path& png) {
-  std::vector<std::uint8_t> rgba;
-  if (std::string e = renderImage(list, o, rgba); !e.empty()) return e;
-  io::WriteResult w = io::writePng(png, o.width, o.height, rgba);
-  return w ? std::string() : w.error;
+  return renderImageWith(*renderer.renderer, list, o, out);
 }
 
 }  // namespace bm::app

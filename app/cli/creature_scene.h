@@ -62,13 +62,26 @@ render::DrawList creatureDrawList(const CreatureState& state, const QuadMesh* we
 
 struct PictureOptions {
   render::NamedView view = render::NamedView::ThreeQuarter;
-  int width = 1024, height = 768;
-  bool xray = false, wireframe = false, silhouette = false, transparent = false;
+  // --yaw, --pitch, --fov (degrees) and --ortho / --perspective: the named view's unless given.
+  std::optional<float> yaw, pitch, fov;
+  std::optional<render::Projection> projection;
+  // --size; unset: `longSide` pixels on the longer side (0: kPictureLongSide), the other fitted
+  // to the creature; a turnaround sheet `longSide` (0: render::kSheetWidth) wide.
+  std::optional<std::pair<int, int>> size;
+  int longSide = 0;
+  bool xray = false, wireframe = false, silhouette = false, lineArt = false, transparent = false;
+  bool ground = true;       // --no-ground: no contact shadow or ground line
+  bool turnaround = false;  // --turnaround: front, side, back, top and this view on one sheet
   // Catmull-Clark levels of the smooth view (engine/skin/limit_surface.h), 0 = the cage. Two:
   // the silhouette no longer shows the cage's facets and a picture still draws in well under a
   // second.
   int smooth = 2;
+  std::string title;  // a turnaround sheet's heading: the document's or animal's name
 };
+
+// A picture's longer side when --size is not given: a page's width on screen, enough to draw
+// over at full size.
+inline constexpr int kPictureLongSide = 1024;
 
 // Pictures are for looking at: past these the offscreen target and the PNG take gigabytes and
 // minutes (16384 x 16384 RGBA is 1 GiB of pixels before encoding).
@@ -78,18 +91,40 @@ inline constexpr long kMaxImagePixels = 8192L * 4096L;  // 128 MiB of RGBA
 // "WxH" with each side 1..kMaxImageSide and at most kMaxImagePixels in all; nullopt otherwise.
 std::optional<std::pair<int, int>> parseImageSize(const std::string& s);
 
-// The picture options render and assemble share: --view V, --size WxH, --smooth N, --xray,
-// --wireframe, --silhouette, --transparent. If args[i] is one of them, applies it (consuming its value, so i
-// may advance) and returns true; `error` is set when its value is wrong. Returns false for any
-// other word.
+// The picture options render and assemble share: --view V, --yaw DEG, --pitch DEG, --fov DEG,
+// --ortho, --perspective, --size WxH, --smooth N, --xray, --wireframe, --silhouette, --lineart,
+// --transparent, --no-ground, --turnaround. If args[i] is one of them, applies it (consuming its
+// value, so i may advance) and returns true; `error` is set when its value is wrong. Returns
+// false for any other word.
 bool parsePictureOption(const std::vector<std::string>& args, size_t& i, PictureOptions& o, std::string& error);
 
-// Renders `list` headless (EGL), framed on its vertices, into `rgba` (width*height*4 bytes, top
-// row first). Its skins are drawn as their limit surfaces after o.smooth levels; the wireframe
-// shows their cages. Returns an empty string on success, otherwise one line saying what failed.
-std::string renderImage(const render::DrawList& list, const PictureOptions& o, std::vector<std::uint8_t>& rgba);
+// Options that contradict each other (--silhouette with --lineart, --fov with --ortho, ...), as
+// one line; empty when they go together.
+std::string checkPictureOptions(const PictureOptions& o);
 
-// renderImage, then the PNG written atomically; nothing is written on failure.
-std::string renderPicture(const render::DrawList& list, const PictureOptions& o, const std::filesystem::path& png);
+// The camera the options ask for: the named view with --yaw, --pitch, --fov and the projection
+// applied (framing comes when the picture is drawn).
+render::OrbitCamera pictureCamera(const PictureOptions& o);
+
+// A sheet's heading for an input: "griffin" for griffin.beast.json, "dog" for an animal folder.
+std::string documentTitle(const std::filesystem::path& input);
+
+// "three-quarter view" or "yaw -30, pitch 15, perspective view"; "turnaround sheet" for a sheet.
+std::string describePicture(const PictureOptions& o);
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // width*height*4, top row first, straight alpha
+};
+
+// Draws `list` as the options say with `renderer`, in the current GL context: framed on its
+// vertices with a margin (render/picture.h), its skins as their limit surfaces after o.smooth
+// levels (the wireframe shows their cages), or a turnaround sheet (render/turnaround.h).
+// Returns an empty string on success, otherwise one line saying what failed.
+std::string renderImageWith(render::SceneRenderer& renderer, const render::DrawList& list, const PictureOptions& o,
+                            Image& out);
+
+// renderImageWith in a headless (EGL) context of its own.
+std::string renderImage(const render::DrawList& list, const PictureOptions& o, Image& out);
 
 }  // namespace bm::app

@@ -1,5 +1,7 @@
-// beastmaster render PATH --png OUT.png [--view side|front|top|three-quarter] [--size WxH]
-//                        [--smooth 0-3] [--xray] [--wireframe] [--silhouette] [--transparent]
+// beastmaster render PATH --png OUT.png [--view side|front|back|top|three-quarter] [--yaw DEG]
+//                        [--pitch DEG] [--fov DEG] [--ortho|--perspective] [--size WxH] [--smooth 0-3]
+//                        [--xray] [--wireframe] [--silhouette] [--lineart] [--transparent]
+//                        [--no-ground] [--turnaround]
 //
 // PATH is an animal folder (every part in its default placement, i.e. the animal's own space) or
 // a creature document, evaluated: parts placed, then the connections applied in order
@@ -67,7 +69,7 @@ std::string parseArgs(const Words& args, RenderRequest& r) {
                                     positional[0] + "', '" + positional[1] + "', ...";
   if (!havePng) return "--png OUT.png is required";
   r.input = positional[0];
-  return {};
+  return checkPictureOptions(r.picture);
 }
 
 // What gets drawn for an animal folder: its parts (kept alive here) in their own space, the
@@ -101,14 +103,22 @@ std::string loadAnimalScene(const fs::path& dir, AnimalScene& scene) {
 }  // namespace
 
 const char* kUsage =
-    "usage: beastmaster render PATH --png OUT.png [--view side|front|top|three-quarter]\n"
+    "usage: beastmaster render PATH --png OUT.png [--view side|front|back|top|three-quarter]\n"
+    "                          [--yaw DEG] [--pitch DEG] [--fov DEG] [--ortho|--perspective]\n"
     "                          [--size WxH] [--smooth 0-3] [--xray] [--wireframe] [--silhouette]\n"
-    "                          [--transparent]\n"
+    "                          [--lineart] [--transparent] [--no-ground] [--turnaround]\n"
     "Renders an animal folder (its parts as they sit) or a creature document (evaluated as\n"
-    "'assemble' does) headless into a PNG. --size defaults to the view's own; --smooth N draws the\n"
-    "skin's Catmull-Clark limit surface after N levels (default 2; 0: the quad cage as it is);\n"
-    "--xray shows the bones through the skin, --wireframe the cage's quads over it, --silhouette a\n"
-    "black shape on white for drawing over, --transparent an alpha background.";
+    "'assemble' does) headless into a PNG to draw over: clay on light paper, standing on a soft\n"
+    "contact shadow and a ground line (--no-ground: neither), framed with a margin.\n"
+    "--view picks a named view (default three-quarter); --yaw and --pitch (degrees: yaw 0 faces the\n"
+    "creature, -90 its right side; pitch 90 looks straight down) turn it, --fov sets the perspective's\n"
+    "vertical field of view, --ortho and --perspective the projection. --size defaults to 1024\n"
+    "pixels on the longer side, the other fitted to the creature. --smooth N draws the skin's\n"
+    "Catmull-Clark limit surface after N levels (default 2; 0: the quad cage as it is). --xray shows\n"
+    "the bones through the skin, --wireframe the cage's quads over it, --silhouette a black shape\n"
+    "on white, --lineart black outlines, contours and creases on white, --transparent an alpha\n"
+    "background. --turnaround draws one sheet: front, side, back and top to one scale with a scale\n"
+    "bar, and the view the camera options choose (default three-quarter), each labelled.";
 
 int runRender(const Words& args) {
   for (const std::string& a : args)
@@ -146,14 +156,15 @@ int runRender(const Words& args) {
     list = creatureDrawList(*creature.evaluation.state, creature.welded.ok() ? &creature.welded.mesh : nullptr);
     parts = creature.document.document.parts.size();
   }
-  std::vector<std::uint8_t> rgba;
+  Image image;
   std::string bytes, error;
-  if (std::string e = renderImage(list, req.picture, rgba); !e.empty()) return fail(e);
-  if (!io::encodePng(req.picture.width, req.picture.height, rgba, bytes, error)) return fail(req.png.string() + ": " + error);
+  if (req.picture.title.empty()) req.picture.title = documentTitle(req.input);
+  if (std::string e = renderImage(list, req.picture, image); !e.empty()) return fail(e);
+  if (!io::encodePng(image.width, image.height, image.rgba, bytes, error)) return fail(req.png.string() + ": " + error);
   outputs.add(req.png, std::move(bytes));
   if (io::WriteResult w = outputs.commit(); !w) return fail(w.error);
-  std::printf("wrote %s (%dx%d, %s view, %zu parts)\n", req.png.string().c_str(), req.picture.width,
-              req.picture.height, std::string(render::namedViewName(req.picture.view)).c_str(), parts);
+  std::printf("wrote %s (%dx%d, %s, %zu parts)\n", req.png.string().c_str(), image.width, image.height,
+              describePicture(req.picture).c_str(), parts);
   return 0;
 }
 

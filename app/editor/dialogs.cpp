@@ -54,20 +54,7 @@ fs::path drawListing(EditorApp& app) {
 void runPathAction(EditorApp& app, const std::string& kind, const std::filesystem::path& path) {
   if (kind == "open") return openFile(app, path);
   if (kind == "saveas") return saveFile(app, path);
-  if (kind == "screenshot") {
-    ScreenshotRequest r;
-    r.file = path;
-    auto& d = app.screenshotDialog;
-    r.width = d.width;
-    r.height = d.height;
-    r.useCurrentView = d.view == 0;
-    const render::NamedView views[] = {render::NamedView::Side, render::NamedView::Side, render::NamedView::Front,
-                                       render::NamedView::Top, render::NamedView::ThreeQuarter};
-    r.view = views[d.view];
-    r.transparent = d.transparent;
-    r.silhouette = d.silhouette;
-    return reportResult(app, writeScreenshot(app, r));
-  }
+  if (kind == "screenshot") return reportResult(app, writeScreenshot(app, screenshotRequest(app, path)));
   if (!app.shown) return app.say("Export: nothing to export", true);
   ExportFormat f = kind == "export-obj"        ? ExportFormat::Obj
                    : kind == "export-glb"      ? ExportFormat::Glb
@@ -136,19 +123,7 @@ void drawDialogs(EditorApp& app) {
     } else if (!fs::is_regular_file(target, ec)) {
       ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1), "No such file: %s", displayPath(target).c_str());
     }
-    if (k == "screenshot") {
-      auto& d = app.screenshotDialog;
-      ImGui::SetNextItemWidth(200);
-      ImGui::InputInt2("Size (px)", &d.width);
-      d.width = std::clamp(d.width, 16, 8192);
-      d.height = std::clamp(d.height, 16, 8192);
-      const char* views[] = {"Current direction", "Side", "Front", "Top", "Three-quarter"};
-      ImGui::SetNextItemWidth(200);
-      ImGui::Combo("View", &d.view, views, 5);
-      ImGui::Checkbox("Transparent background", &d.transparent);
-      ImGui::SameLine();
-      ImGui::Checkbox("Flat silhouette", &d.silhouette);
-    }
+    if (k == "screenshot") drawScreenshotOptions(app);
     bool ok = ImGui::Button(k == "open" ? "Open" : k == "saveas" ? "Save" : "Write", ImVec2(120, 0));
     app.recordItem("dialog:ok");
     if (!use.empty()) target = use;

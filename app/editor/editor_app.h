@@ -20,6 +20,7 @@
 #include "app/editor/model/file_paths.h"
 #include "app/editor/model/gizmo.h"
 #include "app/editor/model/picking.h"
+#include "app/cli/creature_scene.h"
 #include "app/editor/navigation.h"
 #include "app/platform/file_dialog.h"
 #include "engine/creature/evaluate.h"
@@ -120,10 +121,15 @@ struct EditorApp {
     glm::vec3 translate{0}, rotate{0};
     float scale = 1;
   } numeric;
+  // Export > Screenshot's options (screenshot.cpp): the command line's picture options.
   struct ScreenshotDialog {
     int width = 1600, height = 1200;
-    int view = 0;  // 0 current, 1 side, 2 front, 3 top, 4 three-quarter
-    bool transparent = false, silhouette = false;
+    bool fit = true;  // the longer of width and height kept, the other fitted to the creature
+    int view = 0;     // 0 the viewport's direction, 1 side, 2 front, 3 back, 4 top, 5 three-quarter, 6 custom
+    float yaw = -40, pitch = 15, fov = 30;  // custom
+    bool ortho = false;                     // custom
+    int look = 0;  // 0 clay, 1 silhouette, 2 line art
+    bool xray = false, wireframe = false, ground = true, transparent = false, turnaround = false;
   } screenshotDialog;
 
   std::string status;
@@ -218,12 +224,13 @@ void buildSilhouette(EditorApp& app);
 void destroySilhouette(EditorApp& app);
 struct ScreenshotRequest {
   std::filesystem::path file;
-  int width = 1600, height = 1200;
-  render::NamedView view = render::NamedView::ThreeQuarter;
-  bool useCurrentView = true;
-  bool transparent = false;
-  bool silhouette = false;
+  PictureOptions picture;  // as `beastmaster render` takes them (app/cli/creature_scene.h)
 };
+// The request the screenshot options make for `file`; the viewport's camera for "current".
+ScreenshotRequest screenshotRequest(const EditorApp& app, const std::filesystem::path& file);
+// The options under the Screenshot dialog's path field.
+void drawScreenshotOptions(EditorApp& app);
+// Draws the shown creature as `beastmaster render` would (the same picture code) and writes it.
 CommandResult writeScreenshot(EditorApp& app, const ScreenshotRequest& r);
 CommandResult writeWindowPng(EditorApp& app, const std::filesystem::path& file);
 

@@ -103,7 +103,8 @@ click $(centre menu:Export:OBJ)
 wait_for '^dialog:path '
 keys Return
 wait_for '^status ok exported .*creature.obj'
-# A typed "~/" is the home folder: Export > Screenshot to ~/typed (the extension added).
+# A typed "~/" is the home folder: Export > Screenshot to ~/typed (the extension added), with the
+# default options (clay, fitted to the creature, 1600 on the longer side).
 click $(centre menu:Export)
 wait_for '^menu:Export:Screenshot '
 click $(centre menu:Export:Screenshot)
@@ -111,7 +112,7 @@ wait_for '^dialog:path '
 keys ctrl a
 xdotool type --delay 60 '~/typed'; sleep 0.4
 keys Return
-wait_for '^status ok wrote ~/typed.png'
+wait_for '^status ok wrote ~/typed.png \(([0-9]+x1600|1600x[0-9]+), '
 [ -s "$HOME/typed.png" ] || fail "the screenshot typed as ~/typed is not in the home folder"
 keys ctrl q
 for ((i = 0; i < 100; i++)); do kill -0 $PID 2>/dev/null || break; sleep 0.1; done
@@ -134,6 +135,14 @@ assert abs(parts["Neck"]["translate"][0] - moved[0]) < 1e-4, "the neck moved wit
 print("saved document OK:", len(parts), "parts,", len(d["connections"]), "connection(s), moved x by %.3f m" % moved[0])
 PY
 [ -s "$OUT/window.png" ] || fail "no window screenshot"
+python3 - "$HOME/typed.png" <<'PY' || fail "Export > Screenshot did not write a PNG 1600 on its longer side"
+import struct, sys
+head = open(sys.argv[1], "rb").read(24)
+assert head[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+w, h = struct.unpack(">II", head[16:24])
+assert max(w, h) == 1600 and min(w, h) < 1600, (w, h)
+print("screenshot OK: %dx%d" % (w, h))
+PY
 grep -q '^f ' "$OUT/creature.obj" || fail "the OBJ export has no faces"
 grep -q '^newmtl Neck' "$OUT/creature.mtl" || fail "the OBJ export has no material library with the parts"
 grep -qE '^frame time: median [0-9.]+ ms, p95 [0-9.]+ ms, max [0-9.]+ ms' "$OUT/stdout.txt" || fail "--frame-times printed no median, p95 and max"

@@ -93,18 +93,93 @@ TEST_CASE("render command: the fixture animal to a PNG", "[app][cli][render]") {
   }
 }
 
-TEST_CASE("render command: silhouette has two colours, transparent has clear corners", "[app][cli][render]") {
+TEST_CASE("render command: silhouette is one shape with an anti-aliased outline, transparent has clear corners",
+          "[app][cli][render]") {
   fs::path sil = scratch() / "sil.png", tr = scratch() / "tr.png";
   REQUIRE(run(kFixture + " --png '" + sil.string() + "' --size 160x120 --silhouette").exitCode == 0);
   Png s = readPng(sil);
-  std::set<std::uint32_t> colours;
-  for (size_t i = 0; i < s.rgba.size(); i += 4)
-    colours.insert(s.rgba[i] | s.rgba[i + 1] << 8 | s.rgba[i + 2] << 16);
-  CHECK(colours.size() == 2);
+  // Paper, ink and blends of the two along the outline: few of them, all grey-on-the-line.
+  const unsigned char* paper = s.at(0, 0);
+  int ink = 0, blends = 0;
+  for (int y = 0; y < s.h; ++y)
+    for (int x = 0; x < s.w; ++x) {
+      const unsigned char* p = s.at(x, y);
+      if (p[0] == paper[0] && p[1] == paper[1] && p[2] == paper[2]) continue;
+      if (p[0] < 20) ++ink;
+      else ++blends;
+    }
+  CHECK(ink > 1000);
+  CHECK(blends > 30);
+  CHECK(blends < ink / 3);
   REQUIRE(run(kFixture + " --png '" + tr.string() + "' --size 160x120 --transparent --xray --wireframe").exitCode == 0);
   Png t = readPng(tr);
   CHECK(t.at(0, 0)[3] == 0);
   CHECK(t.at(159, 119)[3] == 0);
+}
+
+TEST_CASE("render command: without --size the picture is 1024 on its longer side, fitted to the creature",
+          "[app][cli][render]") {
+  fs::path out = scratch() / "fitted.png";
+  Run r = run(kFixture + " --png '" + out.string() + "' --view side --no-ground");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  Png img = readPng(out);
+  CHECK(std::max(img.w, img.h) == 1024);
+  CHECK(std::min(img.w, img.h) < 1024);
+}
+
+TEST_CASE("render command: --yaw, --pitch, --fov and --ortho choose the camera", "[app][cli][render]") {
+  // The fixture seen from its right and from its left are mirror images of each other.
+  auto shape = [&](const std::string& camera) {
+    fs::path png = scratch() / "camera.png";
+    Run r = run(kFixture + " --png '" + png.string() + "' --size 120x90 --silhouette " + camera);
+    INFO(camera << "\n" << r.err);
+    REQUIRE(r.exitCode == 0);
+    Png img = readPng(png);
+    std::vector<bool> m;
+    for (int y = 0; y < img.h; ++y)
+      for (int x = 0; x < img.w; ++x) m.push_back(img.at(x, y)[0] < 128);
+    return m;
+  };
+  const std::vector<bool> right = shape("--yaw -90 --pitch 0 --ortho"), left = shape("--yaw 90 --pitch 0 --ortho");
+  const std::vector<bool> named = shape("--view side");
+  int differ = 0, mirrored = 0, area = 0;
+  for (int y = 0; y < 90; ++y)
+    for (int x = 0; x < 120; ++x) {
+      area += right[std::size_t(y * 120 + x)];
+      differ += right[std::size_t(y * 120 + x)] != named[std::size_t(y * 120 + x)];
+      mirrored += right[std::size_t(y * 120 + x)] != left[std::size_t(y * 120 + 119 - x)];
+    }
+  CHECK(area > 500);
+  CHECK(differ == 0);               // --yaw -90 --pitch 0 --ortho is the side view
+  CHECK(mirrored < area / 20);      // the other side is its mirror image
+  // A wide lens from the same direction draws a different shape (perspective), framed all the same.
+  const std::vector<bool> wide = shape("--yaw -90 --pitch 0 --fov 100");
+  int wideDiffer = 0;
+  for (std::size_t i = 0; i < wide.size(); ++i) wideDiffer += wide[i] != right[i];
+  CHECK(wideDiffer > area / 50);
+}
+
+TEST_CASE("render command: --lineart is black lines on white, --turnaround one labelled sheet", "[app][cli][render]") {
+  fs::path art = scratch() / "art.png", sheet = scratch() / "sheet.png";
+  Run r = run(kFixture + " --png '" + art.string() + "' --size 160x120 --lineart");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  Png a = readPng(art);
+  int white = 0, black = 0;
+  for (int y = 0; y < a.h; ++y)
+    for (int x = 0; x < a.w; ++x) {
+      white += a.at(x, y)[0] == 255 ? 1 : 0;
+      black += a.at(x, y)[0] < 40 ? 1 : 0;
+    }
+  CHECK(white > a.w * a.h * 7 / 10);
+  CHECK(black > 100);
+  r = run(kFixture + " --png '" + sheet.string() + "' --turnaround --size 900x600");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  Png t = readPng(sheet);
+  CHECK(t.w == 900);
+  CHECK(t.h == 600);
 }
 
 TEST_CASE("render command: --smooth draws the limit surface, inside the cage's silhouette", "[app][cli][render]") {
@@ -167,7 +242,14 @@ TEST_CASE("render command: errors are one line, non-zero, and leave no PNG", "[a
     std::string says;
   };
   const std::string png = " --png '" + out.string() + "'";
-  for (const Case& c : {Case{kFixture + png + " --view back", 2, "expected side, front, top or three-quarter"},
+  for (const Case& c : {Case{kFixture + png + " --view rear", 2, "expected side, front, back, top or three-quarter"},
+                        Case{kFixture + png + " --yaw left", 2, "--yaw 'left': expected degrees"},
+                        Case{kFixture + png + " --pitch 95", 2, "--pitch '95': expected degrees above the horizon, -90 to 90"},
+                        Case{kFixture + png + " --fov 2", 2, "--fov '2': expected the vertical field of view"},
+                        Case{kFixture + png + " --fov 40 --ortho", 2, "--fov is the perspective's field of view"},
+                        Case{kFixture + png + " --ortho --perspective", 2, "--ortho and --perspective: give one"},
+                        Case{kFixture + png + " --lineart --silhouette", 2, "two looks: give one of them"},
+                        Case{kFixture + png + " --lineart --xray", 2, "--lineart draws lines only"},
                         Case{kFixture + png + " --size 12", 2, "expected WIDTHxHEIGHT"},
                         Case{kFixture + png + " --size 0x5", 2, "expected WIDTHxHEIGHT"},
                         Case{kFixture, 2, "--png OUT.png is required"},
