@@ -2,8 +2,10 @@
 # Re-renders the README's gallery: for each built-in animal, docs/animals/<id>.png is a
 # three-quarter clay view of the smooth surface (render's default, two Catmull-Clark levels) and a
 # side silhouette, 800 x 560 each, side by side; for each example creature,
-# docs/examples/<name>.png a side x-ray view (skin over bones) and a three-quarter clay view. Needs the release build (scripts/build.sh) and
-# ImageMagick's convert.
+# docs/examples/<name>.png a side x-ray view (skin over bones) and a three-quarter clay view; and
+# the griffin's turnaround sheet and three-quarter line art (docs/examples/griffin-turnaround.png,
+# griffin-lineart.png), as render draws them by default. Needs the release build
+# (scripts/build.sh) and ImageMagick's convert.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/app/beastmaster
@@ -29,3 +31,6 @@ for doc in assets/examples/*.beast.json; do
   name=$(basename "$doc" .beast.json)
   creature "$doc" "docs/examples/$name.png"
 done
+griffin=assets/examples/griffin.beast.json
+"$bin" render "$griffin" --png docs/examples/griffin-turnaround.png --turnaround
+"$bin" render "$griffin" --png docs/examples/griffin-lineart.png --lineart
