@@ -137,10 +137,13 @@ std::string renderTurnaround(SceneRenderer& renderer, const DrawList& list, cons
   const int sheetW = spec.width > 0 ? spec.width : kSheetWidth;
   const float col = float(sheetW) / 3.0f, pad = kPad * col, band = kLabelBand * col;
   float scale = (col - 2 * pad) / longest;
-  if (given) scale = std::min(scale, (float(spec.height) - 2 * band - 4 * pad) / (e.y + second));
+  const float tallest = given ? float(spec.height) : float(kMaxSheetHeight);
+  scale = std::min(scale, (tallest - 2 * band - 4 * pad) / (e.y + second));
   if (!(scale > 0)) return "turnaround: " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is too small for a sheet";
   const int row1 = int(std::lround(band + 2 * pad + e.y * scale));
-  const int sheetH = given ? spec.height : row1 + int(std::lround(std::max(band + 2 * pad + second * scale, kInfoHeight * col)));
+  const int sheetH = given ? spec.height
+                           : std::min(kMaxSheetHeight, row1 + int(std::lround(std::max(band + 2 * pad + second * scale,
+                                                                                        kInfoHeight * col))));
   const int row2 = sheetH - row1;
   if (row2 <= int(band) + 2) return "turnaround: " + std::to_string(sheetW) + "x" + std::to_string(sheetH) + " is too small for a sheet";
   out.pixelsPerMetre = scale;

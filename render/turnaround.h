@@ -30,6 +30,9 @@ namespace bm::render {
 
 // A sheet's width when the caller gives no size: three cells of 800 pixels.
 inline constexpr int kSheetWidth = 2400;
+// A sheet made to its layout is at most this tall (a very tall, thin creature gets a smaller
+// scale instead of a picture of gigabytes).
+inline constexpr int kMaxSheetHeight = 8192;
 
 struct TurnaroundSpec {
   // The look of every cell (look, x-ray, wireframe, ground, transparency, colours); its camera's
