@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -79,6 +80,19 @@ struct ConnectionList {
   std::vector<BoneConnection> entries;
 };
 
+struct SkinBinding;  // engine/skin/skin_follow.h
+
+// What is derived from an asset once and kept with it: the binding of its skin to its bones
+// (engine/skin/skin_follow.h, assetBinding). Thread-safe; a copy of an asset starts empty, since
+// it may be changed before it is used.
+struct AssetCache {
+  AssetCache() = default;
+  AssetCache(const AssetCache&) {}
+  AssetCache& operator=(const AssetCache&) { return *this; }
+  mutable std::mutex mutex;
+  mutable std::shared_ptr<const SkinBinding> skinBinding;
+};
+
 struct PartAsset {
   std::string animal;  // animal id
   Slot slot = Slot::Chest;
@@ -87,6 +101,7 @@ struct PartAsset {
   std::vector<Locator> locators;
   std::vector<Border> borders;
   std::vector<ConnectionList> connections;
+  AssetCache cache;
 
   const Bone* findBone(std::string_view name) const;
   const Locator* findLocator(std::string_view name) const;

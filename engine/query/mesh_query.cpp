@@ -129,7 +129,8 @@ std::unique_ptr<MeshQuery> MeshQuery::build(const std::vector<MeshQueryInput>& i
   }
   RTCScene scene = rtcNewScene(dev);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
-  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  // Context filters: crossings() collects every hit along a ray in one traversal.
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   q->scene_ = scene;
   q->geometries_.reserve(inputs.size());
   for (const MeshQueryInput& in : inputs) {
@@ -240,15 +241,89 @@ RayHit MeshQuery::intersect(const glm::vec3& origin, const glm::vec3& direction,
   return h;
 }
 
-int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) const {
+namespace {
+
+// Hits closer than this (relative to 1 + t) along a ray count once: a ray through a shared edge
+// or vertex meets two or more triangles at one point, their t apart by float rounding (seen: 4e-6
+// at t = 1.8). Two real crossings this close would need a skin 10 micrometres thin.
+constexpr float kSameCrossing = 1e-5f;
+// The restarting count starts its next query this far (relative) past each hit.
+constexpr float kRestartPast = 1e-6f;
+// Hits collected per ray in one traversal; a ray through more layers of skin than this is
+// counted by restarting after each hit instead.
+constexpr int kMaxCollected = 64;
+
+struct CrossingContext {
+  RTCIntersectContext base;  // first: Embree hands back a pointer to it
+  int count = 0;
+  bool overflow = false;
+  struct Hit {
+    float t;
+    unsigned geometry, triangle;
+  } hits[kMaxCollected];
+};
+
+// Records the hit and rejects it, so the traversal goes on to every other hit along the ray.
+void collectHit(const RTCFilterFunctionNArguments* args) {
+  auto* c = reinterpret_cast<CrossingContext*>(const_cast<RTCIntersectContext*>(args->context));
+  if (args->valid[0] == 0) return;
+  args->valid[0] = 0;
+  if (c->count == kMaxCollected) {
+    c->overflow = true;
+    return;
+  }
+  c->hits[c->count++] = {RTCRayN_tfar(args->ray, args->N, 0), RTCHitN_geomID(args->hit, args->N, 0),
+                         RTCHitN_primID(args->hit, args->N, 0)};
+}
+
+}  // namespace
+
+int MeshQuery::crossingsByRestart(const glm::vec3& origin, const glm::vec3& direction) const {
   int n = 0;
   float t = 0;
   for (int guard = 0; guard < 4096; ++guard) {
     RayHit h = intersect(origin, direction, t);
     if (!h.hit) break;
     ++n;
-    t = h.t + 1e-6f * (1.0f + h.t);
+    t = h.t + kRestartPast * (1.0f + h.t);
   }
+  return n;
+}
+
+int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) const {
+  if (!usable(origin) || !usable(direction)) return 0;
+  const float len = glm::length(direction);
+  if (!(len > 0) || !std::isfinite(len)) return 0;
+  const glm::vec3 d = direction / len;
+  CrossingContext ctx;
+  rtcInitIntersectContext(&ctx.base);
+  ctx.base.filter = &collectHit;
+  RTCRayHit rh;
+  rh.ray.org_x = origin.x, rh.ray.org_y = origin.y, rh.ray.org_z = origin.z;
+  rh.ray.dir_x = d.x, rh.ray.dir_y = d.y, rh.ray.dir_z = d.z;
+  rh.ray.tnear = 0;
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.time = 0;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(static_cast<RTCScene>(scene_), &ctx.base, &rh);
+  if (ctx.overflow) return crossingsByRestart(origin, direction);
+  // The same triangle reported twice is one hit; then hits within kSameCrossing of the last
+  // counted one are the same crossing, as the restarting count skips them.
+  auto* end = ctx.hits + ctx.count;
+  std::sort(ctx.hits, end, [](const auto& a, const auto& b) {
+    return a.t != b.t ? a.t < b.t : (a.geometry != b.geometry ? a.geometry < b.geometry : a.triangle < b.triangle);
+  });
+  int n = 0;
+  float next = 0;
+  for (auto* h = ctx.hits; h != end; ++h)
+    if (h->t >= next) {
+      ++n;
+      next = h->t + kSameCrossing * (1.0f + h->t);
+    }
   return n;
 }
 
@@ -257,9 +332,10 @@ bool MeshQuery::inside(const glm::vec3& p) const {
   static const glm::vec3 dirs[3] = {glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5401f)),
                                     glm::normalize(glm::vec3(-0.7071f, 0.1377f, 0.6934f)),
                                     glm::normalize(glm::vec3(0.2113f, -0.9012f, 0.3785f))};
-  int votes = 0;
-  for (const glm::vec3& d : dirs) votes += crossings(p, d) % 2;
-  return votes >= 2;
+  // Majority of three: when the first two agree the third cannot change the outcome.
+  const int a = crossings(p, dirs[0]) % 2, b = crossings(p, dirs[1]) % 2;
+  if (a == b) return a == 1;
+  return crossings(p, dirs[2]) % 2 == 1;
 }
 
 }  // namespace bm

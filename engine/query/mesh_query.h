@@ -81,11 +81,17 @@ class MeshQuery {
   // directions, majority vote (robust to a ray grazing an edge).
   bool inside(const glm::vec3& p) const;
 
+  // How many times the ray origin + t * direction, t >= 0, crosses the surface: every hit, in one
+  // traversal, hits at one point (an edge, a vertex) counted once. The same count as restarting
+  // a first-hit query just past each hit (crossingsByRestart), which it falls back to for a ray
+  // through more than 64 layers.
+  int crossings(const glm::vec3& origin, const glm::vec3& direction) const;
+  int crossingsByRestart(const glm::vec3& origin, const glm::vec3& direction) const;
+
   std::size_t geometryCount() const { return geometries_.size(); }
 
  private:
   MeshQuery() = default;
-  int crossings(const glm::vec3& origin, const glm::vec3& direction) const;
   struct Geometry {
     std::vector<glm::vec3> positions;
     std::vector<std::array<std::uint32_t, 3>> triangles;

@@ -93,9 +93,19 @@ std::vector<glm::vec3> boneDisplacements(const SkinBinding& binding,
   return d;
 }
 
+std::shared_ptr<const SkinBinding> assetBinding(const PartAsset& asset) {
+  std::lock_guard<std::mutex> lock(asset.cache.mutex);
+  if (!asset.cache.skinBinding) {
+    std::vector<const TriMesh*> bones;
+    for (const Bone& b : asset.bones) bones.push_back(&b.mesh);
+    asset.cache.skinBinding = std::make_shared<const SkinBinding>(bindSkin(asset.skin.positions, bones));
+  }
+  return asset.cache.skinBinding;
+}
+
 SkinFollowStats followBones(QuadMesh& skin, const std::vector<const TriMesh*>& reference,
                             const std::vector<const TriMesh*>& current,
-                            const SkinFollowOptions& options) {
+                            const SkinFollowOptions& options, const SkinBinding* given) {
   const auto t0 = std::chrono::steady_clock::now();
   SkinFollowStats stats;
   const std::size_t n = skin.positions.size();
@@ -112,7 +122,9 @@ SkinFollowStats followBones(QuadMesh& skin, const std::vector<const TriMesh*>& r
     stats.milliseconds = skin::millisecondsSince(t0);
     return stats;
   }
-  const SkinBinding binding = bindSkin(skin.positions, reference, options.maxBindDistance);
+  SkinBinding made;
+  if (!given || given->anchors.size() != n) made = bindSkin(skin.positions, reference, options.maxBindDistance);
+  const SkinBinding& binding = given && given->anchors.size() == n ? *given : made;
   if (!binding.ok()) {
     stats.error = binding.error;
     stats.milliseconds = skin::millisecondsSince(t0);

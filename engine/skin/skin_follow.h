@@ -20,12 +20,14 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "engine/mesh.h"
+#include "engine/part.h"
 
 namespace bm {
 
@@ -47,6 +49,11 @@ struct SkinBinding {
 // Binds every skin position to its closest point on `reference` (one query geometry per bone).
 SkinBinding bindSkin(const std::vector<glm::vec3>& skin, const std::vector<const TriMesh*>& reference,
                      float maxBindDistance = std::numeric_limits<float>::infinity());
+
+// The binding of `asset`'s skin to all its bones, in asset space, made on first use and kept in
+// asset.cache. The closest point is unchanged by a rigid move or a uniform scale, so it binds
+// any part that is still its asset as placed (engine/skin/skin_stage.cpp checks that).
+std::shared_ptr<const SkinBinding> assetBinding(const PartAsset& asset);
 
 // Per skin vertex: anchor on `current` minus anchor on `reference` (zero for unbound vertices).
 // Empty with `error` set when the bone lists do not match the binding.
@@ -71,8 +78,10 @@ struct SkinFollowStats {
 };
 
 // Binds, computes the displacements, applies the border rules and moves the skin (bumps version).
+// With `binding` given (made for this skin and `reference`, e.g. assetBinding), it is used instead
+// of binding anew.
 SkinFollowStats followBones(QuadMesh& skin, const std::vector<const TriMesh*>& reference,
                             const std::vector<const TriMesh*>& current,
-                            const SkinFollowOptions& options = {});
+                            const SkinFollowOptions& options = {}, const SkinBinding* binding = nullptr);
 
 }  // namespace bm

@@ -74,6 +74,32 @@ void cutRingsInside(CreatureState& st, PartState& mover, Slot fixedSlot, const B
     }
 }
 
+// A part is still its asset as placed when every skin and bone vertex is within this of the
+// placed asset's (metres): float rounding of the placement is 1e-7 of a coordinate; any rule or
+// smoothing that ran moves vertices by far more.
+constexpr float kAsPlacedTolerance = 1e-5f;
+
+bool samePlaced(const std::vector<glm::vec3>& now, const std::vector<glm::vec3>& asset, const glm::mat4& placement) {
+  if (now.size() != asset.size()) return false;
+  for (std::size_t i = 0; i < now.size(); ++i)
+    if (glm::length(now[i] - glm::vec3(placement * glm::vec4(asset[i], 1.0f))) > kAsPlacedTolerance) return false;
+  return true;
+}
+
+// The asset's own binding (skin_follow.h, assetBinding) when the mover's skin and its reference
+// bones (`ref`, in asset order) are still its asset as placed; null otherwise (bind anew).
+std::shared_ptr<const SkinBinding> placedBinding(const PartState& mover, const PartState& before,
+                                                 const std::vector<const TriMesh*>& ref) {
+  const PartAsset* a = before.asset;
+  if (!a || mover.asset != a || ref.size() != a->bones.size() || before.bones.size() != a->bones.size()) return nullptr;
+  for (std::size_t i = 0; i < ref.size(); ++i)
+    if (ref[i] != &before.bones[i].mesh || before.bones[i].asset != &a->bones[i] || before.bones[i].inserted) return nullptr;
+  if (!samePlaced(mover.skin.positions, a->skin.positions, before.placement)) return nullptr;
+  for (std::size_t i = 0; i < ref.size(); ++i)
+    if (!samePlaced(ref[i]->positions, a->bones[i].mesh.positions, before.placement)) return nullptr;
+  return assetBinding(*a);
+}
+
 }  // namespace
 
 void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& outBefore,
@@ -121,7 +147,8 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   for (Slot s : connectedEarlier(st, moverSlot, fixedSlot))
     if (const Border* b = mover->findBorder(s)) fo.staticVertices.insert(fo.staticVertices.end(), b->loop.begin(), b->loop.end());
   if (!ref.empty()) {
-    SkinFollowStats fs = followBones(mover->skin, ref, cur, fo);
+    const std::shared_ptr<const SkinBinding> bound = placedBinding(*mover, moverBefore, ref);
+    SkinFollowStats fs = followBones(mover->skin, ref, cur, fo, bound.get());
     if (!fs.error.empty()) ss.problems.push_back("skin follow: " + fs.error);
     ss.verticesMoved = fs.verticesMoved;
     ss.maxFollowDisplacement = fs.maxDisplacement;

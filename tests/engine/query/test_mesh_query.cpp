@@ -122,3 +122,57 @@ TEST_CASE("a mesh with a huge or non-finite vertex is refused at build, naming t
     CHECK(err.find("vertex 5 is not finite or beyond") != std::string::npos);
   }
 }
+
+namespace {
+
+// A UV sphere of `rings` x `segments` (two poles), radius r about c.
+TriMesh sphere(int rings, int segments, float r, const glm::vec3& c) {
+  TriMesh m;
+  m.positions.push_back(c + glm::vec3(0, r, 0));
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const float th = 3.14159265f * float(i) / float(rings), ph = 6.2831853f * float(j) / float(segments);
+      m.positions.push_back(c + r * glm::vec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
+    }
+  m.positions.push_back(c - glm::vec3(0, r, 0));
+  const auto at = [&](int i, int j) { return std::uint32_t(1 + (i - 1) * segments + (j % segments)); };
+  const std::uint32_t south = std::uint32_t(m.positions.size() - 1);
+  for (int j = 0; j < segments; ++j) {
+    m.triangles.push_back({0, at(1, j + 1), at(1, j)});
+    m.triangles.push_back({south, at(rings - 1, j), at(rings - 1, j + 1)});
+    for (int i = 1; i + 1 < rings; ++i) {
+      m.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("crossings in one traversal count what restarting after each hit counts", "[query]") {
+  // Nested and overlapping shells (several layers along a ray), plus the cube's edges and corners.
+  const TriMesh a = sphere(9, 12, 1.0f, glm::vec3(0)), b = sphere(7, 10, 0.6f, glm::vec3(0.2f, 0, 0)),
+                c = sphere(11, 16, 0.8f, glm::vec3(0.7f, 0.1f, 0)), box = cube();
+  auto q = MeshQuery::build({{&a.positions, &a.triangles}, {&b.positions, &b.triangles},
+                             {&c.positions, &c.triangles}, {&box.positions, &box.triangles}});
+  REQUIRE(q);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+  int layers = 0;
+  for (int i = 0; i < 4000; ++i) {
+    // Rays along an axis or diagonally over the cube's faces and edges: one crossing meets two
+    // triangles. (Through a vertex exactly, the triangles' t differ by float rounding and either
+    // count may be off by one; inside() takes the majority of three rays for that.)
+    glm::vec3 o(u(rng), u(rng), u(rng)), d(u(rng), u(rng), u(rng));
+    if (i % 4 == 1) o = glm::vec3(u(rng), u(rng), -2), d = glm::vec3(0, 0, 1);
+    if (i % 4 == 2) d = glm::vec3(0, 0, 1);
+    if (i % 4 == 3) o = glm::vec3(u(rng), 0, 0), d = glm::vec3(1, 1, 0);
+    if (glm::length(d) < 1e-3f) continue;
+    const int n = q->crossings(o, d);
+    INFO("ray " << i);
+    CHECK(n == q->crossingsByRestart(o, d));
+    layers = std::max(layers, n);
+  }
+  CHECK(layers >= 5);  // the case that matters: many layers along one ray
+}
