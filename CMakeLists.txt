@@ -18,6 +18,7 @@ option(BM_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; docs/robu
 find_package(PkgConfig REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)

@@ -48,8 +48,12 @@ add_library(bm_engine STATIC
   skin/smooth.cpp
   skin/subdivide.cpp
   skin/limit_surface.cpp
+  skin/uv_cut.cpp
+  skin/uv_flatten.cpp
+  skin/uv_pack.cpp
+  skin/uv_unwrap.cpp
   validate.cpp
 )
 target_include_directories(bm_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bm_engine PUBLIC glm::glm PRIVATE OpenMeshCore embree TBB::tbb Threads::Threads)
+target_link_libraries(bm_engine PUBLIC glm::glm PRIVATE OpenMeshCore Eigen3::Eigen embree TBB::tbb Threads::Threads)
 target_compile_definitions(bm_engine PUBLIC GLM_ENABLE_EXPERIMENTAL)

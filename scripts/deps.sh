@@ -8,7 +8,7 @@
 set -euo pipefail
 
 build_pkgs=(build-essential cmake pkg-config
-  libglfw3-dev libimgui-dev libglm-dev libopenmesh-dev libembree-dev libtinygltf-dev
+  libglfw3-dev libimgui-dev libglm-dev libopenmesh-dev libeigen3-dev libembree-dev libtinygltf-dev
   nlohmann-json3-dev catch2 libstb-dev libepoxy-dev libegl-dev libegl1 libgl1-mesa-dri libsystemd-dev
   fonts-dejavu-core)  # the labels of turnaround sheets (io/font_file.h), read at run time
 # The file dialog tests: a private session bus and a fake portal in GLib's D-Bus (dbus-daemon,
