@@ -48,6 +48,7 @@ add_library(bm_engine STATIC
   skin/smooth.cpp
   skin/subdivide.cpp
   skin/limit_surface.cpp
+  skin/export_surface.cpp
   skin/uv_cut.cpp
   skin/uv_flatten.cpp
   skin/uv_pack.cpp

@@ -43,6 +43,10 @@ glm::vec3 toFrame(const glm::vec3& p, const ExportFrame& f) {
   return turned * unitsPerMetre(f.unit);
 }
 
+glm::vec3 turnToFrame(const glm::vec3& d, const ExportFrame& f) {
+  return f.up == UpAxis::Z ? glm::vec3(d.x, -d.z, d.y) : d;
+}
+
 QuadMesh inFrame(QuadMesh m, const ExportFrame& f) {
   for (glm::vec3& p : m.positions) p = toFrame(p, f);
   ++m.version;

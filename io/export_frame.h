@@ -32,6 +32,8 @@ std::string describeFrame(const ExportFrame& f);
 
 // The creature's point in the export frame.
 glm::vec3 toFrame(const glm::vec3& p, const ExportFrame& f);
+// A direction (a normal) in the export frame: turned, not scaled.
+glm::vec3 turnToFrame(const glm::vec3& d, const ExportFrame& f);
 // Every position of `m` in the export frame (quads and their winding unchanged: a rotation and a
 // positive scale keep the outside out).
 QuadMesh inFrame(QuadMesh m, const ExportFrame& f);

@@ -2,6 +2,8 @@
 #include "io/export_gltf.h"
 
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include <tiny_gltf.h>
 
@@ -10,91 +12,96 @@
 namespace bm::io {
 namespace {
 
-std::string checkMesh(const std::string& name, const QuadMesh* mesh) {
-  if (!mesh) return "part '" + name + "' has no mesh";
-  if (mesh->positions.empty() || mesh->quads.empty()) return "part '" + name + "' has an empty skin";
-  for (std::size_t v = 0; v < mesh->positions.size(); ++v) {
-    const auto& p = mesh->positions[v];
+std::string checkSurface(const ExportSurface& s) {
+  if (!s.ok()) return s.error;
+  const QuadMesh& mesh = s.surface.mesh;
+  if (mesh.positions.empty() || mesh.quads.empty() || s.surface.groups.empty()) return "the creature has an empty skin";
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const auto& p = mesh.positions[v];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      return "part '" + name + "': vertex " + std::to_string(v) + " has a non-finite coordinate";
+      return "vertex " + std::to_string(v) + " has a non-finite coordinate";
   }
-  for (const auto& q : mesh->quads)
+  for (const auto& q : mesh.quads)
     for (std::uint32_t v : q)
-      if (v >= mesh->positions.size()) return "part '" + name + "': a quad uses vertex " + std::to_string(v) + ", out of range";
+      if (v >= mesh.positions.size()) return "a quad uses vertex " + std::to_string(v) + ", out of range";
+  for (const auto& q : s.uv.quads)
+    for (std::uint32_t t : q)
+      if (t >= s.uv.uvs.size()) return "a quad uses UV " + std::to_string(t) + ", out of range";
   return {};
 }
 
-// Adds one triangulated skin as a mesh; returns the mesh index.
-int addSkin(tinygltf::Model& m, const std::string& name, const QuadMesh& skin) {
-  return gltf::addTriangleMesh(m, name, skin.positions, gltf::quadTriangleIndices(skin), true);
-}
+// glTF vertices for a set of groups: one per (vertex, UV) pair their quads use, in order of first
+// use, with the attributes the surface has (glTF's UV origin is the image's top left: v -> 1 - v).
+struct Vertices {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> index;
+  std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec2> uvs;
 
-// The welded surface as one mesh, a primitive per part over the shared vertices, with normals
-// (a vertex no quad uses, which a normal of zero would make invalid, points up).
-int addMergedSkin(tinygltf::Model& m, const std::string& name, const MergedSurface& s) {
-  std::vector<glm::vec3> normals = vertexNormals(s.mesh);
-  for (glm::vec3& n : normals)
-    if (n == glm::vec3(0.0f)) n = {0, 1, 0};
-  std::vector<gltf::PartIndices> parts;
-  for (const MergedGroup& g : s.groups) {
-    QuadMesh range;
-    range.quads.assign(s.mesh.quads.begin() + long(g.firstQuad), s.mesh.quads.begin() + long(g.firstQuad + g.quadCount));
-    parts.push_back({g.name, gltf::quadTriangleIndices(range)});
+  std::uint32_t of(const ExportSurface& s, std::uint32_t quad, int corner) {
+    const std::uint32_t v = s.surface.mesh.quads[quad][corner];
+    const bool hasUv = s.uv.quads.size() == s.surface.mesh.quads.size();
+    const std::uint32_t t = hasUv ? s.uv.quads[quad][corner] : 0;
+    auto [it, fresh] = index.emplace(std::pair{v, t}, static_cast<std::uint32_t>(positions.size()));
+    if (fresh) {
+      positions.push_back(s.surface.mesh.positions[v]);
+      if (s.normals.size() == s.surface.mesh.positions.size()) normals.push_back(s.normals[v]);
+      if (hasUv) uvs.push_back({s.uv.uvs[t].x, 1.0f - s.uv.uvs[t].y});
+    }
+    return it->second;
   }
-  return gltf::addPartedMesh(m, name, s.mesh.positions, normals, parts);
-}
+
+  std::vector<std::uint32_t> triangles(const ExportSurface& s, const MergedGroup& g) {
+    std::vector<std::uint32_t> idx;
+    idx.reserve(std::size_t(g.quadCount) * 6);
+    for (std::uint32_t q = g.firstQuad; q < g.firstQuad + g.quadCount && q < s.surface.mesh.quads.size(); ++q)
+      for (int c : {0, 1, 2, 0, 2, 3}) idx.push_back(of(s, q, c));
+    return idx;
+  }
+};
 
 }  // namespace
 
-bool encodeCreatureGlb(const std::vector<MergeInput>& parts, const GlbOptions& options, std::string& bytes,
-                       std::string& error) {
-  if (parts.empty()) {
-    error = "no parts to export";
+bool encodeCreatureGlb(const ExportSurface& s, const GlbOptions& options, std::string& bytes, std::string& error) {
+  if (std::string e = checkSurface(s); !e.empty()) {
+    error = e;
     return false;
   }
-  for (const MergeInput& p : parts)
-    if (std::string e = checkMesh(p.name, p.mesh); !e.empty()) {
-      error = e;
-      return false;
-    }
   tinygltf::Model m;
   m.asset.version = "2.0";
   m.asset.generator = "beastmaster";
   m.buffers.emplace_back();
   tinygltf::Scene scene;
   scene.name = "creature";
-  if (options.merged) {
-    // Only the welded surface: a second copy per part would put every vertex in the file twice.
-    const MergedSurface s = mergeParts(parts, options.welds);
-    if (!s.ok()) {
-      error = "merged mesh: " + s.error;
-      return false;
-    }
+  const std::vector<MergedGroup>& groups = s.surface.groups;
+  auto addNode = [&](const std::string& name, int mesh) {
     tinygltf::Node n;
-    n.name = options.mergedName;
-    n.mesh = addMergedSkin(m, options.mergedName, s);
+    n.name = name;
+    n.mesh = mesh;
     m.nodes.push_back(n);
-    scene.nodes.push_back(0);
+    scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+  };
+  if (options.merged) {
+    // One mesh: a second copy per part would put every vertex in the file twice.
+    Vertices v;
+    std::vector<gltf::PartIndices> parts;
+    for (std::size_t i = 0; i < groups.size(); ++i) parts.push_back({groups[i].name, i, v.triangles(s, groups[i])});
+    addNode(options.mergedName, gltf::addPartedMesh(m, options.mergedName, v.positions, v.normals, v.uvs, parts));
   } else {
-    for (const MergeInput& p : parts) {
-      tinygltf::Node n;
-      n.name = p.name;
-      n.mesh = addSkin(m, p.name + "/skin", *p.mesh);
-      m.nodes.push_back(n);
-      scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      Vertices v;
+      std::vector<gltf::PartIndices> parts{{groups[i].name, i, v.triangles(s, groups[i])}};
+      addNode(groups[i].name, gltf::addPartedMesh(m, groups[i].name + "/skin", v.positions, v.normals, v.uvs, parts));
     }
   }
   m.buffers[0].data.resize((m.buffers[0].data.size() + 3) & ~std::size_t(3), 0);
   m.scenes.push_back(scene);
   m.defaultScene = 0;
-  if (!gltf::encodeGlb(m, bytes, error)) return false;
-  return true;
+  return gltf::encodeGlb(m, bytes, error);
 }
 
-WriteResult writeCreatureGlb(const std::filesystem::path& file, const std::vector<MergeInput>& parts,
-                             const GlbOptions& options) {
+WriteResult writeCreatureGlb(const std::filesystem::path& file, const ExportSurface& surface, const GlbOptions& options) {
   std::string bytes, error;
-  if (!encodeCreatureGlb(parts, options, bytes, error)) {
+  if (!encodeCreatureGlb(surface, options, bytes, error)) {
     WriteResult r;
     r.ok = false;
     r.error = file.string() + ": " + error + "; nothing written";

@@ -36,35 +36,67 @@ std::string encodeMtl(const MergedSurface& surface) {
   return out;
 }
 
-std::string encodeObj(const MergedSurface& surface, const ExportFrame& frame, const std::string& mtl) {
+std::string encodeObj(const ExportSurface& es, const ExportFrame& frame, const std::string& mtl) {
+  const MergedSurface& surface = es.surface;
+  const bool uvs = !es.uv.empty() && es.uv.quads.size() == surface.mesh.quads.size();
+  const bool normals = es.normals.size() == surface.mesh.positions.size();
   std::string out;
-  out.reserve(surface.mesh.positions.size() * 40 + surface.mesh.quads.size() * 32 + 64);
-  out += "# beastmaster creature skin: " + describeFrame(frame) + "; quads, one group per part\n";
+  out.reserve(surface.mesh.positions.size() * (normals ? 80 : 40) + es.uv.uvs.size() * 24 + surface.mesh.quads.size() * 64 + 64);
+  out += "# beastmaster creature skin: " + describeFrame(frame) + "; quads, an object, group and material per part";
+  if (es.smoothLevels > 0) out += "; the smooth surface after " + std::to_string(es.smoothLevels) + " Catmull-Clark level(s)";
+  out += std::string(uvs ? "; UVs" : "") + (normals ? "; normals" : "") + "\n";
   if (!mtl.empty()) out += "mtllib " + mtl + "\n";
-  char buf[128];
+  char buf[160];
   for (const auto& creature : surface.mesh.positions) {
     const glm::vec3 p = toFrame(creature, frame);
     std::snprintf(buf, sizeof buf, "v %.9g %.9g %.9g\n", p.x, p.y, p.z);
     out += buf;
   }
+  if (uvs)
+    for (const glm::vec2& t : es.uv.uvs) {
+      std::snprintf(buf, sizeof buf, "vt %.7g %.7g\n", t.x, t.y);
+      out += buf;
+    }
+  if (normals)
+    for (const glm::vec3& creature : es.normals) {
+      const glm::vec3 n = turnToFrame(creature, frame);
+      std::snprintf(buf, sizeof buf, "vn %.6g %.6g %.6g\n", n.x, n.y, n.z);
+      out += buf;
+    }
   for (const MergedGroup& g : surface.groups) {
-    out += "g " + groupName(g.name) + "\n";
-    if (!mtl.empty()) out += "usemtl " + groupName(g.name) + "\n";
+    const std::string name = groupName(g.name);
+    out += "o " + name + "\ng " + name + "\n";
+    if (!mtl.empty()) out += "usemtl " + name + "\n";
     for (std::uint32_t f = g.firstQuad; f < g.firstQuad + g.quadCount && f < surface.mesh.quads.size(); ++f) {
       const auto& q = surface.mesh.quads[f];
-      std::snprintf(buf, sizeof buf, "f %u %u %u %u\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
-      out += buf;
+      out += "f";
+      for (int k = 0; k < 4; ++k) {
+        if (uvs && normals) std::snprintf(buf, sizeof buf, " %u/%u/%u", q[k] + 1, es.uv.quads[f][k] + 1, q[k] + 1);
+        else if (uvs) std::snprintf(buf, sizeof buf, " %u/%u", q[k] + 1, es.uv.quads[f][k] + 1);
+        else if (normals) std::snprintf(buf, sizeof buf, " %u//%u", q[k] + 1, q[k] + 1);
+        else std::snprintf(buf, sizeof buf, " %u", q[k] + 1);
+        out += buf;
+      }
+      out += "\n";
     }
   }
   return out;
 }
 
-WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& surface, const ExportFrame& frame,
+ExportSurface plainSurface(const MergedSurface& welded) {
+  ExportSurface s;
+  s.surface = welded;
+  s.error = welded.error;
+  return s;
+}
+
+WriteResult writeObj(const std::filesystem::path& file, const ExportSurface& es, const ExportFrame& frame,
                      bool withMtl) {
+  const MergedSurface& surface = es.surface;
   WriteResult r;
-  if (!surface.ok()) {
+  if (!es.ok() || !surface.ok()) {
     r.ok = false;
-    r.error = file.string() + ": cannot export the creature skin: " + surface.error;
+    r.error = file.string() + ": cannot export the creature skin: " + (es.ok() ? surface.error : es.error);
     return r;
   }
   for (std::size_t v = 0; v < surface.mesh.positions.size(); ++v) {
@@ -77,7 +109,7 @@ WriteResult writeObj(const std::filesystem::path& file, const MergedSurface& sur
   }
   OutputSet out;
   const std::filesystem::path mtl = mtlPathFor(file);
-  out.add(file, encodeObj(surface, frame, withMtl ? mtl.filename().string() : std::string()));
+  out.add(file, encodeObj(es, frame, withMtl ? mtl.filename().string() : std::string()));
   if (withMtl) out.add(mtl, encodeMtl(surface));
   return out.commit();
 }

@@ -33,7 +33,8 @@ int addAccessor(tinygltf::Model& m, const void* data, size_t bytes, int target, 
 }  // namespace
 
 int addPartedMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
-                  const std::vector<glm::vec3>& normals, const std::vector<PartIndices>& parts) {
+                  const std::vector<glm::vec3>& normals, const std::vector<glm::vec2>& uvs,
+                  const std::vector<PartIndices>& parts) {
   const int pos = addAccessor(m, positions.data(), positions.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER,
                               TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, positions.size());
   const Aabb box = bounds(positions);  // of the very floats written, as the validator checks
@@ -41,21 +42,26 @@ int addPartedMesh(tinygltf::Model& m, const std::string& name, const std::vector
     m.accessors[size_t(pos)].minValues = {box.min.x, box.min.y, box.min.z};
     m.accessors[size_t(pos)].maxValues = {box.max.x, box.max.y, box.max.z};
   }
-  const int nrm = addAccessor(m, normals.data(), normals.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER,
-                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, normals.size());
+  const int nrm = normals.empty() ? -1
+                                 : addAccessor(m, normals.data(), normals.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                               TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, normals.size());
+  const int tex = uvs.empty() ? -1
+                              : addAccessor(m, uvs.data(), uvs.size() * 8, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                            TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, uvs.size());
   tinygltf::Mesh mesh;
   mesh.name = name;
   for (size_t i = 0; i < parts.size(); ++i) {
     tinygltf::Material mat;
     mat.name = parts[i].name;
-    const std::array<float, 3> t = partTint(i);
+    const std::array<float, 3> t = partTint(parts[i].tint);
     mat.pbrMetallicRoughness.baseColorFactor = {t[0], t[1], t[2], 1.0};
     mat.pbrMetallicRoughness.metallicFactor = 0.0;
     mat.pbrMetallicRoughness.roughnessFactor = 0.8;
     m.materials.push_back(mat);
     tinygltf::Primitive prim;
     prim.attributes["POSITION"] = pos;
-    prim.attributes["NORMAL"] = nrm;
+    if (nrm >= 0) prim.attributes["NORMAL"] = nrm;
+    if (tex >= 0) prim.attributes["TEXCOORD_0"] = tex;
     prim.indices = addAccessor(m, parts[i].indices.data(), parts[i].indices.size() * 4,
                                TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                                TINYGLTF_TYPE_SCALAR, parts[i].indices.size());

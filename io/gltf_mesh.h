@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <tiny_gltf.h>
 
@@ -20,18 +21,21 @@ namespace bm::io::gltf {
 int addTriangleMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
                     const std::vector<std::uint32_t>& indices, bool quadPairs);
 
-// One part of a mesh that shares its vertices with the others: a name (its material's) and its
-// triangle indices into the shared positions.
+// One part of a mesh that shares its vertices with the others: a name (its material's), the
+// index of its clay tint (io/part_tint.h) and its triangle indices into the shared vertices.
 struct PartIndices {
   std::string name;
+  std::size_t tint = 0;
   std::vector<std::uint32_t> indices;
 };
 
-// Appends the shared positions and unit normals once, then per part its indices, a material
-// named after it and a TRIANGLES primitive (extras.quads as above) using both shared accessors:
-// one mesh, each vertex once, the parts as primitives. Returns the mesh index.
+// Appends the shared positions, and unit normals and TEXCOORD_0 when given (empty: none), once,
+// then per part its indices, a material named after it and a TRIANGLES primitive (extras.quads as
+// above) over the shared accessors: one mesh, each vertex once, the parts as primitives. Returns
+// the mesh index.
 int addPartedMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
-                  const std::vector<glm::vec3>& normals, const std::vector<PartIndices>& parts);
+                  const std::vector<glm::vec3>& normals, const std::vector<glm::vec2>& uvs,
+                  const std::vector<PartIndices>& parts);
 
 // The model as binary glTF bytes (deterministic). False with `error` set when tinygltf fails.
 bool encodeGlb(tinygltf::Model& model, std::string& bytes, std::string& error);

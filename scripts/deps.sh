@@ -4,7 +4,8 @@
 # As root it runs apt-get; otherwise it prints the exact apt line to run and fails.
 # `test` also installs the outside checkers the tests run (they fail, not skip, without them):
 # the Khronos glTF validator from npm into tests/tools, assimp, the desktop-entry and AppStream
-# validators, and clang for the sanitizer build and the fuzzers (docs/robustness.md).
+# validators, Blender (its own importers read our exports back), and clang for the sanitizer
+# build and the fuzzers (docs/robustness.md).
 set -euo pipefail
 
 build_pkgs=(build-essential cmake pkg-config

@@ -1,5 +1,6 @@
 // beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]
 //                                    [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]
+//                                    [--up y|z] [--units m|cm|mm] [--no-mtl] [--normals] [--no-uvs] [--smooth-mesh N]
 //                                    [--png OUT.png [render's picture options]]
 //
 // Evaluates a creature document (parts placed, connections applied in order: bones, then the skin
@@ -22,8 +23,11 @@
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
 #include "engine/skin/subdivide.h"
+#include "engine/skin/export_surface.h"
+#include "engine/skin/limit_surface.h"
 #include "io/export_gltf.h"
 #include "io/export_frame.h"
+#include "io/export_options.h"
 #include "io/export_obj.h"
 #include "io/export_stl.h"
 #include "io/png.h"
@@ -38,11 +42,9 @@ namespace {
 struct AssembleRequest {
   fs::path document;
   std::optional<fs::path> skeleton, report, png, obj, glb, stl;
-  bool merged = false;
-  bool mtl = true;  // --obj writes its .mtl beside it unless --no-mtl
+  io::MeshExportOptions mesh;  // --merged, --no-mtl, --normals, --no-uvs, --smooth-mesh, --up, --units
+  bool noUvsGiven = false, smoothMeshGiven = false;
   int subdivide = 0;
-  std::optional<io::UpAxis> up;  // --up / --units: OBJ and STL (glb keeps glTF's Y-up metres)
-  std::optional<io::Unit> unit;
   PictureOptions picture;
   bool pictureOptionGiven = false;
 };
@@ -52,28 +54,32 @@ int fail(const std::string& message, int code = 1) {
   return code;
 }
 
-// The frame of an OBJ or STL file: the format's default, with what --up and --units say.
-io::ExportFrame frameFor(const AssembleRequest& r, io::ExportFrame f) {
-  if (r.up) f.up = *r.up;
-  if (r.unit) f.unit = *r.unit;
-  return f;
-}
-
 const char* kUsage =
     "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
     "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
-    "                            [--up y|z] [--units m|cm|mm] [--no-mtl]\n"
+    "                            [--up y|z] [--units m|cm|mm] [--no-mtl] [--normals] [--no-uvs] [--smooth-mesh N]\n"
     "                            [--png OUT.png [render's picture options: --view V, --yaw DEG, --lineart,\n"
     "                             --turnaround, ...]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
     "and writes what is asked for: the skeleton glTF, the assembly report (docs/formats.md), the skin\n"
-    "as OBJ (welded, quads, one group and material per part, OUT.mtl beside it unless --no-mtl), glb\n"
-    "(a node per part; --merged: instead one welded mesh with a primitive per part) or STL (welded\n"
-    "and closed), and a picture. --subdivide N Catmull-Clark subdivides every part's\n"
-    "skin N times (0-4) before assembly, for a sculpting base mesh. --up and --units set the frame of\n"
-    "the OBJ and STL files (defaults: OBJ y and m; STL z and mm, as slicers and Blender read it); glb\n"
-    "is always glTF's +Y up in metres. The picture takes render's options (see 'beastmaster render\n"
-    "--help'); --smooth N draws the skin's limit surface after N levels (default 2).";
+    "as OBJ (welded quads; an object, group and material per part, OUT.mtl beside it unless --no-mtl;\n"
+    "UVs; smooth normals with --normals), glb (a node per part with normals and UVs; --merged: instead\n"
+    "one welded mesh with a primitive per part) or STL (welded and closed), and a picture. The UVs are\n"
+    "an automatic unwrap, per part islands that do not overlap (--no-uvs: none). --smooth-mesh N writes\n"
+    "the OBJ, glb and STL as the smooth surface, the Catmull-Clark limit after N levels (0-3; default 0,\n"
+    "the quad cage). --subdivide N Catmull-Clark subdivides every part's skin N times (0-4) before\n"
+    "assembly, so the connections deform the denser mesh. --up and --units set the frame of the OBJ and\n"
+    "STL files (defaults: OBJ y and m; STL z and mm, as slicers and Blender read it); glb is always\n"
+    "glTF's +Y up in metres. The picture takes render's options (see 'beastmaster render --help');\n"
+    "--smooth N draws the skin's limit surface after N levels (default 2).";
+
+// A number of levels from 0 to `max`, or nullopt.
+std::optional<int> levelsArg(const std::string& s, int max) {
+  char* end = nullptr;
+  const long n = s.empty() ? -1 : std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || n < 0 || n > max) return std::nullopt;
+  return int(n);
+}
 
 std::string parseArgs(const Words& args, AssembleRequest& r) {
   std::vector<std::string> positional;
@@ -93,22 +99,27 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
                  : a == "--obj" ? r.obj : a == "--glb" ? r.glb : r.stl;
       slot = fs::path(*v);
     } else if (a == "--merged") {
-      r.merged = true;
+      r.mesh.merged = true;
     } else if (a == "--no-mtl") {
-      r.mtl = false;
+      r.mesh.mtl = false;
+    } else if (a == "--normals") {
+      r.mesh.normals = true;
+    } else if (a == "--no-uvs") {
+      r.mesh.uvs = false;
+      r.noUvsGiven = true;
     } else if (a == "--up") {
       std::string w = value().value_or("");
-      if (!(r.up = io::parseUpAxis(w))) return "--up '" + w + "': expected y or z";
+      if (!(r.mesh.up = io::parseUpAxis(w))) return "--up '" + w + "': expected y or z";
     } else if (a == "--units") {
       std::string w = value().value_or("");
-      if (!(r.unit = io::parseUnit(w))) return "--units '" + w + "': expected m, cm or mm";
-    } else if (a == "--subdivide") {
-      std::string s = value().value_or("");
-      char* end = nullptr;
-      long n = s.empty() ? -1 : std::strtol(s.c_str(), &end, 10);
-      if (s.empty() || *end != '\0' || n < 0 || n > kMaxSubdivideLevels)
-        return "--subdivide '" + s + "': expected a number of levels from 0 to " + std::to_string(kMaxSubdivideLevels);
-      r.subdivide = int(n);
+      if (!(r.mesh.unit = io::parseUnit(w))) return "--units '" + w + "': expected m, cm or mm";
+    } else if (a == "--subdivide" || a == "--smooth-mesh") {
+      const std::string v = value().value_or("");
+      const int max = a == "--subdivide" ? kMaxSubdivideLevels : kMaxSmoothLevels;
+      const std::optional<int> n = levelsArg(v, max);
+      if (!n) return a + " '" + v + "': expected a number of levels from 0 to " + std::to_string(max);
+      if (a == "--subdivide") r.subdivide = *n;
+      else r.mesh.smoothLevels = *n, r.smoothMeshGiven = true;
     } else if (std::string err; parsePictureOption(args, i, r.picture, err)) {
       if (!err.empty()) return err;
       r.pictureOptionGiven = true;
@@ -125,16 +136,19 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
   r.document = positional[0];
   if (r.pictureOptionGiven && !r.png) return "the picture options (--view, --size, --lineart, ...) need --png OUT.png";
   if (std::string e = checkPictureOptions(r.picture); !e.empty()) return e;
-  if (r.merged && !r.glb) return "--merged needs --glb OUT.glb";
-  if (!r.mtl && !r.obj) return "--no-mtl needs --obj OUT.obj";
-  if ((r.up || r.unit) && !r.obj && !r.stl) return "--up and --units set the frame of --obj and --stl: give one of them";
+  if (r.mesh.merged && !r.glb) return "--merged needs --glb OUT.glb";
+  if (!r.mesh.mtl && !r.obj) return "--no-mtl needs --obj OUT.obj";
+  if (r.mesh.normals && !r.obj) return "--normals needs --obj OUT.obj (glb always carries normals)";
+  if (r.noUvsGiven && !r.obj && !r.glb) return "--no-uvs needs --obj OUT.obj or --glb OUT.glb";
+  if (r.smoothMeshGiven && !r.obj && !r.glb && !r.stl) return "--smooth-mesh sets the mesh of --obj, --glb and --stl: give one of them";
+  if ((r.mesh.up || r.mesh.unit) && !r.obj && !r.stl) return "--up and --units set the frame of --obj and --stl: give one of them";
   // No output may overwrite the document or another output.
   std::vector<std::pair<std::string, fs::path>> files{{"CREATURE.json", r.document}};
   if (r.skeleton) files.push_back({"--skeleton", *r.skeleton});
   if (r.report) files.push_back({"--report", *r.report});
   if (r.png) files.push_back({"--png", *r.png});
   if (r.obj) files.push_back({"--obj", *r.obj});
-  if (r.obj && r.mtl) files.push_back({"--obj's material library", io::mtlPathFor(*r.obj)});
+  if (r.obj && r.mesh.mtl) files.push_back({"--obj's material library", io::mtlPathFor(*r.obj)});
   if (r.glb) files.push_back({"--glb", *r.glb});
   if (r.stl) files.push_back({"--stl", *r.stl});
   for (size_t i = 0; i < files.size(); ++i)
@@ -194,7 +208,7 @@ std::vector<fs::path> requestedOutputs(const AssembleRequest& r) {
   std::vector<fs::path> files;
   for (const std::optional<fs::path>* f : {&r.skeleton, &r.report, &r.obj, &r.glb, &r.stl, &r.png}) {
     if (*f) files.push_back(**f);
-    if (f == &r.obj && r.obj && r.mtl) files.push_back(io::mtlPathFor(*r.obj));
+    if (f == &r.obj && r.obj && r.mesh.mtl) files.push_back(io::mtlPathFor(*r.obj));
   }
   return files;
 }
@@ -214,34 +228,39 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     out.add(*req.report, io::encodeAssemblyReport(state, {req.document.string(), creature.evaluation.milliseconds}));
     done.push_back("assembly report");
   }
-  // The skin: welded once for OBJ and STL, per part (plus merged) for glb.
-  MergedSurface surface;
-  if (req.obj || req.stl) {
-    surface = mergeCreature(state);
-    if (!surface.ok()) return "welding the skin: " + surface.error;
+  // The skin: welded once, smoothed and unwrapped once for every mesh format.
+  ExportSurface surface;
+  if (req.obj || req.glb || req.stl) {
+    const MergedSurface welded = mergeCreature(state);
+    if (!welded.ok()) return "welding the skin: " + welded.error;
+    surface = exportSurface(welded, io::surfaceOptionsFor(req.mesh, bool(req.obj), bool(req.glb)));
+    if (!surface.ok()) return "the skin: " + surface.error;
   }
+  const std::string mesh = req.mesh.smoothLevels > 0 ? "smooth surface, " + std::to_string(req.mesh.smoothLevels) + " level(s)" : "cage";
   if (req.obj) {
     const fs::path mtl = io::mtlPathFor(*req.obj);
-    out.add(*req.obj, io::encodeObj(surface, frameFor(req, io::ExportFrame{}), req.mtl ? mtl.filename().string() : ""));
-    done.push_back("welded skin, quads, a group and material per part");
-    if (req.mtl) {
-      out.add(mtl, io::encodeMtl(surface));
+    const io::ExportFrame frame = io::frameOf(req.mesh, io::MeshFormat::Obj);
+    out.add(*req.obj, io::encodeObj(io::forObj(surface, req.mesh), frame, req.mesh.mtl ? mtl.filename().string() : ""));
+    done.push_back("welded " + mesh + ", quads, an object, group and material per part" + (req.mesh.uvs ? ", UVs" : "") +
+                   (req.mesh.normals ? ", normals" : "") + "; " + io::describeFrame(frame));
+    if (req.mesh.mtl) {
+      out.add(mtl, io::encodeMtl(surface.surface));
       done.push_back("a material per part for the OBJ");
     }
   }
   if (req.glb) {
-    CreatureSurfaceInput in = creatureSurfaceInput(state);
     io::GlbOptions go;
-    go.merged = req.merged;
-    go.welds = in.welds;
-    if (!io::encodeCreatureGlb(in.parts, go, bytes, error)) return req.glb->string() + ": " + error;
+    go.merged = req.mesh.merged;
+    if (!io::encodeCreatureGlb(surface, go, bytes, error)) return req.glb->string() + ": " + error;
     out.add(*req.glb, std::move(bytes));
-    done.push_back(req.merged ? "one welded mesh with normals, a primitive and material per part" : "a node per part");
+    done.push_back((req.mesh.merged ? "one welded mesh, a primitive and material per part" : "a node per part") +
+                   std::string(", ") + mesh + ", normals" + (req.mesh.uvs ? ", UVs" : ""));
   }
   if (req.stl) {
-    if (!io::encodeClosedStl(surface.mesh, bytes, error, nullptr, frameFor(req, io::kStlDefaultFrame))) return req.stl->string() + ": " + error;
+    const io::ExportFrame frame = io::frameOf(req.mesh, io::MeshFormat::Stl);
+    if (!io::encodeClosedStl(surface.surface.mesh, bytes, error, nullptr, frame)) return req.stl->string() + ": " + error;
     out.add(*req.stl, std::move(bytes));
-    done.push_back("welded and closed");
+    done.push_back("welded " + mesh + ", closed; " + io::describeFrame(frame));
   }
   if (req.png) {
     Image image;

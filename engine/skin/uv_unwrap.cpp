@@ -106,7 +106,9 @@ UvLayout unwrapGroups(const QuadMesh& mesh, const std::vector<MergedGroup>& grou
   std::vector<uv::PackItem> items(done.size());
   for (std::size_t i = 0; i < done.size(); ++i) items[i].uv = done[i].chart.uv;
   uv::packIslands(items);
-  layout.uvs.assign(1, glm::vec2(0.0f));  // index 0: the corners of quads outside every group
+  std::size_t grouped = 0;
+  for (const auto& d : done) grouped += d.piece.quads.size();
+  if (grouped < mesh.quads.size()) layout.uvs.assign(1, glm::vec2(0.0f));  // index 0: quads outside every group
   for (std::size_t i = 0; i < done.size(); ++i) {
     const std::uint32_t base = static_cast<std::uint32_t>(layout.uvs.size());
     for (const glm::dvec2& u : items[i].uv) layout.uvs.emplace_back(u);

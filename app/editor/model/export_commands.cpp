@@ -5,6 +5,7 @@
 #include "app/editor/model/file_paths.h"
 #include "engine/creature/evaluate.h"
 #include "engine/skin/creature_surface.h"
+#include "engine/skin/export_surface.h"
 #include "engine/skin/skin_stage.h"
 #include "io/export_gltf.h"
 #include "io/export_obj.h"
@@ -13,30 +14,35 @@
 
 namespace bm::app {
 
-CommandResult exportCreature(const CreatureState& state, ExportFormat format, const std::filesystem::path& file) {
-  CreatureSurfaceInput in = creatureSurfaceInput(state);
-  if (in.parts.empty()) return {false, "Export: the creature has no parts"};
+CommandResult exportCreature(const CreatureState& state, ExportFormat format, const std::filesystem::path& file,
+                             const io::MeshExportOptions& options) {
   io::WriteResult w;
   if (format == ExportFormat::Skeleton) {
     w = io::writeSkeletonGlb(file, state);
-  } else if (format == ExportFormat::Glb) {
-    io::GlbOptions o;
-    o.merged = true;
-    o.welds = in.welds;
-    w = io::writeCreatureGlb(file, in.parts, o);
   } else {
-    MergedSurface merged = mergeParts(in.parts, in.welds);
-    if (!merged.ok()) return {false, "Export: " + merged.error};
-    w = format == ExportFormat::Obj ? io::writeObj(file, merged) : io::writeStl(file, merged.mesh);
+    const MergedSurface welded = mergeCreature(state);
+    if (!welded.ok()) return {false, "Export: " + welded.error};
+    if (welded.groups.empty()) return {false, "Export: the creature has no parts"};
+    const ExportSurface s = exportSurface(welded, io::surfaceOptionsFor(options, format == ExportFormat::Obj, format == ExportFormat::Glb));
+    if (!s.ok()) return {false, "Export: " + s.error};
+    if (format == ExportFormat::Obj) {
+      w = io::writeObj(file, io::forObj(s, options), io::frameOf(options, io::MeshFormat::Obj), options.mtl);
+    } else if (format == ExportFormat::Glb) {
+      io::GlbOptions o;
+      o.merged = options.merged;
+      w = io::writeCreatureGlb(file, s, o);
+    } else {
+      w = io::writeStl(file, s.surface.mesh, nullptr, io::frameOf(options, io::MeshFormat::Stl));
+    }
   }
   if (!w) return {false, "Export failed: " + w.error};
   return {true, "exported " + displayPath(file)};
 }
 
 CommandResult exportDocument(const Library& lib, const Document& doc, const CreatureState& shown,
-                             ExportFormat format, const std::filesystem::path& file) {
+                             ExportFormat format, const std::filesystem::path& file, const io::MeshExportOptions& options) {
   Evaluation full = evaluate(lib, doc, {}, &skinStage);
-  return exportCreature(full.state ? *full.state : shown, format, file);
+  return exportCreature(full.state ? *full.state : shown, format, file, options);
 }
 
 }  // namespace bm::app
