@@ -15,7 +15,8 @@ build_pkgs=(build-essential cmake pkg-config
 # The file dialog tests: a private session bus and a fake portal in GLib's D-Bus (dbus-daemon,
 # python3-gi), xdg-user-dir to check our reading of user-dirs.dirs, and a real zenity window.
 test_pkgs=(xvfb xauth xdotool x11-utils imagemagick assimp-utils clang libclang-rt-14-dev desktop-file-utils appstream
-  dbus-daemon python3-gi gir1.2-glib-2.0 xdg-user-dirs zenity)
+  dbus-daemon python3-gi gir1.2-glib-2.0 xdg-user-dirs zenity
+  blender python3-numpy)  # Blender's own importers read our exports back (its glTF importer needs NumPy)
 
 mode=${1:-build}
 want=("${build_pkgs[@]}")

@@ -268,6 +268,12 @@ bm_cli_test(assemble_fifo_is_not_a_missing_file CODE 1 FIFOS ${BM_CLI_OUT}/fifo.
   ARGS assemble ${BM_CLI_OUT}/fifo.beast.json
   STDERR_REGEX "fifo\\.beast\\.json: is not a regular file \\(a FIFO" STDERR_ONE_LINE)
 
+# Blender 3.4's own default importers read the griffin's OBJ, merged glb and STL (issue 15), in one
+# Blender process (about 4 s).
+add_test(NAME blender_imports_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/blender_check.sh $<TARGET_FILE:beastmaster>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender_out)
+set_tests_properties(blender_imports_griffin PROPERTIES LABELS cli TIMEOUT 120)
+
 # cmake --install into a temporary prefix: the installed program finds its animals; the desktop
 # entry and AppStream metadata pass their validators (tests/app/install_check.cmake).
 add_test(NAME install_into_a_prefix
