@@ -39,6 +39,7 @@ add_executable(beastmaster
   editor/dialogs.cpp
   editor/editor_app.cpp
   editor/file_dialogs.cpp
+  editor/export_options.cpp
   editor/menu_bar.cpp
   editor/part_selectors_panel.cpp
   editor/scene.cpp

@@ -61,8 +61,9 @@ void runPathAction(EditorApp& app, const std::string& kind, const std::filesyste
                    : kind == "export-skeleton" ? ExportFormat::Skeleton
                                                : ExportFormat::Stl;
   app.progress = 0.5f;
-  reportResult(app, app.model.library ? exportDocument(*app.model.library, app.shownSnapshot.doc, *app.shown, f, path)
-                                      : exportCreature(*app.shown, f, path));
+  const io::MeshExportOptions& options = exportOptionsFor(app, kind);
+  reportResult(app, app.model.library ? exportDocument(*app.model.library, app.shownSnapshot.doc, *app.shown, f, path, options)
+                                      : exportCreature(*app.shown, f, path, options));
   app.progress = -1;
 }
 
@@ -124,6 +125,7 @@ void drawDialogs(EditorApp& app) {
       ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1), "No such file: %s", displayPath(target).c_str());
     }
     if (k == "screenshot") drawScreenshotOptions(app);
+    drawExportOptions(app, k);
     bool ok = ImGui::Button(k == "open" ? "Open" : k == "saveas" ? "Save" : "Write", ImVec2(120, 0));
     app.recordItem("dialog:ok");
     if (!use.empty()) target = use;

@@ -25,6 +25,7 @@
 #include "app/platform/file_dialog.h"
 #include "engine/creature/evaluate.h"
 #include "engine/skin/merge.h"
+#include "io/export_options.h"
 #include "io/library.h"
 #include "io/settings_io.h"
 #include "render/scene_renderer.h"
@@ -131,6 +132,16 @@ struct EditorApp {
     int look = 0;  // 0 clay, 1 silhouette, 2 line art
     bool xray = false, wireframe = false, ground = true, transparent = false, turnaround = false;
   } screenshotDialog;
+  // The Export dialog's options per mesh format (export_options.cpp), kept for the session.
+  struct ExportDialog {
+    io::MeshExportOptions obj, glb, stl = stlDefaults();
+    static io::MeshExportOptions stlDefaults() {
+      io::MeshExportOptions o;
+      o.up = io::kStlDefaultFrame.up;
+      o.unit = io::kStlDefaultFrame.unit;
+      return o;
+    }
+  } exportDialog;
 
   std::string status;
   bool statusIsError = false;
@@ -182,6 +193,9 @@ void drawActionsPanel(EditorApp& app);
 void drawTransformPanel(EditorApp& app);
 void drawViewport(EditorApp& app);  // input, picking, gizmo; the 3D render happens after ImGui
 void drawDialogs(EditorApp& app);
+// The mesh export options of the typed-path dialog `kind` ("export-obj", "-glb", "-stl"; others: none).
+void drawExportOptions(EditorApp& app, const std::string& kind);
+io::MeshExportOptions& exportOptionsFor(EditorApp& app, const std::string& kind);
 void drawStatusBar(EditorApp& app);
 void handleShortcuts(EditorApp& app);
 

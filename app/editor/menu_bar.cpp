@@ -106,10 +106,12 @@ void drawMenuBar(EditorApp& app) {
   bool exportOpen = ImGui::BeginMenu("Export");
   app.recordItem("menu:Export");
   if (exportOpen) {
-    if (ImGui::MenuItem("OBJ (welded quads, part groups)...")) openPathDialog(app, "export-obj", suggestedPath(app, ".obj"));
+    if (ImGui::MenuItem("OBJ (welded quads, a part per object, UVs)...")) openPathDialog(app, "export-obj", suggestedPath(app, ".obj"));
     app.recordItem("menu:Export:OBJ");
-    if (ImGui::MenuItem("glb (a node per part + merged)...")) openPathDialog(app, "export-glb", suggestedPath(app, ".glb"));
+    if (ImGui::MenuItem("glb (normals, UVs; a node per part or merged)...")) openPathDialog(app, "export-glb", suggestedPath(app, ".glb"));
+    app.recordItem("menu:Export:glb");
     if (ImGui::MenuItem("STL (closed, for printing)...")) openPathDialog(app, "export-stl", suggestedPath(app, ".stl"));
+    app.recordItem("menu:Export:STL");
     if (ImGui::MenuItem("Skeleton glb (a node per bone)...")) openPathDialog(app, "export-skeleton", suggestedPath(app, "_skeleton.glb"));
     if (ImGui::MenuItem("Screenshot PNG...")) openPathDialog(app, "screenshot", suggestedPath(app, ".png"));
     app.recordItem("menu:Export:Screenshot");

@@ -2,8 +2,9 @@
 # A real editor window under X (Xvfb in CI: ./test.sh runs ctest under xvfb-run), driven by
 # xdotool: open a document, choose an animal in a selector, click two parts in the viewport,
 # Connect, drag a gizmo handle, undo, redo, save, reopen from the Open dialog's listing, export
-# OBJ from the Export menu, a screenshot typed as ~/typed, quit; then check the saved document,
-# the OBJ and the window screenshot the app took on exit (--screenshot-on-exit). Widget and part positions come
+# OBJ from the Export menu (with the defaults, then smooth, Z up, millimetres and normals), a merged
+# glb, a screenshot typed as ~/typed, quit; then check the saved document, the exports and the
+# window screenshot the app took on exit (--screenshot-on-exit). Widget and part positions come
 # from the app's layout file (BM_EDITOR_LAYOUT), so nothing here hard-codes pixels.
 # usage: gui_test.sh BEASTMASTER_EXE SOURCE_DIR [OUT_DIR]
 set -euo pipefail
@@ -103,6 +104,27 @@ click $(centre menu:Export:OBJ)
 wait_for '^dialog:path '
 keys Return
 wait_for '^status ok exported .*creature.obj'
+# Export > OBJ again, with the options the command line has: a new name typed over the selected
+# one, the smooth surface at one level, Z up, millimetres, normals.
+click $(centre menu:Export)
+wait_for '^menu:Export:OBJ '
+click $(centre menu:Export:OBJ)
+wait_for '^export:smooth:1 '
+xdotool type --delay 60 creature_smooth; sleep 0.3
+click $(centre export:smooth:1)
+click $(centre export:up:1)
+click $(centre export:units:2)
+click $(centre export:normals)
+click $(centre dialog:ok)
+wait_for '^status ok exported .*creature_smooth.obj'
+# Export > glb as one merged mesh.
+click $(centre menu:Export)
+wait_for '^menu:Export:glb '
+click $(centre menu:Export:glb)
+wait_for '^export:merged '
+click $(centre export:merged)
+click $(centre dialog:ok)
+wait_for '^status ok exported .*creature.glb'
 # A typed "~/" is the home folder: Export > Screenshot to ~/typed (the extension added), with the
 # default options (clay, fitted to the creature, 1600 on the longer side).
 click $(centre menu:Export)
@@ -145,6 +167,32 @@ print("screenshot OK: %dx%d" % (w, h))
 PY
 grep -q '^f ' "$OUT/creature.obj" || fail "the OBJ export has no faces"
 grep -q '^newmtl Neck' "$OUT/creature.mtl" || fail "the OBJ export has no material library with the parts"
+python3 - "$OUT" <<'PY' || fail "the exports with the dialog's options are not what was asked for"
+import json, struct, sys
+out = sys.argv[1]
+def obj(name):
+    lines = open(out + "/" + name).read().splitlines()
+    return lines, [l for l in lines if l.startswith("f ")]
+cage, cage_faces = obj("creature.obj")
+smooth, smooth_faces = obj("creature_smooth.obj")
+assert "millimetres, +Z up" in smooth[0] and "after 1 Catmull-Clark level" in smooth[0], smooth[0]
+assert len(smooth_faces) == 4 * len(cage_faces), (len(smooth_faces), len(cage_faces))
+assert sum(l.startswith("vn ") for l in smooth) == sum(l.startswith("v ") for l in smooth)
+assert not any(l.startswith("vn ") for l in cage), "the default OBJ has no normals"
+assert [l[2:] for l in smooth if l.startswith("o ")] == ["Head", "Neck", "Chest"], [l for l in smooth if l.startswith("o ")]
+# Heights: the smooth OBJ stands on Z in millimetres, the cage on Y in metres.
+zs = [float(l.split()[3]) for l in smooth if l.startswith("v ")]
+ys = [float(l.split()[2]) for l in cage if l.startswith("v ")]
+assert 500 < (max(zs) - min(zs)) / (max(ys) - min(ys)) < 1500, (max(zs) - min(zs), max(ys) - min(ys))
+data = open(out + "/creature.glb", "rb").read()
+length = struct.unpack_from("<I", data, 12)[0]
+gltf = json.loads(data[20:20 + length])
+assert len(gltf["nodes"]) == 1 and gltf["nodes"][0]["name"] == "merged", gltf["nodes"]
+assert [p["material"] for p in gltf["meshes"][0]["primitives"]] == [0, 1, 2]
+assert all("TEXCOORD_0" in p["attributes"] and "NORMAL" in p["attributes"] for p in gltf["meshes"][0]["primitives"])
+print("exports OK: smooth OBJ %d quads (cage %d), Z up in mm with normals; merged glb with %d primitives"
+      % (len(smooth_faces), len(cage_faces), len(gltf["meshes"][0]["primitives"])))
+PY
 grep -qE '^frame time: median [0-9.]+ ms, p95 [0-9.]+ ms, max [0-9.]+ ms' "$OUT/stdout.txt" || fail "--frame-times printed no median, p95 and max"
 cat "$OUT/stdout.txt"
 echo "gui_test: OK (window screenshot: $OUT/window.png)"
