@@ -22,6 +22,7 @@ add_executable(test_engine
   engine/skin/test_smooth.cpp
   engine/skin/test_subdivide.cpp
   engine/skin/test_limit_surface.cpp
+  engine/skin/test_uv_unwrap.cpp
   engine/test_validate.cpp
   engine/creature/test_pairing.cpp
 )
@@ -200,6 +201,15 @@ endforeach()
 bm_cli_test(assemble_usage CODE 2 ARGS assemble --skeleton STDERR_REGEX "^beastmaster assemble: --skeleton needs" STDERR_ONE_LINE)
 bm_cli_test(assemble_bad_up_axis CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --stl ${BM_CLI_OUT}/up.stl --up x
             STDERR_REGEX "^beastmaster assemble: --up 'x': expected y or z" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/up.stl)
+bm_cli_test(assemble_normals_without_obj CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --normals --glb ${BM_CLI_OUT}/n.glb
+            STDERR_REGEX "^beastmaster assemble: --normals needs --obj OUT.obj" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/n.glb)
+bm_cli_test(assemble_smooth_mesh_past_limit CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --stl ${BM_CLI_OUT}/s4.stl --smooth-mesh 4
+            STDERR_REGEX "^beastmaster assemble: --smooth-mesh '4': expected a number of levels from 0 to 3" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/s4.stl)
+bm_cli_test(assemble_smooth_mesh_exports CODE 0
+  ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --obj ${BM_CLI_OUT}/smooth/a.obj --normals
+       --glb ${BM_CLI_OUT}/smooth/a.glb --merged --stl ${BM_CLI_OUT}/smooth/a.stl --smooth-mesh 2 --up z --units cm
+  MAKES ${BM_CLI_OUT}/smooth/a.obj ${BM_CLI_OUT}/smooth/a.mtl ${BM_CLI_OUT}/smooth/a.glb ${BM_CLI_OUT}/smooth/a.stl
+  STDOUT_REGEX "wrote [^\n]*a\\.obj \\(welded smooth surface, 2 level\\(s\\), quads, an object, group and material per part, UVs, normals; centimetres, \\+Z up")
 bm_cli_test(assemble_units_without_mesh CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --units mm
             STDERR_REGEX "^beastmaster assemble: --up and --units set the frame of --obj and --stl" STDERR_ONE_LINE)
 
