@@ -103,9 +103,14 @@ void checkLayout(const std::string& name, const MergedSurface& m) {
   const UvDistortion d = measureUvDistortion(m.mesh, l);
   int cuts = 0;
   for (const UvIsland& i : l.islands) cuts += i.cuts;
-  std::printf("%-18s %5zu quads %3zu islands %2d cuts %d splits | angle p95 %.2f max %.1f | area p5 %.2f p95 %.2f | flipped %d | %.0f ms\n",
+  double fill = 0;  // of the unit square
+  for (const auto& t : uvTriangles(l)) {
+    const glm::vec2 a = l.uvs[t[0]], b = l.uvs[t[1]], c = l.uvs[t[2]];
+    fill += 0.5 * double((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+  }
+  std::printf("%-18s %5zu quads %3zu islands %2d cuts %d splits | angle p95 %.2f max %.1f | area p5 %.2f p95 %.2f | flipped %d | fill %.2f | %.0f ms\n",
               name.c_str(), m.mesh.quads.size(), l.islands.size(), cuts, l.splits, d.angleP95, d.angleMax, d.areaP5,
-              d.areaP95, d.flipped, ms);
+              d.areaP95, d.flipped, fill, ms);
   // Bounds measured on these creatures (a ratchet: angle p95 1.17-1.34, area p5 0.74-0.91,
   // area p95 1.06-1.23), so a change that makes the unwrap worse fails here.
   CHECK(d.flipped == 0);
