@@ -284,6 +284,12 @@ add_test(NAME blender_imports_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bl
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender_out)
 set_tests_properties(blender_imports_griffin PROPERTIES LABELS cli TIMEOUT 120)
 
+# The griffin's glb exports pass the Khronos validator without a warning and hold the OBJ's
+# surface, UVs and normals.
+add_test(NAME glb_exports_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/glb_check.sh $<TARGET_FILE:beastmaster>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/glb_out)
+set_tests_properties(glb_exports_griffin PROPERTIES LABELS cli TIMEOUT 120)
+
 # cmake --install into a temporary prefix: the installed program finds its animals; the desktop
 # entry and AppStream metadata pass their validators (tests/app/install_check.cmake).
 add_test(NAME install_into_a_prefix
