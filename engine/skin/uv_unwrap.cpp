@@ -25,10 +25,13 @@ constexpr double kMaxAreaStretch = 3.0;
 // Seam paths step 3 may add to one piece: a foot with five closed toes and a heel needs about
 // that many; more would cut a piece into strips.
 constexpr int kMaxExtraCuts = 8;
+// Seams cut towards a folded quad before its piece is split (step 4): most folds sit at the end
+// of a claw or toe that one more seam frees.
+constexpr int kFoldCuts = 4;
 
-// Steps 1-3 for one piece: the quads of a fold or overlap in its map, if it has one.
-std::optional<std::array<std::uint32_t, 2>> flattenPiece(const QuadMesh& mesh, uv::Piece& piece, uv::Chart& chart) {
-  uv::cutToDisc(mesh, piece);
+// Steps 2-3 for one piece already cut to a disc: the quads of a fold or overlap in its map, if
+// it has one.
+std::optional<std::array<std::uint32_t, 2>> flattenCut(const QuadMesh& mesh, uv::Piece& piece, uv::Chart& chart) {
   for (int extra = 0;; ++extra) {
     chart = uv::chartOf(mesh, piece);
     if (!uv::flattenConformal(mesh, chart)) {
@@ -50,6 +53,21 @@ std::optional<std::array<std::uint32_t, 2>> flattenPiece(const QuadMesh& mesh, u
   if (!uv::foldsOrOverlaps(chart)) return std::nullopt;
   chart = conformal;
   return uv::foldsOrOverlaps(chart);
+}
+
+// Steps 1-3, and a seam cut to a fold (a corner squeezed past its neighbours) before the piece
+// is given up to step 4.
+std::optional<std::array<std::uint32_t, 2>> flattenPiece(const QuadMesh& mesh, uv::Piece& piece, uv::Chart& chart) {
+  uv::cutToDisc(mesh, piece);
+  for (int attempt = 0;; ++attempt) {
+    const auto trouble = flattenCut(mesh, piece, chart);
+    if (!trouble || (*trouble)[0] != (*trouble)[1] || attempt == kFoldCuts) return trouble;
+    const auto& corners = chart.corners[(*trouble)[0]];
+    std::uint32_t inner = ~0u;
+    for (std::uint32_t c : corners)
+      if (!chart.onBorder[c] && inner == ~0u) inner = c;
+    if (inner == ~0u || !uv::cutTowards(mesh, piece, chart.meshVertex[inner])) return trouble;
+  }
 }
 
 // Island scale to metres: the map's UV area made equal to the surface area.
