@@ -107,34 +107,23 @@ glm::vec3 viewerSide(const QuadMesh& mesh, const Piece& piece) {
   return glm::normalize(glm::vec3(std::clamp(box.centre().x / half, -1.0f, 1.0f), 1.0f, 0.0f));
 }
 
-void cutToDisc(const QuadMesh& mesh, Piece& piece) {
-  const std::vector<EdgeUse> uses = edgeUses(mesh, piece.quads);
+namespace {
+
+// The inner edges of a spanning tree of the piece's faces, grown by distance across the surface
+// from the face the viewer sees most of.
+std::set<Edge> faceTree(const QuadMesh& mesh, const Piece& piece,
+                        const std::vector<std::vector<std::pair<std::uint32_t, Edge>>>& links) {
   const std::size_t n = piece.quads.size();
-  // Faces joined across inner edges, each link weighted by the distance of the face centres.
-  std::vector<std::vector<std::pair<std::uint32_t, Edge>>> links(n);
   std::vector<glm::vec3> centre(n);
   for (std::size_t i = 0; i < n; ++i) centre[i] = quadCentroid(mesh, piece.quads[i]);
-  std::vector<Edge> inner, fixedBorder;  // edges two faces share; open or non-manifold edges
-  forEachEdge(uses, [&](std::size_t first, std::size_t count) {
-    const Edge e = uses[first].edge;
-    if (count != 2 || uses[first].quad == uses[first + 1].quad) {
-      fixedBorder.push_back(e);
-      if (count > 2) piece.cut.insert(e);
-      return;
-    }
-    inner.push_back(e);
-    links[uses[first].quad].push_back({uses[first + 1].quad, e});
-    links[uses[first + 1].quad].push_back({uses[first].quad, e});
-  });
-  // The spanning tree, grown by distance from the face the viewer sees most of.
   const glm::vec3 side = viewerSide(mesh, piece);
   std::uint32_t seed = 0;
   for (std::uint32_t i = 1; i < n; ++i)
     if (glm::dot(centre[i], side) > glm::dot(centre[seed], side)) seed = i;
   std::vector<double> dist(n, 1e300);
   std::vector<bool> done(n, false);
-  std::set<Edge> tree;
   std::vector<Edge> via(n);
+  std::set<Edge> tree;
   using Item = std::pair<double, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   dist[seed] = 0;
@@ -147,39 +136,62 @@ void cutToDisc(const QuadMesh& mesh, Piece& piece) {
     if (f != seed) tree.insert(via[f]);
     for (const auto& [g, e] : links[f]) {
       const double nd = d + glm::length(centre[g] - centre[f]);
-      if (!done[g] && nd < dist[g]) {
-        dist[g] = nd;
-        via[g] = e;
-        open.push({nd, g});
-      }
+      if (!done[g] && nd < dist[g]) dist[g] = nd, via[g] = e, open.push({nd, g});
     }
   }
-  for (const Edge& e : inner)
-    if (!tree.count(e)) piece.cut.insert(e);
-  // Glue back every cut edge that dangles at a vertex no other cut or open edge reaches.
+  return tree;
+}
+
+// Glues back every cut edge that dangles at a vertex no other cut or open edge reaches; a closed
+// piece (no open edges) keeps one.
+void glueDangling(std::set<Edge>& cut, const std::vector<Edge>& open) {
   std::map<std::uint32_t, int> degree;
-  for (const Edge& e : piece.cut) ++degree[e.first], ++degree[e.second];
-  for (const Edge& e : fixedBorder)
-    if (!piece.cut.count(e)) ++degree[e.first], ++degree[e.second];
   std::map<std::uint32_t, std::vector<Edge>> cutAt;
-  for (const Edge& e : piece.cut) cutAt[e.first].push_back(e), cutAt[e.second].push_back(e);
-  const bool closed = fixedBorder.empty();
+  for (const Edge& e : cut) {
+    ++degree[e.first], ++degree[e.second];
+    cutAt[e.first].push_back(e), cutAt[e.second].push_back(e);
+  }
+  for (const Edge& e : open)
+    if (!cut.count(e)) ++degree[e.first], ++degree[e.second];
   std::queue<std::uint32_t> dangling;
   for (const auto& [v, d] : degree)
     if (d == 1) dangling.push(v);
   while (!dangling.empty()) {
     const std::uint32_t v = dangling.front();
     dangling.pop();
-    if (degree[v] != 1 || (closed && piece.cut.size() <= 1)) continue;
+    if (degree[v] != 1 || (open.empty() && cut.size() <= 1)) continue;
     Edge e{};
     for (const Edge& c : cutAt[v])
-      if (piece.cut.count(c)) e = c;
-    if (!piece.cut.erase(e)) continue;
+      if (cut.count(c)) e = c;
+    if (!cut.erase(e)) continue;
     --degree[e.first];
     --degree[e.second];
     const std::uint32_t other = e.first == v ? e.second : e.first;
     if (degree[other] == 1) dangling.push(other);
   }
+}
+
+}  // namespace
+
+void cutToDisc(const QuadMesh& mesh, Piece& piece) {
+  const std::vector<EdgeUse> uses = edgeUses(mesh, piece.quads);
+  std::vector<std::vector<std::pair<std::uint32_t, Edge>>> links(piece.quads.size());
+  std::vector<Edge> inner, open;  // edges two faces share; open or non-manifold edges
+  forEachEdge(uses, [&](std::size_t first, std::size_t count) {
+    const Edge e = uses[first].edge;
+    if (count != 2 || uses[first].quad == uses[first + 1].quad) {
+      open.push_back(e);
+      if (count > 2) piece.cut.insert(e);
+      return;
+    }
+    inner.push_back(e);
+    links[uses[first].quad].push_back({uses[first + 1].quad, e});
+    links[uses[first + 1].quad].push_back({uses[first].quad, e});
+  });
+  const std::set<Edge> tree = faceTree(mesh, piece, links);
+  for (const Edge& e : inner)
+    if (!tree.count(e)) piece.cut.insert(e);
+  glueDangling(piece.cut, open);
 }
 
 Chart chartOf(const QuadMesh& mesh, const Piece& piece) {
