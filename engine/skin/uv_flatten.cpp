@@ -223,6 +223,9 @@ std::vector<double> areaRatios(const QuadMesh& mesh, const Chart& chart) {
 }
 
 std::optional<std::array<std::uint32_t, 2>> foldsOrOverlaps(const Chart& chart) {
+  for (std::uint32_t i = 0; i < chart.corners.size(); ++i)
+    for (std::uint32_t c : chart.corners[i])
+      if (!std::isfinite(chart.uv[c].x) || !std::isfinite(chart.uv[c].y)) return std::array<std::uint32_t, 2>{i, i};
   std::vector<std::array<std::uint32_t, 3>> fileTriangles;
   for (std::uint32_t i = 0; i < chart.corners.size(); ++i) {
     const auto& c = chart.corners[i];

@@ -229,8 +229,11 @@ std::vector<std::array<std::uint32_t, 2>> overlappingUvTriangles(const std::vect
   std::vector<std::array<std::uint32_t, 2>> found;
   if (triangles.empty()) return found;
   glm::dvec2 lo(1e300), hi(-1e300);
-  for (const auto& t : triangles)
-    for (std::uint32_t v : t) lo = glm::min(lo, glm::dvec2(uvs[v])), hi = glm::max(hi, glm::dvec2(uvs[v]));
+  for (std::uint32_t i = 0; i < triangles.size(); ++i)
+    for (std::uint32_t v : triangles[i]) {
+      if (!std::isfinite(uvs[v].x) || !std::isfinite(uvs[v].y)) return {{i, i}};  // no place at all
+      lo = glm::min(lo, glm::dvec2(uvs[v])), hi = glm::max(hi, glm::dvec2(uvs[v]));
+    }
   const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
   if (extent <= 0) return found;
   const int cells = std::clamp(int(std::sqrt(double(triangles.size()))), 1, 1024);

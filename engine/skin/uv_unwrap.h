@@ -64,7 +64,8 @@ struct UvDistortion {
 UvDistortion measureUvDistortion(const QuadMesh& mesh, const UvLayout& layout);
 
 // Pairs of UV triangles (over all quads, triangulated as above) whose interiors overlap by more
-// than `tolerance` (UV units); at most `limit` are listed. O(triangles) with a uniform grid.
+// than `tolerance` (UV units); at most `limit` are listed. A triangle with a non-finite UV is
+// listed alone, paired with itself. O(triangles) with a uniform grid.
 std::vector<std::array<std::uint32_t, 2>> overlappingUvTriangles(const std::vector<glm::vec2>& uvs,
                                                                  const std::vector<std::array<std::uint32_t, 3>>& triangles,
                                                                  double tolerance = 1e-9, std::size_t limit = 16);
