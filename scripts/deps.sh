@@ -4,17 +4,19 @@
 # As root it runs apt-get; otherwise it prints the exact apt line to run and fails.
 # `test` also installs the outside checkers the tests run (they fail, not skip, without them):
 # the Khronos glTF validator from npm into tests/tools, assimp, the desktop-entry and AppStream
-# validators, and clang for the sanitizer build and the fuzzers (docs/robustness.md).
+# validators, Blender (its own importers read our exports back), and clang for the sanitizer
+# build and the fuzzers (docs/robustness.md).
 set -euo pipefail
 
 build_pkgs=(build-essential cmake pkg-config
-  libglfw3-dev libimgui-dev libglm-dev libopenmesh-dev libembree-dev libtinygltf-dev
+  libglfw3-dev libimgui-dev libglm-dev libopenmesh-dev libeigen3-dev libembree-dev libtinygltf-dev
   nlohmann-json3-dev catch2 libstb-dev libepoxy-dev libegl-dev libegl1 libgl1-mesa-dri libsystemd-dev
   fonts-dejavu-core)  # the labels of turnaround sheets (io/font_file.h), read at run time
 # The file dialog tests: a private session bus and a fake portal in GLib's D-Bus (dbus-daemon,
 # python3-gi), xdg-user-dir to check our reading of user-dirs.dirs, and a real zenity window.
 test_pkgs=(xvfb xauth xdotool x11-utils imagemagick assimp-utils clang libclang-rt-14-dev desktop-file-utils appstream
-  dbus-daemon python3-gi gir1.2-glib-2.0 xdg-user-dirs zenity)
+  dbus-daemon python3-gi gir1.2-glib-2.0 xdg-user-dirs zenity
+  blender python3-numpy)  # Blender's own importers read our exports back (its glTF importer needs NumPy)
 
 mode=${1:-build}
 want=("${build_pkgs[@]}")

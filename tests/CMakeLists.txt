@@ -22,6 +22,7 @@ add_executable(test_engine
   engine/skin/test_smooth.cpp
   engine/skin/test_subdivide.cpp
   engine/skin/test_limit_surface.cpp
+  engine/skin/test_uv_unwrap.cpp
   engine/test_validate.cpp
   engine/creature/test_pairing.cpp
 )
@@ -200,6 +201,15 @@ endforeach()
 bm_cli_test(assemble_usage CODE 2 ARGS assemble --skeleton STDERR_REGEX "^beastmaster assemble: --skeleton needs" STDERR_ONE_LINE)
 bm_cli_test(assemble_bad_up_axis CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --stl ${BM_CLI_OUT}/up.stl --up x
             STDERR_REGEX "^beastmaster assemble: --up 'x': expected y or z" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/up.stl)
+bm_cli_test(assemble_normals_without_obj CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --normals --glb ${BM_CLI_OUT}/n.glb
+            STDERR_REGEX "^beastmaster assemble: --normals needs --obj OUT.obj" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/n.glb)
+bm_cli_test(assemble_smooth_mesh_past_limit CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --stl ${BM_CLI_OUT}/s4.stl --smooth-mesh 4
+            STDERR_REGEX "^beastmaster assemble: --smooth-mesh '4': expected a number of levels from 0 to 3" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/s4.stl)
+bm_cli_test(assemble_smooth_mesh_exports CODE 0
+  ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --obj ${BM_CLI_OUT}/smooth/a.obj --normals
+       --glb ${BM_CLI_OUT}/smooth/a.glb --merged --stl ${BM_CLI_OUT}/smooth/a.stl --smooth-mesh 2 --up z --units cm
+  MAKES ${BM_CLI_OUT}/smooth/a.obj ${BM_CLI_OUT}/smooth/a.mtl ${BM_CLI_OUT}/smooth/a.glb ${BM_CLI_OUT}/smooth/a.stl
+  STDOUT_REGEX "wrote [^\n]*a\\.obj \\(welded smooth surface, 2 level\\(s\\), quads, an object, group and material per part, UVs, normals; centimetres, \\+Z up")
 bm_cli_test(assemble_units_without_mesh CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --units mm
             STDERR_REGEX "^beastmaster assemble: --up and --units set the frame of --obj and --stl" STDERR_ONE_LINE)
 
@@ -268,6 +278,18 @@ bm_cli_test(assemble_fifo_is_not_a_missing_file CODE 1 FIFOS ${BM_CLI_OUT}/fifo.
   ARGS assemble ${BM_CLI_OUT}/fifo.beast.json
   STDERR_REGEX "fifo\\.beast\\.json: is not a regular file \\(a FIFO" STDERR_ONE_LINE)
 
+# Blender 3.4's own default importers read the griffin's OBJ, merged glb and STL (issue 15), in one
+# Blender process (about 4 s).
+add_test(NAME blender_imports_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/blender_check.sh $<TARGET_FILE:beastmaster>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender_out)
+set_tests_properties(blender_imports_griffin PROPERTIES LABELS cli TIMEOUT 120)
+
+# The griffin's glb exports pass the Khronos validator without a warning and hold the OBJ's
+# surface, UVs and normals.
+add_test(NAME glb_exports_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/glb_check.sh $<TARGET_FILE:beastmaster>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/glb_out)
+set_tests_properties(glb_exports_griffin PROPERTIES LABELS cli TIMEOUT 120)
+
 # cmake --install into a temporary prefix: the installed program finds its animals; the desktop
 # entry and AppStream metadata pass their validators (tests/app/install_check.cmake).
 add_test(NAME install_into_a_prefix
@@ -302,6 +324,7 @@ target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_S
 target_link_libraries(test_rules_animals PRIVATE bm_io bm_engine Catch2::Catch2WithMain)
 target_sources(test_rules_animals PRIVATE engine/skin/test_subdivide_on_animals.cpp)  # a subdivided dog assembles
 target_sources(test_rules_animals PRIVATE engine/skin/test_skin_on_animals.cpp)  # closed skins, bones under them, locality
+target_sources(test_rules_animals PRIVATE engine/skin/test_uv_on_animals.cpp)  # the UV unwrap on whole creatures
 catch_discover_tests(test_rules_animals PROPERTIES LABELS rules_animals)
 
 if(BM_BUILD_BENCH)
