@@ -66,6 +66,7 @@ void openFile(EditorApp& app, const fs::path& file) {
         app.lib = std::move(lib);
         app.model.library = &app.lib.library;
         app.evaluator.clear();
+        app.finalEvaluator.clear();
         app.shown.reset();
         buildSilhouette(app);
       }

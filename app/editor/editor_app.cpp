@@ -225,6 +225,7 @@ int runEditor(const Words& args) {
   app.renderer = std::move(created.renderer);
   // The interactive skin stage: no report-only measurements, so live re-connection fits a frame.
   app.evaluator = Evaluator(skinStageInteractive);
+  app.finalEvaluator = Evaluator(skinStage);
   startUp(app);
 
   std::string lastLayout;
@@ -255,6 +256,7 @@ int runEditor(const Words& args) {
     app.keyPresses.clear();
     drawStatusBar(app);
     refreshEvaluation(app);
+    refreshFinal(app);
     refreshSmooth(app);
 
     ImGui::Render();

@@ -94,7 +94,9 @@ struct EditorApp {
   io::EditorSettings settings;
   std::filesystem::path settingsFile;
 
-  Evaluator evaluator;
+  Evaluator evaluator;       // the interactive skin stage: every edit and live drag
+  Evaluator finalEvaluator;  // the full skin stage, as exports evaluate: once an edit settles
+  bool shownIsFinal = false; // `shown` came from finalEvaluator: it is the surface exports write
   Evaluation evaluation;
   std::uint64_t evaluatedRevision = ~0ull;
   std::shared_ptr<const CreatureState> shown;  // last good state
@@ -229,6 +231,9 @@ void refreshEvaluation(EditorApp& app);
 // The smooth view of the shown welded skin at the view's level, made again when the skin or the
 // level changed; none while parts are dragged.
 void refreshSmooth(EditorApp& app);
+// Once no drag runs, `shown` is re-evaluated with the full skin stage (cached like the
+// interactive one), so the settled view is the surface every export writes.
+void refreshFinal(EditorApp& app);
 render::DrawList sceneDrawList(const EditorApp& app);
 glm::vec3 selectionTint(int order);
 void renderScene(EditorApp& app);

@@ -74,10 +74,24 @@ void refreshEvaluation(EditorApp& app) {
     if (const std::string w = evaluationWarning(e); !w.empty()) app.say(app.status + (app.status.empty() ? "" : " | ") + "warning: " + w, true);
   app.evaluation = e;
   app.shown = e.state;
+  app.shownIsFinal = false;
   app.shownWelded = mergeCreature(*e.state);
   app.shownSmooth = QuadMesh{};
   app.shownSmoothLevels = 0;
   app.shownSnapshot = *target;
+  app.pickerStale = true;
+}
+
+void refreshFinal(EditorApp& app) {
+  if (app.activeDrag || app.shownIsFinal || !app.shown || !app.model.library) return;
+  Evaluation e = app.finalEvaluator.evaluate(*app.model.library, app.shownSnapshot.doc);
+  app.shownIsFinal = true;  // also when it failed: the interactive state stays shown
+  if (!e.state) return;
+  app.evaluation = e;
+  app.shown = e.state;
+  app.shownWelded = mergeCreature(*e.state);
+  app.shownSmooth = QuadMesh{};
+  app.shownSmoothLevels = 0;
   app.pickerStale = true;
 }
 
