@@ -121,11 +121,15 @@ void fitArrival(const EditorModel& m, EditorSnapshot& next, Slot slot, bool swap
   keepSeated(lib, before, next, moved);
 }
 
+// A part sized within this of its own scale is not worth a word in the status line (the note
+// prints two decimals).
+constexpr float kUnremarkableScale = 0.005f;
+
 // ", sized 1.65x to fit the Neck" when the part arrived at another scale than its own.
 std::string sizeNote(const Document& doc, Slot slot) {
   const PartPlacement* p = doc.find(slot);
   const std::optional<Slot> ref = sizeReference(doc, slot);
-  if (!p || !ref || std::abs(p->scale - 1.0f) < 0.005f) return "";
+  if (!p || !ref || std::abs(p->scale - 1.0f) < kUnremarkableScale) return "";
   char x[32];
   std::snprintf(x, sizeof x, "%.2fx", double(p->scale));
   return std::string(", sized ") + x + " to fit the " + std::string(slotName(*ref));
