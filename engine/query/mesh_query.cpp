@@ -200,6 +200,26 @@ std::vector<ClosestPoint> MeshQuery::closest(const std::vector<glm::vec3>& point
   return out;
 }
 
+namespace {
+
+// A ray from `origin` along unit `d` over [tNear, tFar], with no hit yet.
+RTCRayHit rayHit(const glm::vec3& origin, const glm::vec3& d, float tNear, float tFar) {
+  RTCRayHit rh;
+  rh.ray.org_x = origin.x, rh.ray.org_y = origin.y, rh.ray.org_z = origin.z;
+  rh.ray.dir_x = d.x, rh.ray.dir_y = d.y, rh.ray.dir_z = d.z;
+  rh.ray.tnear = tNear;
+  rh.ray.tfar = std::isfinite(tFar) ? tFar : std::numeric_limits<float>::infinity();
+  rh.ray.time = 0;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+}  // namespace
+
 RayHit MeshQuery::intersect(const glm::vec3& origin, const glm::vec3& direction, float tNear,
                             float tFar) const {
   if (!usable(origin) || !usable(direction) || std::isnan(tNear) || std::isnan(tFar)) return {};
@@ -210,21 +230,7 @@ RayHit MeshQuery::intersect(const glm::vec3& origin, const glm::vec3& direction,
   if (!(tNear <= kMaxQueryCoordinate) || tFar < tNear) return {};
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRayHit rh;
-  rh.ray.org_x = origin.x;
-  rh.ray.org_y = origin.y;
-  rh.ray.org_z = origin.z;
-  rh.ray.dir_x = d.x;
-  rh.ray.dir_y = d.y;
-  rh.ray.dir_z = d.z;
-  rh.ray.tnear = tNear;
-  rh.ray.tfar = std::isfinite(tFar) ? tFar : std::numeric_limits<float>::infinity();
-  rh.ray.time = 0;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = rayHit(origin, d, tNear, tFar);
   rtcIntersect1(static_cast<RTCScene>(scene_), &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
   RayHit h;
@@ -298,17 +304,7 @@ int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) co
   CrossingContext ctx;
   rtcInitIntersectContext(&ctx.base);
   ctx.base.filter = &collectHit;
-  RTCRayHit rh;
-  rh.ray.org_x = origin.x, rh.ray.org_y = origin.y, rh.ray.org_z = origin.z;
-  rh.ray.dir_x = d.x, rh.ray.dir_y = d.y, rh.ray.dir_z = d.z;
-  rh.ray.tnear = 0;
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.time = 0;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = rayHit(origin, d, 0, std::numeric_limits<float>::infinity());
   rtcIntersect1(static_cast<RTCScene>(scene_), &ctx.base, &rh);
   if (ctx.overflow) return crossingsByRestart(origin, direction);
   // The same triangle reported twice is one hit; then hits within kSameCrossing of the last
