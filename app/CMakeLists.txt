@@ -3,6 +3,7 @@
 add_library(bm_editor_model STATIC
   editor/navigation.cpp
   editor/model/connect_commands.cpp
+  editor/model/display_names.cpp
   editor/model/document_files.cpp
   editor/model/editor_model.cpp
   editor/model/evaluation_status.cpp

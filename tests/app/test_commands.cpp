@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/editor/model/connect_commands.h"
+#include "app/editor/model/display_names.h"
 #include "app/editor/model/evaluation_status.h"
 #include "app/editor/model/part_commands.h"
 #include "engine/creature/evaluate.h"
@@ -88,18 +89,53 @@ TEST_CASE("undo and redo walk whole snapshots; a new step clears redo", "[comman
   CHECK(f.m.revision > rev);
 }
 
-TEST_CASE("clicking selects the whole connected group; order is kept", "[commands][selection]") {
+TEST_CASE("a click selects one part, a double-click its connected group; Shift adds in order", "[commands][selection]") {
   Fixture f;
   for (Slot s : {Slot::Head, Slot::Neck, Slot::Chest, Slot::Abdomen}) setPart(f.m, s, "fixture_box");
   f.m.current.doc.connections = {{Slot::Head, Slot::Neck}};
+  using Groups = std::vector<std::vector<Slot>>;
   selectPart(f.m, Slot::Head, false);
-  CHECK(selectionGroups(f.m) == std::vector<std::vector<Slot>>{{Slot::Head, Slot::Neck}});
+  CHECK(selectionGroups(f.m) == Groups{{Slot::Head}});  // its connected neck stays unselected
+  CHECK(selectionIndexOf(f.m, Slot::Neck) == -1);
+  selectGroup(f.m, Slot::Head, false);  // the double-click
+  CHECK(selectionGroups(f.m) == Groups{{Slot::Head, Slot::Neck}});
   selectPart(f.m, Slot::Chest, true);
   CHECK(selectionIndexOf(f.m, Slot::Neck) == 0);
   CHECK(selectionIndexOf(f.m, Slot::Chest) == 1);
   CHECK(selectionIndexOf(f.m, Slot::Abdomen) == -1);
-  selectPart(f.m, Slot::Neck, true);  // toggles its group off
-  CHECK(f.m.selection == std::vector<Slot>{Slot::Chest});
+  CHECK(selectedPartCount(f.m) == 3);
+  selectPart(f.m, Slot::Neck, true);  // Shift-click on a selected group's part: that item goes
+  CHECK(f.m.selection == std::vector<Selected>{{Slot::Chest, false}});
+  selectPart(f.m, Slot::Chest, true);  // and on a selected part: it goes
+  CHECK(f.m.selection.empty());
+  selectPart(f.m, Slot::Tail, false);  // no part there: nothing happens
+  CHECK(f.m.selection.empty());
+}
+
+TEST_CASE("Shift-double-click turns the part just added into its group; no part is in two items", "[commands][selection]") {
+  Fixture f;
+  for (Slot s : {Slot::Head, Slot::Neck, Slot::Chest, Slot::Abdomen}) setPart(f.m, s, "fixture_box");
+  f.m.current.doc.connections = {{Slot::Head, Slot::Neck}, {Slot::Neck, Slot::Chest}};
+  using Groups = std::vector<std::vector<Slot>>;
+  selectPart(f.m, Slot::Abdomen, false);
+  selectPart(f.m, Slot::Neck, true);   // the first click of the double-click
+  selectGroup(f.m, Slot::Neck, true);  // the second
+  CHECK(f.m.selection == std::vector<Selected>{{Slot::Abdomen, false}, {Slot::Neck, true}});
+  CHECK(selectionGroups(f.m) == Groups{{Slot::Abdomen}, {Slot::Head, Slot::Neck, Slot::Chest}});
+  // A part first, then the group it is in: the group's item leaves that part to the first.
+  selectPart(f.m, Slot::Chest, false);
+  selectGroup(f.m, Slot::Head, true);
+  CHECK(selectionGroups(f.m) == Groups{{Slot::Chest}, {Slot::Head, Slot::Neck}});
+  // A group first, then a part of it (Shift-double-click on it): still one item.
+  selectGroup(f.m, Slot::Head, false);
+  selectGroup(f.m, Slot::Chest, true);
+  CHECK(f.m.selection == std::vector<Selected>{{Slot::Head, true}});
+  // Removing a part drops its item; an item whose part an earlier one holds is dropped.
+  f.m.selection = {{Slot::Head, true}, {Slot::Chest, false}, {Slot::Abdomen, false}};
+  tidySelection(f.m);
+  CHECK(f.m.selection == std::vector<Selected>{{Slot::Head, true}, {Slot::Abdomen, false}});
+  REQUIRE(setPart(f.m, Slot::Abdomen, "").ok);
+  CHECK(f.m.selection == std::vector<Selected>{{Slot::Head, true}});
 }
 
 TEST_CASE("Connect: first selected group connects to the second; a clear message when none", "[commands][connect]") {
@@ -117,11 +153,71 @@ TEST_CASE("Connect: first selected group connects to the second; a clear message
   REQUIRE(connectSelection(f.m).ok);
   CHECK(f.m.current.doc.connections == std::vector<PartConnection>{{Slot::Neck, Slot::Chest}});
   selectPart(f.m, Slot::Head, false);
-  selectPart(f.m, Slot::Chest, true);  // the chest's group is now neck + chest
+  selectGroup(f.m, Slot::Chest, true);  // the chest's group (a double-click) is now neck + chest
   REQUIRE(connectSelection(f.m).ok);
   CHECK(f.m.current.doc.connections.back() == PartConnection{Slot::Head, Slot::Neck});
   CHECK(checkDocument(f.lib.library, f.m.current.doc).empty());
-  CHECK_FALSE(connectSelection(f.m).ok);  // one group selected now
+  CHECK_FALSE(connectSelection(f.m).ok);  // one item selected now
+}
+
+TEST_CASE("Connect with single parts: exactly the first part connects to the second", "[commands][connect][selection]") {
+  Fixture f;
+  for (Slot s : {Slot::Chest, Slot::LtUpperArm, Slot::LtForearm, Slot::Neck}) setPart(f.m, s, "fixture_box");
+  f.m.current.doc.connections = {{Slot::LtForearm, Slot::LtUpperArm}};
+  // The forearm alone does not border the chest: no connection, though its group's upper arm would.
+  selectPart(f.m, Slot::LtForearm, false);
+  selectPart(f.m, Slot::Chest, true);
+  const EditorSnapshot before = f.m.current;
+  CommandResult r = connectSelection(f.m);
+  CHECK_FALSE(r.ok);
+  CHECK(r.message.find("no valid connection between Left forearm and Chest") != std::string::npos);
+  CHECK(r.message.find("In their groups the Left upper arm borders the Chest") != std::string::npos);
+  CHECK(f.m.current == before);
+  // The upper arm, a part of that group, connects itself: only it deforms, its forearm follows.
+  selectPart(f.m, Slot::LtUpperArm, false);
+  selectPart(f.m, Slot::Chest, true);
+  r = connectSelection(f.m);
+  REQUIRE(r.ok);
+  CHECK(f.m.current.doc.connections.back() == PartConnection{Slot::LtUpperArm, Slot::Chest});
+  CHECK(r.message.find("Left upper arm now deforms to meet Chest") != std::string::npos);
+  CHECK(f.m.selection == std::vector<Selected>{{Slot::LtUpperArm, false}});
+  // The chest's part selected first: it is the one that would deform (towards the neck).
+  selectPart(f.m, Slot::Neck, false);
+  selectPart(f.m, Slot::Chest, true);
+  REQUIRE(connectSelection(f.m).ok);
+  CHECK(f.m.current.doc.connections.back() == PartConnection{Slot::Neck, Slot::Chest});
+  CHECK(f.m.history.undoLabel() == "connected Neck to Chest");
+}
+
+TEST_CASE("status lines and undo labels name parts as people read them", "[commands][names]") {
+  Fixture f;
+  CHECK(slotDisplayName(Slot::LtUpperArm) == "Left upper arm");
+  CHECK(slotDisplayName(Slot::RtPes) == "Right pes (foot)");
+  CHECK(slotDisplayName(Slot::Chest) == "Chest");
+  CommandResult r = setPart(f.m, Slot::LtUpperArm, "fixture_two");
+  REQUIRE(r.ok);
+  CHECK(r.message == "Left upper arm: Fixture box");  // the animal's name, not its folder
+  CHECK(f.m.history.undoLabel() == "Left upper arm: Fixture box");
+  CHECK(partDisplayName(f.m.library, f.m.current.doc, Slot::LtUpperArm) == "Left upper arm: Fixture box");
+  CHECK(partDisplayName(f.m.library, f.m.current.doc, Slot::Head) == "Head");  // nothing placed
+  CHECK(animalDisplayName(f.m.library, "no_such") == "no_such");
+  setPart(f.m, Slot::Chest, "fixture_box");
+  setPart(f.m, Slot::LtForearm, "fixture_box");
+  f.m.current.doc.connections = {{Slot::LtUpperArm, Slot::Chest}};
+  selectPart(f.m, Slot::LtForearm, false);
+  selectGroup(f.m, Slot::Chest, true);
+  CHECK(selectionSentence(f.m) ==
+        "selected Left forearm: Fixture box, then the group of Chest: Fixture box (Chest and Left upper arm)");
+  clearSelection(f.m);
+  CHECK(selectionSentence(f.m) == "selection cleared");
+  REQUIRE(setPlacementValues(f.m, Slot::Chest, {0, 0.1f, 0}, {0, 0, 0}, 1).ok);
+  CHECK(f.m.history.undoLabel() == "transform Chest: Fixture box");
+  // No internal slot name in anything said about a refused connection either.
+  selectPart(f.m, Slot::LtForearm, false);
+  selectPart(f.m, Slot::Chest, true);
+  const std::string said = connectSelection(f.m).message;
+  CHECK(said.find("LtForearm") == std::string::npos);
+  CHECK(said.find("LtUpperArm") == std::string::npos);
 }
 
 TEST_CASE("mirror repeats Connect and part choices on the other side", "[commands][mirror]") {

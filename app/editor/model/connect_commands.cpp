@@ -2,13 +2,14 @@
 
 #include <algorithm>
 
+#include "app/editor/model/display_names.h"
 #include "engine/creature/pairing.h"
 #include "engine/creature/placement.h"
 
 namespace bm::app {
 namespace {
 
-std::string name(Slot s) { return std::string(slotName(s)); }
+std::string name(Slot s) { return slotDisplayName(s); }
 
 bool linked(const std::vector<PartConnection>& v, const PartConnection& c) {
   return std::find_if(v.begin(), v.end(), [&](const PartConnection& x) { return x.joins(c) && !x.unlinked; }) !=
@@ -31,7 +32,7 @@ void addOrRelink(Document& doc, const PartConnection& c) {
 std::vector<Slot> targets(const EditorModel& m) {
   std::vector<Slot> out;
   if (m.selection.empty()) return out;
-  Slot s = m.selection.front();
+  Slot s = m.selection.front().part;
   out.push_back(s);
   if (m.mirror && mirrorSlot(s) != s && m.current.doc.find(mirrorSlot(s))) out.push_back(mirrorSlot(s));
   return out;
@@ -47,14 +48,36 @@ std::string nextStepHint(const EditorModel& m, const std::vector<Slot>& first) {
       auto& list = m.current.doc.find(n) ? placed : missing;
       if (std::find(list.begin(), list.end(), n) == list.end()) list.push_back(n);
     }
-  auto join = [](const std::vector<Slot>& v) {
-    std::string out;
-    for (std::size_t i = 0; i < v.size(); ++i) out += (i == 0 ? "" : i + 1 == v.size() ? " or " : ", ") + name(v[i]);
-    return out;
-  };
-  if (!placed.empty()) return ". Shift-click a part it borders instead: " + join(placed);
-  if (!missing.empty()) return ". It borders " + join(missing) + ": choose an animal for one of them first";
+  if (!placed.empty()) return ". Shift-click a part it borders instead: " + joinSlotNames(placed, " or ");
+  if (!missing.empty()) return ". It borders " + joinSlotNames(missing, " or ") + ": choose an animal for one of them first";
   return "";
+}
+
+// When the selected parts do not border but their connected groups do: the parts that would
+// connect, or empty.
+std::string groupHint(const EditorModel& m) {
+  const std::vector<Slot> a = groupOf(m.current, m.selection[0].part), b = groupOf(m.current, m.selection[1].part);
+  if (a.size() + b.size() == 2) return "";
+  for (Slot s : a)
+    if (std::find(b.begin(), b.end(), s) != b.end()) return "";
+  const PairingResult pr = findPairing(m.current.doc, a, b);
+  if (!pr.connection) return "";
+  return ". In their groups the " + name(pr.connection->out) + " borders the " + name(pr.connection->in) +
+         ": select those, or double-click a part to select its whole group";
+}
+
+// Why findPairing found no pair, in the names people read (its own message names slots as files do).
+std::string noPairing(const EditorModel& m, const std::vector<Slot>& first, const std::vector<Slot>& second) {
+  bool neighboursLinked = false;
+  for (Slot a : first)
+    for (Slot b : second)
+      if (connectionAllowed(a, b))
+        for (const PartConnection& c : m.current.doc.connections)
+          neighboursLinked |= !c.unlinked && (c.joins({a, b}) || c.joins({b, a}));
+  std::string msg = "Connect: no valid connection between " + joinSlotNames(first) + " and " + joinSlotNames(second);
+  if (neighboursLinked) return msg + ": the neighbouring parts are already connected";
+  const std::string viaGroups = groupHint(m);
+  return msg + ": no part of the first borders a part of the second" + (viaGroups.empty() ? nextStepHint(m, first) : viaGroups);
 }
 
 }  // namespace
@@ -64,12 +87,9 @@ CommandResult connectSelection(EditorModel& m) {
   if (groups.empty())
     return {false, "Connect: click the part that should deform, then Shift-click the part it connects to"};
   if (groups.size() < 2)
-    return {false, "Connect: now Shift-click the part that " + name(m.selection[0]) + " should connect to"};
+    return {false, "Connect: now Shift-click the part that " + name(m.selection[0].part) + " should connect to"};
   PairingResult pr = findPairing(m.current.doc, groups[0], groups[1]);
-  if (!pr.connection) {
-    bool notBordering = pr.message.find("borders a part") != std::string::npos;
-    return {false, "Connect: " + pr.message + (notBordering ? nextStepHint(m, groups[0]) : "")};
-  }
+  if (!pr.connection) return {false, noPairing(m, groups[0], groups[1])};
   EditorSnapshot next = m.current;
   const PartConnection c = *pr.connection;
   addOrRelink(next.doc, c);
@@ -83,7 +103,8 @@ CommandResult connectSelection(EditorModel& m) {
       msg += " and " + name(mc.out) + " to " + name(mc.in);
     }
   }
-  if (pr.candidates > 1) msg += " (" + pr.message + ")";
+  if (pr.candidates > 1)
+    msg += " (" + std::to_string(pr.candidates) + " possible connections; chose " + name(c.out) + " to " + name(c.in) + ")";
   commit(m, std::move(next), msg);
   // Both groups are one now: keep the first selected part as the selection.
   m.selection.resize(1);

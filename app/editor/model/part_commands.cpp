@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/editor/model/display_names.h"
 #include "app/editor/model/stand_command.h"
 #include "engine/creature/placement.h"
 #include "engine/creature/size_match.h"
@@ -132,7 +133,7 @@ std::string sizeNote(const Document& doc, Slot slot) {
   if (!p || !ref || std::abs(p->scale - 1.0f) < kUnremarkableScale) return "";
   char x[32];
   std::snprintf(x, sizeof x, "%.2fx", double(p->scale));
-  return std::string(", sized ") + x + " to fit the " + std::string(slotName(*ref));
+  return std::string(", sized ") + x + " to fit the " + slotDisplayName(*ref);
 }
 
 }  // namespace
@@ -187,7 +188,7 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
   std::vector<Slot> slots{slot};
   if (m.mirror && mirrorSlot(slot) != slot) slots.push_back(mirrorSlot(slot));
   EditorSnapshot next = m.current;
-  std::string label = std::string(slotName(slot)) + ": " + (animal.empty() ? "None" : animal);
+  std::string label = slotDisplayName(slot) + ": " + (animal.empty() ? "None" : animalDisplayName(m.library, animal));
   std::vector<std::pair<Slot, bool>> arrived;  // and whether it replaced another animal's part
   for (Slot s : slots) {
     if (animal.empty()) {
@@ -196,7 +197,7 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
     }
     if (!m.library->part(animal, s)) {
       const Animal* a = m.library->find(animal);
-      return {false, a ? "the " + a->info.name + " has no " + std::string(slotName(s))
+      return {false, a ? "the " + a->info.name + " has no " + slotDisplayName(s)
                        : "no animal '" + animal + "' in the library"};
     }
     const SnapAlign align = m.keepPosture ? SnapAlign::Posture : SnapAlign::Socket;
@@ -239,7 +240,7 @@ CommandResult setPlacementValues(EditorModel& m, Slot slot, const glm::vec3& tra
   if (!(scale > 0) || scale > 1000) return {false, "scale must be in (0, 1000]"};
   EditorSnapshot next = m.current;
   PartPlacement* p = next.doc.find(slot);
-  if (!p) return {false, std::string(slotName(slot)) + " has no part"};
+  if (!p) return {false, slotDisplayName(slot) + " has no part"};
   p->translate = translate;
   p->rotateDegrees = rotateDegrees;
   p->scale = scale;
@@ -250,7 +251,7 @@ CommandResult setPlacementValues(EditorModel& m, Slot slot, const glm::vec3& tra
       q->rotateDegrees = mp.rotateDegrees;
       q->scale = mp.scale;
     }
-  commit(m, std::move(next), "transform " + std::string(slotName(slot)));
+  commit(m, std::move(next), "transform " + partDisplayName(m.library, m.current.doc, slot));
   return {true, ""};
 }
 
