@@ -42,6 +42,7 @@ add_executable(beastmaster
   editor/file_dialogs.cpp
   editor/export_options.cpp
   editor/menu_bar.cpp
+  editor/outliner_panel.cpp
   editor/part_selectors_panel.cpp
   editor/scene.cpp
   editor/screenshot.cpp

@@ -51,6 +51,7 @@ void askIfUnsaved(EditorApp& app, const std::string& what, std::function<void()>
                        }});
   q.answers.push_back({"Discard changes", then});
   q.answers.push_back({"Cancel", [] {}});
+  q.enterAnswer = q.escapeAnswer = 2;  // Enter keeps the file on disk as it is and the work open
   app.question = std::move(q);
 }
 

@@ -4,31 +4,43 @@
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/connect_commands.h"
+#include "app/editor/model/display_names.h"
 #include "app/editor/model/stand_command.h"
 
 namespace bm::app {
 
-void drawActionsPanel(EditorApp& app) {
-  ImGui::Separator();
-  auto groups = selectionGroups(app.model);
+namespace {
+
+// Two lines, whatever is selected, so the buttons under them never move under the cursor: the
+// first item (or how to start), the second (or how to pick it) and how many more there are.
+void drawSelectionLines(EditorApp& app) {
+  const auto groups = selectionGroups(app.model);
+  auto item = [&](std::size_t i, const char* role) {
+    const glm::vec3 t = selectionTint(int(i));
+    std::string more = i == 1 && groups.size() > 2 ? "; and " + std::to_string(groups.size() - 2) + " more" : "";
+    ImGui::TextColored(ImVec4(t.r, t.g, t.b, 1), "%s %s%s", role,
+                       selectedItemName(app.model, app.model.selection[i], groups[i]).c_str(), more.c_str());
+  };
   if (groups.empty()) {
     if (app.model.current.doc.parts.size() < 2)
       ImGui::TextDisabled("Pick animals above; then click a part in the view, Shift-click its neighbour, Connect.");
     else
-      ImGui::TextDisabled("Click a part to select its group; Shift-click a second group, then Connect.");
+      ImGui::TextDisabled("Click a part to select it (double-click: its connected group); Shift-click adds.");
   } else {
-    for (std::size_t i = 0; i < groups.size() && i < 4; ++i) {
-      glm::vec3 t = selectionTint(int(i));
-      std::string names;
-      if (groups[i].size() > 4)
-        names = std::string(slotName(app.model.selection[i])) + " with " + std::to_string(groups[i].size() - 1) +
-                " connected parts";
-      else
-        for (Slot s : groups[i]) names += (names.empty() ? "" : " + ") + std::string(slotName(s));
-      ImGui::TextColored(ImVec4(t.r, t.g, t.b, 1), "%s %s", i == 0 ? "1st (connects, deforms):" : i == 1 ? "2nd (stays):" : "next:",
-                         names.c_str());
-    }
+    item(0, "1st (connects, deforms):");
   }
+  if (groups.size() >= 2) item(1, "2nd (stays):");
+  else if (groups.empty())
+    ImGui::TextDisabled(app.view.showOutliner ? "Or select in the parts list on the right (Shift or Ctrl-click adds)."
+                                              : "View > Outliner lists every part to select from.");
+  else ImGui::TextDisabled("Shift-click the part it should connect to, then Connect.");
+}
+
+}  // namespace
+
+void drawActionsPanel(EditorApp& app) {
+  ImGui::Separator();
+  drawSelectionLines(app);
   if (ImGui::Button("Connect (C)", ImVec2(150, 0))) reportResult(app, connectSelection(app.model));
   app.recordItem("button:Connect");
   ImGui::SameLine();

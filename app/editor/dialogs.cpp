@@ -10,12 +10,31 @@
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/export_commands.h"
+#include "app/platform/user_dirs.h"
 
 namespace bm::app {
 namespace fs = std::filesystem;
 namespace {
 
 const char* extensionOf(const std::string& kind) { return pathKindExtension(kind); }
+
+// Buttons to the folders people go to (as a desktop dialog's side bar): the examples (when
+// opening), the documents folder and the home folder. The typed name is kept when saving.
+void drawPlaces(EditorApp& app) {
+  const bool open = app.pathDialog == "open";
+  const std::string name = open ? std::string() : fs::path(app.pathBuffer).filename().string();
+  auto place = [&](const char* label, const fs::path& folder) {
+    std::error_code ec;
+    if (folder.empty() || !fs::is_directory(folder, ec)) return;
+    ImGui::SameLine();
+    if (ImGui::SmallButton(label)) std::snprintf(app.pathBuffer, sizeof app.pathBuffer, "%s", (folder / name).c_str());
+    app.recordItem(std::string("place:") + label);
+  };
+  ImGui::TextDisabled("Go to");
+  if (open) place("Examples", examplesFolder(app.baseLibraryDirs));
+  place("Documents", platform::documentsFolder());
+  if (const char* home = std::getenv("HOME"); home && *home) place("Home", home);
+}
 
 // The folder listing under the path field; returns a path to use at once (double-click) or empty.
 fs::path drawListing(EditorApp& app) {
@@ -28,6 +47,7 @@ fs::path drawListing(EditorApp& app) {
     app.pathListingKey = key;
   }
   const FolderListing& l = app.pathListing;
+  drawPlaces(app);
   ImGui::TextDisabled("In %s:", displayPath(l.folder).c_str());
   fs::path use;
   ImGui::BeginChild("##listing", ImVec2(0, 180), true);
@@ -123,6 +143,8 @@ void drawDialogs(EditorApp& app) {
       ImGui::TextWrapped("Writes %s%s", displayPath(target).c_str(), exists ? " (replaces the file there)" : "");
     } else if (!fs::is_regular_file(target, ec)) {
       ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1), "No such file: %s", displayPath(target).c_str());
+    } else {  // a line in every case, so the buttons stay where they are
+      ImGui::TextDisabled("Opens %s", displayPath(target).c_str());
     }
     if (k == "screenshot") drawScreenshotOptions(app);
     drawExportOptions(app, k);
@@ -158,11 +180,23 @@ void drawDialogs(EditorApp& app) {
       ImGui::Separator();
       ImGui::TextWrapped("%s", app.question->text.c_str());
       std::function<void()> chosen;
-      for (std::size_t i = 0; i < app.question->answers.size(); ++i) {
+      const PendingQuestion& q = *app.question;
+      for (std::size_t i = 0; i < q.answers.size(); ++i) {
         if (i) ImGui::SameLine();
-        if (ImGui::Button(app.question->answers[i].first.c_str(), ImVec2(150, 0))) chosen = app.question->answers[i].second;
-        app.recordItem("answer:" + app.question->answers[i].first);
+        const bool byEnter = int(i) == q.enterAnswer;
+        // The answer Enter gives is marked and drawn as the default button.
+        if (byEnter) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        const std::string label = q.answers[i].first + (byEnter ? " (Enter)" : "") + "##" + q.answers[i].first;
+        if (ImGui::Button(label.c_str(), ImVec2(150, 0))) chosen = q.answers[i].second;
+        if (byEnter) ImGui::PopStyleColor();
+        app.recordItem("answer:" + q.answers[i].first);
       }
+      if (!ImGui::IsWindowAppearing())
+        for (const EditorApp::KeyPress& kp : app.keyPresses) {
+          const bool enter = kp.key == GLFW_KEY_ENTER || kp.key == GLFW_KEY_KP_ENTER;
+          const int answer = enter ? q.enterAnswer : kp.key == GLFW_KEY_ESCAPE ? q.escapeAnswer : -1;
+          if (!chosen && answer >= 0 && answer < int(q.answers.size())) chosen = q.answers[std::size_t(answer)].second;
+        }
       if (chosen) {
         app.question.reset();
         ImGui::CloseCurrentPopup();

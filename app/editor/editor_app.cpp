@@ -25,18 +25,67 @@ std::string g_glfwError;
 void onGlfwError(int code, const char* what) { g_glfwError = std::to_string(code) + ": " + (what ? what : ""); }
 
 std::vector<std::string> g_dropped;
-void onDrop(GLFWwindow*, int count, const char** paths) {
+void onDrop(GLFWwindow* w, int count, const char** paths) {
+  if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) ++app->inputEvents;
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
 }
 void onClose(GLFWwindow* w) {
   glfwSetWindowShouldClose(w, GLFW_FALSE);
+  if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) ++app->inputEvents;
   if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) requestQuit(*app);
 }
 
+// Every input and window event counts: the frame loop draws only after one (redraw on demand).
+void countEvent(GLFWwindow* w) {
+  if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) ++app->inputEvents;
+}
+
 void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+  countEvent(w);
   if (action == GLFW_RELEASE) return;
   if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w)))
     app->keyPresses.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+}
+
+// A double-click: the second press within the desktop's usual double-click time (GTK's default)
+// and ImGui's distance.
+constexpr double kDoubleClickSeconds = 0.4;
+constexpr float kDoubleClickPixels = 6;
+
+void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
+  countEvent(w);
+  auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w));
+  if (!app || button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+  double x = 0, y = 0;
+  glfwGetCursorPos(w, &x, &y);
+  const double t = glfwGetTime();
+  EditorApp::MousePress p;
+  p.at = glm::vec2(float(x), float(y));
+  // A third press starts over: triple-clicks are two clicks, not two double-clicks.
+  p.doubleClick = !app->lastPressDouble && t - app->lastPressSeconds < kDoubleClickSeconds &&
+                  glm::length(p.at - app->lastPressAt) <= kDoubleClickPixels;
+  p.shift = (mods & GLFW_MOD_SHIFT) != 0;
+  p.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+  p.alt = (mods & GLFW_MOD_ALT) != 0;
+  app->lastPressSeconds = t;
+  app->lastPressAt = p.at;
+  app->lastPressDouble = p.doubleClick;
+  app->leftPresses.push_back(p);
+}
+
+// Installed before ImGui's backend, which chains to those it installs too (focus, enter, buttons,
+// wheel, characters); 1.86 reads the cursor position itself, so that one is ours alone.
+void installEventCounters(GLFWwindow* w) {
+  glfwSetKeyCallback(w, onKey);
+  glfwSetCursorPosCallback(w, [](GLFWwindow* x, double, double) { countEvent(x); });
+  glfwSetMouseButtonCallback(w, onMouseButton);
+  glfwSetScrollCallback(w, [](GLFWwindow* x, double, double) { countEvent(x); });
+  glfwSetCharCallback(w, [](GLFWwindow* x, unsigned) { countEvent(x); });
+  glfwSetCursorEnterCallback(w, [](GLFWwindow* x, int) { countEvent(x); });
+  glfwSetWindowFocusCallback(w, [](GLFWwindow* x, int) { countEvent(x); });
+  glfwSetWindowSizeCallback(w, [](GLFWwindow* x, int, int) { countEvent(x); });
+  glfwSetFramebufferSizeCallback(w, [](GLFWwindow* x, int, int) { countEvent(x); });
+  glfwSetWindowRefreshCallback(w, [](GLFWwindow* x) { countEvent(x); });
 }
 
 double nowSeconds() {
@@ -67,6 +116,16 @@ void writeLayout(EditorApp& app, std::string& last) {
   std::ostringstream ss;
   for (const auto& [name, r] : app.layout) ss << name << ' ' << int(r[0]) << ' ' << int(r[1]) << ' ' << int(r[2]) << ' ' << int(r[3]) << '\n';
   ss << "status " << (app.statusIsError ? "error " : "ok ") << app.status.substr(0, app.status.find('\n')) << '\n';
+  // What is selected, item by item ("group:" for a whole group), and the part highlighted.
+  ss << "selection";
+  const auto groups = selectionGroups(app.model);
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    ss << (i ? " | " : " ") << (app.model.selection[i].group ? "group:" : "");
+    for (std::size_t k = 0; k < groups[i].size(); ++k) ss << (k ? "+" : "") << slotName(groups[i][k]);
+  }
+  ss << '\n';
+  const std::optional<Slot> hover = app.view.hoverInList ? app.view.hoverInList : app.view.hoverInView;
+  ss << "hover " << (hover ? std::string(slotName(*hover)) : "none") << '\n';
   ss << "undo " << app.model.history.undoCount() << '\n';
   if (ss.str() != last) {
     last = ss.str();
@@ -112,6 +171,7 @@ void startUp(EditorApp& app) {
                            reportResult(app, recover(app.model, app.file, r));
                            app.view.frameRequested = true;
                          }});
+    q.enterAnswer = 0;  // recovering loses nothing; Discard must be chosen
     q.answers.push_back({"Discard", [&app] {
                            clearAutosave(app.autosave);
                            app.say("discarded the unsaved work of the last session");
@@ -169,6 +229,120 @@ void printFrameTimes(EditorApp& app) {
               at(0.5), at(0.95), t.back(), t.size(), app.lastEvaluationMs);
 }
 
+// One frame: input, panels, evaluation, the scene and the UI drawn, the layout file written.
+void drawFrame(EditorApp& app, std::string& lastLayout) {
+  double t0 = nowSeconds();
+  for (const std::string& f : g_dropped) openFile(app, f);
+  g_dropped.clear();
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  ImGuiIO& io = ImGui::GetIO();
+
+  drawMenuBar(app);
+  ImGui::SetNextWindowPos(ImVec2(0, Layout::kMenuHeight));
+  ImGui::SetNextWindowSize(ImVec2(Layout::kPanelWidth, io.DisplaySize.y - Layout::kMenuHeight - Layout::kStatusHeight));
+  ImGui::Begin("##creature", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+  drawPartSelectors(app);
+  drawActionsPanel(app);
+  drawTransformPanel(app);
+  ImGui::End();
+  drawOutliner(app);
+  handleShortcuts(app);
+  drawViewport(app);
+  drawDialogs(app);  // reads keyPresses too (Enter)
+  app.keyPresses.clear();
+  app.leftPresses.clear();
+  drawStatusBar(app);
+  refreshEvaluation(app);
+  refreshFinal(app);
+  refreshSmooth(app);
+
+  ImGui::Render();
+  int fbw = 0, fbh = 0;
+  glfwGetFramebufferSize(app.window, &fbw, &fbh);
+  glViewport(0, 0, fbw, fbh);
+  glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  renderScene(app);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (app.quitConfirmed && !app.options.screenshotOnExit.empty()) app.windowShot = app.options.screenshotOnExit;
+  if (!app.windowShot.empty()) {
+    reportResult(app, writeWindowPng(app, app.windowShot));
+    app.windowShot.clear();
+  }
+  writeLayout(app, lastLayout);
+  if (app.options.reportFrameTimes) glFinish();
+  double t1 = nowSeconds();
+  glfwSwapBuffers(app.window);
+
+  app.frameMs = 0.9 * app.frameMs + 0.1 * (t1 - t0) * 1000.0;
+  if (app.frameCount++ >= kWarmUpFrames && app.options.reportFrameTimes) app.frameTimes.push_back((t1 - t0) * 1000.0);
+}
+
+// Redraw on demand. A frame is drawn after input or a window event, for a few frames after it
+// (ImGui settles a popup or a hover over two; a change of the document shows after its
+// evaluation, and its parts' places are recorded the frame after), every frame while a drag runs,
+// and when the desktop's file dialog has answered. Otherwise the loop sleeps in
+// glfwWaitEventsTimeout, waking only to autosave and to ask an open file dialog: an idle editor
+// draws nothing.
+constexpr int kFramesAfterInput = 3;
+constexpr int kFramesAfterChange = 2;
+// How often an idle editor wakes (without drawing) to autosave on time (Autosave::kIntervalSeconds)
+// and to ask an open desktop file dialog whether it has answered (a tenth of a second is
+// as soon as a person sees).
+constexpr double kIdleWakeSeconds = 1.0;
+constexpr double kDialogPollSeconds = 0.1;
+
+// What a frame can change without new input; a difference asks for more frames.
+struct FrameMark {
+  std::uint64_t revision = 0;
+  const void* shown = nullptr;
+  std::string status;
+  bool question = false, pathDialog = false, nativeDialog = false;
+  bool operator==(const FrameMark& o) const {
+    return revision == o.revision && shown == o.shown && status == o.status && question == o.question &&
+           pathDialog == o.pathDialog && nativeDialog == o.nativeDialog;
+  }
+};
+FrameMark markOf(const EditorApp& app) {
+  return {app.model.revision, app.shown.get(), app.status, app.question.has_value(), !app.pathDialog.empty(),
+          app.native.dialog != nullptr};
+}
+
+bool dragging(const EditorApp& app) {
+  return app.activeDrag || app.view.drag != DragKind::None || app.view.press;
+}
+
+void runFrames(EditorApp& app) {
+  std::string lastLayout;
+  int framesLeft = kFramesAfterInput;  // the first frames load and lay out
+  std::uint64_t seenEvents = app.inputEvents;
+  while (!app.quitConfirmed) {
+    if (framesLeft > 0 || dragging(app)) glfwPollEvents();
+    else glfwWaitEventsTimeout(app.native.dialog ? kDialogPollSeconds : kIdleWakeSeconds);
+    if (app.inputEvents != seenEvents) {
+      seenEvents = app.inputEvents;
+      framesLeft = kFramesAfterInput;
+    }
+    if (!g_dropped.empty()) framesLeft = kFramesAfterInput;
+    if (app.native.dialog && app.native.dialog->poll().state != platform::DialogState::Pending)
+      framesLeft = std::max(framesLeft, 1);
+    if (std::string e = autosaveIfDue(app.model, app.file, app.autosave, nowSeconds()); !e.empty()) {
+      app.say(e, true);
+      framesLeft = std::max(framesLeft, 1);
+    }
+    if (framesLeft == 0 && !dragging(app)) continue;
+    const FrameMark before = markOf(app);
+    drawFrame(app, lastLayout);
+    framesLeft = std::max(0, framesLeft - 1);
+    if (!(markOf(app) == before)) framesLeft = std::max(framesLeft, kFramesAfterChange);
+  }
+}
+
 }  // namespace
 
 int runEditor(const Words& args) {
@@ -208,11 +382,13 @@ int runEditor(const Words& args) {
   glfwSetWindowUserPointer(app.window, &app);
   glfwSetDropCallback(app.window, onDrop);
   glfwSetWindowCloseCallback(app.window, onClose);
-  glfwSetKeyCallback(app.window, onKey);  // before ImGui's backend, which chains to it
+  installEventCounters(app.window);  // before ImGui's backend, which chains to them
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; settings live in our own file
+  // A steady text cursor: a blinking one would need a frame every half second in an idle editor.
+  ImGui::GetIO().ConfigInputTextCursorBlink = false;
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(app.window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
@@ -228,59 +404,7 @@ int runEditor(const Words& args) {
   app.finalEvaluator = Evaluator(skinStage);
   startUp(app);
 
-  std::string lastLayout;
-  while (!app.quitConfirmed) {
-    glfwPollEvents();
-    double t0 = nowSeconds();
-    for (const std::string& f : g_dropped) openFile(app, f);
-    g_dropped.clear();
-
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    ImGuiIO& io = ImGui::GetIO();
-
-    drawMenuBar(app);
-    ImGui::SetNextWindowPos(ImVec2(0, Layout::kMenuHeight));
-    ImGui::SetNextWindowSize(ImVec2(Layout::kPanelWidth, io.DisplaySize.y - Layout::kMenuHeight - Layout::kStatusHeight));
-    ImGui::Begin("##creature", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                     ImGuiWindowFlags_NoBringToFrontOnFocus);
-    drawPartSelectors(app);
-    drawActionsPanel(app);
-    drawTransformPanel(app);
-    ImGui::End();
-    handleShortcuts(app);
-    drawViewport(app);
-    drawDialogs(app);  // reads keyPresses too (Enter)
-    app.keyPresses.clear();
-    drawStatusBar(app);
-    refreshEvaluation(app);
-    refreshFinal(app);
-    refreshSmooth(app);
-
-    ImGui::Render();
-    int fbw = 0, fbh = 0;
-    glfwGetFramebufferSize(app.window, &fbw, &fbh);
-    glViewport(0, 0, fbw, fbh);
-    glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    renderScene(app);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (app.quitConfirmed && !app.options.screenshotOnExit.empty()) app.windowShot = app.options.screenshotOnExit;
-    if (!app.windowShot.empty()) {
-      reportResult(app, writeWindowPng(app, app.windowShot));
-      app.windowShot.clear();
-    }
-    writeLayout(app, lastLayout);
-    if (app.options.reportFrameTimes) glFinish();
-    double t1 = nowSeconds();
-    glfwSwapBuffers(app.window);
-    if (std::string e = autosaveIfDue(app.model, app.file, app.autosave, t1); !e.empty()) app.say(e, true);
-
-    app.frameMs = 0.9 * app.frameMs + 0.1 * (t1 - t0) * 1000.0;
-    if (app.frameCount++ >= kWarmUpFrames && app.options.reportFrameTimes) app.frameTimes.push_back((t1 - t0) * 1000.0);
-  }
+  runFrames(app);
   if (app.options.reportFrameTimes) printFrameTimes(app);
 
   int ww = 0, wh = 0;

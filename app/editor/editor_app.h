@@ -7,6 +7,7 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -37,6 +38,8 @@ struct Layout {
   static constexpr float kMenuHeight = 20;
   static constexpr float kStatusHeight = 26;
   static constexpr float kPanelWidth = 640;
+  // The outliner on the right: wide enough for "Right manus (hand): Golden eagle".
+  static constexpr float kOutlinerWidth = 264;
 };
 
 struct EditorOptions {
@@ -51,8 +54,19 @@ struct ActiveDrag {
   GizmoDrag drag;
   EditorSnapshot base;
   std::vector<Slot> slots;  // parts moved
-  bool live = false;        // Shift: only the clicked part moves; connections re-run
+  bool live = false;        // connections join moved and unmoved parts: they re-run
+  bool onPart = false;      // Shift-drag on the part itself (no gizmo handle): in the view plane
   glm::mat4 delta{1.0f};
+};
+
+// A left press on a part with Shift or Ctrl held, not yet a click or a drag: released where it
+// was, it adds the part to the selection (or removes it); Shift and moved past kDragPixels, it
+// drags that part live (ActiveDrag::onPart).
+struct PendingPress {
+  glm::vec2 at{0};
+  Slot part = Slot::Chest;
+  glm::vec3 point{0};  // where the ray met the part: the drag plane goes through it
+  bool shift = false;
 };
 
 struct ViewState {
@@ -67,8 +81,10 @@ struct ViewState {
   bool autoFrame = true;
   render::Viewport viewport;  // GL coordinates of the 3D view
   float x = 0, y = 0, width = 1, height = 1;  // the same in window coordinates (y down)
-  bool clickPending = false;
-  glm::vec2 clickAt{0};
+  std::optional<PendingPress> press;
+  // The part under the cursor, in the view or in the outliner's list: drawn highlighted.
+  std::optional<Slot> hoverInView, hoverInList;
+  bool showOutliner = true;  // View > Outliner
   // Catmull-Clark levels of the smooth view (engine/skin/limit_surface.h), 0: the cage. One keeps
   // a settled edit under a frame or two (a level costs ~11 ms on the dog's welded skin, the next
   // 65 ms); while parts are dragged the cage is drawn.
@@ -79,6 +95,9 @@ struct ViewState {
 struct PendingQuestion {
   std::string title, text;
   std::vector<std::pair<std::string, std::function<void()>>> answers;
+  // The answers Enter and Esc give (-1: none). Enter is always the safe one: it never writes
+  // over a file and never throws work away.
+  int enterAnswer = -1, escapeAnswer = -1;
 };
 
 struct EditorApp {
@@ -169,6 +188,18 @@ struct EditorApp {
     bool ctrl = false, shift = false;
   };
   std::vector<KeyPress> keyPresses;
+  // Left button presses since the last frame, with their own double-click flag (a second press
+  // within the desktop's double-click time and a few pixels): under a software renderer a frame
+  // can take longer than a double-click, and ImGui 1.86 would see its two presses as one.
+  struct MousePress {
+    glm::vec2 at{0};  // window pixels
+    bool doubleClick = false, shift = false, ctrl = false, alt = false;
+  };
+  std::vector<MousePress> leftPresses;
+  double lastPressSeconds = -1e9;
+  glm::vec2 lastPressAt{0};
+  bool lastPressDouble = false;  // the latest press was the second of a double-click
+  std::uint64_t inputEvents = 0;  // GLFW input and window events so far (the frame loop draws after one)
   std::filesystem::path windowShot;  // read the window back after this frame renders (F12, tests)
   bool quitConfirmed = false;
 
@@ -193,6 +224,7 @@ void drawMenuBar(EditorApp& app);
 void drawPartSelectors(EditorApp& app);
 void drawActionsPanel(EditorApp& app);
 void drawTransformPanel(EditorApp& app);
+void drawOutliner(EditorApp& app);  // the parts list on the right (outliner_panel.cpp)
 void drawViewport(EditorApp& app);  // input, picking, gizmo; the 3D render happens after ImGui
 void drawDialogs(EditorApp& app);
 // The mesh export options of the typed-path dialog `kind` ("export-obj", "-glb", "-stl"; others: none).

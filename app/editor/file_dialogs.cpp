@@ -84,6 +84,7 @@ void useChosen(EditorApp& app, const std::string& kind, const fs::path& chosen) 
   q.text = displayPath(target) + " already exists. Replace it?";
   q.answers.push_back({"Replace", [&app, target] { saveFile(app, target); }});
   q.answers.push_back({"Cancel", [] {}});
+  q.enterAnswer = q.escapeAnswer = 1;
   app.question = std::move(q);
 }
 

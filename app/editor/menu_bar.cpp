@@ -41,6 +41,7 @@ void drawViewMenu(EditorApp& app) {
     ImGui::EndMenu();
   }
   ImGui::MenuItem("Silhouette", "S", &app.view.options.silhouette);
+  ImGui::MenuItem("Outliner (the parts list)", nullptr, &app.view.showOutliner);
   ImGui::Separator();
   bool maya = app.view.navigation == NavigationStyle::Maya;
   if (ImGui::MenuItem("Maya navigation (Alt + mouse)", nullptr, maya)) {
@@ -67,6 +68,17 @@ void drawMenuBar(EditorApp& app) {
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Open...", "Ctrl+O")) openPathDialog(app, "open", openFolder(app));
+    // The examples stay one click away whichever folder the Open dialog starts in.
+    const std::vector<ExampleFile> examples = listExamples(examplesFolder(app.baseLibraryDirs));
+    bool examplesOpen = ImGui::BeginMenu("Open Example", !examples.empty());
+    app.recordItem("menu:File:Examples");
+    if (examplesOpen) {
+      for (const ExampleFile& e : examples) {
+        if (ImGui::MenuItem(e.name.c_str())) openFile(app, e.file);
+        app.recordItem("menu:File:Example:" + e.file.filename().string());
+      }
+      ImGui::EndMenu();
+    }
     if (ImGui::BeginMenu("Open Recent", !app.settings.recentFiles.empty())) {
       for (const std::string& f : app.settings.recentFiles)
         if (ImGui::MenuItem(f.c_str())) openFile(app, f);

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "app/editor/editor_app.h"
+#include "app/editor/model/display_names.h"
 #include "app/editor/model/part_commands.h"
 
 namespace bm::app {
@@ -33,18 +34,6 @@ ImU32 sideColour(Slot s) {
   }
 }
 
-// "Left upper arm", "Right pes (foot)": what a newcomer reads; documents keep "LtUpperArm".
-std::string slotWords(Slot s) {
-  static const char* regions[] = {"Head", "Neck", "Chest", "Abdomen", "Tail", "upper arm", "forearm",
-                                  "manus (hand)", "thigh", "lower leg", "pes (foot)"};
-  const char* r = regions[static_cast<int>(slotRegion(s))];
-  switch (slotSide(s)) {
-    case Side::Left: return std::string("Left ") + r;
-    case Side::Right: return std::string("Right ") + r;
-    default: return r;
-  }
-}
-
 void selector(EditorApp& app, Slot slot, float x, float y, bool rightColumn) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImVec2 win = ImGui::GetWindowPos();
@@ -52,8 +41,8 @@ void selector(EditorApp& app, Slot slot, float x, float y, bool rightColumn) {
   float comboX = rightColumn ? x : x + 14;
   const PartPlacement* placed = app.model.current.doc.find(slot);
   ImGui::SetCursorScreenPos(ImVec2(win.x + comboX + 2, y));
-  if (placed) ImGui::TextUnformatted(slotWords(slot).c_str());
-  else ImGui::TextDisabled("%s", slotWords(slot).c_str());
+  if (placed) ImGui::TextUnformatted(slotDisplayName(slot).c_str());
+  else ImGui::TextDisabled("%s", slotDisplayName(slot).c_str());
   ImGui::SetCursorScreenPos(ImVec2(win.x + comboX, y + kLabelH));
   std::string preview = "None";
   if (placed) {
@@ -68,8 +57,7 @@ void selector(EditorApp& app, Slot slot, float x, float y, bool rightColumn) {
   if (selected) ImGui::PopStyleColor();
   app.recordItem("combo:" + std::string(slotName(slot)));
   if (!open && ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s (%s): choose the animal this part comes from; None removes it", slotWords(slot).c_str(),
-                      std::string(slotName(slot)).c_str());
+    ImGui::SetTooltip("%s: choose the animal this part comes from; None removes it", slotDisplayName(slot).c_str());
   ImVec2 mid = ImGui::GetItemRectMin();
   mid.y = (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y) * 0.5f;
   if (open) {

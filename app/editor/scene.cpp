@@ -21,6 +21,9 @@ glm::vec3 selectionTint(int order) {
 }
 
 namespace {
+// The part under the cursor is drawn this much lighter (a factor on its tint; the clay then comes
+// near white, a selected part's tint brightens), so the artist sees what a click would select.
+constexpr float kHoverLighten = 1.22f;
 // The ground grid reaches this far past the creature's furthest point from the origin, and at
 // least this far (metres): a cat's grid is still a floor, a giraffe's reaches past its nose.
 constexpr float kGridPastCreature = 1.25f;
@@ -110,6 +113,11 @@ void refreshSmooth(EditorApp& app) {
 render::DrawList sceneDrawList(const EditorApp& app) {
   render::DrawList list;
   if (!app.shown) return list;
+  const std::optional<Slot> hovered = app.view.hoverInList ? app.view.hoverInList : app.view.hoverInView;
+  auto tintOf = [&](Slot s) {
+    const glm::vec3 t = selectionTint(selectionIndexOf(app.model, s));
+    return hovered == s ? t * kHoverLighten : t;
+  };
   // Which parts move with the drag without re-evaluation.
   bool rigidPreview = app.activeDrag && (!app.activeDrag->live || app.lastEvaluationMs > EditorApp::kFrameBudgetMs);
   auto dragged = [&](Slot s) {
@@ -129,7 +137,7 @@ render::DrawList sceneDrawList(const EditorApp& app) {
   if (welded)
     for (const MergedGroup& g : app.shownWelded.groups) {
       const std::optional<Slot> s = slotFromName(g.name);
-      const glm::vec3 tint = s ? selectionTint(selectionIndexOf(app.model, *s)) : glm::vec3(1.0f);
+      const glm::vec3 tint = s ? tintOf(*s) : glm::vec3(1.0f);
       if (g.quadCount == 0) continue;
       list.skins.push_back({smooth ? &app.shownSmooth : &app.shownWelded.mesh, glm::mat4(1.0f), tint,
                             g.firstQuad * scale, g.quadCount * scale});
@@ -146,7 +154,7 @@ render::DrawList sceneDrawList(const EditorApp& app) {
       for (Slot d : app.activeDrag->slots) direct |= d == s;
       t = direct ? app.activeDrag->delta : mirrorX * app.activeDrag->delta * mirrorX;
     }
-    glm::vec3 tint = selectionTint(selectionIndexOf(app.model, s));
+    const glm::vec3 tint = tintOf(s);
     if (!welded) list.skins.push_back({&p->skin, t, tint});
     for (const BoneState& b : p->bones) list.bones.push_back({&b.mesh, t, glm::vec3(1.0f)});
   }

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "app/editor/editor_app.h"
+#include "app/editor/model/display_names.h"
 #include "app/editor/model/part_commands.h"
 
 namespace bm::app {
@@ -33,7 +34,7 @@ void drawTransformPanel(EditorApp& app) {
     app.numeric.slot.reset();
     return;
   }
-  Slot slot = app.model.selection[0];
+  Slot slot = app.model.selection[0].part;
   const PartPlacement* p = app.model.current.doc.find(slot);
   if (!p) return;
   auto& n = app.numeric;
@@ -43,7 +44,7 @@ void drawTransformPanel(EditorApp& app) {
     n.rotate = p->rotateDegrees;
     n.scale = p->scale;
   }
-  ImGui::Text("%s (%s)", std::string(slotName(slot)).c_str(), p->animal.c_str());
+  ImGui::TextUnformatted(partDisplayName(app.model.library, app.model.current.doc, slot).c_str());
   bool commitNow = false;
   ImGui::SetNextItemWidth(330);
   ImGui::DragFloat3("Translate m", &n.translate.x, 0.005f, -100, 100, "%.3f");
@@ -59,15 +60,15 @@ void drawTransformPanel(EditorApp& app) {
   if (ImGui::Checkbox("Snap onto its first connection's socket", &snapped)) {
     EditorSnapshot next = app.model.current;
     next.doc.find(slot)->snap = snapped;
-    commit(app.model, next, std::string(snapped ? "snap " : "unsnap ") + std::string(slotName(slot)));
+    commit(app.model, next, std::string(snapped ? "snap " : "unsnap ") + partDisplayName(app.model.library, next.doc, slot));
   }
 
   // What the last evaluation did to this part's connections.
   if (app.shown)
     for (const ConnectionStats& c : app.shown->connections)
       if (c.connection.out == slot)
-        ImGui::TextDisabled("%s -> %s: %zu bones changed, %+d vertebrae, %.1f ms",
-                            std::string(slotName(c.connection.out)).c_str(), std::string(slotName(c.connection.in)).c_str(),
+        ImGui::TextDisabled("meets the %s: %zu bones changed, %+d vertebrae, %.1f ms",
+                            slotDisplayName(c.connection.in).c_str(),
                             c.bones.size(), c.made.vertebraeAdded - c.made.vertebraeRemoved, c.milliseconds);
 }
 

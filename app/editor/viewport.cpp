@@ -1,26 +1,34 @@
-// The 3D view's input: navigation (navigation.h), picking by Embree ray (clicking any piece
-// selects its whole connected group; Shift or Ctrl adds), and our gizmo (model/gizmo.h), drawn
-// with the ImGui foreground draw list over the rendered scene.
+// The 3D view's input: navigation (navigation.h), picking by Embree ray (a click selects the part,
+// a double-click its whole connected group, Shift or Ctrl adds; a click on nothing clears, a
+// Shift- or Ctrl-click on nothing keeps the selection; the part under the cursor is highlighted),
+// Shift-drag on a part (it alone moves, its connections re-run), and our gizmo (model/gizmo.h),
+// drawn with the ImGui foreground draw list over the rendered scene.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/connect_commands.h"
+#include "app/editor/model/display_names.h"
 #include "app/editor/model/part_commands.h"
 
 namespace bm::app {
 namespace {
 
+// A Shift-press on a part becomes a drag of that part once the pointer moves this far (pixels);
+// less is a click (a hand's click wanders a pixel or two).
+constexpr float kDragPixels = 4;
+
 GizmoView gizmoView(const EditorApp& app) {
   return {app.view.camera, int(app.view.width), int(app.view.height)};
 }
 
-// The gizmo sits at the mean pivot of the first selected group; local axes are the clicked
-// part's rotation.
+// The gizmo sits at the mean pivot of the first selected item's parts; local axes are the
+// clicked part's rotation.
 bool placeGizmo(EditorApp& app) {
   if (!app.shown || app.model.selection.empty()) return false;
   auto groups = selectionGroups(app.model);
@@ -35,7 +43,7 @@ bool placeGizmo(EditorApp& app) {
   app.gizmo.centre = c / float(n);
   app.gizmo.axes = glm::mat3(1.0f);
   if (app.gizmo.space == GizmoSpace::Local)
-    if (const PartState* p = app.shown->part(app.model.selection[0])) {
+    if (const PartState* p = app.shown->part(app.model.selection[0].part)) {
       glm::mat3 m(p->placement);
       for (int i = 0; i < 3; ++i) app.gizmo.axes[i] = glm::normalize(m[i]);
     }
@@ -71,8 +79,8 @@ void drawGizmo(EditorApp& app, const Gizmo& g, std::optional<GizmoHandle> hot) {
   }
 }
 
-// Test hook: for every part a window pixel whose ray hits that part.
-void recordPartPoints(EditorApp& app) {
+// Test hook: for every part a window pixel whose ray hits that part, away from the gizmo's handles.
+void recordPartPoints(EditorApp& app, bool haveGizmo) {
   if (app.options.layoutFile.empty() || !app.shown) return;
   GizmoView v = gizmoView(app);
   for (Slot s : allSlots()) {
@@ -86,6 +94,7 @@ void recordPartPoints(EditorApp& app) {
       glm::vec3 q = i == 0 ? centroid : 0.6f * p->skin.positions[i - 1] + 0.4f * centroid;
       auto px = projectToPixel(v, q);
       if (!px || px->x < 2 || px->y < 2 || px->x > v.width - 2 || px->y > v.height - 2) continue;
+      if (haveGizmo && hitGizmo(app.gizmo, v, *px)) continue;
       if (app.picker.pick(render::rayFromPixel(v.camera, *px, v.width, v.height)) == s) {
         app.recordPoint("part:" + std::string(slotName(s)), *px + glm::vec2(app.view.x, app.view.y));
         break;
@@ -110,13 +119,125 @@ void drawEmptyHint(EditorApp& app) {
   app.recordPoint("hint", glm::vec2(app.view.x + app.view.width * 0.5f, app.view.y + app.view.height * 0.5f));
 }
 
+
+// A left press in the view that no navigation took: a gizmo handle starts its drag; on a part a
+// plain press selects it (the second of a double-click its group), a Shift or Ctrl press waits for
+// the release or a drag; on nothing a plain press clears and says so, Shift or Ctrl keeps.
+void pressInView(EditorApp& app, glm::vec2 mouse, std::optional<GizmoHandle> hot, const EditorApp::MousePress& press) {
+  const GizmoView gv = gizmoView(app);
+  // The second press of a double-click is on the part the first selected, even where that part's
+  // gizmo has just appeared.
+  if (hot && !press.doubleClick && !app.model.selection.empty()) {
+    ActiveDrag d;
+    d.drag = {app.gizmo, *hot, mouse};
+    d.base = app.model.current;
+    const Selected first = app.model.selection[0];
+    // Shift on a handle: the clicked part alone, as Shift-drag on the part does.
+    d.slots = press.shift ? std::vector<Slot>{first.part} : selectionGroups(app.model)[0];
+    d.live = (press.shift || !first.group) && dragTouchesConnections(app.model.current, d.slots);
+    app.activeDrag = d;
+    return;
+  }
+  const bool add = press.shift || press.ctrl;
+  const auto hit = app.picker.pickPoint(render::rayFromPixel(app.view.camera, mouse, gv.width, gv.height));
+  if (!hit) {
+    if (add) {
+      if (!app.model.selection.empty()) app.say("nothing under the cursor: the selection is kept");
+      return;
+    }
+    if (app.model.selection.empty()) return;
+    const std::size_t n = selectedPartCount(app.model);
+    clearSelection(app.model);
+    app.say("selection cleared (" + std::to_string(n) + (n == 1 ? " part" : " parts") +
+            "): the click met no part. Shift-click adds, and a Shift-click on nothing keeps the selection");
+    return;
+  }
+  if (press.doubleClick) {
+    selectGroup(app.model, hit->first, add);
+  } else if (add) {
+    app.view.press = PendingPress{mouse, hit->first, hit->second, press.shift};
+    return;
+  } else {
+    selectPart(app.model, hit->first, false);
+  }
+  std::string msg = selectionSentence(app.model);
+  if (app.model.selection.size() == 1)
+    msg += app.model.selection[0].group ? ". Drag the gizmo to move them together"
+                                        : ". Double-click selects its group; Shift-click a neighbour to connect to it";
+  app.say(msg);
+}
+
+// A waiting Shift/Ctrl press: released, it adds (or removes) its part; Shift and moved, it drags
+// the part in the view plane through the point pressed, alone, its connections re-running.
+void followPress(EditorApp& app, glm::vec2 mouse, bool released) {
+  if (!app.view.press) return;
+  const PendingPress p = *app.view.press;
+  if (released || !ImGui::GetIO().MouseDown[0]) {
+    app.view.press.reset();
+    selectPart(app.model, p.part, true);
+    app.say(selectionSentence(app.model));
+    return;
+  }
+  if (!p.shift || glm::length(mouse - p.at) < kDragPixels) return;
+  app.view.press.reset();
+  ActiveDrag d;
+  Gizmo plane;
+  plane.mode = GizmoMode::Translate;
+  plane.centre = p.point;
+  d.drag = {plane, GizmoHandle::Centre, p.at};
+  d.base = app.model.current;
+  d.slots = {p.part};
+  d.live = dragTouchesConnections(app.model.current, d.slots);
+  d.onPart = true;
+  app.activeDrag = d;
+}
+
+// What the status line says while a drag runs.
+std::string dragStatus(const EditorApp& app, const ActiveDrag& d, float amount) {
+  const char* unit = d.drag.gizmo.mode == GizmoMode::Translate ? " m" : d.drag.gizmo.mode == GizmoMode::Rotate ? " deg" : "x";
+  const char* doing = d.drag.gizmo.mode == GizmoMode::Translate ? "moving" : d.drag.gizmo.mode == GizmoMode::Rotate ? "rotating" : "scaling";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ": %.3f%s", double(amount), unit);
+  std::string out = std::string(doing) + " " + partDisplayName(app.model.library, d.base.doc, d.slots[0]) +
+                    (d.slots.size() > 1 ? " and " + std::to_string(d.slots.size() - 1) + " connected" : "") + buf;
+  if (d.live)
+    out += app.lastEvaluationMs <= EditorApp::kFrameBudgetMs ? ", re-connecting live (every frame)"
+                                                             : ", re-connecting on release (an evaluation takes longer than a frame)";
+  return out;
+}
+
+// A running drag: preview, status, and on release one undo step.
+void runDrag(EditorApp& app, glm::vec2 mouse) {
+  ImGuiIO& io = ImGui::GetIO();
+  const GizmoView gv = gizmoView(app);
+  ActiveDrag& d = *app.activeDrag;
+  d.delta = gizmoDelta(d.drag, gv, mouse, io.KeyCtrl);
+  if (!d.onPart) {
+    Gizmo moved = d.drag.gizmo;
+    moved.centre = glm::vec3(d.delta * glm::vec4(moved.centre, 1.0f));
+    drawGizmo(app, moved, d.drag.handle);
+  }
+  const float amount = d.onPart || (d.drag.handle == GizmoHandle::Centre && d.drag.gizmo.mode == GizmoMode::Translate)
+                           ? glm::length(glm::vec3(d.delta[3]))
+                           : gizmoAmount(d.drag, gv, mouse, io.KeyCtrl);
+  app.say(dragStatus(app, d, amount));
+  if (io.MouseDown[0]) return;
+  const char* what = d.drag.gizmo.mode == GizmoMode::Translate ? "move" : d.drag.gizmo.mode == GizmoMode::Rotate ? "rotate" : "scale";
+  EditorSnapshot next = transformedSnapshot(d.base, *app.model.library, d.slots, d.delta, app.model.mirror, app.shown.get());
+  std::string label = std::string(what) + " " + partDisplayName(app.model.library, d.base.doc, d.slots[0]) +
+                      (d.slots.size() > 1 ? " and " + std::to_string(d.slots.size() - 1) + " connected" : "");
+  app.activeDrag.reset();
+  if (commit(app.model, std::move(next), label)) app.say(label);
+}
+
 }  // namespace
 
 void drawViewport(EditorApp& app) {
   ImGuiIO& io = ImGui::GetIO();
+  const float right = app.view.showOutliner ? Layout::kOutlinerWidth : 0.0f;
   app.view.x = Layout::kPanelWidth;
   app.view.y = Layout::kMenuHeight;
-  app.view.width = std::max(1.0f, io.DisplaySize.x - Layout::kPanelWidth);
+  app.view.width = std::max(1.0f, io.DisplaySize.x - Layout::kPanelWidth - right);
   app.view.height = std::max(1.0f, io.DisplaySize.y - Layout::kMenuHeight - Layout::kStatusHeight);
   float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
   app.view.viewport = {int(app.view.x * sx), int(Layout::kStatusHeight * sy), int(app.view.width * sx),
@@ -134,7 +255,7 @@ void drawViewport(EditorApp& app) {
   // Navigation first: it owns Alt (Maya) and the middle button (Blender).
   MouseButtons b{io.MouseDown[0], io.MouseDown[2], io.MouseDown[1]};
   Modifiers mods{io.KeyAlt, io.KeyShift, io.KeyCtrl};
-  if (app.view.drag == DragKind::None && free && !app.activeDrag &&
+  if (app.view.drag == DragKind::None && free && !app.activeDrag && !app.view.press &&
       (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(1) || ImGui::IsMouseClicked(2)))
     app.view.drag = dragKindFor(app.view.navigation, b, mods);
   if (!b.left && !b.middle && !b.right) app.view.drag = DragKind::None;
@@ -152,67 +273,25 @@ void drawViewport(EditorApp& app) {
   std::optional<GizmoHandle> hot;
   if (haveGizmo && !app.activeDrag && free) hot = hitGizmo(app.gizmo, gv, mouse);
 
-  if (app.view.drag == DragKind::None && free && ImGui::IsMouseClicked(0) && !app.activeDrag) {
-    if (hot) {
-      ActiveDrag d;
-      d.drag = {app.gizmo, *hot, mouse};
-      d.base = app.model.current;
-      Slot first = app.model.selection[0];
-      d.live = io.KeyShift && dragTouchesConnections(app.model.current, {first});
-      d.slots = d.live ? std::vector<Slot>{first} : groupOf(app.model.current, first);
-      app.activeDrag = d;
-    } else {
-      render::Ray ray = render::rayFromPixel(app.view.camera, mouse, gv.width, gv.height);
-      std::optional<Slot> hit = app.picker.pick(ray);
-      bool add = io.KeyShift || io.KeyCtrl;
-      if (hit) {
-        selectPart(app.model, *hit, add);
-        auto groups = selectionGroups(app.model);
-        std::string msg = "selected";
-        for (std::size_t i = 0; i < groups.size(); ++i) {
-          msg += i == 0 ? " " : ", then ";
-          if (groups[i].size() > 4) {  // a whole body: name the clicked part, count the rest
-            msg += std::string(slotName(app.model.selection[i])) + " with " + std::to_string(groups[i].size() - 1) +
-                   " connected parts";
-            continue;
-          }
-          for (std::size_t k = 0; k < groups[i].size(); ++k)
-            msg += (k ? "+" : "") + std::string(slotName(groups[i][k]));
-        }
-        if (groups.size() == 1) msg += ". Shift-click another part to connect to it, or drag the gizmo";
-        app.say(groups.empty() ? "selection cleared" : msg);
-      } else if (!add) {
-        clearSelection(app.model);
-      }
-    }
+  // Left presses in order (two may come within one slow frame: a double-click).
+  for (const EditorApp::MousePress& p : app.leftPresses) {
+    const glm::vec2 at = p.at - glm::vec2(app.view.x, app.view.y);
+    const bool in = at.x >= 0 && at.y >= 0 && at.x < app.view.width && at.y < app.view.height;
+    if (!in || !free || p.alt || app.view.drag != DragKind::None || app.activeDrag) continue;
+    followPress(app, at, true);  // a press before this one was released by now
+    pressInView(app, at, haveGizmo ? hitGizmo(app.gizmo, gv, at) : std::nullopt, p);
   }
+  followPress(app, mouse, false);
+  // The part under the cursor, highlighted (none over a handle, or while something is dragged).
+  app.view.hoverInView.reset();
+  if (free && !hot && !app.activeDrag && app.view.drag == DragKind::None)
+    app.view.hoverInView = app.picker.pick(render::rayFromPixel(app.view.camera, mouse, gv.width, gv.height));
+  if (app.activeDrag && app.activeDrag->onPart) app.view.hoverInView = app.activeDrag->slots[0];
 
-  if (app.activeDrag) {
-    ActiveDrag& d = *app.activeDrag;
-    d.delta = gizmoDelta(d.drag, gv, mouse, io.KeyCtrl);
-    Gizmo moved = d.drag.gizmo;
-    moved.centre = glm::vec3(d.delta * glm::vec4(moved.centre, 1.0f));
-    drawGizmo(app, moved, d.drag.handle);
-    float amount = gizmoAmount(d.drag, gv, mouse, io.KeyCtrl);
-    const char* unit = d.drag.gizmo.mode == GizmoMode::Translate ? " m" : d.drag.gizmo.mode == GizmoMode::Rotate ? " deg" : "x";
-    char buf[160];
-    const char* doing = d.drag.gizmo.mode == GizmoMode::Translate ? "moving:" : d.drag.gizmo.mode == GizmoMode::Rotate ? "rotating:" : "scaling:";
-    std::snprintf(buf, sizeof buf, "%s %.3f%s%s", d.live ? "live re-connection:" : doing, amount, unit,
-                  d.live ? (app.lastEvaluationMs <= EditorApp::kFrameBudgetMs ? " (re-evaluated every frame)"
-                                                                               : " (re-evaluated on release)")
-                         : "");
-    app.say(buf);
-    if (!io.MouseDown[0]) {
-      const char* what = d.drag.gizmo.mode == GizmoMode::Translate ? "move" : d.drag.gizmo.mode == GizmoMode::Rotate ? "rotate" : "scale";
-      EditorSnapshot next = transformedSnapshot(d.base, *app.model.library, d.slots, d.delta, app.model.mirror, app.shown.get());
-      std::string label = std::string(what) + " " + std::string(slotName(d.slots[0])) + (d.slots.size() > 1 ? " group" : "");
-      app.activeDrag.reset();
-      if (commit(app.model, std::move(next), label)) app.say(label);
-    }
-  } else if (haveGizmo) {
-    drawGizmo(app, app.gizmo, hot);
-  }
-  recordPartPoints(app);
+  if (app.activeDrag) runDrag(app, mouse);
+  else if (haveGizmo) drawGizmo(app, app.gizmo, hot);
+  recordPartPoints(app, haveGizmo);
+  if (!app.options.layoutFile.empty()) app.layout["view"] = {app.view.x, app.view.y, app.view.width, app.view.height};
   drawEmptyHint(app);
 }
 

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # A real editor window under X (Xvfb in CI: ./test.sh runs ctest under xvfb-run), driven by
-# xdotool: open a document, choose an animal in a selector, click two parts in the viewport,
-# Connect, drag a gizmo handle, undo, redo, save, reopen from the Open dialog's listing, export
-# OBJ from the Export menu (with the defaults, then smooth, Z up, millimetres and normals), a merged
-# glb, a screenshot typed as ~/typed, quit; then check the saved document, the exports and the
-# window screenshot the app took on exit (--screenshot-on-exit). Widget and part positions come
-# from the app's layout file (BM_EDITOR_LAYOUT), so nothing here hard-codes pixels.
+# xdotool: open a document, choose an animal in a selector, click a part (only it is selected),
+# Shift-click a second, Connect, a Shift-click and a click on nothing, the hover highlight,
+# double-click a part (its whole group), drag a gizmo handle, undo, redo, select two parts in the
+# outliner and Connect them, Shift-drag a part (it alone moves), an idle editor's CPU, save,
+# reopen from the Open dialog's listing, export OBJ from the Export menu (with the defaults, then
+# smooth, Z up, millimetres and normals), a merged glb, a screenshot typed as ~/typed, quit; then
+# check the saved document, the exports and the window screenshot the app took on exit
+# (--screenshot-on-exit). Widget and part positions come from the app's layout file
+# (BM_EDITOR_LAYOUT), so nothing here hard-codes pixels.
 # usage: gui_test.sh BEASTMASTER_EXE SOURCE_DIR [OUT_DIR]
 set -euo pipefail
 EXE=$1
@@ -48,6 +51,11 @@ centre() {  # centre NAME: "x y" of a widget rectangle or point in the layout fi
 # The pointer rests a moment before the click, as a hand's does: the editor sees the hover first.
 click() { xdotool mousemove --window "$WID" $1 $2; sleep 0.3; xdotool click 1; sleep 0.4; }
 keys() { for k in "$@"; do xdotool keydown "$k"; done; sleep 0.3; for ((i = $#; i > 0; i--)); do xdotool keyup "${!i}"; done; sleep 0.4; }
+# with_key KEY X Y: a click with KEY held (shift, ctrl).
+with_key() { xdotool mousemove --window "$WID" $2 $3; sleep 0.3; xdotool keydown $1; sleep 0.2; xdotool click 1; sleep 0.2; xdotool keyup $1; sleep 0.4; }
+double_click() { xdotool mousemove --window "$WID" $1 $2; sleep 0.3; xdotool click --repeat 2 --delay 90 1; sleep 0.4; }
+# CPU seconds (user + system) the editor has used so far.
+cpu_seconds() { awk -v hz="$(getconf CLK_TCK)" '{ printf "%.2f\n", ($14 + $15) / hz }' /proc/$PID/stat; }
 
 wait_for '^part:Neck '
 WID=$(xdotool search --name '^beastmaster$' | head -1)
@@ -61,32 +69,82 @@ wait_for '^status ok opened '
 click $(centre combo:Head)
 wait_for '^item:Head:eagle '
 click $(centre item:Head:eagle)
-wait_for '^status ok Head: eagle, sized [0-9.]+x to fit the Neck'
+wait_for '^status ok Head: Golden eagle, sized [0-9.]+x to fit the Neck'
 
-# Click the neck, Shift-click the chest, Connect.
+# A click selects the part alone; Shift-click a second, Connect.
 click $(centre part:Neck)
-wait_for '^status ok selected Neck(\.|$)'
-xdotool keydown shift; sleep 0.3
-click $(centre part:Chest)
-xdotool keyup shift; sleep 0.3
-wait_for '^status ok selected Neck, then Chest'
+wait_for '^status ok selected Neck: Dog\. Double-click selects its group'
+wait_for '^selection Neck$'
+with_key shift $(centre part:Chest)
+wait_for '^status ok selected Neck: Dog, then Chest: Dog'
+wait_for '^selection Neck \| Chest$'
 click $(centre button:Connect)
 wait_for '^status ok connected Neck to Chest'
+wait_for '^selection Neck$'  # the part that deformed stays selected, alone
 
-# Drag the gizmo's X handle 80 pixels to the right.
+# A Shift-click on nothing keeps the selection; a plain one clears it and says so. The view's
+# corner is empty (the creature is framed in its middle).
+read -r VX VY < <(awk '$1 == "view" { print $2 + 12, $3 + 12 }' "$BM_EDITOR_LAYOUT")
+with_key shift $VX $VY
+wait_for '^status ok nothing under the cursor: the selection is kept'
+wait_for '^selection Neck$'
+click $VX $VY
+wait_for '^status ok selection cleared \(1 part\)'
+wait_for '^selection$'
+# The part under the pointer is highlighted, and nothing over empty space.
+xdotool mousemove --window "$WID" $(centre part:Head); sleep 0.4
+wait_for '^hover Head$'
+xdotool mousemove --window "$WID" $VX $VY; sleep 0.4
+wait_for '^hover none$'
+
+# A double-click selects the whole connected group (the neck and the chest, not the loose head).
+double_click $(centre part:Neck)
+wait_for '^selection group:Neck\+Chest$'
+wait_for '^status ok selected the group of Neck: Dog \(Neck and Chest\)'
+
+# Drag the gizmo's X handle 80 pixels to the right: the group moves.
 wait_for '^gizmo:X '
 read -r GX GY < <(centre gizmo:X)
 xdotool mousemove --window "$WID" $GX $GY; sleep 0.3
 xdotool mousedown 1; sleep 0.3
 for dx in 20 40 60 80; do xdotool mousemove --window "$WID" $((GX + dx)) $GY; sleep 0.2; done
 xdotool mouseup 1; sleep 0.5
-wait_for '^status ok move Neck group'
+wait_for '^status ok move Neck: Dog and 1 connected$'
 wait_for '^undo 3$'
 
 keys ctrl z
-wait_for '^status ok undid move Neck group'
+wait_for '^status ok undid move Neck: Dog and 1 connected'
 keys ctrl y
-wait_for '^status ok redid move Neck group'
+wait_for '^status ok redid move Neck: Dog and 1 connected'
+
+# The outliner: click the head's row, Ctrl-click the neck's (adds), Connect.
+wait_for '^outliner:Head '
+click $(centre outliner:Head)
+wait_for '^selection Head$'
+with_key ctrl $(centre outliner:Neck)
+wait_for '^selection Head \| Neck$'
+keys c
+wait_for '^status ok connected Head to Neck'
+wait_for '^undo 4$'
+
+# Shift-drag on the neck itself: it alone moves (the chest stays), its connections re-run.
+read -r NX NY < <(centre part:Neck)
+xdotool mousemove --window "$WID" $NX $NY; sleep 0.3
+xdotool keydown shift; sleep 0.2
+xdotool mousedown 1; sleep 0.3
+for dy in 6 12 18 24 30; do xdotool mousemove --window "$WID" $NX $((NY - dy)); sleep 0.2; done
+xdotool mouseup 1; sleep 0.3
+xdotool keyup shift; sleep 0.3
+wait_for '^status ok move Neck: Dog$'
+wait_for '^undo 5$'
+
+# Idle, the editor draws nothing and so uses next to no CPU (it drew every frame before: 45-80%
+# of a core with the griffin open under llvmpipe). The pointer rests outside the window.
+xdotool mousemove 0 0; sleep 1
+C0=$(cpu_seconds); sleep 3; C1=$(cpu_seconds)
+python3 -c "import sys; used = $C1 - $C0; print('idle: %.2f CPU seconds in 3 s' % used); sys.exit(0 if used <= 0.3 else 1)" ||
+  fail "an idle editor used more than 0.3 CPU seconds in 3 s ($C0 -> $C1)"
+
 keys ctrl s
 wait_for '^status ok saved '
 
@@ -151,9 +209,15 @@ assert parts["Head"]["animal"] == "eagle"
 # The eagle's neck ring is far narrower than the dog's: size matching scaled the head up.
 assert parts["Head"].get("scale", 1) > 1.5, "the eagle head was not sized to the dog's neck: %r" % parts["Head"]
 assert {"out": "Neck", "in": "Chest"} in d["connections"], d["connections"]
+assert {"out": "Head", "in": "Neck"} in d["connections"], d["connections"]  # chosen in the outliner
 moved = parts["Chest"].get("translate", [0, 0, 0])
-assert abs(moved[0]) > 0.01, "the drag moved the chest with its group: %r" % moved
-assert abs(parts["Neck"]["translate"][0] - moved[0]) < 1e-4, "the neck moved with its group"
+assert abs(moved[0]) > 0.01, "the gizmo drag did not move the chest with its group: %r" % moved
+neck = parts["Neck"]["translate"]
+# The gizmo moved both; the Shift-drag then lifted the neck alone, up the screen, away from the
+# chest's translate + (0, 0.04, 0.12) it started at.
+offset = [neck[i] - moved[i] for i in range(3)]
+assert offset[1] > 0.04 + 0.005, "the Shift-drag did not lift the neck on its own: %r %r" % (neck, moved)
+assert sum((offset[i] - [0, 0.04, 0.12][i]) ** 2 for i in range(3)) > 0.01 ** 2, "the neck moved with the chest: %r" % offset
 print("saved document OK:", len(parts), "parts,", len(d["connections"]), "connection(s), moved x by %.3f m" % moved[0])
 PY
 [ -s "$OUT/window.png" ] || fail "no window screenshot"

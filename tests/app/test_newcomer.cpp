@@ -133,6 +133,23 @@ TEST_CASE("File > Open starts in the examples beside the animal library", "[newc
         absolutePath(tmp.path / "assets" / "examples"));
 }
 
+TEST_CASE("File > Open Example lists the shipped examples by name, whatever is open", "[newcomer][paths]") {
+  TempDir tmp;
+  const fs::path ex = tmp.path / "examples";
+  CHECK(listExamples({}).empty());
+  CHECK(listExamples(ex).empty());  // no such folder: no menu entries, no error
+  fs::create_directories(ex / "sub.beast.json");  // a folder, not a document
+  for (const char* f : {"horse_on_cat_legs.beast.json", "griffin.beast.json", "notes.txt"}) std::ofstream(ex / f) << "{}";
+  const std::vector<ExampleFile> l = listExamples(ex);
+  REQUIRE(l.size() == 2);
+  CHECK(l[0].name == "Griffin");
+  CHECK(l[0].file == absolutePath(ex / "griffin.beast.json"));
+  CHECK(l[1].name == "Horse on cat legs");
+  // The repository's own examples are all there.
+  const std::vector<ExampleFile> shipped = listExamples(fs::path(BM_ASSETS_DIR) / ".." / "examples");
+  CHECK(std::any_of(shipped.begin(), shipped.end(), [](const ExampleFile& e) { return e.name == "Griffin"; }));
+}
+
 TEST_CASE("Connect says what to do next when it cannot connect", "[newcomer][connect]") {
   Fixture f;
   CommandResult none = connectSelection(f.m);

@@ -67,6 +67,20 @@ fs::path examplesFolder(const std::vector<fs::path>& libraryDirs) {
   return {};
 }
 
+std::vector<ExampleFile> listExamples(const fs::path& folder) {
+  std::vector<ExampleFile> out;
+  if (folder.empty()) return out;
+  for (const fs::path& f : listFolder(folder / "", ".beast.json").files) {
+    std::string name = f.string().substr(0, f.string().find('.'));
+    std::replace(name.begin(), name.end(), '_', ' ');
+    if (name.empty()) continue;
+    if (name[0] >= 'a' && name[0] <= 'z') name[0] = char(name[0] - 'a' + 'A');
+    out.push_back({absolutePath(folder / f), name});
+  }
+  std::sort(out.begin(), out.end(), [](const ExampleFile& a, const ExampleFile& b) { return a.name < b.name; });
+  return out;
+}
+
 }  // namespace bm::app
 
 namespace bm::app {

@@ -37,4 +37,12 @@ std::string displayPath(const std::filesystem::path& p);
 // assets/examples), or empty.
 std::filesystem::path examplesFolder(const std::vector<std::filesystem::path>& libraryDirs);
 
+// The creature documents in an examples folder, for File > Open Example: each file with the name
+// people read ("horse_on_cat_legs.beast.json" -> "Horse on cat legs"), sorted by that name.
+struct ExampleFile {
+  std::filesystem::path file;
+  std::string name;
+};
+std::vector<ExampleFile> listExamples(const std::filesystem::path& folder);
+
 }  // namespace bm::app
