@@ -7,6 +7,7 @@ add_library(bm_render STATIC
   offscreen.cpp
   picture.cpp
   scene_renderer.cpp
+  view_target.cpp
   text.cpp
   turnaround.cpp
 )

@@ -37,6 +37,7 @@ add_executable(test_render
   render/test_scene_renderer.cpp
   render/test_render_command.cpp
   render/test_pictures.cpp
+  render/test_view_target.cpp
 )
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR})
 # test_pictures draws the example creatures: io loads them.

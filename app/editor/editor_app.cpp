@@ -365,7 +365,7 @@ int runEditor(const Words& args) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    glfwWindowHint(GLFW_SAMPLES, 0);  // the 3D view alone is multisampled (render/view_target.h)
     // The desktop entry's StartupWMClass, so a dock groups the window under the installed icon.
     glfwWindowHintString(GLFW_X11_CLASS_NAME, "beastmaster");
     glfwWindowHintString(GLFW_X11_INSTANCE_NAME, "beastmaster");
@@ -417,6 +417,7 @@ int runEditor(const Words& args) {
   clearAutosave(app.autosave);  // a clean exit: nothing to recover
 
   destroySilhouette(app);
+  app.viewTarget.reset();
   app.renderer.reset();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

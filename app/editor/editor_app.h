@@ -30,6 +30,7 @@
 #include "io/library.h"
 #include "io/settings_io.h"
 #include "render/scene_renderer.h"
+#include "render/view_target.h"
 
 namespace bm::app {
 
@@ -104,6 +105,7 @@ struct EditorApp {
   EditorOptions options;
   GLFWwindow* window = nullptr;
   std::unique_ptr<render::SceneRenderer> renderer;
+  std::unique_ptr<render::ViewTarget> viewTarget;  // the view, multisampled (scene.cpp)
 
   std::vector<std::filesystem::path> baseLibraryDirs;
   io::LoadedLibrary lib;

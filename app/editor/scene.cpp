@@ -21,6 +21,8 @@ glm::vec3 selectionTint(int order) {
 }
 
 namespace {
+// Samples of the view at rest (a drag draws one): edges as smooth as the pictures'.
+constexpr int kViewSamples = 4;
 // The part under the cursor is drawn this much lighter (a factor on its tint; the clay then comes
 // near white, a selected part's tint brightens), so the artist sees what a click would select.
 constexpr float kHoverLighten = 1.22f;
@@ -188,7 +190,24 @@ void renderScene(EditorApp& app) {
   // silhouette render and the sheet an artist draws over (dark grey on dark grey did not read).
   o.background = o.silhouette ? glm::vec4(0.96f, 0.95f, 0.93f, 1.0f) : glm::vec4(0.17f, 0.17f, 0.19f, 1.0f);
   if (o.silhouette) o.silhouetteColour = {0.02f, 0.02f, 0.03f};
-  app.renderer->render(list, app.view.camera, app.view.viewport, o);
+  // While something is dragged the view is drawn at one sample and without the bones hidden in
+  // the skin, so that a frame keeps up with the hand under a software renderer (llvmpipe);
+  // otherwise multisampled through the view target.
+  const render::Viewport vp = app.view.viewport;
+  if (app.activeDrag || app.view.drag != DragKind::None) {
+    if (!o.xray) o.showBones = false;
+    app.renderer->render(list, app.view.camera, vp, o);
+    return;
+  }
+  std::string error;
+  if (!app.viewTarget) app.viewTarget = std::make_unique<render::ViewTarget>();
+  if (!app.viewTarget->prepare(vp.width, vp.height, kViewSamples, error)) {
+    app.renderer->render(list, app.view.camera, vp, o);
+    return;
+  }
+  app.viewTarget->bind();
+  app.renderer->render(list, app.view.camera, {0, 0, vp.width, vp.height}, o);
+  app.viewTarget->present(vp.x, vp.y);
 }
 
 }  // namespace bm::app
