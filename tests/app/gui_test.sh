@@ -3,10 +3,11 @@
 # xdotool: open a document, choose an animal in a selector, click a part (only it is selected),
 # Shift-click a second, Connect, a Shift-click and a click on nothing, the hover highlight,
 # double-click a part (its whole group), drag a gizmo handle, undo, redo, select two parts in the
-# outliner and Connect them, Shift-drag a part (it alone moves), an idle editor's CPU, save,
-# reopen from the Open dialog's listing, export OBJ from the Export menu (with the defaults, then
-# smooth, Z up, millimetres and normals), a merged glb, a screenshot typed as ~/typed, quit; then
-# check the saved document, the exports and the window screenshot the app took on exit
+# outliner and Connect them, Shift-drag a part (it alone moves), an idle editor's CPU, Enter in
+# the quit question (it writes nothing), save, reopen from the Open dialog's listing, the
+# examples from the Open dialog, export OBJ from the Export menu (with the defaults, then smooth,
+# Z up, millimetres and normals), a merged glb, a screenshot typed as ~/typed, quit; then check
+# the saved document, the exports and the window screenshot the app took on exit
 # (--screenshot-on-exit). Widget and part positions come from the app's layout file
 # (BM_EDITOR_LAYOUT), so nothing here hard-codes pixels.
 # usage: gui_test.sh BEASTMASTER_EXE SOURCE_DIR [OUT_DIR]
@@ -23,7 +24,11 @@ for tool in xdotool xprop python3; do
 done
 rm -rf "$OUT" && mkdir -p "$OUT/home"
 export HOME=$OUT/home XDG_CONFIG_HOME=$OUT/config XDG_STATE_HOME=$OUT/state BM_EDITOR_LAYOUT=$OUT/layout.txt
-export BEASTMASTER_LIBRARY=$SRC/assets/animals/dog:$SRC/assets/animals/eagle
+# Two animals in a library folder of their own, with an examples folder beside it (as
+# assets/animals and assets/examples are).
+mkdir -p "$OUT/lib/animals" "$OUT/lib/examples"
+ln -s "$(realpath "$SRC/assets/animals/dog")" "$(realpath "$SRC/assets/animals/eagle")" "$OUT/lib/animals/"
+export BEASTMASTER_LIBRARY=$OUT/lib/animals
 export BM_NATIVE_DIALOGS=0  # our typed-path dialogs (gui_native_dialogs_test.sh drives the desktop's)
 DOC=$OUT/creature.beast.json
 cat > "$DOC" <<'JSON'
@@ -31,6 +36,8 @@ cat > "$DOC" <<'JSON'
   "parts": [ { "slot": "Chest", "animal": "dog" },
              { "slot": "Neck", "animal": "dog", "translate": [0, 0.04, 0.12] } ] }
 JSON
+cp "$DOC" "$OUT/lib/examples/three_parts.beast.json"
+cp "$DOC" "$OUT/as_written.json"
 
 "$EXE" "$DOC" --screenshot-on-exit "$OUT/window.png" --frame-times > "$OUT/stdout.txt" 2> "$OUT/stderr.txt" &
 PID=$!
@@ -145,6 +152,16 @@ C0=$(cpu_seconds); sleep 3; C1=$(cpu_seconds)
 python3 -c "import sys; used = $C1 - $C0; print('idle: %.2f CPU seconds in 3 s' % used); sys.exit(0 if used <= 0.3 else 1)" ||
   fail "an idle editor used more than 0.3 CPU seconds in 3 s ($C0 -> $C1)"
 
+# Quitting with unsaved changes asks; its Enter is the safe answer: nothing written, nothing lost.
+keys ctrl q
+wait_for '^answer:Cancel '
+keys Return
+for ((i = 0; i < 20; i++)); do grep -q '^answer:' "$BM_EDITOR_LAYOUT" || break; sleep 0.1; done
+grep -q '^answer:' "$BM_EDITOR_LAYOUT" && fail "Enter did not close the quit question"
+kill -0 $PID 2>/dev/null || fail "Enter in the quit question quit"
+cmp -s "$DOC" "$OUT/as_written.json" || fail "Enter in the quit question wrote the document"
+wait_for '^undo 5$'
+
 keys ctrl s
 wait_for '^status ok saved '
 
@@ -156,6 +173,13 @@ click $(centre file:creature.beast.json)
 click $(centre dialog:ok)
 wait_for '^status ok opened .*creature.beast.json'
 wait_for '^undo 0$'
+# With a document open the Open dialog starts beside it, and the examples are one click away.
+keys ctrl o
+wait_for '^place:Examples '
+click $(centre place:Examples)
+wait_for '^file:three_parts.beast.json '
+keys Escape
+for ((i = 0; i < 20; i++)); do grep -q '^dialog:path ' "$BM_EDITOR_LAYOUT" || break; sleep 0.1; done
 click $(centre menu:Export)
 wait_for '^menu:Export:OBJ '
 click $(centre menu:Export:OBJ)
