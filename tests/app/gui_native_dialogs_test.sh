@@ -56,7 +56,7 @@ WID=$(xdotool search --name '^beastmaster$' | head -1)
 click $(centre combo:Head)
 wait_for '^item:Head:dog '
 click $(centre item:Head:dog)
-wait_for '^status ok Head: dog'
+wait_for '^status ok Head: Dog'
 [ ! -e "$DOCS" ] || fail "the documents folder was made before anything was written"
 
 # Save an untitled creature: zenity opens in ~/Documents with the suggested name; Return saves.
