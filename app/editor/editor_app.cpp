@@ -182,6 +182,11 @@ void startUp(EditorApp& app) {
 
 }  // namespace
 
+int fixedPanelFlags() {
+  return ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+         ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground;
+}
+
 void EditorApp::recordItem(const std::string& name) {
   // A window's first frame (a popup or dialog just opened) is laid out hidden, before its size
   // and place are final: a driver that clicked where it said would miss.
@@ -243,9 +248,7 @@ void drawFrame(EditorApp& app, std::string& lastLayout) {
   drawMenuBar(app);
   ImGui::SetNextWindowPos(ImVec2(0, Layout::kMenuHeight));
   ImGui::SetNextWindowSize(ImVec2(Layout::kPanelWidth, io.DisplaySize.y - Layout::kMenuHeight - Layout::kStatusHeight));
-  ImGui::Begin("##creature", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::Begin("##creature", nullptr, fixedPanelFlags() | ImGuiWindowFlags_NoScrollbar);
   drawPartSelectors(app);
   drawActionsPanel(app);
   drawTransformPanel(app);
@@ -265,8 +268,10 @@ void drawFrame(EditorApp& app, std::string& lastLayout) {
   int fbw = 0, fbh = 0;
   glfwGetFramebufferSize(app.window, &fbw, &fbh);
   glViewport(0, 0, fbw, fbh);
-  glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // The panels' background is this clear (fixedPanelFlags); the view clears its own rectangle.
+  const ImVec4 panel = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+  glClearColor(panel.x, panel.y, panel.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
   renderScene(app);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (app.quitConfirmed && !app.options.screenshotOnExit.empty()) app.windowShot = app.options.screenshotOnExit;
@@ -286,9 +291,9 @@ void drawFrame(EditorApp& app, std::string& lastLayout) {
 // Redraw on demand. A frame is drawn after input or a window event, for a few frames after it
 // (ImGui settles a popup or a hover over two; a change of the document shows after its
 // evaluation, and its parts' places are recorded the frame after), every frame while a drag runs,
-// and when the desktop's file dialog has answered. Otherwise the loop sleeps in
-// glfwWaitEventsTimeout, waking only to autosave and to ask an open file dialog: an idle editor
-// draws nothing.
+// once more when input has rested (the view multisampled), and when the desktop's file dialog
+// has answered. Otherwise the loop sleeps in glfwWaitEventsTimeout, waking only to autosave and
+// to ask an open file dialog: an idle editor draws nothing.
 constexpr int kFramesAfterInput = 3;
 constexpr int kFramesAfterChange = 2;
 // How often an idle editor wakes (without drawing) to autosave on time (Autosave::kIntervalSeconds)
@@ -296,6 +301,10 @@ constexpr int kFramesAfterChange = 2;
 // as soon as a person sees).
 constexpr double kIdleWakeSeconds = 1.0;
 constexpr double kDialogPollSeconds = 0.1;
+// While input comes the view is drawn at one sample; this long after the last input one more
+// frame draws it multisampled (scene.cpp), a pause too short to notice between moving the
+// pointer and looking.
+constexpr double kSettleSeconds = 0.25;
 
 // What a frame can change without new input; a difference asks for more frames.
 struct FrameMark {
@@ -317,16 +326,28 @@ bool dragging(const EditorApp& app) {
   return app.activeDrag || app.view.drag != DragKind::None || app.view.press;
 }
 
+// How long an idle loop may sleep: until the file dialog is asked again, the view is to settle,
+// or the autosave is due.
+double sleepSeconds(const EditorApp& app, bool unsettled, double lastInput) {
+  double s = app.native.dialog ? kDialogPollSeconds : kIdleWakeSeconds;
+  if (unsettled) s = std::min(s, std::max(0.0, lastInput + kSettleSeconds - nowSeconds()));
+  return s;
+}
+
 void runFrames(EditorApp& app) {
   std::string lastLayout;
   int framesLeft = kFramesAfterInput;  // the first frames load and lay out
   std::uint64_t seenEvents = app.inputEvents;
+  double lastInput = nowSeconds();
+  bool unsettled = true;  // the view was last drawn at one sample
   while (!app.quitConfirmed) {
     if (framesLeft > 0 || dragging(app)) glfwPollEvents();
-    else glfwWaitEventsTimeout(app.native.dialog ? kDialogPollSeconds : kIdleWakeSeconds);
+    else glfwWaitEventsTimeout(sleepSeconds(app, unsettled, lastInput));
+    const double now = nowSeconds();
     if (app.inputEvents != seenEvents) {
       seenEvents = app.inputEvents;
       framesLeft = kFramesAfterInput;
+      lastInput = now;
     }
     if (!g_dropped.empty()) framesLeft = kFramesAfterInput;
     if (app.native.dialog && app.native.dialog->poll().state != platform::DialogState::Pending)
@@ -335,9 +356,11 @@ void runFrames(EditorApp& app) {
       app.say(e, true);
       framesLeft = std::max(framesLeft, 1);
     }
-    if (framesLeft == 0 && !dragging(app)) continue;
+    app.settledView = !dragging(app) && now - lastInput >= kSettleSeconds;
+    if (framesLeft == 0 && !dragging(app) && !(unsettled && app.settledView)) continue;
     const FrameMark before = markOf(app);
     drawFrame(app, lastLayout);
+    unsettled = !app.settledView;
     framesLeft = std::max(0, framesLeft - 1);
     if (!(markOf(app) == before)) framesLeft = std::max(framesLeft, kFramesAfterChange);
   }

@@ -106,6 +106,7 @@ struct EditorApp {
   GLFWwindow* window = nullptr;
   std::unique_ptr<render::SceneRenderer> renderer;
   std::unique_ptr<render::ViewTarget> viewTarget;  // the view, multisampled (scene.cpp)
+  bool settledView = true;  // input has rested a moment: draw the view multisampled (editor_app.cpp)
 
   std::vector<std::filesystem::path> baseLibraryDirs;
   io::LoadedLibrary lib;
@@ -227,6 +228,10 @@ void drawPartSelectors(EditorApp& app);
 void drawActionsPanel(EditorApp& app);
 void drawTransformPanel(EditorApp& app);
 void drawOutliner(EditorApp& app);  // the parts list on the right (outliner_panel.cpp)
+// The ImGui window flags of the fixed panels (editor_app.cpp): not moved, no title, and no
+// background of their own: the frame's clear is theirs (a blended quad the size of a panel cost a
+// software renderer, llvmpipe, 5 ms a frame at 1400 x 860).
+int fixedPanelFlags();
 void drawViewport(EditorApp& app);  // input, picking, gizmo; the 3D render happens after ImGui
 void drawDialogs(EditorApp& app);
 // The mesh export options of the typed-path dialog `kind` ("export-obj", "-glb", "-stl"; others: none).

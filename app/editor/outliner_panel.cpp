@@ -14,6 +14,9 @@
 namespace bm::app {
 namespace {
 
+// A selected row's background: its tint this dark, so the tinted text on it reads.
+constexpr float kRowShade = 0.3f;
+
 // Anatomical order, left before right: how the list reads from head to feet.
 const Slot kOrder[] = {Slot::Head,      Slot::Neck,      Slot::Chest,     Slot::Abdomen,    Slot::Tail,
                        Slot::LtUpperArm, Slot::RtUpperArm, Slot::LtForearm, Slot::RtForearm, Slot::LtManus,
@@ -103,9 +106,13 @@ void partRow(EditorApp& app, Slot s) {
   drawLinkDot(dl, ImVec2(at.x + 6, at.y + h * 0.5f), links.state, dot);
   ImGui::SetCursorScreenPos(ImVec2(at.x + 15, at.y));
   const std::string label = partDisplayName(app.model.library, app.model.current.doc, s) + "##outliner" + std::string(slotName(s));
-  if (index >= 0) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(t.r, t.g, t.b, 1));
+  // A selected row: its tint on a dark shade of it, as the part is tinted in the view.
+  if (index >= 0) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(t.r, t.g, t.b, 1));
+    ImGui::PushStyleColor(ImGuiCol_Header, ImVec4(t.r * kRowShade, t.g * kRowShade, t.b * kRowShade, 1));
+  }
   if (ImGui::Selectable(label.c_str(), index >= 0, ImGuiSelectableFlags_AllowDoubleClick)) clickPart(app, s);
-  if (index >= 0) ImGui::PopStyleColor();
+  if (index >= 0) ImGui::PopStyleColor(2);
   app.recordItem("outliner:" + std::string(slotName(s)));
   if (ImGui::IsItemHovered()) {
     app.view.hoverInList = s;
@@ -135,9 +142,7 @@ void drawOutliner(EditorApp& app) {
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - Layout::kOutlinerWidth, Layout::kMenuHeight));
   ImGui::SetNextWindowSize(ImVec2(Layout::kOutlinerWidth, io.DisplaySize.y - Layout::kMenuHeight - Layout::kStatusHeight));
-  ImGui::Begin("##outliner", nullptr,
-               ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
-                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::Begin("##outliner", nullptr, fixedPanelFlags());
   ImGui::TextUnformatted("Outliner");
   ImGui::SameLine();
   ImGui::TextDisabled("%zu parts", app.model.current.doc.parts.size());

@@ -190,12 +190,16 @@ void renderScene(EditorApp& app) {
   // silhouette render and the sheet an artist draws over (dark grey on dark grey did not read).
   o.background = o.silhouette ? glm::vec4(0.96f, 0.95f, 0.93f, 1.0f) : glm::vec4(0.17f, 0.17f, 0.19f, 1.0f);
   if (o.silhouette) o.silhouetteColour = {0.02f, 0.02f, 0.03f};
-  // While something is dragged the view is drawn at one sample and without the bones hidden in
-  // the skin, so that a frame keeps up with the hand under a software renderer (llvmpipe);
-  // otherwise multisampled through the view target.
+  // While something is dragged the view is drawn without the bones hidden in the skin, and while
+  // the pointer moves at one sample, so that a frame keeps up with the hand under a software
+  // renderer (llvmpipe: 4x multisampling makes the griffin's frame 80 ms instead of 30); once
+  // input rests (settledView) the view is drawn multisampled through the view target. A picture
+  // of the window is always taken multisampled.
   const render::Viewport vp = app.view.viewport;
-  if (app.activeDrag || app.view.drag != DragKind::None) {
-    if (!o.xray) o.showBones = false;
+  const bool dragging = app.activeDrag || app.view.drag != DragKind::None;
+  if (dragging && !o.xray) o.showBones = false;
+  const bool picture = !app.windowShot.empty() || (app.quitConfirmed && !app.options.screenshotOnExit.empty());
+  if (dragging || (!app.settledView && !picture)) {
     app.renderer->render(list, app.view.camera, vp, o);
     return;
   }

@@ -67,9 +67,9 @@ void drawTransformPanel(EditorApp& app) {
   if (app.shown)
     for (const ConnectionStats& c : app.shown->connections)
       if (c.connection.out == slot)
-        ImGui::TextDisabled("meets the %s: %zu bones changed, %+d vertebrae, %.1f ms",
-                            slotDisplayName(c.connection.in).c_str(),
-                            c.bones.size(), c.made.vertebraeAdded - c.made.vertebraeRemoved, c.milliseconds);
+        ImGui::TextDisabled("meets the %s: %zu bone%s changed, %+d vertebrae, %.1f ms",
+                            slotDisplayName(c.connection.in).c_str(), c.bones.size(), c.bones.size() == 1 ? "" : "s",
+                            c.made.vertebraeAdded - c.made.vertebraeRemoved, c.milliseconds);
 }
 
 }  // namespace bm::app
