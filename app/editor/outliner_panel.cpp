@@ -146,8 +146,9 @@ void drawOutliner(EditorApp& app) {
   ImGui::TextUnformatted("Outliner");
   ImGui::SameLine();
   ImGui::TextDisabled("%zu parts", app.model.current.doc.parts.size());
-  ImGui::TextDisabled("Click: a part. Double-click: its");
-  ImGui::TextDisabled("group. Shift or Ctrl-click adds.");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Click selects a part, double-click its group; Shift or Ctrl-click adds.");
+  ImGui::PopStyleColor();
   ImGui::Separator();
   if (app.model.current.doc.parts.empty()) ImGui::TextDisabled("(no parts yet)");
   bool freeHeader = false;

@@ -119,7 +119,6 @@ void drawEmptyHint(EditorApp& app) {
   app.recordPoint("hint", glm::vec2(app.view.x + app.view.width * 0.5f, app.view.y + app.view.height * 0.5f));
 }
 
-
 // A left press in the view that no navigation took: a gizmo handle starts its drag; on a part a
 // plain press selects it (the second of a double-click its group), a Shift or Ctrl press waits for
 // the release or a drag; on nothing a plain press clears and says so, Shift or Ctrl keeps.
