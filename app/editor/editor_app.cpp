@@ -24,20 +24,20 @@ namespace {
 std::string g_glfwError;
 void onGlfwError(int code, const char* what) { g_glfwError = std::to_string(code) + ": " + (what ? what : ""); }
 
+// Every input and window event counts: the frame loop draws only after one (redraw on demand).
+void countEvent(GLFWwindow* w) {
+  if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) ++app->inputEvents;
+}
+
 std::vector<std::string> g_dropped;
 void onDrop(GLFWwindow* w, int count, const char** paths) {
-  if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) ++app->inputEvents;
+  countEvent(w);
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
 }
 void onClose(GLFWwindow* w) {
   glfwSetWindowShouldClose(w, GLFW_FALSE);
-  if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) ++app->inputEvents;
+  countEvent(w);
   if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) requestQuit(*app);
-}
-
-// Every input and window event counts: the frame loop draws only after one (redraw on demand).
-void countEvent(GLFWwindow* w) {
-  if (auto* app = static_cast<EditorApp*>(glfwGetWindowUserPointer(w))) ++app->inputEvents;
 }
 
 void onKey(GLFWwindow* w, int key, int, int action, int mods) {
