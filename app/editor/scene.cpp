@@ -21,6 +21,11 @@ glm::vec3 selectionTint(int order) {
 }
 
 namespace {
+// Samples of the view at rest (a drag draws one): edges as smooth as the pictures'.
+constexpr int kViewSamples = 4;
+// The part under the cursor is drawn this much lighter (a factor on its tint; the clay then comes
+// near white, a selected part's tint brightens), so the artist sees what a click would select.
+constexpr float kHoverLighten = 1.22f;
 // The ground grid reaches this far past the creature's furthest point from the origin, and at
 // least this far (metres): a cat's grid is still a floor, a giraffe's reaches past its nose.
 constexpr float kGridPastCreature = 1.25f;
@@ -110,6 +115,11 @@ void refreshSmooth(EditorApp& app) {
 render::DrawList sceneDrawList(const EditorApp& app) {
   render::DrawList list;
   if (!app.shown) return list;
+  const std::optional<Slot> hovered = app.view.hoverInList ? app.view.hoverInList : app.view.hoverInView;
+  auto tintOf = [&](Slot s) {
+    const glm::vec3 t = selectionTint(selectionIndexOf(app.model, s));
+    return hovered == s ? t * kHoverLighten : t;
+  };
   // Which parts move with the drag without re-evaluation.
   bool rigidPreview = app.activeDrag && (!app.activeDrag->live || app.lastEvaluationMs > EditorApp::kFrameBudgetMs);
   auto dragged = [&](Slot s) {
@@ -129,7 +139,7 @@ render::DrawList sceneDrawList(const EditorApp& app) {
   if (welded)
     for (const MergedGroup& g : app.shownWelded.groups) {
       const std::optional<Slot> s = slotFromName(g.name);
-      const glm::vec3 tint = s ? selectionTint(selectionIndexOf(app.model, *s)) : glm::vec3(1.0f);
+      const glm::vec3 tint = s ? tintOf(*s) : glm::vec3(1.0f);
       if (g.quadCount == 0) continue;
       list.skins.push_back({smooth ? &app.shownSmooth : &app.shownWelded.mesh, glm::mat4(1.0f), tint,
                             g.firstQuad * scale, g.quadCount * scale});
@@ -146,7 +156,7 @@ render::DrawList sceneDrawList(const EditorApp& app) {
       for (Slot d : app.activeDrag->slots) direct |= d == s;
       t = direct ? app.activeDrag->delta : mirrorX * app.activeDrag->delta * mirrorX;
     }
-    glm::vec3 tint = selectionTint(selectionIndexOf(app.model, s));
+    const glm::vec3 tint = tintOf(s);
     if (!welded) list.skins.push_back({&p->skin, t, tint});
     for (const BoneState& b : p->bones) list.bones.push_back({&b.mesh, t, glm::vec3(1.0f)});
   }
@@ -180,7 +190,28 @@ void renderScene(EditorApp& app) {
   // silhouette render and the sheet an artist draws over (dark grey on dark grey did not read).
   o.background = o.silhouette ? glm::vec4(0.96f, 0.95f, 0.93f, 1.0f) : glm::vec4(0.17f, 0.17f, 0.19f, 1.0f);
   if (o.silhouette) o.silhouetteColour = {0.02f, 0.02f, 0.03f};
-  app.renderer->render(list, app.view.camera, app.view.viewport, o);
+  // While something is dragged the view is drawn without the bones hidden in the skin, and while
+  // the pointer moves at one sample, so that a frame keeps up with the hand under a software
+  // renderer (llvmpipe: 4x multisampling makes the griffin's frame 80 ms instead of 30); once
+  // input rests (settledView) the view is drawn multisampled through the view target. A picture
+  // of the window is always taken multisampled.
+  const render::Viewport vp = app.view.viewport;
+  const bool dragging = app.activeDrag || app.view.drag != DragKind::None;
+  if (dragging && !o.xray) o.showBones = false;
+  const bool picture = !app.windowShot.empty() || (app.quitConfirmed && !app.options.screenshotOnExit.empty());
+  if (dragging || (!app.settledView && !picture)) {
+    app.renderer->render(list, app.view.camera, vp, o);
+    return;
+  }
+  std::string error;
+  if (!app.viewTarget) app.viewTarget = std::make_unique<render::ViewTarget>();
+  if (!app.viewTarget->prepare(vp.width, vp.height, kViewSamples, error)) {
+    app.renderer->render(list, app.view.camera, vp, o);
+    return;
+  }
+  app.viewTarget->bind();
+  app.renderer->render(list, app.view.camera, {0, 0, vp.width, vp.height}, o);
+  app.viewTarget->present(vp.x, vp.y);
 }
 
 }  // namespace bm::app
