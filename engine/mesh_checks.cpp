@@ -196,9 +196,19 @@ std::vector<std::uint32_t> degenerateQuads(const QuadMesh& mesh, float minArea) 
 
 TriMesh capBorders(const QuadMesh& mesh, const BorderLoops& borders) {
   TriMesh t = triangulate(mesh);
-  std::unordered_set<std::uint64_t> runs;  // directed half-edges the quads run
+  // The directed half-edges the quads run between two border vertices: only those can be border
+  // edges, and there are few of them (a set over every half-edge cost more than the BVH built
+  // from the result).
+  std::vector<bool> onBorder(mesh.positions.size(), false);
+  for (const auto& loop : borders)
+    for (std::uint32_t v : loop)
+      if (v < onBorder.size()) onBorder[v] = true;
+  std::unordered_set<std::uint64_t> runs;
   for (const auto& q : mesh.quads)
-    for (int i = 0; i < 4; ++i) runs.insert(directedKey(q[i], q[(i + 1) % 4]));
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t a = q[i], b = q[(i + 1) % 4];
+      if (a < onBorder.size() && b < onBorder.size() && onBorder[a] && onBorder[b]) runs.insert(directedKey(a, b));
+    }
   for (const auto& loop : borders) {
     if (loop.size() < 3) continue;
     glm::dvec3 sum(0.0);

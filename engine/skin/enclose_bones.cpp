@@ -17,12 +17,13 @@ namespace {
 struct ClosedSkin {
   const PartState* part = nullptr;
   std::unique_ptr<MeshQuery> query;
+  Aabb box;  // of the skin
 };
 
 ClosedSkin closeSkin(const PartState& p) {
   BorderLoops loops;
   for (const Border& b : p.borders) loops.push_back(b.loop);
-  return {&p, MeshQuery::build(capBorders(p.skin, loops))};
+  return {&p, MeshQuery::build(capBorders(p.skin, loops)), bounds(p.skin.positions)};
 }
 
 Aabb partBox(const PartState& p) {
@@ -65,6 +66,14 @@ std::vector<ClosedSkin> skinsNear(const CreatureState& st, const Aabb& region, f
   return out;
 }
 
+// The queries of `skins` whose box meets `region`.
+std::vector<const MeshQuery*> meeting(const std::vector<ClosedSkin>& skins, const Aabb& region, float pad) {
+  std::vector<const MeshQuery*> out;
+  for (const ClosedSkin& c : skins)
+    if (boxesMeet(region, c.box, pad)) out.push_back(c.query.get());
+  return out;
+}
+
 bool insideAny(const std::vector<const MeshQuery*>& skins, const glm::vec3& p) {
   for (const MeshQuery* q : skins)
     if (q->inside(p)) return true;
@@ -84,15 +93,15 @@ std::vector<bool> borderMask(const PartState& p) {
 }
 
 // Step 1: one round of moving the mover's skin out of the other skins. Returns vertices moved.
-int separateOnce(PartState& mover, const std::vector<ClosedSkin>& others, const std::vector<bool>& onBorder,
+int separateOnce(PartState& mover, const std::vector<const MeshQuery*>& others, const std::vector<bool>& onBorder,
                  const EncloseOptions& o) {
   std::vector<glm::vec3> push(mover.skin.positions.size(), glm::vec3(0));
   for (std::size_t v = 0; v < push.size(); ++v) {
     if (onBorder[v]) continue;
     const glm::vec3 x = mover.skin.positions[v];
-    for (const ClosedSkin& other : others) {
-      if (!other.query->inside(x)) continue;
-      const ClosestPoint c = other.query->closest(x, o.maxSeparationDepth);
+    for (const MeshQuery* other : others) {
+      if (!other->inside(x)) continue;
+      const ClosestPoint c = other->closest(x, o.maxSeparationDepth);
       if (!c.found || !(c.distance > 0)) continue;
       keepLarger(push[v], (c.point - x) / c.distance * (c.distance + o.margin));
     }
@@ -119,7 +128,7 @@ std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts,
 
 // Step 2: one round of pushing the two parts' skin out past the bone vertices outside every
 // skin. Returns whether anything moved.
-bool encloseOnce(EnclosedPair& pair, const std::vector<ClosedSkin>& others, const std::vector<std::uint32_t>& partnerOfMover,
+bool encloseOnce(EnclosedPair& pair, const std::vector<const MeshQuery*>& others, const std::vector<std::uint32_t>& partnerOfMover,
                  const std::vector<std::uint32_t>& partnerOfFixed, const std::vector<bool>& lockM,
                  const std::vector<bool>& lockF, float margin) {
   PartState& mover = *pair.mover;
@@ -127,7 +136,7 @@ bool encloseOnce(EnclosedPair& pair, const std::vector<ClosedSkin>& others, cons
   ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
   if (!cm.query || !cf.query) return false;
   std::vector<const MeshQuery*> all{cm.query.get(), cf.query.get()};
-  for (const ClosedSkin& c : others) all.push_back(c.query.get());
+  all.insert(all.end(), others.begin(), others.end());
   const std::vector<glm::vec3> outside = bonesOutside({&mover, &fixed}, all);
   if (outside.empty()) return false;
   TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
@@ -177,11 +186,14 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
   region.extend(partBox(fixed));
   const float pad = o.maxSeparationDepth + o.margin;
 
+  // The other parts do not move here: their closed skins are made once for both steps.
+  const std::vector<ClosedSkin> near = skinsNear(st, region, pad, &mover, &fixed, {mover.slot, fixed.slot});
+
   // 1. The mover's skin out of every other skin it dips into (the fixed part's included).
   {
-    std::vector<ClosedSkin> others = skinsNear(st, partBox(mover), pad, &mover, &fixed, {mover.slot, fixed.slot});
-    ClosedSkin cf = closeSkin(fixed);
-    if (cf.query) others.push_back(std::move(cf));
+    std::vector<const MeshQuery*> others = meeting(near, partBox(mover), pad);
+    const ClosedSkin cf = closeSkin(fixed);
+    if (cf.query) others.push_back(cf.query.get());
     const std::vector<bool> onBorder = borderMask(mover);
     for (int round = 0; round < o.separationRounds; ++round) {
       const int moved = separateOnce(mover, others, onBorder, o);
@@ -201,12 +213,11 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
   std::vector<bool> lockM(mover.skin.positions.size(), false), lockF(fixed.skin.positions.size(), false);
   for (std::uint32_t v : pair.moverLocked) lockM[v] = true;
   for (std::uint32_t v : pair.fixedLocked) lockF[v] = true;
-  const std::vector<ClosedSkin> others = skinsNear(st, region, o.margin, &mover, &fixed, {mover.slot, fixed.slot});
+  const std::vector<const MeshQuery*> others = meeting(near, region, o.margin);
   for (int round = 0; round < o.enclosureRounds; ++round) {
     if (!encloseOnce(pair, others, partnerOfMover, partnerOfFixed, lockM, lockF, o.margin)) break;
     ++stats.enclosureRounds;
   }
-  stats.boneVerticesOutside = boneVerticesOutsideSkins(st, {mover.slot, fixed.slot});
   return stats;
 }
 

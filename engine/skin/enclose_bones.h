@@ -45,7 +45,6 @@ struct EncloseStats {
   int separationRounds = 0;       // rounds that moved anything
   int skinVerticesSeparated = 0;  // mover skin vertices moved out of another part (counted per round)
   int enclosureRounds = 0;
-  int boneVerticesOutside = 0;    // bone vertices of the two parts outside every skin, at the end
 };
 
 // The two parts of one connection after its seam was paired and smoothed.
