@@ -56,6 +56,7 @@ add_executable(beastmaster
   cli/assemble.cpp
   cli/creature_scene.cpp
   cli/build_animals.cpp
+  cli/new_creature.cpp
 )
 target_include_directories(beastmaster PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(beastmaster PRIVATE

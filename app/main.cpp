@@ -23,6 +23,8 @@ void printUsage(std::FILE* to) {
       "                   [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
       "                   [--png OUT.png [--view V] [--size WxH] [--lineart] [--turnaround] ...]\n"
       "                                                evaluate a creature document and write its outputs\n"
+      "       beastmaster new ANIMAL --out FILE.beast.json [--set PART=ANIMAL]...\n"
+      "                                                a creature document from an animal with other parts\n"
       "       beastmaster build-animals [SPEC...] --out DIR  build animals from specimen.json files\n"
       "       beastmaster version                      the version (also --version)\n"
       "       beastmaster help                         this text; COMMAND --help tells more of one\n"
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
   if (cmd == "render") return bm::app::runRender(rest);
   if (cmd == "assemble") return bm::app::runAssemble(rest);
   if (cmd == "build-animals") return bm::app::runBuildAnimals(rest);
+  if (cmd == "new") return bm::app::runNewCreature(rest);
   std::fprintf(stderr, "beastmaster: unknown command '%s' (try 'beastmaster help')\n", std::string(cmd).c_str());
   return 2;
 }

@@ -145,7 +145,7 @@ endfunction()
 
 # One grammar (issue 15): every subcommand explains itself with --help, and an unknown option is
 # named together with the command.
-foreach(cmd validate animals render assemble build-animals)
+foreach(cmd validate animals render assemble new build-animals)
   bm_cli_test(${cmd}_help CODE 0 ARGS ${cmd} --help STDOUT_REGEX "^usage: beastmaster ${cmd} ")
   bm_cli_test(${cmd}_unknown_option CODE 2 ARGS ${cmd} --no-such-option
               STDERR_REGEX "^beastmaster ${cmd}: unknown option '--no-such-option' .*beastmaster ${cmd} --help" STDERR_ONE_LINE)
@@ -254,6 +254,22 @@ bm_cli_copies(copy_render_animal)
 bm_cli_test(render_png_into_animal_folder_refused CODE 1 COPIES ${BM_CLI_COPIES}
   ARGS render ${BM_CLI_COPY}/animals/fixture_box --png ${BM_CLI_COPY}/animals/fixture_box/Head.glb --size 16x16
   UNCHANGED ${BM_CLI_COPY}/animals/fixture_box/Head.glb STDERR_REGEX "Head\\.glb: is in the animal folder being read")
+# new: a document made as the editor makes one; bad parts and animals named, nothing written.
+bm_cli_test(new_chimera CODE 0 ARGS new horse --set Head=eagle --set Forelimbs=eagle --set Tail=none
+  --out ${BM_CLI_OUT}/new_chimera.beast.json --force MAKES ${BM_CLI_OUT}/new_chimera.beast.json
+  LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals STDOUT_REGEX "new_chimera\\.beast\\.json: 16 parts, 15 connections\n$")
+bm_cli_test(new_unknown_part CODE 2 ARGS new fixture_box --set Wing=fixture_two --out ${BM_CLI_OUT}/new_bad.beast.json
+  NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "'Wing' is no slot, limb part or limb pair" STDERR_ONE_LINE)
+bm_cli_test(new_unknown_animal CODE 1 ARGS new fixture_box --set Head=unicorn --out ${BM_CLI_OUT}/new_bad.beast.json
+  NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--set Head=unicorn: .*unicorn" STDERR_ONE_LINE)
+bm_cli_copies(copy_new)
+bm_cli_test(new_into_library_refused CODE 1 COPIES ${BM_CLI_COPIES}
+  ARGS new fixture_box --library ${BM_CLI_COPY}/animals --out ${BM_CLI_COPY}/animals/fixture_box/Head.json --force
+  UNCHANGED ${BM_CLI_COPY}/animals/fixture_box/Head.json STDERR_REGEX "Head\\.json: is in the animal library folder")
+bm_cli_copies(copy_new_exists)
+bm_cli_test(new_keeps_an_existing_file CODE 1 COPIES ${BM_CLI_COPIES}
+  ARGS new fixture_box --out ${BM_CLI_COPY}/documents/small.beast.json
+  UNCHANGED ${BM_CLI_COPY}/documents/small.beast.json STDERR_REGEX "small\\.beast\\.json: exists; --force replaces it")
 # All or nothing: a failing output (folder missing) is found before anything is written, so an
 # existing output keeps its bytes and mode; and no temporary is left.
 bm_cli_test(assemble_failing_output_writes_nothing CODE 1

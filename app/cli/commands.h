@@ -16,6 +16,7 @@ int runAnimals(const Words& args);
 int runRender(const Words& args);
 int runAssemble(const Words& args);
 int runBuildAnimals(const Words& args);
+int runNewCreature(const Words& args);
 // Opens the editor window; returns 1 with one clear line when no display is available.
 int runEditor(const Words& args);
 

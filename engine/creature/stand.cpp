@@ -69,6 +69,23 @@ glm::vec3 groundNormal(const std::vector<glm::vec3>& c) {
   return glm::vec3(0, 1, 0);
 }
 
+// The upward normal of the line through the contacts seen from the side (their left-right
+// positions along the horizontal `across` dropped), least squares: a pitch, never a roll. Feet
+// side by side give no slope.
+glm::vec3 sagittalNormal(const std::vector<glm::vec3>& c, const glm::vec3& across) {
+  const glm::vec3 forward = glm::normalize(glm::cross(across, glm::vec3(0, 1, 0)));
+  double mf = 0, my = 0;
+  for (const glm::vec3& p : c) mf += glm::dot(p, forward), my += p.y;
+  mf /= double(c.size()), my /= double(c.size());
+  double sff = 0, sfy = 0;
+  for (const glm::vec3& p : c) {
+    const double f = glm::dot(p, forward) - mf;
+    sff += f * f, sfy += f * (p.y - my);
+  }
+  if (sff <= double(kMinFootSpread) * kMinFootSpread * c.size()) return glm::vec3(0, 1, 0);
+  return glm::normalize(glm::vec3(0, 1, 0) - float(sfy / sff) * forward);
+}
+
 }  // namespace
 
 std::vector<Slot> feetOf(const std::vector<const PartAsset*>& parts) {
@@ -99,7 +116,7 @@ bool isStill(const glm::mat4& motion, float reach, float tolerance) {
   return worst <= tolerance;
 }
 
-StandResult standOn(const std::vector<const QuadMesh*>& feet, const glm::mat4& start) {
+StandResult standOn(const std::vector<const QuadMesh*>& feet, const glm::mat4& start, std::optional<glm::vec3> across) {
   StandResult out;
   out.feet = int(feet.size());
   if (feet.empty()) return out;
@@ -110,7 +127,8 @@ StandResult standOn(const std::vector<const QuadMesh*>& feet, const glm::mat4& s
     glm::vec3 centre(0);
     for (const glm::vec3& c : contacts) centre += c;
     centre /= float(contacts.size());
-    const glm::mat4 level(glm::mat3_cast(rotationBetween(groundNormal(contacts), glm::vec3(0, 1, 0))));
+    const glm::vec3 normal = across ? sagittalNormal(contacts, *across) : groundNormal(contacts);
+    const glm::mat4 level(glm::mat3_cast(rotationBetween(normal, glm::vec3(0, 1, 0))));
     motion = glm::translate(glm::mat4(1.0f), centre) * level * glm::translate(glm::mat4(1.0f), -centre) * motion;
   }
   // Only the turn is kept: it is made about the feet where they are now, so standing moves the
@@ -140,14 +158,33 @@ glm::mat4 levelBody(const PartState* chest) {
   return glm::translate(glm::mat4(1.0f), chest->pivot) * turn * glm::translate(glm::mat4(1.0f), -chest->pivot);
 }
 
+std::vector<Slot> creatureFeet(const Library& lib, const Document& doc) {
+  const PartPlacement* chest = doc.find(Slot::Chest);
+  std::vector<Slot> out;
+  for (Slot s : kFootSlots) {
+    const PartPlacement* p = doc.find(s);
+    if (!p || !standsOn(lib, p->animal, s)) continue;
+    // A forefoot carries the creature only when its body walks on its hands too: a bear's paw
+    // on a human's arm is a hand.
+    if (slotRegion(s) == Region::Manus && chest && lib.part(chest->animal, s) && !standsOn(lib, chest->animal, s)) continue;
+    out.push_back(s);
+  }
+  return out;
+}
+
 StandResult standMotion(const Library& lib, const Document& doc) {
   CreatureState placed;
   placeParts(lib, doc, placed);
   std::vector<const QuadMesh*> feet;
-  for (Slot s : kFootSlots)
-    if (const PartPlacement* p = doc.find(s); p && placed.part(s) && standsOn(lib, p->animal, s))
-      feet.push_back(&placed.part(s)->skin);
-  return standOn(feet, levelBody(placed.part(Slot::Chest)));
+  for (Slot s : creatureFeet(lib, doc))
+    if (placed.part(s)) feet.push_back(&placed.part(s)->skin);
+  const PartState* chest = placed.part(Slot::Chest);
+  const glm::mat4 level = levelBody(chest);
+  // The body's left-right axis once levelled: standing never rolls it about its length (feet of
+  // two heights on the two sides, halfway through an edit, would tip it on its side).
+  std::optional<glm::vec3> across;
+  if (chest) across = glm::normalize(glm::mat3(level) * glm::vec3(chest->placement[0]));
+  return standOn(feet, level, across);
 }
 
 }  // namespace bm

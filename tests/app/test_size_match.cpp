@@ -303,12 +303,11 @@ std::vector<float> footHeights(const Document& doc) {
   CreatureState placed;
   placeParts(animals(), doc, placed);
   std::vector<float> out;
-  for (Slot s : {Slot::LtPes, Slot::RtPes, Slot::LtManus, Slot::RtManus})
-    if (const PartPlacement* p = doc.find(s); p && standsOn(animals(), p->animal, s)) {
-      float lo = 1e9f;
-      for (const glm::vec3& v : placed.part(s)->skin.positions) lo = std::min(lo, v.y);
-      out.push_back(lo);
-    }
+  for (Slot s : creatureFeet(animals(), doc)) {
+    float lo = 1e9f;
+    for (const glm::vec3& v : placed.part(s)->skin.positions) lo = std::min(lo, v.y);
+    out.push_back(lo);
+  }
   return out;
 }
 
@@ -371,6 +370,35 @@ TEST_CASE("Stand puts every foot of a chimera on the ground, once for all, and u
     }
     REQUIRE(undo(w.m).ok);
     CHECK(w.m.current == before);
+  }
+}
+
+TEST_CASE("A forefoot on a body that walks on two legs is a hand: the creature stands upright on its pedes",
+          "[stand]") {
+  Walkthrough w;
+  REQUIRE(placeWholeAnimal(w.m, "human").ok);
+  w.m.mirror = true;
+  for (Slot s : {Slot::LtThigh, Slot::LtLowerLeg, Slot::LtPes, Slot::LtManus}) w.set(s, "dog");
+  CHECK(creatureFeet(animals(), w.m.current.doc) == std::vector<Slot>{Slot::LtPes, Slot::RtPes});
+  CreatureState placed;
+  placeParts(animals(), w.m.current.doc, placed);
+  const glm::vec3 up = glm::mat3(placed.part(Slot::Chest)->placement) * glm::vec3(0, 1, 0);
+  CHECK(glm::normalize(up).y > std::cos(glm::radians(5.0f)));  // the human chest stays upright
+  for (float y : footHeights(w.m.current.doc)) CHECK(std::abs(y) < 2e-3f);
+}
+
+TEST_CASE("Legs of two lengths on the two sides never tip the creature on its side", "[stand]") {
+  for (const char* body : {"horse", "human"}) {
+    INFO(body);
+    Walkthrough w;
+    REQUIRE(placeWholeAnimal(w.m, body).ok);
+    for (Slot s : {Slot::LtThigh, Slot::LtLowerLeg, Slot::LtPes}) w.set(s, "cat");  // one side only
+    CreatureState placed;
+    placeParts(animals(), w.m.current.doc, placed);
+    const glm::vec3 across = glm::normalize(glm::mat3(placed.part(Slot::Chest)->placement) * glm::vec3(1, 0, 0));
+    CHECK(std::abs(across.y) < 1e-4f);  // no roll
+    const std::vector<float> feet = footHeights(w.m.current.doc);
+    CHECK(*std::min_element(feet.begin(), feet.end()) == Approx(0).margin(1e-4));
   }
 }
 

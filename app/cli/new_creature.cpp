@@ -1,0 +1,186 @@
+// beastmaster new ANIMAL --out FILE [--set PART=ANIMAL]...: a creature document made the way the
+// editor makes one (New from animal, then a part chosen per slot, with the editor's size
+// matching, posture-keeping snap and standing), for scripts and for the examples.
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "app/editor/model/connect_commands.h"
+#include "app/editor/model/part_commands.h"
+#include "app/editor/model/whole_animal.h"
+#include "engine/creature/evaluate.h"
+#include "engine/skin/skin_stage.h"
+#include "io/atomic_file.h"
+#include "io/document_io.h"
+#include "io/library.h"
+
+namespace bm::app {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kHelp =
+    "usage: beastmaster new ANIMAL --out FILE.beast.json [--set PART=ANIMAL]... [--library DIR]...\n"
+    "                       [--no-size-match] [--socket-align] [--no-stand] [--force]\n"
+    "Makes a creature document as the editor's File > New from animal does, then gives each PART the\n"
+    "part of another ANIMAL (or 'none' to remove it), in the order given, as the part selectors do:\n"
+    "the part lands on its socket, sized to it, keeping its own animal's posture, a part where the\n"
+    "animal had none is connected to the part it hangs from, and the creature is stood on the\n"
+    "ground. PART is a slot (Head, Neck, Chest, Abdomen, Tail, LtUpperArm, ...), a limb part\n"
+    "without its side for both sides (UpperArm, Forearm, Manus, Thigh, LowerLeg, Pes), or\n"
+    "Forelimbs or Hindlimbs for the three parts of both limbs.\n"
+    "  --library DIR     animal folders (default: the shipped animals); written into the document\n"
+    "  --no-size-match   parts keep their own animal's size\n"
+    "  --socket-align    parts turn to face their socket instead of keeping their posture\n"
+    "  --no-stand        leave the creature where its parts put it\n"
+    "  --force           replace FILE if it exists\n"
+    "Example: beastmaster new horse --set Forelimbs=eagle --set Head=eagle --out hippogriff.beast.json";
+
+struct NewArgs {
+  std::string animal;
+  fs::path out;
+  std::vector<std::pair<std::string, std::string>> sets;  // part, animal
+  std::vector<fs::path> library;
+  bool sizeMatch = true, posture = true, stand = true, force = false;
+};
+
+int fail(const std::string& message, int code = 2) {
+  std::fprintf(stderr, "beastmaster new: %s\n", message.c_str());
+  return code;
+}
+
+// Parses the words; nullopt (after printing why) when they are not a valid command.
+std::optional<NewArgs> parse(const Words& args, int& code) {
+  NewArgs a;
+  code = 2;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& w = args[i];
+    const bool hasValue = i + 1 < args.size();
+    if (w == "-h" || w == "--help") {
+      std::puts(kHelp);
+      code = 0;
+      return std::nullopt;
+    }
+    if ((w == "--out" || w == "--set" || w == "--library") && !hasValue) {
+      fail(w + " needs a value");
+      return std::nullopt;
+    }
+    if (w == "--out") a.out = args[++i];
+    else if (w == "--library") a.library.emplace_back(args[++i]);
+    else if (w == "--set") {
+      const std::string& v = args[++i];
+      const std::size_t eq = v.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == v.size()) {
+        fail("--set '" + v + "': expected PART=ANIMAL, e.g. --set Head=eagle");
+        return std::nullopt;
+      }
+      a.sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+    } else if (w == "--no-size-match") a.sizeMatch = false;
+    else if (w == "--socket-align") a.posture = false;
+    else if (w == "--no-stand") a.stand = false;
+    else if (w == "--force") a.force = true;
+    else if (!w.empty() && w[0] == '-') {
+      fail("unknown option '" + w + "' (try 'beastmaster new --help')");
+      return std::nullopt;
+    } else if (a.animal.empty()) a.animal = w;
+    else {
+      fail("one ANIMAL only; '" + w + "' is a second (use --set PART=ANIMAL for parts)");
+      return std::nullopt;
+    }
+  }
+  if (a.animal.empty()) fail("which animal to start from? (try 'beastmaster new --help')");
+  else if (a.out.empty()) fail("--out FILE.beast.json is needed");
+  else return a;
+  return std::nullopt;
+}
+
+// The slots a PART word names: one slot, both sides of a limb part, or a whole limb pair.
+std::vector<Slot> slotsNamed(const std::string& part) {
+  if (auto s = slotFromName(part)) return {*s};
+  if (part == "Forelimbs") return {Slot::LtUpperArm, Slot::RtUpperArm, Slot::LtForearm, Slot::RtForearm,
+                                   Slot::LtManus, Slot::RtManus};
+  if (part == "Hindlimbs") return {Slot::LtThigh, Slot::RtThigh, Slot::LtLowerLeg, Slot::RtLowerLeg,
+                                   Slot::LtPes, Slot::RtPes};
+  for (Slot s : allSlots())
+    if (slotSide(s) == Side::Left && regionName(slotRegion(s)) == part) return {s, mirrorSlot(s)};
+  return {};
+}
+
+// Gives every slot of each --set its animal, in order, each onto the creature as evaluated so far
+// (as the editor's selectors do); the first failure stops with its message.
+int applySets(EditorModel& m, Evaluator& ev, const NewArgs& a) {
+  for (const auto& [part, animal] : a.sets) {
+    const std::vector<Slot> slots = slotsNamed(part);
+    if (slots.empty())
+      return fail("--set " + part + "=" + animal + ": '" + part +
+                  "' is no slot, limb part or limb pair (try 'beastmaster new --help')");
+    // Both sides in one step, as the editor's Mirror does: the creature never stands on uneven legs.
+    m.mirror = slots.size() > 1;
+    for (Slot s : slots) {
+      if (slotSide(s) == Side::Right && m.mirror) continue;
+      const Evaluation now = ev.evaluate(*m.library, m.current.doc);
+      const CommandResult r = setPart(m, s, animal == "none" ? std::string() : animal, now.state.get());
+      if (!r.ok) return fail("--set " + part + "=" + animal + ": " + r.message, 1);
+    }
+    m.mirror = false;
+  }
+  return 0;
+}
+
+// A part that arrived where the first animal had none (a tail on a human) is connected to the part
+// it hangs from, as the artist would with Connect: the part selected, then that part's group.
+int connectArrivals(EditorModel& m) {
+  for (const PartPlacement& p : std::vector<PartPlacement>(m.current.doc.parts)) {
+    const std::optional<Slot> to = proximalSlot(p.slot);
+    bool connected = false;
+    for (const PartConnection& c : m.current.doc.connections) connected |= c.out == p.slot || c.in == p.slot;
+    if (connected || !to || !m.current.doc.find(*to)) continue;
+    clearSelection(m);
+    selectPart(m, p.slot, false);
+    selectGroup(m, *to, true);
+    const CommandResult r = connectSelection(m);
+    if (!r.ok) return fail("connecting the " + std::string(slotName(p.slot)) + ": " + r.message, 1);
+  }
+  clearSelection(m);
+  return 0;
+}
+
+}  // namespace
+
+int runNewCreature(const Words& args) {
+  int code = 0;
+  const std::optional<NewArgs> a = parse(args, code);
+  if (!a) return code;
+  if (fs::exists(a->out) && !a->force) return fail(a->out.string() + ": exists; --force replaces it", 1);
+  const std::vector<fs::path> dirs = a->library.empty() ? defaultLibraryDirs() : a->library;
+  io::OutputSet outputs;
+  for (const fs::path& d : dirs) outputs.protect(d, "in the animal library folder");
+  if (const std::string why = outputs.check(a->out); !why.empty()) return fail(why, 1);
+  const io::LoadedLibrary lib = io::loadLibrary(dirs);
+  if (lib.library.animals.empty()) return fail("no animals found in the library folders", 1);
+  EditorModel m;
+  m.library = &lib.library;
+  m.matchSizes = a->sizeMatch;
+  m.keepPosture = a->posture;
+  m.autoStand = a->stand;
+  const CommandResult whole = placeWholeAnimal(m, a->animal);
+  if (!whole.ok) return fail(whole.message, 1);
+  Evaluator ev(skinStageInteractive);  // what the editor shows while parts are chosen
+  if (const int rc = applySets(m, ev, *a)) return rc;
+  if (const int rc = connectArrivals(m)) return rc;
+  const Evaluation e = evaluate(lib.library, m.current.doc, {}, skinStage);  // as exports evaluate
+  for (const DocumentProblem& p : e.problems) std::fprintf(stderr, "beastmaster new: %s: %s\n", p.field.c_str(), p.message.c_str());
+  if (!e.state) return fail("the creature does not evaluate; nothing written", 1);
+  outputs.add(a->out, io::encodeDocument(a->out, m.current.doc, a->library));
+  const io::WriteResult w = outputs.commit();
+  if (!w.ok) return fail(w.error, 1);
+  int open = 0;
+  for (const JointCheck& j : e.joints) open += !j.holds;
+  std::printf("%s: %zu parts, %zu connections%s\n", a->out.string().c_str(), m.current.doc.parts.size(),
+              m.current.doc.connections.size(), open ? (", " + std::to_string(open) + " joints open").c_str() : "");
+  return 0;
+}
+
+}  // namespace bm::app
