@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <random>
 
@@ -248,14 +249,24 @@ TEST_CASE("the merged skin of a whole creature is a closed 2-manifold of quads",
   }
 }
 
-TEST_CASE("the example creatures assemble closed, with coincident seams and the bones under the skin",
+TEST_CASE("every example creature assembles closed, with coincident seams, every joint holding and the bones under the skin",
           "[skin][examples]") {
-  for (const char* name : {"griffin", "long_necked_dog", "horse_on_cat_legs"}) {
-    INFO(name);
-    io::LoadedDocument ld = io::loadDocument(std::string(BM_ASSETS_DIR) + "/../examples/" + name + ".beast.json");
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(BM_ASSETS_DIR) + "/../examples"))
+    if (e.path().string().size() > 11 && e.path().string().rfind(".beast.json") == e.path().string().size() - 11)
+      files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  REQUIRE(files.size() >= 4);
+  for (const std::filesystem::path& file : files) {
+    INFO(file.filename().string());
+    io::LoadedDocument ld = io::loadDocument(file);
     REQUIRE(ld.problems.empty());
     Evaluation ev = evaluate(lib(), ld.document, {}, &skinStage);
     REQUIRE(ev.state);
+    for (const JointCheck& j : ev.joints) {
+      INFO(j.name);
+      CHECK(j.holds);
+    }
     int boneVertices = 0, outside = 0;
     for (const ConnectionStats& st : ev.state->connections) {
       INFO(slotName(st.connection.out) << " -> " << slotName(st.connection.in));
@@ -277,9 +288,9 @@ TEST_CASE("the example creatures assemble closed, with coincident seams and the 
     REQUIRE(m.ok());
     CHECK(checkQuadTopology(m.mesh).ok());
     CHECK(boundaryLoops(m.mesh).empty());
-    // The skin stage pushes the skin back out where smoothing let a bone through; a stray vertex
-    // or two may remain (reported per connection), never more than 0.1 %.
-    CHECK(outside * 1000 <= boneVertices);
+    // The skin stage pushes the skin back out where smoothing let a bone through: none is left.
+    INFO(outside << " of " << boneVertices << " bone vertices outside");
+    CHECK(outside == 0);
   }
 }
 

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Makes the classic-chimera examples in assets/examples from their recipes, with `beastmaster new`:
+# New from animal, then parts chosen per slot as the editor's part selectors choose them (sized to
+# their sockets, keeping their posture, the creature stood on the ground). Run
+# scripts/make_gallery.sh afterwards for their pictures. Needs the release build (scripts/build.sh).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=build/app/beastmaster
+example() {  # NAME ANIMAL [--set PART=ANIMAL]...
+  local name=$1
+  shift
+  "$bin" new "$@" --library assets/animals --out "assets/examples/$name.beast.json" --force
+}
+# A wolf's head on a man, on a bear's thighs and a dog's hocks and paws, with a bear's clawed hands.
+example werewolf human --set Head=dog --set Thigh=bear --set LowerLeg=dog --set Pes=dog --set Tail=dog \
+  --set Manus=bear
