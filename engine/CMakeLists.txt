@@ -1,4 +1,8 @@
 add_library(bm_engine STATIC
+  advice/balance.cpp
+  advice/bone_load.cpp
+  advice/plausibility.cpp
+  advice/symmetry.cpp
   anatomy.cpp
   bone_names.cpp
   builder/bone_shapes.cpp

@@ -264,6 +264,19 @@ double enclosedVolume(const TriMesh& surface) {
   return v / 6.0;
 }
 
+VolumeMoments volumeMoments(const TriMesh& surface) {
+  VolumeMoments m;
+  glm::dvec3 moment(0.0);
+  for (const auto& tri : surface.triangles) {
+    const glm::dvec3 a(surface.positions[tri[0]]), b(surface.positions[tri[1]]), c(surface.positions[tri[2]]);
+    const double v = glm::dot(a, glm::cross(b, c)) / 6.0;  // the tetrahedron (origin, a, b, c)
+    m.volume += v;
+    moment += v * (a + b + c) / 4.0;
+  }
+  if (m.volume != 0) m.centroid = moment / m.volume;
+  return m;
+}
+
 double enclosedVolume(const QuadMesh& mesh, const BorderLoops& borders) {
   return enclosedVolume(capBorders(mesh, borders));
 }

@@ -82,6 +82,13 @@ bool pointInside(const TriMesh& surface, const glm::vec3& p);
 std::vector<std::uint32_t> pointsOutside(const TriMesh& surface,
                                          const std::vector<glm::vec3>& points);
 
+// Volume and centre of volume of a closed surface (the divergence theorem over the triangles);
+// a zero volume gives a zero centroid.
+struct VolumeMoments {
+  double volume = 0;
+  glm::dvec3 centroid{0.0};
+};
+VolumeMoments volumeMoments(const TriMesh& surface);
 // Signed enclosed volume by the divergence theorem, sum of p0 . (p1 x p2) / 6 over triangles:
 // positive when the faces point outward. For a skin with borders use capBorders first.
 double enclosedVolume(const TriMesh& surface);

@@ -120,6 +120,30 @@ Json connectionJson(const CreatureState& st, const ConnectionStats& c, const std
 
 }  // namespace
 
+Json vec3(const glm::vec3& v) { return Json::array({number(v.x), number(v.y), number(v.z)}); }
+
+// The plausibility advice (engine/advice/plausibility.h): figures and the lines people read.
+Json plausibilityJson(const Plausibility& p) {
+  Json j = Json::object();
+  j["massKg"] = number(p.balance.massKg);
+  j["centreOfMass"] = vec3(p.balance.centreOfMass);
+  j["supportMargin"] = p.balance.margin ? number(*p.balance.margin) : Json(nullptr);
+  Json support = Json::array();
+  for (const glm::vec3& v : p.balance.support) support.push_back(vec3(v));
+  j["support"] = std::move(support);
+  Json limbs = Json::array();
+  for (const LimbLoad& l : p.limbs)
+    limbs.push_back({{"slot", std::string(slotName(l.slot))}, {"diameterRatio", number(l.diameterRatio)}});
+  j["limbs"] = std::move(limbs);
+  Json sides = Json::array();
+  for (const SideDifference& d : p.sides)
+    sides.push_back({{"left", std::string(slotName(d.left))}, {"right", std::string(slotName(mirrorSlot(d.left)))},
+                     {"metres", number(d.metres)}, {"sameAnimal", d.sameAnimal}});
+  j["sides"] = std::move(sides);
+  j["advice"] = strings(p.advice);
+  return j;
+}
+
 std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportInfo& info) {
   Json doc = Json::object();
   doc["format"] = "beastmaster-assembly-report";
@@ -185,6 +209,7 @@ std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportIn
   totals["connectionMilliseconds"] = millis(ms);
   totals["evaluationMilliseconds"] = millis(info.evaluationMilliseconds);
   doc["totals"] = std::move(totals);
+  if (info.plausibility) doc["plausibility"] = plausibilityJson(*info.plausibility);
   return jsonf::dumpFile(doc);
 }
 

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <string>
 
+#include "engine/advice/plausibility.h"
 #include "engine/creature/creature_state.h"
 #include "io/atomic_file.h"
 
@@ -23,6 +24,7 @@ namespace bm::io {
 struct AssemblyReportInfo {
   std::string document;                 // the creature document's path, as given
   double evaluationMilliseconds = 0;    // the whole evaluate() call (placement included)
+  const Plausibility* plausibility = nullptr;  // written as "plausibility" when given
 };
 
 std::string encodeAssemblyReport(const CreatureState& state, const AssemblyReportInfo& info);

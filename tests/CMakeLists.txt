@@ -342,6 +342,7 @@ target_link_libraries(test_rules_animals PRIVATE bm_io bm_engine Catch2::Catch2W
 target_sources(test_rules_animals PRIVATE engine/skin/test_subdivide_on_animals.cpp)  # a subdivided dog assembles
 target_sources(test_rules_animals PRIVATE engine/skin/test_skin_on_animals.cpp)  # closed skins, bones under them, locality
 target_sources(test_rules_animals PRIVATE engine/skin/test_uv_on_animals.cpp)  # the UV unwrap on whole creatures
+target_sources(test_rules_animals PRIVATE engine/advice/test_plausibility.cpp)  # plausibility advice on the animals
 catch_discover_tests(test_rules_animals PROPERTIES LABELS rules_animals)
 
 if(BM_BUILD_BENCH)

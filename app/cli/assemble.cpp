@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "engine/advice/plausibility.h"
 #include "app/cli/creature_scene.h"
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
@@ -214,8 +215,8 @@ std::vector<fs::path> requestedOutputs(const AssembleRequest& r) {
 }
 
 // Every requested output encoded into `out` (nothing written); an error line, or empty.
-std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& creature, io::OutputSet& out,
-                          std::vector<std::string>& done) {
+std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& creature, const Plausibility& advice,
+                          io::OutputSet& out, std::vector<std::string>& done) {
   const CreatureState& state = *creature.evaluation.state;
   std::string bytes, error;
   if (req.skeleton) {
@@ -225,7 +226,7 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     done.push_back(std::to_string(skel.bones) + " bones in " + std::to_string(skel.parts) + " parts");
   }
   if (req.report) {
-    out.add(*req.report, io::encodeAssemblyReport(state, {req.document.string(), creature.evaluation.milliseconds}));
+    out.add(*req.report, io::encodeAssemblyReport(state, {req.document.string(), creature.evaluation.milliseconds, &advice}));
     done.push_back("assembly report");
   }
   // The skin: welded once, smoothed and unwrapped once for every mesh format.
@@ -300,10 +301,13 @@ int runAssemble(const Words& args) {
   if (std::string e = checkOutputs(outputs, files); !e.empty()) return fail(e);
   printSummary(req.document, *creature.evaluation.state, creature.evaluation.milliseconds);
   printJoints(creature.evaluation.joints);
+  const Library& parts = creature.subdivided ? *creature.subdivided : creature.library->library;
+  const Plausibility advice = assessPlausibility(parts, creature.document.document, *creature.evaluation.state);
+  for (const std::string& a : advice.advice) std::printf("  advice: %s\n", a.c_str());
 
   // Everything in memory first, then written all or nothing.
   std::vector<std::string> done;
-  if (std::string e = encodeOutputs(req, creature, outputs, done); !e.empty()) return fail(e);
+  if (std::string e = encodeOutputs(req, creature, advice, outputs, done); !e.empty()) return fail(e);
   if (io::WriteResult w = outputs.commit(); !w) return fail(w.error);
   for (size_t i = 0; i < files.size(); ++i) std::printf("wrote %s (%s)\n", files[i].string().c_str(), done[i].c_str());
   return 0;

@@ -36,6 +36,32 @@ void drawSelectionLines(EditorApp& app) {
   else ImGui::TextDisabled("Shift-click the part it should connect to, then Connect.");
 }
 
+// One line, so the panel keeps its height: the plausibility advice of the settled creature (the
+// first finding, the rest on hover), or that there is none.
+void drawAdvice(EditorApp& app) {
+  if (app.model.current.doc.parts.empty()) return;
+  if (!app.advice) {
+    ImGui::TextDisabled("Advice: once the edit settles");
+    return;
+  }
+  const std::vector<std::string>& lines = app.advice->advice;
+  if (lines.empty()) {
+    ImGui::TextDisabled("Advice: none (it stands, its bones carry it, its sides match)");
+    app.recordItem("advice");
+    return;
+  }
+  ImGui::TextColored(ImVec4(0.96f, 0.62f, 0.25f, 1), "Advice (%zu): %s", lines.size(), lines[0].c_str());
+  app.recordItem("advice");
+  if (ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
+    for (const std::string& l : lines) ImGui::BulletText("%s", l.c_str());
+    ImGui::TextDisabled("View > Balance shows the centre of mass over the feet. Advice never blocks an edit.");
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+}
+
 }  // namespace
 
 void drawActionsPanel(EditorApp& app) {
@@ -79,6 +105,7 @@ void drawActionsPanel(EditorApp& app) {
   ImGui::SameLine();
   if (ImGui::Button("Reset entirely", ImVec2(150, 0))) reportResult(app, resetEntirely(app.model));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Also puts it back where it was imported");
+  drawAdvice(app);
 }
 
 }  // namespace bm::app

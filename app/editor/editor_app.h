@@ -24,6 +24,7 @@
 #include "app/cli/creature_scene.h"
 #include "app/editor/navigation.h"
 #include "app/platform/file_dialog.h"
+#include "engine/advice/plausibility.h"
 #include "engine/creature/evaluate.h"
 #include "engine/skin/merge.h"
 #include "io/export_options.h"
@@ -86,6 +87,7 @@ struct ViewState {
   // The part under the cursor, in the view or in the outliner's list: drawn highlighted.
   std::optional<Slot> hoverInView, hoverInList;
   bool showOutliner = true;  // View > Outliner
+  bool showBalance = false;  // View > Balance: the centre of mass over the support polygon
   // Catmull-Clark levels of the smooth view (engine/skin/limit_surface.h), 0: the cage. One keeps
   // a settled edit under a frame or two (a level costs ~11 ms on the dog's welded skin, the next
   // 65 ms); while parts are dragged the cage is drawn.
@@ -119,6 +121,7 @@ struct EditorApp {
   Evaluator evaluator;       // the interactive skin stage: every edit and live drag
   Evaluator finalEvaluator;  // the full skin stage, as exports evaluate: once an edit settles
   bool shownIsFinal = false; // `shown` came from finalEvaluator: it is the surface exports write
+  std::optional<Plausibility> advice;  // of the settled (final) state; none while an edit runs
   Evaluation evaluation;
   std::uint64_t evaluatedRevision = ~0ull;
   std::shared_ptr<const CreatureState> shown;  // last good state

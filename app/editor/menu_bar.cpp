@@ -42,6 +42,7 @@ void drawViewMenu(EditorApp& app) {
   }
   ImGui::MenuItem("Silhouette", "S", &app.view.options.silhouette);
   ImGui::MenuItem("Outliner (the parts list)", nullptr, &app.view.showOutliner);
+  ImGui::MenuItem("Balance (centre of mass over the feet)", nullptr, &app.view.showBalance);
   ImGui::Separator();
   bool maya = app.view.navigation == NavigationStyle::Maya;
   if (ImGui::MenuItem("Maya navigation (Alt + mouse)", nullptr, maya)) {

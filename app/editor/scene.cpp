@@ -80,6 +80,7 @@ void refreshEvaluation(EditorApp& app) {
   app.evaluation = e;
   app.shown = e.state;
   app.shownIsFinal = false;
+  app.advice.reset();
   app.shownWelded = mergeCreature(*e.state);
   app.shownSmooth = QuadMesh{};
   app.shownSmoothLevels = 0;
@@ -94,6 +95,7 @@ void refreshFinal(EditorApp& app) {
   if (!e.state) return;
   app.evaluation = e;
   app.shown = e.state;
+  app.advice = assessPlausibility(*app.model.library, app.shownSnapshot.doc, *e.state);
   app.shownWelded = mergeCreature(*e.state);
   app.shownSmooth = QuadMesh{};
   app.shownSmoothLevels = 0;

@@ -103,6 +103,35 @@ void recordPartPoints(EditorApp& app, bool haveGizmo) {
   }
 }
 
+// View > Balance: the support polygon on the ground (green when the centre of mass is over it,
+// orange when not) and the centre of mass with a plumb line down to the ground.
+void drawBalance(EditorApp& app) {
+  if (!app.view.showBalance || !app.advice || app.activeDrag) return;
+  const Balance& b = app.advice->balance;
+  const GizmoView v = gizmoView(app);
+  const ImVec2 o(app.view.x, app.view.y);
+  const auto at = [&](const glm::vec3& p) -> std::optional<ImVec2> {
+    const auto px = projectToPixel(v, p);
+    if (!px) return std::nullopt;
+    return ImVec2(o.x + px->x, o.y + px->y);
+  };
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const bool over = b.margin && *b.margin >= 0;
+  const ImU32 colour = over ? IM_COL32(60, 200, 90, 255) : IM_COL32(245, 140, 40, 255);
+  std::vector<ImVec2> ring;
+  for (const glm::vec3& p : b.support)
+    if (auto q = at(p)) ring.push_back(*q);
+  if (ring.size() >= 2) dl->AddPolyline(ring.data(), int(ring.size()), colour, ImDrawFlags_Closed, 2.5f);
+  const float ground = b.support.empty() ? b.centreOfMass.y : b.support.front().y;
+  const auto top = at(b.centreOfMass), foot = at(glm::vec3(b.centreOfMass.x, ground, b.centreOfMass.z));
+  if (top && foot) dl->AddLine(*top, *foot, colour, 1.5f);
+  if (foot) dl->AddCircle(*foot, 5.0f, colour, 16, 2.0f);
+  if (top) {
+    dl->AddCircleFilled(*top, 6.0f, colour);
+    app.recordPoint("balance:centre", glm::vec2(top->x, top->y));
+  }
+}
+
 // An empty document is not a blank screen: say how to start, centred in the view.
 void drawEmptyHint(EditorApp& app) {
   if (!app.model.current.doc.parts.empty()) return;
@@ -291,6 +320,7 @@ void drawViewport(EditorApp& app) {
   else if (haveGizmo) drawGizmo(app, app.gizmo, hot);
   recordPartPoints(app, haveGizmo);
   if (!app.options.layoutFile.empty()) app.layout["view"] = {app.view.x, app.view.y, app.view.width, app.view.height};
+  drawBalance(app);
   drawEmptyHint(app);
 }
 

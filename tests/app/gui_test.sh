@@ -71,6 +71,8 @@ WID=$(xdotool search --name '^beastmaster$' | head -1)
 xprop -id "$WID" WM_CLASS | grep -q '"beastmaster", "beastmaster"' || fail "the window's WM_CLASS is not beastmaster"
 xprop -id "$WID" -notype -f _NET_WM_ICON 32c ' $0 x $1' _NET_WM_ICON | grep -q ' 256 x 256$' || fail "the window has no 256 x 256 icon"
 wait_for '^status ok opened '
+# Once the creature settles the action panel says what plausibility advice it has (one line).
+wait_for '^advice '
 
 # Choose the eagle's head in the Head selector: it arrives sized to the dog's neck.
 click $(centre combo:Head)
