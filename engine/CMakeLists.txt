@@ -22,6 +22,7 @@ add_library(bm_engine STATIC
   query/mesh_query.cpp
   creature/creature_state.cpp
   creature/evaluate.cpp
+  creature/extra_limbs.cpp
   creature/pairing.cpp
   creature/placement.cpp
   creature/size_match.cpp
@@ -31,6 +32,7 @@ add_library(bm_engine STATIC
   rules/connect_bones.cpp
   rules/connection_joints.cpp
   rules/cross_section.cpp
+  rules/extra_shoulder.cpp
   rules/follow_rules.cpp
   rules/frames.cpp
   rules/limb_stretch.cpp
@@ -44,6 +46,7 @@ add_library(bm_engine STATIC
   skin/cut_rings.cpp
   skin/enclose_bones.cpp
   skin/extrude.cpp
+  skin/limb_socket.cpp
   skin/merge.cpp
   skin/seam.cpp
   skin/skin_follow.cpp

@@ -10,26 +10,34 @@ struct SlotRow {
   std::string_view name;
   Region region;
   Side side;
+  int instance = 1;
+  Slot base;
 };
 
-constexpr std::array<SlotRow, kSlotCount> kSlots{{
-    {Slot::Head, "Head", Region::Head, Side::Center},
-    {Slot::Neck, "Neck", Region::Neck, Side::Center},
-    {Slot::Chest, "Chest", Region::Chest, Side::Center},
-    {Slot::Abdomen, "Abdomen", Region::Abdomen, Side::Center},
-    {Slot::Tail, "Tail", Region::Tail, Side::Center},
-    {Slot::RtUpperArm, "RtUpperArm", Region::UpperArm, Side::Right},
-    {Slot::LtUpperArm, "LtUpperArm", Region::UpperArm, Side::Left},
-    {Slot::RtForearm, "RtForearm", Region::Forearm, Side::Right},
-    {Slot::LtForearm, "LtForearm", Region::Forearm, Side::Left},
-    {Slot::RtManus, "RtManus", Region::Manus, Side::Right},
-    {Slot::LtManus, "LtManus", Region::Manus, Side::Left},
-    {Slot::RtThigh, "RtThigh", Region::Thigh, Side::Right},
-    {Slot::LtThigh, "LtThigh", Region::Thigh, Side::Left},
-    {Slot::RtLowerLeg, "RtLowerLeg", Region::LowerLeg, Side::Right},
-    {Slot::LtLowerLeg, "LtLowerLeg", Region::LowerLeg, Side::Left},
-    {Slot::RtPes, "RtPes", Region::Pes, Side::Right},
-    {Slot::LtPes, "LtPes", Region::Pes, Side::Left},
+constexpr std::array<SlotRow, kPartSlotCount> kSlots{{
+    {Slot::Head, "Head", Region::Head, Side::Center, 1, Slot::Head},
+    {Slot::Neck, "Neck", Region::Neck, Side::Center, 1, Slot::Neck},
+    {Slot::Chest, "Chest", Region::Chest, Side::Center, 1, Slot::Chest},
+    {Slot::Abdomen, "Abdomen", Region::Abdomen, Side::Center, 1, Slot::Abdomen},
+    {Slot::Tail, "Tail", Region::Tail, Side::Center, 1, Slot::Tail},
+    {Slot::RtUpperArm, "RtUpperArm", Region::UpperArm, Side::Right, 1, Slot::RtUpperArm},
+    {Slot::LtUpperArm, "LtUpperArm", Region::UpperArm, Side::Left, 1, Slot::LtUpperArm},
+    {Slot::RtForearm, "RtForearm", Region::Forearm, Side::Right, 1, Slot::RtForearm},
+    {Slot::LtForearm, "LtForearm", Region::Forearm, Side::Left, 1, Slot::LtForearm},
+    {Slot::RtManus, "RtManus", Region::Manus, Side::Right, 1, Slot::RtManus},
+    {Slot::LtManus, "LtManus", Region::Manus, Side::Left, 1, Slot::LtManus},
+    {Slot::RtThigh, "RtThigh", Region::Thigh, Side::Right, 1, Slot::RtThigh},
+    {Slot::LtThigh, "LtThigh", Region::Thigh, Side::Left, 1, Slot::LtThigh},
+    {Slot::RtLowerLeg, "RtLowerLeg", Region::LowerLeg, Side::Right, 1, Slot::RtLowerLeg},
+    {Slot::LtLowerLeg, "LtLowerLeg", Region::LowerLeg, Side::Left, 1, Slot::LtLowerLeg},
+    {Slot::RtPes, "RtPes", Region::Pes, Side::Right, 1, Slot::RtPes},
+    {Slot::LtPes, "LtPes", Region::Pes, Side::Left, 1, Slot::LtPes},
+    {Slot::RtUpperArm2, "RtUpperArm#2", Region::UpperArm, Side::Right, 2, Slot::RtUpperArm},
+    {Slot::LtUpperArm2, "LtUpperArm#2", Region::UpperArm, Side::Left, 2, Slot::LtUpperArm},
+    {Slot::RtForearm2, "RtForearm#2", Region::Forearm, Side::Right, 2, Slot::RtForearm},
+    {Slot::LtForearm2, "LtForearm#2", Region::Forearm, Side::Left, 2, Slot::LtForearm},
+    {Slot::RtManus2, "RtManus#2", Region::Manus, Side::Right, 2, Slot::RtManus},
+    {Slot::LtManus2, "LtManus#2", Region::Manus, Side::Left, 2, Slot::LtManus},
 }};
 
 const SlotRow& row(Slot s) { return kSlots[static_cast<int>(s)]; }
@@ -57,20 +65,21 @@ bool regionIsSided(Region r) {
          r == Region::Thigh || r == Region::LowerLeg || r == Region::Pes;
 }
 
-std::array<std::vector<Slot>, kSlotCount> buildNeighbours() {
-  std::array<std::vector<Slot>, kSlotCount> out;
-  for (const SlotRow& r : kSlots) {
-    if (auto p = proximalRegion(r.region)) {
-      // A sided part hangs from a same-side part, or from a centre part (chest, abdomen).
-      Side side = regionIsSided(*p) ? r.side : Side::Center;
-      Slot parent = slotOf(*p, side);
-      out[static_cast<int>(r.slot)].push_back(parent);
-    }
-  }
-  // Distal neighbours, in table order.
-  for (const SlotRow& r : kSlots) {
-    if (auto p = proximalSlot(r.slot)) out[static_cast<int>(*p)].push_back(r.slot);
-  }
+// The slot of region r on side s at `instance`, if there is one.
+std::optional<Slot> findSlot(Region r, Side s, int instance) {
+  for (const SlotRow& row : kSlots)
+    if (row.region == r && row.side == s && row.instance == instance) return row.slot;
+  return std::nullopt;
+}
+
+std::array<std::vector<Slot>, kPartSlotCount> buildNeighbours() {
+  std::array<std::vector<Slot>, kPartSlotCount> out;
+  for (const SlotRow& r : kSlots)
+    if (auto p = proximalSlot(r.slot)) out[static_cast<int>(r.slot)].push_back(*p);
+  // Distal neighbours, in table order; the chest keeps its 17-slot list (see anatomy.h).
+  for (const SlotRow& r : kSlots)
+    if (auto p = proximalSlot(r.slot); p && (r.instance == 1 || slotInstance(*p) == r.instance))
+      out[static_cast<int>(*p)].push_back(r.slot);
   return out;
 }
 
@@ -85,12 +94,35 @@ const std::array<Slot, kSlotCount>& allSlots() {
   return a;
 }
 
+const std::array<Slot, kPartSlotCount>& allPartSlots() {
+  static const std::array<Slot, kPartSlotCount> a = [] {
+    std::array<Slot, kPartSlotCount> x{};
+    for (int i = 0; i < kPartSlotCount; ++i) x[i] = kSlots[i].slot;
+    return x;
+  }();
+  return a;
+}
+
 std::string_view slotName(Slot s) { return row(s).name; }
 
 std::optional<Slot> slotFromName(std::string_view name) {
+  for (int i = 0; i < kSlotCount; ++i)
+    if (kSlots[i].name == name) return kSlots[i].slot;
+  return std::nullopt;
+}
+
+std::optional<Slot> partSlotFromName(std::string_view name) {
   for (const SlotRow& r : kSlots)
     if (r.name == name) return r.slot;
   return std::nullopt;
+}
+
+int slotInstance(Slot s) { return row(s).instance; }
+Slot baseSlot(Slot s) { return row(s).base; }
+bool isExtraSlot(Slot s) { return row(s).instance != 1; }
+
+std::optional<Slot> instanceSlot(Slot base, int instance) {
+  return findSlot(slotRegion(base), slotSide(base), instance);
 }
 
 Side slotSide(Slot s) { return row(s).side; }
@@ -123,8 +155,7 @@ std::string_view sideName(Side s) {
 }
 
 Slot slotOf(Region r, Side s) {
-  for (const SlotRow& row : kSlots)
-    if (row.region == r && row.side == s) return row.slot;
+  if (auto slot = findSlot(r, s, 1)) return *slot;
   assert(false && "slotOf: side does not match the region's sidedness");
   return Slot::Chest;
 }
@@ -132,26 +163,24 @@ Slot slotOf(Region r, Side s) {
 Slot mirrorSlot(Slot s) {
   const SlotRow& r = row(s);
   if (r.side == Side::Center) return s;
-  return slotOf(r.region, r.side == Side::Left ? Side::Right : Side::Left);
+  return *findSlot(r.region, r.side == Side::Left ? Side::Right : Side::Left, r.instance);
 }
 
 std::optional<Slot> proximalSlot(Slot s) {
   const SlotRow& r = row(s);
   auto p = proximalRegion(r.region);
   if (!p) return std::nullopt;
-  return slotOf(*p, regionIsSided(*p) ? r.side : Side::Center);
+  // A sided part hangs from a same-side part of its own instance, or from the (one) chest or abdomen.
+  if (regionIsSided(*p)) return findSlot(*p, r.side, r.instance);
+  return slotOf(*p, Side::Center);
 }
 
 const std::vector<Slot>& neighbours(Slot s) {
-  static const std::array<std::vector<Slot>, kSlotCount> table = buildNeighbours();
+  static const std::array<std::vector<Slot>, kPartSlotCount> table = buildNeighbours();
   return table[static_cast<int>(s)];
 }
 
-bool areNeighbours(Slot a, Slot b) {
-  for (Slot n : neighbours(a))
-    if (n == b) return true;
-  return false;
-}
+bool areNeighbours(Slot a, Slot b) { return proximalSlot(a) == b || proximalSlot(b) == a; }
 
 const std::array<BorderKind, kBorderKindCount>& allBorderKinds() {
   static const std::array<BorderKind, kBorderKindCount> a{

@@ -16,8 +16,13 @@ enum class Slot : std::uint8_t {
   Head, Neck, Chest, Abdomen, Tail,
   RtUpperArm, LtUpperArm, RtForearm, LtForearm, RtManus, LtManus,
   RtThigh, LtThigh, RtLowerLeg, LtLowerLeg, RtPes, LtPes,
+  // The extra forelimb pair (issue 13 item 4: wings on a quadruped's back), instance 2 of the
+  // forelimb slots: a part of any animal's forelimb, its upper arm hanging from the chest's back
+  // (docs/formats.md, "Extra limb pairs"). Never an animal's own part: an animal has 17 slots.
+  RtUpperArm2, LtUpperArm2, RtForearm2, LtForearm2, RtManus2, LtManus2,
 };
-inline constexpr int kSlotCount = 17;
+inline constexpr int kSlotCount = 17;      // the thesis's slots: what an animal has
+inline constexpr int kPartSlotCount = 23;  // what a creature may hold: the 17 and the extra pair
 
 // Left is +X (the creature faces +Z, Y is up).
 enum class Side : std::uint8_t { Center, Left, Right };
@@ -27,20 +32,32 @@ enum class Region : std::uint8_t {
   Head, Neck, Chest, Abdomen, Tail, UpperArm, Forearm, Manus, Thigh, LowerLeg, Pes,
 };
 
-const std::array<Slot, kSlotCount>& allSlots();
-std::string_view slotName(Slot s);
-std::optional<Slot> slotFromName(std::string_view name);  // exact, case-sensitive
+const std::array<Slot, kSlotCount>& allSlots();          // the 17 primary slots
+const std::array<Slot, kPartSlotCount>& allPartSlots();  // the 17, then the extra pair
+std::string_view slotName(Slot s);  // an extra slot: its base's name and "#2" ("LtUpperArm#2")
+std::optional<Slot> slotFromName(std::string_view name);      // the 17 only; exact, case-sensitive
+std::optional<Slot> partSlotFromName(std::string_view name);  // also "LtUpperArm#2"
+// Instances: 1 for the 17 slots, 2 for the extra pair. The base slot is the slot of the animal's
+// part an extra slot holds (LtUpperArm2 holds an animal's LtUpperArm).
+int slotInstance(Slot s);
+Slot baseSlot(Slot s);
+std::optional<Slot> instanceSlot(Slot base, int instance);  // nullopt: no such instance
+inline constexpr int kMaxSlotInstance = 2;
+bool isExtraSlot(Slot s);
 Side slotSide(Slot s);
 Region slotRegion(Slot s);
 std::string_view regionName(Region r);
 std::string_view sideName(Side s);  // "", "Lt", "Rt": the prefix used in slot and bone names
 Slot mirrorSlot(Slot s);            // LtPes <-> RtPes; centre slots map to themselves
-Slot slotOf(Region r, Side s);      // precondition: side matches the region's sidedness
+Slot slotOf(Region r, Side s);      // instance 1; precondition: side matches the region's sidedness
 
-// The slot a part hangs from (towards the chest); the chest is the root and has none.
+// The slot a part hangs from (towards the chest); the chest is the root and has none. The extra
+// upper arms hang from the chest too (on its back), the rest of the pair from its own instance.
 std::optional<Slot> proximalSlot(Slot s);
-// Slots that share a border with s, proximal first.
+// Slots that share a border with s, proximal first. The chest's list is its asset's borders (the
+// 17-slot table); the extra upper arms, which meet it only on a cut socket, are not in it.
 const std::vector<Slot>& neighbours(Slot s);
+// Symmetric; includes the chest and the extra upper arms (their border is the cut socket).
 bool areNeighbours(Slot a, Slot b);
 
 // Every border between two neighbouring slots is of one kind, with one vertex count for every

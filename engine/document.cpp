@@ -10,7 +10,25 @@ namespace bm {
 
 bool PartPlacement::operator==(const PartPlacement& o) const {
   return slot == o.slot && animal == o.animal && snap == o.snap && align == o.align && translate == o.translate &&
-         rotateDegrees == o.rotateDegrees && scale == o.scale;
+         rotateDegrees == o.rotateDegrees && scale == o.scale && attach == o.attach;
+}
+
+std::string_view attachSiteName(AttachSite s) {
+  switch (s) {
+    case AttachSite::Back: return "back";
+  }
+  return "";
+}
+
+std::optional<AttachSite> attachSiteFromName(std::string_view name) {
+  if (name == "back") return AttachSite::Back;
+  return std::nullopt;
+}
+
+bool Document::hasExtraParts() const {
+  for (const PartPlacement& p : parts)
+    if (isExtraSlot(p.slot)) return true;
+  return false;
 }
 
 const PartPlacement* Document::find(Slot s) const {
@@ -62,11 +80,23 @@ void checkHold(const UnlinkHold& h, const std::string& field, std::vector<Docume
       }
 }
 
+// The extra pair's upper arms say where they hang; no other part does.
+void checkAttachment(const PartPlacement& p, const std::string& field, std::vector<DocumentProblem>& out) {
+  const bool root = isExtraSlot(p.slot) && proximalSlot(p.slot) == Slot::Chest;
+  if (root && !p.attach)
+    out.push_back({field + ".attach", std::string(slotName(p.slot)) +
+                                          " is an extra limb's upper arm: it needs attach (where it hangs)"});
+  if (!root && p.attach)
+    out.push_back({field + ".attach", "only an extra limb's upper arm (LtUpperArm#2, RtUpperArm#2) has attach"});
+  if (p.attach && p.attach->to != Slot::Chest)
+    out.push_back({field + ".attach.to", std::string(slotName(p.attach->to)) + "; an extra limb hangs from the Chest"});
+}
+
 }  // namespace
 
 std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& doc) {
   std::vector<DocumentProblem> out;
-  bool seen[kSlotCount] = {};
+  bool seen[kPartSlotCount] = {};
   for (size_t i = 0; i < doc.parts.size(); ++i) {
     const PartPlacement& p = doc.parts[i];
     std::string field = "parts[" + std::to_string(i) + "]";
@@ -82,9 +112,10 @@ std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& d
                                             std::string(slotName(p.slot)) + " part"});
     }
     checkPlacement(p, field, out);
+    checkAttachment(p, field, out);
   }
   // The first connection of each unordered pair of slots, so a repeat is found in O(1).
-  int firstOfPair[kSlotCount][kSlotCount];
+  int firstOfPair[kPartSlotCount][kPartSlotCount];
   for (auto& row : firstOfPair)
     for (int& v : row) v = -1;
   for (size_t i = 0; i < doc.connections.size(); ++i) {
@@ -95,6 +126,9 @@ std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& d
     if (!doc.find(c.in)) out.push_back({field + ".in", desc + ": no part in slot " + std::string(slotName(c.in))});
     if (!connectionAllowed(c.out, c.in))
       out.push_back({field, desc + ": these slots do not share a joint, no rule connects them"});
+    else if (c.out == Slot::Chest && isExtraSlot(c.in))
+      out.push_back({field, desc + ": an extra limb connects to the chest, not the chest to it (out " +
+                                std::string(slotName(c.in)) + ", in Chest)"});
     int a = std::min(static_cast<int>(c.out), static_cast<int>(c.in));
     int b = std::max(static_cast<int>(c.out), static_cast<int>(c.in));
     if (firstOfPair[a][b] >= 0)
@@ -114,7 +148,7 @@ std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& d
 }
 
 glm::vec3 partPivot(const PartAsset& part) {
-  if (auto prox = proximalSlot(part.slot)) {
+  if (auto prox = proximalSlot(part.slot)) {  // an asset is of one of the 17 slots
     if (const Border* b = part.findBorder(*prox); b && !b->loop.empty()) {
       glm::vec3 sum(0);
       for (std::uint32_t v : b->loop) sum += part.skin.positions[v];

@@ -3,8 +3,10 @@
 // the user sees is a function of (Library, Document).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -23,8 +25,9 @@ inline constexpr float kMinScale = 0.001f;             // a millimetre bone woul
 inline constexpr float kMaxScale = 1000.0f;            // with kMaxTranslateMetres keeps parts within 1e6 m
 inline constexpr float kMaxRotateDegrees = 36000.0f;   // |rotate| per axis: a hundred turns; the editor keeps +-180
 inline constexpr float kMaxHoldEntry = 1e7f;  // |entry| of a hold matrix: placements within the limits above stay under 2e5
-inline constexpr std::size_t kMaxDocumentParts = kSlotCount;  // one per slot
-inline constexpr std::size_t kMaxDocumentConnections = 16;    // one per pair of neighbouring slots (16 joints)
+inline constexpr std::size_t kMaxDocumentParts = kPartSlotCount;  // one per slot, the extra pair's included
+// One per pair of neighbouring slots: the 16 joints of the 17 slots and the extra pair's 6.
+inline constexpr std::size_t kMaxDocumentConnections = 22;
 inline constexpr std::size_t kMaxDocumentProblems = 50;       // then one line says how many more
 
 // How a snapping part is turned as it lands on its socket (issue 13 item 3).
@@ -34,14 +37,31 @@ enum class SnapAlign {
             // from (legs keep pointing down under an upright chest, wings keep their spread)
 };
 
+// Where an extra limb's root part hangs (issue 13 item 4; docs/formats.md, "Extra limb pairs"):
+// the part it hangs from and the place on it. The chest's skin gets a socket cut there
+// (engine/skin/limb_socket.h). A second trunk (a centaur's) would add a site on the chest's front.
+enum class AttachSite : std::uint8_t {
+  Back,  // dorsal, over the shoulder blades: wings
+};
+std::string_view attachSiteName(AttachSite s);
+std::optional<AttachSite> attachSiteFromName(std::string_view name);
+
+struct LimbAttachment {
+  Slot to = Slot::Chest;
+  AttachSite site = AttachSite::Back;
+  bool operator==(const LimbAttachment& o) const { return to == o.to && site == o.site; }
+};
+
 struct PartPlacement {
-  Slot slot = Slot::Chest;
+  Slot slot = Slot::Chest;  // an extra slot (LtUpperArm2) for the extra pair's parts
   std::string animal;
   bool snap = false;             // first move rigidly onto the socket of its first connection
   SnapAlign align = SnapAlign::Socket;  // how it turns as it snaps (here and in the editor's snapping)
   glm::vec3 translate{0};        // metres
   glm::vec3 rotateDegrees{0};    // about X, then Y, then Z
   float scale = 1.0f;            // uniform, about the pivot
+  // The extra pair's upper arms only, and required there: where the limb hangs.
+  std::optional<LimbAttachment> attach;
 
   bool operator==(const PartPlacement& o) const;
 };
@@ -82,6 +102,7 @@ struct Document {
 
   const PartPlacement* find(Slot s) const;
   PartPlacement* find(Slot s);
+  bool hasExtraParts() const;  // any part in an extra slot: the document is written as version 2
   bool operator==(const Document& o) const { return parts == o.parts && connections == o.connections; }
 };
 

@@ -66,6 +66,7 @@ std::string_view stanceName(Stance s) {
 }
 
 const PartAsset* Animal::part(Slot s) const {
+  s = baseSlot(s);  // an extra pair's part is the animal's own forelimb part
   for (const auto& p : parts)
     if (p && p->slot == s) return p.get();
   return nullptr;

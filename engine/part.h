@@ -123,7 +123,7 @@ struct AnimalInfo {
 struct Animal {
   AnimalInfo info;
   std::vector<std::shared_ptr<const PartAsset>> parts;  // any subset of the 17 slots
-  const PartAsset* part(Slot s) const;
+  const PartAsset* part(Slot s) const;  // an extra slot (LtUpperArm2): the part of its base slot
 };
 
 struct Library {

@@ -12,17 +12,55 @@ namespace {
 using jsonf::Json;
 using jsonf::Reader;
 
-bool readSlot(const Json& j, const std::string& field, const Reader& r, Slot& out) {
+// Version 2 adds the extra limb pair: slot names with an instance, "LtUpperArm#2".
+constexpr int kDocumentVersion = 2;
+constexpr int kFirstVersionWithExtras = 2;
+
+bool readSlot(const Json& j, const std::string& field, const Reader& r, int version, Slot& out) {
   std::string name;
   if (!jsonf::asString(j, field, r, name)) return false;
-  auto s = slotFromName(name);
+  auto s = partSlotFromName(name);
   if (!s) {
     r.error(field, "'" + name + "' is not a slot name; expected one of Head, Neck, Chest, Abdomen, Tail, "
-                                "Lt/RtUpperArm, Lt/RtForearm, Lt/RtManus, Lt/RtThigh, Lt/RtLowerLeg, Lt/RtPes");
+                                "Lt/RtUpperArm, Lt/RtForearm, Lt/RtManus, Lt/RtThigh, Lt/RtLowerLeg, Lt/RtPes"
+                                " (from version 2 also Lt/RtUpperArm#2, Lt/RtForearm#2, Lt/RtManus#2)");
+    return false;
+  }
+  if (isExtraSlot(*s) && version < kFirstVersionWithExtras) {
+    r.error(field, "'" + name + "' is an extra limb's slot, which documents have from version 2; this one says " +
+                       std::to_string(version));
     return false;
   }
   out = *s;
   return true;
+}
+
+// "attach": {"to": "Chest", "site": "back"}: where an extra limb's upper arm hangs.
+bool readAttach(const Json& j, const std::string& f, const Reader& r, int version, PartPlacement& p) {
+  if (version < kFirstVersionWithExtras) {
+    r.error(f, "attach belongs to an extra limb, which documents have from version 2");
+    return false;
+  }
+  if (!jsonf::expectType(j, Json::value_t::object, "an object {to, site}", f, r)) return false;
+  LimbAttachment a;
+  bool ok = true;
+  if (const Json* t = jsonf::member(j, "to", f, r, true)) ok &= readSlot(*t, f + ".to", r, version, a.to);
+  else ok = false;
+  if (const Json* s = jsonf::member(j, "site", f, r, true)) {
+    std::string name;
+    if (!jsonf::asString(*s, f + ".site", r, name)) {
+      ok = false;
+    } else if (auto site = attachSiteFromName(name)) {
+      a.site = *site;
+    } else {
+      r.error(f + ".site", "site " + s->dump() + "; expected \"back\"");
+      ok = false;
+    }
+  } else {
+    ok = false;
+  }
+  if (ok) p.attach = a;
+  return ok;
 }
 
 // Three numbers, each within +-limit.
@@ -65,10 +103,10 @@ bool readAlign(const Json& j, const std::string& f, const Reader& r, SnapAlign& 
   return false;
 }
 
-bool readPlacement(const Json& j, const std::string& f, const Reader& r, PartPlacement& p) {
+bool readPlacement(const Json& j, const std::string& f, const Reader& r, int version, PartPlacement& p) {
   if (!jsonf::expectType(j, Json::value_t::object, "an object {slot, animal, ...}", f, r)) return false;
   bool ok = true;
-  if (const Json* s = jsonf::member(j, "slot", f, r, true)) ok &= readSlot(*s, f + ".slot", r, p.slot);
+  if (const Json* s = jsonf::member(j, "slot", f, r, true)) ok &= readSlot(*s, f + ".slot", r, version, p.slot);
   else ok = false;
   if (const Json* a = jsonf::member(j, "animal", f, r, true)) ok &= jsonf::asString(*a, f + ".animal", r, p.animal);
   else ok = false;
@@ -87,6 +125,7 @@ bool readPlacement(const Json& j, const std::string& f, const Reader& r, PartPla
       ok = false;
     }
   }
+  if (const Json* a = jsonf::member(j, "attach", f, r, false)) ok &= readAttach(*a, f + ".attach", r, version, p);
   return ok;
 }
 
@@ -144,7 +183,10 @@ LoadedDocument loadDocument(const fs::path& file) {
   LoadedDocument out;
   Reader r{file.string(), &out.problems};
   Json doc;
-  if (!jsonf::readFile(file, doc, r, kMaxDocumentBytes) || !jsonf::checkHeader(doc, "beastmaster-creature", r)) return out;
+  int version = 1;
+  if (!jsonf::readFile(file, doc, r, kMaxDocumentBytes) ||
+      !jsonf::checkHeader(doc, "beastmaster-creature", r, kDocumentVersion, &version))
+    return out;
   Document d;
   std::vector<fs::path> dirs;
   bool ok = true;
@@ -169,7 +211,7 @@ LoadedDocument loadDocument(const fs::path& file) {
     } else {
       for (size_t i = 0; i < parts->size(); ++i) {
         PartPlacement p;
-        if (readPlacement((*parts)[i], jsonf::index("parts", i), r, p)) d.parts.push_back(p);
+        if (readPlacement((*parts)[i], jsonf::index("parts", i), r, version, p)) d.parts.push_back(p);
         else ok = false;
       }
     }
@@ -192,8 +234,8 @@ LoadedDocument loadDocument(const fs::path& file) {
         const Json* o = jsonf::member(e, "out", f, r, true);
         const Json* in = jsonf::member(e, "in", f, r, true);
         bool eok = o && in;
-        if (o) eok &= readSlot(*o, f + ".out", r, c.out);
-        if (in) eok &= readSlot(*in, f + ".in", r, c.in);
+        if (o) eok &= readSlot(*o, f + ".out", r, version, c.out);
+        if (in) eok &= readSlot(*in, f + ".in", r, version, c.in);
         if (const Json* u = jsonf::member(e, "unlinked", f, r, false)) {
           if (jsonf::expectType(*u, Json::value_t::boolean, "true or false", f + ".unlinked", r)) c.unlinked = u->get<bool>();
           else eok = false;
@@ -214,7 +256,8 @@ LoadedDocument loadDocument(const fs::path& file) {
 std::string encodeDocument(const fs::path& file, const Document& doc, const std::vector<fs::path>& libraryDirs) {
   Json j = Json::object();
   j["format"] = "beastmaster-creature";
-  j["version"] = 1;
+  // Version 1 while the document has no extra limb, so that older builds still open it.
+  j["version"] = doc.hasExtraParts() ? kDocumentVersion : 1;
   if (!libraryDirs.empty()) {
     Json lib = Json::array();
     fs::path base = file.parent_path();
@@ -235,6 +278,8 @@ std::string encodeDocument(const fs::path& file, const Document& doc, const std:
     if (p.translate != glm::vec3(0)) e["translate"] = vec3Json(p.translate);
     if (p.rotateDegrees != glm::vec3(0)) e["rotate"] = vec3Json(p.rotateDegrees);
     if (p.scale != 1.0f) e["scale"] = jsonf::floatJson(p.scale);
+    if (p.attach)
+      e["attach"] = Json{{"to", std::string(slotName(p.attach->to))}, {"site", std::string(attachSiteName(p.attach->site))}};
     parts.push_back(e);
   }
   j["parts"] = parts;

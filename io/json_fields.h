@@ -193,7 +193,9 @@ inline Json floatJson(float f) {
 }
 
 // Checks "format" and "version": a known format, version 1 (newer versions are refused).
-inline bool checkHeader(const Json& doc, std::string_view format, const Reader& r) {
+// `maxVersion`: the newest version of `format` this build reads; `version` gets the file's.
+inline bool checkHeader(const Json& doc, std::string_view format, const Reader& r, int maxVersion = 1,
+                        int* version = nullptr) {
   const Json* f = member(doc, "format", "", r, true);
   const Json* v = member(doc, "version", "", r, true);
   bool ok = f && v;
@@ -208,12 +210,17 @@ inline bool checkHeader(const Json& doc, std::string_view format, const Reader& 
     if (!v->is_number_integer()) {
       r.error("version", std::string("expected an integer, found ") + typeName(*v));
       ok = false;
-    } else if (v->is_number_unsigned() ? v->get<std::uint64_t>() > 1 : v->get<std::int64_t>() > 1) {
-      r.error("version", "version " + v->dump() + " is newer than this build understands (1)");
+    } else if (v->is_number_unsigned() ? v->get<std::uint64_t>() > std::uint64_t(maxVersion)
+                                       : v->get<std::int64_t>() > maxVersion) {
+      r.error("version", "version " + v->dump() + " is newer than this build understands (" +
+                             std::to_string(maxVersion) + ")");
       ok = false;
     } else if (v->get<std::int64_t>() < 1) {
-      r.error("version", "version " + v->dump() + " is not valid; expected 1");
+      r.error("version", "version " + v->dump() + " is not valid; expected 1" +
+                             (maxVersion > 1 ? " to " + std::to_string(maxVersion) : std::string()));
       ok = false;
+    } else if (version) {
+      *version = static_cast<int>(v->get<std::int64_t>());
     }
   }
   return ok;

@@ -152,7 +152,7 @@ std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportIn
 
   Json parts = Json::array();
   int boneCount = 0, insertedCount = 0;
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* p = st.part(s);
     if (!p) continue;
     int inserted = 0;

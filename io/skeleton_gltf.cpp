@@ -107,7 +107,7 @@ bool encodeSkeletonGlb(const CreatureState& state, std::string& bytes, std::stri
                        SkeletonGlbStats* stats) {
   SkeletonGlbStats st;
   bool anyPart = false;
-  for (Slot s : allSlots()) anyPart = anyPart || state.part(s) != nullptr;
+  for (Slot s : allPartSlots()) anyPart = anyPart || state.part(s) != nullptr;
   if (!anyPart) {
     error = "the creature has no parts";  // a glTF scene needs at least one node
     return false;
@@ -119,7 +119,7 @@ bool encodeSkeletonGlb(const CreatureState& state, std::string& bytes, std::stri
   tinygltf::Scene scene;
   scene.name = "skeleton";
 
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* part = state.part(s);
     if (!part) continue;
     const std::string slotStr(slotName(s));

@@ -335,7 +335,8 @@ target_link_libraries(test_builder PRIVATE bm_io bm_engine Catch2::Catch2WithMai
 catch_discover_tests(test_builder PROPERTIES LABELS builder)
 
 # The bone rules on the shipped animals (reads assets/animals through io).
-add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp engine/creature/test_joints_hold.cpp)
+add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp engine/creature/test_joints_hold.cpp
+  engine/creature/test_extra_limbs.cpp)
 target_include_directories(test_rules_animals PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_rules_animals PRIVATE bm_io bm_engine Catch2::Catch2WithMain)

@@ -180,7 +180,7 @@ void printJoints(const std::vector<JointCheck>& joints) {
 
 void printSummary(const fs::path& file, const CreatureState& st, double ms) {
   int parts = 0;
-  for (Slot s : allSlots()) parts += st.part(s) ? 1 : 0;
+  for (Slot s : allPartSlots()) parts += st.part(s) ? 1 : 0;
   std::printf("%s: %d part(s), %zu connection(s), %.1f ms\n", file.string().c_str(), parts, st.connections.size(), ms);
   for (const ConnectionStats& c : st.connections) {
     const PartState* out = st.part(c.connection.out);

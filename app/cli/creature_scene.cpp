@@ -121,7 +121,7 @@ std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage sk
 render::DrawList creatureDrawList(const CreatureState& state, const QuadMesh* welded) {
   render::DrawList list;
   if (welded) list.skins.push_back({welded, glm::mat4(1.0f)});
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* p = state.part(s);
     if (!p) continue;
     if (!welded) list.skins.push_back({&p->skin, glm::mat4(1.0f)});

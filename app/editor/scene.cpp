@@ -149,7 +149,7 @@ render::DrawList sceneDrawList(const EditorApp& app) {
     }
   static const glm::mat4 mirrorX = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
                                              glm::vec4(0, 0, 0, 1));
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* p = app.shown->part(s);
     if (!p || !app.model.current.doc.find(s)) continue;
     glm::mat4 t(1.0f);
@@ -171,7 +171,7 @@ void renderScene(EditorApp& app) {
   if (app.view.frameRequested && !list.skins.empty()) {
     render::DrawList framed;  // the selected parts' own skins (the drawn one may be welded)
     if (app.view.frameSelection && !app.model.selection.empty())
-      for (Slot s : allSlots())
+      for (Slot s : allPartSlots())
         if (const PartState* p = app.shown->part(s); p && selectionIndexOf(app.model, s) >= 0)
           framed.skins.push_back({&p->skin});
     std::vector<glm::vec3> points = (framed.skins.empty() ? list : framed).worldPoints();

@@ -83,7 +83,7 @@ void drawGizmo(EditorApp& app, const Gizmo& g, std::optional<GizmoHandle> hot) {
 void recordPartPoints(EditorApp& app, bool haveGizmo) {
   if (app.options.layoutFile.empty() || !app.shown) return;
   GizmoView v = gizmoView(app);
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* p = app.shown->part(s);
     if (!p || p->skin.positions.empty()) continue;
     glm::vec3 centroid(0);

@@ -125,7 +125,7 @@ struct ConnectionStats {
 // of a CreatureState copies 17 pointers, and edit() clones a part only when another state still
 // shares it. So caching the state after every connection costs only the parts that changed.
 struct CreatureState {
-  std::array<std::shared_ptr<PartState>, kSlotCount> parts;
+  std::array<std::shared_ptr<PartState>, kPartSlotCount> parts;  // by Slot, the extra pair's included
   std::vector<ConnectionStats> connections;  // one per document connection, in order
 
   const PartState* part(Slot s) const { return parts[static_cast<int>(s)].get(); }

@@ -173,7 +173,7 @@ size_t Evaluator::reusablePrefix(const Library& lib, const Document& doc, const 
   size_t first = std::min({connections_.size(), doc.connections.size(), after_.size()});
   for (size_t k = 0; k < first; ++k)
     if (!(connections_[k] == doc.connections[k])) first = k;
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     if (samePlaced(placed_->part(s), placed.part(s))) continue;
     for (size_t k = 0; k < first; ++k)
       if (mayRead(doc.connections[k], s)) first = k;
@@ -194,7 +194,7 @@ Evaluation Evaluator::evaluate(const Library& lib, const Document& doc, const Ev
   const size_t start = reusablePrefix(lib, doc, o, *placed);
   auto st = std::make_shared<CreatureState>(start == 0 ? *placed : *after_[start - 1]);
   // Parts that no connection before `start` touched are as placed: this placement's copies.
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     bool touched = false;
     for (size_t k = 0; k < start; ++k) touched |= involves(doc.connections[k], s);
     if (!touched) st->parts[static_cast<int>(s)] = placed->parts[static_cast<int>(s)];

@@ -66,7 +66,7 @@ PairingResult findPairing(const Document& doc, const std::vector<Slot>& first,
 }
 
 std::vector<Slot> connectedGroup(const Document& doc, Slot s) {
-  std::array<bool, kSlotCount> in{};
+  std::array<bool, kPartSlotCount> in{};
   in[static_cast<int>(s)] = true;
   for (bool grew = true; grew;) {
     grew = false;
@@ -80,7 +80,7 @@ std::vector<Slot> connectedGroup(const Document& doc, Slot s) {
     }
   }
   std::vector<Slot> out;
-  for (int i = 0; i < kSlotCount; ++i)
+  for (int i = 0; i < kPartSlotCount; ++i)
     if (in[i]) out.push_back(static_cast<Slot>(i));
   return out;
 }

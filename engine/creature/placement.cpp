@@ -8,6 +8,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/gtx/euler_angles.hpp>
 
+#include "engine/creature/extra_limbs.h"
+
 namespace bm {
 
 BorderFrame borderFrame(const QuadMesh& skin, const std::vector<std::uint32_t>& loop) {
@@ -123,13 +125,19 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
     rest.translate = glm::vec3(0);
     rest.rotateDegrees = glm::vec3(0);
     rest.scale = 1.0f;
-    out.parts[static_cast<int>(p.slot)] = std::make_shared<PartState>(instantiatePart(*asset, rest));
+    auto part = std::make_shared<PartState>(instantiatePart(*asset, rest));
+    // Still in asset space: an extra pair's part takes its slot (and an upper arm its scapula),
+    // and the chest gets its sockets for the extra upper arms. A socket that finds no place is
+    // missing: the extra arm's connection then reports the border it lacks.
+    if (isExtraSlot(p.slot)) adoptExtraSlot(*part, p.slot, lib.part(p.animal, Slot::Chest));
+    if (p.slot == Slot::Chest && doc.hasExtraParts()) cutExtraSockets(*part, doc);
+    out.parts[static_cast<int>(p.slot)] = std::move(part);
   }
   // A snapping part snaps onto the connected neighbour on its trunk side (its proximal slot: a
   // head onto its neck, a neck onto its chest), or, with none connected there, onto the part of
   // its first connection; that part is placed first, so a chain of snapping parts (an eagle's
   // head and neck on a dog) ends up on the trunk whatever order the connections come in.
-  std::array<int, kSlotCount> state{};  // 0 not yet, 1 being placed, 2 placed
+  std::array<int, kPartSlotCount> state{};  // 0 not yet, 1 being placed, 2 placed
   std::function<void(Slot)> finish = [&](Slot s) {
     const int i = static_cast<int>(s);
     if (state[i] != 0 || !out.parts[i]) return;

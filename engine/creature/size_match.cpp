@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "engine/creature/extra_limbs.h"
 #include "engine/creature/placement.h"
 
 namespace bm {
@@ -19,6 +20,17 @@ int depth(Slot s) {
   int d = 0;
   for (std::optional<Slot> p = proximalSlot(s); p; p = proximalSlot(*p)) ++d;
   return d;
+}
+
+// The radius of the socket the chest `chest` gets for the extra upper arm in `slot` (cut as
+// placement cuts it); 0 when none can be cut.
+float extraSocketRadius(const PartAsset& chest, const Document& doc, Slot slot) {
+  PartState c = instantiatePart(chest, PartPlacement{});
+  cutExtraSockets(c, doc);
+  const Border* b = c.findBorder(slot);
+  if (!b) return 0.0f;
+  const BorderFrame f = borderFrame(c.skin, b->loop);
+  return f.valid ? f.radius : 0.0f;
 }
 
 }  // namespace
@@ -55,7 +67,11 @@ std::optional<float> socketScale(const Library& lib, const Document& doc, Slot s
   const PartAsset* own = lib.part(p->animal, slot);
   const PartAsset* other = lib.part(rp->animal, *ref);
   if (!own || !other) return std::nullopt;
-  const float mine = borderRadius(*own, *ref), socket = borderRadius(*other, slot) * rp->scale;
+  // Assets name the 17 slots: an extra pair's parts meet their own instance by the base names.
+  const float mine = borderRadius(*own, baseSlot(*ref));
+  const float socket = (isExtraSlot(slot) && *ref == Slot::Chest ? extraSocketRadius(*other, doc, slot)
+                                                                 : borderRadius(*other, baseSlot(slot))) *
+                       rp->scale;
   if (!(mine > 0) || !(socket > 0)) return std::nullopt;
   return std::clamp(socket / mine, kMinScale, kMaxScale);
 }

@@ -29,7 +29,7 @@ std::string ownerOfLocatorFor(const PartState& in, const std::string& outBone) {
 
 BonePlan planBones(const PartState& out, const PartState& in) {
   BonePlan plan;
-  const ConnectionList* list = out.asset ? out.asset->findConnections(in.slot) : nullptr;
+  const ConnectionList* list = out.asset ? out.asset->findConnections(baseSlot(in.slot)) : nullptr;
   if (!list) {
     plan.notes.push_back(std::string(slotName(out.slot)) + " (" + out.animal +
                          ") lists no bone connections to " + std::string(slotName(in.slot)));

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "engine/bone_names.h"
+#include "engine/rules/extra_shoulder.h"
 #include "engine/rules/follow_rules.h"
 #include "engine/rules/limb_stretch.h"
 #include "engine/rules/manus_pes.h"
@@ -52,8 +53,10 @@ LimbTarget limbTarget(const PartState& inPart, const std::string& inName, const 
   return t;
 }
 
-void runLimb(PartState& out, const PartState& in, const BonePlanEntry& e, const ConnectOptions& o,
-             ConnectionStats& st, std::vector<std::string>& moved) {
+}  // namespace
+
+void runLimbEntry(PartState& out, const PartState& in, const BonePlanEntry& e, const ConnectOptions& o,
+                  ConnectionStats& st, std::vector<std::string>& moved) {
   for (const std::string& name : e.out) {
     BoneState* b = out.findBone(name);
     if (!b) continue;
@@ -77,6 +80,8 @@ void runLimb(PartState& out, const PartState& in, const BonePlanEntry& e, const 
     moved.push_back(name);
   }
 }
+
+namespace {
 
 // The in side's curve points from the junction outwards.
 std::vector<glm::vec3> inCurvePoints(const PartState& in, std::vector<std::string> names, Slot outSlot,
@@ -258,7 +263,7 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
   PartState* out = state.edit(c.out);
   const PartState* in = state.part(c.in);
   const size_t firstChange = st.bones.size();
-  BonePlan plan = planBones(*out, *in);
+  BonePlan plan = isExtraShoulder(c) ? BonePlan{} : planBones(*out, *in);
   for (const std::string& n : plan.notes) st.notes.push_back(n);
   const std::vector<BoneState>& before = outBefore->bones;
   std::vector<std::string> moved;
@@ -270,7 +275,9 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
     if (std::find(st.rules.begin(), st.rules.end(), label) == st.rules.end()) st.rules.push_back(label);
   };
 
-  if (usesManusPesSpecialCase(c.out) && !plan.entries.empty()) {
+  if (isExtraShoulder(c)) {
+    connectExtraShoulder(*out, *in, o, st, moved);
+  } else if (usesManusPesSpecialCase(c.out) && !plan.entries.empty()) {
     addRule(ConnectionType::LimbBone);
     ManusPesResult r = connectManusPes(*out, *in, plan, o.allometry);
     for (const std::string& n : r.notes) st.notes.push_back(n);
@@ -283,7 +290,7 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
         case ConnectionType::LimbBone:
         case ConnectionType::ScapulaToHumerus:
           addRule(e.type);
-          runLimb(*out, *in, e, o, st, moved);
+          runLimbEntry(*out, *in, e, o, st, moved);
           if (e.type == ConnectionType::ScapulaToHumerus) sagittalMode = true;
           break;
         case ConnectionType::VertebraToVertebraOrHead:

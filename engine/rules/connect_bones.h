@@ -61,6 +61,11 @@ struct ConnectContext {
 void connectBones(CreatureState& state, const PartConnection& c, const ConnectOptions& options,
                   ConnectionStats& stats, const ConnectContext& context = {});
 
+// One type 1 or 2 entry: each out bone stretched so its end meets the in bone (its connect and
+// align locators on `in`, or the in bone's nearest joint). `out` and `in` may be the same part.
+void runLimbEntry(PartState& out, const PartState& in, const BonePlanEntry& e, const ConnectOptions& options,
+                  ConnectionStats& stats, std::vector<std::string>& moved);
+
 // Head 0 ... Tail 4: which of two spine parts lies towards the head (limb slots rank as the chest).
 int cranialRank(Slot s);
 

@@ -3,7 +3,9 @@
 #include <glm/geometric.hpp>
 
 #include "engine/bone_names.h"
+#include "engine/creature/extra_limbs.h"
 #include "engine/rules/connect_bones.h"
+#include "engine/rules/extra_shoulder.h"
 #include "engine/rules/limb_stretch.h"
 #include "engine/rules/manus_pes.h"
 #include "engine/rules/vertebra_curve.h"
@@ -135,6 +137,16 @@ std::vector<JointProbe> connectionJoints(const CreatureState& state, const PartC
   const PartState* out = state.part(c.out);
   const PartState* in = state.part(c.in);
   if (!out || !in) return v;
+  if (isExtraShoulder(c)) {
+    for (const BonePlanEntry& e : extraShoulderPlan(*out).entries) addLimb(*out, *out, e, v);
+    const BoneState* scapula = extraScapula(*out);
+    if (auto rib = ribUnderScapula(*out, *in); rib && scapula && scapula->hasJoint("shaft"))
+      v.push_back({scapula->name + " -> " + rib->rib->name, boneEnd(*out, *scapula, "shaft"),
+                   boneEnd(*in, *rib->rib, rib->joint), 0});
+    for (JointProbe& p : v)
+      if (auto d = jointDistance(state, p)) p.madeDistance = *d;
+    return v;
+  }
   const BonePlan plan = planBones(*out, *in);
   const bool autopod = usesManusPesSpecialCase(c.out);
   for (const BonePlanEntry& e : plan.entries) {

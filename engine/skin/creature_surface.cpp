@@ -27,7 +27,7 @@ bool seamMeets(const CreatureState& state, const ConnectionStats& c) {
 
 CreatureSurfaceInput creatureSurfaceInput(const CreatureState& state) {
   CreatureSurfaceInput in;
-  for (Slot s : allSlots())
+  for (Slot s : allPartSlots())
     if (const PartState* p = state.part(s)) {
       in.slots.push_back(s);
       in.parts.push_back({std::string(slotName(s)), &p->skin});
@@ -90,7 +90,7 @@ MergedSurface mergeCreature(const CreatureState& state) {
 MergedSurface mergeAnimal(const Animal& animal, float tolerance) {
   std::vector<const PartAsset*> parts;
   std::vector<MergeInput> inputs;
-  for (Slot s : allSlots())
+  for (Slot s : allPartSlots())
     if (const PartAsset* p = animal.part(s)) {
       parts.push_back(p);
       inputs.push_back({std::string(slotName(s)), &p->skin});

@@ -55,7 +55,7 @@ bool mayShape(const CreatureState& st, Slot s, const std::vector<Slot>& pair) {
 std::vector<ClosedSkin> skinsNear(const CreatureState& st, const Aabb& region, float pad, const PartState* skipA,
                                   const PartState* skipB, const std::vector<Slot>& pair) {
   std::vector<ClosedSkin> out;
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* p = st.part(s);
     if (!p || p == skipA || p == skipB || p->skin.quads.empty()) continue;
     if (!mayShape(st, s, pair)) continue;

@@ -119,3 +119,111 @@ TEST_CASE("unlinked connections are saved and read back", "[io][document]") {
   CHECK(bad.problems[0].field == "connections[0].unlinked");
   fs::remove_all(dir);
 }
+
+namespace {
+// A document with the extra limb pair (docs/formats.md, "Extra limb pairs").
+Document extraPairDocument() {
+  Document d;
+  d.parts = {{Slot::Chest, "fixture_box"}, {Slot::LtUpperArm, "fixture_box"}};
+  for (Slot s : {Slot::LtUpperArm2, Slot::RtUpperArm2, Slot::LtForearm2}) {
+    PartPlacement p;
+    p.slot = s;
+    p.animal = "fixture_box";
+    p.snap = true;
+    p.align = SnapAlign::Posture;
+    p.scale = 1.5f;
+    if (slotRegion(s) == Region::UpperArm) p.attach = LimbAttachment{Slot::Chest, AttachSite::Back};
+    d.parts.push_back(p);
+  }
+  d.connections = {{Slot::LtUpperArm, Slot::Chest}, {Slot::LtUpperArm2, Slot::Chest}, {Slot::LtForearm2, Slot::LtUpperArm2}};
+  return d;
+}
+}  // namespace
+
+TEST_CASE("a document with an extra limb pair is written as version 2 and reads back equal", "[io][document][extra]") {
+  TempDir tmp;
+  const fs::path file = tmp.path / "w.beast.json";
+  const Document d = extraPairDocument();
+  REQUIRE(io::saveDocument(file, d).ok);
+  const Json j = readJson(file);
+  CHECK(j["version"] == 2);
+  CHECK(j["parts"][2]["slot"] == "LtUpperArm#2");
+  CHECK(j["parts"][2]["attach"] == Json{{"to", "Chest"}, {"site", "back"}});
+  CHECK_FALSE(j["parts"][4].contains("attach"));
+  CHECK(j["connections"][2] == Json{{"out", "LtForearm#2"}, {"in", "LtUpperArm#2"}});
+  io::LoadedDocument back = io::loadDocument(file);
+  INFO(dump(back.problems));
+  REQUIRE(back.problems.empty());
+  CHECK(back.document == d);
+  // Without the extra parts it is a version 1 document again, byte for byte what version 1 wrote.
+  Document plain = d;
+  plain.parts.resize(2);
+  plain.connections.resize(1);
+  REQUIRE(io::saveDocument(file, plain).ok);
+  CHECK(readJson(file)["version"] == 1);
+}
+
+TEST_CASE("extra limb fields are refused where they do not belong, naming the field", "[io][document][extra]") {
+  TempDir tmp;
+  const fs::path file = tmp.path / "w.beast.json";
+  REQUIRE(io::saveDocument(file, extraPairDocument()).ok);
+  Json j = readJson(file);
+  std::string field;
+  SECTION("an extra slot in a version 1 document") {
+    j["version"] = 1;
+    j["parts"][2].erase("attach");
+    j["parts"][3].erase("attach");
+    field = "parts[2].slot";
+  }
+  SECTION("attach in a version 1 document") {
+    j["version"] = 1;
+    j["parts"][2]["slot"] = "LtUpperArm";
+    field = "parts[2].attach";
+  }
+  SECTION("an unknown site") {
+    j["parts"][2]["attach"]["site"] = "belly";
+    field = "parts[2].attach.site";
+  }
+  SECTION("attach without a site") {
+    j["parts"][2]["attach"].erase("site");
+    field = "parts[2].attach";
+  }
+  SECTION("an instance that does not exist") {
+    j["parts"][2]["slot"] = "LtUpperArm#3";
+    field = "parts[2].slot";
+  }
+  SECTION("a version newer than this build") {
+    j["version"] = 3;
+    field = "version";
+  }
+  writeJson(file, j);
+  io::LoadedDocument back = io::loadDocument(file);
+  INFO(dump(back.problems));
+  REQUIRE(io::hasErrors(back.problems));
+  CHECK(back.document.parts.empty());
+  CHECK(back.problems.front().field == field);
+}
+
+TEST_CASE("checkDocument holds an extra limb to its attachment and direction", "[io][document][extra]") {
+  io::LoadedLibrary lib = io::loadLibrary({fs::path(BM_TEST_DATA) / "animals"});
+  Document d = extraPairDocument();
+  INFO(checkDocument(lib.library, d).size());
+  REQUIRE(checkDocument(lib.library, d).empty());
+  SECTION("an extra upper arm without attach") {
+    d.parts[2].attach.reset();
+    REQUIRE_FALSE(checkDocument(lib.library, d).empty());
+    CHECK(checkDocument(lib.library, d)[0].field == "parts[2].attach");
+  }
+  SECTION("attach on a primary part") {
+    d.parts[1].attach = LimbAttachment{};
+    CHECK(checkDocument(lib.library, d)[0].field == "parts[1].attach");
+  }
+  SECTION("the chest connecting to an extra arm") {
+    d.connections[1] = {Slot::Chest, Slot::LtUpperArm2};
+    CHECK(checkDocument(lib.library, d)[0].field == "connections[1]");
+  }
+  SECTION("an extra forearm on a primary upper arm") {
+    d.connections[2] = {Slot::LtForearm2, Slot::LtUpperArm};
+    CHECK(checkDocument(lib.library, d)[0].field == "connections[2]");
+  }
+}

@@ -295,14 +295,14 @@ PartPlacement followPlacement(const PartPlacement& p, const glm::vec3& q, const 
 EditorSnapshot transformedSnapshot(const EditorSnapshot& base, const Library& lib, const std::vector<Slot>& slots,
                                    const glm::mat4& delta, bool mirror, const CreatureState* state) {
   // Each moved slot's motion: `delta`, or its reflection for the mirror side of a sided slot.
-  std::array<std::optional<glm::mat4>, kSlotCount> motion;
+  std::array<std::optional<glm::mat4>, kPartSlotCount> motion;
   for (Slot s : slots) motion[static_cast<int>(s)] = delta;
   if (mirror)
     for (Slot s : slots)
       if (Slot m = mirrorSlot(s); m != s && !motion[static_cast<int>(m)])
         motion[static_cast<int>(m)] = kMirrorX * delta * kMirrorX;
   EditorSnapshot next = base;
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const std::optional<glm::mat4>& d = motion[static_cast<int>(s)];
     PartPlacement* p = next.doc.find(s);
     if (!d || !p) continue;

@@ -5,7 +5,7 @@ namespace bm::app {
 void PartPicker::rebuild(const CreatureState& state, bool includeBones) {
   std::vector<TriMesh> meshes;
   std::vector<Slot> slots;
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* p = state.part(s);
     if (!p) continue;
     meshes.push_back(triangulate(p->skin));

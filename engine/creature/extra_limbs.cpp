@@ -1,0 +1,77 @@
+#include "engine/creature/extra_limbs.h"
+
+#include <glm/geometric.hpp>
+
+#include "engine/bone_names.h"
+#include "engine/skin/limb_socket.h"
+
+namespace bm {
+namespace {
+
+// Quads of a back socket must face up at least this much (cosine with +Y): the patch stays on
+// the back, off the flanks where the primary shoulder sits.
+constexpr float kBackSocketMinFacing = 0.3f;
+
+std::string scapulaName(Side s) { return std::string(sideName(s)) + "Scapula"; }
+
+// The chest's point over the shoulder blade of `side`: its scapula's dorsal joint, or else the
+// top of the shoulder border of that side.
+std::optional<glm::vec3> overShoulderBlade(const PartState& chest, Side side) {
+  if (const BoneState* b = chest.findBone(scapulaName(side)); b && b->hasJoint("dorsal")) return b->joint("dorsal");
+  const Border* shoulder = chest.findBorder(slotOf(Region::UpperArm, side));
+  if (!shoulder || shoulder->loop.empty()) return std::nullopt;
+  glm::vec3 top = chest.skin.positions[shoulder->loop.front()];
+  for (std::uint32_t v : shoulder->loop) top.y = std::max(top.y, chest.skin.positions[v].y);
+  return top;
+}
+
+}  // namespace
+
+void adoptExtraSlot(PartState& part, Slot slot, const PartAsset* ownChest) {
+  part.slot = slot;
+  const int instance = slotInstance(slot);
+  for (Border& b : part.borders)
+    if (auto n = instanceSlot(b.neighbour, instance)) b.neighbour = *n;  // the chest has one instance
+  if (!isExtraSlot(slot) || slotRegion(slot) != Region::UpperArm || !ownChest) return;
+  const std::string name = scapulaName(slotSide(slot));
+  const Bone* scapula = ownChest->findBone(name);
+  if (!scapula) return;
+  part.bones.push_back({static_cast<std::uint32_t>(part.bones.size()), scapula->name, scapula, scapula->mesh, false});
+  for (const Locator& l : ownChest->locators)
+    if (l.name.compare(0, name.size() + 1, name + "/") == 0) part.locators.push_back(l);
+}
+
+const BoneState* extraScapula(const PartState& arm) {
+  if (!isExtraSlot(arm.slot) || slotRegion(arm.slot) != Region::UpperArm) return nullptr;
+  return arm.findBone(scapulaName(slotSide(arm.slot)));
+}
+
+BoneState* extraScapula(PartState& arm) {
+  return const_cast<BoneState*>(extraScapula(static_cast<const PartState&>(arm)));
+}
+
+std::vector<std::string> cutExtraSockets(PartState& chest, const Document& doc) {
+  std::vector<std::string> problems;
+  for (const PartPlacement& p : doc.parts) {
+    if (!p.attach || p.attach->to != chest.slot || !isExtraSlot(p.slot)) continue;
+    const Side side = slotSide(p.slot);
+    const std::optional<glm::vec3> target = overShoulderBlade(chest, side);
+    if (!target) {
+      problems.push_back(std::string(slotName(p.slot)) + ": the chest has no shoulder to place a socket over");
+      continue;
+    }
+    SocketCutOptions o;
+    o.target = *target;
+    o.side = side == Side::Left ? 1.0f : -1.0f;
+    o.up = glm::vec3(-o.side, 0, 0);  // the socket's dorsal side towards the spine
+    o.facing = glm::vec3(0, 1, 0);
+    o.minFacing = kBackSocketMinFacing;
+    o.patch = borderVertexCount(BorderKind::Shoulder) / 4;
+    const SocketCut cut = cutLimbSocket(chest.skin, chest.borders, p.slot, o);
+    if (!cut.ok) problems.push_back(std::string(slotName(p.slot)) + ": " + cut.error);
+  }
+  ++chest.version;
+  return problems;
+}
+
+}  // namespace bm
