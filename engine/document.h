@@ -61,7 +61,7 @@ struct PartPlacement {
   glm::vec3 rotateDegrees{0};    // about X, then Y, then Z
   float scale = 1.0f;            // uniform, about the pivot
   // The extra pair's upper arms only, and required there: where the limb hangs.
-  std::optional<LimbAttachment> attach;
+  std::optional<LimbAttachment> attach{};
 
   bool operator==(const PartPlacement& o) const;
 };

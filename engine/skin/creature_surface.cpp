@@ -90,7 +90,7 @@ MergedSurface mergeCreature(const CreatureState& state) {
 MergedSurface mergeAnimal(const Animal& animal, float tolerance) {
   std::vector<const PartAsset*> parts;
   std::vector<MergeInput> inputs;
-  for (Slot s : allPartSlots())
+  for (Slot s : allSlots())
     if (const PartAsset* p = animal.part(s)) {
       parts.push_back(p);
       inputs.push_back({std::string(slotName(s)), &p->skin});

@@ -10,9 +10,10 @@ std::string slotDisplayName(Slot s) {
   static const char* const regions[] = {"Head",   "Neck",         "Chest", "Abdomen",   "Tail",      "upper arm",
                                         "forearm", "manus (hand)", "thigh", "lower leg", "pes (foot)"};
   const char* r = regions[static_cast<int>(slotRegion(s))];
+  const std::string pair = isExtraSlot(s) ? "back " : "";  // the extra pair, on the back (wings)
   switch (slotSide(s)) {
-    case Side::Left: return std::string("Left ") + r;
-    case Side::Right: return std::string("Right ") + r;
+    case Side::Left: return "Left " + pair + r;
+    case Side::Right: return "Right " + pair + r;
     default: return r;
   }
 }

@@ -36,7 +36,7 @@ Document wholeAnimal(const std::string& id) {
   Document d;
   for (Slot s : allSlots())
     if (lib().part(id, s)) d.parts.push_back({s, id});
-  for (int depth = 1; depth <= 3; ++depth)
+  for (int depth = 1; depth <= 4; ++depth)  // a pes hangs four parts from the chest
     for (Slot s : allSlots()) {
       int k = 0;
       for (std::optional<Slot> p = proximalSlot(s); p; p = proximalSlot(*p)) ++k;
