@@ -12,6 +12,7 @@ add_library(bm_editor_model STATIC
   editor/model/gizmo.cpp
   editor/model/history.cpp
   editor/model/part_commands.cpp
+  editor/model/extra_pair.cpp
   editor/model/picking.cpp
   editor/model/stand_command.cpp
   editor/model/whole_animal.cpp

@@ -82,6 +82,10 @@ add_test(NAME gui_editor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_test.sh $<T
   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_out)
 # Alone: under load its xdotool waits time out (seen at a load average of 8).
 set_tests_properties(gui_editor PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
+# A wing pair added to a whole dog in the window (issue 13 item 4).
+add_test(NAME gui_wings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_wings_test.sh $<TARGET_FILE:beastmaster>
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_wings_out)
+set_tests_properties(gui_wings PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
 # The desktop's file dialog from the window: no portal on the bus, so the real zenity.
 add_test(NAME gui_native_dialogs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_native_dialogs_test.sh
   $<TARGET_FILE:beastmaster> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_native_out)

@@ -1,4 +1,4 @@
-// The 17 part selectors beside the creature silhouette (thesis 4.2, figure 13): a combo per slot
+// The 17 part selectors beside the creature silhouette, and the back pair's below them (thesis 4.2, figure 13): a combo per slot
 // listing the installed animals that have that part, plus None. A line runs from each left-side
 // (and centre) selector to its place on the silhouette; left selectors carry a blue circle,
 // right ones a red circle, as in the thesis. Front parts sit right of the silhouette (the
@@ -8,6 +8,7 @@
 
 #include "app/editor/editor_app.h"
 #include "app/editor/model/display_names.h"
+#include "app/editor/model/extra_pair.h"
 #include "app/editor/model/part_commands.h"
 
 namespace bm::app {
@@ -109,6 +110,46 @@ void wholeAnimalCombo(EditorApp& app) {
     ImGui::SetTooltip("A new creature with every part of one animal, already connected: a quick start to change");
 }
 
+// The back pair (wings, issue 13 item 4): a combo that adds, swaps or removes a second forelimb
+// pair on the chest's back, and while it is there its six selectors, left side first.
+constexpr float kBackPairComboWidth = 190;
+const Slot kBackPair[] = {Slot::LtUpperArm2, Slot::LtForearm2, Slot::LtManus2,
+                          Slot::RtUpperArm2, Slot::RtForearm2, Slot::RtManus2};
+
+// Draws the back pair from `y` down; returns the height used.
+float backPair(EditorApp& app, float y) {
+  ImVec2 win = ImGui::GetWindowPos();
+  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, y + 3));
+  ImGui::TextUnformatted("Back pair (wings)");
+  ImGui::SameLine();
+  const std::string current = extraPairAnimal(app.model);
+  std::string preview = "None";
+  if (!current.empty()) preview = animalDisplayName(&app.lib.library, current);
+  ImGui::SetNextItemWidth(kBackPairComboWidth);
+  if (ImGui::BeginCombo("##backpair", preview.c_str(), ImGuiComboFlags_HeightLarge)) {
+    if (ImGui::Selectable("None", current.empty())) reportResult(app, setExtraPair(app.model, ""));
+    app.recordItem("backpair:None");
+    for (const std::string& animalId : app.lib.library.animalsWith(Slot::LtUpperArm)) {
+      const std::string label = animalDisplayName(&app.lib.library, animalId) + "##backpair" + animalId;
+      if (ImGui::Selectable(label.c_str(), current == animalId)) {
+        CommandResult r = setExtraPair(app.model, animalId);
+        reportResult(app, r);
+        if (r.ok && app.view.autoFrame) app.view.frameRequested = true;
+      }
+      app.recordItem("backpair:" + animalId);
+    }
+    ImGui::EndCombo();
+  }
+  app.recordItem("combo:backpair");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A second pair of forelimbs on the chest's back, in addition to the forelegs: wings for a "
+                      "griffin or a pegasus. Any animal's arms; None removes them");
+  if (current.empty()) return kRow;
+  for (std::size_t i = 0; i < std::size(kBackPair); ++i)
+    selector(app, kBackPair[i], 4 + float(i % 3) * (kColumnWidth + 40), y + kRow * (1 + float(i / 3)), false);
+  return kRow * 3;
+}
+
 }  // namespace
 
 void drawPartSelectors(EditorApp& app) {
@@ -127,7 +168,8 @@ void drawPartSelectors(EditorApp& app) {
   for (std::size_t i = 0; i < std::size(kLeftColumn); ++i) selector(app, kLeftColumn[i], 4, kTop + i * kRow, false);
   for (std::size_t i = 0; i < std::size(kRightColumn); ++i)
     selector(app, kRightColumn[i], Layout::kPanelWidth - kColumnWidth - 4, kTop + i * kRow, true);
-  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, kTop + 9 * kRow + 4));
+  const float pair = backPair(app, kTop + 9 * kRow + 4);
+  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, kTop + 9 * kRow + 4 + pair));
 }
 
 }  // namespace bm::app

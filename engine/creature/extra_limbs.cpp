@@ -8,8 +8,8 @@
 namespace bm {
 namespace {
 
-// Quads of a back socket must face up at least this much (cosine with +Y): the patch stays on
-// the back, off the flanks where the primary shoulder sits.
+// Quads of a back socket must face the back at least this much (cosine with the chest's dorsal
+// direction): the patch stays on the back, off the flanks where the primary shoulder sits.
 constexpr float kBackSocketMinFacing = 0.3f;
 
 std::string scapulaName(Side s) { return std::string(sideName(s)) + "Scapula"; }
@@ -23,6 +23,19 @@ std::optional<glm::vec3> overShoulderBlade(const PartState& chest, Side side) {
   glm::vec3 top = chest.skin.positions[shoulder->loop.front()];
   for (std::uint32_t v : shoulder->loop) top.y = std::max(top.y, chest.skin.positions[v].y);
   return top;
+}
+
+// The chest's dorsal direction from its frame locators (cranial x lateral: +Y for a quadruped,
+// the back for an upright human), in its current space; +Y without them.
+glm::vec3 dorsalOf(const PartState& chest) {
+  const Locator* pivot = chest.findLocator("frame/pivot");
+  const Locator* lateral = chest.findLocator("frame/lateral");
+  const Locator* cranial = chest.findLocator("frame/cranial");
+  if (pivot && lateral && cranial) {
+    const glm::vec3 d = glm::cross(cranial->position - pivot->position, lateral->position - pivot->position);
+    if (glm::length(d) > 1e-9f) return glm::normalize(d);
+  }
+  return glm::vec3(0, 1, 0);
 }
 
 }  // namespace
@@ -64,7 +77,7 @@ std::vector<std::string> cutExtraSockets(PartState& chest, const Document& doc) 
     o.target = *target;
     o.side = side == Side::Left ? 1.0f : -1.0f;
     o.up = glm::vec3(-o.side, 0, 0);  // the socket's dorsal side towards the spine
-    o.facing = glm::vec3(0, 1, 0);
+    o.facing = dorsalOf(chest);
     o.minFacing = kBackSocketMinFacing;
     o.patch = borderVertexCount(BorderKind::Shoulder) / 4;
     const SocketCut cut = cutLimbSocket(chest.skin, chest.borders, p.slot, o);

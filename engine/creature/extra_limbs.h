@@ -20,7 +20,8 @@ const BoneState* extraScapula(const PartState& arm);
 BoneState* extraScapula(PartState& arm);
 
 // Cuts into the chest's skin (as instantiated, in its asset space) a socket for every extra upper
-// arm of `doc` that hangs from it: over the shoulder blade of its side for AttachSite::Back.
+// arm of `doc` that hangs from it: over the shoulder blade of its side, on quads facing the chest's
+// dorsal side (its frame locators: up for a quadruped, the back for a human), for AttachSite::Back.
 // Problems (no place for a socket) are returned, one per socket not cut.
 std::vector<std::string> cutExtraSockets(PartState& chest, const Document& doc);
 

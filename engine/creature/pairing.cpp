@@ -43,7 +43,9 @@ PairingResult findPairing(const Document& doc, const std::vector<Slot>& first,
         neighboursButConnected = true;
         continue;
       }
-      valid.push_back({a, b});
+      // An extra limb always connects to the chest (its rules move the limb, not the trunk).
+      if (a == Slot::Chest && isExtraSlot(b)) valid.push_back({b, a});
+      else valid.push_back({a, b});
     }
   }
   r.candidates = static_cast<int>(valid.size());

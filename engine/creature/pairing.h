@@ -21,7 +21,9 @@ struct PairingResult {
 
 // Among several valid pairs (possible when a group spans more than one border with the other),
 // the one where the in part is the out part's proximal neighbour (the anatomical direction a part
-// hangs from) wins; ties go to the first in slot order of out, then in. Deterministic, O(|a||b|).
+// hangs from) wins; ties go to the first in slot order of out, then in. An extra limb's upper arm
+// and the chest pair as the arm to the chest whichever group comes first (the only direction
+// checkDocument allows). Deterministic, O(|a||b|).
 PairingResult findPairing(const Document& doc, const std::vector<Slot>& first,
                           const std::vector<Slot>& second);
 

@@ -58,6 +58,19 @@ void snapNewPart(const Library& lib, const EditorSnapshot& snap, PartPlacement& 
   }
 }
 
+// A part of the back pair (app/editor/model/extra_pair.h) chosen in its own selector: it snaps,
+// the upper arm hangs from the chest's back, and it is connected to the pair's parts beside it
+// that are there, so that it lands on its socket as the back pair's command puts it.
+void addExtraPart(EditorSnapshot& next, PartPlacement p) {
+  p.snap = true;
+  if (proximalSlot(p.slot) == Slot::Chest) p.attach = LimbAttachment{Slot::Chest, AttachSite::Back};
+  next.doc.parts.push_back(p);
+  if (const std::optional<Slot> in = proximalSlot(p.slot); in && next.doc.find(*in))
+    next.doc.connections.push_back({p.slot, *in});
+  for (Slot n : neighbours(p.slot))
+    if (proximalSlot(n) == p.slot && next.doc.find(n)) next.doc.connections.push_back({n, p.slot});
+}
+
 // Not moved or turned since it was chosen (its scale is size matching's, see fitArrival).
 bool atRest(const PartPlacement& p) { return p.translate == glm::vec3(0) && p.rotateDegrees == glm::vec3(0); }
 
@@ -215,6 +228,10 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
     p.align = align;
     // The mirror side of a part already placed takes its reflection; otherwise snap.
     const PartPlacement* other = next.doc.find(mirrorSlot(s));
+    if (isExtraSlot(s)) {
+      addExtraPart(next, p);  // snaps once connected: the socket is cut when the chest is placed
+      continue;
+    }
     if (mirrorSlot(s) != s && other && std::find(slots.begin(), slots.end(), mirrorSlot(s)) != slots.end()) {
       PartPlacement mp = mirroredPlacement(*other);
       p.translate = mp.translate;

@@ -48,8 +48,9 @@ Document wholeAnimal(const std::string& id) {
 }
 
 // `body` with `wing`'s forelimbs as an extra pair on its back, sized to their sockets and scaled
-// by `size`, snapped with their posture, connected chest outwards.
-Document withWings(const std::string& body, const std::string& wing, float size = 1.0f) {
+// by `size`, snapped with `align`, connected chest outwards.
+Document withWings(const std::string& body, const std::string& wing, float size = 1.0f,
+                   SnapAlign align = SnapAlign::Posture) {
   Document d = wholeAnimal(body);
   for (Side side : {Side::Left, Side::Right})
     for (Region r : {Region::UpperArm, Region::Forearm, Region::Manus}) {
@@ -57,7 +58,7 @@ Document withWings(const std::string& body, const std::string& wing, float size 
       p.slot = *instanceSlot(slotOf(r, side), 2);
       p.animal = wing;
       p.snap = true;
-      p.align = SnapAlign::Posture;
+      p.align = align;
       if (r == Region::UpperArm) p.attach = LimbAttachment{Slot::Chest, AttachSite::Back};
       d.parts.push_back(p);
       d.connections.push_back({p.slot, *proximalSlot(p.slot)});
@@ -127,8 +128,10 @@ TEST_CASE("every chest's socket for an extra limb is a closed loop of the Should
     const BorderFrame shoulder = borderFrame(chest.skin, chest.findBorder(Slot::LtUpperArm)->loop);
     REQUIRE(fl.valid);
     REQUIRE(fr.valid);
-    CHECK(fl.centre.y > shoulder.centre.y);
-    CHECK(fl.normal.y > 0.3f);
+    // Dorsal of the primary shoulder: up for the quadrupeds, towards the back for the human.
+    const glm::vec3 dorsal = id == "human" ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+    CHECK(glm::dot(fl.centre - shoulder.centre, dorsal) > 0);
+    CHECK(glm::dot(fl.normal, dorsal) > 0.3f);
     CHECK(fl.centre.x > 0);
     CHECK(fr.centre.x < 0);
     const float size = glm::length(bounds(chest.skin.positions).size());
@@ -165,15 +168,20 @@ TEST_CASE("a document without extras places every part as its asset, and its che
 
 TEST_CASE("wings on a quadruped's back: closed welded skin, every joint holds, no bone outside",
           "[extra][wings][animals]") {
+  // Eagle wings keep their spread (posture); any other animal's arms, which hang down in their own
+  // animal, are turned onto the socket (posture would run them down through the body).
   std::mt19937 rng(4);
-  std::vector<std::tuple<std::string, std::string, float>> cases{{"dog", "eagle", 1.0f}, {"horse", "eagle", 1.0f}};
+  std::vector<std::tuple<std::string, std::string, float, SnapAlign>> cases{{"dog", "eagle", 1.0f, SnapAlign::Posture},
+                                                                           {"horse", "eagle", 1.0f, SnapAlign::Posture}};
   const std::vector<std::string> bodies{"bear", "cat", "dog", "horse", "giraffe"};
-  for (int i = 0; i < 2; ++i)
-    cases.emplace_back(bodies[rng() % bodies.size()], animals()[rng() % animals().size()],
-                       std::uniform_real_distribution<float>(0.8f, 1.25f)(rng));
-  for (const auto& [body, wing, size] : cases) {
-    INFO(body << " with " << wing << " wings at " << size);
-    const Document d = withWings(body, wing, size);
+  for (int i = 0; i < 2; ++i) {
+    const std::string wing = animals()[rng() % animals().size()];
+    cases.emplace_back(bodies[rng() % bodies.size()], wing, std::uniform_real_distribution<float>(0.8f, 1.25f)(rng),
+                       wing == "eagle" ? SnapAlign::Posture : SnapAlign::Socket);
+  }
+  for (const auto& [body, wing, size, align] : cases) {
+    INFO(body << " with " << wing << " wings at " << size << (align == SnapAlign::Posture ? ", posture" : ", socket"));
+    const Document d = withWings(body, wing, size, align);
     REQUIRE(checkDocument(lib(), d).empty());
     const Evaluation ev = evaluate(lib(), d, {}, &skinStage);
     REQUIRE(ev.state);
