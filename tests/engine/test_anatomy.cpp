@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <string>
+
 #include "engine/anatomy.h"
 
 using namespace bm;
@@ -82,4 +84,38 @@ TEST_CASE("connection types map to the thesis deformation kinds", "[anatomy]") {
   CHECK_FALSE(connectionAllowed(Slot::Head, Slot::Chest));
   CHECK(usesManusPesSpecialCase(Slot::RtPes));
   CHECK_FALSE(usesManusPesSpecialCase(Slot::RtLowerLeg));
+}
+
+TEST_CASE("the extra limb pair: instance 2 of the forelimb slots, hanging from the chest", "[anatomy][extra]") {
+  int extras = 0;
+  for (Slot s : allPartSlots()) {
+    REQUIRE(partSlotFromName(slotName(s)).has_value());
+    CHECK(*partSlotFromName(slotName(s)) == s);
+    CHECK(baseSlot(baseSlot(s)) == baseSlot(s));
+    CHECK(slotRegion(baseSlot(s)) == slotRegion(s));
+    CHECK(slotSide(baseSlot(s)) == slotSide(s));
+    CHECK(*instanceSlot(baseSlot(s), slotInstance(s)) == s);
+    CHECK(mirrorSlot(mirrorSlot(s)) == s);
+    CHECK(slotInstance(mirrorSlot(s)) == slotInstance(s));
+    if (!isExtraSlot(s)) continue;
+    ++extras;
+    CHECK_FALSE(slotFromName(slotName(s)).has_value());  // never an animal's own part
+    CHECK(slotName(s) == std::string(slotName(baseSlot(s))) + "#2");
+    const Slot up = *proximalSlot(s);
+    CHECK(areNeighbours(s, up));
+    CHECK(borderKind(s, up) == borderKind(baseSlot(s), baseSlot(up)));
+    // It meets its own instance, or the one chest; never a primary limb.
+    CHECK((isExtraSlot(up) || up == Slot::Chest));
+    for (Slot n : neighbours(s)) CHECK((isExtraSlot(n) || n == Slot::Chest));
+  }
+  CHECK(extras == kPartSlotCount - kSlotCount);
+  CHECK(*proximalSlot(Slot::LtUpperArm2) == Slot::Chest);
+  CHECK(*proximalSlot(Slot::RtManus2) == Slot::RtForearm2);
+  CHECK(mirrorSlot(Slot::LtForearm2) == Slot::RtForearm2);
+  CHECK(borderKind(Slot::Chest, Slot::LtUpperArm2) == BorderKind::Shoulder);
+  CHECK_FALSE(areNeighbours(Slot::LtForearm2, Slot::LtUpperArm));
+  CHECK_FALSE(instanceSlot(Slot::Chest, 2).has_value());
+  CHECK_FALSE(instanceSlot(Slot::LtThigh, 2).has_value());
+  // The chest's own list is its asset's borders: the 17-slot table.
+  for (Slot n : neighbours(Slot::Chest)) CHECK_FALSE(isExtraSlot(n));
 }

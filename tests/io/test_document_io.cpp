@@ -186,7 +186,7 @@ TEST_CASE("extra limb fields are refused where they do not belong, naming the fi
   }
   SECTION("attach without a site") {
     j["parts"][2]["attach"].erase("site");
-    field = "parts[2].attach";
+    field = "parts[2].attach.site";
   }
   SECTION("an instance that does not exist") {
     j["parts"][2]["slot"] = "LtUpperArm#3";
