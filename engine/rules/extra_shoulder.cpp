@@ -21,6 +21,14 @@ glm::vec3 centreOf(const BoneState& b) {
   return meanPoint(b.mesh.positions);
 }
 
+// Where the scapula goes onto the ribs: under the shoulder, the humerus's proximal end as the arm
+// was placed on its socket (else the scapula's own centre).
+glm::vec3 shoulderPoint(const PartState& arm, const BoneState& scapula) {
+  const BoneState* humerus = arm.findBone(std::string(sideName(slotSide(arm.slot))) + "Humerus");
+  if (humerus && humerus->hasJoint("proximal")) return humerus->joint("proximal");
+  return centreOf(scapula);
+}
+
 // The rib vertex nearest `p`, and its bone.
 std::optional<std::pair<const BoneState*, glm::vec3>> nearestRibPoint(const std::vector<const BoneState*>& ribs,
                                                                       const glm::vec3& p) {
@@ -65,7 +73,7 @@ std::optional<RibContact> ribUnderScapula(const PartState& arm, const PartState&
   const BoneState* scapula = extraScapula(arm);
   if (!scapula) return std::nullopt;
   const auto hit = nearestRibPoint(ribsOf(chest, slotSide(arm.slot)), centreOf(*scapula));
-  if (!hit || !hit->first->asset) return std::nullopt;
+  if (!hit || !hit->first->asset) return std::nullopt;  // after the bone stage: the rib it lies on
   RibContact c{hit->first, {}};
   float bestD = 1e30f;
   for (const Joint& j : hit->first->asset->joints)
@@ -81,7 +89,7 @@ void connectExtraShoulder(PartState& arm, const PartState& chest, const ConnectO
     st.notes.push_back(std::string(slotName(arm.slot)) + " (" + arm.animal + ") brought no scapula: not connected");
     return;
   }
-  const auto hit = nearestRibPoint(ribsOf(chest, slotSide(arm.slot)), centreOf(*scapula));
+  const auto hit = nearestRibPoint(ribsOf(chest, slotSide(arm.slot)), shoulderPoint(arm, *scapula));
   glm::vec3 shift(0);
   if (hit) {
     glm::vec3 nearest = scapula->mesh.positions.front();

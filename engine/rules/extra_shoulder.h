@@ -4,8 +4,9 @@
 // foreleg, so the extra upper arm brings its own animal's scapula (engine/creature/extra_limbs.h)
 // and the connection runs, on the out part only (the chest stays put, as every in part does):
 //   6  ribs to scapula, seen from the scapula: the scapula moves rigidly onto the host's ribs of
-//      its side, its vertex nearest the rib cage onto the rib vertex nearest the scapula (the
-//      thesis widens the ribs to the scapula instead; here the ribs belong to the in part);
+//      its side, under the shoulder: its vertex nearest the rib vertex nearest the humerus's
+//      proximal end (where the arm was placed on its socket) onto that rib vertex (the thesis
+//      widens the ribs to the scapula instead; here the ribs belong to the in part);
 //   1  the humerus to the scapula (limb stretch, engine/rules/limb_stretch.h), by the scapula's
 //      connect and align locators, as a primary humerus meets its chest's scapula.
 // The joints it makes: the humerus's end on the scapula, and the scapula on its rib.
