@@ -1,7 +1,7 @@
 // "A cached evaluation equals a fresh one" (issue 10): long random sequences of the edits an
 // artist makes through the editor's commands (move, rotate, scale, snap on and off, swap an
 // animal, add and remove parts, connect, the three disconnect modes, delete and reorder
-// connections, mirror, undo, redo, a whole animal), and after every step the editor's cached
+// connections, mirror, undo, redo, a whole animal, the back pair of extra limbs), and after every step the editor's cached
 // Evaluator must give exactly what a fresh evaluation of the same document gives, with every
 // coordinate finite. BM_CACHE_STEPS=10000 runs the long version (docs/performance.md; under the
 // sanitizers, docs/robustness.md).
@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/editor/model/connect_commands.h"
+#include "app/editor/model/extra_pair.h"
 #include "app/editor/model/part_commands.h"
 #include "app/editor/model/whole_animal.h"
 #include "engine/creature/evaluate.h"
@@ -113,17 +114,18 @@ struct Driver {
     commit(m, next, reorder ? "reorder" : "delete connection");
   }
   void step() {
-    switch (pick(14)) {
+    switch (pick(15)) {
       case 0: case 1: case 2: transform(); break;
       case 3: toggleSnap(); break;
       case 4: if (auto s = anyPlaced()) setPart(m, *s, anyAnimal()); break;
-      case 5: setPart(m, allSlots()[size_t(pick(kSlotCount))], pick(4) == 0 ? std::string() : anyAnimal()); break;
+      case 5: setPart(m, allPartSlots()[size_t(pick(kPartSlotCount))], pick(4) == 0 ? std::string() : anyAnimal()); break;
       case 6: case 7: connect(); break;
       case 8: disconnect(); break;
       case 9: editConnections(pick(2) == 0); break;
       case 10: undo(m); break;
       case 11: redo(m); break;
       case 12: m.mirror = !m.mirror; break;
+      case 13: if (pick(2) == 0) setExtraPair(m, pick(3) == 0 ? std::string() : anyAnimal()); else transform(); break;
       default: if (pick(3) == 0) placeWholeAnimal(m, anyAnimal()); else transform(); break;
     }
   }

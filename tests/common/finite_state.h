@@ -25,7 +25,7 @@ inline std::string firstNonFinite(const std::vector<glm::vec3>& points) {
 // Empty when every skin, bone and locator position of every part is finite; else e.g.
 // "Neck: bone Cervical03: vertex 4 is (nan, nan, nan)".
 inline std::string firstNonFinite(const CreatureState& s) {
-  for (Slot slot : allSlots()) {
+  for (Slot slot : allPartSlots()) {
     const PartState* p = s.part(slot);
     if (!p) continue;
     const std::string at = std::string(slotName(slot)) + ": ";

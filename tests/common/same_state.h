@@ -48,7 +48,7 @@ inline std::string statsDifference(const ConnectionStats& a, const ConnectionSta
 
 // Empty when equal; else e.g. "Neck: bone Cervical03 vertices".
 inline std::string stateDifference(const CreatureState& a, const CreatureState& b) {
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState *x = a.part(s), *y = b.part(s);
     if (!x || !y) {
       if (x != y) return std::string(slotName(s)) + ": present in one only";
