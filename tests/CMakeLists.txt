@@ -59,6 +59,7 @@ add_executable(test_app
   app/test_newcomer.cpp
   app/test_cache_truth.cpp
   app/test_size_match.cpp
+  app/test_extra_pair.cpp
 )
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
