@@ -204,6 +204,13 @@ foreach(c IN ITEMS
     NOT_MAKES ${BM_CLI_OUT}/${case}.glb ${BM_CLI_OUT}/${case}.json ${BM_CLI_OUT}/${case}.png
     STDERR_REGEX "^beastmaster assemble: [^\n]*${says}" STDERR_ONE_LINE)
 endforeach()
+# Issue 13 item 4: a dog with an eagle's wing pair on its back (a version 2 document the editor
+# saved) assembles on the shipped animals, every joint holding, and exports.
+bm_cli_test(assemble_winged_dog CODE 0 LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals
+  ARGS assemble ${BM_CLI_DATA}/documents/winged_dog.beast.json --obj ${BM_CLI_OUT}/winged/dog.obj
+       --stl ${BM_CLI_OUT}/winged/dog.stl --skeleton ${BM_CLI_OUT}/winged/dog.glb
+  MAKES ${BM_CLI_OUT}/winged/dog.obj ${BM_CLI_OUT}/winged/dog.stl ${BM_CLI_OUT}/winged/dog.glb
+  STDOUT_REGEX "23 part\\(s\\), 22 connection\\(s\\).*LtUpperArm#2 \\(eagle\\) -> Chest \\(dog\\): rules 6 ribs to scapula, 1 limb bone.*joints: 122 of 122 hold.*wrote [^\n]*dog\\.glb \\([0-9]+ bones in 23 parts\\)")
 bm_cli_test(assemble_usage CODE 2 ARGS assemble --skeleton STDERR_REGEX "^beastmaster assemble: --skeleton needs" STDERR_ONE_LINE)
 bm_cli_test(assemble_bad_up_axis CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --stl ${BM_CLI_OUT}/up.stl --up x
             STDERR_REGEX "^beastmaster assemble: --up 'x': expected y or z" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/up.stl)
