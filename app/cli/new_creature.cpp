@@ -9,6 +9,7 @@
 
 #include "app/cli/commands.h"
 #include "app/editor/model/connect_commands.h"
+#include "app/editor/model/extra_pair.h"
 #include "app/editor/model/part_commands.h"
 #include "app/editor/model/whole_animal.h"
 #include "engine/creature/evaluate.h"
@@ -30,7 +31,8 @@ constexpr const char* kHelp =
     "animal had none is connected to the part it hangs from, and the creature is stood on the\n"
     "ground. PART is a slot (Head, Neck, Chest, Abdomen, Tail, LtUpperArm, ...), a limb part\n"
     "without its side for both sides (UpperArm, Forearm, Manus, Thigh, LowerLeg, Pes), or\n"
-    "Forelimbs or Hindlimbs for the three parts of both limbs.\n"
+    "Forelimbs or Hindlimbs for the three parts of both limbs, or Wings for a second forelimb pair on\n"
+    "the chest's back (the editor's Back pair: any animal's arms, sized, snapped and connected).\n"
     "  --library DIR     animal folders (default: the shipped animals); written into the document\n"
     "  --no-size-match   parts keep their own animal's size\n"
     "  --socket-align    parts turn to face their socket instead of keeping their posture\n"
@@ -112,6 +114,11 @@ std::vector<Slot> slotsNamed(const std::string& part) {
 // (as the editor's selectors do); the first failure stops with its message.
 int applySets(EditorModel& m, Evaluator& ev, const NewArgs& a) {
   for (const auto& [part, animal] : a.sets) {
+    if (part == "Wings") {
+      const CommandResult r = setExtraPair(m, animal == "none" ? std::string() : animal);
+      if (!r.ok) return fail("--set " + part + "=" + animal + ": " + r.message, 1);
+      continue;
+    }
     const std::vector<Slot> slots = slotsNamed(part);
     if (slots.empty())
       return fail("--set " + part + "=" + animal + ": '" + part +
