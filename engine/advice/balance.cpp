@@ -66,7 +66,7 @@ Balance balanceOf(const CreatureState& state, const std::vector<Slot>& feet) {
   Balance b;
   double volume = 0;
   glm::dvec3 moment(0.0);
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* p = state.part(s);
     if (!p || p->skin.quads.empty()) continue;
     BorderLoops loops;

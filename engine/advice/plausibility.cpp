@@ -86,7 +86,7 @@ void sideAdvice(const std::vector<SideDifference>& sides, float size, std::vecto
 
 float sizeOf(const CreatureState& state) {
   Aabb box;
-  for (Slot s : allSlots())
+  for (Slot s : allPartSlots())
     if (const PartState* p = state.part(s)) box.extend(bounds(p->skin.positions));
   if (box.empty()) return 0;
   const glm::vec3 e = box.max - box.min;

@@ -44,7 +44,7 @@ float largestGap(const PartState& one, const PartState& other, const Midplane& p
 std::vector<SideDifference> sideDifferences(const CreatureState& state) {
   const Midplane plane = midplaneOf(state);
   std::vector<SideDifference> out;
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     if (slotSide(s) != Side::Left) continue;
     const PartState* l = state.part(s);
     const PartState* r = state.part(mirrorSlot(s));
