@@ -135,3 +135,22 @@ TEST_CASE("a back-pair part moves with the mirror, and one chosen in its selecto
   placeParts(animals(), m.current.doc, placed);
   CHECK(offSocket(placed, Slot::LtUpperArm2) < 1e-3f);
 }
+
+TEST_CASE("a back pair keeps its posture when it spreads, and faces its socket when its posture runs into the body",
+          "[extra][model]") {
+  for (const std::string arms : {"eagle", "dog", "horse", "human", "bear"}) {
+    INFO(arms);
+    EditorModel m = wholeAnimal("horse");
+    REQUIRE(setExtraPair(m, arms).ok);
+    CreatureState placed;
+    placeParts(animals(), m.current.doc, placed);
+    for (Slot s : {Slot::LtUpperArm2, Slot::RtUpperArm2}) {
+      const PartState& a = *placed.part(s);
+      const PartState& c = *placed.part(Slot::Chest);
+      const BorderFrame socket = borderFrame(c.skin, c.findBorder(s)->loop);
+      const BorderFrame elbow = borderFrame(a.skin, a.findBorder(*instanceSlot(slotOf(Region::Forearm, slotSide(s)), 2))->loop);
+      CHECK(glm::dot(elbow.centre - socket.centre, socket.normal) > 0);  // out of the body, not into it
+    }
+    if (arms == "eagle") CHECK(m.current.doc.find(Slot::LtUpperArm2)->align == SnapAlign::Posture);
+  }
+}

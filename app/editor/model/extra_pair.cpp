@@ -4,6 +4,7 @@
 
 #include "app/editor/model/display_names.h"
 #include "app/editor/model/stand_command.h"
+#include "engine/creature/placement.h"
 #include "engine/creature/size_match.h"
 
 namespace bm::app {
@@ -25,6 +26,24 @@ void removePair(Document& d) {
   d.connections.erase(std::remove_if(d.connections.begin(), d.connections.end(),
                                      [&](const PartConnection& c) { return extra(c.out) || extra(c.in); }),
                       d.connections.end());
+}
+
+// Whether the upper arm in `arm`, as `doc` places it, runs into the body: its elbow border lies
+// behind its socket (against the socket's outward normal). An eagle's wing keeps its posture and
+// spreads; a dog's foreleg kept in its posture would hang down through the chest.
+bool runsIntoBody(const Library& lib, const Document& doc, Slot arm) {
+  CreatureState placed;
+  placeParts(lib, doc, placed);
+  const PartState* a = placed.part(arm);
+  const PartState* chest = placed.part(Slot::Chest);
+  const Border* socket = chest ? chest->findBorder(arm) : nullptr;
+  const Border* elbow = nullptr;
+  if (a)
+    for (const Border& b : a->borders)
+      if (b.neighbour != Slot::Chest) elbow = &b;
+  if (!socket || !elbow) return false;
+  const BorderFrame s = borderFrame(chest->skin, socket->loop), e = borderFrame(a->skin, elbow->loop);
+  return s.valid && e.valid && glm::dot(e.centre - s.centre, s.normal) < 0;
 }
 
 }  // namespace
@@ -69,6 +88,12 @@ CommandResult setExtraPair(EditorModel& m, const std::string& animal) {
   }
   if (m.matchSizes)
     for (Slot s : {Slot::LtUpperArm2, Slot::RtUpperArm2}) matchSizes(*m.library, before, next.doc, s);
+  // Posture unless it runs the limb into the body: then the side turns to face its socket.
+  for (Slot arm : {Slot::LtUpperArm2, Slot::RtUpperArm2})
+    if (next.doc.find(arm) && next.doc.find(arm)->align == SnapAlign::Posture && runsIntoBody(*m.library, next.doc, arm))
+      for (Slot s : kPair)
+        if (slotSide(s) == slotSide(arm))
+          if (PartPlacement* p = next.doc.find(s)) p->align = SnapAlign::Socket;
   if (m.autoStand) keepStanding(*m.library, m.current.doc, next);
   const std::string label = "Back pair: " + animalDisplayName(m.library, animal);
   if (!commit(m, std::move(next), label)) return {true, ""};

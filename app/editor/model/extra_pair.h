@@ -1,7 +1,9 @@
 // The extra limb pair in the editor (issue 13 item 4): "Back pair (wings)" adds, swaps or
 // removes a second forelimb pair on the chest's back (engine/anatomy.h, LtUpperArm2 ...): both
-// sides' upper arm, forearm and manus of one animal, snapped with their posture, sized to the
-// sockets cut into the chest, and connected chest outwards, as one undoable step.
+// sides' upper arm, forearm and manus of one animal, snapped with their posture (unless that runs
+// the arm into the body, as a foreleg that hangs down in its own animal would: then turned to face
+// its socket), sized to the sockets cut into the chest, and connected chest outwards, as one
+// undoable step.
 #pragma once
 
 #include <string>
