@@ -59,6 +59,7 @@ add_executable(test_app
   app/test_newcomer.cpp
   app/test_cache_truth.cpp
   app/test_size_match.cpp
+  app/test_extra_pair.cpp
 )
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -82,6 +83,10 @@ add_test(NAME gui_editor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_test.sh $<T
   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_out)
 # Alone: under load its xdotool waits time out (seen at a load average of 8).
 set_tests_properties(gui_editor PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
+# A wing pair added to a whole dog in the window (issue 13 item 4).
+add_test(NAME gui_wings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_wings_test.sh $<TARGET_FILE:beastmaster>
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_wings_out)
+set_tests_properties(gui_wings PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
 # The desktop's file dialog from the window: no portal on the bus, so the real zenity.
 add_test(NAME gui_native_dialogs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_native_dialogs_test.sh
   $<TARGET_FILE:beastmaster> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_native_out)
@@ -199,6 +204,13 @@ foreach(c IN ITEMS
     NOT_MAKES ${BM_CLI_OUT}/${case}.glb ${BM_CLI_OUT}/${case}.json ${BM_CLI_OUT}/${case}.png
     STDERR_REGEX "^beastmaster assemble: [^\n]*${says}" STDERR_ONE_LINE)
 endforeach()
+# Issue 13 item 4: a dog with an eagle's wing pair on its back (a version 2 document the editor
+# saved) assembles on the shipped animals, every joint holding, and exports.
+bm_cli_test(assemble_winged_dog CODE 0 LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals
+  ARGS assemble ${BM_CLI_DATA}/documents/winged_dog.beast.json --obj ${BM_CLI_OUT}/winged/dog.obj
+       --stl ${BM_CLI_OUT}/winged/dog.stl --skeleton ${BM_CLI_OUT}/winged/dog.glb
+  MAKES ${BM_CLI_OUT}/winged/dog.obj ${BM_CLI_OUT}/winged/dog.stl ${BM_CLI_OUT}/winged/dog.glb
+  STDOUT_REGEX "23 part\\(s\\), 22 connection\\(s\\).*LtUpperArm#2 \\(eagle\\) -> Chest \\(dog\\): rules 6 ribs to scapula, 1 limb bone.*joints: 122 of 122 hold.*wrote [^\n]*dog\\.glb \\([0-9]+ bones in 23 parts\\)")
 bm_cli_test(assemble_usage CODE 2 ARGS assemble --skeleton STDERR_REGEX "^beastmaster assemble: --skeleton needs" STDERR_ONE_LINE)
 bm_cli_test(assemble_bad_up_axis CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --stl ${BM_CLI_OUT}/up.stl --up x
             STDERR_REGEX "^beastmaster assemble: --up 'x': expected y or z" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/up.stl)
@@ -335,7 +347,8 @@ target_link_libraries(test_builder PRIVATE bm_io bm_engine Catch2::Catch2WithMai
 catch_discover_tests(test_builder PROPERTIES LABELS builder)
 
 # The bone rules on the shipped animals (reads assets/animals through io).
-add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp engine/creature/test_joints_hold.cpp)
+add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp engine/creature/test_joints_hold.cpp
+  engine/creature/test_extra_limbs.cpp)
 target_include_directories(test_rules_animals PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_rules_animals PRIVATE bm_io bm_engine Catch2::Catch2WithMain)

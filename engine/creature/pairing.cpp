@@ -43,7 +43,9 @@ PairingResult findPairing(const Document& doc, const std::vector<Slot>& first,
         neighboursButConnected = true;
         continue;
       }
-      valid.push_back({a, b});
+      // An extra limb always connects to the chest (its rules move the limb, not the trunk).
+      if (a == Slot::Chest && isExtraSlot(b)) valid.push_back({b, a});
+      else valid.push_back({a, b});
     }
   }
   r.candidates = static_cast<int>(valid.size());
@@ -66,7 +68,7 @@ PairingResult findPairing(const Document& doc, const std::vector<Slot>& first,
 }
 
 std::vector<Slot> connectedGroup(const Document& doc, Slot s) {
-  std::array<bool, kSlotCount> in{};
+  std::array<bool, kPartSlotCount> in{};
   in[static_cast<int>(s)] = true;
   for (bool grew = true; grew;) {
     grew = false;
@@ -80,7 +82,7 @@ std::vector<Slot> connectedGroup(const Document& doc, Slot s) {
     }
   }
   std::vector<Slot> out;
-  for (int i = 0; i < kSlotCount; ++i)
+  for (int i = 0; i < kPartSlotCount; ++i)
     if (in[i]) out.push_back(static_cast<Slot>(i));
   return out;
 }
