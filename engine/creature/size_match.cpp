@@ -1,6 +1,8 @@
 #include "engine/creature/size_match.h"
 
 #include <algorithm>
+
+#include <glm/geometric.hpp>
 #include <vector>
 
 #include "engine/creature/extra_limbs.h"
@@ -31,6 +33,41 @@ float extraSocketRadius(const PartAsset& chest, const Document& doc, Slot slot) 
   if (!b) return 0.0f;
   const BorderFrame f = borderFrame(c.skin, b->loop);
   return f.valid ? f.radius : 0.0f;
+}
+
+// A wing pair on a body spans at most this many of the body's lengths: a pegasus or griffin in
+// art spans about twice its length (an eagle itself spans four times its own; scaled to a
+// horse's back at the socket's width it would span four horse lengths).
+constexpr float kMaxSpanOfBodyLength = 2.0f;
+
+// Front to back, over every part of the animal at rest (asset space: animals face +Z).
+float animalLength(const Animal& a) {
+  float lo = 1e30f, hi = -1e30f;
+  for (const auto& p : a.parts)
+    for (const glm::vec3& v : p->skin.positions) lo = std::min(lo, v.z), hi = std::max(hi, v.z);
+  return hi > lo ? hi - lo : 0.0f;
+}
+
+// How far `a`'s forelimb on the side of `upperArm` reaches from its shoulder border's centre.
+float forelimbReach(const Animal& a, Slot upperArm) {
+  const PartAsset* arm = a.part(upperArm);
+  const Border* b = arm ? arm->findBorder(Slot::Chest) : nullptr;
+  if (!b) return 0.0f;
+  const BorderFrame f = borderFrame(arm->skin, b->loop);
+  float reach = 0;
+  const Side side = slotSide(upperArm);
+  for (Slot s : {upperArm, slotOf(Region::Forearm, side), slotOf(Region::Manus, side)})
+    if (const PartAsset* p = a.part(s))
+      for (const glm::vec3& v : p->skin.positions) reach = std::max(reach, glm::length(v - f.centre));
+  return reach;
+}
+
+// The largest scale of an extra forelimb pair of `limb` on the body of `body` at `bodyScale`
+// (kMaxSpanOfBodyLength); no limit when either cannot be measured.
+float extraPairScaleLimit(const Animal& limb, Slot upperArm, const Animal& body, float bodyScale) {
+  const float reach = forelimbReach(limb, upperArm), length = animalLength(body) * bodyScale;
+  if (!(reach > 0) || !(length > 0)) return kMaxScale;
+  return kMaxSpanOfBodyLength * length / (2.0f * reach);
 }
 
 }  // namespace
@@ -73,7 +110,11 @@ std::optional<float> socketScale(const Library& lib, const Document& doc, Slot s
                                                                  : borderRadius(*other, baseSlot(slot))) *
                        rp->scale;
   if (!(mine > 0) || !(socket > 0)) return std::nullopt;
-  return std::clamp(socket / mine, kMinScale, kMaxScale);
+  float fit = socket / mine;
+  if (isExtraSlot(slot) && *ref == Slot::Chest)
+    if (const Animal *limb = lib.find(p->animal), *body = lib.find(rp->animal); limb && body)
+      fit = std::min(fit, extraPairScaleLimit(*limb, baseSlot(slot), *body, rp->scale));
+  return std::clamp(fit, kMinScale, kMaxScale);
 }
 
 void matchSizes(const Library& lib, const Document& before, Document& doc, Slot arrived) {

@@ -62,16 +62,30 @@ TEST_CASE("Back pair on a whole animal: six parts on their sockets, at their wid
     CHECK(m.current.doc.connections.size() == before.connections.size() + 6);
     CHECK(extraPairAnimal(m) == "eagle");
     CHECK(checkDocument(animals(), m.current.doc).empty());
-    // Placed: each upper arm's border on its socket and as wide.
+    // Placed: each upper arm's border on its socket and as wide, unless that would make the
+    // wings span more than twice the body's length (then they are that size, their root narrower).
     CreatureState placed;
     placeParts(animals(), m.current.doc, placed);
+    float lo = 1e9f, hi = -1e9f, back = 1e9f, front = -1e9f;
+    for (Slot s : allPartSlots())
+      if (const PartState* p = placed.part(s))
+        for (const glm::vec3& v : p->skin.positions) {
+          if (isExtraSlot(s)) lo = std::min(lo, v.x), hi = std::max(hi, v.x);
+          else back = std::min(back, v.z), front = std::max(front, v.z);
+        }
+    const PartState& chest = *placed.part(Slot::Chest);
+    const float apart = glm::length(borderFrame(chest.skin, chest.findBorder(Slot::LtUpperArm2)->loop).centre -
+                                    borderFrame(chest.skin, chest.findBorder(Slot::RtUpperArm2)->loop).centre);
+    const float span = hi - lo - apart, length = front - back;  // both wings' reach, the back between left out
+    CHECK(span < 2.02f * length);
     for (Slot s : {Slot::LtUpperArm2, Slot::RtUpperArm2}) {
       CHECK(offSocket(placed, s) < 1e-3f);
       const PartState& a = *placed.part(s);
       const PartState& c = *placed.part(Slot::Chest);
       const float own = borderFrame(a.skin, a.findBorder(Slot::Chest)->loop).radius;
       const float socket = borderFrame(c.skin, c.findBorder(s)->loop).radius;
-      CHECK(own == Approx(socket).epsilon(1e-3));
+      CHECK(own <= socket * 1.001f);
+      if (own < socket * 0.999f) CHECK(span > 1.5f * length);  // held to the span, not shrunk otherwise
     }
     // Evaluated: every joint holds and the arms still sit on their sockets.
     const Evaluation ev = evaluate(animals(), m.current.doc);
