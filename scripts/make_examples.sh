@@ -14,3 +14,5 @@ example() {  # NAME ANIMAL [--set PART=ANIMAL]...
 # A wolf's head on a man, on a bear's thighs and a dog's hocks and paws, with a bear's clawed hands.
 example werewolf human --set Head=dog --set Thigh=bear --set LowerLeg=dog --set Pes=dog --set Tail=dog \
   --set Manus=bear
+# A horse with a golden eagle's wings on its back, its forelegs kept.
+example pegasus horse --set Wings=eagle
