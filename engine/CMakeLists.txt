@@ -27,6 +27,11 @@ add_library(bm_engine STATIC
   creature/placement.cpp
   creature/size_match.cpp
   creature/stand.cpp
+  rig/bone_frame.cpp
+  rig/joint_names.cpp
+  rig/joints.cpp
+  rig/skin_weights.cpp
+  rig/skinning.cpp
   rules/allometry.cpp
   rules/bone_plan.cpp
   rules/connect_bones.cpp

@@ -15,26 +15,14 @@
 #include <glm/vec3.hpp>
 
 #include "engine/creature/creature_state.h"
+#include "engine/rig/bone_frame.h"
 #include "io/atomic_file.h"
 
 namespace bm::io {
 
-// Where a bone starts, which way it runs and how long it is, from its deform joints:
-//   proximal -> distal   long bones (base at proximal)
-//   back -> front        vertebrae and sternum (base at the midpoint of back and front)
-//   base -> tip          skull, mandible (base at the occipital condyles)
-//   head -> tip          ribs
-//   dorsal -> glenoid    scapula
-// Any other bone (pelvis, a bone without those joints, or one whose two joints coincide): base at
-// the vertex centroid, axis along the vertices' principal direction (sign: its largest component
-// positive), length the vertices' extent along it. `axis` is always unit; a mesh without vertices
-// gives base 0, axis +Z, length 0.
-struct BoneFrame {
-  glm::vec3 base{0};
-  glm::vec3 axis{0, 0, 1};
-  float length = 0;
-};
-BoneFrame boneFrame(const BoneState& bone);
+// Bone nodes are placed by engine/rig/bone_frame.h (kept here under io:: for its callers).
+using bm::BoneFrame;
+using bm::boneFrame;
 
 struct SkeletonGlbStats {
   int parts = 0;
