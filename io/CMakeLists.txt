@@ -15,6 +15,7 @@ add_library(bm_io STATIC
   settings_io.cpp
   report_json.cpp
   skeleton_gltf.cpp
+  rig_gltf.cpp
   specimen_io.cpp
   problem.cpp
 )

@@ -2,7 +2,6 @@
 #include "io/export_gltf.h"
 
 #include <cmath>
-#include <map>
 #include <utility>
 
 #include <tiny_gltf.h>
@@ -30,35 +29,6 @@ std::string checkSurface(const ExportSurface& s) {
   return {};
 }
 
-// glTF vertices for a set of groups: one per (vertex, UV) pair their quads use, in order of first
-// use, with the attributes the surface has (glTF's UV origin is the image's top left: v -> 1 - v).
-struct Vertices {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> index;
-  std::vector<glm::vec3> positions, normals;
-  std::vector<glm::vec2> uvs;
-
-  std::uint32_t of(const ExportSurface& s, std::uint32_t quad, int corner) {
-    const std::uint32_t v = s.surface.mesh.quads[quad][corner];
-    const bool hasUv = s.uv.quads.size() == s.surface.mesh.quads.size();
-    const std::uint32_t t = hasUv ? s.uv.quads[quad][corner] : 0;
-    auto [it, fresh] = index.emplace(std::pair{v, t}, static_cast<std::uint32_t>(positions.size()));
-    if (fresh) {
-      positions.push_back(s.surface.mesh.positions[v]);
-      if (s.normals.size() == s.surface.mesh.positions.size()) normals.push_back(s.normals[v]);
-      if (hasUv) uvs.push_back({s.uv.uvs[t].x, 1.0f - s.uv.uvs[t].y});
-    }
-    return it->second;
-  }
-
-  std::vector<std::uint32_t> triangles(const ExportSurface& s, const MergedGroup& g) {
-    std::vector<std::uint32_t> idx;
-    idx.reserve(std::size_t(g.quadCount) * 6);
-    for (std::uint32_t q = g.firstQuad; q < g.firstQuad + g.quadCount && q < s.surface.mesh.quads.size(); ++q)
-      for (int c : {0, 1, 2, 0, 2, 3}) idx.push_back(of(s, q, c));
-    return idx;
-  }
-};
-
 }  // namespace
 
 bool encodeCreatureGlb(const ExportSurface& s, const GlbOptions& options, std::string& bytes, std::string& error) {
@@ -82,13 +52,13 @@ bool encodeCreatureGlb(const ExportSurface& s, const GlbOptions& options, std::s
   };
   if (options.merged) {
     // One mesh: a second copy per part would put every vertex in the file twice.
-    Vertices v;
+    gltf::SurfaceVertices v;
     std::vector<gltf::PartIndices> parts;
     for (std::size_t i = 0; i < groups.size(); ++i) parts.push_back({groups[i].name, i, v.triangles(s, groups[i])});
     addNode(options.mergedName, gltf::addPartedMesh(m, options.mergedName, v.positions, v.normals, v.uvs, parts));
   } else {
     for (std::size_t i = 0; i < groups.size(); ++i) {
-      Vertices v;
+      gltf::SurfaceVertices v;
       std::vector<gltf::PartIndices> parts{{groups[i].name, i, v.triangles(s, groups[i])}};
       addNode(groups[i].name, gltf::addPartedMesh(m, groups[i].name + "/skin", v.positions, v.normals, v.uvs, parts));
     }

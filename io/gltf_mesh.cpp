@@ -32,6 +32,45 @@ int addAccessor(tinygltf::Model& m, const void* data, size_t bytes, int target, 
 
 }  // namespace
 
+std::uint32_t SurfaceVertices::of(const ExportSurface& s, std::uint32_t quad, int corner) {
+  const std::uint32_t v = s.surface.mesh.quads[quad][std::size_t(corner)];
+  const bool hasUv = s.uv.quads.size() == s.surface.mesh.quads.size();
+  const std::uint32_t t = hasUv ? s.uv.quads[quad][std::size_t(corner)] : 0;
+  auto [it, fresh] = index.emplace(std::pair{v, t}, static_cast<std::uint32_t>(positions.size()));
+  if (fresh) {
+    positions.push_back(s.surface.mesh.positions[v]);
+    source.push_back(v);
+    if (s.normals.size() == s.surface.mesh.positions.size()) normals.push_back(s.normals[v]);
+    if (hasUv) uvs.push_back({s.uv.uvs[t].x, 1.0f - s.uv.uvs[t].y});
+  }
+  return it->second;
+}
+
+std::vector<std::uint32_t> SurfaceVertices::triangles(const ExportSurface& s, const MergedGroup& g) {
+  std::vector<std::uint32_t> idx;
+  idx.reserve(std::size_t(g.quadCount) * 6);
+  for (std::uint32_t q = g.firstQuad; q < g.firstQuad + g.quadCount && q < s.surface.mesh.quads.size(); ++q)
+    for (int c : {0, 1, 2, 0, 2, 3}) idx.push_back(of(s, q, c));
+  return idx;
+}
+
+void addSkinAttributes(tinygltf::Model& m, int mesh, const std::vector<std::array<std::uint16_t, 4>>& joints,
+                       const std::vector<std::array<float, 4>>& weights) {
+  const int j = addAccessor(m, joints.data(), joints.size() * 8, TINYGLTF_TARGET_ARRAY_BUFFER,
+                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, joints.size());
+  const int w = addAccessor(m, weights.data(), weights.size() * 16, TINYGLTF_TARGET_ARRAY_BUFFER,
+                            TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, weights.size());
+  for (tinygltf::Primitive& p : m.meshes[std::size_t(mesh)].primitives) {
+    p.attributes["JOINTS_0"] = j;
+    p.attributes["WEIGHTS_0"] = w;
+  }
+}
+
+int addMatrixAccessor(tinygltf::Model& m, const std::vector<std::array<float, 16>>& matrices) {
+  return addAccessor(m, matrices.data(), matrices.size() * 64, 0, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4,
+                     matrices.size());
+}
+
 int addPartedMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
                   const std::vector<glm::vec3>& normals, const std::vector<glm::vec2>& uvs,
                   const std::vector<PartIndices>& parts) {

@@ -3,7 +3,10 @@
 // Khronos validator (POSITION accessors carry min and max).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -12,6 +15,7 @@
 #include <tiny_gltf.h>
 
 #include "engine/mesh.h"
+#include "engine/skin/export_surface.h"
 
 namespace bm::io::gltf {
 
@@ -36,6 +40,29 @@ struct PartIndices {
 int addPartedMesh(tinygltf::Model& m, const std::string& name, const std::vector<glm::vec3>& positions,
                   const std::vector<glm::vec3>& normals, const std::vector<glm::vec2>& uvs,
                   const std::vector<PartIndices>& parts);
+
+// glTF vertices for a set of groups of an export surface: one per (vertex, UV) pair their quads
+// use, in order of first use, with the attributes the surface has (glTF's UV origin is the image's
+// top left: v -> 1 - v). `source[i]` is the surface vertex glTF vertex i stands for.
+struct SurfaceVertices {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> index;
+  std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec2> uvs;
+  std::vector<std::uint32_t> source;
+
+  std::uint32_t of(const ExportSurface& s, std::uint32_t quad, int corner);
+  // The group's quads as triangles (a, b, c), (a, c, d) over these vertices.
+  std::vector<std::uint32_t> triangles(const ExportSurface& s, const MergedGroup& g);
+};
+
+// Adds JOINTS_0 (UNSIGNED_SHORT VEC4) and WEIGHTS_0 (FLOAT VEC4), one per vertex, to every
+// primitive of mesh `mesh`.
+void addSkinAttributes(tinygltf::Model& m, int mesh, const std::vector<std::array<std::uint16_t, 4>>& joints,
+                       const std::vector<std::array<float, 4>>& weights);
+
+// A MAT4 float accessor (column-major, as glm stores them) with no buffer view target, for a
+// skin's inverse bind matrices. Returns the accessor.
+int addMatrixAccessor(tinygltf::Model& m, const std::vector<std::array<float, 16>>& matrices);
 
 // The model as binary glTF bytes (deterministic). False with `error` set when tinygltf fails.
 bool encodeGlb(tinygltf::Model& model, std::string& bytes, std::string& error);

@@ -1,11 +1,13 @@
 // beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]
 //                                    [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]
 //                                    [--up y|z] [--units m|cm|mm] [--no-mtl] [--normals] [--no-uvs] [--smooth-mesh N]
+//                                    [--rig OUT.glb [--rig-names default|rigify] [--rig-bones]]
 //                                    [--png OUT.png [render's picture options]]
 //
 // Evaluates a creature document (parts placed, connections applied in order: bones, then the skin
 // stage of engine/skin/skin_stage.h), prints one summary
 // line per connection and writes what was asked for: the skeleton glTF (io/skeleton_gltf.h), the
+// rigged glTF (io/rig_gltf.h), the
 // assembly report (io/report_json.h) and a picture. Every output is produced in memory first and
 // written only when all of them are ready, all or nothing (io/atomic_file.h): every output is
 // checked first (its folder exists, it is not an input: the document or a file in a loaded
@@ -33,6 +35,7 @@
 #include "io/export_stl.h"
 #include "io/png.h"
 #include "io/report_json.h"
+#include "io/rig_gltf.h"
 #include "io/skeleton_gltf.h"
 
 namespace bm::app {
@@ -42,7 +45,9 @@ namespace {
 
 struct AssembleRequest {
   fs::path document;
-  std::optional<fs::path> skeleton, report, png, obj, glb, stl;
+  std::optional<fs::path> skeleton, report, png, obj, glb, stl, rig;
+  io::RigGlbOptions rigOptions;  // --rig-names, --rig-bones
+  bool rigOptionGiven = false;
   io::MeshExportOptions mesh;  // --merged, --no-mtl, --normals, --no-uvs, --smooth-mesh, --up, --units
   bool noUvsGiven = false, smoothMeshGiven = false;
   int subdivide = 0;
@@ -59,6 +64,7 @@ const char* kUsage =
     "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
     "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
     "                            [--up y|z] [--units m|cm|mm] [--no-mtl] [--normals] [--no-uvs] [--smooth-mesh N]\n"
+    "                            [--rig OUT.glb [--rig-names default|rigify] [--rig-bones]]\n"
     "                            [--png OUT.png [render's picture options: --view V, --yaw DEG, --lineart,\n"
     "                             --turnaround, ...]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
@@ -68,7 +74,11 @@ const char* kUsage =
     "one welded mesh with a primitive per part) or STL (welded and closed), and a picture. The UVs are\n"
     "an automatic unwrap, per part islands that do not overlap (--no-uvs: none). --smooth-mesh N writes\n"
     "the OBJ, glb and STL as the smooth surface, the Catmull-Clark limit after N levels (0-3; default 0,\n"
-    "the quad cage). --subdivide N Catmull-Clark subdivides every part's skin N times (0-4) before\n"
+    "the quad cage). --rig writes the welded skin as one skinned mesh with the joint hierarchy (a joint\n"
+    "per vertebra, girdle, limb bone and digit bone; weights by bone heat, at most four joints a vertex;\n"
+    "docs/formats.md): --rig-names rigify names the main chains as Blender's Rigify metarigs do\n"
+    "(spine, spine.001, ..., thigh.L, shin.L, foot.L), --rig-bones adds each bone's mesh under its joint;\n"
+    "--no-uvs and --smooth-mesh apply to it too. --subdivide N Catmull-Clark subdivides every part's skin N times (0-4) before\n"
     "assembly, so the connections deform the denser mesh. --up and --units set the frame of the OBJ and\n"
     "STL files (defaults: OBJ y and m; STL z and mm, as slicers and Blender read it); glb is always\n"
     "glTF's +Y up in metres. The picture takes render's options (see 'beastmaster render --help');\n"
@@ -90,15 +100,26 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
       if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0 || args[i + 1].empty()) return std::nullopt;
       return args[++i];
     };
-    if (a == "--skeleton" || a == "--report" || a == "--png" || a == "--obj" || a == "--glb" || a == "--stl") {
+    if (a == "--skeleton" || a == "--report" || a == "--png" || a == "--obj" || a == "--glb" || a == "--stl" ||
+        a == "--rig") {
       auto v = value();
       if (!v)
         return a + " needs the output file, e.g. " + a + " " +
                (a == "--report" ? "report.json" : a == "--png" ? "out.png" : a == "--obj" ? "creature.obj"
-                : a == "--glb" ? "creature.glb" : a == "--stl" ? "creature.stl" : "skeleton.glb");
+                : a == "--glb" ? "creature.glb" : a == "--stl" ? "creature.stl" : a == "--rig" ? "rig.glb"
+                : "skeleton.glb");
       auto& slot = a == "--skeleton" ? r.skeleton : a == "--report" ? r.report : a == "--png" ? r.png
-                 : a == "--obj" ? r.obj : a == "--glb" ? r.glb : r.stl;
+                 : a == "--obj" ? r.obj : a == "--glb" ? r.glb : a == "--rig" ? r.rig : r.stl;
       slot = fs::path(*v);
+    } else if (a == "--rig-names") {
+      const std::string w = value().value_or("");
+      if (w == "default") r.rigOptions.naming = RigNaming::Default;
+      else if (w == "rigify") r.rigOptions.naming = RigNaming::Rigify;
+      else return "--rig-names '" + w + "': expected default or rigify";
+      r.rigOptionGiven = true;
+    } else if (a == "--rig-bones") {
+      r.rigOptions.boneMeshes = true;
+      r.rigOptionGiven = true;
     } else if (a == "--merged") {
       r.mesh.merged = true;
     } else if (a == "--no-mtl") {
@@ -140,8 +161,10 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
   if (r.mesh.merged && !r.glb) return "--merged needs --glb OUT.glb";
   if (!r.mesh.mtl && !r.obj) return "--no-mtl needs --obj OUT.obj";
   if (r.mesh.normals && !r.obj) return "--normals needs --obj OUT.obj (glb always carries normals)";
-  if (r.noUvsGiven && !r.obj && !r.glb) return "--no-uvs needs --obj OUT.obj or --glb OUT.glb";
-  if (r.smoothMeshGiven && !r.obj && !r.glb && !r.stl) return "--smooth-mesh sets the mesh of --obj, --glb and --stl: give one of them";
+  if (r.noUvsGiven && !r.obj && !r.glb && !r.rig) return "--no-uvs needs --obj OUT.obj, --glb OUT.glb or --rig OUT.glb";
+  if (r.smoothMeshGiven && !r.obj && !r.glb && !r.stl && !r.rig)
+    return "--smooth-mesh sets the mesh of --obj, --glb, --stl and --rig: give one of them";
+  if (r.rigOptionGiven && !r.rig) return "--rig-names and --rig-bones need --rig OUT.glb";
   if ((r.mesh.up || r.mesh.unit) && !r.obj && !r.stl) return "--up and --units set the frame of --obj and --stl: give one of them";
   // No output may overwrite the document or another output.
   std::vector<std::pair<std::string, fs::path>> files{{"CREATURE.json", r.document}};
@@ -152,6 +175,7 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
   if (r.obj && r.mesh.mtl) files.push_back({"--obj's material library", io::mtlPathFor(*r.obj)});
   if (r.glb) files.push_back({"--glb", *r.glb});
   if (r.stl) files.push_back({"--stl", *r.stl});
+  if (r.rig) files.push_back({"--rig", *r.rig});
   for (size_t i = 0; i < files.size(); ++i)
     for (size_t j = i + 1; j < files.size(); ++j) {
       std::error_code ec;
@@ -207,7 +231,7 @@ void printSummary(const fs::path& file, const CreatureState& st, double ms) {
 // The outputs asked for, in the order they are reported.
 std::vector<fs::path> requestedOutputs(const AssembleRequest& r) {
   std::vector<fs::path> files;
-  for (const std::optional<fs::path>* f : {&r.skeleton, &r.report, &r.obj, &r.glb, &r.stl, &r.png}) {
+  for (const std::optional<fs::path>* f : {&r.skeleton, &r.report, &r.obj, &r.glb, &r.stl, &r.rig, &r.png}) {
     if (*f) files.push_back(**f);
     if (f == &r.obj && r.obj && r.mesh.mtl) files.push_back(io::mtlPathFor(*r.obj));
   }
@@ -262,6 +286,23 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     if (!io::encodeClosedStl(surface.surface.mesh, bytes, error, nullptr, frame)) return req.stl->string() + ": " + error;
     out.add(*req.stl, std::move(bytes));
     done.push_back("welded " + mesh + ", closed; " + io::describeFrame(frame));
+  }
+  if (req.rig) {
+    const MergedSurface welded = mergeCreature(state);
+    if (!welded.ok()) return "welding the skin: " + welded.error;
+    ExportSurfaceOptions so;
+    so.smoothLevels = req.mesh.smoothLevels;
+    so.uvs = req.mesh.uvs;
+    const ExportSurface rigSurface = exportSurface(welded, so);
+    if (!rigSurface.ok()) return "the skin: " + rigSurface.error;
+    io::RigGlbStats rs;
+    if (!io::encodeRigGlb(state, rigSurface, req.rigOptions, bytes, error, &rs)) return req.rig->string() + ": " + error;
+    out.add(*req.rig, std::move(bytes));
+    char line[160];
+    std::snprintf(line, sizeof line, "%d joints%s, one skinned mesh (%s), weights in %.0f ms%s", rs.joints,
+                  req.rigOptions.naming == RigNaming::Rigify ? " with Rigify names" : "", mesh.c_str(),
+                  rs.weightMilliseconds, req.rigOptions.boneMeshes ? (", " + std::to_string(rs.boneMeshes) + " bone meshes").c_str() : "");
+    done.push_back(line);
   }
   if (req.png) {
     Image image;

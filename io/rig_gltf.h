@@ -1,0 +1,48 @@
+// The rigged creature as a binary glTF (docs/formats.md, "Rigged glTF"): what `beastmaster
+// assemble --rig` and the editor's Export > Rigged glTF write, so the creature poses in Blender,
+// Maya or a game engine.
+//
+// Nodes 0..J-1 are the rig's joints (engine/rig/joints.h), in its order (parents first), each
+// with its rest translation and rotation relative to its parent and `extras`
+// {"slot", "bone", "length"}; then one node `skin` at the scene's root holding the welded skin
+// (engine/skin/export_surface.h) as one skinned mesh: a primitive per part (its material named
+// after the part), POSITION, NORMAL, TEXCOORD_0, JOINTS_0 and WEIGHTS_0 (at most four joints per
+// vertex, engine/rig/skin_weights.h); one skin over every joint with its inverse bind matrices;
+// with `boneMeshes`, each bone's triangles as a child node of its joint, `<Slot>_<Bone>_mesh`.
+// Creature space: metres, +Y up, facing +Z. Deterministic bytes; passes the Khronos validator
+// with no error and no warning.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "engine/creature/creature_state.h"
+#include "engine/rig/joints.h"
+#include "engine/skin/export_surface.h"
+#include "io/atomic_file.h"
+
+namespace bm::io {
+
+struct RigGlbOptions {
+  RigNaming naming = RigNaming::Default;
+  bool boneMeshes = false;
+};
+
+struct RigGlbStats {
+  int joints = 0;
+  int vertices = 0;    // glTF vertices (a UV seam's vertices once per side)
+  int boneMeshes = 0;
+  double weightMilliseconds = 0;
+};
+
+// The rig of `state` and the weights of `surface` (which must be its welded skin). False with
+// `error` when there is no rig (no bones), the surface is not ok or empty, or a coordinate is
+// not finite.
+bool encodeRigGlb(const CreatureState& state, const ExportSurface& surface, const RigGlbOptions& options,
+                  std::string& bytes, std::string& error, RigGlbStats* stats = nullptr);
+
+// encodeRigGlb, then an atomic write: on any failure nothing is written.
+WriteResult writeRigGlb(const std::filesystem::path& file, const CreatureState& state, const ExportSurface& surface,
+                        const RigGlbOptions& options = {}, RigGlbStats* stats = nullptr);
+
+}  // namespace bm::io
