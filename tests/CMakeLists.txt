@@ -313,6 +313,13 @@ add_test(NAME blender_imports_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bl
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender_out)
 set_tests_properties(blender_imports_griffin PROPERTIES LABELS cli TIMEOUT 120)
 
+# The griffin's rigged glb (issue 14): valid under the Khronos validator without a warning, read by
+# Blender 3.4 as one armature and one skinned mesh, and a turned left thigh moves the left leg
+# alone (about 5 s).
+add_test(NAME blender_poses_rigged_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/blender_rig_check.sh $<TARGET_FILE:beastmaster>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender_rig_out)
+set_tests_properties(blender_poses_rigged_griffin PROPERTIES LABELS cli TIMEOUT 120)
+
 # The griffin's glb exports pass the Khronos validator without a warning and hold the OBJ's
 # surface, UVs and normals.
 add_test(NAME glb_exports_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/glb_check.sh $<TARGET_FILE:beastmaster>
@@ -356,6 +363,7 @@ target_sources(test_rules_animals PRIVATE engine/skin/test_subdivide_on_animals.
 target_sources(test_rules_animals PRIVATE engine/skin/test_skin_on_animals.cpp)  # closed skins, bones under them, locality
 target_sources(test_rules_animals PRIVATE engine/skin/test_uv_on_animals.cpp)  # the UV unwrap on whole creatures
 target_sources(test_rules_animals PRIVATE engine/advice/test_plausibility.cpp)  # plausibility advice on the animals
+target_sources(test_rules_animals PRIVATE engine/rig/test_rig_on_animals.cpp)  # joints, weights, skinning
 catch_discover_tests(test_rules_animals PROPERTIES LABELS rules_animals)
 
 if(BM_BUILD_BENCH)

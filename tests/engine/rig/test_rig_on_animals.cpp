@@ -1,0 +1,191 @@
+// The rig (engine/rig/): its joint hierarchy, skin weights and linear blend skinning on every
+// built-in animal and the example chimeras, the invariants an artist posing the export relies on.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "engine/creature/evaluate.h"
+#include "engine/rig/joints.h"
+#include "engine/rig/skin_weights.h"
+#include "engine/rig/skinning.h"
+#include "engine/skin/creature_surface.h"
+#include "engine/skin/skin_stage.h"
+#include "io/document_io.h"
+#include "io/library.h"
+
+using namespace bm;
+
+namespace {
+
+const Library& rigLib() {
+  static io::LoadedLibrary l = io::loadLibrary({BM_ASSETS_DIR});
+  return l.library;
+}
+
+// Every part of one animal where it sits, each connected to the part it hangs from.
+Document wholeAnimal(const std::string& animal) {
+  Document d;
+  for (Slot s : allSlots())
+    if (rigLib().part(animal, s)) d.parts.push_back({s, animal});
+  for (const PartPlacement& p : d.parts)
+    if (auto up = proximalSlot(p.slot); up && rigLib().part(animal, *up)) d.connections.push_back({p.slot, *up});
+  return d;
+}
+
+struct Case {
+  std::string name;
+  std::shared_ptr<const CreatureState> state;
+};
+
+std::vector<Case> cases() {
+  static std::vector<Case> all = [] {
+    std::vector<Case> c;
+    for (const char* name : {"griffin", "long_necked_dog", "horse_on_cat_legs"}) {
+      io::LoadedDocument ld = io::loadDocument(std::string(BM_ASSETS_DIR) + "/../examples/" + name + ".beast.json");
+      REQUIRE(ld.problems.empty());
+      Evaluation ev = evaluate(rigLib(), ld.document, {}, &skinStage);
+      REQUIRE(ev.state);
+      c.push_back({name, ev.state});
+    }
+    for (const Animal& a : rigLib().animals) {
+      Evaluation ev = evaluate(rigLib(), wholeAnimal(a.info.id), {}, &skinStage);
+      REQUIRE(ev.state);
+      c.push_back({a.info.id, ev.state});
+    }
+    return c;
+  }();
+  return all;
+}
+
+std::uint32_t bit(Slot s) { return 1u << unsigned(s); }
+
+constexpr std::uint32_t kLeftLeg = (1u << unsigned(Slot::LtThigh)) | (1u << unsigned(Slot::LtLowerLeg)) | (1u << unsigned(Slot::LtPes));
+
+void checkHierarchy(const CreatureState& state, const Rig& rig, RigNaming naming) {
+  REQUIRE(rig.ok());
+  REQUIRE(!rig.joints.empty());
+  std::set<std::string> names;
+  int roots = 0;
+  for (std::size_t j = 0; j < rig.joints.size(); ++j) {
+    const RigJoint& r = rig.joints[j];
+    INFO(r.name);
+    CHECK(validJointName(r.name, naming));
+    CHECK(names.insert(r.name).second);
+    CHECK(r.parent < int(j));
+    roots += r.parent < 0 ? 1 : 0;
+    CHECK(std::isfinite(r.length));
+    // The rest frame is rigid with +Y along the bone.
+    const glm::mat3 m(r.rest);
+    CHECK(std::fabs(glm::determinant(m) - 1.0f) < 1e-4f);
+    if (r.length > 1e-4f) CHECK(glm::length(glm::vec3(r.rest[1]) - (r.tail - r.head) / r.length) < 1e-4f);
+  }
+  CHECK(roots == 1);
+  std::size_t bones = 0;
+  for (Slot s : allSlots())
+    if (const PartState* p = state.part(s)) bones += p->bones.size();
+  CHECK(rig.bones.size() == bones);
+}
+
+void checkWeights(const Rig& rig, const MergedSurface& skin, const SkinWeights& w) {
+  REQUIRE(w.ok());
+  REQUIRE(w.vertices.size() == skin.mesh.positions.size());
+  const std::vector<std::uint32_t> slots = vertexSlots(skin);
+  std::uint32_t forbidden = bit(Slot::RtThigh) | bit(Slot::RtLowerLeg) | bit(Slot::RtPes) | bit(Slot::Head);
+  int leftLeg = 0;
+  for (std::size_t v = 0; v < w.vertices.size(); ++v) {
+    const VertexWeights& vw = w.vertices[v];
+    INFO("vertex " << v);
+    REQUIRE(vw.count >= 1);
+    REQUIRE(vw.count <= kMaxInfluences);
+    double sum = 0;
+    std::set<int> used;
+    for (int k = 0; k < vw.count; ++k) {
+      CHECK(std::isfinite(vw.weight[std::size_t(k)]));
+      CHECK(vw.weight[std::size_t(k)] > 0.0f);
+      CHECK(vw.joint[std::size_t(k)] < rig.joints.size());
+      CHECK(used.insert(vw.joint[std::size_t(k)]).second);
+      sum += vw.weight[std::size_t(k)];
+    }
+    CHECK(std::fabs(sum - 1.0) < 1e-6);
+    if (slots[v] && (slots[v] & ~kLeftLeg) == 0) {
+      ++leftLeg;
+      for (int k = 0; k < vw.count; ++k) {
+        const RigJoint& j = rig.joints[vw.joint[std::size_t(k)]];
+        INFO("left leg vertex weighs on " << j.name);
+        CHECK((bit(j.slot) & forbidden) == 0);
+      }
+    }
+  }
+  if (rig.find("LtThigh_Femur") >= 0) CHECK(leftLeg > 0);
+}
+
+}  // namespace
+
+TEST_CASE("every animal and example gets one rooted joint tree with valid, unique names", "[rig][examples]") {
+  for (const Case& c : cases()) {
+    INFO(c.name);
+    for (RigNaming naming : {RigNaming::Default, RigNaming::Rigify}) checkHierarchy(*c.state, buildRig(*c.state, naming), naming);
+    const Rig rigify = buildRig(*c.state, RigNaming::Rigify);
+    for (const char* n : {"spine", "spine.001", "thigh.L", "shin.L", "foot.L", "thigh.R", "upper_arm.L", "forearm.L", "hand.L"})
+      if (c.state->part(Slot::Abdomen) && c.state->part(Slot::LtThigh) && c.state->part(Slot::LtUpperArm)) CHECK(rigify.find(n) >= 0);
+  }
+}
+
+TEST_CASE("skin weights: at most four joints a vertex, summing to 1, no left-leg skin on the right leg or head",
+          "[rig][examples]") {
+  for (const Case& c : cases()) {
+    INFO(c.name);
+    const Rig rig = buildRig(*c.state);
+    const MergedSurface skin = mergeCreature(*c.state);
+    REQUIRE(skin.ok());
+    const auto t0 = std::chrono::steady_clock::now();
+    const SkinWeights w = computeSkinWeights(rig, skin);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(ms < 1000.0);
+    checkWeights(rig, skin, w);
+    // Deterministic: the same weights, bit for bit.
+    const SkinWeights again = computeSkinWeights(rig, skin);
+    for (std::size_t v = 0; v < w.vertices.size(); ++v) {
+      CHECK(w.vertices[v].joint == again.vertices[v].joint);
+      CHECK(w.vertices[v].weight == again.vertices[v].weight);
+    }
+  }
+}
+
+TEST_CASE("our own linear blend skinning: the rest pose gives the skin back; a turned left thigh moves only the left leg",
+          "[rig][examples]") {
+  for (const Case& c : cases()) {
+    INFO(c.name);
+    const Rig rig = buildRig(*c.state);
+    const MergedSurface skin = mergeCreature(*c.state);
+    const SkinWeights w = computeSkinWeights(rig, skin);
+    REQUIRE(w.ok());
+    std::vector<JointPose> pose = restPose(rig);
+    const std::vector<glm::mat4> ibm = inverseBindMatrices(rig);
+    const std::vector<glm::vec3> rest = skinPositions(skin.mesh.positions, w, globalTransforms(rig, pose), ibm);
+    float worst = 0;
+    for (std::size_t v = 0; v < rest.size(); ++v) worst = std::max(worst, glm::length(rest[v] - skin.mesh.positions[v]));
+    CHECK(worst < 1e-5f);
+
+    const int thigh = rig.find("LtThigh_Femur");
+    if (thigh < 0) continue;
+    pose[std::size_t(thigh)].rotation = pose[std::size_t(thigh)].rotation * glm::angleAxis(glm::radians(30.0f), glm::vec3(1, 0, 0));
+    const std::vector<glm::vec3> posed = skinPositions(skin.mesh.positions, w, globalTransforms(rig, pose), ibm);
+    const std::vector<std::uint32_t> slots = vertexSlots(skin);
+    const std::uint32_t still = bit(Slot::Head) | bit(Slot::Tail) | bit(Slot::RtThigh) | bit(Slot::RtLowerLeg) |
+                                bit(Slot::RtPes) | bit(Slot::LtUpperArm) | bit(Slot::RtUpperArm) | bit(Slot::LtManus) |
+                                bit(Slot::RtManus) | bit(Slot::LtForearm) | bit(Slot::RtForearm);
+    float stillMoved = 0, footMoved = 1e30f;
+    for (std::size_t v = 0; v < posed.size(); ++v) {
+      const float d = glm::length(posed[v] - skin.mesh.positions[v]);
+      if (slots[v] && (slots[v] & ~still) == 0) stillMoved = std::max(stillMoved, d);
+      if (slots[v] == bit(Slot::LtPes) || slots[v] == bit(Slot::LtLowerLeg)) footMoved = std::min(footMoved, d);
+    }
+    CHECK(stillMoved < 1e-5f);
+    CHECK(footMoved > 0.01f);
+  }
+}
