@@ -1,13 +1,14 @@
 // The choices every mesh export offers, the same on the command line (`assemble`) and in the
 // editor's Export dialog (issue 15 items 1-3, issue 12 item 4): frame and units for OBJ and STL,
-// the material library, normals and UVs for OBJ, the merged glb, and the cage or the smooth
-// surface for all three.
+// the material library, normals and UVs for OBJ, the merged glb, the rig's joint names and bone
+// meshes, and the cage or the smooth surface for all of them.
 #pragma once
 
 #include <optional>
 
 #include "engine/skin/export_surface.h"
 #include "io/export_frame.h"
+#include "io/rig_gltf.h"
 
 namespace bm::io {
 
@@ -21,6 +22,7 @@ struct MeshExportOptions {
   bool uvs = true;       // OBJ and glb: the UV layout
   bool merged = false;   // glb: one welded mesh instead of a node per part
   int smoothLevels = 0;  // 0: the quad cage; 1-3: the Catmull-Clark limit surface after so many levels
+  RigGlbOptions rig;     // the rigged glb: joint names, bone meshes under their joints
 };
 
 // The frame of an OBJ or STL file: the format's default, with what the options say.

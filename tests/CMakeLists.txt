@@ -107,6 +107,7 @@ add_executable(test_io
   io/test_document_io.cpp
   io/test_report_json.cpp
   io/test_skeleton_gltf.cpp
+  io/test_rig_gltf.cpp
   io/test_export.cpp
   io/test_settings_io.cpp
   io/test_writes.cpp

@@ -79,6 +79,7 @@ void runPathAction(EditorApp& app, const std::string& kind, const std::filesyste
   ExportFormat f = kind == "export-obj"        ? ExportFormat::Obj
                    : kind == "export-glb"      ? ExportFormat::Glb
                    : kind == "export-skeleton" ? ExportFormat::Skeleton
+                   : kind == "export-rig"      ? ExportFormat::Rig
                                                : ExportFormat::Stl;
   app.progress = 0.5f;
   const io::MeshExportOptions& options = exportOptionsFor(app, kind);

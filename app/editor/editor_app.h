@@ -161,7 +161,7 @@ struct EditorApp {
   } screenshotDialog;
   // The Export dialog's options per mesh format (export_options.cpp), kept for the session.
   struct ExportDialog {
-    io::MeshExportOptions obj, glb, stl = stlDefaults();
+    io::MeshExportOptions obj, glb, rig, stl = stlDefaults();
     static io::MeshExportOptions stlDefaults() {
       io::MeshExportOptions o;
       o.up = io::kStlDefaultFrame.up;

@@ -1,4 +1,4 @@
-// The Export dialog's options for OBJ, glb and STL (issue 15, issue 12 item 4): what `beastmaster
+// The Export dialog's options for OBJ, glb, STL and the rigged glb (issue 15, issue 12 item 4): what `beastmaster
 // assemble` offers on the command line (io/export_options.h), as radio buttons and checkboxes
 // (each recorded in the layout file, so the gui test can click them). Kept per format for the
 // session: the STL starts at its default frame, Z up in millimetres.
@@ -34,13 +34,14 @@ void choices(EditorApp& app, const char* key, const char* const* names, int coun
 io::MeshExportOptions& exportOptionsFor(EditorApp& app, const std::string& kind) {
   if (kind == "export-stl") return app.exportDialog.stl;
   if (kind == "export-glb") return app.exportDialog.glb;
+  if (kind == "export-rig") return app.exportDialog.rig;
   return app.exportDialog.obj;
 }
 
 void drawExportOptions(EditorApp& app, const std::string& kind) {
   io::MeshExportOptions& o = exportOptionsFor(app, kind);
-  const bool obj = kind == "export-obj", glb = kind == "export-glb", stl = kind == "export-stl";
-  if (!obj && !glb && !stl) return;
+  const bool obj = kind == "export-obj", glb = kind == "export-glb", stl = kind == "export-stl", rig = kind == "export-rig";
+  if (!obj && !glb && !stl && !rig) return;
   ImGui::Separator();
   label("Mesh");
   static const char* const kMesh[] = {"Cage", "Smooth 1", "Smooth 2", "Smooth 3"};
@@ -70,10 +71,22 @@ void drawExportOptions(EditorApp& app, const std::string& kind) {
     ImGui::SameLine();
     ImGui::TextDisabled("glTF: +Y up, metres, normals");
   }
-  if (obj || glb) {
+  if (rig) {
+    label("Joint names");
+    int names = o.rig.naming == RigNaming::Rigify ? 1 : 0;
+    static const char* const kNames[] = {"Slot_Bone (any tool)", "Rigify (spine, thigh.L, ...)"};
+    choices(app, "rignames", kNames, 2, names);
+    o.rig.naming = names ? RigNaming::Rigify : RigNaming::Default;
+  }
+  if (obj || glb || rig) {
     label("Include");
     ImGui::Checkbox("UVs", &o.uvs);
     app.recordItem("export:uvs");
+  }
+  if (rig) {
+    ImGui::SameLine();
+    ImGui::Checkbox("Bone meshes under their joints", &o.rig.boneMeshes);
+    app.recordItem("export:rigbones");
   }
   if (obj) {
     ImGui::SameLine();

@@ -32,6 +32,7 @@ constexpr PathKind kKinds[] = {
     {"export-glb", "Export glb", "Export", ".glb", "glTF binary"},
     {"export-stl", "Export STL", "Export", ".stl", "STL meshes"},
     {"export-skeleton", "Export the skeleton", "Export", ".glb", "glTF binary"},
+    {"export-rig", "Export the rigged creature", "Export", ".glb", "glTF binary"},
     {"screenshot", "Screenshot", "Choose", ".png", "PNG images"},
 };
 

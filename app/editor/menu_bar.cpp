@@ -126,6 +126,9 @@ void drawMenuBar(EditorApp& app) {
     if (ImGui::MenuItem("STL (closed, for printing)...")) openPathDialog(app, "export-stl", suggestedPath(app, ".stl"));
     app.recordItem("menu:Export:STL");
     if (ImGui::MenuItem("Skeleton glb (a node per bone)...")) openPathDialog(app, "export-skeleton", suggestedPath(app, "_skeleton.glb"));
+    if (ImGui::MenuItem("Rigged glb (skinned, a joint hierarchy, poses in Blender)..."))
+      openPathDialog(app, "export-rig", suggestedPath(app, "_rig.glb"));
+    app.recordItem("menu:Export:Rig");
     if (ImGui::MenuItem("Screenshot PNG...")) openPathDialog(app, "screenshot", suggestedPath(app, ".png"));
     app.recordItem("menu:Export:Screenshot");
     ImGui::EndMenu();

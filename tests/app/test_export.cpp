@@ -19,7 +19,7 @@ Document armAndChest() {
 }
 }  // namespace
 
-TEST_CASE("the Export menu writes OBJ, glb, STL and the skeleton, evaluated with the full skin stage", "[export]") {
+TEST_CASE("the Export menu writes OBJ, glb, STL, the skeleton and the rig, evaluated with the full skin stage", "[export]") {
   TempDir tmp;
   io::LoadedLibrary lib = io::loadLibrary({fixtureDir()});
   REQUIRE(lib.library.find("fixture_box"));
@@ -27,7 +27,8 @@ TEST_CASE("the Export menu writes OBJ, glb, STL and the skeleton, evaluated with
   Evaluation shown = evaluate(lib.library, d, {}, &skinStageInteractive);
   REQUIRE(shown.state);
   for (auto [format, name] : {std::pair{ExportFormat::Obj, "c.obj"}, std::pair{ExportFormat::Glb, "c.glb"},
-                              std::pair{ExportFormat::Stl, "c.stl"}, std::pair{ExportFormat::Skeleton, "s.glb"}}) {
+                              std::pair{ExportFormat::Stl, "c.stl"}, std::pair{ExportFormat::Skeleton, "s.glb"},
+                              std::pair{ExportFormat::Rig, "r.glb"}}) {
     INFO(name);
     CommandResult r = exportDocument(lib.library, d, *shown.state, format, tmp.path / name);
     CHECK(r.ok);
@@ -37,6 +38,8 @@ TEST_CASE("the Export menu writes OBJ, glb, STL and the skeleton, evaluated with
   CHECK(obj.find("g Chest") != std::string::npos);
   CHECK(obj.find("g LtForearm") != std::string::npos);
   CHECK(readText(tmp.path / "s.glb").find("LtUpperArm/") != std::string::npos);
+  CHECK(readText(tmp.path / "r.glb").find("\"JOINTS_0\"") != std::string::npos);
+  CHECK(readText(tmp.path / "r.glb").find("LtUpperArm_Humerus") != std::string::npos);
   // A failed export says why and leaves nothing behind.
   CommandResult bad = exportDocument(lib.library, d, *shown.state, ExportFormat::Obj, tmp.path / "missing" / "c.obj");
   CHECK_FALSE(bad.ok);

@@ -10,6 +10,7 @@
 #include "io/export_gltf.h"
 #include "io/export_obj.h"
 #include "io/export_stl.h"
+#include "io/rig_gltf.h"
 #include "io/skeleton_gltf.h"
 
 namespace bm::app {
@@ -23,10 +24,14 @@ CommandResult exportCreature(const CreatureState& state, ExportFormat format, co
     const MergedSurface welded = mergeCreature(state);
     if (!welded.ok()) return {false, "Export: " + welded.error};
     if (welded.groups.empty()) return {false, "Export: the creature has no parts"};
-    const ExportSurface s = exportSurface(welded, io::surfaceOptionsFor(options, format == ExportFormat::Obj, format == ExportFormat::Glb));
+    const bool rig = format == ExportFormat::Rig;
+    const ExportSurface s = exportSurface(welded, io::surfaceOptionsFor(options, format == ExportFormat::Obj,
+                                                                        format == ExportFormat::Glb || rig));
     if (!s.ok()) return {false, "Export: " + s.error};
     if (format == ExportFormat::Obj) {
       w = io::writeObj(file, io::forObj(s, options), io::frameOf(options, io::MeshFormat::Obj), options.mtl);
+    } else if (rig) {
+      w = io::writeRigGlb(file, state, s, options.rig);
     } else if (format == ExportFormat::Glb) {
       io::GlbOptions o;
       o.merged = options.merged;

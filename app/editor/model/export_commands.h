@@ -13,7 +13,7 @@
 
 namespace bm::app {
 
-enum class ExportFormat { Obj, Glb, Stl, Skeleton };
+enum class ExportFormat { Obj, Glb, Stl, Skeleton, Rig };
 
 CommandResult exportCreature(const CreatureState& state, ExportFormat format, const std::filesystem::path& file,
                              const io::MeshExportOptions& options = {});

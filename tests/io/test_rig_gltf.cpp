@@ -1,0 +1,207 @@
+// The rigged glTF (io/rig_gltf.h) on the fixture creature, read back as raw glTF JSON and binary:
+// joint nodes whose own transforms, composed as an importer composes them, undo the inverse bind
+// matrices; skin attributes on every primitive; bone meshes that land on the evaluated bones;
+// deterministic bytes; refusals that write nothing; and the Khronos validator.
+#include <cmath>
+#include <cstring>
+#include <set>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "engine/skin/creature_surface.h"
+#include "io/rig_gltf.h"
+#include "tests/io/evaluated_fixture.h"
+
+using namespace bm;
+using namespace bm::iotest;
+
+namespace {
+
+ExportSurface surfaceOf(const CreatureState& st) {
+  ExportSurface s = exportSurface(mergeCreature(st), {});
+  REQUIRE(s.ok());
+  return s;
+}
+
+Glb encoded(const CreatureState& st, const io::RigGlbOptions& o, const TempDir& tmp, std::string* raw = nullptr) {
+  std::string bytes, error;
+  REQUIRE(io::encodeRigGlb(st, surfaceOf(st), o, bytes, error));
+  writeText(tmp.path / "rig.glb", bytes);
+  if (raw) *raw = bytes;
+  return Glb::read(tmp.path / "rig.glb");
+}
+
+template <typename T>
+std::vector<T> floats(const Glb& g, int accessor, int components) {
+  const Json& a = g.json["accessors"][accessor];
+  const Json& v = g.json["bufferViews"][a["bufferView"].get<int>()];
+  const size_t at = v.value("byteOffset", size_t(0)) + a.value("byteOffset", size_t(0));
+  const size_t n = a["count"].get<size_t>() * size_t(components);
+  REQUIRE(at + n * sizeof(T) <= g.bin.size());
+  std::vector<T> out(n);
+  std::memcpy(out.data(), g.bin.data() + at, n * sizeof(T));
+  return out;
+}
+
+// A node's local matrix from its translation and rotation, as a glTF importer builds it.
+glm::mat4 local(const Json& node) {
+  glm::mat4 m(1.0f);
+  if (node.contains("rotation")) {
+    const Json& r = node["rotation"];
+    m = glm::mat4_cast(glm::quat(r[3].get<float>(), r[0].get<float>(), r[1].get<float>(), r[2].get<float>()));
+  }
+  if (node.contains("translation")) {
+    const Json& t = node["translation"];
+    m[3] = glm::vec4(t[0].get<float>(), t[1].get<float>(), t[2].get<float>(), 1);
+  }
+  return m;
+}
+
+std::vector<glm::mat4> globals(const Glb& g) {
+  const Json& nodes = g.json["nodes"];
+  std::vector<glm::mat4> out(nodes.size(), glm::mat4(1.0f));
+  std::vector<int> parent(nodes.size(), -1);
+  for (size_t i = 0; i < nodes.size(); ++i)
+    for (const Json& c : nodes[i].value("children", Json::array())) parent[c.get<size_t>()] = int(i);
+  for (size_t i = 0; i < nodes.size(); ++i) {  // parents come first in our files
+    REQUIRE(parent[i] < int(i));
+    out[i] = parent[i] < 0 ? local(nodes[i]) : out[size_t(parent[i])] * local(nodes[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("rigged glTF: a joint per moving bone, one skinned mesh, inverse bind matrices that undo the joints",
+          "[io][rig]") {
+  auto st = evaluatedFixtureCreature();
+  TempDir tmp;
+  const Glb g = encoded(*st, {}, tmp);
+  const Json& skins = g.json["skins"];
+  REQUIRE(skins.size() == 1);
+  const Json& joints = skins[0]["joints"];
+  REQUIRE(joints.size() > 5);
+  std::set<std::string> names;
+  for (const Json& j : joints) {
+    const std::string name = g.json["nodes"][j.get<int>()]["name"];
+    CHECK(validJointName(name));
+    CHECK(names.insert(name).second);
+  }
+  for (const char* n : {"Chest_Thoracic01", "Neck_Cervical01", "Head_Skull", "Head_Mandible", "Chest_LtScapula", "LtUpperArm_Humerus"})
+    CHECK(names.count(n));
+  CHECK_FALSE(names.count("Chest_LtRib01"));  // ribs move with their thoracic
+  const std::vector<float> ibm = floats<float>(g, skins[0]["inverseBindMatrices"].get<int>(), 16);
+  REQUIRE(ibm.size() == joints.size() * 16);
+  const std::vector<glm::mat4> world = globals(g);
+  for (size_t k = 0; k < joints.size(); ++k) {
+    glm::mat4 inv;
+    std::memcpy(&inv[0][0], ibm.data() + k * 16, 64);
+    CHECK(inv[0][3] == 0.0f);
+    CHECK(inv[3][3] == 1.0f);
+    const glm::mat4 id = world[joints[k].get<size_t>()] * inv;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) CHECK(std::fabs(id[c][r] - (c == r ? 1.0f : 0.0f)) < 1e-5f);
+  }
+  // One node at the scene's root holds the skinned mesh; every primitive carries the weights.
+  int skinned = 0;
+  for (const Json& n : g.json["nodes"])
+    if (n.contains("skin")) {
+      ++skinned;
+      for (const Json& p : g.json["meshes"][n["mesh"].get<int>()]["primitives"]) {
+        CHECK(p["attributes"].contains("JOINTS_0"));
+        CHECK(p["attributes"].contains("WEIGHTS_0"));
+      }
+      const std::vector<float> w = floats<float>(g, g.json["meshes"][n["mesh"].get<int>()]["primitives"][0]["attributes"]["WEIGHTS_0"].get<int>(), 4);
+      for (size_t v = 0; v < w.size(); v += 4) CHECK(std::fabs(w[v] + w[v + 1] + w[v + 2] + w[v + 3] - 1.0f) < 1e-6f);
+    }
+  CHECK(skinned == 1);
+  CHECK(g.json["scenes"][0]["nodes"].size() == 2);
+  std::string a, b;
+  encoded(*st, {}, tmp, &a);
+  encoded(*st, {}, tmp, &b);
+  CHECK(a == b);
+}
+
+TEST_CASE("rigged glTF: bone meshes under their joints land on the evaluated bones", "[io][rig]") {
+  auto st = evaluatedFixtureCreature();
+  TempDir tmp;
+  io::RigGlbOptions o;
+  o.boneMeshes = true;
+  const Glb g = encoded(*st, o, tmp);
+  const std::vector<glm::mat4> world = globals(g);
+  int checked = 0;
+  for (size_t i = 0; i < g.json["nodes"].size(); ++i) {
+    const Json& n = g.json["nodes"][i];
+    if (!n.contains("mesh") || n.contains("skin")) continue;
+    const std::string name = n["name"];  // <Slot>_<Bone>_mesh
+    const size_t cut = name.find('_');
+    const PartState* part = st->part(*slotFromName(name.substr(0, cut)));
+    REQUIRE(part);
+    const BoneState* bone = part->findBone(name.substr(cut + 1, name.size() - cut - 1 - 5));
+    REQUIRE(bone);
+    const std::vector<float> p = floats<float>(g, g.json["meshes"][n["mesh"].get<int>()]["primitives"][0]["attributes"]["POSITION"].get<int>(), 3);
+    REQUIRE(p.size() == bone->mesh.positions.size() * 3);
+    for (size_t v = 0; v < bone->mesh.positions.size(); ++v) {
+      const glm::vec3 at = glm::vec3(world[i] * glm::vec4(p[3 * v], p[3 * v + 1], p[3 * v + 2], 1));
+      CHECK(glm::length(at - bone->mesh.positions[v]) < 1e-5f);
+    }
+    ++checked;
+  }
+  size_t bones = 0;
+  for (Slot s : allSlots())
+    if (const PartState* p = st->part(s)) bones += p->bones.size();
+  CHECK(size_t(checked) == bones);
+}
+
+TEST_CASE("rigged glTF: Rigify names on the main chains", "[io][rig]") {
+  auto st = evaluatedFixtureCreature();
+  TempDir tmp;
+  io::RigGlbOptions o;
+  o.naming = RigNaming::Rigify;
+  const Glb g = encoded(*st, o, tmp);
+  std::set<std::string> names;
+  for (const Json& n : g.json["nodes"]) names.insert(n["name"].get<std::string>());
+  for (const char* n : {"spine", "spine.001", "spine.002", "jaw", "shoulder.L", "upper_arm.L"}) CHECK(names.count(n));
+}
+
+TEST_CASE("rigged glTF: bad input is refused and nothing is written", "[io][rig]") {
+  auto st = evaluatedFixtureCreature();
+  TempDir tmp;
+  std::string bytes, error;
+  CHECK_FALSE(io::encodeRigGlb(CreatureState{}, surfaceOf(*st), {}, bytes, error));
+  CHECK_THAT(error, Catch::Contains("no bones"));
+  ExportSurface broken = surfaceOf(*st);
+  broken.surface.mesh.positions[0].x = std::nanf("");
+  CHECK_FALSE(io::encodeRigGlb(*st, broken, {}, bytes, error));
+  CHECK_THAT(error, Catch::Contains("finite"));
+  const io::WriteResult w = io::writeRigGlb(tmp.path / "missing" / "rig.glb", *st, surfaceOf(*st));
+  CHECK_FALSE(w.ok);
+  CHECK_FALSE(fs::exists(tmp.path / "missing"));
+  const io::WriteResult bad = io::writeRigGlb(tmp.path / "rig.glb", *st, broken);
+  CHECK_FALSE(bad.ok);
+  CHECK_THAT(bad.error, Catch::Contains("rig.glb"));
+  CHECK_FALSE(fs::exists(tmp.path / "rig.glb"));
+}
+
+TEST_CASE("rigged glTF: the Khronos validator reports no error and no warning", "[io][rig][validator]") {
+  const fs::path validator = fs::path(BM_TEST_TOOLS) / "node_modules" / "gltf-validator";
+  {
+    INFO("no node or no " << validator.string() << " (scripts/deps.sh test installs it)");
+    REQUIRE(fs::exists(validator));
+    REQUIRE(std::system("node --version > /dev/null 2>&1") == 0);
+  }
+  auto st = evaluatedFixtureCreature();
+  TempDir tmp;
+  io::RigGlbOptions o;
+  o.boneMeshes = true;
+  REQUIRE(io::writeRigGlb(tmp.path / "rig.glb", *st, surfaceOf(*st), o).ok);
+  const std::string cmd = "node '" + (fs::path(BM_TEST_TOOLS) / "validate_gltf.js").string() + "' '" +
+                          (tmp.path / "rig.glb").string() + "' > '" + (tmp.path / "out.txt").string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  const std::string out = readText(tmp.path / "out.txt");
+  INFO(out);
+  REQUIRE(rc == 0);
+  const Json report = Json::parse(out);
+  CHECK(report["errors"] == 0);
+  CHECK(report["warnings"] == 0);
+}
