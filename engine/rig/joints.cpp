@@ -157,8 +157,13 @@ void Builder::buildSpine() {
   if (const BoneState* pelvis = bone(Slot::Abdomen, "Pelvis")) {
     Ends e = boneEnds(*pelvis, false);
     if (pelvis->hasJoint("centre")) e.head = pelvis->joint("centre");
-    auto sacral = vertebrae(Slot::Abdomen, false);
-    if (!sacral.empty()) e.tail = boneEnds(*sacral.front(), false).tail;
+    // It points to the sacrum's front, or without a sacrum to the rearmost lumbar's front.
+    auto spine = vertebrae(Slot::Abdomen, false);  // sacral bones first, then by number
+    if (!spine.empty()) {
+      auto n = parseBoneName(spine.front()->name);
+      const bool sacral = n && (n->base == BoneBase::Sacrum || n->base == BoneBase::Synsacrum);
+      e.tail = boneEnds(sacral ? *spine.front() : *spine.back(), false).tail;
+    }
     parent = add(Slot::Abdomen, pelvis, e, -1);
     chains.spine.push_back(parent);
   }
@@ -311,6 +316,7 @@ void Builder::buildAutopod(Slot s) {
     float length = 0;
     for (const auto& [rank, b] : chain) {
       parent = add(s, b, boneEnds(*b, false), parent);
+      if (rank < 2) continue;  // the toe is the phalanges, not the tarsal and metatarsal before them
       joints.push_back(parent);
       length += rig.joints[std::size_t(parent)].length;
     }

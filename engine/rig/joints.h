@@ -41,8 +41,8 @@ namespace bm {
 //            hand or foot joint is the slot's name (LtPes). Letters, digits and underscore only.
 //   Rigify:  the main chains as Blender's Rigify metarigs name them (spine, spine.001, ... from
 //            the pelvis to the skull; tail, tail.001, ...; jaw; shoulder.L, upper_arm.L,
-//            forearm.L, hand.L; thigh.L, shin.L, foot.L, toe.L, toe.L.001 along the middle digit
-//            of the foot); every other joint keeps its default name.
+//            forearm.L, hand.L; thigh.L, shin.L, foot.L, toe.L, toe.L.001, ... along the phalanges
+//            of the foot's longest toe); every other joint keeps its default name.
 enum class RigNaming { Default, Rigify };
 
 struct RigJoint {

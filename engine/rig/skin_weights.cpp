@@ -135,7 +135,20 @@ VertexWeights finish(const Candidates& c, int source) {
 // Per vertex, how much of a joint of slot `s` it keeps: 0 on every vertex the joint may not weigh
 // on (a vertex of a part outside the joint's reach, seam vertices of such a part included),
 // rising smoothly to 1 over `fade` metres of surface (edge paths) away from them.
-std::vector<double> reachFactor(const QuadMesh& mesh, const std::vector<std::uint32_t>& slots, Slot s, double fade) {
+using Adjacency = std::vector<std::vector<std::uint32_t>>;
+
+Adjacency adjacency(const QuadMesh& mesh) {
+  Adjacency next(mesh.positions.size());
+  for (const auto& q : mesh.quads)
+    for (std::size_t k = 0; k < 4; ++k) {
+      next[q[k]].push_back(q[(k + 1) % 4]);
+      next[q[(k + 1) % 4]].push_back(q[k]);
+    }
+  return next;
+}
+
+std::vector<double> reachFactor(const QuadMesh& mesh, const Adjacency& next, const std::vector<std::uint32_t>& slots,
+                                Slot s, double fade) {
   const std::uint32_t allowed = reach(s);
   const std::size_t n = mesh.positions.size();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
@@ -143,9 +156,6 @@ std::vector<double> reachFactor(const QuadMesh& mesh, const std::vector<std::uin
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   for (std::size_t v = 0; v < n; ++v)
     if (slots[v] & ~allowed) dist[v] = 0, open.push({0.0, std::uint32_t(v)});
-  std::vector<std::vector<std::uint32_t>> next(n);
-  for (const auto& q : mesh.quads)
-    for (int k = 0; k < 4; ++k) next[q[std::size_t(k)]].push_back(q[std::size_t((k + 1) % 4)]), next[q[std::size_t((k + 1) % 4)]].push_back(q[std::size_t(k)]);
   while (!open.empty()) {
     const auto [d, v] = open.top();
     open.pop();
@@ -215,13 +225,14 @@ SkinWeights computeSkinWeights(const Rig& rig, const MergedSurface& surface) {
   for (int j : src.joint) isSource[std::size_t(j)] = 1;
   Eigen::VectorXd rhs(static_cast<Eigen::Index>(n));
   std::array<std::vector<double>, kSlotCount> factor;
+  const Adjacency next = adjacency(mesh);
   for (std::size_t j = 0; j < rig.joints.size(); ++j) {
     if (!isSource[j]) continue;  // a joint that is no vertex's source gets no heat at all
     for (std::size_t v = 0; v < n; ++v) rhs[Eigen::Index(v)] = src.joint[v] == int(j) ? sys.heat[v] : 0.0;
     const Eigen::VectorXd w = solver.solve(rhs);
     const Slot s = rig.joints[j].slot;
     std::vector<double>& f = factor[std::size_t(s)];
-    if (f.empty()) f = reachFactor(mesh, slots, s, fadeOf(s, slots, src));
+    if (f.empty()) f = reachFactor(mesh, next, slots, s, fadeOf(s, slots, src));
     for (std::size_t v = 0; v < n; ++v) {
       const double wv = w[Eigen::Index(v)] * (slots[v] == 0 ? 1.0 : f[v]);
       if (wv > kNegligibleHeat) cand[v].offer(wv, int(j));

@@ -15,3 +15,8 @@ add_executable(bench_subdivide bench_subdivide.cpp)
 target_include_directories(bench_subdivide PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_subdivide PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(bench_subdivide PRIVATE bm_io bm_engine benchmark::benchmark)
+
+add_executable(bench_rig bench_rig.cpp)
+target_include_directories(bench_rig PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_rig PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
+target_link_libraries(bench_rig PRIVATE bm_io bm_engine benchmark::benchmark)
