@@ -224,6 +224,19 @@ bm_cli_test(assemble_smooth_mesh_exports CODE 0
        --glb ${BM_CLI_OUT}/smooth/a.glb --merged --stl ${BM_CLI_OUT}/smooth/a.stl --smooth-mesh 2 --up z --units cm
   MAKES ${BM_CLI_OUT}/smooth/a.obj ${BM_CLI_OUT}/smooth/a.mtl ${BM_CLI_OUT}/smooth/a.glb ${BM_CLI_OUT}/smooth/a.stl
   STDOUT_REGEX "wrote [^\n]*a\\.obj \\(welded smooth surface, 2 level\\(s\\), quads, an object, group and material per part, UVs, normals; centimetres, \\+Z up")
+# The rigged glb (issue 14): written with its options; the options alone, or a naming that does not
+# exist, are usage errors that write nothing.
+bm_cli_test(assemble_rig CODE 0
+  ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --rig ${BM_CLI_OUT}/rig/a.glb --rig-names rigify
+       --rig-bones --smooth-mesh 1
+  STDOUT_REGEX "wrote [^\\n]*a\\.glb \\([0-9]+ joints with Rigify names, one skinned mesh \\(smooth surface, 1 level\\(s\\)\\)"
+  MAKES ${BM_CLI_OUT}/rig/a.glb)
+bm_cli_test(assemble_rig_names_without_rig CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json
+            --glb ${BM_CLI_OUT}/rn.glb --rig-names rigify
+            STDERR_REGEX "^beastmaster assemble: --rig-names and --rig-bones need --rig OUT.glb" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/rn.glb)
+bm_cli_test(assemble_rig_bad_names CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json
+            --rig ${BM_CLI_OUT}/bad_rig.glb --rig-names maya
+            STDERR_REGEX "^beastmaster assemble: --rig-names 'maya': expected default or rigify" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/bad_rig.glb)
 bm_cli_test(assemble_units_without_mesh CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --units mm
             STDERR_REGEX "^beastmaster assemble: --up and --units set the frame of --obj and --stl" STDERR_ONE_LINE)
 
