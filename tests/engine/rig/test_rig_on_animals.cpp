@@ -123,6 +123,28 @@ void checkWeights(const Rig& rig, const MergedSurface& skin, const SkinWeights& 
   if (rig.find("LtThigh_Femur") >= 0) CHECK(leftLeg > 0);
 }
 
+float weightOn(const VertexWeights& w, int joint) {
+  for (int k = 0; k < w.count; ++k)
+    if (w.joint[std::size_t(k)] == joint) return w.weight[std::size_t(k)];
+  return 0.0f;
+}
+
+// The largest change of any joint's weight along any edge of the skin. Nearest-bone weights jump
+// by 1 wherever two bones meet; weights that blend never hand a vertex from one joint to another
+// within one edge (on these cages the largest jumps, 0.6-0.9, are between neighbouring toes and at
+// the shoulder, where the bones sit closest under the skin).
+float largestEdgeJump(const MergedSurface& skin, const SkinWeights& w) {
+  float worst = 0;
+  for (const auto& q : skin.mesh.quads)
+    for (std::size_t k = 0; k < 4; ++k) {
+      const VertexWeights& a = w.vertices[q[k]];
+      const VertexWeights& b = w.vertices[q[(k + 1) % 4]];
+      for (int t = 0; t < a.count; ++t) worst = std::max(worst, std::fabs(a.weight[std::size_t(t)] - weightOn(b, a.joint[std::size_t(t)])));
+      for (int t = 0; t < b.count; ++t) worst = std::max(worst, std::fabs(b.weight[std::size_t(t)] - weightOn(a, b.joint[std::size_t(t)])));
+    }
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("every animal and example gets one rooted joint tree with valid, unique names", "[rig][examples]") {
@@ -135,7 +157,7 @@ TEST_CASE("every animal and example gets one rooted joint tree with valid, uniqu
   }
 }
 
-TEST_CASE("skin weights: at most four joints a vertex, summing to 1, no left-leg skin on the right leg or head",
+TEST_CASE("skin weights: at most four joints a vertex, summing to 1, blending along every edge, no left-leg skin on the right leg or head",
           "[rig][examples]") {
   for (const Case& c : cases()) {
     INFO(c.name);
@@ -147,6 +169,7 @@ TEST_CASE("skin weights: at most four joints a vertex, summing to 1, no left-leg
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     CHECK(ms < 1000.0);
     checkWeights(rig, skin, w);
+    CHECK(largestEdgeJump(skin, w) < 0.95f);
     // Deterministic: the same weights, bit for bit.
     const SkinWeights again = computeSkinWeights(rig, skin);
     for (std::size_t v = 0; v < w.vertices.size(); ++v) {
@@ -189,3 +212,4 @@ TEST_CASE("our own linear blend skinning: the rest pose gives the skin back; a t
     CHECK(footMoved > 0.01f);
   }
 }
+
