@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <optional>
@@ -264,16 +265,6 @@ void Builder::buildLimbSegment(Slot s) {
   chains.main[std::size_t(s)] = add(s, main, e, limbParent(s, e.head));
 }
 
-}  // namespace
-
-int Rig::find(std::string_view name) const {
-  for (std::size_t i = 0; i < joints.size(); ++i)
-    if (joints[i].name == name) return int(i);
-  return -1;
-}
-
-namespace {
-
 // A manus or pes: its hand or foot joint, then every digit chain from it.
 void Builder::buildAutopod(Slot s) {
   const PartState* p = state.part(s);
@@ -371,6 +362,12 @@ std::string checkFinite(const CreatureState& state) {
 }
 
 }  // namespace
+
+int Rig::find(std::string_view name) const {
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    if (joints[i].name == name) return int(i);
+  return -1;
+}
 
 Rig buildRig(const CreatureState& state, RigNaming naming) {
   Builder b{state, {}, {}, {}};

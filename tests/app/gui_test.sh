@@ -209,6 +209,14 @@ wait_for '^export:merged '
 click $(centre export:merged)
 click $(centre dialog:ok)
 wait_for '^status ok exported .*creature.glb'
+# Export > Rigged glb with Rigify's joint names (issue 14).
+click $(centre menu:Export)
+wait_for '^menu:Export:Rig '
+click $(centre menu:Export:Rig)
+wait_for '^export:rignames:1 '
+click $(centre export:rignames:1)
+click $(centre dialog:ok)
+wait_for '^status ok exported .*creature_rig.glb'
 # A typed "~/" is the home folder: Export > Screenshot to ~/typed (the extension added), with the
 # default options (clay, fitted to the creature, 1600 on the longer side).
 click $(centre menu:Export)
@@ -256,6 +264,8 @@ assert max(w, h) == 1600 and min(w, h) < 1600, (w, h)
 print("screenshot OK: %dx%d" % (w, h))
 PY
 grep -q '^f ' "$OUT/creature.obj" || fail "the OBJ export has no faces"
+grep -q '"JOINTS_0"' "$OUT/creature_rig.glb" && grep -q '"spine.001"' "$OUT/creature_rig.glb" ||
+  fail "the rigged glb has no skin weights or no Rigify names"
 grep -q '^newmtl Neck' "$OUT/creature.mtl" || fail "the OBJ export has no material library with the parts"
 python3 - "$OUT" <<'PY' || fail "the exports with the dialog's options are not what was asked for"
 import json, struct, sys
