@@ -16,7 +16,7 @@ namespace {
 
 tinygltf::Value number(double v) { return tinygltf::Value(v); }
 
-void addJointNodes(tinygltf::Model& m, const Rig& rig) {
+void addJointNodes(tinygltf::Model& m, const CreatureState& state, const Rig& rig) {
   const std::vector<JointPose> pose = restPose(rig);
   for (std::size_t j = 0; j < rig.joints.size(); ++j) {
     const RigJoint& r = rig.joints[j];
@@ -30,6 +30,12 @@ void addJointNodes(tinygltf::Model& m, const Rig& rig) {
     extras["slot"] = tinygltf::Value(std::string(slotName(r.slot)));
     extras["bone"] = tinygltf::Value(r.bone);
     extras["length"] = number(r.length);
+    const glm::vec3 axis(r.rest[1]);
+    extras["axis"] = tinygltf::Value(tinygltf::Value::Array{number(axis.x), number(axis.y), number(axis.z)});
+    const PartState* part = state.part(r.slot);
+    const BoneState* bone = part ? part->findBone(r.bone) : nullptr;
+    extras["animal"] = tinygltf::Value(part ? part->animal : std::string());
+    extras["inserted"] = tinygltf::Value(bone && bone->inserted);
     n.extras = tinygltf::Value(extras);
     m.nodes.push_back(n);
     if (r.parent >= 0) m.nodes[std::size_t(r.parent)].children.push_back(int(j));
@@ -101,7 +107,7 @@ bool encodeRigGlb(const CreatureState& state, const ExportSurface& s, const RigG
   m.asset.version = "2.0";
   m.asset.generator = "beastmaster";
   m.buffers.emplace_back();
-  addJointNodes(m, rig);
+  addJointNodes(m, state, rig);
   const std::vector<glm::mat4> inverseBind = inverseBindMatrices(rig);
 
   gltf::SurfaceVertices v;

@@ -83,9 +83,19 @@ TEST_CASE("rigged glTF: a joint per moving bone, one skinned mesh, inverse bind 
   REQUIRE(joints.size() > 5);
   std::set<std::string> names;
   for (const Json& j : joints) {
-    const std::string name = g.json["nodes"][j.get<int>()]["name"];
+    const Json& node = g.json["nodes"][j.get<int>()];
+    const std::string name = node["name"];
     CHECK(validJointName(name));
     CHECK(names.insert(name).second);
+    // extras name the slot and bone, and keep the bone's length and axis.
+    const Json& x = node["extras"];
+    const PartState* part = st->part(*slotFromName(x["slot"].get<std::string>()));
+    REQUIRE(part);
+    CHECK(x["animal"] == part->animal);
+    if (!x["bone"].get<std::string>().empty()) CHECK(part->findBone(x["bone"].get<std::string>()));
+    CHECK(x["length"].get<double>() >= 0);
+    const glm::vec3 axis(x["axis"][0].get<float>(), x["axis"][1].get<float>(), x["axis"][2].get<float>());
+    CHECK(std::fabs(glm::length(axis) - 1.0f) < 1e-5f);
   }
   for (const char* n : {"Chest_Thoracic01", "Neck_Cervical01", "Head_Skull", "Head_Mandible", "Chest_LtScapula", "LtUpperArm_Humerus"})
     CHECK(names.count(n));
