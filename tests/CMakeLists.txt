@@ -25,6 +25,7 @@ add_executable(test_engine
   engine/skin/test_uv_unwrap.cpp
   engine/test_validate.cpp
   engine/creature/test_pairing.cpp
+  engine/rig/test_skin_weights.cpp
 )
 target_link_libraries(test_engine PRIVATE bm_engine bm_test_fixtures Catch2::Catch2WithMain)
 target_link_libraries(test_engine PRIVATE TBB::tbb)  # skin tests pin the thread count
