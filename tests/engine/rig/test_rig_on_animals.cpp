@@ -2,7 +2,9 @@
 // built-in animal and the example chimeras, the invariants an artist posing the export relies on.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <set>
 
@@ -44,12 +46,20 @@ struct Case {
 std::vector<Case> cases() {
   static std::vector<Case> all = [] {
     std::vector<Case> c;
-    for (const char* name : {"griffin", "long_necked_dog", "horse_on_cat_legs"}) {
-      io::LoadedDocument ld = io::loadDocument(std::string(BM_ASSETS_DIR) + "/../examples/" + name + ".beast.json");
+    // Every example chimera (assets/examples/*.beast.json), in name order.
+    std::vector<std::filesystem::path> examples;
+    for (const auto& e : std::filesystem::directory_iterator(std::string(BM_ASSETS_DIR) + "/../examples"))
+      if (e.path().string().size() > 11 && e.path().string().substr(e.path().string().size() - 11) == ".beast.json")
+        examples.push_back(e.path());
+    std::sort(examples.begin(), examples.end());
+    REQUIRE(examples.size() >= 3);
+    for (const auto& file : examples) {
+      io::LoadedDocument ld = io::loadDocument(file);
+      INFO(file.string());
       REQUIRE(ld.problems.empty());
       Evaluation ev = evaluate(rigLib(), ld.document, {}, &skinStage);
       REQUIRE(ev.state);
-      c.push_back({name, ev.state});
+      c.push_back({file.filename().string(), ev.state});
     }
     for (const Animal& a : rigLib().animals) {
       Evaluation ev = evaluate(rigLib(), wholeAnimal(a.info.id), {}, &skinStage);
