@@ -8,6 +8,7 @@
 
 #include "engine/rig/skin_weights.h"
 #include "engine/rig/skinning.h"
+#include "engine/skin/creature_surface.h"
 #include "io/gltf_mesh.h"
 #include "io/part_gltf.h"
 
@@ -98,7 +99,11 @@ bool encodeRigGlb(const CreatureState& state, const ExportSurface& s, const RigG
   const Rig rig = buildRig(state, options.naming);
   if (!rig.ok()) return error = rig.error, false;
   const auto t0 = std::chrono::steady_clock::now();
-  const SkinWeights weights = computeSkinWeights(rig, s.surface);
+  // The weights are made on the cage and carried to a smooth surface's levels (as its UVs are).
+  const SkinWeights weights = s.smoothLevels > 0 ? smoothSkinWeights(rig, mergeCreature(state), s.smoothLevels)
+                                                 : computeSkinWeights(rig, s.surface);
+  if (weights.ok() && weights.vertices.size() != s.surface.mesh.positions.size())
+    return error = "the skin is not the creature's welded skin", false;
   if (!weights.ok()) return error = weights.error, false;
   RigGlbStats st;
   st.weightMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

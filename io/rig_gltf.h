@@ -35,7 +35,9 @@ struct RigGlbStats {
   double weightMilliseconds = 0;
 };
 
-// The rig of `state` and the weights of `surface` (which must be its welded skin). False with
+// The rig of `state` and the weights of `surface`, which must be exportSurface(mergeCreature(state))
+// at any smoothing level: the weights are made on the cage and carried through the levels
+// (engine/rig/skin_weights.h smoothSkinWeights). False with
 // `error` when there is no rig (no bones), the surface is not ok or empty, or a coordinate is
 // not finite.
 bool encodeRigGlb(const CreatureState& state, const ExportSurface& surface, const RigGlbOptions& options,

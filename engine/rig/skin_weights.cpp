@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <initializer_list>
 #include <queue>
 
 #include <Eigen/Sparse>
 #include <glm/geometric.hpp>
+
+#include "engine/skin/subdivide.h"
 
 namespace bm {
 namespace {
@@ -183,7 +186,57 @@ double fadeOf(Slot s, const std::vector<std::uint32_t>& slots, const Source& src
   return count ? std::max(sum / count, kMinSourceDistance) : kMinSourceDistance;
 }
 
+// The weighted mean of a few vertices' weights, four largest kept.
+VertexWeights blend(std::initializer_list<const VertexWeights*> from) {
+  std::array<std::pair<int, double>, kMaxInfluences * 4> sum{};
+  int n = 0;
+  const double share = 1.0 / double(from.size());
+  for (const VertexWeights* w : from)
+    for (int k = 0; k < w->count; ++k) {
+      int at = 0;
+      while (at < n && sum[std::size_t(at)].first != w->joint[std::size_t(k)]) ++at;
+      if (at == n) sum[std::size_t(n++)] = {w->joint[std::size_t(k)], 0.0};
+      sum[std::size_t(at)].second += share * double(w->weight[std::size_t(k)]);
+    }
+  std::sort(sum.begin(), sum.begin() + n, [](const auto& a, const auto& b) { return a.first < b.first; });
+  Candidates c;
+  for (int k = 0; k < n; ++k) c.offer(sum[std::size_t(k)].second, sum[std::size_t(k)].first);
+  return finish(c, (*from.begin())->joint[0]);
+}
+
 }  // namespace
+
+SkinWeights subdivideWeights(const QuadMesh& parent, const SkinWeights& weights) {
+  SkinWeights out;
+  if (!weights.ok() || weights.vertices.size() != parent.positions.size()) {
+    out.error = weights.ok() ? "the weights are not the mesh's" : weights.error;
+    return out;
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  edges.reserve(parent.quads.size() * 4);
+  for (const auto& q : parent.quads)
+    for (std::size_t k = 0; k < 4; ++k) edges.push_back(std::minmax(q[k], q[(k + 1) % 4]));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  out.vertices = weights.vertices;
+  out.vertices.reserve(parent.positions.size() + edges.size() + parent.quads.size());
+  const std::vector<VertexWeights>& w = weights.vertices;
+  for (const auto& [a, b] : edges) out.vertices.push_back(blend({&w[a], &w[b]}));
+  for (const auto& q : parent.quads) out.vertices.push_back(blend({&w[q[0]], &w[q[1]], &w[q[2]], &w[q[3]]}));
+  return out;
+}
+
+SkinWeights smoothSkinWeights(const Rig& rig, const MergedSurface& cage, int levels) {
+  SkinWeights w = computeSkinWeights(rig, cage);
+  QuadMesh mesh = cage.mesh;
+  for (int level = 0; level < levels && w.ok(); ++level) {
+    w = subdivideWeights(mesh, w);
+    SubdivideStats st;
+    mesh = subdivideCatmullClark(mesh, 1, nullptr, &st);
+    if (st.levels != 1 || mesh.positions.size() != w.vertices.size()) w.error = "the skin cannot be smoothed: " + st.problem;
+  }
+  return w;
+}
 
 std::vector<std::uint32_t> vertexSlots(const MergedSurface& surface, std::string* error) {
   std::vector<std::uint32_t> slots(surface.mesh.positions.size(), 0);

@@ -61,6 +61,18 @@ struct SkinWeights {
 // quad takes its nearest joint alone.
 SkinWeights computeSkinWeights(const Rig& rig, const MergedSurface& surface);
 
+// `weights` of `parent`'s vertices carried to one Catmull-Clark level of it, in the subdivided
+// mesh's vertex order (engine/skin/subdivide.h: the original vertices, then one edge point per
+// edge by (smaller, larger) index, then one face point per quad): an original vertex keeps its
+// weights, an edge point takes the mean of its edge's two, a face point the mean of its quad's
+// four, then the four largest are kept and normalised as above. So a smooth export has its cage's
+// weights, spread linearly, as its UVs are (engine/skin/export_surface.h), at the cage's cost.
+SkinWeights subdivideWeights(const QuadMesh& parent, const SkinWeights& weights);
+
+// The weights of the export surface made from `cage` at `levels` smoothing levels
+// (engine/skin/export_surface.h): computeSkinWeights on the cage, then subdivideWeights per level.
+SkinWeights smoothSkinWeights(const Rig& rig, const MergedSurface& cage, int levels);
+
 // The slots whose quads use each vertex, as bit masks (bit = slot index).
 std::vector<std::uint32_t> vertexSlots(const MergedSurface& surface, std::string* error = nullptr);
 

@@ -49,21 +49,26 @@ void BM_BuildRig(benchmark::State& s) {
   s.SetLabel(kExamples[s.range(0)] + std::string(", ") + std::to_string(buildRig(st).joints.size()) + " joints");
 }
 
-// The skin weights of the welded surface at `levels` smoothing levels (0: the cage).
-void weights(benchmark::State& s, int creature, int levels) {
+// The skin weights of the welded surface at `levels` smoothing levels (0: the cage), as the rigged
+// export makes them: on the cage, carried through the levels (smoothSkinWeights); with `direct`,
+// bone heat solved on the smooth surface itself, for comparison.
+void weights(benchmark::State& s, int creature, int levels, bool direct = false) {
   const CreatureState& st = example(creature);
   const Rig rig = buildRig(st);
   ExportSurfaceOptions o;
   o.smoothLevels = levels;
   o.uvs = false;
-  const ExportSurface surface = exportSurface(mergeCreature(st), o);
-  for (auto _ : s) benchmark::DoNotOptimize(computeSkinWeights(rig, surface.surface));
+  const MergedSurface cage = mergeCreature(st);
+  const ExportSurface surface = exportSurface(cage, o);
+  for (auto _ : s)
+    benchmark::DoNotOptimize(direct ? computeSkinWeights(rig, surface.surface) : smoothSkinWeights(rig, cage, levels));
   s.SetLabel(kExamples[creature] + std::string(", ") + std::to_string(surface.surface.mesh.positions.size()) +
              " vertices, " + std::to_string(rig.joints.size()) + " joints");
 }
 
 void BM_SkinWeightsCage(benchmark::State& s) { weights(s, int(s.range(0)), 0); }
 void BM_SkinWeightsSmooth(benchmark::State& s) { weights(s, 0, int(s.range(0))); }
+void BM_SkinWeightsSmoothDirect(benchmark::State& s) { weights(s, 0, int(s.range(0)), true); }
 
 void BM_EncodeRigGlb(benchmark::State& s) {
   const CreatureState& st = example(0);
@@ -77,6 +82,7 @@ void BM_EncodeRigGlb(benchmark::State& s) {
 
 BENCHMARK(BM_BuildRig)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SkinWeightsCage)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SkinWeightsSmooth)->DenseRange(1, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinWeightsSmooth)->DenseRange(1, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinWeightsSmoothDirect)->DenseRange(1, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EncodeRigGlb)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -15,6 +15,7 @@
 #include "engine/rig/skin_weights.h"
 #include "engine/rig/skinning.h"
 #include "engine/skin/creature_surface.h"
+#include "engine/skin/export_surface.h"
 #include "engine/skin/skin_stage.h"
 #include "io/document_io.h"
 #include "io/library.h"
@@ -223,3 +224,28 @@ TEST_CASE("our own linear blend skinning: the rest pose gives the skin back; a t
   }
 }
 
+
+TEST_CASE("skin weights of the smooth surface: the cage's carried through the levels, with the same invariants",
+          "[rig][examples]") {
+  for (const Case& c : cases()) {
+    INFO(c.name);
+    const Rig rig = buildRig(*c.state);
+    const MergedSurface cage = mergeCreature(*c.state);
+    const int levels = c.name == "griffin.beast.json" ? 2 : 1;
+    ExportSurfaceOptions o;
+    o.smoothLevels = levels;
+    o.uvs = false;
+    const ExportSurface smooth = exportSurface(cage, o);
+    REQUIRE(smooth.ok());
+    const SkinWeights w = smoothSkinWeights(rig, cage, levels);
+    checkWeights(rig, smooth.surface, w);
+    const std::vector<glm::vec3> rest = skinPositions(smooth.surface.mesh.positions, w,
+                                                      globalTransforms(rig, restPose(rig)), inverseBindMatrices(rig));
+    float worst = 0;
+    for (std::size_t v = 0; v < rest.size(); ++v) worst = std::max(worst, glm::length(rest[v] - smooth.surface.mesh.positions[v]));
+    CHECK(worst < 1e-5f);
+    // The cage's own vertices keep the cage's weights.
+    const SkinWeights onCage = computeSkinWeights(rig, cage);
+    for (std::size_t v = 0; v < cage.mesh.positions.size(); ++v) CHECK(w.vertices[v].joint == onCage.vertices[v].joint);
+  }
+}

@@ -10,6 +10,7 @@
 
 #include "engine/rig/joints.h"
 #include "engine/rig/skin_weights.h"
+#include "engine/skin/subdivide.h"
 
 using namespace bm;
 
@@ -103,4 +104,30 @@ TEST_CASE("skin weights: a skin group that is not a slot, or an empty rig, is re
   CHECK_THAT(computeSkinWeights(rig, l->skin).error, Catch::Contains("Wing"));
   CHECK_FALSE(computeSkinWeights(Rig{}, l->skin).ok());
   CHECK_THAT(buildRig(CreatureState{}).error, Catch::Contains("no bones"));
+}
+
+TEST_CASE("skin weights carried through a subdivision level: the cage's kept, edge and face points the means", "[rig]") {
+  const auto l = leg();
+  const Rig rig = buildRig(l->state);
+  const SkinWeights cage = computeSkinWeights(rig, l->skin);
+  const SkinWeights fine = subdivideWeights(l->skin.mesh, cage);
+  REQUIRE(fine.ok());
+  const QuadMesh child = subdivideCatmullClark(l->skin.mesh, 1, nullptr);
+  REQUIRE(fine.vertices.size() == child.positions.size());
+  const std::size_t v = l->skin.mesh.positions.size();
+  for (std::size_t i = 0; i < v; ++i) CHECK(weightOn(fine.vertices[i], 0) == weightOn(cage.vertices[i], 0));
+  // Quad 0's face point (the last F vertices are the face points, in quad order) is its corners' mean.
+  const auto& q = l->skin.mesh.quads[0];
+  float mean = 0;
+  for (std::uint32_t c : q) mean += weightOn(cage.vertices[c], 0) / 4;
+  CHECK(std::fabs(weightOn(fine.vertices[child.positions.size() - l->skin.mesh.quads.size()], 0) - mean) < 1e-5f);
+  for (const VertexWeights& w : fine.vertices) {
+    float sum = 0;
+    for (int k = 0; k < w.count; ++k) sum += w.weight[std::size_t(k)];
+    CHECK(std::fabs(sum - 1.0f) < 1e-6f);
+  }
+  // Wrong-sized weights are refused.
+  SkinWeights bad = cage;
+  bad.vertices.pop_back();
+  CHECK_FALSE(subdivideWeights(l->skin.mesh, bad).ok());
 }
