@@ -135,9 +135,7 @@ VertexWeights finish(const Candidates& c, int source) {
   return out;
 }
 
-// Per vertex, how much of a joint of slot `s` it keeps: 0 on every vertex the joint may not weigh
-// on (a vertex of a part outside the joint's reach, seam vertices of such a part included),
-// rising smoothly to 1 over `fade` metres of surface (edge paths) away from them.
+// Each vertex's neighbours along the quads' edges.
 using Adjacency = std::vector<std::vector<std::uint32_t>>;
 
 Adjacency adjacency(const QuadMesh& mesh) {
@@ -150,6 +148,9 @@ Adjacency adjacency(const QuadMesh& mesh) {
   return next;
 }
 
+// Per vertex, how much of a joint of slot `s` it keeps: 0 on every vertex the joint may not weigh
+// on (a vertex of a part outside the joint's reach, seam vertices of such a part included),
+// rising smoothly to 1 over `fade` metres of surface (edge paths) away from them.
 std::vector<double> reachFactor(const QuadMesh& mesh, const Adjacency& next, const std::vector<std::uint32_t>& slots,
                                 Slot s, double fade) {
   const std::uint32_t allowed = reach(s);

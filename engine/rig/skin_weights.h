@@ -23,7 +23,7 @@
 //     keeps its four largest weights, drops those under kMinWeight times its largest and is
 //     normalised to sum to 1.
 // One sparse Cholesky factorisation (Eigen's SimplicialLDLT) and one solve per source joint;
-// deterministic (no threads, a fixed order), about 0.1 s for a whole creature's cage
+// deterministic (no threads, a fixed order), 12-25 ms for an example creature's cage
 // (docs/performance.md).
 #pragma once
 
