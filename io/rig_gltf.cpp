@@ -68,7 +68,7 @@ int addBoneMeshes(tinygltf::Model& m, const CreatureState& state, const Rig& rig
     std::vector<glm::vec3> local;
     for (const glm::vec3& p : b->mesh.positions) local.push_back(glm::vec3(inverseBind[std::size_t(rb.joint)] * glm::vec4(p, 1)));
     tinygltf::Node n;
-    n.name = std::string(slotName(rb.slot)) + "_" + rb.bone + "_mesh";
+    n.name = rigSlotName(rb.slot) + "_" + rb.bone + "_mesh";
     n.mesh = gltf::addTriangleMesh(m, n.name, local, gltf::triangleIndices(b->mesh), false);
     m.nodes[std::size_t(rb.joint)].children.push_back(int(m.nodes.size()));
     m.nodes.push_back(n);

@@ -1,4 +1,5 @@
 // Joint names (joints.h, docs/formats.md "Joint names").
+#include <algorithm>
 #include <cctype>
 #include <set>
 #include <string>
@@ -14,6 +15,12 @@ bool validJointName(std::string_view name, RigNaming naming) {
     if (!ok || static_cast<unsigned char>(c) >= 0x80) return false;
   }
   return true;
+}
+
+std::string rigSlotName(Slot s) {
+  std::string name(slotName(s));
+  name.erase(std::remove(name.begin(), name.end(), '#'), name.end());
+  return name;
 }
 
 namespace rig_detail {
@@ -43,7 +50,7 @@ const char* rigifyLimbName(Region r) {
 }  // namespace
 
 std::string defaultJointName(Slot slot, std::string_view bone) {
-  const std::string slotStr(slotName(slot));
+  const std::string slotStr = rigSlotName(slot);
   if (bone.empty()) return slotStr;
   const std::string_view side = sideName(slotSide(slot));
   if (!side.empty() && bone.substr(0, side.size()) == side) bone.remove_prefix(side.size());

@@ -225,7 +225,7 @@ void Builder::buildShoulders() {
 int Builder::limbParent(Slot s, const glm::vec3& head) {
   for (std::optional<Slot> up = proximalSlot(s); up; up = proximalSlot(*up)) {
     const Region r = slotRegion(*up);
-    if (r == Region::Chest && slotRegion(s) == Region::UpperArm) {
+    if (r == Region::Chest && slotRegion(s) == Region::UpperArm && !isExtraSlot(s)) {
       const int scapula = chains.shoulder[slotSide(s) == Side::Left ? 0 : 1];
       if (scapula >= 0) return scapula;
     }
@@ -320,7 +320,7 @@ void Builder::buildAutopod(Slot s) {
 // Every bone that is not a joint moves with one: a rib with its thoracic, others with the nearest
 // joint of their part (else of the creature).
 void Builder::attachOtherBones() {
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* p = state.part(s);
     if (!p) continue;
     for (const BoneState& b : p->bones) {
@@ -349,7 +349,7 @@ void Builder::attachOtherBones() {
 
 std::string checkFinite(const CreatureState& state) {
   bool any = false;
-  for (Slot s : allSlots()) {
+  for (Slot s : allPartSlots()) {
     const PartState* p = state.part(s);
     if (!p) continue;
     for (const BoneState& b : p->bones) {
@@ -379,14 +379,16 @@ Rig buildRig(const CreatureState& state, RigNaming naming) {
   b.buildTail();
   b.buildHead();
   b.buildShoulders();
-  for (Region r : {Region::UpperArm, Region::Forearm, Region::Manus, Region::Thigh, Region::LowerLeg, Region::Pes})
-    for (Side side : {Side::Left, Side::Right}) {
-      const Slot s = slotOf(r, side);
-      if (r == Region::Manus || r == Region::Pes)
-        b.buildAutopod(s);
-      else
-        b.buildLimbSegment(s);
-    }
+  for (int instance = 1; instance <= kMaxSlotInstance; ++instance)
+    for (Region r : {Region::UpperArm, Region::Forearm, Region::Manus, Region::Thigh, Region::LowerLeg, Region::Pes})
+      for (Side side : {Side::Left, Side::Right}) {
+        const std::optional<Slot> s = instanceSlot(slotOf(r, side), instance);
+        if (!s) continue;
+        if (r == Region::Manus || r == Region::Pes)
+          b.buildAutopod(*s);
+        else
+          b.buildLimbSegment(*s);
+      }
   if (b.rig.joints.empty()) {
     b.rig.error = "the creature has no bone that moves on its own (no vertebra, girdle or limb bone)";
     return b.rig;

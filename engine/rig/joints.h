@@ -5,7 +5,9 @@
 // mandible, the scapulae, one long bone per limb segment (humerus; radius, else ulna; femur; tibia
 // or tibiotarsus, else fibula), and in a manus or pes its hand or foot (the carpometacarpus or
 // tarsometatarsus, or where the digits start from several bones a joint of the part's own, named
-// after the slot) and every bone of every digit chain (carpal or tarsal, metapodial, phalanges).
+// after the slot) and every bone of every digit chain (carpal or tarsal, metapodial, phalanges);
+// the extra forelimb pair (wings on a quadruped's back) as the forelimbs, its upper arms hanging
+// from the nearest thoracic.
 // Every other bone (ribs, sternum, clavicle, coracoid, furcula, ulna beside a radius, fibula,
 // patella) moves with a joint: a rib with the thoracic of its number, the others with the
 // nearest joint of their own part (RigBone).
@@ -71,6 +73,10 @@ struct Rig {
 };
 
 Rig buildRig(const CreatureState& state, RigNaming naming = RigNaming::Default);
+
+// A slot as it appears in joint names: its name, the extra pair's without the "#"
+// ("LtUpperArm2" for "LtUpperArm#2").
+std::string rigSlotName(Slot s);
 
 // Whether a joint name is one every tool accepts: letters, digits and underscore (and, for the
 // Rigify names, the dot Rigify uses for its sides and numbers), not empty, not starting with a digit.

@@ -12,7 +12,7 @@ struct RigChains {
   std::vector<int> spine;                   // pelvis (when present) forward to the skull
   std::vector<int> tail;                    // from the sacrum backwards
   int jaw = -1;
-  std::array<int, kSlotCount> main{};       // per slot: its limb segment's joint, its hand or foot (-1: none)
+  std::array<int, kPartSlotCount> main{};   // per slot: its limb segment's joint, its hand or foot (-1: none)
   std::array<int, 2> shoulder{-1, -1};      // left, right scapula
   std::array<std::vector<int>, 2> toe;      // left, right pes: the phalanges of its longest toe
   RigChains() { main.fill(-1); }

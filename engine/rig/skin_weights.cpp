@@ -33,7 +33,8 @@ std::uint32_t bit(Slot s) { return 1u << static_cast<unsigned>(s); }
 // The slots a joint of slot s may weigh on: its own and its neighbours'.
 std::uint32_t reach(Slot s) {
   std::uint32_t m = bit(s);
-  for (Slot n : neighbours(s)) m |= bit(n);
+  for (Slot n : allPartSlots())
+    if (areNeighbours(s, n)) m |= bit(n);
   return m;
 }
 
@@ -242,7 +243,7 @@ SkinWeights smoothSkinWeights(const Rig& rig, const MergedSurface& cage, int lev
 std::vector<std::uint32_t> vertexSlots(const MergedSurface& surface, std::string* error) {
   std::vector<std::uint32_t> slots(surface.mesh.positions.size(), 0);
   for (const MergedGroup& g : surface.groups) {
-    const std::optional<Slot> s = slotFromName(g.name);
+    const std::optional<Slot> s = partSlotFromName(g.name);
     if (!s) {
       if (error) *error = "skin group '" + g.name + "' is not a slot";
       return {};
@@ -278,7 +279,7 @@ SkinWeights computeSkinWeights(const Rig& rig, const MergedSurface& surface) {
   std::vector<char> isSource(rig.joints.size(), 0);
   for (int j : src.joint) isSource[std::size_t(j)] = 1;
   Eigen::VectorXd rhs(static_cast<Eigen::Index>(n));
-  std::array<std::vector<double>, kSlotCount> factor;
+  std::array<std::vector<double>, kPartSlotCount> factor;
   const Adjacency next = adjacency(mesh);
   for (std::size_t j = 0; j < rig.joints.size(); ++j) {
     if (!isSource[j]) continue;  // a joint that is no vertex's source gets no heat at all

@@ -158,7 +158,7 @@ TEST_CASE("rigged glTF: bone meshes under their joints land on the evaluated bon
     ++checked;
   }
   size_t bones = 0;
-  for (Slot s : allSlots())
+  for (Slot s : allPartSlots())
     if (const PartState* p = st->part(s)) bones += p->bones.size();
   CHECK(size_t(checked) == bones);
 }

@@ -54,6 +54,8 @@ std::vector<Case> cases() {
         examples.push_back(e.path());
     std::sort(examples.begin(), examples.end());
     REQUIRE(examples.size() >= 3);
+    // A dog with an eagle's wings on its back (the extra forelimb pair).
+    examples.push_back(std::string(BM_ASSETS_DIR) + "/../../tests/data/documents/winged_dog.beast.json");
     for (const auto& file : examples) {
       io::LoadedDocument ld = io::loadDocument(file);
       INFO(file.string());
@@ -96,9 +98,34 @@ void checkHierarchy(const CreatureState& state, const Rig& rig, RigNaming naming
   }
   CHECK(roots == 1);
   std::size_t bones = 0;
-  for (Slot s : allSlots())
+  for (Slot s : allPartSlots())
     if (const PartState* p = state.part(s)) bones += p->bones.size();
   CHECK(rig.bones.size() == bones);
+}
+
+// A limb chain: fore or hind, side and instance (the extra pair is a chain of its own); -1 for a
+// centre slot.
+int chainOf(Slot s) {
+  if (slotSide(s) == Side::Center) return -1;
+  const Region r = slotRegion(s);
+  const bool fore = r == Region::UpperArm || r == Region::Forearm || r == Region::Manus;
+  return (fore ? 0 : 1) + 2 * (slotSide(s) == Side::Left ? 0 : 1) + 4 * slotInstance(s);
+}
+
+// A vertex of one limb only weighs on that limb's joints and the body's (no bleeding between
+// limbs: the left leg's skin on the right leg, a wing's on the foreleg).
+void checkLimbs(const Rig& rig, const std::vector<std::uint32_t>& slots, const SkinWeights& w) {
+  for (std::size_t v = 0; v < w.vertices.size(); ++v) {
+    int chain = -2;
+    for (Slot s : allPartSlots())
+      if (slots[v] & bit(s)) chain = chain == -2 || chain == chainOf(s) ? chainOf(s) : -1;
+    if (chain < 0) continue;
+    for (int k = 0; k < w.vertices[v].count; ++k) {
+      const RigJoint& j = rig.joints[w.vertices[v].joint[std::size_t(k)]];
+      INFO("vertex " << v << " of one limb weighs on " << j.name);
+      CHECK((chainOf(j.slot) == chain || chainOf(j.slot) == -1));
+    }
+  }
 }
 
 void checkWeights(const Rig& rig, const MergedSurface& skin, const SkinWeights& w) {
@@ -132,6 +159,7 @@ void checkWeights(const Rig& rig, const MergedSurface& skin, const SkinWeights& 
     }
   }
   if (rig.find("LtThigh_Femur") >= 0) CHECK(leftLeg > 0);
+  checkLimbs(rig, slots, w);
 }
 
 float weightOn(const VertexWeights& w, int joint) {
@@ -162,6 +190,13 @@ TEST_CASE("every animal and example gets one rooted joint tree with valid, uniqu
   for (const Case& c : cases()) {
     INFO(c.name);
     for (RigNaming naming : {RigNaming::Default, RigNaming::Rigify}) checkHierarchy(*c.state, buildRig(*c.state, naming), naming);
+    if (c.state->part(Slot::LtUpperArm2)) {
+      const Rig rig = buildRig(*c.state);
+      const int wing = rig.find("LtUpperArm2_Humerus");
+      REQUIRE(wing >= 0);
+      CHECK(rig.joints[std::size_t(rig.joints[std::size_t(wing)].parent)].slot == Slot::Chest);
+      CHECK(rig.find("LtManus2_Carpometacarpus") >= 0);
+    }
     const Rig rigify = buildRig(*c.state, RigNaming::Rigify);
     for (const char* n : {"spine", "spine.001", "thigh.L", "shin.L", "foot.L", "thigh.R", "upper_arm.L", "forearm.L", "hand.L"})
       if (c.state->part(Slot::Abdomen) && c.state->part(Slot::LtThigh) && c.state->part(Slot::LtUpperArm)) CHECK(rigify.find(n) >= 0);
