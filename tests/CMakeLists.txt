@@ -25,6 +25,7 @@ add_executable(test_engine
   engine/skin/test_uv_unwrap.cpp
   engine/test_validate.cpp
   engine/creature/test_pairing.cpp
+  engine/rig/test_skin_weights.cpp
 )
 target_link_libraries(test_engine PRIVATE bm_engine bm_test_fixtures Catch2::Catch2WithMain)
 target_link_libraries(test_engine PRIVATE TBB::tbb)  # skin tests pin the thread count
@@ -107,6 +108,7 @@ add_executable(test_io
   io/test_document_io.cpp
   io/test_report_json.cpp
   io/test_skeleton_gltf.cpp
+  io/test_rig_gltf.cpp
   io/test_export.cpp
   io/test_settings_io.cpp
   io/test_writes.cpp
@@ -223,6 +225,19 @@ bm_cli_test(assemble_smooth_mesh_exports CODE 0
        --glb ${BM_CLI_OUT}/smooth/a.glb --merged --stl ${BM_CLI_OUT}/smooth/a.stl --smooth-mesh 2 --up z --units cm
   MAKES ${BM_CLI_OUT}/smooth/a.obj ${BM_CLI_OUT}/smooth/a.mtl ${BM_CLI_OUT}/smooth/a.glb ${BM_CLI_OUT}/smooth/a.stl
   STDOUT_REGEX "wrote [^\n]*a\\.obj \\(welded smooth surface, 2 level\\(s\\), quads, an object, group and material per part, UVs, normals; centimetres, \\+Z up")
+# The rigged glb (issue 14): written with its options; the options alone, or a naming that does not
+# exist, are usage errors that write nothing.
+bm_cli_test(assemble_rig CODE 0
+  ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --rig ${BM_CLI_OUT}/rig/a.glb --rig-names rigify
+       --rig-bones --smooth-mesh 1
+  STDOUT_REGEX "wrote [^\\n]*a\\.glb \\([0-9]+ joints with Rigify names, one skinned mesh \\(smooth surface, 1 level\\(s\\)\\)"
+  MAKES ${BM_CLI_OUT}/rig/a.glb)
+bm_cli_test(assemble_rig_names_without_rig CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json
+            --glb ${BM_CLI_OUT}/rn.glb --rig-names rigify
+            STDERR_REGEX "^beastmaster assemble: --rig-names and --rig-bones need --rig OUT.glb" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/rn.glb)
+bm_cli_test(assemble_rig_bad_names CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json
+            --rig ${BM_CLI_OUT}/bad_rig.glb --rig-names maya
+            STDERR_REGEX "^beastmaster assemble: --rig-names 'maya': expected default or rigify" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/bad_rig.glb)
 bm_cli_test(assemble_units_without_mesh CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --units mm
             STDERR_REGEX "^beastmaster assemble: --up and --units set the frame of --obj and --stl" STDERR_ONE_LINE)
 
@@ -313,6 +328,13 @@ add_test(NAME blender_imports_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bl
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender_out)
 set_tests_properties(blender_imports_griffin PROPERTIES LABELS cli TIMEOUT 120)
 
+# The griffin's rigged glb (issue 14): valid under the Khronos validator without a warning, read by
+# Blender 3.4 as one armature and one skinned mesh, and a turned left thigh moves the left leg
+# alone (about 5 s).
+add_test(NAME blender_poses_rigged_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/blender_rig_check.sh $<TARGET_FILE:beastmaster>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/blender_rig_out)
+set_tests_properties(blender_poses_rigged_griffin PROPERTIES LABELS cli TIMEOUT 120)
+
 # The griffin's glb exports pass the Khronos validator without a warning and hold the OBJ's
 # surface, UVs and normals.
 add_test(NAME glb_exports_griffin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/glb_check.sh $<TARGET_FILE:beastmaster>
@@ -356,6 +378,7 @@ target_sources(test_rules_animals PRIVATE engine/skin/test_subdivide_on_animals.
 target_sources(test_rules_animals PRIVATE engine/skin/test_skin_on_animals.cpp)  # closed skins, bones under them, locality
 target_sources(test_rules_animals PRIVATE engine/skin/test_uv_on_animals.cpp)  # the UV unwrap on whole creatures
 target_sources(test_rules_animals PRIVATE engine/advice/test_plausibility.cpp)  # plausibility advice on the animals
+target_sources(test_rules_animals PRIVATE engine/rig/test_rig_on_animals.cpp)  # joints, weights, skinning
 catch_discover_tests(test_rules_animals PROPERTIES LABELS rules_animals)
 
 if(BM_BUILD_BENCH)
