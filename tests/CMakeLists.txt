@@ -230,7 +230,7 @@ bm_cli_test(assemble_smooth_mesh_exports CODE 0
 bm_cli_test(assemble_rig CODE 0
   ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --rig ${BM_CLI_OUT}/rig/a.glb --rig-names rigify
        --rig-bones --smooth-mesh 1
-  STDOUT_REGEX "wrote [^\\n]*a\\.glb \\([0-9]+ joints with Rigify names, one skinned mesh \\(smooth surface, 1 level\\(s\\)\\)"
+  STDOUT_REGEX "wrote [^(]*a\\.glb \\([0-9]+ joints with Rigify names, one skinned mesh \\(smooth surface, 1 level\\(s\\)\\)"
   MAKES ${BM_CLI_OUT}/rig/a.glb)
 bm_cli_test(assemble_rig_names_without_rig CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json
             --glb ${BM_CLI_OUT}/rn.glb --rig-names rigify
