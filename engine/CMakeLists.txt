@@ -14,6 +14,7 @@ add_library(bm_engine STATIC
   builder/skeleton.cpp
   builder/skin.cpp
   builder/skin_digits.cpp
+  builder/skin_features.cpp
   builder/skin_enclose.cpp
   document.cpp
   mesh.cpp

@@ -171,6 +171,8 @@ void readLimb(Reader& r, const json& obj, const std::string& key, builder::LimbS
   if (limb.girth.size() != 6) r.error(p + "girth", "expected 6 skin diameters (proximal, mid upper, middle joint, mid lower, distal joint, mid autopod)");
   r.number(*l, "chord", p, limb.chord, false, 0, 100);
   r.number(*l, "span", p, limb.span, false, 0, 100);
+  if (fore) r.number(*l, "membrane", p, limb.membrane, false, 0, 10);
+  if (fore) r.number(*l, "membraneRoot", p, limb.membraneRoot, false, 0, 100);
   const json* digits = r.member(*l, "digits", p + "digits", true);
   if (!digits) return;
   if (!digits->is_array() || digits->empty()) return r.error(p + "digits", "expected a non-empty array of digits");
@@ -261,6 +263,8 @@ ordered_json limbJson(const builder::LimbSpec& l, bool fore) {
   j["girth"] = g;
   if (l.chord > 0) j["chord"] = num(l.chord);
   if (l.span > 0) j["span"] = num(l.span);
+  if (fore && l.membrane > 0) j["membrane"] = num(l.membrane);
+  if (fore && l.membraneRoot > 0) j["membraneRoot"] = num(l.membraneRoot);
   ordered_json digits = ordered_json::array();
   for (const builder::DigitSpec& d : l.digits) {
     ordered_json dj;
@@ -373,6 +377,9 @@ SpecimenReadResult parseSpecimen(const std::string& text, const std::string& fil
     r.number(*h, "earRound", p, s.head.earRound, false, 0, 1);
     r.number(*h, "hornLength", p, s.head.hornLength, false, 0, 10);
     r.number(*h, "nose", p, s.head.nose, false, 0, 10);
+    r.number(*h, "hornCurve", p, s.head.hornCurve, false, 0, 180);
+    r.number(*h, "hornBase", p, s.head.hornBase, false, 0, 10);
+    r.number(*h, "mane", p, s.head.mane, false, 0, 10);
     r.number(*h, "margin", p, s.head.margin, false, 0, 1);
   }
   if (const json* n = r.object(root, "neckTail", "neckTail", true)) {
@@ -382,6 +389,8 @@ SpecimenReadResult parseSpecimen(const std::string& text, const std::string& fil
     r.number(*n, "tailBase", p, s.neckTail.tailBase, true, 0.001f, 100);
     r.number(*n, "tailTip", p, s.neckTail.tailTip, true, 0.001f, 100);
     r.number(*n, "tailFan", p, s.neckTail.tailFan, false, 0, 100);
+    r.number(*n, "tailTuft", p, s.neckTail.tailTuft, false, 0, 100);
+    r.number(*n, "dewlap", p, s.neckTail.dewlap, false, 0, 100);
   }
   const json* trunk = r.member(root, "trunk", "trunk", true);
   if (trunk) {
@@ -479,6 +488,9 @@ std::string specimenToJson(const builder::Specimen& s) {
   h["earRound"] = num(s.head.earRound);
   h["hornLength"] = num(s.head.hornLength);
   if (s.head.nose > 0) h["nose"] = num(s.head.nose);  // written only where there is one
+  if (s.head.hornCurve > 0) h["hornCurve"] = num(s.head.hornCurve);  // these too
+  if (s.head.hornBase > 0) h["hornBase"] = num(s.head.hornBase);
+  if (s.head.mane > 0) h["mane"] = num(s.head.mane);
   h["margin"] = num(s.head.margin);
   j["head"] = h;
   ordered_json n;
@@ -487,6 +499,8 @@ std::string specimenToJson(const builder::Specimen& s) {
   n["tailBase"] = num(s.neckTail.tailBase);
   n["tailTip"] = num(s.neckTail.tailTip);
   n["tailFan"] = num(s.neckTail.tailFan);
+  if (s.neckTail.tailTuft > 0) n["tailTuft"] = num(s.neckTail.tailTuft);
+  if (s.neckTail.dewlap > 0) n["dewlap"] = num(s.neckTail.dewlap);
   j["neckTail"] = n;
   ordered_json trunk = ordered_json::array();
   for (const builder::GirthStation& g : s.trunk) {

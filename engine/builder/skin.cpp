@@ -140,8 +140,15 @@ CrossSection headRingSection(const Specimen& s, const Layout& L) {
   // Backwards over the occiput and forwards to fill the throat under the jaw.
   c.halfHeight += occiput * 0.75f;
   c.offset = -occiput * 0.1f;
-  return c;
+  return skin_detail::withMane(c, s.head.mane, 1.0f);
 }
+
+// The mane's share over the cranium's first ring (the rest of the head is the face).
+constexpr float kManeOverCranium = 0.85f;
+// A curved horn (a bull's) grows from the head tube's span between the back of the cranium and
+// the orbits, from the column next to the top (16 around: column 0 is astride the midline).
+constexpr int kCurvedHornRing = 1;
+constexpr int kCurvedHornColumn = 1;
 
 // ----- the limb joint frames (left), shared by neighbouring parts -----------------------------
 
@@ -466,6 +473,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
         cs.offset = top.offset * u;
       }
       cs.halfHeight *= 1.1f;
+      cs = skin_detail::withMane(cs, s.head.mane, skin_detail::maneShareAlongNeck(u));
+      cs = skin_detail::withDewlap(cs, s.neckTail.dewlap, u);
       st.push_back({prev, cs});
     }
     st.push_back({headRing, headRingSection(s, L)});
@@ -545,6 +554,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       x.halfHeight = (cran ? h.craniumHeight : h.snoutHeight) / 2 * taper + m;
       if (i == 1) x.halfHeight = lerp(h.craniumHeight, h.snoutHeight, 0.3f) / 2 + m + h.stop * 0.5f;
       x.exponent = 2.2f;
+      // A mane covers the back of the cranium and ends in a ruff before the eyes.
+      if (i == 0) x = skin_detail::withMane(x, h.mane, kManeOverCranium);
       st.push_back({prev, x});
     }
     Tube t = tube(b, st, 16);
@@ -594,7 +605,9 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       const glm::vec3 dir = L.skullUp * std::cos(p) + glm::vec3(0.45f, 0, 0) - L.skullAxis * std::sin(p);
       lump(1, 2, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f, h.earRound);
     }
-    if (h.hornLength > 0) lump(2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
+    if (h.hornLength > 0 && h.hornCurve > 0)
+      skin_detail::curvedHorns(b, t, kCurvedHornRing, kCurvedHornColumn, h, glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+    else if (h.hornLength > 0) lump(2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
   }
   // --- tail ---
   if (s.hasTailPart) {
@@ -617,6 +630,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       if (s.neckTail.tailFan > 0) x.halfWidth = std::max(x.halfWidth, s.neckTail.tailFan * 0.5f * u);
       st.push_back({prev, x});
     }
+    if (s.neckTail.tailTuft > 0) st = skin_detail::withTailTuft(st, s.neckTail.tailTuft, st.back().frame.tangent);
     st = refined(st, 8);
     Tube t = tube(b, st, 8);
     addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
@@ -640,7 +654,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   {
     const auto [t, cap] =
         limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
-    if (s.fore.separateToes && s.plan != BodyPlan::Bird)
+    if (skin_detail::isCloven(s.fore)) skin_detail::clovenClaws(at(Slot::LtManus), cap, s.fore, s.fore.girth[5]);
+    else if (s.fore.separateToes && s.plan != BodyPlan::Bird)
       skin_detail::liftToes(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
     else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird)
       skin_detail::clawLumps(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
@@ -650,7 +665,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   {
     const auto [t, cap] =
         limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
-    if (s.hind.separateToes) skin_detail::liftToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+    if (skin_detail::isCloven(s.hind)) skin_detail::clovenClaws(at(Slot::LtPes), cap, s.hind, s.hind.girth[5]);
+    else if (s.hind.separateToes) skin_detail::liftToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
     else if (s.hind.claw > 0) skin_detail::clawLumps(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
   }
 

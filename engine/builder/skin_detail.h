@@ -55,6 +55,29 @@ void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, cons
 // raised one (a dewclaw); the lumps' vertices go into b.shaped.
 void clawLumps(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones);
 
+// ----- the features of the chimeras' animals (skin_features.cpp) -----------------------------
+
+// A mane (HeadSpec::mane) on a neck or head ring: the section thickened by `mane` metres times
+// `share` (0 none .. 1 full), over the top and sides more than under the throat.
+CrossSection withMane(const CrossSection& c, float mane, float share);
+// The mane's share along the neck, at u from the chest's border (0) to the head's (1).
+float maneShareAlongNeck(float u);
+// A dewlap (NeckTailSpec::dewlap): the neck's section at u (as above) deepened downwards only.
+CrossSection withDewlap(const CrossSection& c, float dewlap, float u);
+// A tail tuft (NeckTailSpec::tailTuft): the tail's stations `st` (base first) swell into a
+// spindle over the tip and past it along `tipDir`; returns the new stations.
+std::vector<Station> withTailTuft(const std::vector<Station>& st, float tuft, const glm::vec3& tipDir);
+// Curved horns (HeadSpec::hornCurve > 0): from the head tube's quad (ring span `ring`, column
+// `column`) and its mirror image, a horn of h.hornLength grows sideways and turns forwards by
+// h.hornCurve degrees and up, tapering to a point; its vertices go into b.shaped.
+void curvedHorns(Builder& b, const Tube& head, int ring, int column, const HeadSpec& h, const glm::vec3& forward,
+                 const glm::vec3& up);
+
+// A cloven hoof: the sole cap `cap` of a hoof's tube split into two claws (digits III and IV)
+// with the cleft between them; true when the limb's hoof stands on two digits (a bull's).
+bool isCloven(const LimbSpec& l);
+void clovenClaws(Builder& b, const Cap& cap, const LimbSpec& l, float hoofHeight);
+
 // Fits a part's skin around its bones: bones kept on their own side of every cut (any bone moved
 // by over a tenth of its size is named in stats.clampedBones), rings widened where a bone reaches
 // past the skin, then checked (engine/mesh_checks.h).

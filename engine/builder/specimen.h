@@ -70,6 +70,11 @@ struct LimbSpec {
   std::vector<float> girth;
   float chord = 0;      // birds: wing chord at the wrist (trailing flap behind the bones)
   float span = 0;       // birds: how far the wing's skin reaches past the last phalanx
+  // A bat's wing (forelimb only): the thickness of a membrane stretched between digits II-V and
+  // back along the forearm and upper arm to the body side; 0, none. With it `chord` is the
+  // membrane's reach behind the wrist and `membraneRoot` its length along the flank.
+  float membrane = 0;
+  float membraneRoot = 0;
 };
 
 struct SpineSpec {
@@ -109,6 +114,10 @@ struct HeadSpec {
   float earLength = 0, earWidth = 0, earPitch = 30;  // ears: 0 length = none
   float earRound = 0;        // ear tips: 0 pointed (dog, cat, horse) .. 1 round (bear)
   float hornLength = 0;      // ossicones / horns
+  float hornCurve = 0;       // degrees a horn turns from sideways to forwards along its length
+                             // (a bull's); 0: a short straight horn upwards (ossicones)
+  float hornBase = 0;        // a curved horn's diameter at its root, metres
+  float mane = 0;            // a mane's thickness over the neck and the back of the head; 0: none
   float nose = 0;            // a nose standing out of a flat face (human), metres; 0: none
   float margin = 0.01f;      // soft tissue over the skull
 };
@@ -117,6 +126,8 @@ struct NeckTailSpec {
   float neckBase = 0.15f, neckTop = 0.1f;  // skin diameters at the chest and at the head
   float tailBase = 0.05f, tailTip = 0.01f;
   float tailFan = 0;  // birds: width of the tail feathers' fan at its end
+  float tailTuft = 0; // a tuft (a lion's) or switch (a bull's) at the tail's end: its diameter; 0: none
+  float dewlap = 0;   // a fold of skin hanging under the neck (cattle): its depth, metres; 0: none
 };
 
 struct Specimen {
