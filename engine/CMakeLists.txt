@@ -15,6 +15,7 @@ add_library(bm_engine STATIC
   builder/skin.cpp
   builder/skin_digits.cpp
   builder/skin_features.cpp
+  builder/skin_membrane.cpp
   builder/skin_enclose.cpp
   document.cpp
   mesh.cpp

@@ -157,6 +157,7 @@ void readLimb(Reader& r, const json& obj, const std::string& key, builder::LimbS
   else if (tip == "nail") limb.tip = Tip::Nail;
   else r.error(p + "tip", "expected claw, hoof or nail, got '" + tip + "'");
   r.boolean(*l, "separateToes", p, limb.separateToes);
+  r.boolean(*l, "cloven", p, limb.cloven);
   r.number(*l, "claw", p, limb.claw, false, 0, 10);
   if (fore) r.number(*l, "clavicle", p, limb.clavicle, false, 0, 10);
   else r.number(*l, "patella", p, limb.patella, false, 0, 10);
@@ -248,6 +249,7 @@ ordered_json limbJson(const builder::LimbSpec& l, bool fore) {
   j["carpal"] = num(l.carpal);
   j["tip"] = tipName(l.tip);
   if (l.separateToes) j["separateToes"] = true;
+  if (l.cloven) j["cloven"] = true;
   if (l.claw > 0) j["claw"] = num(l.claw);
   if (fore && l.clavicle > 0) j["clavicle"] = num(l.clavicle);
   if (!fore && l.patella > 0) j["patella"] = num(l.patella);

@@ -150,6 +150,23 @@ constexpr float kManeOverCranium = 0.85f;
 constexpr int kCurvedHornRing = 1;
 constexpr int kCurvedHornColumn = 1;
 
+// A bat's arm: its rings drawn out backwards into the membrane, from `membraneRoot` along the
+// flank to `chord` behind the wrist, bowed out behind the elbow by kPlagioBulge of the chord
+// (the plagiopatagium's trailing edge runs on to the hind limb).
+constexpr float kPlagioBulge = 0.2f;
+void membraneArm(const LimbSpec& l, std::vector<Station>& upper, std::vector<Station>& lower) {
+  const float a = l.upper.length, total = l.upper.length + l.lower.length;
+  const float along[5] = {0, 0.5f * a / total, a / total, (a + 0.5f * l.lower.length) / total, 1};
+  Station* rings[5] = {&upper[0], &upper[1], &upper[2], &lower[1], &lower[2]};
+  const float girth[5] = {l.girth[0], l.girth[1], l.girth[2], l.girth[3], l.girth[4]};
+  for (int i = 0; i < 5; ++i) {
+    const float u = along[i];
+    const float behind = lerp(l.membraneRoot, l.chord, u) + kPlagioBulge * l.chord * std::sin(3.14159265f * u);
+    rings[i]->section = skin_detail::membraneSection(girth[i], behind);
+  }
+  lower[0].section = upper[2].section;  // the elbow's ring is shared
+}
+
 // ----- the limb joint frames (left), shared by neighbouring parts -----------------------------
 
 struct LimbRings {
@@ -158,11 +175,12 @@ struct LimbRings {
 
 LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, const Layout& L) {
   const bool wing = fore && s.plan == BodyPlan::Bird;
+  const bool membrane = fore && l.membrane > 0;
   const glm::vec3* d = ly.dir;
   const std::vector<float>& g = l.girth;
   // Out of the trunk: mostly lateral, leaning along the bone.
   const glm::vec3 t0 = glm::normalize(glm::vec3(1, 0, 0) * 0.9f + d[0] * 0.6f);
-  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, wing ? glm::vec3(0, 0, 1) : L.cranial)};
+  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, wing || membrane ? glm::vec3(0, 0, 1) : L.cranial)};
   auto section = [&](float dia, float chordFrac) {
     CrossSection c = circle(dia);
     if (wing && chordFrac > 0) {
@@ -184,6 +202,7 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   if (!fore && s.plan == BodyPlan::Quadruped) root.halfHeight *= 1.3f;
   r.upper = {{f0, root}, {fMidU, section(g[1], 0.75f)}, {f1, section(g[2], 0.95f)}};
   r.lower = {{f1, section(g[2], 0.95f)}, {fMidL, section(g[3], 1.0f)}, {f2, section(g[4], 0.95f)}};
+  if (membrane) membraneArm(l, r.upper, r.lower);
   // The autopod: across the digits, flattened, ending in a rounded toe or hoof.
   float spanAcross = 0;
   for (const DigitSpec& dg : l.digits) spanAcross = std::max(spanAcross, std::fabs(dg.offset) + dg.diameter);
@@ -375,7 +394,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   std::array<Builder, kSlotCount> B;
   SkinStats stats;
   auto at = [&](Slot sl) -> Builder& { return B[static_cast<int>(sl)]; };
-  const LimbRings fore = limbRings(s, withJointGirths(s, s.fore, L.fore, true, bones), L.fore, true, L);
+  LimbRings fore = limbRings(s, withJointGirths(s, s.fore, L.fore, true, bones), L.fore, true, L);
+  if (s.fore.membrane > 0) fore.autopod = skin_detail::membraneHand(s.fore, fore.lower.back(), bones[static_cast<int>(Slot::LtManus)]);
   const LimbRings hind = limbRings(s, withJointGirths(s, s.hind, L.hind, false, bones), L.hind, false, L);
 
   // Spine-line points: the chest-abdomen cut at the thoracolumbar junction.
@@ -654,7 +674,14 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   {
     const auto [t, cap] =
         limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
-    if (skin_detail::isCloven(s.fore)) skin_detail::clovenClaws(at(Slot::LtManus), cap, s.fore, s.fore.girth[5]);
+    if (s.fore.membrane > 0) {
+      skin_detail::thumbClaw(at(Slot::LtManus), t, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+      // The hand's rings are laid around its finger bones already; the fitting's widening and
+      // pushes, made for round tubes, would blow a long flat section up across its plane.
+      Builder& hand = at(Slot::LtManus);
+      hand.fit.clear();
+      for (std::uint32_t v = 0; v < hand.mesh.positions.size(); ++v) hand.shaped.push_back(v);
+    } else if (skin_detail::isCloven(s.fore)) skin_detail::clovenClaws(at(Slot::LtManus), cap, s.fore, s.fore.girth[5]);
     else if (s.fore.separateToes && s.plan != BodyPlan::Bird)
       skin_detail::liftToes(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
     else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird)

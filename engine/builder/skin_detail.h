@@ -74,9 +74,23 @@ void curvedHorns(Builder& b, const Tube& head, int ring, int column, const HeadS
                  const glm::vec3& up);
 
 // A cloven hoof: the sole cap `cap` of a hoof's tube split into two claws (digits III and IV)
-// with the cleft between them; true when the limb's hoof stands on two digits (a bull's).
+// with the cleft between them; true when the limb asks for it (LimbSpec::cloven) and its hoof
+// stands on two digits (a bull's).
 bool isCloven(const LimbSpec& l);
 void clovenClaws(Builder& b, const Cap& cap, const LimbSpec& l, float hoofHeight);
+
+// ----- a bat's wing (skin_membrane.cpp; LimbSpec::membrane) ----------------------------------
+
+// An arm ring of the wing: `thickness` over the bone at the leading edge, the membrane reaching
+// `behind` metres back from the bone (the frame's up is forwards in the wing's plane).
+CrossSection membraneSection(float thickness, float behind);
+// The hand's stations from the wrist ring `wrist` out to the tip of digit III: each section
+// spans from the leading digits to the trailing edge between the tips of V, IV and III, and is
+// as thick as the membrane or the finger bones in it (manusBones, the part's bones).
+std::vector<Station> membraneHand(const LimbSpec& l, const Station& wrist, const std::vector<Bone>& manusBones);
+// The thumb (digit I) lifted out of the hand tube's leading edge at the wrist along its bones,
+// ending in a claw; its vertices go into b.shaped.
+void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vector<Bone>& manusBones);
 
 // Fits a part's skin around its bones: bones kept on their own side of every cut (any bone moved
 // by over a tenth of its size is named in stats.clampedBones), rings widened where a bone reaches

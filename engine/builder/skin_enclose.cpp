@@ -344,10 +344,11 @@ struct Fitting {
             best = &f;
           }
         }
-        if (!best) continue;
-        const RingBasis basis = ringBasis(best->frame);
-        const glm::vec3 axisPoint = best->frame.centre + basis.tangent * glm::dot(p - best->frame.centre, basis.tangent);
-        for (int k = 0; k < 8 && !pointInside(closed, p); ++k) p = axisPoint + (p - axisPoint) * 0.85f;
+        if (best) {  // a part without rings (a bat's hand) goes straight to its centroid
+          const RingBasis basis = ringBasis(best->frame);
+          const glm::vec3 axisPoint = best->frame.centre + basis.tangent * glm::dot(p - best->frame.centre, basis.tangent);
+          for (int k = 0; k < 8 && !pointInside(closed, p); ++k) p = axisPoint + (p - axisPoint) * 0.85f;
+        }
         for (int k = 0; k < 12 && !pointInside(closed, p); ++k) p = centroid + (p - centroid) * 0.92f;
         ++stats.bonePointsClamped;
       }

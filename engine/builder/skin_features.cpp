@@ -152,7 +152,7 @@ void curvedHorns(Builder& b, const Tube& head, int ring, int column, const HeadS
 }
 
 bool isCloven(const LimbSpec& l) {
-  if (l.tip != Tip::Hoof) return false;
+  if (l.tip != Tip::Hoof || !l.cloven) return false;
   int bearing = 0;
   for (const DigitSpec& d : l.digits)
     if (!d.phalanges.empty() && d.raise <= 0) ++bearing;

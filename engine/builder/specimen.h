@@ -75,6 +75,8 @@ struct LimbSpec {
   // membrane's reach behind the wrist and `membraneRoot` its length along the flank.
   float membrane = 0;
   float membraneRoot = 0;
+  // A hoof on two digits (III and IV) split into two claws at the sole (a bull's cloven hoof).
+  bool cloven = false;
 };
 
 struct SpineSpec {
