@@ -320,7 +320,7 @@ TEST_CASE("Every built-in animal stands on its own feet, and Stand leaves it as 
     REQUIRE(placeWholeAnimal(w.m, a.info.id).ok);
     for (const PartPlacement& p : w.m.current.doc.parts) CHECK(p.translate == glm::vec3(0));
     const std::vector<float> feet = footHeights(w.m.current.doc);
-    CHECK(feet.size() == (a.info.stance == Stance::Avian || a.info.id == "human" || a.info.id == "trex" ? 2u : 4u));
+    CHECK(feet.size() == (a.info.stance == Stance::Avian || a.info.id == "human" || a.info.id == "trex" || a.info.id == "bat" ? 2u : 4u));
     for (float y : feet) CHECK(std::abs(y) < 1e-4f);
     const EditorSnapshot before = w.m.current;
     CommandResult r = standCreature(w.m);

@@ -329,7 +329,7 @@ TEST_CASE("every connection kind survives random placements: tiny and huge scale
 }
 
 TEST_CASE("connecting an animal's own spine where it sits keeps its vertebra count", "[rules][animals][typeB]") {
-  for (const char* id : {"dog", "cat", "horse", "bear", "eagle", "crocodile", "giraffe", "human", "trex"}) {
+  for (const char* id : {"dog", "cat", "horse", "bear", "eagle", "crocodile", "giraffe", "human", "trex", "lion", "bull", "bat"}) {
     if (!lib().find(id)) continue;
     INFO(id);
     Document d;

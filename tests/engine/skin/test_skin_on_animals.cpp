@@ -71,7 +71,7 @@ int engineCount(const CreatureState& st) {
 
 TEST_CASE("every built-in animal connected where it sits has a closed skin with its bones under it",
           "[skin][animals][enclose]") {
-  for (const std::string id : {"bear", "cat", "crocodile", "dog", "eagle", "giraffe", "horse", "human", "trex"}) {
+  for (const std::string id : {"bat", "bear", "bull", "cat", "crocodile", "dog", "eagle", "giraffe", "horse", "human", "lion", "trex"}) {
     INFO(id);
     REQUIRE(lib().find(id));
     Evaluation ev = evaluate(lib(), connectedWhereItSits(id), {}, &skinStage);
