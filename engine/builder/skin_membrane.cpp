@@ -20,22 +20,35 @@ constexpr float kPi = 3.14159265f;
 // The arm's sections: an ellipse, thick over the bone at its leading edge and thinning to the
 // trailing edge (an aerofoil, as the arm reads under a bat's skin).
 constexpr float kArmExponent = 2.0f;
+// The propatagium: the membrane's leading edge runs this many half thicknesses ahead of the arm's
+// bones (room for the wrist's bones and the thumb's base).
+constexpr float kPropatagium = 2.0f;
 // The hand's sections: boxier, so the membrane keeps its thickness over digits IV and V in it.
 constexpr float kHandExponent = 8.0f;
-// Skin over a finger bone at the membrane's edges and in its thickness, metres, and the edges'
-// distance from a finger in its radii (the section rounds off towards its edges).
-constexpr float kMembraneOverBone = 0.0015f;
-constexpr float kEdgeOfRadius = 3.0f;
+// Skin over a finger bone, metres, and the membrane's half thickness and its edges' distance
+// from a finger in finger radii: 12 vertices around a long flat section leave its edges
+// chamfered from the tip to about a third of the way in, and the fingers must stay under that.
+constexpr float kMembraneOverBone = 0.002f;
+constexpr float kHalfOfRadius = 2.5f;
+constexpr float kEdgeOfRadius = 4.0f;
 // The trailing edge bows in towards the leading edge between two finger tips by this share of
 // the distance between them (the scallops of a bat's wing).
 constexpr float kScallop = 0.12f;
-// Rings across the hand, wrist to tip (refined() adds more where they lie far apart).
+// The hand thins from the wrist's thickness to the membrane's over this share of its length.
+constexpr float kWristTaper = 0.35f;
+constexpr float kWristRoom = 0.0f;  // at the wrist the edges lie twice as far from the fingers
+// Rings across the hand: at most this many from wrist to tip, more where it narrows; 12 ring
+// vertices put this many edges along each face of a flat section.
 constexpr int kHandStations = 12;
+constexpr float kEdgesAcrossChord = 6.0f;
 // The wing tip's last section lies this many finger radii past the tip of digit III.
 constexpr float kTipPast = 2.0f;
-// The thumb: its root this much wider than its bone, its claw this share of its root.
+// The thumb: its root this much wider than its bone; its claw's point reaches this share of the
+// root's width past the last joint and is that wide.
 constexpr float kThumbOverBone = 2.2f;
-constexpr float kThumbClaw = 0.25f;
+constexpr float kThumbOverMembrane = 1.0f;
+constexpr float kThumbBase = 0.25f;  // the thumb's base stands this share of its width out of the edge
+constexpr float kThumbClaw = 0.3f;
 
 const Bone* findBone(const std::vector<Bone>& bones, const std::string& name) {
   for (const Bone& bn : bones)
@@ -109,8 +122,9 @@ float trailingAt(const std::vector<WingPoint>& tips, float x) {
 CrossSection membraneSection(float thickness, float behind) {
   CrossSection c;
   c.halfWidth = std::max(thickness / 2, 1e-4f);
-  c.halfHeight = std::max((behind + c.halfWidth) / 2, c.halfWidth);
-  c.offset = c.halfWidth - c.halfHeight;  // the leading edge just ahead of the bone
+  const float lead = kPropatagium * c.halfWidth;  // the leading edge ahead of the bone
+  c.halfHeight = std::max((behind + lead) / 2, c.halfWidth);
+  c.offset = lead - c.halfHeight;
   c.exponent = kArmExponent;
   return c;
 }
@@ -121,31 +135,48 @@ std::vector<Station> membraneHand(const LimbSpec& l, const Station& wrist, const
   std::vector<std::vector<WingPoint>> lines;
   std::vector<WingPoint> tips;  // the trailing edge's corners: the wrist ring's end, then tips V..III
   tips.push_back({0, wrist.section.offset - wrist.section.halfHeight});
+  std::vector<DigitLine> digits;  // V, IV, III, II, those the hand has
+  std::vector<int> numbers;
   float radius = 0;
-  for (int digit : {5, 4, 3, 2}) {
-    for (const DigitSpec& dg : l.digits) {
-      if (dg.digit != digit) continue;
-      const DigitLine dl = digitLine(dg, manusBones);
-      if (dl.points.size() < 2) continue;
-      std::vector<WingPoint> line;
-      for (const glm::vec3& p : dl.points) line.push_back(wf.at(p));
-      lines.push_back(line);
-      radius = std::max(radius, dl.radius);
-      if (digit >= 3) tips.push_back(line.back());
-    }
+  for (int digit : {5, 4, 3, 2})
+    for (const DigitSpec& dg : l.digits)
+      if (dg.digit == digit) {
+        digits.push_back(digitLine(dg, manusBones));
+        numbers.push_back(digit);
+        radius = std::max(radius, digits.back().radius);
+      }
+  const float half = std::max(l.membrane / 2, kHalfOfRadius * radius + kMembraneOverBone);
+  const float edge = kEdgeOfRadius * radius + kMembraneOverBone;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (digits[i].points.size() < 2) continue;
+    std::vector<WingPoint> line;
+    for (const glm::vec3& p : digits[i].points) line.push_back(wf.at(p));
+    // On past the last joint, so the trailing edge's corner covers the finger's end.
+    const WingPoint a = line[line.size() - 2], e = line.back();
+    const float len = std::max(std::hypot(e.x - a.x, e.y - a.y), 1e-6f);
+    line.back() = {e.x + (e.x - a.x) / len * edge, e.y + (e.y - a.y) / len * edge, e.z};
+    lines.push_back(line);
+    if (numbers[i] >= 3) tips.push_back(line.back());
   }
   const float xTip = tips.back().x;
-  const float half = std::max(l.membrane / 2, radius + kMembraneOverBone);
-  const float edge = kEdgeOfRadius * radius + kMembraneOverBone;
   std::vector<Station> st{wrist};
-  for (int k = 1; k <= kHandStations; ++k) {
-    const float x = k == kHandStations ? xTip + kTipPast * radius : xTip * static_cast<float>(k) / kHandStations;
+  // Rings step out as far apart as the edges across the chord, so the quads stay near square as
+  // the hand narrows to its tip; at most kHandStations steps' length apart, at least as far as
+  // the membrane is thick.
+  float chord = 2 * wrist.section.halfHeight, x = 0;
+  for (bool last = false; !last;) {
+    x += std::clamp(chord / kEdgesAcrossChord, 2 * half, xTip / kHandStations);
+    last = x >= xTip;
+    if (last) x = xTip + kTipPast * radius;
     float front = -1e30f, back = trailingAt(tips, x), zLo = 1e30f, zHi = -1e30f;
+    // Near the wrist the edges keep more room over the fingers: the seam's smoothing there
+    // draws the hand's first rings towards the wrist ring.
+    const float room = edge * (1 + kWristRoom * std::max(0.0f, 1 - x / (kWristTaper * xTip)));
     for (const auto& line : lines) {
       WingPoint p;
       if (!pointAt(line, x, p)) continue;
-      front = std::max(front, p.y + edge);
-      back = std::min(back, p.y - edge);
+      front = std::max(front, p.y + room);
+      back = std::min(back, p.y - room);
       zLo = std::min(zLo, p.z), zHi = std::max(zHi, p.z);
     }
     if (zLo > zHi) zLo = zHi = tips.back().z;
@@ -158,10 +189,15 @@ std::vector<Station> membraneHand(const LimbSpec& l, const Station& wrist, const
     // wrist ring's plane).
     s.frame = {wf.origin + wf.out * x + wf.forward * (0.5f * (front + back)) + wf.across * (0.5f * (zLo + zHi)), wf.out,
                wf.forward};
-    s.section.halfWidth = half + 0.5f * (zHi - zLo);
+    // The hand's base stays as thick as the wrist and thins out over the palm (the seam's
+    // smoothing at the wrist would otherwise fold a thin sheet into the thick ring).
+    const float u = std::clamp(x / (kWristTaper * xTip), 0.0f, 1.0f);
+    const float base = wrist.section.halfWidth + (half - wrist.section.halfWidth) * u * u * (3 - 2 * u);
+    s.section.halfWidth = std::max(half, base) + 0.5f * (zHi - zLo);
     s.section.halfHeight = 0.5f * (front - back);
     s.section.exponent = kHandExponent;
     st.push_back(s);
+    chord = 2 * s.section.halfHeight;
   }
   return st;
 }
@@ -174,9 +210,19 @@ void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vecto
   const DigitLine dl = digitLine(*thumb, manusBones);
   if (dl.points.size() < 2) return;
   QuadMesh& m = b.mesh;
-  // The two quads either side of the leading edge's vertex (0) in the span out of the wrist.
+  // The two quads either side of the leading edge's vertex (0), in the span where the thumb's
+  // metacarpal leaves the edge.
   const int n = hand.ringSize();
-  const std::vector<std::uint32_t> faces = tubeFaces(m, hand, 0, 1, n - 1, 2);
+  int span = 0;
+  float nearest = 1e30f;
+  for (int r = 0; r + 1 < static_cast<int>(hand.rings.size()); ++r) {
+    const glm::vec3 mid = 0.5f * (m.positions[hand.rings[static_cast<std::size_t>(r)][0]] +
+                                  m.positions[hand.rings[static_cast<std::size_t>(r + 1)][0]]);
+    const float d = glm::length(mid - dl.points[1]);
+    if (d < nearest) nearest = d, span = r;
+  }
+  const std::vector<std::uint32_t> faces = tubeFaces(m, hand, span, 1, n - 1, 2);
+  const VertexLoop &edgeA = hand.rings[static_cast<std::size_t>(span)], &edgeB = hand.rings[static_cast<std::size_t>(span + 1)];
   auto verts = [&]() {
     std::vector<std::uint32_t> vs;
     for (std::uint32_t q : faces) vs.insert(vs.end(), m.quads[q].begin(), m.quads[q].end());
@@ -194,31 +240,53 @@ void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vecto
   float width = 0;
   for (std::uint32_t v : vs) width += 2 * glm::length(m.positions[v] - c);
   width /= static_cast<float>(vs.size());
-  glm::vec3 facing(0);
-  for (std::uint32_t q : faces) {
-    const auto& f = m.quads[q];
-    facing += glm::cross(m.positions[f[2]] - m.positions[f[0]], m.positions[f[3]] - m.positions[f[1]]);
-  }
-  facing = glm::normalize(facing);
-  const float root = kThumbOverBone * 2 * dl.radius;
-  const std::size_t steps = dl.points.size() - 1;
-  for (std::size_t k = 1; k <= steps; ++k) {
-    const glm::vec3 to = dl.points[k];
-    const glm::vec3 dir = glm::normalize(to - c);
+  // The patch faces the way of the leading edge (its two long quads' normals mostly cancel).
+  glm::vec3 facing = glm::normalize(0.5f * (m.positions[edgeA[0]] + m.positions[edgeB[0]]) - c);
+  // The thumb's root is at least as thick as the membrane it leaves (a thinner one would dip its
+  // walls into the membrane's faces), and at least kThumbOverBone times its bone.
+  const glm::vec3 edgeDir = m.positions[edgeB[0]] - m.positions[edgeA[0]];
+  const glm::vec3 across = glm::normalize(glm::cross(edgeDir, facing));
+  float thick = 0;
+  for (std::uint32_t v : vs) thick = std::max(thick, 2 * std::fabs(glm::dot(m.positions[v] - c, across)));
+  const float root = std::max(kThumbOverBone * 2 * dl.radius, kThumbOverMembrane * thick);
+  // Along the thumb's joints, then on past the last one to the claw's point.
+  std::vector<glm::vec3> targets(dl.points.begin() + 1, dl.points.end());
+  const glm::vec3 last = dl.points.back(), before = dl.points[dl.points.size() - 2];
+  targets.push_back(last + glm::normalize(last - before) * (kThumbClaw * root));
+  // One step of the thumb: the patch lifted to `to` (or by `along` metres the way it faces),
+  // its top turned that way and set round, `want` wide.
+  auto lift = [&](const glm::vec3& dir, float distance, float want) {
     ExtrudeOptions e;
     e.direction = dir;
-    e.distance = std::max(glm::dot(to - c, dir), 1e-4f);
-    const float want = k == steps ? root * kThumbClaw : root * (1.0f - 0.3f * static_cast<float>(k) / static_cast<float>(steps));
+    e.distance = distance;
     e.scale = std::clamp(want / std::max(width, 1e-5f), 0.05f, 1.0f);
-    if (extrudePatch(m, faces, e).newVertices.empty()) return;
+    if (extrudePatch(m, faces, e).newVertices.empty()) return false;
     vs = verts();
     const glm::vec3 cNow = centre(vs);
     const glm::quat q = rotationBetween(facing, dir);
-    for (std::uint32_t v : vs) m.positions[v] = cNow + q * (m.positions[v] - cNow);
+    for (std::uint32_t v : vs) {
+      glm::vec3 r = q * (m.positions[v] - cNow);
+      r -= dir * glm::dot(r, dir);
+      m.positions[v] = cNow + (glm::length(r) > 1e-9f ? glm::normalize(r) * (0.5f * want) : r);
+    }
     b.shaped.insert(b.shaped.end(), vs.begin(), vs.end());
     facing = dir;
     c = cNow;
-    width *= e.scale;
+    width = want;
+    return true;
+  };
+  // First straight out of the leading edge, clear of the membrane, then along the joints.
+  // The base leans halfway from the edge's way to the thumb's.
+  const float toEdge = glm::dot(0.5f * (m.positions[edgeA[0]] + m.positions[edgeB[0]]) - c, facing);
+  const glm::vec3 baseDir = glm::normalize(facing + glm::normalize(dl.points.back() - dl.points[1]));
+  if (!lift(baseDir, (toEdge + kThumbBase * root) / std::max(glm::dot(baseDir, facing), 0.3f), root)) return;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const glm::vec3 to = targets[k];
+    if (glm::dot(to - c, facing) <= kThumbBase * root * 0.5f) continue;  // behind the thumb's base
+    const bool point = k + 1 == targets.size();
+    const float want = point ? kThumbClaw * root : root * (1.0f - 0.4f * static_cast<float>(k + 1) / static_cast<float>(targets.size()));
+    const glm::vec3 dir = glm::normalize(to - c);
+    if (!lift(dir, glm::dot(to - c, dir), want)) return;
   }
 }
 
