@@ -11,8 +11,17 @@ cd "$(dirname "$0")/.."
 bin=build/app/beastmaster
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# A winged animal whose wings are its point (the bat) is seen from higher up, so its membrane
+# shows rather than its edge.
+three_quarter_of() {  # ID
+  case "$1" in
+    bat) echo --view three-quarter --pitch 45 ;;
+    *) echo --view three-quarter ;;
+  esac
+}
 animal() {  # FOLDER OUT.png
-  "$bin" render "$1" --png "$tmp/three.png" --view three-quarter --size 800x560 >/dev/null
+  # shellcheck disable=SC2046  # the view's options are words
+  "$bin" render "$1" --png "$tmp/three.png" $(three_quarter_of "$(basename "$1")") --size 800x560 >/dev/null
   "$bin" render "$1" --png "$tmp/side.png" --view side --size 800x560 --silhouette >/dev/null
   convert "$tmp/three.png" "$tmp/side.png" +append -strip "$2"
   echo "wrote $2"
