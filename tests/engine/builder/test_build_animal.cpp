@@ -346,3 +346,79 @@ TEST_CASE("built-in animals: the welded skin covers every bone vertex an odd num
       }
   }
 }
+
+TEST_CASE("built-in animals: a bat's hand is a membrane between its fingers", "[builder][animals]") {
+  // LimbSpec::membrane: the skin spans between digits V, IV, III and II, not a tube round each
+  // bone: points a third of the way from one finger's knuckle-to-tip line to the next one's are
+  // under the hand's skin, and so is the thumb's claw point.
+  const builder::Specimen s = load(fs::path(BM_ASSETS_DIR) / "bat" / "specimen.json");
+  REQUIRE(s.fore.membrane > 0);
+  const Animal a = builder::buildAnimal(s);
+  const PartAsset* hand = a.part(Slot::LtManus);
+  REQUIRE(hand);
+  const TriMesh closed = capBorders(hand->skin, loopsOf(*hand));
+  auto distal = [&](int digit, int phalanx) {
+    const Bone* b = hand->findBone(formatBoneName({Side::Left, BoneBase::Phalanx, digit, phalanx}));
+    REQUIRE(b);
+    return b->jointPosition(*b->findJoint("distal"));
+  };
+  auto knuckle = [&](int digit) {
+    const Bone* b = hand->findBone(formatBoneName({Side::Left, BoneBase::Metacarpal, digit, -1}));
+    REQUIRE(b);
+    return b->jointPosition(*b->findJoint("distal"));
+  };
+  for (const auto& [d1, d2] : {std::pair<int, int>{5, 4}, {4, 3}, {3, 2}}) {
+    INFO("between digits " << d1 << " and " << d2);
+    const int last1 = static_cast<int>(s.fore.digits[static_cast<std::size_t>(d1 - 1)].phalanges.size());
+    const int last2 = static_cast<int>(s.fore.digits[static_cast<std::size_t>(d2 - 1)].phalanges.size());
+    for (float t : {0.3f, 0.6f}) {
+      const glm::vec3 p1 = knuckle(d1) + (distal(d1, last1) - knuckle(d1)) * t;
+      const glm::vec3 p2 = knuckle(d2) + (distal(d2, last2) - knuckle(d2)) * t;
+      const glm::vec3 between = p1 + (p2 - p1) / 3.0f;
+      CHECK(pointInside(closed, between));
+    }
+  }
+  // The membrane is thin: its skin is far wider across the fingers than it is thick.
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& v : hand->skin.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
+  CHECK(hi.y - lo.y < 0.2f * std::max(hi.x - lo.x, hi.z - lo.z));
+}
+
+TEST_CASE("built-in animals: a bull's horns grow out sideways and turn forwards", "[builder][animals]") {
+  // HeadSpec::hornCurve: each horn leaves the head sideways, past the cranium's side, and its
+  // point lies ahead of its root; the head stays its own mirror image.
+  const builder::Specimen s = load(fs::path(BM_ASSETS_DIR) / "bull" / "specimen.json");
+  REQUIRE(s.head.hornCurve > 0);
+  const Animal a = builder::buildAnimal(s);
+  const PartAsset* head = a.part(Slot::Head);
+  REQUIRE(head);
+  // The left horn: the head's skin beyond the cranium's side; its root, the part of it nearest
+  // the side; its point, the vertex furthest from the root.
+  const float side = 0.5f * s.head.craniumWidth + s.head.margin;
+  std::vector<glm::vec3> horn;
+  for (const glm::vec3& v : head->skin.positions)
+    if (v.x > side) horn.push_back(v);
+  REQUIRE(horn.size() > 10);
+  float innermost = 1e30f;
+  for (const glm::vec3& v : horn) innermost = std::min(innermost, v.x);
+  glm::vec3 root(0);
+  int n = 0;
+  for (const glm::vec3& v : horn)
+    if (v.x < innermost + 0.02f) root += v, ++n;
+  root /= static_cast<float>(n);
+  glm::vec3 point = root;
+  for (const glm::vec3& v : horn)
+    if (glm::length(v - root) > glm::length(point - root)) point = v;
+  INFO("root " << root.x << " " << root.y << " " << root.z << ", point " << point.x << " " << point.y << " " << point.z);
+  CHECK(glm::length(point - root) > 0.5f * s.head.hornLength);
+  CHECK(point.x - root.x > 0.2f * s.head.hornLength);  // out sideways
+  CHECK(point.z - root.z > 0.2f * s.head.hornLength);  // and forwards
+  const QuadMesh m = mirrored(head->skin);
+  float worst = 0;
+  for (const glm::vec3& v : head->skin.positions) {
+    float nearest = 1e30f;
+    for (const glm::vec3& w : m.positions) nearest = std::min(nearest, glm::length(v - w));
+    worst = std::max(worst, nearest);
+  }
+  CHECK(worst < 5e-4f);
+}
