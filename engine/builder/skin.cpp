@@ -140,7 +140,31 @@ CrossSection headRingSection(const Specimen& s, const Layout& L) {
   // Backwards over the occiput and forwards to fill the throat under the jaw.
   c.halfHeight += occiput * 0.75f;
   c.offset = -occiput * 0.1f;
-  return c;
+  return skin_detail::withMane(c, s.head.mane, 1.0f);
+}
+
+// The mane's share over the cranium's first ring (the rest of the head is the face).
+constexpr float kManeOverCranium = 0.85f;
+// A curved horn (a bull's) grows from the head tube's span between the back of the cranium and
+// the orbits, from the column next to the top (16 around: column 0 is astride the midline).
+constexpr int kCurvedHornRing = 1;
+constexpr int kCurvedHornColumn = 1;
+
+// A bat's arm: its rings drawn out backwards into the membrane, from `membraneRoot` along the
+// flank to `chord` behind the wrist, bowed out behind the elbow by kPlagioBulge of the chord
+// (the plagiopatagium's trailing edge runs on to the hind limb).
+constexpr float kPlagioBulge = 0.2f;
+void membraneArm(const LimbSpec& l, std::vector<Station>& upper, std::vector<Station>& lower) {
+  const float a = l.upper.length, total = l.upper.length + l.lower.length;
+  const float along[5] = {0, 0.5f * a / total, a / total, (a + 0.5f * l.lower.length) / total, 1};
+  Station* rings[5] = {&upper[0], &upper[1], &upper[2], &lower[1], &lower[2]};
+  const float girth[5] = {l.girth[0], l.girth[1], l.girth[2], l.girth[3], l.girth[4]};
+  for (int i = 0; i < 5; ++i) {
+    const float u = along[i];
+    const float behind = lerp(l.membraneRoot, l.chord, u) + kPlagioBulge * l.chord * std::sin(3.14159265f * u);
+    rings[i]->section = skin_detail::membraneSection(girth[i], behind);
+  }
+  lower[0].section = upper[2].section;  // the elbow's ring is shared
 }
 
 // ----- the limb joint frames (left), shared by neighbouring parts -----------------------------
@@ -151,11 +175,12 @@ struct LimbRings {
 
 LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, const Layout& L) {
   const bool wing = fore && s.plan == BodyPlan::Bird;
+  const bool membrane = fore && l.membrane > 0;
   const glm::vec3* d = ly.dir;
   const std::vector<float>& g = l.girth;
   // Out of the trunk: mostly lateral, leaning along the bone.
   const glm::vec3 t0 = glm::normalize(glm::vec3(1, 0, 0) * 0.9f + d[0] * 0.6f);
-  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, wing ? glm::vec3(0, 0, 1) : L.cranial)};
+  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, wing || membrane ? glm::vec3(0, 0, 1) : L.cranial)};
   auto section = [&](float dia, float chordFrac) {
     CrossSection c = circle(dia);
     if (wing && chordFrac > 0) {
@@ -177,6 +202,7 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   if (!fore && s.plan == BodyPlan::Quadruped) root.halfHeight *= 1.3f;
   r.upper = {{f0, root}, {fMidU, section(g[1], 0.75f)}, {f1, section(g[2], 0.95f)}};
   r.lower = {{f1, section(g[2], 0.95f)}, {fMidL, section(g[3], 1.0f)}, {f2, section(g[4], 0.95f)}};
+  if (membrane) membraneArm(l, r.upper, r.lower);
   // The autopod: across the digits, flattened, ending in a rounded toe or hoof.
   float spanAcross = 0;
   for (const DigitSpec& dg : l.digits) spanAcross = std::max(spanAcross, std::fabs(dg.offset) + dg.diameter);
@@ -368,7 +394,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   std::array<Builder, kSlotCount> B;
   SkinStats stats;
   auto at = [&](Slot sl) -> Builder& { return B[static_cast<int>(sl)]; };
-  const LimbRings fore = limbRings(s, withJointGirths(s, s.fore, L.fore, true, bones), L.fore, true, L);
+  LimbRings fore = limbRings(s, withJointGirths(s, s.fore, L.fore, true, bones), L.fore, true, L);
+  if (s.fore.membrane > 0) fore.autopod = skin_detail::membraneHand(s.fore, fore.lower.back(), bones[static_cast<int>(Slot::LtManus)]);
   const LimbRings hind = limbRings(s, withJointGirths(s, s.hind, L.hind, false, bones), L.hind, false, L);
 
   // Spine-line points: the chest-abdomen cut at the thoracolumbar junction.
@@ -466,6 +493,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
         cs.offset = top.offset * u;
       }
       cs.halfHeight *= 1.1f;
+      cs = skin_detail::withMane(cs, s.head.mane, skin_detail::maneShareAlongNeck(u));
+      cs = skin_detail::withDewlap(cs, s.neckTail.dewlap, u);
       st.push_back({prev, cs});
     }
     st.push_back({headRing, headRingSection(s, L)});
@@ -545,6 +574,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       x.halfHeight = (cran ? h.craniumHeight : h.snoutHeight) / 2 * taper + m;
       if (i == 1) x.halfHeight = lerp(h.craniumHeight, h.snoutHeight, 0.3f) / 2 + m + h.stop * 0.5f;
       x.exponent = 2.2f;
+      // A mane covers the back of the cranium and ends in a ruff before the eyes.
+      if (i == 0) x = skin_detail::withMane(x, h.mane, kManeOverCranium);
       st.push_back({prev, x});
     }
     Tube t = tube(b, st, 16);
@@ -594,7 +625,9 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       const glm::vec3 dir = L.skullUp * std::cos(p) + glm::vec3(0.45f, 0, 0) - L.skullAxis * std::sin(p);
       lump(1, 2, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f, h.earRound);
     }
-    if (h.hornLength > 0) lump(2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
+    if (h.hornLength > 0 && h.hornCurve > 0)
+      skin_detail::curvedHorns(b, t, kCurvedHornRing, kCurvedHornColumn, h, glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+    else if (h.hornLength > 0) lump(2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
   }
   // --- tail ---
   if (s.hasTailPart) {
@@ -617,6 +650,7 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
       if (s.neckTail.tailFan > 0) x.halfWidth = std::max(x.halfWidth, s.neckTail.tailFan * 0.5f * u);
       st.push_back({prev, x});
     }
+    if (s.neckTail.tailTuft > 0) st = skin_detail::withTailTuft(st, s.neckTail.tailTuft, st.back().frame.tangent);
     st = refined(st, 8);
     Tube t = tube(b, st, 8);
     addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
@@ -640,7 +674,15 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   {
     const auto [t, cap] =
         limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
-    if (s.fore.separateToes && s.plan != BodyPlan::Bird)
+    if (s.fore.membrane > 0) {
+      skin_detail::thumbClaw(at(Slot::LtManus), t, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+      // The hand's rings are laid around its finger bones already; the fitting's widening and
+      // pushes, made for round tubes, would blow a long flat section up across its plane.
+      Builder& hand = at(Slot::LtManus);
+      hand.fit.clear();
+      for (std::uint32_t v = 0; v < hand.mesh.positions.size(); ++v) hand.shaped.push_back(v);
+    } else if (skin_detail::isCloven(s.fore)) skin_detail::clovenClaws(at(Slot::LtManus), cap, s.fore, s.fore.girth[5]);
+    else if (s.fore.separateToes && s.plan != BodyPlan::Bird)
       skin_detail::liftToes(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
     else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird)
       skin_detail::clawLumps(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
@@ -650,7 +692,8 @@ std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, 
   {
     const auto [t, cap] =
         limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
-    if (s.hind.separateToes) skin_detail::liftToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+    if (skin_detail::isCloven(s.hind)) skin_detail::clovenClaws(at(Slot::LtPes), cap, s.hind, s.hind.girth[5]);
+    else if (s.hind.separateToes) skin_detail::liftToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
     else if (s.hind.claw > 0) skin_detail::clawLumps(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
   }
 
