@@ -16,3 +16,11 @@ example werewolf human --set Head=dog --set Thigh=bear --set LowerLeg=dog --set 
   --set Manus=bear
 # A horse with a golden eagle's wings on its back, its forelegs kept.
 example pegasus horse --set Wings=eagle
+# A lion with a golden eagle's head and neck (smaller than the maned neck makes them), and the eagle's wings on its back, its forelegs kept.
+example griffin lion --set Head=eagle --set Neck=eagle --scale Neck=0.6 --set Wings=eagle
+# A lion with a man's head (the man's neck sized to a maned lion's is twice too wide: halved).
+example sphinx lion --set Head=human --set Neck=human --scale Neck=0.5
+# A man with a bull's head and neck, made larger than a man's neck makes them.
+example minotaur human --set Head=bull --set Neck=bull --scale Neck=1.7
+# A Nile crocodile with a fruit bat's membrane wings on its back.
+example dragon crocodile --set Wings=bat

@@ -287,6 +287,11 @@ bm_cli_test(new_chimera CODE 0 ARGS new horse --set Head=eagle --set Forelimbs=e
   LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals STDOUT_REGEX "new_chimera\\.beast\\.json: 16 parts, 15 connections\n$")
 bm_cli_test(new_unknown_part CODE 2 ARGS new fixture_box --set Wing=fixture_two --out ${BM_CLI_OUT}/new_bad.beast.json
   NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "'Wing' is no slot, limb part or limb pair" STDERR_ONE_LINE)
+bm_cli_test(new_scaled_neck CODE 0 ARGS new human --set Head=bull --set Neck=bull --scale Neck=1.7
+  --out ${BM_CLI_OUT}/new_scaled.beast.json --force MAKES ${BM_CLI_OUT}/new_scaled.beast.json
+  LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals STDOUT_REGEX "new_scaled\\.beast\\.json: 16 parts, 15 connections\n$")
+bm_cli_test(new_bad_scale CODE 2 ARGS new fixture_box --scale Neck=-1 --out ${BM_CLI_OUT}/new_bad.beast.json
+  NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--scale Neck=-1: expected a factor above 0" STDERR_ONE_LINE)
 bm_cli_test(new_unknown_animal CODE 1 ARGS new fixture_box --set Head=unicorn --out ${BM_CLI_OUT}/new_bad.beast.json
   NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--set Head=unicorn: .*unicorn" STDERR_ONE_LINE)
 bm_cli_copies(copy_new)

@@ -1,7 +1,9 @@
 // beastmaster new ANIMAL --out FILE [--set PART=ANIMAL]...: a creature document made the way the
 // editor makes one (New from animal, then a part chosen per slot, with the editor's size
 // matching, posture-keeping snap and standing), for scripts and for the examples.
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <utility>
@@ -11,8 +13,10 @@
 #include "app/editor/model/connect_commands.h"
 #include "app/editor/model/extra_pair.h"
 #include "app/editor/model/part_commands.h"
+#include "app/editor/model/stand_command.h"
 #include "app/editor/model/whole_animal.h"
 #include "engine/creature/evaluate.h"
+#include "engine/creature/size_match.h"
 #include "engine/skin/skin_stage.h"
 #include "io/atomic_file.h"
 #include "io/document_io.h"
@@ -23,8 +27,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kHelp =
-    "usage: beastmaster new ANIMAL --out FILE.beast.json [--set PART=ANIMAL]... [--library DIR]...\n"
-    "                       [--no-size-match] [--socket-align] [--no-stand] [--force]\n"
+    "usage: beastmaster new ANIMAL --out FILE.beast.json [--set PART=ANIMAL]... [--scale PART=FACTOR]...\n"
+    "                       [--library DIR]... [--no-size-match] [--socket-align] [--no-stand] [--force]\n"
     "Makes a creature document as the editor's File > New from animal does, then gives each PART the\n"
     "part of another ANIMAL (or 'none' to remove it), in the order given, as the part selectors do:\n"
     "the part lands on its socket, sized to it, keeping its own animal's posture, a part where the\n"
@@ -33,6 +37,8 @@ constexpr const char* kHelp =
     "without its side for both sides (UpperArm, Forearm, Manus, Thigh, LowerLeg, Pes), or\n"
     "Forelimbs or Hindlimbs for the three parts of both limbs, or Wings for a second forelimb pair on\n"
     "the chest's back (the editor's Back pair: any animal's arms, sized, snapped and connected).\n"
+    "  --scale PART=F    scales PART's parts and the parts hanging from them by F, in order with\n"
+    "                    the --set steps (a minotaur's bull neck and head made larger)\n"
     "  --library DIR     animal folders (default: the shipped animals); written into the document\n"
     "  --no-size-match   parts keep their own animal's size\n"
     "  --socket-align    parts turn to face their socket instead of keeping their posture\n"
@@ -43,7 +49,11 @@ constexpr const char* kHelp =
 struct NewArgs {
   std::string animal;
   fs::path out;
-  std::vector<std::pair<std::string, std::string>> sets;  // part, animal
+  struct Step {
+    bool scale = false;   // --scale PART=F, else --set PART=ANIMAL
+    std::string part, value;
+  };
+  std::vector<Step> steps;  // in the order given
   std::vector<fs::path> library;
   bool sizeMatch = true, posture = true, stand = true, force = false;
 };
@@ -65,20 +75,20 @@ std::optional<NewArgs> parse(const Words& args, int& code) {
       code = 0;
       return std::nullopt;
     }
-    if ((w == "--out" || w == "--set" || w == "--library") && !hasValue) {
+    if ((w == "--out" || w == "--set" || w == "--scale" || w == "--library") && !hasValue) {
       fail(w + " needs a value");
       return std::nullopt;
     }
     if (w == "--out") a.out = args[++i];
     else if (w == "--library") a.library.emplace_back(args[++i]);
-    else if (w == "--set") {
+    else if (w == "--set" || w == "--scale") {
       const std::string& v = args[++i];
       const std::size_t eq = v.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == v.size()) {
-        fail("--set '" + v + "': expected PART=ANIMAL, e.g. --set Head=eagle");
+        fail(w + " '" + v + "': expected " + (w == "--set" ? "PART=ANIMAL, e.g. --set Head=eagle" : "PART=FACTOR, e.g. --scale Neck=1.5"));
         return std::nullopt;
       }
-      a.sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+      a.steps.push_back({w == "--scale", v.substr(0, eq), v.substr(eq + 1)});
     } else if (w == "--no-size-match") a.sizeMatch = false;
     else if (w == "--socket-align") a.posture = false;
     else if (w == "--no-stand") a.stand = false;
@@ -110,10 +120,43 @@ std::vector<Slot> slotsNamed(const std::string& part) {
   return {};
 }
 
-// Gives every slot of each --set its animal, in order, each onto the creature as evaluated so far
-// (as the editor's selectors do); the first failure stops with its message.
-int applySets(EditorModel& m, Evaluator& ev, const NewArgs& a) {
-  for (const auto& [part, animal] : a.sets) {
+// --scale PART=F: the parts of PART and every part hanging from them scaled by F (snapped parts
+// follow their sockets), stood again as the editor keeps a creature standing.
+int applyScale(EditorModel& m, const std::string& part, const std::string& value) {
+  char* end = nullptr;
+  const float f = std::strtof(value.c_str(), &end);
+  if (end == value.c_str() || *end || !(f > 0) || f > kMaxScale)
+    return fail("--scale " + part + "=" + value + ": expected a factor above 0, e.g. 1.5", 2);
+  const std::vector<Slot> slots = slotsNamed(part);
+  if (slots.empty()) return fail("--scale " + part + "=" + value + ": '" + part + "' is no slot, limb part or limb pair");
+  EditorSnapshot next = m.current;
+  std::vector<Slot> all;
+  for (Slot s : slots) {
+    if (!next.doc.find(s)) continue;
+    all.push_back(s);
+    for (Slot h : partsHangingFrom(next.doc, s)) all.push_back(h);
+  }
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  if (all.empty()) return fail("--scale " + part + "=" + value + ": the creature has no " + part, 1);
+  for (Slot s : all) {
+    PartPlacement* p = next.doc.find(s);
+    p->scale = std::clamp(p->scale * f, kMinScale, kMaxScale);
+  }
+  if (m.autoStand) keepStanding(*m.library, m.current.doc, next);
+  commit(m, std::move(next), "scale " + part);
+  return 0;
+}
+
+// Runs the --set and --scale steps in order, each --set onto the creature as evaluated so far (as
+// the editor's selectors do); the first failure stops with its message.
+int applySteps(EditorModel& m, Evaluator& ev, const NewArgs& a) {
+  for (const NewArgs::Step& step : a.steps) {
+    const std::string &part = step.part, &animal = step.value;
+    if (step.scale) {
+      if (const int rc = applyScale(m, part, animal)) return rc;
+      continue;
+    }
     if (part == "Wings") {
       const CommandResult r = setExtraPair(m, animal == "none" ? std::string() : animal);
       if (!r.ok) return fail("--set " + part + "=" + animal + ": " + r.message, 1);
@@ -175,7 +218,7 @@ int runNewCreature(const Words& args) {
   const CommandResult whole = placeWholeAnimal(m, a->animal);
   if (!whole.ok) return fail(whole.message, 1);
   Evaluator ev(skinStageInteractive);  // what the editor shows while parts are chosen
-  if (const int rc = applySets(m, ev, *a)) return rc;
+  if (const int rc = applySteps(m, ev, *a)) return rc;
   if (const int rc = connectArrivals(m)) return rc;
   const Evaluation e = evaluate(lib.library, m.current.doc, {}, skinStage);  // as exports evaluate
   for (const DocumentProblem& p : e.problems) std::fprintf(stderr, "beastmaster new: %s: %s\n", p.field.c_str(), p.message.c_str());

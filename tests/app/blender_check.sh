@@ -14,6 +14,6 @@ rm -rf "$OUT" && mkdir -p "$OUT"
 # Blender's settings and caches stay in the output folder, not in the user's home.
 export BLENDER_USER_CONFIG=$OUT/blender/config BLENDER_USER_SCRIPTS=$OUT/blender/scripts BLENDER_USER_DATAFILES=$OUT/blender/data
 blender -b --factory-startup --python-exit-code 1 --python "$SRC/tests/tools/blender_check.py" -- \
-  "$OUT/griffin.obj" "$OUT/griffin.glb" "$OUT/griffin.stl" 17 > "$OUT/blender.txt" 2>&1 || { cat "$OUT/blender.txt" >&2; exit 1; }
+  "$OUT/griffin.obj" "$OUT/griffin.glb" "$OUT/griffin.stl" 23 > "$OUT/blender.txt" 2>&1 || { cat "$OUT/blender.txt" >&2; exit 1; }
 grep '^blender_check:' "$OUT/blender.txt"
 grep -q '^blender_check: OK$' "$OUT/blender.txt"

@@ -195,7 +195,8 @@ TEST_CASE("every animal and example gets one rooted joint tree with valid, uniqu
       const int wing = rig.find("LtUpperArm2_Humerus");
       REQUIRE(wing >= 0);
       CHECK(rig.joints[std::size_t(rig.joints[std::size_t(wing)].parent)].slot == Slot::Chest);
-      CHECK(rig.find("LtManus2_Carpometacarpus") >= 0);
+      // A bird's hand joint is its carpometacarpus, a mammal's (a bat's wing) the hand's own.
+      CHECK((rig.find("LtManus2_Carpometacarpus") >= 0 || rig.find("LtManus2") >= 0));
     }
     const Rig rigify = buildRig(*c.state, RigNaming::Rigify);
     for (const char* n : {"spine", "spine.001", "thigh.L", "shin.L", "foot.L", "thigh.R", "upper_arm.L", "forearm.L", "hand.L"})
