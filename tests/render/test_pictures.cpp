@@ -174,8 +174,9 @@ TEST_CASE("the three-quarter view shows the head: not hidden behind a wing or th
     whole.skins.push_back({&c.welded.mesh, glm::mat4(1), glm::vec3(1, 0, 0), head->firstQuad, head->quadCount});
     if (after < all) whole.skins.push_back({&c.welded.mesh, glm::mat4(1), glm::vec3(0, 0, 1), after, all - after});
     alone.skins.push_back(whole.skins[1]);
-    PictureSpec s = specFor(NamedView::ThreeQuarter, 200, 150, PictureLook::Silhouette, false);
-    framePicture(s.camera, whole.worldPoints(), 200, 150);
+    // Large enough that a head under five-metre wings (the griffin) still covers 100 pixels.
+    PictureSpec s = specFor(NamedView::ThreeQuarter, 320, 240, PictureLook::Silhouette, false);
+    framePicture(s.camera, whole.worldPoints(), 320, 240);
     const Pixels mask = picture(gl, alone, s, false);
     s.look = PictureLook::Clay;
     s.clayTone = {0.0f, 1.0f};
