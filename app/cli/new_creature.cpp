@@ -152,11 +152,11 @@ int applyScale(EditorModel& m, const std::string& part, const std::string& value
 // the editor's selectors do); the first failure stops with its message.
 int applySteps(EditorModel& m, Evaluator& ev, const NewArgs& a) {
   for (const NewArgs::Step& step : a.steps) {
-    const std::string &part = step.part, &animal = step.value;
     if (step.scale) {
-      if (const int rc = applyScale(m, part, animal)) return rc;
+      if (const int rc = applyScale(m, step.part, step.value)) return rc;
       continue;
     }
+    const std::string &part = step.part, &animal = step.value;
     if (part == "Wings") {
       const CommandResult r = setExtraPair(m, animal == "none" ? std::string() : animal);
       if (!r.ok) return fail("--set " + part + "=" + animal + ": " + r.message, 1);
