@@ -5,6 +5,7 @@ add_library(bm_engine STATIC
   advice/symmetry.cpp
   anatomy.cpp
   bone_names.cpp
+  convex_hull.cpp
   builder/bone_shapes.cpp
   builder/build_animal.cpp
   builder/connections.cpp
@@ -21,6 +22,7 @@ add_library(bm_engine STATIC
   mesh.cpp
   mesh_checks.cpp
   part.cpp
+  text.cpp
   query/mesh_query.cpp
   creature/creature_state.cpp
   creature/evaluate.cpp

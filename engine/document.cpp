@@ -1,8 +1,8 @@
+#include "engine/text.h"
 #include "engine/document.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -45,11 +45,7 @@ PartPlacement* Document::find(Slot s) {
 
 namespace {
 
-std::string number(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", double(v));
-  return buf;
-}
+std::string number(float v) { return formatG(v); }
 
 // Every axis finite and within `limit`; one problem naming the first axis that is not.
 void checkAxes(const glm::vec3& v, float limit, const std::string& field, const char* unit,

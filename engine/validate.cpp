@@ -1,8 +1,8 @@
+#include "engine/text.h"
 #include "engine/validate.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <set>
 #include <unordered_map>
@@ -37,9 +37,7 @@ bool withinPartLimit(const glm::vec3& p) {
 }
 
 std::string coordinateMessage(const glm::vec3& p) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "(%g, %g, %g)", double(p.x), double(p.y), double(p.z));
-  return std::string(buf) + " is not finite or beyond " + std::to_string(int(kMaxPartCoordinateMetres)) +
+  return formatPoint(p.x, p.y, p.z) + " is not finite or beyond " + std::to_string(int(kMaxPartCoordinateMetres)) +
          " m from the animal's origin; expected metres";
 }
 

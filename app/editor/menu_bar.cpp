@@ -55,82 +55,97 @@ void drawViewMenu(EditorApp& app) {
   }
 }
 
+// The File menu: new, open (a file, an example, a recent one), save, the dialogs' kind, quit.
+void drawFileMenu(EditorApp& app) {
+  if (ImGui::MenuItem("New", "Ctrl+N")) newFile(app);
+  if (ImGui::BeginMenu("New from animal")) {
+    for (const Animal& a : app.lib.library.animals)
+      if (ImGui::MenuItem(a.info.name.c_str())) newFromAnimal(app, a.info.id);
+    ImGui::EndMenu();
+  }
+  if (ImGui::MenuItem("Open...", "Ctrl+O")) openPathDialog(app, "open", openFolder(app));
+  // The examples stay one click away whichever folder the Open dialog starts in.
+  const std::vector<ExampleFile> examples = listExamples(examplesFolder(app.baseLibraryDirs));
+  bool examplesOpen = ImGui::BeginMenu("Open Example", !examples.empty());
+  app.recordItem("menu:File:Examples");
+  if (examplesOpen) {
+    for (const ExampleFile& e : examples) {
+      if (ImGui::MenuItem(e.name.c_str())) openFile(app, e.file);
+      app.recordItem("menu:File:Example:" + e.file.filename().string());
+    }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Open Recent", !app.settings.recentFiles.empty())) {
+    for (const std::string& f : app.settings.recentFiles)
+      if (ImGui::MenuItem(f.c_str())) openFile(app, f);
+    ImGui::EndMenu();
+  }
+  if (ImGui::MenuItem("Save", "Ctrl+S")) {
+    if (app.file.path.empty()) openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
+    else saveFile(app);
+  }
+  if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
+  ImGui::Separator();
+  drawFileDialogsMenuItem(app);
+  if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(app);
+}
+
+// The Edit menu: undo, the connect and disconnect actions, and the options for arriving parts.
+void drawEditMenu(EditorApp& app) {
+  std::string u = "Undo " + app.model.history.undoLabel(), r = "Redo " + app.model.history.redoLabel();
+  if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, app.model.history.canUndo())) reportResult(app, undo(app.model));
+  if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, app.model.history.canRedo())) reportResult(app, redo(app.model));
+  ImGui::Separator();
+  if (ImGui::MenuItem("Connect", "C")) reportResult(app, connectSelection(app.model));
+  if (ImGui::MenuItem("Unlink, keep shape")) reportResult(app, unlinkSelected(app.model));
+  if (ImGui::MenuItem("Reset deformation")) reportResult(app, resetDeformation(app.model));
+  if (ImGui::MenuItem("Reset entirely")) reportResult(app, resetEntirely(app.model));
+  ImGui::MenuItem("Mirror", "M", &app.model.mirror);
+  ImGui::MenuItem("Snap new parts to socket", nullptr, &app.model.snapToSocket);
+  ImGui::MenuItem("Size new parts to socket", nullptr, &app.model.matchSizes);
+  ImGui::MenuItem("New parts keep their posture", nullptr, &app.model.keepPosture);
+  if (ImGui::MenuItem("Stand on the ground", "Shift+G")) reportResult(app, standCreature(app.model));
+  ImGui::MenuItem("Keep standing after changes", nullptr, &app.model.autoStand);
+}
+
+// The Export menu: each mesh format, the skeleton, the rig and a screenshot.
+void drawExportMenu(EditorApp& app) {
+  if (ImGui::MenuItem("OBJ (welded quads, a part per object, UVs)...")) openPathDialog(app, "export-obj", suggestedPath(app, ".obj"));
+  app.recordItem("menu:Export:OBJ");
+  if (ImGui::MenuItem("glb (normals, UVs; a node per part or merged)...")) openPathDialog(app, "export-glb", suggestedPath(app, ".glb"));
+  app.recordItem("menu:Export:glb");
+  if (ImGui::MenuItem("STL (closed, for printing)...")) openPathDialog(app, "export-stl", suggestedPath(app, ".stl"));
+  app.recordItem("menu:Export:STL");
+  if (ImGui::MenuItem("Skeleton glb (a node per bone)...")) openPathDialog(app, "export-skeleton", suggestedPath(app, "_skeleton.glb"));
+  if (ImGui::MenuItem("Rigged glb (skinned, a joint hierarchy, poses in Blender)..."))
+    openPathDialog(app, "export-rig", suggestedPath(app, "_rig.glb"));
+  app.recordItem("menu:Export:Rig");
+  if (ImGui::MenuItem("Screenshot PNG...")) openPathDialog(app, "screenshot", suggestedPath(app, ".png"));
+  app.recordItem("menu:Export:Screenshot");
+}
+
 }  // namespace
 
 void drawMenuBar(EditorApp& app) {
   if (!ImGui::BeginMainMenuBar()) return;
-  bool fileOpen = ImGui::BeginMenu("File");
+  const bool fileOpen = ImGui::BeginMenu("File");
   app.recordItem("menu:File");
   if (fileOpen) {
-    if (ImGui::MenuItem("New", "Ctrl+N")) newFile(app);
-    if (ImGui::BeginMenu("New from animal")) {
-      for (const Animal& a : app.lib.library.animals)
-        if (ImGui::MenuItem(a.info.name.c_str())) newFromAnimal(app, a.info.id);
-      ImGui::EndMenu();
-    }
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) openPathDialog(app, "open", openFolder(app));
-    // The examples stay one click away whichever folder the Open dialog starts in.
-    const std::vector<ExampleFile> examples = listExamples(examplesFolder(app.baseLibraryDirs));
-    bool examplesOpen = ImGui::BeginMenu("Open Example", !examples.empty());
-    app.recordItem("menu:File:Examples");
-    if (examplesOpen) {
-      for (const ExampleFile& e : examples) {
-        if (ImGui::MenuItem(e.name.c_str())) openFile(app, e.file);
-        app.recordItem("menu:File:Example:" + e.file.filename().string());
-      }
-      ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("Open Recent", !app.settings.recentFiles.empty())) {
-      for (const std::string& f : app.settings.recentFiles)
-        if (ImGui::MenuItem(f.c_str())) openFile(app, f);
-      ImGui::EndMenu();
-    }
-    if (ImGui::MenuItem("Save", "Ctrl+S")) {
-      if (app.file.path.empty()) openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
-      else saveFile(app);
-    }
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
-    ImGui::Separator();
-    drawFileDialogsMenuItem(app);
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(app);
+    drawFileMenu(app);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    std::string u = "Undo " + app.model.history.undoLabel(), r = "Redo " + app.model.history.redoLabel();
-    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, app.model.history.canUndo())) reportResult(app, undo(app.model));
-    if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, app.model.history.canRedo())) reportResult(app, redo(app.model));
-    ImGui::Separator();
-    if (ImGui::MenuItem("Connect", "C")) reportResult(app, connectSelection(app.model));
-    if (ImGui::MenuItem("Unlink, keep shape")) reportResult(app, unlinkSelected(app.model));
-    if (ImGui::MenuItem("Reset deformation")) reportResult(app, resetDeformation(app.model));
-    if (ImGui::MenuItem("Reset entirely")) reportResult(app, resetEntirely(app.model));
-    ImGui::MenuItem("Mirror", "M", &app.model.mirror);
-    ImGui::MenuItem("Snap new parts to socket", nullptr, &app.model.snapToSocket);
-    ImGui::MenuItem("Size new parts to socket", nullptr, &app.model.matchSizes);
-    ImGui::MenuItem("New parts keep their posture", nullptr, &app.model.keepPosture);
-    if (ImGui::MenuItem("Stand on the ground", "Shift+G")) reportResult(app, standCreature(app.model));
-    ImGui::MenuItem("Keep standing after changes", nullptr, &app.model.autoStand);
+    drawEditMenu(app);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
     drawViewMenu(app);
     ImGui::EndMenu();
   }
-  bool exportOpen = ImGui::BeginMenu("Export");
+  const bool exportOpen = ImGui::BeginMenu("Export");
   app.recordItem("menu:Export");
   if (exportOpen) {
-    if (ImGui::MenuItem("OBJ (welded quads, a part per object, UVs)...")) openPathDialog(app, "export-obj", suggestedPath(app, ".obj"));
-    app.recordItem("menu:Export:OBJ");
-    if (ImGui::MenuItem("glb (normals, UVs; a node per part or merged)...")) openPathDialog(app, "export-glb", suggestedPath(app, ".glb"));
-    app.recordItem("menu:Export:glb");
-    if (ImGui::MenuItem("STL (closed, for printing)...")) openPathDialog(app, "export-stl", suggestedPath(app, ".stl"));
-    app.recordItem("menu:Export:STL");
-    if (ImGui::MenuItem("Skeleton glb (a node per bone)...")) openPathDialog(app, "export-skeleton", suggestedPath(app, "_skeleton.glb"));
-    if (ImGui::MenuItem("Rigged glb (skinned, a joint hierarchy, poses in Blender)..."))
-      openPathDialog(app, "export-rig", suggestedPath(app, "_rig.glb"));
-    app.recordItem("menu:Export:Rig");
-    if (ImGui::MenuItem("Screenshot PNG...")) openPathDialog(app, "screenshot", suggestedPath(app, ".png"));
-    app.recordItem("menu:Export:Screenshot");
+    drawExportMenu(app);
     ImGui::EndMenu();
   }
   std::string title = (app.file.path.empty() ? std::string("untitled") : app.file.path.filename().string()) +

@@ -7,6 +7,7 @@
 #include <glm/vec2.hpp>
 
 #include "engine/advice/plausibility.h"
+#include "engine/convex_hull.h"
 #include "engine/mesh_checks.h"
 
 namespace bm {
@@ -16,29 +17,6 @@ namespace {
 // the sole with its heel and toes (the built soles are not flat: a human's toes reach a
 // centimetre or two lower than its heel), without a digitigrade foot's upper shank.
 constexpr float kFootprintOfFootHeight = 0.5f;
-
-double cross(const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-// The convex hull of `p` (Andrew's monotone chain), counter-clockwise; collinear points dropped.
-std::vector<glm::dvec2> convexHull(std::vector<glm::dvec2> p) {
-  std::sort(p.begin(), p.end(), [](const glm::dvec2& a, const glm::dvec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  std::vector<glm::dvec2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
 
 double distanceToSegment(const glm::dvec2& q, const glm::dvec2& a, const glm::dvec2& b) {
   const glm::dvec2 ab = b - a;
@@ -55,7 +33,7 @@ double signedMargin(const std::vector<glm::dvec2>& hull, const glm::dvec2& q) {
     const glm::dvec2& a = hull[i];
     const glm::dvec2& b = hull[(i + 1) % hull.size()];
     d = std::min(d, distanceToSegment(q, a, b));
-    if (hull.size() >= 3 && cross(a, b, q) < 0) inside = false;
+    if (hull.size() >= 3 && cross2(a, b, q) < 0) inside = false;
   }
   return inside ? d : -d;
 }

@@ -1,7 +1,6 @@
 #include "engine/builder/connections.h"
 
 #include <algorithm>
-#include <cstdio>
 
 #include <glm/geometric.hpp>
 

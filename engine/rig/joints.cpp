@@ -1,9 +1,9 @@
 // The joint hierarchy (contract in joints.h).
+#include "engine/text.h"
 #include "engine/rig/joints.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <optional>
@@ -327,9 +327,7 @@ void Builder::attachOtherBones() {
       int j = joint(s, b.name);
       auto n = parseBoneName(b.name);
       if (j < 0 && n && n->base == BoneBase::Rib) {
-        char name[16];
-        std::snprintf(name, sizeof name, "Thoracic%02d", n->index);
-        j = joint(s, name);
+        j = joint(s, "Thoracic" + zeroPadded(n->index, 2));
       }
       if (j < 0) {
         const glm::vec3 c = boneFrame(b).base;

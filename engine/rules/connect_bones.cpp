@@ -1,8 +1,8 @@
+#include "engine/text.h"
 #include "engine/rules/connect_bones.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 #include <glm/geometric.hpp>
@@ -211,12 +211,10 @@ void noteStretchesOutsideFit(ConnectionStats& st, size_t first) {
   for (size_t i = first; i < st.bones.size(); ++i) {
     const BoneChange& b = st.bones[i];
     if (b.rule.rfind("A ", 0) != 0 || !outsideAllometricFit(b.lengthRatio)) continue;
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "warning: %s: length x%.2f is outside the allometric fit (x%.2f to x%.0f); its thickness x%.2f is extrapolated",
-                  b.bone.c_str(), double(b.lengthRatio), double(1.0f / kAllometricFitLengthRatio),
-                  double(kAllometricFitLengthRatio), double(b.diameterRatio));
-    st.notes.push_back(text);
+    st.notes.push_back("warning: " + b.bone + ": length x" + formatFixed(b.lengthRatio, 2) +
+                       " is outside the allometric fit (x" + formatFixed(1.0f / kAllometricFitLengthRatio, 2) + " to x" +
+                       formatFixed(kAllometricFitLengthRatio, 0) + "); its thickness x" + formatFixed(b.diameterRatio, 2) +
+                       " is extrapolated");
   }
 }
 

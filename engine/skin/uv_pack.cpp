@@ -5,6 +5,7 @@
 
 #include <glm/common.hpp>
 
+#include "engine/convex_hull.h"
 #include "engine/skin/uv_chart.h"
 
 namespace bm::uv {
@@ -18,28 +19,6 @@ constexpr int kShelfWidthTries = 24;
 constexpr double kShelfWidthStep = 0.05;
 // Rounds of packing and rescaling until the gutter, set in metres, is the one wanted in UV units.
 constexpr int kGutterRounds = 3;
-
-double cross(const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-// Andrew's monotone chain, counter-clockwise, without collinear points.
-std::vector<glm::dvec2> convexHull(std::vector<glm::dvec2> p) {
-  std::sort(p.begin(), p.end(), [](const glm::dvec2& a, const glm::dvec2& b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
-  if (p.size() < 3) return p;
-  std::vector<glm::dvec2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
 
 // Turns the item so its bounding box is smallest (a side of the box lies on a hull edge), lying
 // wider than tall, its box's corner at the origin.

@@ -104,17 +104,17 @@ UvLayout unwrapGroups(const QuadMesh& mesh, const std::vector<MergedGroup>& grou
     std::vector<std::uint32_t> quads;
     for (std::uint32_t q = groups[g].firstQuad; q < groups[g].firstQuad + groups[g].quadCount && q < mesh.quads.size(); ++q)
       quads.push_back(q);
-    std::deque<std::pair<uv::Piece, int>> todo;
-    for (uv::Piece& p : uv::connectedPieces(mesh, quads)) todo.push_back({std::move(p), 0});
-    while (!todo.empty()) {
-      auto [piece, depth] = std::move(todo.front());
-      todo.pop_front();
+    std::deque<std::pair<uv::Piece, int>> pending;
+    for (uv::Piece& p : uv::connectedPieces(mesh, quads)) pending.push_back({std::move(p), 0});
+    while (!pending.empty()) {
+      auto [piece, depth] = std::move(pending.front());
+      pending.pop_front();
       uv::Piece cutPiece = piece;
       uv::Chart chart;
       const auto trouble = flattenPiece(mesh, cutPiece, chart);
       if (trouble && piece.quads.size() > 1) {  // a single convex quad cannot overlap itself
         ++layout.splits;
-        for (uv::Piece& half : uv::splitPiece(mesh, piece, (*trouble)[0], (*trouble)[1])) todo.push_back({std::move(half), depth + 1});
+        for (uv::Piece& half : uv::splitPiece(mesh, piece, (*trouble)[0], (*trouble)[1])) pending.push_back({std::move(half), depth + 1});
         continue;
       }
       toMetres(mesh, cutPiece, chart);
