@@ -31,6 +31,13 @@ bool Document::hasExtraParts() const {
   return false;
 }
 
+bool Document::namesExtraSlots() const {
+  if (hasExtraParts()) return true;
+  for (const PartConnection& c : connections)
+    if (isExtraSlot(c.out) || isExtraSlot(c.in)) return true;
+  return false;
+}
+
 const PartPlacement* Document::find(Slot s) const {
   for (const PartPlacement& p : parts)
     if (p.slot == s) return &p;

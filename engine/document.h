@@ -102,7 +102,10 @@ struct Document {
 
   const PartPlacement* find(Slot s) const;
   PartPlacement* find(Slot s);
-  bool hasExtraParts() const;  // any part in an extra slot: the document is written as version 2
+  bool hasExtraParts() const;  // any part in an extra slot
+  // Any part or connection naming an extra slot: the document is written as version 2 (a
+  // version 1 file may name none, not even in a connection whose part is missing).
+  bool namesExtraSlots() const;
   bool operator==(const Document& o) const { return parts == o.parts && connections == o.connections; }
 };
 

@@ -257,7 +257,7 @@ std::string encodeDocument(const fs::path& file, const Document& doc, const std:
   Json j = Json::object();
   j["format"] = "beastmaster-creature";
   // Version 1 while the document has no extra limb, so that older builds still open it.
-  j["version"] = doc.hasExtraParts() ? kDocumentVersion : 1;
+  j["version"] = doc.namesExtraSlots() ? kDocumentVersion : 1;
   if (!libraryDirs.empty()) {
     Json lib = Json::array();
     fs::path base = file.parent_path();
