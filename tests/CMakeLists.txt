@@ -377,13 +377,15 @@ catch_discover_tests(test_builder PROPERTIES LABELS builder)
 add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp engine/creature/test_joints_hold.cpp
   engine/creature/test_extra_limbs.cpp)
 target_include_directories(test_rules_animals PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
+target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals"
+  BM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 target_link_libraries(test_rules_animals PRIVATE bm_io bm_engine Catch2::Catch2WithMain)
 target_sources(test_rules_animals PRIVATE engine/skin/test_subdivide_on_animals.cpp)  # a subdivided dog assembles
 target_sources(test_rules_animals PRIVATE engine/skin/test_skin_on_animals.cpp)  # closed skins, bones under them, locality
 target_sources(test_rules_animals PRIVATE engine/skin/test_uv_on_animals.cpp)  # the UV unwrap on whole creatures
 target_sources(test_rules_animals PRIVATE engine/advice/test_plausibility.cpp)  # plausibility advice on the animals
 target_sources(test_rules_animals PRIVATE engine/rig/test_rig_on_animals.cpp)  # joints, weights, skinning
+target_sources(test_rules_animals PRIVATE engine/skin/test_mirror_evaluation.cpp)  # mirror symmetry, connected where it sits
 catch_discover_tests(test_rules_animals PROPERTIES LABELS rules_animals)
 
 if(BM_BUILD_BENCH)

@@ -94,13 +94,14 @@ std::vector<bool> borderMask(const PartState& p) {
 
 // Step 1: one round of moving the mover's skin out of the other skins. Returns vertices moved.
 int separateOnce(PartState& mover, const std::vector<const MeshQuery*>& others, const std::vector<bool>& onBorder,
-                 const EncloseOptions& o) {
+                 const std::vector<glm::vec3>* reference, const EncloseOptions& o) {
   std::vector<glm::vec3> push(mover.skin.positions.size(), glm::vec3(0));
   for (std::size_t v = 0; v < push.size(); ++v) {
     if (onBorder[v]) continue;
     const glm::vec3 x = mover.skin.positions[v];
     for (const MeshQuery* other : others) {
       if (!other->inside(x)) continue;
+      if (reference && other->inside((*reference)[v])) continue;  // it was there before: the animal's own overlap
       const ClosestPoint c = other->closest(x, o.maxSeparationDepth);
       if (!c.found || !(c.distance > 0)) continue;
       keepLarger(push[v], (c.point - x) / c.distance * (c.distance + o.margin));
@@ -195,8 +196,10 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
     const ClosedSkin cf = closeSkin(fixed);
     if (cf.query) others.push_back(cf.query.get());
     const std::vector<bool> onBorder = borderMask(mover);
+    const std::vector<glm::vec3>* reference =
+        pair.moverReference && pair.moverReference->size() == mover.skin.positions.size() ? pair.moverReference : nullptr;
     for (int round = 0; round < o.separationRounds; ++round) {
-      const int moved = separateOnce(mover, others, onBorder, o);
+      const int moved = separateOnce(mover, others, onBorder, reference, o);
       if (!moved) break;
       stats.skinVerticesSeparated += moved;
       ++stats.separationRounds;

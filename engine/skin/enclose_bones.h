@@ -7,7 +7,10 @@
 // 1. Separation: every vertex of the mover's skin that is not on one of its borders and lies
 //    inside another part's skin, at most `maxSeparationDepth` deep, moves out to that skin's
 //    nearest point plus `margin`. Deeper overlaps (a part placed inside another on purpose) are
-//    left as they are. A few rounds, each re-testing.
+//    left as they are, and so is a vertex whose position before the connection (`moverReference`)
+//    was inside that skin already: the overlap is the animal's own (an eagle's thigh root in its
+//    chest), not the connection's doing, and an animal connected where it sits keeps its shape.
+//    A few rounds, each re-testing.
 // 2. Enclosure: every bone vertex of the two parts that lies inside no part's skin pushes the
 //    skin quad of the two parts nearest to it out past itself by `margin` (the largest push wins
 //    per skin vertex; seam partners move together; `locked` vertices never move). A few rounds.
@@ -44,7 +47,7 @@ struct EncloseOptions {
 struct EncloseStats {
   int separationRounds = 0;       // rounds that moved anything
   int skinVerticesSeparated = 0;  // mover skin vertices moved out of another part (counted per round)
-  int enclosureRounds = 0;
+  int enclosureRounds = 8;
 };
 
 // The two parts of one connection after its seam was paired and smoothed.
@@ -54,6 +57,9 @@ struct EnclosedPair {
   const SeamPairing* pairing = nullptr;       // mover = pair.out, fixed = pair.in
   std::vector<std::uint32_t> moverLocked;     // skin vertices that never move (other borders)
   std::vector<std::uint32_t> fixedLocked;
+  // The mover's skin positions before the connection, vertex for vertex (ignored when the count
+  // differs: rings were cut or extruded); null: every overlap counts.
+  const std::vector<glm::vec3>* moverReference = nullptr;
 };
 
 // `state` supplies the other parts (read only); the two parts are edited through `pair`.

@@ -49,6 +49,15 @@ constexpr float kEncloseMarginOfRadius = 0.04f;
 // (a built thigh dips about half its radius into the trunk; deeper overlaps are placed on purpose).
 constexpr float kSeparationDepthOfRadius = 1.0f;
 
+// A seam whose snap moved a vertex this share of the seam's radius or more is smoothed as the
+// thesis does (positions averaged, volume restored); a smaller snap only has its jump blended
+// away, in proportion (smooth.h, "Blending the snap"). Two parts that already meet, as an
+// animal's own parts where its builder put them (a snap of 0), are left exactly as they are; a
+// quarter of the radius is where a mismatch starts to read as a step in the silhouette. A
+// connection that inserted or removed vertebrae reshaped the skin behind the seam and is always
+// smoothed as the thesis does.
+constexpr float kThesisSmoothingSnapOfRadius = 0.25f;
+
 // Removed vertebrae: the rings of the mover's skin that now lie inside the fixed part are cut
 // (engine/skin/cut_rings.h), and the seam pairs earlier connections made on the mover's skin are
 // renumbered with it.
@@ -176,6 +185,7 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
 
   // 3. Seam alignment.
   t0 = std::chrono::steady_clock::now();
+  const std::vector<glm::vec3> beforeSnap = mover->skin.positions;  // step 4 blends the snap from here
   SeamPairing pairing;
   SeamStats seam = alignSeam(mover->skin, mb->loop, fixed->skin, fb->loop, &pairing);
   ss.seamMs = msSince(t0);
@@ -187,8 +197,13 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
 
   // 4. Smoothing across the seam, every other border locked.
   t0 = std::chrono::steady_clock::now();
+  SmoothOptions so = o.smooth;
+  const bool reshaped = stats.made.vertebraeAdded > 0 || stats.made.vertebraeRemoved > 0;
+  so.keepReference =
+      reshaped ? 0.0f
+               : 1.0f - std::min(1.0f, seam.largestGap / (kThesisSmoothingSnapOfRadius * std::max(target.radius, 1e-6f)));
   SmoothStats sm = smoothSeam(mover->skin, fixed->skin, pairing, bordersExcept(*mover, fixedSlot),
-                              bordersExcept(*fixed, moverSlot), o.smooth);
+                              bordersExcept(*fixed, moverSlot), so, &beforeSnap);
   ss.smoothMs = msSince(t0);
   if (!sm.error.empty()) ss.problems.push_back("smoothing: " + sm.error);
   ss.volumeMeasured = sm.volumeMeasured;
@@ -206,7 +221,8 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
     EncloseOptions eo;
     eo.margin = kEncloseMarginOfRadius * radius;
     eo.maxSeparationDepth = kSeparationDepthOfRadius * radius;
-    EnclosedPair pair{mover, fixed, &pairing, bordersExcept(*mover, fixedSlot), bordersExcept(*fixed, moverSlot)};
+    EnclosedPair pair{mover, fixed, &pairing, bordersExcept(*mover, fixedSlot), bordersExcept(*fixed, moverSlot),
+                      reshaped ? nullptr : &moverBefore.skin.positions};  // cut or extruded rings renumber
     const EncloseStats es = keepBonesUnderSkin(st, pair, eo);
     ss.encloseRounds = es.separationRounds + es.enclosureRounds;
     ss.smoothMs += msSince(t5);

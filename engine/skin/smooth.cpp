@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
@@ -38,6 +39,8 @@ double weldedVolume(const QuadMesh& out, const QuadMesh& in, const SeamPairing& 
 struct Joined {
   std::uint32_t nOut = 0;
   std::vector<glm::vec3> p;
+  std::vector<glm::vec3> base;  // smoothing acts on p - base; all zero when smoothing positions
+  float restoreShare = 1;       // of the volume restore's offsets applied: the share of positions smoothed
   std::vector<std::uint32_t> partner;  // across the seam, or kNone
   skin::Adjacency outAdj, inAdj;
   template <class F>
@@ -108,11 +111,21 @@ std::string checkInput(std::uint32_t nOut, std::uint32_t nIn, const SeamPairing&
   return {};
 }
 
-Joined joinSkins(const QuadMesh& outSkin, const QuadMesh& inSkin, const SeamPairing& pairing) {
+// With `outReference`, base = keep x reference (smooth.h, "Blending the snap").
+Joined joinSkins(const QuadMesh& outSkin, const QuadMesh& inSkin, const SeamPairing& pairing,
+                 const std::vector<glm::vec3>* outReference, float keep) {
   Joined j;
   j.nOut = static_cast<std::uint32_t>(outSkin.positions.size());
   j.p = outSkin.positions;
   j.p.insert(j.p.end(), inSkin.positions.begin(), inSkin.positions.end());
+  j.base.assign(j.p.size(), glm::vec3(0));
+  if (outReference) {
+    keep = std::clamp(keep, 0.0f, 1.0f);
+    std::transform(outReference->begin(), outReference->end(), j.base.begin(), [&](const glm::vec3& r) { return keep * r; });
+    std::transform(inSkin.positions.begin(), inSkin.positions.end(), j.base.begin() + j.nOut,
+                   [&](const glm::vec3& r) { return keep * r; });
+    j.restoreShare = 1.0f - keep;
+  }
   j.partner.assign(j.p.size(), kNone);
   for (const SeamPair& pr : pairing.pairs) {
     j.partner[pr.out] = j.nOut + pr.in;
@@ -121,6 +134,33 @@ Joined joinSkins(const QuadMesh& outSkin, const QuadMesh& inSkin, const SeamPair
   j.outAdj = skin::edgeAdjacency(outSkin);
   j.inAdj = skin::edgeAdjacency(inSkin);
   return j;
+}
+
+// The distance from p to the nearest of `points` (infinity for none).
+float nearest(const glm::vec3& p, const std::vector<glm::vec3>& points) {
+  float best = std::numeric_limits<float>::infinity();
+  for (const glm::vec3& q : points) best = std::min(best, glm::distance(p, q));
+  return best;
+}
+
+// Step 2's share: a vertex's weight is scaled by (o - s) / (o + s), s and o its
+// distances to the nearest vertex of this seam and of the part's other borders, 0 where o <= s:
+// for the in part only, the one that several connections smooth (a chest with a left and a
+// right shoulder, a pair of wings, a neck). Its seams then smooth disjoint regions that fade out
+// where they meet, so the result does not depend on which connection ran first and mirrored
+// connections give mirrored skins.
+void shareWithOtherBorders(const Joined& j, const SeamPairing& pairing, const std::vector<std::uint32_t>& inLocked,
+                           std::vector<float>& w) {
+  std::vector<glm::vec3> seam, other;
+  for (const SeamPair& pr : pairing.pairs) seam.push_back(j.p[pr.out]);
+  for (std::uint32_t v : inLocked) other.push_back(j.p[j.nOut + v]);
+  if (other.empty()) return;
+  forEachVertex(w.size() - j.nOut, [&](std::uint32_t i) {
+    const std::uint32_t c = j.nOut + i;
+    if (!(w[c] > 0)) return;
+    const float s = nearest(j.p[c], seam), o = nearest(j.p[c], other);
+    w[c] *= o > s ? (o - s) / (o + s) : 0.0f;
+  });
 }
 
 // Step 2: each vertex's weight; sets stats.envelope.
@@ -147,6 +187,7 @@ std::vector<float> smoothingWeights(const Joined& j, const QuadMesh& inSkin, con
     const float d = glm::length(j.p[c] - centre);
     w[c] = d <= e ? 1.0f : (d < 2 * e ? 1.0f - (d - e) / e : 0.0f);
   }
+  shareWithOtherBorders(j, pairing, inLocked, w);
   for (std::uint32_t v : outLocked) w[v] = 0;
   for (std::uint32_t v : inLocked) w[nOut + v] = 0;
   // A vertex with no quad has no neighbours and nothing to smooth towards.
@@ -195,9 +236,9 @@ void smoothSteps(Joined& j, const std::vector<float>& w, const skin::Adjacency& 
         return;
       }
       glm::dvec3 s(0.0);
-      for (auto k = ring.begin(c); k != ring.end(c); ++k) s += glm::dvec3(j.p[*k]);
+      for (auto k = ring.begin(c); k != ring.end(c); ++k) s += glm::dvec3(j.p[*k] - j.base[*k]);
       const glm::vec3 mean(s / static_cast<double>(ring.size(c)));
-      glm::vec3 step = w[c] * (mean - j.p[c]);
+      glm::vec3 step = w[c] * (mean - (j.p[c] - j.base[c]));
       // A step longer than a fraction of the vertex's own edges crosses a thin part (a bent knee
       // of 12 vertices round): there the two-ring mean lies inside, and no ray finds the way back.
       if (options.maxStepFraction > 0) {
@@ -237,7 +278,9 @@ bool restoreOffset(const Joined& j, std::uint32_t c, float moved, const glm::vec
   int edges = 0;
   const float edge = meanEdge(j, c, &edges);
   const float r = options.jitterRadius * (edges ? edge : moved);
-  const glm::vec3 helper = std::abs(nrm.x) < 0.7f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  // The helper axis lies in the x = 0 plane and is chosen by |n.y|, so a vertex mirrored in that
+  // plane (an animal's midplane) gets its rays mirrored too and the two sides restore alike.
+  const glm::vec3 helper = std::abs(nrm.y) < 0.7f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
   const glm::vec3 t1 = glm::normalize(glm::cross(nrm, helper)), t2 = glm::cross(nrm, t1);
   const float tFar = 3.0f * moved + 1e-6f;
   double sum = 0;
@@ -289,7 +332,7 @@ int restorePass(Joined& j, const std::vector<glm::vec3>& original, const std::ve
         s += offset[*k];
         ++count;
       }
-    next[c] = j.p[c] + normal[c] * static_cast<float>(s / count);
+    next[c] = j.p[c] + normal[c] * (j.restoreShare * static_cast<float>(s / count));
   });
   std::swap(j.p, next);
   int misses = 0;
@@ -348,11 +391,15 @@ void closeSeam(Joined& j, const SeamPairing& pairing, const std::vector<glm::vec
 
 SmoothStats smoothSeam(QuadMesh& outSkin, QuadMesh& inSkin, const SeamPairing& pairing,
                        const std::vector<std::uint32_t>& outLocked,
-                       const std::vector<std::uint32_t>& inLocked, const SmoothOptions& options) {
+                       const std::vector<std::uint32_t>& inLocked, const SmoothOptions& options,
+                       const std::vector<glm::vec3>* outReference) {
   const auto t0 = std::chrono::steady_clock::now();
   SmoothStats stats;
   const std::uint32_t nOut = static_cast<std::uint32_t>(outSkin.positions.size());
   stats.error = checkInput(nOut, static_cast<std::uint32_t>(inSkin.positions.size()), pairing, outLocked, inLocked);
+  if (stats.error.empty() && outReference && outReference->size() != nOut)
+    stats.error = "the out reference has " + std::to_string(outReference->size()) + " positions, the out skin " +
+                  std::to_string(nOut);
   if (!stats.error.empty()) {
     stats.milliseconds = skin::millisecondsSince(t0);
     return stats;
@@ -361,12 +408,13 @@ SmoothStats smoothSeam(QuadMesh& outSkin, QuadMesh& inSkin, const SeamPairing& p
     stats.volumeBefore = weldedVolume(outSkin, inSkin, pairing);
     stats.volumeMeasured = true;
   }
-  Joined j = joinSkins(outSkin, inSkin, pairing);
+  Joined j = joinSkins(outSkin, inSkin, pairing, outReference, options.keepReference);
   const std::vector<float> w = smoothingWeights(j, inSkin, pairing, outLocked, inLocked, options, stats);
   const skin::Adjacency ring = neighbourhoods(j, w);
   const std::vector<glm::vec3> original = j.p;
   smoothSteps(j, w, ring, options);
-  if (options.volumeRestore && options.iterations > 0) restoreVolume(j, original, w, ring, outSkin, inSkin, options, stats);
+  // Averaging displacements loses no volume: only the share of positions averaged is restored.
+  if (options.volumeRestore && options.iterations > 0 && j.restoreShare > 0) restoreVolume(j, original, w, ring, outSkin, inSkin, options, stats);
   closeSeam(j, pairing, original, w, stats);
   std::copy(j.p.begin(), j.p.begin() + nOut, outSkin.positions.begin());
   std::copy(j.p.begin() + nOut, j.p.end(), inSkin.positions.begin());

@@ -6,8 +6,11 @@
 //    too (the vertex itself and its own partner excluded). All neighbours weigh the same.
 // 2. Weights: every out vertex smooths fully; an in vertex at distance d from the in border's
 //    centre smooths fully for d <= e, with a linear falloff 1 - (d - e) / e for e < d < 2e, and
-//    not at all beyond (the in part away from the seam is untouched). Locked vertices (all
-//    other borders of either part, so parts connected earlier need no care) never move.
+//    not at all beyond (the in part away from the seam is untouched). Beyond the thesis, each
+//    in vertex's weight is scaled by (o - s) / (o + s), s and o its distances to the seam and to
+//    the in part's other borders (0 where o <= s), so two seams of one part smooth disjoint
+//    regions that fade out where they meet, and the order of connections matters less. Locked vertices (all other borders of either
+//    part, so parts connected earlier need no care) never move.
 // 3. `iterations` Jacobi steps p <- p + w (mean of neighbours - p) on both parts at once.
 // 4. Volume restore: from each smoothed vertex, rays along its normal, both ways, from the vertex
 //    and from `jitterRays` points around it in its tangent plane (robust at edges and corners,
@@ -19,6 +22,15 @@
 //    times (each against the same pre-smoothed surface): one pass leaves a few percent of the
 //    volume lost to the two-ring averaging, two passes well under one percent on tubes. A vertex whose rays all miss gets offset zero.
 // 5. Each seam pair is set to the mean of its two positions (coincident again).
+//
+// Blending the snap (beyond the thesis; the skin stage's mode): given `outReference`, the out
+// skin's positions before its border was snapped onto the in border (the in skin's reference is
+// itself as given), step 3 averages p - k x reference for k = options.keepReference, and step 4
+// applies 1 - k of its offsets. k = 1 averages the displacements only: the snap's jump is
+// spread round the seam, nothing else moves and no volume is lost, so an animal connected
+// where it sits (no snap) keeps the shape its builder made to the last bit, where averaging
+// positions moved a T. rex tail root by 14 cm. k = 0 is the thesis's smoothing of positions,
+// which rounds a real mismatch (a neck pushed into a chest, an eagle neck on a lion) better.
 //
 // Per-vertex work runs in parallel (TBB) into separate output arrays: results do not depend on
 // the thread count. Cost O(iterations x V) plus a BVH build O(F log F) and O(V log F) rays.
@@ -50,6 +62,7 @@ struct SmoothOptions {
   // Each smoothing step moves a vertex at most this fraction of its mean edge length (0: no
   // limit, the thesis). Keeps the seam blend local on coarse, thin parts.
   float maxStepFraction = 0;
+  float keepReference = 1;     // k of "Blending the snap", used only with an outReference
 };
 
 struct SmoothStats {
@@ -69,6 +82,7 @@ struct SmoothStats {
 
 SmoothStats smoothSeam(QuadMesh& outSkin, QuadMesh& inSkin, const SeamPairing& pairing,
                        const std::vector<std::uint32_t>& outLocked,
-                       const std::vector<std::uint32_t>& inLocked, const SmoothOptions& options = {});
+                       const std::vector<std::uint32_t>& inLocked, const SmoothOptions& options = {},
+                       const std::vector<glm::vec3>* outReference = nullptr);
 
 }  // namespace bm

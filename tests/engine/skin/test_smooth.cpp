@@ -123,3 +123,39 @@ TEST_CASE("seam smoothing refuses a bad pairing and moves nothing", "[skin][smoo
   CHECK_FALSE(smoothSeam(j.out.mesh, j.in.mesh, j.pairing, {123456}, {}).error.empty());
   CHECK(j.out.mesh.positions == before.positions);
 }
+
+TEST_CASE("blending the snap: an unsnapped seam moves nothing, a snap is spread without losing volume",
+          "[skin][smooth][blend]") {
+  SECTION("no snap: the reference is the skin, and every bit stays") {
+    Joint j = roughJoint();
+    const std::vector<glm::vec3> out = j.out.mesh.positions, in = j.in.mesh.positions;
+    smoothSeam(j.out.mesh, j.in.mesh, j.pairing, j.out.start, j.in.end, {}, &out);
+    CHECK(j.out.mesh.positions == out);
+    CHECK(j.in.mesh.positions == in);
+  }
+  SECTION("a snapped ring: the jump spreads into the rings behind it, the volume stays") {
+    test::TubeSkin out = test::tube(0, 1, 9, 16, 0.2f), in = test::tube(1, 2, 9, 16, 0.2f);
+    for (glm::vec3& p : out.mesh.positions) p.x *= 1.0f + 0.3f * std::max(0.0f, p.z - 0.6f) / 0.4f;  // flares to the seam
+    const std::vector<glm::vec3> reference = out.mesh.positions;
+    SeamPairing pairing;
+    alignSeam(out.mesh, out.end, in.mesh, in.start, &pairing);
+    REQUIRE(pairing.ok());
+    const std::vector<std::uint32_t>& ringBehind = out.rings[out.rings.size() - 2];
+    auto width = [&] {
+      float w = 0;
+      for (std::uint32_t v : ringBehind) w = std::max(w, std::abs(out.mesh.positions[v].x));
+      return w;
+    };
+    const float behind = width();
+    SmoothOptions o;
+    o.iterations = 3;
+    const SmoothStats s = smoothSeam(out.mesh, in.mesh, pairing, out.start, in.end, o, &reference);
+    CHECK(s.error.empty());
+    CHECK(s.maxMove > 0);
+    // The ring behind the seam moved towards the snapped one (it was 30% wider, now less so).
+    CHECK(width() < behind - 1e-3f);
+    for (const SeamPair& p : pairing.pairs) CHECK(glm::distance(out.mesh.positions[p.out], in.mesh.positions[p.in]) < 1e-6f);
+    CHECK(s.restoreMisses == 0);
+    CHECK(s.volumeAfter == Approx(s.volumeBefore).epsilon(0.02));
+  }
+}
