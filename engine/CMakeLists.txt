@@ -6,18 +6,9 @@ add_library(bm_engine STATIC
   anatomy.cpp
   bone_names.cpp
   convex_hull.cpp
-  builder/bone_shapes.cpp
-  builder/build_animal.cpp
-  builder/connections.cpp
-  builder/quad_kit.cpp
-  builder/quad_kit_holes.cpp
-  builder/quad_kit_mirror.cpp
-  builder/skeleton.cpp
-  builder/skin.cpp
-  builder/skin_digits.cpp
-  builder/skin_features.cpp
-  builder/skin_membrane.cpp
-  builder/skin_enclose.cpp
+  quad/quad_kit.cpp
+  quad/quad_kit_holes.cpp
+  quad/quad_kit_mirror.cpp
   document.cpp
   mesh.cpp
   mesh_checks.cpp
@@ -74,3 +65,18 @@ add_library(bm_engine STATIC
 target_include_directories(bm_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bm_engine PUBLIC glm::glm PRIVATE OpenMeshCore Eigen3::Eigen embree TBB::tbb Threads::Threads)
 target_compile_definitions(bm_engine PUBLIC GLM_ENABLE_EXPERIMENTAL)
+
+# The animal builder (specimen.json -> a library animal), for `beastmaster build-animals` and its
+# tests only: the runtime engine (evaluation, rules, skin stage) does not link it.
+add_library(bm_builder STATIC
+  builder/bone_shapes.cpp
+  builder/build_animal.cpp
+  builder/connections.cpp
+  builder/skeleton.cpp
+  builder/skin.cpp
+  builder/skin_digits.cpp
+  builder/skin_enclose.cpp
+  builder/skin_features.cpp
+  builder/skin_membrane.cpp
+)
+target_link_libraries(bm_builder PUBLIC bm_engine)

@@ -13,7 +13,7 @@ add_executable(test_engine
   engine/rules/test_limb_stretch.cpp
   engine/rules/test_vertebra_curve.cpp
   engine/test_mesh_checks.cpp
-  engine/builder/test_quad_kit.cpp
+  engine/quad/test_quad_kit.cpp
   engine/skin/test_extrude.cpp
   engine/skin/test_cut_rings.cpp
   engine/skin/test_merge.cpp
@@ -370,7 +370,7 @@ add_executable(test_builder
 )
 target_include_directories(test_builder PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_builder PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
-target_link_libraries(test_builder PRIVATE bm_io bm_engine Catch2::Catch2WithMain)
+target_link_libraries(test_builder PRIVATE bm_builder bm_io bm_engine Catch2::Catch2WithMain)
 catch_discover_tests(test_builder PROPERTIES LABELS builder)
 
 # The bone rules on the shipped animals (reads assets/animals through io).

@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "engine/builder/bone_shapes.h"
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 #include "engine/builder/skin_detail.h"
 #include "engine/mesh_checks.h"
 

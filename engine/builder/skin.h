@@ -1,4 +1,4 @@
-// The skin of every part of a built-in animal, from the quad kit (engine/builder/quad_kit.h):
+// The skin of every part of a built-in animal, from the quad kit (engine/quad/quad_kit.h):
 // trunk tubes with grid caps and round sockets cut where the neck, limbs and tail attach; limb,
 // neck and tail tubes between the joint rings; head and autopod tubes closed by domed caps with
 // ears, horns, claws and hooves as small extrusions. Rings at a joint are built once and shared,

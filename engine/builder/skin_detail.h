@@ -8,9 +8,14 @@
 #include <glm/vec3.hpp>
 
 #include "engine/anatomy.h"
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 #include "engine/builder/skin.h"
 #include "engine/part.h"
+
+namespace bm::builder {
+// The builder is written in the quad kit's moves (engine/quad/quad_kit.h), used unqualified.
+using namespace bm::quad;
+}  // namespace bm::builder
 
 namespace bm::builder::skin_detail {
 

@@ -1,7 +1,7 @@
 // The skin features the chimeras' animals need (contract in skin_detail.h): a lion's mane and
 // tail tuft, a bull's dewlap and curved horns, and the two claws of a cloven hoof. Each keeps the
 // part all quads and closed: the mane, dewlap and tuft only reshape rings, the horns and claws are
-// extrusions of quads (engine/builder/quad_kit.h).
+// extrusions of quads (engine/quad/quad_kit.h).
 #include "engine/builder/skin_detail.h"
 
 #include <algorithm>

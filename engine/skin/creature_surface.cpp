@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 
 namespace bm {
 namespace {
@@ -55,12 +55,12 @@ void capMissingNeighbours(const CreatureState& state, const CreatureSurfaceInput
   for (std::size_t i = 0; i < in.slots.size(); ++i)
     for (const Border& b : state.part(in.slots[i])->borders) {
       if (state.part(b.neighbour) || b.loop.size() < 4 || b.loop.size() % 4 != 0) continue;
-      builder::VertexLoop loop;
+      quad::VertexLoop loop;
       for (std::uint32_t v : b.loop) loop.push_back(m.vertexOf[i][v]);
       const std::size_t before = m.mesh.quads.size();
-      builder::CapOptions opt;
+      quad::CapOptions opt;
       opt.height = 0.0f;
-      builder::addCap(m.mesh, loop, opt);
+      quad::addCap(m.mesh, loop, opt);
       caps[i].insert(caps[i].end(), m.mesh.quads.begin() + long(before), m.mesh.quads.end());
       m.mesh.quads.resize(before);
     }

@@ -9,7 +9,7 @@
 // the left and right sockets never meet at the midline). The inner vertices are dropped and the
 // skin renumbered; every border loop is renumbered with it.
 //
-// The new loop follows the builder's ring convention (engine/builder/quad_kit.h) for the frame
+// The new loop follows the builder's ring convention (engine/quad/quad_kit.h) for the frame
 // t = the hole's outward normal, u = `up` made orthogonal to t: it starts at the vertex
 // nearest +u and runs from u towards s = u x t, so a limb snapped on with SnapAlign::Socket
 // turns its dorsal side towards u.

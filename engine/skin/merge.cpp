@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 
 namespace bm {
 namespace {
@@ -129,9 +129,9 @@ CapStats capWithQuads(QuadMesh& mesh) {
       continue;
     }
     if (K % 4 == 0) {
-      builder::CapOptions opt;
+      quad::CapOptions opt;
       opt.height = 0.0f;
-      builder::addCap(mesh, loop, opt);
+      quad::addCap(mesh, loop, opt);
       ++stats.quadCaps;
       continue;
     }

@@ -64,7 +64,7 @@ struct CapStats {
 };
 
 // Closes every open boundary loop of `mesh` with quads: a flat, relaxed n x n grid for loops of
-// 4n vertices (engine/builder/quad_kit.h addCap), a strip of quads zipping the loop from both
+// 4n vertices (engine/quad/quad_kit.h addCap), a strip of quads zipping the loop from both
 // ends for other even loops. Odd loops (no quad disc has an odd boundary) are left open and
 // counted in leftOpen. New vertices are appended; quads appended after the existing ones (add
 // them to a group of their own). Precondition: checkQuadTopology(mesh).ok().

@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 #include "engine/mesh.h"
 
 namespace bm::test {
@@ -21,17 +21,17 @@ struct TubeSkin {
 // An open tube along +Z from z0 to z1 with `rings` rings of `count` vertices, radius r.
 inline TubeSkin tube(float z0, float z1, int rings, int count, float r, float x = 0, float y = 0) {
   TubeSkin t;
-  std::vector<builder::RingFrame> frames;
-  std::vector<builder::CrossSection> sections;
+  std::vector<quad::RingFrame> frames;
+  std::vector<quad::CrossSection> sections;
   for (int i = 0; i < rings; ++i) {
-    builder::RingFrame f;
+    quad::RingFrame f;
     f.centre = {x, y, z0 + (z1 - z0) * static_cast<float>(i) / static_cast<float>(rings - 1)};
     frames.push_back(f);
-    builder::CrossSection s;
+    quad::CrossSection s;
     s.halfWidth = s.halfHeight = r;
     sections.push_back(s);
   }
-  const builder::Tube tb = builder::addTube(t.mesh, frames, sections, count);
+  const quad::Tube tb = quad::addTube(t.mesh, frames, sections, count);
   t.rings = tb.rings;
   t.start = tb.rings.front();
   t.end = tb.rings.back();

@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 #include "engine/mesh_checks.h"
 #include "engine/skin/limit_surface.h"
 #include "engine/skin/subdivide.h"
@@ -20,10 +20,10 @@ namespace {
 // A closed tube: two domed caps on a 16-ring tube (extraordinary vertices at the cap corners).
 QuadMesh closedTube() {
   test::TubeSkin t = test::tube(0, 1, 6, 16, 0.2f);
-  builder::CapOptions cap;
+  quad::CapOptions cap;
   cap.height = 0.15f;
-  builder::addCap(t.mesh, t.start, cap);
-  builder::addCap(t.mesh, t.end, cap);
+  quad::addCap(t.mesh, t.start, cap);
+  quad::addCap(t.mesh, t.end, cap);
   return t.mesh;
 }
 

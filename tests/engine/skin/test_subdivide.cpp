@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 #include "engine/mesh_checks.h"
 #include "engine/skin/subdivide.h"
 #include "tests/data/fixture_box.h"
@@ -28,16 +28,16 @@ CappedTube cappedTube(int count = 16) {
   test::TubeSkin t = test::tube(0, 1, 9, count, 0.2f);
   CappedTube c;
   c.mesh = t.mesh;
-  builder::Tube tb;
+  quad::Tube tb;
   tb.rings = t.rings;
-  builder::CapOptions cap;
+  quad::CapOptions cap;
   cap.height = 0.2f;  // a rounded end: the shape is smooth enough to keep its volume
-  builder::addCap(c.mesh, t.start, cap);
-  builder::VertexLoop hole = builder::cutTubeHole(c.mesh, tb, 3, 3, 0, 3);
-  builder::VertexLoop end = t.end;
-  const std::vector<std::uint32_t> remap = builder::dropUnusedVertices(c.mesh);
-  builder::remapLoop(remap, hole);
-  builder::remapLoop(remap, end);
+  quad::addCap(c.mesh, t.start, cap);
+  quad::VertexLoop hole = quad::cutTubeHole(c.mesh, tb, 3, 3, 0, 3);
+  quad::VertexLoop end = t.end;
+  const std::vector<std::uint32_t> remap = quad::dropUnusedVertices(c.mesh);
+  quad::remapLoop(remap, hole);
+  quad::remapLoop(remap, end);
   c.borders = {end, hole};
   return c;
 }

@@ -7,9 +7,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 
-namespace bm::builder {
+namespace bm::quad {
 namespace {
 
 glm::vec3 mirror(const glm::vec3& p) { return {-p.x, p.y, p.z}; }
@@ -143,4 +143,4 @@ void alignMirrorDiagonals(QuadMesh& mesh, const MirrorPairing& pairing) {
   }
 }
 
-}  // namespace bm::builder
+}  // namespace bm::quad

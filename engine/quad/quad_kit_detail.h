@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 
-namespace bm::builder::detail {
+namespace bm::quad::detail {
 
 // For each vertex, the vertices it shares a quad edge with (sorted, unique).
 std::vector<std::vector<std::uint32_t>> edgeNeighbours(const QuadMesh& mesh);
@@ -25,4 +25,4 @@ VertexLoop patchBoundary(const QuadMesh& mesh, const std::vector<std::uint32_t>&
 // Newell normal of a closed polygon (length = twice its vector area).
 glm::vec3 newellNormal(const QuadMesh& mesh, const VertexLoop& loop);
 
-}  // namespace bm::builder::detail
+}  // namespace bm::quad::detail

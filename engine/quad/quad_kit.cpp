@@ -1,5 +1,5 @@
 // Rings, tubes, caps and smoothing of the quad kit (contracts in quad_kit.h).
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 
 #include <algorithm>
 #include <cassert>
@@ -9,9 +9,9 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "engine/builder/quad_kit_detail.h"
+#include "engine/quad/quad_kit_detail.h"
 
-namespace bm::builder {
+namespace bm::quad {
 namespace detail {
 
 std::vector<std::vector<std::uint32_t>> edgeNeighbours(const QuadMesh& mesh) {
@@ -424,4 +424,4 @@ RelaxStats relaxVertices(QuadMesh& mesh, const std::vector<std::uint32_t>& movab
   return stats;
 }
 
-}  // namespace bm::builder
+}  // namespace bm::quad

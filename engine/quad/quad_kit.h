@@ -42,7 +42,7 @@
 
 #include "engine/mesh.h"
 
-namespace bm::builder {
+namespace bm::quad {
 
 // An ordered closed loop of vertex indices (a ring, a hole's boundary, a border).
 using VertexLoop = std::vector<std::uint32_t>;
@@ -280,4 +280,4 @@ inline constexpr std::uint32_t kDropped = 0xffffffffu;
 std::vector<std::uint32_t> dropUnusedVertices(QuadMesh& mesh);
 void remapLoop(const std::vector<std::uint32_t>& remap, VertexLoop& loop);
 
-}  // namespace bm::builder
+}  // namespace bm::quad

@@ -5,10 +5,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/builder/quad_kit.h"
+#include "engine/quad/quad_kit.h"
 #include "engine/mesh_checks.h"
 
-using namespace bm::builder;
+using namespace bm::quad;
 using bm::QuadMesh;
 
 namespace {

@@ -7,10 +7,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/builder/quad_kit.h"
-#include "engine/builder/quad_kit_detail.h"
+#include "engine/quad/quad_kit.h"
+#include "engine/quad/quad_kit_detail.h"
 
-namespace bm::builder {
+namespace bm::quad {
 
 namespace {
 
@@ -227,4 +227,4 @@ ExtrudeResult extrudePatch(QuadMesh& mesh, const std::vector<std::uint32_t>& fac
   return result;
 }
 
-}  // namespace bm::builder
+}  // namespace bm::quad
