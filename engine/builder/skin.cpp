@@ -173,15 +173,12 @@ struct LimbRings {
   std::vector<Station> upper, lower, autopod;  // each starts and ends at a joint ring
 };
 
-LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, const Layout& L) {
-  const bool wing = fore && s.plan == BodyPlan::Bird;
-  const bool membrane = fore && l.membrane > 0;
-  const glm::vec3* d = ly.dir;
-  const std::vector<float>& g = l.girth;
-  // Out of the trunk: mostly lateral, leaning along the bone.
-  const glm::vec3 t0 = glm::normalize(glm::vec3(1, 0, 0) * 0.9f + d[0] * 0.6f);
-  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, wing || membrane ? glm::vec3(0, 0, 1) : L.cranial)};
-  auto section = [&](float dia, float chordFrac) {
+// A limb's cross-sections: round, a bird's wing widened by its chord behind the bones, an
+// autopod flattened across its digits.
+struct LimbSections {
+  const LimbSpec& l;
+  bool wing = false;
+  CrossSection section(float dia, float chordFrac) const {
     CrossSection c = circle(dia);
     if (wing && chordFrac > 0) {
       c.halfHeight = std::max(l.chord * chordFrac / 2, c.halfWidth);
@@ -189,7 +186,109 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
       c.halfWidth *= 0.8f;
     }
     return c;
+  }
+  CrossSection flat(float width, float height, float chordFrac) const {
+    CrossSection c;
+    c.halfWidth = width / 2;  // along side: across the digits
+    c.halfHeight = height / 2;
+    c.exponent = 2.4f;
+    if (wing) c = section(l.girth[5], chordFrac);
+    return c;
+  }
+};
+
+// The autopod's frames from the distal joint of the lower segment (f2) to the tip, and its width
+// across the digits.
+struct AutopodFrames {
+  RingFrame f2, fMidM, f3, fToe, fTip;
+  glm::vec3 tip{0};
+  float spanAcross = 0;  // the digits' half-spread, offset plus diameter
+  float width = 0;
+};
+
+AutopodFrames autopodFrames(const LimbSpec& l, const LimbLayout& ly, const RingFrame& f2, bool wing) {
+  const glm::vec3* d = ly.dir;
+  AutopodFrames a;
+  a.f2 = f2;
+  for (const DigitSpec& dg : l.digits) a.spanAcross = std::max(a.spanAcross, std::fabs(dg.offset) + dg.diameter);
+  a.width = std::max(l.girth[5], 2 * a.spanAcross + l.girth[5] * 0.3f);
+  a.fMidM = carried((ly.joint[2] + ly.joint[3]) * 0.5f, d[2], f2.up);
+  a.f3 = carried(ly.joint[3], d[2] + d[3], a.fMidM.up);
+  a.tip = wing ? ly.tip + d[3] * l.span : ly.tip;
+  a.fToe = carried((ly.joint[3] + a.tip) * 0.5f, d[3], a.f3.up);
+  a.fTip = carried(a.tip, d[3], a.fToe.up);
+  return a;
+}
+
+// A hoof: the pastern slopes down from the fetlock to the coronet, below which the hoof widens
+// like a truncated cone to a flat sole on the ground, the toe ahead of the heel.
+std::vector<Station> hoofStations(const LimbSpec& l, const LimbLayout& ly, const AutopodFrames& a, const LimbSections& x) {
+  const glm::vec3* d = ly.dir;
+  const std::vector<float>& g = l.girth;
+  const float w = a.width;
+  const glm::vec3 down(0, -1, 0);
+  const float soleY = std::min(a.tip.y, ly.joint[3].y) + g[5] * 0.02f;
+  const float hoofHeight = g[5] * 1.1f;
+  const float drop = std::max(ly.joint[3].y - a.tip.y, 1e-4f);
+  const float tc = std::clamp((ly.joint[3].y - (soleY + hoofHeight)) / drop, 0.3f, 0.85f);
+  const glm::vec3 along = a.tip - ly.joint[3];
+  const RingFrame fPastern = carried(ly.joint[3] + along * (tc * 0.5f), d[3], a.f3.up);
+  const glm::vec3 coronet = ly.joint[3] + along * tc;
+  const RingFrame fCoronet = carried(coronet, glm::normalize(d[3] + down * 1.5f), fPastern.up);
+  const glm::vec3 soleC(a.tip.x, soleY, coronet.z + (a.tip.z - coronet.z) * 0.45f);
+  const RingFrame fSole = carried(soleC, down, fCoronet.up);
+  auto round = [&](float width, float height) {
+    CrossSection c = x.flat(width, height, 0);
+    c.exponent = 2.0f;
+    return c;
   };
+  return {{a.f2, x.section(g[4], 1.0f)},
+          {a.fMidM, x.flat(w * 0.85f, g[5] * 0.85f, 1.0f)},
+          {a.f3, x.flat(w * 1.0f, g[5] * 0.95f, 0.9f)},
+          {fPastern, round(w * 0.9f, g[5] * 0.9f)},
+          {fCoronet, round(w * 1.2f, g[5] * 1.2f)},
+          {fSole, round(w * 1.6f, g[5] * 1.75f)}};
+}
+
+// The metapodials end in a pad at the toes' bases; the toes themselves are lifted out of the pad
+// (liftToes), a bird's hallux backwards. Splayed metapodials (a crocodile's) spread the knuckles
+// wider than the digits' offsets.
+std::vector<Station> padStations(const LimbSpec& l, const LimbLayout& ly, const AutopodFrames& a, const LimbSections& x) {
+  const std::vector<float>& g = l.girth;
+  float spanMid = a.spanAcross, spanKnuckles = a.spanAcross;
+  for (const DigitSpec& dg : l.digits) {
+    const float sideways = std::fabs(std::sin(dg.yaw * 3.14159265f / 180.0f)) * dg.metapodial;
+    spanMid = std::max(spanMid, std::fabs(dg.offset) + 0.5f * sideways + dg.diameter);
+    spanKnuckles = std::max(spanKnuckles, std::fabs(dg.offset) + sideways + 1.2f * dg.diameter);
+  }
+  const float wMid = std::max(a.width, 2 * spanMid + g[5] * 0.3f), wKnuckles = std::max(a.width, 2 * spanKnuckles + g[5] * 0.3f);
+  const RingFrame fPad = carried(ly.joint[3] + ly.dir[3] * (g[5] * 0.3f), ly.dir[3], a.f3.up);
+  return {{a.f2, x.section(g[4], 0.95f)},
+          {a.fMidM, x.flat(wMid * 0.9f, g[5] * 0.85f, 0.85f)},
+          {a.f3, x.flat(wKnuckles, g[5] * 0.9f, 0.7f)},
+          {fPad, x.flat(wKnuckles * 0.9f, g[5] * 0.7f, 0.5f)}};
+}
+
+// An autopod ending in a rounded toe (or a wing's tip).
+std::vector<Station> toeStations(const LimbSpec& l, const AutopodFrames& a, const LimbSections& x) {
+  const std::vector<float>& g = l.girth;
+  const float w = a.width;
+  return {{a.f2, x.section(g[4], 0.95f)},
+          {a.fMidM, x.flat(w * 0.9f, g[5] * 0.85f, 0.85f)},
+          {a.f3, x.flat(w, g[5] * 0.8f, 0.7f)},
+          {a.fToe, x.flat(w * 1.05f, g[5] * 0.6f, 0.5f)},
+          {a.fTip, x.flat(w * 0.8f, g[5] * 0.35f, 0.2f)}};
+}
+
+LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, const Layout& L) {
+  const bool wing = fore && s.plan == BodyPlan::Bird;
+  const bool membrane = fore && l.membrane > 0;
+  const glm::vec3* d = ly.dir;
+  const std::vector<float>& g = l.girth;
+  const LimbSections x{l, wing};
+  // Out of the trunk: mostly lateral, leaning along the bone.
+  const glm::vec3 t0 = glm::normalize(glm::vec3(1, 0, 0) * 0.9f + d[0] * 0.6f);
+  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, wing || membrane ? glm::vec3(0, 0, 1) : L.cranial)};
   LimbRings r;
   const RingFrame fMidU = carried((ly.joint[0] + ly.joint[1]) * 0.5f, d[0], f0.up);
   const RingFrame f1 = carried(ly.joint[1], d[0] + d[1], fMidU.up);
@@ -200,78 +299,14 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   // fold running into the flank, rather than as a round stalk.
   CrossSection root = circle(g[0]);
   if (!fore && s.plan == BodyPlan::Quadruped) root.halfHeight *= 1.3f;
-  r.upper = {{f0, root}, {fMidU, section(g[1], 0.75f)}, {f1, section(g[2], 0.95f)}};
-  r.lower = {{f1, section(g[2], 0.95f)}, {fMidL, section(g[3], 1.0f)}, {f2, section(g[4], 0.95f)}};
+  r.upper = {{f0, root}, {fMidU, x.section(g[1], 0.75f)}, {f1, x.section(g[2], 0.95f)}};
+  r.lower = {{f1, x.section(g[2], 0.95f)}, {fMidL, x.section(g[3], 1.0f)}, {f2, x.section(g[4], 0.95f)}};
   if (membrane) membraneArm(l, r.upper, r.lower);
   // The autopod: across the digits, flattened, ending in a rounded toe or hoof.
-  float spanAcross = 0;
-  for (const DigitSpec& dg : l.digits) spanAcross = std::max(spanAcross, std::fabs(dg.offset) + dg.diameter);
-  const float w = std::max(g[5], 2 * spanAcross + g[5] * 0.3f);
-  const RingFrame fMidM = carried((ly.joint[2] + ly.joint[3]) * 0.5f, d[2], f2.up);
-  const RingFrame f3 = carried(ly.joint[3], d[2] + d[3], fMidM.up);
-  glm::vec3 tip = ly.tip;
-  if (wing) tip = ly.tip + d[3] * l.span;
-  const bool hoof = l.tip == Tip::Hoof;
-  const glm::vec3 toeDir = d[3];
-  const glm::vec3 toeC = (ly.joint[3] + tip) * 0.5f;
-  const RingFrame fToe = carried(toeC, toeDir, f3.up);
-  const RingFrame fTip = carried(tip, toeDir, fToe.up);
-  auto flat = [&](float width, float height, float chordFrac) {
-    CrossSection c;
-    c.halfWidth = width / 2;  // along side: across the digits
-    c.halfHeight = height / 2;
-    c.exponent = 2.4f;
-    if (wing) c = section(g[5], chordFrac);
-    return c;
-  };
-  if (hoof) {
-    // A hoof: the pastern slopes down from the fetlock to the coronet, below which the hoof
-    // widens like a truncated cone to a flat sole on the ground, the toe ahead of the heel.
-    const glm::vec3 down(0, -1, 0);
-    const float soleY = std::min(tip.y, ly.joint[3].y) + g[5] * 0.02f;
-    const float hoofHeight = g[5] * 1.1f;
-    const float drop = std::max(ly.joint[3].y - tip.y, 1e-4f);
-    const float tc = std::clamp((ly.joint[3].y - (soleY + hoofHeight)) / drop, 0.3f, 0.85f);
-    const glm::vec3 along = tip - ly.joint[3];
-    const RingFrame fPastern = carried(ly.joint[3] + along * (tc * 0.5f), d[3], f3.up);
-    const glm::vec3 coronet = ly.joint[3] + along * tc;
-    const RingFrame fCoronet = carried(coronet, glm::normalize(d[3] + down * 1.5f), fPastern.up);
-    const glm::vec3 soleC(tip.x, soleY, coronet.z + (tip.z - coronet.z) * 0.45f);
-    const RingFrame fSole = carried(soleC, down, fCoronet.up);
-    auto round = [&](float width, float height) {
-      CrossSection c = flat(width, height, 0);
-      c.exponent = 2.0f;
-      return c;
-    };
-    r.autopod = {{f2, section(g[4], 1.0f)},
-                 {fMidM, flat(w * 0.85f, g[5] * 0.85f, 1.0f)},
-                 {f3, flat(w * 1.0f, g[5] * 0.95f, 0.9f)},
-                 {fPastern, round(w * 0.9f, g[5] * 0.9f)},
-                 {fCoronet, round(w * 1.2f, g[5] * 1.2f)},
-                 {fSole, round(w * 1.6f, g[5] * 1.75f)}};
-  } else if (l.separateToes && !wing) {
-    // The metapodials end in a pad at the toes' bases; the toes themselves are lifted out of the
-    // pad (liftToes), a bird's hallux backwards.
-    // Splayed metapodials (a crocodile's) spread the knuckles wider than the digits' offsets.
-    float spanMid = spanAcross, spanKnuckles = spanAcross;
-    for (const DigitSpec& dg : l.digits) {
-      const float sideways = std::fabs(std::sin(dg.yaw * 3.14159265f / 180.0f)) * dg.metapodial;
-      spanMid = std::max(spanMid, std::fabs(dg.offset) + 0.5f * sideways + dg.diameter);
-      spanKnuckles = std::max(spanKnuckles, std::fabs(dg.offset) + sideways + 1.2f * dg.diameter);
-    }
-    const float wMid = std::max(w, 2 * spanMid + g[5] * 0.3f), wKnuckles = std::max(w, 2 * spanKnuckles + g[5] * 0.3f);
-    const RingFrame fPad = carried(ly.joint[3] + d[3] * (g[5] * 0.3f), d[3], f3.up);
-    r.autopod = {{f2, section(g[4], 0.95f)},
-                 {fMidM, flat(wMid * 0.9f, g[5] * 0.85f, 0.85f)},
-                 {f3, flat(wKnuckles, g[5] * 0.9f, 0.7f)},
-                 {fPad, flat(wKnuckles * 0.9f, g[5] * 0.7f, 0.5f)}};
-  } else {
-    r.autopod = {{f2, section(g[4], 0.95f)},
-                 {fMidM, flat(w * 0.9f, g[5] * 0.85f, 0.85f)},
-                 {f3, flat(w, g[5] * 0.8f, 0.7f)},
-                 {fToe, flat(w * 1.05f, g[5] * 0.6f, 0.5f)},
-                 {fTip, flat(w * 0.8f, g[5] * 0.35f, 0.2f)}};
-  }
+  const AutopodFrames a = autopodFrames(l, ly, f2, wing);
+  if (l.tip == Tip::Hoof) r.autopod = hoofStations(l, ly, a, x);
+  else if (l.separateToes && !wing) r.autopod = padStations(l, ly, a, x);
+  else r.autopod = toeStations(l, a, x);
   return r;
 }
 
@@ -386,343 +421,423 @@ void finish(Builder& b, PartSkin& out) {
   out.mesh = b.mesh;
 }
 
-}  // namespace
+// What every part's skin is laid out from: the specimen, the skeleton's layout, the limbs' rings
+// and the frames of the rings two parts share (the chest-abdomen border at the thoracolumbar
+// junction, the neck's base and top, the tail's socket); one Builder per slot.
+struct SkinPlan {
+  const Specimen& s;
+  const Layout& L;
+  SlotBones& bones;
+  std::array<Builder, kSlotCount> B{};
+  LimbRings fore, hind;
+  glm::vec3 tl{0};
+  Station border;
+  RingFrame neckBase, headRing, tailRing;
+  SkinPlan(const Specimen& specimen, const Layout& layout, SlotBones& slotBones)
+      : s(specimen), L(layout), bones(slotBones) {}
+  Builder& at(Slot sl) { return B[static_cast<int>(sl)]; }
+};
 
-
-std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, SlotBones& bones, SkinStats* statsOut) {
-  std::array<PartSkin, kSlotCount> out;
-  std::array<Builder, kSlotCount> B;
-  SkinStats stats;
-  auto at = [&](Slot sl) -> Builder& { return B[static_cast<int>(sl)]; };
-  LimbRings fore = limbRings(s, withJointGirths(s, s.fore, L.fore, true, bones), L.fore, true, L);
-  if (s.fore.membrane > 0) fore.autopod = skin_detail::membraneHand(s.fore, fore.lower.back(), bones[static_cast<int>(Slot::LtManus)]);
-  const LimbRings hind = limbRings(s, withJointGirths(s, s.hind, L.hind, false, bones), L.hind, false, L);
-
+SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
+  SkinPlan p(s, L, bones);
+  p.fore = limbRings(s, withJointGirths(s, s.fore, L.fore, true, bones), L.fore, true, L);
+  if (s.fore.membrane > 0) p.fore.autopod = skin_detail::membraneHand(s.fore, p.fore.lower.back(), bones[static_cast<int>(Slot::LtManus)]);
+  p.hind = limbRings(s, withJointGirths(s, s.hind, L.hind, false, bones), L.hind, false, L);
   // Spine-line points: the chest-abdomen cut at the thoracolumbar junction.
-  const glm::vec3 tl = L.thoracolumbar;
-  const Station border = trunkStation(s, L, tl);
+  p.tl = L.thoracolumbar;
+  p.border = trunkStation(s, L, p.tl);
   // Neck rings.
   const glm::vec3 neckUp = glm::cross(L.neckDir, glm::vec3(1, 0, 0));
-  const glm::vec3 neckBaseC = L.neckCut + neckUp * (s.neckTail.neckBase * 0.1f);
-  const RingFrame neckBase{neckBaseC, L.neckDir, neckUp};
+  p.neckBase = {L.neckCut + neckUp * (s.neckTail.neckBase * 0.1f), L.neckDir, neckUp};
   const glm::vec3 headT = L.headCutDir;
-  const RingFrame headRing{L.atlas + perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0))) * (s.neckTail.neckTop * 0.1f),
-                           headT, perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0)))};
+  p.headRing = {L.atlas + perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0))) * (s.neckTail.neckTop * 0.1f),
+                headT, perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0)))};
   // Tail socket.
-  const RingFrame tailRing{L.tailCut, L.tailCutDir, perpendicularTowards(L.tailCutDir, L.dorsal)};
+  p.tailRing = {L.tailCut, L.tailCutDir, perpendicularTowards(L.tailCutDir, L.dorsal)};
+  return p;
+}
 
-  // --- chest ---
-  {
-    Builder& b = at(Slot::Chest);
-    std::vector<Station> st;
-    const int rings = 8;
-    for (int i = 0; i < rings; ++i) {
-      const float u = static_cast<float>(i) / (rings - 1);
-      st.push_back(trunkStation(s, L, tl + (L.trunkFront - tl) * u));
-    }
-    st.front() = border;
-    Tube t = tube(b, st, 24);
-    addCut(b, Slot::Abdomen, t.rings.front(), border.frame, -1, border.section.halfWidth);
-    Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.fore.girth[0] * 0.2f, 0.01f)});
-    const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
-    const auto [i0, j0] = capPatch(b.mesh, cap, 4, 4, neckBase.centre);
-    VertexLoop neckHole = cutCapHole(b.mesh, cap, i0, j0, 4, 4);
-    SocketOptions so;
-    so.frame = neckBase;
-    so.section = circle(s.neckTail.neckBase);
-    shapeSocket(b.mesh, neckHole, so);
-    addCut(b, Slot::Neck, neckHole, neckBase, 1, so.section.halfWidth);
-    const LimbSockets ls = addLimbSockets(b, t, 4, fore.upper.front(), pairing, neckHole, so);
-    addCut(b, Slot::LtUpperArm, ls.left, ls.leftSocket.frame, 1, ls.leftSocket.section.halfWidth);
-    addCut(b, Slot::RtUpperArm, ls.right, ls.rightFrame, 1, ls.leftSocket.section.halfWidth);
+// The chest: a tube from the thoracolumbar border to the withers, closed by a cap that holds
+// the neck's socket, with the forelimbs' sockets on its sides.
+void chestSkin(SkinPlan& p) {
+  const Specimen& s = p.s;
+  const Layout& L = p.L;
+  const glm::vec3& tl = p.tl;
+  const Station& border = p.border;
+  const RingFrame& neckBase = p.neckBase;
+  const LimbRings& fore = p.fore;
+  Builder& b = p.at(Slot::Chest);
+  std::vector<Station> st;
+  const int rings = 8;
+  for (int i = 0; i < rings; ++i) {
+    const float u = static_cast<float>(i) / (rings - 1);
+    st.push_back(trunkStation(s, L, tl + (L.trunkFront - tl) * u));
   }
-  // --- abdomen ---
-  {
-    Builder& b = at(Slot::Abdomen);
-    std::vector<Station> st;
-    const int rings = 7;
-    for (int i = 0; i < rings; ++i) {
-      const float u = static_cast<float>(i) / (rings - 1);
-      st.push_back(trunkStation(s, L, tl + (L.trunkRear - tl) * u));
-    }
-    st.front() = border;
-    Tube t = tube(b, st, 24);
-    addCut(b, Slot::Chest, t.rings.front(), border.frame, 1, border.section.halfWidth);
-    Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth[0] * (s.plan == BodyPlan::Biped ? 0.3f : 0.15f), 0.01f)});
-    const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
-    const auto [i0, j0] = capPatch(b.mesh, cap, 2, 2, tailRing.centre);
-    VertexLoop tailHole = cutCapHole(b.mesh, cap, i0, j0, 2, 2);
-    SocketOptions so;
-    so.frame = tailRing;
-    so.section = circle(s.neckTail.tailBase);
-    shapeSocket(b.mesh, tailHole, so);
-    // Thigh sockets on the sides, over the hip joints, a band of quads behind the chest's ring.
-    // A bird's femur leans its thigh's ring forwards, and shaping the socket onto it folds a band
-    // of fewer than three rows against the chest's border ring (the eagle's abdomen).
-    const int kFirstSocketRing = s.plan == BodyPlan::Bird ? 3 : 1;
-    int ring0 = kFirstSocketRing;
-    float bestD = 1e30f;
-    for (int r = 0; r + 3 < rings; ++r) {
-      const glm::vec3 mid = (st[static_cast<std::size_t>(r)].frame.centre + st[static_cast<std::size_t>(r + 3)].frame.centre) * 0.5f;
-      const float dd = std::fabs(glm::dot(mid - L.hind.joint[0], L.cranial));
-      if (r >= kFirstSocketRing && dd < bestD) {
-        bestD = dd;
-        ring0 = r;
-      }
-    }
-    const LimbSockets ls = addLimbSockets(b, t, ring0, hind.upper.front(), pairing, tailHole, so);
-    addCut(b, Slot::Tail, tailHole, tailRing, 1, so.section.halfWidth);
-    addCut(b, Slot::LtThigh, ls.left, ls.leftSocket.frame, 1, ls.leftSocket.section.halfWidth);
-    addCut(b, Slot::RtThigh, ls.right, ls.rightFrame, 1, ls.leftSocket.section.halfWidth);
-  }
-  // --- neck ---
-  {
-    Builder& b = at(Slot::Neck);
-    std::vector<Station> st;
-    st.push_back({neckBase, circle(s.neckTail.neckBase)});
-    const int inner = 3;
-    RingFrame prev = neckBase;
-    for (int i = 1; i <= inner; ++i) {
-      const float u = static_cast<float>(i) / (inner + 1);
-      const glm::vec3 c = neckBase.centre + (headRing.centre - neckBase.centre) * u;
-      prev = carried(c, L.neckDir, prev.up);
-      CrossSection cs = circle(lerp(s.neckTail.neckBase, s.neckTail.neckTop, u));
-      const CrossSection top = headRingSection(s, L);
-      if (top.halfHeight > top.halfWidth) {  // blend towards a widened head ring
-        cs.halfHeight = lerp(s.neckTail.neckBase / 2, top.halfHeight, u);
-        cs.offset = top.offset * u;
-      }
-      cs.halfHeight *= 1.1f;
-      cs = skin_detail::withMane(cs, s.head.mane, skin_detail::maneShareAlongNeck(u));
-      cs = skin_detail::withDewlap(cs, s.neckTail.dewlap, u);
-      st.push_back({prev, cs});
-    }
-    st.push_back({headRing, headRingSection(s, L)});
-    st = refined(st, 16);
-    Tube t = tube(b, st, 16);
-    addCut(b, Slot::Chest, t.rings.front(), neckBase, -1, st.front().section.halfWidth);
-    addCut(b, Slot::Head, t.rings.back(), headRing, 1, st.back().section.halfWidth);
-  }
-  // --- head ---
-  if (L.headOnTop) {
-    // A head carried on top of the neck (a human's, its condyles under the middle of the
-    // cranium): the skin rises from the neck as an upright tube round the whole skull, the jaw
-    // first, then the cranium's equator, closed by the crown; the face is the tube's front,
-    // the nose lifted out of it.
-    Builder& b = at(Slot::Head);
-    const HeadSpec& h = s.head;
-    const float m = h.margin;
-    const glm::vec3 mid = L.skullRear + L.skullAxis * (0.5f * h.length);
-    const float halfLength = 0.5f * h.length + m;
-    std::vector<Station> st;
-    st.push_back({headRing, headRingSection(s, L)});
-    RingFrame prev = headRing;
-    prev = carried(mid - L.skullUp * (0.3f * h.craniumHeight), L.skullUp, prev.up);
-    CrossSection jaw;
-    jaw.halfWidth = std::max(h.snoutWidth, 0.8f * h.craniumWidth) / 2 + m;
-    jaw.halfHeight = 0.92f * halfLength;
-    jaw.exponent = 2.2f;
-    st.push_back({prev, jaw});
-    prev = carried(mid + L.skullUp * (0.1f * h.craniumHeight), L.skullUp, prev.up);
-    CrossSection equator;
-    equator.halfWidth = h.craniumWidth / 2 + m;
-    equator.halfHeight = halfLength;
-    equator.exponent = 2.2f;
-    st.push_back({prev, equator});
-    Tube t = tube(b, st, 16);
-    addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
-    addCap(b.mesh, t.rings.back(), {0.45f * h.craniumHeight + m});
-    if (h.nose > 0) {
-      // The nose: the two front quads of the face (between jaw and equator), either side of the
-      // midline vertex furthest forward, lifted forwards and down.
-      const VertexLoop& ring = t.rings[1];
-      const int n = static_cast<int>(ring.size());
-      int front = 0;
-      for (int k = 1; k < n; ++k)
-        if (glm::dot(b.mesh.positions[ring[static_cast<std::size_t>(k)]], L.skullAxis) >
-            glm::dot(b.mesh.positions[ring[static_cast<std::size_t>(front)]], L.skullAxis))
-          front = k;
-      ExtrudeOptions e;
-      e.direction = glm::normalize(L.skullAxis - L.skullUp * 0.35f);
-      e.distance = h.nose;
-      e.scale = 0.45f;
-      e.shift = -L.skullUp * (h.nose * 0.4f);
-      extrudePatch(b.mesh, tubeFaces(b.mesh, t, 1, 1, (front + n - 1) % n, 2), e);
-    }
-  } else {
-    Builder& b = at(Slot::Head);
-    const HeadSpec& h = s.head;
-    const float m = h.margin;
-    std::vector<Station> st;
-    st.push_back({headRing, headRingSection(s, L)});
-    // Along the skull: cranium, the orbits, the muzzle, the tip.
-    const float cs[4] = {h.cranium * 0.55f, h.cranium * 0.95f, h.cranium + (1 - h.cranium) * 0.55f, 0.97f};
-    RingFrame prev = headRing;
-    glm::vec3 prevC = headRing.centre;
-    for (int i = 0; i < 4; ++i) {
-      const float u = cs[i];
-      const bool cran = u <= h.cranium;
-      const float drop = std::max(0.0f, h.craniumHeight - h.snoutHeight) * 0.3f;
-      const float y = cran ? 0.0f : -drop - h.hook * (u - h.cranium) / (1 - h.cranium);
-      glm::vec3 c = L.skullRear + L.skullAxis * (u * h.length) + L.skullUp * y;
-      if (i == 3) c += L.skullAxis * (h.length * 0.03f + m);
-      prev = carried(c, glm::normalize(c - prevC) + L.skullAxis, prev.up);
-      prevC = c;
-      CrossSection x;
-      const float taper = i == 3 ? 0.55f : 1.0f;
-      x.halfWidth = (cran ? h.craniumWidth : h.snoutWidth) / 2 * taper + m;
-      x.halfHeight = (cran ? h.craniumHeight : h.snoutHeight) / 2 * taper + m;
-      if (i == 1) x.halfHeight = lerp(h.craniumHeight, h.snoutHeight, 0.3f) / 2 + m + h.stop * 0.5f;
-      x.exponent = 2.2f;
-      // A mane covers the back of the cranium and ends in a ruff before the eyes.
-      if (i == 0) x = skin_detail::withMane(x, h.mane, kManeOverCranium);
-      st.push_back({prev, x});
-    }
-    Tube t = tube(b, st, 16);
-    addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
-    const Cap face = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.6f});
-    if (h.nose > 0) {
-      // A wedge out of the middle of the face, a little below the skull axis, tapering forwards
-      // and down. The patch is centred across, so the head stays its own mirror image.
-      const glm::vec3 target = st.back().frame.centre - L.skullUp * (st.back().section.halfHeight * 0.25f);
-      const auto [i0, j0] = capPatch(b.mesh, face, 2, 1, target);
-      ExtrudeOptions e;
-      e.direction = glm::normalize(L.skullAxis - L.skullUp * 0.35f);
-      e.distance = h.nose;
-      e.scale = 0.45f;
-      e.shift = -L.skullUp * (h.nose * 0.4f);
-      extrudePatch(b.mesh, capFaces(b.mesh, face, i0, j0, 2, 1), e);
-    }
-    // Ears (and horns): small extrusions on the cranium, mirrored columns 2 / 13.
-    auto lump = [&](int ring, int col, float len, float widthScale, const glm::vec3& dir, float pitchBack,
-                    float round) {
-      for (int c2 : {col, 15 - col}) {
-        const auto faces = tubeFaces(b.mesh, t, ring, 1, c2, 1);
-        glm::vec3 d = dir;
-        if (c2 != col) d.x = -d.x;
-        ExtrudeOptions e;
-        e.direction = glm::normalize(d);
-        e.distance = len * 0.55f;
-        e.scale = widthScale;
-        ExtrudeResult r = extrudePatch(b.mesh, faces, e);
-        // Tapering to a point (a triangular ear, a pointed horn) or, for a round ear, to a
-        // blunt top in two steps.
-        e.distance = len * 0.45f * (1 - 0.55f * round);
-        e.scale = 0.2f + 0.6f * round;
-        e.shift = -L.skullAxis * (len * pitchBack);
-        extrudePatch(b.mesh, faces, e);
-        if (round > 0) {
-          e.distance = len * 0.2f * round;
-          e.scale = 0.45f;
-          e.shift = glm::vec3(0);
-          extrudePatch(b.mesh, faces, e);
-        }
-        (void)r;
-      }
-    };
-    if (h.earLength > 0) {
-      const float p = h.earPitch * 3.14159265f / 180.0f;
-      const glm::vec3 dir = L.skullUp * std::cos(p) + glm::vec3(0.45f, 0, 0) - L.skullAxis * std::sin(p);
-      lump(1, 2, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f, h.earRound);
-    }
-    if (h.hornLength > 0 && h.hornCurve > 0)
-      skin_detail::curvedHorns(b, t, kCurvedHornRing, kCurvedHornColumn, h, glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
-    else if (h.hornLength > 0) lump(2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
-  }
-  // --- tail ---
-  if (s.hasTailPart) {
-    Builder& b = at(Slot::Tail);
-    std::vector<Station> st;
-    st.push_back({tailRing, circle(s.neckTail.tailBase)});
-    const int n = static_cast<int>(L.tail.size()) - 1;
-    const int rings = std::min(std::max(n / 2, 3), 10);
-    RingFrame prev = tailRing;
-    for (int i = 1; i <= rings; ++i) {
-      const float u = static_cast<float>(i) / rings;
-      const float fi = u * static_cast<float>(n);
-      const int k = std::min(static_cast<int>(fi), n - 1);
-      const float f = fi - static_cast<float>(k);
-      glm::vec3 c = L.tail[static_cast<std::size_t>(k)] + (L.tail[static_cast<std::size_t>(k + 1)] - L.tail[static_cast<std::size_t>(k)]) * f;
-      const glm::vec3 dir = glm::normalize(L.tail[static_cast<std::size_t>(k + 1)] - L.tail[static_cast<std::size_t>(k)]);
-      if (i == rings) c += dir * (s.neckTail.tailTip * 0.5f + s.neckTail.tailFan * 0.6f);
-      prev = carried(c, dir, prev.up);
-      CrossSection x = circle(lerp(s.neckTail.tailBase, s.neckTail.tailTip, u));
-      if (s.neckTail.tailFan > 0) x.halfWidth = std::max(x.halfWidth, s.neckTail.tailFan * 0.5f * u);
-      st.push_back({prev, x});
-    }
-    if (s.neckTail.tailTuft > 0) st = skin_detail::withTailTuft(st, s.neckTail.tailTuft, st.back().frame.tangent);
-    st = refined(st, 8);
-    Tube t = tube(b, st, 8);
-    addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
-    addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
-  }
-  // --- limbs (left; the right are mirrors) ---
-  // An autopod's last two spans (the toes' pad, a hoof) keep their rings: toes and claws are
-  // lifted out of them.
-  auto limb = [&](Slot sl, const std::vector<Station>& given, Slot prox, Slot dist, float capScale = 0.8f) {
-    Builder& b = at(sl);
-    const std::vector<Station> st = refined(given, 12, dist == sl ? static_cast<int>(given.size()) - 3 : -1);
-    Tube t = tube(b, st, 12);
-    addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
-    Cap cap;
-    if (dist != sl) addCut(b, dist, t.rings.back(), st.back().frame, 1, st.back().section.halfWidth);
-    else cap = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * capScale});
-    return std::make_pair(t, cap);
-  };
-  limb(Slot::LtUpperArm, fore.upper, Slot::Chest, Slot::LtForearm);
-  limb(Slot::LtForearm, fore.lower, Slot::LtUpperArm, Slot::LtManus);
-  {
-    const auto [t, cap] =
-        limb(Slot::LtManus, fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
-    if (s.fore.membrane > 0) {
-      skin_detail::thumbClaw(at(Slot::LtManus), t, s.fore, bones[static_cast<int>(Slot::LtManus)]);
-      // The hand's rings are laid around its finger bones already; the fitting's widening and
-      // pushes, made for round tubes, would blow a long flat section up across its plane.
-      Builder& hand = at(Slot::LtManus);
-      hand.fit.clear();
-      for (std::uint32_t v = 0; v < hand.mesh.positions.size(); ++v) hand.shaped.push_back(v);
-    } else if (skin_detail::isCloven(s.fore)) skin_detail::clovenClaws(at(Slot::LtManus), cap, s.fore, s.fore.girth[5]);
-    else if (s.fore.separateToes && s.plan != BodyPlan::Bird)
-      skin_detail::liftToes(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
-    else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird)
-      skin_detail::clawLumps(at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
-  }
-  limb(Slot::LtThigh, hind.upper, Slot::Abdomen, Slot::LtLowerLeg);
-  limb(Slot::LtLowerLeg, hind.lower, Slot::LtThigh, Slot::LtPes);
-  {
-    const auto [t, cap] =
-        limb(Slot::LtPes, hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
-    if (skin_detail::isCloven(s.hind)) skin_detail::clovenClaws(at(Slot::LtPes), cap, s.hind, s.hind.girth[5]);
-    else if (s.hind.separateToes) skin_detail::liftToes(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
-    else if (s.hind.claw > 0) skin_detail::clawLumps(at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
-  }
+  st.front() = border;
+  Tube t = tube(b, st, 24);
+  addCut(b, Slot::Abdomen, t.rings.front(), border.frame, -1, border.section.halfWidth);
+  Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.fore.girth[0] * 0.2f, 0.01f)});
+  const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
+  const auto [i0, j0] = capPatch(b.mesh, cap, 4, 4, neckBase.centre);
+  VertexLoop neckHole = cutCapHole(b.mesh, cap, i0, j0, 4, 4);
+  SocketOptions so;
+  so.frame = neckBase;
+  so.section = circle(s.neckTail.neckBase);
+  shapeSocket(b.mesh, neckHole, so);
+  addCut(b, Slot::Neck, neckHole, neckBase, 1, so.section.halfWidth);
+  const LimbSockets ls = addLimbSockets(b, t, 4, fore.upper.front(), pairing, neckHole, so);
+  addCut(b, Slot::LtUpperArm, ls.left, ls.leftSocket.frame, 1, ls.leftSocket.section.halfWidth);
+  addCut(b, Slot::RtUpperArm, ls.right, ls.rightFrame, 1, ls.leftSocket.section.halfWidth);
+}
 
+// The abdomen: a tube from the thoracolumbar border to the rump, closed by a cap that holds the
+// tail's socket, with the thighs' sockets on its sides over the hip joints.
+void abdomenSkin(SkinPlan& p) {
+  const Specimen& s = p.s;
+  const Layout& L = p.L;
+  const glm::vec3& tl = p.tl;
+  const Station& border = p.border;
+  const RingFrame& tailRing = p.tailRing;
+  const LimbRings& hind = p.hind;
+  Builder& b = p.at(Slot::Abdomen);
+  std::vector<Station> st;
+  const int rings = 7;
+  for (int i = 0; i < rings; ++i) {
+    const float u = static_cast<float>(i) / (rings - 1);
+    st.push_back(trunkStation(s, L, tl + (L.trunkRear - tl) * u));
+  }
+  st.front() = border;
+  Tube t = tube(b, st, 24);
+  addCut(b, Slot::Chest, t.rings.front(), border.frame, 1, border.section.halfWidth);
+  Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth[0] * (s.plan == BodyPlan::Biped ? 0.3f : 0.15f), 0.01f)});
+  const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
+  const auto [i0, j0] = capPatch(b.mesh, cap, 2, 2, tailRing.centre);
+  VertexLoop tailHole = cutCapHole(b.mesh, cap, i0, j0, 2, 2);
+  SocketOptions so;
+  so.frame = tailRing;
+  so.section = circle(s.neckTail.tailBase);
+  shapeSocket(b.mesh, tailHole, so);
+  // Thigh sockets on the sides, over the hip joints, a band of quads behind the chest's ring.
+  // A bird's femur leans its thigh's ring forwards, and shaping the socket onto it folds a band
+  // of fewer than three rows against the chest's border ring (the eagle's abdomen).
+  const int kFirstSocketRing = s.plan == BodyPlan::Bird ? 3 : 1;
+  int ring0 = kFirstSocketRing;
+  float bestD = 1e30f;
+  for (int r = 0; r + 3 < rings; ++r) {
+    const glm::vec3 mid = (st[static_cast<std::size_t>(r)].frame.centre + st[static_cast<std::size_t>(r + 3)].frame.centre) * 0.5f;
+    const float dd = std::fabs(glm::dot(mid - L.hind.joint[0], L.cranial));
+    if (r >= kFirstSocketRing && dd < bestD) {
+      bestD = dd;
+      ring0 = r;
+    }
+  }
+  const LimbSockets ls = addLimbSockets(b, t, ring0, hind.upper.front(), pairing, tailHole, so);
+  addCut(b, Slot::Tail, tailHole, tailRing, 1, so.section.halfWidth);
+  addCut(b, Slot::LtThigh, ls.left, ls.leftSocket.frame, 1, ls.leftSocket.section.halfWidth);
+  addCut(b, Slot::RtThigh, ls.right, ls.rightFrame, 1, ls.leftSocket.section.halfWidth);
+}
+
+// The neck: a tube from the chest's socket to the head's ring, blending towards the head ring's
+// section, with a mane or a dewlap where the specimen has one.
+void neckSkin(SkinPlan& p) {
+  const Specimen& s = p.s;
+  const Layout& L = p.L;
+  const RingFrame& neckBase = p.neckBase;
+  const RingFrame& headRing = p.headRing;
+  Builder& b = p.at(Slot::Neck);
+  std::vector<Station> st;
+  st.push_back({neckBase, circle(s.neckTail.neckBase)});
+  const int inner = 3;
+  RingFrame prev = neckBase;
+  for (int i = 1; i <= inner; ++i) {
+    const float u = static_cast<float>(i) / (inner + 1);
+    const glm::vec3 c = neckBase.centre + (headRing.centre - neckBase.centre) * u;
+    prev = carried(c, L.neckDir, prev.up);
+    CrossSection cs = circle(lerp(s.neckTail.neckBase, s.neckTail.neckTop, u));
+    const CrossSection top = headRingSection(s, L);
+    if (top.halfHeight > top.halfWidth) {  // blend towards a widened head ring
+      cs.halfHeight = lerp(s.neckTail.neckBase / 2, top.halfHeight, u);
+      cs.offset = top.offset * u;
+    }
+    cs.halfHeight *= 1.1f;
+    cs = skin_detail::withMane(cs, s.head.mane, skin_detail::maneShareAlongNeck(u));
+    cs = skin_detail::withDewlap(cs, s.neckTail.dewlap, u);
+    st.push_back({prev, cs});
+  }
+  st.push_back({headRing, headRingSection(s, L)});
+  st = refined(st, 16);
+  Tube t = tube(b, st, 16);
+  addCut(b, Slot::Chest, t.rings.front(), neckBase, -1, st.front().section.halfWidth);
+  addCut(b, Slot::Head, t.rings.back(), headRing, 1, st.back().section.halfWidth);
+}
+
+// A head carried on top of the neck (a human's).
+void uprightHeadSkin(SkinPlan& p) {
+  const Specimen& s = p.s;
+  const Layout& L = p.L;
+  const RingFrame& headRing = p.headRing;
+  // A head carried on top of the neck (a human's, its condyles under the middle of the
+  // cranium): the skin rises from the neck as an upright tube round the whole skull, the jaw
+  // first, then the cranium's equator, closed by the crown; the face is the tube's front,
+  // the nose lifted out of it.
+  Builder& b = p.at(Slot::Head);
+  const HeadSpec& h = s.head;
+  const float m = h.margin;
+  const glm::vec3 mid = L.skullRear + L.skullAxis * (0.5f * h.length);
+  const float halfLength = 0.5f * h.length + m;
+  std::vector<Station> st;
+  st.push_back({headRing, headRingSection(s, L)});
+  RingFrame prev = headRing;
+  prev = carried(mid - L.skullUp * (0.3f * h.craniumHeight), L.skullUp, prev.up);
+  CrossSection jaw;
+  jaw.halfWidth = std::max(h.snoutWidth, 0.8f * h.craniumWidth) / 2 + m;
+  jaw.halfHeight = 0.92f * halfLength;
+  jaw.exponent = 2.2f;
+  st.push_back({prev, jaw});
+  prev = carried(mid + L.skullUp * (0.1f * h.craniumHeight), L.skullUp, prev.up);
+  CrossSection equator;
+  equator.halfWidth = h.craniumWidth / 2 + m;
+  equator.halfHeight = halfLength;
+  equator.exponent = 2.2f;
+  st.push_back({prev, equator});
+  Tube t = tube(b, st, 16);
+  addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
+  addCap(b.mesh, t.rings.back(), {0.45f * h.craniumHeight + m});
+  if (h.nose > 0) {
+    // The nose: the two front quads of the face (between jaw and equator), either side of the
+    // midline vertex furthest forward, lifted forwards and down.
+    const VertexLoop& ring = t.rings[1];
+    const int n = static_cast<int>(ring.size());
+    int front = 0;
+    for (int k = 1; k < n; ++k)
+      if (glm::dot(b.mesh.positions[ring[static_cast<std::size_t>(k)]], L.skullAxis) >
+          glm::dot(b.mesh.positions[ring[static_cast<std::size_t>(front)]], L.skullAxis))
+        front = k;
+    ExtrudeOptions e;
+    e.direction = glm::normalize(L.skullAxis - L.skullUp * 0.35f);
+    e.distance = h.nose;
+    e.scale = 0.45f;
+    e.shift = -L.skullUp * (h.nose * 0.4f);
+    extrudePatch(b.mesh, tubeFaces(b.mesh, t, 1, 1, (front + n - 1) % n, 2), e);
+  }
+}
+
+// A small extrusion on the cranium, and its mirror: an ear or a straight horn, `len` long,
+// tapering to a point or, for a round ear, to a blunt top in two steps.
+void cranialLump(Builder& b, const Tube& t, const Layout& L, int ring, int col, float len, float widthScale,
+                 const glm::vec3& dir, float pitchBack, float round) {
+  for (int c2 : {col, 15 - col}) {
+    const auto faces = tubeFaces(b.mesh, t, ring, 1, c2, 1);
+    glm::vec3 d = dir;
+    if (c2 != col) d.x = -d.x;
+    ExtrudeOptions e;
+    e.direction = glm::normalize(d);
+    e.distance = len * 0.55f;
+    e.scale = widthScale;
+    ExtrudeResult r = extrudePatch(b.mesh, faces, e);
+    // Tapering to a point (a triangular ear, a pointed horn) or, for a round ear, to a
+    // blunt top in two steps.
+    e.distance = len * 0.45f * (1 - 0.55f * round);
+    e.scale = 0.2f + 0.6f * round;
+    e.shift = -L.skullAxis * (len * pitchBack);
+    extrudePatch(b.mesh, faces, e);
+    if (round > 0) {
+      e.distance = len * 0.2f * round;
+      e.scale = 0.45f;
+      e.shift = glm::vec3(0);
+      extrudePatch(b.mesh, faces, e);
+    }
+    (void)r;
+  }
+}
+
+// A head carried in front of the neck: cranium, orbits, muzzle and tip along the skull's axis,
+// the face capped, a nose, ears and horns lifted out of it.
+void longHeadSkin(SkinPlan& p) {
+  const Specimen& s = p.s;
+  const Layout& L = p.L;
+  const RingFrame& headRing = p.headRing;
+  Builder& b = p.at(Slot::Head);
+  const HeadSpec& h = s.head;
+  const float m = h.margin;
+  std::vector<Station> st;
+  st.push_back({headRing, headRingSection(s, L)});
+  // Along the skull: cranium, the orbits, the muzzle, the tip.
+  const float cs[4] = {h.cranium * 0.55f, h.cranium * 0.95f, h.cranium + (1 - h.cranium) * 0.55f, 0.97f};
+  RingFrame prev = headRing;
+  glm::vec3 prevC = headRing.centre;
+  for (int i = 0; i < 4; ++i) {
+    const float u = cs[i];
+    const bool cran = u <= h.cranium;
+    const float drop = std::max(0.0f, h.craniumHeight - h.snoutHeight) * 0.3f;
+    const float y = cran ? 0.0f : -drop - h.hook * (u - h.cranium) / (1 - h.cranium);
+    glm::vec3 c = L.skullRear + L.skullAxis * (u * h.length) + L.skullUp * y;
+    if (i == 3) c += L.skullAxis * (h.length * 0.03f + m);
+    prev = carried(c, glm::normalize(c - prevC) + L.skullAxis, prev.up);
+    prevC = c;
+    CrossSection x;
+    const float taper = i == 3 ? 0.55f : 1.0f;
+    x.halfWidth = (cran ? h.craniumWidth : h.snoutWidth) / 2 * taper + m;
+    x.halfHeight = (cran ? h.craniumHeight : h.snoutHeight) / 2 * taper + m;
+    if (i == 1) x.halfHeight = lerp(h.craniumHeight, h.snoutHeight, 0.3f) / 2 + m + h.stop * 0.5f;
+    x.exponent = 2.2f;
+    // A mane covers the back of the cranium and ends in a ruff before the eyes.
+    if (i == 0) x = skin_detail::withMane(x, h.mane, kManeOverCranium);
+    st.push_back({prev, x});
+  }
+  Tube t = tube(b, st, 16);
+  addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
+  const Cap face = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.6f});
+  if (h.nose > 0) {
+    // A wedge out of the middle of the face, a little below the skull axis, tapering forwards
+    // and down. The patch is centred across, so the head stays its own mirror image.
+    const glm::vec3 target = st.back().frame.centre - L.skullUp * (st.back().section.halfHeight * 0.25f);
+    const auto [i0, j0] = capPatch(b.mesh, face, 2, 1, target);
+    ExtrudeOptions e;
+    e.direction = glm::normalize(L.skullAxis - L.skullUp * 0.35f);
+    e.distance = h.nose;
+    e.scale = 0.45f;
+    e.shift = -L.skullUp * (h.nose * 0.4f);
+    extrudePatch(b.mesh, capFaces(b.mesh, face, i0, j0, 2, 1), e);
+  }
+  // Ears (and horns): small extrusions on the cranium, mirrored columns 2 / 13.
+  if (h.earLength > 0) {
+    const float p = h.earPitch * 3.14159265f / 180.0f;
+    const glm::vec3 dir = L.skullUp * std::cos(p) + glm::vec3(0.45f, 0, 0) - L.skullAxis * std::sin(p);
+    cranialLump(b, t, L, 1, 2, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f, h.earRound);
+  }
+  if (h.hornLength > 0 && h.hornCurve > 0)
+    skin_detail::curvedHorns(b, t, kCurvedHornRing, kCurvedHornColumn, h, glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+  else if (h.hornLength > 0) cranialLump(b, t, L, 2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
+}
+
+// The tail: rings along the caudal vertebrae's path, fanned or tufted, capped at the tip.
+void tailSkin(SkinPlan& p) {
+  const Specimen& s = p.s;
+  const Layout& L = p.L;
+  const RingFrame& tailRing = p.tailRing;
+  Builder& b = p.at(Slot::Tail);
+  std::vector<Station> st;
+  st.push_back({tailRing, circle(s.neckTail.tailBase)});
+  const int n = static_cast<int>(L.tail.size()) - 1;
+  const int rings = std::min(std::max(n / 2, 3), 10);
+  RingFrame prev = tailRing;
+  for (int i = 1; i <= rings; ++i) {
+    const float u = static_cast<float>(i) / rings;
+    const float fi = u * static_cast<float>(n);
+    const int k = std::min(static_cast<int>(fi), n - 1);
+    const float f = fi - static_cast<float>(k);
+    glm::vec3 c = L.tail[static_cast<std::size_t>(k)] + (L.tail[static_cast<std::size_t>(k + 1)] - L.tail[static_cast<std::size_t>(k)]) * f;
+    const glm::vec3 dir = glm::normalize(L.tail[static_cast<std::size_t>(k + 1)] - L.tail[static_cast<std::size_t>(k)]);
+    if (i == rings) c += dir * (s.neckTail.tailTip * 0.5f + s.neckTail.tailFan * 0.6f);
+    prev = carried(c, dir, prev.up);
+    CrossSection x = circle(lerp(s.neckTail.tailBase, s.neckTail.tailTip, u));
+    if (s.neckTail.tailFan > 0) x.halfWidth = std::max(x.halfWidth, s.neckTail.tailFan * 0.5f * u);
+    st.push_back({prev, x});
+  }
+  if (s.neckTail.tailTuft > 0) st = skin_detail::withTailTuft(st, s.neckTail.tailTuft, st.back().frame.tangent);
+  st = refined(st, 8);
+  Tube t = tube(b, st, 8);
+  addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
+  addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
+}
+
+// One limb part's tube between its proximal and distal borders (or capped, for an autopod, whose
+// last two spans, the toes' pad or a hoof, keep their rings: toes and claws are lifted out of
+// them).
+std::pair<Tube, Cap> limbSkin(SkinPlan& p, Slot sl, const std::vector<Station>& given, Slot prox, Slot dist,
+                              float capScale = 0.8f) {
+  Builder& b = p.at(sl);
+  const std::vector<Station> st = refined(given, 12, dist == sl ? static_cast<int>(given.size()) - 3 : -1);
+  Tube t = tube(b, st, 12);
+  addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
+  Cap cap;
+  if (dist != sl) addCut(b, dist, t.rings.back(), st.back().frame, 1, st.back().section.halfWidth);
+  else cap = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * capScale});
+  return std::make_pair(t, cap);
+}
+
+// The left fore autopod: a membrane hand, a cloven hoof, separate toes or claw lumps.
+void manusSkin(SkinPlan& p) {
+  const Specimen& s = p.s;
+  SlotBones& bones = p.bones;
+  const auto [t, cap] =
+      limbSkin(p, Slot::LtManus, p.fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
+  if (s.fore.membrane > 0) {
+    skin_detail::thumbClaw(p.at(Slot::LtManus), t, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+    // The hand's rings are laid around its finger bones already; the fitting's widening and
+    // pushes, made for round tubes, would blow a long flat section up across its plane.
+    Builder& hand = p.at(Slot::LtManus);
+    hand.fit.clear();
+    for (std::uint32_t v = 0; v < hand.mesh.positions.size(); ++v) hand.shaped.push_back(v);
+  } else if (skin_detail::isCloven(s.fore)) skin_detail::clovenClaws(p.at(Slot::LtManus), cap, s.fore, s.fore.girth[5]);
+  else if (s.fore.separateToes && s.plan != BodyPlan::Bird)
+    skin_detail::liftToes(p.at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+  else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird)
+    skin_detail::clawLumps(p.at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+}
+
+// The left hind autopod: a cloven hoof, separate toes or claw lumps.
+void pesSkin(SkinPlan& p) {
+  const Specimen& s = p.s;
+  SlotBones& bones = p.bones;
+  const auto [t, cap] =
+      limbSkin(p, Slot::LtPes, p.hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
+  if (skin_detail::isCloven(s.hind)) skin_detail::clovenClaws(p.at(Slot::LtPes), cap, s.hind, s.hind.girth[5]);
+  else if (s.hind.separateToes) skin_detail::liftToes(p.at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+  else if (s.hind.claw > 0) skin_detail::clawLumps(p.at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+}
+
+// Each left and centre part finished (unused vertices dropped, its bones enclosed) into `out`
+// with its borders in neighbour order; then the right parts as mirrors of the left, their bones
+// re-mirrored after the left ones were fitted.
+void finishParts(SkinPlan& p, std::array<PartSkin, kSlotCount>& out, SkinStats& stats) {
   for (Slot sl : allSlots()) {
     if (slotSide(sl) == Side::Right) continue;
-    if (sl == Slot::Tail && !s.hasTailPart) continue;
-    Builder& b = at(sl);
+    if (sl == Slot::Tail && !p.s.hasTailPart) continue;
+    Builder& b = p.at(sl);
     finish(b, out[static_cast<int>(sl)]);
-    skin_detail::enclose(b, sl, bones[static_cast<int>(sl)], stats);
+    skin_detail::enclose(b, sl, p.bones[static_cast<int>(sl)], stats);
     PartSkin& ps = out[static_cast<int>(sl)];
     ps.mesh = b.mesh;
     for (Slot n : neighbours(sl))
       for (const Cut& c : b.cuts)
         if (c.neighbour == n) ps.borders.push_back({n, c.loop});
   }
-  // Right parts: mirrors of the left, bones re-mirrored after the left ones were fitted.
   for (Slot sl : allSlots()) {
     if (slotSide(sl) != Side::Right) continue;
     const PartSkin& left = out[static_cast<int>(mirrorSlot(sl))];
     PartSkin& ps = out[static_cast<int>(sl)];
     ps.mesh = mirrored(left.mesh);
     for (const Border& bd : left.borders) ps.borders.push_back({mirrorSlot(bd.neighbour), bd.loop});
-    std::vector<Bone>& rb = bones[static_cast<int>(sl)];
+    std::vector<Bone>& rb = p.bones[static_cast<int>(sl)];
     rb.clear();
-    for (const Bone& lb : bones[static_cast<int>(mirrorSlot(sl))]) rb.push_back(mirroredBone(lb));
+    for (const Bone& lb : p.bones[static_cast<int>(mirrorSlot(sl))]) rb.push_back(mirroredBone(lb));
   }
+}
+
+}  // namespace
+
+std::array<PartSkin, kSlotCount> buildSkins(const Specimen& s, const Layout& L, SlotBones& bones, SkinStats* statsOut) {
+  SkinPlan p = planSkins(s, L, bones);
+  chestSkin(p);
+  abdomenSkin(p);
+  neckSkin(p);
+  if (L.headOnTop) uprightHeadSkin(p);
+  else longHeadSkin(p);
+  if (s.hasTailPart) tailSkin(p);
+  // Limbs: the left ones; the right are mirrors.
+  limbSkin(p, Slot::LtUpperArm, p.fore.upper, Slot::Chest, Slot::LtForearm);
+  limbSkin(p, Slot::LtForearm, p.fore.lower, Slot::LtUpperArm, Slot::LtManus);
+  manusSkin(p);
+  limbSkin(p, Slot::LtThigh, p.hind.upper, Slot::Abdomen, Slot::LtLowerLeg);
+  limbSkin(p, Slot::LtLowerLeg, p.hind.lower, Slot::LtThigh, Slot::LtPes);
+  pesSkin(p);
+  std::array<PartSkin, kSlotCount> out;
+  SkinStats stats;
+  finishParts(p, out, stats);
   if (statsOut) *statsOut = stats;
   return out;
 }
-
 
 }  // namespace bm::builder
