@@ -307,34 +307,81 @@ void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool 
 
 }  // namespace
 
-SlotBones buildBones(const Specimen& s, const Layout& L) {
+namespace {
+
+// The bones of every slot as they are built, and what the series share.
+struct BoneBuild {
+  const Specimen& s;
+  const Layout& L;
   SlotBones out;
+  std::vector<glm::vec3> sternalTips;  // the sternal ribs' ventral ends, front to back
+  glm::vec3 manubrium{0};
+  BoneBuild(const Specimen& specimen, const Layout& layout) : s(specimen), L(layout) {}
+  std::vector<Bone>& slotVec(Slot sl) { return out[static_cast<int>(sl)]; }
+};
+
+// Neck: Cervical01 (atlas) at the head end, the last cervical ending at the neck's cut.
+void cervicalBones(BoneBuild& bb) {
+  const Specimen& s = bb.s;
+  const Layout& L = bb.L;
+  const float c = s.spine.centrum;
+  auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return bb.slotVec(sl); };
   const SpineSpec& sp = s.spine;
-  const bool bird = s.plan == BodyPlan::Bird;
-  auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return out[static_cast<int>(sl)]; };
-  const float c = sp.centrum;
-  // Neck: Cervical01 (atlas) at the head end, the last cervical ending at the neck's cut.
-  {
-    const float len = glm::length(L.atlas - L.neckCut) / static_cast<float>(sp.cervical);
-    for (int i = 1; i <= sp.cervical; ++i) {
-      const glm::vec3 centre = L.atlas - L.neckDir * (len * (static_cast<float>(i) - 0.5f));
-      const float dia = c * (0.85f + 0.15f * static_cast<float>(i) / static_cast<float>(sp.cervical));
-      const float spine = (i == 2 ? 0.9f : 0.35f) * dia * sp.neuralSpine;
-      slotVec(Slot::Neck).push_back(vertebra(twoDigits("Cervical", i), centre, L.neckDir,
-                                             glm::cross(L.neckDir, glm::vec3(1, 0, 0)), len * 0.92f, dia,
-                                             spine, dia * 0.7f));
-    }
+  const float len = glm::length(L.atlas - L.neckCut) / static_cast<float>(sp.cervical);
+  for (int i = 1; i <= sp.cervical; ++i) {
+    const glm::vec3 centre = L.atlas - L.neckDir * (len * (static_cast<float>(i) - 0.5f));
+    const float dia = c * (0.85f + 0.15f * static_cast<float>(i) / static_cast<float>(sp.cervical));
+    const float spine = (i == 2 ? 0.9f : 0.35f) * dia * sp.neuralSpine;
+    slotVec(Slot::Neck).push_back(vertebra(twoDigits("Cervical", i), centre, L.neckDir,
+                                           glm::cross(L.neckDir, glm::vec3(1, 0, 0)), len * 0.92f, dia,
+                                           spine, dia * 0.7f));
   }
-  // Thoracic series from the neck's cut back to the chest-abdomen cut, with a rib pair each. The
-  // spines lean back as far as the anticlinal vertebra near the end of the series, and the last
-  // ones stand upright, so none reaches across the cut behind.
+}
+
+// The path of thoracic `i`'s left rib (its vertebra centred at `centre`, `at` along the trunk)
+// from its head round the trunk's section; sternal ribs end at the sternum, floating ones higher.
+std::vector<glm::vec3> ribPath(const Specimen& s, const Layout& L, int i, const glm::vec3& centre, float at, bool sternal) {
+  const float c = s.spine.centrum;
+  const float width = girthAt(s.trunk, at, &GirthStation::width);
+  const float depth = girthAt(s.trunk, at, &GirthStation::depth);
+  const float above = girthAt(s.trunk, at, &GirthStation::above);
+  const float soft = 0.1f * width + 0.004f;
+  const float a = width / 2 - soft;
+  const float b = (depth - above - soft) / 2;
+  const glm::vec3 ctr = centre - L.dorsal * b;
+  // Ribs that float end higher; the front ones are shorter and more upright.
+  const float endPhi = sternal ? -90.0f : -90.0f + 60.0f * static_cast<float>(i - s.sternalRibs) /
+                                                       std::max(s.ribPairs - s.sternalRibs, 1);
+  const float slantRoom = std::max(0.0f, glm::dot(centre - L.thoracolumbar, L.cranial) - c * 0.45f);
+  std::vector<glm::vec3> path;
+  path.push_back(centre + glm::vec3(c * 0.55f, 0, 0) + L.dorsal * (c * 0.2f));
+  const int samples = 8;
+  for (int k = 0; k < samples; ++k) {
+    const float phi = (70.0f + (endPhi - 70.0f) * static_cast<float>(k) / (samples - 1)) * kDeg;
+    // Ribs slant back towards their ventral ends, the last ones no further than the cut.
+    const float slant = std::min(b * 0.45f * (1 - std::sin(phi)) / 2, slantRoom);
+    glm::vec3 p = ctr + glm::vec3(a * std::cos(phi), 0, 0) + L.dorsal * (b * std::sin(phi)) - L.cranial * slant;
+    if (sternal && k == samples - 1) p.x = c * 0.35f;
+    path.push_back(p);
+  }
+  return path;
+}
+
+// Thoracic series from the neck's cut back to the chest-abdomen cut, with a rib pair each. The
+// spines lean back as far as the anticlinal vertebra near the end of the series, and the last
+// ones stand upright, so none reaches across the cut behind.
+void thoracicBones(BoneBuild& bb) {
+  const Specimen& s = bb.s;
+  const Layout& L = bb.L;
+  const SpineSpec& sp = s.spine;
+  const float c = sp.centrum;
+  auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return bb.slotVec(sl); };
   const glm::vec3 thoracicAxis = unit(L.neckCut - L.thoracolumbar);
   const float tlen = glm::length(L.neckCut - L.thoracolumbar) / static_cast<float>(sp.thoracic);
   const glm::vec3 fr = L.trunkFront, re = L.trunkRear;
   auto atOf = [&](const glm::vec3& p) {
     return std::clamp(glm::dot(p - fr, re - fr) / glm::dot(re - fr, re - fr), 0.0f, 1.0f);
   };
-  std::vector<glm::vec3> sternalTips;
   for (int i = 1; i <= sp.thoracic; ++i) {
     const glm::vec3 centre = L.neckCut - thoracicAxis * (tlen * (static_cast<float>(i) - 0.5f));
     const float u = static_cast<float>(i - 1) / std::max(sp.thoracic - 1, 1);
@@ -346,81 +393,84 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
     slotVec(Slot::Chest).push_back(vertebra(twoDigits("Thoracic", i), centre, thoracicAxis, L.dorsal, tlen * 0.9f, c,
                                             spine, c * 0.5f, lean));
     if (i > s.ribPairs) continue;
-    const float at = atOf(centre);
-    const float width = girthAt(s.trunk, at, &GirthStation::width);
-    const float depth = girthAt(s.trunk, at, &GirthStation::depth);
-    const float above = girthAt(s.trunk, at, &GirthStation::above);
-    const float soft = 0.1f * width + 0.004f;
-    const float a = width / 2 - soft;
-    const float b = (depth - above - soft) / 2;
-    const glm::vec3 ctr = centre - L.dorsal * b;
     const bool sternal = i <= s.sternalRibs;
-    // Ribs that float end higher; the front ones are shorter and more upright.
-    const float endPhi = sternal ? -90.0f : -90.0f + 60.0f * static_cast<float>(i - s.sternalRibs) /
-                                                         std::max(s.ribPairs - s.sternalRibs, 1);
-    const float slantRoom = std::max(0.0f, glm::dot(centre - L.thoracolumbar, L.cranial) - c * 0.45f);
-    std::vector<glm::vec3> path;
-    path.push_back(centre + glm::vec3(c * 0.55f, 0, 0) + L.dorsal * (c * 0.2f));
-    const int samples = 8;
-    for (int k = 0; k < samples; ++k) {
-      const float phi = (70.0f + (endPhi - 70.0f) * static_cast<float>(k) / (samples - 1)) * kDeg;
-      // Ribs slant back towards their ventral ends, the last ones no further than the cut.
-      const float slant = std::min(b * 0.45f * (1 - std::sin(phi)) / 2, slantRoom);
-      glm::vec3 p = ctr + glm::vec3(a * std::cos(phi), 0, 0) + L.dorsal * (b * std::sin(phi)) - L.cranial * slant;
-      if (sternal && k == samples - 1) p.x = c * 0.35f;
-      path.push_back(p);
-    }
-    if (sternal) sternalTips.push_back(path.back());
+    const std::vector<glm::vec3> path = ribPath(s, L, i, centre, atOf(centre), sternal);
+    if (sternal) bb.sternalTips.push_back(path.back());
     Bone r = rib(twoDigits("LtRib", i), path, c * 0.45f, L.cranial);
     slotVec(Slot::Chest).push_back(mirroredBone(r));
     slotVec(Slot::Chest).push_back(std::move(r));
   }
-  glm::vec3 manubrium(0);
+}
+
+// The sternum along the sternal ribs' ends, from the manubrium a little ahead of the first.
+void sternumBone(BoneBuild& bb) {
+  const Specimen& s = bb.s;
+  const Layout& L = bb.L;
+  const float c = s.spine.centrum;
+  const bool bird = s.plan == BodyPlan::Bird;
+  const std::vector<glm::vec3>& sternalTips = bb.sternalTips;
   if (sternalTips.size() >= 2) {
     glm::vec3 f = sternalTips.front(), b = sternalTips.back();
     f.x = b.x = 0;
     f += L.cranial * (c * 0.5f);  // the manubrium, a little ahead of the first sternal ribs
-    manubrium = f;
-    slotVec(Slot::Chest).push_back(sternum("Sternum", f, b, c * 0.9f, -L.dorsal, bird ? s.head.length * 0.3f : 0.0f));
+    bb.manubrium = f;
+    bb.slotVec(Slot::Chest).push_back(sternum("Sternum", f, b, c * 0.9f, -L.dorsal, bird ? s.head.length * 0.3f : 0.0f));
   }
-  // Scapulae (and coracoids for birds).
-  {
-    const glm::vec3 gdir = unit(s.fore.girdleDir);
-    const glm::vec3 glen = L.fore.joint[0] + gdir * jointGap(s.fore.upper.diameter, gdir, L.fore.dir[0]);
-    Bone sc = scapula("LtScapula", glen, L.fore.girdleTop, s.fore.girdleAcross, glm::vec3(1, 0, 0),
-                      s.fore.girdle.diameter, std::max(c * 0.25f, 0.002f));
-    slotVec(Slot::Chest).push_back(mirroredBone(sc));
-    slotVec(Slot::Chest).push_back(std::move(sc));
-    if (bird && !sternalTips.empty()) {
-      glm::vec3 foot = sternalTips.front() + L.cranial * (c * 0.8f);
-      foot.x = s.fore.lateral * 0.35f;
-      const glm::vec3 top = glen - gdir * 0.0f + glm::vec3(-s.fore.upper.diameter, 0, 0);
-      Bone co = longBone("LtCoracoid", top, foot, s.fore.upper.diameter * 1.4f, s.fore.upper.diameter * 0.8f,
-                         s.fore.upper.diameter * 1.6f, glm::vec3(1, 0, 0));
-      slotVec(Slot::Chest).push_back(mirroredBone(co));
-      slotVec(Slot::Chest).push_back(std::move(co));
-    }
-    // Clavicles from the manubrium to the acromion, above and a little inside the shoulder; a
-    // bird's are fused into the furcula, whose arms meet in front of the keel.
-    const float cd = s.fore.clavicle;
-    if (cd > 0 && sternalTips.size() >= 2) {
-      const glm::vec3 acromion = glen + L.dorsal * (1.2f * s.fore.upper.diameter) - glm::vec3(0.3f * s.fore.upper.diameter, 0, 0);
-      if (bird) {
-        const glm::vec3 apex = manubrium + L.cranial * (c * 1.5f) - L.dorsal * (c * 0.5f);
-        Bone half = longBone("Furcula", acromion, apex, cd * 1.6f, cd, cd * 1.2f, glm::vec3(1, 0, 0));
-        Bone furcula = half;
-        appendMesh(furcula.mesh, mirrored(half.mesh));
-        furcula.binding.insert(furcula.binding.end(), half.binding.begin(), half.binding.end());
-        slotVec(Slot::Chest).push_back(std::move(furcula));
-      } else {
-        const glm::vec3 medial = manubrium + glm::vec3(c * 0.8f, 0, 0) + L.dorsal * (c * 0.3f);
-        Bone cl = longBone("LtClavicle", medial, acromion, cd * 1.5f, cd, cd * 1.4f, L.dorsal);
-        slotVec(Slot::Chest).push_back(mirroredBone(cl));
-        slotVec(Slot::Chest).push_back(std::move(cl));
-      }
+}
+
+// Scapulae (and coracoids for birds), and clavicles or a furcula.
+void shoulderBones(BoneBuild& bb) {
+  const Specimen& s = bb.s;
+  const Layout& L = bb.L;
+  const float c = s.spine.centrum;
+  auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return bb.slotVec(sl); };
+  const bool bird = s.plan == BodyPlan::Bird;
+  const std::vector<glm::vec3>& sternalTips = bb.sternalTips;
+  const glm::vec3& manubrium = bb.manubrium;
+  const glm::vec3 gdir = unit(s.fore.girdleDir);
+  const glm::vec3 glen = L.fore.joint[0] + gdir * jointGap(s.fore.upper.diameter, gdir, L.fore.dir[0]);
+  Bone sc = scapula("LtScapula", glen, L.fore.girdleTop, s.fore.girdleAcross, glm::vec3(1, 0, 0),
+                    s.fore.girdle.diameter, std::max(c * 0.25f, 0.002f));
+  slotVec(Slot::Chest).push_back(mirroredBone(sc));
+  slotVec(Slot::Chest).push_back(std::move(sc));
+  if (bird && !sternalTips.empty()) {
+    glm::vec3 foot = sternalTips.front() + L.cranial * (c * 0.8f);
+    foot.x = s.fore.lateral * 0.35f;
+    const glm::vec3 top = glen - gdir * 0.0f + glm::vec3(-s.fore.upper.diameter, 0, 0);
+    Bone co = longBone("LtCoracoid", top, foot, s.fore.upper.diameter * 1.4f, s.fore.upper.diameter * 0.8f,
+                       s.fore.upper.diameter * 1.6f, glm::vec3(1, 0, 0));
+    slotVec(Slot::Chest).push_back(mirroredBone(co));
+    slotVec(Slot::Chest).push_back(std::move(co));
+  }
+  // Clavicles from the manubrium to the acromion, above and a little inside the shoulder; a
+  // bird's are fused into the furcula, whose arms meet in front of the keel.
+  const float cd = s.fore.clavicle;
+  if (cd > 0 && sternalTips.size() >= 2) {
+    const glm::vec3 acromion = glen + L.dorsal * (1.2f * s.fore.upper.diameter) - glm::vec3(0.3f * s.fore.upper.diameter, 0, 0);
+    if (bird) {
+      const glm::vec3 apex = manubrium + L.cranial * (c * 1.5f) - L.dorsal * (c * 0.5f);
+      Bone half = longBone("Furcula", acromion, apex, cd * 1.6f, cd, cd * 1.2f, glm::vec3(1, 0, 0));
+      Bone furcula = half;
+      appendMesh(furcula.mesh, mirrored(half.mesh));
+      furcula.binding.insert(furcula.binding.end(), half.binding.begin(), half.binding.end());
+      slotVec(Slot::Chest).push_back(std::move(furcula));
+    } else {
+      const glm::vec3 medial = manubrium + glm::vec3(c * 0.8f, 0, 0) + L.dorsal * (c * 0.3f);
+      Bone cl = longBone("LtClavicle", medial, acromion, cd * 1.5f, cd, cd * 1.4f, L.dorsal);
+      slotVec(Slot::Chest).push_back(mirroredBone(cl));
+      slotVec(Slot::Chest).push_back(std::move(cl));
     }
   }
-  // Abdomen: lumbar series, sacrum, pelvis.
+}
+
+// Abdomen: the lumbar series and the sacrum.
+void lumbosacralBones(BoneBuild& bb) {
+  const Specimen& s = bb.s;
+  const Layout& L = bb.L;
+  const float c = s.spine.centrum;
+  auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return bb.slotVec(sl); };
+  const SpineSpec& sp = s.spine;
+  const bool bird = s.plan == BodyPlan::Bird;
   if (sp.lumbar > 0) {
     const float llen = sp.lumbarLength / static_cast<float>(sp.lumbar);
     for (int i = 1; i <= sp.lumbar; ++i) {
@@ -436,60 +486,92 @@ SlotBones buildBones(const Specimen& s, const Layout& L) {
                            c * 1.1f, c * sp.neuralSpine * 0.8f, c * 0.9f);
     slotVec(Slot::Abdomen).push_back(std::move(sacrum));
   }
-  {
-    const glm::vec3 acet = L.hind.joint[0] - glm::vec3(s.hind.upper.diameter * 1.35f, 0, 0);
-    const float blade = std::max(sp.pelvisRise * 0.9f, c * 1.5f);
-    glm::vec3 crest = L.lumbosacral + L.cranial * (sp.sacrumLength * 0.6f) + L.dorsal * (c * 0.6f);
-    crest.x = std::max(acet.x * 0.75f, c);
-    // The ilium's blade stays behind the chest's cut (long in birds and theropods).
-    const float room = glm::dot(L.thoracolumbar - crest, L.cranial) - 0.6f * blade;
-    if (room < 0) crest += L.cranial * room;
-    // The ischium reaches back to about the end of the sacrum (the rump's skin ends behind it),
-    // never past the tail's cut.
-    const float towardsTail = -glm::dot(L.cranial, L.tailCutDir);
-    const float k = glm::dot(acet - L.dorsal * (sp.pelvisRise * 0.2f) - L.tailCut, L.tailCutDir);
-    const float ischLimit = towardsTail > 1e-3f ? (-0.35f * blade - k) / towardsTail : 1e30f;
-    const float ischRest = std::min(sp.pelvisRise * 1.1f + sp.sacrumLength * 0.5f,
-                                    glm::dot(acet - L.sacrumEnd, L.cranial) + 0.3f * sp.pelvisRise);
-    const float ischBack = std::clamp(ischLimit, 0.5f * ischRest, ischRest);
-    glm::vec3 isch = acet - L.cranial * ischBack - L.dorsal * (sp.pelvisRise * 0.2f);
-    isch.x = acet.x * 0.6f;
-    glm::vec3 pub = acet - L.dorsal * (sp.pelvisRise * 0.45f) + L.cranial * (sp.pelvisRise * 0.1f);
-    pub.x = 0.0f;
-    slotVec(Slot::Abdomen).push_back(
-        pelvis("Pelvis", acet, crest, isch, pub, blade, s.hind.upper.diameter * 1.8f));
+}
+
+// The pelvis: ilium to the crest, ischium back towards the tail, pubis below.
+void pelvisBone(BoneBuild& bb) {
+  const Specimen& s = bb.s;
+  const Layout& L = bb.L;
+  const float c = s.spine.centrum;
+  auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return bb.slotVec(sl); };
+  const SpineSpec& sp = s.spine;
+  const glm::vec3 acet = L.hind.joint[0] - glm::vec3(s.hind.upper.diameter * 1.35f, 0, 0);
+  const float blade = std::max(sp.pelvisRise * 0.9f, c * 1.5f);
+  glm::vec3 crest = L.lumbosacral + L.cranial * (sp.sacrumLength * 0.6f) + L.dorsal * (c * 0.6f);
+  crest.x = std::max(acet.x * 0.75f, c);
+  // The ilium's blade stays behind the chest's cut (long in birds and theropods).
+  const float room = glm::dot(L.thoracolumbar - crest, L.cranial) - 0.6f * blade;
+  if (room < 0) crest += L.cranial * room;
+  // The ischium reaches back to about the end of the sacrum (the rump's skin ends behind it),
+  // never past the tail's cut.
+  const float towardsTail = -glm::dot(L.cranial, L.tailCutDir);
+  const float k = glm::dot(acet - L.dorsal * (sp.pelvisRise * 0.2f) - L.tailCut, L.tailCutDir);
+  const float ischLimit = towardsTail > 1e-3f ? (-0.35f * blade - k) / towardsTail : 1e30f;
+  const float ischRest = std::min(sp.pelvisRise * 1.1f + sp.sacrumLength * 0.5f,
+                                  glm::dot(acet - L.sacrumEnd, L.cranial) + 0.3f * sp.pelvisRise);
+  const float ischBack = std::clamp(ischLimit, 0.5f * ischRest, ischRest);
+  glm::vec3 isch = acet - L.cranial * ischBack - L.dorsal * (sp.pelvisRise * 0.2f);
+  isch.x = acet.x * 0.6f;
+  glm::vec3 pub = acet - L.dorsal * (sp.pelvisRise * 0.45f) + L.cranial * (sp.pelvisRise * 0.1f);
+  pub.x = 0.0f;
+  slotVec(Slot::Abdomen).push_back(
+      pelvis("Pelvis", acet, crest, isch, pub, blade, s.hind.upper.diameter * 1.8f));
+}
+
+// Tail (or coccyx).
+void caudalBones(BoneBuild& bb) {
+  const Specimen& s = bb.s;
+  const Layout& L = bb.L;
+  const float c = s.spine.centrum;
+  auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return bb.slotVec(sl); };
+  const bool bird = s.plan == BodyPlan::Bird;
+  const int n = static_cast<int>(L.tail.size()) - 1;
+  const Slot tailSlot = s.hasTailPart ? Slot::Tail : Slot::Abdomen;
+  for (int i = 1; i <= n; ++i) {
+    const glm::vec3 a = L.tail[static_cast<std::size_t>(i - 1)], b = L.tail[static_cast<std::size_t>(i)];
+    const float u = static_cast<float>(i - 1) / std::max(n - 1, 1);
+    const float dia = c * (0.85f - 0.55f * u);
+    const float len = glm::length(b - a);
+    const glm::vec3 cr = unit(a - b);
+    const bool last = i == n;
+    const std::string name = bird && last ? "Pygostyle" : twoDigits("Caudal", i);
+    slotVec(tailSlot).push_back(vertebra(name, (a + b) * 0.5f, cr, L.dorsal, len * 0.88f, dia,
+                                         (u < 0.4f ? dia * 0.5f : 0.0f) + (bird && last ? len : 0.0f),
+                                         u < 0.3f ? dia * 0.6f : 0.0f));
   }
-  // Tail (or coccyx).
-  {
-    const int n = static_cast<int>(L.tail.size()) - 1;
-    const Slot tailSlot = s.hasTailPart ? Slot::Tail : Slot::Abdomen;
-    for (int i = 1; i <= n; ++i) {
-      const glm::vec3 a = L.tail[static_cast<std::size_t>(i - 1)], b = L.tail[static_cast<std::size_t>(i)];
-      const float u = static_cast<float>(i - 1) / std::max(n - 1, 1);
-      const float dia = c * (0.85f - 0.55f * u);
-      const float len = glm::length(b - a);
-      const glm::vec3 cr = unit(a - b);
-      const bool last = i == n;
-      const std::string name = bird && last ? "Pygostyle" : twoDigits("Caudal", i);
-      slotVec(tailSlot).push_back(vertebra(name, (a + b) * 0.5f, cr, L.dorsal, len * 0.88f, dia,
-                                           (u < 0.4f ? dia * 0.5f : 0.0f) + (bird && last ? len : 0.0f),
-                                           u < 0.3f ? dia * 0.6f : 0.0f));
-    }
-  }
-  // Head.
-  {
-    SkullShape k;
-    k.length = s.head.length;
-    k.cranium = s.head.cranium;
-    k.craniumWidth = s.head.craniumWidth;
-    k.craniumHeight = s.head.craniumHeight;
-    k.snoutWidth = s.head.snoutWidth;
-    k.snoutHeight = s.head.snoutHeight;
-    k.hook = s.head.hook;
-    k.stop = s.head.stop;
-    slotVec(Slot::Head).push_back(skull("Skull", L.skullRear, L.skullAxis, L.skullUp, k, L.skullBase, L.headCutDir));
-    slotVec(Slot::Head).push_back(mandible("Mandible", L.skullRear, L.skullAxis, L.skullUp, k));
-  }
+}
+
+// Head: the skull and the mandible.
+void headBones(BoneBuild& bb) {
+  const Specimen& s = bb.s;
+  const Layout& L = bb.L;
+  auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return bb.slotVec(sl); };
+  SkullShape k;
+  k.length = s.head.length;
+  k.cranium = s.head.cranium;
+  k.craniumWidth = s.head.craniumWidth;
+  k.craniumHeight = s.head.craniumHeight;
+  k.snoutWidth = s.head.snoutWidth;
+  k.snoutHeight = s.head.snoutHeight;
+  k.hook = s.head.hook;
+  k.stop = s.head.stop;
+  slotVec(Slot::Head).push_back(skull("Skull", L.skullRear, L.skullAxis, L.skullUp, k, L.skullBase, L.headCutDir));
+  slotVec(Slot::Head).push_back(mandible("Mandible", L.skullRear, L.skullAxis, L.skullUp, k));
+}
+
+}  // namespace
+
+SlotBones buildBones(const Specimen& s, const Layout& L) {
+  BoneBuild bb(s, L);
+  cervicalBones(bb);
+  thoracicBones(bb);
+  sternumBone(bb);
+  shoulderBones(bb);
+  lumbosacralBones(bb);
+  pelvisBone(bb);
+  caudalBones(bb);
+  headBones(bb);
+  SlotBones& out = bb.out;
   limbBones(s, s.fore, L.fore, true, out);
   limbBones(s, s.hind, L.hind, false, out);
   for (Slot sl : allSlots()) {
