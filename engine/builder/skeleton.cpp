@@ -198,111 +198,135 @@ float girthAt(const std::vector<GirthStation>& st, float at, float GirthStation:
 }
 
 // The limb bones of a left limb from its proximal joint down, into the three limb slots.
-void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, SlotBones& out) {
-  const Slot upperSlot = fore ? Slot::LtUpperArm : Slot::LtThigh;
-  const Slot lowerSlot = fore ? Slot::LtForearm : Slot::LtLowerLeg;
-  const Slot autoSlot = fore ? Slot::LtManus : Slot::LtPes;
+// The humerus or femur between the girdle's joint and the middle joint.
+void upperLimbBone(const LimbSpec& l, const LimbLayout& ly, bool fore, const glm::vec3& girdleDir, std::vector<Bone>& out) {
+  const glm::vec3 lateral(1, 0, 0);
+  const glm::vec3* d = ly.dir;
+  const float dp = l.upper.diameter * 2.0f, dd = l.upper.diameter * 1.9f;
+  const glm::vec3 a = ly.joint[0] + d[0] * jointGap(dp / 2, -girdleDir, d[0]);
+  const glm::vec3 b = ly.joint[1] - d[0] * jointGap(dd / 2, d[0], d[1]);
+  out.push_back(
+      longBone(fore ? "LtHumerus" : "LtFemur", a, b, dp, l.upper.diameter, dd, lateral));
+}
+
+// Radius and ulna, or tibia (tibiotarsus) and fibula; and the kneecap in front of the knee, just
+// below the cut through it (it belongs to the lower leg, whose ligament holds it), a short knob
+// facing forwards.
+void lowerLimbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, std::vector<Bone>& out) {
   const bool bird = s.plan == BodyPlan::Bird;
   const glm::vec3 lateral(1, 0, 0);
   const glm::vec3* d = ly.dir;
-  const glm::vec3 girdleDir = fore ? unit(s.fore.girdleDir) : glm::vec3(0, 1, 0);
-  // Upper bone.
-  {
-    const float dp = l.upper.diameter * 2.0f, dd = l.upper.diameter * 1.9f;
-    const glm::vec3 a = ly.joint[0] + d[0] * jointGap(dp / 2, -girdleDir, d[0]);
-    const glm::vec3 b = ly.joint[1] - d[0] * jointGap(dd / 2, d[0], d[1]);
-    out[static_cast<int>(upperSlot)].push_back(
-        longBone(fore ? "LtHumerus" : "LtFemur", a, b, dp, l.upper.diameter, dd, lateral));
-  }
-  // Lower bones: radius + ulna, tibia (tibiotarsus) + fibula.
   const glm::vec3 caudal = perpendicularTowards(d[1], glm::vec3(0, 0, -1));
   const glm::vec3 side = perpendicularTowards(d[1], lateral);
-  {
-    const float dp = l.lower.diameter * 1.8f, dd = l.lower.diameter * 1.8f;
-    const glm::vec3 a = ly.joint[1] + d[1] * jointGap(dp / 2, d[0], d[1]);
-    const glm::vec3 b = ly.joint[2] - d[1] * jointGap(dd / 2, d[1], d[2]);
-    const char* name = fore ? "LtRadius" : (bird ? "LtTibiotarsus" : "LtTibia");
-    out[static_cast<int>(lowerSlot)].push_back(longBone(name, a, b, dp, l.lower.diameter, dd, lateral));
-    if (l.second.length > 0) {
-      const float r2 = l.second.diameter * 0.8f;
-      const glm::vec3 off = (fore ? caudal * 0.7f + side * 0.5f : side * 0.8f + caudal * 0.4f) *
-                            (l.lower.diameter * 0.55f + r2);
-      const float len = std::min(l.second.length, glm::length(b - a));
-      const glm::vec3 a2 = a + off + d[1] * (0.02f * len);
-      out[static_cast<int>(lowerSlot)].push_back(longBone(fore ? "LtUlna" : "LtFibula", a2, a2 + d[1] * len,
-                                                          l.second.diameter * 1.6f, l.second.diameter,
-                                                          l.second.diameter * 1.5f, lateral));
-    }
+  const float dp = l.lower.diameter * 1.8f, dd = l.lower.diameter * 1.8f;
+  const glm::vec3 a = ly.joint[1] + d[1] * jointGap(dp / 2, d[0], d[1]);
+  const glm::vec3 b = ly.joint[2] - d[1] * jointGap(dd / 2, d[1], d[2]);
+  const char* name = fore ? "LtRadius" : (bird ? "LtTibiotarsus" : "LtTibia");
+  out.push_back(longBone(name, a, b, dp, l.lower.diameter, dd, lateral));
+  if (l.second.length > 0) {
+    const float r2 = l.second.diameter * 0.8f;
+    const glm::vec3 off = (fore ? caudal * 0.7f + side * 0.5f : side * 0.8f + caudal * 0.4f) *
+                          (l.lower.diameter * 0.55f + r2);
+    const float len = std::min(l.second.length, glm::length(b - a));
+    const glm::vec3 a2 = a + off + d[1] * (0.02f * len);
+    out.push_back(longBone(fore ? "LtUlna" : "LtFibula", a2, a2 + d[1] * len, l.second.diameter * 1.6f,
+                           l.second.diameter, l.second.diameter * 1.5f, lateral));
   }
-  // The kneecap: in front of the knee, just below the cut through it (it belongs to the lower
-  // leg, whose ligament holds it), a short knob facing forwards.
   if (!fore && l.patella > 0) {
     const glm::vec3 front = unit(d[0] - d[1]);  // the knee's convex side
     const float len = l.patella, dia = 0.6f * l.patella;
     const float reach = 0.8f * std::max(l.upper.diameter * 0.95f, l.lower.diameter * 0.9f) + 0.4f * dia;
     // Along the tibia from just below the joint, so the whole knob lies on the lower leg's side.
     const glm::vec3 top = ly.joint[1] + front * reach + d[1] * (0.25f * dia);
-    out[static_cast<int>(lowerSlot)].push_back(
-        longBone("LtPatella", top, top + d[1] * len, dia * 0.9f, dia, dia * 0.7f, lateral));
+    out.push_back(longBone("LtPatella", top, top + d[1] * len, dia * 0.9f, dia, dia * 0.7f, lateral));
   }
-  // Autopod.
-  std::vector<Bone>& ap = out[static_cast<int>(autoSlot)];
+}
+
+// Where a digit's chain starts: at the distal joint, or past a fused carpometacarpus or
+// tarsometatarsus.
+struct DigitRoot {
+  glm::vec3 base{0};
+  float gap = 0;  // left after the fused bone before the first phalanx
+};
+
+// One digit: its carpal or tarsal in the row, its metapodial and its phalanges, the last ending
+// in a claw, a hoof or a nail.
+void digitBones(const LimbSpec& l, const LimbLayout& ly, bool fore, const DigitSpec& dg, const DigitRoot& root,
+                std::vector<Bone>& ap) {
+  const glm::vec3 lateral(1, 0, 0);
+  const glm::vec3* d = ly.dir;
   const glm::vec3 across = perpendicularTowards(d[2], lateral);
-  glm::vec3 digitBase = ly.joint[2];
-  float lastGap = 0;
+  const glm::vec3& digitBase = root.base;
+  const float lastGap = root.gap;
+  const float meanD = l.digits.front().diameter;
+  const glm::vec3 md = unit(yawed(d[2], dg.yaw));
+  const glm::vec3 pd = unit(yawed(d[3], dg.yaw));
+  // The carpal row is narrower than the spread of the digits: offsets fan out distally.
+  // A raised digit (a dewclaw) keeps its carpal in the row at the wrist, which is the cut, and
+  // rises along its metapodial; without a carpal row it starts raised.
+  const glm::vec3 raise(0, dg.raise, 0);
+  glm::vec3 lift = l.carpal > 0 ? raise : glm::vec3(0);
+  glm::vec3 at = digitBase + across * (dg.offset * (l.carpal > 0 ? 0.55f : 1.0f)) + (raise - lift);
+  const float dia = dg.diameter;
+  if (l.carpal > 0) {
+    const float cd = std::max(dia * 1.9f, meanD * 1.6f);
+    const glm::vec3 a = at + md * jointGap(cd / 2, d[1], md);
+    const glm::vec3 b = at + md * l.carpal * 0.92f;
+    const std::string name = formatBoneName({Side::Left, fore ? BoneBase::Carpal : BoneBase::Tarsal, dg.digit, -1});
+    ap.push_back(longBone(name, a, b, cd, cd * 0.8f, cd, lateral));
+    at = at + md * l.carpal;
+  } else {
+    at = at + pd * lastGap;
+  }
+  if (dg.metapodial > 0) {
+    const glm::vec3 fan = l.carpal > 0 ? across * (dg.offset * 0.45f) : glm::vec3(0);
+    const glm::vec3 a = at + md * (dia * 0.3f);
+    const glm::vec3 b = at + fan + lift + md * dg.metapodial - md * jointGap(dia * 0.8f, md, pd);
+    const std::string name = formatBoneName({Side::Left, fore ? BoneBase::Metacarpal : BoneBase::Metatarsal, dg.digit, -1});
+    ap.push_back(longBone(name, a, b, dia * 1.6f, dia, dia * 1.6f, lateral));
+    at = at + fan + lift + md * dg.metapodial;
+    lift = glm::vec3(0);
+  }
+  at += lift;
+  float pdia = dia * 0.9f;
+  for (std::size_t k = 0; k < dg.phalanges.size(); ++k) {
+    const bool last = k + 1 == dg.phalanges.size();
+    const float len = dg.phalanges[k];
+    const glm::vec3 a = at + pd * (pdia * 0.35f);
+    const glm::vec3 b = at + pd * (len - (last ? 0.0f : pdia * 0.35f));
+    const std::string name = formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, static_cast<int>(k + 1)});
+    LongBoneEnd end = LongBoneEnd::Knob;
+    if (last) end = l.tip == Tip::Claw ? LongBoneEnd::Claw : (l.tip == Tip::Hoof ? LongBoneEnd::Hoof : LongBoneEnd::Nail);
+    ap.push_back(longBone(name, a, b, pdia * 1.6f, pdia, pdia * 1.5f, lateral, end));
+    at = at + pd * len;
+    pdia *= 0.85f;
+  }
+}
+
+// The autopod: a fused bone if the limb has one, then every digit.
+void autopodBones(const LimbSpec& l, const LimbLayout& ly, bool fore, std::vector<Bone>& ap) {
+  const glm::vec3 lateral(1, 0, 0);
+  const glm::vec3* d = ly.dir;
+  DigitRoot root{ly.joint[2], 0};
   if (l.fused.length > 0) {
     const float dp = l.fused.diameter * 1.8f, dd = l.fused.diameter * 1.9f;
     const glm::vec3 a = ly.joint[2] + d[2] * jointGap(dp / 2, d[1], d[2]);
     const glm::vec3 b = ly.joint[2] + d[2] * l.fused.length;
     ap.push_back(longBone(fore ? "LtCarpometacarpus" : "LtTarsometatarsus", a, b, dp, l.fused.diameter, dd, lateral));
-    digitBase = ly.joint[2] + d[2] * l.fused.length;
-    lastGap = dd * 0.3f;
+    root.base = ly.joint[2] + d[2] * l.fused.length;
+    root.gap = dd * 0.3f;
   }
-  const float meanD = l.digits.front().diameter;
-  for (const DigitSpec& dg : l.digits) {
-    const glm::vec3 md = unit(yawed(d[2], dg.yaw));
-    const glm::vec3 pd = unit(yawed(d[3], dg.yaw));
-    // The carpal row is narrower than the spread of the digits: offsets fan out distally.
-    // A raised digit (a dewclaw) keeps its carpal in the row at the wrist, which is the cut, and
-    // rises along its metapodial; without a carpal row it starts raised.
-    const glm::vec3 raise(0, dg.raise, 0);
-    glm::vec3 lift = l.carpal > 0 ? raise : glm::vec3(0);
-    glm::vec3 at = digitBase + across * (dg.offset * (l.carpal > 0 ? 0.55f : 1.0f)) + (raise - lift);
-    const float dia = dg.diameter;
-    if (l.carpal > 0) {
-      const float cd = std::max(dia * 1.9f, meanD * 1.6f);
-      const glm::vec3 a = at + md * jointGap(cd / 2, d[1], md);
-      const glm::vec3 b = at + md * l.carpal * 0.92f;
-      const std::string name = formatBoneName({Side::Left, fore ? BoneBase::Carpal : BoneBase::Tarsal, dg.digit, -1});
-      ap.push_back(longBone(name, a, b, cd, cd * 0.8f, cd, lateral));
-      at = at + md * l.carpal;
-    } else {
-      at = at + pd * lastGap;
-    }
-    if (dg.metapodial > 0) {
-      const glm::vec3 fan = l.carpal > 0 ? across * (dg.offset * 0.45f) : glm::vec3(0);
-      const glm::vec3 a = at + md * (dia * 0.3f);
-      const glm::vec3 b = at + fan + lift + md * dg.metapodial - md * jointGap(dia * 0.8f, md, pd);
-      const std::string name = formatBoneName({Side::Left, fore ? BoneBase::Metacarpal : BoneBase::Metatarsal, dg.digit, -1});
-      ap.push_back(longBone(name, a, b, dia * 1.6f, dia, dia * 1.6f, lateral));
-      at = at + fan + lift + md * dg.metapodial;
-      lift = glm::vec3(0);
-    }
-    at += lift;
-    float pdia = dia * 0.9f;
-    for (std::size_t k = 0; k < dg.phalanges.size(); ++k) {
-      const bool last = k + 1 == dg.phalanges.size();
-      const float len = dg.phalanges[k];
-      const glm::vec3 a = at + pd * (pdia * 0.35f);
-      const glm::vec3 b = at + pd * (len - (last ? 0.0f : pdia * 0.35f));
-      const std::string name = formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, static_cast<int>(k + 1)});
-      LongBoneEnd end = LongBoneEnd::Knob;
-      if (last) end = l.tip == Tip::Claw ? LongBoneEnd::Claw : (l.tip == Tip::Hoof ? LongBoneEnd::Hoof : LongBoneEnd::Nail);
-      ap.push_back(longBone(name, a, b, pdia * 1.6f, pdia, pdia * 1.5f, lateral, end));
-      at = at + pd * len;
-      pdia *= 0.85f;
-    }
-  }
+  for (const DigitSpec& dg : l.digits) digitBones(l, ly, fore, dg, root, ap);
+}
+
+void limbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, SlotBones& out) {
+  const Slot upperSlot = fore ? Slot::LtUpperArm : Slot::LtThigh;
+  const Slot lowerSlot = fore ? Slot::LtForearm : Slot::LtLowerLeg;
+  const Slot autoSlot = fore ? Slot::LtManus : Slot::LtPes;
+  const glm::vec3 girdleDir = fore ? unit(s.fore.girdleDir) : glm::vec3(0, 1, 0);
+  upperLimbBone(l, ly, fore, girdleDir, out[static_cast<int>(upperSlot)]);
+  lowerLimbBones(s, l, ly, fore, out[static_cast<int>(lowerSlot)]);
+  autopodBones(l, ly, fore, out[static_cast<int>(autoSlot)]);
 }
 
 }  // namespace
