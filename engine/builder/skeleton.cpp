@@ -68,8 +68,10 @@ void shift(LimbLayout& l, const glm::vec3& by) {
 
 }  // namespace
 
-Layout layoutSkeleton(const Specimen& s) {
-  Layout L;
+// The limbs' chains and the spine's line: the hips over the hind feet, the cervicothoracic point
+// over the forefeet (quadrupeds) or along the trunk's pitch; the limbs moved to their girdles.
+// Returns the hip joint.
+glm::vec3 layoutTrunk(const Specimen& s, Layout& L) {
   const SpineSpec& sp = s.spine;
   L.fore = chain(s.fore);
   L.hind = chain(s.hind);
@@ -106,6 +108,13 @@ Layout layoutSkeleton(const Specimen& s) {
   shift(L.fore, glm::vec3(shoulder.x, shoulder.y, shoulder.z));
   L.fore.girdleTop = L.fore.joint[0] + unit(s.fore.girdleDir) * s.fore.girdle.length;
   L.sacrumEnd = L.lumbosacral - L.cranial * sp.sacrumLength;
+  L.thoracolumbar = L.cervicothoracic - L.cranial * sp.thoracicLength;
+  return hip;
+}
+
+// The neck's direction, the atlas, and the neck's cut on the chest.
+void layoutNeck(const Specimen& s, Layout& L) {
+  const SpineSpec& sp = s.spine;
   const float np = sp.neckPitch * kDeg;
   L.neckDir = glm::vec3(0, std::sin(np), std::cos(np));
   L.atlas = L.cervicothoracic + L.neckDir * sp.neckLength;
@@ -120,7 +129,11 @@ Layout layoutSkeleton(const Specimen& s) {
   }
   neckCut = std::min(neckCut, 0.4f * sp.neckLength);
   L.neckCut = L.cervicothoracic + L.neckDir * neckCut;
-  L.thoracolumbar = L.cervicothoracic - L.cranial * sp.thoracicLength;
+}
+
+// The skull's axes, its base on the atlas and the head's cut.
+void layoutHead(const Specimen& s, Layout& L) {
+  const SpineSpec& sp = s.spine;
   const float hp = s.head.pitch * kDeg;
   L.skullAxis = glm::vec3(0, -std::sin(hp), std::cos(hp));
   L.skullUp = perpendicularTowards(L.skullAxis, glm::vec3(0, 1, 0));
@@ -136,7 +149,12 @@ Layout layoutSkeleton(const Specimen& s) {
   L.headCutDir = unit(L.neckDir + L.skullAxis * (1 - 0.8f * under));
   L.skullRear = L.skullBase - L.skullAxis * (s.head.baseAt * s.head.length) +
                 L.skullUp * (s.head.baseDrop * s.head.craniumHeight);
-  // Tail: backwards from the sacrum, pitched down and curling.
+}
+
+// The tail: backwards from the sacrum, pitched down and curling; its cut (or, without a tail
+// part, the ring beyond the coccyx).
+void layoutTail(const Specimen& s, Layout& L) {
+  const SpineSpec& sp = s.spine;
   glm::vec3 dir = -L.cranial;
   const glm::vec3 down = -L.dorsal;
   auto pitchDown = [&](const glm::vec3& d, float deg) {
@@ -162,11 +180,25 @@ Layout layoutSkeleton(const Specimen& s) {
     for (const glm::vec3& p : L.tail) beyond = std::max(beyond, glm::dot(p - L.tail[0], L.tailCutDir));
     L.tailCut = L.tail[0] + L.tailCutDir * (beyond + 0.3f * sp.centrum);
   }
+}
+
+// Where the trunk's skin ends in front and behind: behind the sacrum, and (erect bipeds) below
+// the pubis.
+void layoutTrunkEnds(const Specimen& s, const glm::vec3& hip, Layout& L) {
+  const SpineSpec& sp = s.spine;
   L.trunkFront = L.cervicothoracic + L.cranial * (0.25f * s.fore.girth[0]);
-  // The trunk's skin ends behind the sacrum, and (erect bipeds) below the pubis.
   const glm::vec3 pubis = hip - L.dorsal * (0.45f * sp.pelvisRise);
   const float behind = glm::dot(L.sacrumEnd - pubis, L.cranial);
   L.trunkRear = L.sacrumEnd - L.cranial * std::max(0.3f * s.hind.girth[0], behind + 0.3f * s.hind.girth[0]);
+}
+
+Layout layoutSkeleton(const Specimen& s) {
+  Layout L;
+  const glm::vec3 hip = layoutTrunk(s, L);
+  layoutNeck(s, L);
+  layoutHead(s, L);
+  layoutTail(s, L);
+  layoutTrunkEnds(s, hip, L);
   return L;
 }
 
