@@ -3,6 +3,7 @@
 #include "engine/builder/skin_detail.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <string>
 
@@ -57,8 +58,12 @@ PatchInfo patchInfo(const QuadMesh& m, const std::vector<std::uint32_t>& faces) 
 
 }  // namespace
 
-void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones) {
-  QuadMesh& m = b.mesh;
+namespace {
+
+// The patches a toe may be lifted from: every one- and two-quad patch of the foot's cap, and the
+// quads of its last two tube segments (the pad's sides and, above it, the back of the foot for
+// a hallux).
+std::vector<std::vector<std::uint32_t>> toePatches(const QuadMesh& m, const Tube& t, const Cap& cap) {
   std::vector<std::vector<std::uint32_t>> patches;
   for (int j = 0; j < cap.n; ++j)
     for (int i = 0; i < cap.n; ++i) {
@@ -66,111 +71,133 @@ void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, cons
       if (i + 1 < cap.n) patches.push_back(capFaces(m, cap, i, j, 2, 1));
       if (j + 1 < cap.n) patches.push_back(capFaces(m, cap, i, j, 1, 2));
     }
-  // The last two tube segments: the pad's sides and the back of the foot above it (the hallux).
   const int last = static_cast<int>(t.rings.size()) - 2;
   for (int c = 0; c < t.ringSize(); ++c) {
     patches.push_back(tubeFaces(m, t, last, 1, c, 1));
     patches.push_back(tubeFaces(m, t, last - 1, 1, c, 1));
     patches.push_back(tubeFaces(m, t, last - 1, 2, c, 1));
   }
+  return patches;
+}
+
+struct ToeStep {
+  glm::vec3 at;
+  float radius;
+};
+
+// A toe over a digit's phalanges: the root's bone reach, the direction from its base to the
+// claw's point, and the steps its skin is lifted through (one per joint, then the talon).
+struct ToePlan {
+  glm::vec3 start{0}, tip{0};
+  float rootReach = 0;
+  std::vector<ToeStep> steps;
+};
+
+std::optional<ToePlan> planToe(const DigitSpec& dg, const std::vector<Bone>& autopodBones) {
+  std::vector<const Bone*> ph;
+  for (int k = 1; k <= static_cast<int>(dg.phalanges.size()); ++k)
+    if (const Bone* bn = findBone(autopodBones, formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, k}))) ph.push_back(bn);
+  if (ph.empty()) return std::nullopt;
+  ToePlan toe;
+  toe.start = ph.front()->jointPosition(*ph.front()->findJoint("proximal"));
+  // The claw's point: the last phalanx's vertex furthest along the toe.
+  const glm::vec3 roughDir = glm::normalize(ph.back()->jointPosition(*ph.back()->findJoint("distal")) - toe.start);
+  toe.tip = furthestAlong(*ph.back(), toe.start, roughDir);
+  for (std::size_t k = 0; k < ph.size(); ++k) {
+    const glm::vec3 a = ph[k]->jointPosition(*ph[k]->findJoint("proximal"));
+    const glm::vec3 e = k + 1 < ph.size() ? ph[k]->jointPosition(*ph[k]->findJoint("distal")) : toe.tip;
+    const glm::vec3 ax = glm::normalize(e - a);
+    float rb = 0;  // the bone's reach from its own axis
+    for (const glm::vec3& p : ph[k]->mesh.positions) {
+      const glm::vec3 q = p - a;
+      rb = std::max(rb, glm::length(q - ax * glm::dot(q, ax)));
+    }
+    if (k == 0) toe.rootReach = rb;
+    const float r = rb * 1.3f + 0.002f;
+    if (k + 1 < ph.size()) toe.steps.push_back({e, r});
+    else {
+      toe.steps.push_back({a + (e - a) * 0.5f, r});
+      toe.steps.push_back({e + ax * 0.002f, r * 0.25f});  // the talon over the claw
+    }
+  }
+  return toe;
+}
+
+// The nearest free patch facing the toe's way (a toe lifted from one facing elsewhere would run
+// through the pad) and wide enough for its root: squarely if there is one, else roughly.
+// patches.size() when none is free.
+std::size_t choosePatch(const std::vector<std::vector<std::uint32_t>>& patches, const std::vector<PatchInfo>& info,
+                        const std::vector<std::uint32_t>& taken, const ToePlan& toe) {
+  const glm::vec3 dir = glm::normalize(toe.tip - toe.start);
+  const glm::vec3 target = toe.start + dir * (0.1f * glm::length(toe.tip - toe.start));
+  for (float facing : {0.7f, 0.3f})
+    for (float wide : {0.8f, 0.0f}) {
+      std::size_t best = patches.size();
+      float bestD = 1e30f;
+      for (std::size_t k = 0; k < patches.size(); ++k) {
+        bool free = true;
+        for (std::uint32_t q : patches[k]) free = free && std::find(taken.begin(), taken.end(), q) == taken.end();
+        if (!free || glm::dot(info[k].normal, dir) < facing || info[k].reach < wide * toe.rootReach) continue;
+        const float dist = glm::length(info[k].centre - target);
+        if (dist < bestD) bestD = dist, best = k;
+      }
+      if (best != patches.size()) return best;
+    }
+  return patches.size();
+}
+
+// Lifts a toe's patch to `to` and sets its top rim round (radius r across the step), the rim
+// keeping its order around the toe, so the wall does not twist.
+void liftPatch(Builder& b, const std::vector<std::uint32_t>& faces, const glm::vec3& to, float r) {
+  QuadMesh& m = b.mesh;
+  glm::vec3 from(0);
+  int n = 0;
+  for (std::uint32_t q : faces)
+    for (std::uint32_t v : m.quads[q]) from += m.positions[v], ++n;
+  from /= static_cast<float>(n);
+  const glm::vec3 dir = glm::normalize(to - from);
+  ExtrudeOptions e;
+  e.direction = dir;
+  e.distance = glm::length(to - from);
+  const ExtrudeResult res = extrudePatch(m, faces, e);
+  const auto& rim = res.newVertices;
+  if (rim.size() < 3) return;
+  const glm::vec3 side = perpendicularTowards(dir, glm::vec3(1, 0, 0.01f));
+  const glm::vec3 up = glm::cross(dir, side);
+  auto angleOf = [&](std::uint32_t v) {
+    const glm::vec3 p = m.positions[v] - to;
+    return std::atan2(glm::dot(p, up), glm::dot(p, side));
+  };
+  const float a0 = angleOf(rim[0]);
+  float turn = angleOf(rim[1]) - a0;
+  while (turn > 3.14159265f) turn -= 2 * 3.14159265f;
+  while (turn < -3.14159265f) turn += 2 * 3.14159265f;
+  const float step = (turn >= 0 ? 1.0f : -1.0f) * 2 * 3.14159265f / static_cast<float>(rim.size());
+  for (std::size_t k = 0; k < rim.size(); ++k) {
+    const float a = a0 + step * static_cast<float>(k);
+    m.positions[rim[k]] = to + (side * std::cos(a) + up * std::sin(a)) * r;
+    b.shaped.push_back(rim[k]);
+  }
+}
+
+}  // namespace
+
+void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones) {
+  const std::vector<std::vector<std::uint32_t>> patches = toePatches(b.mesh, t, cap);
   std::vector<PatchInfo> info;
-  for (const auto& p : patches) info.push_back(patchInfo(m, p));
-  struct Step {
-    glm::vec3 at;
-    float radius;
-  };
-  struct Toe {
-    std::vector<std::uint32_t> faces;
-    std::vector<Step> steps;
-  };
-  std::vector<Toe> toes;
+  for (const auto& p : patches) info.push_back(patchInfo(b.mesh, p));
+  std::vector<std::pair<std::vector<std::uint32_t>, ToePlan>> toes;  // each toe's faces and plan
   std::vector<std::uint32_t> taken;  // quads already given to a toe
   for (const DigitSpec& dg : l.digits) {
-    std::vector<const Bone*> ph;
-    for (int k = 1; k <= static_cast<int>(dg.phalanges.size()); ++k)
-      if (const Bone* bn = findBone(autopodBones, formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, k}))) ph.push_back(bn);
-    if (ph.empty()) continue;
-    const glm::vec3 start = ph.front()->jointPosition(*ph.front()->findJoint("proximal"));
-    // The claw's point: the last phalanx's vertex furthest along the toe.
-    const glm::vec3 roughDir = glm::normalize(ph.back()->jointPosition(*ph.back()->findJoint("distal")) - start);
-    const glm::vec3 tip = furthestAlong(*ph.back(), start, roughDir);
-    Toe toe;
-    float rootReach = 0;
-    for (std::size_t k = 0; k < ph.size(); ++k) {
-      const glm::vec3 a = ph[k]->jointPosition(*ph[k]->findJoint("proximal"));
-      const glm::vec3 e = k + 1 < ph.size() ? ph[k]->jointPosition(*ph[k]->findJoint("distal")) : tip;
-      const glm::vec3 ax = glm::normalize(e - a);
-      float rb = 0;  // the bone's reach from its own axis
-      for (const glm::vec3& p : ph[k]->mesh.positions) {
-        const glm::vec3 q = p - a;
-        rb = std::max(rb, glm::length(q - ax * glm::dot(q, ax)));
-      }
-      if (k == 0) rootReach = rb;
-      const float r = rb * 1.3f + 0.002f;
-      if (k + 1 < ph.size()) toe.steps.push_back({e, r});
-      else {
-        toe.steps.push_back({a + (e - a) * 0.5f, r});
-        toe.steps.push_back({e + ax * 0.002f, r * 0.25f});  // the talon over the claw
-      }
-    }
-    const glm::vec3 dir = glm::normalize(tip - start);
-    const glm::vec3 target = start + dir * (0.1f * glm::length(tip - start));
-    // The nearest free patch facing the toe's way (a toe lifted from one facing elsewhere would
-    // run through the pad) and wide enough for its root: squarely if there is one, else roughly.
-    std::size_t best = patches.size();
-    for (float facing : {0.7f, 0.3f}) {
-      for (float wide : {0.8f, 0.0f}) {
-        float bestD = 1e30f;
-        for (std::size_t k = 0; k < patches.size(); ++k) {
-          bool free = true;
-          for (std::uint32_t q : patches[k]) free = free && std::find(taken.begin(), taken.end(), q) == taken.end();
-          if (!free || glm::dot(info[k].normal, dir) < facing || info[k].reach < wide * rootReach) continue;
-          const float dist = glm::length(info[k].centre - target);
-          if (dist < bestD) bestD = dist, best = k;
-        }
-        if (best != patches.size()) break;
-      }
-      if (best != patches.size()) break;
-    }
+    const std::optional<ToePlan> toe = planToe(dg, autopodBones);
+    if (!toe) continue;
+    const std::size_t best = choosePatch(patches, info, taken, *toe);
     if (best == patches.size()) continue;
-    toe.faces = patches[best];
-    taken.insert(taken.end(), toe.faces.begin(), toe.faces.end());
-    toes.push_back(toe);
+    taken.insert(taken.end(), patches[best].begin(), patches[best].end());
+    toes.push_back({patches[best], *toe});
   }
-  // Lifts the toe's patch to `to` and sets its top rim round (radius r across the step), the rim
-  // keeping its order around the toe, so the wall does not twist.
-  auto lift = [&](const std::vector<std::uint32_t>& faces, const glm::vec3& to, float r) {
-    glm::vec3 from(0);
-    int n = 0;
-    for (std::uint32_t q : faces)
-      for (std::uint32_t v : m.quads[q]) from += m.positions[v], ++n;
-    from /= static_cast<float>(n);
-    const glm::vec3 dir = glm::normalize(to - from);
-    ExtrudeOptions e;
-    e.direction = dir;
-    e.distance = glm::length(to - from);
-    const ExtrudeResult res = extrudePatch(m, faces, e);
-    const auto& rim = res.newVertices;
-    if (rim.size() < 3) return;
-    const glm::vec3 side = perpendicularTowards(dir, glm::vec3(1, 0, 0.01f));
-    const glm::vec3 up = glm::cross(dir, side);
-    auto angleOf = [&](std::uint32_t v) {
-      const glm::vec3 p = m.positions[v] - to;
-      return std::atan2(glm::dot(p, up), glm::dot(p, side));
-    };
-    const float a0 = angleOf(rim[0]);
-    float turn = angleOf(rim[1]) - a0;
-    while (turn > 3.14159265f) turn -= 2 * 3.14159265f;
-    while (turn < -3.14159265f) turn += 2 * 3.14159265f;
-    const float step = (turn >= 0 ? 1.0f : -1.0f) * 2 * 3.14159265f / static_cast<float>(rim.size());
-    for (std::size_t k = 0; k < rim.size(); ++k) {
-      const float a = a0 + step * static_cast<float>(k);
-      m.positions[rim[k]] = to + (side * std::cos(a) + up * std::sin(a)) * r;
-      b.shaped.push_back(rim[k]);
-    }
-  };
-  for (const Toe& toe : toes)
-    for (const Step& st : toe.steps) lift(toe.faces, st.at, st.radius);
+  for (const auto& [faces, toe] : toes)
+    for (const ToeStep& st : toe.steps) liftPatch(b, faces, st.at, st.radius);
 }
 
 // Each claw takes the free quad nearest its point that faces its way, so the lump leaves the paw
