@@ -1,5 +1,6 @@
 #include "io/specimen_io.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,9 +15,20 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 using builder::BodyPlan;
 using builder::Tip;
+using builder::LimbGirth;
+
+// A limb's girth fields by their names in specimen.json, proximal to distal.
+std::array<std::pair<const char*, float*>, 6> girthFields(LimbGirth& g) {
+  return {{{"proximal", &g.proximal},
+           {"midUpper", &g.midUpper},
+           {"middle", &g.middle},
+           {"midLower", &g.midLower},
+           {"distal", &g.distal},
+           {"midAutopod", &g.midAutopod}}};
+}
 
 constexpr const char* kFormat = "beastmaster-specimen";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: each limb's girth as named fields; 1 listed them in order
 
 // No measurement (metres, degrees) or direction component comes near this; a larger number is
 // garbage, and one past float range would read as infinity (and be written back as null).
@@ -168,8 +180,21 @@ void readLimb(Reader& r, const json& obj, const std::string& key, builder::LimbS
   r.vec3(*l, "metapodialDir", p, limb.metapodialDir);
   r.vec3(*l, "phalanxDir", p, limb.phalanxDir);
   r.number(*l, "lateral", p, limb.lateral, true, 0, 100);
-  r.floats(*l, "girth", p, limb.girth, 0.0001f);
-  if (limb.girth.size() != 6) r.error(p + "girth", "expected 6 skin diameters (proximal, mid upper, middle joint, mid lower, distal joint, mid autopod)");
+  const json* girth = r.member(*l, "girth", p + "girth", true);
+  if (girth && girth->is_array()) {  // version 1: the six diameters in order, proximal to distal
+    std::vector<float> g;
+    r.floats(*l, "girth", p, g, 0.0001f);
+    if (g.size() != 6) {
+      r.error(p + "girth", "expected 6 skin diameters (proximal, midUpper, middle, midLower, distal, midAutopod)");
+    } else {
+      std::size_t k = 0;
+      for (const auto& field : girthFields(limb.girth)) *field.second = g[k++];
+    }
+  } else if (girth && girth->is_object()) {
+    for (const auto& [name, field] : girthFields(limb.girth)) r.number(*girth, name, p + "girth.", *field, true, 0.0001f);
+  } else if (girth) {
+    r.error(p + "girth", "expected an object of skin diameters {proximal, midUpper, middle, midLower, distal, midAutopod}");
+  }
   r.number(*l, "chord", p, limb.chord, false, 0, 100);
   r.number(*l, "span", p, limb.span, false, 0, 100);
   if (fore) r.number(*l, "membrane", p, limb.membrane, false, 0, 10);
@@ -260,8 +285,9 @@ ordered_json limbJson(const builder::LimbSpec& l, bool fore) {
   j["metapodialDir"] = vec(l.metapodialDir);
   j["phalanxDir"] = vec(l.phalanxDir);
   j["lateral"] = num(l.lateral);
-  ordered_json g = ordered_json::array();
-  for (float f : l.girth) g.push_back(num(f));
+  ordered_json g = ordered_json::object();
+  LimbGirth girth = l.girth;
+  for (const auto& [name, field] : girthFields(girth)) g[name] = num(*field);
   j["girth"] = g;
   if (l.chord > 0) j["chord"] = num(l.chord);
   if (l.span > 0) j["span"] = num(l.span);

@@ -78,7 +78,7 @@ glm::vec3 layoutTrunk(const Specimen& s, Layout& L) {
   const float trunkLen = sp.thoracicLength + sp.lumbarLength;
   // Ground: the lowest toe tip (or knuckle) rests on a pad of skin.
   auto lowest = [](const LimbLayout& l) { return std::min({l.tip.y, l.joint[3].y, l.joint[2].y}); };
-  const float hindPad = s.hind.girth[5] * 0.12f;
+  const float hindPad = s.hind.girth.midAutopod * 0.12f;
   const float hipHeight = -lowest(L.hind) + hindPad;
   glm::vec3 hip(s.hind.lateral, hipHeight, 0);
   L.lumbosacral = glm::vec3(0, hipHeight + sp.pelvisRise, 0);
@@ -89,7 +89,7 @@ glm::vec3 layoutTrunk(const Specimen& s, Layout& L) {
   constexpr float kHipAlongSacrum = 0.5f;
   const float sacrumAhead = sp.lumbar == 0 ? kHipAlongSacrum * sp.sacrumLength : 0.0f;
   if (s.plan == BodyPlan::Quadruped) {
-    const float forePad = s.fore.girth[5] * 0.12f;
+    const float forePad = s.fore.girth.midAutopod * 0.12f;
     const float shoulderHeight = -lowest(L.fore) + forePad;
     const float ctHeight = shoulderHeight + sp.shoulderDrop;
     const float dy = std::clamp(ctHeight - L.lumbosacral.y, -0.9f * trunkLen, 0.9f * trunkLen);
@@ -120,7 +120,7 @@ void layoutNeck(const Specimen& s, Layout& L) {
   L.atlas = L.cervicothoracic + L.neckDir * sp.neckLength;
   // The neck leaves the chest a little up from the C/T point, and always ahead of the scapulae's
   // tops where they lie within reach of the neck's ring.
-  float neckCut = std::min(sp.neckLength * 0.12f, s.fore.girth[0] * 0.35f);
+  float neckCut = std::min(sp.neckLength * 0.12f, s.fore.girth.proximal * 0.35f);
   {
     const glm::vec3 q = L.fore.girdleTop - L.cervicothoracic;
     const glm::vec3 radial = q - L.neckDir * glm::dot(q, L.neckDir);
@@ -186,10 +186,10 @@ void layoutTail(const Specimen& s, Layout& L) {
 // the pubis.
 void layoutTrunkEnds(const Specimen& s, const glm::vec3& hip, Layout& L) {
   const SpineSpec& sp = s.spine;
-  L.trunkFront = L.cervicothoracic + L.cranial * (0.25f * s.fore.girth[0]);
+  L.trunkFront = L.cervicothoracic + L.cranial * (0.25f * s.fore.girth.proximal);
   const glm::vec3 pubis = hip - L.dorsal * (0.45f * sp.pelvisRise);
   const float behind = glm::dot(L.sacrumEnd - pubis, L.cranial);
-  L.trunkRear = L.sacrumEnd - L.cranial * std::max(0.3f * s.hind.girth[0], behind + 0.3f * s.hind.girth[0]);
+  L.trunkRear = L.sacrumEnd - L.cranial * std::max(0.3f * s.hind.girth.proximal, behind + 0.3f * s.hind.girth.proximal);
 }
 
 Layout layoutSkeleton(const Specimen& s) {

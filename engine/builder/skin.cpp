@@ -158,7 +158,7 @@ void membraneArm(const LimbSpec& l, std::vector<Station>& upper, std::vector<Sta
   const float a = l.upper.length, total = l.upper.length + l.lower.length;
   const float along[5] = {0, 0.5f * a / total, a / total, (a + 0.5f * l.lower.length) / total, 1};
   Station* rings[5] = {&upper[0], &upper[1], &upper[2], &lower[1], &lower[2]};
-  const float girth[5] = {l.girth[0], l.girth[1], l.girth[2], l.girth[3], l.girth[4]};
+  const float girth[5] = {l.girth.proximal, l.girth.midUpper, l.girth.middle, l.girth.midLower, l.girth.distal};
   for (int i = 0; i < 5; ++i) {
     const float u = along[i];
     const float behind = lerp(l.membraneRoot, l.chord, u) + kPlagioBulge * l.chord * std::sin(3.14159265f * u);
@@ -192,7 +192,7 @@ struct LimbSections {
     c.halfWidth = width / 2;  // along side: across the digits
     c.halfHeight = height / 2;
     c.exponent = 2.4f;
-    if (wing) c = section(l.girth[5], chordFrac);
+    if (wing) c = section(l.girth.midAutopod, chordFrac);
     return c;
   }
 };
@@ -211,7 +211,7 @@ AutopodFrames autopodFrames(const LimbSpec& l, const LimbLayout& ly, const RingF
   AutopodFrames a;
   a.f2 = f2;
   for (const DigitSpec& dg : l.digits) a.spanAcross = std::max(a.spanAcross, std::fabs(dg.offset) + dg.diameter);
-  a.width = std::max(l.girth[5], 2 * a.spanAcross + l.girth[5] * 0.3f);
+  a.width = std::max(l.girth.midAutopod, 2 * a.spanAcross + l.girth.midAutopod * 0.3f);
   a.fMidM = carried((ly.joint[2] + ly.joint[3]) * 0.5f, d[2], f2.up);
   a.f3 = carried(ly.joint[3], d[2] + d[3], a.fMidM.up);
   a.tip = wing ? ly.tip + d[3] * l.span : ly.tip;
@@ -224,11 +224,11 @@ AutopodFrames autopodFrames(const LimbSpec& l, const LimbLayout& ly, const RingF
 // like a truncated cone to a flat sole on the ground, the toe ahead of the heel.
 std::vector<Station> hoofStations(const LimbSpec& l, const LimbLayout& ly, const AutopodFrames& a, const LimbSections& x) {
   const glm::vec3* d = ly.dir;
-  const std::vector<float>& g = l.girth;
+  const LimbGirth& g = l.girth;
   const float w = a.width;
   const glm::vec3 down(0, -1, 0);
-  const float soleY = std::min(a.tip.y, ly.joint[3].y) + g[5] * 0.02f;
-  const float hoofHeight = g[5] * 1.1f;
+  const float soleY = std::min(a.tip.y, ly.joint[3].y) + g.midAutopod * 0.02f;
+  const float hoofHeight = g.midAutopod * 1.1f;
   const float drop = std::max(ly.joint[3].y - a.tip.y, 1e-4f);
   const float tc = std::clamp((ly.joint[3].y - (soleY + hoofHeight)) / drop, 0.3f, 0.85f);
   const glm::vec3 along = a.tip - ly.joint[3];
@@ -242,53 +242,53 @@ std::vector<Station> hoofStations(const LimbSpec& l, const LimbLayout& ly, const
     c.exponent = 2.0f;
     return c;
   };
-  return {{a.f2, x.section(g[4], 1.0f)},
-          {a.fMidM, x.flat(w * 0.85f, g[5] * 0.85f, 1.0f)},
-          {a.f3, x.flat(w * 1.0f, g[5] * 0.95f, 0.9f)},
-          {fPastern, round(w * 0.9f, g[5] * 0.9f)},
-          {fCoronet, round(w * 1.2f, g[5] * 1.2f)},
-          {fSole, round(w * 1.6f, g[5] * 1.75f)}};
+  return {{a.f2, x.section(g.distal, 1.0f)},
+          {a.fMidM, x.flat(w * 0.85f, g.midAutopod * 0.85f, 1.0f)},
+          {a.f3, x.flat(w * 1.0f, g.midAutopod * 0.95f, 0.9f)},
+          {fPastern, round(w * 0.9f, g.midAutopod * 0.9f)},
+          {fCoronet, round(w * 1.2f, g.midAutopod * 1.2f)},
+          {fSole, round(w * 1.6f, g.midAutopod * 1.75f)}};
 }
 
 // The metapodials end in a pad at the toes' bases; the toes themselves are lifted out of the pad
 // (liftToes), a bird's hallux backwards. Splayed metapodials (a crocodile's) spread the knuckles
 // wider than the digits' offsets.
 std::vector<Station> padStations(const LimbSpec& l, const LimbLayout& ly, const AutopodFrames& a, const LimbSections& x) {
-  const std::vector<float>& g = l.girth;
+  const LimbGirth& g = l.girth;
   float spanMid = a.spanAcross, spanKnuckles = a.spanAcross;
   for (const DigitSpec& dg : l.digits) {
     const float sideways = std::fabs(std::sin(dg.yaw * 3.14159265f / 180.0f)) * dg.metapodial;
     spanMid = std::max(spanMid, std::fabs(dg.offset) + 0.5f * sideways + dg.diameter);
     spanKnuckles = std::max(spanKnuckles, std::fabs(dg.offset) + sideways + 1.2f * dg.diameter);
   }
-  const float wMid = std::max(a.width, 2 * spanMid + g[5] * 0.3f), wKnuckles = std::max(a.width, 2 * spanKnuckles + g[5] * 0.3f);
-  const RingFrame fPad = carried(ly.joint[3] + ly.dir[3] * (g[5] * 0.3f), ly.dir[3], a.f3.up);
-  return {{a.f2, x.section(g[4], 0.95f)},
-          {a.fMidM, x.flat(wMid * 0.9f, g[5] * 0.85f, 0.85f)},
-          {a.f3, x.flat(wKnuckles, g[5] * 0.9f, 0.7f)},
-          {fPad, x.flat(wKnuckles * 0.9f, g[5] * 0.7f, 0.5f)}};
+  const float wMid = std::max(a.width, 2 * spanMid + g.midAutopod * 0.3f), wKnuckles = std::max(a.width, 2 * spanKnuckles + g.midAutopod * 0.3f);
+  const RingFrame fPad = carried(ly.joint[3] + ly.dir[3] * (g.midAutopod * 0.3f), ly.dir[3], a.f3.up);
+  return {{a.f2, x.section(g.distal, 0.95f)},
+          {a.fMidM, x.flat(wMid * 0.9f, g.midAutopod * 0.85f, 0.85f)},
+          {a.f3, x.flat(wKnuckles, g.midAutopod * 0.9f, 0.7f)},
+          {fPad, x.flat(wKnuckles * 0.9f, g.midAutopod * 0.7f, 0.5f)}};
 }
 
 // An autopod ending in a rounded toe (or a wing's tip).
 std::vector<Station> toeStations(const LimbSpec& l, const AutopodFrames& a, const LimbSections& x) {
-  const std::vector<float>& g = l.girth;
+  const LimbGirth& g = l.girth;
   const float w = a.width;
-  return {{a.f2, x.section(g[4], 0.95f)},
-          {a.fMidM, x.flat(w * 0.9f, g[5] * 0.85f, 0.85f)},
-          {a.f3, x.flat(w, g[5] * 0.8f, 0.7f)},
-          {a.fToe, x.flat(w * 1.05f, g[5] * 0.6f, 0.5f)},
-          {a.fTip, x.flat(w * 0.8f, g[5] * 0.35f, 0.2f)}};
+  return {{a.f2, x.section(g.distal, 0.95f)},
+          {a.fMidM, x.flat(w * 0.9f, g.midAutopod * 0.85f, 0.85f)},
+          {a.f3, x.flat(w, g.midAutopod * 0.8f, 0.7f)},
+          {a.fToe, x.flat(w * 1.05f, g.midAutopod * 0.6f, 0.5f)},
+          {a.fTip, x.flat(w * 0.8f, g.midAutopod * 0.35f, 0.2f)}};
 }
 
 LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, bool fore, const Layout& L) {
   const bool wing = fore && s.plan == BodyPlan::Bird;
   const bool membrane = fore && l.membrane > 0;
   const glm::vec3* d = ly.dir;
-  const std::vector<float>& g = l.girth;
+  const LimbGirth& g = l.girth;
   const LimbSections x{l, wing};
   // Out of the trunk: mostly lateral, leaning along the bone.
   const glm::vec3 t0 = glm::normalize(glm::vec3(1, 0, 0) * 0.9f + d[0] * 0.6f);
-  RingFrame f0{ly.joint[0] + glm::vec3(g[0] * 0.12f, 0, 0), t0, perpendicularTowards(t0, wing || membrane ? glm::vec3(0, 0, 1) : L.cranial)};
+  RingFrame f0{ly.joint[0] + glm::vec3(g.proximal * 0.12f, 0, 0), t0, perpendicularTowards(t0, wing || membrane ? glm::vec3(0, 0, 1) : L.cranial)};
   LimbRings r;
   const RingFrame fMidU = carried((ly.joint[0] + ly.joint[1]) * 0.5f, d[0], f0.up);
   const RingFrame f1 = carried(ly.joint[1], d[0] + d[1], fMidU.up);
@@ -297,10 +297,10 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   // A wing is broadest across the forearm (the secondaries) and tapers to a pointed hand.
   // A quadruped's thigh leaves the trunk broad from front to back, the buttock and the stifle's
   // fold running into the flank, rather than as a round stalk.
-  CrossSection root = circle(g[0]);
+  CrossSection root = circle(g.proximal);
   if (!fore && s.plan == BodyPlan::Quadruped) root.halfHeight *= 1.3f;
-  r.upper = {{f0, root}, {fMidU, x.section(g[1], 0.75f)}, {f1, x.section(g[2], 0.95f)}};
-  r.lower = {{f1, x.section(g[2], 0.95f)}, {fMidL, x.section(g[3], 1.0f)}, {f2, x.section(g[4], 0.95f)}};
+  r.upper = {{f0, root}, {fMidU, x.section(g.midUpper, 0.75f)}, {f1, x.section(g.middle, 0.95f)}};
+  r.lower = {{f1, x.section(g.middle, 0.95f)}, {fMidL, x.section(g.midLower, 1.0f)}, {f2, x.section(g.distal, 0.95f)}};
   if (membrane) membraneArm(l, r.upper, r.lower);
   // The autopod: across the digits, flattened, ending in a rounded toe or hoof.
   const AutopodFrames a = autopodFrames(l, ly, f2, wing);
@@ -342,8 +342,8 @@ LimbSpec withJointGirths(const Specimen& s, LimbSpec l, const LimbLayout& ly, bo
   if (fore && s.plan == BodyPlan::Bird) return l;
   const Slot upper = fore ? Slot::LtUpperArm : Slot::LtThigh, lower = fore ? Slot::LtForearm : Slot::LtLowerLeg;
   const Slot autopod = fore ? Slot::LtManus : Slot::LtPes;
-  l.girth[2] = girthForBones(bones, {upper, lower}, ly.joint[1], ly.dir[0] + ly.dir[1], l.girth[2]);
-  l.girth[4] = girthForBones(bones, {lower, autopod}, ly.joint[2], ly.dir[1] + ly.dir[2], l.girth[4]);
+  l.girth.middle = girthForBones(bones, {upper, lower}, ly.joint[1], ly.dir[0] + ly.dir[1], l.girth.middle);
+  l.girth.distal = girthForBones(bones, {lower, autopod}, ly.joint[2], ly.dir[1] + ly.dir[2], l.girth.distal);
   return l;
 }
 
@@ -476,7 +476,7 @@ void chestSkin(SkinPlan& p) {
   st.front() = border;
   Tube t = tube(b, st, 24);
   addCut(b, Slot::Abdomen, t.rings.front(), border.frame, -1, border.section.halfWidth);
-  Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.fore.girth[0] * 0.2f, 0.01f)});
+  Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.fore.girth.proximal * 0.2f, 0.01f)});
   const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
   const auto [i0, j0] = capPatch(b.mesh, cap, 4, 4, neckBase.centre);
   VertexLoop neckHole = cutCapHole(b.mesh, cap, i0, j0, 4, 4);
@@ -509,7 +509,7 @@ void abdomenSkin(SkinPlan& p) {
   st.front() = border;
   Tube t = tube(b, st, 24);
   addCut(b, Slot::Chest, t.rings.front(), border.frame, 1, border.section.halfWidth);
-  Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth[0] * (s.plan == BodyPlan::Biped ? 0.3f : 0.15f), 0.01f)});
+  Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth.proximal * (s.plan == BodyPlan::Biped ? 0.3f : 0.15f), 0.01f)});
   const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
   const auto [i0, j0] = capPatch(b.mesh, cap, 2, 2, tailRing.centre);
   VertexLoop tailHole = cutCapHole(b.mesh, cap, i0, j0, 2, 2);
@@ -770,7 +770,7 @@ void manusSkin(SkinPlan& p) {
     Builder& hand = p.at(Slot::LtManus);
     hand.fit.clear();
     for (std::uint32_t v = 0; v < hand.mesh.positions.size(); ++v) hand.shaped.push_back(v);
-  } else if (skin_detail::isCloven(s.fore)) skin_detail::clovenClaws(p.at(Slot::LtManus), cap, s.fore, s.fore.girth[5]);
+  } else if (skin_detail::isCloven(s.fore)) skin_detail::clovenClaws(p.at(Slot::LtManus), cap, s.fore, s.fore.girth.midAutopod);
   else if (s.fore.separateToes && s.plan != BodyPlan::Bird)
     skin_detail::liftToes(p.at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
   else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird)
@@ -783,7 +783,7 @@ void pesSkin(SkinPlan& p) {
   SlotBones& bones = p.bones;
   const auto [t, cap] =
       limbSkin(p, Slot::LtPes, p.hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
-  if (skin_detail::isCloven(s.hind)) skin_detail::clovenClaws(p.at(Slot::LtPes), cap, s.hind, s.hind.girth[5]);
+  if (skin_detail::isCloven(s.hind)) skin_detail::clovenClaws(p.at(Slot::LtPes), cap, s.hind, s.hind.girth.midAutopod);
   else if (s.hind.separateToes) skin_detail::liftToes(p.at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
   else if (s.hind.claw > 0) skin_detail::clawLumps(p.at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
 }

@@ -37,6 +37,16 @@ struct DigitSpec {
 // The last phalanx shape: a claw, a hoof or a flat nail/pad.
 enum class Tip : unsigned char { Claw, Hoof, Nail };
 
+// A limb's skin diameters (metres, across and front to back) along it.
+struct LimbGirth {
+  float proximal = 0;    // at the proximal joint (shoulder, hip)
+  float midUpper = 0;    // halfway along the upper segment
+  float middle = 0;      // at the middle joint (elbow, knee)
+  float midLower = 0;    // halfway along the lower segment
+  float distal = 0;      // at the distal joint (wrist, ankle)
+  float midAutopod = 0;  // halfway along the hand or foot
+};
+
 struct LimbSpec {
   BoneSize girdle;   // scapula: length and blade width at the dorsal border (forelimb only)
   BoneSize upper;    // humerus / femur
@@ -65,9 +75,7 @@ struct LimbSpec {
   glm::vec3 metapodialDir{0, -1, 0};
   glm::vec3 phalanxDir{0, 0, 1};
   float lateral = 0.1f;  // x of the shoulder / hip joint
-  // Skin diameters (across, front-to-back) at: proximal joint, mid upper, middle joint,
-  // mid lower, distal joint, mid autopod. Wings use `chord` instead of the second number.
-  std::vector<float> girth;
+  LimbGirth girth;  // wings use `chord` instead of the front-to-back size
   float chord = 0;      // birds: wing chord at the wrist (trailing flap behind the bones)
   float span = 0;       // birds: how far the wing's skin reaches past the last phalanx
   // A bat's wing (forelimb only): the thickness of a membrane stretched between digits II-V and

@@ -54,7 +54,7 @@ TEST_CASE("specimen.json errors name the file and field", "[specimen]") {
       {"\"thoracic\": 13", "\"thoracic\": \"many\"", "spine.thoracic"},
       {"\"ribPairs\": 13", "\"ribPairs\": 14", "ribPairs"},
       {"\"format\": \"beastmaster-specimen\"", "\"format\": \"other\"", "format"},
-      {"\"version\": 1", "\"version\": 7", "version"},
+      {"\"version\": 2", "\"version\": 7", "version"},
       {"\"tip\": \"claw\"", "\"tip\": \"claw\", \"separateToes\": \"yes\"", "fore.separateToes"},
       {"\"claw\": 0.012", "\"claw\": -1", "fore.claw"},
       {"\"patella\": 0.022", "\"patella\": \"big\"", "hind.patella"},
@@ -100,11 +100,44 @@ TEST_CASE("specimen.json numbers past 1e9 are refused, in directions and lists t
     CHECK(res.problems.front().field == "fore.phalanxDir");
   }
   std::string girth = text;
-  const auto at = girth.find("\"girth\": [");
+  const std::string proximal = "\"proximal\": ";
+  const auto at = girth.find(proximal);
   REQUIRE(at != std::string::npos);
-  girth.insert(at + 10, "1e40, ");
+  girth.insert(at + proximal.size(), "1e40");
+  girth.erase(at + proximal.size() + 4, girth.find_first_of(",\n}", at + proximal.size() + 4) - (at + proximal.size() + 4));
   const io::SpecimenReadResult res = io::parseSpecimen(girth, "limit.json");
   CHECK(!res.specimen);
   REQUIRE(!res.problems.empty());
-  CHECK(res.problems.front().field == "fore.girth[0]");
+  CHECK(res.problems.front().field == "fore.girth.proximal");
+  // A girth field missing is named.
+  std::string missing = text;
+  const auto m = missing.find("\"midLower\": ");
+  REQUIRE(m != std::string::npos);
+  missing.replace(m, 10, "\"midlower\"");  // the key misspelt
+  const io::SpecimenReadResult r2 = io::parseSpecimen(missing, "missing.json");
+  CHECK(!r2.specimen);
+  bool named = false;
+  for (const auto& p : r2.problems) named = named || p.field == "fore.girth.midLower";
+  CHECK(named);
+}
+
+TEST_CASE("a version 1 specimen, its girths listed in order, reads as the same specimen", "[specimen]") {
+  const io::SpecimenReadResult r = io::readSpecimen(std::filesystem::path(BM_ASSETS_DIR) / "dog" / "specimen.json");
+  REQUIRE(r.specimen);
+  const std::string text = io::specimenToJson(*r.specimen);
+  std::string old = text;
+  old.replace(old.find("\"version\": 2"), 12, "\"version\": 1");
+  for (std::size_t at = old.find("\"girth\": {"); at != std::string::npos; at = old.find("\"girth\": {", at)) {
+    const std::size_t end = old.find('}', at);
+    std::string list;
+    for (const char* name : {"proximal", "midUpper", "middle", "midLower", "distal", "midAutopod"}) {
+      const std::size_t k = old.find(std::string("\"") + name + "\": ", at) + std::string(name).size() + 4;
+      list += (list.empty() ? "" : ", ") + old.substr(k, old.find_first_of(",\n}", k) - k);
+    }
+    old.replace(at, end + 1 - at, "\"girth\": [" + list + "]");
+  }
+  REQUIRE(old.find("\"girth\": [") != std::string::npos);
+  const io::SpecimenReadResult back = io::parseSpecimen(old, "old.json");
+  REQUIRE(back.specimen);
+  CHECK(io::specimenToJson(*back.specimen) == text);
 }
