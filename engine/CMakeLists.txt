@@ -25,6 +25,8 @@ add_library(bm_engine STATIC
   rig/bone_frame.cpp
   rig/joint_names.cpp
   rig/joints.cpp
+  rig/pose.cpp
+  rig/pose_presets.cpp
   rig/skin_weights.cpp
   rig/skinning.cpp
   rules/allometry.cpp

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -96,9 +97,19 @@ struct PartConnection {
   }
 };
 
+// The creature's pose (issue 14 item 4; docs/formats.md, "Pose"): for each posed joint, by its
+// default name (engine/rig/joints.h: LtThigh_Femur), its turn from rest in the joint's own rest
+// frame (+Y along the bone, +Z up, or forward for a bone that runs nearly vertical), in degrees
+// about X, then Y, then Z: Blender's XYZ Euler of a pose bone. Empty: the rest pose. It is
+// applied after the evaluation (engine/rig/pose.h) and never changes the evaluated state.
+using Pose = std::map<std::string, glm::vec3>;
+inline constexpr std::size_t kMaxPoseJoints = 1000;  // ten times the joints of the largest creature
+inline constexpr float kMaxPoseDegrees = 3600.0f;    // |angle| per axis: ten turns; the editor keeps +-180
+
 struct Document {
   std::vector<PartPlacement> parts;         // at most one per slot
   std::vector<PartConnection> connections;  // evaluated in this order
+  Pose pose;                                // the rig's pose; empty at rest
 
   const PartPlacement* find(Slot s) const;
   PartPlacement* find(Slot s);
@@ -106,7 +117,9 @@ struct Document {
   // Any part or connection naming an extra slot: the document is written as version 2 (a
   // version 1 file may name none, not even in a connection whose part is missing).
   bool namesExtraSlots() const;
-  bool operator==(const Document& o) const { return parts == o.parts && connections == o.connections; }
+  bool operator==(const Document& o) const { return sameShape(o) && pose == o.pose; }
+  // The same parts and connections: the same evaluation, whatever the pose.
+  bool sameShape(const Document& o) const { return parts == o.parts && connections == o.connections; }
 };
 
 // A problem with a document entry, e.g. field "parts[3].animal".

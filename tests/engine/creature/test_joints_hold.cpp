@@ -61,7 +61,7 @@ TEST_CASE("the chest connecting to an arm after the neck and abdomen connected t
   Document d = dogParts({Slot::Chest, Slot::Neck, Slot::Abdomen, Slot::LtUpperArm});
   d.find(Slot::LtUpperArm)->translate = {0.06f, -0.05f, 0.04f};  // the chest must reach for it
   d.connections = {{Slot::Neck, Slot::Chest}, {Slot::Abdomen, Slot::Chest}, {Slot::Chest, Slot::LtUpperArm}};
-  Evaluation before = evaluate(lib(), Document{d.parts, {d.connections[0], d.connections[1]}});
+  Evaluation before = evaluate(lib(), Document{d.parts, {d.connections[0], d.connections[1]}, {}});
   Evaluation ev = evaluate(lib(), d);
   requireAllHold(ev);
   // C7-T1 as before the chest moved (it was 5 cm apart).

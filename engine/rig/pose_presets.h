@@ -1,0 +1,55 @@
+// One-click poses (issue 14 item 4): walk, run, rear up, wings spread, wings folded, defined by
+// the roles of joints (a slot's limb segment, the spine, the tail, the neck) and applied to
+// whatever creature has those chains.
+//
+// Body plan, from the rig and the creature's feet (engine/creature/stand.h creatureFeet):
+//   quadruped  a manus is a foot: walk lifts the left fore and the right hind leg forward, the
+//              other two trail back planted; run is a gallop's reach (forelegs forward, hind legs
+//              back, tail up); rear up pitches the body up 40 degrees about the hips, the hind legs
+//              turned back under it, the forelegs folded, the neck bowed.
+//   biped      thighs and no forefoot: walk swings the left leg forward and the right back, the
+//              arms the other way; run swings them further with the knees and elbows bent.
+//   wings      the extra forelimb pair (wings on the back), else forelimbs that are no feet and
+//              whose hand is longer than their forearm (a bird's or a bat's): spread aims each
+//              wing straight out to its side, a little up; folded lays the upper arm back along
+//              the body, the forearm forward, the hand back.
+// Turns are about the creature's own axes (+X left, +Y up, +Z forward) at rest, made into each
+// joint's local turn through its posed frame, so they read the same on any animal's rest pose
+// (a limb segment swings "forward" whichever way its bone points).
+#pragma once
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "engine/creature/creature_state.h"
+#include "engine/document.h"
+#include "engine/rig/joints.h"
+
+namespace bm {
+
+enum class PosePreset { Walk, Run, RearUp, WingsSpread, WingsFolded };
+inline constexpr PosePreset kAllPosePresets[] = {PosePreset::Walk, PosePreset::Run, PosePreset::RearUp,
+                                                 PosePreset::WingsSpread, PosePreset::WingsFolded};
+
+std::string_view posePresetName(PosePreset p);   // "walk", "run", "rear-up", "wings-spread", "wings-folded"
+std::string_view posePresetLabel(PosePreset p);  // "Walk", "Run", "Rear up", "Wings spread", "Wings folded"
+std::optional<PosePreset> posePresetFromName(std::string_view name);
+
+// What the creature has that the poses move.
+struct BodyPlan {
+  bool legs = false;       // a left and a right thigh
+  bool quadruped = false;  // and a manus among its feet
+  std::vector<Slot> wings; // upper arm, forearm, manus of the left then the right wing (absent ones skipped)
+};
+BodyPlan bodyPlan(const Rig& rig, const CreatureState& state, const std::vector<Slot>& feet);
+
+// The presets that apply to `plan`, in kAllPosePresets order (no "wings spread" without wings).
+std::vector<PosePreset> availablePosePresets(const BodyPlan& plan);
+
+// `pose` with preset `p` applied: walk, run and rear up replace the turns of every joint outside
+// the wings, the wing poses those of the wings' joints; the rest is kept. A preset that does not
+// apply gives `pose` unchanged.
+Pose applyPosePreset(PosePreset p, const Rig& rig, const BodyPlan& plan, const Pose& pose);
+
+}  // namespace bm
