@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/rig/joints.h"
 #include "io/json_fields.h"
 
 namespace bm::io {
@@ -179,6 +180,29 @@ bool readHold(const Json& j, const std::string& field, const Reader& r, PartConn
 
 }  // namespace
 
+// "pose": {joint name: [x, y, z] degrees}; the names must be joint names (engine/rig/joints.h),
+// whether this creature has them is known only once it is evaluated (engine/rig/pose.h).
+bool readPose(const Json& j, const Reader& r, Pose& out) {
+  if (!jsonf::expectType(j, Json::value_t::object, "an object {joint name: [x, y, z] degrees}", "pose", r)) return false;
+  if (j.size() > kMaxPoseJoints) {
+    r.error("pose", std::to_string(j.size()) + " joints; expected at most " + std::to_string(kMaxPoseJoints));
+    return false;
+  }
+  bool ok = true;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string f = "pose." + it.key();
+    if (!validJointName(it.key())) {
+      r.error(f, "\"" + it.key() + "\" is not a joint name (letters, digits and underscore, as LtThigh_Femur)");
+      ok = false;
+      continue;
+    }
+    glm::vec3 degrees(0);
+    if (readVec3(it.value(), f, kMaxPoseDegrees, "degrees", r, degrees)) out[it.key()] = degrees;
+    else ok = false;
+  }
+  return ok;
+}
+
 LoadedDocument loadDocument(const fs::path& file) {
   LoadedDocument out;
   Reader r{file.string(), &out.problems};
@@ -246,6 +270,7 @@ LoadedDocument loadDocument(const fs::path& file) {
       }
     }
   }
+  if (const Json* pose = jsonf::member(doc, "pose", "", r, false)) ok &= readPose(*pose, r, d.pose);
   if (ok) {
     out.document = std::move(d);
     out.libraryDirs = std::move(dirs);
@@ -291,6 +316,11 @@ std::string encodeDocument(const fs::path& file, const Document& doc, const std:
     conns.push_back(e);
   }
   j["connections"] = conns;
+  if (!doc.pose.empty()) {
+    Json pose = Json::object();
+    for (const auto& [joint, degrees] : doc.pose) pose[joint] = vec3Json(degrees);
+    j["pose"] = pose;
+  }
   return jsonf::dumpFile(j);
 }
 

@@ -7,6 +7,7 @@
 #include <tiny_gltf.h>
 
 #include "engine/rig/skin_weights.h"
+#include "engine/rig/pose.h"
 #include "engine/rig/skinning.h"
 #include "engine/skin/creature_surface.h"
 #include "io/gltf_mesh.h"
@@ -17,8 +18,7 @@ namespace {
 
 tinygltf::Value number(double v) { return tinygltf::Value(v); }
 
-void addJointNodes(tinygltf::Model& m, const CreatureState& state, const Rig& rig) {
-  const std::vector<JointPose> pose = restPose(rig);
+void addJointNodes(tinygltf::Model& m, const CreatureState& state, const Rig& rig, const std::vector<JointPose>& pose) {
   for (std::size_t j = 0; j < rig.joints.size(); ++j) {
     const RigJoint& r = rig.joints[j];
     tinygltf::Node n;
@@ -112,7 +112,12 @@ bool encodeRigGlb(const CreatureState& state, const ExportSurface& s, const RigG
   m.asset.version = "2.0";
   m.asset.generator = "beastmaster";
   m.buffers.emplace_back();
-  addJointNodes(m, state, rig);
+  // The pose names joints by their default names; the joints are the same, in the same order, under either naming.
+  const Rig named = options.naming == RigNaming::Default ? Rig{} : buildRig(state, RigNaming::Default);
+  const Rig& byName = options.naming == RigNaming::Default ? rig : named;
+  if (const std::string bad = unknownPoseJoint(byName, options.pose); !bad.empty())
+    return error = "the pose names joint \"" + bad + "\", which this creature does not have", false;
+  addJointNodes(m, state, rig, posedLocals(byName, options.pose));
   const std::vector<glm::mat4> inverseBind = inverseBindMatrices(rig);
 
   gltf::SurfaceVertices v;

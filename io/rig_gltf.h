@@ -17,6 +17,7 @@
 #include <string>
 
 #include "engine/creature/creature_state.h"
+#include "engine/document.h"
 #include "engine/rig/joints.h"
 #include "engine/skin/export_surface.h"
 #include "io/atomic_file.h"
@@ -26,6 +27,10 @@ namespace bm::io {
 struct RigGlbOptions {
   RigNaming naming = RigNaming::Default;
   bool boneMeshes = false;
+  // The joints' node rotations turned by this pose (engine/rig/pose.h, by default joint names):
+  // the skin and its inverse bind matrices stay at rest, so an importer shows the creature posed
+  // and its rest pose is the bind pose. A name the creature lacks is an error.
+  Pose pose;
 };
 
 struct RigGlbStats {
@@ -38,7 +43,7 @@ struct RigGlbStats {
 // The rig of `state` and the weights of `surface`, which must be exportSurface(mergeCreature(state))
 // at any smoothing level: the weights are made on the cage and carried through the levels
 // (engine/rig/skin_weights.h smoothSkinWeights). False with
-// `error` when there is no rig (no bones), the surface is not ok or empty, or a coordinate is
+// `error` when there is no rig (no bones), the pose names a joint the rig lacks, the surface is not ok or empty, or a coordinate is
 // not finite.
 bool encodeRigGlb(const CreatureState& state, const ExportSurface& surface, const RigGlbOptions& options,
                   std::string& bytes, std::string& error, RigGlbStats* stats = nullptr);

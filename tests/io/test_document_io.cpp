@@ -227,3 +227,42 @@ TEST_CASE("checkDocument holds an extra limb to its attachment and direction", "
     CHECK(checkDocument(lib.library, d)[0].field == "connections[2]");
   }
 }
+
+TEST_CASE("a document's pose is saved as XYZ Euler degrees per joint and reads back equal", "[io][document][pose]") {
+  TempDir tmp;
+  fs::path file = tmp.path / "c.beast.json";
+  Document d = sampleDocument();
+  // A document without a pose writes none, and a file without one loads with the rest pose.
+  REQUIRE(io::saveDocument(file, d).ok);
+  CHECK_FALSE(readJson(file).contains("pose"));
+  CHECK(io::loadDocument(file).document.pose.empty());
+  d.pose = {{"LtThigh_Femur", {30, 0, -5.5f}}, {"Neck_Cervical03", {-12.25f, 4, 0}}};
+  REQUIRE(io::saveDocument(file, d).ok);
+  Json j = readJson(file);
+  CHECK(j["version"] == 1);  // a pose alone keeps the version: older builds read the rest
+  CHECK(j["pose"]["LtThigh_Femur"][0] == 30);
+  CHECK(j["pose"]["LtThigh_Femur"][2] == -5.5);
+  io::LoadedDocument back = io::loadDocument(file);
+  INFO(dump(back.problems));
+  REQUIRE(back.problems.empty());
+  CHECK(back.document == d);
+  CHECK(back.document.pose == d.pose);
+}
+
+TEST_CASE("a bad pose entry is refused naming the joint", "[io][document][pose]") {
+  TempDir tmp;
+  fs::path file = tmp.path / "c.beast.json";
+  REQUIRE(io::saveDocument(file, sampleDocument()).ok);
+  Json j = readJson(file);
+  std::string field;
+  SECTION("not an object") { j["pose"] = Json::array(); field = "pose"; }
+  SECTION("name") { j["pose"]["Lt Thigh/Femur"] = {1, 2, 3}; field = "pose.Lt Thigh/Femur"; }
+  SECTION("angles") { j["pose"]["LtThigh_Femur"] = {1, 2}; field = "pose.LtThigh_Femur"; }
+  SECTION("range") { j["pose"]["LtThigh_Femur"] = {1, 2, 1e9}; field = "pose.LtThigh_Femur[2]"; }
+  writeJson(file, j);
+  io::LoadedDocument back = io::loadDocument(file);
+  INFO(dump(back.problems));
+  REQUIRE(io::hasErrors(back.problems));
+  CHECK(back.problems.front().field == field);
+  CHECK(back.document.parts.empty());
+}

@@ -2,12 +2,15 @@
 // joint nodes whose own transforms, composed as an importer composes them, undo the inverse bind
 // matrices; skin attributes on every primitive; bone meshes that land on the evaluated bones;
 // deterministic bytes; refusals that write nothing; and the Khronos validator.
+#include <array>
 #include <cmath>
+#include <map>
 #include <cstring>
 #include <set>
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "engine/rig/pose.h"
 #include "engine/skin/creature_surface.h"
 #include "io/rig_gltf.h"
 #include "tests/io/evaluated_fixture.h"
@@ -161,6 +164,74 @@ TEST_CASE("rigged glTF: bone meshes under their joints land on the evaluated bon
   for (Slot s : allPartSlots())
     if (const PartState* p = st->part(s)) bones += p->bones.size();
   CHECK(size_t(checked) == bones);
+}
+
+TEST_CASE("rigged glTF: a posed export, skinned by its own joints and inverse bind matrices, is our posed skin",
+          "[io][rig][pose]") {
+  auto st = evaluatedFixtureCreature();
+  TempDir tmp;
+  io::RigGlbOptions o;
+  o.pose = {{"LtUpperArm_Humerus", {25, 10, -5}}, {"Chest_Thoracic01", {5, 0, 3}}, {"Neck_Cervical01", {-10, 20, 0}}};
+  SECTION("default names") {}
+  SECTION("Rigify names: the pose still names the default ones") { o.naming = RigNaming::Rigify; }
+  ExportSurfaceOptions so;
+  so.uvs = false;  // one glTF vertex per welded vertex
+  const ExportSurface surface = exportSurface(mergeCreature(*st), so);
+  std::string bytes, error;
+  REQUIRE(io::encodeRigGlb(*st, surface, o, bytes, error));
+  writeText(tmp.path / "rig.glb", bytes);
+  const Glb g = Glb::read(tmp.path / "rig.glb");
+  // Linear blend skinning from the file alone: node transforms composed as an importer does, the
+  // file's inverse bind matrices, joints and weights.
+  const std::vector<glm::mat4> world = globals(g);
+  const Json& skin = g.json["skins"][0];
+  const std::vector<float> ibm = floats<float>(g, skin["inverseBindMatrices"].get<int>(), 16);
+  const Json* prim = nullptr;
+  for (const Json& n : g.json["nodes"])
+    if (n.contains("skin")) prim = &g.json["meshes"][n["mesh"].get<int>()]["primitives"][0];
+  REQUIRE(prim);
+  const std::vector<float> pos = floats<float>(g, (*prim)["attributes"]["POSITION"].get<int>(), 3);
+  const std::vector<std::uint16_t> jnt = floats<std::uint16_t>(g, (*prim)["attributes"]["JOINTS_0"].get<int>(), 4);
+  const std::vector<float> wgt = floats<float>(g, (*prim)["attributes"]["WEIGHTS_0"].get<int>(), 4);
+  // Ours: the engine's posed skin of the same state.
+  const PoseRig rig = makePoseRig(*st);
+  REQUIRE(rig.ok());
+  const PosedCreature posed = poseCreature(rig, st, o.pose);
+  REQUIRE(posed.ok());
+  REQUIRE(pos.size() / 3 == posed.welded.mesh.positions.size());
+  // The file's vertices are in its own order: each is found by its rest position (those two welded
+  // vertices share are left out).
+  std::map<std::array<float, 3>, int> byRest;
+  for (size_t v = 0; v < rig.welded.mesh.positions.size(); ++v) {
+    const glm::vec3& q = rig.welded.mesh.positions[v];
+    auto [it, fresh] = byRest.insert({{q.x, q.y, q.z}, int(v)});
+    if (!fresh) it->second = -1;
+  }
+  float worst = 0, moved = 0;
+  size_t compared = 0;
+  for (size_t v = 0; v < pos.size() / 3; ++v) {
+    const glm::vec4 rest(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], 1);
+    glm::vec3 p(0);
+    for (int k = 0; k < 4; ++k) {
+      const size_t j = jnt[4 * v + size_t(k)];
+      glm::mat4 inv;
+      std::memcpy(&inv[0][0], ibm.data() + j * 16, 64);
+      p += wgt[4 * v + size_t(k)] * glm::vec3(world[size_t(skin["joints"][j].get<int>())] * inv * rest);
+    }
+    const auto it = byRest.find({rest.x, rest.y, rest.z});
+    REQUIRE(it != byRest.end());
+    if (it->second < 0) continue;
+    ++compared;
+    worst = std::max(worst, glm::length(p - posed.welded.mesh.positions[size_t(it->second)]));
+    moved = std::max(moved, glm::length(p - glm::vec3(rest)));
+  }
+  CHECK(compared > pos.size() / 3 * 9 / 10);
+  CHECK(worst < 1e-5f);
+  CHECK(moved > 1e-2f);  // the pose did turn something
+  // A joint the creature lacks is refused, naming it.
+  o.pose["LtWing_Nothing"] = {1, 0, 0};
+  CHECK_FALSE(io::encodeRigGlb(*st, surface, o, bytes, error));
+  CHECK_THAT(error, Catch::Contains("\"LtWing_Nothing\""));
 }
 
 TEST_CASE("rigged glTF: Rigify names on the main chains", "[io][rig]") {
