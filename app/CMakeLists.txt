@@ -14,6 +14,7 @@ add_library(bm_editor_model STATIC
   editor/model/part_commands.cpp
   editor/model/extra_pair.cpp
   editor/model/picking.cpp
+  editor/model/pose_commands.cpp
   editor/model/stand_command.cpp
   editor/model/whole_animal.cpp
 )
@@ -44,6 +45,7 @@ add_executable(beastmaster
   editor/export_options.cpp
   editor/menu_bar.cpp
   editor/outliner_panel.cpp
+  editor/pose_mode.cpp
   editor/part_selectors_panel.cpp
   editor/scene.cpp
   editor/screenshot.cpp
@@ -56,6 +58,7 @@ add_executable(beastmaster
   cli/render.cpp
   cli/assemble.cpp
   cli/creature_scene.cpp
+  cli/pose_option.cpp
   cli/build_animals.cpp
   cli/new_creature.cpp
 )

@@ -23,6 +23,9 @@ struct MeshExportOptions {
   bool merged = false;   // glb: one welded mesh instead of a node per part
   int smoothLevels = 0;  // 0: the quad cage; 1-3: the Catmull-Clark limit surface after so many levels
   RigGlbOptions rig;     // the rigged glb: joint names, bone meshes under their joints
+  // The document's pose (engine/rig/pose.h): meshes and the skeleton posed, the rig's joints
+  // turned to it over its rest skin. False: the rest pose.
+  bool posed = true;
 };
 
 // The frame of an OBJ or STL file: the format's default, with what the options say.

@@ -61,6 +61,7 @@ add_executable(test_app
   app/test_cache_truth.cpp
   app/test_size_match.cpp
   app/test_extra_pair.cpp
+  app/test_pose_commands.cpp
 )
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -88,6 +89,10 @@ set_tests_properties(gui_editor PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRU
 add_test(NAME gui_wings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_wings_test.sh $<TARGET_FILE:beastmaster>
   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_wings_out)
 set_tests_properties(gui_wings PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
+# Pose mode (issue 14 item 4): a one-click pose, undo and redo, a joint turned by the gizmo, saved and reopened.
+add_test(NAME gui_pose COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_pose_test.sh $<TARGET_FILE:beastmaster>
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_pose_out)
+set_tests_properties(gui_pose PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
 # The desktop's file dialog from the window: no portal on the bus, so the real zenity.
 add_test(NAME gui_native_dialogs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_native_dialogs_test.sh
   $<TARGET_FILE:beastmaster> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_native_out)
@@ -232,6 +237,23 @@ bm_cli_test(assemble_rig CODE 0
        --rig-bones --smooth-mesh 1
   STDOUT_REGEX "wrote [^(]*a\\.glb \\([0-9]+ joints with Rigify names, one skinned mesh \\(smooth surface, 1 level\\(s\\)\\)"
   MAKES ${BM_CLI_OUT}/rig/a.glb)
+# Poses (issue 14 item 4): one-click poses over the document's, written posed; a pose that does
+# not apply, a name that is no pose, and a pose for an animal folder are errors that write nothing.
+bm_cli_test(assemble_posed CODE 0 LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals
+  ARGS assemble ${PROJECT_SOURCE_DIR}/assets/examples/griffin.beast.json --pose walk,wings-folded
+       --rig ${BM_CLI_OUT}/posed/g.glb --obj ${BM_CLI_OUT}/posed/g.obj --no-mtl
+  STDOUT_REGEX "pose: [0-9]+ joints turned.*wrote [^(]*g\\.glb \\([0-9]+ joints, [0-9]+ posed, one skinned mesh"
+  MAKES ${BM_CLI_OUT}/posed/g.glb ${BM_CLI_OUT}/posed/g.obj)
+bm_cli_test(render_pose_not_offered CODE 1 LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals
+  ARGS render ${PROJECT_SOURCE_DIR}/assets/examples/minotaur.beast.json --png ${BM_CLI_OUT}/m.png --pose rear-up
+  STDERR_REGEX "^beastmaster render: [^\n]*minotaur\\.beast\\.json: --pose rear-up does not apply to this creature \\(its poses: walk, run\\)"
+  STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/m.png)
+bm_cli_test(render_pose_unknown CODE 2 ARGS render ${BM_CLI_DATA}/documents/small_creature.beast.json --png ${BM_CLI_OUT}/u.png --pose dance
+  STDERR_REGEX "^beastmaster render: --pose 'dance': expected rest, or one or more of walk, run, rear-up, wings-spread, wings-folded"
+  STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/u.png)
+bm_cli_test(render_pose_animal_folder CODE 2 LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals
+  ARGS render ${PROJECT_SOURCE_DIR}/assets/animals/dog --png ${BM_CLI_OUT}/d.png --pose walk
+  STDERR_REGEX "^beastmaster render: --pose walk: an animal folder has no rig to pose" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/d.png)
 bm_cli_test(assemble_rig_names_without_rig CODE 2 ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json
             --glb ${BM_CLI_OUT}/rn.glb --rig-names rigify
             STDERR_REGEX "^beastmaster assemble: --rig-names and --rig-bones need --rig OUT.glb" STDERR_ONE_LINE NOT_MAKES ${BM_CLI_OUT}/rn.glb)

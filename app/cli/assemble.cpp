@@ -23,6 +23,7 @@
 #include "app/cli/commands.h"
 #include "engine/advice/plausibility.h"
 #include "app/cli/creature_scene.h"
+#include "app/cli/pose_option.h"
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/skin_stage.h"
 #include "engine/skin/subdivide.h"
@@ -53,6 +54,7 @@ struct AssembleRequest {
   int subdivide = 0;
   PictureOptions picture;
   bool pictureOptionGiven = false;
+  PoseChoice pose;  // --pose: the document's pose unless rest or one-click poses are asked for
 };
 
 int fail(const std::string& message, int code = 1) {
@@ -64,7 +66,7 @@ const char* kUsage =
     "usage: beastmaster assemble CREATURE.json [--skeleton SKEL.glb] [--report REPORT.json]\n"
     "                            [--obj OUT.obj] [--glb OUT.glb [--merged]] [--stl OUT.stl] [--subdivide N]\n"
     "                            [--up y|z] [--units m|cm|mm] [--no-mtl] [--normals] [--no-uvs] [--smooth-mesh N]\n"
-    "                            [--rig OUT.glb [--rig-names default|rigify] [--rig-bones]]\n"
+    "                            [--rig OUT.glb [--rig-names default|rigify] [--rig-bones]] [--pose rest|NAME[,NAME...]]\n"
     "                            [--png OUT.png [render's picture options: --view V, --yaw DEG, --lineart,\n"
     "                             --turnaround, ...]]\n"
     "Evaluates the creature document (connections applied in order), prints a summary per connection\n"
@@ -82,7 +84,11 @@ const char* kUsage =
     "assembly, so the connections deform the denser mesh. --up and --units set the frame of the OBJ and\n"
     "STL files (defaults: OBJ y and m; STL z and mm, as slicers and Blender read it); glb is always\n"
     "glTF's +Y up in metres. The picture takes render's options (see 'beastmaster render --help');\n"
-    "--smooth N draws the skin's limit surface after N levels (default 2).";
+    "--smooth N draws the skin's limit surface after N levels (default 2). The skeleton, meshes and\n"
+    "picture are of the creature in the pose the document was saved with (the report of its rest);\n"
+    "--pose rest takes the rest pose, --pose walk (run, rear-up, wings-spread, wings-folded; several\n"
+    "comma-separated) puts one-click poses over the saved one. --rig keeps the rest skin as the bind\n"
+    "pose and turns its joints to the pose, so an importer shows it posed and can go back to rest.";
 
 // A number of levels from 0 to `max`, or nullopt.
 std::optional<int> levelsArg(const std::string& s, int max) {
@@ -145,6 +151,8 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
     } else if (std::string err; parsePictureOption(args, i, r.picture, err)) {
       if (!err.empty()) return err;
       r.pictureOptionGiven = true;
+    } else if (parsePoseOption(args, i, r.pose, err)) {
+      if (!err.empty()) return err;
     } else if (a.rfind("--", 0) == 0) {
       return "unknown option '" + a + "' (see 'beastmaster assemble --help')";
     } else {
@@ -239,9 +247,12 @@ std::vector<fs::path> requestedOutputs(const AssembleRequest& r) {
 }
 
 // Every requested output encoded into `out` (nothing written); an error line, or empty.
-std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& creature, const Plausibility& advice,
-                          io::OutputSet& out, std::vector<std::string>& done) {
-  const CreatureState& state = *creature.evaluation.state;
+// The skeleton, meshes and picture are of the posed creature; the report of the evaluated one (at
+// rest); the rig is the rest skin with its joints turned by the pose.
+std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& creature, const PosedScene& posed,
+                          const Plausibility& advice, io::OutputSet& out, std::vector<std::string>& done) {
+  const CreatureState& rest = *creature.evaluation.state;
+  const CreatureState& state = *posed.state;
   std::string bytes, error;
   if (req.skeleton) {
     io::SkeletonGlbStats skel;
@@ -250,13 +261,13 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     done.push_back(std::to_string(skel.bones) + " bones in " + std::to_string(skel.parts) + " parts");
   }
   if (req.report) {
-    out.add(*req.report, io::encodeAssemblyReport(state, {req.document.string(), creature.evaluation.milliseconds, &advice}));
+    out.add(*req.report, io::encodeAssemblyReport(rest, {req.document.string(), creature.evaluation.milliseconds, &advice}));
     done.push_back("assembly report");
   }
   // The skin: welded once, smoothed and unwrapped once for every mesh format.
   ExportSurface surface;
   if (req.obj || req.glb || req.stl) {
-    const MergedSurface welded = mergeCreature(state);
+    const MergedSurface& welded = posed.welded;
     if (!welded.ok()) return "welding the skin: " + welded.error;
     surface = exportSurface(welded, io::surfaceOptionsFor(req.mesh, bool(req.obj), bool(req.glb)));
     if (!surface.ok()) return "the skin: " + surface.error;
@@ -288,7 +299,7 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     done.push_back("welded " + mesh + ", closed; " + io::describeFrame(frame));
   }
   if (req.rig) {
-    const MergedSurface welded = mergeCreature(state);
+    const MergedSurface& welded = creature.welded;
     if (!welded.ok()) return "welding the skin: " + welded.error;
     ExportSurfaceOptions so;
     so.smoothLevels = req.mesh.smoothLevels;
@@ -296,17 +307,20 @@ std::string encodeOutputs(const AssembleRequest& req, const LoadedCreature& crea
     const ExportSurface rigSurface = exportSurface(welded, so);
     if (!rigSurface.ok()) return "the skin: " + rigSurface.error;
     io::RigGlbStats rs;
-    if (!io::encodeRigGlb(state, rigSurface, req.rigOptions, bytes, error, &rs)) return req.rig->string() + ": " + error;
+    io::RigGlbOptions ro = req.rigOptions;
+    ro.pose = posed.pose;
+    if (!io::encodeRigGlb(rest, rigSurface, ro, bytes, error, &rs)) return req.rig->string() + ": " + error;
     out.add(*req.rig, std::move(bytes));
     char line[160];
-    std::snprintf(line, sizeof line, "%d joints%s, one skinned mesh (%s), weights in %.0f ms%s", rs.joints,
+    std::snprintf(line, sizeof line, "%d joints%s%s, one skinned mesh (%s), weights in %.0f ms%s", rs.joints,
+                  ro.pose.empty() ? "" : (", " + std::to_string(ro.pose.size()) + " posed").c_str(),
                   req.rigOptions.naming == RigNaming::Rigify ? " with Rigify names" : "", mesh.c_str(),
                   rs.weightMilliseconds, req.rigOptions.boneMeshes ? (", " + std::to_string(rs.boneMeshes) + " bone meshes").c_str() : "");
     done.push_back(line);
   }
   if (req.png) {
     Image image;
-    render::DrawList list = creatureDrawList(state, creature.welded.ok() ? &creature.welded.mesh : nullptr);
+    render::DrawList list = creatureDrawList(state, posed.welded.ok() ? &posed.welded.mesh : nullptr);
     PictureOptions picture = req.picture;
     picture.title = documentTitle(req.document);
     if (std::string e = renderImage(list, picture, image); !e.empty()) return e;
@@ -346,9 +360,12 @@ int runAssemble(const Words& args) {
   const Plausibility advice = assessPlausibility(parts, creature.document.document, *creature.evaluation.state);
   for (const std::string& a : advice.advice) std::printf("  advice: %s\n", a.c_str());
 
+  PosedScene posed;
+  if (std::string e = poseScene(creature, req.document, req.pose, posed); !e.empty()) return fail(e);
+  if (!isRestPose(posed.pose)) std::printf("  pose: %zu joints turned\n", posed.pose.size());
   // Everything in memory first, then written all or nothing.
   std::vector<std::string> done;
-  if (std::string e = encodeOutputs(req, creature, advice, outputs, done); !e.empty()) return fail(e);
+  if (std::string e = encodeOutputs(req, creature, posed, advice, outputs, done); !e.empty()) return fail(e);
   if (io::WriteResult w = outputs.commit(); !w) return fail(w.error);
   for (size_t i = 0; i < files.size(); ++i) std::printf("wrote %s (%s)\n", files[i].string().c_str(), done[i].c_str());
   return 0;

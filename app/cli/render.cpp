@@ -1,7 +1,7 @@
 // beastmaster render PATH --png OUT.png [--view side|front|back|top|three-quarter] [--yaw DEG]
 //                        [--pitch DEG] [--fov DEG] [--ortho|--perspective] [--size WxH] [--smooth 0-3]
 //                        [--xray] [--wireframe] [--silhouette] [--lineart] [--transparent]
-//                        [--no-ground] [--turnaround]
+//                        [--no-ground] [--turnaround] [--pose rest|NAME[,NAME...]]
 //
 // PATH is an animal folder (every part in its default placement, i.e. the animal's own space) or
 // a creature document, evaluated: parts placed, then the connections applied in order
@@ -17,6 +17,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/creature_scene.h"
+#include "app/cli/pose_option.h"
 #include "engine/skin/creature_surface.h"
 #include "io/library.h"
 #include "io/png.h"
@@ -32,6 +33,8 @@ struct RenderRequest {
   fs::path input;
   fs::path png;
   PictureOptions picture;
+  PoseChoice pose;
+  bool poseGiven = false;
 };
 
 int fail(const std::string& message, int code = 1) {
@@ -57,6 +60,9 @@ std::string parseArgs(const Words& args, RenderRequest& r) {
       havePng = true;
     } else if (std::string err; parsePictureOption(args, i, r.picture, err)) {
       if (!err.empty()) return err;
+    } else if (parsePoseOption(args, i, r.pose, err)) {
+      if (!err.empty()) return err;
+      r.poseGiven = true;
     } else if (a.rfind("--", 0) == 0) {
       return "unknown option '" + a + "' (see 'beastmaster render --help')";
     } else {
@@ -107,6 +113,7 @@ const char* kUsage =
     "                          [--yaw DEG] [--pitch DEG] [--fov DEG] [--ortho|--perspective]\n"
     "                          [--size WxH] [--smooth 0-3] [--xray] [--wireframe] [--silhouette]\n"
     "                          [--lineart] [--transparent] [--no-ground] [--turnaround]\n"
+    "                          [--pose rest|NAME[,NAME...]]\n"
     "Renders an animal folder (its parts as they sit) or a creature document (evaluated as\n"
     "'assemble' does) headless into a PNG to draw over: clay on light paper, standing on a soft\n"
     "contact shadow and a ground line (--no-ground: neither), framed with a margin.\n"
@@ -118,7 +125,10 @@ const char* kUsage =
     "the bones through the skin, --wireframe the cage's quads over it, --silhouette a black shape\n"
     "on white, --lineart black outlines, contours and creases on white, --transparent an alpha\n"
     "background. --turnaround draws one sheet: front, side, back and top to one scale with a scale\n"
-    "bar, and the view the camera options choose (default three-quarter), each labelled.";
+    "bar, and the view the camera options choose (default three-quarter), each labelled.\n"
+    "A document is drawn in the pose it was saved with; --pose rest draws its rest pose, --pose walk\n"
+    "(or run, rear-up, wings-spread, wings-folded; several comma-separated, applied in order) puts\n"
+    "one-click poses over the saved one, when the creature has the legs or wings they move.";
 
 int runRender(const Words& args) {
   for (const std::string& a : args)
@@ -132,6 +142,7 @@ int runRender(const Words& args) {
   std::error_code ec;
   AnimalScene animal;
   LoadedCreature creature;  // owns what a document's draw list points into
+  PosedScene posed;
   render::DrawList list;
   size_t parts = 0;
   const bool folder = fs::is_directory(req.input, ec);
@@ -142,6 +153,8 @@ int runRender(const Words& args) {
   io::OutputSet outputs;
   protectInputs(outputs, req.input, {});
   if (std::string e = checkOutputs(outputs, {req.png}); !e.empty()) return fail(e);
+  if (folder && req.poseGiven && !req.pose.rest)
+    return fail("--pose " + posePresetList(req.pose.presets) + ": an animal folder has no rig to pose; give a creature document", 2);
   if (folder) {
     if (std::string e = loadAnimalScene(req.input, animal); !e.empty()) return fail(e);
     list = animal.list;
@@ -153,7 +166,8 @@ int runRender(const Words& args) {
     for (const std::string& w : creature.warnings) std::fprintf(stderr, "beastmaster render: warning: %s\n", w.c_str());
     protectInputs(outputs, req.input, creature.libraryDirs);
     if (std::string e = checkOutputs(outputs, {req.png}); !e.empty()) return fail(e);
-    list = creatureDrawList(*creature.evaluation.state, creature.welded.ok() ? &creature.welded.mesh : nullptr);
+    if (std::string e = poseScene(creature, req.input, req.pose, posed); !e.empty()) return fail(e);
+    list = creatureDrawList(*posed.state, posed.welded.ok() ? &posed.welded.mesh : nullptr);
     parts = creature.document.document.parts.size();
   }
   Image image;

@@ -127,6 +127,9 @@ void writeLayout(EditorApp& app, std::string& last) {
   const std::optional<Slot> hover = app.view.hoverInList ? app.view.hoverInList : app.view.hoverInView;
   ss << "hover " << (hover ? std::string(slotName(*hover)) : "none") << '\n';
   ss << "undo " << app.model.history.undoCount() << '\n';
+  // Pose mode, the selected joint and how many joints the shown pose turns.
+  ss << "posemode " << (app.pose.on ? "on" : "off") << " joint " << (app.pose.joint.empty() ? "none" : app.pose.joint)
+     << " posed " << app.model.current.doc.pose.size() << '\n';
   if (ss.str() != last) {
     last = ss.str();
     io::writeFileAtomic(app.options.layoutFile, last);

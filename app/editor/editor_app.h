@@ -26,6 +26,8 @@
 #include "app/platform/file_dialog.h"
 #include "engine/advice/plausibility.h"
 #include "engine/creature/evaluate.h"
+#include "engine/rig/pose.h"
+#include "engine/rig/pose_presets.h"
 #include "engine/skin/merge.h"
 #include "io/export_options.h"
 #include "io/library.h"
@@ -94,6 +96,27 @@ struct ViewState {
   int smoothLevels = 1;
 };
 
+// Pose mode (pose_mode.cpp; README, "Pose mode"): joints selected and turned by the rotate gizmo,
+// the document's pose applied to the evaluated (rest) state for the view.
+struct PoseMode {
+  bool on = false;     // Pose > Pose mode (P)
+  bool chain = false;  // a turn spreads along the selected joint's chain (model/pose_commands.h)
+  std::string joint;   // the selected joint's name (empty: none); kept while the rig is re-made
+  std::shared_ptr<const CreatureState> rest;  // the evaluated state the pose is applied to
+  MergedSurface restWelded;                   // its welded skin
+  std::shared_ptr<const PoseRig> rig;         // of `rest`, made when first needed
+  BodyPlan plan;                              // what the one-click poses may move
+  Pose shown;                                 // the pose `EditorApp::shown` is in
+  bool shownValid = false;
+  std::string unknownJoint;  // the first joint the pose names that the creature lacks (said once)
+  struct Drag {
+    GizmoDrag drag;
+    int joint = -1;
+    Pose base, preview;
+  };
+  std::optional<Drag> drag;
+};
+
 // A modal question waiting for an answer.
 struct PendingQuestion {
   std::string title, text;
@@ -134,6 +157,7 @@ struct EditorApp {
   bool pickerStale = true;
 
   ViewState view;
+  PoseMode pose;
   Gizmo gizmo;
   std::optional<ActiveDrag> activeDrag;
   static constexpr double kFrameBudgetMs = 12;  // live re-connection runs every frame below this
@@ -158,6 +182,7 @@ struct EditorApp {
     bool ortho = false;                     // custom
     int look = 0;  // 0 clay, 1 silhouette, 2 line art
     bool xray = false, wireframe = false, ground = true, transparent = false, turnaround = false;
+    bool posed = true;  // in the document's pose (false: at rest)
   } screenshotDialog;
   // The Export dialog's options per mesh format (export_options.cpp), kept for the session.
   struct ExportDialog {
@@ -277,6 +302,18 @@ void refreshSmooth(EditorApp& app);
 // interactive one), so the settled view is the surface every export writes.
 void refreshFinal(EditorApp& app);
 render::DrawList sceneDrawList(const EditorApp& app);
+// `shown` and `shownWelded` in the document's pose (or a pose drag's preview), made again when the
+// pose or the evaluated state changed; the rest state when the pose is the rest pose.
+void refreshPose(EditorApp& app);
+// The rig of the evaluated state, made when first asked for (null: no state).
+const PoseRig* poseRigOf(EditorApp& app);
+
+// Pose mode (pose_mode.cpp).
+void drawPoseMenu(EditorApp& app);
+void togglePoseMode(EditorApp& app);
+// The view's input in pose mode: a click selects the joint nearest the point under it, the rotate
+// gizmo turns it; the joints are drawn over the view. Returns false when pose mode is off.
+bool drawPoseView(EditorApp& app, glm::vec2 mouse, bool free);
 glm::vec3 selectionTint(int order);
 void renderScene(EditorApp& app);
 

@@ -96,6 +96,11 @@ void drawExportOptions(EditorApp& app, const std::string& kind) {
     ImGui::Checkbox("Materials (.mtl)", &o.mtl);
     app.recordItem("export:mtl");
   }
+  if (!app.model.current.doc.pose.empty()) {
+    label("Pose");
+    ImGui::Checkbox(rig ? "Posed (the joints turned; the skin stays the bind pose)" : "Posed (off: at rest)", &o.posed);
+    app.recordItem("export:posed");
+  }
 }
 
 }  // namespace bm::app

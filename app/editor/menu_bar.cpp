@@ -1,4 +1,4 @@
-// The menu bar (File, Edit, View, Export) and the keyboard shortcuts; both call the same
+// The menu bar (File, Edit, View, Pose, Export) and the keyboard shortcuts; both call the same
 // actions.
 #include <imgui.h>
 
@@ -142,6 +142,12 @@ void drawMenuBar(EditorApp& app) {
     drawViewMenu(app);
     ImGui::EndMenu();
   }
+  const bool poseOpen = ImGui::BeginMenu("Pose");
+  app.recordItem("menu:Pose");
+  if (poseOpen) {
+    drawPoseMenu(app);
+    ImGui::EndMenu();
+  }
   const bool exportOpen = ImGui::BeginMenu("Export");
   app.recordItem("menu:Export");
   if (exportOpen) {
@@ -184,6 +190,7 @@ void handleShortcuts(EditorApp& app) {
     if (is(GLFW_KEY_L)) app.gizmo.space = app.gizmo.space == GizmoSpace::World ? GizmoSpace::Local : GizmoSpace::World;
     if (is(GLFW_KEY_C)) reportResult(app, connectSelection(app.model));
     if (is(GLFW_KEY_M)) app.model.mirror = !app.model.mirror;
+    if (is(GLFW_KEY_P)) togglePoseMode(app);
     if (is(GLFW_KEY_F)) app.view.frameRequested = app.view.frameSelection = true;
     if (is(GLFW_KEY_A)) app.view.frameRequested = true;
     if (is(GLFW_KEY_X)) {
@@ -194,7 +201,8 @@ void handleShortcuts(EditorApp& app) {
     if (is(GLFW_KEY_S)) app.view.options.silhouette = !app.view.options.silhouette;
     if (is(GLFW_KEY_G) && k.shift) reportResult(app, standCreature(app.model));
     else if (is(GLFW_KEY_G)) app.view.options.grid.show = !app.view.options.grid.show;
-    if (is(GLFW_KEY_ESCAPE)) clearSelection(app.model);
+    if (is(GLFW_KEY_ESCAPE) && app.pose.on) app.pose.joint.clear();
+    else if (is(GLFW_KEY_ESCAPE)) clearSelection(app.model);
     if (is(GLFW_KEY_1) || is(GLFW_KEY_KP_1)) setView(app, render::NamedView::Front);
     if (is(GLFW_KEY_3) || is(GLFW_KEY_KP_3)) setView(app, render::NamedView::Side);
     if (is(GLFW_KEY_7) || is(GLFW_KEY_KP_7)) setView(app, render::NamedView::Top);

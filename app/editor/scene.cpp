@@ -8,6 +8,8 @@
 #include "app/editor/editor_app.h"
 #include "app/editor/model/evaluation_status.h"
 #include "app/editor/model/part_commands.h"
+#include "app/editor/model/pose_commands.h"
+#include "engine/creature/stand.h"
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/limit_surface.h"
 
@@ -54,6 +56,17 @@ void addAnimalRoom(const EditorApp& app, std::vector<glm::vec3>& points) {
 }
 }  // namespace
 
+namespace {
+// A new evaluated state: it is the rest the pose applies to, with a rig of its own.
+void restChanged(EditorApp& app) {
+  app.pose.rest = app.shown;
+  app.pose.restWelded = app.shownWelded;
+  app.pose.rig.reset();
+  app.pose.shownValid = false;
+  refreshPose(app);
+}
+}  // namespace
+
 void refreshEvaluation(EditorApp& app) {
   if (!app.model.library) return;
   EditorSnapshot preview;
@@ -64,7 +77,12 @@ void refreshEvaluation(EditorApp& app) {
                                   app.activeDrag->delta, app.model.mirror, app.shown.get());
     target = &preview;
   }
-  if (app.shown && target->doc == app.shownSnapshot.doc) return;
+  // A pose alone changes no evaluation: the shown state is posed again (refreshPose).
+  if (app.shown && target->doc.sameShape(app.shownSnapshot.doc)) {
+    app.shownSnapshot.doc.pose = target->doc.pose;
+    refreshPose(app);
+    return;
+  }
   Evaluation e = app.evaluator.evaluate(*app.model.library, target->doc);
   app.lastEvaluationMs = e.milliseconds;
   if (!e.state) {
@@ -86,6 +104,7 @@ void refreshEvaluation(EditorApp& app) {
   app.shownSmoothLevels = 0;
   app.shownSnapshot = *target;
   app.pickerStale = true;
+  restChanged(app);
 }
 
 void refreshFinal(EditorApp& app) {
@@ -100,10 +119,51 @@ void refreshFinal(EditorApp& app) {
   app.shownSmooth = QuadMesh{};
   app.shownSmoothLevels = 0;
   app.pickerStale = true;
+  restChanged(app);
+}
+
+const PoseRig* poseRigOf(EditorApp& app) {
+  if (!app.pose.rest) return nullptr;
+  if (!app.pose.rig) {
+    auto rig = std::make_shared<PoseRig>(makePoseRig(*app.pose.rest));
+    if (rig->ok() && app.model.library)
+      app.pose.plan = bodyPlan(rig->rig, *app.pose.rest, creatureFeet(*app.model.library, app.shownSnapshot.doc));
+    app.pose.rig = rig;
+  }
+  return app.pose.rig.get();
+}
+
+void refreshPose(EditorApp& app) {
+  if (!app.pose.rest) return;
+  const Pose& want = app.pose.drag ? app.pose.drag->preview : app.model.current.doc.pose;
+  if (app.pose.shownValid && want == app.pose.shown) return;
+  app.pose.shown = want;
+  app.pose.shownValid = true;
+  std::shared_ptr<const CreatureState> state = app.pose.rest;
+  MergedSurface welded = app.pose.restWelded;
+  if (!isRestPose(want)) {
+    const PoseRig* rig = poseRigOf(app);
+    std::string unknown;
+    const Pose known = rig && rig->ok() ? knownJointsOf(rig->rig, want, &unknown) : Pose{};
+    if (!unknown.empty() && unknown != app.pose.unknownJoint)
+      app.say("warning: the pose names joint " + unknown + ", which this creature does not have; it is left out", true);
+    app.pose.unknownJoint = unknown;
+    if (rig && !rig->ok()) app.say("the creature cannot be posed: " + rig->error, true);
+    PosedCreature posed = rig && rig->ok() ? poseCreature(*rig, app.pose.rest, known) : PosedCreature{};
+    if (posed.ok() && posed.state) {
+      state = posed.state;
+      welded = std::move(posed.welded);
+    }
+  }
+  app.shown = state;
+  app.shownWelded = std::move(welded);
+  app.shownSmooth = QuadMesh{};
+  app.shownSmoothLevels = 0;
+  app.pickerStale = true;
 }
 
 void refreshSmooth(EditorApp& app) {
-  const int want = app.activeDrag || !app.shownWelded.ok() ? 0 : app.view.smoothLevels;
+  const int want = app.activeDrag || app.pose.drag || !app.shownWelded.ok() ? 0 : app.view.smoothLevels;
   if (want == app.shownSmoothLevels) return;
   app.shownSmooth = want > 0 ? limitSurface(app.shownWelded.mesh, want) : QuadMesh{};
   app.shownSmoothLevels = want;

@@ -89,12 +89,20 @@ void drawScreenshotOptions(EditorApp& app) {
   ImGui::Checkbox("Turnaround sheet", &d.turnaround);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Front, side, back and top to one scale with a scale bar, and the view above, on one sheet");
+  if (!app.model.current.doc.pose.empty()) {
+    ImGui::SameLine();
+    ImGui::Checkbox("Posed (off: at rest)", &d.posed);
+  }
   ImGui::Separator();
 }
 
 CommandResult writeScreenshot(EditorApp& app, const ScreenshotRequest& r) {
   if (!app.shown) return {false, "Screenshot: nothing to draw"};
-  const render::DrawList list = creatureDrawList(*app.shown, app.shownWelded.ok() ? &app.shownWelded.mesh : nullptr);
+  // At rest: the evaluated state the pose is applied to.
+  const bool rest = !app.screenshotDialog.posed && app.pose.rest;
+  const CreatureState& state = rest ? *app.pose.rest : *app.shown;
+  const MergedSurface& welded = rest ? app.pose.restWelded : app.shownWelded;
+  const render::DrawList list = creatureDrawList(state, welded.ok() ? &welded.mesh : nullptr);
   Image image;
   std::string error = renderImageWith(*app.renderer, list, r.picture, image);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -297,6 +297,14 @@ void drawViewport(EditorApp& app) {
   }
   app.view.lastMouse = mouse;
 
+  // Pose mode takes the clicks and the gizmo for the joints (pose_mode.cpp).
+  if (drawPoseView(app, mouse, free)) {
+    app.view.hoverInView.reset();
+    if (!app.options.layoutFile.empty()) app.layout["view"] = {app.view.x, app.view.y, app.view.width, app.view.height};
+    drawEmptyHint(app);
+    return;
+  }
+
   bool haveGizmo = placeGizmo(app);
   std::optional<GizmoHandle> hot;
   if (haveGizmo && !app.activeDrag && free) hot = hitGizmo(app.gizmo, gv, mouse);

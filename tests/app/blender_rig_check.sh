@@ -2,7 +2,8 @@
 # The griffin example's rigged glb (assemble --rig), with default and with Rigify names: the Khronos
 # glTF validator finds no error and no warning in either, then Blender 3.4's own glTF importer
 # reads it as one armature and one skinned mesh and a 30-degree turn of the left thigh moves the
-# left leg and nothing of the head, the tail or the other limbs (tests/tools/blender_rig_check.py).
+# left leg and nothing of the head, the tail or the other limbs (tests/tools/blender_rig_check.py);
+# and a posed rig (--pose) imports posed, skinned by Blender as our posed OBJ is (blender_pose_check.py).
 # Blender and the validator are installed by scripts/deps.sh test; without them this test fails.
 # usage: blender_rig_check.sh BEASTMASTER_EXE SOURCE_DIR OUT_DIR
 set -euo pipefail
@@ -30,3 +31,10 @@ blender -b --factory-startup --python-exit-code 1 --python "$TOOLS/blender_rig_c
   "$OUT/rig.glb" LtThigh_Femur "$OUT/rigify.glb" > "$OUT/blender.txt" 2>&1 || { cat "$OUT/blender.txt" >&2; exit 1; }
 grep '^blender_rig_check:' "$OUT/blender.txt"
 grep -q '^blender_rig_check: OK$' "$OUT/blender.txt"
+# Posed (issue 14 item 4): the griffin walking with its wings spread, as a rig whose joints are
+# turned and as our own posed OBJ cage; Blender's skinning of the one must be the other.
+"$EXE" assemble "$DOC" --pose walk,wings-spread --rig "$OUT/posed.glb" --obj "$OUT/posed.obj" --no-uvs --no-mtl >> "$OUT/assemble.txt"
+blender -b --factory-startup --python-exit-code 1 --python "$TOOLS/blender_pose_check.py" -- \
+  "$OUT/posed.glb" "$OUT/posed.obj" > "$OUT/blender_pose.txt" 2>&1 || { cat "$OUT/blender_pose.txt" >&2; exit 1; }
+grep '^blender_pose_check:' "$OUT/blender_pose.txt"
+grep -q '^blender_pose_check: OK$' "$OUT/blender_pose.txt"

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "app/editor/model/file_paths.h"
+#include "app/editor/model/pose_commands.h"
 #include "engine/creature/evaluate.h"
 #include "engine/skin/creature_surface.h"
 #include "engine/skin/export_surface.h"
@@ -47,7 +48,20 @@ CommandResult exportCreature(const CreatureState& state, ExportFormat format, co
 CommandResult exportDocument(const Library& lib, const Document& doc, const CreatureState& shown,
                              ExportFormat format, const std::filesystem::path& file, const io::MeshExportOptions& options) {
   Evaluation full = evaluate(lib, doc, {}, &skinStage);
-  return exportCreature(full.state ? *full.state : shown, format, file, options);
+  if (!full.state) return exportCreature(shown, format, file, options);
+  if (!options.posed || isRestPose(doc.pose)) return exportCreature(*full.state, format, file, options);
+  // Posed: the pose's joints this creature has (a part change may have removed some).
+  const PoseRig rig = makePoseRig(*full.state);
+  if (!rig.ok()) return {false, "Export: " + rig.error};
+  const Pose pose = knownJointsOf(rig.rig, doc.pose);
+  if (format == ExportFormat::Rig) {
+    io::MeshExportOptions o = options;
+    o.rig.pose = pose;
+    return exportCreature(*full.state, format, file, o);
+  }
+  const PosedCreature posed = poseCreature(rig, full.state, pose);
+  if (!posed.ok()) return {false, "Export: " + posed.error};
+  return exportCreature(*posed.state, format, file, options);
 }
 
 }  // namespace bm::app

@@ -20,7 +20,9 @@ CommandResult exportCreature(const CreatureState& state, ExportFormat format, co
 
 // Exports what the command line would write for this document: evaluated again with the full skin
 // stage (bones kept under the skin, engine/skin/skin_stage.h) rather than the interactive one the
-// viewport shows. Falls back to `shown` when that evaluation fails.
+// viewport shows. Falls back to `shown` when that evaluation fails. With options.posed (the
+// default) it is posed by the document's pose (the joints of it the creature has): meshes and the
+// skeleton posed, the rigged glb's joints turned over its rest skin.
 CommandResult exportDocument(const Library& lib, const Document& doc, const CreatureState& shown,
                              ExportFormat format, const std::filesystem::path& file,
                              const io::MeshExportOptions& options = {});
