@@ -113,6 +113,15 @@ constexpr float kBipedWalkArm = 18, kBipedWalkElbow = 15, kBipedRunArm = 35, kBi
 constexpr float kRearPitch = 40, kRearCrouch = 10, kRearTail = -25, kRearNeck = -25;
 constexpr LegTurns kRearForeLeft{10, 40, -100}, kRearForeRight{5, 25, -80};
 
+// A bend shared evenly by every joint of a neck or tail (parents first), so it curves rather than
+// kinks at its base.
+void swingAlong(PoseBuilder& b, const Rig& rig, Slot s, float degrees) {
+  std::vector<int> joints;
+  for (std::size_t j = 0; j < rig.joints.size(); ++j)
+    if (rig.joints[j].slot == s) joints.push_back(int(j));
+  for (int j : joints) b.swing(j, degrees / float(joints.size()));
+}
+
 void swingLeg(PoseBuilder& b, const Rig& rig, Side side, bool fore, const LegTurns& t) {
   const Region r[3] = {fore ? Region::UpperArm : Region::Thigh, fore ? Region::Forearm : Region::LowerLeg,
                        fore ? Region::Manus : Region::Pes};
@@ -128,8 +137,8 @@ void gait(PosePreset p, PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
     swingLeg(b, rig, Side::Right, true, run ? kRunForeTrail : kWalkForePlanted);
     swingLeg(b, rig, Side::Left, false, run ? kRunHindTrail : kWalkHindPlanted);
     swingLeg(b, rig, Side::Right, false, run ? kRunHindLead : kWalkHindLifted);
-    if (run) b.swing(firstJoint(rig, Slot::Tail), kRunTail);
-    if (run) b.swing(firstJoint(rig, Slot::Neck), kRunNeck);
+    if (run) swingAlong(b, rig, Slot::Tail, kRunTail);
+    if (run) swingAlong(b, rig, Slot::Neck, kRunNeck);
     return;
   }
   swingLeg(b, rig, Side::Left, false, run ? kBipedRunLead : kBipedWalkLead);
@@ -143,8 +152,8 @@ void gait(PosePreset p, PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
 void rearUp(PoseBuilder& b, const Rig& rig) {
   b.swing(0, kRearPitch);  // the root: the pelvis, or the rearmost spine joint
   for (Side side : {Side::Left, Side::Right}) b.swing(firstJoint(rig, slotOf(Region::Thigh, side)), -kRearPitch + kRearCrouch);
-  b.swing(firstJoint(rig, Slot::Tail), kRearTail);
-  b.swing(firstJoint(rig, Slot::Neck), kRearNeck);
+  swingAlong(b, rig, Slot::Tail, kRearTail);
+  swingAlong(b, rig, Slot::Neck, kRearNeck);
   swingLeg(b, rig, Side::Left, true, kRearForeLeft);
   swingLeg(b, rig, Side::Right, true, kRearForeRight);
 }
@@ -156,7 +165,10 @@ void rearUp(PoseBuilder& b, const Rig& rig) {
 // elbow linear blend skinning collapses into a crease.
 constexpr glm::vec3 kSpread[3] = {{1, 0.25f, -0.1f}, {1, 0.15f, 0}, {1, 0.05f, -0.15f}};
 constexpr glm::vec3 kFolded[3] = {{0.75f, -0.05f, -1}, {0.3f, -0.15f, -1}, {0.1f, -0.25f, -1}};
-constexpr glm::vec3 kSpreadFace{0, 1, 0}, kFoldedFace{0.9f, 1, 0};
+constexpr glm::vec3 kSpreadFace[3] = {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}};
+// The upper arm barely rolls (its skin is welded to the back: a roll there twists the socket), the
+// forearm and hand drape out over the flank.
+constexpr glm::vec3 kFoldedFace[3] = {{0.25f, 1, 0}, {0.7f, 1, 0}, {0.9f, 1, 0}};
 
 void wings(PosePreset p, PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
   const bool spread = p == PosePreset::WingsSpread;
@@ -164,7 +176,7 @@ void wings(PosePreset p, PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
   for (Slot s : plan.wings) {
     const int k = slotRegion(s) == Region::UpperArm ? 0 : slotRegion(s) == Region::Forearm ? 1 : 2;
     const glm::vec3 side(slotSide(s) == Side::Left ? 1.0f : -1.0f, 1, 1);
-    b.aim(firstJoint(rig, s), aims[k] * side, (spread ? kSpreadFace : kFoldedFace) * side);
+    b.aim(firstJoint(rig, s), aims[k] * side, (spread ? kSpreadFace : kFoldedFace)[k] * side);
   }
 }
 
