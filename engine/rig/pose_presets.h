@@ -11,8 +11,10 @@
 //              arms the other way; run swings them further with the knees and elbows bent.
 //   wings      the extra forelimb pair (wings on the back), else forelimbs that are no feet and
 //              whose hand is longer than their forearm (a bird's or a bat's): spread aims each
-//              wing straight out to its side, a little up; folded lays the upper arm back along
-//              the body, the forearm forward, the hand back.
+//              wing straight out to its side, a little up, flat side up; folded sweeps each wing
+//              back along the body, draped over the flank (not a bird's Z-fold: at its 160-degree
+//              elbow linear blend skinning collapses the skin).
+// Necks and tails bend by sharing the angle among all their joints, so they curve.
 // Turns are about the creature's own axes (+X left, +Y up, +Z forward) at rest, made into each
 // joint's local turn through its posed frame, so they read the same on any animal's rest pose
 // (a limb segment swings "forward" whichever way its bone points).

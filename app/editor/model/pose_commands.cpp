@@ -8,6 +8,9 @@ namespace bm::app {
 
 namespace {
 
+// A turn brought back by hand to within this many degrees on every axis is rest: the pose drops it.
+constexpr float kRestDegrees = 1e-3f;
+
 // "Lt" <-> "Rt" wherever a slot or bone name carries a side.
 std::string swapSides(const std::string& name) {
   std::string out = name;
@@ -66,32 +69,28 @@ std::vector<int> jointChain(const Rig& rig, int joint) {
   return chain;
 }
 
-glm::quat posedJointRotation(const Rig& rig, const Pose& pose, int joint) {
-  const std::vector<glm::mat4> g = globalTransforms(rig, posedLocals(rig, pose));
-  return glm::normalize(glm::quat_cast(glm::mat3(g[std::size_t(joint)])));
-}
-
 Pose turnedPose(const Rig& rig, const Pose& pose, int joint, const glm::quat& world, bool chain, bool mirror) {
   if (joint < 0 || std::size_t(joint) >= rig.joints.size()) return pose;
   const std::vector<JointPose> rest = restPose(rig);
   std::vector<glm::quat> turns(rig.joints.size(), glm::quat(1, 0, 0, 0));
   for (const auto& [name, degrees] : pose)
     if (const int j = rig.find(name); j >= 0) turns[std::size_t(j)] = poseRotation(degrees);
+  std::vector<int> touched;
   auto turnAlong = [&](int start, const glm::quat& w) {
     const std::vector<int> joints = chain ? jointChain(rig, start) : std::vector<int>{start};
     const glm::quat share = glm::slerp(glm::quat(1, 0, 0, 0), w, 1.0f / float(joints.size()));
     for (int j : joints) turnJoint(rig, rest, turns, j, share);
+    touched.insert(touched.end(), joints.begin(), joints.end());
   };
   turnAlong(joint, world);
   const int other = mirror ? mirrorJoint(rig, joint) : -1;
   if (other >= 0 && other != joint) turnAlong(other, mirrored(world));
-  Pose out = pose;
-  for (std::size_t j = 0; j < turns.size(); ++j) {
-    const std::string& name = rig.joints[j].name;
-    const glm::vec3 e = poseEulerDegrees(turns[j]);
-    // A turn undone by hand to within a thousandth of a degree is rest: the pose drops it.
-    if (glm::all(glm::lessThan(glm::abs(e), glm::vec3(1e-3f)))) out.erase(name);
-    else if (turns[j] != glm::quat(1, 0, 0, 0) || out.count(name)) out[name] = e;
+  Pose out = pose;  // the joints not turned keep their numbers exactly
+  for (int j : touched) {
+    const std::string& name = rig.joints[std::size_t(j)].name;
+    const glm::vec3 e = poseEulerDegrees(turns[std::size_t(j)]);
+    if (glm::all(glm::lessThan(glm::abs(e), glm::vec3(kRestDegrees)))) out.erase(name);
+    else out[name] = e;
   }
   return out;
 }

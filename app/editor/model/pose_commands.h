@@ -27,9 +27,6 @@ std::vector<int> jointChain(const Rig& rig, int joint);
 // by the mirror image of the turn. Turns are kept within -180..180 degrees per axis.
 Pose turnedPose(const Rig& rig, const Pose& pose, int joint, const glm::quat& world, bool chain, bool mirror);
 
-// The creature-space rotation of joint `joint` as posed (joint space axes -> creature space).
-glm::quat posedJointRotation(const Rig& rig, const Pose& pose, int joint);
-
 // The document's pose replaced by `pose` as one undo step named `label` (no-op when equal).
 CommandResult setPose(EditorModel& m, const Pose& pose, const std::string& label);
 // A one-click pose over the current pose (engine/rig/pose_presets.h).
