@@ -41,11 +41,17 @@ click() { xdotool mousemove --window "$WID" $1 $2; sleep 0.3; xdotool click 1; s
 keys() { for k in "$@"; do xdotool keydown "$k"; done; sleep 0.3; for ((i = $#; i > 0; i--)); do xdotool keyup "${!i}"; done; sleep 0.4; }
 posed() { sed -n 's/^posemode .* posed \([0-9]*\)$/\1/p' "$BM_EDITOR_LAYOUT"; }
 start() {
+  rm -f "$BM_EDITOR_LAYOUT"  # so that what is waited for is this window's
   "$EXE" "$DOC" > "$OUT/stdout.txt" 2> "$OUT/stderr.txt" &
   PID=$!
   trap 'kill $PID 2>/dev/null || true' EXIT
   wait_for '^part:Chest '
-  WID=$(xdotool search --name '^beastmaster$' | head -1)
+  WID=
+  # The X server may be resetting after the last window closed: ask again for a few seconds.
+  for ((i = 0; i < 30; i++)); do
+    WID=$(xdotool search --name '^beastmaster$' 2>/dev/null | head -1) && [ -n "$WID" ] && break
+    sleep 0.2
+  done
   [ -n "$WID" ] || fail "no window titled beastmaster"
   wait_for '^status ok opened '
 }
