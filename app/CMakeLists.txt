@@ -13,6 +13,7 @@ add_library(bm_editor_model STATIC
   editor/model/history.cpp
   editor/model/part_commands.cpp
   editor/model/extra_pair.cpp
+  editor/model/second_trunk.cpp
   editor/model/picking.cpp
   editor/model/stand_command.cpp
   editor/model/whole_animal.cpp

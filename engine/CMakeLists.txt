@@ -33,6 +33,7 @@ add_library(bm_engine STATIC
   rules/connection_joints.cpp
   rules/cross_section.cpp
   rules/extra_shoulder.cpp
+  rules/second_trunk.cpp
   rules/follow_rules.cpp
   rules/frames.cpp
   rules/limb_stretch.cpp
@@ -47,6 +48,7 @@ add_library(bm_engine STATIC
   skin/enclose_bones.cpp
   skin/extrude.cpp
   skin/limb_socket.cpp
+  skin/trunk_socket.cpp
   skin/merge.cpp
   skin/seam.cpp
   skin/skin_follow.cpp

@@ -12,6 +12,7 @@ struct SlotRow {
   Side side;
   int instance = 1;
   Slot base;
+  int trunk = 1;
 };
 
 constexpr std::array<SlotRow, kPartSlotCount> kSlots{{
@@ -38,6 +39,15 @@ constexpr std::array<SlotRow, kPartSlotCount> kSlots{{
     {Slot::LtForearm2, "LtForearm#2", Region::Forearm, Side::Left, 2, Slot::LtForearm},
     {Slot::RtManus2, "RtManus#2", Region::Manus, Side::Right, 2, Slot::RtManus},
     {Slot::LtManus2, "LtManus#2", Region::Manus, Side::Left, 2, Slot::LtManus},
+    {Slot::Chest2, "Chest#2", Region::Chest, Side::Center, 2, Slot::Chest, 2},
+    {Slot::Neck2, "Neck#2", Region::Neck, Side::Center, 2, Slot::Neck, 2},
+    {Slot::Head2, "Head#2", Region::Head, Side::Center, 2, Slot::Head, 2},
+    {Slot::RtUpperArm3, "RtUpperArm#3", Region::UpperArm, Side::Right, 3, Slot::RtUpperArm, 2},
+    {Slot::LtUpperArm3, "LtUpperArm#3", Region::UpperArm, Side::Left, 3, Slot::LtUpperArm, 2},
+    {Slot::RtForearm3, "RtForearm#3", Region::Forearm, Side::Right, 3, Slot::RtForearm, 2},
+    {Slot::LtForearm3, "LtForearm#3", Region::Forearm, Side::Left, 3, Slot::LtForearm, 2},
+    {Slot::RtManus3, "RtManus#3", Region::Manus, Side::Right, 3, Slot::RtManus, 2},
+    {Slot::LtManus3, "LtManus#3", Region::Manus, Side::Left, 3, Slot::LtManus, 2},
 }};
 
 const SlotRow& row(Slot s) { return kSlots[static_cast<int>(s)]; }
@@ -72,14 +82,20 @@ std::optional<Slot> findSlot(Region r, Side s, int instance) {
   return std::nullopt;
 }
 
+// The unsided slot of region r (chest, neck, head) in `trunk`.
+std::optional<Slot> findTrunkSlot(Region r, int trunk) {
+  for (const SlotRow& row : kSlots)
+    if (row.region == r && row.side == Side::Center && row.trunk == trunk) return row.slot;
+  return std::nullopt;
+}
+
 std::array<std::vector<Slot>, kPartSlotCount> buildNeighbours() {
   std::array<std::vector<Slot>, kPartSlotCount> out;
   for (const SlotRow& r : kSlots)
     if (auto p = proximalSlot(r.slot)) out[static_cast<int>(r.slot)].push_back(*p);
   // Distal neighbours, in table order; the chest keeps its 17-slot list (see anatomy.h).
   for (const SlotRow& r : kSlots)
-    if (auto p = proximalSlot(r.slot); p && (r.instance == 1 || slotInstance(*p) == r.instance))
-      out[static_cast<int>(*p)].push_back(r.slot);
+    if (auto p = proximalSlot(r.slot); p && !isAttachedRoot(r.slot)) out[static_cast<int>(*p)].push_back(r.slot);
   return out;
 }
 
@@ -120,6 +136,16 @@ std::optional<Slot> partSlotFromName(std::string_view name) {
 int slotInstance(Slot s) { return row(s).instance; }
 Slot baseSlot(Slot s) { return row(s).base; }
 bool isExtraSlot(Slot s) { return row(s).instance != 1; }
+int slotTrunk(Slot s) { return row(s).trunk; }
+
+std::optional<Slot> secondTrunkSlot(Slot base) {
+  const SlotRow& b = row(base);
+  for (const SlotRow& r : kSlots)
+    if (r.trunk == 2 && r.region == b.region && r.side == b.side) return r.slot;
+  return std::nullopt;
+}
+
+bool isAttachedRoot(Slot s) { return isExtraSlot(s) && proximalSlot(s) == Slot::Chest; }
 
 std::optional<Slot> instanceSlot(Slot base, int instance) {
   return findSlot(slotRegion(base), slotSide(base), instance);
@@ -168,11 +194,13 @@ Slot mirrorSlot(Slot s) {
 
 std::optional<Slot> proximalSlot(Slot s) {
   const SlotRow& r = row(s);
+  if (s == Slot::Chest2) return Slot::Chest;  // the second trunk stands on the first
   auto p = proximalRegion(r.region);
   if (!p) return std::nullopt;
-  // A sided part hangs from a same-side part of its own instance, or from the (one) chest or abdomen.
+  // A sided part hangs from a same-side part of its own instance, or from the chest, neck or
+  // abdomen of its own trunk.
   if (regionIsSided(*p)) return findSlot(*p, r.side, r.instance);
-  return slotOf(*p, Side::Center);
+  return findTrunkSlot(*p, r.trunk);
 }
 
 const std::vector<Slot>& neighbours(Slot s) {
@@ -194,6 +222,7 @@ std::optional<BorderKind> borderKind(Slot a, Slot b) {
   if (!areNeighbours(a, b)) return std::nullopt;
   // Name the border by its distal slot.
   Slot distal = (proximalSlot(a) && *proximalSlot(a) == b) ? a : b;
+  if (distal == Slot::Chest2) return BorderKind::NeckChest;  // the second chest stands on the neck border
   switch (slotRegion(distal)) {
     case Region::Head: return BorderKind::HeadNeck;
     case Region::Neck: return BorderKind::NeckChest;

@@ -20,9 +20,15 @@ enum class Slot : std::uint8_t {
   // forelimb slots: a part of any animal's forelimb, its upper arm hanging from the chest's back
   // (docs/formats.md, "Extra limb pairs"). Never an animal's own part: an animal has 17 slots.
   RtUpperArm2, LtUpperArm2, RtForearm2, LtForearm2, RtManus2, LtManus2,
+  // The second trunk (issue 13 item 4: a centaur's human torso on a horse's chest): instance 2 of
+  // the chest, neck and head, the chest standing on the front of the first chest where its neck
+  // would be, and a third instance of the forelimb slots, the arms of that second chest
+  // (docs/formats.md, "A second trunk"). Never an animal's own parts either.
+  Chest2, Neck2, Head2,
+  RtUpperArm3, LtUpperArm3, RtForearm3, LtForearm3, RtManus3, LtManus3,
 };
 inline constexpr int kSlotCount = 17;      // the thesis's slots: what an animal has
-inline constexpr int kPartSlotCount = 23;  // what a creature may hold: the 17 and the extra pair
+inline constexpr int kPartSlotCount = 32;  // what a creature may hold: the 17, the extra pair, the second trunk
 
 // Left is +X (the creature faces +Z, Y is up).
 enum class Side : std::uint8_t { Center, Left, Right };
@@ -37,13 +43,22 @@ const std::array<Slot, kPartSlotCount>& allPartSlots();  // the 17, then the ext
 std::string_view slotName(Slot s);  // an extra slot: its base's name and "#2" ("LtUpperArm#2")
 std::optional<Slot> slotFromName(std::string_view name);      // the 17 only; exact, case-sensitive
 std::optional<Slot> partSlotFromName(std::string_view name);  // also "LtUpperArm#2"
-// Instances: 1 for the 17 slots, 2 for the extra pair. The base slot is the slot of the animal's
-// part an extra slot holds (LtUpperArm2 holds an animal's LtUpperArm).
+// Instances: 1 for the 17 slots, 2 for the extra pair and the second trunk's chest, neck and head,
+// 3 for the second trunk's arms. The base slot is the slot of the animal's part an extra slot
+// holds (LtUpperArm2 holds an animal's LtUpperArm, Chest2 a Chest).
 int slotInstance(Slot s);
 Slot baseSlot(Slot s);
 std::optional<Slot> instanceSlot(Slot base, int instance);  // nullopt: no such instance
-inline constexpr int kMaxSlotInstance = 2;
+inline constexpr int kMaxSlotInstance = 3;
 bool isExtraSlot(Slot s);
+// The trunk a slot belongs to: 1 for the 17 slots and the extra pair, 2 for the second trunk.
+int slotTrunk(Slot s);
+// The slot of `base`'s region and side in trunk 2 (Chest -> Chest2, LtManus -> LtManus3);
+// nullopt for the parts a second trunk has none of (abdomen, tail, hind limbs).
+std::optional<Slot> secondTrunkSlot(Slot base);
+// A part that hangs from the first chest on a cut socket and says so with `attach`: the extra
+// pair's upper arms (on its back) and the second trunk's chest (on its front).
+bool isAttachedRoot(Slot s);
 Side slotSide(Slot s);
 Region slotRegion(Slot s);
 std::string_view regionName(Region r);
@@ -52,12 +67,13 @@ Slot mirrorSlot(Slot s);            // LtPes <-> RtPes; centre slots map to them
 Slot slotOf(Region r, Side s);      // instance 1; precondition: side matches the region's sidedness
 
 // The slot a part hangs from (towards the chest); the chest is the root and has none. The extra
-// upper arms hang from the chest too (on its back), the rest of the pair from its own instance.
+// upper arms hang from the chest too (on its back), the rest of the pair from its own instance;
+// the second chest hangs from the first (on its front), its neck and arms from it.
 std::optional<Slot> proximalSlot(Slot s);
 // Slots that share a border with s, proximal first. The chest's list is its asset's borders (the
 // 17-slot table); the extra upper arms, which meet it only on a cut socket, are not in it.
 const std::vector<Slot>& neighbours(Slot s);
-// Symmetric; includes the chest and the extra upper arms (their border is the cut socket).
+// Symmetric; includes the chest and the attached roots (their border is the cut socket).
 bool areNeighbours(Slot a, Slot b);
 
 // Every border between two neighbouring slots is of one kind, with one vertex count for every

@@ -16,12 +16,14 @@ bool PartPlacement::operator==(const PartPlacement& o) const {
 std::string_view attachSiteName(AttachSite s) {
   switch (s) {
     case AttachSite::Back: return "back";
+    case AttachSite::Front: return "front";
   }
   return "";
 }
 
 std::optional<AttachSite> attachSiteFromName(std::string_view name) {
   if (name == "back") return AttachSite::Back;
+  if (name == "front") return AttachSite::Front;
   return std::nullopt;
 }
 
@@ -83,16 +85,27 @@ void checkHold(const UnlinkHold& h, const std::string& field, std::vector<Docume
       }
 }
 
-// The extra pair's upper arms say where they hang; no other part does.
-void checkAttachment(const PartPlacement& p, const std::string& field, std::vector<DocumentProblem>& out) {
-  const bool root = isExtraSlot(p.slot) && proximalSlot(p.slot) == Slot::Chest;
+// The extra pair's upper arms and the second chest say where they hang; no other part does.
+void checkAttachment(const Document& doc, const PartPlacement& p, const std::string& field,
+                     std::vector<DocumentProblem>& out) {
+  const bool root = isAttachedRoot(p.slot);
   if (root && !p.attach)
     out.push_back({field + ".attach", std::string(slotName(p.slot)) +
-                                          " is an extra limb's upper arm: it needs attach (where it hangs)"});
+                                          " hangs on a socket of the Chest: it needs attach (where it hangs)"});
   if (!root && p.attach)
-    out.push_back({field + ".attach", "only an extra limb's upper arm (LtUpperArm#2, RtUpperArm#2) has attach"});
-  if (p.attach && p.attach->to != Slot::Chest)
-    out.push_back({field + ".attach.to", std::string(slotName(p.attach->to)) + "; an extra limb hangs from the Chest"});
+    out.push_back({field + ".attach", "only an extra limb's upper arm (LtUpperArm#2, RtUpperArm#2) and a second "
+                                      "trunk's chest (Chest#2) have attach"});
+  if (!p.attach) return;
+  if (p.attach->to != Slot::Chest)
+    out.push_back({field + ".attach.to", std::string(slotName(p.attach->to)) + "; an attached part hangs from the Chest"});
+  const AttachSite want = p.slot == Slot::Chest2 ? AttachSite::Front : AttachSite::Back;
+  if (root && p.attach->site != want)
+    out.push_back({field + ".attach.site", std::string(attachSiteName(p.attach->site)) + "; " +
+                                               std::string(slotName(p.slot)) + " hangs on the Chest's " +
+                                               std::string(attachSiteName(want))});
+  if (p.slot == Slot::Chest2 && doc.find(Slot::Neck))
+    out.push_back({field + ".slot", "Chest#2 stands where the Chest's neck leaves it: the Neck slot must be empty "
+                                    "(a second trunk's neck is Neck#2)"});
 }
 
 }  // namespace
@@ -115,7 +128,7 @@ std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& d
                                             std::string(slotName(p.slot)) + " part"});
     }
     checkPlacement(p, field, out);
-    checkAttachment(p, field, out);
+    checkAttachment(doc, p, field, out);
   }
   // The first connection of each unordered pair of slots, so a repeat is found in O(1).
   int firstOfPair[kPartSlotCount][kPartSlotCount];
@@ -162,6 +175,17 @@ glm::vec3 partPivot(const PartAsset& part) {
   if (part.skin.positions.empty()) return sum;
   for (const glm::vec3& p : part.skin.positions) sum += p;
   return sum / static_cast<float>(part.skin.positions.size());
+}
+
+glm::vec3 partPivot(const PartAsset& part, Slot slot) {
+  if (slot != Slot::Chest2) return partPivot(part);
+  // The second chest stands on its abdomen border: scaled about it, it stays on its socket.
+  if (const Border* b = part.findBorder(Slot::Abdomen); b && !b->loop.empty()) {
+    glm::vec3 sum(0);
+    for (std::uint32_t v : b->loop) sum += part.skin.positions[v];
+    return sum / static_cast<float>(b->loop.size());
+  }
+  return partPivot(part);
 }
 
 glm::mat4 placementMatrix(const PartPlacement& p, const glm::vec3& pivot) {

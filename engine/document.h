@@ -26,8 +26,9 @@ inline constexpr float kMaxScale = 1000.0f;            // with kMaxTranslateMetr
 inline constexpr float kMaxRotateDegrees = 36000.0f;   // |rotate| per axis: a hundred turns; the editor keeps +-180
 inline constexpr float kMaxHoldEntry = 1e7f;  // |entry| of a hold matrix: placements within the limits above stay under 2e5
 inline constexpr std::size_t kMaxDocumentParts = kPartSlotCount;  // one per slot, the extra pair's included
-// One per pair of neighbouring slots: the 16 joints of the 17 slots and the extra pair's 6.
-inline constexpr std::size_t kMaxDocumentConnections = 22;
+// One per pair of neighbouring slots: the 16 joints of the 17 slots, the extra pair's 6 and the
+// second trunk's 9.
+inline constexpr std::size_t kMaxDocumentConnections = 31;
 inline constexpr std::size_t kMaxDocumentProblems = 50;       // then one line says how many more
 
 // How a snapping part is turned as it lands on its socket (issue 13 item 3).
@@ -39,9 +40,10 @@ enum class SnapAlign {
 
 // Where an extra limb's root part hangs (issue 13 item 4; docs/formats.md, "Extra limb pairs"):
 // the part it hangs from and the place on it. The chest's skin gets a socket cut there
-// (engine/skin/limb_socket.h). A second trunk (a centaur's) would add a site on the chest's front.
+// (engine/skin/limb_socket.h, engine/skin/trunk_socket.h).
 enum class AttachSite : std::uint8_t {
-  Back,  // dorsal, over the shoulder blades: wings
+  Back,   // dorsal, over the shoulder blades: wings
+  Front,  // where the neck leaves the chest: a second trunk's chest (a centaur's), the Neck slot empty
 };
 std::string_view attachSiteName(AttachSite s);
 std::optional<AttachSite> attachSiteFromName(std::string_view name);
@@ -60,7 +62,8 @@ struct PartPlacement {
   glm::vec3 translate{0};        // metres
   glm::vec3 rotateDegrees{0};    // about X, then Y, then Z
   float scale = 1.0f;            // uniform, about the pivot
-  // The extra pair's upper arms only, and required there: where the limb hangs.
+  // The extra pair's upper arms (site back) and the second trunk's chest (site front) only, and
+  // required there: where the part hangs.
   std::optional<LimbAttachment> attach{};
 
   bool operator==(const PartPlacement& o) const;
@@ -123,6 +126,9 @@ std::vector<DocumentProblem> checkDocument(const Library& lib, const Document& d
 
 // The part's pivot: the centre of its proximal border; the chest's pivot is its skin centroid.
 glm::vec3 partPivot(const PartAsset& part);
+// The pivot of `part` in `slot`: a second trunk's chest (Chest#2) turns and scales about the
+// centre of its abdomen border, where it stands; every other slot as above.
+glm::vec3 partPivot(const PartAsset& part, Slot slot);
 
 // The user transform of a placement about `pivot`: translate * rotate(Z*Y*X) * scale, about pivot.
 glm::mat4 placementMatrix(const PartPlacement& p, const glm::vec3& pivot);

@@ -23,7 +23,8 @@ bool readSlot(const Json& j, const std::string& field, const Reader& r, int vers
   if (!s) {
     r.error(field, "'" + name + "' is not a slot name; expected one of Head, Neck, Chest, Abdomen, Tail, "
                                 "Lt/RtUpperArm, Lt/RtForearm, Lt/RtManus, Lt/RtThigh, Lt/RtLowerLeg, Lt/RtPes"
-                                " (from version 2 also Lt/RtUpperArm#2, Lt/RtForearm#2, Lt/RtManus#2)");
+                                " (from version 2 also Lt/RtUpperArm#2, Lt/RtForearm#2, Lt/RtManus#2, Chest#2, Neck#2, Head#2,"
+                                " Lt/RtUpperArm#3, Lt/RtForearm#3, Lt/RtManus#3)");
     return false;
   }
   if (isExtraSlot(*s) && version < kFirstVersionWithExtras) {
@@ -35,7 +36,8 @@ bool readSlot(const Json& j, const std::string& field, const Reader& r, int vers
   return true;
 }
 
-// "attach": {"to": "Chest", "site": "back"}: where an extra limb's upper arm hangs.
+// "attach": {"to": "Chest", "site": "back"}: where an extra limb's upper arm hangs ("front": a
+// second trunk's chest).
 bool readAttach(const Json& j, const std::string& f, const Reader& r, int version, PartPlacement& p) {
   if (version < kFirstVersionWithExtras) {
     r.error(f, "attach belongs to an extra limb, which documents have from version 2");
@@ -53,7 +55,7 @@ bool readAttach(const Json& j, const std::string& f, const Reader& r, int versio
     } else if (auto site = attachSiteFromName(name)) {
       a.site = *site;
     } else {
-      r.error(f + ".site", "site " + s->dump() + "; expected \"back\"");
+      r.error(f + ".site", "site " + s->dump() + "; expected \"back\" or \"front\"");
       ok = false;
     }
   } else {

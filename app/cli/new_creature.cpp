@@ -13,6 +13,7 @@
 #include "app/editor/model/connect_commands.h"
 #include "app/editor/model/extra_pair.h"
 #include "app/editor/model/part_commands.h"
+#include "app/editor/model/second_trunk.h"
 #include "app/editor/model/stand_command.h"
 #include "app/editor/model/whole_animal.h"
 #include "engine/creature/evaluate.h"
@@ -36,7 +37,9 @@ constexpr const char* kHelp =
     "ground. PART is a slot (Head, Neck, Chest, Abdomen, Tail, LtUpperArm, ...), a limb part\n"
     "without its side for both sides (UpperArm, Forearm, Manus, Thigh, LowerLeg, Pes), or\n"
     "Forelimbs or Hindlimbs for the three parts of both limbs, or Wings for a second forelimb pair on\n"
-    "the chest's back (the editor's Back pair: any animal's arms, sized, snapped and connected).\n"
+    "the chest's back (the editor's Back pair: any animal's arms, sized, snapped and connected), or\n"
+    "Torso for a second chest with its neck, head and arms on the chest's front in place of its neck\n"
+    "and head (the editor's Front trunk: a man's torso on a horse makes a centaur).\n"
     "  --scale PART=F    scales PART's parts and the parts hanging from them by F, in order with\n"
     "                    the --set steps (a minotaur's bull neck and head made larger)\n"
     "  --library DIR     animal folders (default: the shipped animals); written into the document\n"
@@ -157,8 +160,9 @@ int applySteps(EditorModel& m, Evaluator& ev, const NewArgs& a) {
       continue;
     }
     const std::string &part = step.part, &animal = step.value;
-    if (part == "Wings") {
-      const CommandResult r = setExtraPair(m, animal == "none" ? std::string() : animal);
+    if (part == "Wings" || part == "Torso") {
+      const std::string which = animal == "none" ? std::string() : animal;
+      const CommandResult r = part == "Wings" ? setExtraPair(m, which) : setSecondTrunk(m, which);
       if (!r.ok) return fail("--set " + part + "=" + animal + ": " + r.message, 1);
       continue;
     }

@@ -4,6 +4,7 @@
 
 #include "engine/bone_names.h"
 #include "engine/skin/limb_socket.h"
+#include "engine/skin/trunk_socket.h"
 
 namespace bm {
 namespace {
@@ -38,10 +39,30 @@ glm::vec3 dorsalOf(const PartState& chest) {
   return glm::vec3(0, 1, 0);
 }
 
+// The second chest's socket ring as a fraction of its abdomen ring: as wide, a waist that the seam
+// then flares out to the first chest's (wider) neck border.
+constexpr float kSecondChestWaist = 1.0f;
+// And stood this many ring radii out of the ring: the band of quads is a short tube, not a ledge.
+constexpr float kSecondChestWaistDrop = 0.15f;
+
+// A second trunk's part meets its own trunk's parts; its chest's abdomen ring is closed around a
+// border of the first chest's neck border's count, where it stands on it.
+void adoptSecondTrunk(PartState& part) {
+  for (Border& b : part.borders)
+    if (auto n = secondTrunkSlot(b.neighbour)) b.neighbour = *n;
+  if (part.slot != Slot::Chest2) return;
+  RingCapOptions o;
+  o.up = dorsalOf(part);
+  o.waist = kSecondChestWaist;
+  o.drop = kSecondChestWaistDrop;
+  capRingWithSocket(part.skin, part.borders, Slot::Abdomen, Slot::Chest, o);
+}
+
 }  // namespace
 
 void adoptExtraSlot(PartState& part, Slot slot, const PartAsset* ownChest) {
   part.slot = slot;
+  if (slotTrunk(slot) == 2) return adoptSecondTrunk(part);
   const int instance = slotInstance(slot);
   for (Border& b : part.borders)
     if (auto n = instanceSlot(b.neighbour, instance)) b.neighbour = *n;  // the chest has one instance
@@ -67,6 +88,13 @@ std::vector<std::string> cutExtraSockets(PartState& chest, const Document& doc) 
   std::vector<std::string> problems;
   for (const PartPlacement& p : doc.parts) {
     if (!p.attach || p.attach->to != chest.slot || !isExtraSlot(p.slot)) continue;
+    if (p.attach->site == AttachSite::Front) {  // the neck border is the second chest's socket
+      bool found = false;
+      for (Border& b : chest.borders)
+        if (b.neighbour == Slot::Neck) b.neighbour = p.slot, found = true;
+      if (!found) problems.push_back(std::string(slotName(p.slot)) + ": the chest has no neck border to stand on");
+      continue;
+    }
     const Side side = slotSide(p.slot);
     const std::optional<glm::vec3> target = overShoulderBlade(chest, side);
     if (!target) {

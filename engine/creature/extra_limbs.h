@@ -11,8 +11,9 @@
 namespace bm {
 
 // A PartState just instantiated from its base slot's asset (no transform yet) becomes the part
-// of `slot`: borders renamed to the instance's neighbours; an extra upper arm gains its animal's
-// scapula of that side (from `ownChest`, may be null) with the scapula's locators.
+// of `slot`: borders renamed to the instance's neighbours (a second trunk's to its own trunk's; the
+// second chest's abdomen ring closed around its border towards the first chest); an extra upper
+// arm gains its animal's scapula of that side (from `ownChest`, may be null) with its locators.
 void adoptExtraSlot(PartState& part, Slot slot, const PartAsset* ownChest);
 
 // The scapula an extra upper arm brought: "LtScapula" or "RtScapula", or null.
@@ -21,7 +22,9 @@ BoneState* extraScapula(PartState& arm);
 
 // Cuts into the chest's skin (as instantiated, in its asset space) a socket for every extra upper
 // arm of `doc` that hangs from it: over the shoulder blade of its side, on quads facing the chest's
-// dorsal side (its frame locators: up for a quadruped, the back for a human), for AttachSite::Back.
+// dorsal side (its frame locators: up for a quadruped, the back for a human), for AttachSite::Back;
+// for a second chest (AttachSite::Front) its neck border becomes its border towards that chest
+// (whose abdomen ring is closed around a border of that count, engine/skin/trunk_socket.h).
 // Problems (no place for a socket) are returned, one per socket not cut.
 std::vector<std::string> cutExtraSockets(PartState& chest, const Document& doc);
 

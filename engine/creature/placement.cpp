@@ -58,7 +58,7 @@ PartState instantiatePart(const PartAsset& asset, const PartPlacement& p) {
   for (const Bone& b : asset.bones)
     s.bones.push_back({static_cast<std::uint32_t>(s.bones.size()), b.name, &b, b.mesh, false});
   s.locators = asset.locators;
-  s.pivot = partPivot(asset);
+  s.pivot = partPivot(asset, p.slot);
   s.transform(placementMatrix(p, s.pivot));
   return s;
 }
@@ -165,7 +165,7 @@ PartPlacement withoutSnap(const PartPlacement& p, const PartAsset& asset, const 
   glm::extractEulerAngleZYX(glm::mat4(r), z, y, x);  // r = Rz(z) Ry(y) Rx(x), as placementMatrix
   out.rotateDegrees = glm::degrees(glm::vec3(x, y, z));
   out.scale = s;
-  const glm::vec3 pivot = partPivot(asset);
+  const glm::vec3 pivot = partPivot(asset, p.slot);
   out.translate = glm::vec3(placement[3]) - pivot + a * pivot;
   return out;
 }

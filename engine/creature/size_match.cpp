@@ -35,6 +35,18 @@ float extraSocketRadius(const PartAsset& chest, const Document& doc, Slot slot) 
   return f.valid ? f.radius : 0.0f;
 }
 
+// A second chest (a centaur's man's) is as broad across its shoulders as the first chest (the
+// horse's) is across its own: a torso sized to the neck border it stands on, as other parts are
+// sized to their sockets, would be as wide at the waist as a horse's neck, 2.6 times a man.
+constexpr float kSecondChestWidthOfFirst = 1.0f;
+
+// Side to side, over the part's skin at rest (asset space: animals face +Z, X is lateral).
+float partWidth(const PartAsset& p) {
+  float lo = 1e30f, hi = -1e30f;
+  for (const glm::vec3& v : p.skin.positions) lo = std::min(lo, v.x), hi = std::max(hi, v.x);
+  return hi > lo ? hi - lo : 0.0f;
+}
+
 // A wing pair on a body spans at most this many of the body's lengths: a pegasus or griffin in
 // art spans about twice its length (an eagle itself spans four times its own; scaled to a
 // horse's back at the socket's width it would span four horse lengths).
@@ -105,13 +117,16 @@ std::optional<float> socketScale(const Library& lib, const Document& doc, Slot s
   const PartAsset* other = lib.part(rp->animal, *ref);
   if (!own || !other) return std::nullopt;
   // Assets name the 17 slots: an extra pair's parts meet their own instance by the base names.
-  const float mine = borderRadius(*own, baseSlot(*ref));
-  const float socket = (isExtraSlot(slot) && *ref == Slot::Chest ? extraSocketRadius(*other, doc, slot)
-                                                                 : borderRadius(*other, baseSlot(slot))) *
+  // A second chest is sized by its breadth, not by the neck border it stands on (above).
+  const bool trunk = slot == Slot::Chest2;
+  const float mine = trunk ? partWidth(*own) : borderRadius(*own, baseSlot(*ref));
+  const float socket = (trunk                                          ? kSecondChestWidthOfFirst * partWidth(*other)
+                        : isExtraSlot(slot) && *ref == Slot::Chest ? extraSocketRadius(*other, doc, slot)
+                                                                   : borderRadius(*other, baseSlot(slot))) *
                        rp->scale;
   if (!(mine > 0) || !(socket > 0)) return std::nullopt;
   float fit = socket / mine;
-  if (isExtraSlot(slot) && *ref == Slot::Chest)
+  if (isExtraSlot(slot) && *ref == Slot::Chest && slotRegion(slot) == Region::UpperArm)
     if (const Animal *limb = lib.find(p->animal), *body = lib.find(rp->animal); limb && body)
       fit = std::min(fit, extraPairScaleLimit(*limb, baseSlot(slot), *body, rp->scale));
   return std::clamp(fit, kMinScale, kMaxScale);

@@ -169,8 +169,9 @@ void Builder::buildSpine() {
     chains.spine.push_back(parent);
   }
   // Rear to front: the abdomen's sacrum then lumbars, the thoracics, the cervicals, each series
-  // from its highest number (vertebrae are numbered from the head).
-  for (Slot s : {Slot::Abdomen, Slot::Chest, Slot::Neck}) {
+  // from its highest number (vertebrae are numbered from the head); a second trunk's (a centaur's)
+  // thoracics and cervicals continue from the first chest's front, where its neck would be.
+  for (Slot s : {Slot::Abdomen, Slot::Chest, Slot::Neck, Slot::Chest2, Slot::Neck2}) {
     std::vector<const BoneState*> v = vertebrae(s, false);  // sacral bones first, then by number
     auto firstSeries = std::find_if(v.begin(), v.end(), [](const BoneState* b) {
       auto n = parseBoneName(b->name);
@@ -199,14 +200,16 @@ void Builder::buildTail() {
 }
 
 void Builder::buildHead() {
-  const BoneState* skull = bone(Slot::Head, "Skull");
-  const BoneState* jaw = bone(Slot::Head, "Mandible");
+  // A centaur's head is its second trunk's (its first chest has no neck).
+  const Slot head = state.part(Slot::Head) ? Slot::Head : Slot::Head2;
+  const BoneState* skull = bone(head, "Skull");
+  const BoneState* jaw = bone(head, "Mandible");
   int parent = chains.spine.empty() ? -1 : chains.spine.back();
   if (skull) {
-    parent = add(Slot::Head, skull, boneEnds(*skull, false), parent);
+    parent = add(head, skull, boneEnds(*skull, false), parent);
     chains.spine.push_back(parent);
   }
-  if (jaw) chains.jaw = add(Slot::Head, jaw, boneEnds(*jaw, false), parent);
+  if (jaw) chains.jaw = add(head, jaw, boneEnds(*jaw, false), parent);
 }
 
 void Builder::buildShoulders() {

@@ -13,6 +13,7 @@
 #include "engine/rules/limb_stretch.h"
 #include "engine/rules/manus_pes.h"
 #include "engine/rules/pelvis_stretch.h"
+#include "engine/rules/second_trunk.h"
 
 namespace bm {
 namespace {
@@ -231,7 +232,12 @@ int cranialRank(Slot s) {
     case Slot::Chest: return 2;
     case Slot::Abdomen: return 3;
     case Slot::Tail: return 4;
-    default: return 2;
+    // The second trunk stands where the first chest's neck would be: its chest is cranial of
+    // the first chest, its neck and head cranial of it.
+    case Slot::Head2: return -2;
+    case Slot::Neck2: return -1;
+    case Slot::Chest2: return 0;
+    default: return slotTrunk(s) == 2 ? 0 : 2;
   }
 }
 
@@ -261,7 +267,7 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
   PartState* out = state.edit(c.out);
   const PartState* in = state.part(c.in);
   const size_t firstChange = st.bones.size();
-  BonePlan plan = isExtraShoulder(c) ? BonePlan{} : planBones(*out, *in);
+  BonePlan plan = isExtraShoulder(c) ? BonePlan{} : isSecondTrunk(c) ? secondTrunkPlan(*out, *in) : planBones(*out, *in);
   for (const std::string& n : plan.notes) st.notes.push_back(n);
   const std::vector<BoneState>& before = outBefore->bones;
   std::vector<std::string> moved;
@@ -293,7 +299,8 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
           break;
         case ConnectionType::VertebraToVertebraOrHead:
           addRule(e.type);
-          runVertebrae(*out, *in, e, true, o, ctx.outOwnIn, st, moved);
+          // A second chest's own neighbour at rest was its abdomen, not a chest: no rest junction.
+          runVertebrae(*out, *in, e, true, o, isSecondTrunk(c) ? nullptr : ctx.outOwnIn, st, moved);
           break;
         case ConnectionType::HeadToNeckVertebra: {
           addRule(e.type);
@@ -322,9 +329,9 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
   }
   if (sagittalMode) {
     addRule(ConnectionType::VertebraToScapulaOrPelvis);
-    if (c.out == Slot::Chest) addRule(ConnectionType::RibsToScapula);
-  } else if (!moved.empty() && (c.out == Slot::Chest || c.out == Slot::Abdomen)) {
-    addRule(c.out == Slot::Chest ? ConnectionType::RibsToChestVertebra
+    if (baseSlot(c.out) == Slot::Chest) addRule(ConnectionType::RibsToScapula);
+  } else if (!moved.empty() && (baseSlot(c.out) == Slot::Chest || c.out == Slot::Abdomen)) {
+    addRule(baseSlot(c.out) == Slot::Chest ? ConnectionType::RibsToChestVertebra
                                  : ConnectionType::PelvisOrSternumToAbdomenVertebra);
   }
   FollowMode mode = FollowMode::Nearest;

@@ -66,7 +66,8 @@ void connectBones(CreatureState& state, const PartConnection& c, const ConnectOp
 void runLimbEntry(PartState& out, const PartState& in, const BonePlanEntry& e, const ConnectOptions& options,
                   ConnectionStats& stats, std::vector<std::string>& moved);
 
-// Head 0 ... Tail 4: which of two spine parts lies towards the head (limb slots rank as the chest).
+// Head 0 ... Tail 4: which of two spine parts lies towards the head (limb slots rank as their
+// chest); the second trunk ranks cranial of the first chest (Head#2 -2, Neck#2 -1, Chest#2 0).
 int cranialRank(Slot s);
 
 // A spine chain of `part` from series entry names, ordered so that the vertebra meeting the

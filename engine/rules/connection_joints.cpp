@@ -8,6 +8,7 @@
 #include "engine/rules/extra_shoulder.h"
 #include "engine/rules/limb_stretch.h"
 #include "engine/rules/manus_pes.h"
+#include "engine/rules/second_trunk.h"
 #include "engine/rules/vertebra_curve.h"
 
 namespace bm {
@@ -147,7 +148,7 @@ std::vector<JointProbe> connectionJoints(const CreatureState& state, const PartC
       if (auto d = jointDistance(state, p)) p.madeDistance = *d;
     return v;
   }
-  const BonePlan plan = planBones(*out, *in);
+  const BonePlan plan = isSecondTrunk(c) ? secondTrunkPlan(*out, *in) : planBones(*out, *in);
   const bool autopod = usesManusPesSpecialCase(c.out);
   for (const BonePlanEntry& e : plan.entries) {
     if (autopod) {

@@ -88,8 +88,32 @@ std::optional<Patch> gridPatch(const QuadMesh& m, const std::vector<std::vector<
   return p;
 }
 
-// The ring convention for the frame (t = outward normal, u = up): from u towards s = u x t,
-// starting at the vertex nearest +u.
+// Removes the patch's quads and inner vertices; returns old -> new vertex indices.
+std::vector<std::uint32_t> removePatch(QuadMesh& m, const Patch& p) {
+  std::vector<std::uint32_t> renumber(m.positions.size());
+  std::uint32_t kept = 0;
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
+    if (std::binary_search(p.inner.begin(), p.inner.end(), v)) {
+      renumber[v] = SocketCut::kRemoved;
+      continue;
+    }
+    renumber[v] = kept;
+    m.positions[kept++] = m.positions[v];
+  }
+  m.positions.resize(kept);
+  std::size_t w = 0;
+  for (std::size_t f = 0; f < m.quads.size(); ++f) {
+    if (std::binary_search(p.quads.begin(), p.quads.end(), std::uint32_t(f))) continue;
+    for (std::uint32_t& v : m.quads[f]) v = renumber[v];
+    m.quads[w++] = m.quads[f];
+  }
+  m.quads.resize(w);
+  ++m.version;
+  return renumber;
+}
+
+}  // namespace
+
 void orderLikeRing(const QuadMesh& m, std::vector<std::uint32_t>& loop, const glm::vec3& normal, glm::vec3 up) {
   glm::vec3 c(0);
   for (std::uint32_t v : loop) c += m.positions[v];
@@ -120,32 +144,6 @@ void orderLikeRing(const QuadMesh& m, std::vector<std::uint32_t>& loop, const gl
   }
   std::rotate(loop.begin(), loop.begin() + std::ptrdiff_t(start), loop.end());
 }
-
-// Removes the patch's quads and inner vertices; returns old -> new vertex indices.
-std::vector<std::uint32_t> removePatch(QuadMesh& m, const Patch& p) {
-  std::vector<std::uint32_t> renumber(m.positions.size());
-  std::uint32_t kept = 0;
-  for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
-    if (std::binary_search(p.inner.begin(), p.inner.end(), v)) {
-      renumber[v] = SocketCut::kRemoved;
-      continue;
-    }
-    renumber[v] = kept;
-    m.positions[kept++] = m.positions[v];
-  }
-  m.positions.resize(kept);
-  std::size_t w = 0;
-  for (std::size_t f = 0; f < m.quads.size(); ++f) {
-    if (std::binary_search(p.quads.begin(), p.quads.end(), std::uint32_t(f))) continue;
-    for (std::uint32_t& v : m.quads[f]) v = renumber[v];
-    m.quads[w++] = m.quads[f];
-  }
-  m.quads.resize(w);
-  ++m.version;
-  return renumber;
-}
-
-}  // namespace
 
 SocketCut cutLimbSocket(QuadMesh& skin, std::vector<Border>& borders, Slot neighbour, const SocketCutOptions& o) {
   SocketCut out;

@@ -46,6 +46,10 @@ struct SocketCut {
   static constexpr std::uint32_t kRemoved = 0xffffffffu;
 };
 
+// Orders a socket's boundary `loop` by the builder's ring convention for the frame (t = the hole's
+// outward `normal`, u = `up` made orthogonal to t), as above; shared with the trunk socket.
+void orderLikeRing(const QuadMesh& m, std::vector<std::uint32_t>& loop, const glm::vec3& normal, glm::vec3 up);
+
 // Cuts the socket into `skin`, renumbers `borders` and appends {neighbour, loop} to them.
 SocketCut cutLimbSocket(QuadMesh& skin, std::vector<Border>& borders, Slot neighbour, const SocketCutOptions& o);
 

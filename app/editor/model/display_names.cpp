@@ -10,11 +10,12 @@ std::string slotDisplayName(Slot s) {
   static const char* const regions[] = {"Head",   "Neck",         "Chest", "Abdomen",   "Tail",      "upper arm",
                                         "forearm", "manus (hand)", "thigh", "lower leg", "pes (foot)"};
   const char* r = regions[static_cast<int>(slotRegion(s))];
-  const std::string pair = isExtraSlot(s) ? "back " : "";  // the extra pair, on the back (wings)
+  // The extra pair, on the back (wings); the second trunk (a centaur's torso), on the front.
+  const std::string pair = slotTrunk(s) == 2 ? "second " : isExtraSlot(s) ? "back " : "";
   switch (slotSide(s)) {
     case Side::Left: return "Left " + pair + r;
     case Side::Right: return "Right " + pair + r;
-    default: return r;
+    default: return slotTrunk(s) == 2 ? "Second " + std::string(1, char(r[0] - 'A' + 'a')) + (r + 1) : r;
   }
 }
 

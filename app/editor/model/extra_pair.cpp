@@ -20,7 +20,7 @@ bool connected(const Document& d, Slot out, Slot in) {
 }
 
 void removePair(Document& d) {
-  auto extra = [](Slot s) { return isExtraSlot(s); };
+  auto extra = [](Slot s) { return isExtraSlot(s) && slotTrunk(s) == 1; };  // not a second trunk's
   d.parts.erase(std::remove_if(d.parts.begin(), d.parts.end(), [&](const PartPlacement& p) { return extra(p.slot); }),
                 d.parts.end());
   d.connections.erase(std::remove_if(d.connections.begin(), d.connections.end(),

@@ -52,7 +52,7 @@ void snapNewPart(const Library& lib, const EditorSnapshot& snap, PartPlacement& 
     PartState mover = instantiatePart(*asset, rest);
     glm::mat4 t = snapTransform(mover, target, p.align);
     const float scale = p.scale;  // about the pivot, the border centre: it stays on the socket
-    p = composePlacement(rest, partPivot(*asset), t);
+    p = composePlacement(rest, partPivot(*asset, p.slot), t);
     p.scale = scale;
     return;
   }
@@ -63,12 +63,14 @@ void snapNewPart(const Library& lib, const EditorSnapshot& snap, PartPlacement& 
 // that are there, so that it lands on its socket as the back pair's command puts it.
 void addExtraPart(EditorSnapshot& next, PartPlacement p) {
   p.snap = true;
-  if (proximalSlot(p.slot) == Slot::Chest) p.attach = LimbAttachment{Slot::Chest, AttachSite::Back};
+  if (isAttachedRoot(p.slot))
+    p.attach = LimbAttachment{Slot::Chest, p.slot == Slot::Chest2 ? AttachSite::Front : AttachSite::Back};
   next.doc.parts.push_back(p);
   if (const std::optional<Slot> in = proximalSlot(p.slot); in && next.doc.find(*in))
     next.doc.connections.push_back({p.slot, *in});
   for (Slot n : neighbours(p.slot))
-    if (proximalSlot(n) == p.slot && next.doc.find(n)) next.doc.connections.push_back({n, p.slot});
+    if (proximalSlot(n) == p.slot && next.doc.find(n))
+      next.doc.connections.push_back(n == Slot::Head2 ? PartConnection{p.slot, n} : PartConnection{n, p.slot});
 }
 
 // Not moved or turned since it was chosen (its scale is size matching's, see fitArrival).
@@ -193,7 +195,7 @@ glm::vec3 preUserPivot(const Library& lib, const EditorSnapshot& snap, Slot slot
   if (const PartState* ps = state ? state->part(slot) : nullptr; ps && ps->animal == p->animal && p->snap)
     return ps->pivot - p->translate;
   const PartAsset* a = lib.part(p->animal, slot);
-  return a ? partPivot(*a) : glm::vec3(0);
+  return a ? partPivot(*a, slot) : glm::vec3(0);
 }
 
 CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, const CreatureState* state) {

@@ -1,0 +1,39 @@
+#include "engine/rules/second_trunk.h"
+
+#include "engine/bone_names.h"
+
+namespace bm {
+
+bool isSecondTrunk(const PartConnection& c) { return c.out == Slot::Chest2 && c.in == Slot::Chest; }
+
+BonePlan secondTrunkPlan(const PartState& chest2, const PartState& chest) {
+  BonePlan plan;
+  const ConnectionList* list = chest2.asset ? chest2.asset->findConnections(Slot::Abdomen) : nullptr;
+  const std::vector<std::string> hostSpine = expandSeries("Thoracic", chest.boneNames());
+  if (!list || hostSpine.empty()) {
+    plan.notes.push_back(std::string(slotName(chest2.slot)) + " (" + chest2.animal +
+                         ") lists no spine connection to its abdomen, or the Chest (" + chest.animal +
+                         ") has no thoracic vertebrae");
+    return plan;
+  }
+  for (const BoneConnection& e : list->entries) {
+    const std::optional<std::string_view> prefix = seriesPrefix(e.out);
+    const std::vector<std::string> out =
+        prefix ? expandSeries(*prefix, chest2.boneNames()) : std::vector<std::string>{};
+    const BoneState* first = out.empty() ? nullptr : chest2.findBone(out.front());
+    const BoneTarget* t = first && first->asset ? first->asset->findTarget(e.in) : nullptr;
+    if (!t || t->type != ConnectionType::VertebraToVertebraOrHead) continue;
+    BonePlanEntry p;
+    p.type = t->type;
+    p.out = out;
+    p.in = hostSpine;
+    p.target = *t;
+    plan.entries.push_back(std::move(p));
+  }
+  if (plan.entries.empty())
+    plan.notes.push_back(std::string(slotName(chest2.slot)) + " (" + chest2.animal +
+                         "): no vertebra series meets its abdomen");
+  return plan;
+}
+
+}  // namespace bm

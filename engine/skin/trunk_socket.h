@@ -1,0 +1,36 @@
+// The border a second trunk's chest stands on (issue 13 item 4: a centaur's human chest on a
+// horse's chest). The first chest keeps its neck border as the socket (the Neck slot stays empty:
+// the second chest stands where the neck would leave), so the second chest needs a border of the
+// NeckChest count (16) where it meets it; it has its abdomen border (24) there. That ring is
+// closed the way the builder frames a neck hole in a chest's front cap: a ring of 4n vertices
+// closes with an n x n grid, and the grid without its inner (n-2) x (n-2) quads is a band of
+// 4(2n - 2) quads around a hole of 4(n - 2) vertices (24 -> 16 for n = 6), all quads. The hole is
+// the new border. Its vertices sit on the ring's own shape drawn in to `waist` of its size and
+// stood out of it by `drop` ring radii, so the band is a short tapering tube (a waist) rather
+// than a flat ledge.
+//
+// The new loop follows the ring convention of cutLimbSocket (engine/skin/limb_socket.h) for its
+// outward normal and `up`. Refused, with the skin unchanged, when the border is missing or its
+// count is not a multiple of 4 of at least 12.
+//
+// Cost: O(V + Q); deterministic.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "engine/skin/limb_socket.h"
+
+namespace bm {
+
+struct RingCapOptions {
+  glm::vec3 up{0, 1, 0};  // the new border's dorsal direction
+  float waist = 0.8f;     // the new border's size as a fraction of the ring's
+  float drop = 0.15f;     // how far it stands out of the ring, in mean ring radii
+};
+
+// Closes the border of `skin` towards `from` with a band around a hole; the border is replaced
+// by {neighbour, the hole's loop}. New vertices and quads are appended (no renumbering).
+SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot from, Slot neighbour,
+                            const RingCapOptions& o);
+
+}  // namespace bm
