@@ -9,6 +9,7 @@
 #include "app/editor/editor_app.h"
 #include "app/editor/model/display_names.h"
 #include "app/editor/model/extra_pair.h"
+#include "app/editor/model/second_trunk.h"
 #include "app/editor/model/part_commands.h"
 
 namespace bm::app {
@@ -150,6 +151,47 @@ float backPair(EditorApp& app, float y) {
   return kRow * 3;
 }
 
+// The front trunk (a centaur, issue 13 item 4): a combo that adds, swaps or removes a second
+// chest with its neck, head and arms on the chest's front, and while it is there its nine
+// selectors: chest, neck and head, then each side's arm.
+const Slot kFrontTrunk[] = {Slot::Chest2,      Slot::Neck2,      Slot::Head2,
+                            Slot::LtUpperArm3, Slot::LtForearm3, Slot::LtManus3,
+                            Slot::RtUpperArm3, Slot::RtForearm3, Slot::RtManus3};
+
+// Draws the front trunk from `y` down; returns the height used.
+float frontTrunk(EditorApp& app, float y) {
+  ImVec2 win = ImGui::GetWindowPos();
+  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, y + 3));
+  ImGui::TextUnformatted("Front trunk (centaur)");
+  ImGui::SameLine();
+  const std::string current = secondTrunkAnimal(app.model);
+  std::string preview = "None";
+  if (!current.empty()) preview = animalDisplayName(&app.lib.library, current);
+  ImGui::SetNextItemWidth(kBackPairComboWidth);
+  if (ImGui::BeginCombo("##fronttrunk", preview.c_str(), ImGuiComboFlags_HeightLarge)) {
+    if (ImGui::Selectable("None", current.empty())) reportResult(app, setSecondTrunk(app.model, ""));
+    app.recordItem("fronttrunk:None");
+    for (const std::string& animalId : app.lib.library.animalsWith(Slot::Chest)) {
+      const std::string label = animalDisplayName(&app.lib.library, animalId) + "##fronttrunk" + animalId;
+      if (ImGui::Selectable(label.c_str(), current == animalId)) {
+        CommandResult r = setSecondTrunk(app.model, animalId);
+        reportResult(app, r);
+        if (r.ok && app.view.autoFrame) app.view.frameRequested = true;
+      }
+      app.recordItem("fronttrunk:" + animalId);
+    }
+    ImGui::EndCombo();
+  }
+  app.recordItem("combo:fronttrunk");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A second chest with its neck, head and arms on the chest's front, in place of its neck and "
+                      "head: a man's torso on a horse for a centaur. None removes it");
+  if (current.empty()) return kRow;
+  for (std::size_t i = 0; i < std::size(kFrontTrunk); ++i)
+    selector(app, kFrontTrunk[i], 4 + float(i % 3) * (kColumnWidth + 40), y + kRow * (1 + float(i / 3)), false);
+  return kRow * 4;
+}
+
 }  // namespace
 
 void drawPartSelectors(EditorApp& app) {
@@ -169,7 +211,8 @@ void drawPartSelectors(EditorApp& app) {
   for (std::size_t i = 0; i < std::size(kRightColumn); ++i)
     selector(app, kRightColumn[i], Layout::kPanelWidth - kColumnWidth - 4, kTop + i * kRow, true);
   const float pair = backPair(app, kTop + 9 * kRow + 4);
-  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, kTop + 9 * kRow + 4 + pair));
+  const float trunk = frontTrunk(app, kTop + 9 * kRow + 4 + pair);
+  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, kTop + 9 * kRow + 4 + pair + trunk));
 }
 
 }  // namespace bm::app

@@ -1,8 +1,11 @@
 #include "engine/creature/extra_limbs.h"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
 #include "engine/bone_names.h"
+#include "engine/creature/placement.h"
 #include "engine/skin/limb_socket.h"
 #include "engine/skin/trunk_socket.h"
 
@@ -39,33 +42,55 @@ glm::vec3 dorsalOf(const PartState& chest) {
   return glm::vec3(0, 1, 0);
 }
 
-// The second chest's socket ring as a fraction of its abdomen ring: as wide, a waist that the seam
-// then flares out to the first chest's (wider) neck border.
-constexpr float kSecondChestWaist = 1.0f;
-// And stood this many ring radii out of the ring: the band of quads is a short tube, not a ledge.
+// The second chest's waist, drawn out of its abdomen ring over the lumbars it brings, tapers to
+// this fraction of the ring: a man's waist is about this much narrower than his lowest ribs.
+constexpr float kSecondChestWaist = 0.85f;
+// The band closing the waist stands this many ring radii out of its last ring: a short tube, not
+// a ledge, for the seam to blend into the first chest's neck border.
 constexpr float kSecondChestWaistDrop = 0.15f;
 
-// A second trunk's part meets its own trunk's parts; its chest's abdomen ring is closed around a
-// border of the first chest's neck border's count, where it stands on it.
-void adoptSecondTrunk(PartState& part) {
+// The lumbar vertebrae of `abdomen` (its own animal's, where they sit below its chest), as bones
+// of the second chest; how far they reach beyond its abdomen ring `f` (0: none).
+float bringLumbars(PartState& chest, const PartAsset* abdomen, const BorderFrame& f) {
+  float reach = 0;
+  if (!abdomen || !f.valid) return reach;
+  for (const Bone& b : abdomen->bones) {
+    auto n = parseBoneName(b.name);
+    if (!n || n->base != BoneBase::Lumbar || chest.findBone(b.name)) continue;
+    chest.bones.push_back({static_cast<std::uint32_t>(chest.bones.size()), b.name, &b, b.mesh, false});
+    for (const glm::vec3& v : b.mesh.positions) reach = std::max(reach, glm::dot(v - f.centre, f.normal));
+  }
+  return reach;
+}
+
+// A second trunk's part meets its own trunk's parts; its chest brings its animal's lumbars, and
+// its abdomen ring is drawn out over them into a waist closed around a border of the first
+// chest's neck border's count, where it stands on it.
+void adoptSecondTrunk(PartState& part, const PartAsset* ownAbdomen, const std::optional<glm::vec3>& socketFacing) {
   for (Border& b : part.borders)
     if (auto n = secondTrunkSlot(b.neighbour)) b.neighbour = *n;
   if (part.slot != Slot::Chest2) return;
+  const Border* ring = part.findBorder(Slot::Abdomen);
+  const BorderFrame f = ring ? borderFrame(part.skin, ring->loop) : BorderFrame{};
   RingCapOptions o;
   o.up = dorsalOf(part);
   o.waist = kSecondChestWaist;
   o.drop = kSecondChestWaistDrop;
+  o.length = bringLumbars(part, ownAbdomen, f);
+  if (socketFacing) o.facing = -*socketFacing;  // the hole faces the socket it will meet
   capRingWithSocket(part.skin, part.borders, Slot::Abdomen, Slot::Chest, o);
 }
 
 }  // namespace
 
-void adoptExtraSlot(PartState& part, Slot slot, const PartAsset* ownChest) {
+void adoptExtraSlot(PartState& part, Slot slot, const PartAsset* ownChest, const PartAsset* ownAbdomen,
+                    const std::optional<glm::vec3>& socketFacing) {
   part.slot = slot;
-  if (slotTrunk(slot) == 2) return adoptSecondTrunk(part);
+  if (slotTrunk(slot) == 2) return adoptSecondTrunk(part, ownAbdomen, socketFacing);
   const int instance = slotInstance(slot);
   for (Border& b : part.borders)
-    if (auto n = instanceSlot(b.neighbour, instance)) b.neighbour = *n;  // the chest has one instance
+    if (slotSide(b.neighbour) == Side::Center) continue;  // its chest is the first (Chest2 is a second trunk's)
+    else if (auto n = instanceSlot(b.neighbour, instance)) b.neighbour = *n;
   if (!isExtraSlot(slot) || slotRegion(slot) != Region::UpperArm || !ownChest) return;
   const std::string name = scapulaName(slotSide(slot));
   const Bone* scapula = ownChest->findBone(name);
@@ -73,6 +98,15 @@ void adoptExtraSlot(PartState& part, Slot slot, const PartAsset* ownChest) {
   part.bones.push_back({static_cast<std::uint32_t>(part.bones.size()), scapula->name, scapula, scapula->mesh, false});
   for (const Locator& l : ownChest->locators)
     if (l.name.compare(0, name.size() + 1, name + "/") == 0) part.locators.push_back(l);
+}
+
+std::optional<glm::vec3> secondTrunkSocketFacing(const Library& lib, const Document& doc) {
+  const PartPlacement* chest = doc.find(Slot::Chest);
+  const PartAsset* asset = chest ? lib.part(chest->animal, Slot::Chest) : nullptr;
+  const Border* neck = asset ? asset->findBorder(Slot::Neck) : nullptr;
+  if (!neck) return std::nullopt;
+  const BorderFrame f = borderFrame(asset->skin, neck->loop);
+  return f.valid ? std::optional<glm::vec3>(f.normal) : std::nullopt;
 }
 
 const BoneState* extraScapula(const PartState& arm) {

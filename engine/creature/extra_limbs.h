@@ -6,15 +6,25 @@
 // arm (engine/skin/limb_socket.h).
 #pragma once
 
+#include <optional>
+
 #include "engine/creature/creature_state.h"
 
 namespace bm {
 
 // A PartState just instantiated from its base slot's asset (no transform yet) becomes the part
 // of `slot`: borders renamed to the instance's neighbours (a second trunk's to its own trunk's; the
-// second chest's abdomen ring closed around its border towards the first chest); an extra upper
-// arm gains its animal's scapula of that side (from `ownChest`, may be null) with its locators.
-void adoptExtraSlot(PartState& part, Slot slot, const PartAsset* ownChest);
+// second chest brings its animal's lumbars from `ownAbdomen` (may be null) and its abdomen ring is
+// drawn out over them into a waist closed around its border towards the first chest, that border
+// turned against `socketFacing`, the outward normal of the socket it stands on in that chest's
+// own space: a posture snap keeps the two parts' own spaces aligned); an extra upper arm gains its
+// animal's scapula of that side (from `ownChest`, may be null) with its locators.
+void adoptExtraSlot(PartState& part, Slot slot, const PartAsset* ownChest, const PartAsset* ownAbdomen = nullptr,
+                    const std::optional<glm::vec3>& socketFacing = std::nullopt);
+
+// The outward normal of the first chest's neck border in its own space, as `doc` places it (the
+// socket a second chest stands on); nullopt without that chest or border.
+std::optional<glm::vec3> secondTrunkSocketFacing(const Library& lib, const Document& doc);
 
 // The scapula an extra upper arm brought: "LtScapula" or "RtScapula", or null.
 const BoneState* extraScapula(const PartState& arm);

@@ -129,7 +129,9 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
     // Still in asset space: an extra pair's part takes its slot (and an upper arm its scapula),
     // and the chest gets its sockets for the extra upper arms. A socket that finds no place is
     // missing: the extra arm's connection then reports the border it lacks.
-    if (isExtraSlot(p.slot)) adoptExtraSlot(*part, p.slot, lib.part(p.animal, Slot::Chest));
+    if (isExtraSlot(p.slot))
+      adoptExtraSlot(*part, p.slot, lib.part(p.animal, Slot::Chest), lib.part(p.animal, Slot::Abdomen),
+                     p.slot == Slot::Chest2 ? secondTrunkSocketFacing(lib, doc) : std::nullopt);
     if (p.slot == Slot::Chest && doc.hasExtraParts()) cutExtraSockets(*part, doc);
     out.parts[static_cast<int>(p.slot)] = std::move(part);
   }

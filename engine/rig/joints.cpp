@@ -2,6 +2,7 @@
 #include "engine/text.h"
 #include "engine/rig/joints.h"
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -125,7 +126,8 @@ struct Builder {
 
   // A part's vertebrae of the given bases, in series order (ascending index, sacral bones first).
   std::vector<const BoneState*> vertebrae(Slot s, bool tail) const {
-    std::vector<std::pair<std::pair<int, int>, const BoneState*>> found;
+    // Series in spine order (a second chest carries its lumbars after its thoracics), then by number.
+    std::vector<std::pair<std::array<int, 3>, const BoneState*>> found;
     const PartState* p = state.part(s);
     if (!p) return {};
     for (const BoneState& b : p->bones) {
@@ -135,7 +137,7 @@ struct Builder {
       if (isTail != tail) continue;
       const bool sacral = n->base == BoneBase::Sacrum || n->base == BoneBase::Synsacrum;
       const int order = n->base == BoneBase::Pygostyle ? std::numeric_limits<int>::max() : n->index;
-      found.push_back({{sacral ? 0 : 1, order}, &b});
+      found.push_back({{sacral ? 0 : 1, int(n->base), order}, &b});
     }
     std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<const BoneState*> out;

@@ -26,8 +26,13 @@ BonePlan secondTrunkPlan(const PartState& chest2, const PartState& chest) {
     BonePlanEntry p;
     p.type = t->type;
     p.out = out;
+    // The lumbars the second chest brought (engine/creature/extra_limbs.h) end its chain, and are
+    // what a longer curve inserts more of: a waist has no ribs.
+    const std::vector<std::string> lumbars = expandSeries("Lumbar", chest2.boneNames());
+    p.out.insert(p.out.end(), lumbars.begin(), lumbars.end());
     p.in = hostSpine;
     p.target = *t;
+    if (!lumbars.empty()) p.target.templateBone = lumbars.back();
     plan.entries.push_back(std::move(p));
   }
   if (plan.entries.empty())

@@ -33,6 +33,56 @@ double perimeterParam(double x, double y, int side) {
   return 3 * s + (s - y);
 }
 
+// Draws `loop` out `length` along `normal` into rings about an edge apart, tapering to `waist`
+// about `c`; returns the last ring (the loop itself when there is nothing to draw out).
+std::vector<std::uint32_t> drawOut(QuadMesh& skin, const std::vector<std::uint32_t>& loop, const glm::vec3& c,
+                                   const glm::vec3& normal, float length, float waist) {
+  if (!(length > 0)) return loop;
+  float edge = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    edge += glm::length(skin.positions[loop[(i + 1) % loop.size()]] - skin.positions[loop[i]]);
+  edge /= float(loop.size());
+  const int rings = std::max(1, int(std::lround(length / std::max(edge, 1e-6f))));
+  bool skinRuns = false;  // the skin's quads run loop[i] -> loop[i + 1]
+  for (const auto& q : skin.quads)
+    for (int i = 0; i < 4; ++i) skinRuns |= q[i] == loop[0] && q[(i + 1) % 4] == loop[1];
+  std::vector<std::uint32_t> prev = loop;
+  for (int r = 1; r <= rings; ++r) {
+    const float t = float(r) / float(rings);
+    std::vector<std::uint32_t> ring;
+    for (std::uint32_t v : loop) {
+      ring.push_back(std::uint32_t(skin.positions.size()));
+      skin.positions.push_back(c + (1 + (waist - 1) * t) * (skin.positions[v] - c) + length * t * normal);
+    }
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const std::size_t j = (i + 1) % loop.size();
+      if (skinRuns) skin.quads.push_back({prev[j], prev[i], ring[i], ring[j]});
+      else skin.quads.push_back({prev[i], prev[j], ring[j], ring[i]});
+    }
+    prev = std::move(ring);
+  }
+  return prev;
+}
+
+// Turns the hole's vertices `hole` (normal `normal`) to face `facing`, about the line through its
+// vertex farthest against the turn (the hinge), perpendicular to both normals.
+void turnHole(QuadMesh& skin, const std::vector<std::uint32_t>& hole, const glm::vec3& normal, glm::vec3 facing) {
+  if (!(glm::length(facing) > 0)) return;
+  facing = glm::normalize(facing);
+  const glm::vec3 axis = glm::cross(normal, facing);
+  const float s = glm::length(axis), c = glm::dot(normal, facing);
+  if (s < 1e-6f || c < 0) return;  // already facing it, or asked to turn back over the tube
+  const glm::vec3 k = axis / s, away = glm::normalize(facing - normal * c);
+  std::uint32_t hinge = hole.front();
+  for (std::uint32_t v : hole)
+    if (glm::dot(skin.positions[v], away) > glm::dot(skin.positions[hinge], away)) hinge = v;
+  const glm::vec3 h = skin.positions[hinge];
+  for (std::uint32_t v : hole) {  // Rodrigues: p' = p c + (k x p) s + k (k . p)(1 - c)
+    const glm::vec3 p = skin.positions[v] - h;
+    skin.positions[v] = h + p * c + glm::cross(k, p) * s + k * glm::dot(k, p) * (1 - c);
+  }
+}
+
 }  // namespace
 
 SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot from, Slot neighbour,
@@ -43,27 +93,32 @@ SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot f
     out.error = "no " + std::string(slotName(from)) + " border of 4n vertices (n >= 3) to close with a socket";
     return out;
   }
-  const std::vector<std::uint32_t> loop = ring->loop;
-  const int n = int(loop.size()) / 4;
-  for (std::uint32_t v : loop)
+  const int n = int(ring->loop.size()) / 4;
+  for (std::uint32_t v : ring->loop)
     if (v >= skin.positions.size()) {
       out.error = "the " + std::string(slotName(from)) + " border names a vertex the skin lacks";
       return out;
     }
   // The ring's frame: centre, mean radius, outward normal (away from the skin's centroid).
   glm::vec3 c(0), centroid(0), normal(0);
-  for (std::uint32_t v : loop) c += skin.positions[v];
-  c /= float(loop.size());
+  const std::vector<std::uint32_t>& first = ring->loop;
+  for (std::uint32_t v : first) c += skin.positions[v];
+  c /= float(first.size());
   for (const glm::vec3& p : skin.positions) centroid += p;
   centroid /= float(skin.positions.size());
-  float radius = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    radius += glm::length(skin.positions[loop[i]] - c);
-    normal += glm::cross(skin.positions[loop[i]] - c, skin.positions[loop[(i + 1) % loop.size()]] - c);
-  }
-  radius /= float(loop.size());
+  for (std::size_t i = 0; i < first.size(); ++i)
+    normal += glm::cross(skin.positions[first[i]] - c, skin.positions[first[(i + 1) % first.size()]] - c);
   if (glm::dot(normal, c - centroid) < 0) normal = -normal;
   if (glm::length(normal) > 0) normal = glm::normalize(normal);
+  // The tube first (its rings tapering to the waist), then the band closes its last ring.
+  const std::vector<std::uint32_t> loop = drawOut(skin, first, c, normal, o.length, o.length > 0 ? o.waist : 1.0f);
+  const float waist = o.length > 0 ? 1.0f : o.waist;
+  c = glm::vec3(0);
+  for (std::uint32_t v : loop) c += skin.positions[v];
+  c /= float(loop.size());
+  float radius = 0;
+  for (std::uint32_t v : loop) radius += glm::length(skin.positions[v] - c);
+  radius /= float(loop.size());
   // Outer lattice point k is ring vertex k - n/2: the ring's first vertex (its dorsal one) falls
   // in the middle of a side, the grid's corners between the ring's axes.
   const std::vector<Cell> outer = perimeter(0, n), inner = perimeter(1, n - 2);
@@ -81,7 +136,7 @@ SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot f
     const double du = p.u - half, dv = p.v - half, m = std::max(std::fabs(du), std::fabs(dv));
     const glm::vec3 q = outerAt(perimeterParam(half + du * half / m, half + dv * half / m, n));
     at(p) = std::uint32_t(skin.positions.size());
-    skin.positions.push_back(c + o.waist * (q - c) + o.drop * radius * normal);
+    skin.positions.push_back(c + waist * (q - c) + o.drop * radius * normal);
   }
   // The band: every cell with a side on the outer square, wound against the skin's quads on the ring.
   const std::uint32_t e0 = at(outer[0]), e1 = at(outer[1]);
@@ -97,7 +152,8 @@ SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot f
     }
   ++skin.version;
   for (const Cell& p : inner) out.loop.push_back(at(p));
-  orderLikeRing(skin, out.loop, normal, o.up);
+  if (o.facing) turnHole(skin, out.loop, normal, *o.facing);
+  orderLikeRing(skin, out.loop, o.facing ? glm::normalize(*o.facing) : normal, o.up);
   borders.erase(ring);
   borders.push_back({neighbour, out.loop});
   out.ok = true;

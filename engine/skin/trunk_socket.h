@@ -5,9 +5,11 @@
 // closed the way the builder frames a neck hole in a chest's front cap: a ring of 4n vertices
 // closes with an n x n grid, and the grid without its inner (n-2) x (n-2) quads is a band of
 // 4(2n - 2) quads around a hole of 4(n - 2) vertices (24 -> 16 for n = 6), all quads. The hole is
-// the new border. Its vertices sit on the ring's own shape drawn in to `waist` of its size and
-// stood out of it by `drop` ring radii, so the band is a short tapering tube (a waist) rather
-// than a flat ledge.
+// the new border. Before it is closed the ring may be drawn out `length` metres along its outward
+// normal into a tube of rings about as far apart as the ring's edges are long (a waist, for the
+// lumbars a second chest brings), tapering to `waist` of its size; the hole's vertices sit on the
+// last ring's shape, drawn in to `waist` of it and stood out of it by `drop` ring radii, so the
+// band is a short tapering tube rather than a flat ledge.
 //
 // The new loop follows the ring convention of cutLimbSocket (engine/skin/limb_socket.h) for its
 // outward normal and `up`. Refused, with the skin unchanged, when the border is missing or its
@@ -15,6 +17,8 @@
 //
 // Cost: O(V + Q); deterministic.
 #pragma once
+
+#include <optional>
 
 #include <glm/vec3.hpp>
 
@@ -26,6 +30,11 @@ struct RingCapOptions {
   glm::vec3 up{0, 1, 0};  // the new border's dorsal direction
   float waist = 0.8f;     // the new border's size as a fraction of the ring's
   float drop = 0.15f;     // how far it stands out of the ring, in mean ring radii
+  float length = 0.0f;    // metres of tube drawn out of the ring first (0: none)
+  // The direction the hole should face (its outward normal), e.g. against the socket it will meet:
+  // the hole is turned to it about its point farthest back from that direction (so the band's
+  // far side stays where it is and the near side reaches out, never folding back over the tube).
+  std::optional<glm::vec3> facing;
 };
 
 // Closes the border of `skin` towards `from` with a band around a hole; the border is replaced

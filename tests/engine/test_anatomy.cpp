@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <string>
 
 #include "engine/anatomy.h"
@@ -100,10 +102,10 @@ TEST_CASE("the extra limb pair: instance 2 of the forelimb slots, hanging from t
     if (!isExtraSlot(s)) continue;
     ++extras;
     CHECK_FALSE(slotFromName(slotName(s)).has_value());  // never an animal's own part
-    CHECK(slotName(s) == std::string(slotName(baseSlot(s))) + "#2");
+    CHECK(slotName(s) == std::string(slotName(baseSlot(s))) + "#" + std::to_string(slotInstance(s)));
     const Slot up = *proximalSlot(s);
     CHECK(areNeighbours(s, up));
-    CHECK(borderKind(s, up) == borderKind(baseSlot(s), baseSlot(up)));
+    if (s != Slot::Chest2) CHECK(borderKind(s, up) == borderKind(baseSlot(s), baseSlot(up)));
     // It meets its own instance, or the one chest; never a primary limb.
     CHECK((isExtraSlot(up) || up == Slot::Chest));
     for (Slot n : neighbours(s)) CHECK((isExtraSlot(n) || n == Slot::Chest));
@@ -114,8 +116,33 @@ TEST_CASE("the extra limb pair: instance 2 of the forelimb slots, hanging from t
   CHECK(mirrorSlot(Slot::LtForearm2) == Slot::RtForearm2);
   CHECK(borderKind(Slot::Chest, Slot::LtUpperArm2) == BorderKind::Shoulder);
   CHECK_FALSE(areNeighbours(Slot::LtForearm2, Slot::LtUpperArm));
-  CHECK_FALSE(instanceSlot(Slot::Chest, 2).has_value());
+  CHECK_FALSE(instanceSlot(Slot::Chest, 3).has_value());
   CHECK_FALSE(instanceSlot(Slot::LtThigh, 2).has_value());
   // The chest's own list is its asset's borders: the 17-slot table.
   for (Slot n : neighbours(Slot::Chest)) CHECK_FALSE(isExtraSlot(n));
+}
+
+TEST_CASE("the second trunk: a chest, neck, head and arms standing on the chest's front", "[anatomy][trunk]") {
+  const std::vector<Slot> trunk{Slot::Chest2,      Slot::Neck2,      Slot::Head2,     Slot::LtUpperArm3, Slot::LtForearm3,
+                                Slot::LtManus3,    Slot::RtUpperArm3, Slot::RtForearm3, Slot::RtManus3};
+  for (Slot s : allPartSlots()) CHECK((slotTrunk(s) == 2) == (std::find(trunk.begin(), trunk.end(), s) != trunk.end()));
+  CHECK(*proximalSlot(Slot::Chest2) == Slot::Chest);
+  CHECK(*proximalSlot(Slot::Neck2) == Slot::Chest2);
+  CHECK(*proximalSlot(Slot::Head2) == Slot::Neck2);
+  CHECK(*proximalSlot(Slot::LtUpperArm3) == Slot::Chest2);
+  CHECK(*proximalSlot(Slot::RtManus3) == Slot::RtForearm3);
+  CHECK(*secondTrunkSlot(Slot::Neck) == Slot::Neck2);
+  CHECK(*secondTrunkSlot(Slot::LtManus) == Slot::LtManus3);
+  CHECK_FALSE(secondTrunkSlot(Slot::Abdomen).has_value());
+  CHECK(slotName(Slot::LtUpperArm3) == std::string("LtUpperArm#3"));
+  CHECK(*partSlotFromName("Chest#2") == Slot::Chest2);
+  // It stands on the chest's neck border; the second chest lists its own neck and arms.
+  CHECK(borderKind(Slot::Chest2, Slot::Chest) == BorderKind::NeckChest);
+  CHECK(isAttachedRoot(Slot::Chest2));
+  CHECK(isAttachedRoot(Slot::LtUpperArm2));
+  CHECK_FALSE(isAttachedRoot(Slot::LtUpperArm3));
+  CHECK(neighbours(Slot::Chest2) == std::vector<Slot>{Slot::Chest, Slot::Neck2, Slot::RtUpperArm3, Slot::LtUpperArm3});
+  CHECK_FALSE(areNeighbours(Slot::Neck2, Slot::Chest));
+  CHECK_FALSE(areNeighbours(Slot::LtUpperArm3, Slot::Chest));
+  CHECK(connectionAllowed(Slot::Chest2, Slot::Chest));
 }

@@ -13,6 +13,11 @@ namespace {
 const Slot kTrunk[] = {Slot::Chest2,      Slot::Neck2,      Slot::Head2,     Slot::LtUpperArm3, Slot::LtForearm3,
                        Slot::LtManus3,    Slot::RtUpperArm3, Slot::RtForearm3, Slot::RtManus3};
 
+// The torso's arms are turned out from its sides by this much as they arrive: hanging straight, a
+// man's hands on a horse come down beside its shoulders, into their skin; turned out, they clear
+// them, as an artist posing a centaur would turn them.
+constexpr float kArmSpreadDegrees = 12.0f;
+
 void removeSlots(Document& d, const std::vector<Slot>& slots) {
   auto gone = [&](Slot s) { return std::find(slots.begin(), slots.end(), s) != slots.end(); };
   d.parts.erase(std::remove_if(d.parts.begin(), d.parts.end(), [&](const PartPlacement& p) { return gone(p.slot); }),
@@ -73,6 +78,8 @@ CommandResult setSecondTrunk(EditorModel& m, const std::string& animal) {
     p.snap = true;  // onto its socket once connected, which this does below
     p.align = m.keepPosture ? SnapAlign::Posture : SnapAlign::Socket;
     if (s == Slot::Chest2) p.attach = LimbAttachment{Slot::Chest, AttachSite::Front};
+    if (slotRegion(s) == Region::UpperArm)  // about Z: the left arm out to +X, the right to -X
+      p.rotateDegrees.z = slotSide(s) == Side::Left ? kArmSpreadDegrees : -kArmSpreadDegrees;
     next.doc.parts.push_back(p);
   }
   for (Slot s : kTrunk) {
