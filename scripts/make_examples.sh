@@ -24,3 +24,5 @@ example sphinx lion --set Head=human --set Neck=human --scale Neck=0.5
 example minotaur human --set Head=bull --set Neck=bull --scale Neck=1.7
 # A Nile crocodile with a fruit bat's membrane wings on its back.
 example dragon crocodile --set Wings=bat
+# A horse with a man's torso, arms, neck and head standing on its chest's front in place of its neck.
+example centaur horse --set Torso=human
