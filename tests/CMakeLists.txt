@@ -61,6 +61,7 @@ add_executable(test_app
   app/test_cache_truth.cpp
   app/test_size_match.cpp
   app/test_extra_pair.cpp
+  app/test_second_trunk_model.cpp
 )
 target_include_directories(test_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_app PRIVATE BM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -88,6 +89,9 @@ set_tests_properties(gui_editor PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRU
 add_test(NAME gui_wings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_wings_test.sh $<TARGET_FILE:beastmaster>
   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_wings_out)
 set_tests_properties(gui_wings PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
+add_test(NAME gui_centaur COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_centaur_test.sh $<TARGET_FILE:beastmaster>
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_centaur_out)
+set_tests_properties(gui_centaur PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
 # The desktop's file dialog from the window: no portal on the bus, so the real zenity.
 add_test(NAME gui_native_dialogs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_native_dialogs_test.sh
   $<TARGET_FILE:beastmaster> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_native_out)
@@ -375,7 +379,7 @@ catch_discover_tests(test_builder PROPERTIES LABELS builder)
 
 # The bone rules on the shipped animals (reads assets/animals through io).
 add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp engine/creature/test_joints_hold.cpp
-  engine/creature/test_extra_limbs.cpp)
+  engine/creature/test_extra_limbs.cpp engine/creature/test_second_trunk.cpp)
 target_include_directories(test_rules_animals PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals"
   BM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")

@@ -113,11 +113,11 @@ void wholeAnimalCombo(EditorApp& app) {
 
 // The back pair (wings, issue 13 item 4): a combo that adds, swaps or removes a second forelimb
 // pair on the chest's back, and while it is there its six selectors, left side first.
-constexpr float kBackPairComboWidth = 190;
+constexpr float kBackPairComboWidth = 170;  // with the front trunk's combo beside it on one row
 const Slot kBackPair[] = {Slot::LtUpperArm2, Slot::LtForearm2, Slot::LtManus2,
                           Slot::RtUpperArm2, Slot::RtForearm2, Slot::RtManus2};
 
-// Draws the back pair from `y` down; returns the height used.
+// Draws the back pair from `y` down; returns the height used (its combo's row and its selectors).
 float backPair(EditorApp& app, float y) {
   ImVec2 win = ImGui::GetWindowPos();
   ImGui::SetCursorScreenPos(ImVec2(win.x + 8, y + 3));
@@ -158,16 +158,21 @@ const Slot kFrontTrunk[] = {Slot::Chest2,      Slot::Neck2,      Slot::Head2,
                             Slot::LtUpperArm3, Slot::LtForearm3, Slot::LtManus3,
                             Slot::RtUpperArm3, Slot::RtForearm3, Slot::RtManus3};
 
-// Draws the front trunk from `y` down; returns the height used.
-float frontTrunk(EditorApp& app, float y) {
+// The front trunk's combo sits beside the back pair's, on its row, from this x.
+constexpr float kFrontTrunkX = 336;
+constexpr float kFrontTrunkComboWidth = 130;
+
+// Draws the front trunk's combo at `comboY` and, while it is there, its selectors from
+// `selectorsY` down; returns the selectors' height.
+float frontTrunk(EditorApp& app, float comboY, float selectorsY) {
   ImVec2 win = ImGui::GetWindowPos();
-  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, y + 3));
+  ImGui::SetCursorScreenPos(ImVec2(win.x + kFrontTrunkX, comboY + 3));
   ImGui::TextUnformatted("Front trunk (centaur)");
   ImGui::SameLine();
   const std::string current = secondTrunkAnimal(app.model);
   std::string preview = "None";
   if (!current.empty()) preview = animalDisplayName(&app.lib.library, current);
-  ImGui::SetNextItemWidth(kBackPairComboWidth);
+  ImGui::SetNextItemWidth(kFrontTrunkComboWidth);
   if (ImGui::BeginCombo("##fronttrunk", preview.c_str(), ImGuiComboFlags_HeightLarge)) {
     if (ImGui::Selectable("None", current.empty())) reportResult(app, setSecondTrunk(app.model, ""));
     app.recordItem("fronttrunk:None");
@@ -186,10 +191,10 @@ float frontTrunk(EditorApp& app, float y) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("A second chest with its neck, head and arms on the chest's front, in place of its neck and "
                       "head: a man's torso on a horse for a centaur. None removes it");
-  if (current.empty()) return kRow;
+  if (current.empty()) return 0;
   for (std::size_t i = 0; i < std::size(kFrontTrunk); ++i)
-    selector(app, kFrontTrunk[i], 4 + float(i % 3) * (kColumnWidth + 40), y + kRow * (1 + float(i / 3)), false);
-  return kRow * 4;
+    selector(app, kFrontTrunk[i], 4 + float(i % 3) * (kColumnWidth + 40), selectorsY + kRow * float(i / 3), false);
+  return kRow * 3;
 }
 
 }  // namespace
@@ -211,7 +216,7 @@ void drawPartSelectors(EditorApp& app) {
   for (std::size_t i = 0; i < std::size(kRightColumn); ++i)
     selector(app, kRightColumn[i], Layout::kPanelWidth - kColumnWidth - 4, kTop + i * kRow, true);
   const float pair = backPair(app, kTop + 9 * kRow + 4);
-  const float trunk = frontTrunk(app, kTop + 9 * kRow + 4 + pair);
+  const float trunk = frontTrunk(app, kTop + 9 * kRow + 4, kTop + 9 * kRow + 4 + pair);
   ImGui::SetCursorScreenPos(ImVec2(win.x + 8, kTop + 9 * kRow + 4 + pair + trunk));
 }
 

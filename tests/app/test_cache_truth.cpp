@@ -14,6 +14,7 @@
 
 #include "app/editor/model/connect_commands.h"
 #include "app/editor/model/extra_pair.h"
+#include "app/editor/model/second_trunk.h"
 #include "app/editor/model/part_commands.h"
 #include "app/editor/model/whole_animal.h"
 #include "engine/creature/evaluate.h"
@@ -125,7 +126,11 @@ struct Driver {
       case 10: undo(m); break;
       case 11: redo(m); break;
       case 12: m.mirror = !m.mirror; break;
-      case 13: if (pick(2) == 0) setExtraPair(m, pick(3) == 0 ? std::string() : anyAnimal()); else transform(); break;
+      case 13:
+        if (const int k = pick(3); k == 0) setExtraPair(m, pick(3) == 0 ? std::string() : anyAnimal());
+        else if (k == 1) setSecondTrunk(m, pick(3) == 0 ? std::string() : anyAnimal());
+        else transform();
+        break;
       default: if (pick(3) == 0) placeWholeAnimal(m, anyAnimal()); else transform(); break;
     }
   }

@@ -163,6 +163,39 @@ TEST_CASE("a document with an extra limb pair is written as version 2 and reads 
   CHECK(readJson(file)["version"] == 1);
 }
 
+TEST_CASE("a document with a second trunk (the centaur example) reads, writes and reads back equal as version 2",
+          "[io][document][trunk]") {
+  TempDir tmp;
+  io::LoadedDocument ex = io::loadDocument(fs::path(BM_TEST_DATA) / "../../assets/examples/centaur.beast.json");
+  INFO(dump(ex.problems));
+  REQUIRE(ex.problems.empty());
+  const Document& d = ex.document;
+  REQUIRE(d.find(Slot::Chest2));
+  CHECK(d.find(Slot::Chest2)->attach == LimbAttachment{Slot::Chest, AttachSite::Front});
+  for (Slot s : {Slot::Neck2, Slot::Head2, Slot::LtUpperArm3, Slot::RtManus3}) CHECK(d.find(s));
+  CHECK_FALSE(d.find(Slot::Neck));
+  const fs::path file = tmp.path / "c.beast.json";
+  REQUIRE(io::saveDocument(file, d).ok);
+  const Json j = readJson(file);
+  CHECK(j["version"] == 2);
+  bool front = false;
+  for (const Json& p : j["parts"])
+    if (p["slot"] == "Chest#2") front = p["attach"] == Json{{"to", "Chest"}, {"site", "front"}};
+  CHECK(front);
+  io::LoadedDocument back = io::loadDocument(file);
+  INFO(dump(back.problems));
+  REQUIRE(back.problems.empty());
+  CHECK(back.document == d);
+  // A second trunk's slot in a version 1 document is refused, naming the field.
+  Json old = j;
+  old["version"] = 1;
+  for (Json& p : old["parts"]) p.erase("attach");
+  writeJson(file, old);
+  io::LoadedDocument refused = io::loadDocument(file);
+  REQUIRE_FALSE(refused.problems.empty());
+  CHECK(refused.problems.front().field.rfind("parts[", 0) == 0);
+}
+
 TEST_CASE("extra limb fields are refused where they do not belong, naming the field", "[io][document][extra]") {
   TempDir tmp;
   const fs::path file = tmp.path / "w.beast.json";
@@ -189,7 +222,7 @@ TEST_CASE("extra limb fields are refused where they do not belong, naming the fi
     field = "parts[2].attach.site";
   }
   SECTION("an instance that does not exist") {
-    j["parts"][2]["slot"] = "LtUpperArm#3";
+    j["parts"][2]["slot"] = "LtUpperArm#4";
     field = "parts[2].slot";
   }
   SECTION("a version newer than this build") {

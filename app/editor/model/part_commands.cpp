@@ -210,6 +210,11 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal, cons
       removeSlot(next, s);
       continue;
     }
+    // The chest's neck border is the second trunk's socket (app/editor/model/second_trunk.h).
+    if (s == Slot::Neck && next.doc.find(Slot::Chest2))
+      return {false, "the chest's front carries the second trunk: set Front trunk (centaur) to None for a Neck"};
+    if (s == Slot::Chest2 && next.doc.find(Slot::Neck))
+      return {false, "the second chest stands where the Neck is: choose it in Front trunk (centaur), which removes the neck"};
     if (!m.library->part(animal, s)) {
       const Animal* a = m.library->find(animal);
       return {false, a ? "the " + a->info.name + " has no " + slotDisplayName(s)

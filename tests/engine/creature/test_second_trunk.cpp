@@ -171,3 +171,24 @@ TEST_CASE("a centaur: a man's torso on a horse's front, closed welded skin, ever
   CHECK(centre(Slot::LtManus3).x > 0);
   CHECK(centre(Slot::RtManus3).x < 0);
 }
+
+TEST_CASE("a second chest needs its front site and an empty Neck slot; the document check names the field",
+          "[trunk][document][animals]") {
+  Document d = centaur("horse", "human");
+  REQUIRE(checkDocument(lib(), d).empty());
+  auto fields = [&](const Document& x) {
+    std::vector<std::string> out;
+    for (const DocumentProblem& p : checkDocument(lib(), x)) out.push_back(p.field);
+    return out;
+  };
+  const std::size_t chest2 = std::size_t(d.find(Slot::Chest2) - d.parts.data());
+  Document back = d;
+  back.find(Slot::Chest2)->attach->site = AttachSite::Back;
+  CHECK(fields(back) == std::vector<std::string>{"parts[" + std::to_string(chest2) + "].attach.site"});
+  Document noAttach = d;
+  noAttach.find(Slot::Chest2)->attach.reset();
+  CHECK(fields(noAttach) == std::vector<std::string>{"parts[" + std::to_string(chest2) + "].attach"});
+  Document neck = d;
+  neck.parts.push_back({Slot::Neck, "horse"});
+  CHECK(fields(neck) == std::vector<std::string>{"parts[" + std::to_string(chest2) + "].slot"});
+}
