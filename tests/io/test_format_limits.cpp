@@ -151,24 +151,24 @@ TEST_CASE("10,000 duplicate connections are checked in linear time and reported 
   REQUIRE(problems.back().message.find("and 9949 more problem(s)") != std::string::npos);
 }
 
-TEST_CASE("a document holds at most 22 connections and 23 parts", "[io][limits]") {
+TEST_CASE("a document holds at most 31 connections and 32 parts (the second trunk's included)", "[io][limits]") {
   TempDir tmp;
   fs::path file = tmp.path / "d.beast.json";
   Json doc = {{"format", "beastmaster-creature"}, {"version", 1}, {"parts", Json::array()}};
-  for (int i = 0; i < 22; ++i) doc["connections"].push_back({{"out", "Neck"}, {"in", "Chest"}});
+  for (int i = 0; i < 31; ++i) doc["connections"].push_back({{"out", "Neck"}, {"in", "Chest"}});
   writeJson(file, doc);
   REQUIRE(io::loadDocument(file).problems.empty());  // duplicates are checkDocument's to report
   doc["connections"].push_back({{"out", "Neck"}, {"in", "Chest"}});
   writeJson(file, doc);
-  REQUIRE_ERROR(io::loadDocument(file).problems, "d.beast.json", "connections", "23 entries; expected at most 22");
+  REQUIRE_ERROR(io::loadDocument(file).problems, "d.beast.json", "connections", "32 entries; expected at most 31");
 
   doc.erase("connections");
-  for (int i = 0; i < 23; ++i) doc["parts"].push_back({{"slot", "Chest"}, {"animal", "x"}});
+  for (int i = 0; i < 32; ++i) doc["parts"].push_back({{"slot", "Chest"}, {"animal", "x"}});
   writeJson(file, doc);
   REQUIRE_FALSE(io::hasErrors(io::loadDocument(file).problems));
   doc["parts"].push_back({{"slot", "Chest"}, {"animal", "x"}});
   writeJson(file, doc);
-  REQUIRE_ERROR(io::loadDocument(file).problems, "d.beast.json", "parts", "24 entries; expected at most 23");
+  REQUIRE_ERROR(io::loadDocument(file).problems, "d.beast.json", "parts", "33 entries; expected at most 32");
 }
 
 TEST_CASE("a document file is read up to 1 MiB and refused past it", "[io][limits]") {
