@@ -58,7 +58,7 @@ PartState instantiatePart(const PartAsset& asset, const PartPlacement& p) {
   for (const Bone& b : asset.bones)
     s.bones.push_back({static_cast<std::uint32_t>(s.bones.size()), b.name, &b, b.mesh, false});
   s.locators = asset.locators;
-  s.pivot = partPivot(asset);
+  s.pivot = partPivot(asset, p.slot);
   s.transform(placementMatrix(p, s.pivot));
   return s;
 }
@@ -129,7 +129,9 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
     // Still in asset space: an extra pair's part takes its slot (and an upper arm its scapula),
     // and the chest gets its sockets for the extra upper arms. A socket that finds no place is
     // missing: the extra arm's connection then reports the border it lacks.
-    if (isExtraSlot(p.slot)) adoptExtraSlot(*part, p.slot, lib.part(p.animal, Slot::Chest));
+    if (isExtraSlot(p.slot))
+      adoptExtraSlot(*part, p.slot, lib.part(p.animal, Slot::Chest), lib.part(p.animal, Slot::Abdomen),
+                     p.slot == Slot::Chest2 ? secondTrunkSocketFacing(lib, doc) : std::nullopt);
     if (p.slot == Slot::Chest && doc.hasExtraParts()) cutExtraSockets(*part, doc);
     out.parts[static_cast<int>(p.slot)] = std::move(part);
   }
@@ -165,7 +167,7 @@ PartPlacement withoutSnap(const PartPlacement& p, const PartAsset& asset, const 
   glm::extractEulerAngleZYX(glm::mat4(r), z, y, x);  // r = Rz(z) Ry(y) Rx(x), as placementMatrix
   out.rotateDegrees = glm::degrees(glm::vec3(x, y, z));
   out.scale = s;
-  const glm::vec3 pivot = partPivot(asset);
+  const glm::vec3 pivot = partPivot(asset, p.slot);
   out.translate = glm::vec3(placement[3]) - pivot + a * pivot;
   return out;
 }

@@ -2,6 +2,7 @@
 #include "engine/text.h"
 #include "engine/rig/joints.h"
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -125,7 +126,8 @@ struct Builder {
 
   // A part's vertebrae of the given bases, in series order (ascending index, sacral bones first).
   std::vector<const BoneState*> vertebrae(Slot s, bool tail) const {
-    std::vector<std::pair<std::pair<int, int>, const BoneState*>> found;
+    // Series in spine order (a second chest carries its lumbars after its thoracics), then by number.
+    std::vector<std::pair<std::array<int, 3>, const BoneState*>> found;
     const PartState* p = state.part(s);
     if (!p) return {};
     for (const BoneState& b : p->bones) {
@@ -135,7 +137,7 @@ struct Builder {
       if (isTail != tail) continue;
       const bool sacral = n->base == BoneBase::Sacrum || n->base == BoneBase::Synsacrum;
       const int order = n->base == BoneBase::Pygostyle ? std::numeric_limits<int>::max() : n->index;
-      found.push_back({{sacral ? 0 : 1, order}, &b});
+      found.push_back({{sacral ? 0 : 1, int(n->base), order}, &b});
     }
     std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<const BoneState*> out;
@@ -169,8 +171,9 @@ void Builder::buildSpine() {
     chains.spine.push_back(parent);
   }
   // Rear to front: the abdomen's sacrum then lumbars, the thoracics, the cervicals, each series
-  // from its highest number (vertebrae are numbered from the head).
-  for (Slot s : {Slot::Abdomen, Slot::Chest, Slot::Neck}) {
+  // from its highest number (vertebrae are numbered from the head); a second trunk's (a centaur's)
+  // thoracics and cervicals continue from the first chest's front, where its neck would be.
+  for (Slot s : {Slot::Abdomen, Slot::Chest, Slot::Neck, Slot::Chest2, Slot::Neck2}) {
     std::vector<const BoneState*> v = vertebrae(s, false);  // sacral bones first, then by number
     auto firstSeries = std::find_if(v.begin(), v.end(), [](const BoneState* b) {
       auto n = parseBoneName(b->name);
@@ -199,14 +202,16 @@ void Builder::buildTail() {
 }
 
 void Builder::buildHead() {
-  const BoneState* skull = bone(Slot::Head, "Skull");
-  const BoneState* jaw = bone(Slot::Head, "Mandible");
+  // A centaur's head is its second trunk's (its first chest has no neck).
+  const Slot head = state.part(Slot::Head) ? Slot::Head : Slot::Head2;
+  const BoneState* skull = bone(head, "Skull");
+  const BoneState* jaw = bone(head, "Mandible");
   int parent = chains.spine.empty() ? -1 : chains.spine.back();
   if (skull) {
-    parent = add(Slot::Head, skull, boneEnds(*skull, false), parent);
+    parent = add(head, skull, boneEnds(*skull, false), parent);
     chains.spine.push_back(parent);
   }
-  if (jaw) chains.jaw = add(Slot::Head, jaw, boneEnds(*jaw, false), parent);
+  if (jaw) chains.jaw = add(head, jaw, boneEnds(*jaw, false), parent);
 }
 
 void Builder::buildShoulders() {
