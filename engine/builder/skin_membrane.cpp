@@ -5,6 +5,7 @@
 #include "engine/builder/skin_detail.h"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -202,60 +203,33 @@ std::vector<Station> membraneHand(const LimbSpec& l, const Station& wrist, const
   return st;
 }
 
-void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vector<Bone>& manusBones) {
-  const DigitSpec* thumb = nullptr;
-  for (const DigitSpec& dg : l.digits)
-    if (dg.digit == 1) thumb = &dg;
-  if (!thumb) return;
-  const DigitLine dl = digitLine(*thumb, manusBones);
-  if (dl.points.size() < 2) return;
-  QuadMesh& m = b.mesh;
-  // The two quads either side of the leading edge's vertex (0), in the span where the thumb's
-  // metacarpal leaves the edge.
-  const int n = hand.ringSize();
-  int span = 0;
-  float nearest = 1e30f;
-  for (int r = 0; r + 1 < static_cast<int>(hand.rings.size()); ++r) {
-    const glm::vec3 mid = 0.5f * (m.positions[hand.rings[static_cast<std::size_t>(r)][0]] +
-                                  m.positions[hand.rings[static_cast<std::size_t>(r + 1)][0]]);
-    const float d = glm::length(mid - dl.points[1]);
-    if (d < nearest) nearest = d, span = r;
-  }
-  const std::vector<std::uint32_t> faces = tubeFaces(m, hand, span, 1, n - 1, 2);
-  const VertexLoop &edgeA = hand.rings[static_cast<std::size_t>(span)], &edgeB = hand.rings[static_cast<std::size_t>(span + 1)];
-  auto verts = [&]() {
-    std::vector<std::uint32_t> vs;
-    for (std::uint32_t q : faces) vs.insert(vs.end(), m.quads[q].begin(), m.quads[q].end());
-    std::sort(vs.begin(), vs.end());
-    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
-    return vs;
-  };
-  auto centre = [&](const std::vector<std::uint32_t>& vs) {
-    glm::vec3 c(0);
-    for (std::uint32_t v : vs) c += m.positions[v];
-    return c / static_cast<float>(vs.size());
-  };
-  std::vector<std::uint32_t> vs = verts();
-  glm::vec3 c = centre(vs);
+namespace {
+
+// The patch the thumb is lifted out of, as it rises step by step: its quads, their vertices,
+// centre and width, and the way it faces.
+struct ThumbPatch {
+  Builder& b;
+  std::vector<std::uint32_t> faces, vs;
+  glm::vec3 c{0}, facing{0};
   float width = 0;
-  for (std::uint32_t v : vs) width += 2 * glm::length(m.positions[v] - c);
-  width /= static_cast<float>(vs.size());
-  // The patch faces the way of the leading edge (its two long quads' normals mostly cancel).
-  glm::vec3 facing = glm::normalize(0.5f * (m.positions[edgeA[0]] + m.positions[edgeB[0]]) - c);
-  // The thumb's root is at least as thick as the membrane it leaves (a thinner one would dip its
-  // walls into the membrane's faces), and at least kThumbOverBone times its bone.
-  const glm::vec3 edgeDir = m.positions[edgeB[0]] - m.positions[edgeA[0]];
-  const glm::vec3 across = glm::normalize(glm::cross(edgeDir, facing));
-  float thick = 0;
-  for (std::uint32_t v : vs) thick = std::max(thick, 2 * std::fabs(glm::dot(m.positions[v] - c, across)));
-  const float root = std::max(kThumbOverBone * 2 * dl.radius, kThumbOverMembrane * thick);
-  // Along the thumb's joints, then on past the last one to the claw's point.
-  std::vector<glm::vec3> targets(dl.points.begin() + 1, dl.points.end());
-  const glm::vec3 last = dl.points.back(), before = dl.points[dl.points.size() - 2];
-  targets.push_back(last + glm::normalize(last - before) * (kThumbClaw * root));
-  // One step of the thumb: the patch lifted to `to` (or by `along` metres the way it faces),
-  // its top turned that way and set round, `want` wide.
-  auto lift = [&](const glm::vec3& dir, float distance, float want) {
+
+  ThumbPatch(Builder& builder, std::vector<std::uint32_t> quads) : b(builder), faces(std::move(quads)) {}
+  std::vector<std::uint32_t> verts() const {
+    std::vector<std::uint32_t> out;
+    for (std::uint32_t q : faces) out.insert(out.end(), b.mesh.quads[q].begin(), b.mesh.quads[q].end());
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  glm::vec3 centre(const std::vector<std::uint32_t>& of) const {
+    glm::vec3 sum(0);
+    for (std::uint32_t v : of) sum += b.mesh.positions[v];
+    return sum / static_cast<float>(of.size());
+  }
+  // One step of the thumb: the patch lifted `distance` along `dir`, its top turned that way and
+  // set round, `want` wide. False when the extrusion made nothing.
+  bool lift(const glm::vec3& dir, float distance, float want) {
+    QuadMesh& m = b.mesh;
     ExtrudeOptions e;
     e.direction = dir;
     e.distance = distance;
@@ -274,19 +248,66 @@ void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vecto
     c = cNow;
     width = want;
     return true;
-  };
+  }
+};
+
+// The span of the hand's tube where the thumb's metacarpal leaves the leading edge (ring vertex 0).
+int thumbSpan(const QuadMesh& m, const Tube& hand, const glm::vec3& metacarpalEnd) {
+  int span = 0;
+  float nearest = 1e30f;
+  for (int r = 0; r + 1 < static_cast<int>(hand.rings.size()); ++r) {
+    const glm::vec3 mid = 0.5f * (m.positions[hand.rings[static_cast<std::size_t>(r)][0]] +
+                                  m.positions[hand.rings[static_cast<std::size_t>(r + 1)][0]]);
+    const float d = glm::length(mid - metacarpalEnd);
+    if (d < nearest) nearest = d, span = r;
+  }
+  return span;
+}
+
+}  // namespace
+
+void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vector<Bone>& manusBones) {
+  const DigitSpec* thumb = nullptr;
+  for (const DigitSpec& dg : l.digits)
+    if (dg.digit == 1) thumb = &dg;
+  if (!thumb) return;
+  const DigitLine dl = digitLine(*thumb, manusBones);
+  if (dl.points.size() < 2) return;
+  QuadMesh& m = b.mesh;
+  // The two quads either side of the leading edge's vertex (0), in the span where the thumb's
+  // metacarpal leaves the edge.
+  const int span = thumbSpan(m, hand, dl.points[1]);
+  ThumbPatch tp(b, tubeFaces(m, hand, span, 1, hand.ringSize() - 1, 2));
+  const VertexLoop &edgeA = hand.rings[static_cast<std::size_t>(span)], &edgeB = hand.rings[static_cast<std::size_t>(span + 1)];
+  tp.vs = tp.verts();
+  tp.c = tp.centre(tp.vs);
+  for (std::uint32_t v : tp.vs) tp.width += 2 * glm::length(m.positions[v] - tp.c);
+  tp.width /= static_cast<float>(tp.vs.size());
+  // The patch faces the way of the leading edge (its two long quads' normals mostly cancel).
+  tp.facing = glm::normalize(0.5f * (m.positions[edgeA[0]] + m.positions[edgeB[0]]) - tp.c);
+  // The thumb's root is at least as thick as the membrane it leaves (a thinner one would dip its
+  // walls into the membrane's faces), and at least kThumbOverBone times its bone.
+  const glm::vec3 edgeDir = m.positions[edgeB[0]] - m.positions[edgeA[0]];
+  const glm::vec3 across = glm::normalize(glm::cross(edgeDir, tp.facing));
+  float thick = 0;
+  for (std::uint32_t v : tp.vs) thick = std::max(thick, 2 * std::fabs(glm::dot(m.positions[v] - tp.c, across)));
+  const float root = std::max(kThumbOverBone * 2 * dl.radius, kThumbOverMembrane * thick);
+  // Along the thumb's joints, then on past the last one to the claw's point.
+  std::vector<glm::vec3> targets(dl.points.begin() + 1, dl.points.end());
+  const glm::vec3 last = dl.points.back(), before = dl.points[dl.points.size() - 2];
+  targets.push_back(last + glm::normalize(last - before) * (kThumbClaw * root));
   // First straight out of the leading edge, clear of the membrane, then along the joints.
   // The base leans halfway from the edge's way to the thumb's.
-  const float toEdge = glm::dot(0.5f * (m.positions[edgeA[0]] + m.positions[edgeB[0]]) - c, facing);
-  const glm::vec3 baseDir = glm::normalize(facing + glm::normalize(dl.points.back() - dl.points[1]));
-  if (!lift(baseDir, (toEdge + kThumbBase * root) / std::max(glm::dot(baseDir, facing), 0.3f), root)) return;
+  const float toEdge = glm::dot(0.5f * (m.positions[edgeA[0]] + m.positions[edgeB[0]]) - tp.c, tp.facing);
+  const glm::vec3 baseDir = glm::normalize(tp.facing + glm::normalize(dl.points.back() - dl.points[1]));
+  if (!tp.lift(baseDir, (toEdge + kThumbBase * root) / std::max(glm::dot(baseDir, tp.facing), 0.3f), root)) return;
   for (std::size_t k = 0; k < targets.size(); ++k) {
     const glm::vec3 to = targets[k];
-    if (glm::dot(to - c, facing) <= kThumbBase * root * 0.5f) continue;  // behind the thumb's base
+    if (glm::dot(to - tp.c, tp.facing) <= kThumbBase * root * 0.5f) continue;  // behind the thumb's base
     const bool point = k + 1 == targets.size();
     const float want = point ? kThumbClaw * root : root * (1.0f - 0.4f * static_cast<float>(k + 1) / static_cast<float>(targets.size()));
-    const glm::vec3 dir = glm::normalize(to - c);
-    if (!lift(dir, glm::dot(to - c, dir), want)) return;
+    const glm::vec3 dir = glm::normalize(to - tp.c);
+    if (!tp.lift(dir, glm::dot(to - tp.c, dir), want)) return;
   }
 }
 
