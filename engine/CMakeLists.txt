@@ -20,6 +20,7 @@ add_library(bm_engine STATIC
   creature/extra_limbs.cpp
   creature/pairing.cpp
   creature/placement.cpp
+  creature/proportions.cpp
   creature/size_match.cpp
   creature/stand.cpp
   rig/bone_frame.cpp
@@ -38,13 +39,16 @@ add_library(bm_engine STATIC
   rules/second_trunk.cpp
   rules/follow_rules.cpp
   rules/frames.cpp
+  rules/limb_length.cpp
   rules/limb_stretch.cpp
   rules/manus_pes.cpp
   rules/pelvis_stretch.cpp
   rules/rib_stretch.cpp
   rules/sagittal_shift.cpp
   rules/spine_curve.cpp
+  rules/spine_length.cpp
   rules/vertebra_curve.cpp
+  skin/axis_warp.cpp
   skin/creature_surface.cpp
   skin/cut_rings.cpp
   skin/enclose_bones.cpp

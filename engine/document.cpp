@@ -10,8 +10,11 @@ namespace bm {
 
 bool PartPlacement::operator==(const PartPlacement& o) const {
   return slot == o.slot && animal == o.animal && snap == o.snap && align == o.align && translate == o.translate &&
-         rotateDegrees == o.rotateDegrees && scale == o.scale && attach == o.attach;
+         rotateDegrees == o.rotateDegrees && scale == o.scale && length == o.length &&
+         thickness == o.thickness && attach == o.attach;
 }
+
+bool takesProportions(Slot s) { return slotRegion(s) != Region::Head; }
 
 std::string_view attachSiteName(AttachSite s) {
   switch (s) {
@@ -73,6 +76,15 @@ void checkPlacement(const PartPlacement& p, const std::string& field, std::vecto
   if (!(p.scale >= kMinScale && p.scale <= kMaxScale))
     out.push_back({field + ".scale", "scale " + number(p.scale) + "; expected " + number(kMinScale) + " to " +
                                          number(kMaxScale)});
+  for (const auto& [v, name] : {std::pair{p.length, "length"}, std::pair{p.thickness, "thickness"}}) {
+    if (!(v >= kMinProportion && v <= kMaxProportion))
+      out.push_back({field + "." + name, std::string(name) + " " + number(v) + "; expected " +
+                                             number(kMinProportion) + " to " + number(kMaxProportion)});
+    else if (v != 1.0f && !takesProportions(p.slot))
+      out.push_back({field + "." + name, std::string(name) + " " + number(v) + " on the " +
+                                             std::string(slotName(p.slot)) +
+                                             ": the skull never deforms (thesis 3.2.3.4); scale the head instead"});
+  }
 }
 
 void checkHold(const UnlinkHold& h, const std::string& field, std::vector<DocumentProblem>& out) {

@@ -24,6 +24,11 @@ namespace bm {
 inline constexpr float kMaxTranslateMetres = 1000.0f;  // |translate| per axis: 100 times the largest animal
 inline constexpr float kMinScale = 0.001f;             // a millimetre bone would shrink under float precision
 inline constexpr float kMaxScale = 1000.0f;            // with kMaxTranslateMetres keeps parts within 1e6 m
+// Length and thickness factors per part (issue 13 item 2): a quarter to four times, the span of
+// the animals' own proportions (a giraffe's neck is about four dog necks for its body); beyond it
+// the allometric fit is extrapolated far past its data (engine/rules/allometry.h).
+inline constexpr float kMinProportion = 0.25f;
+inline constexpr float kMaxProportion = 4.0f;
 inline constexpr float kMaxRotateDegrees = 36000.0f;   // |rotate| per axis: a hundred turns; the editor keeps +-180
 inline constexpr float kMaxHoldEntry = 1e7f;  // |entry| of a hold matrix: placements within the limits above stay under 2e5
 inline constexpr std::size_t kMaxDocumentParts = kPartSlotCount;  // one per slot, the extra pair's included
@@ -49,6 +54,9 @@ enum class AttachSite : std::uint8_t {
 std::string_view attachSiteName(AttachSite s);
 std::optional<AttachSite> attachSiteFromName(std::string_view name);
 
+// Whether a part of this slot takes length and thickness factors: every slot but the head.
+bool takesProportions(Slot s);
+
 struct LimbAttachment {
   Slot to = Slot::Chest;
   AttachSite site = AttachSite::Back;
@@ -63,6 +71,11 @@ struct PartPlacement {
   glm::vec3 translate{0};        // metres
   glm::vec3 rotateDegrees{0};    // about X, then Y, then Z
   float scale = 1.0f;            // uniform, about the pivot
+  // Length along the part's axis and thickness across it (docs/formats.md, "Length and
+  // thickness"), driving the bone rules (engine/creature/proportions.h); 1: the part as its animal
+  // has it. The head has neither (the skull never deforms).
+  float length = 1.0f;
+  float thickness = 1.0f;
   // The extra pair's upper arms (site back) and the second trunk's chest (site front) only, and
   // required there: where the part hangs.
   std::optional<LimbAttachment> attach{};

@@ -401,7 +401,7 @@ catch_discover_tests(test_builder PROPERTIES LABELS builder)
 
 # The bone rules on the shipped animals (reads assets/animals through io).
 add_executable(test_rules_animals engine/rules/test_rules_on_animals.cpp engine/creature/test_joints_hold.cpp
-  engine/creature/test_extra_limbs.cpp engine/creature/test_second_trunk.cpp)
+  engine/creature/test_extra_limbs.cpp engine/creature/test_second_trunk.cpp engine/creature/test_proportions.cpp)
 target_include_directories(test_rules_animals PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_rules_animals PRIVATE BM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/animals"
   BM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")

@@ -6,9 +6,11 @@
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtx/euler_angles.hpp>
 
 #include "engine/creature/extra_limbs.h"
+#include "engine/creature/proportions.h"
 
 namespace bm {
 
@@ -140,17 +142,30 @@ void placeParts(const Library& lib, const Document& doc, CreatureState& out) {
   // its first connection; that part is placed first, so a chain of snapping parts (an eagle's
   // head and neck on a dog) ends up on the trunk whatever order the connections come in.
   std::array<int, kPartSlotCount> state{};  // 0 not yet, 1 being placed, 2 placed
+  // Length and thickness (proportions.h): how far each part's borders moved, and how far a part
+  // that does not snap was carried by the parts it hangs from (a head at the end of a longer neck).
+  std::array<std::vector<std::pair<Slot, glm::vec3>>, kPartSlotCount> borderMoves;
+  std::array<glm::vec3, kPartSlotCount> ride{};
   std::function<void(Slot)> finish = [&](Slot s) {
     const int i = static_cast<int>(s);
     if (state[i] != 0 || !out.parts[i]) return;
     state[i] = 1;
     const PartPlacement* p = doc.find(s);
-    if (p->snap)
-      if (const std::optional<Slot> other = snapTarget(lib, doc, s)) {
-        finish(*other);  // a part in the middle of being placed (a cycle) is taken as it is
-        out.edit(s)->transform(snapTransform(*out.part(s), *out.part(*other), p->align));
-      }
+    const std::optional<Slot> other = p->snap ? snapTarget(lib, doc, s) : std::nullopt;
+    if (other) {
+      finish(*other);  // a part in the middle of being placed (a cycle) is taken as it is
+      out.edit(s)->transform(snapTransform(*out.part(s), *out.part(*other), p->align));
+    }
     out.edit(s)->transform(placementMatrix(*p, out.part(s)->pivot));
+    if (const std::optional<Slot> prox = proximalSlot(s); !other && prox && out.part(*prox)) {
+      finish(*prox);
+      ride[i] = ride[static_cast<int>(*prox)];
+      for (const auto& [to, d] : borderMoves[static_cast<int>(*prox)])
+        if (to == s) ride[i] += d;
+      if (ride[i] != glm::vec3(0)) out.edit(s)->transform(glm::translate(glm::mat4(1.0f), ride[i]));
+    }
+    if (p->length != 1.0f || p->thickness != 1.0f)
+      borderMoves[i] = applyProportions(*out.edit(s), p->length, p->thickness).borderMoves;
     state[i] = 2;
   };
   for (const PartPlacement& p : doc.parts) finish(p.slot);
