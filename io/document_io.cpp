@@ -106,6 +106,20 @@ bool readAlign(const Json& j, const std::string& f, const Reader& r, SnapAlign& 
   return false;
 }
 
+// An optional length or thickness factor (1 when absent): a number within the document's limits.
+bool readProportion(const Json& j, const std::string& f, const char* name, const Reader& r, float& out) {
+  const Json* v = jsonf::member(j, name, f, r, false);
+  if (!v) return true;
+  const std::string field = f + "." + name;
+  if (!jsonf::asFloat(*v, field, r, out)) return false;
+  if (!(out >= kMinProportion && out <= kMaxProportion)) {
+    r.error(field, std::string(name) + " " + v->dump() + "; expected a number from " +
+                       jsonf::floatJson(kMinProportion).dump() + " to " + jsonf::floatJson(kMaxProportion).dump());
+    return false;
+  }
+  return true;
+}
+
 bool readPlacement(const Json& j, const std::string& f, const Reader& r, int version, PartPlacement& p) {
   if (!jsonf::expectType(j, Json::value_t::object, "an object {slot, animal, ...}", f, r)) return false;
   bool ok = true;
@@ -128,6 +142,8 @@ bool readPlacement(const Json& j, const std::string& f, const Reader& r, int ver
       ok = false;
     }
   }
+  ok &= readProportion(j, f, "length", r, p.length);
+  ok &= readProportion(j, f, "thickness", r, p.thickness);
   if (const Json* a = jsonf::member(j, "attach", f, r, false)) ok &= readAttach(*a, f + ".attach", r, version, p);
   return ok;
 }
@@ -305,6 +321,8 @@ std::string encodeDocument(const fs::path& file, const Document& doc, const std:
     if (p.translate != glm::vec3(0)) e["translate"] = vec3Json(p.translate);
     if (p.rotateDegrees != glm::vec3(0)) e["rotate"] = vec3Json(p.rotateDegrees);
     if (p.scale != 1.0f) e["scale"] = jsonf::floatJson(p.scale);
+    if (p.length != 1.0f) e["length"] = jsonf::floatJson(p.length);
+    if (p.thickness != 1.0f) e["thickness"] = jsonf::floatJson(p.thickness);
     if (p.attach)
       e["attach"] = Json{{"to", std::string(slotName(p.attach->to))}, {"site", std::string(attachSiteName(p.attach->site))}};
     parts.push_back(e);

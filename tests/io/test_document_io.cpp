@@ -299,3 +299,71 @@ TEST_CASE("a bad pose entry is refused naming the joint", "[io][document][pose]"
   CHECK(back.problems.front().field == field);
   CHECK(back.document.parts.empty());
 }
+
+TEST_CASE("length and thickness are written only when not 1 and read back equal", "[io][document][proportions]") {
+  TempDir tmp;
+  fs::path file = tmp.path / "c.beast.json";
+  Document d = sampleDocument();
+  REQUIRE(io::saveDocument(file, d).ok);
+  const std::string plain = [&] {
+    std::ifstream in(file);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  REQUIRE(plain.find("length") == std::string::npos);
+  REQUIRE(plain.find("thickness") == std::string::npos);
+  d.parts[1].length = 1.5f;
+  d.parts[0].thickness = 0.8f;
+  REQUIRE(io::saveDocument(file, d).ok);
+  Json j = readJson(file);
+  REQUIRE(j["parts"][1]["length"] == 1.5);
+  REQUIRE_FALSE(j["parts"][1].contains("thickness"));
+  REQUIRE(j["parts"][0]["thickness"].get<float>() == 0.8f);
+  REQUIRE(j["version"] == 1);  // an optional field: old readers of version 1 never see it unless used
+  io::LoadedDocument back = io::loadDocument(file);
+  INFO(dump(back.problems));
+  REQUIRE(back.problems.empty());
+  REQUIRE(back.document == d);
+}
+
+TEST_CASE("a length or thickness out of range or of the wrong type is refused, naming the field",
+          "[io][document][proportions]") {
+  TempDir tmp;
+  fs::path file = tmp.path / "c.beast.json";
+  REQUIRE(io::saveDocument(file, sampleDocument()).ok);
+  Json j = readJson(file);
+  std::string field = "parts[1].length";
+  SECTION("too long") { j["parts"][1]["length"] = 5; }
+  SECTION("zero") { j["parts"][1]["length"] = 0; }
+  SECTION("a string") { j["parts"][1]["length"] = "long"; }
+  SECTION("thickness") {
+    j["parts"][1]["thickness"] = 0.1;
+    field = "parts[1].thickness";
+  }
+  writeJson(file, j);
+  io::LoadedDocument back = io::loadDocument(file);
+  INFO(dump(back.problems));
+  REQUIRE(io::hasErrors(back.problems));
+  REQUIRE(back.document.parts.empty());
+  REQUIRE(back.problems.front().field == field);
+  REQUIRE(back.problems.front().file == file.string());
+}
+
+TEST_CASE("checkDocument refuses proportions out of range and on the head", "[io][document][proportions]") {
+  io::LoadedLibrary lib = io::loadLibrary({fs::path(BM_TEST_DATA) / "animals"});
+  Document d = sampleDocument();
+  d.parts[1].length = 9.0f;
+  auto problems = checkDocument(lib.library, d);
+  REQUIRE(problems.size() == 1);
+  REQUIRE(problems[0].field == "parts[1].length");
+  d.parts[1].length = 2.0f;
+  REQUIRE(checkDocument(lib.library, d).empty());
+  PartPlacement head;
+  head.slot = Slot::Head;
+  head.animal = "fixture_box";
+  head.thickness = 1.2f;
+  d.parts.push_back(head);
+  problems = checkDocument(lib.library, d);
+  REQUIRE_FALSE(problems.empty());
+  REQUIRE(problems[0].field == "parts[2].thickness");
+  REQUIRE(problems[0].message.find("skull") != std::string::npos);
+}
