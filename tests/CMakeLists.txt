@@ -97,6 +97,10 @@ set_tests_properties(gui_pose PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
 add_test(NAME gui_centaur COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_centaur_test.sh $<TARGET_FILE:beastmaster>
   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_centaur_out)
 set_tests_properties(gui_centaur PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
+# Length per part with the slider in the window (issue 13 item 2): undo, save, reopen.
+add_test(NAME gui_proportions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_proportions_test.sh $<TARGET_FILE:beastmaster>
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_proportions_out)
+set_tests_properties(gui_proportions PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
 # The desktop's file dialog from the window: no portal on the bus, so the real zenity.
 add_test(NAME gui_native_dialogs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_native_dialogs_test.sh
   $<TARGET_FILE:beastmaster> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_native_out)
@@ -318,6 +322,13 @@ bm_cli_test(new_scaled_neck CODE 0 ARGS new human --set Head=bull --set Neck=bul
   LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals STDOUT_REGEX "new_scaled\\.beast\\.json: 16 parts, 15 connections\n$")
 bm_cli_test(new_bad_scale CODE 2 ARGS new fixture_box --scale Neck=-1 --out ${BM_CLI_OUT}/new_bad.beast.json
   NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--scale Neck=-1: expected a factor above 0" STDERR_ONE_LINE)
+bm_cli_test(new_long_neck CODE 0 ARGS new dog --length Neck=1.6 --thickness Thigh=1.3
+  --out ${BM_CLI_OUT}/new_long_neck.beast.json --force MAKES ${BM_CLI_OUT}/new_long_neck.beast.json
+  LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals STDOUT_REGEX "new_long_neck\\.beast\\.json: 17 parts, 16 connections\n$")
+bm_cli_test(new_bad_length CODE 2 ARGS new fixture_box --length Neck=9 --out ${BM_CLI_OUT}/new_bad.beast.json
+  NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--length Neck=9: expected a factor from 0.25 to 4" STDERR_ONE_LINE)
+bm_cli_test(new_head_length CODE 2 ARGS new fixture_box --thickness Head=2 --out ${BM_CLI_OUT}/new_bad.beast.json
+  NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--thickness Head=2: the skull never deforms" STDERR_ONE_LINE)
 bm_cli_test(new_unknown_animal CODE 1 ARGS new fixture_box --set Head=unicorn --out ${BM_CLI_OUT}/new_bad.beast.json
   NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--set Head=unicorn: .*unicorn" STDERR_ONE_LINE)
 bm_cli_copies(copy_new)

@@ -19,6 +19,7 @@
 #include "engine/creature/evaluate.h"
 #include "engine/creature/size_match.h"
 #include "engine/skin/skin_stage.h"
+#include "engine/text.h"
 #include "io/atomic_file.h"
 #include "io/document_io.h"
 #include "io/library.h"
@@ -29,6 +30,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: beastmaster new ANIMAL --out FILE.beast.json [--set PART=ANIMAL]... [--scale PART=FACTOR]...\n"
+    "                       [--length PART=FACTOR]... [--thickness PART=FACTOR]...\n"
     "                       [--library DIR]... [--no-size-match] [--socket-align] [--no-stand] [--force]\n"
     "Makes a creature document as the editor's File > New from animal does, then gives each PART the\n"
     "part of another ANIMAL (or 'none' to remove it), in the order given, as the part selectors do:\n"
@@ -42,6 +44,10 @@ constexpr const char* kHelp =
     "and head (the editor's Front trunk: a man's torso on a horse makes a centaur).\n"
     "  --scale PART=F    scales PART's parts and the parts hanging from them by F, in order with\n"
     "                    the --set steps (a minotaur's bull neck and head made larger)\n"
+    "  --length PART=F   makes PART longer (or shorter) by F, 0.25 to 4, through the bone rules: a\n"
+    "                    neck or tail gains vertebrae, a limb's bones stretch and thicken\n"
+    "                    allometrically; the parts hanging from it ride along (not the Head)\n"
+    "  --thickness PART=F  makes PART's bones and skin thicker across its axis by F, 0.25 to 4\n"
     "  --library DIR     animal folders (default: the shipped animals); written into the document\n"
     "  --no-size-match   parts keep their own animal's size\n"
     "  --socket-align    parts turn to face their socket instead of keeping their posture\n"
@@ -53,7 +59,7 @@ struct NewArgs {
   std::string animal;
   fs::path out;
   struct Step {
-    bool scale = false;   // --scale PART=F, else --set PART=ANIMAL
+    enum Kind { Set, Scale, Length, Thickness } kind = Set;  // --set PART=ANIMAL, --scale / --length / --thickness PART=F
     std::string part, value;
   };
   std::vector<Step> steps;  // in the order given
@@ -78,20 +84,24 @@ std::optional<NewArgs> parse(const Words& args, int& code) {
       code = 0;
       return std::nullopt;
     }
-    if ((w == "--out" || w == "--set" || w == "--scale" || w == "--library") && !hasValue) {
+    const bool factorStep = w == "--scale" || w == "--length" || w == "--thickness";
+    if ((w == "--out" || w == "--set" || factorStep || w == "--library") && !hasValue) {
       fail(w + " needs a value");
       return std::nullopt;
     }
     if (w == "--out") a.out = args[++i];
     else if (w == "--library") a.library.emplace_back(args[++i]);
-    else if (w == "--set" || w == "--scale") {
+    else if (w == "--set" || factorStep) {
       const std::string& v = args[++i];
       const std::size_t eq = v.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == v.size()) {
-        fail(w + " '" + v + "': expected " + (w == "--set" ? "PART=ANIMAL, e.g. --set Head=eagle" : "PART=FACTOR, e.g. --scale Neck=1.5"));
+        fail(w + " '" + v + "': expected " + (w == "--set" ? "PART=ANIMAL, e.g. --set Head=eagle" : "PART=FACTOR, e.g. " + w + " Neck=1.5"));
         return std::nullopt;
       }
-      a.steps.push_back({w == "--scale", v.substr(0, eq), v.substr(eq + 1)});
+      const NewArgs::Step::Kind kind = w == "--set" ? NewArgs::Step::Set : w == "--scale" ? NewArgs::Step::Scale
+                                       : w == "--length"                  ? NewArgs::Step::Length
+                                                                          : NewArgs::Step::Thickness;
+      a.steps.push_back({kind, v.substr(0, eq), v.substr(eq + 1)});
     } else if (w == "--no-size-match") a.sizeMatch = false;
     else if (w == "--socket-align") a.posture = false;
     else if (w == "--no-stand") a.stand = false;
@@ -151,12 +161,41 @@ int applyScale(EditorModel& m, const std::string& part, const std::string& value
   return 0;
 }
 
+// --length / --thickness PART=F: the factor of PART's parts set to F (both sides for a limb part
+// word), the creature stood again (a longer leg lifts it).
+int applyProportion(EditorModel& m, bool length, const std::string& part, const std::string& value) {
+  const std::string option = std::string(length ? "--length " : "--thickness ") + part + "=" + value;
+  char* end = nullptr;
+  const float f = std::strtof(value.c_str(), &end);
+  if (end == value.c_str() || *end || !(f >= kMinProportion && f <= kMaxProportion))
+    return fail(option + ": expected a factor from " + formatG(kMinProportion) + " to " + formatG(kMaxProportion) + ", e.g. 1.5", 2);
+  const std::vector<Slot> slots = slotsNamed(part);
+  if (slots.empty()) return fail(option + ": '" + part + "' is no slot, limb part or limb pair");
+  EditorSnapshot next = m.current;
+  bool any = false;
+  for (Slot s : slots) {
+    PartPlacement* p = next.doc.find(s);
+    if (!p) continue;
+    if (!takesProportions(s)) return fail(option + ": the skull never deforms; use --scale " + part + "=" + value, 2);
+    (length ? p->length : p->thickness) = f;
+    any = true;
+  }
+  if (!any) return fail(option + ": the creature has no " + part, 1);
+  if (m.autoStand) keepStanding(*m.library, m.current.doc, next);
+  commit(m, std::move(next), std::string(length ? "length " : "thickness ") + part);
+  return 0;
+}
+
 // Runs the --set and --scale steps in order, each --set onto the creature as evaluated so far (as
 // the editor's selectors do); the first failure stops with its message.
 int applySteps(EditorModel& m, Evaluator& ev, const NewArgs& a) {
   for (const NewArgs::Step& step : a.steps) {
-    if (step.scale) {
+    if (step.kind == NewArgs::Step::Scale) {
       if (const int rc = applyScale(m, step.part, step.value)) return rc;
+      continue;
+    }
+    if (step.kind == NewArgs::Step::Length || step.kind == NewArgs::Step::Thickness) {
+      if (const int rc = applyProportion(m, step.kind == NewArgs::Step::Length, step.part, step.value)) return rc;
       continue;
     }
     const std::string &part = step.part, &animal = step.value;

@@ -13,6 +13,8 @@
 
 #include "app/cli/commands.h"
 #include "app/editor/editor_app.h"
+
+#include "engine/text.h"
 #include "engine/skin/skin_stage.h"
 #include "io/atomic_file.h"
 #include "io/png.h"
@@ -130,6 +132,10 @@ void writeLayout(EditorApp& app, std::string& last) {
   // Pose mode, the selected joint and how many joints the shown pose turns.
   ss << "posemode " << (app.pose.on ? "on" : "off") << " joint " << (app.pose.joint.empty() ? "none" : app.pose.joint)
      << " posed " << app.model.current.doc.pose.size() << '\n';
+  // The first selected part's length and thickness (docs/formats.md, "Length and thickness").
+  if (!app.model.selection.empty())
+    if (const PartPlacement* p = app.model.current.doc.find(app.model.selection[0].part))
+      ss << "proportions " << slotName(p->slot) << ' ' << formatG(p->length) << ' ' << formatG(p->thickness) << '\n';
   if (ss.str() != last) {
     last = ss.str();
     io::writeFileAtomic(app.options.layoutFile, last);

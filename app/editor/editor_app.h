@@ -172,6 +172,7 @@ struct EditorApp {
     std::optional<Slot> slot;
     glm::vec3 translate{0}, rotate{0};
     float scale = 1;
+    float length = 1, thickness = 1;  // the part's proportions (docs/formats.md, "Length and thickness")
   } numeric;
   // Export > Screenshot's options (screenshot.cpp): the command line's picture options.
   struct ScreenshotDialog {

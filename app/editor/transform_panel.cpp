@@ -8,6 +8,36 @@
 
 namespace bm::app {
 
+namespace {
+
+// Length and Thickness of the part (issue 13 item 2): the bone rules make it longer or thicker
+// (a longer neck gains vertebrae), committed as one undo step when a slider is let go. A head has
+// neither: its skull never deforms.
+void drawProportions(EditorApp& app, Slot slot) {
+  auto& n = app.numeric;
+  if (!takesProportions(slot)) {
+    ImGui::TextDisabled("Length, thickness: a skull never deforms (scale the head instead)");
+    return;
+  }
+  const ImGuiSliderFlags flags = ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp;
+  bool commitNow = false;
+  ImGui::SetNextItemWidth(330);
+  ImGui::SliderFloat("Length", &n.length, kMinProportion, kMaxProportion, "x%.2f", flags);
+  app.recordItem("slider:length");
+  commitNow |= ImGui::IsItemDeactivatedAfterEdit();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Longer or shorter by the bone rules: a neck or tail gains or loses vertebrae,\n"
+                      "a limb's bones stretch and thicken allometrically. Ctrl-click to type a value.");
+  ImGui::SetNextItemWidth(330);
+  ImGui::SliderFloat("Thickness", &n.thickness, kMinProportion, kMaxProportion, "x%.2f", flags);
+  app.recordItem("slider:thickness");
+  commitNow |= ImGui::IsItemDeactivatedAfterEdit();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Bones and skin widen across the part's axis. Ctrl-click to type a value.");
+  if (commitNow) reportResult(app, setProportions(app.model, slot, n.length, n.thickness));
+}
+
+}  // namespace
+
 void drawTransformPanel(EditorApp& app) {
   ImGui::Separator();
   int mode = static_cast<int>(app.gizmo.mode);
@@ -43,6 +73,8 @@ void drawTransformPanel(EditorApp& app) {
     n.translate = p->translate;
     n.rotate = p->rotateDegrees;
     n.scale = p->scale;
+    n.length = p->length;
+    n.thickness = p->thickness;
   }
   ImGui::TextUnformatted(partDisplayName(app.model.library, app.model.current.doc, slot).c_str());
   bool commitNow = false;
@@ -56,6 +88,7 @@ void drawTransformPanel(EditorApp& app) {
   ImGui::DragFloat("Scale", &n.scale, 0.005f, 0.01f, 1000, "%.3f");
   commitNow |= ImGui::IsItemDeactivatedAfterEdit();
   if (commitNow) reportResult(app, setPlacementValues(app.model, slot, n.translate, n.rotate, n.scale));
+  drawProportions(app, slot);
   bool snapped = p->snap;
   if (ImGui::Checkbox("Snap onto its first connection's socket", &snapped)) {
     EditorSnapshot next = app.model.current;

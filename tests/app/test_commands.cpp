@@ -370,3 +370,31 @@ TEST_CASE("the status line names joints left open and the rules' warnings", "[co
   for (int i = 0; i < 4; ++i) ev.joints.push_back({2, "J" + std::to_string(i), 0.0f, 0.01f, false});
   CHECK(evaluationWarning(ev).find("and 3 more joints open") != std::string::npos);
 }
+
+TEST_CASE("Length and Thickness set one part, the mirror side in mirror mode, as one undo step", "[commands][proportions]") {
+  Fixture f;
+  for (Slot s : {Slot::Chest, Slot::Head, Slot::LtThigh, Slot::RtThigh}) REQUIRE(setPart(f.m, s, "fixture_box").ok);
+  const std::size_t undos = f.m.history.undoCount();
+  const EditorSnapshot before = f.m.current;
+  f.m.mirror = true;
+  const CommandResult r = setProportions(f.m, Slot::LtThigh, 1.5f, 1.2f);
+  REQUIRE(r.ok);
+  CHECK(r.message.find("length x1.50, thickness x1.20") != std::string::npos);
+  for (Slot s : {Slot::LtThigh, Slot::RtThigh}) {
+    CHECK(f.m.current.doc.find(s)->length == 1.5f);
+    CHECK(f.m.current.doc.find(s)->thickness == 1.2f);
+  }
+  CHECK(f.m.history.undoCount() == undos + 1);
+  CHECK(undo(f.m).ok);
+  CHECK(f.m.current == before);
+  // Out of range and the head are refused, nothing changes.
+  CHECK_FALSE(setProportions(f.m, Slot::LtThigh, 5.0f, 1.0f).ok);
+  const CommandResult head = setProportions(f.m, Slot::Head, 1.2f, 1.0f);
+  CHECK_FALSE(head.ok);
+  CHECK(head.message.find("skull") != std::string::npos);
+  CHECK(f.m.current == before);
+  f.m.mirror = false;
+  REQUIRE(setProportions(f.m, Slot::LtThigh, 2.0f, 1.0f).ok);
+  CHECK(checkDocument(f.lib.library, f.m.current.doc).empty());
+  CHECK(f.m.current.doc.find(Slot::RtThigh)->length == 1.0f);
+}

@@ -1,3 +1,4 @@
+#include "engine/text.h"
 #include "app/editor/model/part_commands.h"
 
 #include <algorithm>
@@ -277,6 +278,28 @@ CommandResult setPlacementValues(EditorModel& m, Slot slot, const glm::vec3& tra
     }
   commit(m, std::move(next), "transform " + partDisplayName(m.library, m.current.doc, slot));
   return {true, ""};
+}
+
+CommandResult setProportions(EditorModel& m, Slot slot, float length, float thickness) {
+  if (!takesProportions(slot)) return {false, slotDisplayName(slot) + ": the skull never deforms; scale it instead"};
+  for (float v : {length, thickness})
+    if (!(v >= kMinProportion && v <= kMaxProportion))
+      return {false, "length and thickness must be from " + formatG(kMinProportion) + " to " + formatG(kMaxProportion)};
+  EditorSnapshot next = m.current;
+  PartPlacement* p = next.doc.find(slot);
+  if (!p) return {false, slotDisplayName(slot) + " has no part"};
+  if (p->length == length && p->thickness == thickness) return {true, ""};
+  p->length = length;
+  p->thickness = thickness;
+  if (m.mirror && mirrorSlot(slot) != slot)
+    if (PartPlacement* q = next.doc.find(mirrorSlot(slot))) {
+      q->length = length;
+      q->thickness = thickness;
+    }
+  const std::string name = partDisplayName(m.library, m.current.doc, slot);
+  commit(m, std::move(next), "proportions of " + name);
+  return {true, name + ": length x" + formatFixed(length, 2) + ", thickness x" + formatFixed(thickness, 2) +
+                    (m.mirror && mirrorSlot(slot) != slot ? " (both sides)" : "")};
 }
 
 namespace {

@@ -28,6 +28,11 @@ CommandResult setPart(EditorModel& m, Slot slot, const std::string& animal,
 CommandResult setPlacementValues(EditorModel& m, Slot slot, const glm::vec3& translate,
                                  const glm::vec3& rotateDegrees, float scale);
 
+// The part panel's Length and Thickness (issue 13 item 2): sets one part's factors, and the mirror
+// slot's too in mirror mode, as one undo step. Fails outside the document's range
+// (kMinProportion..kMaxProportion) and for a head, whose skull never deforms.
+CommandResult setProportions(EditorModel& m, Slot slot, float length, float thickness);
+
 // Gizmo drags: `base` is the snapshot when the drag began; the result is `base` with every part
 // of `slots` moved by the creature-space similarity `delta` (rigid times uniform scale). Pure:
 // the drag previews with it every frame and commits once on release. `state` (may be null) gives
