@@ -61,6 +61,13 @@ struct ActiveDrag {
   bool live = false;        // connections join moved and unmoved parts: they re-run
   bool onPart = false;      // Shift-drag on the part itself (no gizmo handle): in the view plane
   glm::mat4 delta{1.0f};
+  // The length handle (issue 13 item 2): the part's length factor when the drag began, the one it
+  // has now, and its axis on screen then (view pixels). Every frame previews the evaluation.
+  struct Length {
+    float from = 1, now = 1;
+    glm::vec2 axisStart{0}, axisEnd{0};
+  };
+  std::optional<Length> length;
 };
 
 // A left press on a part with Shift or Ctrl held, not yet a click or a drag: released where it

@@ -71,7 +71,13 @@ void refreshEvaluation(EditorApp& app) {
   if (!app.model.library) return;
   EditorSnapshot preview;
   const EditorSnapshot* target = &app.model.current;
-  if (app.activeDrag) {
+  if (app.activeDrag && app.activeDrag->length) {
+    // A length drag has no rigid preview: the bone rules shape the part, every frame.
+    const PartPlacement* p = app.activeDrag->base.doc.find(app.activeDrag->slots[0]);
+    preview = proportionedSnapshot(app.activeDrag->base, app.activeDrag->slots[0], app.activeDrag->length->now,
+                                   p ? p->thickness : 1.0f, app.model.mirror);
+    target = &preview;
+  } else if (app.activeDrag) {
     if (!app.activeDrag->live || app.lastEvaluationMs > EditorApp::kFrameBudgetMs) return;
     preview = transformedSnapshot(app.activeDrag->base, *app.model.library, app.activeDrag->slots,
                                   app.activeDrag->delta, app.model.mirror, app.shown.get());
@@ -183,7 +189,8 @@ render::DrawList sceneDrawList(const EditorApp& app) {
     return hovered == s ? t * kHoverLighten : t;
   };
   // Which parts move with the drag without re-evaluation.
-  bool rigidPreview = app.activeDrag && (!app.activeDrag->live || app.lastEvaluationMs > EditorApp::kFrameBudgetMs);
+  bool rigidPreview = app.activeDrag && !app.activeDrag->length &&
+                      (!app.activeDrag->live || app.lastEvaluationMs > EditorApp::kFrameBudgetMs);
   auto dragged = [&](Slot s) {
     if (!rigidPreview) return false;
     for (Slot d : app.activeDrag->slots)

@@ -13,6 +13,9 @@ namespace {
 // Length and Thickness of the part (issue 13 item 2): the bone rules make it longer or thicker
 // (a longer neck gains vertebrae), committed as one undo step when a slider is let go. A head has
 // neither: its skull never deforms.
+// Both sliders share one row, so the panel keeps its height (330 px is the transform fields' width).
+constexpr float kProportionSliderWidth = 125;
+
 void drawProportions(EditorApp& app, Slot slot) {
   auto& n = app.numeric;
   if (!takesProportions(slot)) {
@@ -21,14 +24,15 @@ void drawProportions(EditorApp& app, Slot slot) {
   }
   const ImGuiSliderFlags flags = ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp;
   bool commitNow = false;
-  ImGui::SetNextItemWidth(330);
+  ImGui::SetNextItemWidth(kProportionSliderWidth);
   ImGui::SliderFloat("Length", &n.length, kMinProportion, kMaxProportion, "x%.2f", flags);
   app.recordItem("slider:length");
   commitNow |= ImGui::IsItemDeactivatedAfterEdit();
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Longer or shorter by the bone rules: a neck or tail gains or loses vertebrae,\n"
                       "a limb's bones stretch and thicken allometrically. Ctrl-click to type a value.");
-  ImGui::SetNextItemWidth(330);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(kProportionSliderWidth);
   ImGui::SliderFloat("Thickness", &n.thickness, kMinProportion, kMaxProportion, "x%.2f", flags);
   app.recordItem("slider:thickness");
   commitNow |= ImGui::IsItemDeactivatedAfterEdit();
@@ -55,7 +59,9 @@ void drawTransformPanel(EditorApp& app) {
   ImGui::SameLine();
   ImGui::RadioButton("Local (L)", &space, 1);
   app.gizmo.space = static_cast<GizmoSpace>(space);
-  ImGui::TextDisabled("Ctrl snaps (5 cm, 15 deg, 0.1x). Shift-drag: live re-connection.");
+  ImGui::TextDisabled(app.gizmo.mode == GizmoMode::Scale
+                          ? "Ctrl snaps (0.1x). The yellow diamond drags one part's length."
+                          : "Ctrl snaps (5 cm, 15 deg, 0.1x). Shift-drag: live re-connection.");
   bool everyFrame = app.lastEvaluationMs <= EditorApp::kFrameBudgetMs;
   ImGui::Text("Evaluation %.1f ms: a live drag re-connects %s", app.lastEvaluationMs,
               everyFrame ? "every frame" : "on release (too slow for a frame)");

@@ -15,6 +15,8 @@
 #include "app/editor/model/connect_commands.h"
 #include "app/editor/model/display_names.h"
 #include "app/editor/model/part_commands.h"
+#include "engine/creature/proportions.h"
+#include "engine/text.h"
 
 namespace bm::app {
 namespace {
@@ -77,6 +79,70 @@ void drawGizmo(EditorApp& app, const Gizmo& g, std::optional<GizmoHandle> hot) {
     glm::vec2 mid = pts.size() > 2 ? pts[pts.size() / 8] : pts[0] * 0.3f + pts.back() * 0.7f;
     app.recordPoint(std::string("gizmo:") + "XYZ"[i], glm::vec2(o.x, o.y) + mid);
   }
+}
+
+// The length handle (Scale mode, one part selected; issue 13 item 2): a diamond past the part's
+// far end on its axis, dragged along it to make the part longer or shorter.
+struct LengthHandle {
+  Slot slot = Slot::Neck;
+  glm::vec2 start{0}, end{0}, at{0};  // view pixels: the part's axis, and the handle
+};
+constexpr float kLengthHandleOffset = 22;  // pixels past the part's end: clear of its skin and the gizmo's centre
+constexpr float kLengthHandleHit = 9;      // pixels from the handle's centre that take it (the diamond is 6.5)
+
+std::optional<LengthHandle> lengthHandle(const EditorApp& app) {
+  if (app.gizmo.mode != GizmoMode::Scale || !app.shown || app.model.selection.empty()) return std::nullopt;
+  const Selected& first = app.model.selection[0];
+  if (first.group || !takesProportions(first.part)) return std::nullopt;
+  const PartState* p = app.shown->part(first.part);
+  if (!p) return std::nullopt;
+  const PartAxis axis = partAxisEnds(*p);
+  const GizmoView v = gizmoView(app);
+  const auto a = projectToPixel(v, axis.start), b = projectToPixel(v, axis.end);
+  if (!a || !b || !(glm::length(*b - *a) > kLengthHandleHit)) return std::nullopt;
+  return LengthHandle{first.part, *a, *b, *b + glm::normalize(*b - *a) * kLengthHandleOffset};
+}
+
+void drawLengthHandle(EditorApp& app, const LengthHandle& h, bool hot) {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const ImU32 col = hot ? IM_COL32(255, 240, 150, 255) : IM_COL32(240, 200, 60, 255);
+  const ImVec2 e(app.view.x + h.end.x, app.view.y + h.end.y), c(app.view.x + h.at.x, app.view.y + h.at.y);
+  dl->AddLine(e, c, col, 2.0f);
+  const float r = hot ? 8.0f : 6.5f;
+  dl->AddQuadFilled(ImVec2(c.x, c.y - r), ImVec2(c.x + r, c.y), ImVec2(c.x, c.y + r), ImVec2(c.x - r, c.y), col);
+  app.recordPoint("gizmo:length", glm::vec2(c.x, c.y));
+}
+
+void startLengthDrag(EditorApp& app, const LengthHandle& h, glm::vec2 mouse) {
+  const PartPlacement* p = app.model.current.doc.find(h.slot);
+  if (!p) return;
+  ActiveDrag d;
+  d.drag = {app.gizmo, GizmoHandle::Centre, mouse};
+  d.base = app.model.current;
+  d.slots = {h.slot};
+  d.live = true;
+  d.length = ActiveDrag::Length{p->length, p->length, h.start, h.end};
+  app.activeDrag = d;
+}
+
+// A running length drag: the factor follows the pointer along the axis, the evaluation previews it
+// (scene.cpp), and the release commits one undo step.
+void runLengthDrag(EditorApp& app, glm::vec2 mouse) {
+  ImGuiIO& io = ImGui::GetIO();
+  ActiveDrag& d = *app.activeDrag;
+  ActiveDrag::Length& l = *d.length;
+  l.now = lengthDragFactor(l.from, l.axisStart, l.axisEnd, d.drag.startMouse, mouse, io.KeyCtrl);
+  const Slot slot = d.slots[0];
+  if (io.MouseDown[0]) {
+    if (const auto h = lengthHandle(app)) drawLengthHandle(app, *h, true);
+    app.say("lengthening " + partDisplayName(app.model.library, d.base.doc, slot) + ": x" + formatFixed(l.now, 2) +
+            " (Ctrl snaps to x" + formatFixed(kSnapLength, 2) + ")");
+    return;
+  }
+  const float now = l.now;
+  app.activeDrag.reset();
+  const PartPlacement* p = app.model.current.doc.find(slot);
+  reportResult(app, setProportions(app.model, slot, now, p ? p->thickness : 1.0f));
 }
 
 // Test hook: for every part a window pixel whose ray hits that part, away from the gizmo's handles.
@@ -239,6 +305,7 @@ void runDrag(EditorApp& app, glm::vec2 mouse) {
   ImGuiIO& io = ImGui::GetIO();
   const GizmoView gv = gizmoView(app);
   ActiveDrag& d = *app.activeDrag;
+  if (d.length) return runLengthDrag(app, mouse);
   d.delta = gizmoDelta(d.drag, gv, mouse, io.KeyCtrl);
   if (!d.onPart) {
     Gizmo moved = d.drag.gizmo;
@@ -306,8 +373,11 @@ void drawViewport(EditorApp& app) {
   }
 
   bool haveGizmo = placeGizmo(app);
+  const std::optional<LengthHandle> lh = app.activeDrag ? std::nullopt : lengthHandle(app);
+  auto onLength = [&](glm::vec2 m) { return lh && glm::length(m - lh->at) <= kLengthHandleHit; };
+  const bool lengthHot = free && !app.activeDrag && onLength(mouse);
   std::optional<GizmoHandle> hot;
-  if (haveGizmo && !app.activeDrag && free) hot = hitGizmo(app.gizmo, gv, mouse);
+  if (haveGizmo && !app.activeDrag && free && !lengthHot) hot = hitGizmo(app.gizmo, gv, mouse);
 
   // Left presses in order (two may come within one slow frame: a double-click).
   for (const EditorApp::MousePress& p : app.leftPresses) {
@@ -315,17 +385,25 @@ void drawViewport(EditorApp& app) {
     const bool in = at.x >= 0 && at.y >= 0 && at.x < app.view.width && at.y < app.view.height;
     if (!in || !free || p.alt || app.view.drag != DragKind::None || app.activeDrag) continue;
     followPress(app, at, true);  // a press before this one was released by now
+    if (onLength(at) && !p.doubleClick) {
+      startLengthDrag(app, *lh, at);
+      continue;
+    }
     pressInView(app, at, haveGizmo ? hitGizmo(app.gizmo, gv, at) : std::nullopt, p);
   }
   followPress(app, mouse, false);
   // The part under the cursor, highlighted (none over a handle, or while something is dragged).
   app.view.hoverInView.reset();
-  if (free && !hot && !app.activeDrag && app.view.drag == DragKind::None)
+  if (free && !hot && !lengthHot && !app.activeDrag && app.view.drag == DragKind::None)
     app.view.hoverInView = app.picker.pick(render::rayFromPixel(app.view.camera, mouse, gv.width, gv.height));
   if (app.activeDrag && app.activeDrag->onPart) app.view.hoverInView = app.activeDrag->slots[0];
 
-  if (app.activeDrag) runDrag(app, mouse);
-  else if (haveGizmo) drawGizmo(app, app.gizmo, hot);
+  if (app.activeDrag) {
+    runDrag(app, mouse);
+  } else {
+    if (haveGizmo) drawGizmo(app, app.gizmo, hot);
+    if (lh) drawLengthHandle(app, *lh, lengthHot);
+  }
   recordPartPoints(app, haveGizmo);
   if (!app.options.layoutFile.empty()) app.layout["view"] = {app.view.x, app.view.y, app.view.width, app.view.height};
   drawBalance(app);

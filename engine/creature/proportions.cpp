@@ -119,6 +119,18 @@ void thicken(PartState& part, float thickness, const Border* fixed) {
 
 }  // namespace
 
+PartAxis partAxisEnds(const PartState& part) {
+  const Border* fixed = fixedBorder(part);
+  const glm::vec3 start = fixed ? borderCentre(part, *fixed) : part.pivot;
+  for (const Border& b : part.borders)
+    if (&b != fixed && !b.loop.empty() && (part.slot != Slot::Chest || b.neighbour == Slot::Neck))
+      return {start, borderCentre(part, b)};
+  glm::vec3 far = start;
+  for (const glm::vec3& p : part.skin.positions)
+    if (glm::length(p - start) > glm::length(far - start)) far = p;
+  return {start, far};
+}
+
 const Border* fixedBorder(const PartState& part) {
   if (part.slot == Slot::Chest) return part.findBorder(Slot::Abdomen);
   if (auto p = proximalSlot(part.slot)) return part.findBorder(*p);

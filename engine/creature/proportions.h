@@ -39,6 +39,14 @@ struct ProportionResult {
 // The border that stays fixed when the part's length changes (nullptr: none, e.g. a head).
 const Border* fixedBorder(const PartState& part);
 
+// The part's length axis as the editor's length handle shows it: from its fixed border's centre
+// to its far border's centre (or its farthest skin vertex from there); a part without a fixed
+// border starts at its pivot.
+struct PartAxis {
+  glm::vec3 start{0}, end{0};
+};
+PartAxis partAxisEnds(const PartState& part);
+
 // Applies both factors to a placed part (creature space). No-op when both are 1.
 ProportionResult applyProportions(PartState& part, float length, float thickness, const ConnectOptions& options = {});
 

@@ -2,7 +2,8 @@
 # Length per part in the real editor window (issue 13 item 2), driven by xdotool as gui_test.sh
 # drives it: open a whole dog, click its neck, type 1.5 into the Length slider (Ctrl-click), see the
 # head ride out, undo it (the head comes back), redo, save, quit; then check the saved document and
-# reopen it: the neck still has length 1.5 and the head sits where it sat before the save.
+# reopen it: the neck still has length 1.5 and the head sits where it sat before the save; then
+# drag the length handle (Scale mode) and undo that.
 # Positions come from the app's layout file.
 # usage: gui_proportions_test.sh BEASTMASTER_EXE SOURCE_DIR [OUT_DIR]
 set -euo pipefail
@@ -123,6 +124,30 @@ for ((i = 0; i < 50; i++)); do [ "$(head_x)" = "$X1" ] && break; sleep 0.1; done
 click $(centre part:Neck)
 wait_for '^selection Neck$'
 wait_for '^proportions Neck 1\.5 1$'
+
+# The length handle (Scale mode): dragged outwards along the neck, the neck grows, in one step.
+keys r
+wait_for '^gizmo:length '
+read -r NX NY < <(centre part:Neck)
+read -r GX GY < <(centre gizmo:length)
+xdotool mousemove --window "$WID" $GX $GY; sleep 0.4
+xdotool mousedown 1; sleep 0.3
+for k in 1 2 3 4; do xdotool mousemove --window "$WID" $((GX + (GX - NX) * k / 4)) $((GY + (GY - NY) * k / 4)); sleep 0.3; done
+wait_for '^status ok lengthening Neck: Dog: x'
+xdotool mouseup 1; sleep 0.5
+wait_for '^status ok Neck: Dog: length x'
+python3 - "$BM_EDITOR_LAYOUT" <<'PY' || fail "the handle did not lengthen the neck"
+import sys
+line = [l for l in open(sys.argv[1]) if l.startswith("proportions Neck ")][0].split()
+assert float(line[2]) > 1.6 and line[3] == "1", line
+PY
+keys ctrl z
+wait_for '^status ok undid proportions of Neck: Dog'
+wait_for '^proportions Neck 1\.5 1$'
+keys ctrl s
+wait_for '^status ok saved '
 quit
+python3 -c 'import json, sys; p = {q["slot"]: q for q in json.load(open(sys.argv[1]))["parts"]}; assert p["Neck"]["length"] == 1.5, p["Neck"]' "$DOC" ||
+  fail "saved after the handle's undo, the neck is not back at 1.5"
 [ -s "$OUT/window1.png" ] || fail "no window screenshot"
 echo "gui_proportions_test: OK (window screenshots: $OUT/window1.png, $OUT/window2.png)"

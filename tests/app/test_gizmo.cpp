@@ -70,3 +70,18 @@ TEST_CASE("rotating about Z by a quarter turn; scaling doubles with twice the di
   CHECK(gizmoAmount(sd, v, {440 + 40, 400}, false) == Approx(2));
   CHECK(gizmoAmount(sd, v, {440 + 32, 400}, true) == Approx(1.6f));
 }
+
+TEST_CASE("the length handle follows the pointer along the part's axis, clamped and snapped", "[gizmo][proportions]") {
+  const glm::vec2 a(100, 100), b(200, 100);  // the axis on screen: 100 pixels at factor 1.5
+  CHECK(lengthDragFactor(1.5f, a, b, {222, 100}, {222, 100}, false) == Approx(1.5f));
+  // 50 pixels outwards: the part's end moves half its length, so its factor grows by half.
+  CHECK(lengthDragFactor(1.5f, a, b, {222, 100}, {272, 100}, false) == Approx(2.25f));
+  // Across the axis changes nothing; inwards shortens.
+  CHECK(lengthDragFactor(1.5f, a, b, {222, 100}, {222, 160}, false) == Approx(1.5f));
+  CHECK(lengthDragFactor(1.5f, a, b, {222, 100}, {172, 100}, false) == Approx(0.75f));
+  // The document's range, Ctrl's steps, and an axis seen end on.
+  CHECK(lengthDragFactor(1.5f, a, b, {222, 100}, {900, 100}, false) == kMaxProportion);
+  CHECK(lengthDragFactor(1.5f, a, b, {222, 100}, {0, 100}, false) == kMinProportion);
+  CHECK(lengthDragFactor(1.0f, a, b, {222, 100}, {235, 100}, true) == Approx(1.15f));
+  CHECK(lengthDragFactor(1.2f, a, a + glm::vec2(1, 1), {0, 0}, {50, 50}, false) == 1.2f);
+}

@@ -152,4 +152,19 @@ glm::mat4 gizmoDelta(const GizmoDrag& d, const GizmoView& v, glm::vec2 mouse, bo
   return about(g.centre, glm::rotate(glm::mat4(1.0f), glm::radians(amount), a));
 }
 
+float lengthDragFactor(float from, glm::vec2 axisStart, glm::vec2 axisEnd, glm::vec2 startMouse, glm::vec2 mouse,
+                       bool snap) {
+  const glm::vec2 axis = axisEnd - axisStart;
+  const float pixels = glm::length(axis);
+  // An axis seen end on (under a few pixels) has no direction to drag along: nothing changes.
+  constexpr float kMinAxisPixels = 4.0f;
+  if (!(pixels > kMinAxisPixels)) return from;
+  const float along = glm::dot(mouse - startMouse, axis / pixels);
+  float f = from * (pixels + along) / pixels;
+  // Hundredths without Ctrl, as the slider shows them: a document keeps a value the artist read.
+  const float step = snap ? kSnapLength : 0.01f;
+  f = std::round(f / step) * step;
+  return std::clamp(f, kMinProportion, kMaxProportion);
+}
+
 }  // namespace bm::app

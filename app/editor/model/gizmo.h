@@ -17,6 +17,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "engine/document.h"
 #include "render/camera.h"
 
 namespace bm::app {
@@ -63,5 +64,13 @@ struct GizmoDrag {
 glm::mat4 gizmoDelta(const GizmoDrag& d, const GizmoView& v, glm::vec2 mouse, bool snap);
 // The amount shown while dragging: metres, degrees or the scale factor.
 float gizmoAmount(const GizmoDrag& d, const GizmoView& v, glm::vec2 mouse, bool snap);
+
+// The length handle (Scale mode, one part selected; issue 13 item 2): a diamond beyond the part's
+// far end, dragged along the part's axis on screen (`axisStart` -> `axisEnd`, pixels, the axis
+// at factor `from`). The part's new length factor: its end follows the pointer's motion along the
+// axis, in hundredths, clamped to the document's range; Ctrl snaps to kSnapLength.
+inline constexpr float kSnapLength = 0.05f;  // a twentieth: steps an artist can tell apart on a neck
+float lengthDragFactor(float from, glm::vec2 axisStart, glm::vec2 axisEnd, glm::vec2 startMouse, glm::vec2 mouse,
+                       bool snap);
 
 }  // namespace bm::app

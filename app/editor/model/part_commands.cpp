@@ -280,22 +280,25 @@ CommandResult setPlacementValues(EditorModel& m, Slot slot, const glm::vec3& tra
   return {true, ""};
 }
 
+EditorSnapshot proportionedSnapshot(const EditorSnapshot& base, Slot slot, float length, float thickness, bool mirror) {
+  EditorSnapshot next = base;
+  for (Slot s : {slot, mirror ? mirrorSlot(slot) : slot})
+    if (PartPlacement* p = next.doc.find(s)) {
+      p->length = length;
+      p->thickness = thickness;
+    }
+  return next;
+}
+
 CommandResult setProportions(EditorModel& m, Slot slot, float length, float thickness) {
   if (!takesProportions(slot)) return {false, slotDisplayName(slot) + ": the skull never deforms; scale it instead"};
   for (float v : {length, thickness})
     if (!(v >= kMinProportion && v <= kMaxProportion))
       return {false, "length and thickness must be from " + formatG(kMinProportion) + " to " + formatG(kMaxProportion)};
-  EditorSnapshot next = m.current;
-  PartPlacement* p = next.doc.find(slot);
+  const PartPlacement* p = m.current.doc.find(slot);
   if (!p) return {false, slotDisplayName(slot) + " has no part"};
   if (p->length == length && p->thickness == thickness) return {true, ""};
-  p->length = length;
-  p->thickness = thickness;
-  if (m.mirror && mirrorSlot(slot) != slot)
-    if (PartPlacement* q = next.doc.find(mirrorSlot(slot))) {
-      q->length = length;
-      q->thickness = thickness;
-    }
+  EditorSnapshot next = proportionedSnapshot(m.current, slot, length, thickness, m.mirror);
   const std::string name = partDisplayName(m.library, m.current.doc, slot);
   commit(m, std::move(next), "proportions of " + name);
   return {true, name + ": length x" + formatFixed(length, 2) + ", thickness x" + formatFixed(thickness, 2) +

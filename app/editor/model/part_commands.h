@@ -32,6 +32,9 @@ CommandResult setPlacementValues(EditorModel& m, Slot slot, const glm::vec3& tra
 // slot's too in mirror mode, as one undo step. Fails outside the document's range
 // (kMinProportion..kMaxProportion) and for a head, whose skull never deforms.
 CommandResult setProportions(EditorModel& m, Slot slot, float length, float thickness);
+// `base` with `slot`'s factors set (and the mirror slot's with `mirror`): the length handle's
+// preview every frame of its drag. Pure.
+EditorSnapshot proportionedSnapshot(const EditorSnapshot& base, Slot slot, float length, float thickness, bool mirror);
 
 // Gizmo drags: `base` is the snapshot when the drag began; the result is `base` with every part
 // of `slots` moved by the creature-space similarity `delta` (rigid times uniform scale). Pure:
