@@ -32,17 +32,36 @@ glm::vec3 centroidOf(const std::vector<glm::vec3>& ps) {
   return ps.empty() ? c : c / float(ps.size());
 }
 
-bool isRib(const BoneState& b) {
-  auto n = parseBoneName(b.name);
-  return n && n->base == BoneBase::Rib;
+// Skin follow (thesis 4.5.1) against the part's bones before: each skin vertex moves with its
+// closest bone point, matched by id (a vertebra copied in has no reference, one taken away no
+// current: neither binds); the fixed border stays.
+void followSkin(PartState& part, const std::vector<BoneState>& before, const Border* fixed, ProportionResult& r) {
+  std::vector<const TriMesh*> ref, cur;
+  for (const BoneState& b : part.bones)
+    for (const BoneState& was : before)
+      if (was.id == b.id && was.mesh.positions.size() == b.mesh.positions.size()) {
+        ref.push_back(&was.mesh);
+        cur.push_back(&b.mesh);
+      }
+  SkinFollowOptions fo;
+  if (fixed) fo.staticVertices = fixed->loop;
+  SkinFollowStats fs = followBones(part.skin, ref, cur, fo);
+  if (!fs.error.empty()) r.notes.push_back("skin follow: " + fs.error);
 }
 
-// A spine part: the series by rule B, its ribs with their vertebrae (type 5), every other bone
-// (sacrum, pelvis, sternum) riding rigidly on the curve's stretch, the skin stretched along it.
+// The sternum lies along the ribcage, so it stretches with the curve; the other bones of a spine
+// part (the sacrum and pelvis, the scapulae) are compact and ride on it rigidly.
+bool stretchesWithCurve(const BoneState& b) {
+  auto n = parseBoneName(b.name);
+  return n && n->base == BoneBase::Sternum;
+}
+
+// A spine part: the series by rule B with its ribs, every other bone riding on the curve's
+// stretch, the skin stretched along it.
 void lengthenSpinePart(PartState& part, float length, const glm::vec3& fixedEnd, const Border* fixed,
-                       const ConnectOptions& o, ProportionResult& r) {
+                       ProportionResult& r) {
   const std::vector<BoneState> before = part.bones;
-  SpineLengthResult s = lengthenSpine(part, length, fixedEnd, o.vertebrae);
+  SpineLengthResult s = lengthenSpine(part, length, fixedEnd);
   if (!s.ok) {
     r.notes.push_back(s.error);
     return;
@@ -50,23 +69,19 @@ void lengthenSpinePart(PartState& part, float length, const glm::vec3& fixedEnd,
   r.vertebraeAdded = s.added;
   r.vertebraeRemoved = s.removed;
   r.changes.push_back({std::string(slotName(part.slot)) + " vertebrae", "B (vertebra curve, length)", length, 1.0f});
-  ConnectionStats unused;
-  followMovedBones(part, before, s.moved, FollowMode::Nearest, partLateralAxis(part), unused);
   for (BoneState& b : part.bones) {
-    if (b.inserted || isRib(b) || std::find(s.moved.begin(), s.moved.end(), b.name) != s.moved.end()) continue;
+    if (b.inserted || std::find(s.moved.begin(), s.moved.end(), b.name) != s.moved.end()) continue;
     for (const BoneState& was : before)
       if (was.id == b.id) {
-        const glm::vec3 d = stretchAlongAxis(s.axis, length, centroidOf(was.mesh.positions)) - centroidOf(was.mesh.positions);
-        for (size_t i = 0; i < b.mesh.positions.size(); ++i) b.mesh.positions[i] = was.mesh.positions[i] + d;
+        const glm::vec3 c = centroidOf(was.mesh.positions), d = stretchAlongAxis(s.axis, length, c) - c;
+        for (size_t i = 0; i < b.mesh.positions.size(); ++i)
+          b.mesh.positions[i] = stretchesWithCurve(b) ? stretchAlongAxis(s.axis, length, was.mesh.positions[i])
+                                                      : was.mesh.positions[i] + d;
         ++b.mesh.version;
       }
   }
   moveLocatorsWithBones(part, before);
-  std::vector<bool> keep(part.skin.positions.size(), false);
-  if (fixed)
-    for (std::uint32_t v : fixed->loop) keep[v] = true;
-  for (size_t i = 0; i < part.skin.positions.size(); ++i)
-    if (!keep[i]) part.skin.positions[i] = stretchAlongAxis(s.axis, length, part.skin.positions[i]);
+  followSkin(part, before, fixed, r);
 }
 
 // A limb part: its long bones by rule A, the skin following them (its fixed border stays).
@@ -78,15 +93,7 @@ void lengthenLimbPart(PartState& part, float length, const Border* fixed, const 
   r.changes.insert(r.changes.end(), l.changes.begin(), l.changes.end());
   if (l.moved.empty()) return;
   moveLocatorsWithBones(part, before);
-  std::vector<const TriMesh*> ref, cur;
-  for (size_t i = 0; i < part.bones.size(); ++i) {
-    ref.push_back(&before[i].mesh);
-    cur.push_back(&part.bones[i].mesh);
-  }
-  SkinFollowOptions fo;
-  if (fixed) fo.staticVertices = fixed->loop;
-  SkinFollowStats fs = followBones(part.skin, ref, cur, fo);
-  if (!fs.error.empty()) r.notes.push_back("skin follow: " + fs.error);
+  followSkin(part, before, fixed, r);
 }
 
 // The line thickness widens about: the series' curve of a spine part, else from the fixed border's
@@ -150,7 +157,7 @@ ProportionResult applyProportions(PartState& part, float length, float thickness
   const glm::vec3 fixedEnd = fixed ? borderCentre(part, *fixed) : part.pivot;
   if (length != 1.0f) {
     if (isSpinePart(part.slot))
-      lengthenSpinePart(part, length, fixedEnd, fixed, o, r);
+      lengthenSpinePart(part, length, fixedEnd, fixed, r);
     else
       lengthenLimbPart(part, length, fixed, o, r);
   }

@@ -3,12 +3,12 @@
 // any connection runs. What "length" means depends on the part:
 //   neck, chest, abdomen, tail   the vertebral curve `length` times as long about its fixed end,
 //                                filled with vertebrae of their own size (engine/rules/spine_length.h);
-//                                the skin stretches along the curve, the sacrum and pelvis ride at
-//                                the far end, ribs turn with their vertebrae (type 5)
+//                                ribs go with their vertebrae, the sternum stretches along the
+//                                curve, the sacrum, pelvis and scapulae ride on it
 //   upper arm, forearm, thigh,   every long bone stretched by rule A and thickened by the
-//   lower leg, manus, pes        allometric rule (a manus and a pes: their digits'), each digit
-//                                chain as one (engine/rules/limb_length.h); the skin follows the
-//                                bones (skin follow, thesis 4.5.1)
+//   lower leg, manus, pes        allometric rule (a manus and a pes: their metapodials and
+//                                digits), each digit chain as one (engine/rules/limb_length.h)
+// The skin follows the bones (skin follow, thesis 4.5.1) and the locators their owner bones.
 //   head                         none: the skull never deforms (thesis 3.2.3.4)
 // The fixed end is the border towards the part's proximal slot (the chest's: its abdomen border).
 // Thickness then widens the skin, bones and locators by `thickness` across the part's axis (the

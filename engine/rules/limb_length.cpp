@@ -1,16 +1,20 @@
 #include "engine/rules/limb_length.h"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
+#include "engine/bone_names.h"
 #include "engine/rules/limb_stretch.h"
 
 namespace bm {
 namespace {
 
 // A bone hangs on another bone of its part when its proximal joint lies within this fraction of
-// its own length of that bone's distal joint: the builder leaves a joint space of a few percent,
-// and a radius's head is never this close to the ulna's distal end.
-constexpr float kChainJointFraction = 0.35f;
+// the longer bone's length of that bone's distal joint: the joint spaces of the built digits reach
+// 0.35 of the parent's length (a horse's middle phalanx on its first, 0.7 of its own), while side
+// by side bones (carpals in a row, the radius beside the ulna) lie a whole length apart.
+constexpr float kChainJointFraction = 0.5f;
 
 struct LongBone {
   size_t index = 0;
@@ -18,18 +22,28 @@ struct LongBone {
   int parent = -1;  // index into the list of long bones
 };
 
+// The carpals and tarsals are the wrist's and ankle's short bones, a row of blocks, not a length:
+// a longer hand or foot is longer metapodials and digits. (Stretched, a horse's carpal doubled in
+// length and girth poked through its wrist.)
+bool isShortBone(const BoneState& b) {
+  auto n = parseBoneName(b.name);
+  return n && (n->base == BoneBase::Carpal || n->base == BoneBase::Tarsal);
+}
+
 std::vector<LongBone> longBones(const PartState& part) {
   std::vector<LongBone> out;
   for (size_t i = 0; i < part.bones.size(); ++i) {
     const BoneState& b = part.bones[i];
-    if (b.hasJoint("proximal") && b.hasJoint("distal")) out.push_back({i, b.joint("proximal"), b.joint("distal"), -1});
+    if (b.hasJoint("proximal") && b.hasJoint("distal") && !isShortBone(b))
+      out.push_back({i, b.joint("proximal"), b.joint("distal"), -1});
   }
   for (LongBone& b : out) {
-    const float reach = kChainJointFraction * glm::length(b.distal - b.proximal);
-    float best = reach;
+    float best = 1e30f;
     for (size_t j = 0; j < out.size(); ++j) {
       const float d = glm::length(out[j].distal - b.proximal);
-      if (&out[j] != &b && d < best) best = d, b.parent = static_cast<int>(j);
+      const float reach = kChainJointFraction * std::max(glm::length(b.distal - b.proximal),
+                                                         glm::length(out[j].distal - out[j].proximal));
+      if (&out[j] != &b && d < reach && d < best) best = d, b.parent = static_cast<int>(j);
     }
   }
   return out;

@@ -4,7 +4,8 @@
 // connection stretches it across a gap. A bone that hangs on another bone of the part (a phalanx
 // on its metacarpal: its proximal joint lies at that bone's distal joint) first moves with that
 // bone's end, so a digit grows as one chain and its joints stay closed. Used for upper arms,
-// forearms, thighs, lower legs, and manus and pes (whose length is their digits').
+// forearms, thighs, lower legs, and manus and pes (whose length is their metapodials' and
+// digits': the carpals and tarsals, short bones of the wrist and ankle, keep their size).
 #pragma once
 
 #include <string>

@@ -1,8 +1,7 @@
 // Warps of a part along and across its axis, a polyline (issue 13 item 2, length and thickness
-// per part; engine/creature/proportions.h): the skin of a lengthened spine part stretches along
-// its vertebrae's curve, and a thicker part widens about its axis. Both keep the polyline's own
-// points where the rule puts them, so bones and skin warped alike keep their places relative to
-// each other.
+// per part; engine/creature/proportions.h): the bones of a lengthened spine part that are not
+// vertebrae (the sternum, the pelvis) ride along its vertebrae's curve, and a thicker part's skin,
+// bones and locators widen about its axis alike, so they keep their places relative to each other.
 #pragma once
 
 #include <vector>

@@ -235,3 +235,21 @@ TEST_CASE("a dog with a longer neck, a longer forearm and thicker legs holds eve
   CHECK(parity::boundaryEdgeCount(m.mesh) == 0);
   CHECK(parity::outsideByParity(m.mesh, boneVertices(*ev.state)) == 0);
 }
+
+TEST_CASE("every animal with a longer neck, chest and tail and longer, thicker limbs holds every joint with its bones under its skin",
+          "[proportions][animals][enclose]") {
+  for (const std::string id : {"bat", "bear", "bull", "cat", "crocodile", "dog", "eagle", "giraffe", "horse", "human", "lion", "trex"}) {
+    INFO(id);
+    Document d = connectedWhereItSits(id);
+    const std::pair<Slot, float> lengths[] = {{Slot::Neck, 1.8f}, {Slot::Chest, 1.3f}, {Slot::Tail, 1.5f},
+                                              {Slot::LtManus, 1.4f}, {Slot::RtPes, 1.3f}, {Slot::RtUpperArm, 1.3f}};
+    for (const auto& [s, f] : lengths)
+      if (PartPlacement* p = d.find(s)) p->length = f;
+    for (Slot s : {Slot::LtThigh, Slot::LtForearm})
+      if (PartPlacement* p = d.find(s)) p->thickness = 1.3f;
+    Evaluation ev = evaluate(lib(), d, {}, &skinStage);
+    requireAllHold(ev);
+    std::vector<Slot> all(allSlots().begin(), allSlots().end());
+    CHECK(boneVerticesOutsideSkins(*ev.state, all) == 0);
+  }
+}
