@@ -294,12 +294,15 @@ TEST_CASE("disconnect modes: unlink keeps the shape, reset deformation keeps the
     CHECK_FALSE(resetDeformation(f.m).ok);
   }
   SECTION("reset entirely: placement back to as imported too") {
+    REQUIRE(setProportions(f.m, Slot::Neck, 1.4f, 0.8f).ok);
     selectPart(f.m, Slot::Neck, false);
     REQUIRE(resetEntirely(f.m).ok);
     const PartPlacement* n = f.m.current.doc.find(Slot::Neck);
     CHECK(n->translate == glm::vec3(0));
     CHECK(n->rotateDegrees == glm::vec3(0));
     CHECK(n->scale == 1.0f);
+    CHECK(n->length == 1.0f);
+    CHECK(n->thickness == 1.0f);
     CHECK(undo(f.m).ok);
     CHECK(f.m.current.doc.connections.size() == 2);
   }

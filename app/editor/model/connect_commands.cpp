@@ -144,6 +144,7 @@ CommandResult resetPart(EditorModel& m, bool placementToo) {
         p->translate = glm::vec3(0);
         p->rotateDegrees = glm::vec3(0);
         p->scale = 1;
+        p->length = p->thickness = 1;
         p->snap = false;
       }
   }

@@ -7,7 +7,8 @@
 //                       moves on its own again.
 //   resetDeformation    mode 2: removes the connections the first selected part is the out part
 //                       of (its deformation goes), keeping where the artist put it.
-//   resetEntirely       mode 3: also resets its placement (translate 0, rotate 0, scale 1).
+//   resetEntirely       mode 3: also resets its placement (translate 0, rotate 0, scale 1,
+//                       length and thickness 1).
 // Each is one undo step; with nothing to do it changes nothing and says why.
 #pragma once
 
