@@ -5,6 +5,7 @@
 #include "app/editor/editor_app.h"
 #include "app/editor/model/display_names.h"
 #include "app/editor/model/part_commands.h"
+#include "engine/creature/proportions.h"
 
 namespace bm::app {
 
@@ -22,6 +23,9 @@ void drawProportions(EditorApp& app, Slot slot) {
     ImGui::TextDisabled("Length, thickness: a skull never deforms (scale the head instead)");
     return;
   }
+  const PartState* shown = app.shown ? app.shown->part(slot) : nullptr;
+  if (shown && !lengthChangesPart(*shown))
+    ImGui::TextDisabled("Length changes nothing here: no vertebral column or long bone to lengthen");
   const ImGuiSliderFlags flags = ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp;
   bool commitNow = false;
   ImGui::SetNextItemWidth(kProportionSliderWidth);

@@ -126,6 +126,12 @@ void thicken(PartState& part, float thickness, const Border* fixed) {
 
 }  // namespace
 
+bool lengthChangesPart(const PartState& part) {
+  if (!takesProportions(part.slot)) return false;
+  if (isSpinePart(part.slot)) return mainSeries(part, part.pivot).size() >= 2;
+  return std::any_of(part.bones.begin(), part.bones.end(), stretchesInLength);
+}
+
 PartAxis partAxisEnds(const PartState& part) {
   const Border* fixed = fixedBorder(part);
   const glm::vec3 start = fixed ? borderCentre(part, *fixed) : part.pivot;

@@ -47,6 +47,10 @@ struct PartAxis {
 };
 PartAxis partAxisEnds(const PartState& part);
 
+// Whether `length` changes this part: a spine part needs a series of two or more vertebrae (a
+// bird's abdomen has one synsacrum), a limb part a bone the rule stretches; never the head.
+bool lengthChangesPart(const PartState& part);
+
 // Applies both factors to a placed part (creature space). No-op when both are 1.
 ProportionResult applyProportions(PartState& part, float length, float thickness, const ConnectOptions& options = {});
 

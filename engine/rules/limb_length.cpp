@@ -34,8 +34,7 @@ std::vector<LongBone> longBones(const PartState& part) {
   std::vector<LongBone> out;
   for (size_t i = 0; i < part.bones.size(); ++i) {
     const BoneState& b = part.bones[i];
-    if (b.hasJoint("proximal") && b.hasJoint("distal") && !isShortBone(b))
-      out.push_back({i, b.joint("proximal"), b.joint("distal"), -1});
+    if (stretchesInLength(b)) out.push_back({i, b.joint("proximal"), b.joint("distal"), -1});
   }
   for (LongBone& b : out) {
     float best = 1e30f;
@@ -65,6 +64,8 @@ std::vector<size_t> chainOrder(const std::vector<LongBone>& bones) {
 }
 
 }  // namespace
+
+bool stretchesInLength(const BoneState& b) { return b.hasJoint("proximal") && b.hasJoint("distal") && !isShortBone(b); }
 
 LimbLengthResult lengthenLimbBones(PartState& part, float factor, const AllometryOptions& allometry) {
   LimbLengthResult r;

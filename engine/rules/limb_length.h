@@ -22,6 +22,10 @@ struct LimbLengthResult {
   std::vector<std::string> notes;    // bones that could not be stretched, and why
 };
 
+// Whether the rule stretches this bone: a long bone (proximal and distal joints), not a carpal or
+// tarsal.
+bool stretchesInLength(const BoneState& bone);
+
 // Deforms the long bones of `part` in place (its skin and locators are the caller's).
 LimbLengthResult lengthenLimbBones(PartState& part, float factor, const AllometryOptions& allometry = {});
 

@@ -253,3 +253,18 @@ TEST_CASE("every animal with a longer neck, chest and tail and longer, thicker l
     CHECK(boneVerticesOutsideSkins(*ev.state, all) == 0);
   }
 }
+
+TEST_CASE("the editor is told which parts a length changes", "[proportions][animals]") {
+  auto placed = [](const char* animal, Slot s) { return instantiatePart(*lib().part(animal, s), PartPlacement{s, animal}); };
+  CHECK(lengthChangesPart(placed("dog", Slot::Neck)));
+  CHECK(lengthChangesPart(placed("dog", Slot::LtManus)));
+  CHECK(lengthChangesPart(placed("horse", Slot::Chest)));
+  CHECK_FALSE(lengthChangesPart(placed("dog", Slot::Head)));
+  // A bird's abdomen is one synsacrum and its pelvis: no column to lengthen, and a length leaves it.
+  PartState abdomen = placed("eagle", Slot::Abdomen);
+  CHECK_FALSE(lengthChangesPart(abdomen));
+  const PartState before = abdomen;
+  const ProportionResult r = applyProportions(abdomen, 1.5f, 1.0f);
+  CHECK_FALSE(r.notes.empty());
+  CHECK(abdomen.skin.positions == before.skin.positions);
+}
