@@ -1,7 +1,7 @@
 // "A cached evaluation equals a fresh one" (issue 10): long random sequences of the edits an
 // artist makes through the editor's commands (move, rotate, scale, snap on and off, swap an
 // animal, add and remove parts, connect, the three disconnect modes, delete and reorder
-// connections, mirror, undo, redo, a whole animal, the back pair of extra limbs), and after every step the editor's cached
+// connections, mirror, length and thickness, undo, redo, a whole animal, the back pair of extra limbs), and after every step the editor's cached
 // Evaluator must give exactly what a fresh evaluation of the same document gives, with every
 // coordinate finite. BM_CACHE_STEPS=10000 runs the long version (docs/performance.md; under the
 // sanitizers, docs/robustness.md).
@@ -105,6 +105,11 @@ struct Driver {
     else if (mode == 1) resetDeformation(m);
     else resetEntirely(m);
   }
+  void proportions() {  // Length and Thickness (issue 13 item 2), a head refused as in the panel
+    auto s = anyPlaced();
+    if (!s) return;
+    setProportions(m, *s, pick(3) == 0 ? 1.0f : uniform(0.6f, 1.8f), pick(2) == 0 ? 1.0f : uniform(0.7f, 1.4f));
+  }
   void editConnections(bool reorder) {
     auto& cs = m.current.doc.connections;
     if (cs.size() < (reorder ? 2u : 1u)) return;
@@ -125,7 +130,7 @@ struct Driver {
       case 9: editConnections(pick(2) == 0); break;
       case 10: undo(m); break;
       case 11: redo(m); break;
-      case 12: m.mirror = !m.mirror; break;
+      case 12: if (pick(2) == 0) m.mirror = !m.mirror; else proportions(); break;
       case 13:
         if (const int k = pick(3); k == 0) setExtraPair(m, pick(3) == 0 ? std::string() : anyAnimal());
         else if (k == 1) setSecondTrunk(m, pick(3) == 0 ? std::string() : anyAnimal());
