@@ -54,10 +54,13 @@ constexpr float kSecondChestWaistDrop = 0.15f;
 float bringLumbars(PartState& chest, const PartAsset* abdomen, const BorderFrame& f) {
   float reach = 0;
   if (!abdomen || !f.valid) return reach;
+  // Ids stay unique in the part: the chest's may have gaps, so the next is past the largest.
+  std::uint32_t nextId = 0;
+  for (const BoneState& b : chest.bones) nextId = std::max(nextId, b.id + 1);
   for (const Bone& b : abdomen->bones) {
     auto n = parseBoneName(b.name);
     if (!n || n->base != BoneBase::Lumbar || chest.findBone(b.name)) continue;
-    chest.bones.push_back({static_cast<std::uint32_t>(chest.bones.size()), b.name, &b, b.mesh, false});
+    chest.bones.push_back({nextId++, b.name, &b, b.mesh, false});
     for (const glm::vec3& v : b.mesh.positions) reach = std::max(reach, glm::dot(v - f.centre, f.normal));
   }
   return reach;

@@ -75,6 +75,21 @@ BoneState* boneById(PartState& part, std::uint32_t id) {
   return nullptr;
 }
 
+// `chain` and `len` again from the bones' ids after the part's bones moved. A bone no longer in
+// the part (two bones of one id: a removal took both) leaves the chain with its length, so the
+// chain never holds a null (found by fuzz_evaluate on a second trunk).
+void refreshChain(PartState& part, const std::vector<std::uint32_t>& ids, std::vector<BoneState*>& chain,
+                  std::vector<float>& len) {
+  std::vector<float> kept;
+  chain.clear();
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (BoneState* b = boneById(part, ids[k])) {
+      chain.push_back(b);
+      if (k < len.size()) kept.push_back(len[k]);
+    }
+  len = std::move(kept);
+}
+
 // Copies of the template's ribs for an inserted vertebra, named with its index and placed as the
 // template's are on the template; appended to the part. Returns their ids.
 std::vector<std::uint32_t> copyRibs(PartState& out, const std::vector<BoneState>& templateRibs,
@@ -326,8 +341,7 @@ int removeNearJunction(PartState& out, std::vector<BoneState*>& chain, std::vect
                                    return std::find(removedIds.begin(), removedIds.end(), b.id) != removedIds.end();
                                  }),
                   out.bones.end());
-  chain.clear();
-  for (std::uint32_t id : kept) chain.push_back(boneById(out, id));
+  refreshChain(out, kept, chain, len);
   return static_cast<int>(removedIds.size());
 }
 
@@ -368,8 +382,7 @@ Insertion insertCopies(PartState& out, std::vector<BoneState*>& chain, std::vect
     out.bones.push_back(std::move(copy));
     if (!templRibs.empty()) ins.ribs.push_back({id, copyRibs(out, templRibs, name, nextId)});
   }
-  chain.clear();
-  for (std::uint32_t id : chainIds) chain.push_back(boneById(out, id));
+  refreshChain(out, chainIds, chain, len);
   return ins;
 }
 
