@@ -150,15 +150,13 @@ TEST_CASE("a centaur: a man's torso on a horse's front, closed welded skin, ever
   CHECK(parity::boundaryEdgeCount(m.mesh) == 0);
   std::vector<Slot> all(allPartSlots().begin(), allPartSlots().end());
   CHECK(boneVerticesOutsideSkins(*ev.state, all) == 0);
-  std::vector<glm::vec3> bones;
+  // The independent parity count, bone by bone so that a failure names the bone.
   for (Slot s : allPartSlots())
     if (const PartState* p = ev.state->part(s))
-      for (const BoneState& b : p->bones) bones.insert(bones.end(), b.mesh.positions.begin(), b.mesh.positions.end());
-  CHECK(parity::outsideByParity(m.mesh, bones) == 0);
-  for (Slot s : allPartSlots())
-    if (const PartState* p = ev.state->part(s))
-      for (const BoneState& b : p->bones)
-        if (int k = parity::outsideByParity(m.mesh, b.mesh.positions)) WARN(slotName(s) << " " << b.name << " " << k);
+      for (const BoneState& b : p->bones) {
+        INFO(slotName(s) << " " << b.name);
+        CHECK(parity::outsideByParity(m.mesh, b.mesh.positions) == 0);
+      }
   // Upright: the man's head above his chest, his chest above the horse's; the head ahead of the
   // horse's hips, within the horse's length.
   auto centre = [&](Slot s) { return bounds(ev.state->part(s)->skin.positions).centre(); };
