@@ -457,23 +457,32 @@ SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
   return p;
 }
 
+// The trunk's stations from the thoracolumbar border (exactly the shared border ring) to `end`,
+// `rings` of them evenly along the spine line.
+std::vector<Station> trunkStations(const SkinPlan& p, const glm::vec3& end, int rings) {
+  std::vector<Station> st;
+  for (int i = 0; i < rings; ++i) {
+    const float u = static_cast<float>(i) / static_cast<float>(rings - 1);
+    st.push_back(trunkStation(p.s, p.L, p.tl + (end - p.tl) * u));
+  }
+  st.front() = p.border;
+  return st;
+}
+
+// Rings along the chest and the abdomen: enough for the limb sockets' bands on their sides.
+constexpr int kChestRings = 8, kAbdomenRings = 7;
+
 // The chest: a tube from the thoracolumbar border to the withers, closed by a cap that holds
 // the neck's socket, with the forelimbs' sockets on its sides.
 void chestSkin(SkinPlan& p) {
   const Specimen& s = p.s;
   const Layout& L = p.L;
-  const glm::vec3& tl = p.tl;
   const Station& border = p.border;
   const RingFrame& neckBase = p.neckBase;
   const LimbRings& fore = p.fore;
   Builder& b = p.at(Slot::Chest);
-  std::vector<Station> st;
-  const int rings = 8;
-  for (int i = 0; i < rings; ++i) {
-    const float u = static_cast<float>(i) / (rings - 1);
-    st.push_back(trunkStation(s, L, tl + (L.trunkFront - tl) * u));
-  }
-  st.front() = border;
+  const int rings = kChestRings;
+  std::vector<Station> st = trunkStations(p, L.trunkFront, rings);
   Tube t = tube(b, st, 24);
   addCut(b, Slot::Abdomen, t.rings.front(), border.frame, -1, border.section.halfWidth);
   Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.fore.girth.proximal * 0.2f, 0.01f)});
@@ -495,18 +504,12 @@ void chestSkin(SkinPlan& p) {
 void abdomenSkin(SkinPlan& p) {
   const Specimen& s = p.s;
   const Layout& L = p.L;
-  const glm::vec3& tl = p.tl;
   const Station& border = p.border;
   const RingFrame& tailRing = p.tailRing;
   const LimbRings& hind = p.hind;
   Builder& b = p.at(Slot::Abdomen);
-  std::vector<Station> st;
-  const int rings = 7;
-  for (int i = 0; i < rings; ++i) {
-    const float u = static_cast<float>(i) / (rings - 1);
-    st.push_back(trunkStation(s, L, tl + (L.trunkRear - tl) * u));
-  }
-  st.front() = border;
+  const int rings = kAbdomenRings;
+  std::vector<Station> st = trunkStations(p, L.trunkRear, rings);
   Tube t = tube(b, st, 24);
   addCut(b, Slot::Chest, t.rings.front(), border.frame, 1, border.section.halfWidth);
   Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth.proximal * (s.plan == BodyPlan::Biped ? 0.3f : 0.15f), 0.01f)});
