@@ -368,6 +368,7 @@ Insertion insertCopies(PartState& out, std::vector<BoneState*>& chain, std::vect
     if (f && b && f->index >= 0 && b->index >= 0) ins.ascending = f->index < b->index;
   }
   const BoneState templCopy = templ;  // `templ` may move with the part's bones below
+  if (count <= 0) return ins;
   std::vector<BoneState> templRibs;
   for (const BoneState* rib : ribsOf(out, templ.name)) templRibs.push_back(*rib);
   for (int i = 0; i < count; ++i) {
@@ -479,8 +480,10 @@ VertebraCurveResult connectVertebrae(PartState& out, const VertebraCurveInput& i
     toAdd = 0;  // a chain pushed into its neighbour is compressed, never grown
     toRemove = std::max(toRemove, int(pushedInNames.size()));
   }
+  // A copy: removal erases from the part's bones, which may free or move the template.
+  const BoneState templCopy = *templ;
   r.removed = removeNearJunction(out, chain, len, in, opt, toRemove);
-  const Insertion ins = insertCopies(out, chain, len, *templ, templLen, toAdd);
+  const Insertion ins = insertCopies(out, chain, len, templCopy, templLen, toAdd);
   r.added = toAdd;
   const float m = total / std::max(chainLength(chain, len, rest, spacingRest), 1e-9f);
   r.spacing = m;
