@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "engine/creature/evaluate.h"
+#include "engine/skin/enclose_bones.h"
 #include "io/json_fields.h"
 
 namespace bm::io {
@@ -144,17 +145,14 @@ Json plausibilityJson(const Plausibility& p) {
   return j;
 }
 
-std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportInfo& info) {
-  Json doc = Json::object();
-  doc["format"] = "beastmaster-assembly-report";
-  doc["version"] = 1;
-  doc["document"] = info.document;
+namespace {
 
+// The parts in slot order, each with its bone vertices outside every skin in the final state.
+Json partsJson(const CreatureState& st, int& boneCount, int& insertedCount, int& outsideCount) {
   Json parts = Json::array();
-  int boneCount = 0, insertedCount = 0;
-  for (Slot s : allPartSlots()) {
+  const std::vector<std::pair<Slot, int>> outside = boneVerticesOutsideEachPart(st);
+  for (const auto& [s, out] : outside) {
     const PartState* p = st.part(s);
-    if (!p) continue;
     int inserted = 0;
     for (const BoneState& b : p->bones) inserted += b.inserted ? 1 : 0;
     Json e = Json::object();
@@ -162,11 +160,24 @@ std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportIn
     e["animal"] = p->animal;
     e["bones"] = int(p->bones.size());
     e["insertedBones"] = inserted;
+    e["boneVerticesOutside"] = out;
     parts.push_back(std::move(e));
     boneCount += int(p->bones.size());
     insertedCount += inserted;
+    outsideCount += out;
   }
-  doc["parts"] = std::move(parts);
+  return parts;
+}
+
+}  // namespace
+
+std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportInfo& info) {
+  Json doc = Json::object();
+  doc["format"] = "beastmaster-assembly-report";
+  doc["version"] = 1;
+  doc["document"] = info.document;
+  int boneCount = 0, insertedCount = 0, outsideNow = 0;
+  doc["parts"] = partsJson(st, boneCount, insertedCount, outsideNow);
 
   Json conns = Json::array();
   int changed = 0, added = 0, removed = 0, notes = 0, skinProblems = 0, outside = 0;
@@ -205,7 +216,8 @@ std::string encodeAssemblyReport(const CreatureState& st, const AssemblyReportIn
   totals["jointsHolding"] = holding;
   totals["notes"] = notes;
   totals["skinProblems"] = skinProblems;
-  totals["boneVerticesOutside"] = outside;
+  totals["boneVerticesOutside"] = outsideNow;
+  totals["boneVerticesOutsideWhenRun"] = outside;
   totals["connectionMilliseconds"] = millis(ms);
   totals["evaluationMilliseconds"] = millis(info.evaluationMilliseconds);
   doc["totals"] = std::move(totals);

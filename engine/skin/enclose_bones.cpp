@@ -239,6 +239,21 @@ int boneVerticesOutsideSkins(const CreatureState& st, const std::vector<Slot>& p
   return static_cast<int>(bonesOutside(ps, qs).size());
 }
 
+std::vector<std::pair<Slot, int>> boneVerticesOutsideEachPart(const CreatureState& st) {
+  std::vector<ClosedSkin> skins;
+  for (Slot s : allPartSlots())
+    if (const PartState* p = st.part(s); p && !p->skin.quads.empty())
+      if (ClosedSkin c = closeSkin(*p); c.query) skins.push_back(std::move(c));
+  std::vector<std::pair<Slot, int>> out;
+  for (Slot s : allPartSlots()) {
+    const PartState* p = st.part(s);
+    if (!p) continue;
+    const std::vector<const MeshQuery*> qs = meeting(skins, partBox(*p), 0.0f);
+    out.push_back({s, static_cast<int>(bonesOutside({p}, qs).size())});
+  }
+  return out;
+}
+
 int boneVerticesOutsideSkin(const PartState& part) {
   ClosedSkin c = closeSkin(part);
   if (!c.query) return 0;

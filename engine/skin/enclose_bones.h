@@ -30,6 +30,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "engine/creature/creature_state.h"
@@ -68,6 +69,10 @@ EncloseStats keepBonesUnderSkin(const CreatureState& state, EnclosedPair& pair, 
 // Bone vertices of `parts` that lie inside no skin of `state` (each part's skin closed by fans
 // over its borders). The count the skin stage reports and tests hold at zero.
 int boneVerticesOutsideSkins(const CreatureState& state, const std::vector<Slot>& parts);
+
+// For each part of `state` (in slot order), its bone vertices that lie inside no skin of the
+// state: the final-state count of the report, whichever connection moved them last.
+std::vector<std::pair<Slot, int>> boneVerticesOutsideEachPart(const CreatureState& state);
 
 // Bone vertices of `part` that lie outside its own skin (each border loop capped by a fan).
 int boneVerticesOutsideSkin(const PartState& part);

@@ -91,3 +91,25 @@ TEST_CASE("assembly report: rounded numbers, null for non-finite, atomic write",
   CHECK_FALSE(w.ok);
   CHECK_THAT(w.error, Catch::Contains("no/such/dir"));
 }
+
+TEST_CASE("assembly report: bone vertices outside are counted in the final state, per part", "[io][report]") {
+  auto st = evaluatedFixtureCreature();
+  const Json before = Json::parse(io::encodeAssemblyReport(*st, {"creature.beast.json", 1}));
+  // A bone vertex moved far from every skin after all connections ran: no connection's count
+  // sees it, the final state's does.
+  CreatureState moved = *st;
+  PartState* head = moved.edit(Slot::Head);
+  REQUIRE(head);
+  REQUIRE_FALSE(head->bones.empty());
+  head->bones.front().mesh.positions.front() += glm::vec3(0, 10, 0);
+  const Json after = Json::parse(io::encodeAssemblyReport(moved, {"creature.beast.json", 1}));
+  int sum = 0;
+  for (size_t i = 0; i < after["parts"].size(); ++i) {
+    const Json &a = after["parts"][i], &b = before["parts"][i];
+    sum += a["boneVerticesOutside"].get<int>();
+    CHECK(a["boneVerticesOutside"].get<int>() - b["boneVerticesOutside"].get<int>() == (a["slot"] == "Head" ? 1 : 0));
+  }
+  CHECK(after["totals"]["boneVerticesOutside"] == sum);
+  CHECK(after["totals"]["boneVerticesOutside"].get<int>() == before["totals"]["boneVerticesOutside"].get<int>() + 1);
+  CHECK(after["totals"]["boneVerticesOutsideWhenRun"] == before["totals"]["boneVerticesOutsideWhenRun"]);
+}
