@@ -127,27 +127,41 @@ std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts,
   return outside;
 }
 
-// Step 2: one round of pushing the two parts' skin out past the bone vertices outside every
-// skin. Returns whether anything moved.
-bool encloseOnce(EnclosedPair& pair, const std::vector<const MeshQuery*>& others, const std::vector<std::uint32_t>& partnerOfMover,
-                 const std::vector<std::uint32_t>& partnerOfFixed, const std::vector<bool>& lockM,
-                 const std::vector<bool>& lockF, float margin) {
+// What step 2 works with besides the pair: the other skins, seam partners, locked vertices, and
+// the other parts' bone vertices that were under some skin when the connection began.
+struct EncloseRound {
+  std::vector<const MeshQuery*> others;
+  std::vector<std::uint32_t> partnerOfMover, partnerOfFixed;
+  std::vector<bool> lockM, lockF;
+  const std::vector<glm::vec3>* guarded = nullptr;
+  float margin = 0;
+  float reach = 0;  // a guarded vertex farther than this from the pair's skins is not theirs
+};
+
+// Step 2: one round of pushing the two parts' skin out past the bone vertices (theirs, and the
+// guarded ones within reach) outside every skin. Returns whether anything moved.
+bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
   PartState& mover = *pair.mover;
   PartState& fixed = *pair.fixed;
   ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
   if (!cm.query || !cf.query) return false;
   std::vector<const MeshQuery*> all{cm.query.get(), cf.query.get()};
-  all.insert(all.end(), others.begin(), others.end());
-  const std::vector<glm::vec3> outside = bonesOutside({&mover, &fixed}, all);
+  all.insert(all.end(), r.others.begin(), r.others.end());
+  std::vector<glm::vec3> outside = bonesOutside({&mover, &fixed}, all);
+  const size_t own = outside.size();
+  if (r.guarded)
+    for (const glm::vec3& p : *r.guarded)
+      if (!insideAny(all, p)) outside.push_back(p);
   if (outside.empty()) return false;
   TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
   auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
   if (!skins) return false;
   std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
-  for (const glm::vec3& p : outside) {
-    ClosestPoint c = skins->closest(p);
+  for (size_t i = 0; i < outside.size(); ++i) {
+    const glm::vec3& p = outside[i];
+    ClosestPoint c = i < own ? skins->closest(p) : skins->closest(p, r.reach);
     if (!c.found || !(c.distance > 0)) continue;
-    const glm::vec3 push = (p - c.point) / c.distance * (c.distance + margin);
+    const glm::vec3 push = (p - c.point) / c.distance * (c.distance + r.margin);
     // The whole quad of the nearest triangle (triangles 2k and 2k + 1 are quad k) moves, so a
     // bone end under a quad's middle clears it in one round.
     const QuadMesh& q = c.geometry == 0 ? mover.skin : fixed.skin;
@@ -155,17 +169,17 @@ bool encloseOnce(EnclosedPair& pair, const std::vector<const MeshQuery*>& others
   }
   // A push on a seam vertex of the fixed part goes to its partner on the mover (they move as one).
   for (std::size_t v = 0; v < pushF.size(); ++v)
-    if (partnerOfFixed[v] != UINT32_MAX && glm::dot(pushF[v], pushF[v]) > 0) keepLarger(pushM[partnerOfFixed[v]], pushF[v]);
+    if (r.partnerOfFixed[v] != UINT32_MAX && glm::dot(pushF[v], pushF[v]) > 0) keepLarger(pushM[r.partnerOfFixed[v]], pushF[v]);
   bool moved = false;
   for (std::size_t v = 0; v < pushM.size(); ++v) {
-    if (lockM[v] || glm::dot(pushM[v], pushM[v]) == 0) continue;
+    if (r.lockM[v] || glm::dot(pushM[v], pushM[v]) == 0) continue;
     mover.skin.positions[v] += pushM[v];
-    if (partnerOfMover[v] != UINT32_MAX) fixed.skin.positions[partnerOfMover[v]] = mover.skin.positions[v];
+    if (r.partnerOfMover[v] != UINT32_MAX) fixed.skin.positions[r.partnerOfMover[v]] = mover.skin.positions[v];
     moved = true;
   }
   for (std::size_t v = 0; v < pushF.size(); ++v) {
-    if (lockF[v] || glm::dot(pushF[v], pushF[v]) == 0) continue;
-    if (partnerOfFixed[v] != UINT32_MAX) continue;  // seam vertices move with the mover's
+    if (r.lockF[v] || glm::dot(pushF[v], pushF[v]) == 0) continue;
+    if (r.partnerOfFixed[v] != UINT32_MAX) continue;  // seam vertices move with the mover's
     fixed.skin.positions[v] += pushF[v];
     moved = true;
   }
@@ -207,21 +221,47 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
   }
 
   // 2. Bone vertices inside no skin push the two parts' skin out past themselves.
-  std::vector<std::uint32_t> partnerOfMover(mover.skin.positions.size(), UINT32_MAX);
-  std::vector<std::uint32_t> partnerOfFixed(fixed.skin.positions.size(), UINT32_MAX);
+  EncloseRound r;
+  r.partnerOfMover.assign(mover.skin.positions.size(), UINT32_MAX);
+  r.partnerOfFixed.assign(fixed.skin.positions.size(), UINT32_MAX);
   for (const SeamPair& p : pair.pairing->pairs) {
-    partnerOfMover[p.out] = p.in;
-    partnerOfFixed[p.in] = p.out;
+    r.partnerOfMover[p.out] = p.in;
+    r.partnerOfFixed[p.in] = p.out;
   }
-  std::vector<bool> lockM(mover.skin.positions.size(), false), lockF(fixed.skin.positions.size(), false);
-  for (std::uint32_t v : pair.moverLocked) lockM[v] = true;
-  for (std::uint32_t v : pair.fixedLocked) lockF[v] = true;
-  const std::vector<const MeshQuery*> others = meeting(near, region, o.margin);
+  r.lockM.assign(mover.skin.positions.size(), false);
+  r.lockF.assign(fixed.skin.positions.size(), false);
+  for (std::uint32_t v : pair.moverLocked) r.lockM[v] = true;
+  for (std::uint32_t v : pair.fixedLocked) r.lockF[v] = true;
+  r.others = meeting(near, region, o.margin);
+  r.guarded = pair.guarded;
+  r.margin = o.margin;
+  r.reach = o.maxSeparationDepth;
   for (int round = 0; round < o.enclosureRounds; ++round) {
-    if (!encloseOnce(pair, others, partnerOfMover, partnerOfFixed, lockM, lockF, o.margin)) break;
+    if (!encloseOnce(pair, r)) break;
     ++stats.enclosureRounds;
   }
   return stats;
+}
+
+std::vector<glm::vec3> bystanderBonesUnderSkin(const CreatureState& st, const PartState& mover,
+                                               const PartState& fixed, float reach) {
+  const ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
+  if (!cm.query || !cf.query) return {};
+  const std::vector<const MeshQuery*> pair{cm.query.get(), cf.query.get()};
+  Aabb region = cm.box;
+  region.extend(cf.box);
+  region.min -= glm::vec3(reach);
+  region.max += glm::vec3(reach);
+  std::vector<glm::vec3> out;
+  for (Slot s : allPartSlots()) {
+    const PartState* p = st.part(s);
+    if (!p || s == mover.slot || s == fixed.slot || !mayShape(st, s, {mover.slot, fixed.slot})) continue;
+    if (!boxesMeet(region, partBox(*p), 0.0f)) continue;
+    for (const BoneState& b : p->bones)
+      for (const glm::vec3& v : b.mesh.positions)
+        if (insideAny(pair, v)) out.push_back(v);
+  }
+  return out;
 }
 
 int boneVerticesOutsideSkins(const CreatureState& st, const std::vector<Slot>& parts) {

@@ -13,7 +13,11 @@
 //    A few rounds, each re-testing.
 // 2. Enclosure: every bone vertex of the two parts that lies inside no part's skin pushes the
 //    skin quad of the two parts nearest to it out past itself by `margin` (the largest push wins
-//    per skin vertex; seam partners move together; `locked` vertices never move). A few rounds.
+//    per skin vertex; seam partners move together; `locked` vertices never move). So does a
+//    bone vertex of another part that lay inside one of the two skins before the connection
+//    (`guarded`, from bystanderBonesUnderSkin) and is outside every skin now, if the two skins
+//    are within `maxSeparationDepth` of it: a tail connection that reshapes the abdomen must not
+//    uncover the femur heads of thighs connected before it. A few rounds.
 //
 // "Inside a part's skin" is always against that part's own skin closed by a fan over each border
 // (engine/mesh_checks.h capBorders), never against a welded group: a vertebra reaching into the
@@ -61,7 +65,16 @@ struct EnclosedPair {
   // The mover's skin positions before the connection, vertex for vertex (ignored when the count
   // differs: rings were cut or extruded); null: every overlap counts.
   const std::vector<glm::vec3>* moverReference = nullptr;
+  // Other parts' bone vertices that were under the pair's skins before the connection
+  // (bystanderBonesUnderSkin): the pair's skins keep them covered. Null: none.
+  const std::vector<glm::vec3>* guarded = nullptr;
 };
+
+// The bone vertices of parts other than the pair, within `reach` of the pair's skins, that lie
+// inside one of the pair's skins: taken before a connection reshapes the pair's skins, so that it
+// cannot uncover a neighbour's bone (a tail connection reshaping the abdomen over a femur head).
+std::vector<glm::vec3> bystanderBonesUnderSkin(const CreatureState& state, const PartState& mover,
+                                               const PartState& fixed, float reach);
 
 // `state` supplies the other parts (read only); the two parts are edited through `pair`.
 EncloseStats keepBonesUnderSkin(const CreatureState& state, EnclosedPair& pair, const EncloseOptions& options);

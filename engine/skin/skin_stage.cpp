@@ -136,6 +136,10 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   // bent by the bones moving.
   auto t0 = std::chrono::steady_clock::now();
   BorderFrame target = borderFrame(fixed->skin, fb->loop);
+  // The neighbours' bones under some skin now stay under it (step 5).
+  const float encloseRadius = std::max(target.radius, 1e-3f);
+  std::vector<glm::vec3> guarded;
+  if (o.encloseBones) guarded = bystanderBonesUnderSkin(st, *mover, *fixed, kSeparationDepthOfRadius * encloseRadius);
   if (stats.made.vertebraeRemoved > 0 && target.valid) cutRingsInside(st, *mover, fixedSlot, target, ss);
   ss.extrudeMs = msSince(t0);
 
@@ -217,19 +221,19 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   // 5. Bones stay under the skin (engine/skin/enclose_bones.h).
   if (o.encloseBones) {
     auto t5 = std::chrono::steady_clock::now();
-    const float radius = std::max(target.radius, 1e-3f);
+    const float radius = encloseRadius;
     EncloseOptions eo;
     eo.margin = kEncloseMarginOfRadius * radius;
     eo.maxSeparationDepth = kSeparationDepthOfRadius * radius;
     EnclosedPair pair{mover, fixed, &pairing, bordersExcept(*mover, fixedSlot), bordersExcept(*fixed, moverSlot),
-                      reshaped ? nullptr : &moverBefore.skin.positions};  // cut or extruded rings renumber
+                      reshaped ? nullptr : &moverBefore.skin.positions, &guarded};  // cut or extruded rings renumber
     const EncloseStats es = keepBonesUnderSkin(st, pair, eo);
     ss.encloseRounds = es.separationRounds + es.enclosureRounds;
     ss.smoothMs += msSince(t5);
   }
   ++mover->version;
   ++fixed->version;
-  if (o.measureBonesOutside) ss.boneVerticesOutside = boneVerticesOutsideSkins(st, {moverSlot});
+  if (o.measureBonesOutside) ss.boneVerticesOutside = boneVerticesOutsideSkins(st, {moverSlot, fixedSlot});
 }
 
 void skinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,

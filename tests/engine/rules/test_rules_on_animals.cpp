@@ -15,9 +15,11 @@
 #include "engine/rules/frames.h"
 #include "engine/mesh_checks.h"
 #include "engine/skin/creature_surface.h"
+#include "engine/skin/enclose_bones.h"
 #include "engine/skin/skin_stage.h"
 #include "io/document_io.h"
 #include "io/library.h"
+#include "tests/common/parity_inside.h"
 
 using namespace bm;
 
@@ -288,9 +290,20 @@ TEST_CASE("every example creature assembles closed, with coincident seams, every
     REQUIRE(m.ok());
     CHECK(checkQuadTopology(m.mesh).ok());
     CHECK(boundaryLoops(m.mesh).empty());
-    // The skin stage pushes the skin back out where smoothing let a bone through: none is left.
-    INFO(outside << " of " << boneVertices << " bone vertices outside");
+    // The skin stage pushes the skin back out where smoothing let a bone through: none is left,
+    // when each connection ran, in the final state (a later connection reshaping a skin over a
+    // neighbour's bone), and counted independently by ray winding on the welded skin (where
+    // parts overlap by design, parity would call the overlap outside).
+    INFO(outside << " of " << boneVertices << " bone vertices outside when their connections ran");
     CHECK(outside == 0);
+    std::vector<glm::vec3> bones;
+    for (const auto& [slot, count] : boneVerticesOutsideEachPart(*ev.state)) {
+      INFO(slotName(slot) << " in the final state");
+      CHECK(count == 0);
+      for (const BoneState& b : ev.state->part(slot)->bones)
+        bones.insert(bones.end(), b.mesh.positions.begin(), b.mesh.positions.end());
+    }
+    CHECK(parity::outsideByWinding(m.mesh, bones) == 0);
   }
 }
 
