@@ -255,6 +255,7 @@ LoadedDocument loadDocument(const fs::path& file) {
         PartPlacement p;
         if (readPlacement((*parts)[i], jsonf::index("parts", i), r, version, p)) d.parts.push_back(p);
         else ok = false;
+        if ((*parts)[i].is_object() && !(*parts)[i].contains("scale")) out.withoutScale.push_back(p.slot);
       }
     }
   } else {
@@ -292,6 +293,8 @@ LoadedDocument loadDocument(const fs::path& file) {
   if (ok) {
     out.document = std::move(d);
     out.libraryDirs = std::move(dirs);
+  } else {
+    out.withoutScale.clear();
   }
   return out;
 }
@@ -320,7 +323,7 @@ std::string encodeDocument(const fs::path& file, const Document& doc, const std:
     if (p.align == SnapAlign::Posture) e["align"] = "posture";
     if (p.translate != glm::vec3(0)) e["translate"] = vec3Json(p.translate);
     if (p.rotateDegrees != glm::vec3(0)) e["rotate"] = vec3Json(p.rotateDegrees);
-    if (p.scale != 1.0f) e["scale"] = jsonf::floatJson(p.scale);
+    e["scale"] = jsonf::floatJson(p.scale);  // always: a part without one is sized on load
     if (p.length != 1.0f) e["length"] = jsonf::floatJson(p.length);
     if (p.thickness != 1.0f) e["thickness"] = jsonf::floatJson(p.thickness);
     if (p.attach)

@@ -20,6 +20,9 @@ struct LoadedDocument {
   Document document;
   std::vector<std::filesystem::path> libraryDirs;  // "library" entries, resolved against the file
   Problems problems;  // any error: `document` is empty and must not be used
+  // Parts that name no `scale` (a hand-written document): the editor and the command line size
+  // them to their sockets on load (engine/creature/size_match.h fitUnscaledParts).
+  std::vector<Slot> withoutScale;
 };
 
 // Reads `file`, holding it to the limits of docs/formats.md ("Creature document"): at most

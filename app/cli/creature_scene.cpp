@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "engine/creature/size_match.h"
 #include "io/png.h"
 #include "render/headless_context.h"
 #include "render/offscreen.h"
@@ -56,7 +57,7 @@ std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage sk
   out.document = io::loadDocument(file);
   for (const io::Problem& p : out.document.problems)
     if (p.severity == io::Problem::Severity::Error) return p.str();
-  const Document& doc = out.document.document;
+  Document& doc = out.document.document;
   if (doc.parts.empty()) return file.string() + ": parts: the document has no parts";
 
   // The document's folders first, then the defaults; a folder named twice is loaded once (a second
@@ -101,6 +102,10 @@ std::string loadCreature(const fs::path& file, LoadedCreature& out, SkinStage sk
     if (auto it = lib.dirs.find(pp.animal); it != lib.dirs.end())
       if (const io::Problem* p = firstErrorUnder(lib.problems, it->second)) return p->str();
 
+  // Parts the file gives no scale (written by hand) are sized to their sockets, as on arrival.
+  for (Slot s : fitUnscaledParts(lib.library, doc, out.document.withoutScale))
+    out.warnings.push_back(std::string(slotName(s)) + ": the document gives no scale; sized to its socket at " +
+                           std::to_string(doc.find(s)->scale));
   const Library* assembleFrom = &lib.library;
   if (subdivide > 0) {
     std::vector<std::string> problems;

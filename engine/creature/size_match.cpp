@@ -146,4 +146,22 @@ void matchSizes(const Library& lib, const Document& before, Document& doc, Slot 
       doc.find(s)->scale = std::clamp(*fit * ratio, kMinScale, kMaxScale);
 }
 
+std::vector<Slot> fitUnscaledParts(const Library& lib, Document& doc, const std::vector<Slot>& unscaled) {
+  std::vector<Slot> order = unscaled;
+  std::stable_sort(order.begin(), order.end(), [](Slot a, Slot b) { return depth(a) < depth(b); });
+  std::vector<Slot> changed;
+  for (Slot s : order) {
+    PartPlacement* p = doc.find(s);
+    const std::optional<Slot> prox = proximalSlot(s);
+    const PartPlacement* ref = prox ? doc.find(*prox) : nullptr;
+    if (!p || !ref) continue;
+    const std::optional<float> fit = socketScale(lib, doc, s);
+    const float scale = ref->animal == p->animal ? ref->scale : fit.value_or(p->scale);
+    if (scale == p->scale) continue;
+    p->scale = scale;
+    changed.push_back(s);
+  }
+  return changed;
+}
+
 }  // namespace bm

@@ -38,4 +38,11 @@ std::optional<float> socketScale(const Library& lib, const Document& doc, Slot s
 // part with no size reference keeps its scale. Only scales change.
 void matchSizes(const Library& lib, const Document& before, Document& doc, Slot arrived);
 
+// A document's parts that named no scale (a hand-written file), sized as if each had just
+// arrived: nearest the chest first, each takes the scale of the part it is sized against when
+// both are the same animal's (an animal's own chain keeps its proportions, and a whole animal
+// stays exactly as built), otherwise its socket scale. A part with no placed proximal part (the
+// chest, a lone head) keeps its scale. Returns the parts whose scale changed.
+std::vector<Slot> fitUnscaledParts(const Library& lib, Document& doc, const std::vector<Slot>& unscaled);
+
 }  // namespace bm

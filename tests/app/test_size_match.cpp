@@ -5,10 +5,13 @@
 // from the scales size matching wrote.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/editor/model/document_files.h"
 #include "app/editor/model/part_commands.h"
 #include "app/editor/model/stand_command.h"
 #include "app/editor/model/whole_animal.h"
@@ -444,4 +447,74 @@ TEST_CASE("Stand levels a creature tilted by hand and keeps the way it faces", "
   // axis turns that a degree or two).
   const glm::vec3 f = glm::vec3(got.part(Slot::Chest)->placement * glm::vec4(0, 0, 1, 0));
   CHECK(f.x == Approx(1).margin(1e-3));
+}
+
+namespace {
+
+// A document as a person writes it by hand: slots and animals, no scale anywhere.
+std::filesystem::path writeUnscaled(const std::string& name, const std::vector<std::pair<Slot, std::string>>& parts) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  std::ofstream f(file);
+  f << "{ \"format\": \"beastmaster-creature\", \"version\": 1, \"library\": [\"" << BM_ASSETS_DIR << "\"],\n"
+    << "  \"parts\": [\n";
+  for (size_t i = 0; i < parts.size(); ++i)
+    f << "    { \"slot\": \"" << slotName(parts[i].first) << "\", \"animal\": \"" << parts[i].second << "\", \"snap\": true }"
+      << (i + 1 < parts.size() ? ",\n" : "\n");
+  f << "  ] }\n";
+  return file;
+}
+
+std::vector<std::pair<Slot, std::string>> wholeAnimal(const std::string& id) {
+  std::vector<std::pair<Slot, std::string>> out;
+  for (Slot s : allSlots())
+    if (animals().part(id, s)) out.emplace_back(s, id);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("A document that gives no scale opens with its parts sized to their sockets, and saves the scales",
+          "[size][files]") {
+  auto parts = wholeAnimal("dog");
+  for (auto& [slot, animal] : parts) {
+    if (slot == Slot::Head || slot == Slot::Neck) animal = "eagle";
+    if (slot == Slot::Tail) animal = "crocodile";
+  }
+  const std::filesystem::path file = writeUnscaled("bm_unscaled_chimera.beast.json", parts);
+  const io::LoadedDocument loaded = io::loadDocument(file);
+  REQUIRE(loaded.withoutScale.size() == parts.size());
+  const OpenedDocument opened = readDocument(file, animals());
+  REQUIRE(opened.snapshot);
+  const Document& doc = opened.snapshot->doc;
+  for (const auto& [slot, ratio] : widthRatios(doc)) {
+    INFO(slotName(slot) << " is " << ratio << " times as wide as its socket");
+    CHECK(std::abs(ratio - 1) < kWidthTolerance);
+  }
+  CHECK(doc.find(Slot::Head)->scale == doc.find(Slot::Neck)->scale);  // the eagle's own proportions
+  CHECK(doc.find(Slot::Chest)->scale == 1.0f);                       // the root keeps its size
+
+  // Saved, every part names its scale: it reopens the same and nothing is sized again.
+  const std::filesystem::path saved = std::filesystem::temp_directory_path() / "bm_unscaled_chimera_saved.beast.json";
+  {
+    std::ofstream f(saved);
+    f << io::encodeDocument(saved, doc, {BM_ASSETS_DIR});
+  }
+  const io::LoadedDocument again = io::loadDocument(saved);
+  CHECK(again.withoutScale.empty());
+  const OpenedDocument reopened = readDocument(saved, animals());
+  REQUIRE(reopened.snapshot);
+  CHECK(reopened.snapshot->doc == doc);
+  std::filesystem::remove(file);
+  std::filesystem::remove(saved);
+}
+
+TEST_CASE("A whole animal written without scales opens exactly as built", "[size][files]") {
+  for (const Animal& a : animals().animals) {
+    INFO(a.info.id);
+    const std::filesystem::path file = writeUnscaled("bm_unscaled_" + a.info.id + ".beast.json", wholeAnimal(a.info.id));
+    const OpenedDocument opened = readDocument(file, animals());
+    REQUIRE(opened.snapshot);
+    for (const PartPlacement& p : opened.snapshot->doc.parts) CHECK(p.scale == 1.0f);
+    std::filesystem::remove(file);
+  }
 }

@@ -7,6 +7,7 @@
 
 #include "app/editor/model/file_paths.h"
 #include "engine/creature/placement.h"
+#include "engine/creature/size_match.h"
 #include "io/atomic_file.h"
 #include "io/document_io.h"
 
@@ -36,6 +37,8 @@ OpenedDocument readDocument(const fs::path& file, const Library& lib) {
   }
   // A format-1 document's unlinked connections without a hold are held where they are now.
   holdUnlinked(lib, loaded.document);
+  // Parts the file gives no scale (written by hand) are sized to their sockets, as on arrival.
+  fitUnscaledParts(lib, loaded.document, loaded.withoutScale);
   out.snapshot = EditorSnapshot{loaded.document};
   out.libraryDirs = loaded.libraryDirs;
   return out;
