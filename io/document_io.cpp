@@ -13,9 +13,12 @@ namespace {
 using jsonf::Json;
 using jsonf::Reader;
 
-// Version 2 adds the extra limb pair: slot names with an instance, "LtUpperArm#2".
-constexpr int kDocumentVersion = 2;
+// Version 2 adds the extra limb pair and second trunk: slot names with an instance,
+// "LtUpperArm#2". Version 3 marks a document with a pose, so that a build that knows no poses
+// refuses it instead of dropping the pose; the pose itself reads in any version.
+constexpr int kDocumentVersion = 3;
 constexpr int kFirstVersionWithExtras = 2;
+constexpr int kFirstVersionWithPose = 3;
 
 bool readSlot(const Json& j, const std::string& field, const Reader& r, int version, Slot& out) {
   std::string name;
@@ -303,7 +306,7 @@ std::string encodeDocument(const fs::path& file, const Document& doc, const std:
   Json j = Json::object();
   j["format"] = "beastmaster-creature";
   // Version 1 while the document has no extra limb, so that older builds still open it.
-  j["version"] = doc.namesExtraSlots() ? kDocumentVersion : 1;
+  j["version"] = !doc.pose.empty() ? kFirstVersionWithPose : doc.namesExtraSlots() ? kFirstVersionWithExtras : 1;
   if (!libraryDirs.empty()) {
     Json lib = Json::array();
     fs::path base = file.parent_path();

@@ -59,7 +59,7 @@ TEST_CASE("document fields of the wrong type name the field", "[io][document]") 
   SECTION("align") { j["parts"][1]["align"] = "gravity"; }
   SECTION("align type") { j["parts"][1]["align"] = true; }
   SECTION("connection in") { j["connections"][0].erase("in"); }
-  SECTION("version") { j["version"] = 3; }
+  SECTION("version") { j["version"] = 4; }
   SECTION("format") { j["format"] = "beastmaster-animal"; }
   writeJson(file, j);
   io::LoadedDocument back = io::loadDocument(file);
@@ -226,7 +226,7 @@ TEST_CASE("extra limb fields are refused where they do not belong, naming the fi
     field = "parts[2].slot";
   }
   SECTION("a version newer than this build") {
-    j["version"] = 3;
+    j["version"] = 4;
     field = "version";
   }
   writeJson(file, j);
@@ -272,7 +272,9 @@ TEST_CASE("a document's pose is saved as XYZ Euler degrees per joint and reads b
   d.pose = {{"LtThigh_Femur", {30, 0, -5.5f}}, {"Neck_Cervical03", {-12.25f, 4, 0}}};
   REQUIRE(io::saveDocument(file, d).ok);
   Json j = readJson(file);
-  CHECK(j["version"] == 1);  // a pose alone keeps the version: older builds read the rest
+  // Version 3, so that a build without poses refuses the file rather than open it at rest and
+  // save the pose away.
+  CHECK(j["version"] == 3);
   CHECK(j["pose"]["LtThigh_Femur"][0] == 30);
   CHECK(j["pose"]["LtThigh_Femur"][2] == -5.5);
   io::LoadedDocument back = io::loadDocument(file);
@@ -280,6 +282,12 @@ TEST_CASE("a document's pose is saved as XYZ Euler degrees per joint and reads b
   REQUIRE(back.problems.empty());
   CHECK(back.document == d);
   CHECK(back.document.pose == d.pose);
+  // A pose in a version 1 file (the first build with poses wrote those) still reads.
+  j["version"] = 1;
+  writeJson(file, j);
+  io::LoadedDocument v1 = io::loadDocument(file);
+  REQUIRE(v1.problems.empty());
+  CHECK(v1.document.pose == d.pose);
 }
 
 TEST_CASE("a bad pose entry is refused naming the joint", "[io][document][pose]") {
