@@ -98,72 +98,71 @@ std::optional<int> levelsArg(const std::string& s, int max) {
   return int(n);
 }
 
-std::string parseArgs(const Words& args, AssembleRequest& r) {
-  std::vector<std::string> positional;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::optional<std::string> {
-      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0 || args[i + 1].empty()) return std::nullopt;
-      return args[++i];
-    };
-    if (a == "--skeleton" || a == "--report" || a == "--png" || a == "--obj" || a == "--glb" || a == "--stl" ||
-        a == "--rig") {
-      auto v = value();
-      if (!v)
-        return a + " needs the output file, e.g. " + a + " " +
-               (a == "--report" ? "report.json" : a == "--png" ? "out.png" : a == "--obj" ? "creature.obj"
-                : a == "--glb" ? "creature.glb" : a == "--stl" ? "creature.stl" : a == "--rig" ? "rig.glb"
-                : "skeleton.glb");
-      auto& slot = a == "--skeleton" ? r.skeleton : a == "--report" ? r.report : a == "--png" ? r.png
-                 : a == "--obj" ? r.obj : a == "--glb" ? r.glb : a == "--rig" ? r.rig : r.stl;
-      slot = fs::path(*v);
-    } else if (a == "--rig-names") {
-      const std::string w = value().value_or("");
-      if (w == "default") r.rigOptions.naming = RigNaming::Default;
-      else if (w == "rigify") r.rigOptions.naming = RigNaming::Rigify;
-      else return "--rig-names '" + w + "': expected default or rigify";
-      r.rigOptionGiven = true;
-    } else if (a == "--rig-bones") {
-      r.rigOptions.boneMeshes = true;
-      r.rigOptionGiven = true;
-    } else if (a == "--merged") {
-      r.mesh.merged = true;
-    } else if (a == "--no-mtl") {
-      r.mesh.mtl = false;
-    } else if (a == "--normals") {
-      r.mesh.normals = true;
-    } else if (a == "--no-uvs") {
-      r.mesh.uvs = false;
-      r.noUvsGiven = true;
-    } else if (a == "--up") {
-      std::string w = value().value_or("");
-      if (!(r.mesh.up = io::parseUpAxis(w))) return "--up '" + w + "': expected y or z";
-    } else if (a == "--units") {
-      std::string w = value().value_or("");
-      if (!(r.mesh.unit = io::parseUnit(w))) return "--units '" + w + "': expected m, cm or mm";
-    } else if (a == "--subdivide" || a == "--smooth-mesh") {
-      const std::string v = value().value_or("");
-      const int max = a == "--subdivide" ? kMaxSubdivideLevels : kMaxSmoothLevels;
-      const std::optional<int> n = levelsArg(v, max);
-      if (!n) return a + " '" + v + "': expected a number of levels from 0 to " + std::to_string(max);
-      if (a == "--subdivide") r.subdivide = *n;
-      else r.mesh.smoothLevels = *n, r.smoothMeshGiven = true;
-    } else if (std::string err; parsePictureOption(args, i, r.picture, err)) {
-      if (!err.empty()) return err;
-      r.pictureOptionGiven = true;
-    } else if (parsePoseOption(args, i, r.pose, err)) {
-      if (!err.empty()) return err;
-    } else if (a.rfind("--", 0) == 0) {
-      return "unknown option '" + a + "' (see 'beastmaster assemble --help')";
-    } else {
-      positional.push_back(a);
-    }
+// The option at args[i] (i moves past its value): "" when it was read, otherwise what is wrong.
+// A word that is no option goes to `positional`.
+std::string parseOption(const Words& args, size_t& i, AssembleRequest& r, std::vector<std::string>& positional) {
+  const std::string& a = args[i];
+  auto value = [&]() -> std::optional<std::string> {
+    if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0 || args[i + 1].empty()) return std::nullopt;
+    return args[++i];
+  };
+  if (a == "--skeleton" || a == "--report" || a == "--png" || a == "--obj" || a == "--glb" || a == "--stl" ||
+      a == "--rig") {
+    auto v = value();
+    if (!v)
+      return a + " needs the output file, e.g. " + a + " " +
+             (a == "--report" ? "report.json" : a == "--png" ? "out.png" : a == "--obj" ? "creature.obj"
+              : a == "--glb" ? "creature.glb" : a == "--stl" ? "creature.stl" : a == "--rig" ? "rig.glb"
+              : "skeleton.glb");
+    auto& slot = a == "--skeleton" ? r.skeleton : a == "--report" ? r.report : a == "--png" ? r.png
+               : a == "--obj" ? r.obj : a == "--glb" ? r.glb : a == "--rig" ? r.rig : r.stl;
+    slot = fs::path(*v);
+  } else if (a == "--rig-names") {
+    const std::string w = value().value_or("");
+    if (w == "default") r.rigOptions.naming = RigNaming::Default;
+    else if (w == "rigify") r.rigOptions.naming = RigNaming::Rigify;
+    else return "--rig-names '" + w + "': expected default or rigify";
+    r.rigOptionGiven = true;
+  } else if (a == "--rig-bones") {
+    r.rigOptions.boneMeshes = true;
+    r.rigOptionGiven = true;
+  } else if (a == "--merged") {
+    r.mesh.merged = true;
+  } else if (a == "--no-mtl") {
+    r.mesh.mtl = false;
+  } else if (a == "--normals") {
+    r.mesh.normals = true;
+  } else if (a == "--no-uvs") {
+    r.mesh.uvs = false;
+    r.noUvsGiven = true;
+  } else if (a == "--up") {
+    std::string w = value().value_or("");
+    if (!(r.mesh.up = io::parseUpAxis(w))) return "--up '" + w + "': expected y or z";
+  } else if (a == "--units") {
+    std::string w = value().value_or("");
+    if (!(r.mesh.unit = io::parseUnit(w))) return "--units '" + w + "': expected m, cm or mm";
+  } else if (a == "--subdivide" || a == "--smooth-mesh") {
+    const std::string v = value().value_or("");
+    const int max = a == "--subdivide" ? kMaxSubdivideLevels : kMaxSmoothLevels;
+    const std::optional<int> n = levelsArg(v, max);
+    if (!n) return a + " '" + v + "': expected a number of levels from 0 to " + std::to_string(max);
+    if (a == "--subdivide") r.subdivide = *n;
+    else r.mesh.smoothLevels = *n, r.smoothMeshGiven = true;
+  } else if (std::string err; parsePictureOption(args, i, r.picture, err)) {
+    if (!err.empty()) return err;
+    r.pictureOptionGiven = true;
+  } else if (parsePoseOption(args, i, r.pose, err)) {
+    if (!err.empty()) return err;
+  } else if (a.rfind("--", 0) == 0) {
+    return "unknown option '" + a + "' (see 'beastmaster assemble --help')";
+  } else {
+    positional.push_back(a);
   }
-  if (positional.size() != 1)
-    return positional.empty() ? "expected CREATURE.json, a creature document"
-                              : "expected one CREATURE.json, got " + std::to_string(positional.size()) + ": '" +
-                                    positional[0] + "', '" + positional[1] + "', ...";
-  r.document = positional[0];
+  return {};
+}
+
+// Options that only make sense with another one.
+std::string checkOptionsFit(const AssembleRequest& r) {
   if (r.pictureOptionGiven && !r.png) return "the picture options (--view, --size, --lineart, ...) need --png OUT.png";
   if (std::string e = checkPictureOptions(r.picture); !e.empty()) return e;
   if (r.mesh.merged && !r.glb) return "--merged needs --glb OUT.glb";
@@ -174,7 +173,11 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
     return "--smooth-mesh sets the mesh of --obj, --glb, --stl and --rig: give one of them";
   if (r.rigOptionGiven && !r.rig) return "--rig-names and --rig-bones need --rig OUT.glb";
   if ((r.mesh.up || r.mesh.unit) && !r.obj && !r.stl) return "--up and --units set the frame of --obj and --stl: give one of them";
-  // No output may overwrite the document or another output.
+  return {};
+}
+
+// No output may overwrite the document or another output.
+std::string checkOutputsDistinct(const AssembleRequest& r) {
   std::vector<std::pair<std::string, fs::path>> files{{"CREATURE.json", r.document}};
   if (r.skeleton) files.push_back({"--skeleton", *r.skeleton});
   if (r.report) files.push_back({"--report", *r.report});
@@ -191,6 +194,19 @@ std::string parseArgs(const Words& args, AssembleRequest& r) {
         return files[j].first + " '" + files[j].second.string() + "' is the same file as " + files[i].first;
     }
   return {};
+}
+
+std::string parseArgs(const Words& args, AssembleRequest& r) {
+  std::vector<std::string> positional;
+  for (size_t i = 0; i < args.size(); ++i)
+    if (std::string e = parseOption(args, i, r, positional); !e.empty()) return e;
+  if (positional.size() != 1)
+    return positional.empty() ? "expected CREATURE.json, a creature document"
+                              : "expected one CREATURE.json, got " + std::to_string(positional.size()) + ": '" +
+                                    positional[0] + "', '" + positional[1] + "', ...";
+  r.document = positional[0];
+  if (std::string e = checkOptionsFit(r); !e.empty()) return e;
+  return checkOutputsDistinct(r);
 }
 
 std::string joined(const std::vector<std::string>& v, const char* sep) {
