@@ -21,29 +21,26 @@ std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t v) {
 
 }  // namespace
 
-MergedSurface mergeParts(const std::vector<MergeInput>& parts, const std::vector<Weld>& welds) {
-  MergedSurface out;
-  std::vector<std::uint32_t> offset(parts.size() + 1, 0);
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (!parts[i].mesh) {
-      out.error = "part " + std::to_string(i) + " ('" + parts[i].name + "') has no mesh";
-      return out;
-    }
-    offset[i + 1] = offset[i] + static_cast<std::uint32_t>(parts[i].mesh->positions.size());
-  }
-  for (const Weld& w : welds) {
-    if (w.partA >= parts.size() || w.partB >= parts.size() ||
-        w.vertexA >= parts[w.partA].mesh->positions.size() ||
-        w.vertexB >= parts[w.partB].mesh->positions.size()) {
-      out.error = "weld (part " + std::to_string(w.partA) + " vertex " + std::to_string(w.vertexA) +
-                  ", part " + std::to_string(w.partB) + " vertex " + std::to_string(w.vertexB) +
-                  ") is out of range";
-      return out;
-    }
-  }
+namespace {
+
+// What is wrong with the inputs (a part without a mesh, a weld out of range); empty when nothing.
+std::string checkInputs(const std::vector<MergeInput>& parts, const std::vector<Weld>& welds) {
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (!parts[i].mesh) return "part " + std::to_string(i) + " ('" + parts[i].name + "') has no mesh";
+  for (const Weld& w : welds)
+    if (w.partA >= parts.size() || w.partB >= parts.size() || w.vertexA >= parts[w.partA].mesh->positions.size() ||
+        w.vertexB >= parts[w.partB].mesh->positions.size())
+      return "weld (part " + std::to_string(w.partA) + " vertex " + std::to_string(w.vertexA) + ", part " +
+             std::to_string(w.partB) + " vertex " + std::to_string(w.vertexB) + ") is out of range";
+  return {};
+}
+
+// Each input vertex's merged index (by global index: part offset + vertex), welded classes found
+// by union-find with the smallest global index as each class's root, so that a class's merged
+// index is assigned at its first member in input order. `classes` gets the number of classes.
+std::vector<std::uint32_t> weldClasses(const std::vector<std::uint32_t>& offset, const std::vector<Weld>& welds,
+                                       std::uint32_t& classes, int& welded) {
   const std::uint32_t total = offset.back();
-  // Union-find with the smallest global index as each class's root, so a class's merged index
-  // is assigned at its first member in input order.
   std::vector<std::uint32_t> parent(total);
   std::iota(parent.begin(), parent.end(), 0u);
   for (const Weld& w : welds) {
@@ -54,66 +51,88 @@ MergedSurface mergeParts(const std::vector<MergeInput>& parts, const std::vector
     parent[b] = a;
   }
   std::vector<std::uint32_t> merged(total);
-  std::vector<glm::dvec3> sum;
-  std::vector<std::uint32_t> count;
+  classes = 0;
   for (std::uint32_t g = 0; g < total; ++g) {
     const std::uint32_t r = findRoot(parent, g);
     if (r == g) {
-      merged[g] = static_cast<std::uint32_t>(sum.size());
-      sum.emplace_back(0.0);
-      count.push_back(0);
+      merged[g] = classes++;
     } else {
       merged[g] = merged[r];
-      ++out.weldedVertices;
+      ++welded;
     }
   }
-  out.vertexOf.resize(parts.size());
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const auto& pos = parts[i].mesh->positions;
-    out.vertexOf[i].resize(pos.size());
-    for (std::uint32_t v = 0; v < pos.size(); ++v) {
-      const std::uint32_t m = merged[offset[i] + v];
-      out.vertexOf[i][v] = m;
-      sum[m] += glm::dvec3(pos[v]);
-      ++count[m];
+  return merged;
+}
+
+// Each merged vertex at the mean of the inputs welded into it; the largest distance from an
+// input vertex to its merged one.
+void placeMerged(const std::vector<MergeInput>& parts, std::uint32_t classes, MergedSurface& out) {
+  std::vector<glm::dvec3> sum(classes, glm::dvec3(0.0));
+  std::vector<std::uint32_t> count(classes, 0);
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    for (std::uint32_t v = 0; v < parts[i].mesh->positions.size(); ++v) {
+      sum[out.vertexOf[i][v]] += glm::dvec3(parts[i].mesh->positions[v]);
+      ++count[out.vertexOf[i][v]];
     }
-  }
-  out.mesh.positions.resize(sum.size());
-  for (std::size_t m = 0; m < sum.size(); ++m)
-    out.mesh.positions[m] = glm::vec3(sum[m] / static_cast<double>(count[m]));
+  out.mesh.positions.resize(classes);
+  for (std::size_t m = 0; m < classes; ++m) out.mesh.positions[m] = glm::vec3(sum[m] / static_cast<double>(count[m]));
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const auto& pos = parts[i].mesh->positions;
     for (std::uint32_t v = 0; v < pos.size(); ++v)
-      out.largestWeldGap =
-          std::max(out.largestWeldGap, glm::length(pos[v] - out.mesh.positions[out.vertexOf[i][v]]));
+      out.largestWeldGap = std::max(out.largestWeldGap, glm::length(pos[v] - out.mesh.positions[out.vertexOf[i][v]]));
   }
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    MergedGroup g;
-    g.name = parts[i].name;
-    g.firstQuad = static_cast<std::uint32_t>(out.mesh.quads.size());
-    for (const auto& q : parts[i].mesh->quads) {
-      std::array<std::uint32_t, 4> r;
-      bool bad = false;
-      for (int c = 0; c < 4; ++c) {
-        if (q[c] >= out.vertexOf[i].size()) {
-          out.error = "part '" + parts[i].name + "': a quad uses vertex " + std::to_string(q[c]) + ", out of range";
-          out.mesh = {};
-          out.groups.clear();
-          return out;
-        }
-        r[c] = out.vertexOf[i][q[c]];
+}
+
+// Part i's quads in merged indices, as group i; a quad that welding collapsed is dropped.
+// Returns false (with out.error) on a quad with a vertex out of range.
+bool addQuads(const MergeInput& part, std::size_t i, MergedSurface& out) {
+  MergedGroup g;
+  g.name = part.name;
+  g.firstQuad = static_cast<std::uint32_t>(out.mesh.quads.size());
+  for (const auto& q : part.mesh->quads) {
+    std::array<std::uint32_t, 4> r;
+    for (int c = 0; c < 4; ++c) {
+      if (q[c] >= out.vertexOf[i].size()) {
+        out.error = "part '" + part.name + "': a quad uses vertex " + std::to_string(q[c]) + ", out of range";
+        return false;
       }
-      for (int a = 0; a < 4; ++a)
-        for (int b = a + 1; b < 4; ++b) bad = bad || r[a] == r[b];
-      if (bad) {
-        ++out.droppedQuads;
-        continue;
-      }
-      out.mesh.quads.push_back(r);
+      r[c] = out.vertexOf[i][q[c]];
     }
-    g.quadCount = static_cast<std::uint32_t>(out.mesh.quads.size()) - g.firstQuad;
-    out.groups.push_back(std::move(g));
+    bool collapsed = false;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) collapsed = collapsed || r[a] == r[b];
+    if (collapsed) {
+      ++out.droppedQuads;
+      continue;
+    }
+    out.mesh.quads.push_back(r);
   }
+  g.quadCount = static_cast<std::uint32_t>(out.mesh.quads.size()) - g.firstQuad;
+  out.groups.push_back(std::move(g));
+  return true;
+}
+
+}  // namespace
+
+MergedSurface mergeParts(const std::vector<MergeInput>& parts, const std::vector<Weld>& welds) {
+  MergedSurface out;
+  out.error = checkInputs(parts, welds);
+  if (!out.error.empty()) return out;
+  std::vector<std::uint32_t> offset(parts.size() + 1, 0);
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    offset[i + 1] = offset[i] + static_cast<std::uint32_t>(parts[i].mesh->positions.size());
+  std::uint32_t classes = 0;
+  const std::vector<std::uint32_t> merged = weldClasses(offset, welds, classes, out.weldedVertices);
+  out.vertexOf.resize(parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    out.vertexOf[i].assign(merged.begin() + offset[i], merged.begin() + offset[i + 1]);
+  placeMerged(parts, classes, out);
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (!addQuads(parts[i], i, out)) {
+      out.mesh = {};
+      out.groups.clear();
+      return out;
+    }
   out.mesh.version = 1;
   return out;
 }
