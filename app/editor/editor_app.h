@@ -174,6 +174,11 @@ struct EditorApp {
   int silhouetteWidth = 0, silhouetteHeight = 0;
   std::map<Slot, glm::vec2> silhouetteAnchor;  // pixel in the silhouette image
 
+  // With both a back pair and a front trunk, the parts panel lists one group's selectors at a
+  // time (part_selectors_panel.cpp): this one; the group last chosen or selected in the view.
+  bool extrasShowFrontTrunk = true;
+  std::optional<Slot> extrasSeenSelection;  // the selected part that last chose it
+
   // The numeric transform panel's values while a field is being dragged (committed on release).
   struct NumericEdit {
     std::optional<Slot> slot;

@@ -4,6 +4,9 @@
 // right ones a red circle, as in the thesis. Front parts sit right of the silhouette (the
 // creature faces right), hind parts left. Each selector is the slot in words over a combo that
 // shows the whole animal name. "From a whole animal" fills every slot at once.
+#include <algorithm>
+#include <iterator>
+
 #include <imgui.h>
 
 #include "app/editor/editor_app.h"
@@ -117,8 +120,9 @@ constexpr float kBackPairComboWidth = 170;  // with the front trunk's combo besi
 const Slot kBackPair[] = {Slot::LtUpperArm2, Slot::LtForearm2, Slot::LtManus2,
                           Slot::RtUpperArm2, Slot::RtForearm2, Slot::RtManus2};
 
-// Draws the back pair from `y` down; returns the height used (its combo's row and its selectors).
-float backPair(EditorApp& app, float y) {
+// Draws the back pair's combo at `y` and, when `showParts`, its selectors from `selectorsY` down;
+// returns the selectors' height.
+float backPair(EditorApp& app, float y, float selectorsY, bool showParts) {
   ImVec2 win = ImGui::GetWindowPos();
   ImGui::SetCursorScreenPos(ImVec2(win.x + 8, y + 3));
   ImGui::TextUnformatted("Back pair (wings)");
@@ -135,6 +139,7 @@ float backPair(EditorApp& app, float y) {
       if (ImGui::Selectable(label.c_str(), current == animalId)) {
         CommandResult r = setExtraPair(app.model, animalId);
         reportResult(app, r);
+        if (r.ok) app.extrasShowFrontTrunk = false;
         if (r.ok && app.view.autoFrame) app.view.frameRequested = true;
       }
       app.recordItem("backpair:" + animalId);
@@ -145,10 +150,10 @@ float backPair(EditorApp& app, float y) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("A second pair of forelimbs on the chest's back, in addition to the forelegs: wings for a "
                       "griffin or a pegasus. Any animal's arms; None removes them");
-  if (current.empty()) return kRow;
+  if (current.empty() || !showParts) return 0;
   for (std::size_t i = 0; i < std::size(kBackPair); ++i)
-    selector(app, kBackPair[i], 4 + float(i % 3) * (kColumnWidth + 40), y + kRow * (1 + float(i / 3)), false);
-  return kRow * 3;
+    selector(app, kBackPair[i], 4 + float(i % 3) * (kColumnWidth + 40), selectorsY + kRow * float(i / 3), false);
+  return kRow * 2;
 }
 
 // The front trunk (a centaur, issue 13 item 4): a combo that adds, swaps or removes a second
@@ -162,9 +167,9 @@ const Slot kFrontTrunk[] = {Slot::Chest2,      Slot::Neck2,      Slot::Head2,
 constexpr float kFrontTrunkX = 336;
 constexpr float kFrontTrunkComboWidth = 130;
 
-// Draws the front trunk's combo at `comboY` and, while it is there, its selectors from
-// `selectorsY` down; returns the selectors' height.
-float frontTrunk(EditorApp& app, float comboY, float selectorsY) {
+// Draws the front trunk's combo at `comboY` and, while it is there and `showParts`, its selectors
+// from `selectorsY` down; returns the selectors' height.
+float frontTrunk(EditorApp& app, float comboY, float selectorsY, bool showParts) {
   ImVec2 win = ImGui::GetWindowPos();
   ImGui::SetCursorScreenPos(ImVec2(win.x + kFrontTrunkX, comboY + 3));
   ImGui::TextUnformatted("Front trunk (centaur)");
@@ -181,6 +186,7 @@ float frontTrunk(EditorApp& app, float comboY, float selectorsY) {
       if (ImGui::Selectable(label.c_str(), current == animalId)) {
         CommandResult r = setSecondTrunk(app.model, animalId);
         reportResult(app, r);
+        if (r.ok) app.extrasShowFrontTrunk = true;
         if (r.ok && app.view.autoFrame) app.view.frameRequested = true;
       }
       app.recordItem("fronttrunk:" + animalId);
@@ -191,10 +197,49 @@ float frontTrunk(EditorApp& app, float comboY, float selectorsY) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("A second chest with its neck, head and arms on the chest's front, in place of its neck and "
                       "head: a man's torso on a horse for a centaur. None removes it");
-  if (current.empty()) return 0;
+  if (current.empty() || !showParts) return 0;
   for (std::size_t i = 0; i < std::size(kFrontTrunk); ++i)
     selector(app, kFrontTrunk[i], 4 + float(i % 3) * (kColumnWidth + 40), selectorsY + kRow * float(i / 3), false);
   return kRow * 3;
+}
+
+// With both groups, the panel would run past a 900-pixel screen: a switch row chooses whose
+// selectors are listed.
+constexpr float kSwitchRow = 24;
+
+bool bothExtras(const EditorApp& app) {
+  return !extraPairAnimal(app.model).empty() && !secondTrunkAnimal(app.model).empty();
+}
+
+bool inFrontTrunk(Slot s) { return std::find(std::begin(kFrontTrunk), std::end(kFrontTrunk), s) != std::end(kFrontTrunk); }
+bool inBackPair(Slot s) { return std::find(std::begin(kBackPair), std::end(kBackPair), s) != std::end(kBackPair); }
+
+// Whether the front trunk's selectors are listed (rather than the back pair's): with both
+// groups, the group of the part selected last in the view or the outliner, else the one chosen
+// last; with one, that one.
+bool showsFrontTrunk(EditorApp& app) {
+  if (!bothExtras(app)) return !secondTrunkAnimal(app.model).empty();
+  // A newly selected part chooses once; the switch row can then change it.
+  const std::optional<Slot> last =
+      app.model.selection.empty() ? std::nullopt : std::optional<Slot>(app.model.selection.back().part);
+  if (last && last != app.extrasSeenSelection) {
+    if (inFrontTrunk(*last)) app.extrasShowFrontTrunk = true;
+    if (inBackPair(*last)) app.extrasShowFrontTrunk = false;
+  }
+  app.extrasSeenSelection = last;
+  return app.extrasShowFrontTrunk;
+}
+
+void extrasSwitch(EditorApp& app, float y) {
+  ImVec2 win = ImGui::GetWindowPos();
+  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, y));
+  ImGui::TextDisabled("Parts of the");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("back pair", !app.extrasShowFrontTrunk)) app.extrasShowFrontTrunk = false;
+  app.recordItem("extras:backpair");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("front trunk", app.extrasShowFrontTrunk)) app.extrasShowFrontTrunk = true;
+  app.recordItem("extras:fronttrunk");
 }
 
 }  // namespace
@@ -215,9 +260,13 @@ void drawPartSelectors(EditorApp& app) {
   for (std::size_t i = 0; i < std::size(kLeftColumn); ++i) selector(app, kLeftColumn[i], 4, kTop + i * kRow, false);
   for (std::size_t i = 0; i < std::size(kRightColumn); ++i)
     selector(app, kRightColumn[i], Layout::kPanelWidth - kColumnWidth - 4, kTop + i * kRow, true);
-  const float pair = backPair(app, kTop + 9 * kRow + 4);
-  const float trunk = frontTrunk(app, kTop + 9 * kRow + 4, kTop + 9 * kRow + 4 + pair);
-  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, kTop + 9 * kRow + 4 + pair + trunk));
+  const float comboY = kTop + 9 * kRow + 4;
+  const float selectorsY = comboY + kRow + (bothExtras(app) ? kSwitchRow : 0);
+  const bool trunkShown = showsFrontTrunk(app);
+  if (bothExtras(app)) extrasSwitch(app, comboY + kRow - 6);
+  const float pair = backPair(app, comboY, selectorsY, !trunkShown);
+  const float trunk = frontTrunk(app, comboY, selectorsY + pair, trunkShown);
+  ImGui::SetCursorScreenPos(ImVec2(win.x + 8, selectorsY + pair + trunk));
 }
 
 }  // namespace bm::app

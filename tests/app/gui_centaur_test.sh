@@ -19,7 +19,8 @@ for tool in xdotool python3; do
 done
 rm -rf "$OUT" && mkdir -p "$OUT/home" "$OUT/lib/animals"
 export HOME=$OUT/home XDG_CONFIG_HOME=$OUT/config XDG_STATE_HOME=$OUT/state BM_EDITOR_LAYOUT=$OUT/layout.txt
-ln -s "$(realpath "$SRC/assets/animals/horse")" "$(realpath "$SRC/assets/animals/human")" "$OUT/lib/animals/"
+ln -s "$(realpath "$SRC/assets/animals/horse")" "$(realpath "$SRC/assets/animals/human")" \
+  "$(realpath "$SRC/assets/animals/eagle")" "$OUT/lib/animals/"
 export BEASTMASTER_LIBRARY=$OUT/lib/animals
 export BM_NATIVE_DIALOGS=0
 DOC=$OUT/horse.beast.json
@@ -89,6 +90,26 @@ grep -q '^part:Chest#2 ' "$BM_EDITOR_LAYOUT" && fail "undo left the second trunk
 keys ctrl y
 wait_for '^status ok redid Front trunk: Human'
 wait_for '^part:RtManus#3 '
+
+# Wings too (a winged centaur): both groups' selectors would run past the window, so a switch
+# lists one group at a time, and the whole left panel stays above the status bar.
+click $(centre combo:backpair)
+wait_for '^backpair:eagle '
+click $(centre backpair:eagle)
+wait_for '^status ok Back pair: '
+wait_for '^extras:fronttrunk '
+wait_for '^combo:LtUpperArm#2 '  # the group just chosen is listed
+grep -q '^combo:Head#2 ' "$BM_EDITOR_LAYOUT" && fail "both groups' selectors are listed at once"
+click $(centre extras:fronttrunk)
+wait_for '^combo:Head#2 '
+for ((i = 0; i < 30; i++)); do grep -q '^combo:LtUpperArm#2 ' "$BM_EDITOR_LAYOUT" || break; sleep 0.1; done
+grep -q '^combo:LtUpperArm#2 ' "$BM_EDITOR_LAYOUT" && fail "the switch left the back pair's selectors listed"
+status_top=$(awk '$1 == "view" { print $3 + $5 }' "$BM_EDITOR_LAYOUT")
+awk -v top="$status_top" '$2 < 640 && $5 > 0 && $3 + $5 > top { print; bad = 1 } END { exit bad }' "$BM_EDITOR_LAYOUT" ||
+  fail "the parts panel runs past the view's bottom ($status_top px) with both groups"
+keys ctrl z
+wait_for '^status ok undid Back pair'
+for ((i = 0; i < 30; i++)); do grep -q '^part:LtUpperArm#2 ' "$BM_EDITOR_LAYOUT" || break; sleep 0.1; done
 
 keys ctrl s
 wait_for '^status ok saved '
