@@ -52,7 +52,7 @@ struct EncloseOptions {
 struct EncloseStats {
   int separationRounds = 0;       // rounds that moved anything
   int skinVerticesSeparated = 0;  // mover skin vertices moved out of another part (counted per round)
-  int enclosureRounds = 8;
+  int enclosureRounds = 0;        // rounds that pushed the skin out over a bone vertex
 };
 
 // The two parts of one connection after its seam was paired and smoothed.

@@ -123,6 +123,11 @@ TEST_CASE("every built-in animal connected where it sits keeps the shape its bui
       const Worst w = worstMove(*rest.state, *ev.state);
       INFO("moved most: " << w.slot << " by " << w.metres * 1e6f << " micrometres");
       CHECK(w.metres <= kUnchanged);
+      // Nothing to enclose or separate either: the animal's own overlaps are its own.
+      for (const ConnectionStats& c : ev.state->connections) {
+        INFO(slotName(c.connection.out) << " -> " << slotName(c.connection.in));
+        CHECK(c.skin.encloseRounds == 0);
+      }
     }
   }
 }
