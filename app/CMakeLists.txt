@@ -62,11 +62,12 @@ add_executable(beastmaster
   cli/pose_option.cpp
   cli/build_animals.cpp
   cli/new_creature.cpp
+  cli/import.cpp
 )
 target_include_directories(beastmaster PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(beastmaster PRIVATE
   BM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(beastmaster PRIVATE bm_editor_model bm_platform bm_render bm_io bm_builder bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
+target_link_libraries(beastmaster PRIVATE bm_editor_model bm_platform bm_render bm_io bm_import bm_builder bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
 # The ImGui backend headers live beside the prebuilt library (toolchain.md).
 target_include_directories(beastmaster PRIVATE /usr/include/imgui/backends)
 

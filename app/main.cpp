@@ -25,6 +25,8 @@ void printUsage(std::FILE* to) {
       "                                                evaluate a creature document and write its outputs\n"
       "       beastmaster new ANIMAL --out FILE.beast.json [--set PART=ANIMAL]...\n"
       "                                                a creature document from an animal with other parts\n"
+      "       beastmaster import MODEL.glb --id ID [--name NAME] [--map MAP.json] [--out DIR]\n"
+      "                                                a library animal from a rigged glTF model\n"
       "       beastmaster build-animals [SPEC...] --out DIR  build animals from specimen.json files\n"
       "       beastmaster version                      the version (also --version)\n"
       "       beastmaster help                         this text; COMMAND --help tells more of one\n"
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
   if (cmd == "assemble") return bm::app::runAssemble(rest);
   if (cmd == "build-animals") return bm::app::runBuildAnimals(rest);
   if (cmd == "new") return bm::app::runNewCreature(rest);
+  if (cmd == "import") return bm::app::runImport(rest);
   std::fprintf(stderr, "beastmaster: unknown command '%s' (try 'beastmaster help')\n", std::string(cmd).c_str());
   return 2;
 }

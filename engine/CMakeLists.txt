@@ -88,3 +88,13 @@ add_library(bm_builder STATIC
   builder/skin_membrane.cpp
 )
 target_link_libraries(bm_builder PUBLIC bm_engine)
+
+# Importing a rigged model as a library animal (issue 16, `beastmaster import`): cuts its skin
+# into parts and generates its bones with the builder's shapes and connections.
+add_library(bm_import STATIC
+  import/cut_parts.cpp
+  import/import_animal.cpp
+  import/import_bones.cpp
+  import/joint_map.cpp
+)
+target_link_libraries(bm_import PUBLIC bm_builder bm_engine)

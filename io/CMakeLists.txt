@@ -16,6 +16,7 @@ add_library(bm_io STATIC
   report_json.cpp
   skeleton_gltf.cpp
   rig_gltf.cpp
+  import_gltf.cpp
   specimen_io.cpp
   problem.cpp
 )

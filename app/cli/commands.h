@@ -17,6 +17,7 @@ int runRender(const Words& args);
 int runAssemble(const Words& args);
 int runBuildAnimals(const Words& args);
 int runNewCreature(const Words& args);
+int runImport(const Words& args);
 // Opens the editor window; returns 1 with one clear line when no display is available.
 int runEditor(const Words& args);
 

@@ -1,0 +1,500 @@
+#include "engine/import/cut_parts.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include <glm/geometric.hpp>
+
+namespace bm::import {
+namespace {
+
+using Edge = std::pair<std::uint32_t, std::uint32_t>;  // (smaller, larger)
+Edge undirected(std::uint32_t a, std::uint32_t b) { return a < b ? Edge{a, b} : Edge{b, a}; }
+using SlotWeights = std::array<float, kSlotCount>;
+
+// The influences of several vertices averaged: the four largest joints kept, summing to 1.
+struct InfluenceMix {
+  std::map<std::uint16_t, float> sum;
+  void add(const SkinnedModel& m, std::uint32_t v, float w = 1.0f) {
+    for (int k = 0; k < 4; ++k)
+      if (m.influenceWeights[v][k] > 0) sum[m.influenceJoints[v][k]] += w * m.influenceWeights[v][k];
+  }
+  void store(SkinnedModel& out) const {
+    std::vector<std::pair<float, std::uint16_t>> byWeight;
+    for (const auto& [j, w] : sum) byWeight.push_back({-w, j});
+    std::sort(byWeight.begin(), byWeight.end());
+    std::array<std::uint16_t, 4> j{};
+    std::array<float, 4> w{};
+    float total = 0;
+    for (std::size_t k = 0; k < 4 && k < byWeight.size(); ++k) {
+      j[k] = byWeight[k].second;
+      w[k] = -byWeight[k].first;
+      total += w[k];
+    }
+    for (float& x : w) x = total > 0 ? x / total : 0;
+    out.influenceJoints.push_back(j);
+    out.influenceWeights.push_back(w);
+  }
+};
+
+struct EdgeFaces {
+  std::map<Edge, std::vector<std::uint32_t>> faces;  // undirected edge -> faces using it
+  std::set<std::pair<std::uint32_t, std::uint32_t>> directed;
+  int misoriented = 0;
+};
+
+EdgeFaces edgeFaces(const std::vector<std::vector<std::uint32_t>>& faces) {
+  EdgeFaces e;
+  for (std::uint32_t f = 0; f < faces.size(); ++f)
+    for (std::size_t i = 0; i < faces[f].size(); ++i) {
+      const std::uint32_t a = faces[f][i], b = faces[f][(i + 1) % faces[f].size()];
+      e.faces[undirected(a, b)].push_back(f);
+      if (!e.directed.insert({a, b}).second) ++e.misoriented;
+    }
+  return e;
+}
+
+std::string surfaceProblem(const SkinnedModel& m, const EdgeFaces& e) {
+  int open = 0, over = 0;
+  for (const auto& [edge, fs] : e.faces) {
+    if (fs.size() == 1) ++open;
+    if (fs.size() > 2) ++over;
+  }
+  for (const auto& f : m.faces) {
+    std::set<std::uint32_t> distinct(f.begin(), f.end());
+    if (f.size() < 3 || distinct.size() != f.size()) return "a face repeats a vertex (a degenerate face)";
+  }
+  if (over) return "non-manifold mesh: " + std::to_string(over) + " edges are shared by more than two faces";
+  if (e.misoriented) return "non-manifold mesh: " + std::to_string(e.misoriented) + " edges are run the same way by two faces (flipped normals)";
+  if (open) return "open mesh: " + std::to_string(open) + " edges lie on a hole; import needs a closed skin";
+  // One piece: faces joined across edges.
+  std::vector<std::uint32_t> comp(m.faces.size());
+  std::iota(comp.begin(), comp.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (comp[x] != x) x = comp[x] = comp[comp[x]];
+    return x;
+  };
+  for (const auto& [edge, fs] : e.faces)
+    for (std::size_t k = 1; k < fs.size(); ++k) comp[find(fs[k])] = find(fs[0]);
+  std::set<std::uint32_t> roots;
+  for (std::uint32_t f = 0; f < m.faces.size(); ++f) roots.insert(find(f));
+  if (roots.size() > 1) return "the mesh is in " + std::to_string(roots.size()) + " separate pieces; import needs one closed skin";
+  return {};
+}
+
+std::vector<SlotWeights> slotWeights(const SkinnedModel& m, const JointMapping& map) {
+  std::vector<SlotWeights> w(m.positions.size(), SlotWeights{});
+  for (std::size_t v = 0; v < m.positions.size(); ++v)
+    for (int k = 0; k < 4; ++k)
+      if (const auto& s = map.slotOf[m.influenceJoints[v][k]]; s && m.influenceWeights[v][k] > 0)
+        w[v][static_cast<int>(*s)] += m.influenceWeights[v][k];
+  return w;
+}
+
+// Whether `s` is `top` or lies beyond it (distal of it, away from the chest).
+bool inSubtree(Slot s, Slot top) {
+  for (std::optional<Slot> c = s; c; c = proximalSlot(*c))
+    if (*c == top) return true;
+  return false;
+}
+
+// Each face's slot: from the chest, step to the neighbour beyond whose joint more than half of
+// the face's weight lies, until none does.
+std::vector<Slot> faceLabels(const SkinnedModel& m, const std::vector<SlotWeights>& w) {
+  // The weight beyond a joint must exceed this share of a face's weight for the face to cross.
+  constexpr float kCrossShare = 0.5f;
+  std::vector<Slot> label(m.faces.size(), Slot::Chest);
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    SlotWeights mean{};
+    for (std::uint32_t v : m.faces[f])
+      for (int s = 0; s < kSlotCount; ++s) mean[s] += w[v][s] / static_cast<float>(m.faces[f].size());
+    Slot at = Slot::Chest;
+    for (bool moved = true; moved;) {
+      moved = false;
+      float best = kCrossShare;
+      Slot next = at;
+      for (Slot c : neighbours(at)) {
+        if (proximalSlot(c) != at) continue;
+        float beyond = 0;
+        for (Slot s : allSlots())
+          if (inSubtree(s, c)) beyond += mean[static_cast<int>(s)];
+        if (beyond > best) {
+          best = beyond;
+          next = c;
+        }
+      }
+      if (next != at) {
+        at = next;
+        moved = true;
+      }
+    }
+    label[f] = at;
+  }
+  return label;
+}
+
+// Faces of a slot cut off from its main region (a stray face across a joint) go to the slot
+// around them, so each slot is one region.
+void keepOneRegionPerSlot(const SkinnedModel& m, const EdgeFaces& e, std::vector<Slot>& label) {
+  std::vector<std::vector<std::uint32_t>> adj(m.faces.size());
+  for (const auto& [edge, fs] : e.faces)
+    if (fs.size() == 2) {
+      adj[fs[0]].push_back(fs[1]);
+      adj[fs[1]].push_back(fs[0]);
+    }
+  // Each round folds every stray region into its surroundings; a few rounds settle any mesh.
+  constexpr int kCleanupRounds = 8;
+  for (int round = 0; round < kCleanupRounds; ++round) {
+    std::vector<int> comp(m.faces.size(), -1);
+    std::vector<std::vector<std::uint32_t>> comps;
+    for (std::uint32_t f = 0; f < m.faces.size(); ++f) {
+      if (comp[f] >= 0) continue;
+      comps.emplace_back();
+      std::vector<std::uint32_t> stack{f};
+      comp[f] = static_cast<int>(comps.size() - 1);
+      while (!stack.empty()) {
+        const std::uint32_t g = stack.back();
+        stack.pop_back();
+        comps.back().push_back(g);
+        for (std::uint32_t h : adj[g])
+          if (comp[h] < 0 && label[h] == label[g]) {
+            comp[h] = comp[f];
+            stack.push_back(h);
+          }
+      }
+    }
+    std::map<Slot, std::size_t> largest;
+    for (const auto& c : comps) largest[label[c[0]]] = std::max(largest[label[c[0]]], c.size());
+    bool changed = false;
+    for (const auto& c : comps) {
+      if (c.size() == largest[label[c[0]]]) continue;
+      std::map<Slot, int> around;
+      for (std::uint32_t g : c)
+        for (std::uint32_t h : adj[g])
+          if (label[h] != label[g]) around[label[h]]++;
+      if (around.empty()) continue;
+      const Slot to = std::max_element(around.begin(), around.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+      for (std::uint32_t g : c) label[g] = to;
+      changed = true;
+    }
+    if (!changed) return;
+  }
+}
+
+// The share of a vertex's weight beyond the joint into `b` (b and every slot past it).
+float beyond(const SlotWeights& w, Slot b) {
+  float sum = 0;
+  for (Slot s : allSlots())
+    if (inSubtree(s, b)) sum += w[static_cast<int>(s)];
+  return sum;
+}
+
+// Moves the cut between a and its distal neighbour b onto the shortest edge loop near where the
+// weights put it: the faces of a and b within a few rings of the cut are free to change sides,
+// and a minimum cut through them (each edge costing one, plus a little for its distance from the
+// weights' half level, so the loop nearest the joint wins among equally short ones) separates the
+// rest of a's side from the rest of b's. A jagged cut becomes the edge ring around the limb.
+void refineCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<SlotWeights>& w, std::vector<Slot>& label,
+               Slot a, Slot b) {
+  // Faces this many rings from the cut may change sides; edge costs in these units.
+  constexpr int kBandRings = 3;
+  constexpr int kEdgeCost = 1000, kOffHalfCost = 100;
+  std::vector<std::vector<std::pair<std::uint32_t, Edge>>> adj(m.faces.size());
+  for (const auto& [edge, fs] : e.faces)
+    if (fs.size() == 2) adj[fs[0]].push_back({fs[1], edge}), adj[fs[1]].push_back({fs[0], edge});
+  std::vector<int> ring(m.faces.size(), -1);
+  std::vector<std::uint32_t> band, frontier;
+  for (std::uint32_t f = 0; f < m.faces.size(); ++f)
+    if (label[f] == a || label[f] == b)
+      for (const auto& [g, edge] : adj[f])
+        if ((label[g] == a || label[g] == b) && label[g] != label[f]) {
+          ring[f] = 0, frontier.push_back(f), band.push_back(f);
+          break;
+        }
+  for (int r = 1; r <= kBandRings; ++r) {
+    std::vector<std::uint32_t> next;
+    for (std::uint32_t f : frontier)
+      for (const auto& [g, edge] : adj[f])
+        if (ring[g] < 0 && (label[g] == a || label[g] == b)) ring[g] = r, next.push_back(g), band.push_back(g);
+    frontier = std::move(next);
+  }
+  if (band.empty()) return;
+  // Nodes: band faces 0..n-1, source n (a's side), sink n + 1 (b's side).
+  const int n = static_cast<int>(band.size()), src = n, snk = n + 1;
+  std::map<std::uint32_t, int> node;
+  for (int i = 0; i < n; ++i) node[band[i]] = i;
+  struct Arc { int to, cap, rev; };
+  std::vector<std::vector<Arc>> g(n + 2);
+  auto arc = [&](int u, int v, int c) {
+    g[u].push_back({v, c, static_cast<int>(g[v].size())});
+    g[v].push_back({u, c, static_cast<int>(g[u].size()) - 1});
+  };
+  for (int i = 0; i < n; ++i)
+    for (const auto& [h, edge] : adj[band[i]]) {
+      const float half = 0.5f * (beyond(w[edge.first], b) + beyond(w[edge.second], b));
+      const int cost = kEdgeCost + static_cast<int>(kOffHalfCost * 2 * std::abs(half - 0.5f));
+      auto it = node.find(h);
+      if (it != node.end()) {
+        if (it->second > i) arc(i, it->second, cost);
+      } else arc(i, inSubtree(label[h], b) ? snk : src, cost);
+    }
+  // Edmonds-Karp: the flow is a few dozen edges' cost, so few augmenting paths.
+  for (;;) {
+    std::vector<std::pair<int, int>> via(n + 2, {-1, -1});
+    std::vector<int> queue{src};
+    via[src] = {src, -1};
+    for (std::size_t q = 0; q < queue.size() && via[snk].first < 0; ++q)
+      for (int k = 0; k < static_cast<int>(g[queue[q]].size()); ++k) {
+        const Arc& x = g[queue[q]][k];
+        if (x.cap > 0 && via[x.to].first < 0) via[x.to] = {queue[q], k}, queue.push_back(x.to);
+      }
+    if (via[snk].first < 0) break;
+    int push = 1 << 30;
+    for (int v = snk; v != src; v = via[v].first) push = std::min(push, g[via[v].first][via[v].second].cap);
+    for (int v = snk; v != src; v = via[v].first) {
+      Arc& x = g[via[v].first][via[v].second];
+      x.cap -= push;
+      g[x.to][x.rev].cap += push;
+    }
+  }
+  // Faces still reached from the source lie on a's side.
+  std::vector<bool> reached(n + 2, false);
+  std::vector<int> stack{src};
+  reached[src] = true;
+  while (!stack.empty()) {
+    const int u = stack.back();
+    stack.pop_back();
+    for (const Arc& x : g[u])
+      if (x.cap > 0 && !reached[x.to]) reached[x.to] = true, stack.push_back(x.to);
+  }
+  for (int i = 0; i < n; ++i) label[band[i]] = reached[i] ? a : b;
+}
+
+// The interface between two slots' regions as one ordered loop of vertices, following the
+// directed edges of slot a's faces; empty with `problem` set when it is not one simple loop.
+std::vector<std::uint32_t> interfaceLoop(const SkinnedModel& m, const std::vector<Slot>& label, Slot a, Slot b,
+                                         const EdgeFaces& e, std::string& problem) {
+  std::map<std::uint32_t, std::uint32_t> next;  // along a's faces
+  for (std::uint32_t f = 0; f < m.faces.size(); ++f) {
+    if (label[f] != a) continue;
+    for (std::size_t i = 0; i < m.faces[f].size(); ++i) {
+      const std::uint32_t u = m.faces[f][i], v = m.faces[f][(i + 1) % m.faces[f].size()];
+      const auto& fs = e.faces.at(undirected(u, v));
+      const std::uint32_t other = fs[0] == f ? fs[1] : fs[0];
+      if (label[other] != b) continue;
+      if (!next.emplace(u, v).second) {
+        problem = "branches at a vertex";
+        return {};
+      }
+    }
+  }
+  if (next.empty()) {
+    problem = "is missing: the two parts do not touch";
+    return {};
+  }
+  // Start at the highest vertex (then the most forward), so the order does not depend on faces.
+  std::uint32_t start = next.begin()->first;
+  for (const auto& [u, v] : next) {
+    const glm::vec3 p = m.positions[u], s = m.positions[start];
+    if (p.y > s.y || (p.y == s.y && p.z > s.z)) start = u;
+  }
+  std::vector<std::uint32_t> loop{start};
+  for (std::uint32_t at = next.at(start); at != start; at = next.at(at)) {
+    if (loop.size() > next.size() || !next.count(at)) {
+      problem = "is not one closed loop";
+      return {};
+    }
+    loop.push_back(at);
+  }
+  if (loop.size() != next.size()) {
+    problem = "is " + std::string("more than one loop (") + std::to_string(next.size()) + " edges, " +
+              std::to_string(loop.size()) + " in the first loop)";
+    return {};
+  }
+  return loop;
+}
+
+// The abdomen's tail border when the model has no tail: the 2 x 2 quads around the abdomen vertex
+// furthest towards the rump (down the spine from the chest, and back), removed to a hole of 8.
+void cutTailHole(SkinnedModel& m, std::vector<Slot>& label, std::vector<bool>& removed,
+                 std::vector<std::uint32_t>& hole, std::string& problem) {
+  glm::vec3 chest(0), abd(0);
+  int nc = 0, na = 0;
+  std::map<std::uint32_t, std::vector<std::uint32_t>> facesOf;
+  for (std::uint32_t f = 0; f < m.faces.size(); ++f)
+    for (std::uint32_t v : m.faces[f]) {
+      facesOf[v].push_back(f);
+      if (label[f] == Slot::Chest) chest += m.positions[v], ++nc;
+      if (label[f] == Slot::Abdomen) abd += m.positions[v], ++na;
+    }
+  if (!nc || !na) return;
+  const glm::vec3 caudal = glm::normalize(abd / float(na) - chest / float(nc));
+  const glm::vec3 toward = glm::normalize(caudal + glm::vec3(0, 0, -1));
+  float best = -1e30f;
+  std::uint32_t centre = 0;
+  bool found = false;
+  for (const auto& [v, fs] : facesOf) {
+    if (fs.size() != 4 || std::abs(m.positions[v].x) > 1e-4f * (1 + std::abs(m.positions[v].z))) continue;
+    bool inside = true;
+    for (std::uint32_t f : fs) inside = inside && label[f] == Slot::Abdomen && m.faces[f].size() == 4;
+    for (std::uint32_t f : fs)
+      for (std::uint32_t u : m.faces[f])
+        for (std::uint32_t g : facesOf[u]) inside = inside && label[g] == Slot::Abdomen;
+    const float d = glm::dot(m.positions[v], toward);
+    if (inside && d > best) best = d, centre = v, found = true;
+  }
+  if (!found) {
+    problem = "the abdomen has no 2 x 2 quad patch on its midline at the rump for its tail border";
+    return;
+  }
+  std::map<std::uint32_t, std::uint32_t> next;
+  for (std::uint32_t f : facesOf[centre]) {
+    removed[f] = true;
+    const auto& q = m.faces[f];
+    for (int i = 0; i < 4; ++i)
+      if (q[i] != centre && q[(i + 1) % 4] != centre) next[q[(i + 1) % 4]] = q[i];  // reversed: the hole's side
+  }
+  std::uint32_t at = next.begin()->first;
+  for (std::size_t k = 0; k < next.size(); ++k, at = next[at]) hole.push_back(at);
+}
+
+CutPart buildPart(const SkinnedModel& m, const std::vector<Slot>& label, const std::vector<bool>& removed, Slot s,
+                  const std::vector<std::pair<Slot, std::vector<std::uint32_t>>>& loops) {
+  CutPart p;
+  std::map<std::uint32_t, std::uint32_t> local;
+  auto index = [&](std::uint32_t v) {
+    auto [it, added] = local.emplace(v, static_cast<std::uint32_t>(p.skin.positions.size()));
+    if (added) p.skin.positions.push_back(m.positions[v]);
+    return it->second;
+  };
+  for (std::uint32_t f = 0; f < m.faces.size(); ++f)
+    if (label[f] == s && !removed[f])
+      p.skin.quads.push_back({index(m.faces[f][0]), index(m.faces[f][1]), index(m.faces[f][2]), index(m.faces[f][3])});
+  for (Slot n : neighbours(s))
+    for (const auto& [other, loop] : loops)
+      if (other == n) {
+        Border b;
+        b.neighbour = n;
+        for (std::uint32_t v : loop) b.loop.push_back(index(v));
+        p.borders.push_back(std::move(b));
+      }
+  return p;
+}
+
+}  // namespace
+
+SkinnedModel quadrangulated(const SkinnedModel& m, bool* subdivided) {
+  const bool allQuads = std::all_of(m.faces.begin(), m.faces.end(), [](const auto& f) { return f.size() == 4; });
+  if (subdivided) *subdivided = !allQuads;
+  if (allQuads) return m;
+  SkinnedModel out;
+  out.joints = m.joints;
+  out.boneMeshes = m.boneMeshes;
+  const std::size_t nv = m.positions.size();
+  // Face points, then edge points, then the moved original vertices (Catmull-Clark 1978).
+  std::vector<glm::vec3> facePoint(m.faces.size());
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    for (std::uint32_t v : m.faces[f]) facePoint[f] += m.positions[v];
+    facePoint[f] /= static_cast<float>(m.faces[f].size());
+  }
+  const EdgeFaces e = edgeFaces(m.faces);
+  std::vector<glm::vec3> faceSum(nv, glm::vec3(0)), edgeSum(nv, glm::vec3(0));
+  std::vector<int> valence(nv, 0), faceCount(nv, 0);
+  for (std::size_t f = 0; f < m.faces.size(); ++f)
+    for (std::uint32_t v : m.faces[f]) faceSum[v] += facePoint[f], faceCount[v]++;
+  for (const auto& [edge, fs] : e.faces) {
+    const glm::vec3 mid = 0.5f * (m.positions[edge.first] + m.positions[edge.second]);
+    edgeSum[edge.first] += mid, edgeSum[edge.second] += mid;
+    valence[edge.first]++, valence[edge.second]++;
+  }
+  for (std::size_t v = 0; v < nv; ++v) {
+    const float n = static_cast<float>(std::max(valence[v], 1));
+    const glm::vec3 q = faceSum[v] / float(std::max(faceCount[v], 1)), r = edgeSum[v] / n;
+    out.positions.push_back((q + 2.0f * r + (n - 3.0f) * m.positions[v]) / n);
+    out.influenceJoints.push_back(m.influenceJoints[v]);
+    out.influenceWeights.push_back(m.influenceWeights[v]);
+  }
+  std::map<Edge, std::uint32_t> edgePoint;
+  for (const auto& [edge, fs] : e.faces) {
+    glm::vec3 p = m.positions[edge.first] + m.positions[edge.second];
+    for (std::uint32_t f : fs) p += facePoint[f];
+    edgePoint[edge] = static_cast<std::uint32_t>(out.positions.size());
+    out.positions.push_back(p / float(2 + fs.size()));
+    InfluenceMix mix;
+    mix.add(m, edge.first), mix.add(m, edge.second);
+    mix.store(out);
+  }
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    const auto fp = static_cast<std::uint32_t>(out.positions.size());
+    out.positions.push_back(facePoint[f]);
+    InfluenceMix mix;
+    for (std::uint32_t v : m.faces[f]) mix.add(m, v);
+    mix.store(out);
+    const std::size_t n = m.faces[f].size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t prev = m.faces[f][(i + n - 1) % n], v = m.faces[f][i], nxt = m.faces[f][(i + 1) % n];
+      out.faces.push_back({v, edgePoint[undirected(v, nxt)], fp, edgePoint[undirected(prev, v)]});
+    }
+  }
+  return out;
+}
+
+CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping) {
+  CutResult r;
+  bool subdivided = false;
+  SkinnedModel m = quadrangulated(model, &subdivided);
+  if (subdivided) r.notes.push_back("the mesh has triangles: made all quads by one Catmull-Clark step");
+  const EdgeFaces e = edgeFaces(m.faces);
+  if (std::string p = surfaceProblem(m, e); !p.empty()) {
+    r.problems.push_back(p);
+    return r;
+  }
+  const std::vector<SlotWeights> weights = slotWeights(m, mapping);
+  std::vector<Slot> label = faceLabels(m, weights);
+  keepOneRegionPerSlot(m, e, label);
+  for (Slot s : allSlots())
+    if (auto prox = proximalSlot(s)) refineCut(m, e, weights, label, *prox, s);
+  keepOneRegionPerSlot(m, e, label);
+  for (const auto& [edge, fs] : e.faces)
+    if (label[fs[0]] != label[fs[1]] && !areNeighbours(label[fs[0]], label[fs[1]])) {
+      r.problems.push_back("the skin of " + std::string(slotName(label[fs[0]])) + " touches the skin of " +
+                           std::string(slotName(label[fs[1]])) + ", which are not neighbours: their joints' weights overlap");
+      return r;
+    }
+  std::array<std::vector<std::pair<Slot, std::vector<std::uint32_t>>>, kSlotCount> loops;
+  std::vector<bool> removed(m.faces.size(), false);
+  const bool hasTail = std::find(label.begin(), label.end(), Slot::Tail) != label.end();
+  for (Slot s : allSlots()) {
+    const auto prox = proximalSlot(s);
+    if (!prox || (s == Slot::Tail && !hasTail)) continue;
+    std::string why;
+    std::vector<std::uint32_t> loop = interfaceLoop(m, label, *prox, s, e, why);
+    const int want = borderVertexCount(*borderKind(*prox, s));
+    const std::string cut = "the cut between " + std::string(slotName(*prox)) + " and " + std::string(slotName(s));
+    if (!why.empty()) r.problems.push_back(cut + " " + why);
+    else if (static_cast<int>(loop.size()) != want)
+      r.problems.push_back(cut + " runs along " + std::to_string(loop.size()) + " vertices; a " +
+                           std::string(borderKindName(*borderKind(*prox, s))) + " border has " + std::to_string(want) +
+                           ": give the model an edge loop of " + std::to_string(want) + " vertices there");
+    loops[static_cast<int>(*prox)].push_back({s, loop});
+    loops[static_cast<int>(s)].push_back({*prox, loop});
+  }
+  if (!hasTail) {
+    std::vector<std::uint32_t> hole;
+    std::string why;
+    cutTailHole(m, label, removed, hole, why);
+    if (!why.empty()) r.problems.push_back(why);
+    else {
+      loops[static_cast<int>(Slot::Abdomen)].push_back({Slot::Tail, hole});
+      r.notes.push_back("no tail joints: the abdomen's tail border is a hole of 2 x 2 quads at its rump");
+    }
+  }
+  if (!r.ok()) return r;
+  for (Slot s : allSlots())
+    if (s != Slot::Tail || hasTail) r.parts[static_cast<int>(s)] = buildPart(m, label, removed, s, loops[static_cast<int>(s)]);
+  return r;
+}
+
+}  // namespace bm::import

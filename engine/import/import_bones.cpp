@@ -1,0 +1,394 @@
+#include "engine/import/import_bones.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <glm/geometric.hpp>
+
+#include "engine/bone_names.h"
+#include "engine/builder/bone_shapes.h"
+#include "engine/mesh_checks.h"
+
+namespace bm::import {
+namespace {
+
+// Bone diameters as a share of the skin's radius around them: a limb's bones fill about half
+// its skin, a vertebra's body a third of the neck's or trunk's.
+constexpr float kLongBoneOfSkin = 0.45f;
+constexpr float kVertebraOfSkin = 0.3f;
+// Each bone stops this share of its length short of a joint, so neighbours do not touch.
+constexpr float kJointGap = 0.06f;
+// A bone with a vertex outside the skin is scaled about its centre by this, at most this often.
+constexpr float kShrinkStep = 0.85f;
+constexpr int kMaxShrinks = 12;
+// Where along a manus or pes (from its proximal border to its tip) the digits' bones run.
+constexpr float kAutopodStart = 0.08f, kCarpalEnd = 0.2f, kMetapodialEnd = 0.55f, kDigitEnd = 0.93f;
+// How far across the autopod's width the outer digits sit from its centre line.
+constexpr float kDigitSpread = 0.3f;
+
+std::string twoDigits(const std::string& base, int i) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%02d", i);
+  return base + buf;
+}
+
+// A polyline by arc length.
+struct Curve {
+  std::vector<glm::vec3> p;
+  std::vector<float> s;  // arc length at each point
+  explicit Curve(std::vector<glm::vec3> pts) : p(std::move(pts)) {
+    s.assign(p.size(), 0);
+    for (std::size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + glm::length(p[i] - p[i - 1]);
+  }
+  float length() const { return s.empty() ? 0 : s.back(); }
+  glm::vec3 at(float t) const {
+    t = std::clamp(t, 0.0f, length());
+    for (std::size_t i = 1; i < p.size(); ++i)
+      if (t <= s[i] || i + 1 == p.size()) {
+        const float seg = s[i] - s[i - 1];
+        return seg > 0 ? p[i - 1] + (p[i] - p[i - 1]) * ((t - s[i - 1]) / seg) : p[i];
+      }
+    return p.empty() ? glm::vec3(0) : p[0];
+  }
+  glm::vec3 tangent(float t) const {
+    const float h = std::max(1e-4f, 0.01f * length());
+    const glm::vec3 d = at(t + h) - at(t - h);
+    return glm::length(d) > 0 ? glm::normalize(d) : glm::vec3(0, 0, 1);
+  }
+  float project(const glm::vec3& q) const {
+    float best = 1e30f, tb = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      const glm::vec3 d = p[i] - p[i - 1];
+      const float len2 = glm::dot(d, d);
+      const float u = len2 > 0 ? std::clamp(glm::dot(q - p[i - 1], d) / len2, 0.0f, 1.0f) : 0.0f;
+      const float dist = glm::length(p[i - 1] + d * u - q);
+      if (dist < best) best = dist, tb = s[i - 1] + u * (s[i] - s[i - 1]);
+    }
+    return tb;
+  }
+};
+
+glm::vec3 borderCentre(const CutPart& p, Slot neighbour) {
+  glm::vec3 c(0);
+  for (const Border& b : p.borders)
+    if (b.neighbour == neighbour) {
+      for (std::uint32_t v : b.loop) c += p.skin.positions[v];
+      return c / static_cast<float>(b.loop.size());
+    }
+  return meanPoint(p.skin.positions);
+}
+
+float skinRadius(const CutPart& p, const glm::vec3& at) {
+  float best = 1e30f;
+  for (const glm::vec3& v : p.skin.positions) best = std::min(best, glm::length(v - at));
+  return best;
+}
+
+glm::vec3 dorsalOf(const glm::vec3& cranial) {
+  const glm::vec3 d = glm::cross(cranial, glm::vec3(1, 0, 0));
+  return glm::length(d) > 1e-4f ? glm::normalize(d) : glm::vec3(0, 1, 0);
+}
+
+struct Context {
+  const SkinnedModel& m;
+  const JointMapping& map;
+  const CutResult& cut;
+  const PlanCounts& counts;
+  builder::SlotBones& out;
+  const CutPart& part(Slot s) const { return *cut.parts[static_cast<int>(s)]; }
+  std::vector<Bone>& bones(Slot s) { return out[static_cast<int>(s)]; }
+  // The first joint of a slot: mapped to it, its parent not.
+  int firstJoint(Slot s) const {
+    for (std::size_t j = 0; j < m.joints.size(); ++j)
+      if (map.slotOf[j] == s && (m.joints[j].parent < 0 || map.slotOf[m.joints[j].parent] != s)) return static_cast<int>(j);
+    return -1;
+  }
+};
+
+// Vertebrae evenly along the curve between t0 and t1 (t1 > t0: numbered from t1's end).
+void vertebrae(Context& c, Slot s, const Curve& curve, float t0, float t1, const std::string& base, int count,
+               bool numberFromEnd) {
+  if (count <= 0 || t1 <= t0) return;
+  const float len = (t1 - t0) / static_cast<float>(count);
+  for (int i = 1; i <= count; ++i) {
+    const float t = numberFromEnd ? t1 - len * (i - 0.5f) : t0 + len * (i - 0.5f);
+    const glm::vec3 centre = curve.at(t), cranial = curve.tangent(t);
+    const float d = std::min(kVertebraOfSkin * 2 * skinRadius(c.part(s), centre), len * 0.9f);
+    c.bones(s).push_back(builder::vertebra(twoDigits(base, i), centre, cranial, dorsalOf(cranial), len * (1 - kJointGap),
+                                           d, d * 0.5f, d * 0.45f, 0.1f));
+  }
+}
+
+// The spine from the root joint to the head's first joint, through the joints' heads.
+Curve spineCurve(const Context& c) {
+  const int head = c.firstJoint(Slot::Head);
+  std::vector<glm::vec3> pts;
+  for (int j = head; j >= 0; j = c.m.joints[j].parent) pts.push_back(c.m.joints[j].head);
+  std::reverse(pts.begin(), pts.end());
+  if (pts.size() < 2) pts.push_back(c.m.joints[head].tail);
+  return Curve(pts);
+}
+
+// A chain of joints of one slot from its first joint, each to the child that stays in the slot.
+Curve slotChain(const Context& c, Slot s) {
+  std::vector<glm::vec3> pts;
+  int j = c.firstJoint(s);
+  int last = j;
+  for (int guard = 0; j >= 0 && guard < static_cast<int>(c.m.joints.size()); ++guard) {
+    pts.push_back(c.m.joints[j].head);
+    last = j;
+    int next = -1;
+    for (std::size_t k = 0; k < c.m.joints.size(); ++k)
+      if (c.m.joints[k].parent == j && c.map.slotOf[k] == s) { next = static_cast<int>(k); break; }
+    j = next;
+  }
+  if (last >= 0) pts.push_back(c.m.joints[last].tail);
+  return Curve(pts);
+}
+
+struct SpineMarks {
+  float hips = 0, sacrumEnd = 0, chestAbdomen = 0, neckChest = 0, headNeck = 0;
+};
+
+void spineBones(Context& c, const Curve& sp, SpineMarks& k) {
+  const glm::vec3 hipL = borderCentre(c.part(Slot::LtThigh), Slot::Abdomen);
+  const glm::vec3 hipR = borderCentre(c.part(Slot::RtThigh), Slot::Abdomen);
+  k.hips = sp.project(0.5f * (hipL + hipR));
+  k.chestAbdomen = sp.project(borderCentre(c.part(Slot::Chest), Slot::Abdomen));
+  k.neckChest = sp.project(borderCentre(c.part(Slot::Chest), Slot::Neck));
+  k.headNeck = sp.project(borderCentre(c.part(Slot::Neck), Slot::Head));
+  // The sacrum takes this share of the span from the hips to the chest's cut.
+  constexpr float kSacrumShare = 0.22f;
+  const float gap = kJointGap * 0.5f * (k.neckChest - k.chestAbdomen) / std::max(c.counts.thoracic, 1);
+  k.sacrumEnd = k.hips + kSacrumShare * (k.chestAbdomen - k.hips);
+  vertebrae(c, Slot::Abdomen, sp, k.sacrumEnd, k.chestAbdomen - gap, "Lumbar", c.counts.lumbar, true);
+  vertebrae(c, Slot::Chest, sp, k.chestAbdomen + gap, k.neckChest - gap, "Thoracic", c.counts.thoracic, true);
+  vertebrae(c, Slot::Neck, sp, k.neckChest + gap, k.headNeck - gap, "Cervical", c.counts.cervical, true);
+  const float t = 0.5f * (k.hips + k.sacrumEnd), len = (k.sacrumEnd - k.hips) * (1 - kJointGap);
+  const glm::vec3 cr = sp.tangent(t);
+  const float d = std::min(kVertebraOfSkin * 2 * skinRadius(c.part(Slot::Abdomen), sp.at(t)), len);
+  c.bones(Slot::Abdomen).push_back(builder::vertebra("Sacrum", sp.at(t), cr, dorsalOf(cr), len, d, d * 0.5f, d * 0.6f));
+}
+
+void pelvisBone(Context& c, const Curve& sp, const SpineMarks& k) {
+  // The acetabulum sits this share of the way from the hip's border in towards the midline.
+  constexpr float kAcetabulumInset = 0.2f;
+  glm::vec3 acet = borderCentre(c.part(Slot::LtThigh), Slot::Abdomen);
+  acet.x *= 1 - kAcetabulumInset;
+  const glm::vec3 spineAt = sp.at(k.hips), cr = sp.tangent(k.hips), up = dorsalOf(cr);
+  const float blade = 0.5f * glm::length(acet - spineAt);
+  glm::vec3 crest = sp.at(k.sacrumEnd) + up * (0.2f * blade);
+  crest.x = acet.x * 0.75f;
+  glm::vec3 isch = acet - cr * blade;
+  isch.x = acet.x * 0.6f;
+  glm::vec3 pub = acet - up * (0.5f * blade);
+  pub.x = 0;
+  const float cup = kLongBoneOfSkin * skinRadius(c.part(Slot::LtThigh), borderCentre(c.part(Slot::LtThigh), Slot::Abdomen));
+  c.bones(Slot::Abdomen).push_back(builder::pelvis("Pelvis", acet, crest, isch, pub, blade, cup));
+}
+
+void tailBones(Context& c) {
+  if (!c.cut.parts[static_cast<int>(Slot::Tail)] || c.firstJoint(Slot::Tail) < 0) return;
+  const Curve tail = slotChain(c, Slot::Tail);
+  const float t0 = tail.project(borderCentre(c.part(Slot::Tail), Slot::Abdomen));
+  vertebrae(c, Slot::Tail, tail, t0, tail.length() * 0.97f, "Caudal", c.counts.caudal, false);
+}
+
+void skullBone(Context& c) {
+  const CutPart& head = c.part(Slot::Head);
+  const glm::vec3 base = borderCentre(head, Slot::Neck);
+  glm::vec3 tip = base;
+  for (const glm::vec3& v : head.skin.positions)
+    if (v.z > tip.z) tip = v;
+  const Aabb box = bounds(head.skin.positions);
+  glm::vec3 axis = tip - base;
+  axis = glm::length(axis) > 0 ? glm::normalize(axis) : glm::vec3(0, 0, 1);
+  builder::SkullShape shape;
+  // The skull fills this share of the head's skin each way.
+  constexpr float kSkullOfHead = 0.55f;
+  shape.length = 0.85f * glm::length(tip - base);
+  shape.craniumWidth = kSkullOfHead * box.size().x;
+  shape.craniumHeight = kSkullOfHead * box.size().y;
+  shape.snoutWidth = 0.6f * shape.craniumWidth;
+  shape.snoutHeight = 0.6f * shape.craniumHeight;
+  const glm::vec3 up = builder::perpendicularTowards(axis, glm::vec3(0, 1, 0));
+  c.bones(Slot::Head).push_back(builder::skull("Skull", base + axis * (0.05f * shape.length), axis, up, shape, base, axis));
+}
+
+// A long bone between a part's proximal and distal borders, sized to the skin at its ends.
+void limbBone(Context& c, Slot s, const std::string& name) {
+  const CutPart& p = c.part(s);
+  const glm::vec3 a0 = borderCentre(p, *proximalSlot(s));
+  Slot distal = s;
+  for (Slot n : neighbours(s))
+    if (n != *proximalSlot(s)) distal = n;
+  const glm::vec3 b0 = borderCentre(p, distal);
+  const glm::vec3 a = a0 + (b0 - a0) * kJointGap, b = b0 - (b0 - a0) * kJointGap;
+  const float dp = 2 * kLongBoneOfSkin * skinRadius(p, a0), dd = 2 * kLongBoneOfSkin * skinRadius(p, b0);
+  const float ds = 0.6f * std::min(dp, dd);
+  const glm::vec3 lateral = builder::perpendicularTowards(glm::normalize(b - a), glm::vec3(1, 0, 0));
+  c.bones(s).push_back(builder::longBone(std::string(sideName(slotSide(s))) + name, a, b, dp, ds, dd, lateral));
+}
+
+void scapulaBone(Context& c, const Curve& sp) {
+  const glm::vec3 shoulder = borderCentre(c.part(Slot::Chest), Slot::LtUpperArm);
+  const glm::vec3 spineNear = sp.at(sp.project(shoulder));
+  const glm::vec3 cr = sp.tangent(sp.project(shoulder)), up = dorsalOf(cr);
+  // The glenoid sits this share of the way from the shoulder's border towards the spine; the
+  // blade reaches this share of the way up to it.
+  constexpr float kGlenoidInset = 0.2f, kBladeReach = 0.75f;
+  const glm::vec3 glenoid = shoulder + (spineNear - shoulder) * kGlenoidInset;
+  const float reach = glm::length(spineNear - shoulder);
+  glm::vec3 dorsal = glenoid + up * (kBladeReach * reach);
+  dorsal.x = std::max(dorsal.x, 0.5f * glenoid.x);
+  const float width = 0.4f * glm::length(dorsal - glenoid);
+  c.bones(Slot::Chest).push_back(builder::scapula("LtScapula", glenoid, dorsal, cr, glm::vec3(1, 0, 0), width, 0.12f * width));
+}
+
+struct Autopod {
+  glm::vec3 base{0}, axis{0, -1, 0}, lateral{1, 0, 0};
+  float length = 0, width = 0;
+  std::vector<glm::vec3> centre;  // the skin's centre line at fractions 0, 0.1, ..., 1
+  glm::vec3 at(float f) const {
+    const float x = std::clamp(f, 0.0f, 1.0f) * static_cast<float>(centre.size() - 1);
+    const std::size_t i = std::min(static_cast<std::size_t>(x), centre.size() - 2);
+    return centre[i] + (centre[i + 1] - centre[i]) * (x - static_cast<float>(i));
+  }
+};
+
+Autopod autopodOf(const CutPart& p, Slot proximal) {
+  // The centre line is sampled at this many intervals, each from a slice this wide.
+  constexpr int kSamples = 10;
+  constexpr float kSlice = 0.08f;
+  Autopod a;
+  a.base = borderCentre(p, proximal);
+  glm::vec3 tip = a.base;
+  for (const glm::vec3& v : p.skin.positions)
+    if (glm::length(v - a.base) > glm::length(tip - a.base)) tip = v;
+  a.length = glm::length(tip - a.base);
+  a.axis = a.length > 0 ? (tip - a.base) / a.length : glm::vec3(0, -1, 0);
+  a.lateral = builder::perpendicularTowards(a.axis, glm::vec3(1, 0, 0));
+  for (int k = 0; k <= kSamples; ++k) {
+    const float f = static_cast<float>(k) / kSamples;
+    glm::vec3 sum(0);
+    int n = 0;
+    float lo = 1e30f, hi = -1e30f;
+    for (const glm::vec3& v : p.skin.positions) {
+      const float g = glm::dot(v - a.base, a.axis) / std::max(a.length, 1e-6f);
+      if (std::abs(g - f) > kSlice) continue;
+      sum += v, ++n;
+      lo = std::min(lo, glm::dot(v, a.lateral)), hi = std::max(hi, glm::dot(v, a.lateral));
+    }
+    a.centre.push_back(n ? sum / static_cast<float>(n) : a.base + a.axis * (f * a.length));
+    if (k == kSamples / 2 && n) a.width = hi - lo;
+  }
+  return a;
+}
+
+void digitBones(Context& c, Slot s, bool manus, int digits) {
+  const Autopod a = autopodOf(c.part(s), *proximalSlot(s));
+  const std::string sd(sideName(slotSide(s)));
+  const int first = digits >= 5 ? 1 : 2;
+  const float d = std::max(1e-4f, 0.5f * a.width / static_cast<float>(digits));
+  for (int k = 0; k < digits; ++k) {
+    const int digit = first + k;
+    const float across = digits > 1 ? (static_cast<float>(k) / (digits - 1) - 0.5f) * 2 * kDigitSpread * a.width : 0.0f;
+    auto point = [&](float f) { return a.at(f) + a.lateral * across; };
+    const glm::vec3 lat = a.lateral;
+    const std::string n = std::to_string(digit);
+    c.bones(s).push_back(builder::longBone(sd + (manus ? "Carpal" : "Tarsal") + n, point(kAutopodStart),
+                                           point(kCarpalEnd), d, d * 0.8f, d, lat));
+    c.bones(s).push_back(builder::longBone(sd + (manus ? "Metacarpal" : "Metatarsal") + n, point(kCarpalEnd + 0.02f),
+                                           point(kMetapodialEnd), d, d * 0.6f, d, lat));
+    const int phalanges = digit == 1 ? 2 : 3;
+    const float step = (kDigitEnd - kMetapodialEnd - 0.02f) / static_cast<float>(phalanges);
+    for (int q = 1; q <= phalanges; ++q) {
+      const float f0 = kMetapodialEnd + 0.02f + step * static_cast<float>(q - 1);
+      c.bones(s).push_back(builder::longBone(sd + "Phalanx" + n + "_" + std::to_string(q), point(f0 + 0.01f),
+                                             point(f0 + step - 0.01f), d * 0.9f, d * 0.55f, d * 0.8f, lat));
+    }
+  }
+}
+
+TriMesh closedSurface(const SkinnedModel& model) {
+  const SkinnedModel q = quadrangulated(model);
+  TriMesh t;
+  t.positions = q.positions;
+  for (const auto& f : q.faces)
+    for (std::size_t i = 1; i + 1 < f.size(); ++i) t.triangles.push_back({f[0], f[i], f[i + 1]});
+  return t;
+}
+
+// Each bone with a vertex outside the skin shrinks about its centre until it is inside.
+int shrinkInside(builder::SlotBones& bones, const TriMesh& surface) {
+  int shrunk = 0;
+  for (auto& list : bones)
+    for (Bone& b : list) {
+      bool any = false;
+      for (int round = 0; round < kMaxShrinks && !pointsOutside(surface, b.mesh.positions).empty(); ++round) {
+        const glm::vec3 c = meanPoint(b.mesh.positions);
+        for (glm::vec3& v : b.mesh.positions) v = c + (v - c) * kShrinkStep;
+        for (JointDiameter& j : b.jointDiameters) j.diameter *= kShrinkStep;
+        any = true;
+      }
+      shrunk += any ? 1 : 0;
+    }
+  return shrunk;
+}
+
+}  // namespace
+
+PlanCounts nearestPlan(const SkinnedModel& m, const JointMapping& map, const CutResult& cut) {
+  PlanCounts p;
+  const glm::vec3 trunk = meanPoint(cut.parts[static_cast<int>(Slot::Chest)]->skin.positions) -
+                          meanPoint(cut.parts[static_cast<int>(Slot::Abdomen)]->skin.positions);
+  if (std::abs(trunk.y) > std::abs(trunk.z)) {
+    p.plan = builder::BodyPlan::Biped;
+    p.thoracic = 12, p.lumbar = 5, p.caudal = 4, p.pesDigits = 5;
+  }
+  // A rig this project wrote names every vertebra: its own counts.
+  int cervical = 0, thoracic = 0, lumbar = 0, caudal = 0;
+  for (std::size_t j = 0; j < m.joints.size(); ++j) {
+    const auto n = parseBoneName(m.joints[j].boneHint);
+    if (!n || !map.slotOf[j]) continue;
+    cervical += n->base == BoneBase::Cervical;
+    thoracic += n->base == BoneBase::Thoracic;
+    lumbar += n->base == BoneBase::Lumbar;
+    caudal += n->base == BoneBase::Caudal && *map.slotOf[j] == Slot::Tail;
+  }
+  if (cervical) p.cervical = cervical;
+  if (thoracic) p.thoracic = thoracic;
+  if (lumbar) p.lumbar = lumbar;
+  if (caudal) p.caudal = caudal;
+  return p;
+}
+
+BoneResult generateBones(const SkinnedModel& model, const JointMapping& mapping, const CutResult& cut,
+                         const PlanCounts& counts) {
+  BoneResult r;
+  Context c{model, mapping, cut, counts, r.bones};
+  if (c.firstJoint(Slot::Head) < 0) {
+    r.problems.push_back("no head joint to run the spine to");
+    return r;
+  }
+  const Curve sp = spineCurve(c);
+  SpineMarks marks;
+  spineBones(c, sp, marks);
+  if (!(marks.hips < marks.chestAbdomen && marks.chestAbdomen < marks.neckChest && marks.neckChest < marks.headNeck))
+    r.problems.push_back("the spine's joints do not run from the hips through the chest and neck to the head in order");
+  pelvisBone(c, sp, marks);
+  tailBones(c);
+  skullBone(c);
+  scapulaBone(c, sp);
+  limbBone(c, Slot::LtUpperArm, "Humerus");
+  limbBone(c, Slot::LtForearm, "Radius");
+  limbBone(c, Slot::LtThigh, "Femur");
+  limbBone(c, Slot::LtLowerLeg, "Tibia");
+  digitBones(c, Slot::LtManus, true, counts.manusDigits);
+  digitBones(c, Slot::LtPes, false, counts.pesDigits);
+  r.shrunk = shrinkInside(r.bones, closedSurface(model));
+  return r;
+}
+
+}  // namespace bm::import

@@ -1,0 +1,42 @@
+// Bones for an imported animal (issue 16 item 5): generated from the model's joint chain with the
+// builder's bone shapes (engine/builder/bone_shapes.h), in the counts of the nearest body plan
+// where the model's joints do not give them (a Rigify spine of seven joints still gets a dog's 7
+// cervicals, 13 thoracics and 7 lumbars), each sized to the skin around it and shrunk until it
+// lies inside the model's closed skin. The right limbs' bones are the mirrors of the left's
+// (the caller mirrors the parts).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/builder/skeleton.h"
+#include "engine/builder/specimen.h"
+#include "engine/import/cut_parts.h"
+#include "engine/import/joint_map.h"
+#include "engine/import/skinned_model.h"
+
+namespace bm::import {
+
+// The anatomical counts bones are made in where the joints do not give them.
+struct PlanCounts {
+  builder::BodyPlan plan = builder::BodyPlan::Quadruped;
+  int cervical = 7, thoracic = 13, lumbar = 7, caudal = 20;
+  int manusDigits = 5, pesDigits = 4;
+};
+
+// The nearest body plan: a trunk standing more upright than level is a biped's (a human's
+// counts), else a quadruped's (a dog's); a rig this project wrote gives its own vertebra counts.
+PlanCounts nearestPlan(const SkinnedModel& model, const JointMapping& mapping, const CutResult& cut);
+
+struct BoneResult {
+  builder::SlotBones bones;         // centre and left slots; right slots empty
+  std::vector<std::string> problems;
+  int shrunk = 0;                   // bones made smaller to lie inside the skin
+};
+
+BoneResult generateBones(const SkinnedModel& model, const JointMapping& mapping, const CutResult& cut,
+                         const PlanCounts& counts);
+
+}  // namespace bm::import
