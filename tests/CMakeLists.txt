@@ -429,3 +429,11 @@ catch_discover_tests(test_rules_animals PROPERTIES LABELS rules_animals)
 if(BM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# beastmaster import (issue 16): round trips through the rig export, a Rigify-named box creature,
+# bad models.
+add_executable(test_import io/test_import.cpp)
+target_include_directories(test_import PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_import PRIVATE BM_ANIMALS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
+target_link_libraries(test_import PRIVATE bm_import bm_io bm_engine TinyGLTF::TinyGLTF Catch2::Catch2WithMain)
+catch_discover_tests(test_import PROPERTIES LABELS io)

@@ -197,9 +197,8 @@ float beyond(const SlotWeights& w, Slot b) {
 // weights' half level, so the loop nearest the joint wins among equally short ones) separates the
 // rest of a's side from the rest of b's. A jagged cut becomes the edge ring around the limb.
 void refineCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<SlotWeights>& w, std::vector<Slot>& label,
-               Slot a, Slot b) {
-  // Faces this many rings from the cut may change sides; edge costs in these units.
-  constexpr int kBandRings = 3;
+               Slot a, Slot b, int bandRings) {
+  // Edge costs in these units.
   constexpr int kEdgeCost = 1000, kOffHalfCost = 100;
   std::vector<std::vector<std::pair<std::uint32_t, Edge>>> adj(m.faces.size());
   for (const auto& [edge, fs] : e.faces)
@@ -213,12 +212,29 @@ void refineCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<Slot
           ring[f] = 0, frontier.push_back(f), band.push_back(f);
           break;
         }
-  for (int r = 1; r <= kBandRings; ++r) {
+  for (int r = 1; r <= bandRings; ++r) {
     std::vector<std::uint32_t> next;
     for (std::uint32_t f : frontier)
       for (const auto& [g, edge] : adj[f])
         if (ring[g] < 0 && (label[g] == a || label[g] == b)) ring[g] = r, next.push_back(g), band.push_back(g);
     frontier = std::move(next);
+  }
+  // A side with no face left outside the band (a short end part, a hand) keeps its faces
+  // furthest from the cut fixed, so the cut cannot swallow it.
+  for (Slot side : {a, b}) {
+    bool outside = false;
+    for (std::uint32_t f : band)
+      for (const auto& [g, edge] : adj[f])
+        outside = outside || (ring[g] < 0 && inSubtree(label[g], b) == (side == b));
+    if (outside) continue;
+    int far = 0;
+    for (std::uint32_t f : band)
+      if (label[f] == side) far = std::max(far, ring[f]);
+    band.erase(std::remove_if(band.begin(), band.end(), [&](std::uint32_t f) {
+      const bool fixed = label[f] == side && ring[f] == far;
+      if (fixed) ring[f] = -1;
+      return fixed;
+    }), band.end());
   }
   if (band.empty()) return;
   // Nodes: band faces 0..n-1, source n (a's side), sink n + 1 (b's side).
@@ -316,6 +332,26 @@ std::vector<std::uint32_t> interfaceLoop(const SkinnedModel& m, const std::vecto
   return loop;
 }
 
+// The cut between a and b on the first band width (in face rings) whose minimum loop has the
+// border's vertex count; the weights' own cut when none has.
+void chooseCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<SlotWeights>& w, std::vector<Slot>& label,
+               Slot a, Slot b) {
+  // Wider bands find shorter loops further from the joint; this many rings at most.
+  constexpr int kMaxBandRings = 4;
+  const std::size_t want = static_cast<std::size_t>(borderVertexCount(*borderKind(a, b)));
+  std::string why;
+  if (interfaceLoop(m, label, a, b, e, why).size() == want) return;
+  for (int rings = 1; rings <= kMaxBandRings; ++rings) {
+    std::vector<Slot> trial = label;
+    refineCut(m, e, w, trial, a, b, rings);
+    why.clear();
+    if (interfaceLoop(m, trial, a, b, e, why).size() == want) {
+      label = std::move(trial);
+      return;
+    }
+  }
+}
+
 // The abdomen's tail border when the model has no tail: the 2 x 2 quads around the abdomen vertex
 // furthest towards the rump (down the spine from the chest, and back), removed to a hole of 8.
 void cutTailHole(SkinnedModel& m, std::vector<Slot>& label, std::vector<bool>& removed,
@@ -385,7 +421,66 @@ CutPart buildPart(const SkinnedModel& m, const std::vector<Slot>& label, const s
 
 }  // namespace
 
-SkinnedModel quadrangulated(const SkinnedModel& m, bool* subdivided) {
+namespace {
+
+// A triangulated quad mesh (what glTF exporters write) back to its quads: every pair of
+// triangles sharing an edge is a candidate quad, scored by how far its corners are from right
+// angles; the best are taken first, each triangle once. Faces left without a partner stay.
+std::vector<std::vector<std::uint32_t>> pairedTriangles(const SkinnedModel& m) {
+  // A candidate whose worst corner has |cos| above this is no quad (a corner under ~25 degrees
+  // or a fold).
+  constexpr float kMaxCornerCos = 0.9f;
+  const EdgeFaces e = edgeFaces(m.faces);
+  struct Candidate {
+    float score;
+    std::uint32_t f, g;
+    std::array<std::uint32_t, 4> quad;
+  };
+  std::vector<Candidate> cands;
+  for (const auto& [d, fs] : e.faces) {
+    if (fs.size() != 2 || m.faces[fs[0]].size() != 3 || m.faces[fs[1]].size() != 3) continue;
+    const auto& t = m.faces[fs[0]];
+    int k = 0;
+    while (k < 3 && (t[k] == d.first || t[k] == d.second)) ++k;
+    std::uint32_t other = t[k];
+    for (std::uint32_t v : m.faces[fs[1]])
+      if (v != d.first && v != d.second) other = v;
+    if (k == 3 || other == t[k]) continue;
+    const std::array<std::uint32_t, 4> q{t[k], t[(k + 1) % 3], other, t[(k + 2) % 3]};
+    float worst = 0;
+    for (int c = 0; c < 4; ++c) {
+      const glm::vec3 p = m.positions[q[c]];
+      const glm::vec3 a = m.positions[q[(c + 1) % 4]] - p, b = m.positions[q[(c + 3) % 4]] - p;
+      const float la = glm::length(a), lb = glm::length(b);
+      worst = std::max(worst, la > 0 && lb > 0 ? std::abs(glm::dot(a, b)) / (la * lb) : 1.0f);
+    }
+    if (worst <= kMaxCornerCos) cands.push_back({worst, fs[0], fs[1], q});
+  }
+  std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) {
+    return x.score != y.score ? x.score < y.score : (x.f != y.f ? x.f < y.f : x.g < y.g);
+  });
+  std::vector<bool> used(m.faces.size(), false);
+  std::vector<std::vector<std::uint32_t>> out;
+  for (const Candidate& c : cands) {
+    if (used[c.f] || used[c.g]) continue;
+    used[c.f] = used[c.g] = true;
+    out.push_back({c.quad.begin(), c.quad.end()});
+  }
+  for (std::uint32_t f = 0; f < m.faces.size(); ++f)
+    if (!used[f]) out.push_back(m.faces[f]);
+  return out;
+}
+
+}  // namespace
+
+SkinnedModel quadrangulated(const SkinnedModel& input, bool* subdivided) {
+  SkinnedModel paired;
+  const bool anyTriangle = std::any_of(input.faces.begin(), input.faces.end(), [](const auto& f) { return f.size() == 3; });
+  if (anyTriangle) {
+    paired = input;
+    paired.faces = pairedTriangles(input);
+  }
+  const SkinnedModel& m = anyTriangle ? paired : input;
   const bool allQuads = std::all_of(m.faces.begin(), m.faces.end(), [](const auto& f) { return f.size() == 4; });
   if (subdivided) *subdivided = !allQuads;
   if (allQuads) return m;
@@ -445,7 +540,7 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping) {
   CutResult r;
   bool subdivided = false;
   SkinnedModel m = quadrangulated(model, &subdivided);
-  if (subdivided) r.notes.push_back("the mesh has triangles: made all quads by one Catmull-Clark step");
+  if (subdivided) r.notes.push_back("the mesh has triangles that do not pair into quads: made all quads by one Catmull-Clark step");
   const EdgeFaces e = edgeFaces(m.faces);
   if (std::string p = surfaceProblem(m, e); !p.empty()) {
     r.problems.push_back(p);
@@ -455,7 +550,7 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping) {
   std::vector<Slot> label = faceLabels(m, weights);
   keepOneRegionPerSlot(m, e, label);
   for (Slot s : allSlots())
-    if (auto prox = proximalSlot(s)) refineCut(m, e, weights, label, *prox, s);
+    if (auto prox = proximalSlot(s)) chooseCut(m, e, weights, label, *prox, s);
   keepOneRegionPerSlot(m, e, label);
   for (const auto& [edge, fs] : e.faces)
     if (label[fs[0]] != label[fs[1]] && !areNeighbours(label[fs[0]], label[fs[1]])) {
@@ -491,7 +586,12 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping) {
       r.notes.push_back("no tail joints: the abdomen's tail border is a hole of 2 x 2 quads at its rump");
     }
   }
-  if (!r.ok()) return r;
+  if (!r.ok()) {
+    if (subdivided)
+      r.problems.push_back("its triangles do not pair into quads, and one Catmull-Clark step doubles every loop: "
+                           "export the mesh as quads (or triangulated quads) with loops of the border counts");
+    return r;
+  }
   for (Slot s : allSlots())
     if (s != Slot::Tail || hasTail) r.parts[static_cast<int>(s)] = buildPart(m, label, removed, s, loops[static_cast<int>(s)]);
   return r;

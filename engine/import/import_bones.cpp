@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include <glm/geometric.hpp>
 
 #include "engine/bone_names.h"
 #include "engine/builder/bone_shapes.h"
 #include "engine/mesh_checks.h"
+#include "engine/query/mesh_query.h"
 
 namespace bm::import {
 namespace {
@@ -320,21 +322,35 @@ TriMesh closedSurface(const SkinnedModel& model) {
   return t;
 }
 
-// Each bone with a vertex outside the skin shrinks about its centre until it is inside.
+// Each bone with a vertex outside the skin shrinks about its centre until it is inside (one
+// inside test of every bone vertex per round).
 int shrinkInside(builder::SlotBones& bones, const TriMesh& surface) {
-  int shrunk = 0;
+  const std::unique_ptr<MeshQuery> query = MeshQuery::build(surface);
+  if (!query) return 0;
+  std::vector<Bone*> all;
   for (auto& list : bones)
-    for (Bone& b : list) {
-      bool any = false;
-      for (int round = 0; round < kMaxShrinks && !pointsOutside(surface, b.mesh.positions).empty(); ++round) {
-        const glm::vec3 c = meanPoint(b.mesh.positions);
-        for (glm::vec3& v : b.mesh.positions) v = c + (v - c) * kShrinkStep;
-        for (JointDiameter& j : b.jointDiameters) j.diameter *= kShrinkStep;
-        any = true;
-      }
-      shrunk += any ? 1 : 0;
+    for (Bone& b : list) all.push_back(&b);
+  std::vector<bool> shrunk(all.size(), false);
+  for (int round = 0; round < kMaxShrinks; ++round) {
+    std::vector<bool> outside(all.size(), false);
+    bool any = false;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      for (const glm::vec3& v : all[i]->mesh.positions)
+        if (!query->inside(v)) {
+          outside[i] = any = true;
+          break;
+        }
+    if (!any) break;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (!outside[i]) continue;
+      Bone& b = *all[i];
+      const glm::vec3 c = meanPoint(b.mesh.positions);
+      for (glm::vec3& v : b.mesh.positions) v = c + (v - c) * kShrinkStep;
+      for (JointDiameter& j : b.jointDiameters) j.diameter *= kShrinkStep;
+      shrunk[i] = true;
     }
-  return shrunk;
+  }
+  return static_cast<int>(std::count(shrunk.begin(), shrunk.end(), true));
 }
 
 }  // namespace

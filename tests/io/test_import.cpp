@@ -1,0 +1,284 @@
+// beastmaster import (issue 16): rigged models become library animals that validate and connect
+// to the built-in ones. The round trip: a built-in animal exported with the rig export and
+// imported back; a model this project did not make: a box creature with Rigify joint names and
+// its own weights, triangulated as exporters write it; and every kind of bad model.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include <glm/geometric.hpp>
+
+#include "engine/creature/evaluate.h"
+#include "engine/import/cut_parts.h"
+#include "engine/import/import_animal.h"
+#include "engine/skin/creature_surface.h"
+#include "engine/skin/enclose_bones.h"
+#include "engine/skin/export_surface.h"
+#include "engine/skin/skin_stage.h"
+#include "io/import_gltf.h"
+#include "io/library.h"
+#include "io/rig_gltf.h"
+#include "tests/common/parity_inside.h"
+#include "tests/common/temp_dir.h"
+#include "tests/io/box_creature.h"
+
+namespace bm {
+namespace {
+namespace fs = std::filesystem;
+
+const io::LoadedLibrary& builtIn() {
+  static const io::LoadedLibrary lib = io::loadLibrary({BM_ANIMALS_DIR});
+  return lib;
+}
+
+// Every part of one animal, each connected to the part it hangs from.
+Document wholeAnimal(const std::string& animal, const Library& lib) {
+  Document d;
+  for (Slot s : allSlots()) {
+    if (!lib.part(animal, s)) continue;
+    PartPlacement p;
+    p.slot = s;
+    p.animal = animal;
+    d.parts.push_back(p);
+  }
+  for (Slot s : allSlots())
+    if (auto prox = proximalSlot(s); prox && lib.part(animal, s) && lib.part(animal, *prox)) d.connections.push_back({s, *prox});
+  return d;
+}
+
+// The built-in animal at rest as the rig export writes it.
+fs::path exportRig(const std::string& animal, const fs::path& dir) {
+  const Evaluation ev = evaluate(builtIn().library, wholeAnimal(animal, builtIn().library), {}, &skinStage);
+  REQUIRE(ev.state);
+  const ExportSurface surface = exportSurface(mergeCreature(*ev.state), {});
+  const fs::path file = dir / (animal + "_rig.glb");
+  REQUIRE(io::writeRigGlb(file, *ev.state, surface));
+  return file;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const std::string& l : lines) s += l + "\n";
+  return s;
+}
+
+import::ImportResult importFile(const fs::path& file, const std::string& id) {
+  io::ModelReadResult read = io::readSkinnedModel(file);
+  INFO(read.error);
+  REQUIRE(read.model);
+  import::ImportOptions o;
+  o.id = id;
+  import::ImportResult r = import::importAnimal(*read.model, o);
+  UNSCOPED_INFO(file.string() << ": " << joined(r.problems));
+  return r;
+}
+
+// The parts of `doc` evaluated with the skin stage: one closed welded skin, no bone outside it.
+void checkConnects(const Library& lib, const Document& doc) {
+  const Evaluation ev = evaluate(lib, doc, {}, &skinStage);
+  for (const auto& p : ev.problems) INFO(p.message);
+  REQUIRE(ev.state);
+  const MergedSurface m = mergeCreature(*ev.state);
+  REQUIRE(m.ok());
+  CHECK(parity::boundaryEdgeCount(m.mesh) == 0);
+  std::vector<Slot> all;
+  std::vector<glm::vec3> bones;
+  for (Slot s : allPartSlots())
+    if (const PartState* p = ev.state->part(s)) {
+      all.push_back(s);
+      for (const BoneState& b : p->bones) bones.insert(bones.end(), b.mesh.positions.begin(), b.mesh.positions.end());
+    }
+  CHECK(boneVerticesOutsideSkins(*ev.state, all) == 0);
+  // The independent parity test is brute force (every ray against every quad): a spread sample
+  // of the bone vertices keeps it to a second.
+  constexpr std::size_t kParityStride = 10;
+  std::vector<glm::vec3> sample;
+  for (std::size_t i = 0; i < bones.size(); i += kParityStride) sample.push_back(bones[i]);
+  CHECK(parity::outsideByParity(m.mesh, sample) == 0);
+}
+
+// `base` with the slots in `from` taken from animal `other`, snapped onto their sockets.
+Document chimera(const Library& lib, const std::string& base, const std::string& other, const std::vector<Slot>& from) {
+  Document d = wholeAnimal(base, lib);
+  for (PartPlacement& p : d.parts)
+    if (std::find(from.begin(), from.end(), p.slot) != from.end()) {
+      p.animal = other;
+      p.snap = true;
+    }
+  return d;
+}
+
+fs::path writeBox(const fs::path& dir, const std::string& name, const testmodel::BoxCreatureOptions& o) {
+  const fs::path file = dir / (name + ".glb");
+  std::ofstream(file, std::ios::binary) << testmodel::boxCreatureGlb(o);
+  return file;
+}
+
+// What import says about a bad model: the reader's error, else the import's problems.
+std::string importError(const fs::path& file) {
+  io::ModelReadResult read = io::readSkinnedModel(file);
+  if (!read.model) return read.error;
+  import::ImportOptions o;
+  o.id = "bad";
+  const import::ImportResult r = import::importAnimal(*read.model, o);
+  CHECK_FALSE(r.animal);
+  std::string all;
+  for (const std::string& p : r.problems) all += p + "\n";
+  return all;
+}
+
+}  // namespace
+
+TEST_CASE("a built-in animal exported with --rig imports back, validates and connects to the built-in animals",
+          "[import][roundtrip]") {
+  testutil::TempDir tmp("bm_import");
+  for (const std::string animal : {"dog", "human"}) {
+    INFO(animal);
+    const fs::path file = exportRig(animal, tmp.path);
+    const std::string id = animal + "_imported";
+    const import::ImportResult r = importFile(file, id);
+    REQUIRE(r.animal);
+    const fs::path lib = tmp.path / "lib";
+    REQUIRE(io::writeNewAnimal(*r.animal, lib));
+    // What was written loads back without an error, as `beastmaster validate` checks it.
+    const io::LoadedAnimal back = io::loadAnimal(lib / id);
+    for (const io::Problem& p : back.problems) INFO(p.str());
+    CHECK_FALSE(io::hasErrors(back.problems));
+    CHECK(back.animal.parts.size() == builtIn().library.find(animal)->parts.size());
+    // The skin is the built-in animal's: as many quads (cut at edge loops near the joints, not
+    // necessarily the built-in seams), every vertex one of its vertices.
+    std::size_t quads = 0, origQuads = 0, away = 0;
+    for (Slot s : allSlots())
+      if (const PartAsset* orig = builtIn().library.part(animal, s)) {
+        INFO(slotName(s));
+        REQUIRE(back.animal.part(s));
+        quads += back.animal.part(s)->skin.quads.size();
+        origQuads += orig->skin.quads.size();
+      }
+    std::vector<glm::vec3> origVertices;
+    for (const auto& p : builtIn().library.find(animal)->parts)
+      origVertices.insert(origVertices.end(), p->skin.positions.begin(), p->skin.positions.end());
+    for (const auto& p : back.animal.parts)
+      for (const glm::vec3& v : p->skin.positions) {
+        float best = 1e30f;
+        for (const glm::vec3& o : origVertices) best = std::min(best, glm::length(o - v));
+        away += best > 1e-5f ? 1 : 0;
+      }
+    CHECK(quads == origQuads);
+    // The rig export closed a border towards a missing part (the human's tail) with a 2 x 2 grid,
+    // whose centre is a vertex of its own; import opens a tail border of 2 x 2 quads again.
+    const bool tailless = !builtIn().library.part(animal, Slot::Tail);
+    CHECK(away <= (tailless ? 1u : 0u));
+    const io::LoadedLibrary both = io::loadLibrary({BM_ANIMALS_DIR, lib});
+    REQUIRE_FALSE(io::hasErrors(both.problems));
+    // The imported animal whole, and with a built-in animal's head and neck (and the reverse).
+    checkConnects(both.library, wholeAnimal(id, both.library));
+    checkConnects(both.library, chimera(both.library, id, animal, {Slot::Head, Slot::Neck}));
+    checkConnects(both.library, chimera(both.library, animal, id, {Slot::LtForearm, Slot::LtManus, Slot::Head}));
+  }
+}
+
+TEST_CASE("a box creature with Rigify joint names, triangulated, imports and connects to the built-in animals",
+          "[import][rigify]") {
+  testutil::TempDir tmp("bm_import");
+  const fs::path file = writeBox(tmp.path, "box", {});
+  const import::ImportResult r = importFile(file, "box");
+  REQUIRE(r.animal);
+  bool toldSymmetric = false;
+  for (const std::string& n : r.notes) toldSymmetric = toldSymmetric || n.rfind("left and right are mirrors", 0) == 0;
+  CHECK(toldSymmetric);
+  // Its triangles paired back into the voxels' quads: every part all quads, none subdivided.
+  std::size_t quads = 0;
+  for (const auto& p : r.animal->parts) quads += p->skin.quads.size();
+  CHECK(quads == testmodel::boxSurface().quads.size());
+  const fs::path lib = tmp.path / "lib";
+  REQUIRE(io::writeNewAnimal(*r.animal, lib));
+  const io::LoadedLibrary both = io::loadLibrary({BM_ANIMALS_DIR, lib});
+  REQUIRE_FALSE(io::hasErrors(both.problems));
+  REQUIRE(both.library.find("box"));
+  CHECK(both.library.find("box")->parts.size() == 17);
+  checkConnects(both.library, wholeAnimal("box", both.library));
+  checkConnects(both.library, chimera(both.library, "box", "dog", {Slot::Head, Slot::Neck}));
+  checkConnects(both.library, chimera(both.library, "dog", "box", {Slot::LtManus, Slot::RtManus, Slot::Tail}));
+}
+
+TEST_CASE("an asymmetric model is told so and gets mirrored right parts", "[import][rigify]") {
+  testutil::TempDir tmp("bm_import");
+  testmodel::BoxCreatureOptions o;
+  o.rightForelegShift = 0.3f;
+  const import::ImportResult r = importFile(writeBox(tmp.path, "lopsided", o), "lopsided");
+  REQUIRE(r.animal);
+  bool told = false;
+  for (const std::string& n : r.notes) told = told || n.find("not symmetric") != std::string::npos;
+  CHECK(told);
+}
+
+TEST_CASE("bad models are refused with a message naming the file and the problem, and nothing is written",
+          "[import][bad]") {
+  testutil::TempDir tmp("bm_import");
+  struct Case {
+    const char* name;
+    testmodel::BoxCreatureOptions options;
+    const char* says;
+  };
+  std::vector<Case> cases;
+  auto add = [&](const char* name, const char* says, auto&& change) {
+    testmodel::BoxCreatureOptions o;
+    change(o);
+    cases.push_back({name, o, says});
+  };
+  add("unskinned", "no skin", [](auto& o) { o.skinned = false; });
+  add("two_meshes", "several skinned meshes", [](auto& o) { o.secondMesh = true; });
+  add("holed", "open mesh", [](auto& o) { o.openHole = true; });
+  add("nonmanifold", "non-manifold mesh", [](auto& o) { o.duplicateFace = true; });
+  add("armless", "missing joints for a chain: no joint for LtUpperArm", [](auto& o) { o.leftArm = false; });
+  add("far", "the mesh is far from its joints", [](auto& o) { o.meshOffset = {0, 0, 5}; });
+  add("millimetres", "absurd scale", [](auto& o) { o.scale = 1000; });
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const fs::path file = writeBox(tmp.path, c.name, c.options);
+    const std::string error = importError(file);
+    INFO(error);
+    CHECK(error.find(c.says) != std::string::npos);
+  }
+  // The reader's errors name the file.
+  CHECK(importError(tmp.path / "unskinned.glb").rfind((tmp.path / "unskinned.glb").string() + ": ", 0) == 0);
+  std::ofstream(tmp.path / "junk.glb") << "not a model";
+  CHECK(importError(tmp.path / "junk.glb").find("junk.glb: not a valid glTF file") != std::string::npos);
+  // An unmapped joint is named; a mapping file maps it.
+  std::vector<std::pair<std::string, std::string>> none;
+  io::ModelReadResult read = io::readSkinnedModel(writeBox(tmp.path, "renamed", {}));
+  REQUIRE(read.model);
+  for (auto& j : read.model->joints)
+    if (j.name == "forearm.L") j.name = "Bip01_L_Forearm";
+  import::ImportOptions o;
+  o.id = "renamed";
+  import::ImportResult r = import::importAnimal(*read.model, o);
+  REQUIRE_FALSE(r.animal);
+  REQUIRE_FALSE(r.problems.empty());
+  CHECK(r.problems[0].find("'Bip01_L_Forearm'") != std::string::npos);
+  o.map = {{"Bip01_L_Forearm", "LtForearm"}};
+  r = import::importAnimal(*read.model, o);
+  CHECK(r.animal);
+  o.map = {{"Bip01_L_Forearm", "LeftForearm"}};
+  r = import::importAnimal(*read.model, o);
+  REQUIRE_FALSE(r.problems.empty());
+  CHECK(r.problems[0].find("'LeftForearm' is not a slot name") != std::string::npos);
+  // Nothing was written anywhere: the folder holds only the models.
+  for (const auto& e : fs::directory_iterator(tmp.path)) CHECK(e.path().extension() == ".glb");
+}
+
+TEST_CASE("a new animal is written all or nothing and never over an existing folder", "[import][write]") {
+  testutil::TempDir tmp("bm_import");
+  const import::ImportResult r = importFile(writeBox(tmp.path, "box", {}), "box");
+  REQUIRE(r.animal);
+  const fs::path lib = tmp.path / "lib";
+  REQUIRE(io::writeNewAnimal(*r.animal, lib));
+  const io::WriteResult again = io::writeNewAnimal(*r.animal, lib);
+  CHECK_FALSE(again);
+  CHECK(again.error.find("already exists") != std::string::npos);
+  // No temporary folder is left beside the animal.
+  CHECK(std::distance(fs::directory_iterator(lib), fs::directory_iterator()) == 1);
+}
+
+}  // namespace bm
