@@ -165,7 +165,7 @@ endfunction()
 
 # One grammar (issue 15): every subcommand explains itself with --help, and an unknown option is
 # named together with the command.
-foreach(cmd validate animals render assemble new build-animals)
+foreach(cmd validate animals render assemble new build-animals import)
   bm_cli_test(${cmd}_help CODE 0 ARGS ${cmd} --help STDOUT_REGEX "^usage: beastmaster ${cmd} ")
   bm_cli_test(${cmd}_unknown_option CODE 2 ARGS ${cmd} --no-such-option
               STDERR_REGEX "^beastmaster ${cmd}: unknown option '--no-such-option' .*beastmaster ${cmd} --help" STDERR_ONE_LINE)
@@ -437,3 +437,7 @@ target_include_directories(test_import PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_import PRIVATE BM_ANIMALS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
 target_link_libraries(test_import PRIVATE bm_import bm_io bm_engine TinyGLTF::TinyGLTF Catch2::Catch2WithMain)
 catch_discover_tests(test_import PROPERTIES LABELS io)
+bm_cli_test(import_missing_model CODE 1 ARGS import no_such_model.glb --id newbeast --out ${CMAKE_CURRENT_BINARY_DIR}/import_out
+            STDERR_REGEX "^beastmaster import: no_such_model.glb: no such file" STDERR_ONE_LINE
+            NOT_MAKES ${CMAKE_CURRENT_BINARY_DIR}/import_out/newbeast)
+bm_cli_test(import_bad_id CODE 2 ARGS import model.glb --id Bad/Id STDERR_REGEX "^beastmaster import: --id 'Bad/Id'" STDERR_ONE_LINE)
