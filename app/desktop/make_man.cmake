@@ -17,7 +17,7 @@ string(APPEND page ".SH NAME\nbeastmaster \\- creature editor: chimeras from the
 string(APPEND page ".SH SYNOPSIS\n${synopsis}")
 string(APPEND page ".SH DESCRIPTION\nWith no command, or a creature document, beastmaster opens the editor window. ")
 string(APPEND page "The commands below need no display.\n.SH COMMANDS\n")
-foreach(cmd animals validate render assemble new build-animals)
+foreach(cmd animals validate render assemble new import build-animals)
   execute_process(COMMAND ${EXE} ${cmd} --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "make_man: '${EXE} ${cmd} --help' failed (${rc})")
