@@ -129,6 +129,11 @@ Curve spineCurve(const Context& c) {
   for (int j = head; j >= 0; j = c.m.joints[j].parent) pts.push_back(c.m.joints[j].head);
   std::reverse(pts.begin(), pts.end());
   if (pts.size() < 2) pts.push_back(c.m.joints[head].tail);
+  // On past the root as far as the abdomen reaches, so a cut or the hips behind the root joint
+  // still project onto the spine rather than onto its end.
+  const Aabb abdomen = bounds(c.part(Slot::Abdomen).skin.positions);
+  const glm::vec3 back = pts.front() - pts.back();
+  if (glm::length(back) > 0) pts.insert(pts.begin(), pts[0] + glm::normalize(back) * glm::length(abdomen.size()));
   return Curve(pts);
 }
 
