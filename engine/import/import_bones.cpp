@@ -6,6 +6,7 @@
 #include <memory>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "engine/bone_names.h"
 #include "engine/builder/bone_shapes.h"
@@ -176,6 +177,52 @@ void spineBones(Context& c, const Curve& sp, SpineMarks& k) {
   const glm::vec3 cr = sp.tangent(t);
   const float d = std::min(kVertebraOfSkin * 2 * skinRadius(c.part(Slot::Abdomen), sp.at(t)), len);
   c.bones(Slot::Abdomen).push_back(builder::vertebra("Sacrum", sp.at(t), cr, dorsalOf(cr), len, d, d * 0.5f, d * 0.6f));
+}
+
+// A left rib for each thoracic, from its vertebra round the chest's cross-section there (an
+// ellipse inside the skin's section), the front ones to a sternum on the midline; the right
+// ribs are their mirrors (makeParts).
+void ribBones(Context& c, const Curve& sp, const SpineMarks& k) {
+  // The ribs' ellipse fills this share of the skin's section; this share of the ribs (from the
+  // front) reach the sternum, as a dog's 9 of 13; the arc runs between these angles (degrees,
+  // from the side towards dorsal), as the builder's.
+  constexpr float kRibOfSection = 0.8f, kSternalShare = 0.7f;
+  constexpr float kArcStart = 70.0f, kArcEnd = -90.0f;
+  constexpr int kArcSamples = 8;
+  const int n = c.counts.thoracic;
+  const float gap = kJointGap * 0.5f * (k.neckChest - k.chestAbdomen) / std::max(n, 1);
+  const float t0 = k.chestAbdomen + gap, t1 = k.neckChest - gap, len = (t1 - t0) / static_cast<float>(std::max(n, 1));
+  const CutPart& chest = c.part(Slot::Chest);
+  std::vector<glm::vec3> sternalTips;
+  for (int i = 1; i <= n; ++i) {
+    const float t = t1 - len * (i - 0.5f);
+    const glm::vec3 centre = sp.at(t), cr = sp.tangent(t), up = dorsalOf(cr);
+    float halfWidth = 0, lo = 0, hi = 0;
+    for (const glm::vec3& v : chest.skin.positions) {
+      if (std::abs(glm::dot(v - centre, cr)) > len) continue;
+      halfWidth = std::max(halfWidth, std::abs(v.x));
+      lo = std::min(lo, glm::dot(v - centre, up)), hi = std::max(hi, glm::dot(v - centre, up));
+    }
+    if (halfWidth <= 0 || hi - lo <= 0) continue;
+    const float a = kRibOfSection * halfWidth, b = kRibOfSection * 0.5f * (hi - lo);
+    const glm::vec3 mid = centre + up * (0.5f * (lo + hi));
+    const float d = std::min(kVertebraOfSkin * 2 * skinRadius(chest, centre), len * 0.9f);
+    const bool sternal = i <= static_cast<int>(kSternalShare * static_cast<float>(n) + 0.5f);
+    std::vector<glm::vec3> path{centre + glm::vec3(d * 0.55f, 0, 0) + up * (d * 0.2f)};
+    for (int q = 0; q < kArcSamples; ++q) {
+      const float phi = glm::radians(kArcStart + (kArcEnd - kArcStart) * static_cast<float>(q) / (kArcSamples - 1));
+      const float end = sternal ? 1.0f : 0.6f;  // floating ribs stop short of the sternum
+      if (static_cast<float>(q) / (kArcSamples - 1) > end) break;
+      path.push_back(mid + glm::vec3(a * std::cos(phi), 0, 0) + up * (b * std::sin(phi)));
+    }
+    if (sternal) path.back().x = d * 0.35f, sternalTips.push_back(path.back());
+    c.bones(Slot::Chest).push_back(builder::rib(twoDigits("LtRib", i), path, d * 0.45f, cr));
+  }
+  if (sternalTips.size() < 2) return;
+  glm::vec3 front = sternalTips.front(), back = sternalTips.back();
+  front.x = back.x = 0;
+  const float d = 0.5f * glm::length(front - back) / static_cast<float>(sternalTips.size());
+  c.bones(Slot::Chest).push_back(builder::sternum("Sternum", front, back, d, -dorsalOf(sp.tangent(t0)), 0.0f));
 }
 
 void pelvisBone(Context& c, const Curve& sp, const SpineMarks& k) {
@@ -399,6 +446,7 @@ BoneResult generateBones(const SkinnedModel& model, const JointMapping& mapping,
   if (!(marks.hips < marks.chestAbdomen && marks.chestAbdomen < marks.neckChest && marks.neckChest < marks.headNeck))
     r.problems.push_back("the spine's joints do not run from the hips through the chest and neck to the head in order");
   pelvisBone(c, sp, marks);
+  ribBones(c, sp, marks);
   tailBones(c);
   skullBone(c);
   scapulaBone(c, sp);
