@@ -34,7 +34,27 @@ struct BoxCreatureOptions {
   bool duplicateFace = false;   // one face twice: edges in more than two faces
   bool leftArm = true;          // false: no joints for the left foreleg
   float rightForelegShift = 0;  // voxels the right foreleg's vertices move outwards (asymmetry)
+  bool mixamo = false;          // Mixamo's joint names (mixamorig:Hips, ...) instead of Rigify's
 };
+
+// The Rigify name's Mixamo counterpart; Mixamo rigs have no tail, so its joints get names of
+// no known scheme (TailBone1, TailBone2), which a mapping file has to name.
+inline std::string mixamoName(const std::string& rigify) {
+  static const std::map<std::string, std::string> centre = {
+      {"spine", "Hips"},        {"spine.001", "Spine"}, {"spine.002", "Spine1"}, {"spine.003", "Spine2"},
+      {"spine.004", "Neck"},    {"spine.005", "Neck1"}, {"spine.006", "Head"}};
+  static const std::map<std::string, std::string> sided = {
+      {"shoulder", "Shoulder"}, {"upper_arm", "Arm"}, {"forearm", "ForeArm"}, {"hand", "Hand"},
+      {"thigh", "UpLeg"},       {"shin", "Leg"},      {"foot", "Foot"}};
+  if (auto it = centre.find(rigify); it != centre.end()) return "mixamorig:" + it->second;
+  if (rigify == "tail") return "TailBone1";
+  if (rigify == "tail.001") return "TailBone2";
+  const auto dot = rigify.find('.');
+  if (dot != std::string::npos)
+    if (auto it = sided.find(rigify.substr(0, dot)); it != sided.end())
+      return "mixamorig:" + std::string(rigify[dot + 1] == 'L' ? "Left" : "Right") + it->second;
+  return rigify;
+}
 
 struct BoxJoint {
   std::string name, parent;
@@ -242,7 +262,7 @@ inline std::string boxCreatureGlb(const BoxCreatureOptions& o) {
     const glm::mat4 local =
         joints[j].parent.empty() ? world[j] : glm::inverse(world[jointIndex[joints[j].parent]]) * world[j];
     tinygltf::Node n;
-    n.name = joints[j].name;
+    n.name = o.mixamo ? mixamoName(joints[j].name) : joints[j].name;
     n.translation = {local[3].x, local[3].y, local[3].z};
     const glm::quat q = glm::quat_cast(glm::mat3(local));
     n.rotation = {q.x, q.y, q.z, q.w};

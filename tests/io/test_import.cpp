@@ -203,6 +203,35 @@ TEST_CASE("a box creature with Rigify joint names, triangulated, imports and con
   checkConnects(both.library, chimera(both.library, "dog", "box", {Slot::LtManus, Slot::RtManus, Slot::Tail}));
 }
 
+TEST_CASE("Mixamo joint names, and a mapping file for the joints they lack (the tail)", "[import][mixamo]") {
+  testutil::TempDir tmp("bm_import");
+  testmodel::BoxCreatureOptions o;
+  o.mixamo = true;
+  const fs::path file = writeBox(tmp.path, "mixamo_box", o);
+  io::ModelReadResult read = io::readSkinnedModel(file);
+  REQUIRE(read.model);
+  import::ImportOptions options;
+  options.id = "mixamo_box";
+  const import::ImportResult unmapped = import::importAnimal(*read.model, options);
+  REQUIRE_FALSE(unmapped.animal);
+  CHECK(joined(unmapped.problems).find("joints not mapped to a slot: 'TailBone1', 'TailBone2'") != std::string::npos);
+  std::ofstream(tmp.path / "map.json") << R"({"format": "beastmaster-import-map", "version": 1,
+      "joints": {"TailBone1": "Tail", "TailBone2": "Tail"}})";
+  const io::JointMapResult map = io::readJointMap(tmp.path / "map.json");
+  INFO(map.error);
+  REQUIRE(map.entries);
+  options.map = *map.entries;
+  const import::ImportResult r = import::importAnimal(*read.model, options);
+  UNSCOPED_INFO(joined(r.problems));
+  REQUIRE(r.animal);
+  CHECK(r.animal->parts.size() == 17);
+  // A mapping file that is not one is refused naming the file and the field.
+  std::ofstream(tmp.path / "bad_map.json") << R"({"format": "beastmaster-import-map", "version": 2, "joints": {}})";
+  const io::JointMapResult bad = io::readJointMap(tmp.path / "bad_map.json");
+  CHECK_FALSE(bad.entries);
+  CHECK(bad.error == (tmp.path / "bad_map.json").string() + ": version: expected 1");
+}
+
 TEST_CASE("an asymmetric model is told so and gets mirrored right parts", "[import][rigify]") {
   testutil::TempDir tmp("bm_import");
   testmodel::BoxCreatureOptions o;
