@@ -191,21 +191,15 @@ float beyond(const SlotWeights& w, Slot b) {
   return sum;
 }
 
-// Moves the cut between a and its distal neighbour b onto the shortest edge loop near where the
-// weights put it: the faces of a and b within a few rings of the cut are free to change sides,
-// and a minimum cut through them (each edge costing one, plus a little for its distance from the
-// weights' half level, so the loop nearest the joint wins among equally short ones) separates the
-// rest of a's side from the rest of b's. A jagged cut becomes the edge ring around the limb.
-void refineCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<SlotWeights>& w, std::vector<Slot>& label,
-               Slot a, Slot b, int bandRings) {
-  // Edge costs in these units.
-  constexpr int kEdgeCost = 1000, kOffHalfCost = 100;
-  std::vector<std::vector<std::pair<std::uint32_t, Edge>>> adj(m.faces.size());
-  for (const auto& [edge, fs] : e.faces)
-    if (fs.size() == 2) adj[fs[0]].push_back({fs[1], edge}), adj[fs[1]].push_back({fs[0], edge});
-  std::vector<int> ring(m.faces.size(), -1);
+using FaceAdjacency = std::vector<std::vector<std::pair<std::uint32_t, Edge>>>;
+
+// The faces of a and b within `bandRings` face rings of their cut, free to change sides; ring[f]
+// is each one's ring (-1 for every other face).
+std::vector<std::uint32_t> cutBand(const FaceAdjacency& adj, const std::vector<Slot>& label, Slot a, Slot b,
+                                   int bandRings, std::vector<int>& ring) {
+  ring.assign(label.size(), -1);
   std::vector<std::uint32_t> band, frontier;
-  for (std::uint32_t f = 0; f < m.faces.size(); ++f)
+  for (std::uint32_t f = 0; f < label.size(); ++f)
     if (label[f] == a || label[f] == b)
       for (const auto& [g, edge] : adj[f])
         if ((label[g] == a || label[g] == b) && label[g] != label[f]) {
@@ -236,6 +230,23 @@ void refineCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<Slot
       return fixed;
     }), band.end());
   }
+  return band;
+}
+
+// Moves the cut between a and its distal neighbour b onto the shortest edge loop near where the
+// weights put it: the faces of a and b within a few rings of the cut are free to change sides,
+// and a minimum cut through them (each edge costing one, plus a little for its distance from the
+// weights' half level, so the loop nearest the joint wins among equally short ones) separates the
+// rest of a's side from the rest of b's. A jagged cut becomes the edge ring around the limb.
+void refineCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<SlotWeights>& w, std::vector<Slot>& label,
+               Slot a, Slot b, int bandRings) {
+  // Edge costs in these units.
+  constexpr int kEdgeCost = 1000, kOffHalfCost = 100;
+  FaceAdjacency adj(m.faces.size());
+  for (const auto& [edge, fs] : e.faces)
+    if (fs.size() == 2) adj[fs[0]].push_back({fs[1], edge}), adj[fs[1]].push_back({fs[0], edge});
+  std::vector<int> ring;
+  const std::vector<std::uint32_t> band = cutBand(adj, label, a, b, bandRings, ring);
   if (band.empty()) return;
   // Nodes: band faces 0..n-1, source n (a's side), sink n + 1 (b's side).
   const int n = static_cast<int>(band.size()), src = n, snk = n + 1;
