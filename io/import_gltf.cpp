@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include <cerrno>
+#include <csignal>
 #include <unistd.h>
 
 #include <glm/gtc/quaternion.hpp>
@@ -428,6 +430,26 @@ JointMapResult readJointMap(const fs::path& file) {
 
 namespace bm::io {
 
+namespace {
+
+// Temporary folders of imports whose process is gone (killed before its rename) are removed, so
+// the library never shows one as an animal with an invalid name.
+void removeStaleImports(const fs::path& libraryDir) {
+  const std::string mark = ".import-";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(libraryDir, ec)) {
+    const std::string n = e.path().filename().string();
+    const auto at = n.rfind(mark);
+    if (n.empty() || n[0] != '.' || at == std::string::npos || n.size() < 4 || n.compare(n.size() - 4, 4, ".tmp") != 0)
+      continue;
+    const std::string pid = n.substr(at + mark.size(), n.size() - 4 - at - mark.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) fs::remove_all(e.path(), ec);
+  }
+}
+
+}  // namespace
+
 WriteResult writeNewAnimal(const Animal& animal, const fs::path& libraryDir) {
   WriteResult r;
   std::error_code ec;
@@ -443,6 +465,7 @@ WriteResult writeNewAnimal(const Animal& animal, const fs::path& libraryDir) {
     r.error = libraryDir.string() + ": cannot be made a folder";
     return r;
   }
+  removeStaleImports(libraryDir);
   const fs::path temp = libraryDir / ("." + animal.info.id + ".import-" + std::to_string(::getpid()) + ".tmp");
   fs::remove_all(temp, ec);
   r = writeAnimal(animal, temp);

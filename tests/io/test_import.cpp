@@ -303,7 +303,12 @@ TEST_CASE("a new animal is written all or nothing and never over an existing fol
   const import::ImportResult r = importFile(writeBox(tmp.path, "box", {}), "box");
   REQUIRE(r.animal);
   const fs::path lib = tmp.path / "lib";
+  // A temporary folder left by an import that was killed (its pid long gone) is cleaned up.
+  const fs::path stale = lib / ".old.import-4194302.tmp";
+  fs::create_directories(stale);
+  std::ofstream(stale / "animal.json") << "{}";
   REQUIRE(io::writeNewAnimal(*r.animal, lib));
+  CHECK_FALSE(fs::exists(stale));
   const io::WriteResult again = io::writeNewAnimal(*r.animal, lib);
   CHECK_FALSE(again);
   CHECK(again.error.find("already exists") != std::string::npos);
