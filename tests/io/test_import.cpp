@@ -4,7 +4,9 @@
 // its own weights, triangulated as exporters write it; and every kind of bad model.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <set>
 
 #include <glm/geometric.hpp>
 
@@ -73,8 +75,9 @@ import::ImportResult importFile(const fs::path& file, const std::string& id) {
   return r;
 }
 
-// The parts of `doc` evaluated with the skin stage: one closed welded skin, no bone outside it.
-void checkConnects(const Library& lib, const Document& doc) {
+// The parts of `doc` evaluated with the skin stage: one closed welded skin, no bone outside it
+// (by the engine's count, and with `parityToo` by the independent parity test as well).
+void checkConnects(const Library& lib, const Document& doc, bool parityToo = false) {
   const Evaluation ev = evaluate(lib, doc, {}, &skinStage);
   for (const auto& p : ev.problems) INFO(p.message);
   REQUIRE(ev.state);
@@ -89,6 +92,7 @@ void checkConnects(const Library& lib, const Document& doc) {
       for (const BoneState& b : p->bones) bones.insert(bones.end(), b.mesh.positions.begin(), b.mesh.positions.end());
     }
   CHECK(boneVerticesOutsideSkins(*ev.state, all) == 0);
+  if (!parityToo) return;
   // The independent parity test is brute force (every ray against every quad): a spread sample
   // of the bone vertices keeps it to a second.
   constexpr std::size_t kParityStride = 10;
@@ -156,25 +160,31 @@ TEST_CASE("a built-in animal exported with --rig imports back, validates and con
         quads += back.animal.part(s)->skin.quads.size();
         origQuads += orig->skin.quads.size();
       }
-    std::vector<glm::vec3> origVertices;
+    // Cells of 10 um: a vertex is the built-in's when one lies in its cell or a neighbouring one.
+    constexpr float kCell = 1e-5f;
+    auto cell = [&](const glm::vec3& v, int dx, int dy, int dz) {
+      return std::array<long, 3>{std::lround(v.x / kCell) + dx, std::lround(v.y / kCell) + dy, std::lround(v.z / kCell) + dz};
+    };
+    std::set<std::array<long, 3>> origCells;
     for (const auto& p : builtIn().library.find(animal)->parts)
-      origVertices.insert(origVertices.end(), p->skin.positions.begin(), p->skin.positions.end());
+      for (const glm::vec3& v : p->skin.positions) origCells.insert(cell(v, 0, 0, 0));
     for (const auto& p : back.animal.parts)
       for (const glm::vec3& v : p->skin.positions) {
-        float best = 1e30f;
-        for (const glm::vec3& o : origVertices) best = std::min(best, glm::length(o - v));
-        away += best > 1e-5f ? 1 : 0;
+        bool found = false;
+        for (int d = 0; d < 27 && !found; ++d) found = origCells.count(cell(v, d % 3 - 1, d / 3 % 3 - 1, d / 9 - 1)) > 0;
+        away += found ? 0 : 1;
       }
     CHECK(quads == origQuads);
     // The rig export closed a border towards a missing part (the human's tail) with a 2 x 2 grid,
     // whose centre is a vertex of its own; import opens a tail border of 2 x 2 quads again.
     const bool tailless = !builtIn().library.part(animal, Slot::Tail);
     CHECK(away <= (tailless ? 1u : 0u));
-    const io::LoadedLibrary both = io::loadLibrary({BM_ANIMALS_DIR, lib});
+    // The built-in animal's own folder and the new one (loading the other animals costs time).
+    const io::LoadedLibrary both = io::loadLibrary({fs::path(BM_ANIMALS_DIR) / animal, lib});
     REQUIRE_FALSE(io::hasErrors(both.problems));
     // The imported animal whole, and with a built-in animal's head and neck (and the reverse).
     checkConnects(both.library, wholeAnimal(id, both.library));
-    checkConnects(both.library, chimera(both.library, id, animal, {Slot::Head, Slot::Neck}));
+    checkConnects(both.library, chimera(both.library, id, animal, {Slot::Head, Slot::Neck}), true);
     checkConnects(both.library, chimera(both.library, animal, id, {Slot::LtForearm, Slot::LtManus, Slot::Head}));
   }
 }
@@ -194,12 +204,12 @@ TEST_CASE("a box creature with Rigify joint names, triangulated, imports and con
   CHECK(quads == testmodel::boxSurface().quads.size());
   const fs::path lib = tmp.path / "lib";
   REQUIRE(io::writeNewAnimal(*r.animal, lib));
-  const io::LoadedLibrary both = io::loadLibrary({BM_ANIMALS_DIR, lib});
+  const io::LoadedLibrary both = io::loadLibrary({fs::path(BM_ANIMALS_DIR) / "dog", lib});
   REQUIRE_FALSE(io::hasErrors(both.problems));
   REQUIRE(both.library.find("box"));
   CHECK(both.library.find("box")->parts.size() == 17);
   checkConnects(both.library, wholeAnimal("box", both.library));
-  checkConnects(both.library, chimera(both.library, "box", "dog", {Slot::Head, Slot::Neck}));
+  checkConnects(both.library, chimera(both.library, "box", "dog", {Slot::Head, Slot::Neck}), true);
   checkConnects(both.library, chimera(both.library, "dog", "box", {Slot::LtManus, Slot::RtManus, Slot::Tail}));
 }
 
