@@ -37,6 +37,7 @@ void addJointNodes(tinygltf::Model& m, const CreatureState& state, const Rig& ri
     const BoneState* bone = part ? part->findBone(r.bone) : nullptr;
     extras["animal"] = tinygltf::Value(part ? part->animal : std::string());
     extras["inserted"] = tinygltf::Value(bone && bone->inserted);
+    if (r.helper()) extras["halfOf"] = tinygltf::Value(rig.joints[std::size_t(r.halfOf)].name);
     n.extras = tinygltf::Value(extras);
     m.nodes.push_back(n);
     if (r.parent >= 0) m.nodes[std::size_t(r.parent)].children.push_back(int(j));

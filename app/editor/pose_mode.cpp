@@ -48,6 +48,7 @@ int nearestJoint(const PoseRig& rig, const PosedJoints& pj, Slot slot, const glm
   int best = -1, bestAny = -1;
   float d = std::numeric_limits<float>::max(), dAny = d;
   for (std::size_t j = 0; j < rig.rig.joints.size(); ++j) {
+    if (rig.rig.joints[j].helper()) continue;  // it follows its joint; never turned by hand
     const float e = distanceToSegment(p, pj.head[j], pj.tail[j]);
     if (e < dAny) dAny = e, bestAny = int(j);
     if (rig.rig.joints[j].slot == slot && e < d) d = e, best = int(j);
@@ -77,7 +78,7 @@ void drawJoints(EditorApp& app, const PoseRig& rig, const PosedJoints& pj, int s
   const ImVec2 o(app.view.x, app.view.y);
   for (std::size_t j = 0; j < rig.rig.joints.size(); ++j) {
     const auto a = projectToPixel(v, pj.head[j]), b = projectToPixel(v, pj.tail[j]);
-    if (!a || !b) continue;
+    if (!a || !b || rig.rig.joints[j].helper()) continue;
     const bool sel = int(j) == selected;
     const ImU32 col = sel ? IM_COL32(255, 150, 50, 255) : IM_COL32(120, 200, 255, 200);
     dl->AddLine(ImVec2(o.x + a->x, o.y + a->y), ImVec2(o.x + b->x, o.y + b->y), col, sel ? kSelectedJointLine : kJointLine);

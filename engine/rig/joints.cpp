@@ -350,6 +350,28 @@ void Builder::attachOtherBones() {
   }
 }
 
+// A helper's name: its joint's with `_Half`, before a Rigify side suffix (`forearm_half.L`).
+std::string helperName(const std::string& of, RigNaming naming) {
+  const bool sided = of.size() > 2 && of[of.size() - 2] == '.' && (of.back() == 'L' || of.back() == 'R');
+  if (naming == RigNaming::Rigify && sided) return of.substr(0, of.size() - 2) + "_half" + of.substr(of.size() - 2);
+  return of + "_Half";
+}
+
+// A helper joint for every elbow, knee, wrist and ankle (joints.h, "Helper joints"), after every
+// other joint, in slot order.
+void addHelperJoints(Rig& rig, const RigChains& chains, RigNaming naming) {
+  for (Slot s : allPartSlots()) {
+    const Region r = slotRegion(s);
+    if (r != Region::Forearm && r != Region::LowerLeg && r != Region::Manus && r != Region::Pes) continue;
+    const int of = chains.main[std::size_t(s)];
+    if (of < 0 || rig.joints[std::size_t(of)].parent < 0) continue;
+    RigJoint h = rig.joints[std::size_t(of)];
+    h.name = helperName(h.name, naming);
+    h.halfOf = of;
+    rig.joints.push_back(h);
+  }
+}
+
 std::string checkFinite(const CreatureState& state) {
   bool any = false;
   for (Slot s : allPartSlots()) {
@@ -398,6 +420,7 @@ Rig buildRig(const CreatureState& state, RigNaming naming) {
   }
   b.attachOtherBones();
   if (naming == RigNaming::Rigify) rig_detail::applyRigifyNames(b.rig, b.chains);
+  addHelperJoints(b.rig, b.chains, naming);
   rig_detail::makeNamesUnique(b.rig);
   return b.rig;
 }

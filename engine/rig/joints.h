@@ -12,6 +12,14 @@
 // patella) moves with a joint: a rib with the thoracic of its number, the others with the
 // nearest joint of their own part (RigBone).
 //
+// Helper joints (the bend's half): at every elbow, knee, wrist and ankle (the first joint of each
+// forearm, lower leg, manus and pes that has a parent) a second joint with the same parent, head
+// and rest frame, named `<joint>_Half`, appended after all the others (so every other joint's
+// index is what it would be without them). The weights (skin_weights.h) move the skin that
+// blends across the joint onto it, and a pose turns it by half its joint's turn, so a folded
+// wing's elbow or a knee bent double keeps its volume under the linear blend skinning every glTF
+// importer does (docs/architecture.md, "Helper joints").
+//
 // Parents: the pelvis is the root; the spine runs forward from it (sacrum, lumbars, thoracics,
 // cervicals, skull; mandible under the skull), the tail backwards from the sacrum; a scapula hangs
 // from the nearest thoracic, an upper arm from its scapula, a thigh from the pelvis, each limb
@@ -55,7 +63,17 @@ struct RigJoint {
   glm::vec3 head{0}, tail{0};  // creature space
   float length = 0;            // |tail - head|
   glm::mat4 rest{1.0f};        // joint space -> creature space at rest: rotation, then head
+  // A helper joint (the bend's half, below): the joint whose turn it takes kHelperTurnShare of;
+  // -1 for every joint of its own. A helper has that joint's parent, head, tail and rest, no bone
+  // moves with it, and a pose never names it: posedLocals gives it its share of the turn.
+  int halfOf = -1;
+  bool helper() const { return halfOf >= 0; }
 };
+
+// The share of its joint's turn a helper joint takes: half, so a bend of A degrees is skinned as
+// two blends of A/2 each (linear blend skinning shrinks a 50/50 blend of a turn by A to cos(A/2)
+// of its radius: a 160-degree elbow to 0.17 without the helper, 0.64 with it).
+inline constexpr float kHelperTurnShare = 0.5f;
 
 // A bone of the state and the joint it moves with (its own, or its carrier's).
 struct RigBone {

@@ -66,6 +66,14 @@ std::vector<JointPose> posedLocals(const Rig& rig, const Pose& pose) {
     if (j < 0 || turn == glm::vec3(0)) continue;
     local[std::size_t(j)].rotation = glm::normalize(local[std::size_t(j)].rotation * poseRotation(turn));
   }
+  // A helper takes its share of its joint's turn (it has that joint's rest, so the same frame).
+  const std::vector<JointPose> rest = restPose(rig);
+  for (std::size_t j = 0; j < rig.joints.size(); ++j) {
+    const int of = rig.joints[j].halfOf;
+    if (of < 0) continue;
+    const glm::quat turn = glm::inverse(rest[std::size_t(of)].rotation) * local[std::size_t(of)].rotation;
+    local[j].rotation = glm::normalize(rest[j].rotation * glm::slerp(glm::quat(1, 0, 0, 0), glm::normalize(turn), kHelperTurnShare));
+  }
   return local;
 }
 
@@ -119,8 +127,10 @@ std::vector<char> movedJoints(const Rig& rig, const Pose& pose) {
   std::vector<char> moved(rig.joints.size(), 0);
   for (const auto& [name, turn] : pose)
     if (const int j = rig.find(name); j >= 0 && turn != glm::vec3(0)) moved[std::size_t(j)] = 1;
-  for (std::size_t j = 0; j < rig.joints.size(); ++j)
-    if (const int p = rig.joints[j].parent; p >= 0 && moved[std::size_t(p)]) moved[j] = 1;
+  for (std::size_t j = 0; j < rig.joints.size(); ++j) {
+    const int p = rig.joints[j].parent, of = rig.joints[j].halfOf;
+    if ((p >= 0 && moved[std::size_t(p)]) || (of >= 0 && moved[std::size_t(of)])) moved[j] = 1;
+  }
   return moved;
 }
 

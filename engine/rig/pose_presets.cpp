@@ -2,6 +2,7 @@
 #include "engine/rig/pose_presets.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/component_wise.hpp>
@@ -39,7 +40,18 @@ struct PoseBuilder {
   }
   // A limb segment forward by `degrees` (a bone pointing forward: its tip up), about the creature's left.
   void swing(int j, float degrees) { turnWorld(j, glm::angleAxis(glm::radians(-degrees), kAcross)); }
-  // Joint j's bone aimed along `direction` by the smallest turn from where it points now.
+  // A limb segment's tip forward by `degrees`: a hanging or fore-and-aft segment about the
+  // creature's left (as swing), one sprawled out sideways (a crocodile's upper arm) about the
+  // vertical, so a sprawler strides by sweeping its limbs forward and back rather than rolling
+  // them; the axis turns smoothly with how far the segment points out.
+  void swingLimb(int j, float degrees) {
+    if (j < 0) return;
+    const float out = (posedRotation(j) * glm::vec3(0, 1, 0)).x;
+    const glm::vec3 axis = glm::normalize(glm::vec3(-(1 - std::abs(out)), -out, 0));
+    turnWorld(j, glm::angleAxis(glm::radians(degrees), axis));
+  }
+  // Joint j (and its subtree) turned about the vertical by `degrees` (positive: its front to the left).
+  void twist(int j, float degrees) { turnWorld(j, glm::angleAxis(glm::radians(degrees), glm::vec3(0, 1, 0))); }
   // Joint j's bone aimed along `direction` with its +Z (for a wing spread flat at rest, the wing's
   // normal) turned towards `normal`: the turn from its posed frame to that one.
   void aim(int j, glm::vec3 direction, glm::vec3 normal) {
@@ -100,7 +112,7 @@ constexpr LegTurns kWalkForeLifted{8, -45, -35}, kWalkHindLifted{15, -35, 30};
 constexpr LegTurns kWalkForePlanted{-12, 0, 0}, kWalkHindPlanted{-12, 0, 0};
 // A gallop's reach: forelegs forward and straight, hind legs back; the tail up (negative: a
 // backward-pointing tail's tip rises), the neck stretched a little lower.
-constexpr LegTurns kRunForeLead{40, 0, 5}, kRunForeTrail{28, 0, 0}, kRunHindLead{-32, 5, -10}, kRunHindTrail{-22, 0, 0};
+constexpr LegTurns kRunForeLead{55, 15, 10}, kRunForeTrail{42, 10, 0}, kRunHindLead{-48, -10, -25}, kRunHindTrail{-36, -5, -15};
 constexpr float kRunTail = -15, kRunNeck = -10;
 // A biped's walk and run: the leading leg forward with its toes up, the trailing one back with the
 // heel up, the arms the other way, the elbows bent.
@@ -112,21 +124,60 @@ constexpr float kBipedWalkArm = 18, kBipedWalkElbow = 15, kBipedRunArm = 35, kBi
 // off the ground, the forelegs fold at the wrist (left higher than right), the neck bows.
 constexpr float kRearPitch = 40, kRearCrouch = 10, kRearTail = -25, kRearNeck = -25;
 constexpr LegTurns kRearForeLeft{10, 40, -100}, kRearForeRight{5, 25, -80};
+constexpr LegTurns kRearHumanArmLeft{75, 35, 0}, kRearHumanArmRight{50, 55, 0};
 
-// A bend shared evenly by every joint of a neck or tail (parents first), so it curves rather than
-// kinks at its base.
-void swingAlong(PoseBuilder& b, const Rig& rig, Slot s, float degrees) {
+// A centaur's human half (the second trunk: Chest#2, Neck#2 and the #3 arms) in the four-footed
+// poses, so it is not a statue on a moving horse. Walk and run: the arms swing in opposition to the
+// forelegs (the right arm forward with the left foreleg), as the biped's do, the torso twisting the
+// forward arm's shoulder forward, and leaning into a run. Rear up: the torso is turned back against
+// the horse's pitch so it stays upright over the rising body, leaning forward a little, the head
+// level, the arms raised forward (the left higher), as a rider keeps his seat.
+constexpr float kTorsoWalkTwist = 8, kTorsoRunTwist = 12, kTorsoRunLean = 12;
+constexpr float kRearTorsoLean = 10;
+
+// The joints of a part's own (parents first), helpers left out.
+std::vector<int> jointsOf(const Rig& rig, Slot s) {
   std::vector<int> joints;
   for (std::size_t j = 0; j < rig.joints.size(); ++j)
-    if (rig.joints[j].slot == s) joints.push_back(int(j));
+    if (rig.joints[j].slot == s && !rig.joints[j].helper()) joints.push_back(int(j));
+  return joints;
+}
+
+// A bend shared evenly by every joint of a neck, tail or trunk (parents first), so it curves
+// rather than kinks at its base.
+void swingAlong(PoseBuilder& b, const Rig& rig, Slot s, float degrees) {
+  const std::vector<int> joints = jointsOf(rig, s);
   for (int j : joints) b.swing(j, degrees / float(joints.size()));
+}
+
+void twistAlong(PoseBuilder& b, const Rig& rig, Slot s, float degrees) {
+  const std::vector<int> joints = jointsOf(rig, s);
+  for (int j : joints) b.twist(j, degrees / float(joints.size()));
 }
 
 void swingLeg(PoseBuilder& b, const Rig& rig, Side side, bool fore, const LegTurns& t) {
   const Region r[3] = {fore ? Region::UpperArm : Region::Thigh, fore ? Region::Forearm : Region::LowerLeg,
                        fore ? Region::Manus : Region::Pes};
   const float a[3] = {t.upper, t.middle, t.lower};
-  for (int k = 0; k < 3; ++k) b.swing(firstJoint(rig, slotOf(r[k], side)), a[k]);
+  for (int k = 0; k < 3; ++k) b.swingLimb(firstJoint(rig, slotOf(r[k], side)), a[k]);
+}
+
+// An arm of forelimb instance `instance` (1: the forelimbs, 3: a second trunk's) swung by `t`.
+void swingArm(PoseBuilder& b, const Rig& rig, Side side, int instance, const LegTurns& t) {
+  const Region r[3] = {Region::UpperArm, Region::Forearm, Region::Manus};
+  const float a[3] = {t.upper, t.middle, t.lower};
+  for (int k = 0; k < 3; ++k)
+    if (const std::optional<Slot> s = instanceSlot(slotOf(r[k], side), instance)) b.swingLimb(firstJoint(rig, *s), a[k]);
+}
+
+bool hasSecondTrunk(const Rig& rig) { return firstJoint(rig, Slot::Chest2) >= 0; }
+
+void humanHalfGait(PoseBuilder& b, const Rig& rig, bool run) {
+  swingAlong(b, rig, Slot::Chest2, run ? -kTorsoRunLean : 0);
+  twistAlong(b, rig, Slot::Chest2, run ? kTorsoRunTwist : kTorsoWalkTwist);
+  const float arm = run ? kBipedRunArm : kBipedWalkArm, elbow = run ? kBipedRunElbow : kBipedWalkElbow;
+  swingArm(b, rig, Side::Right, 3, {arm, elbow, 0});
+  swingArm(b, rig, Side::Left, 3, {-arm, elbow, 0});
 }
 
 void gait(PosePreset p, PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
@@ -139,6 +190,7 @@ void gait(PosePreset p, PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
     swingLeg(b, rig, Side::Right, false, run ? kRunHindLead : kWalkHindLifted);
     if (run) swingAlong(b, rig, Slot::Tail, kRunTail);
     if (run) swingAlong(b, rig, Slot::Neck, kRunNeck);
+    if (hasSecondTrunk(rig)) humanHalfGait(b, rig, run);
     return;
   }
   swingLeg(b, rig, Side::Left, false, run ? kBipedRunLead : kBipedWalkLead);
@@ -156,27 +208,64 @@ void rearUp(PoseBuilder& b, const Rig& rig) {
   swingAlong(b, rig, Slot::Neck, kRearNeck);
   swingLeg(b, rig, Side::Left, true, kRearForeLeft);
   swingLeg(b, rig, Side::Right, true, kRearForeRight);
+  if (!hasSecondTrunk(rig)) return;
+  swingAlong(b, rig, Slot::Chest2, -kRearPitch - kRearTorsoLean);
+  swingAlong(b, rig, Slot::Neck2, kRearTorsoLean);
+  swingArm(b, rig, Side::Left, 3, kRearHumanArmLeft);
+  swingArm(b, rig, Side::Right, 3, kRearHumanArmRight);
 }
 
 // Where each wing segment points (left wing; x mirrored for the right), creature space, and where
 // its flat side faces. Spread: straight out and a little up, the hand swept back a touch, flat
-// side up. Folded: swept back along the body, each segment closer to it than the one before and
-// drooping a little over the flank, flat side up and out; not a bird's Z-fold, whose 160-degree
-// elbow linear blend skinning collapses into a crease.
+// side up.
 constexpr glm::vec3 kSpread[3] = {{1, 0.25f, -0.1f}, {1, 0.15f, 0}, {1, 0.05f, -0.15f}};
-constexpr glm::vec3 kFolded[3] = {{0.75f, -0.05f, -1}, {0.3f, -0.15f, -1}, {0.1f, -0.25f, -1}};
 constexpr glm::vec3 kSpreadFace[3] = {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}};
-// The upper arm barely rolls (its skin is welded to the back: a roll there twists the socket), the
-// forearm and hand drape out over the flank.
-constexpr glm::vec3 kFoldedFace[3] = {{0.25f, 1, 0}, {0.7f, 1, 0}, {0.9f, 1, 0}};
+// Folded: a Z-fold, the wing closed along its chord like a fan of paper: the upper arm back along
+// the body, over the flank and a little down; the forearm forward, folded back along it (the
+// elbow bent about 160 degrees); the hand back along the forearm (the wrist bent as far), its
+// digits closed together. Each segment's leading edge (forward, at rest) is turned up, so what
+// trails behind the bones (membrane, feathers) hangs down the flank, each layer folded over the
+// one before; the upper arm's only half way (up and out), since its skin is welded to the back and
+// a full roll there would twist the socket. The helper joints (joints.h) keep the elbow and the
+// wrist round.
+constexpr glm::vec3 kFolded[3] = {{0.35f, 0.6f, -1}, {0.12f, -0.05f, 1}, {0.12f, 0.02f, -1}};
+constexpr glm::vec3 kFoldedLeading[3] = {{0, 1, 0.3f}, {-0.35f, 1, 0}, {-0.35f, 1, 0}};
+// The closed digits fan towards the trailing edge by this much each, from the first (degrees): a
+// closed fan, not a rod, so the membrane between them keeps a little of its width.
+constexpr float kFoldedDigitFan = 4;
+
+// The joints a hand's digit chains start from: the hand joint's children in its own part.
+std::vector<int> digitRoots(const Rig& rig, int hand) {
+  std::vector<int> out;
+  for (std::size_t j = std::size_t(hand) + 1; hand >= 0 && j < rig.joints.size(); ++j)
+    if (rig.joints[j].parent == hand && !rig.joints[j].helper() && rig.joints[j].slot == rig.joints[std::size_t(hand)].slot)
+      out.push_back(int(j));
+  return out;
+}
+
+// One folded wing segment (k: upper arm, forearm, hand) aimed, and a hand's digits closed.
+void foldSegment(PoseBuilder& b, const Rig& rig, Slot s, int k) {
+  const glm::vec3 side(slotSide(s) == Side::Left ? 1.0f : -1.0f, 1, 1);
+  const glm::vec3 dir = glm::normalize(kFolded[k]);
+  // aim's flat side is the frame's +Z: the leading edge (+X) crossed with the bone (+Y).
+  const int j = firstJoint(rig, s);
+  b.aim(j, dir * side, glm::cross(kFoldedLeading[k], dir) * side);
+  if (k != 2) return;
+  const glm::vec3 lead = glm::normalize(kFoldedLeading[k] - glm::dot(kFoldedLeading[k], dir) * dir);
+  const std::vector<int> digits = digitRoots(rig, j);
+  for (std::size_t d = 0; d < digits.size(); ++d) {
+    const float a = glm::radians(kFoldedDigitFan * float(d));
+    const glm::vec3 digit = std::cos(a) * dir - std::sin(a) * lead;
+    b.aim(digits[d], digit * side, glm::cross(lead, digit) * side);
+  }
+}
 
 void wings(PosePreset p, PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
-  const bool spread = p == PosePreset::WingsSpread;
-  const glm::vec3* aims = spread ? kSpread : kFolded;
   for (Slot s : plan.wings) {
     const int k = slotRegion(s) == Region::UpperArm ? 0 : slotRegion(s) == Region::Forearm ? 1 : 2;
     const glm::vec3 side(slotSide(s) == Side::Left ? 1.0f : -1.0f, 1, 1);
-    b.aim(firstJoint(rig, s), aims[k] * side, (spread ? kSpreadFace : kFoldedFace)[k] * side);
+    if (p == PosePreset::WingsFolded) foldSegment(b, rig, s, k);
+    else b.aim(firstJoint(rig, s), kSpread[k] * side, kSpreadFace[k] * side);
   }
 }
 

@@ -52,7 +52,7 @@ Source sources(const Rig& rig, const QuadMesh& mesh, const std::vector<std::uint
     for (int pass = 0; pass < 2 && !std::isfinite(best); ++pass)
       for (std::size_t j = 0; j < rig.joints.size(); ++j) {
         const RigJoint& r = rig.joints[j];
-        if (pass == 0 && !(slots[v] & bit(r.slot))) continue;
+        if (r.helper() || (pass == 0 && !(slots[v] & bit(r.slot)))) continue;
         const float d = segmentDistance(mesh.positions[v], r.head, r.tail);
         if (d < best) best = d, src.joint[v] = int(j);
       }
@@ -206,6 +206,41 @@ VertexWeights blend(std::initializer_list<const VertexWeights*> from) {
   return finish(c, (*from.begin())->joint[0]);
 }
 
+// Moves the blend across each helper's joint onto the helper (joints.h, "Helper joints"): of a
+// vertex's weight a on the joint's parent and b on the joint and below it, min(a, b) from each
+// side goes to the helper, the side below scaled down evenly. A vertex half on each side turns
+// with the helper alone (the bend's middle at half the angle); one on a single side is unchanged;
+// the sum stays 1. Then the four largest are kept as everywhere.
+void shareWithHelpers(const Rig& rig, std::vector<VertexWeights>& vertices) {
+  for (std::size_t h = 0; h < rig.joints.size(); ++h) {
+    const int of = rig.joints[h].halfOf;
+    if (of < 0) continue;
+    const int parent = rig.joints[h].parent;
+    std::vector<char> below(rig.joints.size(), 0);
+    below[std::size_t(of)] = 1;
+    for (std::size_t j = std::size_t(of) + 1; j < rig.joints.size(); ++j)
+      below[j] = rig.joints[j].parent >= 0 && below[std::size_t(rig.joints[j].parent)];
+    for (VertexWeights& vw : vertices) {
+      double a = 0, b = 0;
+      for (int k = 0; k < vw.count; ++k) {
+        const std::size_t j = vw.joint[std::size_t(k)];
+        if (int(j) == parent) a += vw.weight[std::size_t(k)];
+        else if (below[j]) b += vw.weight[std::size_t(k)];
+      }
+      const double t = std::min(a, b);
+      if (!(t > 0)) continue;
+      Candidates c;
+      c.offer(2 * t, int(h));
+      for (int k = 0; k < vw.count; ++k) {
+        const std::size_t j = vw.joint[std::size_t(k)];
+        const double w = vw.weight[std::size_t(k)];
+        c.offer(int(j) == parent ? w - t : below[j] ? w * (b - t) / b : w, int(j));
+      }
+      vw = finish(c, int(h));
+    }
+  }
+}
+
 }  // namespace
 
 SkinWeights subdivideWeights(const QuadMesh& parent, const SkinWeights& weights) {
@@ -295,6 +330,7 @@ SkinWeights computeSkinWeights(const Rig& rig, const MergedSurface& surface) {
   }
   out.vertices.resize(n);
   for (std::size_t v = 0; v < n; ++v) out.vertices[v] = finish(cand[v], src.joint[v]);
+  shareWithHelpers(rig, out.vertices);
   return out;
 }
 

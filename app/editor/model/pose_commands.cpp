@@ -29,12 +29,12 @@ glm::quat mirrored(const glm::quat& q) { return {q.w, q.x, -q.y, -q.z}; }
 std::vector<int> childrenOf(const Rig& rig, int joint) {
   std::vector<int> out;
   for (std::size_t j = std::size_t(joint) + 1; j < rig.joints.size(); ++j)
-    if (rig.joints[j].parent == joint) out.push_back(int(j));
+    if (rig.joints[j].parent == joint && !rig.joints[j].helper()) out.push_back(int(j));  // a helper follows its joint
   return out;
 }
 
 int jointsOfSlot(const Rig& rig, Slot s) {
-  return int(std::count_if(rig.joints.begin(), rig.joints.end(), [&](const RigJoint& j) { return j.slot == s; }));
+  return int(std::count_if(rig.joints.begin(), rig.joints.end(), [&](const RigJoint& j) { return j.slot == s && !j.helper(); }));
 }
 
 // Joint j of `turns` (local quaternions per joint) turned by `world` about its posed head.
