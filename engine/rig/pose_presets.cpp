@@ -124,7 +124,7 @@ constexpr float kBipedWalkArm = 18, kBipedWalkElbow = 15, kBipedRunArm = 35, kBi
 // off the ground, the forelegs fold at the wrist (left higher than right), the neck bows.
 constexpr float kRearPitch = 40, kRearCrouch = 10, kRearTail = -25, kRearNeck = -25;
 constexpr LegTurns kRearForeLeft{10, 40, -100}, kRearForeRight{5, 25, -80};
-constexpr LegTurns kRearHumanArmLeft{75, 35, 0}, kRearHumanArmRight{50, 55, 0};
+constexpr LegTurns kRearHumanArmLeft{35, 75, 0}, kRearHumanArmRight{20, 60, 0};
 
 // A centaur's human half (the second trunk: Chest#2, Neck#2 and the #3 arms) in the four-footed
 // poses, so it is not a statue on a moving horse. Walk and run: the arms swing in opposition to the
@@ -150,6 +150,16 @@ void swingAlong(PoseBuilder& b, const Rig& rig, Slot s, float degrees) {
   for (int j : joints) b.swing(j, degrees / float(joints.size()));
 }
 
+// A second trunk's waist: its own animal's lumbars, where it stands on the host (all its joints
+// when it has none), so a pitch there leaves the chest above it straight.
+void swingWaist(PoseBuilder& b, const Rig& rig, float degrees) {
+  std::vector<int> waist;
+  for (int j : jointsOf(rig, Slot::Chest2))
+    if (rig.joints[std::size_t(j)].bone.rfind("Lumbar", 0) == 0) waist.push_back(j);
+  if (waist.empty()) waist = jointsOf(rig, Slot::Chest2);
+  for (int j : waist) b.swing(j, degrees / float(waist.size()));
+}
+
 void twistAlong(PoseBuilder& b, const Rig& rig, Slot s, float degrees) {
   const std::vector<int> joints = jointsOf(rig, s);
   for (int j : joints) b.twist(j, degrees / float(joints.size()));
@@ -173,7 +183,7 @@ void swingArm(PoseBuilder& b, const Rig& rig, Side side, int instance, const Leg
 bool hasSecondTrunk(const Rig& rig) { return firstJoint(rig, Slot::Chest2) >= 0; }
 
 void humanHalfGait(PoseBuilder& b, const Rig& rig, bool run) {
-  swingAlong(b, rig, Slot::Chest2, run ? -kTorsoRunLean : 0);
+  swingWaist(b, rig, run ? -kTorsoRunLean : 0);
   twistAlong(b, rig, Slot::Chest2, run ? kTorsoRunTwist : kTorsoWalkTwist);
   const float arm = run ? kBipedRunArm : kBipedWalkArm, elbow = run ? kBipedRunElbow : kBipedWalkElbow;
   swingArm(b, rig, Side::Right, 3, {arm, elbow, 0});
@@ -209,7 +219,7 @@ void rearUp(PoseBuilder& b, const Rig& rig) {
   swingLeg(b, rig, Side::Left, true, kRearForeLeft);
   swingLeg(b, rig, Side::Right, true, kRearForeRight);
   if (!hasSecondTrunk(rig)) return;
-  swingAlong(b, rig, Slot::Chest2, -kRearPitch - kRearTorsoLean);
+  swingWaist(b, rig, -kRearPitch - kRearTorsoLean);
   swingAlong(b, rig, Slot::Neck2, kRearTorsoLean);
   swingArm(b, rig, Side::Left, 3, kRearHumanArmLeft);
   swingArm(b, rig, Side::Right, 3, kRearHumanArmRight);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <glm/gtc/quaternion.hpp>
@@ -162,24 +163,34 @@ void checkWeights(const Rig& rig, const MergedSurface& skin, const SkinWeights& 
   checkLimbs(rig, slots, w);
 }
 
-float weightOn(const VertexWeights& w, int joint) {
-  for (int k = 0; k < w.count; ++k)
-    if (w.joint[std::size_t(k)] == joint) return w.weight[std::size_t(k)];
-  return 0.0f;
-}
-
 // The largest change of any joint's weight along any edge of the skin. Nearest-bone weights jump
 // by 1 wherever two bones meet; weights that blend never hand a vertex from one joint to another
 // within one edge (on these cages the largest jumps, 0.6-0.9, are between neighbouring toes and at
 // the shoulder, where the bones sit closest under the skin).
-float largestEdgeJump(const MergedSurface& skin, const SkinWeights& w) {
+// A helper joint's weight (joints.h) counts half for its joint and half for its parent, as the heat
+// gave it before the helper took the blend: the helper gathers a blend that may end within an edge
+// where a thumb meets the forearm, which is no jump in how the skin moves.
+std::map<int, float> heatWeights(const Rig& rig, const VertexWeights& w) {
+  std::map<int, float> out;
+  for (int k = 0; k < w.count; ++k) {
+    const RigJoint& j = rig.joints[w.joint[std::size_t(k)]];
+    if (!j.helper()) {
+      out[w.joint[std::size_t(k)]] += w.weight[std::size_t(k)];
+      continue;
+    }
+    out[j.halfOf] += 0.5f * w.weight[std::size_t(k)];
+    out[j.parent] += 0.5f * w.weight[std::size_t(k)];
+  }
+  return out;
+}
+
+float largestEdgeJump(const Rig& rig, const MergedSurface& skin, const SkinWeights& w) {
   float worst = 0;
   for (const auto& q : skin.mesh.quads)
     for (std::size_t k = 0; k < 4; ++k) {
-      const VertexWeights& a = w.vertices[q[k]];
-      const VertexWeights& b = w.vertices[q[(k + 1) % 4]];
-      for (int t = 0; t < a.count; ++t) worst = std::max(worst, std::fabs(a.weight[std::size_t(t)] - weightOn(b, a.joint[std::size_t(t)])));
-      for (int t = 0; t < b.count; ++t) worst = std::max(worst, std::fabs(b.weight[std::size_t(t)] - weightOn(a, b.joint[std::size_t(t)])));
+      const std::map<int, float> a = heatWeights(rig, w.vertices[q[k]]), b = heatWeights(rig, w.vertices[q[(k + 1) % 4]]);
+      for (const auto& [j, x] : a) worst = std::max(worst, std::fabs(x - (b.count(j) ? b.at(j) : 0.0f)));
+      for (const auto& [j, x] : b) worst = std::max(worst, std::fabs(x - (a.count(j) ? a.at(j) : 0.0f)));
     }
   return worst;
 }
@@ -216,7 +227,7 @@ TEST_CASE("skin weights: at most four joints a vertex, summing to 1, blending al
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     CHECK(ms < 1000.0);
     checkWeights(rig, skin, w);
-    CHECK(largestEdgeJump(skin, w) < 0.95f);
+    CHECK(largestEdgeJump(rig, skin, w) < 0.95f);
     // Deterministic: the same weights, bit for bit.
     const SkinWeights again = computeSkinWeights(rig, skin);
     for (std::size_t v = 0; v < w.vertices.size(); ++v) {

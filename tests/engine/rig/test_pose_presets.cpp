@@ -1,0 +1,250 @@
+// The one-click poses read as their names say, measured on the posed skeleton and skin of the
+// example creatures (engine/rig/pose_presets.h): a folded wing is folded at the elbow and the
+// wrist, its hand beside the body, and its skin keeps its girth there (the helper joints of
+// joints.h, checked against the same pose without them); a centaur's human chest stays upright
+// while its horse body rears, and its arms swing in the gaits; a run's stride is longer than a
+// walk's.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <map>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "engine/creature/evaluate.h"
+#include "engine/creature/stand.h"
+#include "engine/rig/pose.h"
+#include "engine/rig/pose_presets.h"
+#include "engine/skin/skin_stage.h"
+#include "io/document_io.h"
+#include "io/library.h"
+
+using namespace bm;
+
+namespace {
+
+const Library& presetLib() {
+  static io::LoadedLibrary l = io::loadLibrary({BM_ASSETS_DIR});
+  return l.library;
+}
+
+struct Posed {
+  std::shared_ptr<const CreatureState> state;
+  PoseRig rig;
+  BodyPlan plan;
+};
+
+const Posed& creature(const std::string& name) {
+  static std::map<std::string, Posed> cache;
+  if (auto it = cache.find(name); it != cache.end()) return it->second;
+  io::LoadedDocument ld = io::loadDocument(std::string(BM_EXAMPLES_DIR) + "/" + name + ".beast.json");
+  REQUIRE(ld.problems.empty());
+  Evaluation ev = evaluate(presetLib(), ld.document, {}, &skinStage);
+  REQUIRE(ev.state);
+  Posed p{ev.state, makePoseRig(*ev.state), {}};
+  REQUIRE(p.rig.ok());
+  p.plan = bodyPlan(p.rig.rig, *p.state, creatureFeet(presetLib(), ld.document));
+  return cache.emplace(name, std::move(p)).first->second;
+}
+
+int jointOf(const Rig& rig, Slot s) {
+  for (std::size_t j = 0; j < rig.joints.size(); ++j)
+    if (rig.joints[j].slot == s) return int(j);
+  return -1;
+}
+
+struct Frames {
+  std::vector<glm::mat4> global;
+  glm::vec3 head(int j) const { return glm::vec3(global[std::size_t(j)][3]); }
+  glm::vec3 axis(int j, int k = 1) const { return glm::normalize(glm::vec3(global[std::size_t(j)][k])); }
+};
+
+Frames posedFrames(const Rig& rig, const Pose& pose) { return {globalTransforms(rig, posedLocals(rig, pose))}; }
+
+float degreesBetween(glm::vec3 a, glm::vec3 b) {
+  return glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)));
+}
+
+// The weights with every helper joint's weight given back to its joint and its parent, half each:
+// the blend the heat gave, skinned with no helper.
+SkinWeights withoutHelpers(const Rig& rig, const SkinWeights& w) {
+  SkinWeights out = w;
+  for (VertexWeights& v : out.vertices) {
+    std::map<int, float> sum;
+    for (int k = 0; k < v.count; ++k) {
+      const RigJoint& j = rig.joints[v.joint[std::size_t(k)]];
+      if (!j.helper()) sum[v.joint[std::size_t(k)]] += v.weight[std::size_t(k)];
+      else sum[j.halfOf] += 0.5f * v.weight[std::size_t(k)], sum[j.parent] += 0.5f * v.weight[std::size_t(k)];
+    }
+    REQUIRE(sum.size() <= std::size_t(kMaxInfluences + 1));
+    v = VertexWeights{};
+    for (const auto& [j, x] : sum)
+      if (v.count < kMaxInfluences) v.joint[std::size_t(v.count)] = std::uint16_t(j), v.weight[std::size_t(v.count++)] = x;
+  }
+  return out;
+}
+
+float lineDistance(const glm::vec3& p, const glm::vec3& origin, const glm::vec3& dir) {
+  const glm::vec3 d = p - origin;
+  return glm::length(d - glm::dot(d, dir) * dir);
+}
+
+// Of the skin within `radius` of joint j's head at rest and at least kOffAxis of it from its hinge
+// (the axis its pose turns it about), the smallest ratio of its posed distance from the posed
+// hinge to its rest distance: 1 where the skin keeps its girth round the joint, near 0 where it
+// collapses onto the hinge (linear blend skinning's candy wrapper).
+float girthKept(const PoseRig& r, const Pose& pose, const std::vector<glm::vec3>& posed, int j, float radius) {
+  constexpr float kOffAxis = 0.15f;  // of the radius: vertices on the hinge itself have no girth to keep
+  const Frames rest = posedFrames(r.rig, {}), now = posedFrames(r.rig, pose);
+  const int parent = r.rig.joints[std::size_t(j)].parent;
+  // The joint's turn relative to its parent, in its rest frame: the axis of the bend.
+  const glm::quat bend = glm::inverse(glm::quat_cast(glm::mat3(now.global[std::size_t(parent)])) *
+                                      glm::inverse(glm::quat_cast(glm::mat3(rest.global[std::size_t(parent)]))) *
+                                      glm::quat_cast(glm::mat3(rest.global[std::size_t(j)]))) *
+                         glm::quat_cast(glm::mat3(now.global[std::size_t(j)]));
+  const glm::vec3 local = glm::normalize(glm::axis(bend));
+  const glm::vec3 restAxis = glm::mat3(rest.global[std::size_t(j)]) * local;
+  const glm::vec3 nowAxis = glm::mat3(now.global[std::size_t(j)]) * local;
+  float worst = 1e9f;
+  for (std::size_t v = 0; v < posed.size(); ++v) {
+    const glm::vec3& p0 = r.welded.mesh.positions[v];
+    if (glm::length(p0 - rest.head(j)) > radius) continue;
+    const float d0 = lineDistance(p0, rest.head(j), restAxis);
+    if (d0 < kOffAxis * radius) continue;
+    worst = std::min(worst, lineDistance(posed[v], now.head(j), nowAxis) / d0);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("wings folded: folded at the elbow and the wrist, the hand beside the body near the shoulder", "[rig][pose][presets]") {
+  for (const char* name : {"dragon", "griffin", "pegasus"}) {
+    INFO(name);
+    const Posed& c = creature(name);
+    const Rig& rig = c.rig.rig;
+    const Pose pose = applyPosePreset(PosePreset::WingsFolded, rig, c.plan, {});
+    const Frames f = posedFrames(rig, pose);
+    for (Side side : {Side::Left, Side::Right}) {
+      const int upper = jointOf(rig, *instanceSlot(slotOf(Region::UpperArm, side), 2));
+      const int fore = jointOf(rig, *instanceSlot(slotOf(Region::Forearm, side), 2));
+      const Slot manus = *instanceSlot(slotOf(Region::Manus, side), 2);
+      const int hand = jointOf(rig, manus);
+      REQUIRE((upper >= 0 && fore >= 0 && hand >= 0));
+      // A fold, not a sweep: each segment doubles back along the one before.
+      constexpr float kFoldedJoint = 140;  // degrees between a segment and the next (0: straight on)
+      CHECK(degreesBetween(f.axis(upper), f.axis(fore)) > kFoldedJoint);
+      CHECK(degreesBetween(f.axis(fore), f.axis(hand)) > kFoldedJoint);
+      // Every bit of the hand's skin lies within about half the wing's reach (spread: its tip's
+      // distance from the shoulder at rest) of the shoulder, and beside the body: out from the
+      // midplane no further than the shoulder is, plus a quarter of the reach.
+      const glm::vec3 shoulder = f.head(upper);
+      float reach = 0;
+      for (const glm::vec3& v : c.state->part(manus)->skin.positions) reach = std::max(reach, glm::length(v - shoulder));
+      const PosedCreature p = poseCreature(c.rig, c.state, pose);
+      REQUIRE(p.ok());
+      float farthest = 0, outmost = 0;
+      for (const glm::vec3& v : p.state->part(manus)->skin.positions) {
+        farthest = std::max(farthest, glm::length(v - shoulder));
+        outmost = std::max(outmost, std::abs(v.x) - std::abs(shoulder.x));
+      }
+      CHECK(farthest < 0.6f * reach);
+      CHECK(outmost < 0.25f * reach);
+    }
+  }
+}
+
+TEST_CASE("wings folded: the skin keeps its girth round the folded elbow and wrist, which it would not without helper joints",
+          "[rig][pose][presets]") {
+  const Posed& c = creature("dragon");
+  const Rig& rig = c.rig.rig;
+  const Pose pose = applyPosePreset(PosePreset::WingsFolded, rig, c.plan, {});
+  const PosedCreature p = poseCreature(c.rig, c.state, pose);
+  REQUIRE(p.ok());
+  const std::vector<glm::mat4> globals = globalTransforms(rig, posedLocals(rig, pose));
+  const std::vector<glm::vec3> plain =
+      skinPositions(c.rig.welded.mesh.positions, withoutHelpers(rig, c.rig.weights), globals, c.rig.inverseBind);
+  // Linear blend skinning shrinks the skin half way round a bend of A degrees to cos(A/2) of its
+  // distance from the hinge: at this wing's folds (the elbow turned 127 degrees from its rest, the
+  // wrist 168) to 0.45 and 0.1 without a helper, 0.8 and 0.6 with one (measured: 0.54 and 0.19
+  // without, 0.85 and 0.75 with).
+  constexpr float kKept = 0.7f;
+  for (Slot s : {Slot::LtForearm2, Slot::LtManus2, Slot::RtForearm2, Slot::RtManus2}) {
+    INFO(slotName(s));
+    const int j = jointOf(rig, s);
+    REQUIRE(j >= 0);
+    const float radius = 0.35f * rig.joints[std::size_t(rig.joints[std::size_t(j)].parent)].length;
+    CHECK(girthKept(c.rig, pose, p.welded.mesh.positions, j, radius) > kKept);
+    CHECK(girthKept(c.rig, pose, plain, j, radius) < kKept);
+  }
+}
+
+TEST_CASE("centaur rear up: the horse body pitches up from the hips, the human chest stays upright", "[rig][pose][presets]") {
+  const Posed& c = creature("centaur");
+  const Rig& rig = c.rig.rig;
+  const Frames rest = posedFrames(rig, {});
+  const Frames rear = posedFrames(rig, applyPosePreset(PosePreset::RearUp, rig, c.plan, {}));
+  // The horse's chest: its first joint (the last thoracic) runs forward along the spine.
+  const int horse = jointOf(rig, Slot::Chest);
+  CHECK(degreesBetween(rear.axis(horse), rest.axis(horse)) > 30);
+  // The human chest's up: from its waist (the first joint of Chest#2) to its top (its last
+  // joint's tail), within 20 degrees of the world's up, and not leaning back.
+  std::vector<int> chest2;
+  for (std::size_t j = 0; j < rig.joints.size(); ++j)
+    if (rig.joints[j].slot == Slot::Chest2) chest2.push_back(int(j));
+  REQUIRE(chest2.size() > 3);
+  auto up = [&](const Frames& f) {
+    const int top = chest2.back();
+    return f.head(top) + f.axis(top) * rig.joints[std::size_t(top)].length - f.head(chest2.front());
+  };
+  constexpr float kUpright = 20;  // degrees from the world's up
+  CHECK(degreesBetween(up(rest), {0, 1, 0}) < kUpright);
+  CHECK(degreesBetween(up(rear), {0, 1, 0}) < kUpright);
+  CHECK(glm::normalize(up(rear)).z > -0.05f);  // +Z is forward: no lean back
+}
+
+TEST_CASE("centaur gaits: the human half swings its arms and turns its torso", "[rig][pose][presets]") {
+  const Posed& c = creature("centaur");
+  const Rig& rig = c.rig.rig;
+  const Frames rest = posedFrames(rig, {});
+  const int top = [&] {
+    int t = -1;
+    for (std::size_t j = 0; j < rig.joints.size(); ++j)
+      if (rig.joints[j].slot == Slot::Chest2) t = int(j);
+    return t;
+  }();
+  for (PosePreset p : {PosePreset::Walk, PosePreset::Run}) {
+    INFO(posePresetName(p));
+    const Frames f = posedFrames(rig, applyPosePreset(p, rig, c.plan, {}));
+    for (Slot hand : {Slot::LtManus3, Slot::RtManus3}) {
+      const int j = jointOf(rig, hand);
+      REQUIRE(j >= 0);
+      CHECK(glm::length(f.head(j) - rest.head(j)) > 0.08f);  // metres: a swing, not a shiver
+    }
+    // The right hand forward, the left back (the left foreleg leads).
+    CHECK(f.head(jointOf(rig, Slot::RtManus3)).z > f.head(jointOf(rig, Slot::LtManus3)).z + 0.1f);
+    // The torso turned about the vertical: its top's sideways axis is no longer square across.
+    CHECK(degreesBetween(f.axis(top, 0), rest.axis(top, 0)) > 5);
+  }
+}
+
+TEST_CASE("run and walk differ: a run's stride is longer", "[rig][pose][presets]") {
+  // The stride: how far apart, fore and aft, the foremost and hindmost feet are (a biped's: its pedes).
+  auto stride = [](const Posed& c, const Pose& pose) {
+    const PosedCreature p = poseCreature(c.rig, c.state, pose);
+    REQUIRE(p.ok());
+    float lo = 1e9f, hi = -1e9f;
+    for (Slot s : {Slot::LtManus, Slot::RtManus, Slot::LtPes, Slot::RtPes})
+      if (const PartState* part = p.state->part(s); part && (c.plan.quadruped || slotRegion(s) == Region::Pes))
+        for (const glm::vec3& v : part->skin.positions) lo = std::min(lo, v.z), hi = std::max(hi, v.z);
+    return hi - lo;
+  };
+  constexpr float kLonger = 1.15f;  // a run's feet reach at least this much further apart than a walk's
+  for (const char* name : {"dragon", "griffin", "centaur", "horse_on_cat_legs", "long_necked_dog", "werewolf"}) {
+    INFO(name);
+    const Posed& c = creature(name);
+    const float walk = stride(c, applyPosePreset(PosePreset::Walk, c.rig.rig, c.plan, {}));
+    const float run = stride(c, applyPosePreset(PosePreset::Run, c.rig.rig, c.plan, {}));
+    CHECK(run > kLonger * walk);
+  }
+}
