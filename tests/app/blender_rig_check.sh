@@ -31,9 +31,10 @@ blender -b --factory-startup --python-exit-code 1 --python "$TOOLS/blender_rig_c
   "$OUT/rig.glb" LtThigh_Femur "$OUT/rigify.glb" > "$OUT/blender.txt" 2>&1 || { cat "$OUT/blender.txt" >&2; exit 1; }
 grep '^blender_rig_check:' "$OUT/blender.txt"
 grep -q '^blender_rig_check: OK$' "$OUT/blender.txt"
-# Posed (issue 14 item 4): the griffin walking with its wings spread, as a rig whose joints are
-# turned and as our own posed OBJ cage; Blender's skinning of the one must be the other.
-"$EXE" assemble "$DOC" --pose walk,wings-spread --rig "$OUT/posed.glb" --obj "$OUT/posed.obj" --no-uvs --no-mtl >> "$OUT/assemble.txt"
+# Posed (issue 14 item 4): the griffin walking with its wings folded (its helper joints turned too),
+# as a rig whose joints are turned and as our own posed OBJ cage; Blender's skinning of the one
+# must be the other.
+"$EXE" assemble "$DOC" --pose walk,wings-folded --rig "$OUT/posed.glb" --obj "$OUT/posed.obj" --no-uvs --no-mtl >> "$OUT/assemble.txt"
 blender -b --factory-startup --python-exit-code 1 --python "$TOOLS/blender_pose_check.py" -- \
   "$OUT/posed.glb" "$OUT/posed.obj" > "$OUT/blender_pose.txt" 2>&1 || { cat "$OUT/blender_pose.txt" >&2; exit 1; }
 grep '^blender_pose_check:' "$OUT/blender_pose.txt"
