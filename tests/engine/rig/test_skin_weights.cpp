@@ -8,8 +8,12 @@
 #include <cmath>
 #include <memory>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "engine/rig/joints.h"
+#include "engine/rig/pose.h"
 #include "engine/rig/skin_weights.h"
+#include "engine/rig/skinning.h"
 #include "engine/skin/subdivide.h"
 
 using namespace bm;
@@ -71,30 +75,74 @@ TEST_CASE("skin weights on a leg: one weight per ring, handed from femur to tibi
   const auto l = leg();
   const Rig rig = buildRig(l->state);
   REQUIRE(rig.ok());
-  REQUIRE(rig.joints.size() == 2);
-  const int femur = rig.find("LtThigh_Femur"), tibia = rig.find("LtLowerLeg_Tibia");
+  // The femur, the tibia, and the knee's helper joint after them (joints.h, "Helper joints").
+  REQUIRE(rig.joints.size() == 3);
+  const int femur = rig.find("LtThigh_Femur"), tibia = rig.find("LtLowerLeg_Tibia"), knee = rig.find("LtLowerLeg_Tibia_Half");
   REQUIRE(femur == 0);
   REQUIRE(tibia == 1);
+  REQUIRE(knee == 2);
   CHECK(rig.joints[1].parent == 0);
+  CHECK(rig.joints[2].parent == 0);
+  CHECK(rig.joints[2].halfOf == 1);
+  CHECK(rig.joints[2].rest == rig.joints[1].rest);
   const SkinWeights w = computeSkinWeights(rig, l->skin);
   REQUIRE(w.ok());
-  float previous = 1.0f;
+  float previous = 1.0f, kneeRing = 0;
   int blended = 0;
   for (int r = 0; r < kRings; ++r) {
     INFO("ring " << r);
-    const float f = weightOn(w.vertices[std::size_t(r * kAround)], femur);
-    for (int a = 1; a < kAround; ++a) CHECK(std::fabs(weightOn(w.vertices[std::size_t(r * kAround + a)], femur) - f) < 1e-5f);
+    const VertexWeights& first = w.vertices[std::size_t(r * kAround)];
+    // The heat's blend: the helper's weight is half the femur's and half the tibia's.
+    const float h = weightOn(first, knee), f = weightOn(first, femur) + h / 2, t = weightOn(first, tibia) + h / 2;
+    for (int a = 1; a < kAround; ++a) CHECK(std::fabs(weightOn(w.vertices[std::size_t(r * kAround + a)], femur) - weightOn(first, femur)) < 1e-5f);
     CHECK(f <= previous + 1e-6f);
-    CHECK(std::fabs(f + weightOn(w.vertices[std::size_t(r * kAround)], tibia) - 1.0f) < 1e-6f);
+    CHECK(std::fabs(f + t - 1.0f) < 1e-6f);
+    // The helper takes the blend: the smaller side twice over, so the middle of the knee turns with it alone.
+    CHECK(std::fabs(h - 2 * std::min(f, t)) < 1e-5f);
     blended += f > 0.05f && f < 0.95f ? 1 : 0;
+    if (r == (kRings - 1) / 2) kneeRing = f;
     previous = f;
   }
   CHECK(weightOn(w.vertices[0], femur) > 0.99f);
   CHECK(weightOn(w.vertices[std::size_t((kRings - 1) * kAround)], tibia) > 0.99f);
-  const float knee = weightOn(w.vertices[std::size_t((kRings - 1) / 2 * kAround)], femur);
-  CHECK(knee > 0.3f);
-  CHECK(knee < 0.7f);
+  CHECK(kneeRing > 0.3f);
+  CHECK(kneeRing < 0.7f);
+  CHECK(weightOn(w.vertices[std::size_t((kRings - 1) / 2 * kAround)], knee) > 0.6f);
   CHECK(blended >= 4);  // about two tube radii of blend; nearest-bone weights would blend none
+}
+
+TEST_CASE("a helper joint takes half its joint's turn, and keeps a bent knee round", "[rig]") {
+  const auto l = leg();
+  const Rig rig = buildRig(l->state);
+  const SkinWeights w = computeSkinWeights(rig, l->skin);
+  REQUIRE(w.ok());
+  const Pose bent = {{"LtLowerLeg_Tibia", {-150, 0, 0}}};
+  const std::vector<JointPose> local = posedLocals(rig, bent);
+  const std::vector<JointPose> rest = restPose(rig);
+  const glm::quat tibiaTurn = glm::inverse(rest[1].rotation) * local[1].rotation;
+  const glm::quat kneeTurn = glm::inverse(rest[2].rotation) * local[2].rotation;
+  CHECK(std::abs(glm::degrees(glm::angle(tibiaTurn)) - 150) < 1e-3f);
+  CHECK(std::abs(glm::degrees(glm::angle(kneeTurn)) - 75) < 1e-3f);
+  CHECK(std::abs(glm::dot(glm::axis(tibiaTurn), glm::axis(kneeTurn)) - 1) < 1e-5f);
+  // A pose naming the helper changes nothing: it follows its joint.
+  Pose named = bent;
+  named["LtLowerLeg_Tibia_Half"] = {30, 0, 0};
+  CHECK(posedLocals(rig, named)[2].rotation == local[2].rotation);
+  // The knee ring's girth about the tibia's head: linear blend skinning with the femur and the tibia
+  // alone would shrink it to about cos(75 degrees) = 0.26 of its radius; with the helper it keeps
+  // about cos(37.5 degrees) = 0.79.
+  const std::vector<glm::vec3> posed = skinPositions(l->skin.mesh.positions, w, globalTransforms(rig, local), inverseBindMatrices(rig));
+  const glm::vec3 centre = rig.joints[1].head;
+  const int ring = (kRings - 1) / 2;
+  float restR = 0, posedR = 1e9f;
+  glm::vec3 posedCentre(0);
+  for (int a = 0; a < kAround; ++a) posedCentre += posed[std::size_t(ring * kAround + a)] / float(kAround);
+  for (int a = 0; a < kAround; ++a) {
+    restR = std::max(restR, glm::length(l->skin.mesh.positions[std::size_t(ring * kAround + a)] - centre));
+    posedR = std::min(posedR, glm::length(posed[std::size_t(ring * kAround + a)] - posedCentre));
+  }
+  INFO("rest radius " << restR << ", posed " << posedR);
+  CHECK(posedR > 0.5f * restR);
 }
 
 TEST_CASE("skin weights: a skin group that is not a slot, or an empty rig, is refused", "[rig]") {
