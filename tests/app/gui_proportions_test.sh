@@ -10,70 +10,18 @@ set -euo pipefail
 EXE=$1
 SRC=$2
 OUT=${3:-$(mktemp -d)}
-if [ -z "${DISPLAY:-}" ]; then
-  echo "gui_proportions_test: DISPLAY is not set: this test needs an X server (run it under xvfb-run, as ./test.sh does)" >&2
-  exit 1
-fi
-for tool in xdotool python3; do
-  command -v $tool >/dev/null || { echo "gui_proportions_test: $tool is not installed" >&2; exit 1; }
-done
-rm -rf "$OUT" && mkdir -p "$OUT/home" "$OUT/lib/animals"
-export HOME=$OUT/home XDG_CONFIG_HOME=$OUT/config XDG_STATE_HOME=$OUT/state BM_EDITOR_LAYOUT=$OUT/layout.txt
-ln -s "$(realpath "$SRC/assets/animals/dog")" "$OUT/lib/animals/"
-export BEASTMASTER_LIBRARY=$OUT/lib/animals
-export BM_NATIVE_DIALOGS=0
+TEST=gui_proportions_test
+# shellcheck source=tests/app/gui_lib.sh
+source "$(dirname "$0")/gui_lib.sh"
+gui_setup dog
 DOC=$OUT/dog.beast.json
-# A whole dog, connected chest outwards (as File > New from animal makes it).
-python3 - "$DOC" <<'PY'
-import json, sys
-centre = ["Chest", "Neck", "Head", "Abdomen", "Tail"]
-chains = {"Chest": ["UpperArm", "Forearm", "Manus"], "Abdomen": ["Thigh", "LowerLeg", "Pes"]}
-slots, conns = list(centre), [("Neck", "Chest"), ("Head", "Neck"), ("Abdomen", "Chest"), ("Tail", "Abdomen")]
-for trunk, chain in chains.items():
-    for side in ("Lt", "Rt"):
-        parent = trunk
-        for r in chain:
-            slots.append(side + r)
-            conns.append((side + r, parent))
-            parent = side + r
-json.dump({"format": "beastmaster-creature", "version": 1, "parts": [{"slot": s, "animal": "dog"} for s in slots],
-           "connections": [{"out": o, "in": i} for o, i in conns]}, open(sys.argv[1], "w"), indent=1)
-PY
+gui_whole_animal dog "$DOC" head-out
 
-fail() { echo "gui_proportions_test: $*" >&2; echo "--- layout:" >&2; cat "$BM_EDITOR_LAYOUT" >&2 || true; cat "$OUT/stderr.txt" >&2; exit 1; }
-wait_for() {  # wait_for REGEX [seconds]: until the layout file has a matching line
-  local t=$(( ${2:-20} * 10 ))
-  for ((i = 0; i < t; i++)); do
-    grep -qE "$1" "$BM_EDITOR_LAYOUT" 2>/dev/null && return 0
-    kill -0 $PID 2>/dev/null || fail "the editor exited early"
-    sleep 0.1
-  done
-  fail "timed out waiting for '$1'"
-}
-centre() {  # centre NAME: "x y" of a widget rectangle or point in the layout file
-  awk -v n="$1" '$1 == n { printf "%d %d\n", $2 + $4 / 2, $3 + $5 / 2 }' "$BM_EDITOR_LAYOUT"
-}
-click() { xdotool mousemove --window "$WID" $1 $2; sleep 0.3; xdotool click 1; sleep 0.4; }
-keys() { for k in "$@"; do xdotool keydown "$k"; done; sleep 0.3; for ((i = $#; i > 0; i--)); do xdotool keyup "${!i}"; done; sleep 0.4; }
 with_key() { xdotool mousemove --window "$WID" $2 $3; sleep 0.3; xdotool keydown $1; sleep 0.2; xdotool click 1; sleep 0.2; xdotool keyup $1; sleep 0.4; }
 head_x() { awk '$1 == "part:Head" { print $2 }' "$BM_EDITOR_LAYOUT"; }
-start() {  # start N: the editor on $DOC, its window found, the document opened
-  rm -f "$BM_EDITOR_LAYOUT"
-  "$EXE" "$DOC" --screenshot-on-exit "$OUT/window$1.png" > "$OUT/stdout.txt" 2> "$OUT/stderr.txt" &
-  PID=$!
-  trap 'kill $PID 2>/dev/null || true' EXIT
-  wait_for '^part:Chest '
-  WID=$(xdotool search --name '^beastmaster$' | head -1)
-  [ -n "$WID" ] || fail "no window titled beastmaster"
-  wait_for '^status ok opened '
+start() {  # start N: the editor on $DOC (its window's screenshot window<N>.png), the head drawn
+  gui_start "$DOC" "$OUT/window$1.png"
   wait_for '^part:Head '
-}
-quit() {
-  keys ctrl q
-  for ((i = 0; i < 100; i++)); do kill -0 $PID 2>/dev/null || break; sleep 0.1; done
-  kill -0 $PID 2>/dev/null && fail "the editor did not quit on Ctrl+Q"
-  wait $PID || fail "the editor exited with an error"
-  trap - EXIT
 }
 
 start 1
@@ -105,7 +53,7 @@ wait_for '^status ok redid proportions of Neck: Dog'
 wait_for '^proportions Neck 1\.5 1$'
 keys ctrl s
 wait_for '^status ok saved '
-quit
+gui_quit
 
 python3 - "$DOC" <<'PY' || fail "the saved document is not the dog with a neck of length 1.5"
 import json, sys
@@ -146,7 +94,7 @@ wait_for '^status ok undid proportions of Neck: Dog'
 wait_for '^proportions Neck 1\.5 1$'
 keys ctrl s
 wait_for '^status ok saved '
-quit
+gui_quit
 python3 -c 'import json, sys; p = {q["slot"]: q for q in json.load(open(sys.argv[1]))["parts"]}; assert p["Neck"]["length"] == 1.5, p["Neck"]' "$DOC" ||
   fail "saved after the handle's undo, the neck is not back at 1.5"
 [ -s "$OUT/window1.png" ] || fail "no window screenshot"

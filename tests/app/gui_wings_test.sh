@@ -9,59 +9,14 @@ set -euo pipefail
 EXE=$1
 SRC=$2
 OUT=${3:-$(mktemp -d)}
-if [ -z "${DISPLAY:-}" ]; then
-  echo "gui_wings_test: DISPLAY is not set: this test needs an X server (run it under xvfb-run, as ./test.sh does)" >&2
-  exit 1
-fi
-for tool in xdotool python3; do
-  command -v $tool >/dev/null || { echo "gui_wings_test: $tool is not installed" >&2; exit 1; }
-done
-rm -rf "$OUT" && mkdir -p "$OUT/home" "$OUT/lib/animals"
-export HOME=$OUT/home XDG_CONFIG_HOME=$OUT/config XDG_STATE_HOME=$OUT/state BM_EDITOR_LAYOUT=$OUT/layout.txt
-ln -s "$(realpath "$SRC/assets/animals/dog")" "$(realpath "$SRC/assets/animals/eagle")" "$OUT/lib/animals/"
-export BEASTMASTER_LIBRARY=$OUT/lib/animals
-export BM_NATIVE_DIALOGS=0
+TEST=gui_wings_test
+# shellcheck source=tests/app/gui_lib.sh
+source "$(dirname "$0")/gui_lib.sh"
+gui_setup dog eagle
 DOC=$OUT/dog.beast.json
-# A whole dog, connected chest outwards (as File > New from animal makes it).
-python3 - "$DOC" <<'PY'
-import json, sys
-centre = ["Chest", "Neck", "Head", "Abdomen", "Tail"]
-chains = {"Chest": ["UpperArm", "Forearm", "Manus"], "Abdomen": ["Thigh", "LowerLeg", "Pes"]}
-slots, conns = list(centre), [("Neck", "Chest"), ("Neck", "Head"), ("Abdomen", "Chest"), ("Tail", "Abdomen")]
-for trunk, chain in chains.items():
-    for side in ("Lt", "Rt"):
-        parent = trunk
-        for r in chain:
-            slots.append(side + r)
-            conns.append((side + r, parent))
-            parent = side + r
-json.dump({"format": "beastmaster-creature", "version": 1, "parts": [{"slot": s, "animal": "dog"} for s in slots],
-           "connections": [{"out": o, "in": i} for o, i in conns]}, open(sys.argv[1], "w"), indent=1)
-PY
+gui_whole_animal dog "$DOC"
 
-fail() { echo "gui_wings_test: $*" >&2; echo "--- layout:" >&2; cat "$BM_EDITOR_LAYOUT" >&2 || true; cat "$OUT/stderr.txt" >&2; exit 1; }
-wait_for() {  # wait_for REGEX [seconds]: until the layout file has a matching line
-  local t=$(( ${2:-20} * 10 ))
-  for ((i = 0; i < t; i++)); do
-    grep -qE "$1" "$BM_EDITOR_LAYOUT" 2>/dev/null && return 0
-    kill -0 $PID 2>/dev/null || fail "the editor exited early"
-    sleep 0.1
-  done
-  fail "timed out waiting for '$1'"
-}
-centre() {  # centre NAME: "x y" of a widget rectangle or point in the layout file
-  awk -v n="$1" '$1 == n { printf "%d %d\n", $2 + $4 / 2, $3 + $5 / 2 }' "$BM_EDITOR_LAYOUT"
-}
-click() { xdotool mousemove --window "$WID" $1 $2; sleep 0.3; xdotool click 1; sleep 0.4; }
-keys() { for k in "$@"; do xdotool keydown "$k"; done; sleep 0.3; for ((i = $#; i > 0; i--)); do xdotool keyup "${!i}"; done; sleep 0.4; }
-
-"$EXE" "$DOC" --screenshot-on-exit "$OUT/window.png" > "$OUT/stdout.txt" 2> "$OUT/stderr.txt" &
-PID=$!
-trap 'kill $PID 2>/dev/null || true' EXIT
-wait_for '^part:Chest '
-WID=$(xdotool search --name '^beastmaster$' | head -1)
-[ -n "$WID" ] || fail "no window titled beastmaster"
-wait_for '^status ok opened '
+gui_start "$DOC" "$OUT/window.png"
 grep -q '^part:LtUpperArm#2 ' "$BM_EDITOR_LAYOUT" && fail "the dog has a back pair before one was added"
 
 # Back pair (wings) > Golden eagle: six parts on the dog's back, connected, one undo step.
@@ -88,11 +43,7 @@ wait_for '^part:RtManus#2 '
 
 keys ctrl s
 wait_for '^status ok saved '
-keys ctrl q
-for ((i = 0; i < 100; i++)); do kill -0 $PID 2>/dev/null || break; sleep 0.1; done
-kill -0 $PID 2>/dev/null && fail "the editor did not quit on Ctrl+Q"
-wait $PID || fail "the editor exited with an error"
-trap - EXIT
+gui_quit
 
 python3 - "$DOC" <<'PY' || fail "the saved document is not a dog with an eagle's wing pair"
 import json, sys
