@@ -4,7 +4,8 @@
 //
 // Nodes 0..J-1 are the rig's joints (engine/rig/joints.h), in its order (parents first), each
 // with its rest translation and rotation relative to its parent and `extras`
-// {"slot", "bone", "length", "axis", "animal", "inserted"} (the last three as the skeleton export's); then one node `skin` at the scene's root holding the welded skin
+// {"slot", "bone", "length", "axis", "animal", "inserted"} (the last three as the skeleton export's;
+// a helper joint adds "halfOf", its joint's name); then one node `skin` at the scene's root holding the welded skin
 // (engine/skin/export_surface.h) as one skinned mesh: a primitive per part (its material named
 // after the part), POSITION, NORMAL, TEXCOORD_0, JOINTS_0 and WEIGHTS_0 (at most four joints per
 // vertex, engine/rig/skin_weights.h); one skin over every joint with its inverse bind matrices;

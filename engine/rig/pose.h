@@ -36,7 +36,8 @@ bool isRestPose(const Pose& pose);
 std::string unknownPoseJoint(const Rig& rig, const Pose& pose);
 
 // The rig's local transforms with `pose` applied. Joints `pose` does not name keep their rest;
-// names the rig lacks are ignored (check them with unknownPoseJoint).
+// names the rig lacks are ignored (check them with unknownPoseJoint). A helper joint (joints.h)
+// takes kHelperTurnShare of its joint's turn, whatever `pose` says of it.
 std::vector<JointPose> posedLocals(const Rig& rig, const Pose& pose);
 
 // What posing needs of one evaluated state, made once (the rig, the welded skin and its weights:

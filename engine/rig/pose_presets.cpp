@@ -110,7 +110,9 @@ struct LegTurns {
 // planted ones trail back straight.
 constexpr LegTurns kWalkForeLifted{8, -45, -35}, kWalkHindLifted{15, -35, 30};
 constexpr LegTurns kWalkForePlanted{-12, 0, 0}, kWalkHindPlanted{-12, 0, 0};
-// A gallop's reach: forelegs forward and straight, hind legs back; the tail up (negative: a
+// A gallop's extended suspension, so that it reads at a glance against the walk's one lifted pair:
+// both forelegs far forward, their lower segments reaching on, both hind legs far back with the
+// feet trailing (a stride half again the walk's: test_pose_presets.cpp), the tail up (negative: a
 // backward-pointing tail's tip rises), the neck stretched a little lower.
 constexpr LegTurns kRunForeLead{55, 15, 10}, kRunForeTrail{42, 10, 0}, kRunHindLead{-48, -10, -25}, kRunHindTrail{-36, -5, -15};
 constexpr float kRunTail = -15, kRunNeck = -10;
