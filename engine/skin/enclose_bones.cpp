@@ -244,23 +244,30 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
 }
 
 std::vector<glm::vec3> bystanderBonesUnderSkin(const CreatureState& st, const PartState& mover,
-                                               const PartState& fixed, float reach) {
-  const ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
-  if (!cm.query || !cf.query) return {};
-  const std::vector<const MeshQuery*> pair{cm.query.get(), cf.query.get()};
-  Aabb region = cm.box;
-  region.extend(cf.box);
-  region.min -= glm::vec3(reach);
-  region.max += glm::vec3(reach);
-  std::vector<glm::vec3> out;
+                                               const PartState& fixed) {
+  // A vertex inside a closed skin lies in that skin's box (its caps span its own border
+  // vertices): only those are tested, and the skins are closed only when there are any.
+  const Aabb boxM = bounds(mover.skin.positions), boxF = bounds(fixed.skin.positions);
+  const auto inBox = [](const Aabb& b, const glm::vec3& v) {
+    return v.x >= b.min.x && v.y >= b.min.y && v.z >= b.min.z && v.x <= b.max.x && v.y <= b.max.y && v.z <= b.max.z;
+  };
+  std::vector<glm::vec3> candidates;
   for (Slot s : allPartSlots()) {
     const PartState* p = st.part(s);
     if (!p || s == mover.slot || s == fixed.slot || !mayShape(st, s, {mover.slot, fixed.slot})) continue;
-    if (!boxesMeet(region, partBox(*p), 0.0f)) continue;
+    const Aabb box = partBox(*p);
+    if (!boxesMeet(boxM, box, 0.0f) && !boxesMeet(boxF, box, 0.0f)) continue;
     for (const BoneState& b : p->bones)
       for (const glm::vec3& v : b.mesh.positions)
-        if (insideAny(pair, v)) out.push_back(v);
+        if (inBox(boxM, v) || inBox(boxF, v)) candidates.push_back(v);
   }
+  if (candidates.empty()) return {};
+  const ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
+  if (!cm.query || !cf.query) return {};
+  const std::vector<const MeshQuery*> pair{cm.query.get(), cf.query.get()};
+  std::vector<glm::vec3> out;
+  for (const glm::vec3& v : candidates)
+    if (insideAny(pair, v)) out.push_back(v);
   return out;
 }
 

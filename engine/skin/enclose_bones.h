@@ -70,11 +70,10 @@ struct EnclosedPair {
   const std::vector<glm::vec3>* guarded = nullptr;
 };
 
-// The bone vertices of parts other than the pair, within `reach` of the pair's skins, that lie
-// inside one of the pair's skins: taken before a connection reshapes the pair's skins, so that it
+// The bone vertices of parts other than the pair that lie inside one of the pair's skins: taken before a connection reshapes the pair's skins, so that it
 // cannot uncover a neighbour's bone (a tail connection reshaping the abdomen over a femur head).
 std::vector<glm::vec3> bystanderBonesUnderSkin(const CreatureState& state, const PartState& mover,
-                                               const PartState& fixed, float reach);
+                                               const PartState& fixed);
 
 // `state` supplies the other parts (read only); the two parts are edited through `pair`.
 EncloseStats keepBonesUnderSkin(const CreatureState& state, EnclosedPair& pair, const EncloseOptions& options);

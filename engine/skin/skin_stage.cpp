@@ -139,7 +139,7 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   // The neighbours' bones under some skin now stay under it (step 5).
   const float encloseRadius = std::max(target.radius, 1e-3f);
   std::vector<glm::vec3> guarded;
-  if (o.encloseBones) guarded = bystanderBonesUnderSkin(st, *mover, *fixed, kSeparationDepthOfRadius * encloseRadius);
+  if (o.encloseBones) guarded = bystanderBonesUnderSkin(st, *mover, *fixed);
   if (stats.made.vertebraeRemoved > 0 && target.valid) cutRingsInside(st, *mover, fixedSlot, target, ss);
   ss.extrudeMs = msSince(t0);
 
