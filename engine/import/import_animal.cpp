@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <memory>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 
@@ -15,9 +17,10 @@ namespace bm::import {
 namespace {
 
 std::string metres(float m) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, m >= 10 ? "%.0f m" : m >= 0.1f ? "%.2f m" : "%.1f mm", m >= 0.1f ? m : m * 1000);
-  return buf;
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(m >= 10 ? 0 : m >= 0.1f ? 2 : 1) << (m >= 0.1f ? m : m * 1000)
+    << (m >= 0.1f ? " m" : " mm");
+  return s.str();
 }
 
 // Scale and placement: the mesh's size within the animals' range, every joint near the mesh.

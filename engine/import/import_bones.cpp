@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 
 #include <glm/geometric.hpp>
@@ -31,9 +30,8 @@ constexpr float kAutopodStart = 0.08f, kCarpalEnd = 0.2f, kMetapodialEnd = 0.55f
 constexpr float kDigitSpread = 0.3f;
 
 std::string twoDigits(const std::string& base, int i) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%02d", i);
-  return base + buf;
+  const std::string n = std::to_string(i);
+  return base + (n.size() < 2 ? "0" + n : n);
 }
 
 // A polyline by arc length.
