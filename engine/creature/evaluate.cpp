@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "engine/creature/placement.h"
 #include "engine/rules/connection_joints.h"
@@ -126,11 +127,88 @@ void rejoin(const Library& lib, CreatureState& st, const std::vector<PartConnect
   }
 }
 
-void runConnection(const Library& lib, CreatureState& st, const std::vector<PartConnection>& cs, size_t k,
-                   const EvaluateOptions& o, SkinStage skin) {
+// The earlier connection that is connection k's mirror image: a side part onto the same central
+// part from the other side (LtThigh -> Abdomen for RtThigh -> Abdomen), both linked.
+std::optional<size_t> earlierMirror(const std::vector<PartConnection>& cs, size_t k) {
+  const PartConnection& c = cs[k];
+  if (c.unlinked || mirrorSlot(c.in) != c.in || mirrorSlot(c.out) == c.out) return std::nullopt;
+  for (size_t j = 0; j < k; ++j)
+    if (!cs[j].unlinked && cs[j].in == c.in && cs[j].out == mirrorSlot(c.out)) return j;
+  return std::nullopt;
+}
+
+// Whether a part's skin, bones and locators can take another run's changes as offsets: the same
+// counts, borders and placement.
+bool sameShapeOf(const PartState& a, const PartState& b) {
+  if (a.skin.positions.size() != b.skin.positions.size() || a.bones.size() != b.bones.size() ||
+      a.locators.size() != b.locators.size() || !(a.placement == b.placement))
+    return false;
+  for (size_t i = 0; i < a.borders.size() && i < b.borders.size(); ++i)
+    if (a.borders[i].loop != b.borders[i].loop) return false;
+  for (size_t i = 0; i < a.bones.size(); ++i)
+    if (a.bones[i].id != b.bones[i].id || a.bones[i].mesh.positions.size() != b.bones[i].mesh.positions.size())
+      return false;
+  return a.borders.size() == b.borders.size();
+}
+
+void addOffsets(std::vector<glm::vec3>& mine, const std::vector<glm::vec3>& theirs, const std::vector<glm::vec3>& base) {
+  for (size_t i = 0; i < mine.size(); ++i) mine[i] += theirs[i] - base[i];
+}
+
+// `mine` takes what `theirs` changed from `base`: parts only `theirs` changed are taken whole;
+// the shared part (changed by both) gets `theirs`'s offsets added to its vertices. False, and
+// nothing changed, when another part was changed by both or the shared part's shape differs.
+bool takeChanges(CreatureState& mine, const CreatureState& theirs, const CreatureState& base, Slot shared) {
+  for (Slot s : allPartSlots()) {
+    const auto i = static_cast<int>(s);
+    if (theirs.parts[i] == base.parts[i] || mine.parts[i] == base.parts[i]) continue;
+    if (s != shared || !base.parts[i] || !sameShapeOf(*mine.parts[i], *base.parts[i]) ||
+        !sameShapeOf(*theirs.parts[i], *base.parts[i]))
+      return false;
+  }
+  for (Slot s : allPartSlots()) {
+    const auto i = static_cast<int>(s);
+    if (theirs.parts[i] == base.parts[i]) continue;
+    if (mine.parts[i] == base.parts[i]) {
+      mine.parts[i] = theirs.parts[i];
+      continue;
+    }
+    const PartState &t = *theirs.parts[i], &b = *base.parts[i];
+    PartState* m = mine.edit(s);
+    addOffsets(m->skin.positions, t.skin.positions, b.skin.positions);
+    for (size_t n = 0; n < m->bones.size(); ++n) {
+      addOffsets(m->bones[n].mesh.positions, t.bones[n].mesh.positions, b.bones[n].mesh.positions);
+      m->bones[n].mesh.version = std::max(m->bones[n].mesh.version, t.bones[n].mesh.version) + 1;
+    }
+    for (size_t n = 0; n < m->locators.size(); ++n) m->locators[n].position += t.locators[n].position - b.locators[n].position;
+    m->pivot += t.pivot - b.pivot;
+    m->skin.version = std::max(m->skin.version, t.skin.version) + 1;
+    m->version = std::max(m->version, t.version) + 1;
+  }
+  return true;
+}
+
+// Connection k whose mirror image j ran earlier runs beside it: against the state before j
+// (`beforeMirror`), its changes then taken into the current state. So the two sides of a
+// mirror-symmetric creature shape their shared central part alike, whichever ran first (a thigh
+// connection smooths and encloses the crotch the other thigh's also reaches). Returns false, with
+// `st` untouched, when the two runs changed the same part other than the central one.
+bool runBesideMirror(const Library& lib, CreatureState& st, const CreatureState& beforeMirror,
+                     const std::vector<PartConnection>& cs, size_t k, const EvaluateOptions& o, SkinStage skin,
+                     ConnectionStats& stats) {
+  CreatureState beside = beforeMirror;
+  connectOne(beside, cs[k], contextFor(lib, beside, cs, k), o, skin, stats);
+  return takeChanges(st, beside, beforeMirror, cs[k].in);
+}
+
+void runConnection(const Library& lib, CreatureState& st, const CreatureState* beforeMirror,
+                   const std::vector<PartConnection>& cs, size_t k, const EvaluateOptions& o, SkinStage skin) {
   const auto t0 = std::chrono::steady_clock::now();
   ConnectionStats stats;
-  connectOne(st, cs[k], contextFor(lib, st, cs, k), o, skin, stats);
+  if (!beforeMirror || !runBesideMirror(lib, st, *beforeMirror, cs, k, o, skin, stats)) {
+    stats = ConnectionStats{};
+    connectOne(st, cs[k], contextFor(lib, st, cs, k), o, skin, stats);
+  }
   stats.milliseconds = msSince(t0);
   st.connections.push_back(std::move(stats));
   rejoin(lib, st, cs, k, o, skin);
@@ -181,6 +259,17 @@ size_t Evaluator::reusablePrefix(const Library& lib, const Document& doc, const 
   return first;
 }
 
+CreatureState Evaluator::stateBefore(const CreatureState& placed, const std::vector<PartConnection>& cs, size_t k) const {
+  CreatureState st = k == 0 ? placed : *after_[k - 1];
+  // Parts that no connection before `k` touched are as placed: this placement's copies.
+  for (Slot s : allPartSlots()) {
+    bool touched = false;
+    for (size_t j = 0; j < k; ++j) touched |= involves(cs[j], s);
+    if (!touched) st.parts[static_cast<int>(s)] = placed.parts[static_cast<int>(s)];
+  }
+  return st;
+}
+
 Evaluation Evaluator::evaluate(const Library& lib, const Document& doc, const EvaluateOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   Evaluation ev;
@@ -192,16 +281,13 @@ Evaluation Evaluator::evaluate(const Library& lib, const Document& doc, const Ev
   auto placed = std::make_shared<CreatureState>();
   placeParts(lib, doc, *placed);
   const size_t start = reusablePrefix(lib, doc, o, *placed);
-  auto st = std::make_shared<CreatureState>(start == 0 ? *placed : *after_[start - 1]);
-  // Parts that no connection before `start` touched are as placed: this placement's copies.
-  for (Slot s : allPartSlots()) {
-    bool touched = false;
-    for (size_t k = 0; k < start; ++k) touched |= involves(doc.connections[k], s);
-    if (!touched) st->parts[static_cast<int>(s)] = placed->parts[static_cast<int>(s)];
-  }
+  auto st = std::make_shared<CreatureState>(stateBefore(*placed, doc.connections, start));
   after_.resize(start);
   for (size_t k = start; k < doc.connections.size(); ++k) {
-    runConnection(lib, *st, doc.connections, k, o, skin_);
+    const std::optional<size_t> mirror = earlierMirror(doc.connections, k);
+    const std::optional<CreatureState> beforeMirror =
+        mirror ? std::optional<CreatureState>(stateBefore(*placed, doc.connections, *mirror)) : std::nullopt;
+    runConnection(lib, *st, beforeMirror ? &*beforeMirror : nullptr, doc.connections, k, o, skin_);
     after_.push_back(std::make_shared<CreatureState>(*st));  // shares parts; st clones on write
     ++ev.connectionsRun;
   }

@@ -8,6 +8,12 @@
 // After each connection, every earlier linked connection whose joint it opened (a part that hangs
 // on the part that just moved) runs again, so that every joint holds in the final state; the
 // final-state check of every joint is part of the Evaluation.
+//
+// A connection whose mirror image ran earlier (RtThigh -> Abdomen after LtThigh -> Abdomen: side
+// parts onto one central part) runs beside it: against the state before its mirror, its changes
+// then taken into the current state, the central part's as offsets added to its vertices. So a
+// mirror-symmetric document evaluates mirror-symmetric whichever side comes first; where the two
+// runs changed another part alike (none of the rules do), it runs after its mirror as any other.
 #pragma once
 
 #include <chrono>
@@ -66,6 +72,8 @@ class Evaluator {
  private:
   size_t reusablePrefix(const Library& lib, const Document& doc, const EvaluateOptions& o,
                         const CreatureState& placed) const;
+  // The state before connection k (k <= the connections run or reused so far).
+  CreatureState stateBefore(const CreatureState& placed, const std::vector<PartConnection>& cs, size_t k) const;
   SkinStage skin_;
   const Library* lib_ = nullptr;
   EvaluateOptions options_;

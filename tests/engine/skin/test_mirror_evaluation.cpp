@@ -144,13 +144,16 @@ TEST_CASE("every built-in animal evaluates mirror-symmetric", "[skin][animals][i
 }
 
 // The examples are chimeras, where seams are snapped and smoothed. Placed and with their bone
-// rules they are as symmetric as the animals. With the skin stage, the editor's stays within
-// 4 mm (the dragon's chest under its wings) and the export's within 2.7 cm (the werewolf's
-// abdomen): the bone enclosure decides by inside tests, which a difference of a micrometre on
-// one side can flip. These bounds hold what is reached (issue 12 asks 0.5 mm), so that it can
-// only get better.
+// rules they are as symmetric as the animals. A connection whose mirror ran before it runs beside
+// it (engine/creature/evaluate.h), so two thighs shape the crotch alike and two wings the back:
+// the werewolf's abdomen, 26 mm apart before, and the dragon's chest, 4 mm, are now symmetric.
+// What is left: the centaur's second chest stood on the first (2.2 mm in the editor's stage,
+// 13 mm in the export's, where the bone enclosure decides by inside tests that a micrometre can
+// flip) and a midline vertex pushed out of the head to one of two equally near points (the
+// werewolf's neck, 2.5 mm). These bounds hold what is reached (issue 12 asks 0.5 mm), so that it
+// can only get better.
 TEST_CASE("every example evaluates mirror-symmetric", "[skin][examples][invariant]") {
-  constexpr float kEditorStage = 5e-3f, kExportStage = 3e-2f;
+  constexpr float kEditorStage = 2.5e-3f, kExportStage = 1.5e-2f;
   for (const auto& e : std::filesystem::directory_iterator(BM_EXAMPLES_DIR)) {
     INFO(e.path().filename().string());
     const io::LoadedDocument d = io::loadDocument(e.path());
@@ -162,6 +165,42 @@ TEST_CASE("every example evaluates mirror-symmetric", "[skin][examples][invarian
       const Worst w = worstMirrorGap(*ev.state);
       INFO("least symmetric: " << w.slot << " by " << w.metres * 1e3f << " mm");
       CHECK(w.metres <= bound);
+    }
+  }
+}
+
+namespace {
+// The document with each connection replaced by its mirror image (RtThigh -> Abdomen where
+// LtThigh -> Abdomen was, and back): of a mirror-symmetric document, the same connections with
+// each mirror pair's two sides in the other order.
+Document mirrorPairsSwapped(Document d) {
+  for (PartConnection& c : d.connections) {
+    c.out = mirrorSlot(c.out);
+    c.in = mirrorSlot(c.in);
+  }
+  return d;
+}
+
+// Float rounding of adding one side's offsets to the other's in the other order (a + (b - c)
+// against b + (a - c)), carried through the connections after the pair.
+constexpr float kOrderRounding = 1e-5f;
+}  // namespace
+
+TEST_CASE("which side of a mirror pair is connected first does not change the creature",
+          "[skin][examples][invariant]") {
+  for (const auto& e : std::filesystem::directory_iterator(BM_EXAMPLES_DIR)) {
+    INFO(e.path().filename().string());
+    const io::LoadedDocument d = io::loadDocument(e.path());
+    REQUIRE(d.problems.empty());
+    const Document swapped = mirrorPairsSwapped(d.document);
+    REQUIRE_FALSE(swapped.connections == d.document.connections);
+    for (SkinStage stage : {SkinStage(&skinStageInteractive), SkinStage(&skinStage)}) {
+      const Evaluation a = evaluate(lib(), d.document, {}, stage), b = evaluate(lib(), swapped, {}, stage);
+      REQUIRE(a.state);
+      REQUIRE(b.state);
+      const Worst w = worstMove(*a.state, *b.state);
+      INFO("differs most: " << w.slot << " by " << w.metres * 1e3f << " mm");
+      CHECK(w.metres <= kOrderRounding);
     }
   }
 }
