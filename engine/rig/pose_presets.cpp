@@ -19,6 +19,9 @@ namespace {
 // A joint's turn is left out of the pose when every angle is below this (degrees): nothing shows.
 constexpr float kNegligibleDegrees = 1e-3f;
 const glm::vec3 kAcross{1, 0, 0};  // the creature's left: the axis limbs swing about
+// A foot's sole: its skin's vertices this low in its height (of its rest box): the heel, the toes
+// and the pads whichever way the step tips it, not the ankle's.
+constexpr float kSoleBand = 0.35f;
 
 // The pose being built: a turn per joint, and the joints' posed frames from it.
 struct PoseBuilder {
@@ -27,11 +30,12 @@ struct PoseBuilder {
   std::vector<glm::quat> turn;
   explicit PoseBuilder(const Rig& r) : rig(r), rest(restPose(r)), turn(r.joints.size(), glm::quat(1, 0, 0, 0)) {}
 
-  glm::quat posedRotation(int j) const {
+  std::vector<glm::mat4> globals() const {
     std::vector<JointPose> local = rest;
     for (std::size_t k = 0; k < local.size(); ++k) local[k].rotation = glm::normalize(local[k].rotation * turn[k]);
-    return glm::normalize(glm::quat_cast(glm::mat3(globalTransforms(rig, local)[std::size_t(j)])));
+    return globalTransforms(rig, local);
   }
+  glm::quat posedRotation(int j) const { return glm::normalize(glm::quat_cast(glm::mat3(globals()[std::size_t(j)]))); }
   // Turns joint j (and so its subtree) by `world`, a creature-space rotation about its head.
   void turnWorld(int j, const glm::quat& world) {
     if (j < 0) return;
@@ -106,36 +110,64 @@ std::vector<Slot> wingSlots(const Rig& rig, const CreatureState& state, const st
 struct LegTurns {
   float upper, middle, lower;  // upper arm or thigh, forearm or lower leg, manus or pes
 };
-// A quadruped's walk: the lifted legs reach forward with the wrist and the hock folded, the
-// planted ones trail back straight.
-constexpr LegTurns kWalkForeLifted{8, -45, -35}, kWalkHindLifted{15, -35, 30};
-constexpr LegTurns kWalkForePlanted{-12, 0, 0}, kWalkHindPlanted{-12, 0, 0};
-// A gallop's extended suspension, so that it reads at a glance against the walk's one lifted pair:
-// both forelegs far forward, their lower segments reaching on, both hind legs far back with the
-// feet trailing (a stride half again the walk's: test_pose_presets.cpp), the tail up (negative: a
-// backward-pointing tail's tip rises), the neck stretched a little lower.
-constexpr LegTurns kRunForeLead{55, 15, 10}, kRunForeTrail{42, 10, 0}, kRunHindLead{-48, -10, -25}, kRunHindTrail{-36, -5, -15};
+// Where a step puts a foot, in the leg's length (its hip's or shoulder's rest height above the
+// ground): `forward` ahead of where it stands at rest, `lift` above the ground (0: planted), the
+// foot turned `toesUp` degrees from its rest (negative: the toes or the hoof down and back, a
+// wrist or a hock flexed; a planted foot at 0 stays flat on the ground).
+struct Step {
+  float forward, lift, toesUp;
+};
+// A quadruped's walk (the moment the left fore swings: the legs' phases a quarter stride apart,
+// hind, fore, hind, fore): the left fore lifted just clear, its wrist flexed so the foot hangs
+// back; the left hind just set down ahead, the right fore under the shoulder, the right hind
+// trailing back, all three flat on the ground.
+constexpr Step kWalkForeLifted{0.08f, 0.1f, -65}, kWalkForePlanted{-0.04f, 0, 0};
+constexpr Step kWalkHindForward{0.17f, 0, 0}, kWalkHindBack{-0.2f, 0, 0};
+constexpr float kWalkNeck = -8;  // the head a little down, as a walking animal carries it
+// A gallop's stride, extended and gathered: the leading foreleg reaching far forward, just above
+// the ground; the other folded under the chest, its foot tucked back; the right hind gathered
+// under the belly, its hock flexed; the left hind pushing off behind, its toe on the ground. The
+// tail up (negative: a backward-pointing tail's tip rises), the neck stretched a little lower.
+constexpr Step kRunForeLead{0.5f, 0.08f, 15}, kRunForeTuck{-0.08f, 0.32f, -115};
+constexpr Step kRunHindGather{0.3f, 0.22f, -35}, kRunHindPush{-0.5f, 0, -40};
 constexpr float kRunTail = -15, kRunNeck = -10;
-// A biped's walk and run: the leading leg forward with its toes up, the trailing one back with the
-// heel up, the arms the other way, the elbows bent.
-constexpr LegTurns kBipedWalkLead{22, -15, 10}, kBipedWalkTrail{-15, -10, -10};
-constexpr LegTurns kBipedRunLead{42, -45, 10}, kBipedRunTrail{-25, -60, -15};
-constexpr float kBipedWalkArm = 18, kBipedWalkElbow = 15, kBipedRunArm = 35, kBipedRunElbow = 70;
-// Rearing: the body pitches up about the hips by kRearPitch; the thighs turn back under it less
-// kRearCrouch (so the hind legs lean a little forward, as a rearing horse's do), the tail comes up
-// off the ground, the forelegs fold at the wrist (left higher than right), the neck bows.
-constexpr float kRearPitch = 40, kRearCrouch = 10, kRearTail = -25, kRearNeck = -25;
+// A biped's walk at the step's contact: the leading heel down ahead, the toes up; the trailing
+// foot behind on its toes; the spine leaning forward, the neck a little forward; the arms swung
+// against the legs, held out from the hips and bent at the elbow.
+constexpr Step kBipedWalkLead{0.22f, 0, 15}, kBipedWalkTrail{-0.22f, 0, -18};
+constexpr float kBipedWalkLean = 7, kBipedWalkNeck = -6;
+// A biped's run (the drive): the leading knee up in front, the foot under it; the trailing leg
+// pushing off behind on its toes; the spine leaning well forward, the elbows bent square.
+constexpr Step kBipedRunLead{0.28f, 0.3f, -10}, kBipedRunTrail{-0.45f, 0, -35};
+constexpr float kBipedRunLean = 14, kBipedRunNeck = -8;
+constexpr float kBipedWalkArm = 20, kBipedWalkElbow = 25, kBipedRunArm = 38, kBipedRunElbow = 80;
+// Degrees each arm is held out from the body (about the forward axis): so a swinging hand passes
+// beside the hip, not through it (test_pose_presets.cpp).
+constexpr float kBipedArmOut = 9, kBipedRunArmOut = 12;
+// Rearing: the body pitches up about the hips by kRearPitch, the hind feet planted under it
+// (kRearHindStep ahead of where they stood, as a rearing horse's come under its belly), the tail
+// up off the ground, the forelegs folded at the wrist (left higher than right), the neck bowed.
+constexpr float kRearPitch = 40, kRearTail = -25, kRearNeck = -25;
+constexpr Step kRearHindStep{0.12f, 0, 0};
+constexpr float kTailClearance = 0.04f, kTailLiftStep = 5, kTailLiftMost = 60;
 constexpr LegTurns kRearForeLeft{10, 40, -100}, kRearForeRight{5, 25, -80};
 constexpr LegTurns kRearHumanArmLeft{35, 75, 0}, kRearHumanArmRight{20, 60, 0};
 
 // A centaur's human half (the second trunk: Chest#2, Neck#2 and the #3 arms) in the four-footed
-// poses, so it is not a statue on a moving horse. Walk and run: the arms swing in opposition to the
-// forelegs (the right arm forward with the left foreleg), as the biped's do, the torso twisting the
-// forward arm's shoulder forward, and leaning into a run. Rear up: the torso is turned back against
-// the horse's pitch so it stays upright over the rising body, leaning forward a little, the head
-// level, the arms raised forward (the left higher), as a rider keeps his seat.
-constexpr float kTorsoWalkTwist = 8, kTorsoRunTwist = 12, kTorsoRunLean = 12;
+// poses, so it moves with the horse rather than riding it. Walk and run: the arms swing in
+// opposition to the forelegs (the right arm forward with the left foreleg), as the biped's do,
+// the torso twisting the forward arm's shoulder forward, and leaning into the gait. Rear up: the
+// torso is turned back against the horse's pitch so it stays upright over the rising body,
+// leaning forward a little, the head level, the arms raised forward (the left higher).
+constexpr float kTorsoWalkTwist = 8, kTorsoRunTwist = 12, kTorsoWalkLean = 8, kTorsoRunLean = 16;
 constexpr float kRearTorsoLean = 10;
+
+// Planting a foot: the solve's rounds (each one exact but for the skin's bend at the ankle), how
+// straight a planted leg may go (of its two segments' length; more only if it stands straighter at
+// rest), and below what bend a knee or elbow counts as straight (its bend direction then the
+// usual one: a knee's foot goes back, a foreleg's elbow forward).
+constexpr int kPlantRounds = 3;
+constexpr float kStraightest = 0.985f, kStraightDegrees = 3;
 
 // The joints of a part's own (parents first), helpers left out.
 std::vector<int> jointsOf(const Rig& rig, Slot s) {
@@ -174,49 +206,214 @@ void swingLeg(PoseBuilder& b, const Rig& rig, Side side, bool fore, const LegTur
   for (int k = 0; k < 3; ++k) b.swingLimb(firstJoint(rig, slotOf(r[k], side)), a[k]);
 }
 
-// An arm of forelimb instance `instance` (1: the forelimbs, 3: a second trunk's) swung by `t`.
-void swingArm(PoseBuilder& b, const Rig& rig, Side side, int instance, const LegTurns& t) {
+// An arm of forelimb instance `instance` (1: the forelimbs, 3: a second trunk's) swung by `t`,
+// held `out` degrees out from the body first.
+void swingArm(PoseBuilder& b, const Rig& rig, Side side, int instance, const LegTurns& t, float out = 0) {
   const Region r[3] = {Region::UpperArm, Region::Forearm, Region::Manus};
   const float a[3] = {t.upper, t.middle, t.lower};
+  const std::optional<Slot> upper = instanceSlot(slotOf(Region::UpperArm, side), instance);
+  if (upper && out != 0)
+    b.turnWorld(firstJoint(rig, *upper), glm::angleAxis(glm::radians(side == Side::Left ? out : -out), glm::vec3(0, 0, 1)));
   for (int k = 0; k < 3; ++k)
     if (const std::optional<Slot> s = instanceSlot(slotOf(r[k], side), instance)) b.swingLimb(firstJoint(rig, *s), a[k]);
 }
 
 bool hasSecondTrunk(const Rig& rig) { return firstJoint(rig, Slot::Chest2) >= 0; }
 
+// A leg that steps: its upper segment, middle segment and foot joints, and the foot's sole.
+struct Leg {
+  int upper = -1, middle = -1, foot = -1;
+  bool fore = false;
+  const std::vector<glm::vec3>* sole = nullptr;
+  float length = 0;  // the upper joint's rest height above the rest ground
+  bool ok() const { return upper >= 0 && middle >= 0 && foot >= 0 && sole && !sole->empty(); }
+};
+
+glm::vec3 headOf(const std::vector<glm::mat4>& g, int j) { return glm::vec3(g[std::size_t(j)][3]); }
+
+// The rest ground: the lowest point of every foot's sole (a stood creature's is y = 0).
+float restGround(const BodyPlan& plan) {
+  float lo = 1e30f;
+  for (const PartSkin& f : plan.soles)
+    for (const glm::vec3& p : f.points) lo = std::min(lo, p.y);
+  return lo < 1e29f ? lo : 0.0f;
+}
+
+Leg legOf(const Rig& rig, const BodyPlan& plan, Side side, bool fore) {
+  Leg leg;
+  leg.fore = fore;
+  leg.upper = firstJoint(rig, slotOf(fore ? Region::UpperArm : Region::Thigh, side));
+  leg.middle = firstJoint(rig, slotOf(fore ? Region::Forearm : Region::LowerLeg, side));
+  const Slot foot = slotOf(fore ? Region::Manus : Region::Pes, side);
+  leg.foot = firstJoint(rig, foot);
+  for (const PartSkin& f : plan.soles)
+    if (f.slot == foot) leg.sole = &f.points;
+  if (leg.ok()) leg.length = rig.joints[std::size_t(leg.upper)].head.y - restGround(plan);
+  return leg;
+}
+
+// The lowest point of the foot's sole as the pose stands (the sole moved rigidly by its joint).
+float soleBottom(const PoseBuilder& b, const Leg& leg) {
+  const glm::mat4 m = b.globals()[std::size_t(leg.foot)] * glm::inverse(b.rig.joints[std::size_t(leg.foot)].rest);
+  float lo = 1e30f;
+  for (const glm::vec3& p : *leg.sole) lo = std::min(lo, (m * glm::vec4(p, 1)).y);
+  return lo;
+}
+
+// The longest the leg's hip-to-ankle distance may be: kStraightest of its two segments, or its rest's.
+float legReach(const Rig& rig, const Leg& leg) {
+  const RigJoint &u = rig.joints[std::size_t(leg.upper)], &m = rig.joints[std::size_t(leg.middle)],
+                 &f = rig.joints[std::size_t(leg.foot)];
+  const float full = glm::length(m.head - u.head) + glm::length(f.head - m.head);
+  return std::min(0.999f * full, std::max(glm::length(f.head - u.head), kStraightest * full));
+}
+
+// The knee (elbow) bent and the thigh (upper arm) turned so the foot joint's head reaches
+// `wanted`; a point further than the leg reaches is raised until it is in reach (kept where it is
+// fore and aft and sideways: the foot stays where the step puts it, the ground comes up), and
+// the knee bends the way it bends at rest.
+void reach(PoseBuilder& b, const Leg& leg, const glm::vec3& wanted) {
+  std::vector<glm::mat4> g = b.globals();
+  const glm::vec3 h = headOf(g, leg.upper), k = headOf(g, leg.middle), a = headOf(g, leg.foot);
+  const float upper = glm::length(k - h), lower = glm::length(a - k), most = legReach(b.rig, leg);
+  glm::vec3 target = wanted;
+  const float across = glm::length(glm::vec2(target.x - h.x, target.z - h.z));
+  if (glm::length(target - h) > most && across < most) target.y = std::max(target.y, h.y - std::sqrt(most * most - across * across));
+  const float d = std::clamp(glm::length(target - h), std::abs(upper - lower) + 0.1f * lower, most);
+  glm::vec3 axis = glm::cross(k - h, a - k);
+  if (glm::length(axis) < std::sin(glm::radians(kStraightDegrees)) * upper * lower) axis = leg.fore ? -kAcross : kAcross;
+  axis = glm::normalize(axis);
+  const float now = std::acos(std::clamp(glm::dot(glm::normalize(h - k), glm::normalize(a - k)), -1.0f, 1.0f));
+  const float want = std::acos(std::clamp((upper * upper + lower * lower - d * d) / (2 * upper * lower), -1.0f, 1.0f));
+  b.turnWorld(leg.middle, glm::angleAxis(now - want, axis));
+  g = b.globals();
+  b.turnWorld(leg.upper, glm::rotation(glm::normalize(headOf(g, leg.foot) - h), glm::normalize(target - h)));
+}
+
+// The foot turned to its rest orientation, then `toesUp` degrees about the creature's left.
+void orientFoot(PoseBuilder& b, const Leg& leg, float toesUp) {
+  const glm::quat rest = glm::quat_cast(glm::mat3(b.rig.joints[std::size_t(leg.foot)].rest));
+  const glm::quat want = glm::angleAxis(glm::radians(-toesUp), kAcross) * rest;
+  b.turnWorld(leg.foot, glm::normalize(want * glm::inverse(b.posedRotation(leg.foot))));
+}
+
+// The leg set down by `s`, its sole's lowest point at `ground` + the step's lift.
+void step(PoseBuilder& b, const Leg& leg, const Step& s, float ground) {
+  glm::vec3 target = b.rig.joints[std::size_t(leg.foot)].head + glm::vec3(0, 0, s.forward * leg.length);
+  for (int round = 0; round < kPlantRounds; ++round) {
+    reach(b, leg, target);
+    orientFoot(b, leg, s.toesUp);
+    target.y += ground + s.lift * leg.length - soleBottom(b, leg);
+  }
+}
+
+// The lowest the leg's sole can be set down by `s` (as far down as legReach lets it).
+float lowestStep(const PoseBuilder& b, const Leg& leg, const Step& s) {
+  PoseBuilder trial = b;
+  const glm::vec3 target = b.rig.joints[std::size_t(leg.foot)].head + glm::vec3(0, -2 * leg.length, s.forward * leg.length);
+  reach(trial, leg, target);
+  orientFoot(trial, leg, s.toesUp);
+  return soleBottom(trial, leg);
+}
+
+struct LegStep {
+  Side side;
+  bool fore;
+  Step step;
+};
+
+// Each leg of `steps` set down as it says, on one ground (returned): the rest ground, or higher
+// where a planted leg cannot reach down to it. Legs the creature lacks (or whose foot has no sole)
+// are skipped.
+float stepLegs(PoseBuilder& b, const Rig& rig, const BodyPlan& plan, const std::vector<LegStep>& steps) {
+  float ground = restGround(plan);
+  for (const LegStep& s : steps)
+    if (const Leg leg = legOf(rig, plan, s.side, s.fore); leg.ok() && s.step.lift == 0)
+      ground = std::max(ground, lowestStep(b, leg, s.step));
+  for (const LegStep& s : steps)
+    if (const Leg leg = legOf(rig, plan, s.side, s.fore); leg.ok()) step(b, leg, s.step, ground);
+  return ground;
+}
+
+float segmentDistance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
+  const glm::vec3 ab = b - a;
+  const float t = std::clamp(glm::dot(p - a, ab) / std::max(glm::dot(ab, ab), 1e-12f), 0.0f, 1.0f);
+  return glm::length(p - a - t * ab);
+}
+
+// The lowest point of the tail's skin as the pose stands, each vertex carried by the tail joint
+// it is nearest at rest.
+float tailBottom(const PoseBuilder& b, const BodyPlan& plan, const std::vector<int>& joints) {
+  const std::vector<glm::mat4> g = b.globals();
+  float lo = 1e30f;
+  for (const glm::vec3& p : plan.tail) {
+    int best = joints.front();
+    float nearest = 1e30f;
+    for (int j : joints) {
+      const RigJoint& r = b.rig.joints[std::size_t(j)];
+      if (const float d = segmentDistance(p, r.head, r.tail); d < nearest) nearest = d, best = j;
+    }
+    lo = std::min(lo, (g[std::size_t(best)] * glm::inverse(b.rig.joints[std::size_t(best)].rest) * glm::vec4(p, 1)).y);
+  }
+  return lo;
+}
+
+// The tail curled up in kTailLiftStep steps (up to kTailLiftMost degrees along it) until its skin
+// is kTailClearance of the legs' length above `ground`: a rearing body swings its tail down
+// about the hips, and a tail on the ground would be what the picture stands on.
+void liftTailClear(PoseBuilder& b, const Rig& rig, const BodyPlan& plan, float ground, float legLength) {
+  const std::vector<int> joints = jointsOf(rig, Slot::Tail);
+  if (joints.empty() || plan.tail.empty()) return;
+  for (float lifted = 0; lifted < kTailLiftMost && tailBottom(b, plan, joints) < ground + kTailClearance * legLength;
+       lifted += kTailLiftStep)
+    swingAlong(b, rig, Slot::Tail, -kTailLiftStep);
+}
+
 void humanHalfGait(PoseBuilder& b, const Rig& rig, bool run) {
-  swingWaist(b, rig, run ? -kTorsoRunLean : 0);
+  swingWaist(b, rig, run ? -kTorsoRunLean : -kTorsoWalkLean);
   twistAlong(b, rig, Slot::Chest2, run ? kTorsoRunTwist : kTorsoWalkTwist);
   const float arm = run ? kBipedRunArm : kBipedWalkArm, elbow = run ? kBipedRunElbow : kBipedWalkElbow;
-  swingArm(b, rig, Side::Right, 3, {arm, elbow, 0});
-  swingArm(b, rig, Side::Left, 3, {-arm, elbow, 0});
+  const float out = run ? kBipedRunArmOut : kBipedArmOut;
+  swingArm(b, rig, Side::Right, 3, {arm, elbow, 0}, out);
+  swingArm(b, rig, Side::Left, 3, {-arm, elbow, 0}, out);
+}
+
+void quadrupedGait(PoseBuilder& b, const Rig& rig, const BodyPlan& plan, bool run) {
+  if (run)
+    stepLegs(b, rig, plan, {{Side::Left, true, kRunForeLead}, {Side::Right, true, kRunForeTuck},
+                            {Side::Right, false, kRunHindGather}, {Side::Left, false, kRunHindPush}});
+  else
+    stepLegs(b, rig, plan, {{Side::Left, true, kWalkForeLifted}, {Side::Right, true, kWalkForePlanted},
+                            {Side::Left, false, kWalkHindForward}, {Side::Right, false, kWalkHindBack}});
+  if (run) swingAlong(b, rig, Slot::Tail, kRunTail);
+  swingAlong(b, rig, Slot::Neck, run ? kRunNeck : kWalkNeck);
+  if (hasSecondTrunk(rig)) humanHalfGait(b, rig, run);
 }
 
 void gait(PosePreset p, PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
   const bool run = p == PosePreset::Run;
+  if (plan.quadruped) return quadrupedGait(b, rig, plan, run);
+  // The spine leans first (the legs hang from the pelvis, so they do not follow), then the feet.
+  const float lean = run ? kBipedRunLean : kBipedWalkLean;
+  swingAlong(b, rig, Slot::Abdomen, -lean / 2);
+  swingAlong(b, rig, Slot::Chest, -lean / 2);
+  swingAlong(b, rig, Slot::Neck, run ? kBipedRunNeck : kBipedWalkNeck);
+  stepLegs(b, rig, plan, {{Side::Left, false, run ? kBipedRunLead : kBipedWalkLead},
+                          {Side::Right, false, run ? kBipedRunTrail : kBipedWalkTrail}});
   const bool armsAreWings = isWingSlot(plan, Slot::LtUpperArm) || isWingSlot(plan, Slot::RtUpperArm);
-  if (plan.quadruped) {
-    swingLeg(b, rig, Side::Left, true, run ? kRunForeLead : kWalkForeLifted);
-    swingLeg(b, rig, Side::Right, true, run ? kRunForeTrail : kWalkForePlanted);
-    swingLeg(b, rig, Side::Left, false, run ? kRunHindTrail : kWalkHindPlanted);
-    swingLeg(b, rig, Side::Right, false, run ? kRunHindLead : kWalkHindLifted);
-    if (run) swingAlong(b, rig, Slot::Tail, kRunTail);
-    if (run) swingAlong(b, rig, Slot::Neck, kRunNeck);
-    if (hasSecondTrunk(rig)) humanHalfGait(b, rig, run);
-    return;
-  }
-  swingLeg(b, rig, Side::Left, false, run ? kBipedRunLead : kBipedWalkLead);
-  swingLeg(b, rig, Side::Right, false, run ? kBipedRunTrail : kBipedWalkTrail);
   if (armsAreWings) return;
   const float arm = run ? kBipedRunArm : kBipedWalkArm, elbow = run ? kBipedRunElbow : kBipedWalkElbow;
-  swingLeg(b, rig, Side::Right, true, {arm, elbow, 0});
-  swingLeg(b, rig, Side::Left, true, {-arm, elbow, 0});
+  const float out = run ? kBipedRunArmOut : kBipedArmOut;
+  swingArm(b, rig, Side::Right, 1, {arm, elbow, 0}, out);
+  swingArm(b, rig, Side::Left, 1, {-arm, elbow, 0}, out);
 }
 
-void rearUp(PoseBuilder& b, const Rig& rig) {
+void rearUp(PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
   b.swing(0, kRearPitch);  // the root: the pelvis, or the rearmost spine joint
-  for (Side side : {Side::Left, Side::Right}) b.swing(firstJoint(rig, slotOf(Region::Thigh, side)), -kRearPitch + kRearCrouch);
+  for (Side side : {Side::Left, Side::Right}) b.swing(firstJoint(rig, slotOf(Region::Thigh, side)), -kRearPitch);
+  const float ground = stepLegs(b, rig, plan, {{Side::Left, false, kRearHindStep}, {Side::Right, false, kRearHindStep}});
   swingAlong(b, rig, Slot::Tail, kRearTail);
+  liftTailClear(b, rig, plan, ground, legOf(rig, plan, Side::Left, false).length);
   swingAlong(b, rig, Slot::Neck, kRearNeck);
   swingLeg(b, rig, Side::Left, true, kRearForeLeft);
   swingLeg(b, rig, Side::Right, true, kRearForeRight);
@@ -228,23 +425,32 @@ void rearUp(PoseBuilder& b, const Rig& rig) {
 }
 
 // Where each wing segment points (left wing; x mirrored for the right), creature space, and where
-// its flat side faces. Spread: straight out and a little up, the hand swept back a touch, flat
-// side up.
-constexpr glm::vec3 kSpread[3] = {{1, 0.25f, -0.1f}, {1, 0.15f, 0}, {1, 0.05f, -0.15f}};
-constexpr glm::vec3 kSpreadFace[3] = {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}};
-// Folded: a Z-fold, the wing closed along its chord like a fan of paper: the upper arm back along
-// the body, over the flank and a little down; the forearm forward, folded back along it (the
-// elbow bent about 160 degrees); the hand back along the forearm (the wrist bent as far), its
-// digits closed together. Each segment's leading edge (forward, at rest) is turned up, so what
-// trails behind the bones (membrane, feathers) hangs down the flank, each layer folded over the
-// one before; the upper arm's only half way (up and out), since its skin is welded to the back and
-// a full roll there would twist the socket. The helper joints (joints.h) keep the elbow and the
-// wrist round.
-constexpr glm::vec3 kFolded[3] = {{0.35f, 0.6f, -1}, {0.12f, -0.05f, 1}, {0.12f, 0.02f, -1}};
-constexpr glm::vec3 kFoldedLeading[3] = {{0, 1, 0.3f}, {-0.35f, 1, 0}, {-0.35f, 1, 0}};
+// its flat side faces. Spread: a gliding bird's or bat's, not a flat board: the upper arm out and
+// up (a dihedral of about 19 degrees) and a little back, the forearm out and forward so the wrist
+// leads, the hand swept back and its tip a little down (the wing's M seen from above, its gull
+// bend from the front); each segment's flat side up, the leading edge raised a little more at the
+// root than at the tip (a wing's washout), so the three facets catch the light differently.
+constexpr glm::vec3 kSpread[3] = {{1, 0.35f, -0.15f}, {1, 0.12f, 0.3f}, {1, -0.12f, -0.45f}};
+constexpr glm::vec3 kSpreadFace[3] = {{0, 1, -0.15f}, {0, 1, -0.08f}, {0, 1, 0}};
+// Folded: a Z-fold, the wing closed along its chord like a fan of paper and laid along the flank,
+// outside the body (test_pose_presets.cpp counts its skin inside the trunk's): the upper arm out
+// from the shoulder and back, level, so the elbow stands off the flank; the forearm forward,
+// folded back along it (the elbow bent about 135 degrees) and a little in towards the body; the
+// hand back along the forearm (the wrist bent about 165), its digits closed together. Each
+// segment's leading edge (forward, at rest) is turned up and in, so what trails behind the bones
+// (membrane, feathers) hangs down the flank and out from it, each layer outside the one before:
+// the forearm's and the hand's 17 degrees out from the vertical, as a sheet hung from the upper
+// flank clears the barrel below it; the upper arm's 50 degrees, since it leaves the back near the
+// midline, where a steeper sheet would cut into the shoulder. The helper joints (joints.h) keep
+// the elbow and the wrist round.
+constexpr glm::vec3 kFolded[3] = {{1, 0.1f, -0.7f}, {-0.15f, -0.1f, 1}, {0.1f, 0, -1}};
+constexpr glm::vec3 kFoldedLeading[3] = {{-1.2f, 1, 0.3f}, {-0.3f, 1, 0}, {-0.3f, 1, 0}};
 // The closed digits fan towards the trailing edge by this much each, from the first (degrees): a
 // closed fan, not a rod, so the membrane between them keeps a little of its width.
 constexpr float kFoldedDigitFan = 4;
+// A folded wing hung further out, a step at a time, while it would reach the ground (foldWings):
+// the forearm's and the hand's up to about 66 degrees out from the vertical; kept this much of the shoulders' height clear.
+constexpr float kFoldedOutwardStep = 0.1f, kFoldedOutwardMost = 2.0f, kWingClearance = 0.08f;
 
 // The joints a hand's digit chains start from: the hand joint's children in its own part.
 std::vector<int> digitRoots(const Rig& rig, int hand) {
@@ -256,14 +462,17 @@ std::vector<int> digitRoots(const Rig& rig, int hand) {
 }
 
 // One folded wing segment (k: upper arm, forearm, hand) aimed, and a hand's digits closed.
-void foldSegment(PoseBuilder& b, const Rig& rig, Slot s, int k) {
+// `outward`: how much further out from the vertical than kFoldedLeading has them the sheets hang
+// (added to the inward x of each segment's leading edge).
+void foldSegment(PoseBuilder& b, const Rig& rig, Slot s, int k, float outward) {
   const glm::vec3 side(slotSide(s) == Side::Left ? 1.0f : -1.0f, 1, 1);
   const glm::vec3 dir = glm::normalize(kFolded[k]);
+  const glm::vec3 leading = kFoldedLeading[k] - glm::vec3(outward, 0, 0);
   // aim's flat side is the frame's +Z: the leading edge (+X) crossed with the bone (+Y).
   const int j = firstJoint(rig, s);
-  b.aim(j, dir * side, glm::cross(kFoldedLeading[k], dir) * side);
+  b.aim(j, dir * side, glm::cross(leading, dir) * side);
   if (k != 2) return;
-  const glm::vec3 lead = glm::normalize(kFoldedLeading[k] - glm::dot(kFoldedLeading[k], dir) * dir);
+  const glm::vec3 lead = glm::normalize(leading - glm::dot(leading, dir) * dir);
   const std::vector<int> digits = digitRoots(rig, j);
   for (std::size_t d = 0; d < digits.size(); ++d) {
     const float a = glm::radians(kFoldedDigitFan * float(d));
@@ -272,12 +481,63 @@ void foldSegment(PoseBuilder& b, const Rig& rig, Slot s, int k) {
   }
 }
 
+int wingSegment(Slot s) { return slotRegion(s) == Region::UpperArm ? 0 : slotRegion(s) == Region::Forearm ? 1 : 2; }
+
+// The lowest point of the wings' skin as the pose stands, each vertex carried by the wing joint
+// it is nearest at rest (`nearest`, one per vertex of plan.wingSkins in order).
+float wingBottom(const PoseBuilder& b, const BodyPlan& plan, const std::vector<int>& nearest) {
+  const std::vector<glm::mat4> g = b.globals();
+  float lo = 1e30f;
+  std::size_t n = 0;
+  for (const PartSkin& w : plan.wingSkins)
+    for (const glm::vec3& p : w.points) {
+      const int j = nearest[n++];
+      lo = std::min(lo, (g[std::size_t(j)] * glm::inverse(b.rig.joints[std::size_t(j)].rest) * glm::vec4(p, 1)).y);
+    }
+  return lo;
+}
+
+std::vector<int> nearestWingJoints(const Rig& rig, const BodyPlan& plan) {
+  std::vector<int> joints, out;
+  for (std::size_t j = 0; j < rig.joints.size(); ++j)
+    if (!rig.joints[j].helper() && isWingSlot(plan, rig.joints[j].slot)) joints.push_back(int(j));
+  for (const PartSkin& w : plan.wingSkins)
+    for (const glm::vec3& p : w.points) {
+      int best = joints.empty() ? 0 : joints.front();
+      float d = 1e30f;
+      for (int j : joints)
+        if (const float e = segmentDistance(p, rig.joints[std::size_t(j)].head, rig.joints[std::size_t(j)].tail); e < d) d = e, best = j;
+      out.push_back(best);
+    }
+  return out;
+}
+
+// Folded wings, their sheets hung further out from the flank (kFoldedOutwardStep at a time, up to
+// kFoldedOutwardMost) while they would reach below the ground the feet stand on plus
+// kWingClearance of the shoulders' height: a bat's long membrane on a crocodile's low body
+// is laid out over the ground rather than through it.
+void foldWings(PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
+  const std::vector<int> nearest = nearestWingJoints(rig, plan);
+  float ground = restGround(plan);
+  for (const PartSkin& sole : plan.soles)
+    if (const int foot = firstJoint(rig, sole.slot); foot >= 0) {
+      Leg leg;
+      leg.foot = foot, leg.sole = &sole.points;
+      ground = std::min(ground, soleBottom(b, leg));
+    }
+  const float shoulder = plan.wings.empty() ? 0.0f : rig.joints[std::size_t(firstJoint(rig, plan.wings.front()))].head.y - ground;
+  for (float outward = 0;; outward += kFoldedOutwardStep) {
+    for (Slot s : plan.wings) foldSegment(b, rig, s, wingSegment(s), outward);
+    if (outward >= kFoldedOutwardMost || wingBottom(b, plan, nearest) >= ground + kWingClearance * shoulder) return;
+  }
+}
+
 void wings(PosePreset p, PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
+  if (p == PosePreset::WingsFolded) return foldWings(b, rig, plan);
   for (Slot s : plan.wings) {
-    const int k = slotRegion(s) == Region::UpperArm ? 0 : slotRegion(s) == Region::Forearm ? 1 : 2;
+    const int k = wingSegment(s);
     const glm::vec3 side(slotSide(s) == Side::Left ? 1.0f : -1.0f, 1, 1);
-    if (p == PosePreset::WingsFolded) foldSegment(b, rig, s, k);
-    else b.aim(firstJoint(rig, s), kSpread[k] * side, kSpreadFace[k] * side);
+    b.aim(firstJoint(rig, s), kSpread[k] * side, kSpreadFace[k] * side);
   }
 }
 
@@ -319,6 +579,19 @@ BodyPlan bodyPlan(const Rig& rig, const CreatureState& state, const std::vector<
                    });
   for (Side side : {Side::Left, Side::Right})
     for (Slot s : wingSlots(rig, state, feet, side)) plan.wings.push_back(s);
+  for (Slot s : feet) {
+    const PartState* part = state.part(s);
+    if (!part) continue;
+    const Aabb box = bounds(part->skin.positions);
+    if (box.empty()) continue;
+    PartSkin sole{s, {}};
+    for (const glm::vec3& p : part->skin.positions)
+      if (p.y <= box.min.y + kSoleBand * (box.max.y - box.min.y)) sole.points.push_back(p);
+    plan.soles.push_back(std::move(sole));
+  }
+  if (const PartState* tail = state.part(Slot::Tail)) plan.tail = tail->skin.positions;
+  for (Slot s : plan.wings)
+    if (const PartState* wing = state.part(s)) plan.wingSkins.push_back({s, wing->skin.positions});
   return plan;
 }
 
@@ -349,7 +622,7 @@ Pose applyPosePreset(PosePreset p, const Rig& rig, const BodyPlan& plan, const P
     }
   }
   if (wingPose) wings(p, b, rig, plan);
-  else if (p == PosePreset::RearUp) rearUp(b, rig);
+  else if (p == PosePreset::RearUp) rearUp(b, rig, plan);
   else gait(p, b, rig, plan);
   for (std::size_t j = 0; j < rig.joints.size(); ++j) {
     const bool mine = isWingSlot(plan, rig.joints[j].slot) == wingPose;

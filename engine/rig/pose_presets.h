@@ -3,12 +3,23 @@
 // whatever creature has those chains.
 //
 // Body plan, from the rig and the creature's feet (engine/creature/stand.h creatureFeet):
-//   quadruped  a manus is a foot: walk lifts the left fore and the right hind leg forward, the
-//              other two trail back planted; run is a gallop's reach (forelegs forward, hind legs
-//              back, tail up); rear up pitches the body up 40 degrees about the hips, the hind legs
-//              turned back under it, the forelegs folded, the neck bowed.
-//   biped      thighs and no forefoot: walk swings the left leg forward and the right back, the
-//              arms the other way; run swings them further with the knees and elbows bent.
+//   quadruped  a manus is a foot: walk is a walk's diagonal footfall, the left fore lifted (its
+//              wrist flexed, the foot hanging back a little above the ground), the other three
+//              planted flat (the left hind forward, the right fore under the shoulder, the right
+//              hind back), the head a little down; run is a gallop's stride, extended and gathered
+//              (the leading foreleg reaching forward, the other folded under the chest, one hind leg
+//              gathered under the belly, the other pushing off behind, tail up); rear up pitches
+//              the body up 40 degrees about the hips, the hind feet planted under it, the forelegs
+//              folded, the neck bowed.
+//   biped      thighs and no forefoot: walk is a step's contact, the body leaning a little
+//              forward, the left heel down ahead and the right toes down behind, both feet on the
+//              ground, the arms swung the other way, held out from the hips and bent at the
+//              elbow; run leans further, the left knee driven up, the right foot pushing off
+//              behind, the elbows bent.
+// Planted feet are placed, not swung: the thigh (upper arm) and the knee (elbow) are solved so the
+// foot, kept flat (or tipped as the step has it), meets the ground where the step puts it; when a
+// leg cannot reach that far down the ground comes up to it (a pose has no translation: pictures
+// stand the creature on its lowest point, render/ground.h).
 //   wings      the extra forelimb pair (wings on the back), else forelimbs that are no feet and
 //              whose hand is longer than their forearm (a bird's or a bat's): spread aims each
 //              wing straight out to its side, a little up, flat side up; folded sweeps each wing
@@ -38,11 +49,21 @@ std::string_view posePresetName(PosePreset p);   // "walk", "run", "rear-up", "w
 std::string_view posePresetLabel(PosePreset p);  // "Walk", "Run", "Rear up", "Wings spread", "Wings folded"
 std::optional<PosePreset> posePresetFromName(std::string_view name);
 
+// Some of a part's rest skin, creature space: where a pose puts it is estimated by moving each
+// point rigidly with a joint (a foot's sole with the foot's, a wing's with its nearest).
+struct PartSkin {
+  Slot slot = Slot::LtPes;
+  std::vector<glm::vec3> points;
+};
+
 // What the creature has that the poses move.
 struct BodyPlan {
   bool legs = false;       // a left and a right thigh
   bool quadruped = false;  // and a manus among its feet
   std::vector<Slot> wings; // upper arm, forearm, manus of the left then the right wing (absent ones skipped)
+  std::vector<PartSkin> soles;  // each foot's skin near its bottom (the feet bodyPlan was given, in their order)
+  std::vector<glm::vec3> tail;  // the tail's rest skin (rear up lifts it clear of the ground), empty without one
+  std::vector<PartSkin> wingSkins;  // each wing slot's rest skin (folded wings are kept off the ground)
 };
 BodyPlan bodyPlan(const Rig& rig, const CreatureState& state, const std::vector<Slot>& feet);
 

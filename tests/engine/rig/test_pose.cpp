@@ -151,7 +151,7 @@ TEST_CASE("pose presets: offered by body plan", "[rig][pose]") {
   for (PosePreset p : kAllPosePresets) CHECK(posePresetFromName(posePresetName(p)) == p);
 }
 
-TEST_CASE("pose presets: a quadruped's walk lifts a fore and a hind foot on opposite sides", "[rig][pose]") {
+TEST_CASE("pose presets: a quadruped's walk lifts the left forefoot, the other three stay down", "[rig][pose]") {
   const Example& e = example("long_necked_dog");
   const Pose walk = applyPosePreset(PosePreset::Walk, e.rig.rig, e.plan, {});
   REQUIRE(!walk.empty());
@@ -159,11 +159,13 @@ TEST_CASE("pose presets: a quadruped's walk lifts a fore and a hind foot on oppo
   REQUIRE(p.ok());
   const float lift = 0.02f;  // metres: a paw clearly off the ground
   CHECK(lowestOf(*p.state, Slot::LtManus) - lowestOf(*e.state, Slot::LtManus) > lift);
-  CHECK(lowestOf(*p.state, Slot::RtPes) - lowestOf(*e.state, Slot::RtPes) > lift);
-  CHECK(std::abs(lowestOf(*p.state, Slot::RtManus) - lowestOf(*e.state, Slot::RtManus)) < lift);
-  CHECK(std::abs(lowestOf(*p.state, Slot::LtPes) - lowestOf(*e.state, Slot::LtPes)) < lift);
-  // The head and the chest stay where they were.
-  CHECK(p.state->part(Slot::Head)->skin.positions == e.state->part(Slot::Head)->skin.positions);
+  for (Slot s : {Slot::RtManus, Slot::LtPes, Slot::RtPes}) {
+    INFO(slotName(s));
+    CHECK(std::abs(lowestOf(*p.state, s) - lowestOf(*e.state, s)) < lift);
+  }
+  // The tail stays where it was; the head comes a little down.
+  CHECK(p.state->part(Slot::Tail)->skin.positions == e.state->part(Slot::Tail)->skin.positions);
+  CHECK(lowestOf(*p.state, Slot::Head) < lowestOf(*e.state, Slot::Head) - 0.01f);
 }
 
 TEST_CASE("pose presets: rear up lifts the forefeet; wings spread reach further out than folded", "[rig][pose]") {

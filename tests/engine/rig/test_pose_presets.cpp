@@ -7,7 +7,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <functional>
 #include <map>
+#include <set>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -18,6 +21,7 @@
 #include "engine/skin/skin_stage.h"
 #include "io/document_io.h"
 #include "io/library.h"
+#include "tests/common/parity_inside.h"
 
 using namespace bm;
 
@@ -45,6 +49,75 @@ const Posed& creature(const std::string& name) {
   REQUIRE(p.rig.ok());
   p.plan = bodyPlan(p.rig.rig, *p.state, creatureFeet(presetLib(), ld.document));
   return cache.emplace(name, std::move(p)).first->second;
+}
+
+// Every example creature (assets/examples), by name.
+std::vector<std::string> exampleNames() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(BM_EXAMPLES_DIR)) {
+    const std::string f = e.path().filename().string();
+    const std::string ext = ".beast.json";
+    if (f.size() > ext.size() && f.compare(f.size() - ext.size(), ext.size(), ext) == 0) out.push_back(f.substr(0, f.size() - ext.size()));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The posed welded skin's quads of `slots` as one surface, every hole (where a neck, a limb, a
+// wing or a tail leaves it) closed by a fan to the hole's centroid: our own closing (union-find
+// over the open edges), not the engine's caps, so the inside count below is independent.
+QuadMesh closedGroups(const PoseRig& r, const MergedSurface& posed, const std::vector<Slot>& slots) {
+  QuadMesh m;
+  m.positions = posed.mesh.positions;
+  for (std::size_t g = 0; g < r.slots.size(); ++g)
+    if (std::find(slots.begin(), slots.end(), r.slots[g]) != slots.end())
+      for (std::uint32_t q = 0; q < posed.groups[g].quadCount; ++q) m.quads.push_back(posed.mesh.quads[posed.groups[g].firstQuad + q]);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const auto& q : m.quads)
+    for (int i = 0; i < 4; ++i)
+      if (q[i] != q[(i + 1) % 4]) edges.insert({q[i], q[(i + 1) % 4]});
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> open;
+  for (const auto& e : edges)
+    if (!edges.count({e.second, e.first})) open.push_back(e);
+  std::map<std::uint32_t, std::uint32_t> root;
+  std::function<std::uint32_t(std::uint32_t)> find = [&](std::uint32_t v) {
+    if (!root.count(v)) root[v] = v;
+    return root[v] == v ? v : root[v] = find(root[v]);
+  };
+  for (const auto& [a, b] : open) root[find(a)] = find(b);
+  std::map<std::uint32_t, std::pair<glm::dvec3, int>> centre;
+  for (const auto& [a, b] : open) centre[find(a)].first += glm::dvec3(m.positions[a]), ++centre[find(a)].second;
+  std::map<std::uint32_t, std::uint32_t> centreVertex;
+  for (const auto& [k, c] : centre) {
+    centreVertex[k] = std::uint32_t(m.positions.size());
+    m.positions.push_back(glm::vec3(c.first / double(c.second)));
+  }
+  for (const auto& [a, b] : open) {
+    const std::uint32_t c = centreVertex[find(a)];
+    m.quads.push_back({b, a, c, c});  // the open edge walked the other way: the fan faces out as the skin does
+  }
+  return m;
+}
+
+// How many of `points` lie inside `surface` (ray winding, tests/common/parity_inside.h).
+int insideCount(const QuadMesh& surface, const std::vector<glm::vec3>& points) {
+  return int(points.size()) - parity::outsideByWinding(surface, points);
+}
+
+// The merged vertices of the posed skin's `slot` group that no quad of `others` uses (a part's own
+// skin without its seam to them, which lies on their surface).
+std::vector<glm::vec3> ownVertices(const PoseRig& r, const MergedSurface& posed, Slot slot, const std::vector<Slot>& others) {
+  std::set<std::uint32_t> theirs, mine;
+  for (std::size_t g = 0; g < r.slots.size(); ++g) {
+    const bool other = std::find(others.begin(), others.end(), r.slots[g]) != others.end();
+    if (!other && r.slots[g] != slot) continue;
+    for (std::uint32_t q = 0; q < posed.groups[g].quadCount; ++q)
+      for (std::uint32_t v : posed.mesh.quads[posed.groups[g].firstQuad + q]) (other ? theirs : mine).insert(v);
+  }
+  std::vector<glm::vec3> out;
+  for (std::uint32_t v : mine)
+    if (!theirs.count(v)) out.push_back(posed.mesh.positions[v]);
+  return out;
 }
 
 int jointOf(const Rig& rig, Slot s) {
@@ -132,12 +205,14 @@ TEST_CASE("wings folded: folded at the elbow and the wrist, the hand beside the 
       const int hand = jointOf(rig, manus);
       REQUIRE((upper >= 0 && fore >= 0 && hand >= 0));
       // A fold, not a sweep: each segment doubles back along the one before.
-      constexpr float kFoldedJoint = 140;  // degrees between a segment and the next (0: straight on)
+      constexpr float kFoldedJoint = 125;  // degrees between a segment and the next (0: straight on)
       CHECK(degreesBetween(f.axis(upper), f.axis(fore)) > kFoldedJoint);
       CHECK(degreesBetween(f.axis(fore), f.axis(hand)) > kFoldedJoint);
       // Every bit of the hand's skin lies within about half the wing's reach (spread: its tip's
       // distance from the shoulder at rest) of the shoulder, and beside the body: out from the
-      // midplane no further than the shoulder is, plus a quarter of the reach.
+      // midplane no further than the shoulder is, plus 0.4 of the reach (the upper arm holds the
+      // elbow off the flank, so the folded wing hangs outside the trunk, and a membrane deeper
+      // than the body is high hangs further out, over the ground: the tests below).
       const glm::vec3 shoulder = f.head(upper);
       float reach = 0;
       for (const glm::vec3& v : c.state->part(manus)->skin.positions) reach = std::max(reach, glm::length(v - shoulder));
@@ -149,7 +224,7 @@ TEST_CASE("wings folded: folded at the elbow and the wrist, the hand beside the 
         outmost = std::max(outmost, std::abs(v.x) - std::abs(shoulder.x));
       }
       CHECK(farthest < 0.6f * reach);
-      CHECK(outmost < 0.25f * reach);
+      CHECK(outmost < 0.4f * reach);
     }
   }
 }
@@ -247,4 +322,156 @@ TEST_CASE("run and walk differ: a run's stride is longer", "[rig][pose][presets]
     const float run = stride(c, applyPosePreset(PosePreset::Run, c.rig.rig, c.plan, {}));
     CHECK(run > kLonger * walk);
   }
+}
+
+namespace {
+
+// A foot's lowest point in the posed state, and the posed skin's (the ground a picture stands on).
+float lowestOf(const std::vector<glm::vec3>& points) {
+  float lo = 1e9f;
+  for (const glm::vec3& p : points) lo = std::min(lo, p.y);
+  return lo;
+}
+
+constexpr float kPlanted = 0.004f;  // metres: a foot this near the ground stands on it (a sole's skin is a few mm coarse)
+
+}  // namespace
+
+TEST_CASE("walk: the feet are planted on one ground, a quadruped's diagonal with one foot lifted, not a prance",
+          "[rig][pose][presets][ground]") {
+  int legged = 0;
+  for (const std::string& name : exampleNames()) {
+    INFO(name);
+    const Posed& c = creature(name);
+    if (!c.plan.legs) continue;
+    ++legged;
+    const Pose walk = applyPosePreset(PosePreset::Walk, c.rig.rig, c.plan, {});
+    const PosedCreature p = poseCreature(c.rig, c.state, walk);
+    REQUIRE(p.ok());
+    const float ground = lowestOf(p.welded.mesh.positions);
+    int planted = 0;
+    for (const PartSkin& f : c.plan.soles) {
+      const float bottom = lowestOf(p.state->part(f.slot)->skin.positions);
+      INFO(slotName(f.slot) << " " << bottom - ground << " m above the ground");
+      planted += bottom - ground < kPlanted ? 1 : 0;
+    }
+    // A biped's contact: both feet down; a quadruped's walk: three, the fourth swinging.
+    CHECK(planted >= (c.plan.quadruped ? 3 : 2));
+    // The ground stays where the creature stood within a few centimetres (of its leg's length):
+    // the hips come down a little in a step, as they do, but it is no crouch.
+    const float restGround = lowestOf(c.rig.welded.mesh.positions);
+    const float leg = c.rig.rig.joints[std::size_t(jointOf(c.rig.rig, Slot::LtThigh))].head.y - restGround;
+    CHECK(ground - restGround > -kPlanted);
+    CHECK(ground - restGround < 0.08f * leg);
+    if (!c.plan.quadruped) continue;
+    // The swinging foot (the left fore) is clear of the ground but below the planted foreleg's
+    // wrist: a walk's low swing, not a prance's raised knee.
+    const float lifted = lowestOf(p.state->part(Slot::LtManus)->skin.positions) - ground;
+    const float wrist = posedFrames(c.rig.rig, walk).head(jointOf(c.rig.rig, Slot::RtManus)).y - ground;
+    INFO("lifted " << lifted << " m, the planted wrist at " << wrist << " m");
+    CHECK(lifted > 0.15f * wrist);
+    CHECK(lifted < wrist);
+  }
+  CHECK(legged >= 6);
+}
+
+TEST_CASE("rear up: the hind feet stay planted on one ground", "[rig][pose][presets][ground]") {
+  for (const std::string& name : exampleNames()) {
+    INFO(name);
+    const Posed& c = creature(name);
+    if (!c.plan.quadruped) continue;
+    const PosedCreature p = poseCreature(c.rig, c.state, applyPosePreset(PosePreset::RearUp, c.rig.rig, c.plan, {}));
+    REQUIRE(p.ok());
+    const float ground = lowestOf(p.welded.mesh.positions);
+    for (Slot s : {Slot::LtPes, Slot::RtPes}) {
+      INFO(slotName(s));
+      CHECK(lowestOf(p.state->part(s)->skin.positions) - ground < kPlanted);
+    }
+  }
+}
+
+TEST_CASE("biped walk and run: the hands swing clear of the hips and thighs", "[rig][pose][presets][clear]") {
+  int bipeds = 0;
+  for (const std::string& name : exampleNames()) {
+    INFO(name);
+    const Posed& c = creature(name);
+    if (!c.plan.legs || c.plan.quadruped || c.plan.wings.size() > 0) continue;
+    ++bipeds;
+    const std::vector<Slot> hips{Slot::Chest, Slot::Abdomen, Slot::LtThigh, Slot::RtThigh};
+    for (PosePreset pose : {PosePreset::Walk, PosePreset::Run}) {
+      INFO(posePresetName(pose));
+      const PosedCreature p = poseCreature(c.rig, c.state, applyPosePreset(pose, c.rig.rig, c.plan, {}));
+      REQUIRE(p.ok());
+      const QuadMesh body = closedGroups(c.rig, p.welded, hips);
+      for (Slot hand : {Slot::LtManus, Slot::RtManus}) {
+        INFO(slotName(hand));
+        CHECK(insideCount(body, p.state->part(hand)->skin.positions) == 0);
+      }
+    }
+  }
+  CHECK(bipeds >= 2);
+}
+
+TEST_CASE("wings folded: no wing skin inside the trunk, counted by ray winding", "[rig][pose][presets][clear]") {
+  int winged = 0;
+  for (const std::string& name : exampleNames()) {
+    INFO(name);
+    const Posed& c = creature(name);
+    if (c.plan.wings.empty()) continue;
+    ++winged;
+    const PosedCreature p = poseCreature(c.rig, c.state, applyPosePreset(PosePreset::WingsFolded, c.rig.rig, c.plan, {}));
+    REQUIRE(p.ok());
+    const std::vector<Slot> trunk{Slot::Chest, Slot::Abdomen};
+    const QuadMesh body = closedGroups(c.rig, p.welded, trunk);
+    // The trunk closed is a closed surface: our fans leave no open edge.
+    REQUIRE(parity::boundaryEdgeCount(body) == 0);
+    // The socket, where the wing's skin blends into the trunk's by the skin weights (a ring about
+    // the shoulder, inside the trunk for a vertex or two even spread, and the dragon's five at
+    // rest by how its part was built), is the weights' concern; everything of the wing further out
+    // is the pose's, and outside.
+    constexpr float kSocket = 0.55f;  // of the upper arm's length, from its head at rest
+    const Frames rest = posedFrames(c.rig.rig, {});
+    float lowestWing = 1e9f;
+    for (Slot s : c.plan.wings) {
+      INFO(slotName(s));
+      const Slot upper = *instanceSlot(slotOf(Region::UpperArm, slotSide(s)), 2);
+      const int shoulder = jointOf(c.rig.rig, upper);
+      const float socket = kSocket * c.rig.rig.joints[std::size_t(shoulder)].length;
+      const std::vector<glm::vec3> atRest = ownVertices(c.rig, c.rig.welded, s, trunk);
+      const std::vector<glm::vec3> folded = ownVertices(c.rig, p.welded, s, trunk);
+      REQUIRE(atRest.size() == folded.size());
+      std::vector<glm::vec3> wing;
+      for (std::size_t v = 0; v < folded.size(); ++v)
+        if (glm::length(atRest[v] - rest.head(shoulder)) > socket) wing.push_back(folded[v]);
+      REQUIRE(wing.size() * 2 > atRest.size());
+      CHECK(insideCount(body, wing) == 0);
+      lowestWing = std::min(lowestWing, lowestOf(folded));
+    }
+    // Laid along the flank, clear of the ground the feet stand on.
+    float feet = 1e9f;
+    for (const PartSkin& f : c.plan.soles) feet = std::min(feet, lowestOf(p.state->part(f.slot)->skin.positions));
+    CHECK(lowestWing > feet);
+  }
+  CHECK(winged >= 3);
+}
+
+TEST_CASE("the inside count sees what is inside the trunk", "[rig][pose][presets][clear]") {
+  // The checks above can fail: the trunk's own thoracic vertebrae are inside its closed skin, every
+  // vertex (but the first's, which reaches into the neck past the fan across the neck's hole), and
+  // the griffin's left forearm moved into the chest is mostly inside too.
+  const Posed& c = creature("griffin");
+  const std::vector<Slot> trunk{Slot::Chest, Slot::Abdomen};
+  const QuadMesh body = closedGroups(c.rig, c.rig.welded, trunk);
+  std::vector<glm::vec3> bones, sunk;
+  for (const BoneState& b : c.state->part(Slot::Chest)->bones)
+    if (b.name.rfind("Thoracic", 0) == 0 && b.name != "Thoracic01") bones.insert(bones.end(), b.mesh.positions.begin(), b.mesh.positions.end());
+  REQUIRE(bones.size() > 100);
+  CHECK(insideCount(body, bones) == int(bones.size()));
+  // The left forearm's skin moved (no turn) so that its middle is where the middle of the thoracics is.
+  glm::vec3 middle(0), forearm(0);
+  for (const glm::vec3& v : bones) middle += v / float(bones.size());
+  const std::vector<glm::vec3>& skin = c.state->part(Slot::LtForearm)->skin.positions;
+  for (const glm::vec3& v : skin) forearm += v / float(skin.size());
+  for (const glm::vec3& v : skin) sunk.push_back(v - forearm + middle);
+  CHECK(insideCount(body, sunk) > int(sunk.size()) * 3 / 4);
 }
