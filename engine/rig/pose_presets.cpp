@@ -128,18 +128,18 @@ constexpr float kWalkNeck = -8;  // the head a little down, as a walking animal 
 // the ground; the other folded under the chest, its foot tucked back; the right hind gathered
 // under the belly, its hock flexed; the left hind pushing off behind, its toe on the ground. The
 // tail up (negative: a backward-pointing tail's tip rises), the neck stretched a little lower.
-constexpr Step kRunForeLead{0.5f, 0.08f, 15}, kRunForeTuck{-0.08f, 0.32f, -115};
+constexpr Step kRunForeLead{0.4f, 0.12f, 0}, kRunForeTuck{-0.08f, 0.32f, -115};
 constexpr Step kRunHindGather{0.3f, 0.22f, -35}, kRunHindPush{-0.5f, 0, -40};
 constexpr float kRunTail = -15, kRunNeck = -10;
 // A biped's walk at the step's contact: the leading heel down ahead, the toes up; the trailing
 // foot behind on its toes; the spine leaning forward, the neck a little forward; the arms swung
 // against the legs, held out from the hips and bent at the elbow.
 constexpr Step kBipedWalkLead{0.22f, 0, 15}, kBipedWalkTrail{-0.22f, 0, -18};
-constexpr float kBipedWalkLean = 7, kBipedWalkNeck = -6;
+constexpr float kBipedWalkLean = 10, kBipedWalkNeck = -6;
 // A biped's run (the drive): the leading knee up in front, the foot under it; the trailing leg
 // pushing off behind on its toes; the spine leaning well forward, the elbows bent square.
 constexpr Step kBipedRunLead{0.28f, 0.3f, -10}, kBipedRunTrail{-0.45f, 0, -35};
-constexpr float kBipedRunLean = 14, kBipedRunNeck = -8;
+constexpr float kBipedRunLean = 18, kBipedRunNeck = -8;
 constexpr float kBipedWalkArm = 20, kBipedWalkElbow = 25, kBipedRunArm = 38, kBipedRunElbow = 80;
 // Degrees each arm is held out from the body (about the forward axis): so a swinging hand passes
 // beside the hip, not through it (test_pose_presets.cpp).
@@ -444,7 +444,7 @@ constexpr glm::vec3 kSpreadFace[3] = {{0, 1, -0.15f}, {0, 1, -0.08f}, {0, 1, 0}}
 // midline, where a steeper sheet would cut into the shoulder. The helper joints (joints.h) keep
 // the elbow and the wrist round.
 constexpr glm::vec3 kFolded[3] = {{1, 0.1f, -0.7f}, {-0.15f, -0.1f, 1}, {0.1f, 0, -1}};
-constexpr glm::vec3 kFoldedLeading[3] = {{-1.2f, 1, 0.3f}, {-0.3f, 1, 0}, {-0.3f, 1, 0}};
+constexpr glm::vec3 kFoldedLeading[3] = {{-1.2f, 1, 0.3f}, {-0.2f, 1, 0}, {-0.2f, 1, 0}};
 // The closed digits fan towards the trailing edge by this much each, from the first (degrees): a
 // closed fan, not a rod, so the membrane between them keeps a little of its width.
 constexpr float kFoldedDigitFan = 4;
