@@ -9,22 +9,26 @@
 //              hind back), the head a little down; run is a gallop's stride, extended and gathered
 //              (the leading foreleg reaching forward, the other folded under the chest, one hind leg
 //              gathered under the belly, the other pushing off behind, tail up); rear up pitches
-//              the body up 40 degrees about the hips, the hind feet planted under it, the forelegs
-//              folded, the neck bowed.
+//              the body up 40 degrees about the hips, the hind feet planted under it, the tail
+//              curled up clear of the ground, the forelegs folded, the neck bowed.
 //   biped      thighs and no forefoot: walk is a step's contact, the body leaning a little
 //              forward, the left heel down ahead and the right toes down behind, both feet on the
 //              ground, the arms swung the other way, held out from the hips and bent at the
 //              elbow; run leans further, the left knee driven up, the right foot pushing off
 //              behind, the elbows bent.
+//   wings      the extra forelimb pair (wings on the back), else forelimbs that are no feet and
+//              whose hand is longer than their forearm (a bird's or a bat's): spread aims each
+//              wing out to its side with a dihedral, the wrist leading and the hand swept back
+//              (an M from above, a gull's bend from the front), flat side up; folded is a Z-fold
+//              laid along the flank: the upper arm out and back, the forearm forward, the hand
+//              back, what trails behind the bones hanging down and out from the flank, outside
+//              the trunk, and hung further out while it would reach below the feet's ground (a
+//              bat's membrane on a crocodile's low body).
 // Planted feet are placed, not swung: the thigh (upper arm) and the knee (elbow) are solved so the
 // foot, kept flat (or tipped as the step has it), meets the ground where the step puts it; when a
 // leg cannot reach that far down the ground comes up to it (a pose has no translation: pictures
-// stand the creature on its lowest point, render/ground.h).
-//   wings      the extra forelimb pair (wings on the back), else forelimbs that are no feet and
-//              whose hand is longer than their forearm (a bird's or a bat's): spread aims each
-//              wing straight out to its side, a little up, flat side up; folded sweeps each wing
-//              back along the body, draped over the flank (not a bird's Z-fold: at its 160-degree
-//              elbow linear blend skinning collapses the skin).
+// stand the creature on its lowest point, render/ground.h; the editor's grid stays at y = 0, so a
+// biped's feet show a few centimetres above it in a stride).
 // Necks and tails bend by sharing the angle among all their joints, so they curve.
 // Turns are about the creature's own axes (+X left, +Y up, +Z forward) at rest, made into each
 // joint's local turn through its posed frame, so they read the same on any animal's rest pose

@@ -3,7 +3,10 @@
 // wrist, its hand beside the body, and its skin keeps its girth there (the helper joints of
 // joints.h, checked against the same pose without them); a centaur's human chest stays upright
 // while its horse body rears, and its arms swing in the gaits; a run's stride is longer than a
-// walk's.
+// walk's. And, on every example that has the chain: a walk's feet planted on one ground (a
+// quadruped's three, one forefoot lifted low), a rear up's hind feet planted, a biped's hands
+// outside its hips and thighs, a folded wing's skin outside the trunk and above the ground, the
+// insides counted by ray winding on the trunk closed by our own fans (tests/common/parity_inside.h).
 #include <catch2/catch.hpp>
 
 #include <cmath>
