@@ -168,6 +168,11 @@ constexpr float kRearTorsoLean = 10;
 // usual one: a knee's foot goes back, a foreleg's elbow forward).
 constexpr int kPlantRounds = 3;
 constexpr float kStraightest = 0.985f, kStraightDegrees = 3;
+// A leg's hip-to-ankle distance is kept below kFullest of its two segments' length (a knee locked
+// dead straight has no bend direction left) and above its segments' difference plus kFoldedMost
+// of the lower one (folded flat, the solve has no room); kFarBelow (of the leg's length) is
+// a target no leg reaches, for the lowest a leg can step.
+constexpr float kFullest = 0.999f, kFoldedMost = 0.1f, kFarBelow = 2;
 
 // The joints of a part's own (parents first), helpers left out.
 std::vector<int> jointsOf(const Rig& rig, Slot s) {
@@ -265,7 +270,7 @@ float legReach(const Rig& rig, const Leg& leg) {
   const RigJoint &u = rig.joints[std::size_t(leg.upper)], &m = rig.joints[std::size_t(leg.middle)],
                  &f = rig.joints[std::size_t(leg.foot)];
   const float full = glm::length(m.head - u.head) + glm::length(f.head - m.head);
-  return std::min(0.999f * full, std::max(glm::length(f.head - u.head), kStraightest * full));
+  return std::min(kFullest * full, std::max(glm::length(f.head - u.head), kStraightest * full));
 }
 
 // The knee (elbow) bent and the thigh (upper arm) turned so the foot joint's head reaches
@@ -279,7 +284,7 @@ void reach(PoseBuilder& b, const Leg& leg, const glm::vec3& wanted) {
   glm::vec3 target = wanted;
   const float across = glm::length(glm::vec2(target.x - h.x, target.z - h.z));
   if (glm::length(target - h) > most && across < most) target.y = std::max(target.y, h.y - std::sqrt(most * most - across * across));
-  const float d = std::clamp(glm::length(target - h), std::abs(upper - lower) + 0.1f * lower, most);
+  const float d = std::clamp(glm::length(target - h), std::abs(upper - lower) + kFoldedMost * lower, most);
   glm::vec3 axis = glm::cross(k - h, a - k);
   if (glm::length(axis) < std::sin(glm::radians(kStraightDegrees)) * upper * lower) axis = leg.fore ? -kAcross : kAcross;
   axis = glm::normalize(axis);
@@ -310,7 +315,7 @@ void step(PoseBuilder& b, const Leg& leg, const Step& s, float ground) {
 // The lowest the leg's sole can be set down by `s` (as far down as legReach lets it).
 float lowestStep(const PoseBuilder& b, const Leg& leg, const Step& s) {
   PoseBuilder trial = b;
-  const glm::vec3 target = b.rig.joints[std::size_t(leg.foot)].head + glm::vec3(0, -2 * leg.length, s.forward * leg.length);
+  const glm::vec3 target = b.rig.joints[std::size_t(leg.foot)].head + glm::vec3(0, -kFarBelow * leg.length, s.forward * leg.length);
   reach(trial, leg, target);
   orientFoot(trial, leg, s.toesUp);
   return soleBottom(trial, leg);
