@@ -440,16 +440,17 @@ constexpr glm::vec3 kSpreadFace[3] = {{0, 1, -0.15f}, {0, 1, -0.08f}, {0, 1, 0}}
 // Folded: a Z-fold, the wing closed along its chord like a fan of paper and laid along the flank,
 // outside the body (test_pose_presets.cpp counts its skin inside the trunk's): the upper arm out
 // from the shoulder and back, level, so the elbow stands off the flank; the forearm forward,
-// folded back along it (the elbow bent about 135 degrees) and a little in towards the body; the
-// hand back along the forearm (the wrist bent about 165), its digits closed together. Each
+// folded back along it (the elbow bent about 150 degrees) and a little in towards the body; the
+// hand back along the forearm (the wrist bent about 170), its digits closed together. Each
 // segment's leading edge (forward, at rest) is turned up and in, so what trails behind the bones
 // (membrane, feathers) hangs down the flank and out from it, each layer outside the one before:
-// the forearm's and the hand's 17 degrees out from the vertical, as a sheet hung from the upper
-// flank clears the barrel below it; the upper arm's 50 degrees, since it leaves the back near the
-// midline, where a steeper sheet would cut into the shoulder. The helper joints (joints.h) keep
-// the elbow and the wrist round.
-constexpr glm::vec3 kFolded[3] = {{1, 0.1f, -0.7f}, {-0.15f, -0.1f, 1}, {0.1f, 0, -1}};
-constexpr glm::vec3 kFoldedLeading[3] = {{-1.2f, 1, 0.3f}, {-0.2f, 1, 0}, {-0.2f, 1, 0}};
+// the forearm's and the hand's 11 degrees out from the vertical, as a sheet hung from the upper
+// flank clears the barrel below it; the upper arm's 56 degrees, since it leaves the back near the
+// midline, where a steeper sheet would cut into the shoulder (less outward, 0.6 for the upper
+// arm's x, puts its skin into the trunk: the test fails). The helper joints (joints.h) keep the
+// elbow and the wrist round.
+constexpr glm::vec3 kFolded[3] = {{0.8f, 0, -1}, {-0.2f, -0.1f, 1}, {0.1f, 0, -1}};
+constexpr glm::vec3 kFoldedLeading[3] = {{-1.5f, 1, 0.3f}, {-0.2f, 1, 0}, {-0.2f, 1, 0}};
 // The closed digits fan towards the trailing edge by this much each, from the first (degrees): a
 // closed fan, not a rod, so the membrane between them keeps a little of its width.
 constexpr float kFoldedDigitFan = 4;
