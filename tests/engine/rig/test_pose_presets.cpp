@@ -243,9 +243,9 @@ TEST_CASE("wings folded: the skin keeps its girth round the folded elbow and wri
   const std::vector<glm::vec3> plain =
       skinPositions(c.rig.welded.mesh.positions, withoutHelpers(rig, c.rig.weights), globals, c.rig.inverseBind);
   // Linear blend skinning shrinks the skin half way round a bend of A degrees to cos(A/2) of its
-  // distance from the hinge: at this wing's folds (the elbow turned 127 degrees from its rest, the
-  // wrist 168) to 0.45 and 0.1 without a helper, 0.8 and 0.6 with one (measured: 0.54 and 0.19
-  // without, 0.85 and 0.75 with).
+  // distance from the hinge; a helper joint halves each blend's angle. At this wing's folds (the
+  // elbow bent to 152 degrees between the segments, the wrist to 172) the skin keeps, measured,
+  // 0.38 and 0.17 of its girth without helpers, 0.77 and 0.74 with them.
   constexpr float kKept = 0.7f;
   for (Slot s : {Slot::LtForearm2, Slot::LtManus2, Slot::RtForearm2, Slot::RtManus2}) {
     INFO(slotName(s));
