@@ -422,6 +422,19 @@ JointMapResult readJointMap(const fs::path& file) {
     }
     entries.emplace_back(it.key(), it.value().get<std::string>());
   }
+  if (j.contains("cuts")) {
+    if (!j["cuts"].is_object()) {
+      r.error = name + ": cuts: expected an object of slot name -> edge loops";
+      return r;
+    }
+    for (auto it = j["cuts"].begin(); it != j["cuts"].end(); ++it) {
+      if (!it.value().is_number_integer()) {
+        r.error = name + ": cuts." + it.key() + ": expected a whole number of edge loops";
+        return r;
+      }
+      r.cuts.emplace_back(it.key(), it.value().get<int>());
+    }
+  }
   r.entries = std::move(entries);
   return r;
 }

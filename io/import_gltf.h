@@ -25,9 +25,11 @@ struct ModelReadResult {
 // excepted), a primitive that is not TRIANGLES, a vertex with no weight, a non-finite number.
 ModelReadResult readSkinnedModel(const std::filesystem::path& file);
 
-// The import's mapping file (docs/formats.md "Joint mapping file"): joint name -> slot name.
+// The import's mapping file (docs/formats.md "Joint mapping file"): joint name -> slot name, and
+// the optional cut positions: slot name -> edge loops (import::ImportOptions::cuts).
 struct JointMapResult {
   std::optional<std::vector<std::pair<std::string, std::string>>> entries;
+  std::vector<std::pair<std::string, int>> cuts;
   std::string error;
 };
 JointMapResult readJointMap(const std::filesystem::path& file);

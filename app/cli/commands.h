@@ -25,5 +25,8 @@ int runEditor(const Words& args);
 // else the shipped assets/animals next to the executable or in the source tree, plus the user's
 // $XDG_DATA_HOME/beastmaster/animals when it exists.
 std::vector<std::filesystem::path> defaultLibraryDirs();
+// The user's own library, where `import` and the editor's File > Import animal write:
+// $XDG_DATA_HOME/beastmaster/animals, else ~/.local/share/beastmaster/animals (empty without HOME).
+std::filesystem::path userLibraryDir();
 
 }  // namespace bm::app

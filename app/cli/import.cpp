@@ -2,7 +2,6 @@
 // becomes a library animal (issue 16; docs/formats.md "Importing a rigged model"), written all or
 // nothing into DIR/ID (default: the user library, ~/.local/share/beastmaster/animals).
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "app/cli/commands.h"
@@ -28,12 +27,6 @@ struct Args {
   fs::path model, map, out;
   std::string id, name;
 };
-
-fs::path userLibrary() {
-  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg) return fs::path(xdg) / "beastmaster/animals";
-  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".local/share/beastmaster/animals";
-  return {};
-}
 
 // 0: parsed; otherwise the exit code (help printed, or a usage error reported).
 int parseArgs(const Words& args, Args& a) {
@@ -105,7 +98,7 @@ bool idIsFree(const std::string& id, const fs::path& out) {
 int runImport(const Words& args) {
   Args a;
   if (int rc = parseArgs(args, a); rc != 0) return rc < 0 ? 0 : rc;
-  if (a.out.empty()) a.out = userLibrary();
+  if (a.out.empty()) a.out = userLibraryDir();
   if (a.out.empty()) {
     std::fputs("beastmaster import: no user library (HOME is not set); give --out DIR\n", stderr);
     return 2;
@@ -121,6 +114,7 @@ int runImport(const Words& args) {
       return 1;
     }
     options.map = *m.entries;
+    options.cuts = m.cuts;
   }
   io::ModelReadResult read = io::readSkinnedModel(a.model);
   if (!read.model) {

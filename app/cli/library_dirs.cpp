@@ -36,13 +36,15 @@ std::vector<fs::path> defaultLibraryDirs() {
       break;
     }
   }
-  fs::path user;
-  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg)
-    user = fs::path(xdg) / "beastmaster/animals";
-  else if (const char* home = std::getenv("HOME"); home && *home)
-    user = fs::path(home) / ".local/share/beastmaster/animals";
+  const fs::path user = userLibraryDir();
   if (!user.empty() && fs::is_directory(user, ec)) dirs.push_back(user);
   return dirs;
+}
+
+fs::path userLibraryDir() {
+  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg) return fs::path(xdg) / "beastmaster/animals";
+  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".local/share/beastmaster/animals";
+  return {};
 }
 
 }  // namespace bm::app

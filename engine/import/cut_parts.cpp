@@ -547,12 +547,70 @@ SkinnedModel quadrangulated(const SkinnedModel& input, bool* subdivided) {
   return out;
 }
 
-CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping) {
+namespace {
+
+// Faces sharing an edge with each face.
+std::vector<std::vector<std::uint32_t>> faceNeighbours(std::size_t faceCount, const EdgeFaces& e) {
+  std::vector<std::vector<std::uint32_t>> adj(faceCount);
+  for (const auto& [edge, fs] : e.faces)
+    if (fs.size() == 2) adj[fs[0]].push_back(fs[1]), adj[fs[1]].push_back(fs[0]);
+  return adj;
+}
+
+// The faces of `from` that share an edge with a face of `to`: the face ring along their cut.
+std::vector<std::uint32_t> ringAlong(const std::vector<std::vector<std::uint32_t>>& adj, const std::vector<Slot>& label,
+                                     Slot from, Slot to) {
+  std::vector<std::uint32_t> ring;
+  for (std::uint32_t f = 0; f < label.size(); ++f)
+    if (label[f] == from && std::any_of(adj[f].begin(), adj[f].end(), [&](std::uint32_t g) { return label[g] == to; }))
+      ring.push_back(f);
+  return ring;
+}
+
+// How many face rings of `side` lie behind its cut with `other`, the cut's ring first: the loops
+// the cut can move into `side` and still leave it a ring. At most kMaxCutShift.
+int ringsBehind(const std::vector<std::vector<std::uint32_t>>& adj, const std::vector<Slot>& label, Slot side, Slot other) {
+  std::vector<int> ring(label.size(), -1);
+  std::vector<std::uint32_t> frontier = ringAlong(adj, label, side, other);
+  for (std::uint32_t f : frontier) ring[f] = 0;
+  int depth = 0;
+  while (!frontier.empty() && depth <= kMaxCutShift) {
+    std::vector<std::uint32_t> next;
+    for (std::uint32_t f : frontier)
+      for (std::uint32_t g : adj[f])
+        if (ring[g] < 0 && label[g] == side) ring[g] = depth + 1, next.push_back(g);
+    if (next.empty()) break;
+    frontier = std::move(next);
+    ++depth;
+  }
+  return std::min(depth, kMaxCutShift);
+}
+
+// Moves the cut between a and its distal neighbour b by `shift` edge loops: each step the face
+// ring on one side of it changes sides (+: b's ring goes to a, the cut moves towards b's end).
+void moveCut(const std::vector<std::vector<std::uint32_t>>& adj, std::vector<Slot>& label, Slot a, Slot b, int shift) {
+  const Slot from = shift > 0 ? b : a, to = shift > 0 ? a : b;
+  for (int k = 0; k < std::abs(shift); ++k)
+    for (std::uint32_t f : ringAlong(adj, label, from, to)) label[f] = to;
+}
+
+CutPreview previewOf(const SkinnedModel& m) {
+  CutPreview p;
+  p.surface.positions = m.positions;
+  for (const auto& f : m.faces)
+    if (f.size() == 4) p.surface.quads.push_back({f[0], f[1], f[2], f[3]});
+  return p;
+}
+
+}  // namespace
+
+CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping, const CutShifts& shifts) {
   CutResult r;
   bool subdivided = false;
   SkinnedModel m = quadrangulated(model, &subdivided);
   if (subdivided) r.notes.push_back("the mesh has triangles that do not pair into quads: made all quads by one Catmull-Clark step");
   const EdgeFaces e = edgeFaces(m.faces);
+  r.preview = previewOf(m);
   if (std::string p = surfaceProblem(m, e); !p.empty()) {
     r.problems.push_back(p);
     return r;
@@ -560,9 +618,26 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping) {
   const std::vector<SlotWeights> weights = slotWeights(m, mapping);
   std::vector<Slot> label = faceLabels(m, weights);
   keepOneRegionPerSlot(m, e, label);
+  const auto adj = faceNeighbours(m.faces.size(), e);
+  std::array<CutLoop, kSlotCount> moved;
   for (Slot s : allSlots())
-    if (auto prox = proximalSlot(s)) chooseCut(m, e, weights, label, *prox, s);
+    if (auto prox = proximalSlot(s)) {
+      chooseCut(m, e, weights, label, *prox, s);
+      CutLoop& c = moved[static_cast<int>(s)];
+      c.slot = s;
+      c.fewest = -ringsBehind(adj, label, *prox, s);
+      c.most = ringsBehind(adj, label, s, *prox);
+      c.shift = shifts[static_cast<int>(s)];
+      if (c.shift < c.fewest || c.shift > c.most)
+        c.problem = "the cut between " + std::string(slotName(*prox)) + " and " + std::string(slotName(s)) +
+                    " can move from " + std::to_string(c.fewest) + " to " + std::to_string(c.most) + " loops, not " +
+                    std::to_string(c.shift);
+      else moveCut(adj, label, *prox, s, c.shift);
+    }
   keepOneRegionPerSlot(m, e, label);
+  r.preview.quadSlot = label;
+  for (const CutLoop& c : moved)
+    if (!c.problem.empty()) r.problems.push_back(c.problem);
   for (const auto& [edge, fs] : e.faces)
     if (label[fs[0]] != label[fs[1]] && !areNeighbours(label[fs[0]], label[fs[1]])) {
       r.problems.push_back("the skin of " + std::string(slotName(label[fs[0]])) + " touches the skin of " +
@@ -579,11 +654,16 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping) {
     std::vector<std::uint32_t> loop = interfaceLoop(m, label, *prox, s, e, why);
     const int want = borderVertexCount(*borderKind(*prox, s));
     const std::string cut = "the cut between " + std::string(slotName(*prox)) + " and " + std::string(slotName(s));
+    const std::size_t problemsBefore = r.problems.size();
     if (!why.empty()) r.problems.push_back(cut + " " + why);
     else if (static_cast<int>(loop.size()) != want)
       r.problems.push_back(cut + " runs along " + std::to_string(loop.size()) + " vertices; a " +
                            std::string(borderKindName(*borderKind(*prox, s))) + " border has " + std::to_string(want) +
                            ": give the model an edge loop of " + std::to_string(want) + " vertices there");
+    CutLoop shown = moved[static_cast<int>(s)];
+    for (std::uint32_t v : loop) shown.loop.push_back(m.positions[v]);
+    if (shown.problem.empty() && r.problems.size() > problemsBefore) shown.problem = r.problems.back();
+    r.preview.cuts.push_back(std::move(shown));
     loops[static_cast<int>(*prox)].push_back({s, loop});
     loops[static_cast<int>(s)].push_back({*prox, loop});
   }

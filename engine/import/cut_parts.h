@@ -22,8 +22,33 @@ struct CutPart {
   std::vector<Border> borders;
 };
 
+// Where each cut lies (docs/formats.md "Moving a cut"), by the cut's distal slot (the cut between
+// the upper arm and the forearm is LtForearm's): how many edge loops from the loop the weights
+// give, + towards the slot's own end (away from the chest), - towards the chest. 0: as found.
+using CutShifts = std::array<int, kSlotCount>;
+// A cut moves at most this many loops either way: further is no longer near its joint.
+constexpr int kMaxCutShift = 12;
+
+// One cut as made, for a preview: its loop (empty when there is none), how far it was moved and
+// how far it could be ([fewest, most] loops, 0 within), and what is wrong with it ("" when fine).
+struct CutLoop {
+  Slot slot = Slot::Neck;  // the distal slot; the cut is between it and proximalSlot(slot)
+  std::vector<glm::vec3> loop;
+  int shift = 0, fewest = 0, most = 0;
+  std::string problem;
+};
+
+// The surface as it was cut (all quads), each quad's slot, and every cut: what an import window
+// draws, also when the import fails after the cut.
+struct CutPreview {
+  QuadMesh surface;
+  std::vector<Slot> quadSlot;  // per quad of `surface`; empty when the surface was refused
+  std::vector<CutLoop> cuts;
+};
+
 struct CutResult {
   std::array<std::optional<CutPart>, kSlotCount> parts;
+  CutPreview preview;
   std::vector<std::string> problems;  // nothing is usable when any
   std::vector<std::string> notes;     // what was done that the user should know
   bool ok() const { return problems.empty(); }
@@ -33,7 +58,9 @@ struct CutResult {
 // the loop the weights give, and it must have its kind's vertex count (engine/anatomy.h
 // borderVertexCount). Without Tail joints the abdomen gets its tail border as a hole of a
 // 2 x 2 quad patch at its rear.
-CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping);
+// `shifts` moves cuts by whole edge loops (a face ring at a time) after they are found; a cut moved
+// onto a loop of another vertex count is a problem like any other.
+CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping, const CutShifts& shifts = {});
 
 // The surface as quads: unchanged when it is all quads, else one Catmull-Clark step (every
 // n-gon becomes n quads), the influences of a new vertex the mean of the vertices it comes from.

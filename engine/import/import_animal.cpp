@@ -136,16 +136,55 @@ std::array<PartAsset, kSlotCount> makeParts(const CutResult& cut, builder::SlotB
 
 }  // namespace
 
+CutShifts cutShiftsFrom(const CutShiftEntries& entries, std::vector<std::string>& problems) {
+  CutShifts shifts{};
+  std::array<const std::string*, kSlotCount> givenBy{};
+  for (const auto& [name, loops] : entries) {
+    const auto s = slotFromName(name);
+    if (!s) {
+      problems.push_back("cut entry '" + name + "': not a slot name");
+      continue;
+    }
+    if (!proximalSlot(*s)) {
+      problems.push_back("cut entry '" + name + "': no cut ends at the " + name + " (cuts are named by the slot beyond them)");
+      continue;
+    }
+    for (Slot side : {*s, mirrorSlot(*s)}) {
+      const int i = static_cast<int>(side);
+      if (givenBy[i] && shifts[i] != loops) {
+        problems.push_back("cut entry '" + name + "': " + std::to_string(loops) + " loops, but '" + *givenBy[i] + "' says " +
+                           std::to_string(shifts[i]) + " (both sides move together)");
+        break;
+      }
+      shifts[i] = loops;
+      givenBy[i] = &name;
+    }
+  }
+  return shifts;
+}
+
 ImportResult importAnimal(const SkinnedModel& model, const ImportOptions& options) {
+  // The share of the work done after each stage (the bones take most of it).
+  constexpr float kMapped = 0.05f, kCut = 0.3f, kBones = 0.85f;
+  auto progress = [&](float done) {
+    if (options.progress) options.progress(done);
+  };
   ImportResult r;
   r.problems = sanityProblems(model);
   if (!r.problems.empty()) return r;
+  const CutShifts shifts = cutShiftsFrom(options.cuts, r.problems);
+  if (!r.problems.empty()) return r;
   const JointMapping map = mapJoints(model, options.map);
+  r.mapping = map;
+  progress(kMapped);
+  // Cut also when the mapping has problems: the preview shows where the mapped joints cut.
+  const CutResult cut = cutParts(model, map, shifts);
+  r.preview = cut.preview;
+  progress(kCut);
   if (!map.ok()) {
     r.problems = map.problems;
     return r;
   }
-  const CutResult cut = cutParts(model, map);
   r.notes = cut.notes;
   if (!cut.ok()) {
     r.problems = cut.problems;
@@ -153,6 +192,7 @@ ImportResult importAnimal(const SkinnedModel& model, const ImportOptions& option
   }
   const PlanCounts counts = nearestPlan(model, map, cut);
   BoneResult bones = generateBones(model, map, cut, counts);
+  progress(kBones);
   if (!bones.problems.empty()) {
     r.problems = bones.problems;
     return r;
@@ -183,6 +223,7 @@ ImportResult importAnimal(const SkinnedModel& model, const ImportOptions& option
     else
       r.notes.push_back(std::string(slotName(p.slot)) + ": " + p.problem.message);
   if (r.problems.empty()) r.animal = std::move(a);
+  progress(1.0f);
   return r;
 }
 

@@ -86,7 +86,7 @@ int rigifySpineIndex(const std::string& name) {
 void mapRigifySpine(const SkinnedModel& m, std::vector<std::optional<Slot>>& slotOf) {
   std::map<int, int> chain;  // spine index -> joint
   for (std::size_t j = 0; j < m.joints.size(); ++j)
-    if (int k = rigifySpineIndex(m.joints[j].name); k >= 0 && !slotOf[j]) chain[k] = static_cast<int>(j);
+    if (int k = rigifySpineIndex(m.joints[j].name); k >= 0) chain[k] = static_cast<int>(j);
   if (chain.size() < 3) return;
   std::vector<int> order;
   for (const auto& [k, j] : chain) order.push_back(j);
@@ -110,7 +110,9 @@ void mapRigifySpine(const SkinnedModel& m, std::vector<std::optional<Slot>>& slo
     if (i == last) s = Slot::Head;
     else if (i > shoulders) s = Slot::Neck;
     else if (i >= chestFrom) s = Slot::Chest;
-    slotOf[order[i]] = s;
+    // A joint already mapped (the mapping file, a rig's own slot) keeps its slot and its place
+    // in the chain, so mapping one spine joint moves no other.
+    if (!slotOf[order[i]]) slotOf[order[i]] = s;
   }
 }
 

@@ -327,3 +327,114 @@ TEST_CASE("a new animal is written all or nothing and never over an existing fol
 }
 
 }  // namespace bm
+
+namespace bm {
+namespace {
+
+const import::CutLoop* cutOf(const import::ImportResult& r, Slot s) {
+  for (const import::CutLoop& c : r.preview.cuts)
+    if (c.slot == s) return &c;
+  return nullptr;
+}
+
+std::size_t quadsOf(const import::ImportResult& r, Slot s) {
+  const PartAsset* p = r.animal ? r.animal->part(s) : nullptr;
+  return p ? p->skin.quads.size() : 0;
+}
+
+// How far along the limb (down, in the box creature) a part's border towards `n` lies: its mean y.
+float borderHeight(const import::ImportResult& r, Slot s, Slot n) {
+  const PartAsset* p = r.animal->part(s);
+  const Border* b = p ? p->findBorder(n) : nullptr;
+  REQUIRE(b);
+  float y = 0;
+  for (std::uint32_t v : b->loop) y += p->skin.positions[v].y;
+  return y / static_cast<float>(b->loop.size());
+}
+
+}  // namespace
+
+TEST_CASE("a cut moves by whole edge loops and a joint changes slot, from the options or the mapping file",
+          "[import][override]") {
+  testutil::TempDir tmp("bm_import");
+  io::ModelReadResult read = io::readSkinnedModel(writeBox(tmp.path, "box", {}));
+  REQUIRE(read.model);
+  import::ImportOptions o;
+  o.id = "box";
+  const import::ImportResult base = import::importAnimal(*read.model, o);
+  REQUIRE(base.animal);
+  // Every cut but the missing ones is in the preview, at its found loop, with room to move.
+  CHECK(base.preview.cuts.size() == 16);
+  CHECK(base.preview.quadSlot.size() == base.preview.surface.quads.size());
+  const import::CutLoop* elbow = cutOf(base, Slot::LtForearm);
+  REQUIRE(elbow);
+  CHECK(elbow->shift == 0);
+  CHECK(elbow->loop.size() == static_cast<std::size_t>(borderVertexCount(*borderKind(Slot::LtUpperArm, Slot::LtForearm))));
+  REQUIRE(elbow->most >= 1);
+  REQUIRE(elbow->fewest <= -1);
+
+  // One loop towards the hand: the forearm loses a ring of quads (one per loop vertex) to the
+  // upper arm, on both sides, and the elbow's border lies lower (the box's legs hang down).
+  o.cuts = {{"LtForearm", 1}};
+  const import::ImportResult down = import::importAnimal(*read.model, o);
+  UNSCOPED_INFO(joined(down.problems));
+  REQUIRE(down.animal);
+  const std::size_t ring = elbow->loop.size();
+  CHECK(quadsOf(down, Slot::LtForearm) + ring == quadsOf(base, Slot::LtForearm));
+  CHECK(quadsOf(down, Slot::LtUpperArm) == quadsOf(base, Slot::LtUpperArm) + ring);
+  CHECK(quadsOf(down, Slot::RtForearm) == quadsOf(down, Slot::LtForearm));
+  CHECK(borderHeight(down, Slot::LtUpperArm, Slot::LtForearm) < borderHeight(base, Slot::LtUpperArm, Slot::LtForearm));
+  CHECK(cutOf(down, Slot::LtForearm)->shift == 1);
+  CHECK(cutOf(down, Slot::RtForearm)->shift == 1);
+  // And one towards the chest: the other way.
+  o.cuts = {{"RtForearm", -1}};
+  const import::ImportResult up = import::importAnimal(*read.model, o);
+  REQUIRE(up.animal);
+  CHECK(quadsOf(up, Slot::LtForearm) == quadsOf(base, Slot::LtForearm) + ring);
+
+  // Past the part's length, not a slot, the chest, and two sides that disagree: named problems.
+  auto problemsWith = [&](const import::CutShiftEntries& cuts) {
+    o.cuts = cuts;
+    const import::ImportResult r = import::importAnimal(*read.model, o);
+    CHECK_FALSE(r.animal);
+    return joined(r.problems);
+  };
+  CHECK(problemsWith({{"LtForearm", elbow->most + 1}}).find("the cut between LtUpperArm and LtForearm can move from") !=
+        std::string::npos);
+  CHECK(problemsWith({{"Forearm", 1}}).find("cut entry 'Forearm': not a slot name") != std::string::npos);
+  CHECK(problemsWith({{"Chest", 1}}).find("cut entry 'Chest': no cut ends at the Chest") != std::string::npos);
+  CHECK(problemsWith({{"LtForearm", 1}, {"RtForearm", 2}}).find("both sides move together") != std::string::npos);
+
+  // A joint given another slot: the mapping keeps every other joint where the names put it.
+  o.cuts.clear();
+  o.map = {{"spine.001", "Chest"}};
+  const import::ImportResult moved = import::importAnimal(*read.model, o);
+  UNSCOPED_INFO(joined(moved.problems));
+  auto slotOfJoint = [&](const import::ImportResult& r, const std::string& name) {
+    for (std::size_t j = 0; j < read.model->joints.size(); ++j)
+      if (read.model->joints[j].name == name) return r.mapping.slotOf[j];
+    return std::optional<Slot>();
+  };
+  CHECK(slotOfJoint(base, "spine.001") == Slot::Abdomen);
+  CHECK(slotOfJoint(moved, "spine.001") == Slot::Chest);
+  for (const char* j : {"spine", "spine.002", "spine.003", "spine.004", "spine.006"})
+    CHECK(slotOfJoint(moved, j) == slotOfJoint(base, j));
+  REQUIRE(moved.animal);
+  CHECK(quadsOf(moved, Slot::Chest) > quadsOf(base, Slot::Chest));
+
+  // The mapping file says the same in "joints" and "cuts": the command line's --map.
+  std::ofstream(tmp.path / "map.json") << R"({"format": "beastmaster-import-map", "version": 1,
+      "joints": {"spine.001": "Chest"}, "cuts": {"LtForearm": 1}})";
+  const io::JointMapResult file = io::readJointMap(tmp.path / "map.json");
+  INFO(file.error);
+  REQUIRE(file.entries);
+  CHECK(*file.entries == import::JointMapEntries{{"spine.001", "Chest"}});
+  CHECK(file.cuts == import::CutShiftEntries{{"LtForearm", 1}});
+  std::ofstream(tmp.path / "bad_cuts.json") << R"({"format": "beastmaster-import-map", "version": 1,
+      "joints": {}, "cuts": {"LtForearm": "down"}})";
+  const io::JointMapResult bad = io::readJointMap(tmp.path / "bad_cuts.json");
+  CHECK_FALSE(bad.entries);
+  CHECK(bad.error == (tmp.path / "bad_cuts.json").string() + ": cuts.LtForearm: expected a whole number of edge loops");
+}
+
+}  // namespace bm
