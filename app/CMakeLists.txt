@@ -11,6 +11,7 @@ add_library(bm_editor_model STATIC
   editor/model/file_paths.cpp
   editor/model/gizmo.cpp
   editor/model/history.cpp
+  editor/model/import_session.cpp
   editor/model/part_commands.cpp
   editor/model/extra_pair.cpp
   editor/model/second_trunk.cpp
@@ -20,7 +21,7 @@ add_library(bm_editor_model STATIC
   editor/model/whole_animal.cpp
 )
 target_include_directories(bm_editor_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bm_editor_model PUBLIC bm_render bm_io bm_engine)
+target_link_libraries(bm_editor_model PUBLIC bm_render bm_io bm_import bm_engine Threads::Threads)
 
 # The desktop around the editor: its file dialogs (the XDG portal through sd-bus, zenity,
 # kdialog) and the user's folders. No engine, io, render or window dependency.
@@ -43,6 +44,7 @@ add_executable(beastmaster
   editor/dialogs.cpp
   editor/editor_app.cpp
   editor/file_dialogs.cpp
+  editor/import_window.cpp
   editor/export_options.cpp
   editor/menu_bar.cpp
   editor/outliner_panel.cpp

@@ -24,8 +24,9 @@ ViewTarget::~ViewTarget() { release(); }
 void ViewTarget::release() {
   for (GLuint* f : {&drawFbo_, &resolveFbo_})
     if (*f) glDeleteFramebuffers(1, f);
-  for (GLuint* r : {&drawColour_, &drawDepth_, &resolveColour_})
+  for (GLuint* r : {&drawColour_, &drawDepth_})
     if (*r) glDeleteRenderbuffers(1, r);
+  if (resolveColour_) glDeleteTextures(1, &resolveColour_);
   drawFbo_ = resolveFbo_ = drawColour_ = drawDepth_ = resolveColour_ = 0;
   width_ = height_ = samples_ = asked_ = 0;
 }
@@ -51,8 +52,14 @@ bool ViewTarget::prepare(int width, int height, int samples, std::string& error)
   // A multisampled picture resolves only into one of the same format; the window's may differ.
   glGenFramebuffers(1, &resolveFbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
-  resolveColour_ = renderbuffer(GL_RGBA8, 1, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColour_);
+  // A texture, so the picture can also be drawn as an image (resolveTexture).
+  glGenTextures(1, &resolveColour_);
+  glBindTexture(GL_TEXTURE_2D, resolveColour_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolveColour_, 0);
   ok = ok && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!ok) {
@@ -73,10 +80,16 @@ void ViewTarget::bind() {
   glViewport(0, 0, width_, height_);
 }
 
-void ViewTarget::present(int x, int y, unsigned framebuffer) {
+unsigned ViewTarget::resolveTexture() {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return resolveColour_;
+}
+
+void ViewTarget::present(int x, int y, unsigned framebuffer) {
+  resolveTexture();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -27,6 +27,10 @@ class ViewTarget {
   // Resolves the samples and copies the picture into `framebuffer` (the window's, 0, unless a
   // test gives another) with its bottom-left corner at (x, y); leaves the default framebuffer bound.
   void present(int x, int y, unsigned framebuffer = 0);
+  // Resolves the samples into the target's own texture (GL_TEXTURE_2D, RGBA8, bottom row first,
+  // premultiplied) and returns its name, to draw the picture as an image (the import window's
+  // preview); leaves the default framebuffer bound.
+  unsigned resolveTexture();
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -36,7 +40,7 @@ class ViewTarget {
   void release();
   int width_ = 0, height_ = 0, samples_ = 0, asked_ = 0;
   unsigned drawFbo_ = 0, drawColour_ = 0, drawDepth_ = 0;  // multisampled
-  unsigned resolveFbo_ = 0, resolveColour_ = 0;            // the same format, one sample
+  unsigned resolveFbo_ = 0, resolveColour_ = 0;            // the same format, one sample (a texture)
 };
 
 }  // namespace bm::render

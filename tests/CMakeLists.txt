@@ -105,6 +105,9 @@ set_tests_properties(gui_proportions PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIA
 add_test(NAME gui_native_dialogs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_native_dialogs_test.sh
   $<TARGET_FILE:beastmaster> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_native_out)
 set_tests_properties(gui_native_dialogs PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
+add_test(NAME gui_import COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_import_test.sh $<TARGET_FILE:beastmaster>
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_import_out)
+set_tests_properties(gui_import PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL TRUE)
 # /app-gui
 
 # io: library loading, validation and writing. fixture_box (tests/data) is the test animal;

@@ -73,6 +73,7 @@ fs::path drawListing(EditorApp& app) {
 
 void runPathAction(EditorApp& app, const std::string& kind, const std::filesystem::path& path) {
   if (kind == "open") return openFile(app, path);
+  if (kind == "import") return startImport(app, path);
   if (kind == "saveas") return saveFile(app, path);
   if (kind == "screenshot") return reportResult(app, writeScreenshot(app, screenshotRequest(app, path)));
   if (!app.shown) return app.say("Export: nothing to export", true);
@@ -100,9 +101,10 @@ void drawDialogs(EditorApp& app) {
   }
   if (ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove)) {
     const std::string& k = app.pathDialog;
-    bool writes = k != "open";
+    bool writes = k != "open" && k != "import";
     ImGui::TextUnformatted(k == "open" ? "Open a creature document (.beast.json)" : k == "saveas" ? "Save the creature as"
-                           : k == "screenshot" ? "Screenshot to PNG" : "Export to");
+                           : k == "screenshot" ? "Screenshot to PNG" : k == "import" ? "Import a rigged model (.glb, .gltf) as an animal"
+                           : "Export to");
     bool change = app.pathChosen && drawChosenPath(app);  // chosen in the desktop's dialog
     if (ImGui::IsWindowAppearing() && !app.pathChosen) ImGui::SetKeyboardFocusHere();
     if (!app.pathChosen) ImGui::SetNextItemWidth(-1);
@@ -149,7 +151,7 @@ void drawDialogs(EditorApp& app) {
     }
     if (k == "screenshot") drawScreenshotOptions(app);
     drawExportOptions(app, k);
-    bool ok = ImGui::Button(k == "open" ? "Open" : k == "saveas" ? "Save" : "Write", ImVec2(120, 0));
+    bool ok = ImGui::Button(k == "open" ? "Open" : k == "saveas" ? "Save" : k == "import" ? "Import" : "Write", ImVec2(120, 0));
     app.recordItem("dialog:ok");
     if (!use.empty()) target = use;
     if ((ok || enter || !use.empty()) && app.pathBuffer[0] && !isFolder) {

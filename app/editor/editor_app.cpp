@@ -266,6 +266,7 @@ void drawFrame(EditorApp& app, std::string& lastLayout) {
   handleShortcuts(app);
   drawViewport(app);
   drawDialogs(app);  // reads keyPresses too (Enter)
+  drawImportWindow(app);
   app.keyPresses.clear();
   app.leftPresses.clear();
   drawStatusBar(app);
@@ -282,6 +283,7 @@ void drawFrame(EditorApp& app, std::string& lastLayout) {
   glClearColor(panel.x, panel.y, panel.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   renderScene(app);
+  renderImportPreview(app);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (app.quitConfirmed && !app.options.screenshotOnExit.empty()) app.windowShot = app.options.screenshotOnExit;
   if (!app.windowShot.empty()) {
@@ -320,15 +322,15 @@ struct FrameMark {
   std::uint64_t revision = 0;
   const void* shown = nullptr;
   std::string status;
-  bool question = false, pathDialog = false, nativeDialog = false;
+  bool question = false, pathDialog = false, nativeDialog = false, importWindow = false;
   bool operator==(const FrameMark& o) const {
     return revision == o.revision && shown == o.shown && status == o.status && question == o.question &&
-           pathDialog == o.pathDialog && nativeDialog == o.nativeDialog;
+           pathDialog == o.pathDialog && nativeDialog == o.nativeDialog && importWindow == o.importWindow;
   }
 };
 FrameMark markOf(const EditorApp& app) {
   return {app.model.revision, app.shown.get(), app.status, app.question.has_value(), !app.pathDialog.empty(),
-          app.native.dialog != nullptr};
+          app.native.dialog != nullptr, app.importWindow != nullptr};
 }
 
 bool dragging(const EditorApp& app) {
@@ -338,7 +340,8 @@ bool dragging(const EditorApp& app) {
 // How long an idle loop may sleep: until the file dialog is asked again, the view is to settle,
 // or the autosave is due.
 double sleepSeconds(const EditorApp& app, bool unsettled, double lastInput) {
-  double s = app.native.dialog ? kDialogPollSeconds : kIdleWakeSeconds;
+  // An import running in the background shows its progress as often as a dialog is asked.
+  double s = app.native.dialog || importBusy(app) ? kDialogPollSeconds : kIdleWakeSeconds;
   if (unsettled) s = std::min(s, std::max(0.0, lastInput + kSettleSeconds - nowSeconds()));
   return s;
 }
@@ -361,6 +364,9 @@ void runFrames(EditorApp& app) {
     if (!g_dropped.empty()) framesLeft = kFramesAfterInput;
     if (app.native.dialog && app.native.dialog->poll().state != platform::DialogState::Pending)
       framesLeft = std::max(framesLeft, 1);
+    // An import's outcome is drawn at once; while it runs, its progress at each wake.
+    if (pollImport(app)) framesLeft = std::max(framesLeft, kFramesAfterChange);
+    else if (importBusy(app)) framesLeft = std::max(framesLeft, 1);
     if (std::string e = autosaveIfDue(app.model, app.file, app.autosave, nowSeconds()); !e.empty()) {
       app.say(e, true);
       framesLeft = std::max(framesLeft, 1);

@@ -22,6 +22,7 @@
 #include "app/editor/model/gizmo.h"
 #include "app/editor/model/picking.h"
 #include "app/cli/creature_scene.h"
+#include "app/editor/import_window.h"
 #include "app/editor/navigation.h"
 #include "app/platform/file_dialog.h"
 #include "engine/advice/plausibility.h"
@@ -212,6 +213,7 @@ struct EditorApp {
   bool statusIsError = false;
   float progress = -1;  // 0..1 shown in the status line; < 0: none
   std::optional<PendingQuestion> question;
+  std::unique_ptr<ImportWindow> importWindow;  // File > Import animal, while open (import_window.h)
   std::string pathDialog;  // "open", "saveas", "export-obj", ... (empty: none)
   char pathBuffer[1024] = {};
   bool pathSelectName = false;  // on the dialog's first active frame: select the name, not the folder

@@ -34,6 +34,7 @@ constexpr PathKind kKinds[] = {
     {"export-skeleton", "Export the skeleton", "Export", ".glb", "glTF binary"},
     {"export-rig", "Export the rigged creature", "Export", ".glb", "glTF binary"},
     {"screenshot", "Screenshot", "Choose", ".png", "PNG images"},
+    {"import", "Import a rigged model as an animal", "Import", ".glb|.gltf", "glTF models"},
 };
 
 const PathKind& kindOf(const std::string& kind) {
@@ -45,7 +46,7 @@ const PathKind& kindOf(const std::string& kind) {
 platform::FileDialogRequest requestFor(const EditorApp& app, const std::string& kind, const std::string& initial) {
   const PathKind& k = kindOf(kind);
   platform::FileDialogRequest q;
-  q.save = kind != "open";
+  q.save = kind != "open" && kind != "import";
   q.title = std::string("beastmaster: ") + k.title;
   q.acceptLabel = k.accept;
   fs::path p = absolutePath(initial);
@@ -54,7 +55,13 @@ platform::FileDialogRequest requestFor(const EditorApp& app, const std::string& 
   q.folder = folder ? p : p.parent_path();
   if (q.folder.filename().empty() && q.folder.has_parent_path()) q.folder = q.folder.parent_path();  // "examples/"
   if (q.save && !folder) q.name = p.filename().string();
-  q.filters.push_back({k.filterName, {std::string("*") + k.extension}});
+  std::vector<std::string> patterns;  // ".glb|.gltf": either
+  for (std::string rest = k.extension; !rest.empty();) {
+    const auto bar = rest.find('|');
+    patterns.push_back("*" + rest.substr(0, bar));
+    rest = bar == std::string::npos ? std::string() : rest.substr(bar + 1);
+  }
+  q.filters.push_back({k.filterName, patterns});
   if (!q.save) q.filters.push_back({"All files", {"*"}});
   q.parentWindow = app.window ? x11WindowOf(app.window) : 0;
   return q;
@@ -71,6 +78,7 @@ void fallBack(EditorApp& app, const std::string& kind, const std::string& initia
 
 void useChosen(EditorApp& app, const std::string& kind, const fs::path& chosen) {
   if (kind == "open") return openFile(app, chosen);
+  if (kind == "import") return startImport(app, chosen);
   fs::path target = withExtension(chosen, pathKindExtension(kind));
   if (kind != "saveas") {  // exports and screenshots: their options, with the chosen path
     openTypedPathDialog(app, kind, target.string());

@@ -86,6 +86,11 @@ void drawFileMenu(EditorApp& app) {
   }
   if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) openPathDialog(app, "saveas", suggestedPath(app, ".beast.json"));
   ImGui::Separator();
+  if (ImGui::MenuItem("Import animal...", "Ctrl+I")) openPathDialog(app, "import", openFolder(app));
+  app.recordItem("menu:File:Import");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A rigged glTF model (.glb, .gltf) as a new library animal: see its cuts and joints, then write it");
+  ImGui::Separator();
   drawFileDialogsMenuItem(app);
   if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(app);
 }
@@ -166,7 +171,7 @@ void handleShortcuts(EditorApp& app) {
   for (const EditorApp::KeyPress& k : app.keyPresses)  // works over dialogs too: they are worth showing
     if (k.key == GLFW_KEY_F12)
       app.windowShot = app.options.screenshotOnExit.empty() ? windowShotPath() : app.options.screenshotOnExit;
-  if (app.question || !app.pathDialog.empty() || app.native.dialog) return;
+  if (app.question || !app.pathDialog.empty() || app.native.dialog || app.importWindow) return;
   for (const EditorApp::KeyPress& k : app.keyPresses) {
     auto is = [&](int key) { return k.key == key; };
     if (k.ctrl) {
@@ -177,6 +182,7 @@ void handleShortcuts(EditorApp& app) {
         else saveFile(app);
       }
       if (is(GLFW_KEY_O)) openPathDialog(app, "open", openFolder(app));
+      if (is(GLFW_KEY_I)) openPathDialog(app, "import", openFolder(app));
       if (is(GLFW_KEY_N)) newFile(app);
       if (is(GLFW_KEY_Q)) requestQuit(app);
       for (int l = 0; l <= kMaxSmoothLevels; ++l)

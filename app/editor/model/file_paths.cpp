@@ -12,6 +12,16 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// `extensions` may list several, separated by '|' (".glb|.gltf").
+bool endsWithOneOf(const std::string& s, const std::string& extensions) {
+  for (std::size_t from = 0;;) {
+    const std::size_t bar = extensions.find('|', from);
+    if (endsWith(s, extensions.substr(from, bar == std::string::npos ? std::string::npos : bar - from))) return true;
+    if (bar == std::string::npos) return false;
+    from = bar + 1;
+  }
+}
+
 }  // namespace
 
 fs::path absolutePath(const fs::path& p) {
@@ -38,7 +48,7 @@ FolderListing listFolder(const fs::path& typed, const std::string& extension) {
     if (name.empty() || name[0] == '.') continue;
     std::error_code e2;
     if (it->is_directory(e2)) out.folders.push_back(name);
-    else if (endsWith(name, extension)) out.files.push_back(name);
+    else if (endsWithOneOf(name, extension)) out.files.push_back(name);
   }
   std::sort(out.folders.begin(), out.folders.end());
   std::sort(out.files.begin(), out.files.end());

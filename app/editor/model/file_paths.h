@@ -18,7 +18,8 @@ struct FolderListing {
 };
 
 // The folder `typed` names (itself when it is a folder, else its parent; the current folder when
-// that is empty) and what is in it. Never throws.
+// that is empty) and what is in it; `extension` may list several, separated by '|' (".glb|.gltf").
+// Never throws.
 FolderListing listFolder(const std::filesystem::path& typed, const std::string& extension);
 
 // `typed` with `extension` (".beast.json", ".obj", ...) appended unless its name already ends in
