@@ -11,7 +11,6 @@ add_library(bm_editor_model STATIC
   editor/model/file_paths.cpp
   editor/model/gizmo.cpp
   editor/model/history.cpp
-  editor/model/import_session.cpp
   editor/model/part_commands.cpp
   editor/model/extra_pair.cpp
   editor/model/second_trunk.cpp
@@ -21,7 +20,7 @@ add_library(bm_editor_model STATIC
   editor/model/whole_animal.cpp
 )
 target_include_directories(bm_editor_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bm_editor_model PUBLIC bm_render bm_io bm_import bm_engine Threads::Threads)
+target_link_libraries(bm_editor_model PUBLIC bm_render bm_io bm_engine)
 
 # The desktop around the editor: its file dialogs (the XDG portal through sd-bus, zenity,
 # kdialog) and the user's folders. No engine, io, render or window dependency.
@@ -45,6 +44,9 @@ add_executable(beastmaster
   editor/editor_app.cpp
   editor/file_dialogs.cpp
   editor/import_window.cpp
+  # Headless like model/, but it needs bm_import (and so the builder), which the sanitizer build's
+  # test_app does not build: it goes into the program only.
+  editor/model/import_session.cpp
   editor/export_options.cpp
   editor/menu_bar.cpp
   editor/outliner_panel.cpp
@@ -69,7 +71,7 @@ add_executable(beastmaster
 target_include_directories(beastmaster PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(beastmaster PRIVATE
   BM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(beastmaster PRIVATE bm_editor_model bm_platform bm_render bm_io bm_import bm_builder bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
+target_link_libraries(beastmaster PRIVATE bm_editor_model bm_platform bm_render bm_io bm_import bm_builder bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY Threads::Threads)
 # The ImGui backend headers live beside the prebuilt library (toolchain.md).
 target_include_directories(beastmaster PRIVATE /usr/include/imgui/backends)
 

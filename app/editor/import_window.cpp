@@ -214,6 +214,11 @@ void jointCombo(EditorApp& app, ImportSession& s, const std::string& joint, std:
 void drawJoints(EditorApp& app, ImportSession& s, const import::ImportResult& r) {
   const import::SkinnedModel* m = s.model();
   if (!m || r.mapping.slotOf.size() != m->joints.size()) return;
+  // Where the shown run put each joint the artist gave a slot (for tests: the run used it).
+  for (const auto& [joint, slot] : s.jointOverrides())
+    for (std::size_t j = 0; j < m->joints.size(); ++j)
+      if (m->joints[j].name == joint && r.mapping.slotOf[j])
+        app.recordPoint("import:override:" + joint + ":" + std::string(slotName(*r.mapping.slotOf[j])), glm::vec2(0));
   std::vector<std::size_t> unmapped;
   for (std::size_t j = 0; j < m->joints.size(); ++j)
     if (!r.mapping.slotOf[j]) unmapped.push_back(j);
@@ -418,6 +423,10 @@ void renderImportPreview(EditorApp& app) {
     render::framePoints(w.camera, w.surface.positions, w.width / w.height, 0.85f);
     w.frameRequested = false;
   }
+  const ImportWindow::Drawn now{w.surface.version, pw, ph, w.camera.yawDegrees, w.camera.pitchDegrees,
+                                w.camera.distance, w.camera.target};
+  if (w.texture && now == w.drawn) return;
+  w.drawn = now;
   render::RenderOptions o;
   o.background = glm::vec4(0.13f, 0.13f, 0.15f, 1.0f);
   o.wireframe = true;

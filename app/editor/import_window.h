@@ -25,6 +25,18 @@ struct ImportWindow {
   bool frameRequested = true;
   render::ViewTarget target;
   unsigned texture = 0;  // the target's resolved picture, drawn as the preview image
+  // What the picture in `texture` shows: drawn again only when one of these changed (a software
+  // renderer takes tens of milliseconds for it).
+  struct Drawn {
+    std::uint64_t surface = ~0ull;
+    int width = 0, height = 0;
+    float yaw = 0, pitch = 0, distance = 0;
+    glm::vec3 target{0};
+    bool operator==(const Drawn& o) const {
+      return surface == o.surface && width == o.width && height == o.height && yaw == o.yaw && pitch == o.pitch &&
+             distance == o.distance && target == o.target;
+    }
+  } drawn;
   // The preview image this frame (window pixels; width 0: not shown).
   float x = 0, y = 0, width = 0, height = 0;
   // The cut surface with its quads in slot order, and each slot's range of them.

@@ -2,10 +2,11 @@
 # File > Import animal in the real editor window (issue 16 item 6), driven by xdotool as the other
 # window tests are: a file that is no model gives the reader's error in the window and writes
 # nothing; then a dog exported with `assemble --rig` is picked in the file dialog, its elbow cut
-# moved one edge loop towards the hand, a taken id refused, a new one typed, and the animal
+# moved one edge loop towards the hand, a joint given another slot, a taken id refused, a new one
+# typed, and the animal
 # written; it is then in the part selectors and From a whole animal without a restart, and a part
 # of it goes on the creature. The written folder must be byte for byte what the command line's
-# import writes with a mapping file saying the same cut ({"cuts": {"LtForearm": 1}}), and not
+# import writes with a mapping file saying the same (its "cuts" and "joints"), and not
 # what it writes without it. Leaves a screenshot of the import window in OUT/import_window.png.
 # usage: gui_import_test.sh BEASTMASTER_EXE SOURCE_DIR [OUT_DIR]
 set -euo pipefail
@@ -23,6 +24,9 @@ gui_whole_animal dog "$DOC"
 "$EXE" assemble "$OUT/export.beast.json" --rig "$OUT/dog_rig.glb" > /dev/null
 echo "not a model" > "$OUT/broken.glb"
 USERLIB=$HOME/.local/share/beastmaster/animals
+# Ctrl+A held for a second: ImGui 1.86 reads keys once a frame, and a frame drawing the import
+# window under a software renderer can take longer than keys' press.
+select_all() { xdotool keydown ctrl; sleep 0.2; xdotool keydown a; sleep 1; xdotool keyup a; sleep 0.2; xdotool keyup ctrl; sleep 0.4; }
 
 gui_start "$DOC"
 
@@ -51,12 +55,21 @@ wait_for '^import:slot:LtForearm '
 click $(centre import:cut+:LtForearm)
 wait_for '^import:cutat:LtForearm:1 ' 60
 wait_for '^import:ready ' 60
+# The left elbow's helper joint given to the upper arm: imported again with it (the right one
+# keeps its slot, so the window now says the model is not symmetric).
+click $(centre import:slot:LtForearm)
+wait_for '^import:joint:LtForearm_Radius_Half '
+click $(centre import:joint:LtForearm_Radius_Half)
+wait_for '^import:jointslot:LtForearm_Radius_Half:LtUpperArm '
+click $(centre import:jointslot:LtForearm_Radius_Half:LtUpperArm)
+wait_for '^import:override:LtForearm_Radius_Half:LtUpperArm ' 60
+wait_for '^import:ready ' 60
 # "dog" is taken: refused before anything runs; a new id is free.
 click $(centre import:id)
-keys ctrl a
+select_all
 xdotool type --delay 60 dog; sleep 0.4
 wait_for '^import:idbad '
-keys ctrl a
+select_all
 xdotool type --delay 60 mydog; sleep 0.4
 wait_for '^import:idok '
 wait_for '^import:ready ' 60
@@ -88,10 +101,13 @@ PY
 [ -f "$USERLIB/mydog/animal.json" ] || fail "no animal written into $USERLIB/mydog"
 "$EXE" validate "$USERLIB/mydog" > "$OUT/validate.txt" 2>&1 || fail "validate refuses the written animal: $(cat "$OUT/validate.txt")"
 # The command line with the same cut in a mapping file writes the same bytes; without it, not.
-echo '{"format": "beastmaster-import-map", "version": 1, "joints": {}, "cuts": {"LtForearm": 1}}' > "$OUT/map.json"
+cat > "$OUT/map.json" <<'JSON'
+{"format": "beastmaster-import-map", "version": 1,
+ "joints": {"LtForearm_Radius_Half": "LtUpperArm"}, "cuts": {"LtForearm": 1}}
+JSON
 "$EXE" import "$OUT/dog_rig.glb" --id mydog --map "$OUT/map.json" --out "$OUT/cli" > /dev/null
 "$EXE" import "$OUT/dog_rig.glb" --id mydog --out "$OUT/cli_plain" > /dev/null
-diff -r "$USERLIB/mydog" "$OUT/cli/mydog" > /dev/null || fail "the editor's animal differs from the command line's with the same cut"
+diff -r "$USERLIB/mydog" "$OUT/cli/mydog" > /dev/null || fail "the editor's animal differs from the command line's with the same cut and joint"
 diff -r "$USERLIB/mydog" "$OUT/cli_plain/mydog" > /dev/null && fail "the moved cut changed nothing"
 cmp -s "$USERLIB/mydog/LtForearm.glb" "$OUT/cli_plain/mydog/LtForearm.glb" && fail "the forearm did not change with its cut"
 [ -s "$OUT/import_window.png" ] || fail "no screenshot of the import window"
