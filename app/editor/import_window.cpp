@@ -136,16 +136,21 @@ void drawPreview(EditorApp& app, ImportWindow& w, const import::ImportResult* r,
 // The id and name fields, and what is wrong with the id (or where the animal will be written).
 bool drawIdFields(EditorApp& app, ImportWindow& w, std::string& idProblem) {
   ImportSession& s = *w.session;
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Id");
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(220);
-  if (ImGui::InputText("Id", w.id, sizeof w.id)) {
+  if (ImGui::InputText("##id", w.id, sizeof w.id)) {
     s.id = w.id;
     s.changed();
     w.writeError.clear();
   }
   app.recordItem("import:id");
   ImGui::SameLine();
+  ImGui::TextUnformatted("Name");
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(260);
-  if (ImGui::InputTextWithHint("Name", s.id.c_str(), w.name, sizeof w.name)) {
+  if (ImGui::InputTextWithHint("##name", s.id.c_str(), w.name, sizeof w.name)) {
     s.name = w.name;
     s.changed();
   }
