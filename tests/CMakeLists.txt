@@ -435,11 +435,12 @@ if(BM_BUILD_BENCH)
 endif()
 
 # beastmaster import (issue 16): round trips through the rig export, a Rigify-named box creature,
-# bad models.
-add_executable(test_import io/test_import.cpp)
+# bad models; and the editor's import session (File > Import animal), which needs the same
+# libraries.
+add_executable(test_import io/test_import.cpp app/test_import_session.cpp ${PROJECT_SOURCE_DIR}/app/editor/model/import_session.cpp)
 target_include_directories(test_import PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_import PRIVATE BM_ANIMALS_DIR="${PROJECT_SOURCE_DIR}/assets/animals")
-target_link_libraries(test_import PRIVATE bm_import bm_io bm_engine TinyGLTF::TinyGLTF Catch2::Catch2WithMain)
+target_link_libraries(test_import PRIVATE bm_import bm_io bm_engine TinyGLTF::TinyGLTF Catch2::Catch2WithMain Threads::Threads)
 catch_discover_tests(test_import PROPERTIES LABELS import)  # release only: the sanitizer build does not build the builder
 bm_cli_test(import_missing_model CODE 1 ARGS import no_such_model.glb --id newbeast --out ${CMAKE_CURRENT_BINARY_DIR}/import_out
             STDERR_REGEX "^beastmaster import: no_such_model.glb: no such file" STDERR_ONE_LINE

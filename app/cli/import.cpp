@@ -19,9 +19,10 @@ constexpr const char* kUsage =
     "usage: beastmaster import MODEL.glb --id ID [--name NAME] [--map MAP.json] [--out DIR]\n"
     "Makes a library animal from a rigged glTF model (one skinned mesh and its joints): joints are\n"
     "matched to the 17 slots by our rig's, Rigify's or Mixamo's names (or MAP.json), the skin is cut\n"
-    "into parts at the joints, bones are made along the joint chain. Writes DIR/ID (default: the user\n"
-    "library, $XDG_DATA_HOME/beastmaster/animals or ~/.local/share/beastmaster/animals); nothing is\n"
-    "written when anything is wrong. ID is [a-z0-9_-]+ and must not be an animal already.";
+    "into parts at the joints, bones are made along the joint chain; MAP.json may also move cuts along\n"
+    "their limbs by edge loops (its \"cuts\", as the editor's File > Import animal does). Writes DIR/ID\n"
+    "(default: the user library, $XDG_DATA_HOME/beastmaster/animals or ~/.local/share/beastmaster/animals);\n"
+    "nothing is written when anything is wrong. ID is [a-z0-9_-]+ and must not be an animal already.";
 
 struct Args {
   fs::path model, map, out;
