@@ -246,7 +246,11 @@ void printFrameTimes(EditorApp& app) {
 // One frame: input, panels, evaluation, the scene and the UI drawn, the layout file written.
 void drawFrame(EditorApp& app, std::string& lastLayout) {
   double t0 = nowSeconds();
-  for (const std::string& f : g_dropped) openFile(app, f);
+  for (const std::string& f : g_dropped) {
+    const std::string ext = fs::path(f).extension().string();
+    if ((ext == ".glb" || ext == ".gltf") && !app.importWindow) startImport(app, f);  // a model: File > Import animal
+    else openFile(app, f);
+  }
   g_dropped.clear();
 
   ImGui_ImplOpenGL3_NewFrame();

@@ -173,9 +173,8 @@ void drawCuts(EditorApp& app, ImportWindow& w, const import::ImportResult& r) {
     if (slotSide(c.slot) == Side::Right) continue;
     const std::string key(slotName(c.slot));
     ImGui::PushID(key.c_str());
-    ImGui::ColorButton("##colour", ImVec4(regionColour(slotRegion(c.slot)).r, regionColour(slotRegion(c.slot)).g,
-                                          regionColour(slotRegion(c.slot)).b, 1),
-                       ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+    const glm::vec3 colour = regionColour(slotRegion(c.slot));
+    ImGui::ColorButton("##colour", ImVec4(colour.r, colour.g, colour.b, 1), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
     ImGui::SameLine();
     int shift = s.cutShift(c.slot);
     const int lo = std::min(c.fewest, shift), hi = std::max(c.most, shift);
@@ -288,6 +287,7 @@ void replaceLibrary(EditorApp& app, io::LoadedLibrary lib) {
   app.pose.rest.reset();
   app.pose.rig.reset();
   app.pose.shownValid = false;
+  app.picker.clear();  // its geometry was the old state's
   app.pickerStale = true;
   buildSilhouette(app);
 }
@@ -313,7 +313,7 @@ bool drawButtons(EditorApp& app, ImportWindow& w, bool idOk) {
   const bool ready = idOk && s.resultIsCurrent() && s.result()->animal && !s.written();
   if (!w.writeError.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1), "%s", w.writeError.c_str());
   if (s.busy()) {
-    ImGui::ProgressBar(s.progress(), ImVec2(200, 0), s.result() ? "importing..." : "reading...");
+    ImGui::ProgressBar(s.progress(), ImVec2(200, 0), s.writing() ? "writing..." : s.result() ? "importing..." : "reading...");
     ImGui::SameLine();
   }
   ImGui::BeginDisabled(!ready);
@@ -324,7 +324,9 @@ bool drawButtons(EditorApp& app, ImportWindow& w, bool idOk) {
   ImGui::EndDisabled();
   app.recordItem("import:write");
   ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel", ImVec2(120, 0));
+  ImGui::BeginDisabled(s.writing());  // the files are being written: they will be there
+  const bool cancel = ImGui::Button("Cancel", ImVec2(120, 0)) && !s.writing();
+  ImGui::EndDisabled();
   if (cancel) app.say("Import: cancelled, nothing written");
   app.recordItem("import:cancel");
   if (s.busy()) app.recordPoint("import:busy", glm::vec2(0));
@@ -379,6 +381,7 @@ bool pollImport(EditorApp& app) {
 }
 
 void drawImportWindow(EditorApp& app) {
+  if (app.question) return;  // a question (quit with unsaved work) goes over it; it comes back after
   if (!app.importWindow) {
     // Closed between frames (the animal written): its popup closes too.
     if (ImGui::IsPopupOpen(kPopup) && ImGui::BeginPopupModal(kPopup)) {

@@ -102,6 +102,7 @@ bool ImportSession::write(const fs::path& libraryDir, std::vector<fs::path> resc
   w->model = model_;
   w->result = result_;
   progress_.store(0);
+  writing_ = true;
   w->thread = std::thread([this, raw, libraryDir, dirs = std::move(rescanDirs)] {
     Written out;
     const io::WriteResult r = io::writeNewAnimal(*raw->result->animal, libraryDir);
@@ -123,6 +124,7 @@ bool ImportSession::poll() {
   bool news = false;
   if (worker_ && worker_->done.load()) {
     worker_->thread.join();
+    writing_ = false;
     if (worker_->written) written_ = std::move(worker_->written);
     else {
       model_ = worker_->model;

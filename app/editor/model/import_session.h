@@ -53,6 +53,7 @@ class ImportSession {
   // when something new is to be shown.
   bool poll();
   bool busy() const { return worker_ != nullptr; }
+  bool writing() const { return worker_ && writing_; }  // Write in progress: it cannot be called off
   float progress() const { return progress_.load(); }  // of the run in progress, 0..1
 
   // The model as read (null until read, or when it cannot be: readError says why).
@@ -81,6 +82,7 @@ class ImportSession {
   std::shared_ptr<const import::SkinnedModel> model_;
   std::string readError_;
   std::uint64_t revision_ = 1, resultRevision_ = 0, runRevision_ = 0;
+  bool writing_ = false;
   std::optional<import::ImportResult> result_;
   std::optional<Written> written_;
   std::atomic<float> progress_{0};
