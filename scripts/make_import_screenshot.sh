@@ -8,11 +8,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SRC=$(pwd)
-shot=$(realpath -m "${1:-docs/import.png}")
+picture=$(realpath -m "${1:-docs/import.png}")
 EXE=$SRC/build/app/beastmaster
 [ -x "$EXE" ] || { echo "make_import_screenshot: build first (scripts/build.sh)" >&2; exit 1; }
 if [ -z "${DISPLAY:-}" ]; then  # run again inside a virtual screen larger than the window
-  exec xvfb-run -a -s '-screen 0 1600x900x24' "$0" "$shot"
+  exec xvfb-run -a -s '-screen 0 1600x900x24' "$0" "$picture"
 fi
 OUT=$(mktemp -d)
 TEST=make_import_screenshot
@@ -41,8 +41,8 @@ click $(centre import:slot:Neck)
 sleep 1
 keys F12
 wait_for '^status ok wrote .*beastmaster-window-.*\.png'
-cp "$(ls -t "$HOME"/Documents/beastmaster-window-*.png | head -1)" "$shot"
+for f in "$HOME"/Documents/beastmaster-window-*.png; do cp "$f" "$picture"; done  # a fresh home: one
 kill "$PID"
 trap - EXIT
 rm -rf "$OUT"
-echo "wrote $shot"
+echo "wrote $picture"

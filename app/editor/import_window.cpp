@@ -156,7 +156,7 @@ bool drawIdFields(EditorApp& app, ImportWindow& w, std::string& idProblem) {
   }
   app.recordItem("import:name");
   const fs::path lib = userLibraryDir();
-  idProblem = lib.empty() ? "no user library (HOME is not set)" : newAnimalIdProblem(s.id, app.lib.library, lib);
+  idProblem = lib.empty() ? "no user library (HOME is not set)" : newAnimalIdProblem(s.id, app.lib.library, lib, app.baseLibraryDirs);
   if (!idProblem.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1), "Id: %s", idProblem.c_str());
   else ImGui::TextDisabled("Writes %s", displayPath(lib / s.id).c_str());
   app.recordItem("import:idsays");

@@ -75,7 +75,7 @@ wait_for '^import:idok '
 wait_for '^import:ready ' 60
 keys F12
 wait_for '^status ok wrote .*beastmaster-window-.*\.png'
-cp "$(ls -t "$HOME"/Documents/beastmaster-window-*.png | head -1)" "$OUT/import_window.png"
+for f in "$HOME"/Documents/beastmaster-window-*.png; do cp "$f" "$OUT/import_window.png"; done  # a fresh home: one
 click $(centre import:write)
 wait_for '^status ok imported mydog into .*: it is in the part selectors' 60
 

@@ -41,6 +41,10 @@ TEST_CASE("an id for a new animal is refused when bad or taken", "[import][sessi
   fs::create_directories(tmp.path / "wolf");
   CHECK(newAnimalIdProblem("wolf", lib, tmp.path).find("already exists") != std::string::npos);
   CHECK(newAnimalIdProblem("fox", lib, tmp.path).empty());
+  // An animal folder of another library, loaded or not (a broken one), is taken too.
+  fs::create_directories(tmp.path / "other" / "fox");
+  std::ofstream(tmp.path / "other" / "fox" / "animal.json") << "{}";
+  CHECK(newAnimalIdProblem("fox", lib, tmp.path, {tmp.path / "other"}).find("is already an animal") != std::string::npos);
   CHECK(idFromFileName("/models/Grey Wolf (rigged).glb") == "grey_wolf_rigged");
   CHECK(idFromFileName("---.glb") == "imported");
 }

@@ -9,13 +9,17 @@
 namespace bm::app {
 namespace fs = std::filesystem;
 
-std::string newAnimalIdProblem(const std::string& id, const Library& lib, const fs::path& libraryDir) {
+std::string newAnimalIdProblem(const std::string& id, const Library& lib, const fs::path& libraryDir,
+                               const std::vector<fs::path>& otherDirs) {
   if (id.empty()) return "give the animal an id (lower-case letters, digits, '_' and '-')";
   if (!io::isValidAnimalId(id)) return "'" + id + "' is not an id: use lower-case letters, digits, '_' and '-'";
   if (const Animal* a = lib.find(id)) return "'" + id + "' is already an animal (" + a->info.name + "): choose another id";
   std::error_code ec;
   if (!libraryDir.empty() && fs::exists(libraryDir / id, ec))
     return "'" + id + "': " + (libraryDir / id).string() + " already exists: choose another id";
+  for (const fs::path& d : otherDirs)
+    if (fs::exists(d / id / "animal.json", ec))
+      return "'" + id + "': " + (d / id).string() + " is already an animal: choose another id";
   return {};
 }
 

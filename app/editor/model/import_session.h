@@ -23,8 +23,10 @@
 namespace bm::app {
 
 // The id's problem for a new animal ("" when it is free): empty, not [a-z0-9_-]+, an animal of
-// `lib` already, or a folder in `libraryDir` already.
-std::string newAnimalIdProblem(const std::string& id, const Library& lib, const std::filesystem::path& libraryDir);
+// `lib` already, a folder in `libraryDir` (where it is to be written) already, or an animal folder
+// (with an animal.json) in one of `otherDirs`, loaded or not: as `beastmaster import` checks.
+std::string newAnimalIdProblem(const std::string& id, const Library& lib, const std::filesystem::path& libraryDir,
+                               const std::vector<std::filesystem::path>& otherDirs = {});
 
 // An id from a model's file name: "Dog Rig.glb" -> "dog_rig".
 std::string idFromFileName(const std::filesystem::path& file);
