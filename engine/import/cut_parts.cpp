@@ -594,6 +594,30 @@ void moveCut(const std::vector<std::vector<std::uint32_t>>& adj, std::vector<Slo
     for (std::uint32_t f : ringAlong(adj, label, from, to)) label[f] = to;
 }
 
+// Every cut chosen (chooseCut) and then moved by its shift; each cut's range and shift, with a
+// problem when the shift is out of its range (the cut then stays where it was found).
+std::array<CutLoop, kSlotCount> chooseAndMoveCuts(const SkinnedModel& m, const EdgeFaces& e,
+                                                  const std::vector<SlotWeights>& weights, const CutShifts& shifts,
+                                                  std::vector<Slot>& label) {
+  const auto adj = faceNeighbours(m.faces.size(), e);
+  std::array<CutLoop, kSlotCount> moved;
+  for (Slot s : allSlots())
+    if (auto prox = proximalSlot(s)) {
+      chooseCut(m, e, weights, label, *prox, s);
+      CutLoop& c = moved[static_cast<int>(s)];
+      c.slot = s;
+      c.fewest = -ringsBehind(adj, label, *prox, s);
+      c.most = ringsBehind(adj, label, s, *prox);
+      c.shift = shifts[static_cast<int>(s)];
+      if (c.shift < c.fewest || c.shift > c.most)
+        c.problem = "the cut between " + std::string(slotName(*prox)) + " and " + std::string(slotName(s)) +
+                    " can move from " + std::to_string(c.fewest) + " to " + std::to_string(c.most) + " loops, not " +
+                    std::to_string(c.shift);
+      else moveCut(adj, label, *prox, s, c.shift);
+    }
+  return moved;
+}
+
 CutPreview previewOf(const SkinnedModel& m) {
   CutPreview p;
   p.surface.positions = m.positions;
@@ -618,22 +642,7 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping, const
   const std::vector<SlotWeights> weights = slotWeights(m, mapping);
   std::vector<Slot> label = faceLabels(m, weights);
   keepOneRegionPerSlot(m, e, label);
-  const auto adj = faceNeighbours(m.faces.size(), e);
-  std::array<CutLoop, kSlotCount> moved;
-  for (Slot s : allSlots())
-    if (auto prox = proximalSlot(s)) {
-      chooseCut(m, e, weights, label, *prox, s);
-      CutLoop& c = moved[static_cast<int>(s)];
-      c.slot = s;
-      c.fewest = -ringsBehind(adj, label, *prox, s);
-      c.most = ringsBehind(adj, label, s, *prox);
-      c.shift = shifts[static_cast<int>(s)];
-      if (c.shift < c.fewest || c.shift > c.most)
-        c.problem = "the cut between " + std::string(slotName(*prox)) + " and " + std::string(slotName(s)) +
-                    " can move from " + std::to_string(c.fewest) + " to " + std::to_string(c.most) + " loops, not " +
-                    std::to_string(c.shift);
-      else moveCut(adj, label, *prox, s, c.shift);
-    }
+  const std::array<CutLoop, kSlotCount> moved = chooseAndMoveCuts(m, e, weights, shifts, label);
   keepOneRegionPerSlot(m, e, label);
   r.preview.quadSlot = label;
   for (const CutLoop& c : moved)
