@@ -43,6 +43,10 @@ add_executable(beastmaster
   editor/dialogs.cpp
   editor/editor_app.cpp
   editor/file_dialogs.cpp
+  editor/import_window.cpp
+  # Headless like model/, but it needs bm_import (and so the builder), which the sanitizer build's
+  # test_app does not build: it goes into the program only.
+  editor/model/import_session.cpp
   editor/export_options.cpp
   editor/menu_bar.cpp
   editor/outliner_panel.cpp
@@ -67,7 +71,7 @@ add_executable(beastmaster
 target_include_directories(beastmaster PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(beastmaster PRIVATE
   BM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(beastmaster PRIVATE bm_editor_model bm_platform bm_render bm_io bm_import bm_builder bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY)
+target_link_libraries(beastmaster PRIVATE bm_editor_model bm_platform bm_render bm_io bm_import bm_builder bm_engine glfw PkgConfig::IMGUI PkgConfig::EPOXY Threads::Threads)
 # The ImGui backend headers live beside the prebuilt library (toolchain.md).
 target_include_directories(beastmaster PRIVATE /usr/include/imgui/backends)
 

@@ -2,7 +2,6 @@
 // becomes a library animal (issue 16; docs/formats.md "Importing a rigged model"), written all or
 // nothing into DIR/ID (default: the user library, ~/.local/share/beastmaster/animals).
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "app/cli/commands.h"
@@ -20,20 +19,15 @@ constexpr const char* kUsage =
     "usage: beastmaster import MODEL.glb --id ID [--name NAME] [--map MAP.json] [--out DIR]\n"
     "Makes a library animal from a rigged glTF model (one skinned mesh and its joints): joints are\n"
     "matched to the 17 slots by our rig's, Rigify's or Mixamo's names (or MAP.json), the skin is cut\n"
-    "into parts at the joints, bones are made along the joint chain. Writes DIR/ID (default: the user\n"
-    "library, $XDG_DATA_HOME/beastmaster/animals or ~/.local/share/beastmaster/animals); nothing is\n"
-    "written when anything is wrong. ID is [a-z0-9_-]+ and must not be an animal already.";
+    "into parts at the joints, bones are made along the joint chain; MAP.json may also move cuts along\n"
+    "their limbs by edge loops (its \"cuts\", as the editor's File > Import animal does). Writes DIR/ID\n"
+    "(default: the user library, $XDG_DATA_HOME/beastmaster/animals or ~/.local/share/beastmaster/animals);\n"
+    "nothing is written when anything is wrong. ID is [a-z0-9_-]+ and must not be an animal already.";
 
 struct Args {
   fs::path model, map, out;
   std::string id, name;
 };
-
-fs::path userLibrary() {
-  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg) return fs::path(xdg) / "beastmaster/animals";
-  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".local/share/beastmaster/animals";
-  return {};
-}
 
 // 0: parsed; otherwise the exit code (help printed, or a usage error reported).
 int parseArgs(const Words& args, Args& a) {
@@ -105,7 +99,7 @@ bool idIsFree(const std::string& id, const fs::path& out) {
 int runImport(const Words& args) {
   Args a;
   if (int rc = parseArgs(args, a); rc != 0) return rc < 0 ? 0 : rc;
-  if (a.out.empty()) a.out = userLibrary();
+  if (a.out.empty()) a.out = userLibraryDir();
   if (a.out.empty()) {
     std::fputs("beastmaster import: no user library (HOME is not set); give --out DIR\n", stderr);
     return 2;
@@ -121,6 +115,7 @@ int runImport(const Words& args) {
       return 1;
     }
     options.map = *m.entries;
+    options.cuts = m.cuts;
   }
   io::ModelReadResult read = io::readSkinnedModel(a.model);
   if (!read.model) {
