@@ -240,19 +240,23 @@ std::optional<BorderKind> borderKind(Slot a, Slot b) {
 }
 
 // Counts chosen so that every part closes with quads only (docs/formats.md, "Border kinds"):
-// a ring of 4n vertices closes with an n x n grid, and an a x b hole in a grid has 2(a+b).
+// a ring of 4n vertices closes with an n x n grid, and an a x b hole in a grid has 2(a+b). A
+// centre part's cap is mirror-symmetric only for even n, so the trunk, neck and tail rings are
+// multiples of 8. Part format 2 (issue 12) raised them from 16, 16, 24, 8 and 12 so that a whole
+// animal has 4,000-12,000 quads of about one size; the trunk keeps about 2.5 times a limb's count,
+// as its girth is about that of a limb's root.
 int borderVertexCount(BorderKind k) {
   switch (k) {
-    case BorderKind::HeadNeck: return 16;
-    case BorderKind::NeckChest: return 16;
-    case BorderKind::ChestAbdomen: return 24;
-    case BorderKind::AbdomenTail: return 8;
-    case BorderKind::Shoulder: return 12;
-    case BorderKind::Elbow: return 12;
-    case BorderKind::Wrist: return 12;
-    case BorderKind::Hip: return 12;
-    case BorderKind::Knee: return 12;
-    case BorderKind::Ankle: return 12;
+    case BorderKind::HeadNeck: return 24;
+    case BorderKind::NeckChest: return 24;
+    case BorderKind::ChestAbdomen: return 40;
+    case BorderKind::AbdomenTail: return 16;
+    case BorderKind::Shoulder: return 16;
+    case BorderKind::Elbow: return 16;
+    case BorderKind::Wrist: return 16;
+    case BorderKind::Hip: return 16;
+    case BorderKind::Knee: return 16;
+    case BorderKind::Ankle: return 16;
   }
   return 0;
 }

@@ -202,7 +202,16 @@ bool readPartSidecar(const std::filesystem::path& file, Slot slot, PartSidecar& 
   Reader r{file.string(), &problems};
   Json doc;
   if (!jsonf::readFile(file, doc, r)) return false;
-  if (!jsonf::checkHeader(doc, "beastmaster-part", r)) return false;
+  int version = 0;
+  if (!jsonf::checkHeader(doc, "beastmaster-part", r, kPartSidecarVersion, &version)) return false;
+  if (version < kPartSidecarVersion) {
+    // Version 1 parts have the border counts before issue 12 (12 at every limb joint, 16 at
+    // the neck, 24 at the chest's rear, 8 at the tail): they cannot join today's parts.
+    r.error("version", "version " + std::to_string(version) +
+                           " has the old border vertex counts (docs/formats.md); rebuild the animal "
+                           "(beastmaster build-animals) or make the part again");
+    return false;
+  }
   bool ok = true;
   if (const Json* s = jsonf::member(doc, "slot", "", r, true)) {
     std::string name;
@@ -240,7 +249,7 @@ bool readPartSidecar(const std::filesystem::path& file, Slot slot, PartSidecar& 
 std::string encodePartSidecar(const PartAsset& part) {
   Json doc = Json::object();
   doc["format"] = "beastmaster-part";
-  doc["version"] = 1;
+  doc["version"] = kPartSidecarVersion;
   doc["slot"] = std::string(slotName(part.slot));
   Json borders = Json::object();
   for (const Border& b : part.borders) borders[std::string(slotName(b.neighbour))] = b.loop;

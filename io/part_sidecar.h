@@ -11,6 +11,10 @@
 
 namespace bm::io {
 
+// The sidecar version written and the only one read: 2 since the border vertex counts grew
+// (issue 12, docs/formats.md "Slots, neighbours and border kinds"); version 1 is refused.
+constexpr int kPartSidecarVersion = 2;
+
 struct PartSidecar {
   std::vector<Border> borders;
   std::vector<ConnectionList> connections;

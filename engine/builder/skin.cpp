@@ -46,6 +46,14 @@ float girthAt(const std::vector<GirthStation>& st, float at, float GirthStation:
   return st.back().*field;
 }
 
+// Ring sizes: each tube has the vertex count of the borders it ends in (docs/formats.md).
+int trunkRingSize() { return borderVertexCount(BorderKind::ChestAbdomen); }
+int neckRingSize() { return borderVertexCount(BorderKind::NeckChest); }  // the head's too
+int tailRingSize() { return borderVertexCount(BorderKind::AbdomenTail); }
+int limbRingSize() { return borderVertexCount(BorderKind::Shoulder); }
+// A limb socket is a square hole in the trunk's side, its sides a quarter of the limb's ring.
+int socketSide() { return limbRingSize() / 4; }
+
 // Rings along a tube are spaced like the edges around it, so its quads come out about square
 // (a sculptor's base mesh; a limb with one ring between its joints gave quads 5x longer than wide).
 constexpr float kRingSpacingOfEdge = 1.0f;
@@ -66,18 +74,35 @@ CrossSection lerpSection(const CrossSection& a, const CrossSection& b, float t) 
   return c;
 }
 
+// A thin tube (a lower leg, a toe, a tail's tip, a T. rex's arm) has edges around it much shorter
+// than the body's; its rings may lie up to this many of its edges apart, towards the body's edge
+// length, so its quads are no longer many times smaller than the trunk's (area spread) while
+// staying within the aspect an artist accepts along a limb.
+constexpr float kMaxRingSpacingOfEdge = 2.0f;
+
+// How a tube's rings are spaced: `spacing` of the edges around it, or further apart, up to
+// kMaxRingSpacingOfEdge edges, where the body's edge (`bodyEdge`, 0: none) is longer.
+struct RingSpacing {
+  float spacing = kRingSpacingOfEdge;
+  float bodyEdge = 0;
+  float step(float edge) const { return std::clamp(bodyEdge, edge * spacing, edge * std::max(spacing, kMaxRingSpacingOfEdge)); }
+};
+
 // The stations with rings inserted in spans [0, spans) (all when negative) wherever two stations
-// lie further apart than kRingSpacingOfEdge edges of a `count` ring: centres on the straight line
-// between the two, tangent and section blended, up carried along (no twist). The given stations
-// are kept as they are.
-std::vector<Station> refined(const std::vector<Station>& st, int count, int spans = -1) {
+// lie further apart than the `spacing` step for the edges of a `count` ring: centres on the
+// straight line between the two, tangent and section blended, up carried along (no twist). The
+// given stations are kept as they are; `keptAt`, when given, gets each given station's index in
+// the result.
+std::vector<Station> refined(const std::vector<Station>& st, int count, const RingSpacing& spacing, int spans = -1,
+                             std::vector<int>* keptAt = nullptr) {
   std::vector<Station> out{st.front()};
+  if (keptAt) *keptAt = {0};
   for (std::size_t i = 0; i + 1 < st.size(); ++i) {
     const Station &a = st[i], &b = st[i + 1];
     const float len = glm::length(b.frame.centre - a.frame.centre);
     const float edge = 0.5f * (perimeter(a.section) + perimeter(b.section)) / static_cast<float>(count);
     const bool refine = spans < 0 || static_cast<int>(i) < spans;
-    const int inserted = refine && edge > 0 ? std::max(0, static_cast<int>(std::ceil(len / (edge * kRingSpacingOfEdge))) - 1) : 0;
+    const int inserted = refine && edge > 0 ? std::max(0, static_cast<int>(std::ceil(len / spacing.step(edge))) - 1) : 0;
     for (int k = 1; k <= inserted; ++k) {
       const float t = static_cast<float>(k) / static_cast<float>(inserted + 1);
       const glm::vec3 tangent = glm::normalize(a.frame.tangent) * (1 - t) + glm::normalize(b.frame.tangent) * t;
@@ -87,6 +112,7 @@ std::vector<Station> refined(const std::vector<Station>& st, int count, int span
       out.push_back(m);
     }
     out.push_back(b);
+    if (keptAt) keptAt->push_back(static_cast<int>(out.size()) - 1);
   }
   return out;
 }
@@ -145,10 +171,15 @@ CrossSection headRingSection(const Specimen& s, const Layout& L) {
 
 // The mane's share over the cranium's first ring (the rest of the head is the face).
 constexpr float kManeOverCranium = 0.85f;
-// A curved horn (a bull's) grows from the head tube's span between the back of the cranium and
-// the orbits, from the column next to the top (16 around: column 0 is astride the midline).
+// A curved horn (a bull's) grows from the head tube's first span after the back of the cranium
+// (station 1), from the column 30-45 degrees off the top (24 around: column 0 is astride the
+// midline).
 constexpr int kCurvedHornRing = 1;
-constexpr int kCurvedHornColumn = 1;
+constexpr int kCurvedHornColumn = 2;
+// Ears: two columns 45-75 degrees off the top of a 24 ring, as the old 16 ring's one column
+// at 45-67.5 but a little broader at the base; a straight horn (ossicone) one column at 30-45.
+constexpr int kEarColumn = 3, kEarColumns = 2;
+constexpr int kHornColumn = 2;
 
 // A bat's arm: its rings drawn out backwards into the membrane, from `membraneRoot` along the
 // flank to `chord` behind the wrist, bowed out behind the elbow by kPlagioBulge of the chord
@@ -386,6 +417,11 @@ std::pair<int, int> capPatch(const QuadMesh& m, const Cap& cap, int a, int b, co
 // the tube's sides from ring `ring0`, the left shaped onto the limb's first ring, the left half
 // copied onto the right (pairing taken while the part was still symmetric) so the part stays an
 // exact mirror image of itself, and the centre hole (neck or tail) put back on its ring after.
+// A limb socket's hole is pulled open onto the limb's root, several trunk quads wider than the
+// hole: the trunk's vertices this many edges around it follow (two folded quads beside the
+// crocodile's thigh with the kit's default of two, on a 40-vertex trunk).
+constexpr int kLimbSocketRelaxHops = 4;
+constexpr int kLimbSocketRelaxIterations = 80;  // diffusion over the wider band reaches its edge
 struct LimbSockets {
   VertexLoop left, right;
   SocketOptions leftSocket;
@@ -394,10 +430,15 @@ struct LimbSockets {
 LimbSockets addLimbSockets(Builder& b, const Tube& t, int ring0, const Station& limbStart, const MirrorPairing& pairing,
                            const VertexLoop& centreHole, const SocketOptions& centre) {
   LimbSockets ls;
-  ls.left = cutTubeHole(b.mesh, t, ring0, 3, 6, 3);
-  ls.right = cutTubeHole(b.mesh, t, ring0, 3, 15, 3);
+  // Columns from the side (ring vertex K/4) downwards, and their mirror image.
+  const int k = t.ringSize(), w = socketSide();
+  const int col = k / 4;
+  ls.left = cutTubeHole(b.mesh, t, ring0, w, col, w);
+  ls.right = cutTubeHole(b.mesh, t, ring0, w, k - col - w, w);
   ls.leftSocket.frame = limbStart.frame;
   ls.leftSocket.section = limbStart.section;
+  ls.leftSocket.relaxHops = kLimbSocketRelaxHops;
+  ls.leftSocket.relaxIterations = kLimbSocketRelaxIterations;
   shapeSocket(b.mesh, ls.left, ls.leftSocket);
   ls.rightFrame = mirrorFrame(ls.leftSocket.frame);
   mirrorLeftHalf(b.mesh, pairing);
@@ -433,6 +474,7 @@ struct SkinPlan {
   glm::vec3 tl{0};
   Station border;
   RingFrame neckBase, headRing, tailRing;
+  RingSpacing spacing;  // the tubes': their edges, or towards the trunk's edge at the border
   SkinPlan(const Specimen& specimen, const Layout& layout, SlotBones& slotBones)
       : s(specimen), L(layout), bones(slotBones) {}
   Builder& at(Slot sl) { return B[static_cast<int>(sl)]; }
@@ -446,6 +488,7 @@ SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
   // Spine-line points: the chest-abdomen cut at the thoracolumbar junction.
   p.tl = L.thoracolumbar;
   p.border = trunkStation(s, L, p.tl);
+  p.spacing.bodyEdge = perimeter(p.border.section) / static_cast<float>(trunkRingSize());
   // Neck rings.
   const glm::vec3 neckUp = glm::cross(L.neckDir, glm::vec3(1, 0, 0));
   p.neckBase = {L.neckCut + neckUp * (s.neckTail.neckBase * 0.1f), L.neckDir, neckUp};
@@ -455,6 +498,22 @@ SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
   // Tail socket.
   p.tailRing = {L.tailCut, L.tailCutDir, perpendicularTowards(L.tailCutDir, L.dorsal)};
   return p;
+}
+
+// The trunk's rings lie as far apart as the edges around them (1.2 and 1.4 folded quads beside
+// the bull's, horse's and lion's sockets, whose 4 x 4 holes then open further onto the limbs).
+constexpr float kTrunkRingSpacingOfEdge = 1.0f;
+// At least this many rings per trunk part: a socket's rows and a ring either side of them.
+constexpr int kMinTrunkRingsBesideSocket = 2;
+
+// How many rings the trunk has from the thoracolumbar border to `end`: spaced by
+// kTrunkRingSpacingOfEdge edges of the rings at either end.
+int trunkRingCount(const SkinPlan& p, const glm::vec3& end) {
+  const Station e = trunkStation(p.s, p.L, end);
+  const float edge = 0.5f * (perimeter(p.border.section) + perimeter(e.section)) / static_cast<float>(trunkRingSize());
+  const float len = glm::length(end - p.tl);
+  const int spans = static_cast<int>(std::ceil(len / std::max(edge * kTrunkRingSpacingOfEdge, 1e-6f)));
+  return std::max(spans + 1, socketSide() + kMinTrunkRingsBesideSocket + 1);
 }
 
 // The trunk's stations from the thoracolumbar border (exactly the shared border ring) to `end`,
@@ -469,8 +528,22 @@ std::vector<Station> trunkStations(const SkinPlan& p, const glm::vec3& end, int 
   return st;
 }
 
-// Rings along the chest and the abdomen: enough for the limb sockets' bands on their sides.
-constexpr int kChestRings = 8, kAbdomenRings = 7;
+// The first ring of the socket band (socketSide() spans) whose middle lies nearest `joint`
+// along the trunk, from ring `first` on; the band may end on the trunk's last ring.
+int socketRing(const std::vector<Station>& st, const glm::vec3& joint, const glm::vec3& cranial, int first) {
+  const int rings = static_cast<int>(st.size()), rows = socketSide();
+  int ring0 = std::min(first, rings - 1 - rows);
+  float bestD = 1e30f;
+  for (int r = ring0; r + rows < rings; ++r) {
+    const glm::vec3 mid = (st[static_cast<std::size_t>(r)].frame.centre + st[static_cast<std::size_t>(r + rows)].frame.centre) * 0.5f;
+    const float dd = std::fabs(glm::dot(mid - joint, cranial));
+    if (dd < bestD) {
+      bestD = dd;
+      ring0 = r;
+    }
+  }
+  return ring0;
+}
 
 // The chest: a tube from the thoracolumbar border to the withers, closed by a cap that holds
 // the neck's socket, with the forelimbs' sockets on its sides.
@@ -481,20 +554,20 @@ void chestSkin(SkinPlan& p) {
   const RingFrame& neckBase = p.neckBase;
   const LimbRings& fore = p.fore;
   Builder& b = p.at(Slot::Chest);
-  const int rings = kChestRings;
-  std::vector<Station> st = trunkStations(p, L.trunkFront, rings);
-  Tube t = tube(b, st, 24);
+  std::vector<Station> st = trunkStations(p, L.trunkFront, trunkRingCount(p, L.trunkFront));
+  Tube t = tube(b, st, trunkRingSize());
   addCut(b, Slot::Abdomen, t.rings.front(), border.frame, -1, border.section.halfWidth);
   Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.fore.girth.proximal * 0.2f, 0.01f)});
   const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
-  const auto [i0, j0] = capPatch(b.mesh, cap, 4, 4, neckBase.centre);
-  VertexLoop neckHole = cutCapHole(b.mesh, cap, i0, j0, 4, 4);
+  const int hole = neckRingSize() / 4;
+  const auto [i0, j0] = capPatch(b.mesh, cap, hole, hole, neckBase.centre);
+  VertexLoop neckHole = cutCapHole(b.mesh, cap, i0, j0, hole, hole);
   SocketOptions so;
   so.frame = neckBase;
   so.section = circle(s.neckTail.neckBase);
   shapeSocket(b.mesh, neckHole, so);
   addCut(b, Slot::Neck, neckHole, neckBase, 1, so.section.halfWidth);
-  const LimbSockets ls = addLimbSockets(b, t, 4, fore.upper.front(), pairing, neckHole, so);
+  const LimbSockets ls = addLimbSockets(b, t, socketRing(st, L.fore.joint[0], L.cranial, 1), fore.upper.front(), pairing, neckHole, so);
   addCut(b, Slot::LtUpperArm, ls.left, ls.leftSocket.frame, 1, ls.leftSocket.section.halfWidth);
   addCut(b, Slot::RtUpperArm, ls.right, ls.rightFrame, 1, ls.leftSocket.section.halfWidth);
 }
@@ -508,32 +581,25 @@ void abdomenSkin(SkinPlan& p) {
   const RingFrame& tailRing = p.tailRing;
   const LimbRings& hind = p.hind;
   Builder& b = p.at(Slot::Abdomen);
-  const int rings = kAbdomenRings;
-  std::vector<Station> st = trunkStations(p, L.trunkRear, rings);
-  Tube t = tube(b, st, 24);
+  std::vector<Station> st = trunkStations(p, L.trunkRear, trunkRingCount(p, L.trunkRear));
+  Tube t = tube(b, st, trunkRingSize());
   addCut(b, Slot::Chest, t.rings.front(), border.frame, 1, border.section.halfWidth);
   Cap cap = addCap(b.mesh, t.rings.back(), {std::max(s.hind.girth.proximal * (s.plan == BodyPlan::Biped ? 0.3f : 0.15f), 0.01f)});
   const MirrorPairing pairing = pairMirrorVertices(b.mesh, 1e-4f);
-  const auto [i0, j0] = capPatch(b.mesh, cap, 2, 2, tailRing.centre);
-  VertexLoop tailHole = cutCapHole(b.mesh, cap, i0, j0, 2, 2);
+  const int hole = tailRingSize() / 4;
+  const auto [i0, j0] = capPatch(b.mesh, cap, hole, hole, tailRing.centre);
+  VertexLoop tailHole = cutCapHole(b.mesh, cap, i0, j0, hole, hole);
   SocketOptions so;
   so.frame = tailRing;
   so.section = circle(s.neckTail.tailBase);
+  so.relaxHops = kLimbSocketRelaxHops;  // a 2 x 2 hole in a 10 x 10 cap opens onto the tail's base
+  so.relaxIterations = kLimbSocketRelaxIterations;
   shapeSocket(b.mesh, tailHole, so);
   // Thigh sockets on the sides, over the hip joints, a band of quads behind the chest's ring.
   // A bird's femur leans its thigh's ring forwards, and shaping the socket onto it folds a band
   // of fewer than three rows against the chest's border ring (the eagle's abdomen).
   const int kFirstSocketRing = s.plan == BodyPlan::Bird ? 3 : 1;
-  int ring0 = kFirstSocketRing;
-  float bestD = 1e30f;
-  for (int r = 0; r + 3 < rings; ++r) {
-    const glm::vec3 mid = (st[static_cast<std::size_t>(r)].frame.centre + st[static_cast<std::size_t>(r + 3)].frame.centre) * 0.5f;
-    const float dd = std::fabs(glm::dot(mid - L.hind.joint[0], L.cranial));
-    if (r >= kFirstSocketRing && dd < bestD) {
-      bestD = dd;
-      ring0 = r;
-    }
-  }
+  const int ring0 = socketRing(st, L.hind.joint[0], L.cranial, kFirstSocketRing);
   const LimbSockets ls = addLimbSockets(b, t, ring0, hind.upper.front(), pairing, tailHole, so);
   addCut(b, Slot::Tail, tailHole, tailRing, 1, so.section.halfWidth);
   addCut(b, Slot::LtThigh, ls.left, ls.leftSocket.frame, 1, ls.leftSocket.section.halfWidth);
@@ -568,8 +634,8 @@ void neckSkin(SkinPlan& p) {
     st.push_back({prev, cs});
   }
   st.push_back({headRing, headRingSection(s, L)});
-  st = refined(st, 16);
-  Tube t = tube(b, st, 16);
+  st = refined(st, neckRingSize(), p.spacing);
+  Tube t = tube(b, st, neckRingSize());
   addCut(b, Slot::Chest, t.rings.front(), neckBase, -1, st.front().section.halfWidth);
   addCut(b, Slot::Head, t.rings.back(), headRing, 1, st.back().section.halfWidth);
 }
@@ -603,13 +669,16 @@ void uprightHeadSkin(SkinPlan& p) {
   equator.halfHeight = halfLength;
   equator.exponent = 2.2f;
   st.push_back({prev, equator});
-  Tube t = tube(b, st, 16);
+  std::vector<int> kept;
+  st = refined(st, neckRingSize(), p.spacing, -1, &kept);
+  Tube t = tube(b, st, neckRingSize());
   addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
   addCap(b.mesh, t.rings.back(), {0.45f * h.craniumHeight + m});
   if (h.nose > 0) {
-    // The nose: the two front quads of the face (between jaw and equator), either side of the
+    // The nose: the two front columns of the face (between jaw and equator), either side of the
     // midline vertex furthest forward, lifted forwards and down.
-    const VertexLoop& ring = t.rings[1];
+    const int jaw = kept[1];
+    const VertexLoop& ring = t.rings[static_cast<std::size_t>(jaw)];
     const int n = static_cast<int>(ring.size());
     int front = 0;
     for (int k = 1; k < n; ++k)
@@ -621,16 +690,23 @@ void uprightHeadSkin(SkinPlan& p) {
     e.distance = h.nose;
     e.scale = 0.45f;
     e.shift = -L.skullUp * (h.nose * 0.4f);
-    extrudePatch(b.mesh, tubeFaces(b.mesh, t, 1, 1, (front + n - 1) % n, 2), e);
+    extrudePatch(b.mesh, tubeFaces(b.mesh, t, jaw, kept[2] - jaw, (front + n - 1) % n, 2), e);
   }
 }
 
+// Where on the head tube a lump grows: ring spans [ring, ring + spans), columns [col, col + cols)
+// on the left and their mirror image.
+struct TubePatch {
+  int ring, spans, col, cols;
+};
+
 // A small extrusion on the cranium, and its mirror: an ear or a straight horn, `len` long,
 // tapering to a point or, for a round ear, to a blunt top in two steps.
-void cranialLump(Builder& b, const Tube& t, const Layout& L, int ring, int col, float len, float widthScale,
+void cranialLump(Builder& b, const Tube& t, const Layout& L, const TubePatch& at, float len, float widthScale,
                  const glm::vec3& dir, float pitchBack, float round) {
-  for (int c2 : {col, 15 - col}) {
-    const auto faces = tubeFaces(b.mesh, t, ring, 1, c2, 1);
+  const int col = at.col;
+  for (int c2 : {col, t.ringSize() - col - at.cols}) {
+    const auto faces = tubeFaces(b.mesh, t, at.ring, at.spans, c2, at.cols);
     glm::vec3 d = dir;
     if (c2 != col) d.x = -d.x;
     ExtrudeOptions e;
@@ -688,7 +764,9 @@ void longHeadSkin(SkinPlan& p) {
     if (i == 0) x = skin_detail::withMane(x, h.mane, kManeOverCranium);
     st.push_back({prev, x});
   }
-  Tube t = tube(b, st, 16);
+  std::vector<int> kept;
+  st = refined(st, neckRingSize(), p.spacing, -1, &kept);
+  Tube t = tube(b, st, neckRingSize());
   addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
   const Cap face = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.6f});
   if (h.nose > 0) {
@@ -703,15 +781,19 @@ void longHeadSkin(SkinPlan& p) {
     e.shift = -L.skullUp * (h.nose * 0.4f);
     extrudePatch(b.mesh, capFaces(b.mesh, face, i0, j0, 2, 1), e);
   }
-  // Ears (and horns): small extrusions on the cranium, mirrored columns 2 / 13.
+  // Ears (and horns): small extrusions on the cranium, between the cranium's ring and the
+  // orbits' (ears) or the orbits' and the muzzle's (straight horns).
   if (h.earLength > 0) {
     const float p = h.earPitch * 3.14159265f / 180.0f;
     const glm::vec3 dir = L.skullUp * std::cos(p) + glm::vec3(0.45f, 0, 0) - L.skullAxis * std::sin(p);
-    cranialLump(b, t, L, 1, 2, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f, h.earRound);
+    const TubePatch ear{kept[1], kept[2] - kept[1], kEarColumn, kEarColumns};
+    cranialLump(b, t, L, ear, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f, h.earRound);
   }
   if (h.hornLength > 0 && h.hornCurve > 0)
-    skin_detail::curvedHorns(b, t, kCurvedHornRing, kCurvedHornColumn, h, glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
-  else if (h.hornLength > 0) cranialLump(b, t, L, 2, 1, h.hornLength, 0.6f, L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
+    skin_detail::curvedHorns(b, t, kept[kCurvedHornRing], kCurvedHornColumn, h, glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+  else if (h.hornLength > 0)
+    cranialLump(b, t, L, {kept[2], kept[3] - kept[2], kHornColumn, 1}, h.hornLength, 0.6f,
+                L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
 }
 
 // The tail: rings along the caudal vertebrae's path, fanned or tufted, capped at the tip.
@@ -739,11 +821,16 @@ void tailSkin(SkinPlan& p) {
     st.push_back({prev, x});
   }
   if (s.neckTail.tailTuft > 0) st = skin_detail::withTailTuft(st, s.neckTail.tailTuft, st.back().frame.tangent);
-  st = refined(st, 8);
-  Tube t = tube(b, st, 8);
+  st = refined(st, tailRingSize(), p.spacing);
+  Tube t = tube(b, st, tailRingSize());
   addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
   addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
 }
+
+// A wing (a bird's, or a bat's membrane) is a flat section as wide as its chord round 16 ring
+// vertices, its edges much longer than a limb's: rings half as far apart keep its quads near the
+// body's size (2:1 along the chord, as flight feathers and a membrane's fingers run).
+constexpr float kWingRingSpacingOfEdge = 0.5f;
 
 // One limb part's tube between its proximal and distal borders (or capped, for an autopod, whose
 // last two spans, the toes' pad or a hoof, keep their rings: toes and claws are lifted out of
@@ -751,8 +838,15 @@ void tailSkin(SkinPlan& p) {
 std::pair<Tube, Cap> limbSkin(SkinPlan& p, Slot sl, const std::vector<Station>& given, Slot prox, Slot dist,
                               float capScale = 0.8f) {
   Builder& b = p.at(sl);
-  const std::vector<Station> st = refined(given, 12, dist == sl ? static_cast<int>(given.size()) - 3 : -1);
-  Tube t = tube(b, st, 12);
+  const Region r = slotRegion(sl);
+  const bool fore = r == Region::UpperArm || r == Region::Forearm || r == Region::Manus;
+  // A bat's hand keeps the stations membraneHand laid out across its chord.
+  const bool wing = fore && (p.s.plan == BodyPlan::Bird || (p.s.fore.membrane > 0 && r != Region::Manus));
+  // A wing's hand lifts no toes: all its spans are refined.
+  const int spans = dist == sl && !wing ? static_cast<int>(given.size()) - 3 : -1;
+  const RingSpacing spacing{wing ? kWingRingSpacingOfEdge : kRingSpacingOfEdge, p.spacing.bodyEdge};
+  const std::vector<Station> st = refined(given, limbRingSize(), spacing, spans);
+  Tube t = tube(b, st, limbRingSize());
   addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
   Cap cap;
   if (dist != sl) addCut(b, dist, t.rings.back(), st.back().frame, 1, st.back().section.halfWidth);

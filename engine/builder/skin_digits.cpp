@@ -200,6 +200,10 @@ void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, cons
     for (const ToeStep& st : toe.steps) liftPatch(b, faces, st.at, st.radius);
 }
 
+// A claw's first segment narrows its quad to this share: more inset than this folded the wall of
+// a claw whose quad is small beside the claw's length (16 ring vertices round a paw).
+constexpr float kClawBaseInset = 0.7f;
+
 // Each claw takes the free quad nearest its point that faces its way, so the lump leaves the paw
 // outwards; lifted forward and down in two tapering steps, inset first so neighbours stand apart.
 void clawLumps(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones) {
@@ -242,7 +246,7 @@ void clawLumps(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, con
     for (std::uint32_t v : m.quads[c.face]) b.shaped.push_back(v);  // the claw's base
     ExtrudeOptions e;  // out of the paw along the quad's own normal first
     e.distance = c.length * 0.4f;
-    e.scale = 0.45f;
+    e.scale = kClawBaseInset;
     for (std::uint32_t v : extrudePatch(m, {c.face}, e).newVertices) b.shaped.push_back(v);
     e.direction = glm::normalize(c.dir + down * 0.9f);
     e.distance = c.length * 0.6f;

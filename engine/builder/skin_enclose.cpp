@@ -254,14 +254,18 @@ struct Fitting {
   }
 
   // Folded quads (from sockets or pushes) are untangled within the surface.
+  static constexpr int kUntangleFreeFirst = 4;
   void untangle() {
     for (int u = 0; u < 8; ++u) {
       const auto folded = degenerateQuads(m);
       if (folded.empty()) break;
       std::vector<std::uint32_t> movable;
+      // A fold among vertices placed one by one (a claw's wall on a small quad of a paw) is
+      // relaxed too once the free vertices around it have had kUntangleFreeFirst rounds.
+      const bool evenShaped = u >= kUntangleFreeFirst;
       for (std::uint32_t q : folded)
         for (std::uint32_t v : m.quads[q])
-          if (!fixed[v] && !shaped[v]) movable.push_back(v);
+          if (!fixed[v] && (evenShaped || !shaped[v])) movable.push_back(v);
       const auto ring = vertexNeighbourhood(m, movable, 1 + u / 2);
       for (std::uint32_t v : ring)
         if (!fixed[v] && !shaped[v]) movable.push_back(v);

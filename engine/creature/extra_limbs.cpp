@@ -81,6 +81,7 @@ void adoptSecondTrunk(PartState& part, const PartAsset* ownAbdomen, const std::o
   o.drop = kSecondChestWaistDrop;
   o.length = bringLumbars(part, ownAbdomen, f);
   if (socketFacing) o.facing = -*socketFacing;  // the hole faces the socket it will meet
+  o.hole = borderVertexCount(BorderKind::NeckChest);
   capRingWithSocket(part.skin, part.borders, Slot::Abdomen, Slot::Chest, o);
 }
 

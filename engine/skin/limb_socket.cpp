@@ -33,11 +33,12 @@ struct Patch {
   std::vector<std::uint32_t> loop;   // boundary, in the patch's own winding
 };
 
-// The quads within `rings` vertex-sharing steps of `centre`, checked to be a regular k x k grid
-// (k = 2 rings + 1) whose boundary is one simple loop of 4k vertices.
+// The quads within `rings` vertex-sharing steps of the `seed` quads (one quad for an odd k, the
+// four around a vertex for an even k), checked to be a regular k x k grid whose boundary is one
+// simple loop of 4k vertices.
 std::optional<Patch> gridPatch(const QuadMesh& m, const std::vector<std::vector<std::uint32_t>>& vertexQuads,
-                               std::uint32_t centre, int rings) {
-  std::set<std::uint32_t> set{centre};
+                               const std::vector<std::uint32_t>& seed, int rings, std::size_t k) {
+  std::set<std::uint32_t> set(seed.begin(), seed.end());
   for (int r = 0; r < rings; ++r) {
     std::set<std::uint32_t> grown = set;
     for (std::uint32_t f : set)
@@ -45,7 +46,6 @@ std::optional<Patch> gridPatch(const QuadMesh& m, const std::vector<std::vector<
         for (std::uint32_t g : vertexQuads[v]) grown.insert(g);
     set = std::move(grown);
   }
-  const std::size_t k = std::size_t(2 * rings + 1);
   if (set.size() != k * k) return std::nullopt;
   Patch p;
   p.quads.assign(set.begin(), set.end());
@@ -147,10 +147,12 @@ void orderLikeRing(const QuadMesh& m, std::vector<std::uint32_t>& loop, const gl
 
 SocketCut cutLimbSocket(QuadMesh& skin, std::vector<Border>& borders, Slot neighbour, const SocketCutOptions& o) {
   SocketCut out;
-  if (o.patch < 1 || o.patch % 2 == 0) {
-    out.error = "a socket patch needs an odd number of quads a side";
+  if (o.patch < 1) {
+    out.error = "a socket patch needs at least one quad a side";
     return out;
   }
+  // An odd patch is centred on a quad, an even one on a vertex with four quads round it.
+  const bool even = o.patch % 2 == 0;
   std::vector<std::vector<std::uint32_t>> vertexQuads(skin.positions.size());
   for (std::uint32_t f = 0; f < skin.quads.size(); ++f)
     for (std::uint32_t v : skin.quads[f])
@@ -160,15 +162,25 @@ SocketCut cutLimbSocket(QuadMesh& skin, std::vector<Border>& borders, Slot neigh
     for (std::uint32_t v : b.loop)
       if (v < onBorder.size()) onBorder[v] = 1;
   const glm::vec3 facing = glm::length(o.facing) > 0 ? glm::normalize(o.facing) : glm::vec3(0, 1, 0);
-  std::vector<std::pair<float, std::uint32_t>> candidates;
-  for (std::uint32_t f = 0; f < skin.quads.size(); ++f) {
-    const glm::vec3 c = quadCentre(skin, skin.quads[f]);
-    if (c.x * o.side <= 0 || glm::dot(quadNormal(skin, skin.quads[f]), facing) <= o.minFacing) continue;
-    candidates.push_back({glm::length(c - o.target), f});
-  }
-  std::sort(candidates.begin(), candidates.end());
-  for (const auto& [d, f] : candidates) {
-    std::optional<Patch> p = gridPatch(skin, vertexQuads, f, o.patch / 2);
+  std::vector<std::pair<float, std::vector<std::uint32_t>>> candidates;  // distance, seed quads
+  if (!even)
+    for (std::uint32_t f = 0; f < skin.quads.size(); ++f) {
+      const glm::vec3 c = quadCentre(skin, skin.quads[f]);
+      if (c.x * o.side <= 0 || glm::dot(quadNormal(skin, skin.quads[f]), facing) <= o.minFacing) continue;
+      candidates.push_back({glm::length(c - o.target), {f}});
+    }
+  else
+    for (std::uint32_t v = 0; v < skin.positions.size(); ++v) {
+      if (vertexQuads[v].size() != 4) continue;
+      const glm::vec3 c = skin.positions[v];
+      glm::vec3 n(0);
+      for (std::uint32_t f : vertexQuads[v]) n += quadNormal(skin, skin.quads[f]);
+      if (c.x * o.side <= 0 || glm::length(n) <= 0 || glm::dot(glm::normalize(n), facing) <= o.minFacing) continue;
+      candidates.push_back({glm::length(c - o.target), vertexQuads[v]});
+    }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d, seed] : candidates) {
+    std::optional<Patch> p = gridPatch(skin, vertexQuads, seed, even ? o.patch / 2 - 1 : o.patch / 2, std::size_t(o.patch));
     if (!p) continue;
     bool fits = true;
     for (std::uint32_t q : p->quads)

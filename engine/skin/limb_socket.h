@@ -1,6 +1,6 @@
 // A socket for an extra limb, cut into a trunk's skin (issue 13 item 4): the quads of a k x k
 // patch removed where the limb attaches, leaving a hole of 4k vertices, the border kind's count
-// (a Shoulder's 12: a 3 x 3 patch), so the limb's proximal border pairs, welds and is smoothed
+// (a Shoulder's 16: a 4 x 4 patch, centred on a vertex; an odd k on a quad), so the limb's proximal border pairs, welds and is smoothed
 // with it as with any socket the builder made. All quads before and after.
 //
 // The patch is the first, nearest to `target`, whose quads form a regular k x k grid (every
@@ -32,7 +32,7 @@ struct SocketCutOptions {
   glm::vec3 target{0};   // where the socket's centre should be, on or near the skin
   glm::vec3 up{0, 1, 0};  // the socket's dorsal direction (see above)
   float side = 1.0f;     // +1: the socket lies at x > 0 (left), -1: at x < 0 (right)
-  int patch = 3;         // k: the hole has 4k vertices
+  int patch = 3;         // k: the hole has 4k vertices (odd: centred on a quad; even: on a vertex)
   // Only quads facing this way (dot of unit normal with `facing` above `minFacing`) are tried.
   glm::vec3 facing{0, 1, 0};
   float minFacing = 0.0f;

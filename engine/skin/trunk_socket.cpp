@@ -94,6 +94,12 @@ SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot f
     return out;
   }
   const int n = int(ring->loop.size()) / 4;
+  const int band = o.hole > 0 ? (4 * n - o.hole) / 8 : 1;  // cells from the ring to the hole
+  if (band < 1 || 8 * band + (o.hole > 0 ? o.hole : 4 * n - 8) != 4 * n || n - 2 * band < 1) {
+    out.error = "a " + std::to_string(4 * n) + "-vertex " + std::string(slotName(from)) + " border cannot frame a hole of " +
+                std::to_string(o.hole) + " vertices with whole cells";
+    return out;
+  }
   for (std::uint32_t v : ring->loop)
     if (v >= skin.positions.size()) {
       out.error = "the " + std::string(slotName(from)) + " border names a vertex the skin lacks";
@@ -121,7 +127,7 @@ SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot f
   radius /= float(loop.size());
   // Outer lattice point k is ring vertex k - n/2: the ring's first vertex (its dorsal one) falls
   // in the middle of a side, the grid's corners between the ring's axes.
-  const std::vector<Cell> outer = perimeter(0, n), inner = perimeter(1, n - 2);
+  const std::vector<Cell> outer = perimeter(0, n), inner = perimeter(band, n - 2 * band);
   auto ringVertex = [&](int k) { return loop[std::size_t(((k - n / 2) % (4 * n) + 4 * n) % (4 * n))]; };
   auto outerAt = [&](double t) {
     const int k = int(std::floor(t));
@@ -132,12 +138,15 @@ SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot f
   auto at = [&](Cell p) -> std::uint32_t& { return index[std::size_t(p.v * (n + 1) + p.u)]; };
   for (std::size_t k = 0; k < outer.size(); ++k) at(outer[k]) = ringVertex(int(k));
   const double half = n / 2.0;
-  for (const Cell& p : inner) {
-    const double du = p.u - half, dv = p.v - half, m = std::max(std::fabs(du), std::fabs(dv));
-    const glm::vec3 q = outerAt(perimeterParam(half + du * half / m, half + dv * half / m, n));
-    at(p) = std::uint32_t(skin.positions.size());
-    skin.positions.push_back(c + waist * (q - c) + o.drop * radius * normal);
-  }
+  // Perimeter j of the band (1 .. band) lies a share j / band of the way to the hole.
+  for (int j = 1; j <= band; ++j)
+    for (const Cell& p : perimeter(j, n - 2 * j)) {
+      const double du = p.u - half, dv = p.v - half, m = std::max(std::fabs(du), std::fabs(dv));
+      const glm::vec3 q = outerAt(perimeterParam(half + du * half / m, half + dv * half / m, n));
+      const float t = float(j) / float(band);
+      at(p) = std::uint32_t(skin.positions.size());
+      skin.positions.push_back(c + (1 + (waist - 1) * t) * (q - c) + t * o.drop * radius * normal);
+    }
   // The band: every cell with a side on the outer square, wound against the skin's quads on the ring.
   const std::uint32_t e0 = at(outer[0]), e1 = at(outer[1]);
   bool skinRunsLattice = false;
@@ -145,7 +154,7 @@ SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot f
     for (int i = 0; i < 4; ++i) skinRunsLattice |= q[i] == e0 && q[(i + 1) % 4] == e1;
   for (int v = 0; v < n; ++v)
     for (int u = 0; u < n; ++u) {
-      if (u != 0 && v != 0 && u != n - 1 && v != n - 1) continue;
+      if (std::min(std::min(u, v), std::min(n - 1 - u, n - 1 - v)) >= band) continue;
       std::array<std::uint32_t, 4> q{at({u, v}), at({u + 1, v}), at({u + 1, v + 1}), at({u, v + 1})};
       if (skinRunsLattice) std::reverse(q.begin(), q.end());
       skin.quads.push_back(q);

@@ -1,10 +1,10 @@
 // The border a second trunk's chest stands on (issue 13 item 4: a centaur's human chest on a
 // horse's chest). The first chest keeps its neck border as the socket (the Neck slot stays empty:
 // the second chest stands where the neck would leave), so the second chest needs a border of the
-// NeckChest count (16) where it meets it; it has its abdomen border (24) there. That ring is
+// NeckChest count (24) where it meets it; it has its abdomen border (40) there. That ring is
 // closed the way the builder frames a neck hole in a chest's front cap: a ring of 4n vertices
-// closes with an n x n grid, and the grid without its inner (n-2) x (n-2) quads is a band of
-// 4(2n - 2) quads around a hole of 4(n - 2) vertices (24 -> 16 for n = 6), all quads. The hole is
+// closes with an n x n grid, and the grid without its inner (n-2w) x (n-2w) quads is a band w
+// cells wide around a hole of 4(n - 2w) vertices (40 -> 24 for n = 10, w = 2), all quads. The hole is
 // the new border. Before it is closed the ring may be drawn out `length` metres along its outward
 // normal into a tube of rings about as far apart as the ring's edges are long (a waist, for the
 // lumbars a second chest brings), tapering to `waist` of its size; the hole's vertices sit on the
@@ -35,6 +35,9 @@ struct RingCapOptions {
   // the hole is turned to it about its point farthest back from that direction (so the band's
   // far side stays where it is and the near side reaches out, never folding back over the tube).
   std::optional<glm::vec3> facing;
+  // The hole's vertex count, 4(n - 2w) for a band w cells wide round a ring of 4n; 0: a band of
+  // one cell (4n - 8).
+  int hole = 0;
 };
 
 // Closes the border of `skin` towards `from` with a band around a hole; the border is replaced

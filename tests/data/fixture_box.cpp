@@ -28,7 +28,7 @@ struct Patch {
 struct BoxSpec {
   glm::vec3 origin;  // the (0,0,0) lattice corner
   int n[3];          // cells along x, y, z
-  float cell;        // metres
+  glm::vec3 cell;    // metres along x, y, z
   std::vector<Patch> patches;
 };
 
@@ -191,7 +191,7 @@ PartAsset makePart(Slot slot, const BoxSpec& box, std::vector<Bone> bones) {
   return p;
 }
 
-BoxSpec box(glm::vec3 origin, int nx, int ny, int nz, float cell, std::vector<Patch> patches) {
+BoxSpec box(glm::vec3 origin, int nx, int ny, int nz, glm::vec3 cell, std::vector<Patch> patches) {
   return {origin, {nx, ny, nz}, cell, std::move(patches)};
 }
 
@@ -274,23 +274,27 @@ PartAsset mirrorPart(const PartAsset& p) {
 
 Animal makeFixtureBox() {
   using K = Kind;
-  const float c = 0.05f;
+  // Cells: 3 cm across the head, neck, trunk and tail, so that the head-neck and neck-chest
+  // borders (24 vertices: 6 x 6 patches), the chest-abdomen border (40: 10 x 10) and the tail's
+  // (16: 4 x 4) fit about the boxes the old counts did; 5 cm along the body; the limbs' 4 x 4
+  // tubes 15 cm wide.
+  const glm::vec3 c(0.03f, 0.03f, 0.05f), limbCell(0.0375f, 0.05f, 0.0375f);
   std::vector<PartAsset> parts;
 
   // Centre parts.
-  parts.push_back(makePart(Slot::Head, box({-0.1f, 0.6f, 0.45f}, 4, 4, 4, c, {{NZ, 0, 0, 4, 4, Slot::Neck}}),
+  parts.push_back(makePart(Slot::Head, box({-0.09f, 0.54f, 0.45f}, 6, 8, 4, c, {{NZ, 0, 0, 6, 6, Slot::Neck}}),
                            {makeBone("Skull", K::Skull, {0, 0.7f, 0.47f}, {0, 0.72f, 0.63f}, 0.03f),
                             makeBone("Mandible", K::Skull, {0, 0.64f, 0.5f}, {0, 0.63f, 0.62f}, 0.015f)}));
   parts.push_back(makePart(Slot::Neck,
-                           box({-0.1f, 0.6f, 0.3f}, 4, 4, 3, c, {{NZ, 0, 0, 4, 4, Slot::Chest}, {PZ, 0, 0, 4, 4, Slot::Head}}),
+                           box({-0.09f, 0.54f, 0.3f}, 6, 6, 3, c, {{NZ, 0, 0, 6, 6, Slot::Chest}, {PZ, 0, 0, 6, 6, Slot::Head}}),
                            {makeBone("Cervical01", K::Vertebra, {0, 0.7f, 0.44f}, {0, 0.7f, 0.40f}, 0.02f),
                             makeBone("Cervical02", K::Vertebra, {0, 0.7f, 0.40f}, {0, 0.7f, 0.36f}, 0.02f),
                             makeBone("Cervical03", K::Vertebra, {0, 0.7f, 0.36f}, {0, 0.7f, 0.32f}, 0.02f)}));
   parts.push_back(makePart(
       Slot::Chest,
-      box({-0.15f, 0.45f, 0.0f}, 6, 6, 6, c,
-          {{PZ, 1, 1, 4, 4, Slot::Neck}, {NZ, 0, 0, 6, 6, Slot::Abdomen}, {NX, 2, 1, 3, 3, Slot::RtUpperArm},
-           {PX, 1, 2, 3, 3, Slot::LtUpperArm}}),
+      box({-0.15f, 0.45f, 0.0f}, 10, 10, 6, c,
+          {{PZ, 2, 3, 6, 6, Slot::Neck}, {NZ, 0, 0, 10, 10, Slot::Abdomen}, {NX, 1, 2, 4, 4, Slot::RtUpperArm},
+           {PX, 2, 1, 4, 4, Slot::LtUpperArm}}),
       {makeBone("Thoracic01", K::Vertebra, {0, 0.7f, 0.28f}, {0, 0.7f, 0.16f}, 0.03f),
        makeBone("Thoracic02", K::Vertebra, {0, 0.7f, 0.15f}, {0, 0.7f, 0.02f}, 0.03f),
        makeBone("LtRib01", K::Rib, {0.02f, 0.7f, 0.2f}, {0.13f, 0.5f, 0.2f}, 0.01f),
@@ -300,21 +304,21 @@ Animal makeFixtureBox() {
        makeBone("RtScapula", K::Scapula, {-0.13f, 0.72f, 0.15f}, {-0.14f, 0.52f, 0.15f}, 0.02f)}));
   parts.push_back(makePart(
       Slot::Abdomen,
-      box({-0.15f, 0.45f, -0.3f}, 6, 6, 6, c,
-          {{PZ, 0, 0, 6, 6, Slot::Chest}, {NZ, 3, 2, 2, 2, Slot::Tail}, {PX, 1, 1, 3, 3, Slot::LtThigh},
-           {NX, 1, 1, 3, 3, Slot::RtThigh}}),
+      box({-0.15f, 0.45f, -0.3f}, 10, 10, 6, c,
+          {{PZ, 0, 0, 10, 10, Slot::Chest}, {NZ, 5, 3, 4, 4, Slot::Tail}, {PX, 2, 1, 4, 4, Slot::LtThigh},
+           {NX, 1, 2, 4, 4, Slot::RtThigh}}),
       {makeBone("Lumbar01", K::Vertebra, {0, 0.7f, -0.02f}, {0, 0.7f, -0.14f}, 0.03f),
        makeBone("Lumbar02", K::Vertebra, {0, 0.7f, -0.15f}, {0, 0.7f, -0.27f}, 0.03f),
        makeBone("Pelvis", K::Pelvis, {-0.12f, 0.62f, -0.25f}, {0.12f, 0.62f, -0.25f}, 0.04f)}));
-  parts.push_back(makePart(Slot::Tail, box({-0.05f, 0.6f, -0.6f}, 2, 2, 6, c, {{PZ, 0, 0, 2, 2, Slot::Abdomen}}),
+  parts.push_back(makePart(Slot::Tail, box({-0.06f, 0.6f, -0.6f}, 4, 4, 6, c, {{PZ, 0, 0, 4, 4, Slot::Abdomen}}),
                            {makeBone("Caudal01", K::Vertebra, {0, 0.65f, -0.32f}, {0, 0.65f, -0.45f}, 0.015f),
                             makeBone("Caudal02", K::Vertebra, {0, 0.65f, -0.46f}, {0, 0.65f, -0.58f}, 0.012f)}));
 
   // Left limbs: vertical tubes open at the top (proximal) and bottom (distal).
   auto limb = [&](Slot s, Slot top, std::optional<Slot> bottom, float y0, int ny, float z0, std::vector<Bone> bones) {
-    std::vector<Patch> patches{{PY, 0, 0, 3, 3, top}};
-    if (bottom) patches.push_back({NY, 0, 0, 3, 3, *bottom});
-    parts.push_back(makePart(s, box({0.15f, y0, z0}, 3, ny, 3, c, patches), std::move(bones)));
+    std::vector<Patch> patches{{PY, 0, 0, 4, 4, top}};
+    if (bottom) patches.push_back({NY, 0, 0, 4, 4, *bottom});
+    parts.push_back(makePart(s, box({0.15f, y0, z0}, 4, ny, 4, limbCell, patches), std::move(bones)));
   };
   limb(Slot::LtUpperArm, Slot::Chest, Slot::LtForearm, 0.3f, 4, 0.05f,
        {makeBone("LtHumerus", K::Long, {0.225f, 0.49f, 0.125f}, {0.225f, 0.31f, 0.125f}, 0.025f)});

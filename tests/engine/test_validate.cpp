@@ -60,7 +60,7 @@ TEST_CASE("borders", "[validate]") {
   PartAsset p = part(Slot::Chest);
   SECTION("count") {
     p.borders[1].loop.resize(20);
-    REQUIRE_PROBLEM(validatePart(p), PartFile::Sidecar, "borders.Abdomen", "a ChestAbdomen border has 24");
+    REQUIRE_PROBLEM(validatePart(p), PartFile::Sidecar, "borders.Abdomen", "a ChestAbdomen border has 40");
   }
   SECTION("repeat") {
     p.borders[0].loop[3] = p.borders[0].loop[0];
@@ -78,7 +78,7 @@ TEST_CASE("borders", "[validate]") {
     const auto& q = t.skin.quads[t.skin.quads.size() / 2];
     std::vector<std::uint32_t> loop{q[0], q[1], q[2], q[3]};
     for (std::uint32_t v : b.loop)
-      if (loop.size() < 8 && std::find(loop.begin(), loop.end(), v) == loop.end()) loop.push_back(v);
+      if (loop.size() < b.loop.size() && std::find(loop.begin(), loop.end(), v) == loop.end()) loop.push_back(v);
     b.loop = loop;
     auto ps = validatePart(t);
     INFO(dump(ps));

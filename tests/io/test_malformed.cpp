@@ -94,7 +94,7 @@ TEST_CASE("mistyped field", "[io][malformed]") {
 TEST_CASE("wrong border count", "[io][malformed]") {
   TempDir tmp;
   auto a = editAndLoad(tmp, "Neck.json", [](Json& j) { j["borders"]["Head"].erase(j["borders"]["Head"].size() - 1); });
-  REQUIRE_ERROR(a.problems, "fixture_box/Neck.json", "borders.Head", "a HeadNeck border has 16");
+  REQUIRE_ERROR(a.problems, "fixture_box/Neck.json", "borders.Head", "a HeadNeck border has 24");
   REQUIRE(a.animal.part(Slot::Neck) == nullptr);
 }
 
@@ -174,8 +174,13 @@ TEST_CASE("truncated .glb", "[io][malformed]") {
 TEST_CASE("unknown format or version", "[io][malformed]") {
   TempDir tmp;
   SECTION("newer part version") {
-    auto a = editAndLoad(tmp, "Head.json", [](Json& j) { j["version"] = 2; });
+    auto a = editAndLoad(tmp, "Head.json", [](Json& j) { j["version"] = 3; });
     REQUIRE_ERROR(a.problems, "fixture_box/Head.json", "version", "newer than this build understands");
+  }
+  SECTION("a version 1 part, with the border counts before issue 12") {
+    auto a = editAndLoad(tmp, "Head.json", [](Json& j) { j["version"] = 1; });
+    REQUIRE_ERROR(a.problems, "fixture_box/Head.json", "version", "version 1 has the old border vertex counts");
+    REQUIRE(a.animal.part(Slot::Head) == nullptr);
   }
   SECTION("unknown part format") {
     auto a = editAndLoad(tmp, "Head.json", [](Json& j) { j["format"] = "beastmaster-creature"; });

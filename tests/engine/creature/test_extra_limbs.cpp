@@ -100,9 +100,11 @@ TEST_CASE("every chest's socket for an extra limb is a closed loop of the Should
     placeParts(lib(), d, st);
     const PartState& chest = *st.part(Slot::Chest);
     const PartAsset& asset = *lib().part(id, Slot::Chest);
-    // Two 3 x 3 patches gone: 18 quads and their 2 x 4 inner vertices; every vertex still used.
-    CHECK(chest.skin.quads.size() == asset.skin.quads.size() - 18);
-    CHECK(chest.skin.positions.size() == asset.skin.positions.size() - 8);
+    // Two k x k patches gone (k = a quarter of the Shoulder's count): 2k^2 quads and their
+    // 2 (k - 1)^2 inner vertices; every vertex still used.
+    const std::size_t k = std::size_t(borderVertexCount(BorderKind::Shoulder) / 4);
+    CHECK(chest.skin.quads.size() == asset.skin.quads.size() - 2 * k * k);
+    CHECK(chest.skin.positions.size() == asset.skin.positions.size() - 2 * (k - 1) * (k - 1));
     std::vector<int> used(chest.skin.positions.size(), 0);
     for (const auto& q : chest.skin.quads) {
       CHECK(std::set<std::uint32_t>(q.begin(), q.end()).size() == 4);

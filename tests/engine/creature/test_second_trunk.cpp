@@ -84,18 +84,18 @@ TEST_CASE("a second chest's abdomen ring is drawn out over its lumbars and close
     PartState chest = instantiatePart(asset, PartPlacement{Slot::Chest2, id});
     const PartAsset* abdomen = lib().part(id, Slot::Abdomen);
     adoptExtraSlot(chest, Slot::Chest2, nullptr, abdomen);
-    // Rings of 24 (as many quads as vertices each), then a 6 x 6 grid without its inner 4 x 4: 20
-    // quads and the hole's 16 vertices.
+    // Rings of 40 (as many quads as vertices each), then a 10 x 10 grid without its inner 6 x 6:
+    // 64 quads, the band's middle ring of 32 and the hole's 24 vertices.
     const std::size_t added = chest.skin.positions.size() - asset.skin.positions.size();
-    CHECK(chest.skin.quads.size() == asset.skin.quads.size() + added + 4);
-    CHECK((added - 16) % 24 == 0);
+    CHECK(chest.skin.quads.size() == asset.skin.quads.size() + added + 8);
+    CHECK((added - 56) % 40 == 0);
     // The lumbars came along: every one of its own abdomen's, inside the waist drawn out for them.
     int lumbars = 0;
     for (const Bone& b : abdomen->bones) lumbars += b.name.rfind("Lumbar", 0) == 0;
     int brought = 0;
     for (const BoneState& b : chest.bones) brought += b.name.rfind("Lumbar", 0) == 0;
     CHECK(brought == lumbars);
-    if (lumbars > 0) CHECK(added > 16);
+    if (lumbars > 0) CHECK(added > 56);
     CHECK(chest.findBorder(Slot::Abdomen) == nullptr);
     const Border* b = chest.findBorder(Slot::Chest);
     REQUIRE(b);

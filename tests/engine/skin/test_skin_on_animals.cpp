@@ -219,13 +219,14 @@ TEST_CASE("a neck pushed into the chest loses vertebrae and skin rings and leave
 }
 
 TEST_CASE("every built-in animal's welded skin has quads near square", "[skin][animals][quality]") {
-  // Rings along every neck, tail and limb tube are spaced like the edges around them
-  // (kRingSpacingOfEdge in engine/builder/skin.cpp). Issue 12 asks for aspect p90 <= 2.5 and area
-  // p95/p5 <= 10 with 4,000-12,000 quads; these bounds hold what the builder reaches today
-  // (aspect p90 1.8-2.7, 1,500-4,000 quads; the area spread is still up to 70, from toes and
-  // claws) so that it can only get better.
-  constexpr double kAspectP90 = 2.8, kAreaP95OverP5 = 90;
-  constexpr std::size_t kMinQuads = 1500;
+  // Rings along every tube are spaced like the edges around them (kRingSpacingOfEdge and its
+  // kin in engine/builder/skin.cpp), with part format 2's border counts. Issue 12 asks for aspect
+  // p90 <= 2.5 and area p95/p5 <= 10 with 4,000-12,000 quads; these bounds hold what the builder
+  // reaches today (3,700-6,400 quads, aspect p90 1.6-2.6, area p95/p5 4.6-54: the eagle's and
+  // bat's wings, the T. rex's small arms and the tails' tips spread it) so that it can only get
+  // better.
+  constexpr double kAspectP90 = 2.6, kAreaP95OverP5 = 60;
+  constexpr std::size_t kMinQuads = 3600, kMaxQuads = 12000;
   for (const Animal& animal : lib().animals) {
     Document placed;
     for (Slot s : allSlots())
@@ -235,6 +236,7 @@ TEST_CASE("every built-in animal's welded skin has quads near square", "[skin][a
     const QuadQuality q = quadQuality(m.mesh);
     INFO(animal.info.id << ": " << q.quads << " quads, area p95/p5 " << q.areaP95OverP5 << ", aspect p90 " << q.aspectP90);
     CHECK(q.quads >= kMinQuads);
+    CHECK(q.quads <= kMaxQuads);
     CHECK(q.aspectP90 <= kAspectP90);
     CHECK(q.areaP95OverP5 <= kAreaP95OverP5);
   }
