@@ -363,10 +363,47 @@ void chooseCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<Slot
   }
 }
 
-// The abdomen's tail border when the model has no tail: the 2 x 2 quads around the abdomen vertex
-// furthest towards the rump (down the spine from the chest, and back), removed to a hole of 8.
+// The n x n quads (n even, 4n the tail border's count) centred on vertex `centre`: its faces,
+// grown n / 2 - 1 times by the faces at their vertices; empty unless every face of the patch and
+// around it is an abdomen quad. `hole` gets the patch's rim, reversed (the hole's side).
+std::vector<std::uint32_t> tailPatch(const SkinnedModel& m, const std::vector<Slot>& label,
+                                     const std::map<std::uint32_t, std::vector<std::uint32_t>>& facesOf,
+                                     std::uint32_t centre, int n, std::vector<std::uint32_t>& hole) {
+  auto facesAt = [&](std::uint32_t v) -> const std::vector<std::uint32_t>& { return facesOf.at(v); };
+  std::set<std::uint32_t> patch(facesAt(centre).begin(), facesAt(centre).end());
+  for (int grow = 1; grow < n / 2; ++grow) {
+    std::set<std::uint32_t> more = patch;
+    for (std::uint32_t f : patch)
+      for (std::uint32_t v : m.faces[f]) more.insert(facesAt(v).begin(), facesAt(v).end());
+    patch = std::move(more);
+  }
+  if (patch.size() != static_cast<std::size_t>(n * n)) return {};
+  for (std::uint32_t f : patch) {
+    if (label[f] != Slot::Abdomen || m.faces[f].size() != 4) return {};
+    for (std::uint32_t v : m.faces[f])
+      for (std::uint32_t g : facesAt(v))
+        if (label[g] != Slot::Abdomen) return {};
+  }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (std::uint32_t f : patch)
+    for (int i = 0; i < 4; ++i) ++edges[{m.faces[f][i], m.faces[f][(i + 1) % 4]}];
+  std::map<std::uint32_t, std::uint32_t> next;
+  for (const auto& [e, c] : edges)
+    if (!edges.count({e.second, e.first})) next[e.second] = e.first;  // reversed: the hole's side
+  if (next.size() != static_cast<std::size_t>(4 * n)) return {};
+  hole.clear();
+  std::uint32_t at = next.begin()->first;
+  for (std::size_t k = 0; k < next.size(); ++k, at = next[at]) hole.push_back(at);
+  if (at != next.begin()->first || std::set<std::uint32_t>(hole.begin(), hole.end()).size() != hole.size()) return {};
+  return {patch.begin(), patch.end()};
+}
+
+// The abdomen's tail border when the model has no tail: n x n quads around a midline abdomen
+// vertex towards the rump (down the spine from the chest, and back), removed to a hole of the
+// tail border's count, 4n.
 void cutTailHole(SkinnedModel& m, std::vector<Slot>& label, std::vector<bool>& removed,
                  std::vector<std::uint32_t>& hole, std::string& problem) {
+  const int n = borderVertexCount(BorderKind::AbdomenTail) / 4;
   glm::vec3 chest(0), abd(0);
   int nc = 0, na = 0;
   std::map<std::uint32_t, std::vector<std::uint32_t>> facesOf;
@@ -379,32 +416,43 @@ void cutTailHole(SkinnedModel& m, std::vector<Slot>& label, std::vector<bool>& r
   if (!nc || !na) return;
   const glm::vec3 caudal = glm::normalize(abd / float(na) - chest / float(nc));
   const glm::vec3 toward = glm::normalize(caudal + glm::vec3(0, 0, -1));
-  float best = -1e30f;
-  std::uint32_t centre = 0;
-  bool found = false;
+  // The rig export closes a missing tail's border with a flat grid (its quads' unit normals agree
+  // to float precision; a modelled rump's patch of n x n bends by far more than this): the
+  // furthest flat patch towards the rump when there is one, else the furthest patch.
+  constexpr float kFlatCap = 1e-4f;
+  struct Candidate {
+    std::vector<std::uint32_t> faces, rim;
+    float towards = 0;
+    bool flat = false;
+  };
+  std::vector<Candidate> cands;
   for (const auto& [v, fs] : facesOf) {
     if (fs.size() != 4 || std::abs(m.positions[v].x) > 1e-4f * (1 + std::abs(m.positions[v].z))) continue;
-    bool inside = true;
-    for (std::uint32_t f : fs) inside = inside && label[f] == Slot::Abdomen && m.faces[f].size() == 4;
-    for (std::uint32_t f : fs)
-      for (std::uint32_t u : m.faces[f])
-        for (std::uint32_t g : facesOf[u]) inside = inside && label[g] == Slot::Abdomen;
-    const float d = glm::dot(m.positions[v], toward);
-    if (inside && d > best) best = d, centre = v, found = true;
+    Candidate c;
+    c.faces = tailPatch(m, label, facesOf, v, n, c.rim);
+    if (c.faces.empty()) continue;
+    c.towards = glm::dot(m.positions[v], toward);
+    glm::vec3 normals(0);
+    for (std::uint32_t f : c.faces) {
+      const auto& q = m.faces[f];
+      const glm::vec3 x = glm::cross(m.positions[q[2]] - m.positions[q[0]], m.positions[q[3]] - m.positions[q[1]]);
+      if (glm::dot(x, x) > 0) normals += glm::normalize(x);
+    }
+    c.flat = glm::length(normals) >= (1 - kFlatCap) * float(c.faces.size());
+    cands.push_back(std::move(c));
   }
-  if (!found) {
-    problem = "the abdomen has no 2 x 2 quad patch on its midline at the rump for its tail border";
+  const Candidate* chosen = nullptr;
+  for (const Candidate& c : cands)
+    if (!chosen || std::make_pair(c.flat, c.towards) > std::make_pair(chosen->flat, chosen->towards)) chosen = &c;
+  std::vector<std::uint32_t> faces;
+  if (chosen) faces = chosen->faces, hole = chosen->rim;
+  if (faces.empty()) {
+    hole.clear();
+    problem = "the abdomen has no " + std::to_string(n) + " x " + std::to_string(n) +
+              " quad patch on its midline at the rump for its tail border";
     return;
   }
-  std::map<std::uint32_t, std::uint32_t> next;
-  for (std::uint32_t f : facesOf[centre]) {
-    removed[f] = true;
-    const auto& q = m.faces[f];
-    for (int i = 0; i < 4; ++i)
-      if (q[i] != centre && q[(i + 1) % 4] != centre) next[q[(i + 1) % 4]] = q[i];  // reversed: the hole's side
-  }
-  std::uint32_t at = next.begin()->first;
-  for (std::size_t k = 0; k < next.size(); ++k, at = next[at]) hole.push_back(at);
+  for (std::uint32_t f : faces) removed[f] = true;
 }
 
 CutPart buildPart(const SkinnedModel& m, const std::vector<Slot>& label, const std::vector<bool>& removed, Slot s,
@@ -594,7 +642,9 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping) {
     if (!why.empty()) r.problems.push_back(why);
     else {
       loops[static_cast<int>(Slot::Abdomen)].push_back({Slot::Tail, hole});
-      r.notes.push_back("no tail joints: the abdomen's tail border is a hole of 2 x 2 quads at its rump");
+      const int n = borderVertexCount(BorderKind::AbdomenTail) / 4;
+      r.notes.push_back("no tail joints: the abdomen's tail border is a hole of " + std::to_string(n) + " x " +
+                        std::to_string(n) + " quads at its rump");
     }
   }
   if (!r.ok()) {

@@ -31,8 +31,8 @@ struct CutResult {
 
 // A closed, manifold, consistently oriented surface in one piece is required; every border is
 // the loop the weights give, and it must have its kind's vertex count (engine/anatomy.h
-// borderVertexCount). Without Tail joints the abdomen gets its tail border as a hole of a
-// 2 x 2 quad patch at its rear.
+// borderVertexCount). Without Tail joints the abdomen gets its tail border as a hole of an
+// n x n quad patch at its rear (4n the AbdomenTail count: 4 x 4).
 CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping);
 
 // The surface as quads: unchanged when it is all quads, else one Catmull-Clark step (every

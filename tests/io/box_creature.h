@@ -63,20 +63,20 @@ struct BoxJoint {
 
 inline std::vector<BoxJoint> boxJoints(bool leftArm) {
   std::vector<BoxJoint> j = {
-      {"spine", "", {0, 10.5f, 2}},           {"spine.001", "spine", {0, 10.5f, 5}},
-      {"spine.002", "spine.001", {0, 10.5f, 8}}, {"spine.003", "spine.002", {0, 10.5f, 11}},
-      {"spine.004", "spine.003", {0, 10.5f, 14}}, {"spine.005", "spine.004", {0, 10.5f, 15.5f}},
-      {"spine.006", "spine.005", {0, 10.5f, 17.5f}}, {"tail", "spine", {0, 11.5f, 0}},
-      {"tail.001", "tail", {0, 11.5f, -2.5f}},
+      {"spine", "", {0, 12.5f, 2}},           {"spine.001", "spine", {0, 12.5f, 6.5f}},
+      {"spine.002", "spine.001", {0, 12.5f, 12}}, {"spine.003", "spine.002", {0, 12.5f, 15}},
+      {"spine.004", "spine.003", {0, 12.5f, 18}}, {"spine.005", "spine.004", {0, 12.5f, 19.5f}},
+      {"spine.006", "spine.005", {0, 12.5f, 21.5f}}, {"tail", "spine", {0, 13.5f, 0}},
+      {"tail.001", "tail", {0, 13.5f, -2.5f}},
   };
   for (const char* sd : {"L", "R"}) {
-    const float x = sd[0] == 'L' ? 2.5f : -2.5f;
+    const float x = sd[0] == 'L' ? 3.5f : -3.5f;
     const std::string s = std::string(".") + sd;
     if (leftArm || sd[0] == 'R') {
-      j.push_back({"shoulder" + s, "spine.003", {x * 0.25f, 10, 12}});
-      j.push_back({"upper_arm" + s, "shoulder" + s, {x, 8, 12}});
-      j.push_back({"forearm" + s, "upper_arm" + s, {x, 5, 12}});
-      j.push_back({"hand" + s, "forearm" + s, {x, 2, 12}});
+      j.push_back({"shoulder" + s, "spine.003", {x * 0.25f, 12, 16}});
+      j.push_back({"upper_arm" + s, "shoulder" + s, {x, 8, 16}});
+      j.push_back({"forearm" + s, "upper_arm" + s, {x, 5, 16}});
+      j.push_back({"hand" + s, "forearm" + s, {x, 2, 16}});
     }
     j.push_back({"thigh" + s, "spine", {x, 8, 2}});
     j.push_back({"shin" + s, "thigh" + s, {x, 5, 2}});
@@ -85,14 +85,16 @@ inline std::vector<BoxJoint> boxJoints(bool leftArm) {
   return j;
 }
 
-// Voxel (i, y, z) with i = 0..6 across (x from -3.5 to 3.5 voxels), y up, z forward.
+// Voxel (i, y, z) with i = -2..8 across (x from -5.5 to 5.5 voxels), y up, z forward. Each
+// part's cross-section has the edges around it of its border kind (borderVertexCount): the
+// trunk 11 x 9 (40), the neck 5 x 7 (24), the tail 3 x 5 (16), each leg 4 x 4 (16).
 inline bool boxFilled(int i, int y, int z) {
   auto in = [](int v, int lo, int hi) { return v >= lo && v <= hi; };
-  if (in(i, 0, 6) && in(y, 8, 12) && in(z, 0, 13)) return true;                         // trunk
-  if ((in(i, 0, 1) || in(i, 5, 6)) && in(y, 0, 7) && (in(z, 10, 13) || in(z, 0, 3))) return true;  // legs
-  if (in(i, 2, 4) && in(y, 8, 12) && in(z, 14, 16)) return true;                         // neck
-  if (in(i, 1, 5) && in(y, 8, 12) && in(z, 17, 21)) return true;                         // head
-  return i == 3 && in(y, 10, 12) && in(z, -5, -1);                                       // tail
+  if (in(i, -2, 8) && in(y, 8, 16) && in(z, 0, 17)) return true;                        // trunk
+  if ((in(i, -2, 1) || in(i, 5, 8)) && in(y, 0, 7) && (in(z, 14, 17) || in(z, 0, 3))) return true;  // legs
+  if (in(i, 1, 5) && in(y, 9, 15) && in(z, 18, 20)) return true;                         // neck
+  if (in(i, 0, 6) && in(y, 8, 16) && in(z, 21, 25)) return true;                         // head
+  return in(i, 2, 4) && in(y, 11, 15) && in(z, -5, -1);                                  // tail
 }
 
 struct BoxSurface {
@@ -108,9 +110,9 @@ inline BoxSurface boxSurface() {
     if (added) s.positions.push_back({static_cast<float>(i) - 3.5f, static_cast<float>(y), static_cast<float>(z)});
     return it->second;
   };
-  for (int i = -1; i <= 7; ++i)
-    for (int y = -1; y <= 13; ++y)
-      for (int z = -6; z <= 22; ++z) {
+  for (int i = -3; i <= 9; ++i)
+    for (int y = -1; y <= 17; ++y)
+      for (int z = -6; z <= 26; ++z) {
         if (!boxFilled(i, y, z)) continue;
         for (int axis = 0; axis < 3; ++axis)
           for (int dir : {-1, 1}) {
@@ -197,7 +199,7 @@ inline std::string boxCreatureGlb(const BoxCreatureOptions& o) {
   const float k = o.voxel * o.scale;
   std::vector<glm::vec3> pos = s.positions;
   for (glm::vec3& p : pos)
-    if (p.x < -1.4f && p.z > 9.9f && p.z < 14.1f && p.y < 7.5f) p.x -= o.rightForelegShift;
+    if (p.x < -1.4f && p.z > 13.9f && p.z < 18.1f && p.y < 7.5f) p.x -= o.rightForelegShift;
   // Weights: the four nearest bones, falling off with the fourth power of the distance.
   std::vector<std::array<std::uint16_t, 4>> jw(pos.size());
   std::vector<std::array<float, 4>> ww(pos.size());

@@ -175,8 +175,9 @@ TEST_CASE("a built-in animal exported with --rig imports back, validates and con
         away += found ? 0 : 1;
       }
     CHECK(quads == origQuads);
-    // The rig export closed a border towards a missing part (the human's tail) with a 2 x 2 grid,
-    // whose centre is a vertex of its own; import opens a tail border of 2 x 2 quads again.
+    // The rig export closed a border towards a missing part (the human's tail) with an n x n grid
+    // (4n the tail border's count), whose inner vertices are its own; import opens a tail border
+    // of n x n quads again.
     const bool tailless = !builtIn().library.part(animal, Slot::Tail);
     CHECK(away <= (tailless ? 1u : 0u));
     // The built-in animal's own folder and the new one (loading the other animals costs time).
