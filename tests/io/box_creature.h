@@ -25,7 +25,7 @@
 namespace bm::testmodel {
 
 struct BoxCreatureOptions {
-  float voxel = 0.04f;          // metres per voxel: a creature about 1 m long
+  float voxel = 0.04f;          // metres per voxel: a creature about 1.3 m long
   float scale = 1.0f;           // every coordinate times this (1000: modelled in millimetres)
   glm::vec3 meshOffset{0};      // the mesh moved away from its joints
   bool skinned = true;          // false: the mesh is not bound to the joints
