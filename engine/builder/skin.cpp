@@ -888,13 +888,36 @@ void pesSkin(SkinPlan& p) {
 // Each left and centre part finished (unused vertices dropped, its bones enclosed) into `out`
 // with its borders in neighbour order; then the right parts as mirrors of the left, their bones
 // re-mirrored after the left ones were fitted.
+// The bone vertices of a limb's three parts (the left's and their mirror images), which the
+// trunk part it hangs from keeps out of its wall.
+std::vector<glm::vec3> limbBonePoints(const SlotBones& bones, std::initializer_list<Slot> leftParts) {
+  std::vector<glm::vec3> pts;
+  for (Slot sl : leftParts)
+    for (const Bone& b : bones[static_cast<int>(sl)])
+      for (const glm::vec3& v : b.mesh.positions) {
+        pts.push_back(v);
+        pts.push_back(mirrorPoint(v));
+      }
+  return pts;
+}
+
 void finishParts(SkinPlan& p, std::array<PartSkin, kSlotCount>& out, SkinStats& stats) {
-  for (Slot sl : allSlots()) {
+  // The limbs are fitted first: the chest and abdomen then keep out of their fitted bones.
+  auto trunk = [](Slot sl) { return sl == Slot::Chest || sl == Slot::Abdomen; };
+  std::vector<Slot> order;
+  for (Slot sl : allSlots())
+    if (!trunk(sl)) order.push_back(sl);
+  order.push_back(Slot::Chest);
+  order.push_back(Slot::Abdomen);
+  for (Slot sl : order) {
     if (slotSide(sl) == Side::Right) continue;
     if (sl == Slot::Tail && !p.s.hasTailPart) continue;
     Builder& b = p.at(sl);
     finish(b, out[static_cast<int>(sl)]);
-    skin_detail::enclose(b, sl, p.bones[static_cast<int>(sl)], stats);
+    std::vector<glm::vec3> keepOut;
+    if (sl == Slot::Chest) keepOut = limbBonePoints(p.bones, {Slot::LtUpperArm, Slot::LtForearm, Slot::LtManus});
+    if (sl == Slot::Abdomen) keepOut = limbBonePoints(p.bones, {Slot::LtThigh, Slot::LtLowerLeg, Slot::LtPes});
+    skin_detail::enclose(b, sl, p.bones[static_cast<int>(sl)], stats, keepOut);
     PartSkin& ps = out[static_cast<int>(sl)];
     ps.mesh = b.mesh;
     for (Slot n : neighbours(sl))

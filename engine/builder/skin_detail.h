@@ -99,7 +99,10 @@ void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vecto
 
 // Fits a part's skin around its bones: bones kept on their own side of every cut (any bone moved
 // by over a tenth of its size is named in stats.clampedBones), rings widened where a bone reaches
-// past the skin, then checked (engine/mesh_checks.h).
-void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats);
+// past the skin, then checked (engine/mesh_checks.h). A trunk part's rings are then drawn in
+// wherever a vertex of `keepOut` (the bones of the limbs on its sockets, both sides) lies inside
+// its wall, so the welded surface covers those bones once, by the limb's skin.
+void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats,
+             const std::vector<glm::vec3>& keepOut = {});
 
 }  // namespace bm::builder::skin_detail

@@ -47,21 +47,31 @@ namespace {
 constexpr float kAlongTubeFade = 0.75f;
 constexpr int kFadeRings = 3;
 
+// Each ring vertex's change of radius (`startRadius` to now) spread along its tube: a widening
+// (narrow false) is kept at kAlongTubeFade by the rings next to it, a narrowing (narrow true)
+// likewise, so neither leaves a bead nor a groove one ring wide.
 template <class RadiusAt>
 void fadeAlongTubes(Builder& b, const std::vector<std::vector<float>>& startRadius, RadiusAt radiusAt,
-                    const std::vector<bool>& fixed, const std::vector<bool>& shaped) {
+                    const std::vector<bool>& fixed, const std::vector<bool>& shaped, bool narrow = false) {
   const std::size_t n = b.fit.size();
+  // Each vertex's change as a factor, and the factor `from` a neighbour's carries over to it.
+  auto change = [&](float now, float start) {
+    if (start <= 1e-6f) return 1.0f;
+    return narrow ? std::min(1.0f, now / start) : std::max(1.0f, now / start);
+  };
+  auto carry = [&](float mine, float from) {
+    const float faded = 1.0f + kAlongTubeFade * (from - 1.0f);
+    return narrow ? std::min(mine, faded) : std::max(mine, faded);
+  };
   std::vector<std::vector<float>> widen(n);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < b.fit[i].loop.size(); ++k)
-      widen[i].push_back(startRadius[i][k] > 1e-6f ? std::max(1.0f, radiusAt(b.fit[i], k) / startRadius[i][k]) : 1.0f);
+    for (std::size_t k = 0; k < b.fit[i].loop.size(); ++k) widen[i].push_back(change(radiusAt(b.fit[i], k), startRadius[i][k]));
   for (int sweep = 0; sweep < kFadeRings; ++sweep) {
     std::vector<std::vector<float>> next = widen;
     for (std::size_t i = 0; i < n; ++i)
       for (int other : {b.fit[i].prev, b.fit[i].next}) {
         if (other < 0 || b.fit[std::size_t(other)].loop.size() != b.fit[i].loop.size()) continue;
-        for (std::size_t k = 0; k < widen[i].size(); ++k)
-          next[i][k] = std::max(next[i][k], 1.0f + kAlongTubeFade * (widen[std::size_t(other)][k] - 1.0f));
+        for (std::size_t k = 0; k < widen[i].size(); ++k) next[i][k] = carry(next[i][k], widen[std::size_t(other)][k]);
       }
     widen = std::move(next);
   }
@@ -70,7 +80,7 @@ void fadeAlongTubes(Builder& b, const std::vector<std::vector<float>>& startRadi
     const RingBasis basis = ringBasis(f.frame);
     for (std::size_t k = 0; k < f.loop.size(); ++k) {
       const float now = radiusAt(f, k), want = startRadius[i][k] * widen[i][k];
-      if (fixed[f.loop[k]] || shaped[f.loop[k]] || now < 1e-6f || want <= now) continue;
+      if (fixed[f.loop[k]] || shaped[f.loop[k]] || now < 1e-6f || (narrow ? want >= now : want <= now)) continue;
       glm::vec3& v = b.mesh.positions[f.loop[k]];
       const glm::vec3 q = v - f.frame.centre;
       const float ax = glm::dot(q, basis.tangent);
@@ -253,6 +263,110 @@ struct Fitting {
     mirrored();
   }
 
+  // A trunk part's wall passes inside the bones of the limbs on its sockets (keepOut): a knee
+  // tucked into the flank (a bull's stifle, an eagle's knee) or a humerus's head beside the
+  // shoulder's socket would otherwise lie inside both the limb's skin and the trunk's, and the
+  // welded surface would cover it twice (outside, by a ray's parity). Each ring stays this share
+  // of such a bone vertex's distance from its axis, less kKeepOutGap metres of skin.
+  static constexpr float kKeepOutInset = 0.94f;
+  static constexpr float kKeepOutGap = 0.002f;
+  // Rounds of narrowing (each ring takes what the bone vertices still inside ask for).
+  static constexpr int kKeepOutRounds = 6;
+  std::vector<glm::vec3> keepOut;
+
+  // How far in ring `f`'s vertex k must stay for a limb's bone vertex p (limit lowered; p not
+  // between this ring and a neighbour: unchanged).
+  void limitFor(const FitRing& f, const RingBasis& basis, const glm::vec3& p, const std::vector<float>& angle,
+                std::vector<float>& limit) const {
+    const std::size_t K = f.loop.size();
+    const glm::vec3 q = p - f.frame.centre;
+    const float ax = glm::dot(q, basis.tangent);
+    const int other = ax >= 0 ? f.next : f.prev;
+    float t = 0;
+    if (other >= 0) {
+      const float spacing = std::fabs(glm::dot(b.fit[static_cast<std::size_t>(other)].frame.centre - f.frame.centre, basis.tangent));
+      t = spacing > 1e-6f ? std::fabs(ax) / spacing : 1.0f;
+      if (t >= 0.999f) return;
+    } else if (std::fabs(ax) > f.reach) {
+      return;
+    }
+    const glm::vec3 rq = q - basis.tangent * ax;
+    const float rp = glm::length(rq);
+    const float ap = std::atan2(glm::dot(rq, basis.side), glm::dot(rq, basis.up));
+    const float want = std::max(rp * kKeepOutInset - kKeepOutGap, 0.0f);
+    for (std::size_t k = 0; k < K; ++k) {
+      float da = std::fabs(ap - angle[k]);
+      if (da > 3.14159265f) da = 2 * 3.14159265f - da;
+      if (da > 2.2f * 3.14159265f / static_cast<float>(K)) continue;
+      // Against a fixed border ring this ring goes further in, so the blend between them passes
+      // inside the bone too (down to half the bone's distance).
+      float w = want;
+      if (other >= 0) {
+        const FitRing& o = b.fit[static_cast<std::size_t>(other)];
+        if (o.loop.size() == K && fixed[o.loop[k]]) {
+          const float tt = std::min(t, 0.5f);
+          w = std::max((want - tt * radiusAt(o, k)) / (1 - tt), 0.5f * want);
+        }
+      }
+      limit[k] = std::min(limit[k], w);
+    }
+  }
+
+  // Ring `f` narrowed to what the limb's bone vertices `pts` ask for, each narrowing spread to
+  // the ring neighbours so no single vertex dents in.
+  void narrowRing(const FitRing& f, const std::vector<glm::vec3>& pts) {
+    const RingBasis basis = ringBasis(f.frame);
+    const auto K = f.loop.size();
+    if (K < 3) return;
+    std::vector<float> angle(K), radius(K);
+    for (std::size_t k = 0; k < K; ++k) {
+      const glm::vec3 q = m.positions[f.loop[k]] - f.frame.centre;
+      angle[k] = std::atan2(glm::dot(q, basis.side), glm::dot(q, basis.up));
+      radius[k] = radiusAt(f, k);
+    }
+    std::vector<float> limit(radius);
+    for (const glm::vec3& p : pts) limitFor(f, basis, p, angle, limit);
+    std::vector<float> scale(K, 1.0f);
+    for (std::size_t k = 0; k < K; ++k)
+      if (radius[k] > 1e-6f) scale[k] = std::min(1.0f, limit[k] / radius[k]);
+    for (int sweep = 0; sweep < 3; ++sweep) {
+      std::vector<float> next = scale;
+      for (std::size_t k = 0; k < K; ++k) {
+        const float nb = std::min(scale[(k + 1) % K], scale[(k + K - 1) % K]);
+        next[k] = std::min(scale[k], 1.0f - 0.7f * (1.0f - nb));
+      }
+      scale = next;
+    }
+    for (std::size_t k = 0; k < K; ++k) {
+      if (fixed[f.loop[k]] || shaped[f.loop[k]] || scale[k] >= 1.0f) continue;
+      glm::vec3& v = m.positions[f.loop[k]];
+      const glm::vec3 q = v - f.frame.centre;
+      const float ax = glm::dot(q, basis.tangent);
+      v = f.frame.centre + basis.tangent * ax + (q - basis.tangent * ax) * scale[k];
+    }
+  }
+
+  // 2b. The wall drawn in, ring by ring, until no limb bone vertex is inside it.
+  void keepOutOfLimbs() {
+    for (int round = 0; round < kKeepOutRounds && !keepOut.empty(); ++round) {
+      const TriMesh closed = capBorders(m, loops);
+      const auto outside = pointsOutside(closed, keepOut);
+      std::vector<bool> out(keepOut.size(), false);
+      for (std::uint32_t i : outside) out[i] = true;
+      std::vector<glm::vec3> in;
+      for (std::size_t i = 0; i < keepOut.size(); ++i)
+        if (!out[i]) in.push_back(keepOut[i]);
+      if (in.empty()) break;
+      std::vector<std::vector<float>> startRadius(b.fit.size());
+      for (std::size_t i = 0; i < b.fit.size(); ++i)
+        for (std::size_t k = 0; k < b.fit[i].loop.size(); ++k) startRadius[i].push_back(radiusAt(b.fit[i], k));
+      for (const FitRing& f : b.fit) narrowRing(f, in);
+      fadeAlongTubes(b, startRadius, [&](const FitRing& f, std::size_t k) { return radiusAt(f, k); }, fixed, shaped, true);
+      mirrored();
+      untangle();
+    }
+  }
+
   // Folded quads (from sockets or pushes) are untangled within the surface.
   static constexpr int kUntangleFreeFirst = 4;
   void untangle() {
@@ -362,10 +476,12 @@ struct Fitting {
 
 }  // namespace
 
-void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats) {
+void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats, const std::vector<glm::vec3>& keepOut) {
   Fitting fit(b, slot, bones, stats);
+  fit.keepOut = keepOut;
   fit.keepBonesBehindCuts();
   fit.widenRings();
+  fit.keepOutOfLimbs();
   fit.pushOutRemaining();
   fit.splitBentQuads();
   fit.pullStrayBones();
