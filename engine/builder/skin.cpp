@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/bone_names.h"
 #include "engine/builder/bone_shapes.h"
 #include "engine/quad/quad_kit.h"
 #include "engine/builder/skin_detail.h"
@@ -93,6 +94,23 @@ struct RingSpacing {
 // straight line between the two, tangent and section blended, up carried along (no twist). The
 // given stations are kept as they are; `keptAt`, when given, gets each given station's index in
 // the result.
+// Two stations' ups differing by less than this (radians) about the tube are one frame carried
+// along (float rounding); more, and the inserted rings turn through the difference step by step
+// (a paw's section levelled across its digits) rather than all of it on the last span.
+constexpr float kTwistTolerance = 1e-3f;
+
+// `v` (perpendicular to the unit `axis`) turned about it by `angle` radians.
+glm::vec3 turnedAbout(const glm::vec3& v, const glm::vec3& axis, float angle) {
+  return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle);
+}
+
+// The signed angle from `a`'s up carried onto `b`'s tangent to `b`'s up, about that tangent.
+float twistBetween(const RingFrame& a, const RingFrame& b) {
+  const glm::vec3 t = glm::normalize(b.tangent);
+  const glm::vec3 from = perpendicularTowards(t, a.up), to = perpendicularTowards(t, b.up);
+  return std::atan2(glm::dot(glm::cross(from, to), t), glm::dot(from, to));
+}
+
 std::vector<Station> refined(const std::vector<Station>& st, int count, const RingSpacing& spacing, int spans = -1,
                              std::vector<int>* keptAt = nullptr) {
   std::vector<Station> out{st.front()};
@@ -103,11 +121,15 @@ std::vector<Station> refined(const std::vector<Station>& st, int count, const Ri
     const float edge = 0.5f * (perimeter(a.section) + perimeter(b.section)) / static_cast<float>(count);
     const bool refine = spans < 0 || static_cast<int>(i) < spans;
     const int inserted = refine && edge > 0 ? std::max(0, static_cast<int>(std::ceil(len / spacing.step(edge))) - 1) : 0;
+    const float twist = twistBetween(a.frame, b.frame);
+    const float turnPerRing = std::fabs(twist) > kTwistTolerance ? twist / static_cast<float>(inserted + 1) : 0.0f;
     for (int k = 1; k <= inserted; ++k) {
       const float t = static_cast<float>(k) / static_cast<float>(inserted + 1);
       const glm::vec3 tangent = glm::normalize(a.frame.tangent) * (1 - t) + glm::normalize(b.frame.tangent) * t;
+      glm::vec3 up = perpendicularTowards(tangent, out.back().frame.up);
+      if (turnPerRing != 0.0f) up = turnedAbout(up, glm::normalize(tangent), turnPerRing);
       Station m;
-      m.frame = {a.frame.centre + (b.frame.centre - a.frame.centre) * t, tangent, perpendicularTowards(tangent, out.back().frame.up)};
+      m.frame = {a.frame.centre + (b.frame.centre - a.frame.centre) * t, tangent, up};
       m.section = lerpSection(a.section, b.section, t);
       out.push_back(m);
     }
@@ -341,6 +363,81 @@ LimbRings limbRings(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   return r;
 }
 
+// A paw with claw lumps (LimbSpec::claw) holds its digits: its rings past the wrist or ankle are
+// widened across (along the frame's side) and deepened (along its up) to the outermost vertex of
+// its bones between them and their neighbour stations (what the fitting asks of a ring), times
+// kPawOverDigits plus kPawSkin (a flat section the bones
+// stood out of was widened by the fitting, whose scale spread round the ring blew its sides out). A paw narrower than its digits' spread (a bear's broad
+// paw, a crocodile's splayed toes) left the outer claws beside it, their lumps grown from a quad a
+// neighbour's claw away, and the fitting's widening folded them.
+constexpr float kPawOverDigits = 1.1f;
+constexpr float kPawSkin = 0.002f;  // metres of skin beside the outer digit
+// The first autopod station the paw's digits widen: the knuckles' (f3; the wrist's ring is a border).
+constexpr std::size_t kFirstPawStation = 2;
+
+bool hasClawLumps(const Specimen& s, const LimbSpec& l, bool fore) {
+  if (l.claw <= 0 || l.separateToes || skin_detail::isCloven(l) || s.plan == BodyPlan::Bird) return false;
+  return !(fore && l.membrane > 0);
+}
+
+// The direction across a paw's digits: from the first digit's claw (its last phalanx's centre)
+// to the last one's; zero with fewer than two digits.
+glm::vec3 acrossDigits(const LimbSpec& l, const std::vector<Bone>& autopodBones) {
+  std::vector<glm::vec3> claws;
+  for (const DigitSpec& dg : l.digits) {
+    if (dg.phalanges.empty() || dg.raise > 0) continue;
+    const std::string name = formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, static_cast<int>(dg.phalanges.size())});
+    for (const Bone& b : autopodBones)
+      if (b.name == name && !b.mesh.positions.empty()) {
+        glm::vec3 c(0);
+        for (const glm::vec3& v : b.mesh.positions) c += v;
+        claws.push_back(c / static_cast<float>(b.mesh.positions.size()));
+      }
+  }
+  if (claws.size() < 2) return glm::vec3(0);
+  return claws.back() - claws.front();
+}
+
+// The paw's stations from the knuckles on are turned about their tangents so that their width
+// runs across the digits (`across`), the mid-autopod station half way; the wrist's or ankle's
+// ring (a border) keeps its frame. A leg's up carried down a sprawling limb tilted a crocodile's
+// and a bat's flat feet by 50 degrees, the outer toes above and below the flat section.
+void levelPaw(std::vector<Station>& st, const glm::vec3& across) {
+  if (glm::length(across) < 1e-6f) return;
+  for (std::size_t i = 1; i < st.size(); ++i) {
+    RingFrame& f = st[i].frame;
+    const glm::vec3 t = glm::normalize(f.tangent);
+    glm::vec3 side = across - t * glm::dot(across, t);
+    if (glm::length(side) < 1e-6f) continue;
+    side = glm::normalize(side);
+    const RingBasis was = ringBasis(f);
+    if (glm::dot(side, was.side) < 0) side = -side;
+    const glm::vec3 up = glm::cross(t, side);
+    f.up = i < kFirstPawStation ? perpendicularTowards(t, was.up + up) : up;
+  }
+}
+
+void pawHoldsDigits(std::vector<Station>& st, const LimbSpec& l, const std::vector<Bone>& autopodBones) {
+  levelPaw(st, acrossDigits(l, autopodBones));
+  for (std::size_t i = 1; i < st.size(); ++i) {
+    const RingBasis basis = ringBasis(st[i].frame);
+    const float before = glm::length(st[i].frame.centre - st[i - 1].frame.centre);
+    const float after = i + 1 < st.size() ? glm::length(st[i + 1].frame.centre - st[i].frame.centre) : before;
+    float across = 0, upDown = 0;
+    for (const Bone& b : autopodBones) {
+      for (const glm::vec3& v : b.mesh.positions) {
+        const glm::vec3 q = v - st[i].frame.centre;
+        const float along = glm::dot(q, basis.tangent);
+        if (along < -before || along > after) continue;
+        across = std::max(across, std::fabs(glm::dot(q, basis.side)));
+        upDown = std::max(upDown, std::fabs(glm::dot(q, basis.up) - st[i].section.offset));
+      }
+    }
+    st[i].section.halfWidth = std::max(st[i].section.halfWidth, across * kPawOverDigits + kPawSkin);
+    st[i].section.halfHeight = std::max(st[i].section.halfHeight, upDown * kPawOverDigits + kPawSkin);
+  }
+}
+
 // A limb joint's skin ring is a border, which the fitting may not widen: a ring narrower than the
 // bone heads at the joint left the rings beside it widened and itself a groove, and the limb read
 // as beads on a pole. Each joint ring is made at least this much wider than the widest bone
@@ -485,6 +582,8 @@ SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
   p.fore = limbRings(s, withJointGirths(s, s.fore, L.fore, true, bones), L.fore, true, L);
   if (s.fore.membrane > 0) p.fore.autopod = skin_detail::membraneHand(s.fore, p.fore.lower.back(), bones[static_cast<int>(Slot::LtManus)]);
   p.hind = limbRings(s, withJointGirths(s, s.hind, L.hind, false, bones), L.hind, false, L);
+  if (hasClawLumps(s, s.fore, true)) pawHoldsDigits(p.fore.autopod, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+  if (hasClawLumps(s, s.hind, false)) pawHoldsDigits(p.hind.autopod, s.hind, bones[static_cast<int>(Slot::LtPes)]);
   // Spine-line points: the chest-abdomen cut at the thoracolumbar junction.
   p.tl = L.thoracolumbar;
   p.border = trunkStation(s, L, p.tl);
@@ -870,8 +969,10 @@ void manusSkin(SkinPlan& p) {
   } else if (skin_detail::isCloven(s.fore)) skin_detail::clovenClaws(p.at(Slot::LtManus), cap, s.fore, s.fore.girth.midAutopod);
   else if (s.fore.separateToes && s.plan != BodyPlan::Bird)
     skin_detail::liftToes(p.at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
-  else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird)
+  else if (s.fore.claw > 0 && s.plan != BodyPlan::Bird) {
     skin_detail::clawLumps(p.at(Slot::LtManus), t, cap, s.fore, bones[static_cast<int>(Slot::LtManus)]);
+    p.at(Slot::LtManus).flatRings = true;
+  }
 }
 
 // The left hind autopod: a cloven hoof, separate toes or claw lumps.
@@ -882,7 +983,10 @@ void pesSkin(SkinPlan& p) {
       limbSkin(p, Slot::LtPes, p.hind.autopod, Slot::LtLowerLeg, Slot::LtPes, s.hind.tip == Tip::Hoof ? 0.12f : 0.8f);
   if (skin_detail::isCloven(s.hind)) skin_detail::clovenClaws(p.at(Slot::LtPes), cap, s.hind, s.hind.girth.midAutopod);
   else if (s.hind.separateToes) skin_detail::liftToes(p.at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
-  else if (s.hind.claw > 0) skin_detail::clawLumps(p.at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+  else if (s.hind.claw > 0) {
+    skin_detail::clawLumps(p.at(Slot::LtPes), t, cap, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+    p.at(Slot::LtPes).flatRings = true;
+  }
 }
 
 // Each left and centre part finished (unused vertices dropped, its bones enclosed) into `out`

@@ -45,6 +45,9 @@ struct Builder {
   std::vector<FitRing> fit;
   std::vector<Cut> cuts;
   std::vector<std::uint32_t> shaped;  // vertices placed one by one (toes, claws): never relaxed
+  // A flat paw's rings (much wider than deep, their vertices bunched in angle along the flat
+  // sides): the fitting widens only the ring vertices either side of a bone vertex's direction.
+  bool flatRings = false;
 };
 
 // Separate toes (LimbSpec::separateToes) out of an autopod tube `t` closed by `cap` (its pad),

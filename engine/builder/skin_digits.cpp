@@ -204,13 +204,17 @@ void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, cons
 // a claw whose quad is small beside the claw's length (16 ring vertices round a paw).
 constexpr float kClawBaseInset = 0.7f;
 
-// Each claw takes the free quad nearest its point that faces its way, so the lump leaves the paw
-// outwards; lifted forward and down in two tapering steps, inset first so neighbours stand apart.
+// A claw's quad faces at least this much its way (the cosine between its normal and the bone).
+constexpr float kClawQuadFacing = 0.5f;
+
+// Each claw takes the free quad facing its way that its bone runs into (a quad of the paw's cap
+// or of its last two tube segments), so the lump leaves the paw outwards over its own claw bone;
+// lifted forward and down in two tapering steps, inset first so neighbours stand apart.
 void clawLumps(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones) {
   QuadMesh& m = b.mesh;
   std::vector<std::uint32_t> candidates = capFaces(m, cap, 0, 0, cap.n, cap.n);
   const int last = static_cast<int>(t.rings.size()) - 2;
-  for (std::uint32_t q : tubeFaces(m, t, last, 1, 0, t.ringSize())) candidates.push_back(q);
+  for (std::uint32_t q : tubeFaces(m, t, last - 1, 2, 0, t.ringSize())) candidates.push_back(q);
   struct Claw {
     std::uint32_t face;
     glm::vec3 dir;
@@ -227,14 +231,18 @@ void clawLumps(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, con
     if (!bone || dg.raise > 0) continue;
     const glm::vec3 a = bone->jointPosition(*bone->findJoint("proximal"));
     const glm::vec3 dir = glm::normalize(bone->jointPosition(*bone->findJoint("distal")) - a);
-    const glm::vec3 tip = furthestAlong(*bone, a, dir);
     std::size_t best = candidates.size();
     float bestD = 1e30f;
     for (std::size_t k = 0; k < candidates.size(); ++k) {
-      // Only a quad facing roughly the claw's way, so the lump leaves the paw outwards.
+      // Only a quad facing roughly the claw's way, so the lump leaves the paw outwards, and the
+      // one the claw would run into, carried on along its bone: nearest the bone's line ahead
+      // of its base (a shorter digit's claw leaves the paw's side, not its end).
       const PatchInfo pi = patchInfo(m, {candidates[k]});
-      if (used[k] || glm::dot(pi.normal, dir) < 0.5f) continue;
-      const float d = glm::length(pi.centre - tip);
+      if (used[k] || glm::dot(pi.normal, dir) < kClawQuadFacing) continue;
+      const glm::vec3 q = pi.centre - a;
+      const float ahead = glm::dot(q, dir);
+      if (ahead < 0) continue;
+      const float d = glm::length(q - dir * ahead);
       if (d < bestD) bestD = d, best = k;
     }
     if (best == candidates.size()) continue;

@@ -175,6 +175,13 @@ struct Fitting {
     }
   }
 
+  // A bone vertex asks the ring vertices within this many of the ring's angular steps (2 pi / K)
+  // of its direction to reach it; on a flat ring (Builder::flatRings) only the two either side of
+  // it, as a flat ring's vertices bunch in angle: a crocodile's toes at the paw's edges asked the
+  // vertices over the paw's top to reach out to them, and the spread round the ring blew the paw's
+  // sides out three times its width.
+  static constexpr float kRingWindow = 2.2f, kFlatRingWindow = 1.0f;
+
   // How far ring `f`'s vertex k must reach for bone vertex p (0: p is not this ring's).
   void needFor(const FitRing& f, const RingBasis& basis, const glm::vec3& p, const std::vector<float>& angle,
                std::vector<float>& need) const {
@@ -196,7 +203,7 @@ struct Fitting {
     for (std::size_t k = 0; k < K; ++k) {
       float da = std::fabs(ap - angle[k]);
       if (da > 3.14159265f) da = 2 * 3.14159265f - da;
-      if (da > 2.2f * 3.14159265f / static_cast<float>(K)) continue;
+      if (da > (b.flatRings ? kFlatRingWindow : kRingWindow) * 3.14159265f / static_cast<float>(K)) continue;
       const float want = (rp * 1.06f + 0.0015f) / std::max(std::cos(da), 0.5f);
       // Against a free neighbour both rings take the bone; against a fixed border ring
       // this ring takes more, so the blend between them still clears the bone.
@@ -228,20 +235,25 @@ struct Fitting {
     std::vector<float> need(radius);
     for (const Bone& bone : bones)
       for (const glm::vec3& p : bone.mesh.positions) needFor(f, basis, p, angle, need);
+    // The widening spread round the ring: as a scale, or on a flat ring (whose radii differ
+    // several times over) as metres, so a vertex over the paw's top widened for a toe does not
+    // scale the paw's edge beside it.
     std::vector<float> scale(K, 1.0f);
     for (std::size_t k = 0; k < K; ++k)
-      if (radius[k] > 1e-6f) scale[k] = std::max(1.0f, need[k] / radius[k]);
+      if (radius[k] > 1e-6f) scale[k] = b.flatRings ? std::max(0.0f, need[k] - radius[k]) : std::max(1.0f, need[k] / radius[k]);
+    const float none = b.flatRings ? 0.0f : 1.0f;
     for (int sweep = 0; sweep < 3; ++sweep) {
       std::vector<float> next = scale;
       for (std::size_t k = 0; k < K; ++k) {
         const float nb = std::max(scale[(k + 1) % K], scale[(k + K - 1) % K]);
-        next[k] = std::max(scale[k], 1.0f + 0.7f * (nb - 1.0f));
+        next[k] = std::max(scale[k], none + 0.7f * (nb - none));
       }
       scale = next;
     }
-    for (std::size_t k = 0; k < K; ++k) need[k] = radius[k] * scale[k];
+    for (std::size_t k = 0; k < K; ++k) need[k] = b.flatRings ? radius[k] + scale[k] : radius[k] * scale[k];
     for (std::size_t k = 0; k < K; ++k) {
-      if (fixed[f.loop[k]] || need[k] <= radius[k] || radius[k] < 1e-6f) continue;
+      // A claw's base on the ring stays: widened under its lump, it folded the lump's wall.
+      if (fixed[f.loop[k]] || shaped[f.loop[k]] || need[k] <= radius[k] || radius[k] < 1e-6f) continue;
       glm::vec3& v = m.positions[f.loop[k]];
       const glm::vec3 q = v - f.frame.centre;
       const float ax = glm::dot(q, basis.tangent);
