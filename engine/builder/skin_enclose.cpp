@@ -386,8 +386,9 @@ struct Fitting {
       const auto folded = degenerateQuads(m);
       if (folded.empty()) break;
       std::vector<std::uint32_t> movable;
-      // A fold among vertices placed one by one (a claw's wall on a small quad of a paw) is
-      // relaxed too once the free vertices around it have had kUntangleFreeFirst rounds.
+      // A fold among vertices placed one by one (an eagle's lifted toe rims, a bat's thumb; no
+      // claw lump since paws hold their digits) is relaxed too once the free vertices around it
+      // have had kUntangleFreeFirst rounds.
       const bool evenShaped = u >= kUntangleFreeFirst;
       for (std::uint32_t q : folded)
         for (std::uint32_t v : m.quads[q])
