@@ -107,14 +107,18 @@ struct Context {
   }
 };
 
-// Vertebrae evenly along the curve between t0 and t1 (t1 > t0: numbered from t1's end).
+// Which way a curve runs: towards the head (the spine's) or away from it (the tail's).
+enum class CurveRuns { Cranially, Caudally };
+
+// Vertebrae evenly along the curve between t0 and t1 (t1 > t0: numbered from t1's end), each with
+// its front towards the head and its neural spine dorsal, whichever way the curve runs.
 void vertebrae(Context& c, Slot s, const Curve& curve, float t0, float t1, const std::string& base, int count,
-               bool numberFromEnd) {
+               bool numberFromEnd, CurveRuns runs) {
   if (count <= 0 || t1 <= t0) return;
   const float len = (t1 - t0) / static_cast<float>(count);
   for (int i = 1; i <= count; ++i) {
     const float t = numberFromEnd ? t1 - len * (i - 0.5f) : t0 + len * (i - 0.5f);
-    const glm::vec3 centre = curve.at(t), cranial = curve.tangent(t);
+    const glm::vec3 centre = curve.at(t), cranial = curve.tangent(t) * (runs == CurveRuns::Cranially ? 1.0f : -1.0f);
     const float d = std::min(kVertebraOfSkin * 2 * skinRadius(c.part(s), centre), len * 0.9f);
     c.bones(s).push_back(builder::vertebra(twoDigits(base, i), centre, cranial, dorsalOf(cranial), len * (1 - kJointGap),
                                            d, d * 0.5f, d * 0.45f, 0.1f));
@@ -127,6 +131,19 @@ Curve spineCurve(const Context& c) {
   std::vector<glm::vec3> pts;
   for (int j = head; j >= 0; j = c.m.joints[j].parent) pts.push_back(c.m.joints[j].head);
   std::reverse(pts.begin(), pts.end());
+  // A root that is no vertebra (this project's rig roots at the pelvis, whose head lies below and
+  // ahead of the sacrum; other rigs root on the ground) lies off the spine: the curve would run
+  // from it back up to the sacrum and then forward again, and the hips, the sacrum and the tail's
+  // cut would project onto that detour. Root-end points where the chain turns by more than this
+  // are left out.
+  constexpr float kMaxSpineTurnDegrees = 60.0f;
+  const float minCos = std::cos(glm::radians(kMaxSpineTurnDegrees));
+  while (pts.size() >= 3) {
+    const glm::vec3 a = pts[1] - pts[0], b = pts[2] - pts[1];
+    const float la = glm::length(a), lb = glm::length(b);
+    if (la > 0 && lb > 0 && glm::dot(a, b) >= minCos * la * lb) break;
+    pts.erase(pts.begin());
+  }
   if (pts.size() < 2) pts.push_back(c.m.joints[head].tail);
   // On past the root as far as the abdomen reaches, so a cut or the hips behind the root joint
   // still project onto the spine rather than onto its end.
@@ -168,9 +185,9 @@ void spineBones(Context& c, const Curve& sp, SpineMarks& k) {
   constexpr float kSacrumShare = 0.22f;
   const float gap = kJointGap * 0.5f * (k.neckChest - k.chestAbdomen) / std::max(c.counts.thoracic, 1);
   k.sacrumEnd = k.hips + kSacrumShare * (k.chestAbdomen - k.hips);
-  vertebrae(c, Slot::Abdomen, sp, k.sacrumEnd, k.chestAbdomen - gap, "Lumbar", c.counts.lumbar, true);
-  vertebrae(c, Slot::Chest, sp, k.chestAbdomen + gap, k.neckChest - gap, "Thoracic", c.counts.thoracic, true);
-  vertebrae(c, Slot::Neck, sp, k.neckChest + gap, k.headNeck - gap, "Cervical", c.counts.cervical, true);
+  vertebrae(c, Slot::Abdomen, sp, k.sacrumEnd, k.chestAbdomen - gap, "Lumbar", c.counts.lumbar, true, CurveRuns::Cranially);
+  vertebrae(c, Slot::Chest, sp, k.chestAbdomen + gap, k.neckChest - gap, "Thoracic", c.counts.thoracic, true, CurveRuns::Cranially);
+  vertebrae(c, Slot::Neck, sp, k.neckChest + gap, k.headNeck - gap, "Cervical", c.counts.cervical, true, CurveRuns::Cranially);
   const float t = 0.5f * (k.hips + k.sacrumEnd), len = (k.sacrumEnd - k.hips) * (1 - kJointGap);
   const glm::vec3 cr = sp.tangent(t);
   const float d = std::min(kVertebraOfSkin * 2 * skinRadius(c.part(Slot::Abdomen), sp.at(t)), len);
@@ -244,7 +261,7 @@ void tailBones(Context& c) {
   if (!c.cut.parts[static_cast<int>(Slot::Tail)] || c.firstJoint(Slot::Tail) < 0) return;
   const Curve tail = slotChain(c, Slot::Tail);
   const float t0 = tail.project(borderCentre(c.part(Slot::Tail), Slot::Abdomen));
-  vertebrae(c, Slot::Tail, tail, t0, tail.length() * 0.97f, "Caudal", c.counts.caudal, false);
+  vertebrae(c, Slot::Tail, tail, t0, tail.length() * 0.97f, "Caudal", c.counts.caudal, false, CurveRuns::Caudally);
 }
 
 void skullBone(Context& c) {
