@@ -18,6 +18,13 @@ namespace {
 // Distances to the source joint are clamped to this (metres) so a vertex lying on a bone's axis
 // does not get an infinite heat: a tenth of a millimetre.
 constexpr double kMinSourceDistance = 1e-4;
+// The distance a vertex's heat is computed from is at least this share of its mean edge length.
+// Heat H = kHeat / d^2 blends two sources over a band about d wide, so where the skin lies
+// closer to its bone than an edge is long (a claw's sheath 2 mm over its bone, edges of 2 cm)
+// the blend would end within one edge and the weights jump from one joint to the next; with the
+// floor the band spans about an edge. Elsewhere (skin a few edges thick over its bones) the
+// floor is below d and changes nothing.
+constexpr double kHeatDistanceOfEdge = 0.5;
 // Heat below this is treated as none when keeping a vertex's largest weights (far below kMinWeight).
 constexpr double kNegligibleHeat = 1e-6;
 
@@ -69,7 +76,7 @@ struct System {
 
 System heatSystem(const QuadMesh& mesh, const Source& src) {
   const std::size_t n = mesh.positions.size();
-  std::vector<double> area(n, 0.0), diag(n, 0.0);
+  std::vector<double> area(n, 0.0), diag(n, 0.0), edgeSum(n, 0.0), edges(n, 0.0);
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(mesh.quads.size() * 8 + n);
   for (const auto& q : mesh.quads) {
@@ -80,6 +87,7 @@ System heatSystem(const QuadMesh& mesh, const Source& src) {
       const std::uint32_t i = q[k], j = q[(k + 1) % 4];
       const double len2 = glm::dot(p[(k + 1) % 4] - p[k], p[(k + 1) % 4] - p[k]);
       if (i == j || !(len2 > 0)) continue;
+      edgeSum[i] += std::sqrt(len2), edgeSum[j] += std::sqrt(len2), edges[i] += 1, edges[j] += 1;
       const double w = 0.5 * a / len2;
       t.emplace_back(int(i), int(j), -w);
       t.emplace_back(int(j), int(i), -w);
@@ -90,7 +98,8 @@ System heatSystem(const QuadMesh& mesh, const Source& src) {
   System s;
   s.heat.resize(n);
   for (std::size_t v = 0; v < n; ++v) {
-    s.heat[v] = area[v] > 0 ? area[v] * kHeat / (src.distance[v] * src.distance[v]) : 1.0;
+    const double d = std::max(src.distance[v], edges[v] > 0 ? kHeatDistanceOfEdge * edgeSum[v] / edges[v] : 0.0);
+    s.heat[v] = area[v] > 0 ? area[v] * kHeat / (d * d) : 1.0;
     t.emplace_back(int(v), int(v), diag[v] + s.heat[v]);
   }
   s.matrix.resize(int(n), int(n));

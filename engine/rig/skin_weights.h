@@ -11,7 +11,9 @@
 //     Laplacian (the stiffness of the quad edges, each weighted by its two quads' area over its
 //     length squared, exact for a grid of rectangles and never negative, so the weights stay in
 //     [0, 1] and sum to 1 at every vertex), A the vertex areas, H = kHeat / d^2 with d the
-//     vertex's distance to its source joint, p_j = 1 where j is the source. The heat spreads
+//     vertex's distance to its source joint but at least half its mean edge length (the blend
+//     between two sources is about d wide: where the skin lies closer to its bone than that, as
+//     a claw's sheath does, it would end within one edge), p_j = 1 where j is the source. The heat spreads
 //     across seams and along the surface, not through the air: two legs side by side exchange
 //     none except over the belly, and a finger none with the next finger but round the web.
 //  3. A joint may weigh only on the vertices of its own part and of the parts bordering it (a
