@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <set>
 #include <utility>
@@ -61,7 +62,9 @@ std::vector<Piece> splitPiece(const QuadMesh& mesh, const Piece& piece, std::uin
 // Step 2. Conformal flattening of the chart (false when it has no area to flatten), then the
 // as-rigid-as-possible iterations starting from it.
 bool flattenConformal(const QuadMesh& mesh, Chart& chart);
-void relaxRigid(const QuadMesh& mesh, Chart& chart);
+// Each round is kept only while `keep` (when given) accepts the chart it makes; the first round it
+// refuses is undone and ends the iterations. Returns the rounds kept.
+int relaxRigid(const QuadMesh& mesh, Chart& chart, const std::function<bool(const Chart&)>& keep = {});
 
 // Per chart vertex: the UV area of its triangles over their surface area, divided by the same
 // ratio over the whole chart (1 everywhere for a map that keeps areas).

@@ -3,6 +3,7 @@
 // Eigen's Cholesky factorisation.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include <Eigen/SparseCholesky>
@@ -145,10 +146,10 @@ bool flattenConformal(const QuadMesh& mesh, Chart& chart) {
   return true;
 }
 
-void relaxRigid(const QuadMesh& mesh, Chart& chart) {
+int relaxRigid(const QuadMesh& mesh, Chart& chart, const std::function<bool(const Chart&)>& keep) {
   const std::vector<Triangle> tris = chartTriangles(mesh, chart);
   const std::size_t n = chart.meshVertex.size();
-  if (tris.empty() || n < 3) return;
+  if (tris.empty() || n < 3) return 0;
   // Cotangent weight of each triangle's edge k (from vertex k to k+1), the angle at k+2.
   std::vector<std::array<double, 3>> cot(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t)
@@ -175,8 +176,9 @@ void relaxRigid(const QuadMesh& mesh, Chart& chart) {
   Eigen::SparseMatrix<double> laplacian(m, m);
   laplacian.setFromTriplets(entries.begin(), entries.end());
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
-  if (solver.info() != Eigen::Success) return;
-  for (int round = 0; round < kRigidIterations; ++round) {
+  if (solver.info() != Eigen::Success) return 0;
+  int round = 0;
+  for (; round < kRigidIterations; ++round) {
     Eigen::VectorXd bu = Eigen::VectorXd::Zero(m), bv = Eigen::VectorXd::Zero(m);
     for (std::size_t t = 0; t < tris.size(); ++t) {
       // The rotation closest to the triangle's present map (2 x 2 polar part).
@@ -199,10 +201,16 @@ void relaxRigid(const QuadMesh& mesh, Chart& chart) {
       }
     }
     const Eigen::VectorXd u = solver.solve(bu), v = solver.solve(bv);
-    if (solver.info() != Eigen::Success) return;
+    if (solver.info() != Eigen::Success) break;
+    std::vector<glm::dvec2> before = chart.uv;
     for (std::uint32_t k = 0; k < n; ++k)
       if (k != pinned) chart.uv[k] = {u[id(k)], v[id(k)]};
+    if (keep && !keep(chart)) {
+      chart.uv = std::move(before);
+      break;
+    }
   }
+  return round;
 }
 
 std::vector<double> areaRatios(const QuadMesh& mesh, const Chart& chart) {

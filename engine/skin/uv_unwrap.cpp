@@ -29,6 +29,62 @@ constexpr int kMaxExtraCuts = 8;
 // of a claw or toe that one more seam frees.
 constexpr int kFoldCuts = 4;
 
+// Bisection steps along the path from the conformal map to the rigid one (step 2's fallback):
+// eight find the furthest unfolded point to 1/256 of the way.
+constexpr int kBlendSteps = 8;
+
+bool unfolded(const uv::Chart& c) { return !uv::foldsOrOverlaps(c); }
+
+// The largest s1 / s2 of the map of the chart's triangles (a, b, c), (a, c, d): how thin the
+// thinnest UV triangle is drawn against its shape on the surface.
+double worstAngle(const QuadMesh& mesh, const uv::Piece& piece, const uv::Chart& chart) {
+  double worst = 1;
+  for (std::size_t i = 0; i < piece.quads.size(); ++i)
+    for (int t = 0; t < 2; ++t) {
+      const int corner[3] = {0, t == 0 ? 1 : 2, t == 0 ? 2 : 3};
+      glm::dvec3 p[3];
+      glm::dvec2 u[3];
+      for (int k = 0; k < 3; ++k) {
+        p[k] = glm::dvec3(mesh.positions[mesh.quads[piece.quads[i]][std::size_t(corner[k])]]);
+        u[k] = chart.uv[chart.corners[i][std::size_t(corner[k])]];
+      }
+      const glm::dvec3 e1 = p[1] - p[0], e2 = p[2] - p[0], n = glm::cross(e1, e2);
+      if (glm::length(n) < 1e-14) continue;
+      const glm::dvec3 ax = glm::normalize(e1), ay = glm::normalize(glm::cross(n, e1));
+      const glm::dmat2 x(glm::dot(e1, ax), glm::dot(e1, ay), glm::dot(e2, ax), glm::dot(e2, ay));
+      const glm::dmat2 j = glm::dmat2(u[1] - u[0], u[2] - u[0]) * glm::inverse(x);
+      const double tr = j[0][0] * j[0][0] + j[0][1] * j[0][1] + j[1][0] * j[1][0] + j[1][1] * j[1][1];
+      const double det = std::abs(glm::determinant(j));
+      const double root = std::sqrt(std::max(0.0, tr * tr - 4 * det * det));
+      const double s2 = std::sqrt(std::max(0.0, (tr - root) / 2));
+      worst = std::max(worst, s2 > 0 ? std::sqrt((tr + root) / 2) / s2 : 1e30);
+    }
+  return worst;
+}
+
+// When the rigid map overlaps itself and the conformal one does not (on the finer cages most
+// often a few thin triangles where a seam ends, whose sides the rigid iterations push together):
+// the furthest map along the straight path from the conformal map to the rigid one that neither
+// folds nor overlaps nor draws a triangle thinner than either of the two maps does (right at the
+// overlap a triangle is squeezed to a sliver), then rigid rounds from it as long as each keeps to
+// the same. So the piece keeps most of the rigid map's even area instead of all of the conformal
+// map's spread (the dog's chest: vertex area ratios p5 0.25 conformal; the layout's area p5
+// 0.63 -> 0.92).
+uv::Chart nearestUnfolded(const QuadMesh& mesh, const uv::Piece& piece, const uv::Chart& conformal, const uv::Chart& rigid) {
+  const double thinnest = std::max(worstAngle(mesh, piece, conformal), worstAngle(mesh, piece, rigid));
+  const auto fine = [&](const uv::Chart& c) { return unfolded(c) && worstAngle(mesh, piece, c) <= thinnest; };
+  uv::Chart best = conformal, mix = conformal;
+  double good = 0, bad = 1;
+  for (int i = 0; i < kBlendSteps; ++i) {
+    const double t = 0.5 * (good + bad);
+    for (std::size_t k = 0; k < mix.uv.size(); ++k) mix.uv[k] = conformal.uv[k] * (1 - t) + rigid.uv[k] * t;
+    if (fine(mix)) good = t, best.uv = mix.uv;
+    else bad = t;
+  }
+  uv::relaxRigid(mesh, best, fine);
+  return best;
+}
+
 // Steps 2-3 for one piece already cut to a disc: the quads of a fold or overlap in its map, if
 // it has one.
 std::optional<std::array<std::uint32_t, 2>> flattenCut(const QuadMesh& mesh, uv::Piece& piece, uv::Chart& chart) {
@@ -50,9 +106,12 @@ std::optional<std::array<std::uint32_t, 2>> flattenCut(const QuadMesh& mesh, uv:
   }
   const uv::Chart conformal = chart;
   uv::relaxRigid(mesh, chart);
-  if (!uv::foldsOrOverlaps(chart)) return std::nullopt;
+  if (unfolded(chart)) return std::nullopt;
+  const uv::Chart rigid = std::move(chart);
   chart = conformal;
-  return uv::foldsOrOverlaps(chart);
+  if (const auto trouble = uv::foldsOrOverlaps(chart)) return trouble;
+  chart = nearestUnfolded(mesh, piece, conformal, rigid);
+  return std::nullopt;
 }
 
 // Steps 1-3, and a seam cut to a fold (a corner squeezed past its neighbours) before the piece

@@ -10,7 +10,9 @@
 //     borders into one: a limb tube is cut once along its length.
 //  2. Flatten: least squares conformal maps (Levy et al. 2002, two pinned boundary vertices), then
 //     as-rigid-as-possible iterations (Liu et al. 2008) that even out the area. Every quad counts
-//     as its four triangles over both diagonals, so neither diagonal is preferred.
+//     as its four triangles over both diagonals, so neither diagonal is preferred. Where the
+//     rigid map overlaps itself and the conformal one does not, the furthest unfolded map on the
+//     way from the conformal to the rigid one is taken, then relaxed while it stays unfolded.
 //  3. Cut more where the map squeezes or stretches (Gu, Gortler and Hoppe 2002, "Geometry
 //     images"): while some vertex's area ratio is past kMaxAreaStretch, the cheapest path from the
 //     cut to it (edges facing away from the viewer cost less) is cut and the piece flattened again;
