@@ -25,6 +25,14 @@ constexpr double kMinSourceDistance = 1e-4;
 // floor the band spans about an edge. Elsewhere (skin a few edges thick over its bones) the
 // floor is below d and changes nothing.
 constexpr double kHeatDistanceOfEdge = 0.5;
+// Across a helper's bend, the joint's side turns with the joint alone, not with its children,
+// once this share of the vertex's bend weight is on the parent's side (less: handed over in
+// proportion, so weights do not jump). The wrist's skin is heated by the metacarpals, whose
+// segments lie nearer than the short hand joint's; blended with the helper at half the wrist's
+// turn, a finger that also turns about its own base pulled the skin in towards the hinge (the
+// dragon's folded wrist kept 0.60 of its girth, 0.74 with the hand-over, which is the helper's
+// cos(A/4) for a fold of A = 168 degrees). A quarter: the middle of the blend zone's far half.
+constexpr double kHandOverShare = 0.25;
 // Heat below this is treated as none when keeping a vertex's largest weights (far below kMinWeight).
 constexpr double kNegligibleHeat = 1e-6;
 
@@ -217,9 +225,10 @@ VertexWeights blend(std::initializer_list<const VertexWeights*> from) {
 
 // Moves the blend across each helper's joint onto the helper (joints.h, "Helper joints"): of a
 // vertex's weight a on the joint's parent and b on the joint and below it, min(a, b) from each
-// side goes to the helper, the side below scaled down evenly. A vertex half on each side turns
-// with the helper alone (the bend's middle at half the angle); one on a single side is unchanged;
-// the sum stays 1. Then the four largest are kept as everywhere.
+// side goes to the helper, the side below scaled down evenly, and of what stays below on the
+// joint's descendants a share min(1, a / (a + b) / kHandOverShare) goes to the joint itself. A
+// vertex half on each side turns with the helper alone (the bend's middle at half the angle); one
+// on a single side is unchanged; the sum stays 1. Then the four largest are kept as everywhere.
 void shareWithHelpers(const Rig& rig, std::vector<VertexWeights>& vertices) {
   for (std::size_t h = 0; h < rig.joints.size(); ++h) {
     const int of = rig.joints[h].halfOf;
@@ -238,12 +247,21 @@ void shareWithHelpers(const Rig& rig, std::vector<VertexWeights>& vertices) {
       }
       const double t = std::min(a, b);
       if (!(t > 0)) continue;
+      const double kept = (b - t) / b, handed = std::min(1.0, a / (a + b) / kHandOverShare);
+      double onto = 0, own = 0;
+      for (int k = 0; k < vw.count; ++k) {
+        const std::size_t j = vw.joint[std::size_t(k)];
+        if (int(j) == of) own += vw.weight[std::size_t(k)] * kept;
+        else if (below[j]) onto += vw.weight[std::size_t(k)] * kept * handed;
+      }
       Candidates c;
       c.offer(2 * t, int(h));
+      if (own + onto > 0) c.offer(own + onto, of);
       for (int k = 0; k < vw.count; ++k) {
         const std::size_t j = vw.joint[std::size_t(k)];
         const double w = vw.weight[std::size_t(k)];
-        c.offer(int(j) == parent ? w - t : below[j] ? w * (b - t) / b : w, int(j));
+        if (int(j) == of) continue;
+        c.offer(int(j) == parent ? w - t : below[j] ? w * kept * (1 - handed) : w, int(j));
       }
       vw = finish(c, int(h));
     }

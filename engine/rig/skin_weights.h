@@ -27,7 +27,10 @@
 //  4. The blend across each helper joint's joint (joints.h: an elbow, knee, wrist or ankle) goes
 //     to the helper: of a vertex's weight a on the joint's parent and b on the joint and below
 //     it, min(a, b) from each side, so the middle of the bend turns with the helper alone (half
-//     the bend); then the four largest are kept and normalised again. Helpers are no heat source.
+//     the bend); on the joint's side the bend's skin turns with the joint, not with its children
+//     (what stays there on a finger or toe joint goes to the joint, in full once a quarter of the
+//     vertex's bend weight is on the parent); then the four largest are kept and normalised
+//     again. Helpers are no heat source.
 // One sparse Cholesky factorisation (Eigen's SimplicialLDLT) and one solve per source joint;
 // deterministic (no threads, a fixed order), 12-25 ms for an example creature's cage
 // (docs/performance.md).
