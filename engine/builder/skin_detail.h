@@ -45,6 +45,9 @@ struct Builder {
   std::vector<FitRing> fit;
   std::vector<Cut> cuts;
   std::vector<std::uint32_t> shaped;  // vertices placed one by one (toes, claws): never relaxed
+  // A flat paw's rings (much wider than deep, their vertices bunched in angle along the flat
+  // sides): the fitting widens only the ring vertices either side of a bone vertex's direction.
+  bool flatRings = false;
 };
 
 // Separate toes (LimbSpec::separateToes) out of an autopod tube `t` closed by `cap` (its pad),
@@ -99,7 +102,10 @@ void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vecto
 
 // Fits a part's skin around its bones: bones kept on their own side of every cut (any bone moved
 // by over a tenth of its size is named in stats.clampedBones), rings widened where a bone reaches
-// past the skin, then checked (engine/mesh_checks.h).
-void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats);
+// past the skin, then checked (engine/mesh_checks.h). A trunk part's rings are then drawn in
+// wherever a vertex of `keepOut` (the bones of the limbs on its sockets, both sides) lies inside
+// its wall, so the welded surface covers those bones once, by the limb's skin.
+void enclose(Builder& b, Slot slot, std::vector<Bone>& bones, SkinStats& stats,
+             const std::vector<glm::vec3>& keepOut = {});
 
 }  // namespace bm::builder::skin_detail

@@ -11,7 +11,9 @@
 //     Laplacian (the stiffness of the quad edges, each weighted by its two quads' area over its
 //     length squared, exact for a grid of rectangles and never negative, so the weights stay in
 //     [0, 1] and sum to 1 at every vertex), A the vertex areas, H = kHeat / d^2 with d the
-//     vertex's distance to its source joint, p_j = 1 where j is the source. The heat spreads
+//     vertex's distance to its source joint but at least half its mean edge length (the blend
+//     between two sources is about d wide: where the skin lies closer to its bone than that, as
+//     a claw's sheath does, it would end within one edge), p_j = 1 where j is the source. The heat spreads
 //     across seams and along the surface, not through the air: two legs side by side exchange
 //     none except over the belly, and a finger none with the next finger but round the web.
 //  3. A joint may weigh only on the vertices of its own part and of the parts bordering it (a
@@ -25,7 +27,10 @@
 //  4. The blend across each helper joint's joint (joints.h: an elbow, knee, wrist or ankle) goes
 //     to the helper: of a vertex's weight a on the joint's parent and b on the joint and below
 //     it, min(a, b) from each side, so the middle of the bend turns with the helper alone (half
-//     the bend); then the four largest are kept and normalised again. Helpers are no heat source.
+//     the bend); on the joint's side the bend's skin turns with the joint, not with its children
+//     (what stays there on a finger or toe joint goes to the joint, in full once a quarter of the
+//     vertex's bend weight is on the parent); then the four largest are kept and normalised
+//     again. Helpers are no heat source.
 // One sparse Cholesky factorisation (Eigen's SimplicialLDLT) and one solve per source joint;
 // deterministic (no threads, a fixed order), 12-25 ms for an example creature's cage
 // (docs/performance.md).
