@@ -127,6 +127,51 @@ std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts,
   return outside;
 }
 
+// Step 3's pull for one bone vertex `p` of the pair inside both of the pair's closed skins (the
+// welded surface would cover it twice, and an inside test by ray parity call it outside): the
+// quad of one skin nearest to p moves in past p by `margin`, so that p is inside the other skin
+// only. A skin is drawn in only where the move uncovers none of its own part's bone vertices that
+// the other skin does not cover (a horse's withers over its own spines stay); of the two, the
+// one whose nearest point lies inside the other skin (the move stays hidden), else the nearer.
+struct Pull {
+  int skin = -1;  // 0 mover, 1 fixed, -1 none
+  std::uint32_t quad = 0;
+  glm::vec3 push{0};
+};
+
+// Whether drawing `part`'s skin in at `c` by `reach` could uncover one of its bone vertices that
+// `otherClosed` does not cover.
+bool pullUncovers(const PartState& part, const glm::vec3& p, const glm::vec3& c, float reach,
+                  const MeshQuery& otherClosed) {
+  for (const BoneState& b : part.bones)
+    for (const glm::vec3& v : b.mesh.positions)
+      if (v != p && glm::length(v - c) < reach && !otherClosed.inside(v)) return true;
+  return false;
+}
+
+Pull pullOutOfOne(const glm::vec3& p, const EnclosedPair& pair, const MeshQuery& mover, const MeshQuery& fixed,
+                  const MeshQuery& closedM, const MeshQuery& closedF, float margin) {
+  const ClosestPoint cm = mover.closest(p), cf = fixed.closest(p);
+  const bool okM = cm.found && cm.distance > 0 && !pullUncovers(*pair.mover, p, cm.point, cm.distance + margin, closedF);
+  const bool okF = cf.found && cf.distance > 0 && !pullUncovers(*pair.fixed, p, cf.point, cf.distance + margin, closedM);
+  if (!okM && !okF) return {};
+  const bool hiddenM = okM && closedF.inside(cm.point), hiddenF = okF && closedM.inside(cf.point);
+  const bool useM = okM && (!okF || (hiddenM != hiddenF ? hiddenM : cm.distance <= cf.distance));
+  const ClosestPoint& c = useM ? cm : cf;
+  return {useM ? 0 : 1, c.triangle / 2, (p - c.point) / c.distance * (c.distance + margin)};
+}
+
+// The pair's bone vertices inside both of the pair's closed skins.
+std::vector<glm::vec3> bonesInsideBoth(const PartState& mover, const PartState& fixed, const MeshQuery& closedM,
+                                       const MeshQuery& closedF) {
+  std::vector<glm::vec3> out;
+  for (const PartState* p : {&mover, &fixed})
+    for (const BoneState& b : p->bones)
+      for (const glm::vec3& v : b.mesh.positions)
+        if (closedM.inside(v) && closedF.inside(v)) out.push_back(v);
+  return out;
+}
+
 // What step 2 works with besides the pair: the other skins, seam partners, locked vertices, and
 // the other parts' bone vertices that were under some skin when the connection began.
 struct EncloseRound {
@@ -152,11 +197,19 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
   if (r.guarded)
     for (const glm::vec3& p : *r.guarded)
       if (!insideAny(all, p)) outside.push_back(p);
-  if (outside.empty()) return false;
+  const std::vector<glm::vec3> twice = bonesInsideBoth(mover, fixed, *cm.query, *cf.query);
+  if (outside.empty() && twice.empty()) return false;
   TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
   auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
-  if (!skins) return false;
+  auto skinM = MeshQuery::build(tm), skinF = MeshQuery::build(tf);
+  if (!skins || !skinM || !skinF) return false;
   std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
+  for (const glm::vec3& p : twice) {
+    const Pull pull = pullOutOfOne(p, pair, *skinM, *skinF, *cm.query, *cf.query, r.margin);
+    if (pull.skin < 0) continue;
+    const QuadMesh& q = pull.skin == 0 ? mover.skin : fixed.skin;
+    for (std::uint32_t v : q.quads[pull.quad]) keepLarger(pull.skin == 0 ? pushM[v] : pushF[v], pull.push);
+  }
   for (size_t i = 0; i < outside.size(); ++i) {
     const glm::vec3& p = outside[i];
     ClosestPoint c = i < own ? skins->closest(p) : skins->closest(p, r.reach);

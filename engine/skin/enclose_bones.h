@@ -17,7 +17,12 @@
 //    bone vertex of another part that lay inside one of the two skins before the connection
 //    (`guarded`, from bystanderBonesUnderSkin) and is outside every skin now, if the two skins
 //    are within `maxSeparationDepth` of it: a tail connection that reshapes the abdomen must not
-//    uncover the femur heads of thighs connected before it. A few rounds.
+//    uncover the femur heads of thighs connected before it. In the same rounds, a bone vertex of
+//    the two parts that lies inside both of their skins (the welded surface would cover it twice,
+//    and a parity test call it outside: a centaur's waist over the horse's withers, a wing root
+//    over the body's own scapula) pulls the nearest quad of one of them in past itself by
+//    `margin`: of the skin whose nearest point lies inside the other skin (the move stays hidden),
+//    else of the nearer one. A few rounds.
 //
 // "Inside a part's skin" is always against that part's own skin closed by a fan over each border
 // (engine/mesh_checks.h capBorders), never against a welded group: a vertebra reaching into the
