@@ -205,7 +205,9 @@ TEST_CASE("render command: --smooth draws the limit surface, inside the cage's s
     threeArea += three[i];
     twoOutside += two[i] && !cage[i];
   }
-  CHECK(twoArea < cageArea * 99 / 100);  // about 3% fewer for the horse
+  // About 0.9% fewer for the horse on part format 2's finer cage (7260 of 7328 pixels; 3% on
+  // the coarser cage before): the finer the cage, the nearer its limit surface.
+  CHECK(twoArea < cageArea * 995 / 1000);
   CHECK(twoOutside < cageArea / 100);
   // Levels 2 and 3 approximate the same limit surface.
   CHECK(std::abs(twoArea - threeArea) < cageArea / 50);
