@@ -180,7 +180,7 @@ bm_cli_test(validate_fixture CODE 0 ARGS validate ${BM_CLI_DATA}/animals/fixture
   STDOUT_REGEX "fixture_box \\(.*\\): OK\n.*1 animal\\(s\\) checked: 1 OK, 0 invalid; 0 error")
 # Each malformed folder (written by make_fixture --malformed) names its file and field.
 foreach(c IN ITEMS
-    "wrong_border_count|Tail\\.json: borders\\.Abdomen: 7 vertices; a AbdomenTail border has 8"
+    "wrong_border_count|Tail\\.json: borders\\.Abdomen: 15 vertices; a AbdomenTail border has 16"
     "bad_index|Tail\\.json: borders\\.Abdomen\\[2\\]: vertex 9999 out of range"
     "truncated_glb|Tail\\.glb: header\\.length: file is truncated"
     "buffer_uri_outside|Tail\\.gltf: buffers\\[0\\]\\.uri: .*leaves the animal's folder"
@@ -204,7 +204,7 @@ bm_cli_test(assemble_small_creature CODE 0
   ARGS assemble ${BM_CLI_DATA}/documents/small_creature.beast.json --skeleton ${BM_CLI_OUT}/small.glb
        --report ${BM_CLI_OUT}/small.report.json --png ${BM_CLI_OUT}/small.png --size 160x120 --view side
   MAKES ${BM_CLI_OUT}/small.glb ${BM_CLI_OUT}/small.report.json ${BM_CLI_OUT}/small.png
-  STDOUT_REGEX "5 part\\(s\\), 4 connection\\(s\\).*\n  Neck \\(fixture_box\\) -> Chest \\(fixture_box\\): rules 3 [^\n]*vertebrae \\+[1-9].*wrote .*small\\.glb \\(2[0-9] bones in 5 parts\\)")
+  STDOUT_REGEX "5 part\\(s\\), 4 connection\\(s\\).*\n  Neck \\(fixture_box\\) -> Chest \\(fixture_box\\): rules 3 [^\n]*vertebrae \\+[1-9].*wrote .*small\\.glb \\(19 bones in 5 parts\\)")
 # Bad documents: one line naming the file and the entry, exit 1, no output written.
 foreach(c IN ITEMS
     "bad_slot|bad_slot\\.beast\\.json: parts\\[1\\]\\.slot: 'Wing' is not a slot name"
