@@ -132,7 +132,8 @@ std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts,
 // quad of one skin nearest to p moves in past p by `margin`, so that p is inside the other skin
 // only. A skin is drawn in only where the move uncovers none of its own part's bone vertices that
 // the other skin does not cover (a horse's withers over its own spines stay); of the two, the
-// one whose nearest point lies inside the other skin (the move stays hidden), else the nearer.
+// one whose nearest point lies inside the other skin (the move stays hidden), else the nearer;
+// never farther than `maxSeparationDepth` (a bone deep in both skins is the parts' own overlap).
 struct Pull {
   int skin = -1;  // 0 mover, 1 fixed, -1 none
   std::uint32_t quad = 0;
@@ -150,8 +151,8 @@ bool pullUncovers(const PartState& part, const glm::vec3& p, const glm::vec3& c,
 }
 
 Pull pullOutOfOne(const glm::vec3& p, const EnclosedPair& pair, const MeshQuery& mover, const MeshQuery& fixed,
-                  const MeshQuery& closedM, const MeshQuery& closedF, float margin) {
-  const ClosestPoint cm = mover.closest(p), cf = fixed.closest(p);
+                  const MeshQuery& closedM, const MeshQuery& closedF, float margin, float reach) {
+  const ClosestPoint cm = mover.closest(p, reach), cf = fixed.closest(p, reach);
   const bool okM = cm.found && cm.distance > 0 && !pullUncovers(*pair.mover, p, cm.point, cm.distance + margin, closedF);
   const bool okF = cf.found && cf.distance > 0 && !pullUncovers(*pair.fixed, p, cf.point, cf.distance + margin, closedM);
   if (!okM && !okF) return {};
@@ -197,7 +198,12 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
   if (r.guarded)
     for (const glm::vec3& p : *r.guarded)
       if (!insideAny(all, p)) outside.push_back(p);
-  const std::vector<glm::vec3> twice = bonesInsideBoth(mover, fixed, *cm.query, *cf.query);
+  // Only on a sided connection (a limb on its socket): on a midline one (a neck, a second trunk)
+  // the inside tests' fixed rays are not mirror-symmetric, and a pull on one side of the midline
+  // only tore the part's symmetry by up to 56 mm (the centaur's chest).
+  const std::vector<glm::vec3> twice = slotSide(mover.slot) == Side::Center && slotSide(fixed.slot) == Side::Center
+                                           ? std::vector<glm::vec3>{}
+                                           : bonesInsideBoth(mover, fixed, *cm.query, *cf.query);
   if (outside.empty() && twice.empty()) return false;
   TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
   auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
@@ -205,7 +211,7 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
   if (!skins || !skinM || !skinF) return false;
   std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
   for (const glm::vec3& p : twice) {
-    const Pull pull = pullOutOfOne(p, pair, *skinM, *skinF, *cm.query, *cf.query, r.margin);
+    const Pull pull = pullOutOfOne(p, pair, *skinM, *skinF, *cm.query, *cf.query, r.margin, r.reach);
     if (pull.skin < 0) continue;
     const QuadMesh& q = pull.skin == 0 ? mover.skin : fixed.skin;
     for (std::uint32_t v : q.quads[pull.quad]) keepLarger(pull.skin == 0 ? pushM[v] : pushF[v], pull.push);

@@ -410,7 +410,7 @@ TEST_CASE("a cut moves by whole edge loops and a joint changes slot, from the op
   o.cuts.clear();
   o.map = {{"spine.001", "Chest"}};
   const import::ImportResult moved = import::importAnimal(*read.model, o);
-  UNSCOPED_INFO(joined(moved.problems));
+  INFO(joined(moved.problems));
   auto slotOfJoint = [&](const import::ImportResult& r, const std::string& name) {
     for (std::size_t j = 0; j < read.model->joints.size(); ++j)
       if (read.model->joints[j].name == name) return r.mapping.slotOf[j];
