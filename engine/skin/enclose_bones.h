@@ -18,9 +18,10 @@
 //    (`guarded`, from bystanderBonesUnderSkin) and is outside every skin now, if the two skins
 //    are within `maxSeparationDepth` of it: a tail connection that reshapes the abdomen must not
 //    uncover the femur heads of thighs connected before it. In the same rounds, a bone vertex of
-//    the two parts that lies inside both of their skins (the welded surface would cover it twice,
-//    and a parity test call it outside: a centaur's waist over the horse's withers, a wing root
-//    over the body's own scapula) pulls the nearest quad of one of them in past itself by
+//    the two parts of a sided connection (a limb on its socket) that lies inside both of their
+//    skins (the welded surface would cover it twice, and a parity test call it outside: a wing
+//    root over the body's own scapula) pulls the nearest quad of one of them, at most
+//    `maxSeparationDepth` away and uncovering none of its own part's bones, in past itself by
 //    `margin`: of the skin whose nearest point lies inside the other skin (the move stays hidden),
 //    else of the nearer one. A few rounds.
 //
