@@ -68,11 +68,11 @@ TEST_CASE("the session imports off the calling thread, again with the newest set
 
   // Two changes while nothing ran: one run, with both.
   s.setCutShift(Slot::RtForearm, 1);  // a right slot names its limb: both sides
-  s.setJointSlot("spine.001", Slot::Chest);
+  s.setJointSlot("spine.004", Slot::Chest);
   CHECK_FALSE(s.resultIsCurrent());
   CHECK(s.cutShift(Slot::LtForearm) == 1);
   CHECK(s.options().cuts == import::CutShiftEntries{{"LtForearm", 1}});
-  CHECK(s.options().map == import::JointMapEntries{{"spine.001", "Chest"}});
+  CHECK(s.options().map == import::JointMapEntries{{"spine.004", "Chest"}});
   s.poll();
   REQUIRE(s.busy());
   // A change during a run: that run's result is not current, and the next run follows.

@@ -408,7 +408,7 @@ TEST_CASE("a cut moves by whole edge loops and a joint changes slot, from the op
 
   // A joint given another slot: the mapping keeps every other joint where the names put it.
   o.cuts.clear();
-  o.map = {{"spine.001", "Chest"}};
+  o.map = {{"spine.004", "Chest"}};
   const import::ImportResult moved = import::importAnimal(*read.model, o);
   INFO(joined(moved.problems));
   auto slotOfJoint = [&](const import::ImportResult& r, const std::string& name) {
@@ -416,9 +416,9 @@ TEST_CASE("a cut moves by whole edge loops and a joint changes slot, from the op
       if (read.model->joints[j].name == name) return r.mapping.slotOf[j];
     return std::optional<Slot>();
   };
-  CHECK(slotOfJoint(base, "spine.001") == Slot::Abdomen);
-  CHECK(slotOfJoint(moved, "spine.001") == Slot::Chest);
-  for (const char* j : {"spine", "spine.002", "spine.003", "spine.004", "spine.006"})
+  CHECK(slotOfJoint(base, "spine.004") == Slot::Neck);
+  CHECK(slotOfJoint(moved, "spine.004") == Slot::Chest);
+  for (const char* j : {"spine", "spine.001", "spine.002", "spine.003", "spine.005", "spine.006"})
     CHECK(slotOfJoint(moved, j) == slotOfJoint(base, j));
   REQUIRE(moved.animal);
   CHECK(quadsOf(moved, Slot::Chest) > quadsOf(base, Slot::Chest));
