@@ -325,9 +325,8 @@ void runDrag(EditorApp& app, glm::vec2 mouse) {
   if (commit(app.model, std::move(next), label)) app.say(label);
 }
 
-}  // namespace
-
-void drawViewport(EditorApp& app) {
+// The view's rectangle between the panels, in points and in framebuffer pixels.
+void layoutView(EditorApp& app) {
   ImGuiIO& io = ImGui::GetIO();
   const float right = app.view.showOutliner ? Layout::kOutlinerWidth : 0.0f;
   app.view.x = Layout::kPanelWidth;
@@ -337,17 +336,11 @@ void drawViewport(EditorApp& app) {
   float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
   app.view.viewport = {int(app.view.x * sx), int(Layout::kStatusHeight * sy), int(app.view.width * sx),
                        int(app.view.height * sy)};
-  if (app.pickerStale && app.shown) {
-    app.picker.rebuild(*app.shown, app.view.options.xray);
-    app.pickerStale = false;
-  }
+}
 
-  glm::vec2 mouse(io.MousePos.x - app.view.x, io.MousePos.y - app.view.y);
-  bool inside = mouse.x >= 0 && mouse.y >= 0 && mouse.x < app.view.width && mouse.y < app.view.height;
-  bool free = inside && !io.WantCaptureMouse && !app.question && app.pathDialog.empty();
-  GizmoView gv = gizmoView(app);
-
-  // Navigation first: it owns Alt (Maya) and the middle button (Blender).
+// Camera navigation: it owns Alt (Maya) and the middle button (Blender), so it goes first.
+void navigate(EditorApp& app, glm::vec2 mouse, bool free) {
+  ImGuiIO& io = ImGui::GetIO();
   MouseButtons b{io.MouseDown[0], io.MouseDown[2], io.MouseDown[1]};
   Modifiers mods{io.KeyAlt, io.KeyShift, io.KeyCtrl};
   if (app.view.drag == DragKind::None && free && !app.activeDrag && !app.view.press &&
@@ -363,6 +356,23 @@ void drawViewport(EditorApp& app) {
     app.view.autoFrame = false;
   }
   app.view.lastMouse = mouse;
+}
+
+}  // namespace
+
+void drawViewport(EditorApp& app) {
+  ImGuiIO& io = ImGui::GetIO();
+  layoutView(app);
+  if (app.pickerStale && app.shown) {
+    app.picker.rebuild(*app.shown, app.view.options.xray);
+    app.pickerStale = false;
+  }
+
+  glm::vec2 mouse(io.MousePos.x - app.view.x, io.MousePos.y - app.view.y);
+  bool inside = mouse.x >= 0 && mouse.y >= 0 && mouse.x < app.view.width && mouse.y < app.view.height;
+  bool free = inside && !io.WantCaptureMouse && !app.question && app.pathDialog.empty();
+  GizmoView gv = gizmoView(app);
+  navigate(app, mouse, free);
 
   // Pose mode takes the clicks and the gizmo for the joints (pose_mode.cpp).
   if (drawPoseView(app, mouse, free)) {
