@@ -89,11 +89,45 @@ void runPathAction(EditorApp& app, const std::string& kind, const std::filesyste
   app.progress = -1;
 }
 
-}  // namespace
+// The path field's callback: a typed "~/" is the home folder, as in a shell; when the dialog
+// opens, the file name (its stem) is selected, so typing replaces it and keeps the folder and
+// extension.
+int selectFileName(ImGuiInputTextCallbackData* d) {
+  auto* a = static_cast<EditorApp*>(d->UserData);
+  const char* home = std::getenv("HOME");
+  if (d->BufTextLen >= 2 && d->Buf[0] == '~' && d->Buf[1] == '/' && home && *home) {
+    d->DeleteChars(0, 1);
+    d->InsertChars(0, home);
+  }
+  if (!a->pathSelectName) return 0;
+  a->pathSelectName = false;
+  std::string text(d->Buf, d->BufTextLen);
+  std::size_t slash = text.find_last_of('/');
+  int start = slash == std::string::npos ? 0 : int(slash) + 1;
+  std::size_t dot = text.find('.', start);
+  d->SelectionStart = start;
+  d->SelectionEnd = d->CursorPos = dot == std::string::npos ? d->BufTextLen : int(dot);
+  return 0;
+}
 
-void drawDialogs(EditorApp& app) {
-  drawNativeDialog(app);
-  ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
+// The line under the path: what the action will do with it, or why it cannot; a line in every
+// case, so the buttons stay where they are.
+void drawPathLine(const EditorApp& app, const fs::path& target, bool writes, bool isFolder) {
+  std::error_code ec;
+  if (!app.pathBuffer[0] || isFolder) {
+    ImGui::TextDisabled(writes ? "Type a file name after the folder" : "Pick a file above, or type its path");
+  } else if (writes) {
+    bool exists = fs::exists(target, ec);
+    ImGui::TextWrapped("Writes %s%s", displayPath(target).c_str(), exists ? " (replaces the file there)" : "");
+  } else if (!fs::is_regular_file(target, ec)) {
+    ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1), "No such file: %s", displayPath(target).c_str());
+  } else {
+    ImGui::TextDisabled("Opens %s", displayPath(target).c_str());
+  }
+}
+
+// The path dialog of Open, Save as, Screenshot, Import and the exports.
+void drawPathDialog(EditorApp& app, ImVec2 centre) {
   if (!app.pathDialog.empty()) {
     ImGui::OpenPopup("File");
     ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
@@ -108,26 +142,8 @@ void drawDialogs(EditorApp& app) {
     bool change = app.pathChosen && drawChosenPath(app);  // chosen in the desktop's dialog
     if (ImGui::IsWindowAppearing() && !app.pathChosen) ImGui::SetKeyboardFocusHere();
     if (!app.pathChosen) ImGui::SetNextItemWidth(-1);
-    // Typing replaces the file name (its stem) and keeps the folder and extension.
-    auto selectName = [](ImGuiInputTextCallbackData* d) {
-      auto* a = static_cast<EditorApp*>(d->UserData);
-      const char* home = std::getenv("HOME");  // a typed "~/" is the home folder, as in a shell
-      if (d->BufTextLen >= 2 && d->Buf[0] == '~' && d->Buf[1] == '/' && home && *home) {
-        d->DeleteChars(0, 1);
-        d->InsertChars(0, home);
-      }
-      if (!a->pathSelectName) return 0;
-      a->pathSelectName = false;
-      std::string text(d->Buf, d->BufTextLen);
-      std::size_t slash = text.find_last_of('/');
-      int start = slash == std::string::npos ? 0 : int(slash) + 1;
-      std::size_t dot = text.find('.', start);
-      d->SelectionStart = start;
-      d->SelectionEnd = d->CursorPos = dot == std::string::npos ? d->BufTextLen : int(dot);
-      return 0;
-    };
     bool enter = !app.pathChosen && ImGui::InputText("##path", app.pathBuffer, sizeof app.pathBuffer,
-                                  ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackAlways, selectName, &app);
+                                  ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackAlways, selectFileName, &app);
     // Enter also when the field lost focus (opened from a menu, or after clicking the listing).
     bool escape = ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
     for (const EditorApp::KeyPress& kp : app.keyPresses) {
@@ -139,16 +155,7 @@ void drawDialogs(EditorApp& app) {
     fs::path target = writes ? withExtension(app.pathBuffer, extensionOf(k)) : fs::path(app.pathBuffer);
     std::error_code ec;
     bool isFolder = app.pathBuffer[0] && fs::is_directory(app.pathBuffer, ec);
-    if (!app.pathBuffer[0] || isFolder) {
-      ImGui::TextDisabled(writes ? "Type a file name after the folder" : "Pick a file above, or type its path");
-    } else if (writes) {
-      bool exists = fs::exists(target, ec);
-      ImGui::TextWrapped("Writes %s%s", displayPath(target).c_str(), exists ? " (replaces the file there)" : "");
-    } else if (!fs::is_regular_file(target, ec)) {
-      ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1), "No such file: %s", displayPath(target).c_str());
-    } else {  // a line in every case, so the buttons stay where they are
-      ImGui::TextDisabled("Opens %s", displayPath(target).c_str());
-    }
+    drawPathLine(app, target, writes, isFolder);
     if (k == "screenshot") drawScreenshotOptions(app);
     drawExportOptions(app, k);
     bool ok = ImGui::Button(k == "open" ? "Open" : k == "saveas" ? "Save" : k == "import" ? "Import" : "Write", ImVec2(120, 0));
@@ -171,7 +178,10 @@ void drawDialogs(EditorApp& app) {
     }
     ImGui::EndPopup();
   }
+}
 
+// A question (unsaved changes, replace a file) with its answers; Enter and Escape give theirs.
+void drawQuestion(EditorApp& app, ImVec2 centre) {
   if (app.question) {
     ImGui::OpenPopup("Question");
     ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
@@ -210,6 +220,15 @@ void drawDialogs(EditorApp& app) {
     }
     ImGui::EndPopup();
   }
+}
+
+}  // namespace
+
+void drawDialogs(EditorApp& app) {
+  drawNativeDialog(app);
+  const ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
+  drawPathDialog(app, centre);
+  drawQuestion(app, centre);
 }
 
 void drawStatusBar(EditorApp& app) {
