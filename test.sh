@@ -20,7 +20,10 @@ scripts/build.sh
 step "the release build"
 # Window tests need an X server: with none, the release tests run under Xvfb.
 if [ -z "${DISPLAY:-}" ]; then
-  (cd build && xvfb-run -a -s '-screen 0 1600x900x24' ctest --output-on-failure -j2)
+  # -noreset: the window tests run one after another (two at a time) on one X server, which by
+  # default resets when its last client leaves and refuses connections meanwhile ("Can't open
+  # display" from xdotool in a test that started just then).
+  (cd build && xvfb-run -a -s '-screen 0 1600x900x24 -noreset' ctest --output-on-failure -j2)
 else
   (cd build && ctest --output-on-failure -j2)
 fi
