@@ -48,6 +48,10 @@ constexpr float kSecondChestWaist = 0.85f;
 // The band closing the waist stands this many ring radii out of its last ring: a short tube, not
 // a ledge, for the seam to blend into the first chest's neck border.
 constexpr float kSecondChestWaistDrop = 0.15f;
+// The hole in that band sits this many ring radii towards the back: the spine runs along the
+// waist's back wall, and centred, the band's back cells lay over the lumbars where they leave
+// the waist, so the first chest's withers covered them a second time (a centaur's man).
+constexpr float kSecondChestHoleDorsal = 0.2f;
 
 // The lumbar vertebrae of `abdomen` (its own animal's, where they sit below its chest), as bones
 // of the second chest; how far they reach beyond its abdomen ring `f` (0: none).
@@ -79,6 +83,7 @@ void adoptSecondTrunk(PartState& part, const PartAsset* ownAbdomen, const std::o
   o.up = dorsalOf(part);
   o.waist = kSecondChestWaist;
   o.drop = kSecondChestWaistDrop;
+  o.dorsalShift = kSecondChestHoleDorsal;
   o.length = bringLumbars(part, ownAbdomen, f);
   if (socketFacing) o.facing = -*socketFacing;  // the hole faces the socket it will meet
   o.hole = borderVertexCount(BorderKind::NeckChest);

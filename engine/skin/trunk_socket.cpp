@@ -138,6 +138,8 @@ SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot f
   auto at = [&](Cell p) -> std::uint32_t& { return index[std::size_t(p.v * (n + 1) + p.u)]; };
   for (std::size_t k = 0; k < outer.size(); ++k) at(outer[k]) = ringVertex(int(k));
   const double half = n / 2.0;
+  glm::vec3 dorsal = o.up - normal * glm::dot(o.up, normal);  // `up` in the ring's plane
+  dorsal = glm::length(dorsal) > 0 ? glm::normalize(dorsal) : glm::vec3(0);
   // Perimeter j of the band (1 .. band) lies a share j / band of the way to the hole.
   for (int j = 1; j <= band; ++j)
     for (const Cell& p : perimeter(j, n - 2 * j)) {
@@ -145,7 +147,7 @@ SocketCut capRingWithSocket(QuadMesh& skin, std::vector<Border>& borders, Slot f
       const glm::vec3 q = outerAt(perimeterParam(half + du * half / m, half + dv * half / m, n));
       const float t = float(j) / float(band);
       at(p) = std::uint32_t(skin.positions.size());
-      skin.positions.push_back(c + (1 + (waist - 1) * t) * (q - c) + t * o.drop * radius * normal);
+      skin.positions.push_back(c + (1 + (waist - 1) * t) * (q - c) + t * radius * (o.drop * normal + o.dorsalShift * dorsal));
     }
   // The band: every cell with a side on the outer square, wound against the skin's quads on the ring.
   const std::uint32_t e0 = at(outer[0]), e1 = at(outer[1]);

@@ -31,6 +31,9 @@ struct RingCapOptions {
   float waist = 0.8f;     // the new border's size as a fraction of the ring's
   float drop = 0.15f;     // how far it stands out of the ring, in mean ring radii
   float length = 0.0f;    // metres of tube drawn out of the ring first (0: none)
+  // How far the hole's centre moves towards `up`, in mean ring radii: the band is that much
+  // narrower on the dorsal side and wider on the ventral side (0: centred).
+  float dorsalShift = 0.0f;
   // The direction the hole should face (its outward normal), e.g. against the socket it will meet:
   // the hole is turned to it about its point farthest back from that direction (so the band's
   // far side stays where it is and the near side reaches out, never folding back over the tube).
