@@ -12,22 +12,6 @@
 namespace bm {
 namespace {
 
-struct Midplane {
-  glm::vec3 point{0};
-  glm::vec3 normal{1, 0, 0};  // the creature's left
-  glm::vec3 reflect(const glm::vec3& p) const { return p - 2.0f * glm::dot(p - point, normal) * normal; }
-};
-
-Midplane midplaneOf(const CreatureState& state) {
-  Midplane m;
-  if (const PartState* chest = state.part(Slot::Chest)) {
-    const glm::vec3 across(chest->placement[0]);
-    if (glm::length(across) > 0) m.normal = glm::normalize(across);
-    m.point = chest->pivot;
-  }
-  return m;
-}
-
 // The largest distance from a mirrored vertex of `one` to the surface of `other` (Embree's
 // closest-point query; 0 when the surface cannot be built).
 float largestGap(const PartState& one, const PartState& other, const Midplane& plane) {

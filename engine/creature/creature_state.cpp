@@ -48,6 +48,16 @@ std::vector<std::string> PartState::boneNames() const {
   return out;
 }
 
+Midplane midplaneOf(const CreatureState& state) {
+  Midplane m;
+  if (const PartState* chest = state.part(Slot::Chest)) {
+    const glm::vec3 across(chest->placement[0]);
+    if (glm::length(across) > 0) m.normal = glm::normalize(across);
+    m.point = chest->pivot;
+  }
+  return m;
+}
+
 PartState* CreatureState::edit(Slot s) {
   std::shared_ptr<PartState>& p = parts[static_cast<int>(s)];
   if (!p) return nullptr;

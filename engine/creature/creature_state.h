@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -134,5 +135,15 @@ struct CreatureState {
   // The part as it is now, kept alive even after later edits replace it.
   std::shared_ptr<const PartState> snapshot(Slot s) const { return parts[static_cast<int>(s)]; }
 };
+
+// The creature's plane of symmetry: through the chest's pivot, across its placed x axis (the
+// creature's left); the world's x = 0 plane without a chest.
+struct Midplane {
+  glm::vec3 point{0};
+  glm::vec3 normal{1, 0, 0};
+  glm::vec3 reflect(const glm::vec3& p) const { return p - 2.0f * glm::dot(p - point, normal) * normal; }
+  float distance(const glm::vec3& p) const { return glm::dot(p - point, normal); }
+};
+Midplane midplaneOf(const CreatureState& state);
 
 }  // namespace bm

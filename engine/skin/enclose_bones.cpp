@@ -2,6 +2,8 @@
 #include "engine/skin/enclose_bones.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include <memory>
 
@@ -84,6 +86,47 @@ void keepLarger(glm::vec3& acc, const glm::vec3& d) {
   if (glm::dot(d, d) > glm::dot(acc, acc)) acc = d;
 }
 
+// The quads round each vertex.
+using VertexQuads = std::vector<std::vector<std::uint32_t>>;
+VertexQuads vertexQuads(const QuadMesh& m) {
+  VertexQuads around(m.positions.size());
+  for (std::uint32_t q = 0; q < m.quads.size(); ++q)
+    for (std::uint32_t v : m.quads[q])
+      if (v < around.size()) around[v].push_back(q);
+  return around;
+}
+
+// A closest point's barycentric weight of a triangle corner at most this is 0: the point lies on
+// the edge across from it. Mirrored geometry rounds to 1e-7 of a coordinate; a point a
+// thousandth of the quad's size in from the edge is inside.
+constexpr float kOnEdgeWeight = 1e-4f;
+
+// The quads of `skin` that a closest point on its triangle `c.triangle` (of `tri`) belongs to: the
+// quad of the triangle for a point inside it, with the quad across the quad edge it lies on, or
+// every quad round the corner it lies at. A bone vertex on the midplane is nearest to the midline
+// edge between two mirror quads, and moving only the one Embree names moves one side.
+std::vector<std::uint32_t> quadsAt(const QuadMesh& skin, const TriMesh& tri, const VertexQuads& around,
+                                   const ClosestPoint& c) {
+  const std::uint32_t own = c.triangle / 2;
+  const std::array<std::uint32_t, 3>& t = tri.triangles[c.triangle];
+  std::vector<std::uint32_t> at;  // triangle corners the point lies on or beside
+  for (int k = 0; k < 3; ++k)
+    if (c.barycentric[k] > kOnEdgeWeight) at.push_back(t[k]);
+  if (at.size() == 1) return around[at[0]];
+  if (at.size() == 3) return {own};
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t q : around[at[0]]) {
+    const auto& corners = skin.quads[q];
+    if (std::find(corners.begin(), corners.end(), at[1]) != corners.end()) out.push_back(q);
+  }
+  // On the quad's own diagonal only the quad itself has both ends.
+  return out.empty() ? std::vector<std::uint32_t>{own} : out;
+}
+
+// A bone vertex this close to the creature's midplane (metres) is on it: float rounding of
+// mirrored placements is 1e-7 of a coordinate, a vertex off the plane on purpose is millimetres.
+constexpr float kOnMidplane = 1e-5f;
+
 std::vector<bool> borderMask(const PartState& p) {
   std::vector<bool> on(p.skin.positions.size(), false);
   for (const Border& b : p.borders)
@@ -136,7 +179,7 @@ std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts,
 // never farther than `maxSeparationDepth` (a bone deep in both skins is the parts' own overlap).
 struct Pull {
   int skin = -1;  // 0 mover, 1 fixed, -1 none
-  std::uint32_t quad = 0;
+  ClosestPoint at;  // on that skin's own triangles
   glm::vec3 push{0};
 };
 
@@ -159,7 +202,7 @@ Pull pullOutOfOne(const glm::vec3& p, const EnclosedPair& pair, const MeshQuery&
   const bool hiddenM = okM && closedF.inside(cm.point), hiddenF = okF && closedM.inside(cf.point);
   const bool useM = okM && (!okF || (hiddenM != hiddenF ? hiddenM : cm.distance <= cf.distance));
   const ClosestPoint& c = useM ? cm : cf;
-  return {useM ? 0 : 1, c.triangle / 2, (p - c.point) / c.distance * (c.distance + margin)};
+  return {useM ? 0 : 1, c, (p - c.point) / c.distance * (c.distance + margin)};
 }
 
 // The pair's bone vertices inside both of the pair's closed skins.
@@ -179,10 +222,51 @@ struct EncloseRound {
   std::vector<const MeshQuery*> others;
   std::vector<std::uint32_t> partnerOfMover, partnerOfFixed;
   std::vector<bool> lockM, lockF;
+  Midplane plane;
   const std::vector<glm::vec3>* guarded = nullptr;
   float margin = 0;
   float reach = 0;  // a guarded vertex farther than this from the pair's skins is not theirs
 };
+
+// Step 2's pulls (pullOutOfOne) for the pair's bone vertices `twice` covered by both closed
+// skins `cm` and `cf`, kept in `pushM` and `pushF` (the larger push wins). On a midline
+// connection (a neck, a second trunk) the pull is decided once per mirror pair, for the image on
+// the plane's positive side, and the skin it chose is drawn in at both images alike; on the
+// plane, at the quads on both sides of a midline edge, within the plane. Decided per vertex, the
+// inside tests' fixed rays (not mirror-symmetric) chose different skins on the two sides and
+// tore the centaur's chest 56 mm out of symmetry.
+void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& twice, const ClosedSkin& cm,
+                      const ClosedSkin& cf, const EncloseRound& r, std::vector<glm::vec3>& pushM,
+                      std::vector<glm::vec3>& pushF) {
+  if (twice.empty()) return;
+  const TriMesh tm = triangulate(pair.mover->skin), tf = triangulate(pair.fixed->skin);
+  auto skinM = MeshQuery::build(tm), skinF = MeshQuery::build(tf);
+  if (!skinM || !skinF) return;
+  const bool midline = slotSide(pair.mover->slot) == Side::Center && slotSide(pair.fixed->slot) == Side::Center;
+  const VertexQuads aroundM = midline ? vertexQuads(pair.mover->skin) : VertexQuads{},
+                    aroundF = midline ? vertexQuads(pair.fixed->skin) : VertexQuads{};
+  auto pull = [&](int skin, const ClosestPoint& c, glm::vec3 push, bool onPlane) {
+    const bool m = skin == 0;
+    const QuadMesh& q = m ? pair.mover->skin : pair.fixed->skin;
+    if (onPlane) push -= r.plane.normal * glm::dot(push, r.plane.normal);
+    const std::vector<std::uint32_t> quads =
+        midline ? quadsAt(q, m ? tm : tf, m ? aroundM : aroundF, c) : std::vector<std::uint32_t>{c.triangle / 2};
+    for (std::uint32_t quad : quads)
+      for (std::uint32_t v : q.quads[quad]) keepLarger(m ? pushM[v] : pushF[v], push);
+  };
+  for (const glm::vec3& p0 : twice) {
+    const bool image = midline && r.plane.distance(p0) < -kOnMidplane;
+    const glm::vec3 p = image ? r.plane.reflect(p0) : p0;  // the image decided for the pair
+    const Pull chosen = pullOutOfOne(p, pair, *skinM, *skinF, *cm.query, *cf.query, r.margin, r.reach);
+    if (chosen.skin < 0) continue;
+    const bool onPlane = midline && std::fabs(r.plane.distance(p)) <= kOnMidplane;
+    pull(chosen.skin, chosen.at, chosen.push, onPlane);
+    if (!midline || onPlane) continue;
+    const glm::vec3 q = r.plane.reflect(p);
+    const ClosestPoint c = (chosen.skin == 0 ? *skinM : *skinF).closest(q, r.reach);
+    if (c.found && c.distance > 0) pull(chosen.skin, c, (q - c.point) / c.distance * (c.distance + r.margin), false);
+  }
+}
 
 // Step 2: one round of pushing the two parts' skin out past the bone vertices (theirs, and the
 // guarded ones within reach) outside every skin. Returns whether anything moved.
@@ -198,24 +282,13 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
   if (r.guarded)
     for (const glm::vec3& p : *r.guarded)
       if (!insideAny(all, p)) outside.push_back(p);
-  // Only on a sided connection (a limb on its socket): on a midline one (a neck, a second trunk)
-  // the inside tests' fixed rays are not mirror-symmetric, and a pull on one side of the midline
-  // only tore the part's symmetry by up to 56 mm (the centaur's chest).
-  const std::vector<glm::vec3> twice = slotSide(mover.slot) == Side::Center && slotSide(fixed.slot) == Side::Center
-                                           ? std::vector<glm::vec3>{}
-                                           : bonesInsideBoth(mover, fixed, *cm.query, *cf.query);
+  const std::vector<glm::vec3> twice = bonesInsideBoth(mover, fixed, *cm.query, *cf.query);
   if (outside.empty() && twice.empty()) return false;
   TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
   auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
-  auto skinM = MeshQuery::build(tm), skinF = MeshQuery::build(tf);
-  if (!skins || !skinM || !skinF) return false;
+  if (!skins) return false;
   std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
-  for (const glm::vec3& p : twice) {
-    const Pull pull = pullOutOfOne(p, pair, *skinM, *skinF, *cm.query, *cf.query, r.margin, r.reach);
-    if (pull.skin < 0) continue;
-    const QuadMesh& q = pull.skin == 0 ? mover.skin : fixed.skin;
-    for (std::uint32_t v : q.quads[pull.quad]) keepLarger(pull.skin == 0 ? pushM[v] : pushF[v], pull.push);
-  }
+  pullTwiceCovered(pair, twice, cm, cf, r, pushM, pushF);
   for (size_t i = 0; i < outside.size(); ++i) {
     const glm::vec3& p = outside[i];
     ClosestPoint c = i < own ? skins->closest(p) : skins->closest(p, r.reach);
@@ -295,6 +368,7 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
   r.guarded = pair.guarded;
   r.margin = o.margin;
   r.reach = o.maxSeparationDepth;
+  r.plane = midplaneOf(st);
   for (int round = 0; round < o.enclosureRounds; ++round) {
     if (!encloseOnce(pair, r)) break;
     ++stats.enclosureRounds;
