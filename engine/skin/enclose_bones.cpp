@@ -2,6 +2,7 @@
 #include "engine/skin/enclose_bones.h"
 
 #include <algorithm>
+#include <map>
 #include <array>
 #include <cmath>
 
@@ -126,6 +127,55 @@ std::vector<std::uint32_t> quadsAt(const QuadMesh& skin, const TriMesh& tri, con
 // A bone vertex this close to the creature's midplane (metres) is on it: float rounding of
 // mirrored placements is 1e-7 of a coordinate, a vertex off the plane on purpose is millimetres.
 constexpr float kOnMidplane = 1e-5f;
+
+// Two skin vertices are mirror images when one lies this close to the other's reflection
+// (metres): mirrored parts round to micrometres, and a skin torn out of symmetry by a millimetre
+// is what the symmetric pushes below put back.
+constexpr float kMirrorMatch = 1e-3f;
+
+// Each vertex's mirror image in `m` across `plane` (itself on the plane), UINT32_MAX where none
+// lies within kMirrorMatch.
+std::vector<std::uint32_t> mirrorPartners(const QuadMesh& m, const Midplane& plane) {
+  std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
+  auto cell = [](const glm::vec3& p) {
+    return std::array<long, 3>{std::lround(p.x / kMirrorMatch), std::lround(p.y / kMirrorMatch), std::lround(p.z / kMirrorMatch)};
+  };
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v) grid[cell(m.positions[v])].push_back(v);
+  std::vector<std::uint32_t> partner(m.positions.size(), UINT32_MAX);
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
+    const glm::vec3 r = plane.reflect(m.positions[v]);
+    const std::array<long, 3> c = cell(r);
+    float best = kMirrorMatch;
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (std::uint32_t w : it->second)
+            if (const float d = glm::length(m.positions[w] - r); d <= best) best = d, partner[v] = w;
+        }
+  }
+  return partner;
+}
+
+// Pushes on a skin that mirrors across `plane` made mirror-symmetric: each vertex takes the
+// larger of its own push and its image's reflected, and a vertex that is its own image moves
+// within the plane. Bone vertices on the two sides of a neck or second trunk are found outside
+// in different rounds and pushed out by different quads; the centaur's back rim came out 21 mm
+// asymmetric.
+void mirrorPushes(const QuadMesh& m, const Midplane& plane, std::vector<glm::vec3>& push) {
+  const std::vector<std::uint32_t> partner = mirrorPartners(m, plane);
+  const std::vector<glm::vec3> own = push;
+  auto reflected = [&](const glm::vec3& d) { return d - 2.0f * glm::dot(d, plane.normal) * plane.normal; };
+  for (std::size_t v = 0; v < push.size(); ++v) {
+    if (partner[v] == UINT32_MAX) continue;
+    if (partner[v] == v) {
+      push[v] -= plane.normal * glm::dot(push[v], plane.normal);
+      continue;
+    }
+    keepLarger(push[v], reflected(own[partner[v]]));
+  }
+}
 
 std::vector<bool> borderMask(const PartState& p) {
   std::vector<bool> on(p.skin.positions.size(), false);
@@ -298,6 +348,10 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
     // bone end under a quad's middle clears it in one round.
     const QuadMesh& q = c.geometry == 0 ? mover.skin : fixed.skin;
     for (std::uint32_t v : q.quads[c.triangle / 2]) keepLarger(c.geometry == 0 ? pushM[v] : pushF[v], push);
+  }
+  if (slotSide(mover.slot) == Side::Center && slotSide(fixed.slot) == Side::Center) {
+    mirrorPushes(mover.skin, r.plane, pushM);
+    mirrorPushes(fixed.skin, r.plane, pushF);
   }
   // A push on a seam vertex of the fixed part goes to its partner on the mover (they move as one).
   for (std::size_t v = 0; v < pushF.size(); ++v)
