@@ -18,12 +18,17 @@
 //    (`guarded`, from bystanderBonesUnderSkin) and is outside every skin now, if the two skins
 //    are within `maxSeparationDepth` of it: a tail connection that reshapes the abdomen must not
 //    uncover the femur heads of thighs connected before it. In the same rounds, a bone vertex of
-//    the two parts of a sided connection (a limb on its socket) that lies inside both of their
-//    skins (the welded surface would cover it twice, and a parity test call it outside: a wing
-//    root over the body's own scapula) pulls the nearest quad of one of them, at most
+//    the two parts that lies inside both of their skins (the welded surface would cover it
+//    twice, and a parity test call it outside: a wing root over the body's own scapula, a man's
+//    neck vertebra under a lion's chest) pulls the nearest quad of one of them, at most
 //    `maxSeparationDepth` away and uncovering none of its own part's bones, in past itself by
 //    `margin`: of the skin whose nearest point lies inside the other skin (the move stays hidden),
-//    else of the nearer one. A few rounds.
+//    else of the nearer one. A few rounds. On a midline connection (both parts central: a neck, a
+//    second trunk) the round stays mirror-symmetric across the creature's midplane
+//    (creature_state.h midplaneOf): a pull is decided for the image of a mirror pair on the
+//    plane's positive side and made at both images (on the plane, at the quads on both sides of
+//    the midline edge); and before the skins move, each vertex takes the larger of its own push
+//    and its mirror image's reflected, a vertex on the plane moving within it.
 //
 // "Inside a part's skin" is always against that part's own skin closed by a fan over each border
 // (engine/mesh_checks.h capBorders), never against a welded group: a vertebra reaching into the
