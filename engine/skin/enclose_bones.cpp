@@ -160,9 +160,11 @@ std::vector<std::uint32_t> mirrorPartners(const QuadMesh& m, const Midplane& pla
 
 // Pushes on a skin that mirrors across `plane` made mirror-symmetric: each vertex takes the
 // larger of its own push and its image's reflected, and a vertex that is its own image moves
-// within the plane. Bone vertices on the two sides of a neck or second trunk are found outside
-// in different rounds and pushed out by different quads; the centaur's back rim came out 21 mm
-// asymmetric.
+// within the plane. Used where a second trunk stands on the first: the lumbars leave the waist
+// at the back rim of its hole, and bone vertices on their two sides were found outside in
+// different rounds and pushed out by different quads (the centaur's back rim came out 21 mm
+// asymmetric). Not on necks: there it made the enclosure of an eagle's neck lengthened 1.8
+// times, which barely settles in eight rounds as it is, leave 124 vertebra vertices outside.
 void mirrorPushes(const QuadMesh& m, const Midplane& plane, std::vector<glm::vec3>& push) {
   const std::vector<std::uint32_t> partner = mirrorPartners(m, plane);
   const std::vector<glm::vec3> own = push;
@@ -349,7 +351,7 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
     const QuadMesh& q = c.geometry == 0 ? mover.skin : fixed.skin;
     for (std::uint32_t v : q.quads[c.triangle / 2]) keepLarger(c.geometry == 0 ? pushM[v] : pushF[v], push);
   }
-  if (slotSide(mover.slot) == Side::Center && slotSide(fixed.slot) == Side::Center) {
+  if (mover.slot == Slot::Chest2 && fixed.slot == Slot::Chest) {  // a second trunk on the first
     mirrorPushes(mover.skin, r.plane, pushM);
     mirrorPushes(fixed.skin, r.plane, pushF);
   }

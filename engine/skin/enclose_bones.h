@@ -27,8 +27,9 @@
 //    second trunk) the round stays mirror-symmetric across the creature's midplane
 //    (creature_state.h midplaneOf): a pull is decided for the image of a mirror pair on the
 //    plane's positive side and made at both images (on the plane, at the quads on both sides of
-//    the midline edge); and before the skins move, each vertex takes the larger of its own push
-//    and its mirror image's reflected, a vertex on the plane moving within it.
+//    the midline edge). Where a second trunk stands on the first (Chest2 -> Chest), before the
+//    skins move each vertex also takes the larger of its own push and its mirror image's
+//    reflected, a vertex on the plane moving within it.
 //
 // "Inside a part's skin" is always against that part's own skin closed by a fan over each border
 // (engine/mesh_checks.h capBorders), never against a welded group: a vertebra reaching into the
