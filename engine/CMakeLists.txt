@@ -28,6 +28,7 @@ add_library(bm_engine STATIC
   rig/joints.cpp
   rig/pose.cpp
   rig/pose_presets.cpp
+  rig/pose_clearance.cpp
   rig/skin_weights.cpp
   rig/skinning.cpp
   rules/allometry.cpp

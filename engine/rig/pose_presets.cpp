@@ -454,9 +454,22 @@ constexpr glm::vec3 kFoldedLeading[3] = {{-1.5f, 1, 0.3f}, {-0.2f, 1, 0}, {-0.2f
 // The closed digits fan towards the trailing edge by this much each, from the first (degrees): a
 // closed fan, not a rod, so the membrane between them keeps a little of its width.
 constexpr float kFoldedDigitFan = 4;
-// A folded wing hung further out, a step at a time, while it would reach the ground (foldWings):
+// A folded wing hung further out, a step at a time, while it would reach the ground (foldWingsAbove):
 // the forearm's and the hand's up to about 66 degrees out from the vertical; kept this much of the shoulders' height clear.
 constexpr float kFoldedOutwardStep = 0.1f, kFoldedOutwardMost = 2.0f, kWingClearance = 0.08f;
+// A shoulder sunk deep in a wide trunk (the dragon's bat wing on a crocodile's chest: its humeral
+// head 0.42 of the humerus in from the flank, at the chest's widest, where a griffin's or a
+// pegasus's is 0.2) lays a level upper arm and the membrane behind it along the inside of the
+// flank whatever its angle out. Such a wing's upper arm is raised, kFoldedRiseStep at a time
+// towards kFoldedRaised (out, up about 30 degrees and back, where the flank narrows towards the
+// back), its leading edge turned in and back (kFoldedRaisedLeading) so the membrane behind it
+// hangs out over the flank, while any of the wing's skin lies inside the trunk; a wing already
+// clear (a bird's) keeps the level fold. The skin within kFoldedSocket of the upper arm's length
+// from its head at rest is the socket, blended into the trunk's skin by the weights, and not
+// counted.
+constexpr glm::vec3 kFoldedRaised = {1.2f, 0.8f, -1};
+constexpr glm::vec3 kFoldedRaisedLeading = {-1.5f, 1, -0.5f};
+constexpr float kFoldedRiseStep = 0.25f, kFoldedSocket = 0.55f;
 
 // The joints a hand's digit chains start from: the hand joint's children in its own part.
 std::vector<int> digitRoots(const Rig& rig, int hand) {
@@ -469,11 +482,12 @@ std::vector<int> digitRoots(const Rig& rig, int hand) {
 
 // One folded wing segment (k: upper arm, forearm, hand) aimed, and a hand's digits closed.
 // `outward`: how much further out from the vertical than kFoldedLeading has them the sheets hang
-// (added to the inward x of each segment's leading edge).
-void foldSegment(PoseBuilder& b, const Rig& rig, Slot s, int k, float outward) {
+// (added to the inward x of each segment's leading edge); `rise`: how far (0..1) the upper arm is
+// turned from kFolded's towards kFoldedRaised.
+void foldSegment(PoseBuilder& b, const Rig& rig, Slot s, int k, float outward, float rise) {
   const glm::vec3 side(slotSide(s) == Side::Left ? 1.0f : -1.0f, 1, 1);
-  const glm::vec3 dir = glm::normalize(kFolded[k]);
-  const glm::vec3 leading = kFoldedLeading[k] - glm::vec3(outward, 0, 0);
+  const glm::vec3 dir = glm::normalize(k == 0 ? glm::mix(kFolded[0], kFoldedRaised, rise) : kFolded[k]);
+  const glm::vec3 leading = (k == 0 ? glm::mix(kFoldedLeading[0], kFoldedRaisedLeading, rise) : kFoldedLeading[k]) - glm::vec3(outward, 0, 0);
   // aim's flat side is the frame's +Z: the leading edge (+X) crossed with the bone (+Y).
   const int j = firstJoint(rig, s);
   b.aim(j, dir * side, glm::cross(leading, dir) * side);
@@ -518,12 +532,60 @@ std::vector<int> nearestWingJoints(const Rig& rig, const BodyPlan& plan) {
   return out;
 }
 
-// Folded wings, their sheets hung further out from the flank (kFoldedOutwardStep at a time, up to
-// kFoldedOutwardMost) while they would reach below the ground the feet stand on plus
-// kWingClearance of the shoulders' height: a bat's long membrane on a crocodile's low body
-// is laid out over the ground rather than through it.
+// The wings' skin points (plan.wingSkins, in order) that count for the trunk: those beyond the
+// socket, each with the joint that carries it and the joint its upper arm hangs from.
+struct WingProbe {
+  glm::vec3 point;
+  int joint = 0, root = -1;
+};
+std::vector<WingProbe> wingProbes(const Rig& rig, const BodyPlan& plan, const std::vector<int>& nearest) {
+  std::vector<WingProbe> out;
+  std::size_t n = 0;
+  for (const PartSkin& w : plan.wingSkins) {
+    const std::optional<Slot> upper = instanceSlot(slotOf(Region::UpperArm, slotSide(w.slot)), slotInstance(w.slot));
+    const int shoulder = upper ? firstJoint(rig, *upper) : -1;
+    for (const glm::vec3& p : w.points) {
+      const int j = nearest[n++];
+      if (shoulder < 0) continue;
+      const RigJoint& sj = rig.joints[std::size_t(shoulder)];
+      if (glm::length(p - sj.head) > kFoldedSocket * sj.length) out.push_back({p, j, sj.parent});
+    }
+  }
+  return out;
+}
+
+// Whether any probe lies inside the trunk as the pose stands: each carried rigidly by its joint,
+// then back into the rest trunk's space by the joint its upper arm hangs from (a gait kept under
+// the wings may have moved the chest).
+bool wingsInTrunk(const PoseBuilder& b, const BodyPlan& plan, const std::vector<WingProbe>& probes) {
+  if (plan.trunk.empty()) return false;
+  const std::vector<glm::mat4> g = b.globals();
+  for (const WingProbe& w : probes) {
+    glm::vec4 p = g[std::size_t(w.joint)] * glm::inverse(b.rig.joints[std::size_t(w.joint)].rest) * glm::vec4(w.point, 1);
+    if (w.root >= 0) p = b.rig.joints[std::size_t(w.root)].rest * glm::inverse(g[std::size_t(w.root)]) * p;
+    if (plan.trunk.inside(glm::vec3(p))) return true;
+  }
+  return false;
+}
+
+// The wings folded with the upper arm's `rise`, their sheets hung further out from the flank
+// (kFoldedOutwardStep at a time, up to kFoldedOutwardMost) while they would reach below `ground`
+// plus kWingClearance of the shoulders' height: a bat's long membrane on a crocodile's low body is
+// laid out over the ground rather than through it.
+void foldWingsAbove(PoseBuilder& b, const Rig& rig, const BodyPlan& plan, const std::vector<int>& nearest, float ground,
+                    float rise) {
+  const float shoulder = plan.wings.empty() ? 0.0f : rig.joints[std::size_t(firstJoint(rig, plan.wings.front()))].head.y - ground;
+  for (float outward = 0;; outward += kFoldedOutwardStep) {
+    for (Slot s : plan.wings) foldSegment(b, rig, s, wingSegment(s), outward, rise);
+    if (outward >= kFoldedOutwardMost || wingBottom(b, plan, nearest) >= ground + kWingClearance * shoulder) return;
+  }
+}
+
+// Folded wings (kFolded), the upper arms raised as far as it takes for the wings' skin to clear
+// the trunk (kFoldedRaised), each rise hung clear of the ground (foldWingsAbove).
 void foldWings(PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
   const std::vector<int> nearest = nearestWingJoints(rig, plan);
+  const std::vector<WingProbe> probes = wingProbes(rig, plan, nearest);
   float ground = restGround(plan);
   for (const PartSkin& sole : plan.soles)
     if (const int foot = firstJoint(rig, sole.slot); foot >= 0) {
@@ -531,10 +593,9 @@ void foldWings(PoseBuilder& b, const Rig& rig, const BodyPlan& plan) {
       leg.foot = foot, leg.sole = &sole.points;
       ground = std::min(ground, soleBottom(b, leg));
     }
-  const float shoulder = plan.wings.empty() ? 0.0f : rig.joints[std::size_t(firstJoint(rig, plan.wings.front()))].head.y - ground;
-  for (float outward = 0;; outward += kFoldedOutwardStep) {
-    for (Slot s : plan.wings) foldSegment(b, rig, s, wingSegment(s), outward);
-    if (outward >= kFoldedOutwardMost || wingBottom(b, plan, nearest) >= ground + kWingClearance * shoulder) return;
+  for (float rise = 0;; rise = std::min(1.0f, rise + kFoldedRiseStep)) {
+    foldWingsAbove(b, rig, plan, nearest, ground, rise);
+    if (rise >= 1 || !wingsInTrunk(b, plan, probes)) return;
   }
 }
 
@@ -596,6 +657,7 @@ BodyPlan bodyPlan(const Rig& rig, const CreatureState& state, const std::vector<
     plan.soles.push_back(std::move(sole));
   }
   if (const PartState* tail = state.part(Slot::Tail)) plan.tail = tail->skin.positions;
+  if (!plan.wings.empty()) plan.trunk = TrunkVolume(state, {Slot::Chest, Slot::Abdomen});
   for (Slot s : plan.wings)
     if (const PartState* wing = state.part(s)) plan.wingSkins.push_back({s, wing->skin.positions});
   return plan;

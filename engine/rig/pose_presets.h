@@ -22,8 +22,10 @@
 //              (an M from above, a gull's bend from the front), flat side up; folded is a Z-fold
 //              laid along the flank: the upper arm out and back, the forearm forward, the hand
 //              back, what trails behind the bones hanging down and out from the flank, outside
-//              the trunk, and hung further out while it would reach below the feet's ground (a
-//              bat's membrane on a crocodile's low body).
+//              the trunk (the upper arm raised out of the back while the wing's skin beyond its
+//              socket would lie inside the chest or abdomen: a shoulder deep in a wide trunk),
+//              and hung further out while it would reach below the feet's ground (a bat's
+//              membrane on a crocodile's low body).
 // Planted feet are placed, not swung: the thigh (upper arm) and the knee (elbow) are solved so the
 // foot, kept flat (or tipped as the step has it), meets the ground where the step puts it; when a
 // leg cannot reach that far down the ground comes up to it (a pose has no translation: pictures
@@ -42,6 +44,7 @@
 #include "engine/creature/creature_state.h"
 #include "engine/document.h"
 #include "engine/rig/joints.h"
+#include "engine/rig/pose_clearance.h"
 
 namespace bm {
 
@@ -68,6 +71,7 @@ struct BodyPlan {
   std::vector<PartSkin> soles;  // each foot's skin near its bottom (the feet bodyPlan was given, in their order)
   std::vector<glm::vec3> tail;  // the tail's rest skin (rear up lifts it clear of the ground), empty without one
   std::vector<PartSkin> wingSkins;  // each wing slot's rest skin (folded wings are kept off the ground)
+  TrunkVolume trunk;  // with wings: the chest's and abdomen's rest skins (folded wings are kept out of them)
 };
 BodyPlan bodyPlan(const Rig& rig, const CreatureState& state, const std::vector<Slot>& feet);
 

@@ -458,6 +458,39 @@ TEST_CASE("wings folded: no wing skin inside the trunk, counted by ray winding",
   CHECK(winged >= 3);
 }
 
+TEST_CASE("the folded wings' trunk volume agrees with the ray winding count", "[rig][pose][presets][clear]") {
+  // The pose's own inside test (engine/rig/pose_clearance.h: one vertical ray per part, over a
+  // grid) against this file's (ray winding on the trunk closed by our own fans), at rest, on
+  // every bone vertex of the creature and every vertex of the wings' skin a little way out along
+  // the wing from where it is and a little way in: points on both sides of the trunk's wall.
+  for (const char* name : {"dragon", "griffin"}) {
+    INFO(name);
+    const Posed& c = creature(name);
+    REQUIRE(!c.plan.trunk.empty());
+    const std::vector<Slot> trunk{Slot::Chest, Slot::Abdomen};
+    const QuadMesh body = closedGroups(c.rig, c.rig.welded, trunk);
+    std::vector<glm::vec3> points;
+    for (const auto& part : c.state->parts)
+      if (part)
+        for (const BoneState& b : part->bones) points.insert(points.end(), b.mesh.positions.begin(), b.mesh.positions.end());
+    for (const PartSkin& w : c.plan.wingSkins)
+      for (const glm::vec3& v : w.points) points.push_back(v), points.push_back(glm::vec3(0.8f * v.x, v.y, v.z));
+    int inside = 0, agree = 0;
+    for (const glm::vec3& p : points) {
+      const bool ours = c.plan.trunk.inside(p), theirs = insideCount(body, {p}) == 1;
+      inside += ours ? 1 : 0;
+      agree += ours == theirs ? 1 : 0;
+    }
+    INFO(points.size() << " points, " << inside << " inside by the pose's test, " << agree << " agree");
+    CHECK(inside > int(points.size()) / 10);
+    // The two closings differ where the holes are fanned (the welded trunk's seams against each
+    // part's own border, measured: 20 of the dragon's 19,530 points, all at its wing sockets, 15
+    // of the griffin's 16,698), so a point there may go either way; on the midline (a vertical
+    // ray along the skin's midline edges) 270 went wrong before the ray leaned.
+    CHECK(points.size() - std::size_t(agree) <= points.size() / 500);
+  }
+}
+
 TEST_CASE("the inside count sees what is inside the trunk", "[rig][pose][presets][clear]") {
   // The checks above can fail: the trunk's own thoracic vertebrae are inside its closed skin, every
   // vertex (but the first's, which reaches into the neck past the fan across the neck's hole), and
