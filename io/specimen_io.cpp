@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -405,6 +406,14 @@ SpecimenReadResult parseSpecimen(const std::string& text, const std::string& fil
     r.number(*h, "earRound", p, s.head.earRound, false, 0, 1);
     r.number(*h, "hornLength", p, s.head.hornLength, false, 0, 10);
     r.number(*h, "nose", p, s.head.nose, false, 0, 10);
+    r.number(*h, "zygomatic", p, s.head.zygomatic, false, 0, 100);
+    r.number(*h, "jawDepth", p, s.head.jawDepth, false, 0, 100);
+    r.number(*h, "mouthCorner", p, s.head.mouthCorner, false, 0, 1);
+    r.number(*h, "orbit", p, s.head.orbit, false, 0, 100);
+    r.number(*h, "orbitAt", p, s.head.orbitAt, false, 0, 1);
+    r.number(*h, "orbitAngle", p, s.head.orbitAngle, false, 0, 180);
+    r.number(*h, "brow", p, s.head.brow, false, 0, 10);
+    r.number(*h, "nosePad", p, s.head.nosePad, false, 0, 10);
     r.number(*h, "hornCurve", p, s.head.hornCurve, false, 0, 180);
     r.number(*h, "hornBase", p, s.head.hornBase, false, 0, 10);
     r.number(*h, "mane", p, s.head.mane, false, 0, 10);
@@ -519,6 +528,11 @@ std::string specimenToJson(const builder::Specimen& s) {
   if (s.head.hornCurve > 0) h["hornCurve"] = num(s.head.hornCurve);  // these too
   if (s.head.hornBase > 0) h["hornBase"] = num(s.head.hornBase);
   if (s.head.mane > 0) h["mane"] = num(s.head.mane);
+  // The face's masses, written where given (0: derived from the skull's sizes).
+  for (const auto& [key, value] : {std::pair<const char*, float>{"zygomatic", s.head.zygomatic}, {"jawDepth", s.head.jawDepth},
+                                   {"mouthCorner", s.head.mouthCorner}, {"orbit", s.head.orbit}, {"orbitAt", s.head.orbitAt},
+                                   {"orbitAngle", s.head.orbitAngle}, {"brow", s.head.brow}, {"nosePad", s.head.nosePad}})
+    if (value > 0) h[key] = num(value);
   h["margin"] = num(s.head.margin);
   j["head"] = h;
   ordered_json n;

@@ -448,13 +448,27 @@ std::vector<SkullStation> skullStations(const SkullShape& k) {
       {0.25f * f, 0.9f * cw, 0.9f * ch, 0.05f * ch},
       {0.6f * f, cw, ch, 0.0f},
       {0.92f * f, 0.82f * cw, 0.8f * ch, -0.1f * ch + k.stop * 0.3f},
-      {f + (1 - f) * 0.25f, std::max(sw, 0.7f * cw), sh * 1.05f + k.stop * 0.3f, -drop},
+      {f + (1 - f) * 0.25f, std::max(sw, (k.hook > 0 ? kBeakBaseOfCranium : 0.7f) * cw), sh * 1.05f + k.stop * 0.3f, -drop},
       {f + (1 - f) * 0.7f, 0.85f * sw, 0.85f * sh, -drop - k.hook * 0.3f},
       {1.0f, 0.35f * sw, 0.4f * sh, -drop - k.hook},
   };
 }
 
 }  // namespace
+
+SkullShape skullShapeOf(const HeadSpec& h) {
+  SkullShape k;
+  k.length = h.length;
+  k.cranium = h.cranium;
+  k.craniumWidth = h.craniumWidth;
+  k.craniumHeight = h.craniumHeight;
+  k.snoutWidth = h.snoutWidth;
+  k.snoutHeight = h.snoutHeight;
+  k.hook = h.hook;
+  k.stop = h.stop;
+  k.upright = h.baseAt / kHeadOnTopBaseAt > 0.5f;  // as the layout decides (skeleton.cpp layoutHead)
+  return k;
+}
 
 Bone skull(const std::string& name, const glm::vec3& rear, const glm::vec3& axisIn,
            const glm::vec3& upIn, const SkullShape& k, const glm::vec3& base, const glm::vec3& baseInward) {
@@ -534,7 +548,8 @@ Bone mandible(const std::string& name, const glm::vec3& rear, const glm::vec3& a
           y = st[j].y + (st[j + 1].y - st[j].y) * u;
         }
       LoftSection sec;
-      const float spread = w * (0.8f - 0.75f * static_cast<float>(i) / 3.0f);
+      const float spread0 = k.upright ? kUprightRamusSpread : kRamusSpread;
+      const float spread = w * (spread0 - (spread0 - 0.05f) * static_cast<float>(i) / 3.0f);
       sec.centre = rear + axis * (s * k.length) + up * (y - h * 0.75f + (i == 0 ? low * 0.1f : 0.0f)) +
                    side * (sg * spread);
       sec.side = side;

@@ -10,6 +10,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "engine/builder/specimen.h"
 #include "engine/part.h"
 
 namespace bm::builder {
@@ -90,7 +91,19 @@ struct SkullShape {
   float length = 0.2f, cranium = 0.5f;
   float craniumWidth = 0.1f, craniumHeight = 0.08f, snoutWidth = 0.05f, snoutHeight = 0.05f;
   float hook = 0, stop = 0;
+  bool upright = false;  // carried on top of the neck (a human's): a narrow jaw under a wide skull
 };
+// Condyles this far along the skull (a fraction of its length) lie fully under the cranium: the
+// head is carried on top of the neck once they are past half of it (skeleton.cpp layoutHead).
+inline constexpr float kHeadOnTopBaseAt = 0.4f;
+// The skull's shape from a specimen's head.
+SkullShape skullShapeOf(const HeadSpec& h);
+// A beak's bone (hook > 0) is this share of the cranium's width where it leaves the skull (a
+// mammal's snout 0.7: its maxillae spread under the orbits; a bird's beak is narrow from its base).
+inline constexpr float kBeakBaseOfCranium = 0.45f;
+// The mandible's rami spread at its angles to this share of the skull's width there (a human's,
+// kUprightRamusSpread: a bigonial breadth of about 10 cm under a 15.5 cm wide head).
+inline constexpr float kRamusSpread = 0.8f, kUprightRamusSpread = 0.62f;
 Bone skull(const std::string& name, const glm::vec3& rear, const glm::vec3& axis,
            const glm::vec3& up, const SkullShape& shape, const glm::vec3& base, const glm::vec3& baseInward);
 

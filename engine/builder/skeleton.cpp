@@ -144,7 +144,7 @@ void layoutHead(const Specimen& s, Layout& L) {
   L.skullBase = L.atlas + L.neckDir * (0.1f * cervicalLength);
   // The head's cut faces between the neck and the skull; where the neck enters from below the
   // cranium (condyles far along the skull: a human) it faces along the neck, level under the head.
-  const float under = std::clamp(s.head.baseAt / 0.4f, 0.0f, 1.0f);
+  const float under = std::clamp(s.head.baseAt / kHeadOnTopBaseAt, 0.0f, 1.0f);
   L.headOnTop = under > 0.5f;
   L.headCutDir = unit(L.neckDir + L.skullAxis * (1 - 0.8f * under));
   L.skullRear = L.skullBase - L.skullAxis * (s.head.baseAt * s.head.length) +
@@ -602,15 +602,7 @@ void headBones(BoneBuild& bb) {
   const Specimen& s = bb.s;
   const Layout& L = bb.L;
   auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return bb.slotVec(sl); };
-  SkullShape k;
-  k.length = s.head.length;
-  k.cranium = s.head.cranium;
-  k.craniumWidth = s.head.craniumWidth;
-  k.craniumHeight = s.head.craniumHeight;
-  k.snoutWidth = s.head.snoutWidth;
-  k.snoutHeight = s.head.snoutHeight;
-  k.hook = s.head.hook;
-  k.stop = s.head.stop;
+  const SkullShape k = skullShapeOf(s.head);
   slotVec(Slot::Head).push_back(skull("Skull", L.skullRear, L.skullAxis, L.skullUp, k, L.skullBase, L.headCutDir));
   slotVec(Slot::Head).push_back(mandible("Mandible", L.skullRear, L.skullAxis, L.skullUp, k));
 }

@@ -193,15 +193,10 @@ CrossSection headRingSection(const Specimen& s, const Layout& L) {
 
 // The mane's share over the cranium's first ring (the rest of the head is the face).
 constexpr float kManeOverCranium = 0.85f;
-// A curved horn (a bull's) grows from the head tube's first span after the back of the cranium
-// (station 1), from the column 30-45 degrees off the top (24 around: column 0 is astride the
-// midline).
-constexpr int kCurvedHornRing = 1;
+// A curved horn (a bull's) grows from the column 30-45 degrees off the top (24 around: column 0
+// is astride the midline); a straight horn (ossicone) from the columns 15-45 degrees off it.
 constexpr int kCurvedHornColumn = 2;
-// Ears: two columns 45-75 degrees off the top of a 24 ring, as the old 16 ring's one column
-// at 45-67.5 but a little broader at the base; a straight horn (ossicone) one column at 30-45.
-constexpr int kEarColumn = 3, kEarColumns = 2;
-constexpr int kHornColumn = 2;
+constexpr int kHornColumn = 1;
 
 // A bat's arm: its rings drawn out backwards into the membrane, from `membraneRoot` along the
 // flank to `chord` behind the wrist, bowed out behind the elbow by kPlagioBulge of the chord
@@ -739,45 +734,72 @@ void neckSkin(SkinPlan& p) {
   addCut(b, Slot::Head, t.rings.back(), headRing, 1, st.back().section.halfWidth);
 }
 
-// A head carried on top of the neck (a human's).
+// A head carried on top of the neck (a human's, its condyles under the middle of the cranium):
+// the skin rises from the neck as an upright tube round the whole skull, closed by the crown;
+// the face is the tube's front. Its rings, at these shares of the cranium's height above the
+// skull's middle: the chin, the mouth, the eyes and cheekbones, the cranium's equator, the
+// vault, and the crown's dome over it.
+constexpr float kChinLevel = -0.6f, kMouthLevel = -0.35f, kEyeLevel = -0.05f, kEquatorLevel = 0.1f;
+// The vault's ring above the equator (this share of its size) keeps the forehead upright; the
+// crown's dome closes it.
+constexpr float kVaultLevel = 0.3f, kVaultOfCranium = 0.85f;
+constexpr float kCrownHeight = 0.25f;
+// The chin is this share of the jaw's width; the face's rings reach forwards of the skull's middle
+// (shares of its half length: the face stands in front of the braincase).
+constexpr float kChinOfJaw = 0.85f;
+constexpr float kChinFrontBack = 0.45f, kChinForward = 0.55f;
+constexpr float kMouthFrontBack = 0.75f, kMouthForward = 0.3f;
+constexpr float kEyeForward = 0.05f, kEquatorForward = 0.04f;
+// The chin's and mouth's rings lean back (their tangents tipped back by this share of the skull's
+// axis): the jaw hangs in front of the neck, its angles below the level where the neck meets it.
+constexpr float kChinTilt = 0.0f, kMouthTilt = 0.0f;
+constexpr float kHeadExponent = 2.2f;
+
+// A section `halfWidth` wide and `frontBack` deep, shifted `forward` metres towards the face.
+CrossSection faceSection(const RingFrame& f, const Layout& L, float halfWidth, float frontBack, float forward) {
+  CrossSection c;
+  c.halfWidth = halfWidth;
+  c.halfHeight = frontBack;
+  c.exponent = kHeadExponent;
+  c.offset = glm::dot(ringBasis(f).up, L.skullAxis) >= 0 ? forward : -forward;
+  return c;
+}
+
 void uprightHeadSkin(SkinPlan& p) {
   const Specimen& s = p.s;
   const Layout& L = p.L;
-  const RingFrame& headRing = p.headRing;
-  // A head carried on top of the neck (a human's, its condyles under the middle of the
-  // cranium): the skin rises from the neck as an upright tube round the whole skull, the jaw
-  // first, then the cranium's equator, closed by the crown; the face is the tube's front,
-  // the nose lifted out of it.
   Builder& b = p.at(Slot::Head);
   const HeadSpec& h = s.head;
   const float m = h.margin;
   const glm::vec3 mid = L.skullRear + L.skullAxis * (0.5f * h.length);
-  const float halfLength = 0.5f * h.length + m;
-  std::vector<Station> st;
-  st.push_back({headRing, headRingSection(s, L)});
-  RingFrame prev = headRing;
-  prev = carried(mid - L.skullUp * (0.3f * h.craniumHeight), L.skullUp, prev.up);
-  CrossSection jaw;
-  jaw.halfWidth = std::max(h.snoutWidth, 0.8f * h.craniumWidth) / 2 + m;
-  jaw.halfHeight = 0.92f * halfLength;
-  jaw.exponent = 2.2f;
-  st.push_back({prev, jaw});
-  prev = carried(mid + L.skullUp * (0.1f * h.craniumHeight), L.skullUp, prev.up);
-  CrossSection equator;
-  equator.halfWidth = h.craniumWidth / 2 + m;
-  equator.halfHeight = halfLength;
-  equator.exponent = 2.2f;
-  st.push_back({prev, equator});
+  const float halfLength = 0.5f * h.length + m, H = h.craniumHeight;
+  const float jawW = std::max(h.snoutWidth, 0.8f * h.craniumWidth) / 2 + m;
+  const float cheekW = (h.zygomatic > 0 ? h.zygomatic : h.craniumWidth) / 2 + m;
+  std::vector<Station> st{{p.headRing, headRingSection(s, L)}};
+  RingFrame prev = p.headRing;
+  auto add = [&](float level, float halfWidth, float frontBack, float forward, float tilt) {
+    prev = carried(mid + L.skullUp * (level * H), L.skullUp - L.skullAxis * tilt, prev.up);
+    st.push_back({prev, faceSection(prev, L, halfWidth, frontBack, forward)});
+  };
+  add(kChinLevel, kChinOfJaw * jawW, kChinFrontBack * halfLength, kChinForward * halfLength, kChinTilt);
+  add(kMouthLevel, jawW, kMouthFrontBack * halfLength, kMouthForward * halfLength, kMouthTilt);
+  add(kEyeLevel, cheekW, halfLength, kEyeForward * halfLength, 0);
+  add(kEquatorLevel, h.craniumWidth / 2 + m, halfLength, kEquatorForward * halfLength, 0);
+  add(kVaultLevel, kVaultOfCranium * (h.craniumWidth / 2 + m), kVaultOfCranium * halfLength, 0, 0);
   std::vector<int> kept;
-  st = refined(st, neckRingSize(), p.spacing, -1, &kept);
+  // The face's rings as far apart as the edges round them (the body's longer edges left a face
+  // of three rows).
+  st = refined(st, neckRingSize(), RingSpacing{kRingSpacingOfEdge, 0}, -1, &kept);
   Tube t = tube(b, st, neckRingSize());
-  addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
-  addCap(b.mesh, t.rings.back(), {0.45f * h.craniumHeight + m});
+  addCut(b, Slot::Neck, t.rings.front(), p.headRing, -1, st.front().section.halfWidth);
+  const Cap crown = addCap(b.mesh, t.rings.back(), {kCrownHeight * H + m});
+  skin_detail::UprightFace face{kept[1], kept[2], kept[3], mid};
+  skin_detail::uprightHeadFeatures(b, t, crown, st, h, L, face);
   if (h.nose > 0) {
-    // The nose: the two front columns of the face (between jaw and equator), either side of the
-    // midline vertex furthest forward, lifted forwards and down.
-    const int jaw = kept[1];
-    const VertexLoop& ring = t.rings[static_cast<std::size_t>(jaw)];
+    // The nose: the two front columns of the face from above the mouth to the eyes, either side
+    // of the midline vertex furthest forward, lifted forwards and down.
+    const int from = std::min(kept[2] + 1, kept[3] - 1);
+    const VertexLoop& ring = t.rings[static_cast<std::size_t>(from)];
     const int n = static_cast<int>(ring.size());
     int front = 0;
     for (int k = 1; k < n; ++k)
@@ -789,8 +811,9 @@ void uprightHeadSkin(SkinPlan& p) {
     e.distance = h.nose;
     e.scale = 0.45f;
     e.shift = -L.skullUp * (h.nose * 0.4f);
-    extrudePatch(b.mesh, tubeFaces(b.mesh, t, jaw, kept[2] - jaw, (front + n - 1) % n, 2), e);
+    extrudePatch(b.mesh, tubeFaces(b.mesh, t, from, kept[3] - from, (front + n - 1) % n, 2), e);
   }
+  if (h.earLength > 0) skin_detail::uprightEars(b, t, st, h, L, face);
 }
 
 // Where on the head tube a lump grows: ring spans [ring, ring + spans), columns [col, col + cols)
@@ -829,45 +852,69 @@ void cranialLump(Builder& b, const Tube& t, const Layout& L, const TubePatch& at
   }
 }
 
-// A head carried in front of the neck: cranium, orbits, muzzle and tip along the skull's axis,
-// the face capped, a nose, ears and horns lifted out of it.
+// Ears: cupped blades (skin_head.cpp) out of one ring span of the cranium this far along it,
+// kEarColumns columns centred kEarAngle degrees round from the top (kEarBesideHorns under a horn's
+// root: a bull's ears stand out sideways), growing up and out (the x lean) and pitched back by
+// HeadSpec::earPitch, their tips swept back by kEarSweep of their length, their cups facing the
+// way the body faces (not down a pitched skull's axis) and out (kEarCupOut).
+constexpr float kEarAtOfCranium = 0.62f;
+constexpr int kEarColumns = 3;
+constexpr float kEarAngle = 50, kEarBesideHorns = 80;
+constexpr float kEarLean = 0.45f, kEarSweep = 0.15f, kEarCupOut = 1.0f;
+
+void longHeadEars(Builder& b, const Tube& t, const std::vector<Station>& st, const HeadSpec& h, const Layout& L) {
+  const int ring = skin_detail::headRingNear(st, L, h, kEarAtOfCranium * h.cranium);
+  const int n = t.ringSize();
+  const float angle = h.hornLength > 0 ? kEarBesideHorns : kEarAngle;
+  const int col = std::clamp(static_cast<int>(std::lround(angle / 360.0f * static_cast<float>(n) - 0.5f * kEarColumns)), 1,
+                             n / 2 - kEarColumns - 1);
+  const int r = std::min(ring, static_cast<int>(t.rings.size()) - 2);
+  const std::vector<std::uint32_t> left = tubeFaces(b.mesh, t, r, 1, col, kEarColumns);
+  const std::vector<std::uint32_t> right = tubeFaces(b.mesh, t, r, 1, n - col - kEarColumns, kEarColumns);
+  const float pitch = h.earPitch * 3.14159265f / 180.0f;
+  skin_detail::EarBlade e;
+  e.dir = L.skullUp * std::cos(pitch) + glm::vec3(kEarLean, 0, 0) - L.skullAxis * std::sin(pitch);
+  e.front = L.cranial + glm::vec3(kEarCupOut, 0, 0);
+  e.across = glm::cross(e.front, e.dir);
+  e.sweep = -L.skullAxis * (kEarSweep * h.earLength);
+  e.length = h.earLength;
+  e.width = h.earWidth;
+  e.round = h.earRound;
+  skin_detail::cuppedEar(b, left, e);
+  auto mirror = [](glm::vec3 v) { return glm::vec3(-v.x, v.y, v.z); };
+  e.dir = mirror(e.dir);
+  e.across = mirror(e.across);
+  e.front = mirror(e.front);
+  e.sweep = mirror(e.sweep);
+  skin_detail::cuppedEar(b, right, e);
+}
+
+// Where on the skull the horns grow (fractions of the cranium): a curved horn (a bull's) from the
+// back of the cranium, straight ones (ossicones) over its front, a patch of 2 x 2 quads each
+// (ossicones grown from the orbits to the muzzle's base were blades along the face).
+constexpr float kCurvedHornAtOfCranium = 0.55f;
+constexpr float kStraightHornAtOfCranium = 0.8f;
+constexpr int kStraightHornSpans = 2, kStraightHornColumns = 2;
+
+// A head carried in front of the neck: rings along the skull laid on its masses (skin_head.cpp),
+// the face capped, its features, a nose, ears and horns lifted out of it.
 void longHeadSkin(SkinPlan& p) {
   const Specimen& s = p.s;
   const Layout& L = p.L;
   const RingFrame& headRing = p.headRing;
   Builder& b = p.at(Slot::Head);
   const HeadSpec& h = s.head;
-  const float m = h.margin;
-  std::vector<Station> st;
-  st.push_back({headRing, headRingSection(s, L)});
-  // Along the skull: cranium, the orbits, the muzzle, the tip.
-  const float cs[4] = {h.cranium * 0.55f, h.cranium * 0.95f, h.cranium + (1 - h.cranium) * 0.55f, 0.97f};
-  RingFrame prev = headRing;
-  glm::vec3 prevC = headRing.centre;
-  for (int i = 0; i < 4; ++i) {
-    const float u = cs[i];
-    const bool cran = u <= h.cranium;
-    const float drop = std::max(0.0f, h.craniumHeight - h.snoutHeight) * 0.3f;
-    const float y = cran ? 0.0f : -drop - h.hook * (u - h.cranium) / (1 - h.cranium);
-    glm::vec3 c = L.skullRear + L.skullAxis * (u * h.length) + L.skullUp * y;
-    if (i == 3) c += L.skullAxis * (h.length * 0.03f + m);
-    prev = carried(c, glm::normalize(c - prevC) + L.skullAxis, prev.up);
-    prevC = c;
-    CrossSection x;
-    const float taper = i == 3 ? 0.55f : 1.0f;
-    x.halfWidth = (cran ? h.craniumWidth : h.snoutWidth) / 2 * taper + m;
-    x.halfHeight = (cran ? h.craniumHeight : h.snoutHeight) / 2 * taper + m;
-    if (i == 1) x.halfHeight = lerp(h.craniumHeight, h.snoutHeight, 0.3f) / 2 + m + h.stop * 0.5f;
-    x.exponent = 2.2f;
-    // A mane covers the back of the cranium and ends in a ruff before the eyes.
-    if (i == 0) x = skin_detail::withMane(x, h.mane, kManeOverCranium);
-    st.push_back({prev, x});
-  }
+  std::vector<Station> st{{headRing, headRingSection(s, L)}};
+  for (const Station& x : skin_detail::longHeadStations(h, L, headRing)) st.push_back(x);
+  // A mane covers the back of the cranium and ends in a ruff before the eyes.
+  st[1].section = skin_detail::withMane(st[1].section, h.mane, kManeOverCranium);
   std::vector<int> kept;
   st = refined(st, neckRingSize(), p.spacing, -1, &kept);
   Tube t = tube(b, st, neckRingSize());
+  skin_detail::shapeLongHead(b, t, st, h, L, kept[1], kManeOverCranium);
   addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);
   const Cap face = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.6f});
+  skin_detail::longHeadFeatures(b.mesh, t, face, st, h, L);
   if (h.nose > 0) {
     // A wedge out of the middle of the face, a little below the skull axis, tapering forwards
     // and down. The patch is centred across, so the head stays its own mirror image.
@@ -880,19 +927,16 @@ void longHeadSkin(SkinPlan& p) {
     e.shift = -L.skullUp * (h.nose * 0.4f);
     extrudePatch(b.mesh, capFaces(b.mesh, face, i0, j0, 2, 1), e);
   }
-  // Ears (and horns): small extrusions on the cranium, between the cranium's ring and the
-  // orbits' (ears) or the orbits' and the muzzle's (straight horns).
-  if (h.earLength > 0) {
-    const float p = h.earPitch * 3.14159265f / 180.0f;
-    const glm::vec3 dir = L.skullUp * std::cos(p) + glm::vec3(0.45f, 0, 0) - L.skullAxis * std::sin(p);
-    const TubePatch ear{kept[1], kept[2] - kept[1], kEarColumn, kEarColumns};
-    cranialLump(b, t, L, ear, h.earLength, std::clamp(h.earWidth / std::max(h.craniumWidth * 0.4f, 1e-4f), 0.6f, 1.6f), dir, 0.15f, h.earRound);
-  }
+  if (h.earLength > 0) longHeadEars(b, t, st, h, L);
   if (h.hornLength > 0 && h.hornCurve > 0)
-    skin_detail::curvedHorns(b, t, kept[kCurvedHornRing], kCurvedHornColumn, h, glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
-  else if (h.hornLength > 0)
-    cranialLump(b, t, L, {kept[2], kept[3] - kept[2], kHornColumn, 1}, h.hornLength, 0.6f,
+    skin_detail::curvedHorns(b, t, skin_detail::headRingNear(st, L, h, kCurvedHornAtOfCranium * h.cranium), kCurvedHornColumn, h,
+                             glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+  else if (h.hornLength > 0) {
+    const int at = std::min(skin_detail::headRingNear(st, L, h, kStraightHornAtOfCranium * h.cranium),
+                            static_cast<int>(t.rings.size()) - 1 - kStraightHornSpans);
+    cranialLump(b, t, L, {at, kStraightHornSpans, kHornColumn, kStraightHornColumns}, h.hornLength, 0.6f,
                 L.skullUp + glm::vec3(0.15f, 0, 0) - L.skullAxis * 0.3f, 0.05f, 0.0f);
+  }
 }
 
 // The tail: rings along the caudal vertebrae's path, fanned or tufted, capped at the tip.

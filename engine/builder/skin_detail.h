@@ -9,6 +9,7 @@
 
 #include "engine/anatomy.h"
 #include "engine/quad/quad_kit.h"
+#include "engine/builder/skeleton.h"
 #include "engine/builder/skin.h"
 #include "engine/part.h"
 
@@ -86,6 +87,55 @@ void curvedHorns(Builder& b, const Tube& head, int ring, int column, const HeadS
 // stands on two digits (a bull's).
 bool isCloven(const LimbSpec& l);
 void clovenClaws(Builder& b, const Cap& cap, const LimbSpec& l, float hoofHeight);
+
+// ----- the head (skin_head.cpp) ------------------------------------------------------------
+
+// A head carried in front of the neck: its stations after the neck's ring `headRing`, along the
+// skull from mid-cranium to the tip, with a ring at the jaw joint and one at the mouth's corner
+// (the edge loops the jaw opens by); their sections are the bounds of the form's sections.
+std::vector<Station> longHeadStations(const HeadSpec& h, const Layout& L, const RingFrame& headRing);
+// Every ring of the head tube `t` (stations `st`) but its first, the neck's border, laid on the
+// skull's masses: a cranium dome, the cheekbones' width (HeadSpec::zygomatic), a narrower,
+// boxier muzzle, the lower jaw's line from its angle (HeadSpec::jawDepth) to the chin; each
+// station's centre (and its fitting ring's) moves onto its section's centre line. Rings
+// before station `firstGiven` blend from the tube's own sections; a mane (HeadSpec::mane) covers
+// them at `maneShare` of its thickness and ends before the orbits.
+void shapeLongHead(Builder& b, const Tube& t, std::vector<Station>& st, const HeadSpec& h, const Layout& L,
+                   int firstGiven, float maneShare);
+// The face's features on the shaped head, its tip closed by `face`: eye sockets, the brow over
+// them (HeadSpec::orbit, orbitAt, orbitAngle, brow), the lips' line from the mouth's corner round
+// the front (mouthCorner), a nose pad with two nostrils (nosePad).
+void longHeadFeatures(QuadMesh& m, const Tube& t, const Cap& face, const std::vector<Station>& st, const HeadSpec& h,
+                      const Layout& L);
+// The head tube's ring (index into st, not the border's) whose centre lies nearest fraction u
+// along the skull.
+int headRingNear(const std::vector<Station>& st, const Layout& L, const HeadSpec& h, float u);
+
+// A head carried upright (a human's): the rings of its chin, mouth and eyes (indices into the
+// tube's stations) and the skull's middle.
+struct UprightFace {
+  int chin = 1, mouth = 2, eyes = 3;
+  glm::vec3 mid{0};
+};
+// Its face's features: eye sockets under a brow (HeadSpec::orbit, brow), cheekbones
+// (zygomatic), a chin, the lips' line; the tube `t` is closed by `crown`.
+void uprightHeadFeatures(Builder& b, const Tube& t, const Cap& crown, const std::vector<Station>& st, const HeadSpec& h,
+                         const Layout& L, const UprightFace& face);
+// Its ears, flat against the head's sides between the eyes' and the mouth's levels, their cups
+// facing out (HeadSpec::earLength is the ear's height, earWidth its breadth).
+void uprightEars(Builder& b, const Tube& t, const std::vector<Station>& st, const HeadSpec& h, const Layout& L,
+                 const UprightFace& face);
+
+// An ear: a blade growing `length` along `dir` from its root, `width` wide across (`across`,
+// made perpendicular to dir), thin through, with a cup (a hollow) on its `front` side, its tip
+// pointed (round 0) or round (1), bent by `sweep` (metres) at its tip.
+struct EarBlade {
+  glm::vec3 dir{0, 1, 0}, across{1, 0, 0}, front{0, 0, 1}, sweep{0};
+  float length = 0, width = 0, round = 0;
+};
+// The ear lifted out of the patch `faces` (one ring span deep: its rim two rows across), segment
+// by segment; its vertices go into b.shaped.
+void cuppedEar(Builder& b, const std::vector<std::uint32_t>& faces, const EarBlade& e);
 
 // ----- a bat's wing (skin_membrane.cpp; LimbSpec::membrane) ----------------------------------
 

@@ -129,6 +129,16 @@ struct HeadSpec {
   float hornBase = 0;        // a curved horn's diameter at its root, metres
   float mane = 0;            // a mane's thickness over the neck and the back of the head; 0: none
   float nose = 0;            // a nose standing out of a flat face (human), metres; 0: none
+  // The face's masses (engine/builder/skin_head.cpp); each 0 takes the value derived from the
+  // skull's sizes above.
+  float zygomatic = 0;       // bizygomatic breadth: the width across the cheekbones, metres
+  float jawDepth = 0;        // the lower jaw's depth below the skull axis at its angle, metres
+  float mouthCorner = 0;     // where the lips meet, a fraction of the length from the skull's rear
+  float orbit = 0;           // the eye socket's diameter, metres
+  float orbitAt = 0;         // the eye's centre along the skull, a fraction of its length
+  float orbitAngle = 0;      // degrees round from the top of the head to the eye (90: on the side)
+  float brow = 0;            // the brow ridge standing over the eye, metres (a crocodile's eye bump)
+  float nosePad = 0;         // a nose pad's (rhinarium's) width with its two nostrils, metres; 0: none
   float margin = 0.01f;      // soft tissue over the skull
 };
 

@@ -58,6 +58,9 @@ TEST_CASE("specimen.json errors name the file and field", "[specimen]") {
       {"\"tip\": \"claw\"", "\"tip\": \"claw\", \"separateToes\": \"yes\"", "fore.separateToes"},
       {"\"claw\": 0.012", "\"claw\": -1", "fore.claw"},
       {"\"patella\": 0.022", "\"patella\": \"big\"", "hind.patella"},
+      {"\"orbitAngle\": 60.0", "\"orbitAngle\": 200", "head.orbitAngle"},
+      {"\"mouthCorner\": 0.55", "\"mouthCorner\": 1.5", "head.mouthCorner"},
+      {"\"nosePad\": 0.035", "\"nosePad\": \"wet\"", "head.nosePad"},
   };
   for (const auto& c : cases) {
     INFO(c.to);
