@@ -739,7 +739,7 @@ void neckSkin(SkinPlan& p) {
 // the face is the tube's front. Its rings, at these shares of the cranium's height above the
 // skull's middle: the chin, the mouth, the eyes and cheekbones, the cranium's equator, the
 // vault, and the crown's dome over it.
-constexpr float kChinLevel = -0.6f, kMouthLevel = -0.35f, kEyeLevel = -0.05f, kEquatorLevel = 0.1f;
+constexpr float kChinLevel = -0.52f, kMouthLevel = -0.35f, kEyeLevel = -0.05f, kEquatorLevel = 0.1f;
 // The vault's ring above the equator (this share of its size) keeps the forehead upright; the
 // crown's dome closes it.
 constexpr float kVaultLevel = 0.3f, kVaultOfCranium = 0.85f;
@@ -747,12 +747,9 @@ constexpr float kCrownHeight = 0.25f;
 // The chin is this share of the jaw's width; the face's rings reach forwards of the skull's middle
 // (shares of its half length: the face stands in front of the braincase).
 constexpr float kChinOfJaw = 0.85f;
-constexpr float kChinFrontBack = 0.45f, kChinForward = 0.55f;
+constexpr float kChinFrontBack = 0.85f, kChinForward = 0.15f;
 constexpr float kMouthFrontBack = 0.75f, kMouthForward = 0.3f;
 constexpr float kEyeForward = 0.05f, kEquatorForward = 0.04f;
-// The chin's and mouth's rings lean back (their tangents tipped back by this share of the skull's
-// axis): the jaw hangs in front of the neck, its angles below the level where the neck meets it.
-constexpr float kChinTilt = 0.0f, kMouthTilt = 0.0f;
 constexpr float kHeadExponent = 2.2f;
 
 // A section `halfWidth` wide and `frontBack` deep, shifted `forward` metres towards the face.
@@ -777,15 +774,15 @@ void uprightHeadSkin(SkinPlan& p) {
   const float cheekW = (h.zygomatic > 0 ? h.zygomatic : h.craniumWidth) / 2 + m;
   std::vector<Station> st{{p.headRing, headRingSection(s, L)}};
   RingFrame prev = p.headRing;
-  auto add = [&](float level, float halfWidth, float frontBack, float forward, float tilt) {
-    prev = carried(mid + L.skullUp * (level * H), L.skullUp - L.skullAxis * tilt, prev.up);
+  auto add = [&](float level, float halfWidth, float frontBack, float forward) {
+    prev = carried(mid + L.skullUp * (level * H), L.skullUp, prev.up);
     st.push_back({prev, faceSection(prev, L, halfWidth, frontBack, forward)});
   };
-  add(kChinLevel, kChinOfJaw * jawW, kChinFrontBack * halfLength, kChinForward * halfLength, kChinTilt);
-  add(kMouthLevel, jawW, kMouthFrontBack * halfLength, kMouthForward * halfLength, kMouthTilt);
-  add(kEyeLevel, cheekW, halfLength, kEyeForward * halfLength, 0);
-  add(kEquatorLevel, h.craniumWidth / 2 + m, halfLength, kEquatorForward * halfLength, 0);
-  add(kVaultLevel, kVaultOfCranium * (h.craniumWidth / 2 + m), kVaultOfCranium * halfLength, 0, 0);
+  add(kChinLevel, kChinOfJaw * jawW, kChinFrontBack * halfLength, kChinForward * halfLength);
+  add(kMouthLevel, jawW, kMouthFrontBack * halfLength, kMouthForward * halfLength);
+  add(kEyeLevel, cheekW, halfLength, kEyeForward * halfLength);
+  add(kEquatorLevel, h.craniumWidth / 2 + m, halfLength, kEquatorForward * halfLength);
+  add(kVaultLevel, kVaultOfCranium * (h.craniumWidth / 2 + m), kVaultOfCranium * halfLength, 0);
   std::vector<int> kept;
   // The face's rings as far apart as the edges round them (the body's longer edges left a face
   // of three rows).
@@ -896,6 +893,8 @@ constexpr float kCurvedHornAtOfCranium = 0.55f;
 constexpr float kStraightHornAtOfCranium = 0.8f;
 constexpr int kStraightHornSpans = 2, kStraightHornColumns = 2;
 
+constexpr float kBeakRingSpacingOfEdge = 1.5f;
+
 // A head carried in front of the neck: rings along the skull laid on its masses (skin_head.cpp),
 // the face capped, its features, a nose, ears and horns lifted out of it.
 void longHeadSkin(SkinPlan& p) {
@@ -909,7 +908,9 @@ void longHeadSkin(SkinPlan& p) {
   // A mane covers the back of the cranium and ends in a ruff before the eyes.
   st[1].section = skin_detail::withMane(st[1].section, h.mane, kManeOverCranium);
   std::vector<int> kept;
-  st = refined(st, neckRingSize(), p.spacing, -1, &kept);
+  // A beak's rings kBeakRingSpacingOfEdge of the edges round them apart: spaced towards the body's
+  // longer edges, its narrow ridge's quads came out long (the eagle's aspect p90 past 2.6).
+  st = refined(st, neckRingSize(), h.hook > 0 ? RingSpacing{kBeakRingSpacingOfEdge, 0} : p.spacing, -1, &kept);
   Tube t = tube(b, st, neckRingSize());
   skin_detail::shapeLongHead(b, t, st, h, L, kept[1], kManeOverCranium);
   addCut(b, Slot::Neck, t.rings.front(), headRing, -1, st.front().section.halfWidth);

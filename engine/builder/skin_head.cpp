@@ -79,7 +79,7 @@ constexpr float kBeakBoneBase = 0.25f, kBeakBoneMid = 0.7f;
 constexpr float kBeakOverBone = 1.1f;
 constexpr float kCereRise = 0.3f, kCereLength = 0.4f;
 // The culmen (the beak's ridge) is this share of the beak's width: it is compressed side to side.
-constexpr float kCulmenOfBeak = 0.7f;
+constexpr float kCulmenOfBeak = 1.0f;
 constexpr float kBeakStep = 0.04f;
 // Stations closer than this share of the skull's length are one (the jaw joint and the mouth
 // corner keep theirs: the edge loops the jaw opens by).
@@ -347,10 +347,7 @@ std::vector<Station> longHeadStations(const HeadSpec& h, const Layout& L, const 
     const Profile p = tip ? tipProfile(f) : profileAt(f, kept[i].u);
     glm::vec3 c = L.skullRear + L.skullAxis * (kept[i].u * h.length) + L.skullUp * p.centre;
     if (tip) c += L.skullAxis * (h.length * 0.03f + h.margin);
-    // A beak's rings stay square to the skull's axis, sheared down along the hook rather than
-    // turned with it (turned, they crossed one another in the bend).
-    const bool inBeak = f.beak && kept[i].u > f.cranium - kBeakStep;
-    prev = carriedFrame(c, inBeak ? L.skullAxis : glm::normalize(c - prevC) + L.skullAxis, prev.up);
+    prev = carriedFrame(c, glm::normalize(c - prevC) + L.skullAxis, prev.up);
     prevC = c;
     st.push_back({prev, boundsOf(p)});
   }
