@@ -566,31 +566,105 @@ bool checkNodeTree(const tinygltf::Model& m, int root, const Ctx& c) {
   return ok;
 }
 
-bool extractPart(const tinygltf::Model& m, Slot slot, const Ctx& c, PartGeometry& out) {
-  const std::string slotStr(slotName(slot));
-  const std::string prefix = slotStr + "/";
+// The part's root node (named after its slot, identity transform, the only one with children),
+// or -1 with the problem recorded.
+int findRoot(const tinygltf::Model& m, const std::string& slotStr, const Ctx& c) {
   int root = -1;
   for (size_t i = 0; i < m.nodes.size(); ++i)
     if (m.nodes[i].name == slotStr) {
       if (root >= 0) {
         c.error("nodes[" + std::to_string(i) + "].name", "a second root node '" + slotStr + "'; expected one");
-        return false;
+        return -1;
       }
       root = static_cast<int>(i);
     }
   if (root < 0) {
     c.error("nodes", "no root node named '" + slotStr + "' (the part's slot)");
-    return false;
+    return -1;
   }
   if (!isIdentity(m.nodes[root], false)) {
     c.error("nodes[" + std::to_string(root) + "]", "the root node must have an identity transform");
+    return -1;
+  }
+  return checkNodeTree(m, root, c) ? root : -1;
+}
+
+// The skin node's mesh: quads stored as triangle pairs (a,b,c),(a,c,d) with extras.quads.
+bool readSkin(const tinygltf::Model& m, const tinygltf::Node& n, const std::string& nf, const Ctx& c, QuadMesh& skin) {
+  std::string pf;
+  const tinygltf::Primitive* p = onlyPrimitive(m, n, nf, c, pf);
+  std::vector<std::uint32_t> idx;
+  if (!p || !readPositions(m, *p, pf, c, skin.positions) || !readIndices(m, *p, pf, c, idx)) return false;
+  bool quads = p->extras.IsObject() && p->extras.Has("quads") && p->extras.Get("quads").IsBool() &&
+               p->extras.Get("quads").Get<bool>();
+  if (!quads) {
+    c.error(pf + ".extras.quads", "missing or not true; the skin must be quads stored as triangle pairs");
     return false;
   }
-  if (!checkNodeTree(m, root, c)) return false;
+  size_t tris = idx.size() / 3;
+  if (tris % 2 != 0) {
+    c.error(pf + ".indices", std::to_string(tris) + " triangles; quads need an even number (two per quad)");
+    return false;
+  }
+  skin.quads.reserve(tris / 2);
+  for (size_t k = 0; k < tris / 2; ++k) {
+    const std::uint32_t* t = &idx[k * 6];
+    // Quad (a,b,c,d) is stored as (a,b,c) and (a,c,d).
+    if (t[3] != t[0] || t[4] != t[2]) {
+      c.error(pf + ".indices", "triangles " + std::to_string(2 * k) + " and " + std::to_string(2 * k + 1) +
+                                   " do not form a quad: expected (a,b,c),(a,c,d), found (" + std::to_string(t[0]) +
+                                   "," + std::to_string(t[1]) + "," + std::to_string(t[2]) + "),(" +
+                                   std::to_string(t[3]) + "," + std::to_string(t[4]) + "," + std::to_string(t[5]) + ")");
+      return false;
+    }
+    skin.quads.push_back({t[0], t[1], t[2], t[5]});
+  }
+  return true;
+}
+
+bool readBoneNode(const tinygltf::Model& m, const tinygltf::Node& n, const std::string& nf, const Ctx& c,
+                  const std::string& name, std::vector<Bone>& bones) {
+  Bone b;
+  b.name = name;
+  std::string pf;
+  const tinygltf::Primitive* p = onlyPrimitive(m, n, nf, c, pf);
+  std::vector<std::uint32_t> idx;
+  if (!p || !readPositions(m, *p, pf, c, b.mesh.positions) || !readIndices(m, *p, pf, c, idx)) return false;
+  b.mesh.triangles.resize(idx.size() / 3);
+  for (size_t k = 0; k < b.mesh.triangles.size(); ++k) b.mesh.triangles[k] = {idx[3 * k], idx[3 * k + 1], idx[3 * k + 2]};
+  bones.push_back(std::move(b));
+  return true;
+}
+
+bool readLocatorNode(const tinygltf::Node& n, const std::string& nf, const Ctx& c, const std::string& name,
+                     std::vector<Locator>& locators) {
+  Locator l;
+  l.name = name;
+  if (n.translation.size() == 3)
+    l.position = {static_cast<float>(n.translation[0]), static_cast<float>(n.translation[1]),
+                  static_cast<float>(n.translation[2])};
+  if (!std::isfinite(l.position.x) || !std::isfinite(l.position.y) || !std::isfinite(l.position.z)) {
+    c.error(nf + ".translation", "locator position is not finite");
+    return false;
+  }
+  bool ok = true;
+  if (n.mesh >= 0) {
+    c.error(nf + ".mesh", "locator '" + n.name + "' must not carry a mesh");
+    ok = false;
+  }
+  locators.push_back(std::move(l));
+  return ok;
+}
+
+bool extractPart(const tinygltf::Model& m, Slot slot, const Ctx& c, PartGeometry& out) {
+  const std::string slotStr(slotName(slot));
+  const std::string prefix = slotStr + "/";
+  const int root = findRoot(m, slotStr, c);
+  if (root < 0) return false;
   std::vector<bool> isChild(m.nodes.size(), false);
   for (int ch : m.nodes[root].children)
     if (ch >= 0 && ch < static_cast<int>(m.nodes.size())) isChild[ch] = true;
-
+  const std::string expected = "; expected '" + prefix + "skin', '" + prefix + "bone/<Bone>' or '" + prefix + "locator/...'";
   bool ok = true;
   bool haveSkin = false;
   for (size_t i = 0; i < m.nodes.size(); ++i) {
@@ -598,8 +672,7 @@ bool extractPart(const tinygltf::Model& m, Slot slot, const Ctx& c, PartGeometry
     const tinygltf::Node& n = m.nodes[i];
     std::string nf = "nodes[" + std::to_string(i) + "]";
     if (n.name.compare(0, prefix.size(), prefix) != 0) {
-      c.error(nf + ".name", "node '" + n.name + "' is not part of slot " + slotStr + "; expected '" + prefix +
-                                "skin', '" + prefix + "bone/<Bone>' or '" + prefix + "locator/...'");
+      c.error(nf + ".name", "node '" + n.name + "' is not part of slot " + slotStr + expected);
       ok = false;
       continue;
     }
@@ -616,80 +689,15 @@ bool extractPart(const tinygltf::Model& m, Slot slot, const Ctx& c, PartGeometry
       continue;
     }
     if (rest == "skin") {
-      if (haveSkin) {
-        c.error(nf + ".name", "a second skin node; expected one");
-        ok = false;
-        continue;
-      }
+      if (haveSkin) c.error(nf + ".name", "a second skin node; expected one");
+      ok = !haveSkin && readSkin(m, n, nf, c, out.skin) && ok;
       haveSkin = true;
-      std::string pf;
-      const tinygltf::Primitive* p = onlyPrimitive(m, n, nf, c, pf);
-      std::vector<std::uint32_t> idx;
-      if (!p || !readPositions(m, *p, pf, c, out.skin.positions) || !readIndices(m, *p, pf, c, idx)) {
-        ok = false;
-        continue;
-      }
-      bool quads = p->extras.IsObject() && p->extras.Has("quads") && p->extras.Get("quads").IsBool() &&
-                   p->extras.Get("quads").Get<bool>();
-      if (!quads) {
-        c.error(pf + ".extras.quads", "missing or not true; the skin must be quads stored as triangle pairs");
-        ok = false;
-        continue;
-      }
-      size_t tris = idx.size() / 3;
-      if (tris % 2 != 0) {
-        c.error(pf + ".indices", std::to_string(tris) + " triangles; quads need an even number (two per quad)");
-        ok = false;
-        continue;
-      }
-      out.skin.quads.reserve(tris / 2);
-      for (size_t k = 0; k < tris / 2; ++k) {
-        const std::uint32_t* t = &idx[k * 6];
-        // Quad (a,b,c,d) is stored as (a,b,c) and (a,c,d).
-        if (t[3] != t[0] || t[4] != t[2]) {
-          c.error(pf + ".indices", "triangles " + std::to_string(2 * k) + " and " + std::to_string(2 * k + 1) +
-                                       " do not form a quad: expected (a,b,c),(a,c,d), found (" +
-                                       std::to_string(t[0]) + "," + std::to_string(t[1]) + "," + std::to_string(t[2]) +
-                                       "),(" + std::to_string(t[3]) + "," + std::to_string(t[4]) + "," +
-                                       std::to_string(t[5]) + ")");
-          ok = false;
-          break;
-        }
-        out.skin.quads.push_back({t[0], t[1], t[2], t[5]});
-      }
     } else if (rest.compare(0, 5, "bone/") == 0) {
-      Bone b;
-      b.name = rest.substr(5);
-      std::string pf;
-      const tinygltf::Primitive* p = onlyPrimitive(m, n, nf, c, pf);
-      std::vector<std::uint32_t> idx;
-      if (!p || !readPositions(m, *p, pf, c, b.mesh.positions) || !readIndices(m, *p, pf, c, idx)) {
-        ok = false;
-        continue;
-      }
-      b.mesh.triangles.resize(idx.size() / 3);
-      for (size_t k = 0; k < b.mesh.triangles.size(); ++k)
-        b.mesh.triangles[k] = {idx[3 * k], idx[3 * k + 1], idx[3 * k + 2]};
-      out.bones.push_back(std::move(b));
+      ok = readBoneNode(m, n, nf, c, rest.substr(5), out.bones) && ok;
     } else if (isLocator) {
-      Locator l;
-      l.name = rest.substr(8);
-      if (n.translation.size() == 3)
-        l.position = {static_cast<float>(n.translation[0]), static_cast<float>(n.translation[1]),
-                      static_cast<float>(n.translation[2])};
-      if (!std::isfinite(l.position.x) || !std::isfinite(l.position.y) || !std::isfinite(l.position.z)) {
-        c.error(nf + ".translation", "locator position is not finite");
-        ok = false;
-        continue;
-      }
-      if (n.mesh >= 0) {
-        c.error(nf + ".mesh", "locator '" + n.name + "' must not carry a mesh");
-        ok = false;
-      }
-      out.locators.push_back(std::move(l));
+      ok = readLocatorNode(n, nf, c, rest.substr(8), out.locators) && ok;
     } else {
-      c.error(nf + ".name", "node '" + n.name + "' is not a skin, bone or locator; expected '" + prefix +
-                                "skin', '" + prefix + "bone/<Bone>' or '" + prefix + "locator/...'");
+      c.error(nf + ".name", "node '" + n.name + "' is not a skin, bone or locator" + expected);
       ok = false;
     }
   }

@@ -312,30 +312,133 @@ ordered_json limbJson(const builder::LimbSpec& l, bool fore) {
   return j;
 }
 
-}  // namespace
+// How a number field of specimen.json is read and written: Required (an error when absent),
+// Optional (the struct's default when absent, always written) or Sparse (optional, and written
+// only where it is set, > 0, so a file lists just the features its animal has).
+enum class Need { Required, Optional, Sparse };
 
-SpecimenReadResult parseSpecimen(const std::string& text, const std::string& file) {
-  SpecimenReadResult out;
-  Reader r(file, out.problems);
-  json root = json::parse(text, nullptr, false);
-  if (root.is_discarded() || !root.is_object()) {
-    r.error("", "not a JSON object");
-    return out;
-  }
+template <class T>
+struct Field {
+  const char* key;
+  float T::*member;
+  float min, max;
+  Need need;
+};
+
+template <class T>
+struct IntField {
+  const char* key;
+  int T::*member;
+  int min, max;
+};
+
+using builder::HeadSpec;
+using builder::NeckTailSpec;
+using builder::SpineSpec;
+using builder::GirthStation;
+constexpr Need kReq = Need::Required, kOpt = Need::Optional, kSparse = Need::Sparse;
+
+// Every table lists its fields in the order the file writes them.
+const IntField<SpineSpec> kSpineCounts[] = {
+    {"cervical", &SpineSpec::cervical, 1, 30}, {"thoracic", &SpineSpec::thoracic, 1, 30},
+    {"lumbar", &SpineSpec::lumbar, 0, 30},     {"sacral", &SpineSpec::sacral, 1, 20},
+    {"caudal", &SpineSpec::caudal, 0, 60}};
+
+const Field<SpineSpec> kSpineNumbers[] = {
+    {"neckLength", &SpineSpec::neckLength, 0.001f, 100, kReq},
+    {"thoracicLength", &SpineSpec::thoracicLength, 0.001f, 100, kReq},
+    {"lumbarLength", &SpineSpec::lumbarLength, 0, 100, kReq},
+    {"sacrumLength", &SpineSpec::sacrumLength, 0.001f, 100, kReq},
+    {"tailLength", &SpineSpec::tailLength, 0, 100, kReq},
+    {"centrum", &SpineSpec::centrum, 0.0001f, 10, kReq},
+    {"neckPitch", &SpineSpec::neckPitch, -90, 120, kOpt},
+    {"trunkPitch", &SpineSpec::trunkPitch, -90, 90, kOpt},
+    {"tailPitch", &SpineSpec::tailPitch, -120, 90, kOpt},
+    {"tailCurl", &SpineSpec::tailCurl, -180, 180, kOpt},
+    {"neuralSpine", &SpineSpec::neuralSpine, 0, 20, kOpt},
+    {"withers", &SpineSpec::withers, 0, 20, kOpt},
+    {"pelvisRise", &SpineSpec::pelvisRise, -10, 10, kOpt},
+    {"shoulderDrop", &SpineSpec::shoulderDrop, -10, 10, kOpt},
+    {"shoulderBack", &SpineSpec::shoulderBack, -10, 10, kOpt}};
+
+// The face's masses (zygomatic to nosePad) are Sparse: 0 means derived from the skull's sizes.
+const Field<HeadSpec> kHeadFields[] = {
+    {"length", &HeadSpec::length, 0.001f, 100, kReq},
+    {"cranium", &HeadSpec::cranium, 0.05f, 0.95f, kReq},
+    {"craniumWidth", &HeadSpec::craniumWidth, 0.001f, 100, kReq},
+    {"craniumHeight", &HeadSpec::craniumHeight, 0.001f, 100, kReq},
+    {"snoutWidth", &HeadSpec::snoutWidth, 0.001f, 100, kReq},
+    {"snoutHeight", &HeadSpec::snoutHeight, 0.001f, 100, kReq},
+    {"pitch", &HeadSpec::pitch, -90, 90, kOpt},
+    {"baseAt", &HeadSpec::baseAt, 0, 0.9f, kOpt},
+    {"baseDrop", &HeadSpec::baseDrop, 0, 2, kOpt},
+    {"hook", &HeadSpec::hook, 0, 10, kOpt},
+    {"stop", &HeadSpec::stop, -10, 10, kOpt},
+    {"earLength", &HeadSpec::earLength, 0, 10, kOpt},
+    {"earWidth", &HeadSpec::earWidth, 0, 10, kOpt},
+    {"earPitch", &HeadSpec::earPitch, -180, 180, kOpt},
+    {"earRound", &HeadSpec::earRound, 0, 1, kOpt},
+    {"hornLength", &HeadSpec::hornLength, 0, 10, kOpt},
+    {"nose", &HeadSpec::nose, 0, 10, kSparse},
+    {"hornCurve", &HeadSpec::hornCurve, 0, 180, kSparse},
+    {"hornBase", &HeadSpec::hornBase, 0, 10, kSparse},
+    {"mane", &HeadSpec::mane, 0, 10, kSparse},
+    {"zygomatic", &HeadSpec::zygomatic, 0, 100, kSparse},
+    {"jawDepth", &HeadSpec::jawDepth, 0, 100, kSparse},
+    {"mouthCorner", &HeadSpec::mouthCorner, 0, 1, kSparse},
+    {"orbit", &HeadSpec::orbit, 0, 100, kSparse},
+    {"orbitAt", &HeadSpec::orbitAt, 0, 1, kSparse},
+    {"orbitAngle", &HeadSpec::orbitAngle, 0, 180, kSparse},
+    {"brow", &HeadSpec::brow, 0, 10, kSparse},
+    {"nosePad", &HeadSpec::nosePad, 0, 10, kSparse},
+    {"margin", &HeadSpec::margin, 0, 1, kOpt}};
+
+const Field<NeckTailSpec> kNeckTailFields[] = {
+    {"neckBase", &NeckTailSpec::neckBase, 0.001f, 100, kReq},
+    {"neckTop", &NeckTailSpec::neckTop, 0.001f, 100, kReq},
+    {"tailBase", &NeckTailSpec::tailBase, 0.001f, 100, kReq},
+    {"tailTip", &NeckTailSpec::tailTip, 0.001f, 100, kReq},
+    {"tailFan", &NeckTailSpec::tailFan, 0, 100, kOpt},
+    {"tailTuft", &NeckTailSpec::tailTuft, 0, 100, kSparse},
+    {"dewlap", &NeckTailSpec::dewlap, 0, 100, kSparse}};
+
+const Field<GirthStation> kStationFields[] = {
+    {"at", &GirthStation::at, 0, 1, kReq},
+    {"width", &GirthStation::width, 0.001f, 100, kReq},
+    {"depth", &GirthStation::depth, 0.001f, 100, kReq},
+    {"above", &GirthStation::above, -100, 100, kReq}};
+
+template <class T, std::size_t N>
+void readFields(Reader& r, const json& obj, const std::string& prefix, const Field<T> (&fields)[N], T& out) {
+  for (const Field<T>& f : fields) r.number(obj, f.key, prefix, out.*f.member, f.need == Need::Required, f.min, f.max);
+}
+
+template <class T, std::size_t N>
+void writeFields(ordered_json& j, const Field<T> (&fields)[N], const T& in) {
+  for (const Field<T>& f : fields)
+    if (f.need != Need::Sparse || in.*f.member > 0) j[f.key] = num(in.*f.member);
+}
+
+// The format and version; false (with the problem recorded) when the file is not one to read.
+bool readHeader(Reader& r, const json& root) {
   std::string format;
   r.text(root, "format", "", format, true);
   if (!format.empty() && format != kFormat) {
     r.error("format", std::string("expected '") + kFormat + "', got '" + format + "'");
-    return out;
+    return false;
   }
   int version = 0;
   r.integer(root, "version", "", version, 1, 1000000, true);
   if (version > kVersion) {
     r.error("version", "version " + std::to_string(version) + " is newer than this program understands (" +
                            std::to_string(kVersion) + ")");
-    return out;
+    return false;
   }
-  builder::Specimen s;
+  return true;
+}
+
+// The id, names, stance, body plan and whether the tail is a part of its own.
+void readIdentity(Reader& r, const json& root, builder::Specimen& s) {
   r.text(root, "id", "", s.id, true);
   for (char c : s.id)
     if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-')) {
@@ -357,100 +460,54 @@ SpecimenReadResult parseSpecimen(const std::string& text, const std::string& fil
   else if (plan == "bird") s.plan = BodyPlan::Bird;
   else r.error("plan", "expected quadruped, biped or bird, got '" + plan + "'");
   r.boolean(root, "hasTailPart", "", s.hasTailPart);
+}
+
+// The trunk's girth stations, at least two, in increasing order along the trunk.
+void readTrunk(Reader& r, const json& root, std::vector<builder::GirthStation>& out) {
+  const json* trunk = r.member(root, "trunk", "trunk", true);
+  if (!trunk) return;
+  if (!trunk->is_array() || trunk->size() < 2) return r.error("trunk", "expected an array of at least 2 girth stations");
+  for (std::size_t i = 0; i < trunk->size(); ++i) {
+    const std::string p = "trunk[" + std::to_string(i) + "].";
+    const json& t = (*trunk)[i];
+    if (!t.is_object()) {
+      r.error(p, "expected an object");
+      continue;
+    }
+    builder::GirthStation g;
+    readFields(r, t, p, kStationFields, g);
+    if (!out.empty() && g.at <= out.back().at) r.error(p + "at", "expected stations in increasing order");
+    out.push_back(g);
+  }
+}
+
+}  // namespace
+
+SpecimenReadResult parseSpecimen(const std::string& text, const std::string& file) {
+  SpecimenReadResult out;
+  Reader r(file, out.problems);
+  json root = json::parse(text, nullptr, false);
+  if (root.is_discarded() || !root.is_object()) {
+    r.error("", "not a JSON object");
+    return out;
+  }
+  if (!readHeader(r, root)) return out;
+  builder::Specimen s;
+  readIdentity(r, root, s);
   r.integer(root, "ribPairs", "", s.ribPairs, 0, 40, true);
   r.integer(root, "sternalRibs", "", s.sternalRibs, 0, 40, true);
-
   if (const json* sp = r.object(root, "spine", "spine", true)) {
-    const std::string p = "spine.";
-    r.integer(*sp, "cervical", p, s.spine.cervical, 1, 30, true);
-    r.integer(*sp, "thoracic", p, s.spine.thoracic, 1, 30, true);
-    r.integer(*sp, "lumbar", p, s.spine.lumbar, 0, 30, true);
-    r.integer(*sp, "sacral", p, s.spine.sacral, 1, 20, true);
-    r.integer(*sp, "caudal", p, s.spine.caudal, 0, 60, true);
-    r.number(*sp, "neckLength", p, s.spine.neckLength, true, 0.001f, 100);
-    r.number(*sp, "thoracicLength", p, s.spine.thoracicLength, true, 0.001f, 100);
-    r.number(*sp, "lumbarLength", p, s.spine.lumbarLength, true, 0.0f, 100);
-    r.number(*sp, "sacrumLength", p, s.spine.sacrumLength, true, 0.001f, 100);
-    r.number(*sp, "tailLength", p, s.spine.tailLength, true, 0.0f, 100);
-    r.number(*sp, "centrum", p, s.spine.centrum, true, 0.0001f, 10);
-    r.number(*sp, "neckPitch", p, s.spine.neckPitch, false, -90, 120);
-    r.number(*sp, "trunkPitch", p, s.spine.trunkPitch, false, -90, 90);
-    r.number(*sp, "tailPitch", p, s.spine.tailPitch, false, -120, 90);
-    r.number(*sp, "tailCurl", p, s.spine.tailCurl, false, -180, 180);
-    r.number(*sp, "neuralSpine", p, s.spine.neuralSpine, false, 0, 20);
-    r.number(*sp, "withers", p, s.spine.withers, false, 0, 20);
-    r.number(*sp, "pelvisRise", p, s.spine.pelvisRise, false, -10, 10);
-    r.number(*sp, "shoulderDrop", p, s.spine.shoulderDrop, false, -10, 10);
-    r.number(*sp, "shoulderBack", p, s.spine.shoulderBack, false, -10, 10);
+    for (const IntField<builder::SpineSpec>& f : kSpineCounts)
+      r.integer(*sp, f.key, "spine.", s.spine.*f.member, f.min, f.max, true);
+    readFields(r, *sp, "spine.", kSpineNumbers, s.spine);
   }
   if (s.ribPairs > s.spine.thoracic) r.error("ribPairs", "expected at most one rib pair per thoracic vertebra");
   if (s.sternalRibs > s.ribPairs) r.error("sternalRibs", "expected at most ribPairs");
   readLimb(r, root, "fore", s.fore, true);
   readLimb(r, root, "hind", s.hind, false);
-  if (const json* h = r.object(root, "head", "head", true)) {
-    const std::string p = "head.";
-    r.number(*h, "length", p, s.head.length, true, 0.001f, 100);
-    r.number(*h, "cranium", p, s.head.cranium, true, 0.05f, 0.95f);
-    r.number(*h, "craniumWidth", p, s.head.craniumWidth, true, 0.001f, 100);
-    r.number(*h, "craniumHeight", p, s.head.craniumHeight, true, 0.001f, 100);
-    r.number(*h, "snoutWidth", p, s.head.snoutWidth, true, 0.001f, 100);
-    r.number(*h, "snoutHeight", p, s.head.snoutHeight, true, 0.001f, 100);
-    r.number(*h, "pitch", p, s.head.pitch, false, -90, 90);
-    r.number(*h, "baseAt", p, s.head.baseAt, false, 0, 0.9f);
-    r.number(*h, "baseDrop", p, s.head.baseDrop, false, 0, 2);
-    r.number(*h, "hook", p, s.head.hook, false, 0, 10);
-    r.number(*h, "stop", p, s.head.stop, false, -10, 10);
-    r.number(*h, "earLength", p, s.head.earLength, false, 0, 10);
-    r.number(*h, "earWidth", p, s.head.earWidth, false, 0, 10);
-    r.number(*h, "earPitch", p, s.head.earPitch, false, -180, 180);
-    r.number(*h, "earRound", p, s.head.earRound, false, 0, 1);
-    r.number(*h, "hornLength", p, s.head.hornLength, false, 0, 10);
-    r.number(*h, "nose", p, s.head.nose, false, 0, 10);
-    r.number(*h, "zygomatic", p, s.head.zygomatic, false, 0, 100);
-    r.number(*h, "jawDepth", p, s.head.jawDepth, false, 0, 100);
-    r.number(*h, "mouthCorner", p, s.head.mouthCorner, false, 0, 1);
-    r.number(*h, "orbit", p, s.head.orbit, false, 0, 100);
-    r.number(*h, "orbitAt", p, s.head.orbitAt, false, 0, 1);
-    r.number(*h, "orbitAngle", p, s.head.orbitAngle, false, 0, 180);
-    r.number(*h, "brow", p, s.head.brow, false, 0, 10);
-    r.number(*h, "nosePad", p, s.head.nosePad, false, 0, 10);
-    r.number(*h, "hornCurve", p, s.head.hornCurve, false, 0, 180);
-    r.number(*h, "hornBase", p, s.head.hornBase, false, 0, 10);
-    r.number(*h, "mane", p, s.head.mane, false, 0, 10);
-    r.number(*h, "margin", p, s.head.margin, false, 0, 1);
-  }
-  if (const json* n = r.object(root, "neckTail", "neckTail", true)) {
-    const std::string p = "neckTail.";
-    r.number(*n, "neckBase", p, s.neckTail.neckBase, true, 0.001f, 100);
-    r.number(*n, "neckTop", p, s.neckTail.neckTop, true, 0.001f, 100);
-    r.number(*n, "tailBase", p, s.neckTail.tailBase, true, 0.001f, 100);
-    r.number(*n, "tailTip", p, s.neckTail.tailTip, true, 0.001f, 100);
-    r.number(*n, "tailFan", p, s.neckTail.tailFan, false, 0, 100);
-    r.number(*n, "tailTuft", p, s.neckTail.tailTuft, false, 0, 100);
-    r.number(*n, "dewlap", p, s.neckTail.dewlap, false, 0, 100);
-  }
-  const json* trunk = r.member(root, "trunk", "trunk", true);
-  if (trunk) {
-    if (!trunk->is_array() || trunk->size() < 2) {
-      r.error("trunk", "expected an array of at least 2 girth stations");
-    } else {
-      for (std::size_t i = 0; i < trunk->size(); ++i) {
-        const std::string p = "trunk[" + std::to_string(i) + "].";
-        const json& t = (*trunk)[i];
-        if (!t.is_object()) {
-          r.error(p, "expected an object");
-          continue;
-        }
-        builder::GirthStation g;
-        r.number(t, "at", p, g.at, true, 0, 1);
-        r.number(t, "width", p, g.width, true, 0.001f, 100);
-        r.number(t, "depth", p, g.depth, true, 0.001f, 100);
-        r.number(t, "above", p, g.above, true, -100, 100);
-        if (!s.trunk.empty() && g.at <= s.trunk.back().at) r.error(p + "at", "expected stations in increasing order");
-        s.trunk.push_back(g);
-      }
-    }
-  }
+  if (const json* h = r.object(root, "head", "head", true)) readFields(r, *h, "head.", kHeadFields, s.head);
+  if (const json* n = r.object(root, "neckTail", "neckTail", true)) readFields(r, *n, "neckTail.", kNeckTailFields, s.neckTail);
+  readTrunk(r, root, s.trunk);
   if (auto it = root.find("measurements"); it != root.end()) {
     if (!it->is_object()) r.error("measurements", "expected an object");
     else s.measurementsJson = it->dump();
@@ -484,73 +541,20 @@ std::string specimenToJson(const builder::Specimen& s) {
   j["ribPairs"] = s.ribPairs;
   j["sternalRibs"] = s.sternalRibs;
   ordered_json sp;
-  sp["cervical"] = s.spine.cervical;
-  sp["thoracic"] = s.spine.thoracic;
-  sp["lumbar"] = s.spine.lumbar;
-  sp["sacral"] = s.spine.sacral;
-  sp["caudal"] = s.spine.caudal;
-  sp["neckLength"] = num(s.spine.neckLength);
-  sp["thoracicLength"] = num(s.spine.thoracicLength);
-  sp["lumbarLength"] = num(s.spine.lumbarLength);
-  sp["sacrumLength"] = num(s.spine.sacrumLength);
-  sp["tailLength"] = num(s.spine.tailLength);
-  sp["centrum"] = num(s.spine.centrum);
-  sp["neckPitch"] = num(s.spine.neckPitch);
-  sp["trunkPitch"] = num(s.spine.trunkPitch);
-  sp["tailPitch"] = num(s.spine.tailPitch);
-  sp["tailCurl"] = num(s.spine.tailCurl);
-  sp["neuralSpine"] = num(s.spine.neuralSpine);
-  sp["withers"] = num(s.spine.withers);
-  sp["pelvisRise"] = num(s.spine.pelvisRise);
-  sp["shoulderDrop"] = num(s.spine.shoulderDrop);
-  sp["shoulderBack"] = num(s.spine.shoulderBack);
+  for (const IntField<builder::SpineSpec>& f : kSpineCounts) sp[f.key] = s.spine.*f.member;
+  writeFields(sp, kSpineNumbers, s.spine);
   j["spine"] = sp;
   j["fore"] = limbJson(s.fore, true);
   j["hind"] = limbJson(s.hind, false);
-  ordered_json h;
-  h["length"] = num(s.head.length);
-  h["cranium"] = num(s.head.cranium);
-  h["craniumWidth"] = num(s.head.craniumWidth);
-  h["craniumHeight"] = num(s.head.craniumHeight);
-  h["snoutWidth"] = num(s.head.snoutWidth);
-  h["snoutHeight"] = num(s.head.snoutHeight);
-  h["pitch"] = num(s.head.pitch);
-  h["baseAt"] = num(s.head.baseAt);
-  h["baseDrop"] = num(s.head.baseDrop);
-  h["hook"] = num(s.head.hook);
-  h["stop"] = num(s.head.stop);
-  h["earLength"] = num(s.head.earLength);
-  h["earWidth"] = num(s.head.earWidth);
-  h["earPitch"] = num(s.head.earPitch);
-  h["earRound"] = num(s.head.earRound);
-  h["hornLength"] = num(s.head.hornLength);
-  if (s.head.nose > 0) h["nose"] = num(s.head.nose);  // written only where there is one
-  if (s.head.hornCurve > 0) h["hornCurve"] = num(s.head.hornCurve);  // these too
-  if (s.head.hornBase > 0) h["hornBase"] = num(s.head.hornBase);
-  if (s.head.mane > 0) h["mane"] = num(s.head.mane);
-  // The face's masses, written where given (0: derived from the skull's sizes).
-  for (const auto& [key, value] : {std::pair<const char*, float>{"zygomatic", s.head.zygomatic}, {"jawDepth", s.head.jawDepth},
-                                   {"mouthCorner", s.head.mouthCorner}, {"orbit", s.head.orbit}, {"orbitAt", s.head.orbitAt},
-                                   {"orbitAngle", s.head.orbitAngle}, {"brow", s.head.brow}, {"nosePad", s.head.nosePad}})
-    if (value > 0) h[key] = num(value);
-  h["margin"] = num(s.head.margin);
+  ordered_json h, n;
+  writeFields(h, kHeadFields, s.head);
   j["head"] = h;
-  ordered_json n;
-  n["neckBase"] = num(s.neckTail.neckBase);
-  n["neckTop"] = num(s.neckTail.neckTop);
-  n["tailBase"] = num(s.neckTail.tailBase);
-  n["tailTip"] = num(s.neckTail.tailTip);
-  n["tailFan"] = num(s.neckTail.tailFan);
-  if (s.neckTail.tailTuft > 0) n["tailTuft"] = num(s.neckTail.tailTuft);
-  if (s.neckTail.dewlap > 0) n["dewlap"] = num(s.neckTail.dewlap);
+  writeFields(n, kNeckTailFields, s.neckTail);
   j["neckTail"] = n;
   ordered_json trunk = ordered_json::array();
   for (const builder::GirthStation& g : s.trunk) {
     ordered_json t;
-    t["at"] = num(g.at);
-    t["width"] = num(g.width);
-    t["depth"] = num(g.depth);
-    t["above"] = num(g.above);
+    for (const Field<builder::GirthStation>& f : kStationFields) t[f.key] = num(g.*f.member);
     trunk.push_back(t);
   }
   j["trunk"] = trunk;

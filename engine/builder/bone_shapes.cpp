@@ -10,6 +10,16 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 
+// Vertices of a long bone or vertebra before this share of its length bind to its first joint,
+// past this share to its last, between to its middle: a joint moves its end fifth.
+constexpr float kBindFirstBefore = 0.2f, kBindLastAfter = 0.8f;
+// A loft's end poles stand out from the end section by this share of its smaller half-size: a
+// rounded end rather than a flat cap.
+constexpr float kPoleBulge = 0.4f;
+// Sides of each bone's sections: round enough for a long bone (8), a vertebra (8), a rib's flat
+// band (6), a skull whose orbits dent its upper sides (12).
+constexpr int kLongBoneSides = 8, kVertebraSides = 8, kRibSides = 6, kSkullSides = 12;
+
 std::vector<std::uint32_t> ringOf(const Loft& l, std::size_t r) { return l.rings[r]; }
 
 // Binds each vertex to the joint whose anchor (a point along the bone) is nearest in parameter
@@ -56,7 +66,7 @@ Loft loft(const std::vector<LoftSection>& sections, int sides) {
       const float th = 2 * kPi * static_cast<float>(k) / static_cast<float>(sides);
       float c = std::cos(th), sn = std::sin(th);
       // Condyles: pinch the middle of the top and bottom so two lobes stand side by side.
-      float r = 1.0f - s.lobe * std::fabs(c) * 0.0f + s.lobe * (c * c - 0.5f);
+      float r = 1.0f + s.lobe * (c * c - 0.5f);
       ring.push_back(static_cast<std::uint32_t>(m.positions.size()));
       m.positions.push_back(s.centre + side * (c * s.halfWidth * r) + up * (sn * s.halfHeight * r));
     }
@@ -83,9 +93,9 @@ Loft loft(const std::vector<LoftSection>& sections, int sides) {
   const LoftSection& s0 = sections.front();
   const LoftSection& s1 = sections.back();
   out.firstPole = static_cast<std::uint32_t>(m.positions.size());
-  m.positions.push_back(s0.centre - dir * (0.4f * std::min(s0.halfWidth, s0.halfHeight)));
+  m.positions.push_back(s0.centre - dir * (kPoleBulge * std::min(s0.halfWidth, s0.halfHeight)));
   out.lastPole = static_cast<std::uint32_t>(m.positions.size());
-  m.positions.push_back(s1.centre + dir * (0.4f * std::min(s1.halfWidth, s1.halfHeight)));
+  m.positions.push_back(s1.centre + dir * (kPoleBulge * std::min(s1.halfWidth, s1.halfHeight)));
   const auto& F = out.rings.front();
   const auto& L = out.rings.back();
   for (std::uint32_t k = 0; k < n; ++k) {
@@ -96,6 +106,47 @@ Loft loft(const std::vector<LoftSection>& sections, int sides) {
   return out;
 }
 
+namespace {
+
+// A long bone's outline: at each share t of its length, a radius and how deep its condyles'
+// notch is (lobe).
+struct ProfilePoint {
+  float t, r, lobe;
+};
+
+// A limb bone (humerus, femur, metapodial, phalanx): a rounded proximal head, a neck, a shaft
+// narrowing to its waist and flaring again, and two condyles at the distal end. Each radius is a
+// share of the proximal, shaft or distal radius the caller gives.
+enum class Radius { Proximal, Shaft, Distal };
+struct KnobPoint {
+  float t;
+  float ofRadius;
+  Radius of;
+  float lobe;
+};
+constexpr KnobPoint kKnobProfile[] = {
+    {0.0f, 0.55f, Radius::Proximal, 0}, {0.04f, 0.92f, Radius::Proximal, 0}, {0.1f, 1.0f, Radius::Proximal, 0},
+    {0.22f, 1.1f, Radius::Shaft, 0},    {0.5f, 1.0f, Radius::Shaft, 0},      {0.78f, 1.1f, Radius::Shaft, 0},
+    {0.9f, 1.0f, Radius::Distal, 0.35f}, {0.96f, 0.9f, Radius::Distal, 0.35f}, {1.0f, 0.5f, Radius::Distal, 0.2f}};
+
+// End phalanges, each radius a share of the proximal one. A claw tapers to a point; a hoof
+// widens into a wall and is flat below; a nail (primates) is a blunt, slightly narrowing tip.
+constexpr ProfilePoint kClawProfile[] = {{0.0f, 0.55f, 0}, {0.08f, 1.0f, 0}, {0.35f, 0.8f, 0}, {0.7f, 0.45f, 0}, {1.0f, 0.12f, 0}};
+constexpr ProfilePoint kHoofProfile[] = {{0.0f, 0.6f, 0}, {0.1f, 1.0f, 0}, {0.55f, 1.35f, 0}, {0.92f, 1.5f, 0}, {1.0f, 1.2f, 0}};
+constexpr ProfilePoint kNailProfile[] = {{0.0f, 0.55f, 0}, {0.1f, 1.0f, 0}, {0.6f, 0.75f, 0}, {0.92f, 0.7f, 0}, {1.0f, 0.4f, 0}};
+// A claw curls down by this share of its radius at its tip and is this much deeper than wide;
+// a hoof is this flat; condyles widen the section by this share of their notch.
+constexpr float kClawCurl = 0.35f, kClawDepth = 1.25f, kHoofFlat = 0.8f, kCondyleWiden = 0.3f;
+
+template <std::size_t N>
+std::vector<ProfilePoint> scaled(const ProfilePoint (&profile)[N], float radius) {
+  std::vector<ProfilePoint> out;
+  for (const ProfilePoint& p : profile) out.push_back({p.t, p.r * radius, p.lobe});
+  return out;
+}
+
+}  // namespace
+
 Bone longBone(const std::string& name, const glm::vec3& a, const glm::vec3& b, float dp, float ds,
               float dd, const glm::vec3& lateral, LongBoneEnd end) {
   const glm::vec3 axis = b - a;
@@ -103,42 +154,31 @@ Bone longBone(const std::string& name, const glm::vec3& a, const glm::vec3& b, f
   const glm::vec3 dir = axis / std::max(len, 1e-9f);
   const glm::vec3 side = perpendicularTowards(dir, lateral);
   const glm::vec3 up = glm::cross(dir, side);
-  struct P { float t, r, lobe; };
   const float rp = dp / 2, rs = ds / 2, rd = dd / 2;
-  std::vector<P> prof;
+  std::vector<ProfilePoint> prof;
   switch (end) {
     case LongBoneEnd::Knob:
-      prof = {{0.0f, 0.55f * rp, 0}, {0.04f, 0.92f * rp, 0}, {0.1f, rp, 0}, {0.22f, 1.1f * rs, 0},
-              {0.5f, rs, 0}, {0.78f, 1.1f * rs, 0}, {0.9f, rd, 0.35f}, {0.96f, 0.9f * rd, 0.35f},
-              {1.0f, 0.5f * rd, 0.2f}};
+      for (const KnobPoint& k : kKnobProfile)
+        prof.push_back({k.t, k.ofRadius * (k.of == Radius::Proximal ? rp : k.of == Radius::Shaft ? rs : rd), k.lobe});
       break;
-    case LongBoneEnd::Claw:
-      prof = {{0.0f, 0.55f * rp, 0}, {0.08f, rp, 0}, {0.35f, 0.8f * rp, 0}, {0.7f, 0.45f * rp, 0},
-              {1.0f, 0.12f * rp, 0}};
-      break;
-    case LongBoneEnd::Hoof:
-      prof = {{0.0f, 0.6f * rp, 0}, {0.1f, rp, 0}, {0.55f, 1.35f * rp, 0}, {0.92f, 1.5f * rp, 0},
-              {1.0f, 1.2f * rp, 0}};
-      break;
-    case LongBoneEnd::Nail:
-      prof = {{0.0f, 0.55f * rp, 0}, {0.1f, rp, 0}, {0.6f, 0.75f * rp, 0}, {0.92f, 0.7f * rp, 0},
-              {1.0f, 0.4f * rp, 0}};
-      break;
+    case LongBoneEnd::Claw: prof = scaled(kClawProfile, rp); break;
+    case LongBoneEnd::Hoof: prof = scaled(kHoofProfile, rp); break;
+    case LongBoneEnd::Nail: prof = scaled(kNailProfile, rp); break;
   }
   std::vector<LoftSection> secs;
-  for (const P& p : prof) {
+  for (const ProfilePoint& p : prof) {
     LoftSection s;
     s.centre = a + axis * p.t;
-    if (end == LongBoneEnd::Claw) s.centre -= up * (0.35f * rp * p.t * p.t);  // the claw curls down
+    if (end == LongBoneEnd::Claw) s.centre -= up * (kClawCurl * rp * p.t * p.t);
     s.side = side;
     s.up = up;
-    s.halfWidth = p.r * (1 + p.lobe * 0.3f);
-    s.halfHeight = end == LongBoneEnd::Claw ? p.r * 1.25f : p.r;
-    if (end == LongBoneEnd::Hoof) s.halfHeight = p.r * 0.8f;
+    s.halfWidth = p.r * (1 + p.lobe * kCondyleWiden);
+    s.halfHeight = end == LongBoneEnd::Claw ? p.r * kClawDepth : p.r;
+    if (end == LongBoneEnd::Hoof) s.halfHeight = p.r * kHoofFlat;
     s.lobe = p.lobe;
     secs.push_back(s);
   }
-  const int sides = 8;
+  const int sides = kLongBoneSides;
   Loft l = loft(secs, sides);
   Bone bone;
   bone.name = name;
@@ -151,7 +191,7 @@ Bone longBone(const std::string& name, const glm::vec3& a, const glm::vec3& b, f
   bone.joints.push_back({"proximalAlign2", {l.rings[1][sides / 4]}});
   bone.joints.push_back({"distalAlign1", {l.rings[last - 1][0]}});
   bone.joints.push_back({"distalAlign2", {l.rings[last - 1][sides / 4]}});
-  bone.binding = bindAlong(l.mesh, a, b, 0.2f, 0.8f);
+  bone.binding = bindAlong(l.mesh, a, b, kBindFirstBefore, kBindLastAfter);
   bone.jointDiameters = {{"proximal", dp}, {"distal", dd}};
   bone.mesh = std::move(l.mesh);
   return bone;
@@ -179,6 +219,17 @@ TriMesh prism(const glm::vec3& base, const glm::vec3& top, const glm::vec3& side
 
 }  // namespace
 
+namespace {
+// A vertebra's body fills this share of its length each side of its centre (the rest is the
+// disc); its outline along the body (share of the length, share of the radius) has rims that
+// round off at both ends, and it is this much lower than wide.
+constexpr float kBodyHalfOfLength = 0.45f;
+constexpr float kBodyProfile[4][2] = {{0.0f, 0.85f}, {0.15f, 1.0f}, {0.85f, 1.0f}, {1.0f, 0.85f}};
+constexpr float kBodyFlat = 0.9f;
+// A neural spine or transverse process shorter than this share of the radius is left out.
+constexpr float kLeastProcess = 0.05f;
+}  // namespace
+
 Bone vertebra(const std::string& name, const glm::vec3& c, const glm::vec3& cranial,
               const glm::vec3& dorsalHint, float length, float diameter, float spineHeight,
               float transverse, float lean) {
@@ -186,20 +237,19 @@ Bone vertebra(const std::string& name, const glm::vec3& c, const glm::vec3& cran
   const glm::vec3 dorsal = perpendicularTowards(t, dorsalHint);
   const glm::vec3 side = glm::cross(dorsal, t);
   const float r = diameter / 2;
-  const float h = length * 0.45f;
+  const float h = length * kBodyHalfOfLength;
   const glm::vec3 front = c + t * h, back = c - t * h;
   std::vector<LoftSection> secs;
-  const float prof[4][2] = {{0.0f, 0.85f}, {0.15f, 1.0f}, {0.85f, 1.0f}, {1.0f, 0.85f}};
-  for (const auto& p : prof) {
+  for (const auto& p : kBodyProfile) {
     LoftSection s;
     s.centre = front + (back - front) * p[0];
     s.side = side;
     s.up = dorsal;
     s.halfWidth = r * p[1];
-    s.halfHeight = r * p[1] * 0.9f;
+    s.halfHeight = r * p[1] * kBodyFlat;
     secs.push_back(s);
   }
-  Loft l = loft(secs, 8);
+  Loft l = loft(secs, kVertebraSides);
   Bone bone;
   bone.name = name;
   bone.joints.push_back({"front", l.rings[0]});
@@ -208,24 +258,32 @@ Bone vertebra(const std::string& name, const glm::vec3& c, const glm::vec3& cran
   bone.joints.push_back({"mid", mid});
   bone.joints.push_back({"back", l.rings[3]});
   TriMesh m = std::move(l.mesh);
-  bone.binding = bindAlong(m, front, back, 0.2f, 0.8f);
-  const auto before = m.positions.size();
-  if (spineHeight > 0.05f * r) {
+  bone.binding = bindAlong(m, front, back, kBindFirstBefore, kBindLastAfter);
+  // The neural spine: a blade from the arch over the body up and leaning back; the transverse
+  // processes: a bar each side, flat along the body. Both move with its middle.
+  if (spineHeight > kLeastProcess * r) {
     appendMesh(m, prism(c + dorsal * (0.7f * r), c + dorsal * (r + spineHeight) - t * (lean * spineHeight),
                         side, 0.18f * r, 0.35f * length, 0.12f * r, 0.2f * length));
   }
-  if (transverse > 0.05f * r) {
+  if (transverse > kLeastProcess * r) {
     for (float sg : {1.0f, -1.0f})
       appendMesh(m, prism(c + side * (sg * 0.7f * r) + dorsal * (0.2f * r),
                           c + side * (sg * (r + transverse)) + dorsal * (0.1f * r), t, 0.25f * length,
                           0.15f * r, 0.15f * length, 0.1f * r));
   }
   bone.binding.resize(m.positions.size(), 1);
-  (void)before;
   bone.mesh = std::move(m);
   bone.jointDiameters = {{"front", diameter}, {"back", diameter}};
   return bone;
 }
+
+namespace {
+// A rib narrows by this share from its head to its tip and rounds off to this share at both
+// ends; it is a flat band, this share of its radius thin across the body and this broad along it.
+constexpr float kRibTaper = 0.35f, kRibEnd = 0.8f, kRibThin = 0.6f, kRibBroad = 1.2f;
+// Its costal cartilage meets the sternum this much narrower than its head.
+constexpr float kRibTipOfHead = 0.65f;
+}  // namespace
 
 Bone rib(const std::string& name, const std::vector<glm::vec3>& path, float diameter,
          const glm::vec3& sideHint) {
@@ -238,26 +296,25 @@ Bone rib(const std::string& name, const std::vector<glm::vec3>& path, float diam
     s.side = perpendicularTowards(tan, sideHint);
     s.up = glm::cross(tan, s.side);
     const float f = static_cast<float>(i) / static_cast<float>(n - 1);
-    const float r = diameter / 2 * (1.0f - 0.35f * f) * (i == 0 || i + 1 == n ? 0.8f : 1.0f);
-    s.halfWidth = r * 0.6f;  // ribs are flat bands
-    s.halfHeight = r * 1.2f;
+    const float r = diameter / 2 * (1.0f - kRibTaper * f) * (i == 0 || i + 1 == n ? kRibEnd : 1.0f);
+    s.halfWidth = r * kRibThin;
+    s.halfHeight = r * kRibBroad;
     secs.push_back(s);
   }
-  Loft l = loft(secs, 6);
+  Loft l = loft(secs, kRibSides);
   Bone bone;
   bone.name = name;
   bone.joints.push_back({"head", l.rings.front()});
   bone.joints.push_back({"mid", l.rings[l.rings.size() / 2]});
   bone.joints.push_back({"tip", l.rings.back()});
   // Rings in thirds; poles with their end.
-  for (std::size_t r = 0; r < l.rings.size(); ++r) (void)r;
   bone.binding.assign(l.mesh.positions.size(), 1);
   const std::size_t third = l.rings.size() / 3;
   for (std::size_t r = 0; r < l.rings.size(); ++r)
     for (std::uint32_t v : l.rings[r]) bone.binding[v] = r < third ? 0 : (r >= l.rings.size() - third ? 2 : 1);
   bone.binding[l.firstPole] = 0;
   bone.binding[l.lastPole] = 2;
-  bone.jointDiameters = {{"head", diameter}, {"tip", diameter * 0.65f}};
+  bone.jointDiameters = {{"head", diameter}, {"tip", diameter * kRibTipOfHead}};
   bone.mesh = std::move(l.mesh);
   return bone;
 }
@@ -485,7 +542,7 @@ Bone skull(const std::string& name, const glm::vec3& rear, const glm::vec3& axis
     s.halfHeight = st.h;
     secs.push_back(s);
   }
-  const int sides = 12;
+  const int sides = kSkullSides;
   Loft l = loft(secs, sides);
   // Orbits: hollow the upper sides at the back of the face.
   for (int k2 : {1, sides / 2 - 1}) {
@@ -562,11 +619,7 @@ Bone mandible(const std::string& name, const glm::vec3& rear, const glm::vec3& a
     const auto base = static_cast<std::uint32_t>(m.positions.size());
     for (std::uint32_t v : l.rings.front()) baseVerts.push_back(v + base);
     for (std::uint32_t v : l.rings.back()) tipVerts.push_back(v + base);
-    TriMesh part = std::move(l.mesh);
-    if (sg < 0) {
-      // The right ramus is built on the other side; the loft winding follows its own frame.
-    }
-    appendMesh(m, part);
+    appendMesh(m, l.mesh);
   }
   bone.joints.push_back({"base", baseVerts});
   bone.joints.push_back({"tip", tipVerts});

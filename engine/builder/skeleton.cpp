@@ -13,6 +13,35 @@ namespace {
 
 constexpr float kDeg = 3.14159265358979f / 180.0f;
 
+// A bone end stays back from a joint by this share of its radius, and more where the joint bends
+// (the bisecting plane cuts the bones' ends at a slant); the bend counts as at most about 140
+// degrees, so a folded joint does not push its bones' ends away without bound.
+constexpr float kJointGapOfRadius = 0.35f, kLeastHalfBendCos = 0.35f;
+// The lowest toe tip rests on a pad of skin this share of the autopod's girth thick.
+constexpr float kFootPadOfGirth = 0.12f;
+// A quadruped's trunk slopes at most this share of its length between hips and shoulders
+// (steeper would stand it on its hind legs).
+constexpr float kMostTrunkSlope = 0.9f;
+// The neck's cut sits up the neck from the C/T point by this share of its length, or this share
+// of the shoulder's girth if less; ahead of a scapula's top within this many neck radii of the
+// neck's axis, by half the girdle's diameter and this share of the neck's girth; at most this
+// share of the neck's length.
+constexpr float kNeckCutOfNeck = 0.12f, kNeckCutOfShoulder = 0.35f, kScapulaNearNeck = 1.6f;
+constexpr float kNeckCutPastScapula = 0.02f, kMostNeckCut = 0.4f;
+// The skull's condyles sit this share of one cervical's length ahead of the atlas.
+constexpr float kCondylesAheadOfAtlas = 0.1f;
+// The head's cut turns from the skull's axis towards the neck's by this share of how far under
+// the cranium the neck enters (a human's faces along the neck, level under the head).
+constexpr float kHeadCutTurn = 0.8f;
+// The tail's cut sits this far along its first vertebra (share of its length, capped at this
+// share of a centrum); without a tail part the closing ring lies this many centra past the
+// coccyx.
+constexpr float kTailCutAlongCaudal = 0.03f, kMostTailCutOfCentrum = 0.2f, kRingPastCoccyx = 0.3f;
+// The trunk's skin reaches this share of the shoulder's girth ahead of the C/T point, and this
+// share of the thigh's girth behind the sacrum or the pubis (which sits this share of the
+// pelvis' rise below the hip).
+constexpr float kTrunkAheadOfShoulder = 0.25f, kTrunkBehindHip = 0.3f, kPubisBelowHip = 0.45f;
+
 glm::vec3 unit(const glm::vec3& v) { return glm::normalize(v); }
 
 // Rotates v about the vertical by `deg` (positive turns +Z towards +X, i.e. laterally on the left).
@@ -29,8 +58,8 @@ std::string twoDigits(const char* base, int i) {
 // sides of the cut through the joint (the bisecting plane of the two segments).
 float jointGap(float endRadius, const glm::vec3& a, const glm::vec3& b) {
   const float cosTheta = std::clamp(glm::dot(a, b), -1.0f, 1.0f);
-  const float halfCos = std::max(std::sqrt((1 + cosTheta) / 2), 0.35f);
-  return endRadius * (0.35f + (1 / halfCos - 1));
+  const float halfCos = std::max(std::sqrt((1 + cosTheta) / 2), kLeastHalfBendCos);
+  return endRadius * (kJointGapOfRadius + (1 / halfCos - 1));
 }
 
 // The reference digit: the one reaching furthest (it touches the ground).
@@ -78,7 +107,7 @@ glm::vec3 layoutTrunk(const Specimen& s, Layout& L) {
   const float trunkLen = sp.thoracicLength + sp.lumbarLength;
   // Ground: the lowest toe tip (or knuckle) rests on a pad of skin.
   auto lowest = [](const LimbLayout& l) { return std::min({l.tip.y, l.joint[3].y, l.joint[2].y}); };
-  const float hindPad = s.hind.girth.midAutopod * 0.12f;
+  const float hindPad = s.hind.girth.midAutopod * kFootPadOfGirth;
   const float hipHeight = -lowest(L.hind) + hindPad;
   glm::vec3 hip(s.hind.lateral, hipHeight, 0);
   L.lumbosacral = glm::vec3(0, hipHeight + sp.pelvisRise, 0);
@@ -89,10 +118,10 @@ glm::vec3 layoutTrunk(const Specimen& s, Layout& L) {
   constexpr float kHipAlongSacrum = 0.5f;
   const float sacrumAhead = sp.lumbar == 0 ? kHipAlongSacrum * sp.sacrumLength : 0.0f;
   if (s.plan == BodyPlan::Quadruped) {
-    const float forePad = s.fore.girth.midAutopod * 0.12f;
+    const float forePad = s.fore.girth.midAutopod * kFootPadOfGirth;
     const float shoulderHeight = -lowest(L.fore) + forePad;
     const float ctHeight = shoulderHeight + sp.shoulderDrop;
-    const float dy = std::clamp(ctHeight - L.lumbosacral.y, -0.9f * trunkLen, 0.9f * trunkLen);
+    const float dy = std::clamp(ctHeight - L.lumbosacral.y, -kMostTrunkSlope * trunkLen, kMostTrunkSlope * trunkLen);
     const float dz = std::sqrt(trunkLen * trunkLen - dy * dy);
     L.cervicothoracic = L.lumbosacral + glm::vec3(0, dy, dz);
   } else {
@@ -120,14 +149,14 @@ void layoutNeck(const Specimen& s, Layout& L) {
   L.atlas = L.cervicothoracic + L.neckDir * sp.neckLength;
   // The neck leaves the chest a little up from the C/T point, and always ahead of the scapulae's
   // tops where they lie within reach of the neck's ring.
-  float neckCut = std::min(sp.neckLength * 0.12f, s.fore.girth.proximal * 0.35f);
+  float neckCut = std::min(sp.neckLength * kNeckCutOfNeck, s.fore.girth.proximal * kNeckCutOfShoulder);
   {
     const glm::vec3 q = L.fore.girdleTop - L.cervicothoracic;
     const glm::vec3 radial = q - L.neckDir * glm::dot(q, L.neckDir);
-    if (glm::length(radial) < 1.6f * 0.5f * s.neckTail.neckBase)
-      neckCut = std::max(neckCut, glm::dot(q, L.neckDir) + 0.5f * s.fore.girdle.diameter + 0.02f * s.neckTail.neckBase);
+    if (glm::length(radial) < kScapulaNearNeck * 0.5f * s.neckTail.neckBase)
+      neckCut = std::max(neckCut, glm::dot(q, L.neckDir) + 0.5f * s.fore.girdle.diameter + kNeckCutPastScapula * s.neckTail.neckBase);
   }
-  neckCut = std::min(neckCut, 0.4f * sp.neckLength);
+  neckCut = std::min(neckCut, kMostNeckCut * sp.neckLength);
   L.neckCut = L.cervicothoracic + L.neckDir * neckCut;
 }
 
@@ -141,12 +170,12 @@ void layoutHead(const Specimen& s, Layout& L) {
   // skull joint is spaced like the joints of the neck; the head's cut falls in that gap (at
   // L.atlas, the atlas' front end).
   const float cervicalLength = glm::length(L.atlas - L.neckCut) / static_cast<float>(std::max(sp.cervical, 1));
-  L.skullBase = L.atlas + L.neckDir * (0.1f * cervicalLength);
+  L.skullBase = L.atlas + L.neckDir * (kCondylesAheadOfAtlas * cervicalLength);
   // The head's cut faces between the neck and the skull; where the neck enters from below the
   // cranium (condyles far along the skull: a human) it faces along the neck, level under the head.
   const float under = std::clamp(s.head.baseAt / kHeadOnTopBaseAt, 0.0f, 1.0f);
   L.headOnTop = under > 0.5f;
-  L.headCutDir = unit(L.neckDir + L.skullAxis * (1 - 0.8f * under));
+  L.headCutDir = unit(L.neckDir + L.skullAxis * (1 - kHeadCutTurn * under));
   L.skullRear = L.skullBase - L.skullAxis * (s.head.baseAt * s.head.length) +
                 L.skullUp * (s.head.baseDrop * s.head.craniumHeight);
 }
@@ -173,12 +202,12 @@ void layoutTail(const Specimen& s, Layout& L) {
   L.tailCutDir = unit(L.tail[1] - L.tail[0]);
   if (s.hasTailPart) {
     const float seg = glm::length(L.tail[1] - L.tail[0]);
-    L.tailCut = L.tail[0] + L.tailCutDir * std::min(0.03f * seg, 0.2f * sp.centrum);
+    L.tailCut = L.tail[0] + L.tailCutDir * std::min(kTailCutAlongCaudal * seg, kMostTailCutOfCentrum * sp.centrum);
   } else {
     // The ring keeps the tail root's direction and moves out beyond the coccyx's tip.
     float beyond = 0;
     for (const glm::vec3& p : L.tail) beyond = std::max(beyond, glm::dot(p - L.tail[0], L.tailCutDir));
-    L.tailCut = L.tail[0] + L.tailCutDir * (beyond + 0.3f * sp.centrum);
+    L.tailCut = L.tail[0] + L.tailCutDir * (beyond + kRingPastCoccyx * sp.centrum);
   }
 }
 
@@ -186,10 +215,10 @@ void layoutTail(const Specimen& s, Layout& L) {
 // the pubis.
 void layoutTrunkEnds(const Specimen& s, const glm::vec3& hip, Layout& L) {
   const SpineSpec& sp = s.spine;
-  L.trunkFront = L.cervicothoracic + L.cranial * (0.25f * s.fore.girth.proximal);
-  const glm::vec3 pubis = hip - L.dorsal * (0.45f * sp.pelvisRise);
+  L.trunkFront = L.cervicothoracic + L.cranial * (kTrunkAheadOfShoulder * s.fore.girth.proximal);
+  const glm::vec3 pubis = hip - L.dorsal * (kPubisBelowHip * sp.pelvisRise);
   const float behind = glm::dot(L.sacrumEnd - pubis, L.cranial);
-  L.trunkRear = L.sacrumEnd - L.cranial * std::max(0.3f * s.hind.girth.proximal, behind + 0.3f * s.hind.girth.proximal);
+  L.trunkRear = L.sacrumEnd - L.cranial * std::max(kTrunkBehindHip * s.hind.girth.proximal, behind + kTrunkBehindHip * s.hind.girth.proximal);
 }
 
 Layout layoutSkeleton(const Specimen& s) {

@@ -44,6 +44,81 @@ std::optional<LimbJointNames> limbJointNames(const Bone& bone, ChainDirection ch
   return n;
 }
 
+namespace {
+
+// An end is scaled to its in bone's joint by at most this factor either way: a locator further
+// off than that is a bad target, not a size to take.
+constexpr float kMinEndScale = 0.2f, kMaxEndScale = 5.0f;
+
+// Which of a bone's vertices its rigid binding gives to its end joint and to its shaft.
+struct LimbParts {
+  const Bone& asset;
+  int endJoint, shaftJoint;
+  bool isEnd(size_t v) const { return v < asset.binding.size() && asset.binding[v] == endJoint; }
+  bool isShaft(size_t v) const {
+    return shaftJoint >= 0 && v < asset.binding.size() && asset.binding[v] == shaftJoint;
+  }
+};
+
+// Step 2: the shaft stretched along the (aimed) axis from L0 to L1, its base end staying; the
+// shaft's vertices are returned for the allometry.
+std::vector<bool> stretchShaft(std::vector<glm::vec3>& pos, const LimbParts& parts, const glm::vec3& base,
+                               const glm::vec3& axis1, float L0, float L1) {
+  float sMin = 1e30f, sMax = -1e30f;
+  for (size_t v = 0; v < pos.size(); ++v)
+    if (parts.isShaft(v)) {
+      float t = glm::dot(pos[v] - base, axis1);
+      sMin = std::min(sMin, t);
+      sMax = std::max(sMax, t);
+    }
+  // A shaft of one ring (heights equal but for float noise) has no length to stretch: dividing
+  // by its noise scattered the ring along the bone. It keeps its fraction of the bone's length.
+  const float dL = L1 - L0;
+  const bool flatShaft = !(sMax - sMin > kFlatShaftFraction * L0);
+  float k = 1;
+  if (!flatShaft) k = std::max(kMinShaftScale, (sMax - sMin + dL) / (sMax - sMin));
+  std::vector<bool> shaftSel(pos.size(), false);
+  for (size_t v = 0; v < pos.size(); ++v) {
+    if (parts.isShaft(v)) {
+      float t = glm::dot(pos[v] - base, axis1);
+      pos[v] += axis1 * (flatShaft ? t * (L1 / L0 - 1) : (t - sMin) * (k - 1));
+      shaftSel[v] = true;
+    }
+  }
+  return shaftSel;
+}
+
+// Step 4: the end scaled to the in bone's joint (its first alignment joint's distance from the
+// connection), aimed at the first alignment locator and rolled to face the second.
+void fitEnd(BoneState& bone, const LimbJointNames& names, const LimbParts& parts, const LimbStretchInput& in,
+            const glm::vec3& axis1, float endSpan0) {
+  std::vector<glm::vec3>& pos = bone.mesh.positions;
+  auto aboutEnd = [&](const glm::vec3& e, auto&& f) {
+    for (size_t v = 0; v < pos.size(); ++v)
+      if (parts.isEnd(v)) pos[v] = e + f(pos[v] - e);
+  };
+  glm::vec3 e = jointOf(bone, names.end);
+  float targetSpan = glm::length(*in.align1 - in.connect);
+  float s = endSpan0 > 1e-7f ? targetSpan / endSpan0 : 1.0f;
+  s = std::clamp(s, kMinEndScale, kMaxEndScale);
+  aboutEnd(e, [&](const glm::vec3& d) { return d * s; });
+  // Aim the first alignment joint at its locator.
+  glm::vec3 a1 = jointOf(bone, names.endAlign1) - e;
+  glm::vec3 t1 = *in.align1 - in.connect;
+  if (!(glm::length(a1) > 1e-7f && glm::length(t1) > 1e-7f)) return;
+  glm::quat qa = rotationBetween(glm::normalize(a1), glm::normalize(t1), axis1);
+  aboutEnd(e, [&](const glm::vec3& d) { return qa * d; });
+  // Roll about that axis so the second alignment joint faces its locator.
+  if (!in.align2) return;
+  glm::vec3 a2 = jointOf(bone, names.endAlign2) - e;
+  glm::vec3 t2 = *in.align2 - in.connect;
+  float ang = signedAngle(a2, t2, t1);
+  glm::quat qr = glm::angleAxis(ang, glm::normalize(t1));
+  aboutEnd(e, [&](const glm::vec3& d) { return qr * d; });
+}
+
+}  // namespace
+
 LimbStretchResult stretchLimbBone(BoneState& bone, const LimbStretchInput& in) {
   LimbStretchResult r;
   r.change.bone = bone.name;
@@ -58,12 +133,9 @@ LimbStretchResult stretchLimbBone(BoneState& bone, const LimbStretchInput& in) {
     return r;
   }
   const Bone& a = *bone.asset;
-  const int endJoint = jointIndex(a, names->end);
+  const LimbParts parts{a, jointIndex(a, names->end), jointIndex(a, names->shaft)};
   const bool hasAlign = a.findJoint(names->endAlign1) && a.findJoint(names->endAlign2);
   std::vector<glm::vec3>& pos = bone.mesh.positions;
-  auto isEnd = [&](size_t v) { return v < a.binding.size() && a.binding[v] == endJoint; };
-  const int shaftJoint = jointIndex(a, names->shaft);
-  auto isShaft = [&](size_t v) { return shaftJoint >= 0 && v < a.binding.size() && a.binding[v] == shaftJoint; };
 
   // Type 2: rigid move so the end already sits on the connection point.
   if (in.rigidMoveFirst) {
@@ -89,62 +161,17 @@ LimbStretchResult stretchLimbBone(BoneState& bone, const LimbStretchInput& in) {
   for (glm::vec3& p : pos) p = base + q * (p - base);
 
   // 2. Stretch the shaft along the axis; the end rides along; the base end stays.
-  float sMin = 1e30f, sMax = -1e30f;
+  const std::vector<bool> shaftSel = stretchShaft(pos, parts, base, axis1, L0, L1);
+  glm::vec3 endShift = in.connect - jointOf(bone, names->end);
   for (size_t v = 0; v < pos.size(); ++v)
-    if (isShaft(v)) {
-      float t = glm::dot(pos[v] - base, axis1);
-      sMin = std::min(sMin, t);
-      sMax = std::max(sMax, t);
-    }
-  // A shaft of one ring (heights equal but for float noise) has no length to stretch: dividing
-  // by its noise scattered the ring along the bone. It keeps its fraction of the bone's length.
-  const float dL = L1 - L0;
-  const bool flatShaft = !(sMax - sMin > kFlatShaftFraction * L0);
-  float k = 1;
-  if (!flatShaft) k = std::max(kMinShaftScale, (sMax - sMin + dL) / (sMax - sMin));
-  std::vector<bool> shaftSel(pos.size(), false);
-  for (size_t v = 0; v < pos.size(); ++v) {
-    if (isShaft(v)) {
-      float t = glm::dot(pos[v] - base, axis1);
-      pos[v] += axis1 * (flatShaft ? t * (L1 / L0 - 1) : (t - sMin) * (k - 1));
-      shaftSel[v] = true;
-    }
-  }
-  glm::vec3 endNow = jointOf(bone, names->end);
-  glm::vec3 endShift = in.connect - endNow;
-  for (size_t v = 0; v < pos.size(); ++v)
-    if (isEnd(v)) pos[v] += endShift;
+    if (parts.isEnd(v)) pos[v] += endShift;
 
   // 3. Allometry on the shaft (the joint ends keep the size the in bone dictates).
   const float ratio = L1 / L0;
   AllometryStats al = applyAllometry(bone.mesh, base, axis1, shaftSel, ratio, in.allometry);
 
   // 4. Scale and orient the end to the in bone's joint.
-  if (hasAlign && in.align1) {
-    glm::vec3 e = jointOf(bone, names->end);
-    float targetSpan = glm::length(*in.align1 - in.connect);
-    float s = endSpan0 > 1e-7f ? targetSpan / endSpan0 : 1.0f;
-    s = std::clamp(s, 0.2f, 5.0f);
-    for (size_t v = 0; v < pos.size(); ++v)
-      if (isEnd(v)) pos[v] = e + (pos[v] - e) * s;
-    // Aim the first alignment joint at its locator.
-    glm::vec3 a1 = jointOf(bone, names->endAlign1) - e;
-    glm::vec3 t1 = *in.align1 - in.connect;
-    if (glm::length(a1) > 1e-7f && glm::length(t1) > 1e-7f) {
-      glm::quat qa = rotationBetween(glm::normalize(a1), glm::normalize(t1), axis1);
-      for (size_t v = 0; v < pos.size(); ++v)
-        if (isEnd(v)) pos[v] = e + qa * (pos[v] - e);
-      // Roll about that axis so the second alignment joint faces its locator.
-      if (in.align2) {
-        glm::vec3 a2 = jointOf(bone, names->endAlign2) - e;
-        glm::vec3 t2 = *in.align2 - in.connect;
-        float ang = signedAngle(a2, t2, t1);
-        glm::quat qr = glm::angleAxis(ang, glm::normalize(t1));
-        for (size_t v = 0; v < pos.size(); ++v)
-          if (isEnd(v)) pos[v] = e + qr * (pos[v] - e);
-      }
-    }
-  }
+  if (hasAlign && in.align1) fitEnd(bone, *names, parts, in, axis1, endSpan0);
   ++bone.mesh.version;
   r.ok = true;
   r.change.lengthRatio = ratio;
