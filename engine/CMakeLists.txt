@@ -87,6 +87,7 @@ add_library(bm_builder STATIC
   builder/skin_enclose.cpp
   builder/skin_features.cpp
   builder/skin_head.cpp
+  builder/skin_limb_form.cpp
   builder/skin_membrane.cpp
 )
 target_link_libraries(bm_builder PUBLIC bm_engine)

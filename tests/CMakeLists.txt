@@ -406,6 +406,7 @@ catch_discover_tests(test_kill_writes PROPERTIES LABELS cli RUN_SERIAL TRUE)
 # builder: the built-in animals from assets/animals/*/specimen.json (needs io to read them).
 add_executable(test_builder
   engine/builder/test_build_animal.cpp
+  engine/builder/test_limb_form.cpp
   io/test_specimen_io.cpp
 )
 target_include_directories(test_builder PRIVATE ${PROJECT_SOURCE_DIR})

@@ -19,6 +19,7 @@ namespace {
 using skin_detail::Builder;
 using skin_detail::Cut;
 using skin_detail::FitRing;
+using skin_detail::SegmentForm;
 using skin_detail::Station;
 
 glm::vec3 mirrorPoint(const glm::vec3& p) { return {-p.x, p.y, p.z}; }
@@ -269,7 +270,24 @@ AutopodFrames autopodFrames(const LimbSpec& l, const LimbLayout& ly, const RingF
 }
 
 // A hoof: the pastern slopes down from the fetlock to the coronet, below which the hoof widens
-// like a truncated cone to a flat sole on the ground, the toe ahead of the heel.
+// like a truncated cone to a flat sole on the ground, the toe ahead of the heel. Its rings, as
+// shares of the autopod's width across the digits and of its girth (front to back):
+struct HoofRing {
+  float across, frontBack;
+};
+// the cannon slim across, deeper with the flexor tendons behind the bone, so the knee above it
+// and the fetlock below read as knobs (a cannon as wide as the fetlock read as a pole);
+constexpr HoofRing kCannon{0.7f, 0.85f};
+// the fetlock a knob, wider and deeper than the cannon and the pastern, swelling behind (the
+// sesamoids and the ergot) by this share of its depth;
+constexpr HoofRing kFetlock{1.05f, 1.1f};
+constexpr float kFetlockBehind = 0.12f;
+// the pastern narrower than both the fetlock and the coronet band;
+constexpr HoofRing kPastern{0.75f, 0.78f};
+// the coronet band, where the hoof wall starts, and the wall's foot at the sole.
+constexpr HoofRing kCoronet{1.1f, 1.1f};
+constexpr HoofRing kSole{1.4f, 1.55f};
+
 std::vector<Station> hoofStations(const LimbSpec& l, const LimbLayout& ly, const AutopodFrames& a, const LimbSections& x) {
   const glm::vec3* d = ly.dir;
   const LimbGirth& g = l.girth;
@@ -285,17 +303,16 @@ std::vector<Station> hoofStations(const LimbSpec& l, const LimbLayout& ly, const
   const RingFrame fCoronet = carried(coronet, glm::normalize(d[3] + down * 1.5f), fPastern.up);
   const glm::vec3 soleC(a.tip.x, soleY, coronet.z + (a.tip.z - coronet.z) * 0.45f);
   const RingFrame fSole = carried(soleC, down, fCoronet.up);
-  auto round = [&](float width, float height) {
-    CrossSection c = x.flat(width, height, 0);
-    c.exponent = 2.0f;
+  auto ring = [&](const HoofRing& h, float exponent) {
+    CrossSection c = x.flat(w * h.across, g.midAutopod * h.frontBack, 0);
+    c.exponent = exponent;
     return c;
   };
-  return {{a.f2, x.section(g.distal, 1.0f)},
-          {a.fMidM, x.flat(w * 0.85f, g.midAutopod * 0.85f, 1.0f)},
-          {a.f3, x.flat(w * 1.0f, g.midAutopod * 0.95f, 0.9f)},
-          {fPastern, round(w * 0.9f, g.midAutopod * 0.9f)},
-          {fCoronet, round(w * 1.2f, g.midAutopod * 1.2f)},
-          {fSole, round(w * 1.6f, g.midAutopod * 1.75f)}};
+  CrossSection fetlock = ring(kFetlock, 2.4f);
+  // The frame's up faces forwards down a hanging leg: the swelling behind is a negative offset.
+  fetlock.offset = -kFetlockBehind * fetlock.halfHeight * std::max(0.0f, glm::dot(ringBasis(a.f3).up, glm::vec3(0, 0, 1)));
+  return {{a.f2, x.section(g.distal, 1.0f)}, {a.fMidM, ring(kCannon, 2.4f)}, {a.f3, fetlock},
+          {fPastern, ring(kPastern, 2.0f)},  {fCoronet, ring(kCoronet, 2.0f)}, {fSole, ring(kSole, 2.0f)}};
 }
 
 // The metapodials end in a pad at the toes' bases; the toes themselves are lifted out of the pad
@@ -431,6 +448,18 @@ void pawHoldsDigits(std::vector<Station>& st, const LimbSpec& l, const std::vect
     st[i].section.halfWidth = std::max(st[i].section.halfWidth, across * kPawOverDigits + kPawSkin);
     st[i].section.halfHeight = std::max(st[i].section.halfHeight, upDown * kPawOverDigits + kPawSkin);
   }
+}
+
+// A solid hoof's sole ring lies this far (metres) under its lowest bone vertex (the coffin bone's
+// sole), so the sole's cap closes flat under it: a sole ring above the bone's bottom left the
+// fitting to push the cap out into a dome, and the hoof read as a blob on a point.
+constexpr float kSoleUnderBone = 0.002f;
+
+void soleUnderBones(std::vector<Station>& st, const std::vector<Bone>& autopodBones) {
+  float lowest = st.back().frame.centre.y;
+  for (const Bone& b : autopodBones)
+    for (const glm::vec3& v : b.mesh.positions) lowest = std::min(lowest, v.y - kSoleUnderBone);
+  st.back().frame.centre.y = lowest;
 }
 
 // A limb joint's skin ring is a border, which the fitting may not widen: a ring narrower than the
@@ -579,6 +608,8 @@ SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
   p.hind = limbRings(s, withJointGirths(s, s.hind, L.hind, false, bones), L.hind, false, L);
   if (hasClawLumps(s, s.fore, true)) pawHoldsDigits(p.fore.autopod, s.fore, bones[static_cast<int>(Slot::LtManus)]);
   if (hasClawLumps(s, s.hind, false)) pawHoldsDigits(p.hind.autopod, s.hind, bones[static_cast<int>(Slot::LtPes)]);
+  if (s.fore.tip == Tip::Hoof && !skin_detail::isCloven(s.fore)) soleUnderBones(p.fore.autopod, bones[static_cast<int>(Slot::LtManus)]);
+  if (s.hind.tip == Tip::Hoof && !skin_detail::isCloven(s.hind)) soleUnderBones(p.hind.autopod, bones[static_cast<int>(Slot::LtPes)]);
   // Spine-line points: the chest-abdomen cut at the thoracolumbar junction.
   p.tl = L.thoracolumbar;
   p.border = trunkStation(s, L, p.tl);
@@ -976,6 +1007,27 @@ void tailSkin(SkinPlan& p) {
 // body's size (2:1 along the chord, as flight feathers and a membrane's fingers run).
 constexpr float kWingRingSpacingOfEdge = 0.5f;
 
+// The limbs' muscles (skin_limb_form.cpp; belly, at, half width; slim, at, half width; bias
+// behind): a forearm's flexors and extensors swell below the elbow and run into tendons above
+// the wrist; a calf's (a gaskin's, a drumstick's) belly lies high and behind the shin, over the
+// tendons above the ankle; an upper arm's or a thigh's belly lies mid-shaft and narrows above the
+// elbow or knee. Each joint then reads between two masses rather than along a blended tube.
+constexpr SegmentForm kForearmForm{0.14f, 0.3f, 0.3f, 0.12f, 0.8f, 0.2f, 0.0f};
+constexpr SegmentForm kShankForm{0.16f, 0.28f, 0.28f, 0.14f, 0.8f, 0.2f, 0.8f};
+constexpr SegmentForm kUpperForm{0.06f, 0.45f, 0.35f, 0.08f, 0.88f, 0.12f, 0.0f};
+// The animal faces +Z: a calf's belly lies towards -Z.
+constexpr glm::vec3 kBehind{0, 0, -1};
+
+void shapeMuscles(SkinPlan& p, Slot sl, const Tube& t) {
+  const Region r = slotRegion(sl);
+  const bool fore = r == Region::UpperArm || r == Region::Forearm;
+  const LimbLayout& ly = fore ? p.L.fore : p.L.hind;
+  if (r == Region::UpperArm || r == Region::Thigh)
+    skin_detail::shapeSegment(p.at(sl).mesh, t, ly.joint[0], ly.joint[1], kUpperForm, kBehind);
+  else if (r == Region::Forearm || r == Region::LowerLeg)
+    skin_detail::shapeSegment(p.at(sl).mesh, t, ly.joint[1], ly.joint[2], fore ? kForearmForm : kShankForm, kBehind);
+}
+
 // One limb part's tube between its proximal and distal borders (or capped, for an autopod, whose
 // last two spans, the toes' pad or a hoof, keep their rings: toes and claws are lifted out of
 // them).
@@ -992,6 +1044,7 @@ std::pair<Tube, Cap> limbSkin(SkinPlan& p, Slot sl, const std::vector<Station>& 
   const std::vector<Station> st = refined(given, limbRingSize(), spacing, spans);
   Tube t = tube(b, st, limbRingSize());
   addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
+  if (!wing) shapeMuscles(p, sl, t);
   Cap cap;
   if (dist != sl) addCut(b, dist, t.rings.back(), st.back().frame, 1, st.back().section.halfWidth);
   else cap = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * capScale});

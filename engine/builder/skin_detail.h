@@ -64,6 +64,23 @@ void liftToes(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, cons
 // raised one (a dewclaw); the lumps' vertices go into b.shaped.
 void clawLumps(Builder& b, const Tube& t, const Cap& cap, const LimbSpec& l, const std::vector<Bone>& autopodBones);
 
+// ----- the limbs' form (skin_limb_form.cpp) -------------------------------------------------
+
+// A limb segment's muscle profile along u (0 at its proximal joint, 1 at its distal one): the
+// rings swell by `belly` of their radius about `bellyAt` (a raised cosine `bellyHalfWidth` wide
+// either side), most on the side behind the bone (`behindBias`: 0 all round, 1 twice behind and
+// none in front), and narrow by `slim` about `slimAt` over the tendons.
+struct SegmentForm {
+  float belly = 0, bellyAt = 0.3f, bellyHalfWidth = 0.3f;
+  float slim = 0, slimAt = 0.8f, slimHalfWidth = 0.2f;
+  float behindBias = 0;
+};
+// Reshapes the rings of the segment's tube `t` between its two borders (which stay as they are)
+// by the profile, u measured along the joints `a` to `b`; `back` is the direction the belly's
+// bias points (projected across the segment).
+void shapeSegment(QuadMesh& m, const Tube& t, const glm::vec3& a, const glm::vec3& b, const SegmentForm& f,
+                  const glm::vec3& back);
+
 // ----- the features of the chimeras' animals (skin_features.cpp) -----------------------------
 
 // A mane (HeadSpec::mane) on a neck or head ring: the section thickened by `mane` metres times
