@@ -1010,11 +1010,12 @@ constexpr float kWingRingSpacingOfEdge = 0.5f;
 // The limbs' muscles (skin_limb_form.cpp; belly, at, half width; slim, at, half width; bias
 // behind): a forearm's flexors and extensors swell below the elbow and run into tendons above
 // the wrist; a calf's (a gaskin's, a drumstick's) belly lies high and behind the shin, over the
-// tendons above the ankle; an upper arm's or a thigh's belly lies mid-shaft and narrows above the
-// elbow or knee. Each joint then reads between two masses rather than along a blended tube.
+// tendons above the ankle; an upper arm or a thigh narrows above the elbow or knee, but swells no
+// belly: next to the trunk it would cover the trunk's bones a second time (a T. rex's last ribs
+// inside its thigh). Each joint then reads between two masses rather than along a blended tube.
 constexpr SegmentForm kForearmForm{0.14f, 0.3f, 0.3f, 0.12f, 0.8f, 0.2f, 0.0f};
 constexpr SegmentForm kShankForm{0.16f, 0.28f, 0.28f, 0.14f, 0.8f, 0.2f, 0.8f};
-constexpr SegmentForm kUpperForm{0.06f, 0.45f, 0.35f, 0.08f, 0.88f, 0.12f, 0.0f};
+constexpr SegmentForm kUpperForm{0.0f, 0.45f, 0.35f, 0.08f, 0.88f, 0.12f, 0.0f};
 // The animal faces +Z: a calf's belly lies towards -Z.
 constexpr glm::vec3 kBehind{0, 0, -1};
 
