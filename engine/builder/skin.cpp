@@ -222,6 +222,10 @@ struct LimbRings {
   std::vector<Station> upper, lower, autopod;  // each starts and ends at a joint ring
 };
 
+// A bird's wing is this thick over its bones, of the limb's girth there (the arm under the
+// coverts; behind it the wing thins to its trailing edge, taperWing): thicker than the 0.8 it had
+// as a uniform plank, short of the whole girth, which spread the quads' sizes further.
+constexpr float kWingOverBone = 0.9f;
 // A limb's cross-sections: round, a bird's wing widened by its chord behind the bones, an
 // autopod flattened across its digits.
 struct LimbSections {
@@ -232,7 +236,7 @@ struct LimbSections {
     if (wing && chordFrac > 0) {
       c.halfHeight = std::max(l.chord * chordFrac / 2, c.halfWidth);
       c.offset = -(c.halfHeight - c.halfWidth) * 0.5f;
-      c.halfWidth *= 0.8f;
+      c.halfWidth *= kWingOverBone;
     }
     return c;
   }
@@ -992,20 +996,27 @@ void tailSkin(SkinPlan& p) {
     if (i == rings) c += dir * (s.neckTail.tailTip * 0.5f + s.neckTail.tailFan * 0.6f);
     prev = carried(c, dir, prev.up);
     CrossSection x = circle(lerp(s.neckTail.tailBase, s.neckTail.tailTip, u));
-    if (s.neckTail.tailFan > 0) x.halfWidth = std::max(x.halfWidth, s.neckTail.tailFan * 0.5f * u);
+    if (s.neckTail.tailFan > 0) x = skin_detail::tailFanSection(s.neckTail, u);
     st.push_back({prev, x});
   }
   if (s.neckTail.tailTuft > 0) st = skin_detail::withTailTuft(st, s.neckTail.tailTuft, st.back().frame.tangent);
   st = refined(st, tailRingSize(), p.spacing);
   Tube t = tube(b, st, tailRingSize());
   addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
-  addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
+  const Cap end = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
+  if (s.neckTail.tailFan > 0) skin_detail::rectrixTips(b.mesh, end, st.back(), s.neckTail.tailFan);
 }
 
 // A wing (a bird's, or a bat's membrane) is a flat section as wide as its chord round 16 ring
 // vertices, its edges much longer than a limb's: rings half as far apart keep its quads near the
 // body's size (2:1 along the chord, as flight feathers and a membrane's fingers run).
 constexpr float kWingRingSpacingOfEdge = 0.5f;
+// A bird wing's trailing edge in feather lobes (width of the chord, notch depth of the chord
+// behind the bone): the primaries' tips (the hand) narrow and standing apart, an eagle's slotted
+// "fingers"; the secondaries' (the forearm) broad, only scalloping the edge.
+// (Narrower lobes, or more rings to place them, made the wing's quads longer than 2.6:1 or
+// spread their sizes further, issue 12's numbers.)
+constexpr skin_detail::FeatherLobes kPrimaries{0.4f, 0.22f}, kSecondaries{0.35f, 0.1f};
 
 // The limbs' muscles (skin_limb_form.cpp; belly, at, half width; slim, at, half width; bias
 // behind): a forearm's flexors and extensors swell below the elbow and run into tendons above
@@ -1042,8 +1053,14 @@ std::pair<Tube, Cap> limbSkin(SkinPlan& p, Slot sl, const std::vector<Station>& 
   // A wing's hand lifts no toes: all its spans are refined.
   const int spans = dist == sl && !wing ? static_cast<int>(given.size()) - 3 : -1;
   const RingSpacing spacing{wing ? kWingRingSpacingOfEdge : kRingSpacingOfEdge, p.spacing.bodyEdge};
-  const std::vector<Station> st = refined(given, limbRingSize(), spacing, spans);
+  const bool bird = fore && p.s.plan == BodyPlan::Bird;
+  const skin_detail::FeatherLobes lobes = !bird || r == Region::UpperArm ? skin_detail::FeatherLobes{}
+                                          : r == Region::Manus ? kPrimaries : kSecondaries;
+  const skin_detail::WingRings w = skin_detail::featherLobes(refined(given, limbRingSize(), spacing, spans), lobes);
+  const std::vector<Station>& st = w.stations;
   Tube t = tube(b, st, limbRingSize());
+  // The shoulder's ring is round (the chest's socket's), the others an aerofoil.
+  if (bird) skin_detail::taperWing(b.mesh, t, w, r == Region::UpperArm ? 1 : 0);
   addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
   if (!wing) shapeMuscles(p, sl, t);
   Cap cap;

@@ -167,6 +167,35 @@ std::vector<Station> membraneHand(const LimbSpec& l, const Station& wrist, const
 // ending in a claw; its vertices go into b.shaped.
 void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vector<Bone>& manusBones);
 
+// ----- a bird's wing and tail (skin_wing.cpp) -------------------------------------------------
+
+// A wing part's stations, and how far each ring's chord behind the bone is drawn in (1: not).
+struct WingRings {
+  std::vector<Station> stations;
+  std::vector<float> lobe;
+};
+// Feather lobes along a wing part's trailing edge: each about `width` of the part's mean chord
+// wide, the notch between two `depth` of the chord behind the bone deep (0: none).
+struct FeatherLobes {
+  float width = 0.25f, depth = 0;
+};
+// A wing part's stations (a forearm's or a hand's, refined) resampled evenly along it to a whole
+// number of feather lobes, each an even number of ring spans, the trailing edge notched between
+// them: the lobes' tips on the part's first and last rings, so the borders are unchanged.
+WingRings featherLobes(const std::vector<Station>& st, const FeatherLobes& f);
+// The wing's rings (tube `t` built on w.stations, from ring `firstRing` on) thinned behind the
+// bone from their thickness over it to kTrailingThickness of that at the trailing edge, and drawn
+// in by w.lobe: an aerofoil, round and thick over the arm, thin at the feathers' scalloped edge.
+void taperWing(QuadMesh& mesh, const Tube& t, const WingRings& w, std::size_t firstRing);
+
+// A bird's tail at u along it (0: its base, 1: its end): a flat fan of rectrices, spreading
+// quickly from the base to t.tailFan wide, thick over the coverts at its base and thinning to the
+// feathers' vanes, t.tailTip thick (seen from the side a tapering blade, not a stick).
+CrossSection tailFanSection(const NeckTailSpec& t, float u);
+// The fan's end (its last station `last`, closed by `end`) scalloped into rectrix tips across its
+// width `fan`: the cap's and its ring's vertices drawn back between the tips.
+void rectrixTips(QuadMesh& mesh, const Cap& end, const Station& last, float fan);
+
 // Fits a part's skin around its bones: bones kept on their own side of every cut (any bone moved
 // by over a tenth of its size is named in stats.clampedBones), rings widened where a bone reaches
 // past the skin, then checked (engine/mesh_checks.h). A trunk part's rings are then drawn in

@@ -33,8 +33,8 @@ constexpr float kMembraneOverBone = 0.002f;
 constexpr float kHalfOfRadius = 2.5f;
 constexpr float kEdgeOfRadius = 4.0f;
 // The trailing edge bows in towards the leading edge between two finger tips by this share of
-// the distance between them (the scallops of a bat's wing).
-constexpr float kScallop = 0.12f;
+// the distance between them (the scallops of a bat's wing; 0.12 barely read in the gallery).
+constexpr float kScallop = 0.2f;
 // The hand thins from the wrist's thickness to the membrane's over this share of its length.
 constexpr float kWristTaper = 0.35f;
 constexpr float kWristRoom = 0.0f;  // at the wrist the edges lie twice as far from the fingers
