@@ -385,6 +385,74 @@ TEST_CASE("built-in animals: a bat's hand is a membrane between its fingers", "[
   CHECK(hi.y - lo.y < 0.2f * std::max(hi.x - lo.x, hi.z - lo.z));
 }
 
+// Where the plane x = `at` cuts the triangles' edges.
+std::vector<glm::vec3> sliceAt(const TriMesh& m, float at) {
+  std::vector<glm::vec3> out;
+  for (const auto& t : m.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const glm::vec3 &a = m.positions[t[std::size_t(e)]], &b = m.positions[t[std::size_t((e + 1) % 3)]];
+      if ((a.x - at) * (b.x - at) < 0) out.push_back(a + (b - a) * ((at - a.x) / (b.x - a.x)));
+    }
+  return out;
+}
+
+TEST_CASE("built-in animals: a bird's wing is thick over its arm, thin at a trailing edge of feather lobes",
+          "[builder][animals]") {
+  // The eagle's wing is spread level along +x, its leading edge forwards (+z), its thickness up
+  // (y). Cut across (planes x = const) through the forearm and the hand: the skin in the front
+  // quarter of the chord is thicker than in the rear quarter (an aerofoil, not a plank), and along the hand the trailing edge (a cut's hindmost z) comes forward and goes back
+  // again more than once (notches between primaries), not one straight or bowed line.
+  const builder::Specimen s = load(fs::path(BM_ASSETS_DIR) / "eagle" / "specimen.json");
+  const Animal a = builder::buildAnimal(s);
+  for (Slot slot : {Slot::LtForearm, Slot::LtManus}) {
+    INFO(slotName(slot));
+    const PartAsset* part = a.part(slot);
+    REQUIRE(part);
+    const TriMesh closed = capBorders(part->skin, loopsOf(*part));
+    float x0 = 1e30f, x1 = -1e30f;
+    for (const glm::vec3& p : part->skin.positions) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+    constexpr int kCuts = 40;
+    // The front quarter this much thicker than the rear: a plank's ellipse, centred on the chord,
+    // is as thick in both (1.0); the eagle's aerofoil measures 1.6-2.5.
+    constexpr float kAerofoil = 1.4f;
+    std::vector<float> back;
+    int aerofoil = 0;
+    for (int i = 1; i < kCuts; ++i) {
+      const std::vector<glm::vec3> cut = sliceAt(closed, x0 + (x1 - x0) * float(i) / kCuts);
+      glm::vec3 lead(0, 0, -1e30f), trail(0, 0, 1e30f);
+      for (const glm::vec3& p : cut) {
+        if (p.z > lead.z) lead = p;
+        if (p.z < trail.z) trail = p;
+      }
+      const float front = lead.z, rear = trail.z, chord = front - rear;
+      // Thickness: the extent across the chord line (leading to trailing point, in the cut's
+      // y-z plane), so the wing's tilt does not count.
+      const glm::vec2 along = glm::normalize(glm::vec2(lead.z - trail.z, lead.y - trail.y));
+      float thick[2] = {0, 0};  // the front and rear quarter's
+      for (int k : {0, 1}) {
+        float lo = 1e30f, hi = -1e30f;
+        for (const glm::vec3& p : cut) {
+          if (!(k == 0 ? p.z > front - 0.25f * chord : p.z < rear + 0.25f * chord)) continue;
+          const float across = along.x * (p.y - trail.y) - along.y * (p.z - trail.z);
+          lo = std::min(lo, across), hi = std::max(hi, across);
+        }
+        thick[k] = hi - lo;
+      }
+      back.push_back(rear);
+      aerofoil += thick[0] > kAerofoil * thick[1] ? 1 : 0;
+    }
+    INFO(aerofoil << " of " << back.size() << " cuts an aerofoil");
+    CHECK(aerofoil * 4 >= int(back.size()) * 3);
+    if (slot != Slot::LtManus) continue;
+    // A notch: a cut whose trailing edge lies further forward than both its second neighbours'
+    // by more than 5 mm.
+    int notches = 0;
+    for (std::size_t i = 2; i + 2 < back.size(); ++i)
+      notches += back[i] > back[i - 2] + 0.005f && back[i] > back[i + 2] + 0.005f ? 1 : 0;
+    CHECK(notches >= 2);
+  }
+}
+
 TEST_CASE("built-in animals: a bull's horns grow out sideways and turn forwards", "[builder][animals]") {
   // HeadSpec::hornCurve: each horn leaves the head sideways, past the cranium's side, and its
   // point lies ahead of its root; the head stays its own mirror image.
