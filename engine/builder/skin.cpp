@@ -1060,7 +1060,7 @@ std::pair<Tube, Cap> limbSkin(SkinPlan& p, Slot sl, const std::vector<Station>& 
   const std::vector<Station>& st = w.stations;
   Tube t = tube(b, st, limbRingSize());
   // The shoulder's ring is round (the chest's socket's), the others an aerofoil.
-  if (bird) skin_detail::taperWing(b.mesh, t, w, r == Region::UpperArm ? 1 : 0);
+  if (bird) skin_detail::taperWing(b.mesh, t, w, r == Region::UpperArm ? 1 : 0, dist == sl);
   addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
   if (!wing) shapeMuscles(p, sl, t);
   Cap cap;

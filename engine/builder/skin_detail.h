@@ -186,7 +186,10 @@ WingRings featherLobes(const std::vector<Station>& st, const FeatherLobes& f);
 // The wing's rings (tube `t` built on w.stations, from ring `firstRing` on) thinned behind the
 // bone from their thickness over it to kTrailingThickness of that at the trailing edge, and drawn
 // in by w.lobe: an aerofoil, round and thick over the arm, thin at the feathers' scalloped edge.
-void taperWing(QuadMesh& mesh, const Tube& t, const WingRings& w, std::size_t firstRing);
+// A `capped` part's last ring (the wing's tip) keeps its section's round: the cap's grid has its
+// corners at ring vertices a quarter round apart, and on the taper's straight rear faces each
+// would be a straight angle, a corner quad with three corners in a line.
+void taperWing(QuadMesh& mesh, const Tube& t, const WingRings& w, std::size_t firstRing, bool capped);
 
 // A bird's tail at u along it (0: its base, 1: its end): a flat fan of rectrices, spreading
 // quickly from the base to t.tailFan wide, thick over the coverts at its base and thinning to the

@@ -88,8 +88,9 @@ WingRings featherLobes(const std::vector<Station>& st, const FeatherLobes& f) {
   return out;
 }
 
-void taperWing(QuadMesh& mesh, const Tube& t, const WingRings& w, std::size_t firstRing) {
-  for (std::size_t i = firstRing; i < t.rings.size() && i < w.stations.size(); ++i) {
+void taperWing(QuadMesh& mesh, const Tube& t, const WingRings& w, std::size_t firstRing, bool capped) {
+  const std::size_t end = std::min(t.rings.size(), w.stations.size()) - (capped ? 1 : 0);
+  for (std::size_t i = firstRing; i < end; ++i) {
     const RingBasis basis = ringBasis(w.stations[i].frame);
     const CrossSection& c = w.stations[i].section;
     const float back = c.offset - c.halfHeight;
