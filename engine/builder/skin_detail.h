@@ -191,12 +191,13 @@ WingRings featherLobes(const std::vector<Station>& st, const FeatherLobes& f);
 // would be a straight angle, a corner quad with three corners in a line.
 void taperWing(QuadMesh& mesh, const Tube& t, const WingRings& w, std::size_t firstRing, bool capped);
 
-// A bird's tail at u along it (0: its base, 1: its end): a flat fan of rectrices, spreading
-// quickly from the base to t.tailFan wide, thick over the coverts at its base and thinning to the
+// A bird's tail at u along it (0: its base, 1: its end): a flat fan of rectrices, its sides
+// splaying from the base to t.tailFan wide (a wedge seen from above), thick over the coverts at its base and thinning to the
 // feathers' vanes, t.tailTip thick (seen from the side a tapering blade, not a stick).
 CrossSection tailFanSection(const NeckTailSpec& t, float u);
-// The fan's end (its last station `last`, closed by `end`) scalloped into rectrix tips across its
-// width `fan`: the cap's and its ring's vertices drawn back between the tips.
+// The fan's end (its last station `last`, closed by `end`) rounded and scalloped into rectrix
+// tips across its width `fan`: the cap's and its ring's vertices drawn back towards the corners
+// and between the tips.
 void rectrixTips(QuadMesh& mesh, const Cap& end, const Station& last, float fan);
 
 // Fits a part's skin around its bones: bones kept on their own side of every cut (any bone moved

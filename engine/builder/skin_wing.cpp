@@ -23,6 +23,9 @@ constexpr float kTrailingThickness = 0.2f;
 // the tail's tip diameter, the vanes that thick on to the end (thinner, the end's quads spread
 // the eagle's quad sizes past what it had); a flat, square-edged section.
 constexpr float kTailCoverts = 0.35f, kTailFanExponent = 3.0f;
+// The fan's end bowed out: its middle this share of the fan's width further back than its
+// corners (a spread tail's rounded end).
+constexpr float kFanRound = 0.2f;
 // The fan's end: this many rectrix tips across it, the notches between them this share of the
 // fan's width deep (an eagle's twelve rectrices, grouped as the cage's vertices across allow).
 constexpr int kRectrixLobes = 5;
@@ -117,8 +120,9 @@ void taperWing(QuadMesh& mesh, const Tube& t, const WingRings& w, std::size_t fi
 
 CrossSection tailFanSection(const NeckTailSpec& t, float u) {
   CrossSection c;
-  // Spread: sqrt, so the fan opens near the base and its sides run nearly parallel to the end.
-  c.halfWidth = std::max(0.5f * t.tailFan * std::sqrt(u), 0.5f * t.tailBase);
+  // Spread: in proportion to u, the fan's sides straight from the base to its end (a wedge; with
+  // sqrt they ran nearly parallel, and from above the tail read as a square paddle).
+  c.halfWidth = std::max(0.5f * t.tailFan * u, 0.5f * t.tailBase);
   const float thick = lerpF(t.tailBase, t.tailTip, std::min(u / kTailCoverts, 1.0f));
   c.halfHeight = std::max(0.5f * thick, 1e-4f);
   c.exponent = kTailFanExponent;
@@ -135,7 +139,7 @@ void rectrixTips(QuadMesh& mesh, const Cap& end, const Station& last, float fan)
     // midline (so the fan stays its own mirror image), the outermost at the fan's corners.
     const float phase = 0.5f * (s + 1) * static_cast<float>(kRectrixLobes - 1);
     const float g = std::fabs(std::sin(kHalfTurn * phase));
-    p -= basis.tangent * (kRectrixNotch * fan * g * g);
+    p -= basis.tangent * (kRectrixNotch * fan * g * g + kFanRound * fan * s * s);
   }
 }
 
