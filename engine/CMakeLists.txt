@@ -61,6 +61,7 @@ add_library(bm_engine STATIC
   skin/skin_graph.cpp
   skin/skin_stage.cpp
   skin/smooth.cpp
+  skin/transition_band.cpp
   skin/subdivide.cpp
   skin/limit_surface.cpp
   skin/export_surface.cpp

@@ -48,6 +48,8 @@ Json skinJson(const SkinStageStats& s, const ConnectionResult& made) {
   j["maxFollowDisplacement"] = number(s.maxFollowDisplacement);
   j["ringsAdded"] = s.ringsAdded;
   j["ringsCut"] = s.ringsCut;
+  j["bandRows"] = s.bandRows;
+  j["bandQuads"] = s.bandQuads;
   j["shortenedBy"] = number(s.shortenedBy);
   if (s.volumeMeasured) {
     j["volumeBefore"] = number(s.volumeBefore);

@@ -18,6 +18,7 @@ add_executable(test_engine
   engine/skin/test_cut_rings.cpp
   engine/skin/test_merge.cpp
   engine/skin/test_seam.cpp
+  engine/skin/test_transition_band.cpp
   engine/skin/test_skin_follow.cpp
   engine/skin/test_smooth.cpp
   engine/skin/test_subdivide.cpp

@@ -243,6 +243,7 @@ void printSummary(const fs::path& file, const CreatureState& st, double ms) {
       std::printf("    skin of %s: seam gap %.4g m closed over %zu pairs; %d vertices followed; %d rings added",
                   k.skinPart.c_str(), double(k.seamGapBefore), c.made.seamPairs.size(), k.verticesMoved, k.ringsAdded);
       if (k.ringsCut > 0) std::printf("; %d rings cut", k.ringsCut);
+      if (k.bandRows > 0) std::printf("; transition band of %d row(s), %d quads", k.bandRows, k.bandQuads);
       if (k.volumeMeasured && k.volumeBefore > 0)
         std::printf("; volume %+.1f%%", 100.0 * (k.volumeAfter - k.volumeBefore) / k.volumeBefore);
       std::printf("\n");

@@ -73,6 +73,8 @@ struct SkinStageStats {
   int boneVerticesOutside = 0;    // bone vertices of the moved part outside its connected group's welded skin
   double followMs = 0, extrudeMs = 0, seamMs = 0, smoothMs = 0;
   int ringsCut = 0;               // edge loops removed behind the border for removed vertebrae
+  int bandRows = 0;               // rows of the transition band joining borders of different counts (0: none)
+  int bandQuads = 0;              // quads of that band
   std::vector<std::string> problems;  // a stage that could not run, and why
 };
 

@@ -14,6 +14,7 @@
 #include "engine/skin/seam.h"
 #include "engine/skin/skin_follow.h"
 #include "engine/skin/skin_graph.h"
+#include "engine/skin/transition_band.h"
 
 namespace bm {
 namespace {
@@ -109,6 +110,25 @@ std::shared_ptr<const SkinBinding> placedBinding(const PartState& mover, const P
   return assetBinding(*a);
 }
 
+// Joins the mover's border towards `fixedSlot` to a ring of `count` vertices through a
+// transition band; the border takes the new ring. Returns a message naming both parts and
+// counts when no band joins them (nothing changed).
+std::string joinThroughBand(PartState& mover, Slot fixedSlot, std::size_t count, SkinStageStats& ss) {
+  for (Border& b : mover.borders) {
+    if (b.neighbour != fixedSlot) continue;
+    const std::size_t had = b.loop.size();
+    const TransitionBandStats tb = addTransitionBand(mover.skin, b.loop, static_cast<int>(count));
+    if (!tb.ok())
+      return std::string(slotName(mover.slot)) + "'s border towards " + std::string(slotName(fixedSlot)) + " has " +
+             std::to_string(had) + " vertices and " + std::string(slotName(fixedSlot)) + "'s socket " +
+             std::to_string(count) + ": " + tb.error;
+    ss.bandRows = tb.rows;
+    ss.bandQuads = tb.quadsAdded;
+    return {};
+  }
+  return "no border towards " + std::string(slotName(fixedSlot));
+}
+
 }  // namespace
 
 void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& outBefore,
@@ -186,6 +206,19 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
     ss.shortenedBy = sh.distance;
   }
   ss.extrudeMs += msSince(t0);
+
+  // 2b. Borders of different counts: the mover's border is joined to a new ring of the fixed
+  // border's count through a transition band (engine/skin/transition_band.h), carved out of its
+  // last span; from here on the seam pairs one to one as between borders of one count.
+  if (mb->loop.size() != fb->loop.size()) {
+    t0 = std::chrono::steady_clock::now();
+    const std::string e = joinThroughBand(*mover, fixedSlot, fb->loop.size(), ss);
+    ss.extrudeMs += msSince(t0);
+    if (!e.empty()) {
+      ss.problems.push_back("transition band: " + e);
+      return;
+    }
+  }
 
   // 3. Seam alignment.
   t0 = std::chrono::steady_clock::now();
