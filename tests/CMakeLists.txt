@@ -427,6 +427,7 @@ target_sources(test_rules_animals PRIVATE engine/skin/test_uv_on_animals.cpp)  #
 target_sources(test_rules_animals PRIVATE engine/advice/test_plausibility.cpp)  # plausibility advice on the animals
 target_sources(test_rules_animals PRIVATE engine/rig/test_rig_on_animals.cpp)  # joints, weights, skinning
 target_sources(test_rules_animals PRIVATE engine/skin/test_mirror_evaluation.cpp)  # mirror symmetry, connected where it sits
+target_sources(test_rules_animals PRIVATE engine/skin/test_band_on_animals.cpp)  # borders of different counts connect
 target_sources(test_rules_animals PRIVATE engine/rig/test_pose.cpp)  # posing and the one-click poses
 target_sources(test_rules_animals PRIVATE engine/rig/test_pose_presets.cpp)  # the one-click poses read as named
 catch_discover_tests(test_rules_animals PROPERTIES LABELS rules_animals)

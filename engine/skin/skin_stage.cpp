@@ -110,23 +110,27 @@ std::shared_ptr<const SkinBinding> placedBinding(const PartState& mover, const P
   return assetBinding(*a);
 }
 
-// Joins the mover's border towards `fixedSlot` to a ring of `count` vertices through a
-// transition band; the border takes the new ring. Returns a message naming both parts and
-// counts when no band joins them (nothing changed).
-std::string joinThroughBand(PartState& mover, Slot fixedSlot, std::size_t count, SkinStageStats& ss) {
+// Borders of different counts: joins the mover's border towards `fixedSlot` to a ring of
+// `count` vertices through a transition band (engine/skin/transition_band.h), carved out of its
+// last span; the border takes the new ring, so the seam pairs one to one as between borders of
+// one count. False, with a problem naming both parts and counts, when no band joins them
+// (nothing changed).
+bool joinThroughBand(PartState& mover, Slot fixedSlot, std::size_t count, TransitionBand& band, SkinStageStats& ss) {
+  const auto t0 = std::chrono::steady_clock::now();
   for (Border& b : mover.borders) {
-    if (b.neighbour != fixedSlot) continue;
+    if (b.neighbour != fixedSlot || b.loop.size() == count) continue;
     const std::size_t had = b.loop.size();
-    const TransitionBandStats tb = addTransitionBand(mover.skin, b.loop, static_cast<int>(count));
-    if (!tb.ok())
-      return std::string(slotName(mover.slot)) + "'s border towards " + std::string(slotName(fixedSlot)) + " has " +
-             std::to_string(had) + " vertices and " + std::string(slotName(fixedSlot)) + "'s socket " +
-             std::to_string(count) + ": " + tb.error;
-    ss.bandRows = tb.rows;
-    ss.bandQuads = tb.quadsAdded;
-    return {};
+    band = addTransitionBand(mover.skin, b.loop, static_cast<int>(count));
+    ss.extrudeMs += msSince(t0);
+    ss.bandRows = band.rows;
+    ss.bandQuads = band.quadsAdded;
+    if (band.ok()) return true;
+    ss.problems.push_back("transition band: " + std::string(slotName(mover.slot)) + "'s border towards " +
+                          std::string(slotName(fixedSlot)) + " has " + std::to_string(had) + " vertices and " +
+                          std::string(slotName(fixedSlot)) + "'s socket " + std::to_string(count) + ": " + band.error);
+    return false;
   }
-  return "no border towards " + std::string(slotName(fixedSlot));
+  return true;
 }
 
 }  // namespace
@@ -207,18 +211,9 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
   }
   ss.extrudeMs += msSince(t0);
 
-  // 2b. Borders of different counts: the mover's border is joined to a new ring of the fixed
-  // border's count through a transition band (engine/skin/transition_band.h), carved out of its
-  // last span; from here on the seam pairs one to one as between borders of one count.
-  if (mb->loop.size() != fb->loop.size()) {
-    t0 = std::chrono::steady_clock::now();
-    const std::string e = joinThroughBand(*mover, fixedSlot, fb->loop.size(), ss);
-    ss.extrudeMs += msSince(t0);
-    if (!e.empty()) {
-      ss.problems.push_back("transition band: " + e);
-      return;
-    }
-  }
+  // 2b. Borders of different counts meet through a transition band.
+  TransitionBand band;
+  if (!joinThroughBand(*mover, fixedSlot, fb->loop.size(), band, ss)) return;
 
   // 3. Seam alignment.
   t0 = std::chrono::steady_clock::now();
@@ -231,6 +226,7 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
     return;
   }
   ss.seamGapBefore = seam.largestGap;
+  carrySnap(mover->skin, band, mb->loop, beforeSnap);  // a band carries the snap as a plain span would
 
   // 4. Smoothing across the seam, every other border locked.
   t0 = std::chrono::steady_clock::now();
@@ -241,6 +237,7 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
                : 1.0f - std::min(1.0f, seam.largestGap / (kThesisSmoothingSnapOfRadius * std::max(target.radius, 1e-6f)));
   SmoothStats sm = smoothSeam(mover->skin, fixed->skin, pairing, bordersExcept(*mover, fixedSlot),
                               bordersExcept(*fixed, moverSlot), so, &beforeSnap);
+  relayBand(mover->skin, band, mb->loop);  // a band lies on the smoothed surface (transition_band.h)
   ss.smoothMs = msSince(t0);
   if (!sm.error.empty()) ss.problems.push_back("smoothing: " + sm.error);
   ss.volumeMeasured = sm.volumeMeasured;

@@ -122,98 +122,150 @@ int boundaryDirection(const QuadMesh& skin, const std::vector<std::uint32_t>& lo
   return dir;
 }
 
-// Draws each loop vertex the share `depth` of the way to its neighbours off the loop (their
-// mean; the mean of its quads' corners when it has none), making room for the band.
-void drawIn(QuadMesh& skin, const std::vector<std::uint32_t>& loop, float depth) {
+// Each loop vertex's neighbours off the loop (the ring before it), or, when it has none (a
+// corner of a grid's hole), its quads' corners off the loop.
+std::vector<std::vector<std::uint32_t>> ringBefore(const QuadMesh& skin, const std::vector<std::uint32_t>& loop) {
   const std::set<std::uint32_t> onLoop(loop.begin(), loop.end());
   std::map<std::uint32_t, std::set<std::uint32_t>> inner, corners;
   for (const Quad& q : skin.quads)
     for (int k = 0; k < 4; ++k) {
       if (!onLoop.count(q[k])) continue;
-      for (int c = 0; c < 4; ++c) corners[q[k]].insert(q[c]);
+      for (int c = 0; c < 4; ++c)
+        if (!onLoop.count(q[c])) corners[q[k]].insert(q[c]);
       for (std::uint32_t nb : {q[(k + 1) % 4], q[(k + 3) % 4]})
         if (!onLoop.count(nb)) inner[q[k]].insert(nb);
     }
-  std::vector<glm::vec3> target(loop.size());
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const std::set<std::uint32_t>& from = inner[loop[i]].empty() ? corners[loop[i]] : inner[loop[i]];
-    glm::vec3 c(0.0f);
-    for (std::uint32_t v : from) c += skin.positions[v];
-    target[i] = c / static_cast<float>(std::max<std::size_t>(from.size(), 1));
+  std::vector<std::vector<std::uint32_t>> out;
+  for (std::uint32_t v : loop) {
+    const std::set<std::uint32_t>& from = inner[v].empty() ? corners[v] : inner[v];
+    out.emplace_back(from.begin(), from.end());
   }
+  return out;
+}
+
+glm::vec3 meanOf(const QuadMesh& skin, const std::vector<std::uint32_t>& vs) {
+  glm::vec3 c(0.0f);
+  for (std::uint32_t v : vs) c += skin.positions[v];
+  return c / static_cast<float>(std::max<std::size_t>(vs.size(), 1));
+}
+
+// Draws each loop vertex the share `depth` of the way to the ring before it, making room for
+// the band.
+void drawIn(QuadMesh& skin, const std::vector<std::uint32_t>& loop, const std::vector<std::vector<std::uint32_t>>& before,
+            float depth) {
+  std::vector<glm::vec3> target(loop.size());
+  for (std::size_t i = 0; i < loop.size(); ++i) target[i] = meanOf(skin, before[i]);
   for (std::size_t i = 0; i < loop.size(); ++i)
     skin.positions[loop[i]] += depth * (target[i] - skin.positions[loop[i]]);
 }
 
-std::uint32_t addVertex(QuadMesh& skin, const glm::vec3& p) {
-  skin.positions.push_back(p);
-  return static_cast<std::uint32_t>(skin.positions.size() - 1);
+// Why the ring before `loop` cannot frame a band: a loop vertex whose quads have no corner off
+// the loop would be drawn nowhere. Empty when it can.
+std::string ringBeforeProblem(const QuadMesh& skin, const std::vector<std::uint32_t>& loop) {
+  const std::vector<std::vector<std::uint32_t>> before = ringBefore(skin, loop);
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    if (before[i].empty()) return "border vertex " + str(loop[i]) + " has no quad behind the border to draw it into";
+  return {};
+}
+
+// The band as it is built: its quads and the place of every vertex it makes.
+struct BandBuilder {
+  QuadMesh& skin;
+  const BandShape& shape;
+  std::vector<Quad> quads;
+  std::vector<TransitionBand::Place> places;  // share = height for now
+
+  std::uint32_t add(double t, double h) {
+    t -= std::floor(t);  // a parameter run on past the last vertex
+    skin.positions.push_back(shape.at(t, h));
+    const auto v = static_cast<std::uint32_t>(skin.positions.size() - 1);
+    places.push_back({v, t, static_cast<float>(h)});
+    return v;
+  }
+};
+
+// The parameter along the loop at fractional vertex index x of `ring` (0 <= x <= its size),
+// linear between its vertices; past the last vertex it runs on to 1 (the first again).
+double paramAt(const Ring& ring, double x) {
+  const std::size_t n = ring.t.size();
+  const std::size_t i = std::min(static_cast<std::size_t>(x), n - 1);
+  const double end = i + 1 < n ? ring.t[i + 1] : 1.0;
+  return ring.t[i] + (x - static_cast<double>(i)) * (end - ring.t[i]);
+}
+
+// The new ring of a row: b vertices at height h, evenly spaced by `lo`'s vertices (so the band's
+// last ring, the new border, is as even as a ring of its own), the first where `lo`'s first is.
+Ring evenRing(BandBuilder& band, const Ring& lo, int b, double h) {
+  Ring hi;
+  const double step = static_cast<double>(lo.t.size()) / b;
+  for (int j = 0; j < b; ++j) {
+    hi.t.push_back(paramAt(lo, j * step));
+    hi.v.push_back(band.add(hi.t.back(), h));
+  }
+  return hi;
+}
+
+// The parameters of a 3-to-1 column's two inner vertices: a third and two thirds of the way along
+// it, midway between where the finer ring and the coarser ring have them. `fine` holds the finer
+// ring's four parameters, `coarse` the coarser ring's two (each past the last vertex: +1).
+std::array<double, 2> innerParams(const std::array<double, 4>& fine, const std::array<double, 2>& coarse) {
+  return {0.5 * (fine[1] + (2.0 * coarse[0] + coarse[1]) / 3.0), 0.5 * (fine[2] + (coarse[0] + 2.0 * coarse[1]) / 3.0)};
+}
+
+// Parameter of ring vertex i, running on past the last vertex (i up to twice the size).
+double runningParam(const Ring& r, int i) {
+  const int n = static_cast<int>(r.t.size());
+  return r.t[static_cast<std::size_t>(i % n)] + static_cast<double>(i / n);
 }
 
 // A row from the finer ring `lo` to a coarser one of b vertices at height h1: each of its edges
 // faces one edge of `lo` or three (the 3-to-1 pattern). Quads run `lo` forwards.
-Ring reducingRow(QuadMesh& skin, const Ring& lo, int b, double h0, double h1, const BandShape& shape,
-                 std::vector<Quad>& quads) {
+Ring reducingRow(BandBuilder& band, const Ring& lo, int b, double h0, double h1) {
   const int a = static_cast<int>(lo.v.size());
   const std::vector<char> triple = tripleColumns(b, (a - b) / 2);
-  Ring hi;
-  std::vector<int> from;  // the lo vertex each hi vertex sits over
-  for (int j = 0, f = 0; j < b; f += triple[j] ? 3 : 1, ++j) {
-    from.push_back(f);
-    hi.t.push_back(lo.t[f]);
-    hi.v.push_back(addVertex(skin, shape.at(lo.t[f], h1)));
-  }
+  const Ring hi = evenRing(band, lo, b, h1);
   auto L = [&](int i) { return lo.v[i % a]; };
-  for (int j = 0; j < b; ++j) {
-    const int f = from[j];
+  const double hm = 0.5 * (h0 + h1);
+  for (int j = 0, f = 0; j < b; f += triple[j] ? 3 : 1, ++j) {
     const std::uint32_t u0 = hi.v[j], u1 = hi.v[(j + 1) % b];
     if (!triple[j]) {
-      quads.push_back({L(f), L(f + 1), u1, u0});
+      band.quads.push_back({L(f), L(f + 1), u1, u0});
       continue;
     }
-    const double hm = 0.5 * (h0 + h1);
-    const std::uint32_t m1 = addVertex(skin, shape.at(lo.t[f + 1], hm));
-    const std::uint32_t m2 = addVertex(skin, shape.at(lo.t[f + 2], hm));
-    quads.push_back({L(f), L(f + 1), m1, u0});
-    quads.push_back({L(f + 1), L(f + 2), m2, m1});
-    quads.push_back({L(f + 2), L(f + 3), u1, m2});
-    quads.push_back({m1, m2, u1, u0});
+    const auto [t1, t2] = innerParams({runningParam(lo, f), runningParam(lo, f + 1), runningParam(lo, f + 2),
+                                       runningParam(lo, f + 3)},
+                                      {runningParam(hi, j), runningParam(hi, j + 1)});
+    const std::uint32_t m1 = band.add(t1, hm), m2 = band.add(t2, hm);
+    band.quads.push_back({L(f), L(f + 1), m1, u0});
+    band.quads.push_back({L(f + 1), L(f + 2), m2, m1});
+    band.quads.push_back({L(f + 2), L(f + 3), u1, m2});
+    band.quads.push_back({m1, m2, u1, u0});
   }
   return hi;
 }
 
 // A row from the coarser ring `lo` to a finer one of b vertices at height h1: each edge of `lo`
 // faces one edge of the new ring or three (the 3-to-1 pattern upside down).
-Ring growingRow(QuadMesh& skin, const Ring& lo, int b, double h0, double h1, const BandShape& shape,
-                std::vector<Quad>& quads) {
+Ring growingRow(BandBuilder& band, const Ring& lo, int b, double h0, double h1) {
   const int a = static_cast<int>(lo.v.size());
   const std::vector<char> triple = tripleColumns(a, (b - a) / 2);
-  Ring hi;
-  std::vector<int> first;  // the hi vertex over each lo vertex
-  for (int j = 0; j < a; ++j) {
-    const double t0 = lo.t[j], t1 = j + 1 < a ? lo.t[j + 1] : 1.0;
-    first.push_back(static_cast<int>(hi.v.size()));
-    for (int s = 0; s < (triple[j] ? 3 : 1); ++s) {
-      const double t = t0 + (t1 - t0) * s / 3.0;
-      hi.t.push_back(t);
-      hi.v.push_back(addVertex(skin, shape.at(t, h1)));
-    }
-  }
+  const Ring hi = evenRing(band, lo, b, h1);
   auto U = [&](int i) { return hi.v[i % b]; };
-  for (int j = 0; j < a; ++j) {
+  const double hm = 0.5 * (h0 + h1);
+  for (int j = 0, g = 0; j < a; g += triple[j] ? 3 : 1, ++j) {
     const std::uint32_t l0 = lo.v[j], l1 = lo.v[(j + 1) % a];
-    const int g = first[j];
     if (!triple[j]) {
-      quads.push_back({l0, l1, U(g + 1), U(g)});
+      band.quads.push_back({l0, l1, U(g + 1), U(g)});
       continue;
     }
-    const double hm = 0.5 * (h0 + h1);
-    const std::uint32_t m1 = addVertex(skin, shape.at(hi.t[g + 1], hm));
-    const std::uint32_t m2 = addVertex(skin, shape.at(hi.t[g + 2], hm));
-    quads.push_back({l0, m1, U(g + 1), U(g)});
-    quads.push_back({m1, m2, U(g + 2), U(g + 1)});
-    quads.push_back({m2, l1, U(g + 3), U(g + 2)});
-    quads.push_back({l0, l1, m2, m1});
+    const auto [t1, t2] = innerParams({runningParam(hi, g), runningParam(hi, g + 1), runningParam(hi, g + 2),
+                                       runningParam(hi, g + 3)},
+                                      {runningParam(lo, j), runningParam(lo, j + 1)});
+    const std::uint32_t m1 = band.add(t1, hm), m2 = band.add(t2, hm);
+    band.quads.push_back({l0, m1, U(g + 1), U(g)});
+    band.quads.push_back({m1, m2, U(g + 2), U(g + 1)});
+    band.quads.push_back({m2, l1, U(g + 3), U(g + 2)});
+    band.quads.push_back({l0, l1, m2, m1});
   }
   return hi;
 }
@@ -262,13 +314,17 @@ std::vector<int> bandRingCounts(int from, int to, std::string* error) {
               " times apart");
 }
 
-TransitionBandStats addTransitionBand(QuadMesh& skin, std::vector<std::uint32_t>& loop, int count) {
-  TransitionBandStats st;
+TransitionBand addTransitionBand(QuadMesh& skin, std::vector<std::uint32_t>& loop, int count) {
+  TransitionBand st;
   const int m = static_cast<int>(loop.size());
   const std::vector<int> counts = bandRingCounts(m, count, &st.error);
   if (counts.size() < 2) return st;  // equal counts, or an error
   const int dir = boundaryDirection(skin, loop, st.error);
   if (dir == 0) return st;
+  if (const std::string e = ringBeforeProblem(skin, loop); !e.empty()) {
+    st.error = e;
+    return st;
+  }
   Ring ring{loop, arcParameters(skin, loop)};
   if (ring.t.empty()) {
     st.error = "the border has no length";
@@ -278,27 +334,62 @@ TransitionBandStats addTransitionBand(QuadMesh& skin, std::vector<std::uint32_t>
   BandShape shape;
   for (std::uint32_t v : loop) shape.outer.points.push_back(skin.positions[v]);
   shape.outer.t = ring.t;
-  drawIn(skin, loop, static_cast<float>(rows) / static_cast<float>(rows + 1));
+  st.ringBefore = ringBefore(skin, loop);
+  st.oldT = ring.t;
+  drawIn(skin, loop, st.ringBefore, static_cast<float>(rows) / static_cast<float>(rows + 1));
   for (std::uint32_t v : loop) shape.inner.points.push_back(skin.positions[v]);
   shape.inner.t = ring.t;
 
   const std::size_t firstVertex = skin.positions.size();
-  std::vector<Quad> quads;
+  BandBuilder band{skin, shape, {}, {}};
+  for (std::size_t i = 0; i < loop.size(); ++i) band.places.push_back({loop[i], ring.t[i], 0.0f});
   for (int k = 0; k < rows; ++k) {
     const double h0 = double(k) / rows, h1 = double(k + 1) / rows;
-    ring = counts[k + 1] < counts[k] ? reducingRow(skin, ring, counts[k + 1], h0, h1, shape, quads)
-                                     : growingRow(skin, ring, counts[k + 1], h0, h1, shape, quads);
+    ring = counts[k + 1] < counts[k] ? reducingRow(band, ring, counts[k + 1], h0, h1)
+                                     : growingRow(band, ring, counts[k + 1], h0, h1);
   }
   // The band runs the old border against the way the part's own quads run it.
   if (dir > 0)
-    for (Quad& q : quads) q = {q[0], q[3], q[2], q[1]};
-  skin.quads.insert(skin.quads.end(), quads.begin(), quads.end());
+    for (Quad& q : band.quads) q = {q[0], q[3], q[2], q[1]};
+  skin.quads.insert(skin.quads.end(), band.quads.begin(), band.quads.end());
   ++skin.version;
+  // Heights in the band become shares of the old last span (the drawn-in ring at 1 / (rows + 1));
+  // the new border's vertices move with the snap itself.
+  const std::set<std::uint32_t> border(ring.v.begin(), ring.v.end());
+  for (const TransitionBand::Place& p : band.places)
+    if (!border.count(p.vertex)) st.places.push_back({p.vertex, p.t, (1.0f + p.share * rows) / float(rows + 1)});
   loop = ring.v;
+  st.borderT = ring.t;
   st.rows = rows;
-  st.quadsAdded = static_cast<int>(quads.size());
+  st.quadsAdded = static_cast<int>(band.quads.size());
   st.verticesAdded = static_cast<int>(skin.positions.size() - firstVertex);
   return st;
+}
+
+void carrySnap(QuadMesh& skin, const TransitionBand& band, const std::vector<std::uint32_t>& border,
+               const std::vector<glm::vec3>& before) {
+  const std::size_t n = border.size();
+  if (band.rows == 0 || n != band.borderT.size()) return;
+  std::vector<glm::vec3> move(n);
+  for (std::size_t j = 0; j < n; ++j) move[j] = skin.positions[border[j]] - before[border[j]];
+  for (const TransitionBand::Place& p : band.places) {
+    const std::size_t j = static_cast<std::size_t>(
+        std::upper_bound(band.borderT.begin(), band.borderT.end(), p.t) - band.borderT.begin() - 1);
+    const double end = j + 1 < n ? band.borderT[j + 1] : 1.0;
+    const float u = static_cast<float>((p.t - band.borderT[j]) / std::max(end - band.borderT[j], 1e-12));
+    skin.positions[p.vertex] += p.share * ((1.0f - u) * move[j] + u * move[(j + 1) % n]);
+  }
+  ++skin.version;
+}
+
+void relayBand(QuadMesh& skin, const TransitionBand& band, const std::vector<std::uint32_t>& border) {
+  if (band.rows == 0 || border.size() != band.borderT.size() || band.ringBefore.size() != band.oldT.size()) return;
+  LoopCurve before{{}, band.oldT}, outer{{}, band.borderT};
+  for (const auto& vs : band.ringBefore) before.points.push_back(meanOf(skin, vs));
+  for (std::uint32_t v : border) outer.points.push_back(skin.positions[v]);
+  for (const TransitionBand::Place& p : band.places)
+    skin.positions[p.vertex] = (1.0f - p.share) * before.at(p.t) + p.share * outer.at(p.t);
+  ++skin.version;
 }
 
 }  // namespace bm

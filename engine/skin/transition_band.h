@@ -44,10 +44,24 @@ inline constexpr int kMaxBandRows = 4;
 // empty, with `error` saying why, when no all-quad band joins them.
 std::vector<int> bandRingCounts(int from, int to, std::string* error = nullptr);
 
-struct TransitionBandStats {
+// A band made: its size, and where each vertex it moved or made sits (the new border's
+// vertices excepted): its parameter along the loop and its share of the way from the ring before
+// the old border (0) to the new border (1), as it would sit in the old last span.
+struct TransitionBand {
+  struct Place {
+    std::uint32_t vertex = 0;
+    double t = 0;
+    float share = 0;
+  };
   int rows = 0;           // rows of quads added (0: the counts already matched)
   int quadsAdded = 0;
   int verticesAdded = 0;
+  std::vector<Place> places;
+  std::vector<double> borderT;  // the parameter of each vertex of the new border, in loop order
+  // The ring before the old border: for each old border vertex, the vertices whose mean it was
+  // drawn towards (its neighbours off the border), and its parameter along the loop.
+  std::vector<std::vector<std::uint32_t>> ringBefore;
+  std::vector<double> oldT;
   std::string error;      // non-empty: nothing changed
   bool ok() const { return error.empty(); }
 };
@@ -56,6 +70,22 @@ struct TransitionBandStats {
 // loop of `count` vertices joined to it by a transition band. `loop` receives the new loop; the
 // old loop's vertices stay (moved into the part) and no existing vertex is renumbered, so other
 // borders and seam pairs on `skin` stay valid. Bumps skin.version when it changes anything.
-TransitionBandStats addTransitionBand(QuadMesh& skin, std::vector<std::uint32_t>& loop, int count);
+TransitionBand addTransitionBand(QuadMesh& skin, std::vector<std::uint32_t>& loop, int count);
+
+// After the band's border (`border`, the loop addTransitionBand gave) was snapped onto its
+// socket from `before` (the skin's positions before the snap): moves every vertex of the band by
+// the border's move at its parameter (linear between border vertices) times its share, so the
+// band and the drawn-in ring carry the snap as the old last span would have (linearly from the
+// ring before it), not the band's rows alone. Without this a snap longer than a row folds them.
+// Lays every vertex of the band anew between the ring before the old border and the border as
+// they now are (closed Catmull-Rom curves through each, at the loop's parameters), at its
+// parameter and share, as when it was made. The skin stage runs it after smoothing: the two-ring
+// average, which a plain span of quads takes in its stride, folds a row half a span high whose
+// 3-to-1 columns have vertices of valence 3 (a fold of up to 140 degrees on the griffin's neck);
+// re-laid, the band lies on the smoothed surface as the old last span's quads did.
+void relayBand(QuadMesh& skin, const TransitionBand& band, const std::vector<std::uint32_t>& border);
+
+void carrySnap(QuadMesh& skin, const TransitionBand& band, const std::vector<std::uint32_t>& border,
+               const std::vector<glm::vec3>& before);
 
 }  // namespace bm

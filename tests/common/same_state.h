@@ -41,7 +41,8 @@ inline std::string statsDifference(const ConnectionStats& a, const ConnectionSta
   if (!sameProbes(a.made.joints, b.made.joints)) return "joints";
   if (a.made.extrusionPath != b.made.extrusionPath) return "extrusion path";
   if (a.made.seamPairs != b.made.seamPairs || a.skin.boneVerticesOutside != b.skin.boneVerticesOutside ||
-      a.skin.ringsAdded != b.skin.ringsAdded || a.skin.ringsCut != b.skin.ringsCut || a.skin.problems != b.skin.problems)
+      a.skin.ringsAdded != b.skin.ringsAdded || a.skin.ringsCut != b.skin.ringsCut || a.skin.problems != b.skin.problems ||
+      a.skin.bandRows != b.skin.bandRows || a.skin.bandQuads != b.skin.bandQuads)
     return "skin stage";
   return {};
 }

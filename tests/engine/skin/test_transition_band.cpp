@@ -1,8 +1,8 @@
 // The transition band (engine/skin/transition_band.h) on synthetic tubes, over many random pairs
 // of counts: the band is all quads, edge- and vertex-manifold, consistently oriented with the
 // part, open only at the two rings, and faces outwards; a tube joined through it to a tube of
-// another count by the seam code of the skin stage (pairing, snap, smoothing) welds into a
-// closed surface. Every measure here is the test's own count of edges and faces, not the
+// another count by the seam code of the skin stage (pairing, snap carried by the band,
+// smoothing, the band laid anew) welds into a closed surface with no fold. Every measure here is the test's own count of edges and faces, not the
 // engine's report.
 #include <catch2/catch.hpp>
 
@@ -188,7 +188,7 @@ TEST_CASE("a transition band is all quads, manifold, oriented with its part and 
     const std::size_t oldVertices = t.mesh.positions.size(), oldQuads = t.mesh.quads.size();
     const float plainCosine = radialCosine(t.mesh, t.mesh.quads.front());  // the tube's own facing
     std::vector<std::uint32_t> loop = t.end;
-    const TransitionBandStats st = addTransitionBand(t.mesh, loop, n);
+    const TransitionBand st = addTransitionBand(t.mesh, loop, n);
     REQUIRE(st.ok());
     REQUIRE(loop.size() == static_cast<std::size_t>(n));
     CHECK(st.rows == static_cast<int>(bandRingCounts(m, n).size()) - 1);
@@ -269,7 +269,7 @@ TEST_CASE("a transition band refuses what it cannot join and changes nothing", "
   test::TubeSkin t = anyTube(0.0f, 1.0f, 4, 12, kRadius);
   const QuadMesh before = t.mesh;
   std::vector<std::uint32_t> loop = t.end;
-  TransitionBandStats st = addTransitionBand(t.mesh, loop, 13);
+  TransitionBand st = addTransitionBand(t.mesh, loop, 13);
   CHECK_FALSE(st.ok());
   CHECK(st.error.find("12 and 13") != std::string::npos);
   CHECK(loop == t.end);
@@ -292,33 +292,59 @@ TEST_CASE("a transition band refuses what it cannot join and changes nothing", "
   CHECK(t.mesh.positions == before.positions);
 }
 
+namespace {
+
+// A tube of m vertices round joined to one of n by the skin stage's seam steps: a band (when the
+// counts differ), the snap, the band carrying it, one step of smoothing as the skin stage runs it
+// after a large snap, the band laid anew, then welding. The out tube ends short of the in tube
+// and is narrower; `far`: by a fifth of the radius and 30% of it, more than a band's row.
+struct JoinedTubes {
+  MergedSurface merged;
+  int rows = 0;
+};
+
+JoinedTubes joinTubes(int m, int n, bool far) {
+  test::TubeSkin out = anyTube(0.0f, far ? 0.8f : 0.98f, 5, m, (far ? 0.7f : 0.95f) * kRadius);
+  test::TubeSkin in = anyTube(1.0f, 2.0f, 5, n, kRadius);
+  std::vector<std::uint32_t> border = out.end;
+  const TransitionBand band = addTransitionBand(out.mesh, border, n);
+  REQUIRE(band.ok());
+  const std::vector<glm::vec3> beforeSnap = out.mesh.positions;
+  SeamPairing pairing;
+  REQUIRE(alignSeam(out.mesh, border, in.mesh, in.start, &pairing).error.empty());
+  carrySnap(out.mesh, band, border, beforeSnap);
+  SmoothOptions so;
+  so.outFalloff = true;
+  so.iterations = 1;
+  so.maxStepFraction = 0.35f;
+  so.keepReference = 0.0f;
+  REQUIRE(smoothSeam(out.mesh, in.mesh, pairing, out.start, in.end, so, &beforeSnap).error.empty());
+  relayBand(out.mesh, band, border);
+  std::vector<Weld> welds;
+  appendWelds(welds, 0, 1, pairing.pairs);
+  return {mergeParts({{"out", &out.mesh}, {"in", &in.mesh}}, welds), band.rows};
+}
+
+float worstRadialCosine(const QuadMesh& m) {
+  const float sign = radialCosine(m, m.quads.front()) > 0 ? 1.0f : -1.0f;
+  float worst = 1.0f;
+  for (const auto& q : m.quads) worst = std::min(worst, sign * radialCosine(m, q));
+  return worst;
+}
+
+}  // namespace
+
 TEST_CASE("tubes of different counts joined through a band by the seam code weld into one closed surface",
           "[skin][band][seam][invariant]") {
   std::vector<std::pair<int, int>> pairs = randomCountPairs(60, 16u);
   pairs.insert(pairs.end(), formatPairs().begin(), formatPairs().end());
   for (const auto& [m, n] : pairs) {
-    INFO(m << " -> " << n);
-    // The out tube ends a little short of the in tube and a little narrower: the snap has work.
-    test::TubeSkin out = anyTube(0.0f, 0.98f, 5, m, 0.95f * kRadius);
-    test::TubeSkin in = anyTube(1.0f, 2.0f, 5, n, kRadius);
-    std::vector<std::uint32_t> border = out.end;
-    REQUIRE(addTransitionBand(out.mesh, border, n).ok());
-    const std::vector<glm::vec3> beforeSnap = out.mesh.positions;
-    SeamPairing pairing;
-    const SeamStats seam = alignSeam(out.mesh, border, in.mesh, in.start, &pairing);
-    REQUIRE(seam.error.empty());
-    SmoothOptions so;
-    so.outFalloff = true;
-    so.iterations = 1;
-    so.maxStepFraction = 0.35f;
-    so.keepReference = 0.0f;
-    const SmoothStats sm = smoothSeam(out.mesh, in.mesh, pairing, out.start, in.end, so, &beforeSnap);
-    REQUIRE(sm.error.empty());
-
-    std::vector<Weld> welds;
-    appendWelds(welds, 0, 1, pairing.pairs);
-    const MergedSurface merged = mergeParts({{"out", &out.mesh}, {"in", &in.mesh}}, welds);
+    const bool far = (m + n) % 4 == 0;
+    INFO(m << " -> " << n << (far ? ", far" : ", near"));
+    const JoinedTubes j = joinTubes(m, n, far);
+    const MergedSurface& merged = j.merged;
     REQUIRE(merged.ok());
+    CHECK(j.rows >= 1);
     CHECK(merged.weldedVertices == n);
     CHECK(merged.droppedQuads == 0);
     CHECK(merged.largestWeldGap <= 1e-6f);
@@ -329,11 +355,12 @@ TEST_CASE("tubes of different counts joined through a band by the seam code weld
     CHECK(top.euler == 0);
     CHECK(top.boundary.size() == static_cast<std::size_t>(m + n));  // the two far ends only
     CHECK(test::finite(merged.mesh));
-    // No fold: every quad still faces out.
-    const float sign = radialCosine(merged.mesh, merged.mesh.quads.front()) > 0 ? 1.0f : -1.0f;
-    float worst = 1.0f;
-    for (const auto& q : merged.mesh.quads) worst = std::min(worst, sign * radialCosine(merged.mesh, q));
+    // No fold: every quad faces out; near the radial direction when the snap was short (a long
+    // one tapers the joint, and the tube's quads, up to 50 times longer than wide, have normals
+    // too ill-conditioned there to bound more tightly).
+    const float worst = worstRadialCosine(merged.mesh);
     INFO("worst cosine to the radial direction " << worst);
-    CHECK(worst > outwardBound(m, n));
+    CHECK(worst > 0.0f);
+    if (!far) CHECK(worst > outwardBound(m, n));
   }
 }

@@ -1,0 +1,303 @@
+// Borders of different counts on real animals (issue 16 item 4): the griffin example with one of
+// its two animals at twice its resolution (engine/skin/subdivide.h doubles every border: the
+// eagle's neck, head and wing borders against the lion's chest), and with a socket resampled to
+// a third count (the doubled lion's abdomen's tail hole at 24 against its tail's 16, 3:2, as a
+// part of format 2 meets one of format 1). Measured independently of the engine's report: the
+// test's own count of open edges, non-quads and edge uses on the welded skin, ray winding for
+// the bones (tests/common/parity_inside.h), and nearest-vertex mirror distances.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "engine/creature/evaluate.h"
+#include "engine/creature/placement.h"
+#include "engine/skin/creature_surface.h"
+#include "engine/skin/skin_stage.h"
+#include "engine/skin/subdivide.h"
+#include "engine/skin/transition_band.h"
+#include "io/document_io.h"
+#include "io/library.h"
+#include "tests/common/parity_inside.h"
+
+using namespace bm;
+
+namespace {
+const Library& lib() {
+  static io::LoadedLibrary l = io::loadLibrary({BM_ASSETS_DIR});
+  return l.library;
+}
+
+const Document& griffin() {
+  static const io::LoadedDocument d = io::loadDocument(std::filesystem::path(BM_EXAMPLES_DIR) / "griffin.beast.json");
+  return d.document;
+}
+
+// The library with `id` subdivided once: every one of its borders twice as long.
+Library withDoubled(const std::string& id) {
+  Library out = lib();
+  Library one;
+  one.animals.push_back(*lib().find(id));
+  const Library sub = subdividedLibrary(one, 1);
+  for (Animal& a : out.animals)
+    if (a.info.id == id) a = sub.animals.front();
+  return out;
+}
+
+// `slot`'s part of `id` with its border towards `neighbour` resampled to `count` vertices.
+void resampleBorder(Library& l, const std::string& id, Slot slot, Slot neighbour, int count) {
+  for (Animal& a : l.animals) {
+    if (a.info.id != id) continue;
+    for (auto& p : a.parts) {
+      if (p->slot != slot) continue;
+      auto copy = std::make_shared<PartAsset>(*p);
+      copy->cache = {};
+      for (Border& b : copy->borders)
+        if (b.neighbour == neighbour) REQUIRE(addTransitionBand(copy->skin, b.loop, count).ok());
+      p = copy;
+    }
+  }
+}
+
+struct SurfaceCount {
+  int nonQuads = 0;      // faces without four distinct corners
+  int openEdges = 0;     // edges of one face
+  int overusedEdges = 0; // edges of three faces or more, or run twice the same way
+};
+
+SurfaceCount countEdges(const QuadMesh& m) {
+  SurfaceCount c;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses, runs;
+  for (const auto& q : m.quads) {
+    if (std::set<std::uint32_t>(q.begin(), q.end()).size() != 4) ++c.nonQuads;
+    for (int k = 0; k < 4; ++k) {
+      ++uses[std::minmax(q[k], q[(k + 1) % 4])];
+      if (++runs[{q[k], q[(k + 1) % 4]}] == 2) ++c.overusedEdges;
+    }
+  }
+  for (const auto& [e, n] : uses) {
+    c.openEdges += n == 1 ? 1 : 0;
+    c.overusedEdges += n > 2 ? 1 : 0;
+  }
+  return c;
+}
+
+glm::vec3 mirrored(const glm::vec3& p) { return {-p.x, p.y, p.z}; }
+
+// The largest distance from a mirrored vertex of `a` to the nearest vertex of `b`, both ways.
+float mirrorGap(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
+  auto oneWay = [](const std::vector<glm::vec3>& from, const std::vector<glm::vec3>& to) {
+    float worst = 0;
+    for (const glm::vec3& v : from) {
+      float best = std::numeric_limits<float>::max();
+      for (const glm::vec3& w : to) best = std::min(best, glm::distance(mirrored(v), w));
+      worst = std::max(worst, best);
+    }
+    return worst;
+  };
+  return std::max(oneWay(a, b), oneWay(b, a));
+}
+
+// The largest distance between vertex i of `slot`'s skin mirrored and vertex i of its mirror
+// slot's: a left and a right part of one animal have the same indices, and so must their bands.
+float indexMirrorGap(const CreatureState& st, Slot slot) {
+  const PartState* a = st.part(slot);
+  const PartState* b = st.part(mirrorSlot(slot));
+  REQUIRE(a);
+  REQUIRE(b);
+  REQUIRE(a->skin.positions.size() == b->skin.positions.size());
+  float w = 0;
+  for (std::size_t i = 0; i < a->skin.positions.size(); ++i)
+    w = std::max(w, glm::distance(mirrored(a->skin.positions[i]), b->skin.positions[i]));
+  return w;
+}
+
+float worstMirrorGap(const CreatureState& st) {
+  float w = 0;
+  for (Slot s : allPartSlots())
+    if (const PartState *p = st.part(s), *q = st.part(mirrorSlot(s)); p && q)
+      w = std::max(w, mirrorGap(p->skin.positions, q->skin.positions));
+  return w;
+}
+
+// The largest angle (degrees) between the normals of two quads of `slot`'s skin that share an
+// edge, over the quads with a corner within `reach` of the seam towards `other`: how sharp the
+// seam region is.
+float sharpestFold(const CreatureState& st, Slot slot, Slot other, float reach) {
+  const PartState& p = *st.part(slot);
+  const Border* b = p.findBorder(other);
+  REQUIRE(b);
+  auto near = [&](std::uint32_t v) {
+    for (std::uint32_t s : b->loop)
+      if (glm::distance(p.skin.positions[v], p.skin.positions[s]) <= reach) return true;
+    return false;
+  };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<glm::vec3>> normals;
+  for (const auto& q : p.skin.quads) {
+    if (!std::any_of(q.begin(), q.end(), near)) continue;
+    const glm::vec3 n = glm::normalize(glm::cross(p.skin.positions[q[2]] - p.skin.positions[q[0]],
+                                                  p.skin.positions[q[3]] - p.skin.positions[q[1]]));
+    for (int k = 0; k < 4; ++k) normals[std::minmax(q[k], q[(k + 1) % 4])].push_back(n);
+  }
+  float worst = 0;
+  for (const auto& [e, ns] : normals)
+    if (ns.size() == 2) worst = std::max(worst, glm::degrees(std::acos(std::clamp(glm::dot(ns[0], ns[1]), -1.0f, 1.0f))));
+  return worst;
+}
+
+struct Outcome {
+  std::shared_ptr<const CreatureState> state;
+  std::map<std::string, int> bandRows;  // "Out -> In": rows of its band
+};
+
+// Evaluates with the export's skin stage and checks what must hold of any creature: every
+// connection's skin stage ran without problems, the welded skin is closed, all quads, manifold
+// and oriented, each seam pair coincides, and no bone vertex lies outside the skin.
+Outcome evaluateAndCheck(const Library& l, const Document& d) {
+  Outcome o;
+  const Evaluation ev = evaluate(l, d, {}, &skinStage);
+  REQUIRE(ev.state);
+  o.state = ev.state;
+  for (const ConnectionStats& c : ev.state->connections) {
+    const std::string name = std::string(slotName(c.connection.out)) + " -> " + std::string(slotName(c.connection.in));
+    INFO(name);
+    CHECK(c.skin.ran);
+    for (const std::string& p : c.skin.problems) UNSCOPED_INFO(p);
+    CHECK(c.skin.problems.empty());
+    o.bandRows[name] = c.skin.bandRows;
+    const PartState* out = ev.state->part(c.connection.out);
+    const PartState* in = ev.state->part(c.connection.in);
+    for (const auto& pr : c.made.seamPairs)
+      CHECK(glm::distance(out->skin.positions[pr[0]], in->skin.positions[pr[1]]) < 1e-5f);
+  }
+  const MergedSurface m = mergeCreature(*ev.state);
+  REQUIRE(m.ok());
+  const SurfaceCount sc = countEdges(m.mesh);
+  CHECK(sc.nonQuads == 0);
+  CHECK(sc.openEdges == 0);
+  CHECK(sc.overusedEdges == 0);
+  CHECK(m.droppedQuads == 0);
+  std::vector<glm::vec3> bones;
+  for (Slot s : allPartSlots())
+    if (const PartState* p = ev.state->part(s))
+      for (const BoneState& b : p->bones) bones.insert(bones.end(), b.mesh.positions.begin(), b.mesh.positions.end());
+  CHECK(parity::outsideByWinding(m.mesh, bones) == 0);
+  return o;
+}
+
+// The griffin's welded skin at its own resolution: how symmetric and how sharp its seams are.
+const Outcome& plainGriffin() {
+  static const Outcome o = [] {
+    const Evaluation ev = evaluate(lib(), griffin(), {}, &skinStage);
+    REQUIRE(ev.state);
+    return Outcome{ev.state, {}};
+  }();
+  return o;
+}
+
+// A band seam may fold no more than this beyond the seam at one count between the same animals'
+// parts (degrees): the 3-to-1 pattern's quads lean, and a finer skin meets the coarse ring's
+// corners, but a visible crease would be tens of degrees.
+constexpr float kExtraFoldDegrees = 15.0f;
+// Mirror symmetry of a chimera evaluated with the export's skin stage (test_mirror_evaluation.cpp,
+// the examples: 15 mm, the centaur's); the band may not make the griffin less symmetric than that.
+constexpr float kExportSymmetry = 1.5e-2f;
+// A left and a right band, vertex for vertex: issue 12's bound for mirror images, half a
+// millimetre (the griffin's wings measure 0.04 mm with bands, 0.007 mm without).
+constexpr float kBandSymmetry = 5e-4f;
+
+}  // namespace
+
+TEST_CASE("the griffin with its eagle at twice the resolution connects through transition bands",
+          "[skin][band][animals]") {
+  REQUIRE(lib().find("eagle"));
+  const Library l = withDoubled("eagle");
+  REQUIRE(l.part("eagle", Slot::Neck)->findBorder(Slot::Chest)->loop.size() == 32);
+  const Outcome o = evaluateAndCheck(l, griffin());
+  // The eagle's neck (32) meets the lion's chest (16) and its wings (24) the chest's sockets (12):
+  // a band each; its neck and head share a count.
+  CHECK(o.bandRows.at("Neck -> Chest") == 1);
+  CHECK(o.bandRows.at("LtUpperArm#2 -> Chest") == 1);
+  CHECK(o.bandRows.at("RtUpperArm#2 -> Chest") == 1);
+  CHECK(o.bandRows.at("Neck -> Head") == 0);
+  CHECK(o.bandRows.at("LtForearm#2 -> LtUpperArm#2") == 0);
+  CHECK(o.bandRows.at("Abdomen -> Chest") == 0);
+
+  const float gap = worstMirrorGap(*o.state);
+  INFO("mirror gap " << gap * 1e3f << " mm, at the griffin's own resolution " << worstMirrorGap(*plainGriffin().state) * 1e3f);
+  CHECK(gap <= kExportSymmetry);
+  // The wings' bands, vertex for vertex.
+  for (Slot s : {Slot::LtUpperArm2, Slot::LtForearm2, Slot::LtManus2}) {
+    INFO(slotName(s));
+    const float w = indexMirrorGap(*o.state, s);
+    INFO("vertex for vertex " << w * 1e3f << " mm; at the griffin's own resolution "
+                               << indexMirrorGap(*plainGriffin().state, s) * 1e3f);
+    CHECK(w <= kBandSymmetry);
+  }
+  // The neck's seam; the wings' roots are flat membranes whose two faces already meet at 146
+  // degrees at one count, so a fold there says nothing.
+  for (const auto& [part, socket] : {std::pair{Slot::Neck, Slot::Chest}}) {
+    INFO(slotName(part) << " -> " << slotName(socket));
+    const float reach = 0.3f * borderFrame(o.state->part(socket)->skin, o.state->part(socket)->findBorder(part)->loop).radius;
+    const float banded = sharpestFold(*o.state, part, socket, reach);
+    const float plain = sharpestFold(*plainGriffin().state, part, socket, reach);
+    INFO("sharpest fold near the seam " << banded << " degrees; at one count " << plain);
+    CHECK(banded <= plain + kExtraFoldDegrees);
+  }
+}
+
+TEST_CASE("the griffin with its lion at twice the resolution and a tail socket of a third count connects through bands",
+          "[skin][band][animals]") {
+  Library l = withDoubled("lion");
+  // The doubled abdomen's tail hole (16) resampled to 24 (a band in its rear cap): 3:2 against
+  // the tail's border.
+  resampleBorder(l, "lion", Slot::Abdomen, Slot::Tail, 24);
+  REQUIRE(l.part("lion", Slot::Abdomen)->findBorder(Slot::Tail)->loop.size() == 24);
+  REQUIRE(l.part("lion", Slot::Tail)->findBorder(Slot::Abdomen)->loop.size() == 16);
+  const Outcome o = evaluateAndCheck(l, griffin());
+  // The eagle's neck (16) grows to the doubled chest's 32, the tail's 16 to the socket's 24.
+  // The wings (12) meet sockets cut to the Shoulder count (12) in the doubled chest: no band.
+  CHECK(o.bandRows.at("Neck -> Chest") == 1);
+  CHECK(o.bandRows.at("Tail -> Abdomen") == 1);
+  CHECK(o.bandRows.at("LtUpperArm#2 -> Chest") == 0);
+  CHECK(o.bandRows.at("LtUpperArm -> Chest") == 0);
+
+  const float gap = worstMirrorGap(*o.state);
+  INFO("mirror gap " << gap * 1e3f << " mm, at the griffin's own resolution " << worstMirrorGap(*plainGriffin().state) * 1e3f);
+  CHECK(gap <= kExportSymmetry);
+  for (const auto& [part, socket] : {std::pair{Slot::Neck, Slot::Chest}, {Slot::Tail, Slot::Abdomen}}) {
+    INFO(slotName(part) << " -> " << slotName(socket));
+    const float reach = 0.3f * borderFrame(o.state->part(socket)->skin, o.state->part(socket)->findBorder(part)->loop).radius;
+    const float banded = sharpestFold(*o.state, part, socket, reach);
+    const float plain = sharpestFold(*plainGriffin().state, part, socket, reach);
+    INFO("sharpest fold near the seam " << banded << " degrees; at one count " << plain);
+    CHECK(banded <= plain + kExtraFoldDegrees);
+  }
+}
+
+TEST_CASE("a pair of counts no band joins is refused naming both parts and counts", "[skin][band][animals][errors]") {
+  // The lion's tail border (8) resampled to 648 and its abdomen's socket to 4: 162:1, beyond the
+  // band's 81:1.
+  Library l = lib();
+  resampleBorder(l, "lion", Slot::Tail, Slot::Abdomen, 648);
+  resampleBorder(l, "lion", Slot::Abdomen, Slot::Tail, 4);
+  Document d;
+  d.parts = {{Slot::Abdomen, "lion"}, {Slot::Tail, "lion"}};
+  d.connections = {{Slot::Tail, Slot::Abdomen}};
+  const Evaluation ev = evaluate(l, d, {}, &skinStage);
+  REQUIRE(ev.state);
+  const std::vector<std::string>& problems = ev.state->connections.front().skin.problems;
+  REQUIRE(problems.size() == 1);
+  INFO(problems.front());
+  CHECK(problems.front().find("Tail's border towards Abdomen has 648 vertices and Abdomen's socket 4") !=
+        std::string::npos);
+  CHECK(problems.front().find("81 times") != std::string::npos);
+  CHECK(ev.state->connections.front().made.seamPairs.empty());  // nothing welded
+}
