@@ -3,7 +3,8 @@
 //      connection, bones matched by id; inserted vertebrae have no reference and are skipped),
 //      with the borders it already shares with other connected parts held still;
 //   2. extrusion along the inserted vertebrae's path, or shortening when vertebrae were removed;
-//   3. seam alignment: its border pairs one to one with the other part's and snaps onto it;
+//   3. seam alignment: its border pairs one to one with the other part's and snaps onto it
+//      (borders of different counts first meet through a transition band, transition_band.h);
 //   4. smoothing across the seam with volume restore, all other borders locked;
 //   5. beyond the thesis, bones stay under the skin (engine/skin/enclose_bones.h): the mover's
 //      skin is moved out of other parts' skins it dips into, and where a bone of either part lies
