@@ -301,3 +301,23 @@ TEST_CASE("a pair of counts no band joins is refused naming both parts and count
   CHECK(problems.front().find("81 times") != std::string::npos);
   CHECK(ev.state->connections.front().made.seamPairs.empty());  // nothing welded
 }
+
+TEST_CASE("a subdivided griffin assembles: its wings meet the sockets cut in its chest through bands",
+          "[skin][band][animals][subdivide]") {
+  // assemble --subdivide 1: every part's borders doubled, but the extra limbs' sockets are cut in
+  // the chest at the Shoulder count (engine/skin/limb_socket.h), 12 against the wings' 24. Before
+  // the band the wings stayed open ("out border has 24 vertices and in border 12").
+  Library two;
+  for (const char* id : {"eagle", "lion"}) two.animals.push_back(*lib().find(id));
+  std::vector<std::string> problems;
+  const Library sub = subdividedLibrary(two, 1, &problems);
+  REQUIRE(problems.empty());
+  const Outcome o = evaluateAndCheck(sub, griffin());
+  CHECK(o.bandRows.at("LtUpperArm#2 -> Chest") == 1);
+  CHECK(o.bandRows.at("RtUpperArm#2 -> Chest") == 1);
+  CHECK(o.bandRows.at("Neck -> Chest") == 0);
+  for (Slot s : {Slot::LtUpperArm2, Slot::LtForearm2, Slot::LtManus2}) {
+    INFO(slotName(s));
+    CHECK(indexMirrorGap(*o.state, s) <= kBandSymmetry);
+  }
+}
