@@ -6,9 +6,11 @@
 // The band is carved out of the part, not added to it: the border ring is drawn into the part
 // along its last span (to R / (R + 1) of it for R rows), and R rows of quads fill the room between
 // it and a new ring of the wanted count laid on the curve where the border was (a closed
-// Catmull-Rom curve through the old border, parameterised by arc length). The part keeps its
-// length and silhouette; the new ring becomes the border, so the seam pairs one to one with the
-// socket as before.
+// Catmull-Rom curve through the old border, parameterised by arc length), evenly spaced along
+// it (each ring of the band by the ring before it), so the seam ring is as even as a socket's.
+// The part keeps its length and silhouette; the new ring becomes the border, so the seam pairs
+// one to one with the socket as before. The skin stage then moves the band with the snap
+// (carrySnap) and lays it again after smoothing (relayBand).
 //
 // One row takes a ring of a vertices to one of b (a > b, or the other way round): each of the b
 // edges of the coarser ring faces one edge of the finer ring (a plain quad) or three (the
