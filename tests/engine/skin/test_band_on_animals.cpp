@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -320,4 +321,41 @@ TEST_CASE("a subdivided griffin assembles: its wings meet the sockets cut in its
     INFO(slotName(s));
     CHECK(indexMirrorGap(*o.state, s) <= kBandSymmetry);
   }
+}
+
+namespace {
+// The animals of a document, once each.
+std::vector<std::string> animalsOf(const Document& d) {
+  std::set<std::string> ids;
+  for (const PartPlacement& p : d.parts) ids.insert(p.animal);
+  return {ids.begin(), ids.end()};
+}
+}  // namespace
+
+// Every example with each of its animals doubled in turn takes about four minutes with the
+// export's skin stage: BM_BAND_ALL_EXAMPLES=1 runs it (docs/architecture.md, "Borders of
+// different counts", lists what it finds). By default one: the werewolf with its human doubled
+// (six bands: the neck at the head, the tail, both thighs and both hands).
+TEST_CASE("examples with one animal at twice its resolution evaluate closed, welded, bones under the skin",
+          "[skin][band][examples]") {
+  const bool all = std::getenv("BM_BAND_ALL_EXAMPLES") != nullptr;
+  const std::vector<std::pair<std::string, std::string>> some{
+      {"werewolf", "human"}};
+  int ran = 0;
+  for (const auto& e : std::filesystem::directory_iterator(BM_EXAMPLES_DIR)) {
+    const std::string name = e.path().stem().stem().string();
+    const io::LoadedDocument d = io::loadDocument(e.path());
+    REQUIRE(d.problems.empty());
+    for (const std::string& id : animalsOf(d.document)) {
+      const bool chosen = std::find(some.begin(), some.end(), std::pair{name, id}) != some.end();
+      if (!all && !chosen) continue;
+      INFO(name << " with the " << id << " doubled");
+      const Outcome o = evaluateAndCheck(withDoubled(id), d.document);
+      int bands = 0;
+      for (const auto& [c, rows] : o.bandRows) bands += rows > 0 ? 1 : 0;
+      if (chosen) CHECK(bands >= 1);
+      ++ran;
+    }
+  }
+  CHECK(ran >= static_cast<int>(some.size()));
 }
