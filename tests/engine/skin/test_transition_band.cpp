@@ -364,3 +364,37 @@ TEST_CASE("tubes of different counts joined through a band by the seam code weld
     if (!far) CHECK(worst > outwardBound(m, n));
   }
 }
+
+TEST_CASE("a band carries its border's snap by share and is laid again on the surface between its rings",
+          "[skin][band]") {
+  for (const auto& [m, n] : formatPairs()) {
+    INFO(m << " -> " << n);
+    test::TubeSkin t = anyTube(0.0f, 1.0f, 5, m, kRadius);  // rings 0.25 apart
+    std::vector<std::uint32_t> border = t.end;
+    const TransitionBand band = addTransitionBand(t.mesh, border, n);
+    REQUIRE(band.ok());
+    REQUIRE_FALSE(band.places.empty());
+    // The border pushed 0.1 along the tube: each band vertex follows by its share.
+    const std::vector<glm::vec3> before = t.mesh.positions;
+    const glm::vec3 push(0.0f, 0.0f, 0.1f);
+    for (std::uint32_t v : border) t.mesh.positions[v] += push;
+    carrySnap(t.mesh, band, border, before);
+    for (const TransitionBand::Place& p : band.places) {
+      CHECK(p.share > 0.0f);
+      CHECK(p.share < 1.0f);
+      CHECK(glm::distance(t.mesh.positions[p.vertex] - before[p.vertex], p.share * push) < 1e-6f);
+    }
+    // Laid again between the ring before the old border (z = 0.75) and the border (now 1.1): on
+    // the cylinder, at its share of the way.
+    relayBand(t.mesh, band, border);
+    for (const TransitionBand::Place& p : band.places) {
+      const glm::vec3 q = t.mesh.positions[p.vertex];
+      CHECK(q.z == Approx(0.75f + p.share * 0.35f).margin(1e-5));
+      CHECK(std::hypot(q.x, q.y) <= kRadius * 1.01f);
+      CHECK(std::hypot(q.x, q.y) >= kRadius * std::cos(3.14159265f / float(std::min(m, n))) * 0.99f);
+    }
+    const Topology top = topologyOf(t.mesh);
+    CHECK(top.orientedManifold);
+    CHECK(top.euler == 0);
+  }
+}
