@@ -28,6 +28,7 @@ add_library(bm_engine STATIC
   rig/joints.cpp
   rig/pose.cpp
   rig/pose_presets.cpp
+  rig/pose_clearance.cpp
   rig/skin_weights.cpp
   rig/skinning.cpp
   rules/allometry.cpp
@@ -86,6 +87,7 @@ add_library(bm_builder STATIC
   builder/skin_digits.cpp
   builder/skin_enclose.cpp
   builder/skin_features.cpp
+  builder/skin_head.cpp
   builder/skin_membrane.cpp
 )
 target_link_libraries(bm_builder PUBLIC bm_engine)

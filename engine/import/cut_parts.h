@@ -56,8 +56,8 @@ struct CutResult {
 
 // A closed, manifold, consistently oriented surface in one piece is required; every border is
 // the loop the weights give, and it must have its kind's vertex count (engine/anatomy.h
-// borderVertexCount). Without Tail joints the abdomen gets its tail border as a hole of a
-// 2 x 2 quad patch at its rear.
+// borderVertexCount). Without Tail joints the abdomen gets its tail border as a hole of an
+// n x n quad patch at its rear (4n the AbdomenTail count: 4 x 4).
 // `shifts` moves cuts by whole edge loops (a face ring at a time) after they are found; a cut moved
 // onto a loop of another vertex count is a problem like any other.
 CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping, const CutShifts& shifts = {});

@@ -2,6 +2,9 @@
 #include "engine/skin/enclose_bones.h"
 
 #include <algorithm>
+#include <map>
+#include <array>
+#include <cmath>
 
 #include <memory>
 
@@ -84,6 +87,98 @@ void keepLarger(glm::vec3& acc, const glm::vec3& d) {
   if (glm::dot(d, d) > glm::dot(acc, acc)) acc = d;
 }
 
+// The quads round each vertex.
+using VertexQuads = std::vector<std::vector<std::uint32_t>>;
+VertexQuads vertexQuads(const QuadMesh& m) {
+  VertexQuads around(m.positions.size());
+  for (std::uint32_t q = 0; q < m.quads.size(); ++q)
+    for (std::uint32_t v : m.quads[q])
+      if (v < around.size()) around[v].push_back(q);
+  return around;
+}
+
+// A closest point's barycentric weight of a triangle corner at most this is 0: the point lies on
+// the edge across from it. Mirrored geometry rounds to 1e-7 of a coordinate; a point a
+// thousandth of the quad's size in from the edge is inside.
+constexpr float kOnEdgeWeight = 1e-4f;
+
+// The quads of `skin` that a closest point on its triangle `c.triangle` (of `tri`) belongs to: the
+// quad of the triangle for a point inside it, with the quad across the quad edge it lies on, or
+// every quad round the corner it lies at. A bone vertex on the midplane is nearest to the midline
+// edge between two mirror quads, and moving only the one Embree names moves one side.
+std::vector<std::uint32_t> quadsAt(const QuadMesh& skin, const TriMesh& tri, const VertexQuads& around,
+                                   const ClosestPoint& c) {
+  const std::uint32_t own = c.triangle / 2;
+  const std::array<std::uint32_t, 3>& t = tri.triangles[c.triangle];
+  std::vector<std::uint32_t> at;  // triangle corners the point lies on or beside
+  for (int k = 0; k < 3; ++k)
+    if (c.barycentric[k] > kOnEdgeWeight) at.push_back(t[k]);
+  if (at.size() == 1) return around[at[0]];
+  if (at.size() == 3) return {own};
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t q : around[at[0]]) {
+    const auto& corners = skin.quads[q];
+    if (std::find(corners.begin(), corners.end(), at[1]) != corners.end()) out.push_back(q);
+  }
+  // On the quad's own diagonal only the quad itself has both ends.
+  return out.empty() ? std::vector<std::uint32_t>{own} : out;
+}
+
+// A bone vertex this close to the creature's midplane (metres) is on it: float rounding of
+// mirrored placements is 1e-7 of a coordinate, a vertex off the plane on purpose is millimetres.
+constexpr float kOnMidplane = 1e-5f;
+
+// Two skin vertices are mirror images when one lies this close to the other's reflection
+// (metres): mirrored parts round to micrometres, and a skin torn out of symmetry by a millimetre
+// is what the symmetric pushes below put back.
+constexpr float kMirrorMatch = 1e-3f;
+
+// Each vertex's mirror image in `m` across `plane` (itself on the plane), UINT32_MAX where none
+// lies within kMirrorMatch.
+std::vector<std::uint32_t> mirrorPartners(const QuadMesh& m, const Midplane& plane) {
+  std::map<std::array<long, 3>, std::vector<std::uint32_t>> grid;
+  auto cell = [](const glm::vec3& p) {
+    return std::array<long, 3>{std::lround(p.x / kMirrorMatch), std::lround(p.y / kMirrorMatch), std::lround(p.z / kMirrorMatch)};
+  };
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v) grid[cell(m.positions[v])].push_back(v);
+  std::vector<std::uint32_t> partner(m.positions.size(), UINT32_MAX);
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
+    const glm::vec3 r = plane.reflect(m.positions[v]);
+    const std::array<long, 3> c = cell(r);
+    float best = kMirrorMatch;
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (std::uint32_t w : it->second)
+            if (const float d = glm::length(m.positions[w] - r); d <= best) best = d, partner[v] = w;
+        }
+  }
+  return partner;
+}
+
+// Pushes on a skin that mirrors across `plane` made mirror-symmetric: each vertex takes the
+// larger of its own push and its image's reflected, and a vertex that is its own image moves
+// within the plane. Used where a second trunk stands on the first: the lumbars leave the waist
+// at the back rim of its hole, and bone vertices on their two sides were found outside in
+// different rounds and pushed out by different quads (the centaur's back rim came out 21 mm
+// asymmetric). Not on necks: there it made the enclosure of an eagle's neck lengthened 1.8
+// times, which barely settles in eight rounds as it is, leave 124 vertebra vertices outside.
+void mirrorPushes(const QuadMesh& m, const Midplane& plane, std::vector<glm::vec3>& push) {
+  const std::vector<std::uint32_t> partner = mirrorPartners(m, plane);
+  const std::vector<glm::vec3> own = push;
+  auto reflected = [&](const glm::vec3& d) { return d - 2.0f * glm::dot(d, plane.normal) * plane.normal; };
+  for (std::size_t v = 0; v < push.size(); ++v) {
+    if (partner[v] == UINT32_MAX) continue;
+    if (partner[v] == v) {
+      push[v] -= plane.normal * glm::dot(push[v], plane.normal);
+      continue;
+    }
+    keepLarger(push[v], reflected(own[partner[v]]));
+  }
+}
+
 std::vector<bool> borderMask(const PartState& p) {
   std::vector<bool> on(p.skin.positions.size(), false);
   for (const Border& b : p.borders)
@@ -127,16 +222,103 @@ std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts,
   return outside;
 }
 
+// Step 3's pull for one bone vertex `p` of the pair inside both of the pair's closed skins (the
+// welded surface would cover it twice, and an inside test by ray parity call it outside): the
+// quad of one skin nearest to p moves in past p by `margin`, so that p is inside the other skin
+// only. A skin is drawn in only where the move uncovers none of its own part's bone vertices that
+// the other skin does not cover (a horse's withers over its own spines stay); of the two, the
+// one whose nearest point lies inside the other skin (the move stays hidden), else the nearer;
+// never farther than `maxSeparationDepth` (a bone deep in both skins is the parts' own overlap).
+struct Pull {
+  int skin = -1;  // 0 mover, 1 fixed, -1 none
+  ClosestPoint at;  // on that skin's own triangles
+  glm::vec3 push{0};
+};
+
+// Whether drawing `part`'s skin in at `c` by `reach` could uncover one of its bone vertices that
+// `otherClosed` does not cover.
+bool pullUncovers(const PartState& part, const glm::vec3& p, const glm::vec3& c, float reach,
+                  const MeshQuery& otherClosed) {
+  for (const BoneState& b : part.bones)
+    for (const glm::vec3& v : b.mesh.positions)
+      if (v != p && glm::length(v - c) < reach && !otherClosed.inside(v)) return true;
+  return false;
+}
+
+Pull pullOutOfOne(const glm::vec3& p, const EnclosedPair& pair, const MeshQuery& mover, const MeshQuery& fixed,
+                  const MeshQuery& closedM, const MeshQuery& closedF, float margin, float reach) {
+  const ClosestPoint cm = mover.closest(p, reach), cf = fixed.closest(p, reach);
+  const bool okM = cm.found && cm.distance > 0 && !pullUncovers(*pair.mover, p, cm.point, cm.distance + margin, closedF);
+  const bool okF = cf.found && cf.distance > 0 && !pullUncovers(*pair.fixed, p, cf.point, cf.distance + margin, closedM);
+  if (!okM && !okF) return {};
+  const bool hiddenM = okM && closedF.inside(cm.point), hiddenF = okF && closedM.inside(cf.point);
+  const bool useM = okM && (!okF || (hiddenM != hiddenF ? hiddenM : cm.distance <= cf.distance));
+  const ClosestPoint& c = useM ? cm : cf;
+  return {useM ? 0 : 1, c, (p - c.point) / c.distance * (c.distance + margin)};
+}
+
+// The pair's bone vertices inside both of the pair's closed skins.
+std::vector<glm::vec3> bonesInsideBoth(const PartState& mover, const PartState& fixed, const MeshQuery& closedM,
+                                       const MeshQuery& closedF) {
+  std::vector<glm::vec3> out;
+  for (const PartState* p : {&mover, &fixed})
+    for (const BoneState& b : p->bones)
+      for (const glm::vec3& v : b.mesh.positions)
+        if (closedM.inside(v) && closedF.inside(v)) out.push_back(v);
+  return out;
+}
+
 // What step 2 works with besides the pair: the other skins, seam partners, locked vertices, and
 // the other parts' bone vertices that were under some skin when the connection began.
 struct EncloseRound {
   std::vector<const MeshQuery*> others;
   std::vector<std::uint32_t> partnerOfMover, partnerOfFixed;
   std::vector<bool> lockM, lockF;
+  Midplane plane;
   const std::vector<glm::vec3>* guarded = nullptr;
   float margin = 0;
   float reach = 0;  // a guarded vertex farther than this from the pair's skins is not theirs
 };
+
+// Step 2's pulls (pullOutOfOne) for the pair's bone vertices `twice` covered by both closed
+// skins `cm` and `cf`, kept in `pushM` and `pushF` (the larger push wins). On a midline
+// connection (a neck, a second trunk) the pull is decided once per mirror pair, for the image on
+// the plane's positive side, and the skin it chose is drawn in at both images alike; on the
+// plane, at the quads on both sides of a midline edge, within the plane. Decided per vertex, the
+// inside tests' fixed rays (not mirror-symmetric) chose different skins on the two sides and
+// tore the centaur's chest 56 mm out of symmetry.
+void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& twice, const ClosedSkin& cm,
+                      const ClosedSkin& cf, const EncloseRound& r, std::vector<glm::vec3>& pushM,
+                      std::vector<glm::vec3>& pushF) {
+  if (twice.empty()) return;
+  const TriMesh tm = triangulate(pair.mover->skin), tf = triangulate(pair.fixed->skin);
+  auto skinM = MeshQuery::build(tm), skinF = MeshQuery::build(tf);
+  if (!skinM || !skinF) return;
+  const bool midline = slotSide(pair.mover->slot) == Side::Center && slotSide(pair.fixed->slot) == Side::Center;
+  const VertexQuads aroundM = midline ? vertexQuads(pair.mover->skin) : VertexQuads{},
+                    aroundF = midline ? vertexQuads(pair.fixed->skin) : VertexQuads{};
+  auto pull = [&](int skin, const ClosestPoint& c, glm::vec3 push, bool onPlane) {
+    const bool m = skin == 0;
+    const QuadMesh& q = m ? pair.mover->skin : pair.fixed->skin;
+    if (onPlane) push -= r.plane.normal * glm::dot(push, r.plane.normal);
+    const std::vector<std::uint32_t> quads =
+        midline ? quadsAt(q, m ? tm : tf, m ? aroundM : aroundF, c) : std::vector<std::uint32_t>{c.triangle / 2};
+    for (std::uint32_t quad : quads)
+      for (std::uint32_t v : q.quads[quad]) keepLarger(m ? pushM[v] : pushF[v], push);
+  };
+  for (const glm::vec3& p0 : twice) {
+    const bool image = midline && r.plane.distance(p0) < -kOnMidplane;
+    const glm::vec3 p = image ? r.plane.reflect(p0) : p0;  // the image decided for the pair
+    const Pull chosen = pullOutOfOne(p, pair, *skinM, *skinF, *cm.query, *cf.query, r.margin, r.reach);
+    if (chosen.skin < 0) continue;
+    const bool onPlane = midline && std::fabs(r.plane.distance(p)) <= kOnMidplane;
+    pull(chosen.skin, chosen.at, chosen.push, onPlane);
+    if (!midline || onPlane) continue;
+    const glm::vec3 q = r.plane.reflect(p);
+    const ClosestPoint c = (chosen.skin == 0 ? *skinM : *skinF).closest(q, r.reach);
+    if (c.found && c.distance > 0) pull(chosen.skin, c, (q - c.point) / c.distance * (c.distance + r.margin), false);
+  }
+}
 
 // Step 2: one round of pushing the two parts' skin out past the bone vertices (theirs, and the
 // guarded ones within reach) outside every skin. Returns whether anything moved.
@@ -152,11 +334,13 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
   if (r.guarded)
     for (const glm::vec3& p : *r.guarded)
       if (!insideAny(all, p)) outside.push_back(p);
-  if (outside.empty()) return false;
+  const std::vector<glm::vec3> twice = bonesInsideBoth(mover, fixed, *cm.query, *cf.query);
+  if (outside.empty() && twice.empty()) return false;
   TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
   auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
   if (!skins) return false;
   std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
+  pullTwiceCovered(pair, twice, cm, cf, r, pushM, pushF);
   for (size_t i = 0; i < outside.size(); ++i) {
     const glm::vec3& p = outside[i];
     ClosestPoint c = i < own ? skins->closest(p) : skins->closest(p, r.reach);
@@ -166,6 +350,10 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
     // bone end under a quad's middle clears it in one round.
     const QuadMesh& q = c.geometry == 0 ? mover.skin : fixed.skin;
     for (std::uint32_t v : q.quads[c.triangle / 2]) keepLarger(c.geometry == 0 ? pushM[v] : pushF[v], push);
+  }
+  if (mover.slot == Slot::Chest2 && fixed.slot == Slot::Chest) {  // a second trunk on the first
+    mirrorPushes(mover.skin, r.plane, pushM);
+    mirrorPushes(fixed.skin, r.plane, pushF);
   }
   // A push on a seam vertex of the fixed part goes to its partner on the mover (they move as one).
   for (std::size_t v = 0; v < pushF.size(); ++v)
@@ -236,6 +424,7 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
   r.guarded = pair.guarded;
   r.margin = o.margin;
   r.reach = o.maxSeparationDepth;
+  r.plane = midplaneOf(st);
   for (int round = 0; round < o.enclosureRounds; ++round) {
     if (!encloseOnce(pair, r)) break;
     ++stats.enclosureRounds;

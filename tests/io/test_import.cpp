@@ -175,8 +175,9 @@ TEST_CASE("a built-in animal exported with --rig imports back, validates and con
         away += found ? 0 : 1;
       }
     CHECK(quads == origQuads);
-    // The rig export closed a border towards a missing part (the human's tail) with a 2 x 2 grid,
-    // whose centre is a vertex of its own; import opens a tail border of 2 x 2 quads again.
+    // The rig export closed a border towards a missing part (the human's tail) with an n x n grid
+    // (4n the tail border's count), whose inner vertices are its own; import opens a tail border
+    // of n x n quads again.
     const bool tailless = !builtIn().library.part(animal, Slot::Tail);
     CHECK(away <= (tailless ? 1u : 0u));
     // The built-in animal's own folder and the new one (loading the other animals costs time).
@@ -407,17 +408,17 @@ TEST_CASE("a cut moves by whole edge loops and a joint changes slot, from the op
 
   // A joint given another slot: the mapping keeps every other joint where the names put it.
   o.cuts.clear();
-  o.map = {{"spine.001", "Chest"}};
+  o.map = {{"spine.004", "Chest"}};
   const import::ImportResult moved = import::importAnimal(*read.model, o);
-  UNSCOPED_INFO(joined(moved.problems));
+  INFO(joined(moved.problems));
   auto slotOfJoint = [&](const import::ImportResult& r, const std::string& name) {
     for (std::size_t j = 0; j < read.model->joints.size(); ++j)
       if (read.model->joints[j].name == name) return r.mapping.slotOf[j];
     return std::optional<Slot>();
   };
-  CHECK(slotOfJoint(base, "spine.001") == Slot::Abdomen);
-  CHECK(slotOfJoint(moved, "spine.001") == Slot::Chest);
-  for (const char* j : {"spine", "spine.002", "spine.003", "spine.004", "spine.006"})
+  CHECK(slotOfJoint(base, "spine.004") == Slot::Neck);
+  CHECK(slotOfJoint(moved, "spine.004") == Slot::Chest);
+  for (const char* j : {"spine", "spine.001", "spine.002", "spine.003", "spine.005", "spine.006"})
     CHECK(slotOfJoint(moved, j) == slotOfJoint(base, j));
   REQUIRE(moved.animal);
   CHECK(quadsOf(moved, Slot::Chest) > quadsOf(base, Slot::Chest));
