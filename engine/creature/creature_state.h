@@ -19,6 +19,16 @@
 
 namespace bm {
 
+struct TransitionBand;  // engine/skin/transition_band.h
+
+// A transition band the skin stage laid on one of a part's borders (the border towards
+// `neighbour`, which then has the socket's count): kept so that the connection, run again (a
+// rejoin), lays the same band again instead of treating its rows as the part's own.
+struct BandOnBorder {
+  Slot neighbour = Slot::Chest;
+  std::shared_ptr<const TransitionBand> band;
+};
+
 struct BoneState {
   std::uint32_t id = 0;  // stable within its part for a whole evaluation (names may be renumbered)
   std::string name;      // current name; inserted or removed vertebrae renumber their series
@@ -40,6 +50,7 @@ struct PartState {
   std::vector<Border> borders;
   std::vector<BoneState> bones;
   std::vector<Locator> locators;  // creature space, current
+  std::vector<BandOnBorder> bands;  // transition bands on its borders (engine/skin/skin_stage.cpp)
   std::uint64_t version = 0;      // bumped whenever anything above changes
 
   BoneState* findBone(std::string_view name);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -59,6 +60,28 @@ constexpr float kSeparationDepthOfRadius = 1.0f;
 // smoothed as the thesis does.
 constexpr float kThesisSmoothingSnapOfRadius = 0.25f;
 
+// The band laid on `p`'s border towards `neighbour`, or null.
+std::shared_ptr<const TransitionBand> bandOn(const PartState& p, Slot neighbour) {
+  for (const BandOnBorder& k : p.bands)
+    if (k.neighbour == neighbour) return k.band;
+  return nullptr;
+}
+
+void forgetBand(PartState& p, Slot neighbour) {
+  p.bands.erase(std::remove_if(p.bands.begin(), p.bands.end(), [&](const BandOnBorder& k) { return k.neighbour == neighbour; }),
+                p.bands.end());
+}
+
+// Ring cuts renumbered the mover's skin: its bands follow, and a band that lost a vertex is
+// forgotten (its quads stay, as the part's own).
+void renumberBands(PartState& p, const std::vector<std::uint32_t>& renumber) {
+  std::vector<BandOnBorder> kept;
+  for (const BandOnBorder& k : p.bands)
+    if (std::optional<TransitionBand> b = renumberedBand(*k.band, renumber))
+      kept.push_back({k.neighbour, std::make_shared<const TransitionBand>(std::move(*b))});
+  p.bands = std::move(kept);
+}
+
 // Removed vertebrae: the rings of the mover's skin that now lie inside the fixed part are cut
 // (engine/skin/cut_rings.h), and the seam pairs earlier connections made on the mover's skin are
 // renumbered with it.
@@ -77,6 +100,7 @@ void cutRingsInside(CreatureState& st, PartState& mover, Slot fixedSlot, const B
   if (!rc.error.empty()) ss.problems.push_back("cutting rings: " + rc.error);
   ss.ringsCut = rc.ringsCut;
   if (renumber.empty()) return;
+  renumberBands(mover, renumber);
   for (ConnectionStats& c : st.connections)
     for (auto& pr : c.made.seamPairs) {
       if (c.connection.out == mover.slot && pr[0] < renumber.size()) pr[0] = renumber[pr[0]];
@@ -113,22 +137,38 @@ std::shared_ptr<const SkinBinding> placedBinding(const PartState& mover, const P
 // Borders of different counts: joins the mover's border towards `fixedSlot` to a ring of
 // `count` vertices through a transition band (engine/skin/transition_band.h), carved out of its
 // last span; the border takes the new ring, so the seam pairs one to one as between borders of
-// one count. False, with a problem naming both parts and counts, when no band joins them
-// (nothing changed).
-bool joinThroughBand(PartState& mover, Slot fixedSlot, std::size_t count, TransitionBand& band, SkinStageStats& ss) {
+// one count. The band is kept in the part: when the connection runs again (a rejoin) the border
+// already has the socket's count, and the band laid the first time is laid again (the snap
+// carried through it, re-laid after smoothing), so a run again ends as the first run would.
+// `band` receives the band to lay (null: none). False, with a problem naming both parts and
+// counts, when no band joins them (nothing changed).
+bool joinThroughBand(PartState& mover, Slot fixedSlot, std::size_t count, std::shared_ptr<const TransitionBand>& band,
+                     SkinStageStats& ss) {
   const auto t0 = std::chrono::steady_clock::now();
-  for (Border& b : mover.borders) {
-    if (b.neighbour != fixedSlot || b.loop.size() == count) continue;
-    const std::size_t had = b.loop.size();
-    band = addTransitionBand(mover.skin, b.loop, static_cast<int>(count));
+  Border* b = nullptr;
+  for (Border& x : mover.borders)
+    if (x.neighbour == fixedSlot) b = &x;
+  if (!b) return true;
+  if (b->loop.size() == count) {
+    band = bandOn(mover, fixedSlot);
+    if (band && band->borderT.size() != count) band = nullptr;
+  } else {
+    const std::size_t had = b->loop.size();
+    auto made = std::make_shared<TransitionBand>(addTransitionBand(mover.skin, b->loop, static_cast<int>(count)));
     ss.extrudeMs += msSince(t0);
-    ss.bandRows = band.rows;
-    ss.bandQuads = band.quadsAdded;
-    if (band.ok()) return true;
-    ss.problems.push_back("transition band: " + std::string(slotName(mover.slot)) + "'s border towards " +
-                          std::string(slotName(fixedSlot)) + " has " + std::to_string(had) + " vertices and " +
-                          std::string(slotName(fixedSlot)) + "'s socket " + std::to_string(count) + ": " + band.error);
-    return false;
+    if (!made->ok()) {
+      ss.problems.push_back("transition band: " + std::string(slotName(mover.slot)) + "'s border towards " +
+                            std::string(slotName(fixedSlot)) + " has " + std::to_string(had) + " vertices and " +
+                            std::string(slotName(fixedSlot)) + "'s socket " + std::to_string(count) + ": " + made->error);
+      return false;
+    }
+    forgetBand(mover, fixedSlot);
+    mover.bands.push_back({fixedSlot, made});
+    band = made;
+  }
+  if (band) {
+    ss.bandRows = band->rows;
+    ss.bandQuads = band->quadsAdded;
   }
   return true;
 }
@@ -210,9 +250,12 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
     ss.shortenedBy = sh.distance;
   }
   ss.extrudeMs += msSince(t0);
+  // A band an earlier run laid here no longer ends at the border once it was extruded, cut or
+  // pulled back: its rows stay as the part's own.
+  if (ss.ringsAdded > 0 || ss.ringsCut > 0 || ss.shortenedBy > 0) forgetBand(*mover, fixedSlot);
 
   // 2b. Borders of different counts meet through a transition band.
-  TransitionBand band;
+  std::shared_ptr<const TransitionBand> band;
   if (!joinThroughBand(*mover, fixedSlot, fb->loop.size(), band, ss)) return;
 
   // 3. Seam alignment.
@@ -226,7 +269,7 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
     return;
   }
   ss.seamGapBefore = seam.largestGap;
-  carrySnap(mover->skin, band, mb->loop, beforeSnap);  // a band carries the snap as a plain span would
+  if (band) carrySnap(mover->skin, *band, mb->loop, beforeSnap);  // a band carries the snap as a plain span would
 
   // 4. Smoothing across the seam, every other border locked.
   t0 = std::chrono::steady_clock::now();
@@ -237,7 +280,7 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
                : 1.0f - std::min(1.0f, seam.largestGap / (kThesisSmoothingSnapOfRadius * std::max(target.radius, 1e-6f)));
   SmoothStats sm = smoothSeam(mover->skin, fixed->skin, pairing, bordersExcept(*mover, fixedSlot),
                               bordersExcept(*fixed, moverSlot), so, &beforeSnap);
-  relayBand(mover->skin, band, mb->loop);  // a band lies on the smoothed surface (transition_band.h)
+  if (band) relayBand(mover->skin, *band, mb->loop);  // a band lies on the smoothed surface (transition_band.h)
   ss.smoothMs = msSince(t0);
   if (!sm.error.empty()) ss.problems.push_back("smoothing: " + sm.error);
   ss.volumeMeasured = sm.volumeMeasured;

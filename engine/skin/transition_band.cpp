@@ -10,6 +10,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/skin/cut_rings.h"
+
 namespace bm {
 namespace {
 
@@ -390,6 +392,21 @@ void relayBand(QuadMesh& skin, const TransitionBand& band, const std::vector<std
   for (const TransitionBand::Place& p : band.places)
     skin.positions[p.vertex] = (1.0f - p.share) * before.at(p.t) + p.share * outer.at(p.t);
   ++skin.version;
+}
+
+std::optional<TransitionBand> renumberedBand(const TransitionBand& band, const std::vector<std::uint32_t>& renumber) {
+  TransitionBand out = band;
+  auto map = [&](std::uint32_t& v) {
+    if (v >= renumber.size() || renumber[v] == kCutVertex) return false;
+    v = renumber[v];
+    return true;
+  };
+  for (TransitionBand::Place& p : out.places)
+    if (!map(p.vertex)) return std::nullopt;
+  for (std::vector<std::uint32_t>& vs : out.ringBefore)
+    for (std::uint32_t& v : vs)
+      if (!map(v)) return std::nullopt;
+  return out;
 }
 
 }  // namespace bm

@@ -30,6 +30,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,5 +90,10 @@ void relayBand(QuadMesh& skin, const TransitionBand& band, const std::vector<std
 
 void carrySnap(QuadMesh& skin, const TransitionBand& band, const std::vector<std::uint32_t>& border,
                const std::vector<glm::vec3>& before);
+
+// The band with its vertex indices mapped old -> new by `renumber` (engine/skin/cut_rings.h's:
+// kCutVertex for a vertex that went); nullopt when one of its vertices went (the band is no
+// longer whole).
+std::optional<TransitionBand> renumberedBand(const TransitionBand& band, const std::vector<std::uint32_t>& renumber);
 
 }  // namespace bm

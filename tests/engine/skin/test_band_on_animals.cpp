@@ -368,6 +368,34 @@ TEST_CASE("a subdivided griffin assembles: its wings meet the sockets cut in its
   CHECK(with <= kSubdividedWithersOutside);
 }
 
+TEST_CASE("a banded connection that a later one makes run again lays its band again", "[skin][band][animals][rejoin]") {
+  // The griffin with its eagle doubled, and its chest reaching for a left arm moved away
+  // (Chest -> LtUpperArm, as test_joints_hold.cpp does with a dog): the chest moves as a whole,
+  // the neck's joints open and Neck -> Chest runs again on a neck that already has its band (48
+  // vertices drawn to the chest's 24). Before the band was kept in the part, the run again
+  // treated the band's rows as the neck's own (smoothed, not laid again) and reported no band.
+  const Library l = withDoubled("eagle");
+  Document d = griffin();
+  d.find(Slot::LtUpperArm)->translate = {0.06f, -0.05f, 0.04f};
+  for (PartConnection& c : d.connections)
+    if (c.out == Slot::LtUpperArm && c.in == Slot::Chest) c = PartConnection(Slot::Chest, Slot::LtUpperArm);
+  // Bones are not checked: with the arm moved away the chest's ribs poke out at one count too.
+  std::vector<Slot> none;
+  const Outcome o = evaluateAndCheck(l, d, &none);
+  const ConnectionStats* neck = nullptr;
+  for (const ConnectionStats& c : o.state->connections)
+    if (c.connection.out == Slot::Neck && c.connection.in == Slot::Chest) neck = &c;
+  REQUIRE(neck);
+  REQUIRE(neck->rejoins > 0);
+  CHECK(neck->skin.bandRows == 1);
+  CHECK(neck->skin.bandQuads > 0);
+  const float reach = 0.3f * borderFrame(o.state->part(Slot::Chest)->skin, o.state->part(Slot::Chest)->findBorder(Slot::Neck)->loop).radius;
+  const float banded = sharpestFold(*o.state, Slot::Neck, Slot::Chest, reach);
+  const float plain = sharpestFold(*plainGriffin().state, Slot::Neck, Slot::Chest, reach);
+  INFO("sharpest fold near the seam " << banded << " degrees; at one count " << plain);
+  CHECK(banded <= plain + kExtraFoldDegrees);
+}
+
 namespace {
 // The animals of a document, once each.
 std::vector<std::string> animalsOf(const Document& d) {
