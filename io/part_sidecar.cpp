@@ -206,7 +206,8 @@ bool readPartSidecar(const std::filesystem::path& file, Slot slot, PartSidecar& 
   if (!jsonf::checkHeader(doc, "beastmaster-part", r, kPartSidecarVersion, &version)) return false;
   if (version < kPartSidecarVersion) {
     // Version 1 parts have the border counts before issue 12 (12 at every limb joint, 16 at
-    // the neck, 24 at the chest's rear, 8 at the tail): they cannot join today's parts.
+    // the neck, 24 at the chest's rear, 8 at the tail): refused, rebuilt instead (a transition
+    // band would join them to today's parts, but at every seam and at the old resolution).
     r.error("version", "version " + std::to_string(version) +
                            " has the old border vertex counts (docs/formats.md); rebuild the animal "
                            "(beastmaster build-animals) or make the part again");

@@ -219,7 +219,7 @@ constexpr float kExtraFoldDegrees = 15.0f;
 // the examples: 15 mm, the centaur's); the band may not make the griffin less symmetric than that.
 constexpr float kExportSymmetry = 1.5e-2f;
 // A left and a right band, vertex for vertex: issue 12's bound for mirror images, half a
-// millimetre (the griffin's doubled wings' bands measure 0.0015 mm; the whole doubled upper arm
+// millimetre (the griffin's doubled wings' bands measure 0.03 mm; the whole doubled upper arm
 // 1.4 mm, at vertices 4-13 cm from the seam that the enclosure pushed out of the chest, 0.003 mm
 // at one count).
 constexpr float kBandSymmetry = 5e-4f;
