@@ -18,6 +18,7 @@ add_executable(test_engine
   engine/skin/test_cut_rings.cpp
   engine/skin/test_merge.cpp
   engine/skin/test_seam.cpp
+  engine/skin/test_transition_band.cpp
   engine/skin/test_skin_follow.cpp
   engine/skin/test_smooth.cpp
   engine/skin/test_subdivide.cpp
@@ -427,6 +428,7 @@ target_sources(test_rules_animals PRIVATE engine/skin/test_uv_on_animals.cpp)  #
 target_sources(test_rules_animals PRIVATE engine/advice/test_plausibility.cpp)  # plausibility advice on the animals
 target_sources(test_rules_animals PRIVATE engine/rig/test_rig_on_animals.cpp)  # joints, weights, skinning
 target_sources(test_rules_animals PRIVATE engine/skin/test_mirror_evaluation.cpp)  # mirror symmetry, connected where it sits
+target_sources(test_rules_animals PRIVATE engine/skin/test_band_on_animals.cpp)  # borders of different counts connect
 target_sources(test_rules_animals PRIVATE engine/rig/test_pose.cpp)  # posing and the one-click poses
 target_sources(test_rules_animals PRIVATE engine/rig/test_pose_presets.cpp)  # the one-click poses read as named
 catch_discover_tests(test_rules_animals PROPERTIES LABELS rules_animals)
