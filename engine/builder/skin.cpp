@@ -21,6 +21,8 @@ using skin_detail::Cut;
 using skin_detail::FitRing;
 using skin_detail::SegmentForm;
 using skin_detail::Station;
+using skin_detail::lerp;
+using skin_detail::lerpSection;
 
 glm::vec3 mirrorPoint(const glm::vec3& p) { return {-p.x, p.y, p.z}; }
 
@@ -38,8 +40,6 @@ CrossSection circle(float diameter) {
   c.halfWidth = c.halfHeight = std::max(diameter / 2, 1e-4f);
   return c;
 }
-
-float lerp(float a, float b, float t) { return a + (b - a) * t; }
 
 float girthAt(const std::vector<GirthStation>& st, float at, float GirthStation::*field) {
   if (at <= st.front().at) return st.front().*field;
@@ -65,15 +65,6 @@ constexpr float kRingSpacingOfEdge = 1.0f;
 float perimeter(const CrossSection& c) {
   const float a = c.halfWidth, b = c.halfHeight;
   return 3.14159265f * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
-}
-
-CrossSection lerpSection(const CrossSection& a, const CrossSection& b, float t) {
-  CrossSection c;
-  c.halfWidth = lerp(a.halfWidth, b.halfWidth, t);
-  c.halfHeight = lerp(a.halfHeight, b.halfHeight, t);
-  c.exponent = lerp(a.exponent, b.exponent, t);
-  c.offset = lerp(a.offset, b.offset, t);
-  return c;
 }
 
 // A thin tube (a lower leg, a toe, a tail's tip, a T. rex's arm) has edges around it much shorter

@@ -20,6 +20,18 @@ using namespace bm::quad;
 
 namespace bm::builder::skin_detail {
 
+inline float lerp(float a, float b, float t) { return a + (b - a) * t; }
+
+// The cross-section a share `t` of the way from `a` to `b`, every field interpolated.
+inline CrossSection lerpSection(const CrossSection& a, const CrossSection& b, float t) {
+  CrossSection c;
+  c.halfWidth = lerp(a.halfWidth, b.halfWidth, t);
+  c.halfHeight = lerp(a.halfHeight, b.halfHeight, t);
+  c.exponent = lerp(a.exponent, b.exponent, t);
+  c.offset = lerp(a.offset, b.offset, t);
+  return c;
+}
+
 struct Station {
   RingFrame frame;
   CrossSection section;

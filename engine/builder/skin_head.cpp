@@ -85,7 +85,6 @@ constexpr float kBeakStep = 0.04f;
 // corner keep theirs: the edge loops the jaw opens by).
 constexpr float kMinStationGap = 0.05f;
 
-float lerp(float a, float b, float t) { return a + (b - a) * t; }
 float smooth(float a, float b, float x) {
   if (b <= a + 1e-6f) return x < a ? 0.0f : 1.0f;
   const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);

@@ -32,17 +32,6 @@ constexpr int kRectrixLobes = 5;
 constexpr float kRectrixNotch = 0.1f;
 constexpr float kHalfTurn = 3.14159265f;
 
-float lerpF(float a, float b, float t) { return a + (b - a) * t; }
-
-CrossSection lerpSec(const CrossSection& a, const CrossSection& b, float t) {
-  CrossSection c;
-  c.halfWidth = lerpF(a.halfWidth, b.halfWidth, t);
-  c.halfHeight = lerpF(a.halfHeight, b.halfHeight, t);
-  c.exponent = lerpF(a.exponent, b.exponent, t);
-  c.offset = lerpF(a.offset, b.offset, t);
-  return c;
-}
-
 // The stations resampled to `count` rings evenly by arc length along their centres, the first
 // and last kept exactly (they are borders shared with the neighbouring parts).
 std::vector<Station> resampled(const std::vector<Station>& st, int count) {
@@ -59,7 +48,7 @@ std::vector<Station> resampled(const std::vector<Station>& st, int count) {
     const glm::vec3 tangent = glm::normalize(glm::normalize(a.frame.tangent) * (1 - t) + glm::normalize(b.frame.tangent) * t);
     m.frame = {a.frame.centre + (b.frame.centre - a.frame.centre) * t, tangent,
                perpendicularTowards(tangent, a.frame.up * (1 - t) + b.frame.up * t)};
-    m.section = lerpSec(a.section, b.section, t);
+    m.section = lerpSection(a.section, b.section, t);
     out.push_back(m);
   }
   out.push_back(st.back());
@@ -109,7 +98,7 @@ void taperWing(QuadMesh& mesh, const Tube& t, const WingRings& w, std::size_t fi
       const glm::vec3 d = p - w.stations[i].frame.centre;
       const float u = glm::dot(d, basis.up);
       if (u >= 0) continue;  // the leading edge keeps its round
-      const float want = atBone * lerpF(1, kTrailingThickness, std::min(u / back, 1.0f));
+      const float want = atBone * lerp(1, kTrailingThickness, std::min(u / back, 1.0f));
       const float has = thickness(u);
       const float s = glm::dot(d, basis.side);
       if (has > 1e-9f && want < has) p -= basis.side * (s * (1 - want / has));
@@ -123,7 +112,7 @@ CrossSection tailFanSection(const NeckTailSpec& t, float u) {
   // Spread: in proportion to u, the fan's sides straight from the base to its end (a wedge; with
   // sqrt they ran nearly parallel, and from above the tail read as a square paddle).
   c.halfWidth = std::max(0.5f * t.tailFan * u, 0.5f * t.tailBase);
-  const float thick = lerpF(t.tailBase, t.tailTip, std::min(u / kTailCoverts, 1.0f));
+  const float thick = lerp(t.tailBase, t.tailTip, std::min(u / kTailCoverts, 1.0f));
   c.halfHeight = std::max(0.5f * thick, 1e-4f);
   c.exponent = kTailFanExponent;
   return c;

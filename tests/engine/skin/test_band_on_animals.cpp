@@ -26,6 +26,7 @@
 #include "engine/skin/transition_band.h"
 #include "io/document_io.h"
 #include "io/library.h"
+#include "tests/common/mirror_gap.h"
 #include "tests/common/parity_inside.h"
 
 using namespace bm;
@@ -90,21 +91,8 @@ SurfaceCount countEdges(const QuadMesh& m) {
   return c;
 }
 
-glm::vec3 mirrored(const glm::vec3& p) { return {-p.x, p.y, p.z}; }
-
-// The largest distance from a mirrored vertex of `a` to the nearest vertex of `b`, both ways.
-float mirrorGap(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
-  auto oneWay = [](const std::vector<glm::vec3>& from, const std::vector<glm::vec3>& to) {
-    float worst = 0;
-    for (const glm::vec3& v : from) {
-      float best = std::numeric_limits<float>::max();
-      for (const glm::vec3& w : to) best = std::min(best, glm::distance(mirrored(v), w));
-      worst = std::max(worst, best);
-    }
-    return worst;
-  };
-  return std::max(oneWay(a, b), oneWay(b, a));
-}
+using mirror_gap::mirrored;
+using mirror_gap::mirrorGap;
 
 // The largest distance between vertex i of `slot`'s skin mirrored and vertex i of its mirror
 // slot's, over i from `from`: a left and a right part of one animal have the same indices, and

@@ -18,6 +18,7 @@
 #include "engine/skin/skin_stage.h"
 #include "io/document_io.h"
 #include "io/library.h"
+#include "tests/common/mirror_gap.h"
 
 using namespace bm;
 
@@ -48,21 +49,8 @@ Document connectedWhereItSits(const std::string& id) {
   return d;
 }
 
-glm::vec3 mirrored(const glm::vec3& p) { return {-p.x, p.y, p.z}; }
-
-// The largest distance from a mirrored vertex of `a` to the nearest vertex of `b`, both ways.
-float mirrorGap(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
-  auto oneWay = [](const std::vector<glm::vec3>& from, const std::vector<glm::vec3>& to) {
-    float worst = 0;
-    for (const glm::vec3& v : from) {
-      float best = std::numeric_limits<float>::max();
-      for (const glm::vec3& w : to) best = std::min(best, glm::distance(mirrored(v), w));
-      worst = std::max(worst, best);
-    }
-    return worst;
-  };
-  return std::max(oneWay(a, b), oneWay(b, a));
-}
+using mirror_gap::mirrored;
+using mirror_gap::mirrorGap;
 
 struct Worst {
   float metres = 0;
