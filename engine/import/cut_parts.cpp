@@ -7,6 +7,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/skin/transition_band.h"
+
 namespace bm::import {
 namespace {
 
@@ -183,6 +185,71 @@ void keepOneRegionPerSlot(const SkinnedModel& m, const EdgeFaces& e, std::vector
   }
 }
 
+// The nearest slot that both `a` and `b` are, or lie beyond (the abdomen for the two thighs).
+Slot commonProximal(Slot a, Slot b) {
+  for (std::optional<Slot> c = a; c; c = proximalSlot(*c))
+    if (inSubtree(b, *c)) return *c;
+  return Slot::Chest;
+}
+
+// Faces of two slots that are not neighbours but touch (the two thighs at the crotch, where
+// each face's weight leans to one leg) go to the slot both hang from, a ring at a time, until no
+// two such slots touch; a few rounds part any crotch or armpit.
+void partNonNeighbours(const EdgeFaces& e, std::vector<Slot>& label) {
+  constexpr int kPartingRounds = 4;
+  for (int round = 0; round < kPartingRounds; ++round) {
+    std::vector<std::pair<std::uint32_t, Slot>> moves;
+    for (const auto& [edge, fs] : e.faces) {
+      if (fs.size() != 2) continue;
+      const Slot a = label[fs[0]], b = label[fs[1]];
+      if (a == b || areNeighbours(a, b)) continue;
+      const Slot to = commonProximal(a, b);
+      moves.push_back({fs[0], to});
+      moves.push_back({fs[1], to});
+    }
+    if (moves.empty()) return;
+    for (const auto& [f, to] : moves) label[f] = to;
+  }
+}
+
+// The slot across each edge of face f (its own slot across an open edge).
+std::vector<Slot> slotsAcross(const SkinnedModel& m, const EdgeFaces& e, const std::vector<Slot>& label, std::uint32_t f) {
+  std::vector<Slot> across;
+  for (std::size_t i = 0; i < m.faces[f].size(); ++i) {
+    const auto& fs = e.faces.at(undirected(m.faces[f][i], m.faces[f][(i + 1) % m.faces[f].size()]));
+    across.push_back(fs.size() == 2 ? label[fs[0] == f ? fs[1] : fs[0]] : label[f]);
+  }
+  return across;
+}
+
+// A quad with every corner on a cut (one that pokes into its neighbour's region on three sides,
+// or lies between it on two opposite sides) leaves the cut's vertices there nothing behind them
+// to draw a transition band into: it goes to that neighbour, until no such quad is left. A cut
+// along a grid's lines or a staircase keeps its course; only its one-quad notches are filled.
+void fillNotches(const SkinnedModel& m, const EdgeFaces& e, std::vector<Slot>& label) {
+  constexpr int kNotchRounds = 8;  // each round fills the notches the last one uncovered
+  for (int round = 0; round < kNotchRounds; ++round) {
+    // All of a round's notches are found before any is filled, so the result does not depend on
+    // the faces' order (a symmetric model stays symmetric).
+    std::vector<std::pair<std::uint32_t, Slot>> fills;
+    for (std::uint32_t f = 0; f < m.faces.size(); ++f) {
+      if (m.faces[f].size() != 4) continue;
+      const std::vector<Slot> a = slotsAcross(m, e, label, f);
+      for (Slot other : a) {
+        if (other == label[f]) continue;
+        const int sides = static_cast<int>(std::count(a.begin(), a.end(), other));
+        const bool between = (a[0] == other && a[2] == other) || (a[1] == other && a[3] == other);
+        if (sides >= 3 || between) {
+          fills.push_back({f, other});
+          break;
+        }
+      }
+    }
+    if (fills.empty()) return;
+    for (const auto& [f, to] : fills) label[f] = to;
+  }
+}
+
 // The share of a vertex's weight beyond the joint into `b` (b and every slot past it).
 float beyond(const SlotWeights& w, Slot b) {
   float sum = 0;
@@ -299,6 +366,10 @@ void refineCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<Slot
   for (int i = 0; i < n; ++i) label[band[i]] = reached[i] ? a : b;
 }
 
+// A loop vertex this share of the loop's size from x = 0 is on the midplane (a symmetric
+// model's midline vertices, up to the rounding of its export).
+constexpr float kMidplaneShare = 1e-4f;
+
 // The interface between two slots' regions as one ordered loop of vertices, following the
 // directed edges of slot a's faces; empty with `problem` set when it is not one simple loop.
 std::vector<std::uint32_t> interfaceLoop(const SkinnedModel& m, const std::vector<Slot>& label, Slot a, Slot b,
@@ -321,11 +392,26 @@ std::vector<std::uint32_t> interfaceLoop(const SkinnedModel& m, const std::vecto
     problem = "is missing: the two parts do not touch";
     return {};
   }
-  // Start at the highest vertex (then the most forward), so the order does not depend on faces.
+  // Start at the highest vertex (then the most forward), so the order does not depend on faces;
+  // a loop that crosses the midplane (a centre part's) at its highest vertex there, so that its
+  // start is its own mirror image, as the ring convention has it (engine/quad/quad_kit.h) and a
+  // transition band on it is symmetric.
+  float extent = 0;
+  for (const auto& [u, v] : next) extent = std::max(extent, glm::length(m.positions[u] - m.positions[next.begin()->first]));
+  const float onMidplane = kMidplaneShare * extent;
+  bool crosses = false;
+  for (const auto& [u, v] : next) crosses = crosses || std::abs(m.positions[u].x) <= onMidplane;
   std::uint32_t start = next.begin()->first;
+  bool found = false;
   for (const auto& [u, v] : next) {
+    if (crosses && std::abs(m.positions[u].x) > onMidplane) continue;
+    // Heights and places within the midplane's tolerance are ties, so that a left loop and
+    // its mirror image start at mirror-image vertices; the last tie goes to the one nearer x = 0.
     const glm::vec3 p = m.positions[u], s = m.positions[start];
-    if (p.y > s.y || (p.y == s.y && p.z > s.z)) start = u;
+    const bool higher = p.y > s.y + onMidplane, level = std::abs(p.y - s.y) <= onMidplane;
+    const bool ahead = p.z > s.z + onMidplane, even = std::abs(p.z - s.z) <= onMidplane;
+    if (!found || higher || (level && (ahead || (even && std::abs(p.x) < std::abs(s.x))))) start = u;
+    found = true;
   }
   std::vector<std::uint32_t> loop{start};
   for (std::uint32_t at = next.at(start); at != start; at = next.at(at)) {
@@ -344,23 +430,38 @@ std::vector<std::uint32_t> interfaceLoop(const SkinnedModel& m, const std::vecto
 }
 
 // The cut between a and b on the first band width (in face rings) whose minimum loop has the
-// border's vertex count; the weights' own cut when none has.
+// border's vertex count; when none has, the minimum loop one ring round the weights' cut.
 void chooseCut(const SkinnedModel& m, const EdgeFaces& e, const std::vector<SlotWeights>& w, std::vector<Slot>& label,
                Slot a, Slot b) {
   // Wider bands find shorter loops further from the joint; this many rings at most.
   constexpr int kMaxBandRings = 4;
   const std::size_t want = static_cast<std::size_t>(borderVertexCount(*borderKind(a, b)));
+  // A loop that leaves either side less than this share of the faces the weights gave it is no
+  // cut at the joint, however short: on a fine mesh the shortest loop of the count can be a
+  // patch of the sole (its other count is banded instead).
+  constexpr float kKeptShare = 0.25f;
+  auto faces = [](const std::vector<Slot>& l, Slot s) { return std::count(l.begin(), l.end(), s); };
+  const auto facesA = faces(label, a), facesB = faces(label, b);
   std::string why;
-  if (interfaceLoop(m, label, a, b, e, why).size() == want) return;
+  const std::size_t found = interfaceLoop(m, label, a, b, e, why).size();
+  if (found == want) return;
+  // Without a loop of the count, the shortest loop next to the weights' cut (the edge ring round
+  // the limb rather than a staircase), which a transition band then takes to the count.
+  std::vector<Slot> shortest;
+  std::size_t shortestSize = found ? found : SIZE_MAX;
   for (int rings = 1; rings <= kMaxBandRings; ++rings) {
     std::vector<Slot> trial = label;
     refineCut(m, e, w, trial, a, b, rings);
     why.clear();
-    if (interfaceLoop(m, trial, a, b, e, why).size() == want) {
+    const bool keeps = faces(trial, a) >= kKeptShare * facesA && faces(trial, b) >= kKeptShare * facesB;
+    const std::size_t size = keeps ? interfaceLoop(m, trial, a, b, e, why).size() : 0;
+    if (size == want) {
       label = std::move(trial);
       return;
     }
+    if (rings == 1 && size > 0 && size < shortestSize) shortest = std::move(trial), shortestSize = size;
   }
+  if (!shortest.empty()) label = std::move(shortest);
 }
 
 // The n x n quads (n even, 4n the tail border's count) centred on vertex `centre`: its faces,
@@ -453,6 +554,40 @@ void cutTailHole(SkinnedModel& m, std::vector<Slot>& label, std::vector<bool>& r
     return;
   }
   for (std::uint32_t f : faces) removed[f] = true;
+}
+
+// A cut whose loop has another count than its border kind's: kept, and joined to a border of the
+// kind's count by a transition band in each of its two parts (bandBorders), when a band can
+// join the two counts (engine/skin/transition_band.h: both even or both odd, within 81:1);
+// otherwise a problem naming the cut.
+void bandOrRefuse(const std::string& cut, int count, BorderKind kind, CutResult& r) {
+  const int want = borderVertexCount(kind);
+  std::string why;
+  const std::vector<int> rings = bandRingCounts(count, want, &why);
+  const std::string kindName(borderKindName(kind));
+  if (rings.empty()) {
+    r.problems.push_back(cut + " runs along " + std::to_string(count) + " vertices, and a " + kindName + " border has " +
+                         std::to_string(want) + " (" + why + "): give the model an edge loop of " +
+                         std::to_string(want) + " vertices there, or of an even count");
+    return;
+  }
+  r.notes.push_back(cut + " runs along " + std::to_string(count) + " vertices: " +
+                    std::to_string(rings.size() - 1) + " row(s) of quads take it to the " + kindName + " border's " +
+                    std::to_string(want));
+}
+
+// Each border of `part` whose loop has another count than its kind's gets a transition band
+// inside the part to a new border of the kind's count. The two parts of a cut share its loop in
+// the same order, so their new borders are laid on the same curve at the same places and meet.
+void bandBorders(Slot s, CutPart& part, std::vector<std::string>& problems) {
+  for (Border& b : part.borders) {
+    const int want = borderVertexCount(*borderKind(s, b.neighbour));
+    if (static_cast<int>(b.loop.size()) == want) continue;
+    const TransitionBand band = addTransitionBand(part.skin, b.loop, want);
+    if (!band.ok())
+      problems.push_back("the " + std::string(slotName(s)) + " skin at its border with " +
+                         std::string(slotName(b.neighbour)) + " cannot take a transition band: " + band.error);
+  }
 }
 
 CutPart buildPart(const SkinnedModel& m, const std::vector<Slot>& label, const std::vector<bool>& removed, Slot s,
@@ -689,8 +824,10 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping, const
   }
   const std::vector<SlotWeights> weights = slotWeights(m, mapping);
   std::vector<Slot> label = faceLabels(m, weights);
+  partNonNeighbours(e, label);
   keepOneRegionPerSlot(m, e, label);
   const std::array<CutLoop, kSlotCount> moved = chooseAndMoveCuts(m, e, weights, shifts, label);
+  fillNotches(m, e, label);
   keepOneRegionPerSlot(m, e, label);
   r.preview.quadSlot = label;
   for (const CutLoop& c : moved)
@@ -714,9 +851,7 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping, const
     const std::size_t problemsBefore = r.problems.size();
     if (!why.empty()) r.problems.push_back(cut + " " + why);
     else if (static_cast<int>(loop.size()) != want)
-      r.problems.push_back(cut + " runs along " + std::to_string(loop.size()) + " vertices; a " +
-                           std::string(borderKindName(*borderKind(*prox, s))) + " border has " + std::to_string(want) +
-                           ": give the model an edge loop of " + std::to_string(want) + " vertices there");
+      bandOrRefuse(cut, static_cast<int>(loop.size()), *borderKind(*prox, s), r);
     CutLoop shown = moved[static_cast<int>(s)];
     for (std::uint32_t v : loop) shown.loop.push_back(m.positions[v]);
     if (shown.problem.empty() && r.problems.size() > problemsBefore) shown.problem = r.problems.back();
@@ -744,6 +879,9 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping, const
   }
   for (Slot s : allSlots())
     if (s != Slot::Tail || hasTail) r.parts[static_cast<int>(s)] = buildPart(m, label, removed, s, loops[static_cast<int>(s)]);
+  for (Slot s : allSlots())
+    if (r.parts[static_cast<int>(s)]) bandBorders(s, *r.parts[static_cast<int>(s)], r.problems);
+  if (!r.ok()) r.parts = {};
   return r;
 }
 

@@ -55,8 +55,10 @@ struct CutResult {
 };
 
 // A closed, manifold, consistently oriented surface in one piece is required; every border is
-// the loop the weights give, and it must have its kind's vertex count (engine/anatomy.h
-// borderVertexCount). Without Tail joints the abdomen gets its tail border as a hole of an
+// the loop the weights give (one of its kind's vertex count, engine/anatomy.h borderVertexCount,
+// within a few rings when there is one). A loop of another count is kept, and each of its two
+// parts gets a transition band (engine/skin/transition_band.h) from it to a border of the kind's
+// count, said in the notes; a count no band joins (an odd one) is a problem. Without Tail joints the abdomen gets its tail border as a hole of an
 // n x n quad patch at its rear (4n the AbdomenTail count: 4 x 4).
 // `shifts` moves cuts by whole edge loops (a face ring at a time) after they are found; a cut moved
 // onto a loop of another vertex count is a problem like any other.

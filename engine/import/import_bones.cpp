@@ -349,7 +349,12 @@ Autopod autopodOf(const CutPart& p, Slot proximal) {
       sum += v, ++n;
       lo = std::min(lo, glm::dot(v, a.lateral)), hi = std::max(hi, glm::dot(v, a.lateral));
     }
-    a.centre.push_back(n ? sum / static_cast<float>(n) : a.base + a.axis * (f * a.length));
+    // The slice's mean across the axis, at the sample's own place along it: slices overlap, and
+    // a foot whose rings lie in the overlap would otherwise give two samples one point (a digit
+    // bone of no length).
+    const glm::vec3 onAxis = a.base + a.axis * (f * a.length);
+    const glm::vec3 mean = n ? sum / static_cast<float>(n) : onAxis;
+    a.centre.push_back(onAxis + (mean - a.base) - a.axis * glm::dot(mean - a.base, a.axis));
     if (k == kSamples / 2 && n) a.width = hi - lo;
   }
   return a;

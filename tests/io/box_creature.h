@@ -35,6 +35,7 @@ struct BoxCreatureOptions {
   bool leftArm = true;          // false: no joints for the left foreleg
   float rightForelegShift = 0;  // voxels the right foreleg's vertices move outwards (asymmetry)
   bool mixamo = false;          // Mixamo's joint names (mixamorig:Hips, ...) instead of Rigify's
+  bool split = false;           // every quad split in four: every edge loop has twice its kind's count
 };
 
 // The Rigify name's Mixamo counterpart; Mixamo rigs have no tail, so its joints get names of
@@ -102,7 +103,26 @@ struct BoxSurface {
   std::vector<std::array<std::uint32_t, 4>> quads;
 };
 
-inline BoxSurface boxSurface() {
+// Every quad in four, through its edges' midpoints and its centre (shared between neighbours).
+inline void splitQuads(BoxSurface& s) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
+  auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+    auto [it, added] = mid.emplace(std::minmax(a, b), static_cast<std::uint32_t>(s.positions.size()));
+    if (added) s.positions.push_back((s.positions[a] + s.positions[b]) * 0.5f);
+    return it->second;
+  };
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  for (const auto& q : s.quads) {
+    const auto c = static_cast<std::uint32_t>(s.positions.size());
+    s.positions.push_back((s.positions[q[0]] + s.positions[q[1]] + s.positions[q[2]] + s.positions[q[3]]) * 0.25f);
+    std::array<std::uint32_t, 4> m;
+    for (int k = 0; k < 4; ++k) m[k] = midpoint(q[k], q[(k + 1) % 4]);
+    for (int k = 0; k < 4; ++k) quads.push_back({q[k], m[k], c, m[(k + 3) % 4]});
+  }
+  s.quads = std::move(quads);
+}
+
+inline BoxSurface boxSurface(bool split = false) {
   BoxSurface s;
   std::map<std::array<int, 3>, std::uint32_t> index;
   auto vertex = [&](int i, int y, int z) {
@@ -134,6 +154,7 @@ inline BoxSurface boxSurface() {
             s.quads.push_back(q);
           }
       }
+  if (split) splitQuads(s);
   // Rounded a little, as a modelled surface would be (keeps every vertex's mirror image).
   constexpr int kSmoothing = 2;
   constexpr float kSmoothStep = 0.3f;
@@ -178,7 +199,7 @@ inline int addBuffer(tinygltf::Model& m, const void* data, std::size_t bytes, in
 
 // The box creature as glTF bytes (binary).
 inline std::string boxCreatureGlb(const BoxCreatureOptions& o) {
-  const BoxSurface s = boxSurface();
+  const BoxSurface s = boxSurface(o.split);
   const std::vector<BoxJoint> joints = boxJoints(o.leftArm);
   std::map<std::string, int> jointIndex;
   for (std::size_t j = 0; j < joints.size(); ++j) jointIndex[joints[j].name] = static_cast<int>(j);

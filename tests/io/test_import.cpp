@@ -214,6 +214,37 @@ TEST_CASE("a box creature with Rigify joint names, triangulated, imports and con
   checkConnects(both.library, chimera(both.library, "dog", "box", {Slot::LtManus, Slot::RtManus, Slot::Tail}));
 }
 
+TEST_CASE("a model whose edge loops have other counts than the border kinds imports through transition bands",
+          "[import][band]") {
+  // The box creature with every quad split in four: each loop at a joint has twice its kind's
+  // count (80 around the trunk, 32 at a leg's joints). Each cut is kept where the weights put it
+  // and a band in each of its two parts takes it to the kind's count.
+  testutil::TempDir tmp("bm_import");
+  testmodel::BoxCreatureOptions o;
+  o.split = true;
+  const import::ImportResult r = importFile(writeBox(tmp.path, "fine", o), "fine");
+  REQUIRE(r.animal);
+  // No loop of the fine mesh has a kind's count (a leg's rings have 32, the trunk's 80): every
+  // cut is banded, and said so.
+  int banded = 0;
+  for (const std::string& n : r.notes) banded += n.find("row(s) of quads take it to the") != std::string::npos ? 1 : 0;
+  CHECK(banded == 16);
+  for (const auto& p : r.animal->parts) {
+    INFO(slotName(p->slot));
+    for (const Border& b : p->borders)
+      CHECK(b.loop.size() == static_cast<std::size_t>(borderVertexCount(*borderKind(p->slot, b.neighbour))));
+  }
+  const fs::path lib = tmp.path / "lib";
+  REQUIRE(io::writeNewAnimal(*r.animal, lib));
+  const io::LoadedLibrary both = io::loadLibrary({fs::path(BM_ANIMALS_DIR) / "dog", lib});
+  for (const auto& p : both.problems) UNSCOPED_INFO(p.file << ": " << p.message);
+  REQUIRE_FALSE(io::hasErrors(both.problems));
+  REQUIRE(both.library.find("fine"));
+  checkConnects(both.library, wholeAnimal("fine", both.library), true);
+  checkConnects(both.library, chimera(both.library, "fine", "dog", {Slot::Head, Slot::Neck}), true);
+  checkConnects(both.library, chimera(both.library, "dog", "fine", {Slot::LtManus, Slot::RtManus, Slot::Tail}));
+}
+
 TEST_CASE("Mixamo joint names, and a mapping file for the joints they lack (the tail)", "[import][mixamo]") {
   testutil::TempDir tmp("bm_import");
   testmodel::BoxCreatureOptions o;
