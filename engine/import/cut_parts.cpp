@@ -871,12 +871,7 @@ CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping, const
                         std::to_string(n) + " quads at its rump");
     }
   }
-  if (!r.ok()) {
-    if (subdivided)
-      r.problems.push_back("its triangles do not pair into quads, and one Catmull-Clark step doubles every loop: "
-                           "export the mesh as quads (or triangulated quads) with loops of the border counts");
-    return r;
-  }
+  if (!r.ok()) return r;
   for (Slot s : allSlots())
     if (s != Slot::Tail || hasTail) r.parts[static_cast<int>(s)] = buildPart(m, label, removed, s, loops[static_cast<int>(s)]);
   for (Slot s : allSlots())
