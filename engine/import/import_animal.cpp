@@ -198,7 +198,10 @@ ImportResult importAnimal(const SkinnedModel& model, const ImportOptions& option
     return r;
   }
   r.notes.push_back(std::string("bones made from the joint chain in the counts of a ") +
-                    (counts.plan == builder::BodyPlan::Biped ? "biped" : "quadruped") + " (" + std::to_string(counts.cervical) +
+                    (counts.plan == builder::BodyPlan::Bird    ? "bird"
+                     : counts.plan == builder::BodyPlan::Biped ? "biped"
+                                                               : "quadruped") +
+                    " (" + std::to_string(counts.cervical) +
                     " cervical, " + std::to_string(counts.thoracic) + " thoracic, " + std::to_string(counts.lumbar) +
                     " lumbar vertebrae)");
   const float size = glm::length(bounds(model.positions).size());

@@ -184,14 +184,18 @@ void spineBones(Context& c, const Curve& sp, SpineMarks& k) {
   // The sacrum takes this share of the span from the hips to the chest's cut.
   constexpr float kSacrumShare = 0.22f;
   const float gap = kJointGap * 0.5f * (k.neckChest - k.chestAbdomen) / std::max(c.counts.thoracic, 1);
-  k.sacrumEnd = k.hips + kSacrumShare * (k.chestAbdomen - k.hips);
+  // A bird's synsacrum (lumbars, sacrals and the first caudals fused) runs from the hips to the
+  // chest.
+  const bool bird = c.counts.plan == builder::BodyPlan::Bird;
+  k.sacrumEnd = bird ? k.chestAbdomen - gap : k.hips + kSacrumShare * (k.chestAbdomen - k.hips);
   vertebrae(c, Slot::Abdomen, sp, k.sacrumEnd, k.chestAbdomen - gap, "Lumbar", c.counts.lumbar, true, CurveRuns::Cranially);
   vertebrae(c, Slot::Chest, sp, k.chestAbdomen + gap, k.neckChest - gap, "Thoracic", c.counts.thoracic, true, CurveRuns::Cranially);
   vertebrae(c, Slot::Neck, sp, k.neckChest + gap, k.headNeck - gap, "Cervical", c.counts.cervical, true, CurveRuns::Cranially);
   const float t = 0.5f * (k.hips + k.sacrumEnd), len = (k.sacrumEnd - k.hips) * (1 - kJointGap);
   const glm::vec3 cr = sp.tangent(t);
   const float d = std::min(kVertebraOfSkin * 2 * skinRadius(c.part(Slot::Abdomen), sp.at(t)), len);
-  c.bones(Slot::Abdomen).push_back(builder::vertebra("Sacrum", sp.at(t), cr, dorsalOf(cr), len, d, d * 0.5f, d * 0.6f));
+  c.bones(Slot::Abdomen).push_back(
+      builder::vertebra(bird ? "Synsacrum" : "Sacrum", sp.at(t), cr, dorsalOf(cr), len, d, d * 0.5f, d * 0.6f));
 }
 
 // A left rib for each thoracic, from its vertebra round the chest's cross-section there (an
@@ -260,8 +264,20 @@ void pelvisBone(Context& c, const Curve& sp, const SpineMarks& k) {
 void tailBones(Context& c) {
   if (!c.cut.parts[static_cast<int>(Slot::Tail)] || c.firstJoint(Slot::Tail) < 0) return;
   const Curve tail = slotChain(c, Slot::Tail);
-  const float t0 = tail.project(borderCentre(c.part(Slot::Tail), Slot::Abdomen));
-  vertebrae(c, Slot::Tail, tail, t0, tail.length() * 0.97f, "Caudal", c.counts.caudal, false, CurveRuns::Caudally);
+  const float t0 = tail.project(borderCentre(c.part(Slot::Tail), Slot::Abdomen)), t1 = tail.length() * 0.97f;
+  if (c.counts.plan != builder::BodyPlan::Bird) {
+    vertebrae(c, Slot::Tail, tail, t0, t1, "Caudal", c.counts.caudal, false, CurveRuns::Caudally);
+    return;
+  }
+  // A bird's last caudals are fused into the pygostyle, which carries the tail feathers: this
+  // share of the tail's chain (an eagle's is about as long as two free caudals).
+  constexpr float kPygostyleShare = 0.25f;
+  const float tp = t1 - kPygostyleShare * (t1 - t0);
+  vertebrae(c, Slot::Tail, tail, t0, tp, "Caudal", c.counts.caudal, false, CurveRuns::Caudally);
+  const float t = 0.5f * (tp + t1), len = (t1 - tp) * (1 - kJointGap);
+  const glm::vec3 cr = -tail.tangent(t);
+  const float d = std::min(kVertebraOfSkin * 2 * skinRadius(c.part(Slot::Tail), tail.at(t)), len);
+  c.bones(Slot::Tail).push_back(builder::vertebra("Pygostyle", tail.at(t), cr, dorsalOf(cr), len, d, d * 0.8f, d * 0.5f));
 }
 
 void skullBone(Context& c) {
@@ -360,8 +376,37 @@ Autopod autopodOf(const CutPart& p, Slot proximal) {
   return a;
 }
 
+// A bird's autopod: the carpometacarpus (wing) or tarsometatarsus (foot) along its centre line,
+// then the digits, each with a bird's phalanges (wing: the alula's 1, 2 and 1; foot: 2, 3, 4
+// and 5 from the hallux), spread across its width (the hallux laid medially with the toes; a
+// model's own bone meshes would turn it back).
+void birdDigitBones(Context& c, Slot s, bool manus, const Autopod& a) {
+  const std::string sd(sideName(slotSide(s)));
+  const std::vector<int> phalanges = manus ? std::vector<int>{1, 2, 1} : std::vector<int>{2, 3, 4, 5};
+  const int digits = static_cast<int>(phalanges.size());
+  const float d = std::max(1e-4f, 0.5f * a.width / static_cast<float>(digits));
+  const glm::vec3 lat = a.lateral;
+  c.bones(s).push_back(builder::longBone(sd + (manus ? "Carpometacarpus" : "Tarsometatarsus"), a.at(kAutopodStart),
+                                         a.at(kMetapodialEnd), 2 * d, 1.2f * d, 2 * d, lat));
+  for (int k = 0; k < digits; ++k) {
+    const float across = digits > 1 ? (static_cast<float>(k) / (digits - 1) - 0.5f) * 2 * kDigitSpread * a.width : 0.0f;
+    auto point = [&](float f) { return a.at(f) + a.lateral * across; };
+    const std::string n = std::to_string(k + 1);
+    const float step = (kDigitEnd - kMetapodialEnd - 0.02f) / static_cast<float>(phalanges[k]);
+    for (int q = 1; q <= phalanges[k]; ++q) {
+      const float f0 = kMetapodialEnd + 0.02f + step * static_cast<float>(q - 1);
+      c.bones(s).push_back(builder::longBone(sd + "Phalanx" + n + "_" + std::to_string(q), point(f0 + 0.01f),
+                                             point(f0 + step - 0.01f), d * 0.9f, d * 0.55f, d * 0.8f, lat));
+    }
+  }
+}
+
 void digitBones(Context& c, Slot s, bool manus, int digits) {
   const Autopod a = autopodOf(c.part(s), *proximalSlot(s));
+  if (c.counts.plan == builder::BodyPlan::Bird) {
+    birdDigitBones(c, s, manus, a);
+    return;
+  }
   const std::string sd(sideName(slotSide(s)));
   const int first = digits >= 5 ? 1 : 2;
   const float d = std::max(1e-4f, 0.5f * a.width / static_cast<float>(digits));
@@ -427,11 +472,23 @@ int shrinkInside(builder::SlotBones& bones, const TriMesh& surface) {
 
 }  // namespace
 
+// Whether a joint is a bird's: named so by this project's rig, or a Rigify bird metarig's.
+bool birdJoint(const ModelJoint& j) {
+  if (const auto n = parseBoneName(j.boneHint))
+    for (BoneBase b : {BoneBase::Carpometacarpus, BoneBase::Tarsometatarsus, BoneBase::Synsacrum, BoneBase::Pygostyle})
+      if (n->base == b) return true;
+  return j.name.rfind("beak", 0) == 0 || j.name.rfind("feather", 0) == 0;
+}
+
 PlanCounts nearestPlan(const SkinnedModel& m, const JointMapping& map, const CutResult& cut) {
   PlanCounts p;
   const glm::vec3 trunk = meanPoint(cut.parts[static_cast<int>(Slot::Chest)]->skin.positions) -
                           meanPoint(cut.parts[static_cast<int>(Slot::Abdomen)]->skin.positions);
-  if (std::abs(trunk.y) > std::abs(trunk.z)) {
+  if (std::any_of(m.joints.begin(), m.joints.end(), birdJoint)) {
+    // A golden eagle's (assets/animals/eagle/specimen.json): the synsacrum instead of lumbars.
+    p.plan = builder::BodyPlan::Bird;
+    p.cervical = 14, p.thoracic = 7, p.lumbar = 0, p.caudal = 5, p.manusDigits = 3, p.pesDigits = 4;
+  } else if (std::abs(trunk.y) > std::abs(trunk.z)) {
     p.plan = builder::BodyPlan::Biped;
     p.thoracic = 12, p.lumbar = 5, p.caudal = 4, p.pesDigits = 5;
   }
@@ -447,7 +504,7 @@ PlanCounts nearestPlan(const SkinnedModel& m, const JointMapping& map, const Cut
   }
   if (cervical) p.cervical = cervical;
   if (thoracic) p.thoracic = thoracic;
-  if (lumbar) p.lumbar = lumbar;
+  if (lumbar || p.plan == builder::BodyPlan::Bird) p.lumbar = lumbar;
   if (caudal) p.caudal = caudal;
   return p;
 }
@@ -473,7 +530,7 @@ BoneResult generateBones(const SkinnedModel& model, const JointMapping& mapping,
   limbBone(c, Slot::LtUpperArm, "Humerus");
   limbBone(c, Slot::LtForearm, "Radius");
   limbBone(c, Slot::LtThigh, "Femur");
-  limbBone(c, Slot::LtLowerLeg, "Tibia");
+  limbBone(c, Slot::LtLowerLeg, counts.plan == builder::BodyPlan::Bird ? "Tibiotarsus" : "Tibia");
   digitBones(c, Slot::LtManus, true, counts.manusDigits);
   digitBones(c, Slot::LtPes, false, counts.pesDigits);
   r.shrunk = shrinkInside(r.bones, closedSurface(model));

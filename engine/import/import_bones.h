@@ -26,8 +26,11 @@ struct PlanCounts {
   int manusDigits = 5, pesDigits = 4;
 };
 
-// The nearest body plan: a trunk standing more upright than level is a biped's (a human's
-// counts), else a quadruped's (a dog's); a rig this project wrote gives its own vertebra counts.
+// The nearest body plan: a bird's when a joint is a bird's (a rig this project wrote naming a
+// carpometacarpus, tarsometatarsus, synsacrum or pygostyle; a Rigify bird metarig's `beak` or
+// `feather` joints: an eagle's counts, 3 wing digits, 4 toes); else a trunk standing more upright
+// than level is a biped's (a human's counts), else a quadruped's (a dog's). A rig this project
+// wrote gives its own vertebra counts.
 PlanCounts nearestPlan(const SkinnedModel& model, const JointMapping& mapping, const CutResult& cut);
 
 struct BoneResult {

@@ -136,8 +136,8 @@ std::string importError(const fs::path& file) {
 TEST_CASE("a built-in animal exported with --rig imports back, validates and connects to the built-in animals",
           "[import][roundtrip]") {
   testutil::TempDir tmp("bm_import");
-  // A quadruped, a biped and a reptile (birds are not imported yet: docs/formats.md).
-  for (const std::string animal : {"dog", "human", "crocodile"}) {
+  // A quadruped, a biped, a reptile and a bird.
+  for (const std::string animal : {"dog", "human", "crocodile", "eagle"}) {
     INFO(animal);
     const fs::path file = exportRig(animal, tmp.path);
     const std::string id = animal + "_imported";
