@@ -117,6 +117,46 @@ FileState animalFileState(const fs::path& p, const fs::path& canonicalDir, Probl
 
 }  // namespace
 
+// Which files of an animal folder belong to which slot; anything else is pointed out.
+std::vector<std::pair<Slot, PartFiles>> partFilesOf(const fs::path& dir, const fs::path& canonicalDir,
+                                                    Problems& problems) {
+  std::error_code ec;
+  std::vector<std::pair<Slot, PartFiles>> found;
+  for (Slot s : allSlots()) {
+    std::string name(slotName(s));
+    fs::path glb = dir / (name + ".glb"), gltf = dir / (name + ".gltf"), json = dir / (name + ".json");
+    FileState sGlb = animalFileState(glb, canonicalDir, problems);
+    FileState sGltf = animalFileState(gltf, canonicalDir, problems);
+    FileState sJson = animalFileState(json, canonicalDir, problems);
+    if (sGlb == FileState::Refused || sGltf == FileState::Refused || sJson == FileState::Refused) continue;
+    bool hasGlb = sGlb == FileState::Usable, hasGltf = sGltf == FileState::Usable, hasJson = sJson == FileState::Usable;
+    if (hasGlb && hasGltf) {
+      problems.push_back(error(gltf, "", "both " + name + ".glb and " + name + ".gltf exist; expected one"));
+      continue;
+    }
+    if (!hasGlb && !hasGltf) {
+      if (hasJson)
+        problems.push_back(error(json, "", "sidecar without a mesh; expected " + name + ".glb beside it"));
+      continue;
+    }
+    fs::path mesh = hasGlb ? glb : gltf;
+    if (!hasJson) {
+      problems.push_back(error(mesh, "", "mesh without a sidecar; expected " + name + ".json beside it"));
+      continue;
+    }
+    found.push_back({s, {mesh, json}});
+  }
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    std::string ext = entry.path().extension().string();
+    std::string stem = entry.path().stem().string();
+    if ((ext == ".glb" || ext == ".gltf" || ext == ".json") && !slotFromName(stem) && stem != "animal" &&
+        stem != "specimen")
+      problems.push_back({Problem::Severity::Warning, entry.path().string(), "",
+                              "'" + stem + "' is not a slot name (Head, Neck, ..., LtPes); file ignored"});
+  }
+  return found;
+}
+
 LoadedAnimal loadAnimal(const fs::path& dir) {
   LoadedAnimal out;
   out.dir = dir;
@@ -140,40 +180,7 @@ LoadedAnimal loadAnimal(const fs::path& dir) {
   if (info != FileState::Usable) infoOk = false;
   else infoOk &= readAnimalFile(animalFile, out.animal.info, out.problems);
 
-  // Which files belong to which slot; anything else is pointed out.
-  std::vector<std::pair<Slot, PartFiles>> found;
-  for (Slot s : allSlots()) {
-    std::string name(slotName(s));
-    fs::path glb = dir / (name + ".glb"), gltf = dir / (name + ".gltf"), json = dir / (name + ".json");
-    FileState sGlb = animalFileState(glb, canonicalDir, out.problems);
-    FileState sGltf = animalFileState(gltf, canonicalDir, out.problems);
-    FileState sJson = animalFileState(json, canonicalDir, out.problems);
-    if (sGlb == FileState::Refused || sGltf == FileState::Refused || sJson == FileState::Refused) continue;
-    bool hasGlb = sGlb == FileState::Usable, hasGltf = sGltf == FileState::Usable, hasJson = sJson == FileState::Usable;
-    if (hasGlb && hasGltf) {
-      out.problems.push_back(error(gltf, "", "both " + name + ".glb and " + name + ".gltf exist; expected one"));
-      continue;
-    }
-    if (!hasGlb && !hasGltf) {
-      if (hasJson)
-        out.problems.push_back(error(json, "", "sidecar without a mesh; expected " + name + ".glb beside it"));
-      continue;
-    }
-    fs::path mesh = hasGlb ? glb : gltf;
-    if (!hasJson) {
-      out.problems.push_back(error(mesh, "", "mesh without a sidecar; expected " + name + ".json beside it"));
-      continue;
-    }
-    found.push_back({s, {mesh, json}});
-  }
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    std::string ext = entry.path().extension().string();
-    std::string stem = entry.path().stem().string();
-    if ((ext == ".glb" || ext == ".gltf" || ext == ".json") && !slotFromName(stem) && stem != "animal" &&
-        stem != "specimen")
-      out.problems.push_back({Problem::Severity::Warning, entry.path().string(), "",
-                              "'" + stem + "' is not a slot name (Head, Neck, ..., LtPes); file ignored"});
-  }
+  const std::vector<std::pair<Slot, PartFiles>> found = partFilesOf(dir, canonicalDir, out.problems);
 
   // Load each part and check it on its own, then the checks across parts.
   std::vector<std::pair<std::shared_ptr<PartAsset>, PartFiles>> loaded;

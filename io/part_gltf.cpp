@@ -229,6 +229,67 @@ bool checkByteFields(const json& j, const Ctx& c) {
   return ok;
 }
 
+// Top-level arrays (nodes, meshes, accessors, buffer views) longer than this are refused: a part
+// has a few dozen bones, each a node and a mesh.
+constexpr std::size_t kMaxArrayEntries = 100000;
+
+// The array under `key`, null when absent; not an array: an error, `ok` cleared.
+const json* arrayOf(const json& j, const char* key, const Ctx& c, bool& ok) {
+  auto it = j.find(key);
+  if (it == j.end()) return nullptr;
+  if (!it->is_array()) {
+    c.error(key, "expected an array");
+    ok = false;
+    return nullptr;
+  }
+  return &*it;
+}
+
+// A `uri` of an entry that escapes the animal's folder: an error naming the field.
+bool uriStaysInside(const json& entry, const std::string& field, const fs::path& animalDir, const Ctx& c) {
+  auto uri = entry.is_object() ? entry.find("uri") : entry.end();
+  if (!entry.is_object() || uri == entry.end() || !uri->is_string()) return true;
+  const std::string why = checkUri(uri->get<std::string>(), animalDir);
+  if (why.empty()) return true;
+  c.error(field + ".uri", why);
+  return false;
+}
+
+bool checkBuffers(const json& bufs, const fs::path& animalDir, const Ctx& c) {
+  bool ok = true;
+  for (size_t i = 0; i < bufs.size(); ++i) {
+    const json& b = bufs[i];
+    const std::string f = "buffers[" + std::to_string(i) + "]";
+    if (!b.is_object()) continue;
+    auto len = b.find("byteLength");
+    if (len != b.end() && len->is_number() && (len->get<double>() > double(kMaxBufferBytes) || len->get<double>() < 0)) {
+      c.error(f + ".byteLength", "buffer of " + len->dump() + " bytes; expected at most 64 MiB (" +
+                                     std::to_string(kMaxBufferBytes) + ")");
+      ok = false;
+    }
+    ok &= uriStaysInside(b, f, animalDir, c);
+  }
+  return ok;
+}
+
+bool checkAccessorCounts(const json& accs, const Ctx& c) {
+  if (accs.size() > kMaxArrayEntries) {
+    c.error("accessors", std::to_string(accs.size()) + " accessors; expected at most " + std::to_string(kMaxArrayEntries));
+    return false;
+  }
+  for (size_t i = 0; i < accs.size(); ++i) {
+    const json& a = accs[i];
+    auto cnt = a.is_object() ? a.find("count") : a.end();
+    if (a.is_object() && cnt != a.end() && cnt->is_number() &&
+        (cnt->get<double>() > double(kMaxAccessorCount) || cnt->get<double>() < 0)) {
+      c.error("accessors[" + std::to_string(i) + "].count",
+              "count " + cnt->dump() + " is absurd; expected at most " + std::to_string(kMaxAccessorCount));
+      return false;
+    }
+  }
+  return true;
+}
+
 // Refuses absurd sizes and escaping URIs by reading the JSON ourselves first.
 bool prescan(const std::string& text, const fs::path& animalDir, const Ctx& c) {
   // The JSON parsers stop at a NUL byte as at the end of the input; the glTF JSON is padded
@@ -244,70 +305,13 @@ bool prescan(const std::string& text, const fs::path& animalDir, const Ctx& c) {
   }
   bool ok = checkAssetVersion(j, c);
   ok &= checkByteFields(j, c);
-  auto arrayOf = [&](const char* key) -> const json* {
-    auto it = j.find(key);
-    if (it == j.end()) return nullptr;
-    if (!it->is_array()) {
-      c.error(key, "expected an array");
-      ok = false;
-      return nullptr;
-    }
-    return &*it;
-  };
-  if (const json* bufs = arrayOf("buffers")) {
-    for (size_t i = 0; i < bufs->size(); ++i) {
-      const json& b = (*bufs)[i];
-      std::string f = "buffers[" + std::to_string(i) + "]";
-      if (!b.is_object()) continue;
-      auto len = b.find("byteLength");
-      if (len != b.end() && len->is_number() &&
-          (len->get<double>() > double(kMaxBufferBytes) || len->get<double>() < 0)) {
-        c.error(f + ".byteLength", "buffer of " + len->dump() + " bytes; expected at most 64 MiB (" +
-                                       std::to_string(kMaxBufferBytes) + ")");
-        ok = false;
-      }
-      auto uri = b.find("uri");
-      if (uri != b.end() && uri->is_string()) {
-        std::string why = checkUri(uri->get<std::string>(), animalDir);
-        if (!why.empty()) {
-          c.error(f + ".uri", why);
-          ok = false;
-        }
-      }
-    }
-  }
-  if (const json* imgs = arrayOf("images")) {
-    for (size_t i = 0; i < imgs->size(); ++i) {
-      const json& im = (*imgs)[i];
-      auto uri = im.is_object() ? im.find("uri") : im.end();
-      if (im.is_object() && uri != im.end() && uri->is_string()) {
-        std::string why = checkUri(uri->get<std::string>(), animalDir);
-        if (!why.empty()) {
-          c.error("images[" + std::to_string(i) + "].uri", why);
-          ok = false;
-        }
-      }
-    }
-  }
-  if (const json* accs = arrayOf("accessors")) {
-    if (accs->size() > 100000) {
-      c.error("accessors", std::to_string(accs->size()) + " accessors; expected at most 100000");
-      ok = false;
-    }
-    for (size_t i = 0; i < accs->size() && ok; ++i) {
-      const json& a = (*accs)[i];
-      auto cnt = a.is_object() ? a.find("count") : a.end();
-      if (a.is_object() && cnt != a.end() && cnt->is_number() &&
-          (cnt->get<double>() > double(kMaxAccessorCount) || cnt->get<double>() < 0)) {
-        c.error("accessors[" + std::to_string(i) + "].count",
-                "count " + cnt->dump() + " is absurd; expected at most " + std::to_string(kMaxAccessorCount));
-        ok = false;
-      }
-    }
-  }
+  if (const json* bufs = arrayOf(j, "buffers", c, ok)) ok &= checkBuffers(*bufs, animalDir, c);
+  if (const json* imgs = arrayOf(j, "images", c, ok))
+    for (size_t i = 0; i < imgs->size(); ++i) ok &= uriStaysInside((*imgs)[i], "images[" + std::to_string(i) + "]", animalDir, c);
+  if (const json* accs = arrayOf(j, "accessors", c, ok); accs && ok) ok &= checkAccessorCounts(*accs, c);
   for (const char* key : {"nodes", "meshes", "bufferViews"}) {
-    if (const json* arr = arrayOf(key); arr && arr->size() > 100000) {
-      c.error(key, std::to_string(arr->size()) + " entries; expected at most 100000");
+    if (const json* arr = arrayOf(j, key, c, ok); arr && arr->size() > kMaxArrayEntries) {
+      c.error(key, std::to_string(arr->size()) + " entries; expected at most " + std::to_string(kMaxArrayEntries));
       ok = false;
     }
   }
