@@ -1,5 +1,8 @@
 #include "engine/import/joint_map.h"
 
+#include <cctype>
+#include <cstring>
+
 #include <algorithm>
 #include <map>
 
@@ -185,6 +188,31 @@ JointMapping mapJoints(const SkinnedModel& m, const JointMapEntries& userMap) {
   inheritFromAncestors(m, out.slotOf);
   checkCoverage(m, out);
   return out;
+}
+
+std::optional<std::string> mirrorJointName(const std::string& name) {
+  const std::size_t colon = name.rfind(':');
+  const std::size_t at = colon == std::string::npos ? 0 : colon + 1;
+  const std::string prefix = name.substr(0, at), rest = name.substr(at);
+  // Whole-word side marks: before the name, or a suffix (then perhaps ".001").
+  static const std::pair<const char*, const char*> kBefore[] = {{"Left", "Right"}, {"Lt", "Rt"}, {"L_", "R_"}};
+  for (const auto& [l, r] : kBefore)
+    for (const auto& [from, to] : {std::pair{l, r}, std::pair{r, l}})
+      if (rest.rfind(from, 0) == 0 && rest.size() > std::strlen(from) &&
+          (std::string(from).back() == '_' || std::isupper(static_cast<unsigned char>(rest[std::strlen(from)]))))
+        return prefix + to + rest.substr(std::strlen(from));
+  for (const auto& [from, to] : {std::pair{"_L_", "_R_"}, std::pair{"_R_", "_L_"}})  // Bip01_L_Calf
+    if (const std::size_t k = rest.find(from); k != std::string::npos && k > 0)
+      return prefix + rest.substr(0, k) + to + rest.substr(k + 3);
+  static const std::pair<const char*, const char*> kAfter[] = {{".L", ".R"}, {"_L", "_R"}};
+  for (const auto& [l, r] : kAfter)
+    for (const auto& [from, to] : {std::pair{l, r}, std::pair{r, l}}) {
+      const std::size_t k = rest.rfind(from);
+      if (k == std::string::npos || k == 0) continue;
+      const std::string after = rest.substr(k + 2);
+      if (after.empty() || after[0] == '.') return prefix + rest.substr(0, k) + to + after;
+    }
+  return std::nullopt;
 }
 
 }  // namespace bm::import

@@ -32,4 +32,9 @@ JointMapping mapJoints(const SkinnedModel& model, const JointMapEntries& userMap
 // name alone does not tell (Rigify spine.NNN, unknown names).
 std::optional<Slot> slotFromJointName(const std::string& name);
 
+// The name of the joint on the other side by the usual conventions: Rigify's `.L` / `.R` (with
+// any `.001` after it), `_L` / `_R`, `_L_` / `_R_` and `L_` / `R_`, Mixamo's `Left` / `Right` (after any
+// `prefix:`), our own `Lt` / `Rt`; nullopt for a name of no side (`spine.003`).
+std::optional<std::string> mirrorJointName(const std::string& name);
+
 }  // namespace bm::import

@@ -73,6 +73,11 @@ TEST_CASE("the session imports off the calling thread, again with the newest set
   CHECK(s.cutShift(Slot::LtForearm) == 1);
   CHECK(s.options().cuts == import::CutShiftEntries{{"LtForearm", 1}});
   CHECK(s.options().map == import::JointMapEntries{{"spine.004", "Chest"}});
+  // A sided joint takes its mirror joint with it, to the mirror slot.
+  s.setJointSlot("shin.L", Slot::LtThigh);
+  CHECK(s.options().map == import::JointMapEntries{{"spine.004", "Chest"}, {"shin.L", "LtThigh"}, {"shin.R", "RtThigh"}});
+  s.setJointSlot("shin.R", Slot::RtLowerLeg);
+  CHECK(s.options().map == import::JointMapEntries{{"spine.004", "Chest"}, {"shin.L", "LtLowerLeg"}, {"shin.R", "RtLowerLeg"}});
   s.poll();
   REQUIRE(s.busy());
   // A change during a run: that run's result is not current, and the next run follows.

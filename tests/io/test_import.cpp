@@ -470,3 +470,22 @@ TEST_CASE("a cut moves by whole edge loops and a joint changes slot, from the op
 }
 
 }  // namespace bm
+
+namespace bm {
+
+TEST_CASE("a joint's mirror joint by the usual side conventions", "[import][names]") {
+  using import::mirrorJointName;
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"thigh.L", "thigh.R"},           {"upper_arm.R.001", "upper_arm.L.001"}, {"mixamorig:LeftUpLeg", "mixamorig:RightUpLeg"},
+      {"RightHandIndex1", "LeftHandIndex1"}, {"LtThigh_Femur", "RtThigh_Femur"},    {"Bip01_L_Calf", "Bip01_R_Calf"},
+      {"L_knee", "R_knee"},             {"foot_R", "foot_L"}};
+  for (const auto& [a, b] : pairs) {
+    INFO(a);
+    CHECK(mirrorJointName(a) == b);
+    CHECK(mirrorJointName(b) == a);
+  }
+  for (const char* centre : {"spine.003", "Hips", "mixamorig:Spine1", "Lthing", "Leftover", "tail.001", "LOL"})
+    CHECK_FALSE(mirrorJointName(centre));
+}
+
+}  // namespace bm

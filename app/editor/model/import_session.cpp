@@ -43,11 +43,20 @@ ImportSession::~ImportSession() {
   if (worker_ && worker_->thread.joinable()) worker_->thread.join();
 }
 
-void ImportSession::setJointSlot(const std::string& joint, Slot s) {
+void ImportSession::assign(const std::string& joint, Slot s) {
   auto it = std::find_if(options_.map.begin(), options_.map.end(), [&](const auto& e) { return e.first == joint; });
   const std::string slot(slotName(s));
   if (it == options_.map.end()) options_.map.emplace_back(joint, slot);
   else it->second = slot;
+}
+
+void ImportSession::setJointSlot(const std::string& joint, Slot s) {
+  assign(joint, s);
+  // The same joint of the other side goes to the mirror slot (a centre slot: the same), as an
+  // artist fixing one leg means both.
+  if (const auto other = import::mirrorJointName(joint); other && model_)
+    for (const import::ModelJoint& j : model_->joints)
+      if (j.name == *other) assign(*other, mirrorSlot(s));
   ++revision_;
 }
 

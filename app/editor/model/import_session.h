@@ -44,7 +44,8 @@ class ImportSession {
 
   // What the artist set; each change starts a new run once the current one ends.
   std::string id, name;
-  void setJointSlot(const std::string& joint, Slot s);  // a combo: the joint goes to `s`
+  // A combo: the joint goes to `s`, and its mirror joint (thigh.L's thigh.R) to the mirror slot.
+  void setJointSlot(const std::string& joint, Slot s);
   void setCutShift(Slot s, int loops);                   // a slider: both sides of a limb
   int cutShift(Slot s) const;
   const import::JointMapEntries& jointOverrides() const { return options_.map; }
@@ -77,6 +78,7 @@ class ImportSession {
   std::optional<Written>& written() { return written_; }
 
  private:
+  void assign(const std::string& joint, Slot s);
   void start();
   std::filesystem::path file_;
   std::function<void()> wake_;
