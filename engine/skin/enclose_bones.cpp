@@ -16,11 +16,18 @@
 namespace bm {
 namespace {
 
+bool inBox(const Aabb& b, const glm::vec3& v) {
+  return v.x >= b.min.x && v.y >= b.min.y && v.z >= b.min.z && v.x <= b.max.x && v.y <= b.max.y && v.z <= b.max.z;
+}
+
 // A part's skin closed by a fan over each of its borders, for inside tests.
 struct ClosedSkin {
   const PartState* part = nullptr;
   std::unique_ptr<MeshQuery> query;
   Aabb box;  // of the skin
+  // A point inside the closed skin lies in its box (the caps' centres are means of border
+  // vertices), so a point outside the box needs no rays.
+  bool contains(const glm::vec3& p) const { return inBox(box, p) && query->inside(p); }
 };
 
 ClosedSkin closeSkin(const PartState& p) {
@@ -69,17 +76,18 @@ std::vector<ClosedSkin> skinsNear(const CreatureState& st, const Aabb& region, f
   return out;
 }
 
-// The queries of `skins` whose box meets `region`.
-std::vector<const MeshQuery*> meeting(const std::vector<ClosedSkin>& skins, const Aabb& region, float pad) {
-  std::vector<const MeshQuery*> out;
+// The skins of `skins` whose box meets `region`.
+using SkinList = std::vector<const ClosedSkin*>;
+SkinList meeting(const std::vector<ClosedSkin>& skins, const Aabb& region, float pad) {
+  SkinList out;
   for (const ClosedSkin& c : skins)
-    if (boxesMeet(region, c.box, pad)) out.push_back(c.query.get());
+    if (boxesMeet(region, c.box, pad)) out.push_back(&c);
   return out;
 }
 
-bool insideAny(const std::vector<const MeshQuery*>& skins, const glm::vec3& p) {
-  for (const MeshQuery* q : skins)
-    if (q->inside(p)) return true;
+bool insideAny(const SkinList& skins, const glm::vec3& p) {
+  for (const ClosedSkin* c : skins)
+    if (c->contains(p)) return true;
   return false;
 }
 
@@ -188,16 +196,16 @@ std::vector<bool> borderMask(const PartState& p) {
 }
 
 // Step 1: one round of moving the mover's skin out of the other skins. Returns vertices moved.
-int separateOnce(PartState& mover, const std::vector<const MeshQuery*>& others, const std::vector<bool>& onBorder,
+int separateOnce(PartState& mover, const SkinList& others, const std::vector<bool>& onBorder,
                  const std::vector<glm::vec3>* reference, const EncloseOptions& o) {
   std::vector<glm::vec3> push(mover.skin.positions.size(), glm::vec3(0));
   for (std::size_t v = 0; v < push.size(); ++v) {
     if (onBorder[v]) continue;
     const glm::vec3 x = mover.skin.positions[v];
-    for (const MeshQuery* other : others) {
-      if (!other->inside(x)) continue;
-      if (reference && other->inside((*reference)[v])) continue;  // it was there before: the animal's own overlap
-      const ClosestPoint c = other->closest(x, o.maxSeparationDepth);
+    for (const ClosedSkin* other : others) {
+      if (!other->contains(x)) continue;
+      if (reference && other->contains((*reference)[v])) continue;  // it was there before: the animal's own overlap
+      const ClosestPoint c = other->query->closest(x, o.maxSeparationDepth);
       if (!c.found || !(c.distance > 0)) continue;
       keepLarger(push[v], (c.point - x) / c.distance * (c.distance + o.margin));
     }
@@ -212,8 +220,7 @@ int separateOnce(PartState& mover, const std::vector<const MeshQuery*>& others, 
   return moved;
 }
 
-std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts,
-                                    const std::vector<const MeshQuery*>& skins) {
+std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts, const SkinList& skins) {
   std::vector<glm::vec3> outside;
   for (const PartState* p : parts)
     for (const BoneState& b : p->bones)
@@ -238,47 +245,85 @@ struct Pull {
 // Whether drawing `part`'s skin in at `c` by `reach` could uncover one of its bone vertices that
 // `otherClosed` does not cover.
 bool pullUncovers(const PartState& part, const glm::vec3& p, const glm::vec3& c, float reach,
-                  const MeshQuery& otherClosed) {
+                  const ClosedSkin& otherClosed) {
   for (const BoneState& b : part.bones)
     for (const glm::vec3& v : b.mesh.positions)
-      if (v != p && glm::length(v - c) < reach && !otherClosed.inside(v)) return true;
+      if (v != p && glm::length(v - c) < reach && !otherClosed.contains(v)) return true;
   return false;
 }
 
 Pull pullOutOfOne(const glm::vec3& p, const EnclosedPair& pair, const MeshQuery& mover, const MeshQuery& fixed,
-                  const MeshQuery& closedM, const MeshQuery& closedF, float margin, float reach) {
+                  const ClosedSkin& closedM, const ClosedSkin& closedF, float margin, float reach) {
   const ClosestPoint cm = mover.closest(p, reach), cf = fixed.closest(p, reach);
   const bool okM = cm.found && cm.distance > 0 && !pullUncovers(*pair.mover, p, cm.point, cm.distance + margin, closedF);
   const bool okF = cf.found && cf.distance > 0 && !pullUncovers(*pair.fixed, p, cf.point, cf.distance + margin, closedM);
   if (!okM && !okF) return {};
-  const bool hiddenM = okM && closedF.inside(cm.point), hiddenF = okF && closedM.inside(cf.point);
+  const bool hiddenM = okM && closedF.contains(cm.point), hiddenF = okF && closedM.contains(cf.point);
   const bool useM = okM && (!okF || (hiddenM != hiddenF ? hiddenM : cm.distance <= cf.distance));
   const ClosestPoint& c = useM ? cm : cf;
   return {useM ? 0 : 1, c, (p - c.point) / c.distance * (c.distance + margin)};
 }
 
-// The pair's bone vertices inside both of the pair's closed skins.
-std::vector<glm::vec3> bonesInsideBoth(const PartState& mover, const PartState& fixed, const MeshQuery& closedM,
-                                       const MeshQuery& closedF) {
+// Points tested against the pair's skins in every round of step 2, with whether each lies inside
+// one of the other skins: those do not move during the rounds, so that is tested once.
+struct TestedPoints {
+  std::vector<glm::vec3> at;
+  std::vector<std::uint8_t> inOther;
+};
+
+TestedPoints testedPoints(std::vector<glm::vec3> at, const SkinList& others) {
+  TestedPoints t{std::move(at), {}};
+  t.inOther.resize(t.at.size());
+  for (std::size_t i = 0; i < t.at.size(); ++i) t.inOther[i] = insideAny(others, t.at[i]);
+  return t;
+}
+
+std::vector<glm::vec3> boneVertices(const std::vector<const PartState*>& parts) {
   std::vector<glm::vec3> out;
-  for (const PartState* p : {&mover, &fixed})
-    for (const BoneState& b : p->bones)
-      for (const glm::vec3& v : b.mesh.positions)
-        if (closedM.inside(v) && closedF.inside(v)) out.push_back(v);
+  for (const PartState* p : parts)
+    for (const BoneState& b : p->bones) out.insert(out.end(), b.mesh.positions.begin(), b.mesh.positions.end());
   return out;
 }
 
-// What step 2 works with besides the pair: the other skins, seam partners, locked vertices, and
-// the other parts' bone vertices that were under some skin when the connection began.
+// What step 2 works with besides the pair: the other skins, seam partners, locked vertices, the
+// pair's bone vertices, and the other parts' bone vertices that were under some skin when the
+// connection began.
 struct EncloseRound {
-  std::vector<const MeshQuery*> others;
+  SkinList others;
   std::vector<std::uint32_t> partnerOfMover, partnerOfFixed;
   std::vector<bool> lockM, lockF;
   Midplane plane;
-  const std::vector<glm::vec3>* guarded = nullptr;
+  TestedPoints bones;    // the pair's, the mover's first
+  TestedPoints guarded;  // EnclosedPair::guarded
   float margin = 0;
   float reach = 0;  // a guarded vertex farther than this from the pair's skins is not theirs
 };
+
+// One round's inside tests against the pair's closed skins: the pair's bone vertices inside no
+// skin (`outside`, then the guarded ones: `own` of them the pair's) and those inside both
+// (`twice`), each in the order of r.bones.
+struct RoundTests {
+  std::vector<glm::vec3> outside, twice;
+  std::size_t own = 0;
+};
+
+RoundTests roundTests(const EncloseRound& r, const ClosedSkin& cm, const ClosedSkin& cf) {
+  RoundTests t;
+  for (std::size_t i = 0; i < r.bones.at.size(); ++i) {
+    const glm::vec3& v = r.bones.at[i];
+    const bool inM = cm.contains(v);
+    if (!inM && r.bones.inOther[i]) continue;  // covered, and not by both of the pair
+    const bool inF = cf.contains(v);
+    if (inM && inF) t.twice.push_back(v);
+    else if (!inM && !inF) t.outside.push_back(v);
+  }
+  t.own = t.outside.size();
+  for (std::size_t i = 0; i < r.guarded.at.size(); ++i) {
+    const glm::vec3& v = r.guarded.at[i];
+    if (!r.guarded.inOther[i] && !cm.contains(v) && !cf.contains(v)) t.outside.push_back(v);
+  }
+  return t;
+}
 
 // Step 2's pulls (pullOutOfOne) for the pair's bone vertices `twice` covered by both closed
 // skins `cm` and `cf`, kept in `pushM` and `pushF` (the larger push wins). On a midline
@@ -309,7 +354,7 @@ void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& tw
   for (const glm::vec3& p0 : twice) {
     const bool image = midline && r.plane.distance(p0) < -kOnMidplane;
     const glm::vec3 p = image ? r.plane.reflect(p0) : p0;  // the image decided for the pair
-    const Pull chosen = pullOutOfOne(p, pair, *skinM, *skinF, *cm.query, *cf.query, r.margin, r.reach);
+    const Pull chosen = pullOutOfOne(p, pair, *skinM, *skinF, cm, cf, r.margin, r.reach);
     if (chosen.skin < 0) continue;
     const bool onPlane = midline && std::fabs(r.plane.distance(p)) <= kOnMidplane;
     pull(chosen.skin, chosen.at, chosen.push, onPlane);
@@ -327,14 +372,10 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
   PartState& fixed = *pair.fixed;
   ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
   if (!cm.query || !cf.query) return false;
-  std::vector<const MeshQuery*> all{cm.query.get(), cf.query.get()};
-  all.insert(all.end(), r.others.begin(), r.others.end());
-  std::vector<glm::vec3> outside = bonesOutside({&mover, &fixed}, all);
-  const size_t own = outside.size();
-  if (r.guarded)
-    for (const glm::vec3& p : *r.guarded)
-      if (!insideAny(all, p)) outside.push_back(p);
-  const std::vector<glm::vec3> twice = bonesInsideBoth(mover, fixed, *cm.query, *cf.query);
+  const RoundTests tests = roundTests(r, cm, cf);
+  const std::vector<glm::vec3>& outside = tests.outside;
+  const std::size_t own = tests.own;
+  const std::vector<glm::vec3>& twice = tests.twice;
   if (outside.empty() && twice.empty()) return false;
   TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
   auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
@@ -394,9 +435,9 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
 
   // 1. The mover's skin out of every other skin it dips into (the fixed part's included).
   {
-    std::vector<const MeshQuery*> others = meeting(near, partBox(mover), pad);
+    SkinList others = meeting(near, partBox(mover), pad);
     const ClosedSkin cf = closeSkin(fixed);
-    if (cf.query) others.push_back(cf.query.get());
+    if (cf.query) others.push_back(&cf);
     const std::vector<bool> onBorder = borderMask(mover);
     const std::vector<glm::vec3>* reference =
         pair.moverReference && pair.moverReference->size() == mover.skin.positions.size() ? pair.moverReference : nullptr;
@@ -421,7 +462,8 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
   for (std::uint32_t v : pair.moverLocked) r.lockM[v] = true;
   for (std::uint32_t v : pair.fixedLocked) r.lockF[v] = true;
   r.others = meeting(near, region, o.margin);
-  r.guarded = pair.guarded;
+  r.bones = testedPoints(boneVertices({&mover, &fixed}), r.others);
+  if (pair.guarded) r.guarded = testedPoints(*pair.guarded, r.others);
   r.margin = o.margin;
   r.reach = o.maxSeparationDepth;
   r.plane = midplaneOf(st);
@@ -437,9 +479,6 @@ std::vector<glm::vec3> bystanderBonesUnderSkin(const CreatureState& st, const Pa
   // A vertex inside a closed skin lies in that skin's box (its caps span its own border
   // vertices): only those are tested, and the skins are closed only when there are any.
   const Aabb boxM = bounds(mover.skin.positions), boxF = bounds(fixed.skin.positions);
-  const auto inBox = [](const Aabb& b, const glm::vec3& v) {
-    return v.x >= b.min.x && v.y >= b.min.y && v.z >= b.min.z && v.x <= b.max.x && v.y <= b.max.y && v.z <= b.max.z;
-  };
   std::vector<glm::vec3> candidates;
   for (Slot s : allPartSlots()) {
     const PartState* p = st.part(s);
@@ -453,7 +492,7 @@ std::vector<glm::vec3> bystanderBonesUnderSkin(const CreatureState& st, const Pa
   if (candidates.empty()) return {};
   const ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
   if (!cm.query || !cf.query) return {};
-  const std::vector<const MeshQuery*> pair{cm.query.get(), cf.query.get()};
+  const SkinList pair{&cm, &cf};
   std::vector<glm::vec3> out;
   for (const glm::vec3& v : candidates)
     if (insideAny(pair, v)) out.push_back(v);
@@ -470,8 +509,8 @@ int boneVerticesOutsideSkins(const CreatureState& st, const std::vector<Slot>& p
     }
   if (ps.empty()) return 0;
   const std::vector<ClosedSkin> skins = skinsNear(st, region, 0.0f, nullptr, nullptr, parts);
-  std::vector<const MeshQuery*> qs;
-  for (const ClosedSkin& c : skins) qs.push_back(c.query.get());
+  SkinList qs;
+  for (const ClosedSkin& c : skins) qs.push_back(&c);
   return static_cast<int>(bonesOutside(ps, qs).size());
 }
 
@@ -484,7 +523,7 @@ std::vector<std::pair<Slot, int>> boneVerticesOutsideEachPart(const CreatureStat
   for (Slot s : allPartSlots()) {
     const PartState* p = st.part(s);
     if (!p) continue;
-    const std::vector<const MeshQuery*> qs = meeting(skins, partBox(*p), 0.0f);
+    const SkinList qs = meeting(skins, partBox(*p), 0.0f);
     out.push_back({s, static_cast<int>(bonesOutside({p}, qs).size())});
   }
   return out;
@@ -493,7 +532,7 @@ std::vector<std::pair<Slot, int>> boneVerticesOutsideEachPart(const CreatureStat
 int boneVerticesOutsideSkin(const PartState& part) {
   ClosedSkin c = closeSkin(part);
   if (!c.query) return 0;
-  return static_cast<int>(bonesOutside({&part}, {c.query.get()}).size());
+  return static_cast<int>(bonesOutside({&part}, {&c}).size());
 }
 
 }  // namespace bm
