@@ -9,6 +9,8 @@
 #include <memory>
 
 #include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "engine/mesh_checks.h"
 #include "engine/query/mesh_query.h"
@@ -73,6 +75,27 @@ std::vector<ClosedSkin> skinsNear(const CreatureState& st, const Aabb& region, f
     ClosedSkin c = closeSkin(*p);
     if (c.query) out.push_back(std::move(c));
   }
+  return out;
+}
+
+// Inside tests per task of a parallel loop: each is two or three rays (microseconds), so a task
+// of this many is far longer than TBB's cost of handing it out, and a round's 1,000-4,000
+// bone vertices still split over both cores.
+constexpr std::size_t kInsideTestsPerTask = 64;
+
+// `f(i)` for i in [0, n), in parallel; `f` writes only what belongs to index i.
+template <class F>
+void forEachIndex(std::size_t n, const F& f) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kInsideTestsPerTask), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+  });
+}
+
+// `test(i)` for i in [0, n), in parallel; one answer per index, so the same as a serial loop.
+template <class Test>
+std::vector<std::uint8_t> eachIndex(std::size_t n, const Test& test) {
+  std::vector<std::uint8_t> out(n);
+  forEachIndex(n, [&](std::size_t i) { out[i] = test(i); });
   return out;
 }
 
@@ -199,8 +222,8 @@ std::vector<bool> borderMask(const PartState& p) {
 int separateOnce(PartState& mover, const SkinList& others, const std::vector<bool>& onBorder,
                  const std::vector<glm::vec3>* reference, const EncloseOptions& o) {
   std::vector<glm::vec3> push(mover.skin.positions.size(), glm::vec3(0));
-  for (std::size_t v = 0; v < push.size(); ++v) {
-    if (onBorder[v]) continue;
+  forEachIndex(push.size(), [&](std::size_t v) {  // each vertex writes only its own push
+    if (onBorder[v]) return;
     const glm::vec3 x = mover.skin.positions[v];
     for (const ClosedSkin* other : others) {
       if (!other->contains(x)) continue;
@@ -209,7 +232,7 @@ int separateOnce(PartState& mover, const SkinList& others, const std::vector<boo
       if (!c.found || !(c.distance > 0)) continue;
       keepLarger(push[v], (c.point - x) / c.distance * (c.distance + o.margin));
     }
-  }
+  });
   int moved = 0;
   for (std::size_t v = 0; v < push.size(); ++v)
     if (glm::dot(push[v], push[v]) > 0) {
@@ -220,13 +243,24 @@ int separateOnce(PartState& mover, const SkinList& others, const std::vector<boo
   return moved;
 }
 
-std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts, const SkinList& skins) {
-  std::vector<glm::vec3> outside;
+std::vector<glm::vec3> boneVertices(const std::vector<const PartState*>& parts) {
+  std::vector<glm::vec3> out;
   for (const PartState* p : parts)
-    for (const BoneState& b : p->bones)
-      for (const glm::vec3& v : b.mesh.positions)
-        if (!insideAny(skins, v)) outside.push_back(v);
-  return outside;
+    for (const BoneState& b : p->bones) out.insert(out.end(), b.mesh.positions.begin(), b.mesh.positions.end());
+  return out;
+}
+
+// The points of `at` inside none of `skins`, in order.
+std::vector<glm::vec3> insideNone(const std::vector<glm::vec3>& at, const SkinList& skins) {
+  const std::vector<std::uint8_t> in = eachIndex(at.size(), [&](std::size_t i) { return insideAny(skins, at[i]); });
+  std::vector<glm::vec3> out;
+  for (std::size_t i = 0; i < at.size(); ++i)
+    if (!in[i]) out.push_back(at[i]);
+  return out;
+}
+
+std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts, const SkinList& skins) {
+  return insideNone(boneVertices(parts), skins);
 }
 
 // Step 3's pull for one bone vertex `p` of the pair inside both of the pair's closed skins (the
@@ -273,16 +307,8 @@ struct TestedPoints {
 
 TestedPoints testedPoints(std::vector<glm::vec3> at, const SkinList& others) {
   TestedPoints t{std::move(at), {}};
-  t.inOther.resize(t.at.size());
-  for (std::size_t i = 0; i < t.at.size(); ++i) t.inOther[i] = insideAny(others, t.at[i]);
+  t.inOther = eachIndex(t.at.size(), [&](std::size_t i) { return insideAny(others, t.at[i]); });
   return t;
-}
-
-std::vector<glm::vec3> boneVertices(const std::vector<const PartState*>& parts) {
-  std::vector<glm::vec3> out;
-  for (const PartState* p : parts)
-    for (const BoneState& b : p->bones) out.insert(out.end(), b.mesh.positions.begin(), b.mesh.positions.end());
-  return out;
 }
 
 // What step 2 works with besides the pair: the other skins, seam partners, locked vertices, the
@@ -307,21 +333,26 @@ struct RoundTests {
   std::size_t own = 0;
 };
 
+enum : std::uint8_t { kCovered, kOutside, kTwice };
+
 RoundTests roundTests(const EncloseRound& r, const ClosedSkin& cm, const ClosedSkin& cf) {
-  RoundTests t;
-  for (std::size_t i = 0; i < r.bones.at.size(); ++i) {
+  const std::vector<std::uint8_t> bone = eachIndex(r.bones.at.size(), [&](std::size_t i) -> std::uint8_t {
     const glm::vec3& v = r.bones.at[i];
     const bool inM = cm.contains(v);
-    if (!inM && r.bones.inOther[i]) continue;  // covered, and not by both of the pair
+    if (!inM && r.bones.inOther[i]) return kCovered;  // and not by both of the pair
     const bool inF = cf.contains(v);
-    if (inM && inF) t.twice.push_back(v);
-    else if (!inM && !inF) t.outside.push_back(v);
-  }
-  t.own = t.outside.size();
-  for (std::size_t i = 0; i < r.guarded.at.size(); ++i) {
+    return inM && inF ? kTwice : (!inM && !inF ? kOutside : kCovered);
+  });
+  const std::vector<std::uint8_t> guarded = eachIndex(r.guarded.at.size(), [&](std::size_t i) {
     const glm::vec3& v = r.guarded.at[i];
-    if (!r.guarded.inOther[i] && !cm.contains(v) && !cf.contains(v)) t.outside.push_back(v);
-  }
+    return !r.guarded.inOther[i] && !cm.contains(v) && !cf.contains(v);
+  });
+  RoundTests t;
+  for (std::size_t i = 0; i < bone.size(); ++i)
+    if (bone[i] != kCovered) (bone[i] == kTwice ? t.twice : t.outside).push_back(r.bones.at[i]);
+  t.own = t.outside.size();
+  for (std::size_t i = 0; i < guarded.size(); ++i)
+    if (guarded[i]) t.outside.push_back(r.guarded.at[i]);
   return t;
 }
 
@@ -493,9 +524,10 @@ std::vector<glm::vec3> bystanderBonesUnderSkin(const CreatureState& st, const Pa
   const ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
   if (!cm.query || !cf.query) return {};
   const SkinList pair{&cm, &cf};
+  const std::vector<std::uint8_t> in = eachIndex(candidates.size(), [&](std::size_t i) { return insideAny(pair, candidates[i]); });
   std::vector<glm::vec3> out;
-  for (const glm::vec3& v : candidates)
-    if (insideAny(pair, v)) out.push_back(v);
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (in[i]) out.push_back(candidates[i]);
   return out;
 }
 

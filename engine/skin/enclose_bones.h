@@ -40,7 +40,8 @@
 // is the same for the same geometry of the parts that overlap, so removing an unrelated
 // connection changes nothing here.
 //
-// Deterministic (serial loops over vertices in index order; Embree queries are exact per call).
+// Deterministic (the parallel loops give one answer per vertex, gathered in index order; Embree
+// queries are exact per call).
 // Cost per round O((V + B) log F) over the two parts' skin vertices V, bone vertices B and the
 // overlapping parts' faces F, plus a BVH build per overlapping part. Never throws or prints.
 #pragma once
