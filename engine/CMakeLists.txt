@@ -53,6 +53,7 @@ add_library(bm_engine STATIC
   skin/creature_surface.cpp
   skin/cut_rings.cpp
   skin/enclose_bones.cpp
+  skin/inside_cache.cpp
   skin/extrude.cpp
   skin/limb_socket.cpp
   skin/trunk_socket.cpp

@@ -323,15 +323,20 @@ int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) co
   return n;
 }
 
-bool MeshQuery::inside(const glm::vec3& p) const {
+const std::array<glm::vec3, 3>& MeshQuery::insideDirections() {
   // Irrational-looking directions make it unlikely for a ray to run along an edge. The set is
   // its own mirror image in the x = 0 plane (the first two mirror each other, the third lies in
   // it), so a point mirrored in an animal's midplane gets the mirrored answer: the two sides of
   // a symmetric creature are pushed alike. A point on the midplane never needs the third, whose
   // ray would run along the midplane's edges: its first two rays mirror each other and agree.
-  static const glm::vec3 dirs[3] = {glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5401f)),
-                                    glm::normalize(glm::vec3(-0.5773f, 0.6123f, 0.5401f)),
-                                    glm::normalize(glm::vec3(0.0f, -0.9012f, 0.3785f))};
+  static const std::array<glm::vec3, 3> dirs = {glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5401f)),
+                                                glm::normalize(glm::vec3(-0.5773f, 0.6123f, 0.5401f)),
+                                                glm::normalize(glm::vec3(0.0f, -0.9012f, 0.3785f))};
+  return dirs;
+}
+
+bool MeshQuery::inside(const glm::vec3& p) const {
+  const std::array<glm::vec3, 3>& dirs = insideDirections();
   // Majority of three: when the first two agree the third cannot change the outcome.
   const int a = crossings(p, dirs[0]) % 2, b = crossings(p, dirs[1]) % 2;
   if (a == b) return a == 1;

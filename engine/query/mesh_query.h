@@ -80,6 +80,9 @@ class MeshQuery {
   // Whether p lies inside the closed surface: parity of crossings along three fixed ray
   // directions, majority vote (robust to a ray grazing an edge).
   bool inside(const glm::vec3& p) const;
+  // The three unit directions inside() casts its rays along from p (t >= 0): its answer for p
+  // depends only on the triangles these rays meet.
+  static const std::array<glm::vec3, 3>& insideDirections();
 
   // How many times the ray origin + t * direction, t >= 0, crosses the surface: every hit, in one
   // traversal, hits at one point (an edge, a vertex) counted once. The same count as restarting

@@ -14,6 +14,7 @@
 
 #include "engine/mesh_checks.h"
 #include "engine/query/mesh_query.h"
+#include "engine/skin/inside_cache.h"
 
 namespace bm {
 namespace {
@@ -26,16 +27,23 @@ bool inBox(const Aabb& b, const glm::vec3& v) {
 struct ClosedSkin {
   const PartState* part = nullptr;
   std::unique_ptr<MeshQuery> query;
-  Aabb box;  // of the skin
+  Aabb box;      // of the skin
+  TriMesh mesh;  // what `query` was built from
   // A point inside the closed skin lies in its box (the caps' centres are means of border
   // vertices), so a point outside the box needs no rays.
   bool contains(const glm::vec3& p) const { return inBox(box, p) && query->inside(p); }
+  // The same, the rays' answer kept in `cache` (updated to `mesh`) for point i.
+  bool contains(std::size_t i, const glm::vec3& p, InsideCache& cache) const {
+    return inBox(box, p) && cache.inside(i, p, *query);
+  }
 };
 
 ClosedSkin closeSkin(const PartState& p) {
   BorderLoops loops;
   for (const Border& b : p.borders) loops.push_back(b.loop);
-  return {&p, MeshQuery::build(capBorders(p.skin, loops)), bounds(p.skin.positions)};
+  ClosedSkin c{&p, nullptr, bounds(p.skin.positions), capBorders(p.skin, loops)};
+  c.query = MeshQuery::build(c.mesh);
+  return c;
 }
 
 Aabb partBox(const PartState& p) {
@@ -335,17 +343,28 @@ struct RoundTests {
 
 enum : std::uint8_t { kCovered, kOutside, kTwice };
 
-RoundTests roundTests(const EncloseRound& r, const ClosedSkin& cm, const ClosedSkin& cf) {
+// The answers of the rays of step 2's points against the pair's closed skins, kept from round to
+// round: a round moves a few quads, and only the points whose rays pass near them are tested
+// again (engine/skin/inside_cache.h; the same answers as testing every point anew).
+struct RoundCaches {
+  InsideCache bonesM, bonesF, guardedM, guardedF;
+};
+
+RoundTests roundTests(const EncloseRound& r, const ClosedSkin& cm, const ClosedSkin& cf, RoundCaches& k) {
+  k.bonesM.update(cm.mesh, r.bones.at);
+  k.bonesF.update(cf.mesh, r.bones.at);
+  k.guardedM.update(cm.mesh, r.guarded.at);
+  k.guardedF.update(cf.mesh, r.guarded.at);
   const std::vector<std::uint8_t> bone = eachIndex(r.bones.at.size(), [&](std::size_t i) -> std::uint8_t {
     const glm::vec3& v = r.bones.at[i];
-    const bool inM = cm.contains(v);
+    const bool inM = cm.contains(i, v, k.bonesM);
     if (!inM && r.bones.inOther[i]) return kCovered;  // and not by both of the pair
-    const bool inF = cf.contains(v);
+    const bool inF = cf.contains(i, v, k.bonesF);
     return inM && inF ? kTwice : (!inM && !inF ? kOutside : kCovered);
   });
   const std::vector<std::uint8_t> guarded = eachIndex(r.guarded.at.size(), [&](std::size_t i) {
     const glm::vec3& v = r.guarded.at[i];
-    return !r.guarded.inOther[i] && !cm.contains(v) && !cf.contains(v);
+    return !r.guarded.inOther[i] && !cm.contains(i, v, k.guardedM) && !cf.contains(i, v, k.guardedF);
   });
   RoundTests t;
   for (std::size_t i = 0; i < bone.size(); ++i)
@@ -398,12 +417,12 @@ void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& tw
 
 // Step 2: one round of pushing the two parts' skin out past the bone vertices (theirs, and the
 // guarded ones within reach) outside every skin. Returns whether anything moved.
-bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
+bool encloseOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches) {
   PartState& mover = *pair.mover;
   PartState& fixed = *pair.fixed;
   ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
   if (!cm.query || !cf.query) return false;
-  const RoundTests tests = roundTests(r, cm, cf);
+  const RoundTests tests = roundTests(r, cm, cf, caches);
   const std::vector<glm::vec3>& outside = tests.outside;
   const std::size_t own = tests.own;
   const std::vector<glm::vec3>& twice = tests.twice;
@@ -498,8 +517,9 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
   r.margin = o.margin;
   r.reach = o.maxSeparationDepth;
   r.plane = midplaneOf(st);
+  RoundCaches caches;
   for (int round = 0; round < o.enclosureRounds; ++round) {
-    if (!encloseOnce(pair, r)) break;
+    if (!encloseOnce(pair, r, caches)) break;
     ++stats.enclosureRounds;
   }
   return stats;
