@@ -5,6 +5,7 @@
 #include <map>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <memory>
 
@@ -382,13 +383,37 @@ RoundTests roundTests(const EncloseRound& r, const ClosedSkin& cm, const ClosedS
 // plane, at the quads on both sides of a midline edge, within the plane. Decided per vertex, the
 // inside tests' fixed rays (not mirror-symmetric) chose different skins on the two sides and
 // tore the centaur's chest 56 mm out of symmetry.
+// The pair's skins as they are (not closed), for closest points: triangles 2k and 2k + 1 are
+// quad k.
+struct OpenSkins {
+  TriMesh tm, tf;
+  std::unique_ptr<MeshQuery> skinM, skinF;
+  // The closest point on either skin (geometry 0 the mover's, 1 the fixed one's; the mover's on
+  // a tie), as one query over both would give.
+  ClosestPoint closest(const glm::vec3& p, float maxDistance = std::numeric_limits<float>::infinity()) const {
+    const ClosestPoint m = skinM->closest(p, maxDistance);
+    ClosestPoint f = skinF->closest(p, maxDistance);
+    if (!f.found || (m.found && m.distance <= f.distance)) return m;
+    f.geometry = 1;
+    return f;
+  }
+};
+
+OpenSkins openSkins(const PartState& mover, const PartState& fixed) {
+  OpenSkins o{triangulate(mover.skin), triangulate(fixed.skin), nullptr, nullptr};
+  o.skinM = MeshQuery::build(o.tm);
+  o.skinF = MeshQuery::build(o.tf);
+  return o;
+}
+
 void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& twice, const ClosedSkin& cm,
-                      const ClosedSkin& cf, const EncloseRound& r, std::vector<glm::vec3>& pushM,
+                      const ClosedSkin& cf, const OpenSkins& open, const EncloseRound& r, std::vector<glm::vec3>& pushM,
                       std::vector<glm::vec3>& pushF) {
   if (twice.empty()) return;
-  const TriMesh tm = triangulate(pair.mover->skin), tf = triangulate(pair.fixed->skin);
-  auto skinM = MeshQuery::build(tm), skinF = MeshQuery::build(tf);
-  if (!skinM || !skinF) return;
+  const TriMesh& tm = open.tm;
+  const TriMesh& tf = open.tf;
+  const MeshQuery* skinM = open.skinM.get();
+  const MeshQuery* skinF = open.skinF.get();
   const bool midline = slotSide(pair.mover->slot) == Side::Center && slotSide(pair.fixed->slot) == Side::Center;
   const VertexQuads aroundM = midline ? vertexQuads(pair.mover->skin) : VertexQuads{},
                     aroundF = midline ? vertexQuads(pair.fixed->skin) : VertexQuads{};
@@ -427,14 +452,13 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches)
   const std::size_t own = tests.own;
   const std::vector<glm::vec3>& twice = tests.twice;
   if (outside.empty() && twice.empty()) return false;
-  TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
-  auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
-  if (!skins) return false;
+  const OpenSkins skins = openSkins(mover, fixed);
+  if (!skins.skinM || !skins.skinF) return false;
   std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
-  pullTwiceCovered(pair, twice, cm, cf, r, pushM, pushF);
+  pullTwiceCovered(pair, twice, cm, cf, skins, r, pushM, pushF);
   for (size_t i = 0; i < outside.size(); ++i) {
     const glm::vec3& p = outside[i];
-    ClosestPoint c = i < own ? skins->closest(p) : skins->closest(p, r.reach);
+    ClosestPoint c = i < own ? skins.closest(p) : skins.closest(p, r.reach);
     if (!c.found || !(c.distance > 0)) continue;
     const glm::vec3 push = (p - c.point) / c.distance * (c.distance + r.margin);
     // The whole quad of the nearest triangle (triangles 2k and 2k + 1 are quad k) moves, so a
