@@ -27,9 +27,9 @@ bool inBox(const Aabb& b, const glm::vec3& v) {
 // A part's skin closed by a fan over each of its borders, for inside tests.
 struct ClosedSkin {
   const PartState* part = nullptr;
-  std::unique_ptr<MeshQuery> query;
+  std::shared_ptr<const MeshQuery> query;
   Aabb box;      // of the skin
-  TriMesh mesh;  // what `query` was built from
+  std::shared_ptr<const TriMesh> mesh;  // what `query` was built from
   // A point inside the closed skin lies in its box (the caps' centres are means of border
   // vertices), so a point outside the box needs no rays.
   bool contains(const glm::vec3& p) const { return inBox(box, p) && query->inside(p); }
@@ -39,11 +39,52 @@ struct ClosedSkin {
   }
 };
 
-ClosedSkin closeSkin(const PartState& p) {
+BorderLoops borderLoops(const PartState& p) {
   BorderLoops loops;
   for (const Border& b : p.borders) loops.push_back(b.loop);
-  ClosedSkin c{&p, nullptr, bounds(p.skin.positions), capBorders(p.skin, loops)};
-  c.query = MeshQuery::build(c.mesh);
+  return loops;
+}
+
+// The skin closed anew (for skins that change from round to round).
+ClosedSkin closeSkinAnew(const PartState& p) {
+  auto mesh = std::make_shared<const TriMesh>(capBorders(p.skin, borderLoops(p)));
+  return {&p, MeshQuery::build(*mesh), bounds(p.skin.positions), mesh};
+}
+
+// Closed skins kept, per thread, by what they were made from: most connections read parts that
+// no connection changed since one last closed them (the chest's skin, for every limb), and a
+// closed skin depends only on the skin and its borders, so one is not closed and indexed again.
+// This many is more than the parts of a creature (17, and an extra pair); the oldest goes first.
+constexpr std::size_t kClosedSkinsKept = 24;
+
+struct KeptSkin {
+  QuadMesh skin;  // positions and quads (the version is not compared)
+  BorderLoops loops;
+  std::shared_ptr<const MeshQuery> query;
+  std::shared_ptr<const TriMesh> mesh;
+};
+
+bool madeFrom(const KeptSkin& k, const PartState& p) {
+  if (k.skin.positions != p.skin.positions || k.skin.quads != p.skin.quads || k.loops.size() != p.borders.size()) return false;
+  for (std::size_t i = 0; i < k.loops.size(); ++i)
+    if (k.loops[i] != p.borders[i].loop) return false;
+  return true;
+}
+
+ClosedSkin closeSkin(const PartState& p) {
+  thread_local std::vector<KeptSkin> kept;
+  thread_local std::size_t next = 0;  // the oldest entry once `kept` is full
+  for (const KeptSkin& k : kept)
+    if (madeFrom(k, p)) return {&p, k.query, bounds(p.skin.positions), k.mesh};
+  ClosedSkin c = closeSkinAnew(p);
+  if (!c.query) return c;
+  KeptSkin k{p.skin, borderLoops(p), c.query, c.mesh};
+  if (kept.size() < kClosedSkinsKept) {
+    kept.push_back(std::move(k));
+  } else {
+    kept[next] = std::move(k);
+    next = (next + 1) % kClosedSkinsKept;
+  }
   return c;
 }
 
@@ -352,10 +393,10 @@ struct RoundCaches {
 };
 
 RoundTests roundTests(const EncloseRound& r, const ClosedSkin& cm, const ClosedSkin& cf, RoundCaches& k) {
-  k.bonesM.update(cm.mesh, r.bones.at);
-  k.bonesF.update(cf.mesh, r.bones.at);
-  k.guardedM.update(cm.mesh, r.guarded.at);
-  k.guardedF.update(cf.mesh, r.guarded.at);
+  k.bonesM.update(*cm.mesh, r.bones.at);
+  k.bonesF.update(*cf.mesh, r.bones.at);
+  k.guardedM.update(*cm.mesh, r.guarded.at);
+  k.guardedF.update(*cf.mesh, r.guarded.at);
   const std::vector<std::uint8_t> bone = eachIndex(r.bones.at.size(), [&](std::size_t i) -> std::uint8_t {
     const glm::vec3& v = r.bones.at[i];
     const bool inM = cm.contains(i, v, k.bonesM);
@@ -445,7 +486,7 @@ void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& tw
 bool encloseOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches) {
   PartState& mover = *pair.mover;
   PartState& fixed = *pair.fixed;
-  ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
+  ClosedSkin cm = closeSkinAnew(mover), cf = closeSkinAnew(fixed);
   if (!cm.query || !cf.query) return false;
   const RoundTests tests = roundTests(r, cm, cf, caches);
   const std::vector<glm::vec3>& outside = tests.outside;
