@@ -20,6 +20,11 @@ constexpr float kMovedMarginOfSize = 1e-5f;
 // Points per task of the parallel forgetting loop: a few box tests each, so many per task.
 constexpr std::size_t kPointsPerTask = 256;
 
+// Moved triangles per group with a box round them, tested before its members: consecutive
+// triangles are neighbours on the skin (a quad's two, a cap's fan), so a ray that misses the
+// group's box skips this many tests.
+constexpr std::size_t kTrianglesPerGroup = 8;
+
 enum : std::uint8_t { kUnknown, kOutside, kInside };
 
 bool sameTriangles(const TriMesh& a, const TriMesh& b) {
@@ -68,6 +73,8 @@ MovedTriangles::MovedTriangles(const TriMesh& before, const TriMesh& after) {
       b.extend(after.positions[v]);
     }
     grow(b);
+    if (boxes_.size() % kTrianglesPerGroup == 0) groups_.emplace_back();
+    groups_.back().extend(b);
     boxes_.push_back(b);
     around_.extend(b);
   }
@@ -78,8 +85,12 @@ bool MovedTriangles::reachedFrom(const glm::vec3& p) const {
   if (boxes_.empty()) return false;
   for (const glm::vec3& d : MeshQuery::insideDirections()) {
     if (!rayMeets(p, d, around_)) continue;
-    for (const Aabb& b : boxes_)
-      if (rayMeets(p, d, b)) return true;
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      if (!rayMeets(p, d, groups_[g])) continue;
+      const std::size_t end = std::min(boxes_.size(), (g + 1) * kTrianglesPerGroup);
+      for (std::size_t i = g * kTrianglesPerGroup; i < end; ++i)
+        if (rayMeets(p, d, boxes_[i])) return true;
+    }
   }
   return false;
 }

@@ -32,6 +32,7 @@ class MovedTriangles {
   bool all_ = false;
   Aabb around_;              // of every box below
   std::vector<Aabb> boxes_;  // each moved triangle's old and new corners, grown by a margin
+  std::vector<Aabb> groups_;  // round each run of kTrianglesPerGroup boxes
 };
 
 // The inside answers of a fixed list of points against one closed mesh as it changes.
