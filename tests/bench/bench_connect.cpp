@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 #include "engine/creature/evaluate.h"
 #include "engine/skin/skin_stage.h"
@@ -114,9 +115,42 @@ BENCHMARK(BM_ManusSpecialCase)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NeckWithSkin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ForearmWithSkin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WholeCreatureCachedEdit)->Unit(benchmark::kMillisecond);
+// BM_BENCH_DIGEST=1: instead of the benchmarks, for each animal a digest of every skin position
+// and the enclosure's rounds after the whole creature's full skin stage (stdout: compare two
+// builds for the same result bit for bit), and the CPU time of its first and second evaluation
+// in this process (stderr: the first finds no skins closed before).
+static void printDigests() {
+  for (const Animal& a : library().animals) {
+    const std::clock_t c0 = std::clock();
+    const Evaluation ev = evaluate(library(), wholeCreature(a.info.id), {}, &skinStage);
+    const std::clock_t c1 = std::clock();
+    evaluate(library(), wholeCreature(a.info.id), {}, &skinStage);
+    const std::clock_t c2 = std::clock();
+    std::fprintf(stderr, "%s first %.0f ms CPU, second %.0f ms\n", a.info.id.c_str(), 1000.0 * double(c1 - c0) / CLOCKS_PER_SEC,
+                 1000.0 * double(c2 - c1) / CLOCKS_PER_SEC);
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+    auto mix = [&h](const void* data, std::size_t n) {
+      for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(data)[i]) * 1099511628211ull;
+    };
+    for (Slot s : allPartSlots())
+      if (const PartState* p = ev.state->part(s)) mix(p->skin.positions.data(), p->skin.positions.size() * sizeof(glm::vec3));
+    int outside = 0;
+    for (const ConnectionStats& c : ev.state->connections) {
+      outside += c.skin.boneVerticesOutside;
+      mix(&c.skin.encloseRounds, sizeof c.skin.encloseRounds);
+    }
+    std::printf("%s %016llx outsideWhenRun %d\n", a.info.id.c_str(), static_cast<unsigned long long>(h), outside);
+  }
+}
+
 // Whole creatures for every shipped animal, by name: bones only, with the full skin stage (as
-// the command line runs it) and with the interactive skin stage (as the editor runs it).
+// the command line runs it) and with the interactive skin stage (as the editor runs it); their
+// CPU time is the process's (every thread's: the skin stage runs parallel loops).
 int main(int argc, char** argv) {
+  if (std::getenv("BM_BENCH_DIGEST")) {
+    printDigests();
+    return 0;
+  }
   for (const Animal& a : library().animals) {
     const std::string id = a.info.id;
     benchmark::RegisterBenchmark(("WholeCreature/bones/" + id).c_str(),
@@ -124,10 +158,12 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("WholeCreature/skin/" + id).c_str(),
                                  [id](benchmark::State& s) { runDoc(s, wholeCreature(id), &skinStage); })
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime();
     benchmark::RegisterBenchmark(("WholeCreature/interactive/" + id).c_str(),
                                  [id](benchmark::State& s) { runDoc(s, wholeCreature(id), &skinStageInteractive); })
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime();
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
