@@ -30,12 +30,15 @@ struct ClosedSkin {
   std::shared_ptr<const MeshQuery> query;
   Aabb box;      // of the skin
   std::shared_ptr<const TriMesh> mesh;  // what `query` was built from
-  // A point inside the closed skin lies in its box (the caps' centres are means of border
-  // vertices), so a point outside the box needs no rays.
-  bool contains(const glm::vec3& p) const { return inBox(box, p) && query->inside(p); }
+  Aabb rayBox;   // round `mesh`, grown for rays (inside_cache.h)
+  // By the rays' parity, as MeshQuery::inside, skipped only where no ray meets the mesh's box.
+  // (Not for every point outside the box: a point outside a truly closed skin's box is outside
+  // it, but a skin whose caps leave it open somewhere can count such a point inside, and
+  // skipping those changed the cat connected where it sits: 16 bone vertices outside.)
+  bool contains(const glm::vec3& p) const { return insideRaysMeet(p, rayBox) && query->inside(p); }
   // The same, the rays' answer kept in `cache` (updated to `mesh`) for point i.
   bool contains(std::size_t i, const glm::vec3& p, InsideCache& cache) const {
-    return inBox(box, p) && cache.inside(i, p, *query);
+    return insideRaysMeet(p, rayBox) && cache.inside(i, p, *query);
   }
 };
 
@@ -48,7 +51,7 @@ BorderLoops borderLoops(const PartState& p) {
 // The skin closed anew (for skins that change from round to round).
 ClosedSkin closeSkinAnew(const PartState& p) {
   auto mesh = std::make_shared<const TriMesh>(capBorders(p.skin, borderLoops(p)));
-  return {&p, MeshQuery::build(*mesh), bounds(p.skin.positions), mesh};
+  return {&p, MeshQuery::build(*mesh), bounds(p.skin.positions), mesh, grownForRays(bounds(mesh->positions))};
 }
 
 // Closed skins kept, per thread, by what they were made from: most connections read parts that
@@ -71,20 +74,40 @@ bool madeFrom(const KeptSkin& k, const PartState& p) {
   return true;
 }
 
-ClosedSkin closeSkin(const PartState& p) {
-  thread_local std::vector<KeptSkin> kept;
-  thread_local std::size_t next = 0;  // the oldest entry once `kept` is full
-  for (const KeptSkin& k : kept)
-    if (madeFrom(k, p)) return {&p, k.query, bounds(p.skin.positions), k.mesh};
-  ClosedSkin c = closeSkinAnew(p);
-  if (!c.query) return c;
+struct KeptSkins {
+  std::vector<KeptSkin> kept;
+  std::size_t next = 0;  // the oldest entry once `kept` is full
+};
+
+KeptSkins& keptSkins() {
+  thread_local KeptSkins k;
+  return k;
+}
+
+void insert(KeptSkins& ks, const PartState& p, const ClosedSkin& c) {
   KeptSkin k{p.skin, borderLoops(p), c.query, c.mesh};
-  if (kept.size() < kClosedSkinsKept) {
-    kept.push_back(std::move(k));
+  if (ks.kept.size() < kClosedSkinsKept) {
+    ks.kept.push_back(std::move(k));
   } else {
-    kept[next] = std::move(k);
-    next = (next + 1) % kClosedSkinsKept;
+    ks.kept[ks.next] = std::move(k);
+    ks.next = (ks.next + 1) % kClosedSkinsKept;
   }
+}
+
+// Keeps `c`, closed from `p` as it is now (unless one made from it is kept already).
+void keep(const PartState& p, const ClosedSkin& c) {
+  KeptSkins& ks = keptSkins();
+  for (const KeptSkin& k : ks.kept)
+    if (madeFrom(k, p)) return;
+  insert(ks, p, c);
+}
+
+ClosedSkin closeSkin(const PartState& p) {
+  KeptSkins& ks = keptSkins();
+  for (const KeptSkin& k : ks.kept)
+    if (madeFrom(k, p)) return {&p, k.query, bounds(p.skin.positions), k.mesh, grownForRays(bounds(k.mesh->positions))};
+  ClosedSkin c = closeSkinAnew(p);
+  if (c.query) insert(ks, p, c);
   return c;
 }
 
@@ -481,13 +504,10 @@ void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& tw
   }
 }
 
-// Step 2: one round of pushing the two parts' skin out past the bone vertices (theirs, and the
-// guarded ones within reach) outside every skin. Returns whether anything moved.
-bool encloseOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches) {
+// Step 2's pushes and pulls of one round against the pair's closed skins `cm` and `cf`.
+bool pushOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches, const ClosedSkin& cm, const ClosedSkin& cf) {
   PartState& mover = *pair.mover;
   PartState& fixed = *pair.fixed;
-  ClosedSkin cm = closeSkinAnew(mover), cf = closeSkinAnew(fixed);
-  if (!cm.query || !cf.query) return false;
   const RoundTests tests = roundTests(r, cm, cf, caches);
   const std::vector<glm::vec3>& outside = tests.outside;
   const std::size_t own = tests.own;
@@ -530,6 +550,22 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches)
   if (moved) {
     ++mover.skin.version;
     ++fixed.skin.version;
+  }
+  return moved;
+}
+
+// Step 2: one round of pushing the two parts' skin out past the bone vertices (theirs, and the
+// guarded ones within reach) outside every skin. Returns whether anything moved; when nothing
+// did, the round's closed skins are kept (closeSkin) for the report's count that follows.
+bool encloseOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches) {
+  PartState& mover = *pair.mover;
+  PartState& fixed = *pair.fixed;
+  ClosedSkin cm = closeSkinAnew(mover), cf = closeSkinAnew(fixed);
+  if (!cm.query || !cf.query) return false;
+  const bool moved = pushOnce(pair, r, caches, cm, cf);
+  if (!moved) {
+    keep(mover, cm);
+    keep(fixed, cf);
   }
   return moved;
 }

@@ -11,7 +11,7 @@
 namespace bm {
 namespace {
 
-// A moved triangle's box grows by this (metres) plus kMovedMarginOfSize of its largest
+// A box round triangles grows by this (metres) plus kMovedMarginOfSize of its largest
 // coordinate: Embree's robust test meets a triangle only within float rounding of it (1e-7 of
 // a coordinate, a micrometre at creature scale); a ray passing farther off keeps its hits.
 constexpr float kMovedMargin = 1e-4f;
@@ -31,13 +31,6 @@ bool sameTriangles(const TriMesh& a, const TriMesh& b) {
   return a.triangles == b.triangles && a.positions.size() == b.positions.size();
 }
 
-void grow(Aabb& b) {
-  const float size = std::max({std::fabs(b.min.x), std::fabs(b.min.y), std::fabs(b.min.z), std::fabs(b.max.x),
-                               std::fabs(b.max.y), std::fabs(b.max.z)});
-  const glm::vec3 m(kMovedMargin + kMovedMarginOfSize * size);
-  b.min -= m;
-  b.max += m;
-}
 
 // Whether p + t d, t >= 0, meets box b (a p inside b does).
 bool rayMeets(const glm::vec3& p, const glm::vec3& d, const Aabb& b) {
@@ -58,6 +51,21 @@ bool rayMeets(const glm::vec3& p, const glm::vec3& d, const Aabb& b) {
 
 }  // namespace
 
+Aabb grownForRays(Aabb b) {
+  const float size = std::max({std::fabs(b.min.x), std::fabs(b.min.y), std::fabs(b.min.z), std::fabs(b.max.x),
+                               std::fabs(b.max.y), std::fabs(b.max.z)});
+  const glm::vec3 m(kMovedMargin + kMovedMarginOfSize * size);
+  b.min -= m;
+  b.max += m;
+  return b;
+}
+
+bool insideRaysMeet(const glm::vec3& p, const Aabb& grown) {
+  for (const glm::vec3& d : MeshQuery::insideDirections())
+    if (rayMeets(p, d, grown)) return true;
+  return false;
+}
+
 MovedTriangles::MovedTriangles(const TriMesh& before, const TriMesh& after) {
   if (!sameTriangles(before, after)) {
     all_ = true;
@@ -72,7 +80,7 @@ MovedTriangles::MovedTriangles(const TriMesh& before, const TriMesh& after) {
       b.extend(before.positions[v]);
       b.extend(after.positions[v]);
     }
-    grow(b);
+    b = grownForRays(b);
     if (boxes_.size() % kTrianglesPerGroup == 0) groups_.emplace_back();
     groups_.back().extend(b);
     boxes_.push_back(b);

@@ -20,6 +20,12 @@
 
 namespace bm {
 
+// `b` grown by the margin within which a ray may still meet a triangle inside it (float rounding).
+Aabb grownForRays(Aabb b);
+// Whether a ray of MeshQuery::inside from p meets `grown` (a box from grownForRays). When none
+// does, no ray meets a triangle inside it: p is outside that mesh by parity, no rays needed.
+bool insideRaysMeet(const glm::vec3& p, const Aabb& grown);
+
 // The triangles of `after` that moved from `before` (the same triangles, vertex for vertex).
 class MovedTriangles {
  public:
