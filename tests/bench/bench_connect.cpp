@@ -29,13 +29,13 @@ std::string animal(int i) {
 }
 
 // Every part of one animal, each connecting to its proximal neighbour, moved a little so that
-// every rule has work to do.
-Document wholeCreature(const std::string& id) {
+// every rule has work to do (or, not `moved`, connected where it sits).
+Document wholeCreature(const std::string& id, bool moved = true) {
   Document d;
   for (Slot s : allSlots()) {
     if (!library().part(id, s)) continue;
     PartPlacement p{s, id};
-    if (s != Slot::Chest) p.translate = {0.0f, -0.02f, 0.03f};
+    if (s != Slot::Chest && moved) p.translate = {0.0f, -0.02f, 0.03f};
     d.parts.push_back(p);
   }
   const Slot order[] = {Slot::Neck, Slot::Head, Slot::Abdomen, Slot::Tail, Slot::LtUpperArm, Slot::RtUpperArm,
@@ -115,16 +115,18 @@ BENCHMARK(BM_ManusSpecialCase)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NeckWithSkin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ForearmWithSkin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WholeCreatureCachedEdit)->Unit(benchmark::kMillisecond);
-// BM_BENCH_DIGEST=1: instead of the benchmarks, for each animal a digest of every skin position
-// and the enclosure's rounds after the whole creature's full skin stage (stdout: compare two
+// BM_BENCH_DIGEST=1: instead of the benchmarks, for each animal moved as the benchmarks move it
+// and connected where it sits, a digest of every skin position and the enclosure's rounds after
+// the whole creature's full skin stage (stdout: compare two
 // builds for the same result bit for bit), and the CPU time of its first and second evaluation
 // in this process (stderr: the first finds no skins closed before).
 static void printDigests() {
+  for (int moved = 1; moved >= 0; --moved)
   for (const Animal& a : library().animals) {
     const std::clock_t c0 = std::clock();
-    const Evaluation ev = evaluate(library(), wholeCreature(a.info.id), {}, &skinStage);
+    const Evaluation ev = evaluate(library(), wholeCreature(a.info.id, moved), {}, &skinStage);
     const std::clock_t c1 = std::clock();
-    evaluate(library(), wholeCreature(a.info.id), {}, &skinStage);
+    evaluate(library(), wholeCreature(a.info.id, moved), {}, &skinStage);
     const std::clock_t c2 = std::clock();
     std::fprintf(stderr, "%s first %.0f ms CPU, second %.0f ms\n", a.info.id.c_str(), 1000.0 * double(c1 - c0) / CLOCKS_PER_SEC,
                  1000.0 * double(c2 - c1) / CLOCKS_PER_SEC);
@@ -139,7 +141,7 @@ static void printDigests() {
       outside += c.skin.boneVerticesOutside;
       mix(&c.skin.encloseRounds, sizeof c.skin.encloseRounds);
     }
-    std::printf("%s %016llx outsideWhenRun %d\n", a.info.id.c_str(), static_cast<unsigned long long>(h), outside);
+    std::printf("%s%s %016llx outsideWhenRun %d\n", a.info.id.c_str(), moved ? "" : " where it sits", static_cast<unsigned long long>(h), outside);
   }
 }
 
