@@ -43,7 +43,10 @@
 // Deterministic (the parallel loops give one answer per vertex, gathered in index order; Embree
 // queries are exact per call).
 // Cost per round O((V + B) log F) over the two parts' skin vertices V, bone vertices B and the
-// overlapping parts' faces F, plus a BVH build per overlapping part. Never throws or prints.
+// overlapping parts' faces F, plus a BVH build per overlapping part; a round after the first casts
+// rays only for the points whose rays pass near what the last one moved (inside_cache.h), and a
+// closed skin made from the same skin and borders as one made before is reused (the last 24 per
+// thread). Never throws or prints.
 #pragma once
 
 #include <cstdint>
