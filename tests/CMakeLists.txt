@@ -21,6 +21,7 @@ add_executable(test_engine
   engine/skin/test_transition_band.cpp
   engine/skin/test_skin_follow.cpp
   engine/skin/test_smooth.cpp
+  engine/skin/test_inside_cache.cpp
   engine/skin/test_subdivide.cpp
   engine/skin/test_limit_surface.cpp
   engine/skin/test_uv_unwrap.cpp
