@@ -5,28 +5,110 @@
 #include <map>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <memory>
 
 #include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "engine/mesh_checks.h"
 #include "engine/query/mesh_query.h"
+#include "engine/skin/inside_cache.h"
 
 namespace bm {
 namespace {
 
+bool inBox(const Aabb& b, const glm::vec3& v) {
+  return v.x >= b.min.x && v.y >= b.min.y && v.z >= b.min.z && v.x <= b.max.x && v.y <= b.max.y && v.z <= b.max.z;
+}
+
 // A part's skin closed by a fan over each of its borders, for inside tests.
 struct ClosedSkin {
   const PartState* part = nullptr;
-  std::unique_ptr<MeshQuery> query;
-  Aabb box;  // of the skin
+  std::shared_ptr<const MeshQuery> query;
+  Aabb box;      // of the skin
+  std::shared_ptr<const TriMesh> mesh;  // what `query` was built from
+  Aabb rayBox;   // round `mesh`, grown for rays (inside_cache.h)
+  // By the rays' parity, as MeshQuery::inside, skipped only where no ray meets the mesh's box.
+  // (Not for every point outside the box: a point outside a truly closed skin's box is outside
+  // it, but a skin whose caps leave it open somewhere can count such a point inside, and
+  // skipping those changed the cat connected where it sits: 16 bone vertices outside.)
+  bool contains(const glm::vec3& p) const { return insideRaysMeet(p, rayBox) && query->inside(p); }
+  // The same, the rays' answer kept in `cache` (updated to `mesh`) for point i.
+  bool contains(std::size_t i, const glm::vec3& p, InsideCache& cache) const {
+    return insideRaysMeet(p, rayBox) && cache.inside(i, p, *query);
+  }
 };
 
-ClosedSkin closeSkin(const PartState& p) {
+BorderLoops borderLoops(const PartState& p) {
   BorderLoops loops;
   for (const Border& b : p.borders) loops.push_back(b.loop);
-  return {&p, MeshQuery::build(capBorders(p.skin, loops)), bounds(p.skin.positions)};
+  return loops;
+}
+
+// The skin closed anew (for skins that change from round to round).
+ClosedSkin closeSkinAnew(const PartState& p) {
+  auto mesh = std::make_shared<const TriMesh>(capBorders(p.skin, borderLoops(p)));
+  return {&p, MeshQuery::build(*mesh), bounds(p.skin.positions), mesh, grownForRays(bounds(mesh->positions))};
+}
+
+// Closed skins kept, per thread, by what they were made from: most connections read parts that
+// no connection changed since one last closed them (the chest's skin, for every limb), and a
+// closed skin depends only on the skin and its borders, so one is not closed and indexed again.
+// This many is more than the parts of a creature (17, and an extra pair); the oldest goes first.
+constexpr std::size_t kClosedSkinsKept = 24;
+
+struct KeptSkin {
+  QuadMesh skin;  // positions and quads (the version is not compared)
+  BorderLoops loops;
+  std::shared_ptr<const MeshQuery> query;
+  std::shared_ptr<const TriMesh> mesh;
+};
+
+bool madeFrom(const KeptSkin& k, const PartState& p) {
+  if (k.skin.positions != p.skin.positions || k.skin.quads != p.skin.quads || k.loops.size() != p.borders.size()) return false;
+  for (std::size_t i = 0; i < k.loops.size(); ++i)
+    if (k.loops[i] != p.borders[i].loop) return false;
+  return true;
+}
+
+struct KeptSkins {
+  std::vector<KeptSkin> kept;
+  std::size_t next = 0;  // the oldest entry once `kept` is full
+};
+
+KeptSkins& keptSkins() {
+  thread_local KeptSkins k;
+  return k;
+}
+
+void insert(KeptSkins& ks, const PartState& p, const ClosedSkin& c) {
+  KeptSkin k{p.skin, borderLoops(p), c.query, c.mesh};
+  if (ks.kept.size() < kClosedSkinsKept) {
+    ks.kept.push_back(std::move(k));
+  } else {
+    ks.kept[ks.next] = std::move(k);
+    ks.next = (ks.next + 1) % kClosedSkinsKept;
+  }
+}
+
+// Keeps `c`, closed from `p` as it is now (unless one made from it is kept already).
+void keep(const PartState& p, const ClosedSkin& c) {
+  KeptSkins& ks = keptSkins();
+  for (const KeptSkin& k : ks.kept)
+    if (madeFrom(k, p)) return;
+  insert(ks, p, c);
+}
+
+ClosedSkin closeSkin(const PartState& p) {
+  KeptSkins& ks = keptSkins();
+  for (const KeptSkin& k : ks.kept)
+    if (madeFrom(k, p)) return {&p, k.query, bounds(p.skin.positions), k.mesh, grownForRays(bounds(k.mesh->positions))};
+  ClosedSkin c = closeSkinAnew(p);
+  if (c.query) insert(ks, p, c);
+  return c;
 }
 
 Aabb partBox(const PartState& p) {
@@ -69,17 +151,39 @@ std::vector<ClosedSkin> skinsNear(const CreatureState& st, const Aabb& region, f
   return out;
 }
 
-// The queries of `skins` whose box meets `region`.
-std::vector<const MeshQuery*> meeting(const std::vector<ClosedSkin>& skins, const Aabb& region, float pad) {
-  std::vector<const MeshQuery*> out;
-  for (const ClosedSkin& c : skins)
-    if (boxesMeet(region, c.box, pad)) out.push_back(c.query.get());
+// Inside tests per task of a parallel loop: each is two or three rays (microseconds), so a task
+// of this many is far longer than TBB's cost of handing it out, and a round's 1,000-4,000
+// bone vertices still split over both cores.
+constexpr std::size_t kInsideTestsPerTask = 64;
+
+// `f(i)` for i in [0, n), in parallel; `f` writes only what belongs to index i.
+template <class F>
+void forEachIndex(std::size_t n, const F& f) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kInsideTestsPerTask), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+  });
+}
+
+// `test(i)` for i in [0, n), in parallel; one answer per index, so the same as a serial loop.
+template <class Test>
+std::vector<std::uint8_t> eachIndex(std::size_t n, const Test& test) {
+  std::vector<std::uint8_t> out(n);
+  forEachIndex(n, [&](std::size_t i) { out[i] = test(i); });
   return out;
 }
 
-bool insideAny(const std::vector<const MeshQuery*>& skins, const glm::vec3& p) {
-  for (const MeshQuery* q : skins)
-    if (q->inside(p)) return true;
+// The skins of `skins` whose box meets `region`.
+using SkinList = std::vector<const ClosedSkin*>;
+SkinList meeting(const std::vector<ClosedSkin>& skins, const Aabb& region, float pad) {
+  SkinList out;
+  for (const ClosedSkin& c : skins)
+    if (boxesMeet(region, c.box, pad)) out.push_back(&c);
+  return out;
+}
+
+bool insideAny(const SkinList& skins, const glm::vec3& p) {
+  for (const ClosedSkin* c : skins)
+    if (c->contains(p)) return true;
   return false;
 }
 
@@ -188,20 +292,20 @@ std::vector<bool> borderMask(const PartState& p) {
 }
 
 // Step 1: one round of moving the mover's skin out of the other skins. Returns vertices moved.
-int separateOnce(PartState& mover, const std::vector<const MeshQuery*>& others, const std::vector<bool>& onBorder,
+int separateOnce(PartState& mover, const SkinList& others, const std::vector<bool>& onBorder,
                  const std::vector<glm::vec3>* reference, const EncloseOptions& o) {
   std::vector<glm::vec3> push(mover.skin.positions.size(), glm::vec3(0));
-  for (std::size_t v = 0; v < push.size(); ++v) {
-    if (onBorder[v]) continue;
+  forEachIndex(push.size(), [&](std::size_t v) {  // each vertex writes only its own push
+    if (onBorder[v]) return;
     const glm::vec3 x = mover.skin.positions[v];
-    for (const MeshQuery* other : others) {
-      if (!other->inside(x)) continue;
-      if (reference && other->inside((*reference)[v])) continue;  // it was there before: the animal's own overlap
-      const ClosestPoint c = other->closest(x, o.maxSeparationDepth);
+    for (const ClosedSkin* other : others) {
+      if (!other->contains(x)) continue;
+      if (reference && other->contains((*reference)[v])) continue;  // it was there before: the animal's own overlap
+      const ClosestPoint c = other->query->closest(x, o.maxSeparationDepth);
       if (!c.found || !(c.distance > 0)) continue;
       keepLarger(push[v], (c.point - x) / c.distance * (c.distance + o.margin));
     }
-  }
+  });
   int moved = 0;
   for (std::size_t v = 0; v < push.size(); ++v)
     if (glm::dot(push[v], push[v]) > 0) {
@@ -212,14 +316,24 @@ int separateOnce(PartState& mover, const std::vector<const MeshQuery*>& others, 
   return moved;
 }
 
-std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts,
-                                    const std::vector<const MeshQuery*>& skins) {
-  std::vector<glm::vec3> outside;
+std::vector<glm::vec3> boneVertices(const std::vector<const PartState*>& parts) {
+  std::vector<glm::vec3> out;
   for (const PartState* p : parts)
-    for (const BoneState& b : p->bones)
-      for (const glm::vec3& v : b.mesh.positions)
-        if (!insideAny(skins, v)) outside.push_back(v);
-  return outside;
+    for (const BoneState& b : p->bones) out.insert(out.end(), b.mesh.positions.begin(), b.mesh.positions.end());
+  return out;
+}
+
+// The points of `at` inside none of `skins`, in order.
+std::vector<glm::vec3> insideNone(const std::vector<glm::vec3>& at, const SkinList& skins) {
+  const std::vector<std::uint8_t> in = eachIndex(at.size(), [&](std::size_t i) { return insideAny(skins, at[i]); });
+  std::vector<glm::vec3> out;
+  for (std::size_t i = 0; i < at.size(); ++i)
+    if (!in[i]) out.push_back(at[i]);
+  return out;
+}
+
+std::vector<glm::vec3> bonesOutside(const std::vector<const PartState*>& parts, const SkinList& skins) {
+  return insideNone(boneVertices(parts), skins);
 }
 
 // Step 3's pull for one bone vertex `p` of the pair inside both of the pair's closed skins (the
@@ -238,47 +352,93 @@ struct Pull {
 // Whether drawing `part`'s skin in at `c` by `reach` could uncover one of its bone vertices that
 // `otherClosed` does not cover.
 bool pullUncovers(const PartState& part, const glm::vec3& p, const glm::vec3& c, float reach,
-                  const MeshQuery& otherClosed) {
+                  const ClosedSkin& otherClosed) {
   for (const BoneState& b : part.bones)
     for (const glm::vec3& v : b.mesh.positions)
-      if (v != p && glm::length(v - c) < reach && !otherClosed.inside(v)) return true;
+      if (v != p && glm::length(v - c) < reach && !otherClosed.contains(v)) return true;
   return false;
 }
 
 Pull pullOutOfOne(const glm::vec3& p, const EnclosedPair& pair, const MeshQuery& mover, const MeshQuery& fixed,
-                  const MeshQuery& closedM, const MeshQuery& closedF, float margin, float reach) {
+                  const ClosedSkin& closedM, const ClosedSkin& closedF, float margin, float reach) {
   const ClosestPoint cm = mover.closest(p, reach), cf = fixed.closest(p, reach);
   const bool okM = cm.found && cm.distance > 0 && !pullUncovers(*pair.mover, p, cm.point, cm.distance + margin, closedF);
   const bool okF = cf.found && cf.distance > 0 && !pullUncovers(*pair.fixed, p, cf.point, cf.distance + margin, closedM);
   if (!okM && !okF) return {};
-  const bool hiddenM = okM && closedF.inside(cm.point), hiddenF = okF && closedM.inside(cf.point);
+  const bool hiddenM = okM && closedF.contains(cm.point), hiddenF = okF && closedM.contains(cf.point);
   const bool useM = okM && (!okF || (hiddenM != hiddenF ? hiddenM : cm.distance <= cf.distance));
   const ClosestPoint& c = useM ? cm : cf;
   return {useM ? 0 : 1, c, (p - c.point) / c.distance * (c.distance + margin)};
 }
 
-// The pair's bone vertices inside both of the pair's closed skins.
-std::vector<glm::vec3> bonesInsideBoth(const PartState& mover, const PartState& fixed, const MeshQuery& closedM,
-                                       const MeshQuery& closedF) {
-  std::vector<glm::vec3> out;
-  for (const PartState* p : {&mover, &fixed})
-    for (const BoneState& b : p->bones)
-      for (const glm::vec3& v : b.mesh.positions)
-        if (closedM.inside(v) && closedF.inside(v)) out.push_back(v);
-  return out;
+// Points tested against the pair's skins in every round of step 2, with whether each lies inside
+// one of the other skins: those do not move during the rounds, so that is tested once.
+struct TestedPoints {
+  std::vector<glm::vec3> at;
+  std::vector<std::uint8_t> inOther;
+};
+
+TestedPoints testedPoints(std::vector<glm::vec3> at, const SkinList& others) {
+  TestedPoints t{std::move(at), {}};
+  t.inOther = eachIndex(t.at.size(), [&](std::size_t i) { return insideAny(others, t.at[i]); });
+  return t;
 }
 
-// What step 2 works with besides the pair: the other skins, seam partners, locked vertices, and
-// the other parts' bone vertices that were under some skin when the connection began.
+// What step 2 works with besides the pair: the other skins, seam partners, locked vertices, the
+// pair's bone vertices, and the other parts' bone vertices that were under some skin when the
+// connection began.
 struct EncloseRound {
-  std::vector<const MeshQuery*> others;
+  SkinList others;
   std::vector<std::uint32_t> partnerOfMover, partnerOfFixed;
   std::vector<bool> lockM, lockF;
   Midplane plane;
-  const std::vector<glm::vec3>* guarded = nullptr;
+  TestedPoints bones;    // the pair's, the mover's first
+  TestedPoints guarded;  // EnclosedPair::guarded
   float margin = 0;
   float reach = 0;  // a guarded vertex farther than this from the pair's skins is not theirs
 };
+
+// One round's inside tests against the pair's closed skins: the pair's bone vertices inside no
+// skin (`outside`, then the guarded ones: `own` of them the pair's) and those inside both
+// (`twice`), each in the order of r.bones.
+struct RoundTests {
+  std::vector<glm::vec3> outside, twice;
+  std::size_t own = 0;
+};
+
+enum : std::uint8_t { kCovered, kOutside, kTwice };
+
+// The answers of the rays of step 2's points against the pair's closed skins, kept from round to
+// round: a round moves a few quads, and only the points whose rays pass near them are tested
+// again (engine/skin/inside_cache.h; the same answers as testing every point anew).
+struct RoundCaches {
+  InsideCache bonesM, bonesF, guardedM, guardedF;
+};
+
+RoundTests roundTests(const EncloseRound& r, const ClosedSkin& cm, const ClosedSkin& cf, RoundCaches& k) {
+  k.bonesM.update(*cm.mesh, r.bones.at);
+  k.bonesF.update(*cf.mesh, r.bones.at);
+  k.guardedM.update(*cm.mesh, r.guarded.at);
+  k.guardedF.update(*cf.mesh, r.guarded.at);
+  const std::vector<std::uint8_t> bone = eachIndex(r.bones.at.size(), [&](std::size_t i) -> std::uint8_t {
+    const glm::vec3& v = r.bones.at[i];
+    const bool inM = cm.contains(i, v, k.bonesM);
+    if (!inM && r.bones.inOther[i]) return kCovered;  // and not by both of the pair
+    const bool inF = cf.contains(i, v, k.bonesF);
+    return inM && inF ? kTwice : (!inM && !inF ? kOutside : kCovered);
+  });
+  const std::vector<std::uint8_t> guarded = eachIndex(r.guarded.at.size(), [&](std::size_t i) {
+    const glm::vec3& v = r.guarded.at[i];
+    return !r.guarded.inOther[i] && !cm.contains(i, v, k.guardedM) && !cf.contains(i, v, k.guardedF);
+  });
+  RoundTests t;
+  for (std::size_t i = 0; i < bone.size(); ++i)
+    if (bone[i] != kCovered) (bone[i] == kTwice ? t.twice : t.outside).push_back(r.bones.at[i]);
+  t.own = t.outside.size();
+  for (std::size_t i = 0; i < guarded.size(); ++i)
+    if (guarded[i]) t.outside.push_back(r.guarded.at[i]);
+  return t;
+}
 
 // Step 2's pulls (pullOutOfOne) for the pair's bone vertices `twice` covered by both closed
 // skins `cm` and `cf`, kept in `pushM` and `pushF` (the larger push wins). On a midline
@@ -287,13 +447,37 @@ struct EncloseRound {
 // plane, at the quads on both sides of a midline edge, within the plane. Decided per vertex, the
 // inside tests' fixed rays (not mirror-symmetric) chose different skins on the two sides and
 // tore the centaur's chest 56 mm out of symmetry.
+// The pair's skins as they are (not closed), for closest points: triangles 2k and 2k + 1 are
+// quad k.
+struct OpenSkins {
+  TriMesh tm, tf;
+  std::unique_ptr<MeshQuery> skinM, skinF;
+  // The closest point on either skin (geometry 0 the mover's, 1 the fixed one's; the mover's on
+  // a tie), as one query over both would give.
+  ClosestPoint closest(const glm::vec3& p, float maxDistance = std::numeric_limits<float>::infinity()) const {
+    const ClosestPoint m = skinM->closest(p, maxDistance);
+    ClosestPoint f = skinF->closest(p, maxDistance);
+    if (!f.found || (m.found && m.distance <= f.distance)) return m;
+    f.geometry = 1;
+    return f;
+  }
+};
+
+OpenSkins openSkins(const PartState& mover, const PartState& fixed) {
+  OpenSkins o{triangulate(mover.skin), triangulate(fixed.skin), nullptr, nullptr};
+  o.skinM = MeshQuery::build(o.tm);
+  o.skinF = MeshQuery::build(o.tf);
+  return o;
+}
+
 void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& twice, const ClosedSkin& cm,
-                      const ClosedSkin& cf, const EncloseRound& r, std::vector<glm::vec3>& pushM,
+                      const ClosedSkin& cf, const OpenSkins& open, const EncloseRound& r, std::vector<glm::vec3>& pushM,
                       std::vector<glm::vec3>& pushF) {
   if (twice.empty()) return;
-  const TriMesh tm = triangulate(pair.mover->skin), tf = triangulate(pair.fixed->skin);
-  auto skinM = MeshQuery::build(tm), skinF = MeshQuery::build(tf);
-  if (!skinM || !skinF) return;
+  const TriMesh& tm = open.tm;
+  const TriMesh& tf = open.tf;
+  const MeshQuery* skinM = open.skinM.get();
+  const MeshQuery* skinF = open.skinF.get();
   const bool midline = slotSide(pair.mover->slot) == Side::Center && slotSide(pair.fixed->slot) == Side::Center;
   const VertexQuads aroundM = midline ? vertexQuads(pair.mover->skin) : VertexQuads{},
                     aroundF = midline ? vertexQuads(pair.fixed->skin) : VertexQuads{};
@@ -309,7 +493,7 @@ void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& tw
   for (const glm::vec3& p0 : twice) {
     const bool image = midline && r.plane.distance(p0) < -kOnMidplane;
     const glm::vec3 p = image ? r.plane.reflect(p0) : p0;  // the image decided for the pair
-    const Pull chosen = pullOutOfOne(p, pair, *skinM, *skinF, *cm.query, *cf.query, r.margin, r.reach);
+    const Pull chosen = pullOutOfOne(p, pair, *skinM, *skinF, cm, cf, r.margin, r.reach);
     if (chosen.skin < 0) continue;
     const bool onPlane = midline && std::fabs(r.plane.distance(p)) <= kOnMidplane;
     pull(chosen.skin, chosen.at, chosen.push, onPlane);
@@ -320,30 +504,22 @@ void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& tw
   }
 }
 
-// Step 2: one round of pushing the two parts' skin out past the bone vertices (theirs, and the
-// guarded ones within reach) outside every skin. Returns whether anything moved.
-bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
+// Step 2's pushes and pulls of one round against the pair's closed skins `cm` and `cf`.
+bool pushOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches, const ClosedSkin& cm, const ClosedSkin& cf) {
   PartState& mover = *pair.mover;
   PartState& fixed = *pair.fixed;
-  ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
-  if (!cm.query || !cf.query) return false;
-  std::vector<const MeshQuery*> all{cm.query.get(), cf.query.get()};
-  all.insert(all.end(), r.others.begin(), r.others.end());
-  std::vector<glm::vec3> outside = bonesOutside({&mover, &fixed}, all);
-  const size_t own = outside.size();
-  if (r.guarded)
-    for (const glm::vec3& p : *r.guarded)
-      if (!insideAny(all, p)) outside.push_back(p);
-  const std::vector<glm::vec3> twice = bonesInsideBoth(mover, fixed, *cm.query, *cf.query);
+  const RoundTests tests = roundTests(r, cm, cf, caches);
+  const std::vector<glm::vec3>& outside = tests.outside;
+  const std::size_t own = tests.own;
+  const std::vector<glm::vec3>& twice = tests.twice;
   if (outside.empty() && twice.empty()) return false;
-  TriMesh tm = triangulate(mover.skin), tf = triangulate(fixed.skin);
-  auto skins = MeshQuery::build({{&tm.positions, &tm.triangles}, {&tf.positions, &tf.triangles}});
-  if (!skins) return false;
+  const OpenSkins skins = openSkins(mover, fixed);
+  if (!skins.skinM || !skins.skinF) return false;
   std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
-  pullTwiceCovered(pair, twice, cm, cf, r, pushM, pushF);
+  pullTwiceCovered(pair, twice, cm, cf, skins, r, pushM, pushF);
   for (size_t i = 0; i < outside.size(); ++i) {
     const glm::vec3& p = outside[i];
-    ClosestPoint c = i < own ? skins->closest(p) : skins->closest(p, r.reach);
+    ClosestPoint c = i < own ? skins.closest(p) : skins.closest(p, r.reach);
     if (!c.found || !(c.distance > 0)) continue;
     const glm::vec3 push = (p - c.point) / c.distance * (c.distance + r.margin);
     // The whole quad of the nearest triangle (triangles 2k and 2k + 1 are quad k) moves, so a
@@ -378,6 +554,22 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r) {
   return moved;
 }
 
+// Step 2: one round of pushing the two parts' skin out past the bone vertices (theirs, and the
+// guarded ones within reach) outside every skin. Returns whether anything moved; when nothing
+// did, the round's closed skins are kept (closeSkin) for the report's count that follows.
+bool encloseOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches) {
+  PartState& mover = *pair.mover;
+  PartState& fixed = *pair.fixed;
+  ClosedSkin cm = closeSkinAnew(mover), cf = closeSkinAnew(fixed);
+  if (!cm.query || !cf.query) return false;
+  const bool moved = pushOnce(pair, r, caches, cm, cf);
+  if (!moved) {
+    keep(mover, cm);
+    keep(fixed, cf);
+  }
+  return moved;
+}
+
 }  // namespace
 
 EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, const EncloseOptions& o) {
@@ -394,9 +586,9 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
 
   // 1. The mover's skin out of every other skin it dips into (the fixed part's included).
   {
-    std::vector<const MeshQuery*> others = meeting(near, partBox(mover), pad);
+    SkinList others = meeting(near, partBox(mover), pad);
     const ClosedSkin cf = closeSkin(fixed);
-    if (cf.query) others.push_back(cf.query.get());
+    if (cf.query) others.push_back(&cf);
     const std::vector<bool> onBorder = borderMask(mover);
     const std::vector<glm::vec3>* reference =
         pair.moverReference && pair.moverReference->size() == mover.skin.positions.size() ? pair.moverReference : nullptr;
@@ -421,12 +613,14 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
   for (std::uint32_t v : pair.moverLocked) r.lockM[v] = true;
   for (std::uint32_t v : pair.fixedLocked) r.lockF[v] = true;
   r.others = meeting(near, region, o.margin);
-  r.guarded = pair.guarded;
+  r.bones = testedPoints(boneVertices({&mover, &fixed}), r.others);
+  if (pair.guarded) r.guarded = testedPoints(*pair.guarded, r.others);
   r.margin = o.margin;
   r.reach = o.maxSeparationDepth;
   r.plane = midplaneOf(st);
+  RoundCaches caches;
   for (int round = 0; round < o.enclosureRounds; ++round) {
-    if (!encloseOnce(pair, r)) break;
+    if (!encloseOnce(pair, r, caches)) break;
     ++stats.enclosureRounds;
   }
   return stats;
@@ -437,9 +631,6 @@ std::vector<glm::vec3> bystanderBonesUnderSkin(const CreatureState& st, const Pa
   // A vertex inside a closed skin lies in that skin's box (its caps span its own border
   // vertices): only those are tested, and the skins are closed only when there are any.
   const Aabb boxM = bounds(mover.skin.positions), boxF = bounds(fixed.skin.positions);
-  const auto inBox = [](const Aabb& b, const glm::vec3& v) {
-    return v.x >= b.min.x && v.y >= b.min.y && v.z >= b.min.z && v.x <= b.max.x && v.y <= b.max.y && v.z <= b.max.z;
-  };
   std::vector<glm::vec3> candidates;
   for (Slot s : allPartSlots()) {
     const PartState* p = st.part(s);
@@ -453,10 +644,11 @@ std::vector<glm::vec3> bystanderBonesUnderSkin(const CreatureState& st, const Pa
   if (candidates.empty()) return {};
   const ClosedSkin cm = closeSkin(mover), cf = closeSkin(fixed);
   if (!cm.query || !cf.query) return {};
-  const std::vector<const MeshQuery*> pair{cm.query.get(), cf.query.get()};
+  const SkinList pair{&cm, &cf};
+  const std::vector<std::uint8_t> in = eachIndex(candidates.size(), [&](std::size_t i) { return insideAny(pair, candidates[i]); });
   std::vector<glm::vec3> out;
-  for (const glm::vec3& v : candidates)
-    if (insideAny(pair, v)) out.push_back(v);
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (in[i]) out.push_back(candidates[i]);
   return out;
 }
 
@@ -470,8 +662,8 @@ int boneVerticesOutsideSkins(const CreatureState& st, const std::vector<Slot>& p
     }
   if (ps.empty()) return 0;
   const std::vector<ClosedSkin> skins = skinsNear(st, region, 0.0f, nullptr, nullptr, parts);
-  std::vector<const MeshQuery*> qs;
-  for (const ClosedSkin& c : skins) qs.push_back(c.query.get());
+  SkinList qs;
+  for (const ClosedSkin& c : skins) qs.push_back(&c);
   return static_cast<int>(bonesOutside(ps, qs).size());
 }
 
@@ -484,7 +676,7 @@ std::vector<std::pair<Slot, int>> boneVerticesOutsideEachPart(const CreatureStat
   for (Slot s : allPartSlots()) {
     const PartState* p = st.part(s);
     if (!p) continue;
-    const std::vector<const MeshQuery*> qs = meeting(skins, partBox(*p), 0.0f);
+    const SkinList qs = meeting(skins, partBox(*p), 0.0f);
     out.push_back({s, static_cast<int>(bonesOutside({p}, qs).size())});
   }
   return out;
@@ -493,7 +685,7 @@ std::vector<std::pair<Slot, int>> boneVerticesOutsideEachPart(const CreatureStat
 int boneVerticesOutsideSkin(const PartState& part) {
   ClosedSkin c = closeSkin(part);
   if (!c.query) return 0;
-  return static_cast<int>(bonesOutside({&part}, {c.query.get()}).size());
+  return static_cast<int>(bonesOutside({&part}, {&c}).size());
 }
 
 }  // namespace bm
