@@ -84,6 +84,7 @@ add_library(bm_builder STATIC
   builder/connections.cpp
   builder/skeleton.cpp
   builder/skin.cpp
+  builder/skin_density.cpp
   builder/skin_digits.cpp
   builder/skin_enclose.cpp
   builder/skin_features.cpp

@@ -20,8 +20,13 @@ using skin_detail::Builder;
 using skin_detail::Cut;
 using skin_detail::FitRing;
 using skin_detail::SegmentForm;
+using skin_detail::RingSpacing;
 using skin_detail::Station;
+using skin_detail::kRingSpacingOfEdge;
 using skin_detail::lerp;
+using skin_detail::perimeter;
+using skin_detail::refined;
+using skin_detail::tube;
 using skin_detail::lerpSection;
 
 glm::vec3 mirrorPoint(const glm::vec3& p) { return {-p.x, p.y, p.z}; }
@@ -55,103 +60,6 @@ int tailRingSize() { return borderVertexCount(BorderKind::AbdomenTail); }
 int limbRingSize() { return borderVertexCount(BorderKind::Shoulder); }
 // A limb socket is a square hole in the trunk's side, its sides a quarter of the limb's ring.
 int socketSide() { return limbRingSize() / 4; }
-
-// Rings along a tube are spaced like the edges around it, so its quads come out about square
-// (a sculptor's base mesh; a limb with one ring between its joints gave quads 5x longer than wide).
-constexpr float kRingSpacingOfEdge = 1.0f;
-
-// Perimeter of a cross-section, by Ramanujan's ellipse formula (a superellipse of exponent up to
-// ~2.5 is within a few per cent of it, enough to space rings).
-float perimeter(const CrossSection& c) {
-  const float a = c.halfWidth, b = c.halfHeight;
-  return 3.14159265f * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
-}
-
-// A thin tube (a lower leg, a toe, a tail's tip, a T. rex's arm) has edges around it much shorter
-// than the body's; its rings may lie up to this many of its edges apart, towards the body's edge
-// length, so its quads are no longer many times smaller than the trunk's (area spread) while
-// staying within the aspect an artist accepts along a limb.
-constexpr float kMaxRingSpacingOfEdge = 2.0f;
-
-// How a tube's rings are spaced: `spacing` of the edges around it, or further apart, up to
-// kMaxRingSpacingOfEdge edges, where the body's edge (`bodyEdge`, 0: none) is longer.
-struct RingSpacing {
-  float spacing = kRingSpacingOfEdge;
-  float bodyEdge = 0;
-  float step(float edge) const { return std::clamp(bodyEdge, edge * spacing, edge * std::max(spacing, kMaxRingSpacingOfEdge)); }
-};
-
-// The stations with rings inserted in spans [0, spans) (all when negative) wherever two stations
-// lie further apart than the `spacing` step for the edges of a `count` ring: centres on the
-// straight line between the two, tangent and section blended, up carried along (no twist). The
-// given stations are kept as they are; `keptAt`, when given, gets each given station's index in
-// the result.
-// Two stations' ups differing by less than this (radians) about the tube are one frame carried
-// along (float rounding); more, and the inserted rings turn through the difference step by step
-// (a paw's section levelled across its digits) rather than all of it on the last span.
-constexpr float kTwistTolerance = 1e-3f;
-
-// `v` (perpendicular to the unit `axis`) turned about it by `angle` radians.
-glm::vec3 turnedAbout(const glm::vec3& v, const glm::vec3& axis, float angle) {
-  return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle);
-}
-
-// The signed angle from `a`'s up carried onto `b`'s tangent to `b`'s up, about that tangent.
-float twistBetween(const RingFrame& a, const RingFrame& b) {
-  const glm::vec3 t = glm::normalize(b.tangent);
-  const glm::vec3 from = perpendicularTowards(t, a.up), to = perpendicularTowards(t, b.up);
-  return std::atan2(glm::dot(glm::cross(from, to), t), glm::dot(from, to));
-}
-
-std::vector<Station> refined(const std::vector<Station>& st, int count, const RingSpacing& spacing, int spans = -1,
-                             std::vector<int>* keptAt = nullptr) {
-  std::vector<Station> out{st.front()};
-  if (keptAt) *keptAt = {0};
-  for (std::size_t i = 0; i + 1 < st.size(); ++i) {
-    const Station &a = st[i], &b = st[i + 1];
-    const float len = glm::length(b.frame.centre - a.frame.centre);
-    const float edge = 0.5f * (perimeter(a.section) + perimeter(b.section)) / static_cast<float>(count);
-    const bool refine = spans < 0 || static_cast<int>(i) < spans;
-    const int inserted = refine && edge > 0 ? std::max(0, static_cast<int>(std::ceil(len / spacing.step(edge))) - 1) : 0;
-    const float twist = twistBetween(a.frame, b.frame);
-    const float turnPerRing = std::fabs(twist) > kTwistTolerance ? twist / static_cast<float>(inserted + 1) : 0.0f;
-    for (int k = 1; k <= inserted; ++k) {
-      const float t = static_cast<float>(k) / static_cast<float>(inserted + 1);
-      const glm::vec3 tangent = glm::normalize(a.frame.tangent) * (1 - t) + glm::normalize(b.frame.tangent) * t;
-      glm::vec3 up = perpendicularTowards(tangent, out.back().frame.up);
-      if (turnPerRing != 0.0f) up = turnedAbout(up, glm::normalize(tangent), turnPerRing);
-      Station m;
-      m.frame = {a.frame.centre + (b.frame.centre - a.frame.centre) * t, tangent, up};
-      m.section = lerpSection(a.section, b.section, t);
-      out.push_back(m);
-    }
-    out.push_back(b);
-    if (keptAt) keptAt->push_back(static_cast<int>(out.size()) - 1);
-  }
-  return out;
-}
-
-// Adds a tube through the stations; records every ring for fitting. Returns the tube.
-Tube tube(Builder& b, const std::vector<Station>& st, int count) {
-  std::vector<RingFrame> frames;
-  std::vector<CrossSection> secs;
-  for (const Station& s : st) {
-    frames.push_back(s.frame);
-    secs.push_back(s.section);
-  }
-  Tube t = addTube(b.mesh, frames, secs, count);
-  const int base = static_cast<int>(b.fit.size());
-  const int n = static_cast<int>(st.size());
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    float reach = 0;
-    if (i > 0) reach = std::max(reach, glm::length(st[i].frame.centre - st[i - 1].frame.centre) * 0.5f);
-    if (i + 1 < st.size()) reach = std::max(reach, glm::length(st[i + 1].frame.centre - st[i].frame.centre) * 0.5f);
-    if (i == 0 || i + 1 == st.size()) reach *= 2.0f;
-    const int ii = static_cast<int>(i);
-    b.fit.push_back({t.rings[i], st[i].frame, reach, ii > 0 ? base + ii - 1 : -1, ii + 1 < n ? base + ii + 1 : -1});
-  }
-  return t;
-}
 
 void addCut(Builder& b, Slot neighbour, const VertexLoop& loop, const RingFrame& f, float sign, float radius) {
   Cut c;
@@ -620,9 +528,11 @@ SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
   return p;
 }
 
-// The trunk's rings lie as far apart as the edges around them (1.2 and 1.4 folded quads beside
-// the bull's, horse's and lion's sockets, whose 4 x 4 holes then open further onto the limbs).
-constexpr float kTrunkRingSpacingOfEdge = 1.0f;
+// The trunk's rings lie closer than the edges around them: the trunk's quads, the body's
+// largest, come nearer the limbs' and the head's in size (and the bear past issue 12's 4,000
+// quads), 1.33:1 across; rings further apart (1.2 and 1.4 edges) folded quads beside the
+// bull's, horse's and lion's sockets, whose 4 x 4 holes then open further onto the limbs.
+constexpr float kTrunkRingSpacingOfEdge = 0.75f;
 // At least this many rings per trunk part: a socket's rows and a ring either side of them.
 constexpr int kMinTrunkRingsBesideSocket = 2;
 
@@ -991,8 +901,8 @@ void tailSkin(SkinPlan& p) {
     st.push_back({prev, x});
   }
   if (s.neckTail.tailTuft > 0) st = skin_detail::withTailTuft(st, s.neckTail.tailTuft, st.back().frame.tangent);
-  st = refined(st, tailRingSize(), p.spacing);
-  Tube t = tube(b, st, tailRingSize());
+  // Its count steps down where it has thinned (the given stations' ends are the tube's ends).
+  Tube t = skin_detail::taperingTube(b, st, tailRingSize(), p.spacing);
   addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
   const Cap end = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
   if (s.neckTail.tailFan > 0) skin_detail::rectrixTips(b.mesh, end, st.back(), s.neckTail.tailFan);

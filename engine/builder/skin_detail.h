@@ -63,6 +63,49 @@ struct Builder {
   bool flatRings = false;
 };
 
+// ----- rings along a tube: their spacing and their count (skin_density.cpp) -----------------
+
+// Rings along a tube are spaced like the edges around it, so its quads come out about square
+// (a sculptor's base mesh; a limb with one ring between its joints gave quads 5x longer than wide).
+constexpr float kRingSpacingOfEdge = 1.0f;
+// A thin tube (a lower leg, a toe, a tail's tip, a T. rex's arm) has edges around it much shorter
+// than the body's; its rings may lie up to this many of its edges apart, towards the body's edge
+// length, so its quads are no longer many times smaller than the trunk's (area spread) while
+// staying within the aspect an artist accepts along a limb.
+constexpr float kMaxRingSpacingOfEdge = 2.0f;
+
+// Perimeter of a cross-section, by Ramanujan's ellipse formula (a superellipse of exponent up to
+// ~2.5 is within a few per cent of it, enough to space rings).
+float perimeter(const CrossSection& c);
+
+// How a tube's rings are spaced: `spacing` of the edges around it, or further apart, up to
+// kMaxRingSpacingOfEdge edges, where the body's edge (`bodyEdge`, 0: none) is longer.
+struct RingSpacing {
+  float spacing = kRingSpacingOfEdge;
+  float bodyEdge = 0;
+  float step(float edge) const;
+};
+
+// The stations with rings inserted in spans [0, spans) (all when negative) wherever two stations
+// lie further apart than the `spacing` step for the edges of a `count` ring: centres on the
+// straight line between the two, tangent and section blended, up carried along (no twist). The
+// given stations are kept as they are; `keptAt`, when given, gets each given station's index in
+// the result.
+std::vector<Station> refined(const std::vector<Station>& st, int count, const RingSpacing& spacing, int spans = -1,
+                             std::vector<int>* keptAt = nullptr);
+
+// Adds a tube through the stations; records every ring for fitting. Returns the tube.
+Tube tube(Builder& b, const std::vector<Station>& st, int count);
+
+// A tube through the `given` stations (refined by `spacing`) that starts with `count` vertices
+// round and, where it has thinned so far that half as many would still give edges no longer
+// than the body's (spacing.bodyEdge), steps down to count / 2 through one row of an all-quad
+// transition band (engine/skin/transition_band.h), away from both its ends: a tail's tip keeps
+// quads near the body's size rather than a tenth of it. The tube's rings run on past the step
+// with the smaller count (the band's own rows are not among them); a tube that never thins that
+// far is tube() on the refined stations.
+Tube taperingTube(Builder& b, const std::vector<Station>& given, int count, const RingSpacing& spacing);
+
 // Separate toes (LimbSpec::separateToes) out of an autopod tube `t` closed by `cap` (its pad),
 // following the toes' bones in `autopodBones`. Each digit takes a patch of the pad (one or two
 // quads of its end cap or of its last two tube segments) that faces the toe's way, is as wide as
