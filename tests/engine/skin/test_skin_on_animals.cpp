@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <string>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -220,13 +221,19 @@ TEST_CASE("a neck pushed into the chest loses vertebrae and skin rings and leave
 
 TEST_CASE("every built-in animal's welded skin has quads near square", "[skin][animals][quality]") {
   // Rings along every tube are spaced like the edges around them (kRingSpacingOfEdge and its
-  // kin in engine/builder/skin.cpp), with part format 2's border counts. Issue 12 asks for aspect
-  // p90 <= 2.5 and area p95/p5 <= 10 with 4,000-12,000 quads; these bounds hold what the builder
-  // reaches today (3,700-6,400 quads, aspect p90 1.6-2.6, area p95/p5 4.6-54: the eagle's and
-  // bat's wings, the T. rex's small arms and the tails' tips spread it) so that it can only get
-  // better.
-  constexpr double kAspectP90 = 2.6, kAreaP95OverP5 = 60;
-  constexpr std::size_t kMinQuads = 3600, kMaxQuads = 12000;
+  // kin, engine/builder/skin_detail.h) and a tail steps down from 16 round to 8 where it thins
+  // (taperingTube, engine/builder/skin_density.cpp), with part format 2's border counts. Issue 12
+  // asks for aspect p90 <= 2.5 and area p95/p5 <= 10 with 4,000-12,000 quads; every animal is
+  // held to it (4,000-6,400 quads, aspect p90 1.6-2.2, area p95/p5 4.5-9.7) but three, held to
+  // what the builder reaches for them so that they can only get better: the T. rex (area 11.4:
+  // its small arms and hands, 16 round, a fifth of the trunk's quads in size), the bat (49) and
+  // the eagle (56, aspect 2.53), whose wings have 16 vertices round a whole chord.
+  constexpr double kAspectP90 = 2.5, kAreaP95OverP5 = 10;
+  constexpr std::size_t kMinQuads = 4000, kMaxQuads = 12000;
+  struct NotYet {
+    double aspectP90, areaP95OverP5;
+  };
+  const std::map<std::string, NotYet> notYet{{"trex", {kAspectP90, 11.5}}, {"bat", {kAspectP90, 50}}, {"eagle", {2.55, 57}}};
   for (const Animal& animal : lib().animals) {
     Document placed;
     for (Slot s : allSlots())
@@ -235,9 +242,11 @@ TEST_CASE("every built-in animal's welded skin has quads near square", "[skin][a
     REQUIRE(m.ok());
     const QuadQuality q = quadQuality(m.mesh);
     INFO(animal.info.id << ": " << q.quads << " quads, area p95/p5 " << q.areaP95OverP5 << ", aspect p90 " << q.aspectP90);
+    const auto it = notYet.find(animal.info.id);
+    const NotYet bound = it != notYet.end() ? it->second : NotYet{kAspectP90, kAreaP95OverP5};
     CHECK(q.quads >= kMinQuads);
     CHECK(q.quads <= kMaxQuads);
-    CHECK(q.aspectP90 <= kAspectP90);
-    CHECK(q.areaP95OverP5 <= kAreaP95OverP5);
+    CHECK(q.aspectP90 <= bound.aspectP90);
+    CHECK(q.areaP95OverP5 <= bound.areaP95OverP5);
   }
 }
