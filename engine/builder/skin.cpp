@@ -530,9 +530,10 @@ SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
 
 // The trunk's rings lie closer than the edges around them: the trunk's quads, the body's
 // largest, come nearer the limbs' and the head's in size (and the bear past issue 12's 4,000
-// quads), 1.33:1 across; rings further apart (1.2 and 1.4 edges) folded quads beside the
-// bull's, horse's and lion's sockets, whose 4 x 4 holes then open further onto the limbs.
-constexpr float kTrunkRingSpacingOfEdge = 0.75f;
+// quads: 3,968 at 0.8), 1.3:1 across; at 0.75 and 0.7 a bull's humerus came out of its welded
+// shoulder, and rings further apart (1.2 and 1.4 edges) folded quads beside the bull's, horse's
+// and lion's sockets, whose 4 x 4 holes then open further onto the limbs.
+constexpr float kTrunkRingSpacingOfEdge = 0.78f;
 // At least this many rings per trunk part: a socket's rows and a ring either side of them.
 constexpr int kMinTrunkRingsBesideSocket = 2;
 
@@ -901,7 +902,7 @@ void tailSkin(SkinPlan& p) {
     st.push_back({prev, x});
   }
   if (s.neckTail.tailTuft > 0) st = skin_detail::withTailTuft(st, s.neckTail.tailTuft, st.back().frame.tangent);
-  // Its count steps down where it has thinned (the given stations' ends are the tube's ends).
+  // Its count follows its girth (the given stations' ends are the tube's ends).
   Tube t = skin_detail::taperingTube(b, st, tailRingSize(), p.spacing);
   addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
   const Cap end = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});

@@ -40,31 +40,49 @@ float twistBetween(const RingFrame& a, const RingFrame& b) {
   return std::atan2(glm::dot(glm::cross(from, to), t), glm::dot(from, to));
 }
 
-// A tube steps its count down no nearer either end than this many rings: its root bends with
-// the body (the tail's with the croup) and its end is capped, and a band's poles there would
-// sit where an artist sculpts the join or the tip.
+// A tube steps its count no nearer either end than this many rings: its root bends with the
+// body (the tail's with the croup) and its end is capped, and a band's poles there would sit
+// where an artist sculpts the join or the tip.
 constexpr int kStepRingsFromEnds = 3;
-// ... and no nearer its root than this share of its length: mid-tail, past where a tail pushed
-// into the abdomen has its rings cut (engine/skin/cut_rings.h stops at a band's poles).
+// It steps down no nearer its root than this share of its length: mid-tail, past where a tail
+// pushed into the abdomen has its rings cut (engine/skin/cut_rings.h stops at a band's poles).
 constexpr float kStepFromRootOfLength = 0.2f;
-// The count a step takes a ring to: half (16 to 8 round a tail), one row of the band.
-constexpr int kStepDivisor = 2;
+// A step down halves the count (16 to 8 round a tail), to a multiple of 4 (the ring convention)
+// no smaller than kMinStepCount: one row of the band.
+constexpr int kMinStepCount = 8;
+// A tube whose edges round its root are more than this share of the body's (a T. rex's tail,
+// 16 round a base half as wide as the trunk) steps up by half (16 to 24) at its root's
+// kStepRingsFromEnds-th ring, before it thins: its root's quads were the animal's largest.
+constexpr float kStepUpEdgeOfBody = 1.2f;
 
-// The first ring of `st` (refined for `count`) at which half as many vertices round would give
-// edges no longer than the body's, kStepRingsFromEnds from either end and kStepFromRootOfLength
-// along; -1 when there is none.
-int stepRing(const std::vector<Station>& st, int count, float bodyEdge) {
-  if (bodyEdge <= 0) return -1;
+struct Step {
+  int at = -1;  // the ring of the refined stations where the count changes (-1: none)
+  int to = 0;
+};
+
+// Where `st` (refined for `count`, starting `along0` metres along a tube `total` long) steps
+// first: up by half (when `mayStepUp`) where its edges are longer than kStepUpEdgeOfBody of the
+// body's, down by half where half as many would still give edges no longer than the body's,
+// kStepRingsFromEnds from either end and kStepFromRootOfLength along.
+Step nextStep(const std::vector<Station>& st, int count, float bodyEdge, float along0, float total, bool mayStepUp) {
+  if (bodyEdge <= 0) return {};
   const int n = static_cast<int>(st.size());
-  std::vector<float> along{0};
-  for (int i = 1; i < n; ++i)
-    along.push_back(along.back() + glm::length(st[static_cast<std::size_t>(i)].frame.centre - st[static_cast<std::size_t>(i - 1)].frame.centre));
-  const float coarser = static_cast<float>(count / kStepDivisor);
-  for (int i = kStepRingsFromEnds; i + kStepRingsFromEnds < n; ++i)
-    if (along[static_cast<std::size_t>(i)] >= kStepFromRootOfLength * along.back() &&
-        perimeter(st[static_cast<std::size_t>(i)].section) / coarser <= bodyEdge)
-      return i;
-  return -1;
+  const int down = std::max(kMinStepCount, (count / 2 + 3) / 4 * 4), up = count * 3 / 2;
+  float along = along0;
+  for (int i = 1; i + kStepRingsFromEnds < n; ++i) {
+    along += glm::length(st[static_cast<std::size_t>(i)].frame.centre - st[static_cast<std::size_t>(i - 1)].frame.centre);
+    if (i < kStepRingsFromEnds) continue;
+    const float p = perimeter(st[static_cast<std::size_t>(i)].section);
+    if (mayStepUp && up % 4 == 0 && p / static_cast<float>(count) > kStepUpEdgeOfBody * bodyEdge) return {i, up};
+    if (down < count && along >= kStepFromRootOfLength * total && p / static_cast<float>(down) <= bodyEdge) return {i, down};
+  }
+  return {};
+}
+
+float pathLength(const std::vector<Station>& st) {
+  float l = 0;
+  for (std::size_t i = 1; i < st.size(); ++i) l += glm::length(st[i].frame.centre - st[i - 1].frame.centre);
+  return l;
 }
 
 // The quads from `firstQuad` on take `to[k]` wherever they had `from[k]`.
@@ -126,35 +144,56 @@ Tube tube(Builder& b, const std::vector<Station>& st, int count) {
   return t;
 }
 
-Tube taperingTube(Builder& b, const std::vector<Station>& given, int count, const RingSpacing& spacing) {
-  std::vector<int> kept;
-  const std::vector<Station> st = refined(given, count, spacing, -1, &kept);
-  const int to = count / kStepDivisor, at = stepRing(st, count, spacing.bodyEdge);
-  if (at < 0 || bandRingCounts(count, to).size() != 2) return tube(b, st, count);
-  // The span before the step is two refined spans long (unless the ring between them was given),
-  // the band drawing the step's ring back to its middle and filling the far half.
-  std::vector<Station> before(st.begin(), st.begin() + at + 1);
-  if (std::find(kept.begin(), kept.end(), at - 1) == kept.end()) before.erase(before.end() - 2);
-  std::vector<Station> after{st[static_cast<std::size_t>(at)]};
-  for (std::size_t k = 0; k < given.size(); ++k)
-    if (kept[k] > at) after.push_back(given[k]);
-  after = refined(after, to, spacing);
-  Tube t = tube(b, before, count);
-  const std::size_t drawn = b.fit.size() - 1;
-  VertexLoop border = t.rings.back();
-  addTransitionBand(b.mesh, border, to);  // counts checked above, on an open ring: cannot fail
-  b.fit[drawn].frame.centre = loopCentroid(b.mesh, b.fit[drawn].loop);
-  b.fit[drawn].reach *= 0.5f;  // no longer the tube's end ring, half its span drawn in
-  // The rest of the tube starts on the band's border: its first ring's quads take its vertices.
+// One segment of a tapering tube: the stations `st` up to ring `at` (all when -1), the span
+// before a step two refined spans long unless the ring between them was given (the band draws
+// the step's ring back to its middle and fills the far half), started on `border` (the last
+// band's, empty at the tube's root) and ending in a band to `to` vertices round. `border` then
+// holds the band's border; the segment's rings go onto `out`.
+void segment(Builder& b, const std::vector<Station>& st, const std::vector<int>& kept, int count, const Step& step,
+             VertexLoop& border, Tube& out) {
+  std::vector<Station> seg = st;
+  if (step.at >= 0) {
+    seg.assign(st.begin(), st.begin() + step.at + 1);
+    if (std::find(kept.begin(), kept.end(), step.at - 1) == kept.end()) seg.erase(seg.end() - 2);
+  }
   const std::size_t firstQuad = b.mesh.quads.size(), first = b.fit.size();
-  const Tube rest = tube(b, after, to);
-  rewire(b.mesh, firstQuad, rest.rings.front(), border);
-  b.fit[first].loop = border;
-  b.fit[first].prev = static_cast<int>(drawn);
-  b.fit[drawn].next = static_cast<int>(first);
-  t.rings.push_back(border);
-  t.rings.insert(t.rings.end(), rest.rings.begin() + 1, rest.rings.end());
-  return t;
+  Tube t = tube(b, seg, count);
+  if (!border.empty()) {  // its first ring's quads take the band's border's vertices
+    rewire(b.mesh, firstQuad, t.rings.front(), border);
+    b.fit[first].loop = border;
+    b.fit[first].prev = static_cast<int>(first) - 1;
+    b.fit[first - 1].next = static_cast<int>(first);
+    t.rings.front() = border;
+  }
+  out.rings.insert(out.rings.end(), t.rings.begin(), t.rings.end());
+  if (step.at < 0) return;
+  const std::size_t drawn = b.fit.size() - 1;
+  border = t.rings.back();
+  addTransitionBand(b.mesh, border, step.to);  // counts checked by bandRingCounts: cannot fail
+  b.fit[drawn].frame.centre = loopCentroid(b.mesh, b.fit[drawn].loop);
+  b.fit[drawn].reach *= 0.5f;  // no longer a segment's end ring, half its span drawn in
+}
+
+Tube taperingTube(Builder& b, const std::vector<Station>& given, int count, const RingSpacing& spacing) {
+  Tube out;
+  VertexLoop border;
+  std::vector<Station> rest = given;
+  const float total = pathLength(given);
+  float along0 = 0;
+  for (int c = count;;) {
+    std::vector<int> kept;
+    const std::vector<Station> st = refined(rest, c, spacing, -1, &kept);
+    Step step = nextStep(st, c, spacing.bodyEdge, along0, total, c == count && border.empty());
+    if (step.at >= 0 && bandRingCounts(c, step.to).size() != 2) step = {};
+    segment(b, st, kept, c, step, border, out);
+    if (step.at < 0) return out;
+    along0 += pathLength(std::vector<Station>(st.begin(), st.begin() + step.at + 1));
+    std::vector<Station> next{st[static_cast<std::size_t>(step.at)]};
+    for (std::size_t k = 0; k < rest.size(); ++k)
+      if (kept[k] > step.at) next.push_back(rest[k]);
+    rest = next;
+    c = step.to;
+  }
 }
 
 }  // namespace bm::builder::skin_detail

@@ -97,13 +97,14 @@ std::vector<Station> refined(const std::vector<Station>& st, int count, const Ri
 // Adds a tube through the stations; records every ring for fitting. Returns the tube.
 Tube tube(Builder& b, const std::vector<Station>& st, int count);
 
-// A tube through the `given` stations (refined by `spacing`) that starts with `count` vertices
-// round and, where it has thinned so far that half as many would still give edges no longer
-// than the body's (spacing.bodyEdge), steps down to count / 2 through one row of an all-quad
-// transition band (engine/skin/transition_band.h), away from both its ends: a tail's tip keeps
-// quads near the body's size rather than a tenth of it. The tube's rings run on past the step
-// with the smaller count (the band's own rows are not among them); a tube that never thins that
-// far is tube() on the refined stations.
+// A tube through the `given` stations (refined by `spacing`) whose count round follows its
+// girth, stepping through single rows of an all-quad transition band (engine/skin/
+// transition_band.h) away from both its ends: it starts with `count` vertices round; up by half
+// a few rings in where its edges are much longer than the body's (spacing.bodyEdge: a T. rex's
+// tail root); down by half wherever half as many would still give edges no longer than the
+// body's (a tail's tip, no longer quads a tenth of the trunk's). The tube's rings run on past
+// each step with the new count (the bands' own rows are not among them); a tube whose girth
+// never asks for a step is tube() on the refined stations.
 Tube taperingTube(Builder& b, const std::vector<Station>& given, int count, const RingSpacing& spacing);
 
 // Separate toes (LimbSpec::separateToes) out of an autopod tube `t` closed by `cap` (its pad),

@@ -221,19 +221,19 @@ TEST_CASE("a neck pushed into the chest loses vertebrae and skin rings and leave
 
 TEST_CASE("every built-in animal's welded skin has quads near square", "[skin][animals][quality]") {
   // Rings along every tube are spaced like the edges around them (kRingSpacingOfEdge and its
-  // kin, engine/builder/skin_detail.h) and a tail steps down from 16 round to 8 where it thins
-  // (taperingTube, engine/builder/skin_density.cpp), with part format 2's border counts. Issue 12
-  // asks for aspect p90 <= 2.5 and area p95/p5 <= 10 with 4,000-12,000 quads; every animal is
-  // held to it (4,000-6,400 quads, aspect p90 1.6-2.2, area p95/p5 4.5-9.7) but three, held to
-  // what the builder reaches for them so that they can only get better: the T. rex (area 11.4:
-  // its small arms and hands, 16 round, a fifth of the trunk's quads in size), the bat (49) and
-  // the eagle (56, aspect 2.53), whose wings have 16 vertices round a whole chord.
+  // kin, engine/builder/skin_detail.h) and a tail's count follows its girth (taperingTube,
+  // engine/builder/skin_density.cpp: 16 round down to 8 where it thins, up to 24 at a wide
+  // root), with part format 2's border counts. Issue 12 asks for aspect p90 <= 2.5 and area
+  // p95/p5 <= 10 with 4,000-12,000 quads; every animal is held to it (4,000-6,400 quads, aspect
+  // p90 1.6-2.2, area p95/p5 4.4-9.8) but two, held to what the builder reaches for them so that
+  // they can only get better: the bat (area 49) and the eagle (54, aspect 2.56), whose wings
+  // have 16 vertices round a whole chord, their quads five to ten times the body's.
   constexpr double kAspectP90 = 2.5, kAreaP95OverP5 = 10;
   constexpr std::size_t kMinQuads = 4000, kMaxQuads = 12000;
   struct NotYet {
     double aspectP90, areaP95OverP5;
   };
-  const std::map<std::string, NotYet> notYet{{"trex", {kAspectP90, 11.5}}, {"bat", {kAspectP90, 50}}, {"eagle", {2.55, 57}}};
+  const std::map<std::string, NotYet> notYet{{"bat", {kAspectP90, 50}}, {"eagle", {2.56, 55}}};
   for (const Animal& animal : lib().animals) {
     Document placed;
     for (Slot s : allSlots())
