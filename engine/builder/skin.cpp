@@ -528,12 +528,10 @@ SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
   return p;
 }
 
-// The trunk's rings lie closer than the edges around them: the trunk's quads, the body's
-// largest, come nearer the limbs' and the head's in size (and the bear past issue 12's 4,000
-// quads: 3,968 at 0.8), 1.3:1 across; at 0.75 and 0.7 a bull's humerus came out of its welded
-// shoulder, and rings further apart (1.2 and 1.4 edges) folded quads beside the bull's, horse's
-// and lion's sockets, whose 4 x 4 holes then open further onto the limbs.
-constexpr float kTrunkRingSpacingOfEdge = 0.78f;
+// The trunk's rings lie as far apart as the edges around them (1.2 and 1.4 folded quads beside
+// the bull's, horse's and lion's sockets, whose 4 x 4 holes then open further onto the limbs;
+// 0.78 folded quads beside the bull's, eagle's, lion's and T. rex's sockets too).
+constexpr float kTrunkRingSpacingOfEdge = 1.0f;
 // At least this many rings per trunk part: a socket's rows and a ring either side of them.
 constexpr int kMinTrunkRingsBesideSocket = 2;
 
