@@ -22,7 +22,10 @@ example griffin lion --set Head=eagle --set Neck=eagle --scale Neck=0.6 --set Wi
 example sphinx lion --set Head=human --set Neck=human --scale Neck=0.5
 # A man with a bull's head and neck, made larger than a man's neck makes them.
 example minotaur human --set Head=bull --set Neck=bull --scale Neck=1.7
-# A Nile crocodile with a fruit bat's membrane wings on its back.
-example dragon crocodile --set Wings=bat
+# A Nile crocodile with a fruit bat's membrane wings on its back, made a dragon's size (about 2.6 times
+# the bat's) and raised and swept back in pose mode, so they read from the side rather than edge-on.
+example dragon crocodile --set Wings=bat --scale Wings=2.28 \
+  --pose LtUpperArm2_Humerus=40,0,20 --pose LtForearm2_Radius=15,0,0 --pose LtManus2=-10,0,0 \
+  --pose RtUpperArm2_Humerus=40,0,-20 --pose RtForearm2_Radius=15,0,0 --pose RtManus2=-10,0,0
 # A horse with a man's torso, arms, neck and head standing on its chest's front in place of its neck.
 example centaur horse --set Torso=human

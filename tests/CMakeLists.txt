@@ -334,6 +334,14 @@ bm_cli_test(new_bad_length CODE 2 ARGS new fixture_box --length Neck=9 --out ${B
   NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--length Neck=9: expected a factor from 0.25 to 4" STDERR_ONE_LINE)
 bm_cli_test(new_head_length CODE 2 ARGS new fixture_box --thickness Head=2 --out ${BM_CLI_OUT}/new_bad.beast.json
   NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--thickness Head=2: the skull never deforms" STDERR_ONE_LINE)
+bm_cli_test(new_posed_wings CODE 0 ARGS new crocodile --set Wings=bat --pose LtUpperArm2_Humerus=40,0,20
+  --pose RtUpperArm2_Humerus=40,0,-20 --out ${BM_CLI_OUT}/new_posed.beast.json --force MAKES ${BM_CLI_OUT}/new_posed.beast.json
+  LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals STDOUT_REGEX "new_posed\\.beast\\.json: 23 parts, 22 connections\n$")
+bm_cli_test(new_bad_pose CODE 2 ARGS new fixture_box --pose Neck_Atlas=40,0 --out ${BM_CLI_OUT}/new_bad.beast.json
+  NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--pose 'Neck_Atlas=40,0': expected JOINT=X,Y,Z degrees" STDERR_ONE_LINE)
+bm_cli_test(new_pose_unknown_joint CODE 1 ARGS new crocodile --pose LtUpperArm2_Humerus=40,0,0 --out ${BM_CLI_OUT}/new_bad.beast.json
+  NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json LIBRARY ${PROJECT_SOURCE_DIR}/assets/animals
+  STDERR_REGEX "--pose LtUpperArm2_Humerus: the creature has no joint of that name" STDERR_ONE_LINE)
 bm_cli_test(new_unknown_animal CODE 1 ARGS new fixture_box --set Head=unicorn --out ${BM_CLI_OUT}/new_bad.beast.json
   NOT_MAKES ${BM_CLI_OUT}/new_bad.beast.json STDERR_REGEX "--set Head=unicorn: .*unicorn" STDERR_ONE_LINE)
 bm_cli_copies(copy_new)

@@ -2,6 +2,7 @@
 // editor makes one (New from animal, then a part chosen per slot, with the editor's size
 // matching, posture-keeping snap and standing), for scripts and for the examples.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -18,6 +19,8 @@
 #include "app/editor/model/whole_animal.h"
 #include "engine/creature/evaluate.h"
 #include "engine/creature/size_match.h"
+#include "engine/rig/joints.h"
+#include "engine/rig/pose.h"
 #include "engine/skin/skin_stage.h"
 #include "engine/text.h"
 #include "io/atomic_file.h"
@@ -31,7 +34,8 @@ namespace {
 constexpr const char* kHelp =
     "usage: beastmaster new ANIMAL --out FILE.beast.json [--set PART=ANIMAL]... [--scale PART=FACTOR]...\n"
     "                       [--length PART=FACTOR]... [--thickness PART=FACTOR]...\n"
-    "                       [--library DIR]... [--no-size-match] [--socket-align] [--no-stand] [--force]\n"
+    "                       [--pose JOINT=X,Y,Z]... [--library DIR]... [--no-size-match] [--socket-align]\n"
+    "                       [--no-stand] [--force]\n"
     "Makes a creature document as the editor's File > New from animal does, then gives each PART the\n"
     "part of another ANIMAL (or 'none' to remove it), in the order given, as the part selectors do:\n"
     "the part lands on its socket, sized to it, keeping its own animal's posture, a part where the\n"
@@ -43,11 +47,15 @@ constexpr const char* kHelp =
     "Torso for a second chest with its neck, head and arms on the chest's front in place of its neck\n"
     "and head (the editor's Front trunk: a man's torso on a horse makes a centaur).\n"
     "  --scale PART=F    scales PART's parts and the parts hanging from them by F, in order with\n"
-    "                    the --set steps (a minotaur's bull neck and head made larger)\n"
+    "                    the --set steps (a minotaur's bull neck and head made larger; Wings: the\n"
+    "                    back pair)\n"
     "  --length PART=F   makes PART longer (or shorter) by F, 0.25 to 4, through the bone rules: a\n"
     "                    neck or tail gains vertebrae, a limb's bones stretch and thicken\n"
     "                    allometrically; the parts hanging from it ride along (not the Head)\n"
     "  --thickness PART=F  makes PART's bones and skin thicker across its axis by F, 0.25 to 4\n"
+    "  --pose JOINT=X,Y,Z  turns JOINT (a rig joint name, as LtUpperArm2_Humerus) from its rest by\n"
+    "                    X, Y, Z degrees, as pose mode does: saved as the document's pose, which\n"
+    "                    its pictures and exports show (a dragon's wings raised)\n"
     "  --library DIR     animal folders (default: the shipped animals); written into the document\n"
     "  --no-size-match   parts keep their own animal's size\n"
     "  --socket-align    parts turn to face their socket instead of keeping their posture\n"
@@ -63,6 +71,7 @@ struct NewArgs {
     std::string part, value;
   };
   std::vector<Step> steps;  // in the order given
+  Pose pose;                // --pose JOINT=X,Y,Z
   std::vector<fs::path> library;
   bool sizeMatch = true, posture = true, stand = true, force = false;
 };
@@ -70,6 +79,24 @@ struct NewArgs {
 int fail(const std::string& message, int code = 2) {
   std::fprintf(stderr, "beastmaster new: %s\n", message.c_str());
   return code;
+}
+
+// --pose JOINT=X,Y,Z into `pose`; false (after printing why) when it is not one.
+bool parsePose(const std::string& v, Pose& pose) {
+  const std::size_t eq = v.find('=');
+  const std::string joint = eq == std::string::npos ? v : v.substr(0, eq);
+  glm::vec3 deg(0);
+  const char* at = eq == std::string::npos ? "" : v.c_str() + eq + 1;
+  bool ok = validJointName(joint);
+  for (int k = 0; k < 3 && ok; ++k) {
+    char* end = nullptr;
+    deg[k] = std::strtof(at, &end);
+    ok = end != at && std::isfinite(deg[k]) && std::fabs(deg[k]) <= kMaxPoseDegrees && *end == (k < 2 ? ',' : '\0');
+    at = end + (k < 2 ? 1 : 0);
+  }
+  if (!ok) fail("--pose '" + v + "': expected JOINT=X,Y,Z degrees, e.g. --pose LtUpperArm2_Humerus=40,0,20");
+  else pose[joint] = deg;
+  return ok;
 }
 
 // Parses the words; nullopt (after printing why) when they are not a valid command.
@@ -85,12 +112,15 @@ std::optional<NewArgs> parse(const Words& args, int& code) {
       return std::nullopt;
     }
     const bool factorStep = w == "--scale" || w == "--length" || w == "--thickness";
-    if ((w == "--out" || w == "--set" || factorStep || w == "--library") && !hasValue) {
+    if ((w == "--out" || w == "--set" || factorStep || w == "--library" || w == "--pose") && !hasValue) {
       fail(w + " needs a value");
       return std::nullopt;
     }
     if (w == "--out") a.out = args[++i];
     else if (w == "--library") a.library.emplace_back(args[++i]);
+    else if (w == "--pose") {
+      if (!parsePose(args[++i], a.pose)) return std::nullopt;
+    }
     else if (w == "--set" || factorStep) {
       const std::string& v = args[++i];
       const std::size_t eq = v.find('=');
@@ -121,9 +151,11 @@ std::optional<NewArgs> parse(const Words& args, int& code) {
   return std::nullopt;
 }
 
-// The slots a PART word names: one slot, both sides of a limb part, or a whole limb pair.
+// The slots a PART word names: one slot (an extra one too: LtUpperArm#2), both sides of a limb
+// part, a whole limb pair, or Wings for the extra pair's upper arms (what --set Wings placed).
 std::vector<Slot> slotsNamed(const std::string& part) {
-  if (auto s = slotFromName(part)) return {*s};
+  if (auto s = partSlotFromName(part)) return {*s};
+  if (part == "Wings") return {Slot::LtUpperArm2, Slot::RtUpperArm2};
   if (part == "Forelimbs") return {Slot::LtUpperArm, Slot::RtUpperArm, Slot::LtForearm, Slot::RtForearm,
                                    Slot::LtManus, Slot::RtManus};
   if (part == "Hindlimbs") return {Slot::LtThigh, Slot::RtThigh, Slot::LtLowerLeg, Slot::RtLowerLeg,
@@ -266,6 +298,11 @@ int runNewCreature(const Words& args) {
   const Evaluation e = evaluate(lib.library, m.current.doc, {}, skinStage);  // as exports evaluate
   for (const DocumentProblem& p : e.problems) std::fprintf(stderr, "beastmaster new: %s: %s\n", p.field.c_str(), p.message.c_str());
   if (!e.state) return fail("the creature does not evaluate; nothing written", 1);
+  if (!a->pose.empty()) {
+    if (const std::string bad = unknownPoseJoint(makePoseRig(*e.state).rig, a->pose); !bad.empty())
+      return fail("--pose " + bad + ": the creature has no joint of that name; nothing written", 1);
+    m.current.doc.pose = a->pose;
+  }
   outputs.add(a->out, io::encodeDocument(a->out, m.current.doc, a->library));
   const io::WriteResult w = outputs.commit();
   if (!w.ok) return fail(w.error, 1);
