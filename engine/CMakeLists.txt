@@ -92,6 +92,7 @@ add_library(bm_builder STATIC
   builder/skin_head.cpp
   builder/skin_limb_form.cpp
   builder/skin_membrane.cpp
+  builder/skin_membrane_form.cpp
   builder/skin_wing.cpp
 )
 target_link_libraries(bm_builder PUBLIC bm_engine)

@@ -961,6 +961,8 @@ std::pair<Tube, Cap> limbSkin(SkinPlan& p, Slot sl, const std::vector<Station>& 
   Tube t = tube(b, st, limbRingSize());
   // The shoulder's ring is round (the chest's socket's), the others an aerofoil.
   if (bird) skin_detail::taperWing(b.mesh, t, w, r == Region::UpperArm ? 1 : 0, dist == sl);
+  if (wing && !bird && fore) skin_detail::shapeMembraneArm(b.mesh, t, st, skin_detail::membraneSheet(p.s.fore, p.bones[static_cast<int>(Slot::LtManus)]),
+                                  r == Region::UpperArm ? 1 : 0);
   addCut(b, prox, t.rings.front(), st.front().frame, -1, st.front().section.halfWidth);
   if (!wing) shapeMuscles(p, sl, t);
   Cap cap;
@@ -976,6 +978,9 @@ void manusSkin(SkinPlan& p) {
   const auto [t, cap] =
       limbSkin(p, Slot::LtManus, p.fore.autopod, Slot::LtForearm, Slot::LtManus, s.fore.tip == Tip::Hoof ? 0.12f : 0.8f);
   if (s.fore.membrane > 0) {
+    const float sheet = skin_detail::membraneSheet(s.fore, bones[static_cast<int>(Slot::LtManus)]);
+    skin_detail::shapeMembraneArm(p.at(Slot::LtManus).mesh, t, {p.fore.autopod.front()}, sheet, 0);
+    skin_detail::shapeMembraneHand(p.at(Slot::LtManus).mesh, t, s.fore, p.fore.autopod.front(), bones[static_cast<int>(Slot::LtManus)]);
     skin_detail::thumbClaw(p.at(Slot::LtManus), t, s.fore, bones[static_cast<int>(Slot::LtManus)]);
     // The hand's rings are laid around its finger bones already; the fitting's widening and
     // pushes, made for round tubes, would blow a long flat section up across its plane.

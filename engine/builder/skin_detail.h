@@ -219,6 +219,25 @@ CrossSection membraneSection(float thickness, float behind);
 // spans from the leading digits to the trailing edge between the tips of V, IV and III, and is
 // as thick as the membrane or the finger bones in it (manusBones, the part's bones).
 std::vector<Station> membraneHand(const LimbSpec& l, const Station& wrist, const std::vector<Bone>& manusBones);
+// A digit's joints from its metapodial's base to its tip, and its widest bone radius.
+struct MembraneDigit {
+  std::vector<glm::vec3> points;
+  float radius = 0;
+};
+MembraneDigit membraneDigit(const DigitSpec& dg, const std::vector<Bone>& manusBones);
+// The hand tube `hand` (built on membraneHand's stations from `wrist`) shaped as a membrane
+// (skin_membrane_form.cpp): its columns drawn onto digits II-V where each crosses a ring, a ridge
+// over each finger, a thinner sheet between that sags ventrally between two fingers; the wrist
+// ring kept and the palm blended in.
+void shapeMembraneHand(QuadMesh& m, const Tube& hand, const LimbSpec& l, const Station& wrist,
+                       const std::vector<Bone>& manusBones);
+// An arm tube of the wing (its rings on `stations`, membraneSection's) thinned behind the bone to
+// the sheet's half thickness `sheet` from ring `first` on (the shoulder's ring, the chest's
+// socket, stays round): round over the bone at the leading edge, a membrane behind. The hand's
+// wrist ring takes the same (its first station), so the two parts' wrist rings stay one.
+// The membrane's half thickness between the fingers (and behind the arm's bones).
+float membraneSheet(const LimbSpec& l, const std::vector<Bone>& manusBones);
+void shapeMembraneArm(QuadMesh& m, const Tube& arm, const std::vector<Station>& stations, float sheet, std::size_t first);
 // The thumb (digit I) lifted out of the hand tube's leading edge at the wrist along its bones,
 // ending in a claw; its vertices go into b.shaped.
 void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vector<Bone>& manusBones);
