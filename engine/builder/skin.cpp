@@ -637,6 +637,12 @@ void abdomenSkin(SkinPlan& p) {
 
 // The neck: a tube from the chest's socket to the head's ring, blending towards the head ring's
 // section, with a mane or a dewlap where the specimen has one.
+// The neck's stations between its base and the head ring (the ring spacing then refines them);
+// its sections are this much taller than round (a neck is deeper than wide, with its muscles
+// over the cervicals and the throat below).
+constexpr int kNeckInnerStations = 3;
+constexpr float kNeckDepthOverWidth = 1.1f;
+
 void neckSkin(SkinPlan& p) {
   const Specimen& s = p.s;
   const Layout& L = p.L;
@@ -645,7 +651,7 @@ void neckSkin(SkinPlan& p) {
   Builder& b = p.at(Slot::Neck);
   std::vector<Station> st;
   st.push_back({neckBase, circle(s.neckTail.neckBase)});
-  const int inner = 3;
+  const int inner = kNeckInnerStations;
   RingFrame prev = neckBase;
   for (int i = 1; i <= inner; ++i) {
     const float u = static_cast<float>(i) / (inner + 1);
@@ -657,7 +663,7 @@ void neckSkin(SkinPlan& p) {
       cs.halfHeight = lerp(s.neckTail.neckBase / 2, top.halfHeight, u);
       cs.offset = top.offset * u;
     }
-    cs.halfHeight *= 1.1f;
+    cs.halfHeight *= kNeckDepthOverWidth;
     cs = skin_detail::withMane(cs, s.head.mane, skin_detail::maneShareAlongNeck(u));
     cs = skin_detail::withDewlap(cs, s.neckTail.dewlap, u);
     st.push_back({prev, cs});
