@@ -225,6 +225,13 @@ struct MembraneDigit {
   float radius = 0;
 };
 MembraneDigit membraneDigit(const DigitSpec& dg, const std::vector<Bone>& manusBones);
+// A point in the wing's frame: x out along the wrist's tangent, y forwards (the ring's up), z
+// across the membrane (the ring's side).
+struct WingPoint {
+  float x = 0, y = 0, z = 0;
+};
+// The polyline's point at x (between its first and last point's x), if it reaches x.
+bool pointAt(const std::vector<WingPoint>& line, float x, WingPoint& out);
 // The hand tube `hand` (built on membraneHand's stations from `wrist`) shaped as a membrane
 // (skin_membrane_form.cpp): its columns drawn onto digits II-V where each crosses a ring, a ridge
 // over each finger, a thinner sheet between that sags ventrally between two fingers; the wrist

@@ -58,9 +58,8 @@ const Bone* findBone(const std::vector<Bone>& bones, const std::string& name) {
   return nullptr;
 }
 
-using DigitLine = MembraneDigit;
-DigitLine digitLine(const DigitSpec& dg, const std::vector<Bone>& bones) {
-  DigitLine out;
+MembraneDigit digitLine(const DigitSpec& dg, const std::vector<Bone>& bones) {
+  MembraneDigit out;
   std::vector<const Bone*> chain;
   if (const Bone* mc = findBone(bones, formatBoneName({Side::Left, BoneBase::Metacarpal, dg.digit, -1}))) chain.push_back(mc);
   for (int k = 1; k <= static_cast<int>(dg.phalanges.size()); ++k)
@@ -78,29 +77,12 @@ DigitLine digitLine(const DigitSpec& dg, const std::vector<Bone>& bones) {
   return out;
 }
 
-// A point in the wing's frame: x out along the wrist's tangent, y forwards (the ring's up), z
-// across the membrane (the ring's side).
-struct WingPoint {
-  float x = 0, y = 0, z = 0;
-};
 struct WingFrame {
   glm::vec3 origin, out, forward, across;
   WingPoint at(const glm::vec3& p) const {
     return {glm::dot(p - origin, out), glm::dot(p - origin, forward), glm::dot(p - origin, across)};
   }
 };
-
-// The polyline's point at x (between its first and last point's x), if it reaches x.
-bool pointAt(const std::vector<WingPoint>& line, float x, WingPoint& out) {
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const WingPoint a = line[i], b = line[i + 1];
-    if ((x - a.x) * (x - b.x) > 0 || std::fabs(b.x - a.x) < 1e-7f) continue;
-    const float t = (x - a.x) / (b.x - a.x);
-    out = {x, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
-    return true;
-  }
-  return false;
-}
 
 // The trailing edge at x: straight from the wrist ring's trailing end to the first tip, then
 // bowed in between each pair of tips.
@@ -116,6 +98,18 @@ float trailingAt(const std::vector<WingPoint>& tips, float x) {
 }
 
 }  // namespace
+
+// The polyline's point at x (between its first and last point's x), if it reaches x.
+bool pointAt(const std::vector<WingPoint>& line, float x, WingPoint& out) {
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const WingPoint a = line[i], b = line[i + 1];
+    if ((x - a.x) * (x - b.x) > 0 || std::fabs(b.x - a.x) < 1e-7f) continue;
+    const float t = (x - a.x) / (b.x - a.x);
+    out = {x, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
+    return true;
+  }
+  return false;
+}
 
 MembraneDigit membraneDigit(const DigitSpec& dg, const std::vector<Bone>& manusBones) { return digitLine(dg, manusBones); }
 
@@ -135,7 +129,7 @@ std::vector<Station> membraneHand(const LimbSpec& l, const Station& wrist, const
   std::vector<std::vector<WingPoint>> lines;
   std::vector<WingPoint> tips;  // the trailing edge's corners: the wrist ring's end, then tips V..III
   tips.push_back({0, wrist.section.offset - wrist.section.halfHeight});
-  std::vector<DigitLine> digits;  // V, IV, III, II, those the hand has
+  std::vector<MembraneDigit> digits;  // V, IV, III, II, those the hand has
   std::vector<int> numbers;
   float radius = 0;
   for (int digit : {5, 4, 3, 2})
@@ -270,7 +264,7 @@ void thumbClaw(Builder& b, const Tube& hand, const LimbSpec& l, const std::vecto
   for (const DigitSpec& dg : l.digits)
     if (dg.digit == 1) thumb = &dg;
   if (!thumb) return;
-  const DigitLine dl = digitLine(*thumb, manusBones);
+  const MembraneDigit dl = digitLine(*thumb, manusBones);
   if (dl.points.size() < 2) return;
   QuadMesh& m = b.mesh;
   // The two quads either side of the leading edge's vertex (0), in the span where the thumb's

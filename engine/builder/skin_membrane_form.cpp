@@ -40,23 +40,6 @@ constexpr float kTipReachOfRadius = 2.0f;
 constexpr float kArmRound = 1.0f;
 constexpr float kArmFade = 1.5f;
 
-// A point in the wing's frame: x out along the wrist's tangent, y forwards, z across.
-struct WingPoint {
-  float x = 0, y = 0, z = 0;
-};
-
-// Where the finger `line` crosses x, if it does.
-bool crossing(const std::vector<WingPoint>& line, float x, WingPoint& out) {
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const WingPoint a = line[i], b = line[i + 1];
-    if ((x - a.x) * (x - b.x) > 0 || std::fabs(b.x - a.x) < 1e-7f) continue;
-    const float t = (x - a.x) / (b.x - a.x);
-    out = {x, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
-    return true;
-  }
-  return false;
-}
-
 // The membrane's middle surface and thickness at chord position y of one ring, whose fingers
 // cross it at `fingers` (sorted from the leading edge back): through the fingers' own heights,
 // sagging between two of them, a ridge of half thickness `ridge` over each finger and a sheet of
@@ -143,7 +126,7 @@ void shapeMembraneHand(QuadMesh& m, const Tube& hand, const LimbSpec& l, const S
     for (std::uint32_t v : ring) p.push_back(at(m.positions[v])), x += p.back().x / static_cast<float>(K);
     mb.fingers.clear();
     for (const auto& line : lines)
-      if (WingPoint f; crossing(line, x, f)) mb.fingers.push_back(f);
+      if (WingPoint f; pointAt(line, x, f)) mb.fingers.push_back(f);
     const float yLead = p[0].y, yTrail = p[static_cast<std::size_t>(H)].y;
     if (mb.fingers.empty() || yLead - yTrail <= 2 * mb.ridge) continue;
     std::sort(mb.fingers.begin(), mb.fingers.end(), [](const WingPoint& a, const WingPoint& b) { return a.y > b.y; });
