@@ -101,8 +101,10 @@ target_link_libraries(bm_builder PUBLIC bm_engine)
 # into parts and generates its bones with the builder's shapes and connections.
 add_library(bm_import STATIC
   import/cut_parts.cpp
+  import/face_labels.cpp
   import/import_animal.cpp
   import/import_bones.cpp
   import/joint_map.cpp
+  import/quadrangulate.cpp
 )
 target_link_libraries(bm_import PUBLIC bm_builder bm_engine)

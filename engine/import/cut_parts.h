@@ -64,8 +64,4 @@ struct CutResult {
 // onto a loop of another vertex count is a problem like any other.
 CutResult cutParts(const SkinnedModel& model, const JointMapping& mapping, const CutShifts& shifts = {});
 
-// The surface as quads: unchanged when it is all quads, else one Catmull-Clark step (every
-// n-gon becomes n quads), the influences of a new vertex the mean of the vertices it comes from.
-SkinnedModel quadrangulated(const SkinnedModel& model, bool* subdivided = nullptr);
-
 }  // namespace bm::import

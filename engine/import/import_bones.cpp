@@ -8,6 +8,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "engine/bone_names.h"
+#include "engine/import/quadrangulate.h"
 #include "engine/builder/bone_shapes.h"
 #include "engine/mesh_checks.h"
 #include "engine/query/mesh_query.h"
