@@ -249,9 +249,11 @@ RayHit MeshQuery::intersect(const glm::vec3& origin, const glm::vec3& direction,
 
 namespace {
 
-// Hits closer than this (relative to 1 + t) along a ray count once: a ray through a shared edge
-// or vertex meets two or more triangles at one point, their t apart by float rounding (seen: 4e-6
-// at t = 1.8). Two real crossings this close would need a skin 10 micrometres thin.
+// Hits closer than this (relative to 1 + t) along a ray that face the same way count once: a ray
+// through a shared edge or vertex meets two or more triangles at one point, their t apart by float
+// rounding (seen: 4e-6 at t = 1.8), and a consistently oriented surface faces the ray alike on
+// both. Hits this close that face opposite ways are an entry and an exit through a sliver of skin
+// (seen: 10 micrometres where a cap fan meets a fold) and both count.
 constexpr float kSameCrossing = 1e-5f;
 // The restarting count starts its next query this far (relative) past each hit.
 constexpr float kRestartPast = 1e-6f;
@@ -263,9 +265,11 @@ struct CrossingContext {
   RTCIntersectContext base;  // first: Embree hands back a pointer to it
   int count = 0;
   bool overflow = false;
+  glm::vec3 direction{0};  // the ray's, to tell which way each hit triangle faces
   struct Hit {
     float t;
     unsigned geometry, triangle;
+    bool front;  // the ray leaves through the triangle's CCW front (its normal along the ray)
   } hits[kMaxCollected];
 };
 
@@ -278,8 +282,10 @@ void collectHit(const RTCFilterFunctionNArguments* args) {
     c->overflow = true;
     return;
   }
+  const glm::vec3 ng(RTCHitN_Ng_x(args->hit, args->N, 0), RTCHitN_Ng_y(args->hit, args->N, 0),
+                    RTCHitN_Ng_z(args->hit, args->N, 0));
   c->hits[c->count++] = {RTCRayN_tfar(args->ray, args->N, 0), RTCHitN_geomID(args->hit, args->N, 0),
-                         RTCHitN_primID(args->hit, args->N, 0)};
+                         RTCHitN_primID(args->hit, args->N, 0), glm::dot(ng, c->direction) > 0};
 }
 
 }  // namespace
@@ -304,21 +310,24 @@ int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) co
   CrossingContext ctx;
   rtcInitIntersectContext(&ctx.base);
   ctx.base.filter = &collectHit;
+  ctx.direction = d;
   RTCRayHit rh = rayHit(origin, d, 0, std::numeric_limits<float>::infinity());
   rtcIntersect1(static_cast<RTCScene>(scene_), &ctx.base, &rh);
   if (ctx.overflow) return crossingsByRestart(origin, direction);
   // The same triangle reported twice is one hit; then hits within kSameCrossing of the last
-  // counted one are the same crossing, as the restarting count skips them.
+  // counted one that face the same way are the same crossing.
   auto* end = ctx.hits + ctx.count;
   std::sort(ctx.hits, end, [](const auto& a, const auto& b) {
     return a.t != b.t ? a.t < b.t : (a.geometry != b.geometry ? a.geometry < b.geometry : a.triangle < b.triangle);
   });
   int n = 0;
   float next = 0;
+  bool front = false;
   for (auto* h = ctx.hits; h != end; ++h)
-    if (h->t >= next) {
+    if (n == 0 || h->t >= next || h->front != front) {
       ++n;
       next = h->t + kSameCrossing * (1.0f + h->t);
+      front = h->front;
     }
   return n;
 }

@@ -176,3 +176,21 @@ TEST_CASE("crossings in one traversal count what restarting after each hit count
   }
   CHECK(layers >= 5);  // the case that matters: many layers along one ray
 }
+
+TEST_CASE("a sliver of skin thinner than the same-crossing tolerance is two crossings", "[query]") {
+  // A closed box 8 micrometres thick at t ~ 1 along the ray: its entry and exit face opposite
+  // ways, so they are two crossings however close (a shared edge's two hits face alike). Points
+  // just below it are outside; a ray from inside a body that leaves through it still counts 3.
+  for (const float thickness : {8e-6f, 2e-6f}) {
+    TriMesh slab = cube();
+    for (glm::vec3& p : slab.positions) p.z = 1.0f + p.z * thickness;
+    auto q = MeshQuery::build(slab);
+    REQUIRE(q);
+    for (int i = 0; i < 50; ++i) {
+      const glm::vec3 o(0.1f + 0.016f * float(i), 0.37f, 0.0f), d = glm::normalize(glm::vec3(0.01f, 0.02f, 1.0f));
+      INFO("thickness " << thickness << ", ray " << i);
+      CHECK(q->crossings(o, d) == 2);
+      CHECK_FALSE(q->inside(o));
+    }
+  }
+}
