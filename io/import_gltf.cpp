@@ -292,6 +292,8 @@ bool isBoneMeshNode(const tinygltf::Model& m, const Tree& t, const std::vector<i
 
 void readBoneMesh(const tinygltf::Model& m, const Tree& t, int node, int joint, SkinnedModel& out) {
   import::ModelBoneMesh bm;
+  const std::string& nodeName = m.nodes[node].name;
+  bm.name = nodeName.substr(0, nodeName.size() - std::string("_mesh").size());
   bm.joint = joint;
   for (const tinygltf::Primitive& p : m.meshes.at(m.nodes[node].mesh).primitives) {
     const tinygltf::Accessor& pos = attribute(m, p, "POSITION", 0);

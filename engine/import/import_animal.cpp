@@ -163,6 +163,9 @@ CutShifts cutShiftsFrom(const CutShiftEntries& entries, std::vector<std::string>
   return shifts;
 }
 
+// A note names at most this many of the model's bone meshes that were not used.
+constexpr std::size_t kNamedUnusedMeshes = 8;
+
 ImportResult importAnimal(const SkinnedModel& model, const ImportOptions& options) {
   // The share of the work done after each stage (the bones take most of it).
   constexpr float kMapped = 0.05f, kCut = 0.3f, kBones = 0.85f;
@@ -204,6 +207,16 @@ ImportResult importAnimal(const SkinnedModel& model, const ImportOptions& option
                     " (" + std::to_string(counts.cervical) +
                     " cervical, " + std::to_string(counts.thoracic) + " thoracic, " + std::to_string(counts.lumbar) +
                     " lumbar vertebrae)");
+  if (bones.fromModel > 0 || !bones.unusedMeshes.empty()) {
+    std::string unused;
+    for (std::size_t i = 0; i < bones.unusedMeshes.size() && i < kNamedUnusedMeshes; ++i)
+      unused += (i ? ", " : "") + bones.unusedMeshes[i];
+    if (bones.unusedMeshes.size() > kNamedUnusedMeshes) unused += ", ...";
+    r.notes.push_back(std::to_string(bones.fromModel) + " bone(s) take the model's own bone meshes" +
+                      (unused.empty() ? std::string()
+                                      : "; " + std::to_string(bones.unusedMeshes.size()) +
+                                            " bone mesh(es) match no bone made and are not used (" + unused + ")"));
+  }
   const float size = glm::length(bounds(model.positions).size());
   std::array<PartAsset, kSlotCount> parts = makeParts(cut, bones.bones, options.id, size, r.notes);
   std::array<bool, kSlotCount> present{};

@@ -1,7 +1,10 @@
 #include "engine/import/import_bones.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <set>
 #include <memory>
 
 #include <glm/geometric.hpp>
@@ -471,8 +474,6 @@ int shrinkInside(builder::SlotBones& bones, const TriMesh& surface) {
   return static_cast<int>(std::count(shrunk.begin(), shrunk.end(), true));
 }
 
-}  // namespace
-
 // Whether a joint is a bird's: named so by this project's rig, or a Rigify bird metarig's.
 bool birdJoint(const ModelJoint& j) {
   if (const auto n = parseBoneName(j.boneHint))
@@ -480,6 +481,91 @@ bool birdJoint(const ModelJoint& j) {
       if (n->base == b) return true;
   return j.name.rfind("beak", 0) == 0 || j.name.rfind("feather", 0) == 0;
 }
+
+// The index of the point of `pts` nearest `q` (brute force: a bone has a few hundred vertices).
+std::size_t nearestOf(const std::vector<glm::vec3>& pts, const glm::vec3& q) {
+  std::size_t best = 0;
+  float bestD = std::numeric_limits<float>::max();
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (const float d = glm::distance(pts[i], q); d < bestD) bestD = d, best = i;
+  return best;
+}
+
+// `generated` with the model's mesh: each model vertex takes the binding of the generated vertex
+// nearest it, and each joint the model vertices whose nearest generated vertex is the joint's,
+// plus the model vertex nearest each of the joint's own (so no joint is left empty). Nearness is
+// measured where both lie: the generated bone is laid along the model's own joint chain, so its
+// ends are where the model's bone ends are, and a joint keeps its place (a bone turned to its
+// own principal axes instead moved the dog's caudal joints by 2 cm).
+Bone withModelMesh(const Bone& generated, const TriMesh& model) {
+  const std::vector<glm::vec3>& gl = generated.mesh.positions;
+  const std::vector<glm::vec3>& ml = model.positions;
+  std::vector<std::size_t> nearest(ml.size());
+  for (std::size_t v = 0; v < ml.size(); ++v) nearest[v] = nearestOf(gl, ml[v]);
+  Bone b = generated;
+  b.mesh = model;
+  b.binding.assign(model.positions.size(), 0);
+  for (std::size_t v = 0; v < ml.size(); ++v) b.binding[v] = generated.binding[nearest[v]];
+  for (std::size_t j = 0; j < b.joints.size(); ++j) {
+    const std::set<std::uint32_t> own(generated.joints[j].vertices.begin(), generated.joints[j].vertices.end());
+    std::set<std::uint32_t> vs;
+    for (std::size_t v = 0; v < ml.size(); ++v)
+      if (own.count(static_cast<std::uint32_t>(nearest[v]))) vs.insert(static_cast<std::uint32_t>(v));
+    for (std::uint32_t u : own) vs.insert(static_cast<std::uint32_t>(nearestOf(ml, gl[u])));
+    b.joints[j].vertices.assign(vs.begin(), vs.end());
+  }
+  b.mesh.version = generated.mesh.version + 1;
+  return b;
+}
+
+// The generated bone a model bone mesh stands for: by its node's name, its joint's extras, or
+// the one bone generated in its joint's slot; null when none (or a right-side one). Bone names
+// repeat across slots (a manus and a pes both have LtPhalanx2_1), so a name is looked up in its
+// slot only: the one the node's name starts with, else the joint's.
+Bone* boneForMesh(const SkinnedModel& model, const JointMapping& map, const ModelBoneMesh& mesh, builder::SlotBones& bones) {
+  auto named = [&](std::optional<Slot> slot, const std::string& name) -> Bone* {
+    if (!slot) return nullptr;
+    for (Bone& b : bones[static_cast<int>(*slot)])
+      if (b.name == name) return &b;
+    return nullptr;
+  };
+  const bool jointKnown = mesh.joint >= 0 && static_cast<std::size_t>(mesh.joint) < model.joints.size();
+  const std::optional<Slot> jointSlot = jointKnown ? map.slotOf[mesh.joint] : std::nullopt;
+  // A mesh that names its bone (this project's rig: `LtPes_LtPhalanx2_1`) stands for that bone
+  // or for none: an ulna's mesh must not take the radius's place.
+  if (const auto under = mesh.name.find('_'); under != std::string::npos && parseBoneName(mesh.name.substr(under + 1))) {
+    const std::optional<Slot> slot = slotFromName(mesh.name.substr(0, under));
+    return named(slot ? slot : jointSlot, mesh.name.substr(under + 1));
+  }
+  if (!jointKnown) return nullptr;
+  if (parseBoneName(model.joints[mesh.joint].boneHint)) return named(jointSlot, model.joints[mesh.joint].boneHint);
+  if (!jointSlot || slotSide(*jointSlot) == Side::Right) return nullptr;
+  auto& inSlot = bones[static_cast<int>(*jointSlot)];
+  return inSlot.size() == 1 ? &inSlot.front() : nullptr;
+}
+
+// Right-side meshes of this project's rig (`RtThigh_RtFemur`): the right parts are the left's
+// mirror, so they are not used.
+bool rightSideMesh(const SkinnedModel& model, const JointMapping& map, const ModelBoneMesh& mesh) {
+  const auto under = mesh.name.find('_');
+  if (mesh.name.rfind("Rt", 0) == 0 || (under != std::string::npos && mesh.name.compare(under + 1, 2, "Rt") == 0)) return true;
+  return mesh.joint >= 0 && static_cast<std::size_t>(mesh.joint) < model.joints.size() && map.slotOf[mesh.joint] &&
+         slotSide(*map.slotOf[mesh.joint]) == Side::Right;
+}
+
+void useModelBoneMeshes(const SkinnedModel& model, const JointMapping& map, BoneResult& r) {
+  for (const ModelBoneMesh& mesh : model.boneMeshes) {
+    if (mesh.mesh.positions.empty() || mesh.mesh.triangles.empty() || rightSideMesh(model, map, mesh)) continue;
+    if (Bone* b = boneForMesh(model, map, mesh, r.bones)) {
+      *b = withModelMesh(*b, mesh.mesh);
+      ++r.fromModel;
+    } else {
+      r.unusedMeshes.push_back(mesh.name);
+    }
+  }
+}
+
+}  // namespace
 
 PlanCounts nearestPlan(const SkinnedModel& m, const JointMapping& map, const CutResult& cut) {
   PlanCounts p;
@@ -534,6 +620,7 @@ BoneResult generateBones(const SkinnedModel& model, const JointMapping& mapping,
   limbBone(c, Slot::LtLowerLeg, counts.plan == builder::BodyPlan::Bird ? "Tibiotarsus" : "Tibia");
   digitBones(c, Slot::LtManus, true, counts.manusDigits);
   digitBones(c, Slot::LtPes, false, counts.pesDigits);
+  useModelBoneMeshes(model, mapping, r);
   r.shrunk = shrinkInside(r.bones, closedSurface(model));
   return r;
 }

@@ -37,8 +37,16 @@ struct BoneResult {
   builder::SlotBones bones;         // centre and left slots; right slots empty
   std::vector<std::string> problems;
   int shrunk = 0;                   // bones made smaller to lie inside the skin
+  int fromModel = 0;                // bones whose mesh is the model's own (`<joint>_mesh`)
+  std::vector<std::string> unusedMeshes;  // the model's bone meshes no bone took (left and centre)
 };
 
+// Bones are generated (above); a bone mesh of the model (`<Slot>_<Bone>_mesh` as this
+// project's rig writes, or `<joint>_mesh` under a joint whose slot has one generated bone, or
+// whose extras name the bone) then replaces the generated bone's mesh. Its joints and binding
+// are carried over from the generated bone by nearest vertex, the generated mesh first fitted to
+// the model's box, so every bone rule still finds its joints. Right-side meshes are left to the
+// mirror of the left.
 BoneResult generateBones(const SkinnedModel& model, const JointMapping& mapping, const CutResult& cut,
                          const PlanCounts& counts);
 

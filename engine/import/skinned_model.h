@@ -25,6 +25,7 @@ struct ModelJoint {
 
 // A bone mesh present in the model, named per joint (`<joint>_mesh`): rest positions.
 struct ModelBoneMesh {
+  std::string name;  // the node's name without `_mesh` (this project's rig: `<Slot>_<Bone>`)
   int joint = -1;
   TriMesh mesh;
 };

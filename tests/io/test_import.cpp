@@ -489,3 +489,70 @@ TEST_CASE("a joint's mirror joint by the usual side conventions", "[import][name
 }
 
 }  // namespace bm
+
+namespace bm {
+
+TEST_CASE("a model's own bone meshes are the imported animal's bones", "[import][bonemeshes]") {
+  // The dog's rig with its bones (`assemble --rig --rig-bones`): each bone the import makes takes
+  // the model's mesh of it, and the animal still validates and connects.
+  testutil::TempDir tmp("bm_import");
+  const Evaluation ev = evaluate(builtIn().library, wholeAnimal("dog", builtIn().library), {}, &skinStage);
+  REQUIRE(ev.state);
+  const fs::path file = tmp.path / "dog_bones.glb";
+  io::RigGlbOptions options;
+  options.boneMeshes = true;
+  REQUIRE(io::writeRigGlb(file, *ev.state, exportSurface(mergeCreature(*ev.state), {}), options));
+  const import::ImportResult r = importFile(file, "dog_bones");
+  REQUIRE(r.animal);
+  bool told = false;
+  for (const std::string& n : r.notes) told = told || n.find("bone(s) take the model's own bone meshes") != std::string::npos;
+  CHECK(told);
+  // Every bone of the built-in dog that the import makes is the dog's own bone, vertex for vertex
+  // (the rig carries them at rest; the skin is cut elsewhere, the bones are not moved).
+  std::size_t same = 0, made = 0;
+  for (const auto& p : r.animal->parts)
+    for (const Bone& b : p->bones) {
+      ++made;
+      const PartAsset* orig = builtIn().library.part("dog", p->slot);
+      REQUIRE(orig);
+      for (const Bone& o : orig->bones)
+        if (o.name == b.name && o.mesh.positions.size() == b.mesh.positions.size()) {
+          float d = 0;
+          for (std::size_t i = 0; i < o.mesh.positions.size(); ++i) d = std::max(d, glm::distance(o.mesh.positions[i], b.mesh.positions[i]));
+          same += d < 1e-5f ? 1 : 0;
+        }
+    }
+  INFO(same << " of " << made << " bones are the dog's own");
+  CHECK(same == made);
+  const fs::path lib = tmp.path / "lib";
+  REQUIRE(io::writeNewAnimal(*r.animal, lib));
+  const io::LoadedLibrary both = io::loadLibrary({fs::path(BM_ANIMALS_DIR) / "dog", lib});
+  REQUIRE_FALSE(io::hasErrors(both.problems));
+  checkConnects(both.library, wholeAnimal("dog_bones", both.library), true);
+  // Connected where it sits, the animal with its own bones changes nothing: every joint of its
+  // bone meshes is where the chain's joint is.
+  Document apart = wholeAnimal("dog_bones", both.library);
+  apart.connections.clear();
+  const Evaluation connected = evaluate(both.library, wholeAnimal("dog_bones", both.library), {}, &skinStage);
+  const Evaluation placed = evaluate(both.library, apart, {}, &skinStage);
+  REQUIRE(connected.state);
+  REQUIRE(placed.state);
+  for (Slot s : allSlots()) {
+    const PartState* a = placed.state->part(s);
+    const PartState* b = connected.state->part(s);
+    REQUIRE(a);
+    REQUIRE(b);
+    REQUIRE(a->skin.positions.size() == b->skin.positions.size());
+    float moved = 0;
+    for (std::size_t i = 0; i < a->skin.positions.size(); ++i)
+      moved = std::max(moved, glm::distance(a->skin.positions[i], b->skin.positions[i]));
+    for (std::size_t k = 0; k < a->bones.size() && k < b->bones.size(); ++k)
+      for (std::size_t i = 0; i < a->bones[k].mesh.positions.size(); ++i)
+        moved = std::max(moved, glm::distance(a->bones[k].mesh.positions[i], b->bones[k].mesh.positions[i]));
+    INFO(slotName(s) << " moved " << moved << " m");
+    CHECK(moved < 1e-4f);
+  }
+  checkConnects(both.library, chimera(both.library, "dog", "dog_bones", {Slot::Head, Slot::Neck}), true);
+}
+
+}  // namespace bm
