@@ -523,24 +523,25 @@ Bone withModelMesh(const Bone& generated, const TriMesh& model) {
 // repeat across slots (a manus and a pes both have LtPhalanx2_1), so a name is looked up in its
 // slot only: the one the node's name starts with, else the joint's.
 Bone* boneForMesh(const SkinnedModel& model, const JointMapping& map, const ModelBoneMesh& mesh, builder::SlotBones& bones) {
-  auto named = [&](std::optional<Slot> slot, const std::string& name) -> Bone* {
-    if (!slot) return nullptr;
-    for (Bone& b : bones[static_cast<int>(*slot)])
+  // Slots by index, -1 for none (an optional<Slot> here tripped GCC's maybe-uninitialized).
+  auto named = [&](int slot, const std::string& name) -> Bone* {
+    if (slot < 0) return nullptr;
+    for (Bone& b : bones[slot])
       if (b.name == name) return &b;
     return nullptr;
   };
   const bool jointKnown = mesh.joint >= 0 && static_cast<std::size_t>(mesh.joint) < model.joints.size();
-  const std::optional<Slot> jointSlot = jointKnown ? map.slotOf[mesh.joint] : std::nullopt;
+  const int jointSlot = jointKnown && map.slotOf[mesh.joint] ? static_cast<int>(*map.slotOf[mesh.joint]) : -1;
   // A mesh that names its bone (this project's rig: `LtPes_LtPhalanx2_1`) stands for that bone
   // or for none: an ulna's mesh must not take the radius's place.
   if (const auto under = mesh.name.find('_'); under != std::string::npos && parseBoneName(mesh.name.substr(under + 1))) {
     const std::optional<Slot> slot = slotFromName(mesh.name.substr(0, under));
-    return named(slot ? slot : jointSlot, mesh.name.substr(under + 1));
+    return named(slot ? static_cast<int>(*slot) : jointSlot, mesh.name.substr(under + 1));
   }
   if (!jointKnown) return nullptr;
   if (parseBoneName(model.joints[mesh.joint].boneHint)) return named(jointSlot, model.joints[mesh.joint].boneHint);
-  if (!jointSlot || slotSide(*jointSlot) == Side::Right) return nullptr;
-  auto& inSlot = bones[static_cast<int>(*jointSlot)];
+  if (jointSlot < 0 || slotSide(static_cast<Slot>(jointSlot)) == Side::Right) return nullptr;
+  auto& inSlot = bones[jointSlot];
   return inSlot.size() == 1 ? &inSlot.front() : nullptr;
 }
 
