@@ -258,12 +258,39 @@ float girthAt(const std::vector<GirthStation>& st, float at, float GirthStation:
   return st.back().*field;
 }
 
+// Long-bone ends as multiples of the shaft's diameter (the epiphyses: head and tubercles,
+// condyles), from the dog's and the human's humerus, femur, radius and tibia (anatomy.md).
+constexpr float kUpperHeadOfShaft = 2.0f;      // humerus or femur head with its tubercles
+constexpr float kUpperCondylesOfShaft = 1.9f;  // its condyles at the elbow or knee
+constexpr float kLowerEndsOfShaft = 1.8f;      // radius or tibia, both ends
+constexpr float kFusedHeadOfShaft = 1.8f, kFusedEndOfShaft = 1.9f;  // carpo- or tarsometatarsus
+// The fused bone's distal end leaves this share of its width before the first phalanx.
+constexpr float kFusedGapOfEnd = 0.3f;
+
+// The ulna or fibula beside the radius or tibia: its half width for spacing (of its diameter),
+// the way it lies from the main bone (behind and beside: the ulna behind the radius, the fibula
+// beside the tibia), the main bone's half width it clears, its start a little below the main
+// bone's (of the length), and its ends (of its diameter).
+constexpr float kSecondRadiusOfDiameter = 0.8f;
+constexpr float kUlnaCaudal = 0.7f, kUlnaSide = 0.5f, kFibulaSide = 0.8f, kFibulaCaudal = 0.4f;
+constexpr float kMainHalfWidth = 0.55f;
+constexpr float kSecondBelowOfLength = 0.02f;
+constexpr float kSecondHeadOfShaft = 1.6f, kSecondEndOfShaft = 1.5f;
+
+// The kneecap: its thickness (of its length); how far in front of the knee's axis it sits, a
+// share of the thicker of the femur's and tibia's half ends plus a share of its own thickness;
+// its top below the joint (of its thickness); its ends (of its thickness).
+constexpr float kPatellaThicknessOfLength = 0.6f;
+constexpr float kPatellaReachOfEnds = 0.8f, kPatellaFemurEnd = 0.95f, kPatellaTibiaEnd = 0.9f;
+constexpr float kPatellaReachOfThickness = 0.4f, kPatellaBelowJoint = 0.25f;
+constexpr float kPatellaTopOfThickness = 0.9f, kPatellaBottomOfThickness = 0.7f;
+
 // The limb bones of a left limb from its proximal joint down, into the three limb slots.
 // The humerus or femur between the girdle's joint and the middle joint.
 void upperLimbBone(const LimbSpec& l, const LimbLayout& ly, bool fore, const glm::vec3& girdleDir, std::vector<Bone>& out) {
   const glm::vec3 lateral(1, 0, 0);
   const glm::vec3* d = ly.dir;
-  const float dp = l.upper.diameter * 2.0f, dd = l.upper.diameter * 1.9f;
+  const float dp = l.upper.diameter * kUpperHeadOfShaft, dd = l.upper.diameter * kUpperCondylesOfShaft;
   const glm::vec3 a = ly.joint[0] + d[0] * jointGap(dp / 2, -girdleDir, d[0]);
   const glm::vec3 b = ly.joint[1] - d[0] * jointGap(dd / 2, d[0], d[1]);
   out.push_back(
@@ -279,27 +306,29 @@ void lowerLimbBones(const Specimen& s, const LimbSpec& l, const LimbLayout& ly, 
   const glm::vec3* d = ly.dir;
   const glm::vec3 caudal = perpendicularTowards(d[1], glm::vec3(0, 0, -1));
   const glm::vec3 side = perpendicularTowards(d[1], lateral);
-  const float dp = l.lower.diameter * 1.8f, dd = l.lower.diameter * 1.8f;
+  const float dp = l.lower.diameter * kLowerEndsOfShaft, dd = l.lower.diameter * kLowerEndsOfShaft;
   const glm::vec3 a = ly.joint[1] + d[1] * jointGap(dp / 2, d[0], d[1]);
   const glm::vec3 b = ly.joint[2] - d[1] * jointGap(dd / 2, d[1], d[2]);
   const char* name = fore ? "LtRadius" : (bird ? "LtTibiotarsus" : "LtTibia");
   out.push_back(longBone(name, a, b, dp, l.lower.diameter, dd, lateral));
   if (l.second.length > 0) {
-    const float r2 = l.second.diameter * 0.8f;
-    const glm::vec3 off = (fore ? caudal * 0.7f + side * 0.5f : side * 0.8f + caudal * 0.4f) *
-                          (l.lower.diameter * 0.55f + r2);
+    const float r2 = l.second.diameter * kSecondRadiusOfDiameter;
+    const glm::vec3 off = (fore ? caudal * kUlnaCaudal + side * kUlnaSide : side * kFibulaSide + caudal * kFibulaCaudal) *
+                          (l.lower.diameter * kMainHalfWidth + r2);
     const float len = std::min(l.second.length, glm::length(b - a));
-    const glm::vec3 a2 = a + off + d[1] * (0.02f * len);
-    out.push_back(longBone(fore ? "LtUlna" : "LtFibula", a2, a2 + d[1] * len, l.second.diameter * 1.6f,
-                           l.second.diameter, l.second.diameter * 1.5f, lateral));
+    const glm::vec3 a2 = a + off + d[1] * (kSecondBelowOfLength * len);
+    out.push_back(longBone(fore ? "LtUlna" : "LtFibula", a2, a2 + d[1] * len, l.second.diameter * kSecondHeadOfShaft,
+                           l.second.diameter, l.second.diameter * kSecondEndOfShaft, lateral));
   }
   if (!fore && l.patella > 0) {
     const glm::vec3 front = unit(d[0] - d[1]);  // the knee's convex side
-    const float len = l.patella, dia = 0.6f * l.patella;
-    const float reach = 0.8f * std::max(l.upper.diameter * 0.95f, l.lower.diameter * 0.9f) + 0.4f * dia;
+    const float len = l.patella, dia = kPatellaThicknessOfLength * l.patella;
+    const float reach = kPatellaReachOfEnds * std::max(l.upper.diameter * kPatellaFemurEnd, l.lower.diameter * kPatellaTibiaEnd) +
+                        kPatellaReachOfThickness * dia;
     // Along the tibia from just below the joint, so the whole knob lies on the lower leg's side.
-    const glm::vec3 top = ly.joint[1] + front * reach + d[1] * (0.25f * dia);
-    out.push_back(longBone("LtPatella", top, top + d[1] * len, dia * 0.9f, dia, dia * 0.7f, lateral));
+    const glm::vec3 top = ly.joint[1] + front * reach + d[1] * (kPatellaBelowJoint * dia);
+    out.push_back(longBone("LtPatella", top, top + d[1] * len, dia * kPatellaTopOfThickness, dia,
+                           dia * kPatellaBottomOfThickness, lateral));
   }
 }
 
@@ -309,6 +338,19 @@ struct DigitRoot {
   glm::vec3 base{0};
   float gap = 0;  // left after the fused bone before the first phalanx
 };
+
+// A digit's bones, of its diameter unless said: the carpal row's offsets (of the digits' spread:
+// the row is narrower), the carpal or tarsal (at least this share of the mean digit's diameter
+// too; its length a share of the row's depth, leaving room to the metapodial; its end); the
+// metapodial's distal fan (of the offset), its start past the carpal, its joint gap, its ends;
+// the first phalanx (of the digit), each phalanx's gap at a joint and its ends, and each next
+// phalanx thinner.
+constexpr float kCarpalRowOfSpread = 0.55f;
+constexpr float kCarpalOfDigit = 1.9f, kCarpalOfMeanDigit = 1.6f, kCarpalLengthOfRow = 0.92f, kCarpalEnd = 0.8f;
+constexpr float kMetapodialFanOfOffset = 0.45f, kMetapodialStart = 0.3f, kMetapodialJoint = 0.8f;
+constexpr float kMetapodialEnds = 1.6f;
+constexpr float kFirstPhalanxOfDigit = 0.9f, kPhalanxGap = 0.35f;
+constexpr float kPhalanxHead = 1.6f, kPhalanxEnd = 1.5f, kPhalanxTaper = 0.85f;
 
 // One digit: its carpal or tarsal in the row, its metapodial and its phalanges, the last ending
 // in a claw, a hoof or a nail.
@@ -327,40 +369,40 @@ void digitBones(const LimbSpec& l, const LimbLayout& ly, bool fore, const DigitS
   // rises along its metapodial; without a carpal row it starts raised.
   const glm::vec3 raise(0, dg.raise, 0);
   glm::vec3 lift = l.carpal > 0 ? raise : glm::vec3(0);
-  glm::vec3 at = digitBase + across * (dg.offset * (l.carpal > 0 ? 0.55f : 1.0f)) + (raise - lift);
+  glm::vec3 at = digitBase + across * (dg.offset * (l.carpal > 0 ? kCarpalRowOfSpread : 1.0f)) + (raise - lift);
   const float dia = dg.diameter;
   if (l.carpal > 0) {
-    const float cd = std::max(dia * 1.9f, meanD * 1.6f);
+    const float cd = std::max(dia * kCarpalOfDigit, meanD * kCarpalOfMeanDigit);
     const glm::vec3 a = at + md * jointGap(cd / 2, d[1], md);
-    const glm::vec3 b = at + md * l.carpal * 0.92f;
+    const glm::vec3 b = at + md * l.carpal * kCarpalLengthOfRow;
     const std::string name = formatBoneName({Side::Left, fore ? BoneBase::Carpal : BoneBase::Tarsal, dg.digit, -1});
-    ap.push_back(longBone(name, a, b, cd, cd * 0.8f, cd, lateral));
+    ap.push_back(longBone(name, a, b, cd, cd * kCarpalEnd, cd, lateral));
     at = at + md * l.carpal;
   } else {
     at = at + pd * lastGap;
   }
   if (dg.metapodial > 0) {
-    const glm::vec3 fan = l.carpal > 0 ? across * (dg.offset * 0.45f) : glm::vec3(0);
-    const glm::vec3 a = at + md * (dia * 0.3f);
-    const glm::vec3 b = at + fan + lift + md * dg.metapodial - md * jointGap(dia * 0.8f, md, pd);
+    const glm::vec3 fan = l.carpal > 0 ? across * (dg.offset * kMetapodialFanOfOffset) : glm::vec3(0);
+    const glm::vec3 a = at + md * (dia * kMetapodialStart);
+    const glm::vec3 b = at + fan + lift + md * dg.metapodial - md * jointGap(dia * kMetapodialJoint, md, pd);
     const std::string name = formatBoneName({Side::Left, fore ? BoneBase::Metacarpal : BoneBase::Metatarsal, dg.digit, -1});
-    ap.push_back(longBone(name, a, b, dia * 1.6f, dia, dia * 1.6f, lateral));
+    ap.push_back(longBone(name, a, b, dia * kMetapodialEnds, dia, dia * kMetapodialEnds, lateral));
     at = at + fan + lift + md * dg.metapodial;
     lift = glm::vec3(0);
   }
   at += lift;
-  float pdia = dia * 0.9f;
+  float pdia = dia * kFirstPhalanxOfDigit;
   for (std::size_t k = 0; k < dg.phalanges.size(); ++k) {
     const bool last = k + 1 == dg.phalanges.size();
     const float len = dg.phalanges[k];
-    const glm::vec3 a = at + pd * (pdia * 0.35f);
-    const glm::vec3 b = at + pd * (len - (last ? 0.0f : pdia * 0.35f));
+    const glm::vec3 a = at + pd * (pdia * kPhalanxGap);
+    const glm::vec3 b = at + pd * (len - (last ? 0.0f : pdia * kPhalanxGap));
     const std::string name = formatBoneName({Side::Left, BoneBase::Phalanx, dg.digit, static_cast<int>(k + 1)});
     LongBoneEnd end = LongBoneEnd::Knob;
     if (last) end = l.tip == Tip::Claw ? LongBoneEnd::Claw : (l.tip == Tip::Hoof ? LongBoneEnd::Hoof : LongBoneEnd::Nail);
-    ap.push_back(longBone(name, a, b, pdia * 1.6f, pdia, pdia * 1.5f, lateral, end));
+    ap.push_back(longBone(name, a, b, pdia * kPhalanxHead, pdia, pdia * kPhalanxEnd, lateral, end));
     at = at + pd * len;
-    pdia *= 0.85f;
+    pdia *= kPhalanxTaper;
   }
 }
 
@@ -370,12 +412,12 @@ void autopodBones(const LimbSpec& l, const LimbLayout& ly, bool fore, std::vecto
   const glm::vec3* d = ly.dir;
   DigitRoot root{ly.joint[2], 0};
   if (l.fused.length > 0) {
-    const float dp = l.fused.diameter * 1.8f, dd = l.fused.diameter * 1.9f;
+    const float dp = l.fused.diameter * kFusedHeadOfShaft, dd = l.fused.diameter * kFusedEndOfShaft;
     const glm::vec3 a = ly.joint[2] + d[2] * jointGap(dp / 2, d[1], d[2]);
     const glm::vec3 b = ly.joint[2] + d[2] * l.fused.length;
     ap.push_back(longBone(fore ? "LtCarpometacarpus" : "LtTarsometatarsus", a, b, dp, l.fused.diameter, dd, lateral));
     root.base = ly.joint[2] + d[2] * l.fused.length;
-    root.gap = dd * 0.3f;
+    root.gap = dd * kFusedGapOfEnd;
   }
   for (const DigitSpec& dg : l.digits) digitBones(l, ly, fore, dg, root, ap);
 }
@@ -405,6 +447,13 @@ struct BoneBuild {
   std::vector<Bone>& slotVec(Slot sl) { return out[static_cast<int>(sl)]; }
 };
 
+// Cervicals, of the centrum unless said: the atlas this share of it, each next one wider by an
+// even step to the last, which is this much wider; the axis's tall spine and the others' (of the neural spine); each body
+// this share of its spacing (the rest is the discs); its transverse processes (of its width).
+constexpr float kAtlasOfCentrum = 0.85f, kCervicalWidening = 0.15f;
+constexpr float kAxisSpine = 0.9f, kCervicalSpine = 0.35f;
+constexpr float kVertebraOfSpacing = 0.92f, kCervicalTransverse = 0.7f;
+
 // Neck: Cervical01 (atlas) at the head end, the last cervical ending at the neck's cut.
 void cervicalBones(BoneBuild& bb) {
   const Specimen& s = bb.s;
@@ -415,13 +464,24 @@ void cervicalBones(BoneBuild& bb) {
   const float len = glm::length(L.atlas - L.neckCut) / static_cast<float>(sp.cervical);
   for (int i = 1; i <= sp.cervical; ++i) {
     const glm::vec3 centre = L.atlas - L.neckDir * (len * (static_cast<float>(i) - 0.5f));
-    const float dia = c * (0.85f + 0.15f * static_cast<float>(i) / static_cast<float>(sp.cervical));
-    const float spine = (i == 2 ? 0.9f : 0.35f) * dia * sp.neuralSpine;
+    const float dia = c * (kAtlasOfCentrum + kCervicalWidening * static_cast<float>(i) / static_cast<float>(sp.cervical));
+    const float spine = (i == 2 ? kAxisSpine : kCervicalSpine) * dia * sp.neuralSpine;
     slotVec(Slot::Neck).push_back(vertebra(twoDigits("Cervical", i), centre, L.neckDir,
-                                           glm::cross(L.neckDir, glm::vec3(1, 0, 0)), len * 0.92f, dia,
-                                           spine, dia * 0.7f));
+                                           glm::cross(L.neckDir, glm::vec3(1, 0, 0)), len * kVertebraOfSpacing, dia,
+                                           spine, dia * kCervicalTransverse));
   }
 }
+
+// A rib's path: the soft tissue outside the ribs (of the trunk's width, plus metres); the
+// floating ribs' ends rising to this many degrees above the sternal ones' (-90, straight down);
+// the head's place by its vertebra (of the centrum, sideways and up); the angle the path starts
+// at; its samples; the slant back towards the ventral end (of the half depth); the room it keeps
+// to the trunk's cut (of the centrum); a sternal rib's end beside the midline (of the centrum).
+constexpr float kSoftOfWidth = 0.1f, kSoftLeast = 0.004f;
+constexpr float kFloatingRise = 60.0f, kRibStartDegrees = 70.0f;
+constexpr float kRibHeadSide = 0.55f, kRibHeadUp = 0.2f;
+constexpr int kRibSamples = 8;
+constexpr float kRibSlantOfDepth = 0.45f, kRibSlantRoomOfCentrum = 0.45f, kSternalEndSide = 0.35f;
 
 // The path of thoracic `i`'s left rib (its vertebra centred at `centre`, `at` along the trunk)
 // from its head round the trunk's section; sternal ribs end at the sternum, floating ones higher.
@@ -430,27 +490,35 @@ std::vector<glm::vec3> ribPath(const Specimen& s, const Layout& L, int i, const 
   const float width = girthAt(s.trunk, at, &GirthStation::width);
   const float depth = girthAt(s.trunk, at, &GirthStation::depth);
   const float above = girthAt(s.trunk, at, &GirthStation::above);
-  const float soft = 0.1f * width + 0.004f;
+  const float soft = kSoftOfWidth * width + kSoftLeast;
   const float a = width / 2 - soft;
   const float b = (depth - above - soft) / 2;
   const glm::vec3 ctr = centre - L.dorsal * b;
   // Ribs that float end higher; the front ones are shorter and more upright.
-  const float endPhi = sternal ? -90.0f : -90.0f + 60.0f * static_cast<float>(i - s.sternalRibs) /
+  const float endPhi = sternal ? -90.0f : -90.0f + kFloatingRise * static_cast<float>(i - s.sternalRibs) /
                                                        std::max(s.ribPairs - s.sternalRibs, 1);
-  const float slantRoom = std::max(0.0f, glm::dot(centre - L.thoracolumbar, L.cranial) - c * 0.45f);
+  const float slantRoom = std::max(0.0f, glm::dot(centre - L.thoracolumbar, L.cranial) - c * kRibSlantRoomOfCentrum);
   std::vector<glm::vec3> path;
-  path.push_back(centre + glm::vec3(c * 0.55f, 0, 0) + L.dorsal * (c * 0.2f));
-  const int samples = 8;
+  path.push_back(centre + glm::vec3(c * kRibHeadSide, 0, 0) + L.dorsal * (c * kRibHeadUp));
+  const int samples = kRibSamples;
   for (int k = 0; k < samples; ++k) {
-    const float phi = (70.0f + (endPhi - 70.0f) * static_cast<float>(k) / (samples - 1)) * kDeg;
+    const float phi = (kRibStartDegrees + (endPhi - kRibStartDegrees) * static_cast<float>(k) / (samples - 1)) * kDeg;
     // Ribs slant back towards their ventral ends, the last ones no further than the cut.
-    const float slant = std::min(b * 0.45f * (1 - std::sin(phi)) / 2, slantRoom);
+    const float slant = std::min(b * kRibSlantOfDepth * (1 - std::sin(phi)) / 2, slantRoom);
     glm::vec3 p = ctr + glm::vec3(a * std::cos(phi), 0, 0) + L.dorsal * (b * std::sin(phi)) - L.cranial * slant;
-    if (sternal && k == samples - 1) p.x = c * 0.35f;
+    if (sternal && k == samples - 1) p.x = c * kSternalEndSide;
     path.push_back(p);
   }
   return path;
 }
+
+// Thoracics, of the centrum unless said: the first spine's height (of the withers'), how much
+// it rises to the withers' and the share of the series over which it does; the first spines' lean and how fast it drops
+// over that share, then the lean of the next and the share over which it fades to upright; the
+// transverse processes; a rib's thickness.
+constexpr float kFirstSpineHeight = 0.6f, kSpineRise = 0.4f, kSpineRiseShare = 0.2f;
+constexpr float kFirstLean = 0.9f, kFirstLeanDrop = 2.0f, kMidLean = 0.5f, kLeanFadeShare = 0.6f;
+constexpr float kVertebraOfThoracicSpacing = 0.9f, kThoracicTransverse = 0.5f, kRibOfCentrum = 0.45f;
 
 // Thoracic series from the neck's cut back to the chest-abdomen cut, with a rib pair each. The
 // spines lean back as far as the anticlinal vertebra near the end of the series, and the last
@@ -472,20 +540,25 @@ void thoracicBones(BoneBuild& bb) {
     const float u = static_cast<float>(i - 1) / std::max(sp.thoracic - 1, 1);
     // The withers peak a few vertebrae back; the first spines, under the neck's cut, are shorter
     // and lean back steeply.
-    const float rise = std::min(1.0f, 0.6f + 0.4f * u / 0.2f);
+    const float rise = std::min(1.0f, kFirstSpineHeight + kSpineRise * u / kSpineRiseShare);
     const float spine = c * rise * (sp.withers * (1 - u) + sp.neuralSpine * u);
-    const float lean = u < 0.2f ? 0.9f - 2.0f * u : 0.5f * std::max(0.0f, 1 - (u - 0.2f) / 0.6f);
-    slotVec(Slot::Chest).push_back(vertebra(twoDigits("Thoracic", i), centre, thoracicAxis, L.dorsal, tlen * 0.9f, c,
-                                            spine, c * 0.5f, lean));
+    const float lean = u < kSpineRiseShare ? kFirstLean - kFirstLeanDrop * u
+                                           : kMidLean * std::max(0.0f, 1 - (u - kSpineRiseShare) / kLeanFadeShare);
+    slotVec(Slot::Chest).push_back(vertebra(twoDigits("Thoracic", i), centre, thoracicAxis, L.dorsal,
+                                            tlen * kVertebraOfThoracicSpacing, c, spine, c * kThoracicTransverse, lean));
     if (i > s.ribPairs) continue;
     const bool sternal = i <= s.sternalRibs;
     const std::vector<glm::vec3> path = ribPath(s, L, i, centre, atOf(centre), sternal);
     if (sternal) bb.sternalTips.push_back(path.back());
-    Bone r = rib(twoDigits("LtRib", i), path, c * 0.45f, L.cranial);
+    Bone r = rib(twoDigits("LtRib", i), path, c * kRibOfCentrum, L.cranial);
     slotVec(Slot::Chest).push_back(mirroredBone(r));
     slotVec(Slot::Chest).push_back(std::move(r));
   }
 }
+
+// The sternum, of the centrum: the manubrium ahead of the first sternal ribs, its width; a bird's
+// keel, of the head's length.
+constexpr float kManubriumAhead = 0.5f, kSternumWidth = 0.9f, kKeelOfHead = 0.3f;
 
 // The sternum along the sternal ribs' ends, from the manubrium a little ahead of the first.
 void sternumBone(BoneBuild& bb) {
@@ -497,9 +570,10 @@ void sternumBone(BoneBuild& bb) {
   if (sternalTips.size() >= 2) {
     glm::vec3 f = sternalTips.front(), b = sternalTips.back();
     f.x = b.x = 0;
-    f += L.cranial * (c * 0.5f);  // the manubrium, a little ahead of the first sternal ribs
+    f += L.cranial * (c * kManubriumAhead);
     bb.manubrium = f;
-    bb.slotVec(Slot::Chest).push_back(sternum("Sternum", f, b, c * 0.9f, -L.dorsal, bird ? s.head.length * 0.3f : 0.0f));
+    bb.slotVec(Slot::Chest).push_back(
+        sternum("Sternum", f, b, c * kSternumWidth, -L.dorsal, bird ? s.head.length * kKeelOfHead : 0.0f));
   }
 }
 
