@@ -577,6 +577,18 @@ void sternumBone(BoneBuild& bb) {
   }
 }
 
+// The shoulder girdle: the scapula's blade thickness (of the centrum, at least metres); a bird's
+// coracoid foot ahead of the first sternal rib (of the centrum) and beside the midline (of the
+// shoulder's lateral offset), its ends (of the humerus); the acromion above and inside the
+// shoulder (of the humerus); the furcula's apex ahead and below the manubrium (of the centrum)
+// and its ends; a clavicle's medial end beside and above the manubrium (of the centrum), its ends.
+constexpr float kBladeOfCentrum = 0.25f, kLeastBlade = 0.002f;
+constexpr float kCoracoidAhead = 0.8f, kCoracoidFootSide = 0.35f;
+constexpr float kCoracoidTop = 1.4f, kCoracoidShaft = 0.8f, kCoracoidFoot = 1.6f;
+constexpr float kAcromionUp = 1.2f, kAcromionIn = 0.3f;
+constexpr float kFurculaAhead = 1.5f, kFurculaBelow = 0.5f, kFurculaHead = 1.6f, kFurculaEnd = 1.2f;
+constexpr float kClavicleSide = 0.8f, kClavicleUp = 0.3f, kClavicleHead = 1.5f, kClavicleEnd = 1.4f;
+
 // Scapulae (and coracoids for birds), and clavicles or a furcula.
 void shoulderBones(BoneBuild& bb) {
   const Specimen& s = bb.s;
@@ -589,15 +601,15 @@ void shoulderBones(BoneBuild& bb) {
   const glm::vec3 gdir = unit(s.fore.girdleDir);
   const glm::vec3 glen = L.fore.joint[0] + gdir * jointGap(s.fore.upper.diameter, gdir, L.fore.dir[0]);
   Bone sc = scapula("LtScapula", glen, L.fore.girdleTop, s.fore.girdleAcross, glm::vec3(1, 0, 0),
-                    s.fore.girdle.diameter, std::max(c * 0.25f, 0.002f));
+                    s.fore.girdle.diameter, std::max(c * kBladeOfCentrum, kLeastBlade));
   slotVec(Slot::Chest).push_back(mirroredBone(sc));
   slotVec(Slot::Chest).push_back(std::move(sc));
   if (bird && !sternalTips.empty()) {
-    glm::vec3 foot = sternalTips.front() + L.cranial * (c * 0.8f);
-    foot.x = s.fore.lateral * 0.35f;
-    const glm::vec3 top = glen - gdir * 0.0f + glm::vec3(-s.fore.upper.diameter, 0, 0);
-    Bone co = longBone("LtCoracoid", top, foot, s.fore.upper.diameter * 1.4f, s.fore.upper.diameter * 0.8f,
-                       s.fore.upper.diameter * 1.6f, glm::vec3(1, 0, 0));
+    glm::vec3 foot = sternalTips.front() + L.cranial * (c * kCoracoidAhead);
+    foot.x = s.fore.lateral * kCoracoidFootSide;
+    const glm::vec3 top = glen + glm::vec3(-s.fore.upper.diameter, 0, 0);
+    Bone co = longBone("LtCoracoid", top, foot, s.fore.upper.diameter * kCoracoidTop, s.fore.upper.diameter * kCoracoidShaft,
+                       s.fore.upper.diameter * kCoracoidFoot, glm::vec3(1, 0, 0));
     slotVec(Slot::Chest).push_back(mirroredBone(co));
     slotVec(Slot::Chest).push_back(std::move(co));
   }
@@ -605,22 +617,29 @@ void shoulderBones(BoneBuild& bb) {
   // bird's are fused into the furcula, whose arms meet in front of the keel.
   const float cd = s.fore.clavicle;
   if (cd > 0 && sternalTips.size() >= 2) {
-    const glm::vec3 acromion = glen + L.dorsal * (1.2f * s.fore.upper.diameter) - glm::vec3(0.3f * s.fore.upper.diameter, 0, 0);
+    const glm::vec3 acromion = glen + L.dorsal * (kAcromionUp * s.fore.upper.diameter) -
+                               glm::vec3(kAcromionIn * s.fore.upper.diameter, 0, 0);
     if (bird) {
-      const glm::vec3 apex = manubrium + L.cranial * (c * 1.5f) - L.dorsal * (c * 0.5f);
-      Bone half = longBone("Furcula", acromion, apex, cd * 1.6f, cd, cd * 1.2f, glm::vec3(1, 0, 0));
+      const glm::vec3 apex = manubrium + L.cranial * (c * kFurculaAhead) - L.dorsal * (c * kFurculaBelow);
+      Bone half = longBone("Furcula", acromion, apex, cd * kFurculaHead, cd, cd * kFurculaEnd, glm::vec3(1, 0, 0));
       Bone furcula = half;
       appendMesh(furcula.mesh, mirrored(half.mesh));
       furcula.binding.insert(furcula.binding.end(), half.binding.begin(), half.binding.end());
       slotVec(Slot::Chest).push_back(std::move(furcula));
     } else {
-      const glm::vec3 medial = manubrium + glm::vec3(c * 0.8f, 0, 0) + L.dorsal * (c * 0.3f);
-      Bone cl = longBone("LtClavicle", medial, acromion, cd * 1.5f, cd, cd * 1.4f, L.dorsal);
+      const glm::vec3 medial = manubrium + glm::vec3(c * kClavicleSide, 0, 0) + L.dorsal * (c * kClavicleUp);
+      Bone cl = longBone("LtClavicle", medial, acromion, cd * kClavicleHead, cd, cd * kClavicleEnd, L.dorsal);
       slotVec(Slot::Chest).push_back(mirroredBone(cl));
       slotVec(Slot::Chest).push_back(std::move(cl));
     }
   }
 }
+
+// Lumbars and the sacrum, of the centrum: a lumbar's body share of its spacing, its width, its
+// transverse processes (long in the lumbar region) and its spine's forward lean; the sacrum's
+// share of its length, its width, its spine (of the neural spine), its wings.
+constexpr float kLumbarOfSpacing = 0.9f, kLumbarWidth = 1.05f, kLumbarTransverse = 1.1f, kLumbarLean = -0.1f;
+constexpr float kSacrumOfLength = 0.92f, kSacrumWidth = 1.1f, kSacrumSpine = 0.8f, kSacrumWings = 0.9f;
 
 // Abdomen: the lumbar series and the sacrum.
 void lumbosacralBones(BoneBuild& bb) {
@@ -635,17 +654,33 @@ void lumbosacralBones(BoneBuild& bb) {
     for (int i = 1; i <= sp.lumbar; ++i) {
       // Lumbar spines lean a little forwards, the first one upright next to the cut.
       const glm::vec3 centre = L.thoracolumbar - L.cranial * (llen * (static_cast<float>(i) - 0.5f));
-      slotVec(Slot::Abdomen).push_back(vertebra(twoDigits("Lumbar", i), centre, L.cranial, L.dorsal, llen * 0.9f,
-                                                c * 1.05f, c * sp.neuralSpine, c * 1.1f, i == 1 ? 0.0f : -0.1f));
+      slotVec(Slot::Abdomen).push_back(vertebra(twoDigits("Lumbar", i), centre, L.cranial, L.dorsal, llen * kLumbarOfSpacing,
+                                                c * kLumbarWidth, c * sp.neuralSpine, c * kLumbarTransverse,
+                                                i == 1 ? 0.0f : kLumbarLean));
     }
   }
   {
     const glm::vec3 centre = (L.lumbosacral + L.sacrumEnd) * 0.5f;
-    Bone sacrum = vertebra(bird ? "Synsacrum" : "Sacrum", centre, L.cranial, L.dorsal, sp.sacrumLength * 0.92f,
-                           c * 1.1f, c * sp.neuralSpine * 0.8f, c * 0.9f);
+    Bone sacrum = vertebra(bird ? "Synsacrum" : "Sacrum", centre, L.cranial, L.dorsal, sp.sacrumLength * kSacrumOfLength,
+                           c * kSacrumWidth, c * sp.neuralSpine * kSacrumSpine, c * kSacrumWings);
     slotVec(Slot::Abdomen).push_back(std::move(sacrum));
   }
 }
+
+// The pelvis: the acetabulum inside the hip joint (of the femur); the ilium's blade (of the
+// pelvis's rise, at least this many centra); its crest ahead of the lumbosacral joint (of the
+// sacrum) and above it (of the centrum), and beside the midline (of the acetabulum's offset); the
+// room the blade keeps to the chest's cut (of itself); the ischium below the acetabulum (of the
+// rise), clear of the tail's cut (of the blade), reaching back (of the rise and the sacrum,
+// at most past the sacrum's end by a share of the rise, at least half that), inside the
+// acetabulum (of its offset); the pubis below and ahead (of the rise); the acetabulum's cup
+// (of the femur).
+constexpr float kAcetabulumIn = 1.35f;
+constexpr float kBladeOfRise = 0.9f, kLeastBladeOfCentrum = 1.5f;
+constexpr float kCrestAhead = 0.6f, kCrestUp = 0.6f, kCrestSide = 0.75f, kBladeRoom = 0.6f;
+constexpr float kIschiumBelow = 0.2f, kIschiumClear = 0.35f;
+constexpr float kIschiumOfRise = 1.1f, kIschiumOfSacrum = 0.5f, kIschiumPastSacrum = 0.3f, kLeastIschium = 0.5f;
+constexpr float kIschiumSide = 0.6f, kPubisBelow = 0.45f, kPubisAhead = 0.1f, kAcetabulumCup = 1.8f;
 
 // The pelvis: ilium to the crest, ischium back towards the tail, pubis below.
 void pelvisBone(BoneBuild& bb) {
@@ -654,28 +689,34 @@ void pelvisBone(BoneBuild& bb) {
   const float c = s.spine.centrum;
   auto slotVec = [&](Slot sl) -> std::vector<Bone>& { return bb.slotVec(sl); };
   const SpineSpec& sp = s.spine;
-  const glm::vec3 acet = L.hind.joint[0] - glm::vec3(s.hind.upper.diameter * 1.35f, 0, 0);
-  const float blade = std::max(sp.pelvisRise * 0.9f, c * 1.5f);
-  glm::vec3 crest = L.lumbosacral + L.cranial * (sp.sacrumLength * 0.6f) + L.dorsal * (c * 0.6f);
-  crest.x = std::max(acet.x * 0.75f, c);
+  const glm::vec3 acet = L.hind.joint[0] - glm::vec3(s.hind.upper.diameter * kAcetabulumIn, 0, 0);
+  const float blade = std::max(sp.pelvisRise * kBladeOfRise, c * kLeastBladeOfCentrum);
+  glm::vec3 crest = L.lumbosacral + L.cranial * (sp.sacrumLength * kCrestAhead) + L.dorsal * (c * kCrestUp);
+  crest.x = std::max(acet.x * kCrestSide, c);
   // The ilium's blade stays behind the chest's cut (long in birds and theropods).
-  const float room = glm::dot(L.thoracolumbar - crest, L.cranial) - 0.6f * blade;
+  const float room = glm::dot(L.thoracolumbar - crest, L.cranial) - kBladeRoom * blade;
   if (room < 0) crest += L.cranial * room;
   // The ischium reaches back to about the end of the sacrum (the rump's skin ends behind it),
   // never past the tail's cut.
   const float towardsTail = -glm::dot(L.cranial, L.tailCutDir);
-  const float k = glm::dot(acet - L.dorsal * (sp.pelvisRise * 0.2f) - L.tailCut, L.tailCutDir);
-  const float ischLimit = towardsTail > 1e-3f ? (-0.35f * blade - k) / towardsTail : 1e30f;
-  const float ischRest = std::min(sp.pelvisRise * 1.1f + sp.sacrumLength * 0.5f,
-                                  glm::dot(acet - L.sacrumEnd, L.cranial) + 0.3f * sp.pelvisRise);
-  const float ischBack = std::clamp(ischLimit, 0.5f * ischRest, ischRest);
-  glm::vec3 isch = acet - L.cranial * ischBack - L.dorsal * (sp.pelvisRise * 0.2f);
-  isch.x = acet.x * 0.6f;
-  glm::vec3 pub = acet - L.dorsal * (sp.pelvisRise * 0.45f) + L.cranial * (sp.pelvisRise * 0.1f);
+  const float k = glm::dot(acet - L.dorsal * (sp.pelvisRise * kIschiumBelow) - L.tailCut, L.tailCutDir);
+  const float ischLimit = towardsTail > 1e-3f ? (-kIschiumClear * blade - k) / towardsTail : 1e30f;
+  const float ischRest = std::min(sp.pelvisRise * kIschiumOfRise + sp.sacrumLength * kIschiumOfSacrum,
+                                  glm::dot(acet - L.sacrumEnd, L.cranial) + kIschiumPastSacrum * sp.pelvisRise);
+  const float ischBack = std::clamp(ischLimit, kLeastIschium * ischRest, ischRest);
+  glm::vec3 isch = acet - L.cranial * ischBack - L.dorsal * (sp.pelvisRise * kIschiumBelow);
+  isch.x = acet.x * kIschiumSide;
+  glm::vec3 pub = acet - L.dorsal * (sp.pelvisRise * kPubisBelow) + L.cranial * (sp.pelvisRise * kPubisAhead);
   pub.x = 0.0f;
   slotVec(Slot::Abdomen).push_back(
-      pelvis("Pelvis", acet, crest, isch, pub, blade, s.hind.upper.diameter * 1.8f));
+      pelvis("Pelvis", acet, crest, isch, pub, blade, s.hind.upper.diameter * kAcetabulumCup));
 }
+
+// Caudals, of the centrum: the first's width and how much narrower the last is; each body's share
+// of its spacing; spines (of the width) on the first share of the tail, transverse processes
+// (of the width) on a shorter first share (both vanish along a real tail).
+constexpr float kFirstCaudal = 0.85f, kCaudalNarrowing = 0.55f, kCaudalOfSpacing = 0.88f;
+constexpr float kCaudalSpine = 0.5f, kCaudalSpineShare = 0.4f, kCaudalTransverse = 0.6f, kCaudalTransverseShare = 0.3f;
 
 // Tail (or coccyx).
 void caudalBones(BoneBuild& bb) {
@@ -689,14 +730,14 @@ void caudalBones(BoneBuild& bb) {
   for (int i = 1; i <= n; ++i) {
     const glm::vec3 a = L.tail[static_cast<std::size_t>(i - 1)], b = L.tail[static_cast<std::size_t>(i)];
     const float u = static_cast<float>(i - 1) / std::max(n - 1, 1);
-    const float dia = c * (0.85f - 0.55f * u);
+    const float dia = c * (kFirstCaudal - kCaudalNarrowing * u);
     const float len = glm::length(b - a);
     const glm::vec3 cr = unit(a - b);
     const bool last = i == n;
     const std::string name = bird && last ? "Pygostyle" : twoDigits("Caudal", i);
-    slotVec(tailSlot).push_back(vertebra(name, (a + b) * 0.5f, cr, L.dorsal, len * 0.88f, dia,
-                                         (u < 0.4f ? dia * 0.5f : 0.0f) + (bird && last ? len : 0.0f),
-                                         u < 0.3f ? dia * 0.6f : 0.0f));
+    slotVec(tailSlot).push_back(vertebra(name, (a + b) * 0.5f, cr, L.dorsal, len * kCaudalOfSpacing, dia,
+                                         (u < kCaudalSpineShare ? dia * kCaudalSpine : 0.0f) + (bird && last ? len : 0.0f),
+                                         u < kCaudalTransverseShare ? dia * kCaudalTransverse : 0.0f));
   }
 }
 
