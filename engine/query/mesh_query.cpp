@@ -249,11 +249,11 @@ RayHit MeshQuery::intersect(const glm::vec3& origin, const glm::vec3& direction,
 
 namespace {
 
-// Hits closer than this (relative to 1 + t) along a ray that face the same way count once: a ray
-// through a shared edge or vertex meets two or more triangles at one point, their t apart by float
-// rounding (seen: 4e-6 at t = 1.8), and a consistently oriented surface faces the ray alike on
-// both. Hits this close that face opposite ways are an entry and an exit through a sliver of skin
-// (seen: 10 micrometres where a cap fan meets a fold) and both count.
+// Hits closer than this (relative to 1 + t) along a ray are one place on it: a ray through a
+// shared edge or vertex meets two or more triangles there, their t apart by float rounding (seen:
+// 4e-6 at t = 1.8), all facing the ray alike on a consistently oriented surface (one crossing).
+// Hits this close that face opposite ways are an entry and an exit through a sliver of skin
+// (seen: 10 micrometres where a cap fan meets a fold), or a touch of a fold's edge: two.
 constexpr float kSameCrossing = 1e-5f;
 // The restarting count starts its next query this far (relative) past each hit.
 constexpr float kRestartPast = 1e-6f;
@@ -314,21 +314,20 @@ int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) co
   RTCRayHit rh = rayHit(origin, d, 0, std::numeric_limits<float>::infinity());
   rtcIntersect1(static_cast<RTCScene>(scene_), &ctx.base, &rh);
   if (ctx.overflow) return crossingsByRestart(origin, direction);
-  // The same triangle reported twice is one hit; then hits within kSameCrossing of the last
-  // counted one that face the same way are the same crossing.
+  // Hits within kSameCrossing of a cluster's first one are one place on the ray: where they all
+  // face one way the ray crosses there once (through a shared edge or vertex); where they face
+  // both ways, twice (in and out through a sliver, or touching a fold's edge: no change of side).
   auto* end = ctx.hits + ctx.count;
   std::sort(ctx.hits, end, [](const auto& a, const auto& b) {
     return a.t != b.t ? a.t < b.t : (a.geometry != b.geometry ? a.geometry < b.geometry : a.triangle < b.triangle);
   });
   int n = 0;
-  float next = 0;
-  bool front = false;
-  for (auto* h = ctx.hits; h != end; ++h)
-    if (n == 0 || h->t >= next || h->front != front) {
-      ++n;
-      next = h->t + kSameCrossing * (1.0f + h->t);
-      front = h->front;
-    }
+  for (auto* h = ctx.hits; h != end;) {
+    const float until = h->t + kSameCrossing * (1.0f + h->t);
+    bool front = false, back = false;
+    for (; h != end && h->t < until; ++h) (h->front ? front : back) = true;
+    n += int(front) + int(back);
+  }
   return n;
 }
 
