@@ -14,10 +14,13 @@ example() {  # NAME ANIMAL [--set PART=ANIMAL]...
 # A wolf's head on a man, on a bear's thighs and a dog's hocks and paws, with a bear's clawed hands.
 example werewolf human --set Head=dog --set Thigh=bear --set LowerLeg=dog --set Pes=dog --set Tail=dog \
   --set Manus=bear
-# A horse with a golden eagle's wings on its back, its forelegs kept.
-example pegasus horse --set Wings=eagle
-# A lion with a golden eagle's head and neck (smaller than the maned neck makes them), and the eagle's wings on its back, its forelegs kept.
-example griffin lion --set Head=eagle --set Neck=eagle --scale Neck=0.6 --set Wings=eagle
+# A horse with a golden eagle's wings on its back, its forelegs kept, the wings raised in pose mode
+# (spread level they are edge-on sticks from the side and a board from above).
+example pegasus horse --set Wings=eagle --pose LtUpperArm2_Humerus=45,0,20 --pose RtUpperArm2_Humerus=45,0,-20
+# A lion with a golden eagle's head and neck (smaller than the maned neck makes them), and the eagle's
+# wings on its back, its forelegs kept, the wings raised as the pegasus's.
+example griffin lion --set Head=eagle --set Neck=eagle --scale Neck=0.6 --set Wings=eagle \
+  --pose LtUpperArm2_Humerus=45,0,20 --pose RtUpperArm2_Humerus=45,0,-20
 # A lion with a man's head (the man's neck sized to a maned lion's is twice too wide: halved).
 example sphinx lion --set Head=human --set Neck=human --scale Neck=0.5
 # A man with a bull's head and neck, made larger than a man's neck makes them.
