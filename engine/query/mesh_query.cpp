@@ -291,21 +291,13 @@ void collectHit(const RTCFilterFunctionNArguments* args) {
 }  // namespace
 
 int MeshQuery::crossingsByRestart(const glm::vec3& origin, const glm::vec3& direction) const {
-  int n = 0;
-  float t = 0;
-  for (int guard = 0; guard < 4096; ++guard) {
-    RayHit h = intersect(origin, direction, t);
-    if (!h.hit) break;
-    ++n;
-    t = h.t + kRestartPast * (1.0f + h.t);
-  }
-  return n;
+  return countByRestart(origin, direction).crossings;
 }
 
-int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) const {
-  if (!usable(origin) || !usable(direction)) return 0;
+MeshQuery::RayCount MeshQuery::countAlong(const glm::vec3& origin, const glm::vec3& direction) const {
+  if (!usable(origin) || !usable(direction)) return {};
   const float len = glm::length(direction);
-  if (!(len > 0) || !std::isfinite(len)) return 0;
+  if (!(len > 0) || !std::isfinite(len)) return {};
   const glm::vec3 d = direction / len;
   CrossingContext ctx;
   rtcInitIntersectContext(&ctx.base);
@@ -313,7 +305,7 @@ int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) co
   ctx.direction = d;
   RTCRayHit rh = rayHit(origin, d, 0, std::numeric_limits<float>::infinity());
   rtcIntersect1(static_cast<RTCScene>(scene_), &ctx.base, &rh);
-  if (ctx.overflow) return crossingsByRestart(origin, direction);
+  if (ctx.overflow) return countByRestart(origin, direction);
   // Hits within kSameCrossing of a cluster's first one are one place on the ray: where they all
   // face one way the ray crosses there once (through a shared edge or vertex); where they face
   // both ways, twice (in and out through a sliver, or touching a fold's edge: no change of side).
@@ -321,14 +313,38 @@ int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) co
   std::sort(ctx.hits, end, [](const auto& a, const auto& b) {
     return a.t != b.t ? a.t < b.t : (a.geometry != b.geometry ? a.geometry < b.geometry : a.triangle < b.triangle);
   });
-  int n = 0;
+  RayCount n;
   for (auto* h = ctx.hits; h != end;) {
     const float until = h->t + kSameCrossing * (1.0f + h->t);
     bool front = false, back = false;
     for (; h != end && h->t < until; ++h) (h->front ? front : back) = true;
-    n += int(front) + int(back);
+    n.crossings += int(front) + int(back);
+    n.winding += int(front) - int(back);
   }
   return n;
+}
+
+MeshQuery::RayCount MeshQuery::countByRestart(const glm::vec3& origin, const glm::vec3& direction) const {
+  RayCount n;
+  float t = 0;
+  for (int guard = 0; guard < 4096; ++guard) {
+    RayHit h = intersect(origin, direction, t);
+    if (!h.hit) break;
+    ++n.crossings;
+    n.winding += glm::dot(h.normal, direction) > 0 ? 1 : -1;
+    t = h.t + kRestartPast * (1.0f + h.t);
+  }
+  return n;
+}
+
+int MeshQuery::crossings(const glm::vec3& origin, const glm::vec3& direction) const {
+  return countAlong(origin, direction).crossings;
+}
+
+int MeshQuery::winding(const glm::vec3& origin, const glm::vec3& direction) const {
+  // The traversal's facing is Embree's geometric normal, the restart's the CCW front: the same
+  // up to one sign for the whole surface, so only whether the sum is zero is compared.
+  return countAlong(origin, direction).winding;
 }
 
 const std::array<glm::vec3, 3>& MeshQuery::insideDirections() {
@@ -346,9 +362,9 @@ const std::array<glm::vec3, 3>& MeshQuery::insideDirections() {
 bool MeshQuery::inside(const glm::vec3& p) const {
   const std::array<glm::vec3, 3>& dirs = insideDirections();
   // Majority of three: when the first two agree the third cannot change the outcome.
-  const int a = crossings(p, dirs[0]) % 2, b = crossings(p, dirs[1]) % 2;
-  if (a == b) return a == 1;
-  return crossings(p, dirs[2]) % 2 == 1;
+  const bool a = winding(p, dirs[0]) != 0, b = winding(p, dirs[1]) != 0;
+  if (a == b) return a;
+  return winding(p, dirs[2]) != 0;
 }
 
 }  // namespace bm

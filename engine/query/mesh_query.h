@@ -77,8 +77,10 @@ class MeshQuery {
   RayHit intersect(const glm::vec3& origin, const glm::vec3& direction, float tNear = 0,
                    float tFar = std::numeric_limits<float>::infinity()) const;
 
-  // Whether p lies inside the closed surface: parity of crossings along three fixed ray
-  // directions, majority vote (robust to a ray grazing an edge).
+  // Whether p lies inside the closed, consistently oriented surface: a nonzero winding along
+  // three fixed ray directions, majority vote (robust to a ray grazing an edge). Where the
+  // surface overlaps itself (a fold of skin) a point under both layers is inside, which the
+  // parity of crossings would call outside.
   bool inside(const glm::vec3& p) const;
   // The three unit directions inside() casts its rays along from p (t >= 0): its answer for p
   // depends only on the triangles these rays meet.
@@ -90,11 +92,20 @@ class MeshQuery {
   // through more than 64 layers.
   int crossings(const glm::vec3& origin, const glm::vec3& direction) const;
   int crossingsByRestart(const glm::vec3& origin, const glm::vec3& direction) const;
+  // The same ray's crossings signed by the way each faces it (+1 one way, -1 the other, one sign
+  // for the whole surface): 0 where the ray starts outside, +-1 (or more where the surface
+  // overlaps itself) where it starts inside.
+  int winding(const glm::vec3& origin, const glm::vec3& direction) const;
 
   std::size_t geometryCount() const { return geometries_.size(); }
 
  private:
   MeshQuery() = default;
+  struct RayCount {
+    int crossings = 0, winding = 0;
+  };
+  RayCount countAlong(const glm::vec3& origin, const glm::vec3& direction) const;
+  RayCount countByRestart(const glm::vec3& origin, const glm::vec3& direction) const;
   struct Geometry {
     std::vector<glm::vec3> positions;
     std::vector<std::array<std::uint32_t, 3>> triangles;

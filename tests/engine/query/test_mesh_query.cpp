@@ -65,7 +65,7 @@ TEST_CASE("batched closest points equal the serial results", "[query]") {
   }
 }
 
-TEST_CASE("rays hit the first surface and inside() uses parity", "[query]") {
+TEST_CASE("rays hit the first surface and inside() tells inside from outside", "[query]") {
   auto q = MeshQuery::build(cube());
   REQUIRE(q);
   RayHit h = q->intersect({0.5f, 0.5f, -1}, {0, 0, 2});
@@ -192,5 +192,29 @@ TEST_CASE("a sliver of skin thinner than the same-crossing tolerance is two cros
       CHECK(q->crossings(o, d) == 2);
       CHECK_FALSE(q->inside(o));
     }
+  }
+}
+
+TEST_CASE("a point under two overlapping layers of one surface is inside (winding, not parity)", "[query]") {
+  // Two cubes overlapping in one mesh, both outward (a fold of skin through itself): a
+  // point in the overlap has two crossings along every ray, even parity, and winding 2.
+  TriMesh folded = cube(), b = cube();
+  for (glm::vec3& p : b.positions) p += glm::vec3(0.5f, 0.3f, 0.2f);  // no face shares a plane
+  const auto base = static_cast<std::uint32_t>(folded.positions.size());
+  folded.positions.insert(folded.positions.end(), b.positions.begin(), b.positions.end());
+  for (const auto& t : b.triangles) folded.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  auto q = MeshQuery::build(folded);
+  REQUIRE(q);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.02f, 0.98f);
+  for (int i = 0; i < 200; ++i) {
+    const glm::vec3 both(0.52f + 0.46f * u(rng), 0.32f + 0.66f * u(rng), 0.22f + 0.76f * u(rng));
+    const glm::vec3 one(0.02f + 0.46f * u(rng), u(rng), u(rng));
+    INFO("point " << i);
+    CHECK(q->crossings(both, MeshQuery::insideDirections()[0]) % 2 == 0);
+    CHECK(std::abs(q->winding(both, MeshQuery::insideDirections()[0])) == 2);
+    CHECK(q->inside(both));
+    CHECK(q->inside(one));
+    CHECK_FALSE(q->inside(both + glm::vec3(1.2f, 0, 0)));
   }
 }
