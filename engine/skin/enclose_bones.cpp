@@ -359,8 +359,19 @@ bool pullUncovers(const PartState& part, const glm::vec3& p, const glm::vec3& c,
   return false;
 }
 
+// Whether a bone vertex of `formerly` lies within `by` of the box round quad `c.triangle / 2` of
+// `skin` (what a pull of that quad by `by` may reach).
+bool nearFormerlyOutside(const QuadMesh& skin, const ClosestPoint& c, float by, const std::vector<glm::vec3>& formerly) {
+  Aabb box;
+  for (std::uint32_t v : skin.quads[c.triangle / 2]) box.extend(skin.positions[v]);
+  for (const glm::vec3& f : formerly)
+    if (boxesMeet(box, Aabb{f, f}, by)) return true;
+  return false;
+}
+
 Pull pullOutOfOne(const glm::vec3& p, const EnclosedPair& pair, const MeshQuery& mover, const MeshQuery& fixed,
-                  const ClosedSkin& closedM, const ClosedSkin& closedF, float margin, float reach) {
+                  const ClosedSkin& closedM, const ClosedSkin& closedF, float margin, float reach,
+                  const std::vector<glm::vec3>& formerly) {
   const ClosestPoint cm = mover.closest(p, reach), cf = fixed.closest(p, reach);
   const bool okM = cm.found && cm.distance > 0 && !pullUncovers(*pair.mover, p, cm.point, cm.distance + margin, closedF);
   const bool okF = cf.found && cf.distance > 0 && !pullUncovers(*pair.fixed, p, cf.point, cf.distance + margin, closedM);
@@ -368,6 +379,7 @@ Pull pullOutOfOne(const glm::vec3& p, const EnclosedPair& pair, const MeshQuery&
   const bool hiddenM = okM && closedF.contains(cm.point), hiddenF = okF && closedM.contains(cf.point);
   const bool useM = okM && (!okF || (hiddenM != hiddenF ? hiddenM : cm.distance <= cf.distance));
   const ClosestPoint& c = useM ? cm : cf;
+  if (nearFormerlyOutside(useM ? pair.mover->skin : pair.fixed->skin, c, c.distance + margin, formerly)) return {};
   return {useM ? 0 : 1, c, (p - c.point) / c.distance * (c.distance + margin)};
 }
 
@@ -411,8 +423,17 @@ enum : std::uint8_t { kCovered, kOutside, kTwice };
 // The answers of the rays of step 2's points against the pair's closed skins, kept from round to
 // round: a round moves a few quads, and only the points whose rays pass near them are tested
 // again (engine/skin/inside_cache.h; the same answers as testing every point anew).
+// Also which of the pair's bone vertices a round found outside every skin. The rounds push the
+// skin out over those, and neither they nor the skin near them are pulled back in: on the bat's
+// neck (moved 3 cm) a push over chest bones at the seam made them covered twice, their pull (the
+// seam drags both skins) uncovered them again, and the rounds never settled; now every shipped
+// animal's do, in at most 2 rounds that move.
 struct RoundCaches {
   InsideCache bonesM, bonesF, guardedM, guardedF;
+  std::vector<std::uint8_t> wasOutside;  // per r.bones point: found outside in some round
+  std::vector<glm::vec3> formerly;       // those points, from earlier rounds
+  std::vector<glm::vec3> formerlyNew;    // those this round found
+  int settledOutside = -1;  // the pair's bone vertices inside no skin, once a round moved nothing
 };
 
 RoundTests roundTests(const EncloseRound& r, const ClosedSkin& cm, const ClosedSkin& cf, RoundCaches& k) {
@@ -432,8 +453,16 @@ RoundTests roundTests(const EncloseRound& r, const ClosedSkin& cm, const ClosedS
     return !r.guarded.inOther[i] && !cm.contains(i, v, k.guardedM) && !cf.contains(i, v, k.guardedF);
   });
   RoundTests t;
-  for (std::size_t i = 0; i < bone.size(); ++i)
-    if (bone[i] != kCovered) (bone[i] == kTwice ? t.twice : t.outside).push_back(r.bones.at[i]);
+  k.wasOutside.resize(bone.size(), 0);
+  for (std::size_t i = 0; i < bone.size(); ++i) {
+    if (bone[i] == kOutside) {
+      t.outside.push_back(r.bones.at[i]);
+      if (!k.wasOutside[i]) k.formerlyNew.push_back(r.bones.at[i]);
+      k.wasOutside[i] = 1;
+    } else if (bone[i] == kTwice && !k.wasOutside[i]) {
+      t.twice.push_back(r.bones.at[i]);
+    }
+  }
   t.own = t.outside.size();
   for (std::size_t i = 0; i < guarded.size(); ++i)
     if (guarded[i]) t.outside.push_back(r.guarded.at[i]);
@@ -471,8 +500,8 @@ OpenSkins openSkins(const PartState& mover, const PartState& fixed) {
 }
 
 void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& twice, const ClosedSkin& cm,
-                      const ClosedSkin& cf, const OpenSkins& open, const EncloseRound& r, std::vector<glm::vec3>& pushM,
-                      std::vector<glm::vec3>& pushF) {
+                      const ClosedSkin& cf, const OpenSkins& open, const EncloseRound& r, const RoundCaches& memory,
+                      std::vector<glm::vec3>& pushM, std::vector<glm::vec3>& pushF) {
   if (twice.empty()) return;
   const TriMesh& tm = open.tm;
   const TriMesh& tf = open.tf;
@@ -493,7 +522,7 @@ void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& tw
   for (const glm::vec3& p0 : twice) {
     const bool image = midline && r.plane.distance(p0) < -kOnMidplane;
     const glm::vec3 p = image ? r.plane.reflect(p0) : p0;  // the image decided for the pair
-    const Pull chosen = pullOutOfOne(p, pair, *skinM, *skinF, cm, cf, r.margin, r.reach);
+    const Pull chosen = pullOutOfOne(p, pair, *skinM, *skinF, cm, cf, r.margin, r.reach, memory.formerly);
     if (chosen.skin < 0) continue;
     const bool onPlane = midline && std::fabs(r.plane.distance(p)) <= kOnMidplane;
     pull(chosen.skin, chosen.at, chosen.push, onPlane);
@@ -504,29 +533,59 @@ void pullTwiceCovered(const EnclosedPair& pair, const std::vector<glm::vec3>& tw
   }
 }
 
+// A push moves a closest point only by the weights of its triangle's corners that may move
+// (not `locked`, on the fixed skin not partnered to a locked mover vertex): scaled by their sum,
+// the push carries the point past the bone vertex in one round. Where they weigh less than this,
+// the point lies on or beside a locked border (an upper arm's elbow end before its forearm is
+// connected): no push of this connection's can cover the bone vertex there, and pushing the free
+// corners again each round only drags them out (4 mm a round at the bat's elbow).
+constexpr float kMinMovableWeight = 0.5f;
+
+float movableWeight(const ClosestPoint& c, const TriMesh& tri, bool onMover, const EncloseRound& r) {
+  float w = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::uint32_t v = tri.triangles[c.triangle][k];
+    const bool locked = onMover ? r.lockM[v]
+                                : r.lockF[v] || (r.partnerOfFixed[v] != UINT32_MAX && r.lockM[r.partnerOfFixed[v]]);
+    if (!locked) w += c.barycentric[k];
+  }
+  return w;
+}
+
+// Step 2's pushes for the bone vertices `tests.outside` (the pair's own, then guarded ones within
+// reach), kept in `pushM` and `pushF` (the larger push wins).
+void pushOutOver(const EnclosedPair& pair, const RoundTests& tests, const OpenSkins& skins, const EncloseRound& r,
+                 std::vector<glm::vec3>& pushM, std::vector<glm::vec3>& pushF) {
+  for (size_t i = 0; i < tests.outside.size(); ++i) {
+    const glm::vec3& p = tests.outside[i];
+    ClosestPoint c = i < tests.own ? skins.closest(p) : skins.closest(p, r.reach);
+    if (!c.found || !(c.distance > 0)) continue;
+    const float w = movableWeight(c, c.geometry == 0 ? skins.tm : skins.tf, c.geometry == 0, r);
+    if (w < kMinMovableWeight) continue;  // the skin cannot move there: left to that border's connection
+    const glm::vec3 push = (p - c.point) / c.distance * ((c.distance + r.margin) / w);
+    // The whole quad of the nearest triangle (triangles 2k and 2k + 1 are quad k) moves, so a
+    // bone end under a quad's middle clears it in one round.
+    const QuadMesh& q = c.geometry == 0 ? pair.mover->skin : pair.fixed->skin;
+    for (std::uint32_t v : q.quads[c.triangle / 2]) keepLarger(c.geometry == 0 ? pushM[v] : pushF[v], push);
+  }
+}
+
 // Step 2's pushes and pulls of one round against the pair's closed skins `cm` and `cf`.
 bool pushOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches, const ClosedSkin& cm, const ClosedSkin& cf) {
   PartState& mover = *pair.mover;
   PartState& fixed = *pair.fixed;
   const RoundTests tests = roundTests(r, cm, cf, caches);
-  const std::vector<glm::vec3>& outside = tests.outside;
-  const std::size_t own = tests.own;
-  const std::vector<glm::vec3>& twice = tests.twice;
-  if (outside.empty() && twice.empty()) return false;
+  caches.settledOutside = static_cast<int>(tests.own);  // the count if this round moves nothing
+  if (tests.outside.empty() && tests.twice.empty()) return false;
   const OpenSkins skins = openSkins(mover, fixed);
   if (!skins.skinM || !skins.skinF) return false;
   std::vector<glm::vec3> pushM(mover.skin.positions.size(), glm::vec3(0)), pushF(fixed.skin.positions.size(), glm::vec3(0));
-  pullTwiceCovered(pair, twice, cm, cf, skins, r, pushM, pushF);
-  for (size_t i = 0; i < outside.size(); ++i) {
-    const glm::vec3& p = outside[i];
-    ClosestPoint c = i < own ? skins.closest(p) : skins.closest(p, r.reach);
-    if (!c.found || !(c.distance > 0)) continue;
-    const glm::vec3 push = (p - c.point) / c.distance * (c.distance + r.margin);
-    // The whole quad of the nearest triangle (triangles 2k and 2k + 1 are quad k) moves, so a
-    // bone end under a quad's middle clears it in one round.
-    const QuadMesh& q = c.geometry == 0 ? mover.skin : fixed.skin;
-    for (std::uint32_t v : q.quads[c.triangle / 2]) keepLarger(c.geometry == 0 ? pushM[v] : pushF[v], push);
-  }
+  pullTwiceCovered(pair, tests.twice, cm, cf, skins, r, caches, pushM, pushF);
+  // This round's outside vertices bar pulls from the next round on (in this one they did not:
+  // the first round's pulls are the ones that settle a wing root over a chest, dragon.beast.json).
+  caches.formerly.insert(caches.formerly.end(), caches.formerlyNew.begin(), caches.formerlyNew.end());
+  caches.formerlyNew.clear();
+  pushOutOver(pair, tests, skins, r, pushM, pushF);
   if (mover.slot == Slot::Chest2 && fixed.slot == Slot::Chest) {  // a second trunk on the first
     mirrorPushes(mover.skin, r.plane, pushM);
     mirrorPushes(fixed.skin, r.plane, pushF);
@@ -550,6 +609,7 @@ bool pushOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches, co
   if (moved) {
     ++mover.skin.version;
     ++fixed.skin.version;
+    caches.settledOutside = -1;
   }
   return moved;
 }
@@ -561,6 +621,7 @@ bool encloseOnce(EnclosedPair& pair, const EncloseRound& r, RoundCaches& caches)
   PartState& mover = *pair.mover;
   PartState& fixed = *pair.fixed;
   ClosedSkin cm = closeSkinAnew(mover), cf = closeSkinAnew(fixed);
+  caches.settledOutside = -1;
   if (!cm.query || !cf.query) return false;
   const bool moved = pushOnce(pair, r, caches, cm, cf);
   if (!moved) {
@@ -623,6 +684,7 @@ EncloseStats keepBonesUnderSkin(const CreatureState& st, EnclosedPair& pair, con
     if (!encloseOnce(pair, r, caches)) break;
     ++stats.enclosureRounds;
   }
+  stats.boneVerticesOutside = caches.settledOutside;  // -1 after a round that moved: not known
   return stats;
 }
 

@@ -30,6 +30,13 @@
 //    the midline edge). Where a second trunk stands on the first (Chest2 -> Chest), before the
 //    skins move each vertex also takes the larger of its own push and its mirror image's
 //    reflected, a vertex on the plane moving within it.
+//    The rounds run until one moves nothing. A push scales with the part of its closest point
+//    that may move (locked corners do not), and is not made where under half of it may (beside a
+//    locked border: that border's own connection covers the bone there). A bone vertex a round
+//    found outside is never pulled in afterwards, nor is a quad within reach of one: pushes and
+//    pulls would otherwise undo each other round after round where a bone lies under both skins
+//    at the seam (the bat's neck moved 3 cm). The last round's tests give the pair's count of
+//    bone vertices outside (EncloseStats::boneVerticesOutside).
 //
 // "Inside a part's skin" is always against that part's own skin closed by a fan over each border
 // (engine/mesh_checks.h capBorders), never against a welded group: a vertebra reaching into the
@@ -62,6 +69,8 @@ struct EncloseOptions {
   float margin = 1e-3f;             // metres the skin ends up beyond a bone vertex or another skin
   float maxSeparationDepth = 0.05f; // metres; deeper overlaps are left alone
   int separationRounds = 3;
+  // A guard: the rounds end when one moves nothing (every shipped animal, moved or where it
+  // sits, within 2 rounds that move); a round that still moves at this count ends them unsettled.
   int enclosureRounds = 8;
 };
 
@@ -69,6 +78,10 @@ struct EncloseStats {
   int separationRounds = 0;       // rounds that moved anything
   int skinVerticesSeparated = 0;  // mover skin vertices moved out of another part (counted per round)
   int enclosureRounds = 0;        // rounds that pushed the skin out over a bone vertex
+  // The pair's bone vertices inside no skin, from the last round's tests when that round moved
+  // nothing (the final skins; the same answers boneVerticesOutsideSkins gives for the pair's
+  // slots); -1 when the rounds did not settle or did not run.
+  int boneVerticesOutside = -1;
 };
 
 // The two parts of one connection after its seam was paired and smoothed.

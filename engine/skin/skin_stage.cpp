@@ -292,6 +292,7 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
     else stats.made.seamPairs.push_back({p.out, p.in});
   }
   // 5. Bones stay under the skin (engine/skin/enclose_bones.h).
+  int settledOutside = -1;  // the enclosure's last round's count, when it settled
   if (o.encloseBones) {
     auto t5 = std::chrono::steady_clock::now();
     const float radius = encloseRadius;
@@ -302,11 +303,13 @@ void runSkinStage(CreatureState& st, const PartConnection& c, const PartState& o
                       reshaped ? nullptr : &moverBefore.skin.positions, &guarded};  // cut or extruded rings renumber
     const EncloseStats es = keepBonesUnderSkin(st, pair, eo);
     ss.encloseRounds = es.separationRounds + es.enclosureRounds;
+    settledOutside = es.boneVerticesOutside;
     ss.smoothMs += msSince(t5);
   }
   ++mover->version;
   ++fixed->version;
-  if (o.measureBonesOutside) ss.boneVerticesOutside = boneVerticesOutsideSkins(st, {moverSlot, fixedSlot});
+  if (o.measureBonesOutside)
+    ss.boneVerticesOutside = settledOutside >= 0 ? settledOutside : boneVerticesOutsideSkins(st, {moverSlot, fixedSlot});
 }
 
 void skinStage(CreatureState& state, const PartConnection& c, const PartState& outBefore,

@@ -2,6 +2,7 @@
 // animals. Run: build/tests/bench/bench_connect (BM_BUILD_BENCH=ON).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -136,12 +137,15 @@ static void printDigests() {
     };
     for (Slot s : allPartSlots())
       if (const PartState* p = ev.state->part(s)) mix(p->skin.positions.data(), p->skin.positions.size() * sizeof(glm::vec3));
-    int outside = 0;
+    int outside = 0, rounds = 0, mostRounds = 0;
     for (const ConnectionStats& c : ev.state->connections) {
       outside += c.skin.boneVerticesOutside;
+      rounds += c.skin.encloseRounds;
+      mostRounds = std::max(mostRounds, c.skin.encloseRounds);
       mix(&c.skin.encloseRounds, sizeof c.skin.encloseRounds);
     }
-    std::printf("%s%s %016llx outsideWhenRun %d\n", a.info.id.c_str(), moved ? "" : " where it sits", static_cast<unsigned long long>(h), outside);
+    std::printf("%s%s %016llx outsideWhenRun %d rounds %d (at most %d)\n", a.info.id.c_str(), moved ? "" : " where it sits",
+                static_cast<unsigned long long>(h), outside, rounds, mostRounds);
   }
 }
 

@@ -86,6 +86,46 @@ TEST_CASE("every built-in animal connected where it sits has a closed skin with 
   }
 }
 
+namespace {
+
+// The full skin stage, then each connection's reported count against a fresh count of the same
+// state (boneVerticesOutsideSkins closes and tests every skin anew).
+int countsDiffering = 0, countsCompared = 0, bonesOutsideReported = 0;
+void skinStageCountedAnew(CreatureState& st, const PartConnection& c, const PartState& outBefore,
+                          const PartState& inBefore, ConnectionStats& stats) {
+  skinStage(st, c, outBefore, inBefore, stats);
+  ++countsCompared;
+  bonesOutsideReported += stats.skin.boneVerticesOutside;
+  if (stats.skin.boneVerticesOutside != boneVerticesOutsideSkins(st, {c.out, c.in})) ++countsDiffering;
+}
+
+// The animal's parts each moved as the benchmark moves them (tests/bench/bench_connect.cpp), so
+// that the enclosure has bones to cover, connected trunk first.
+Document movedApart(const std::string& id) {
+  Document d = connectedWhereItSits(id);
+  for (PartPlacement& p : d.parts)
+    if (p.slot != Slot::Chest) p.translate = {0.0f, -0.02f, 0.03f};
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("each connection's count of bones outside (from the enclosure's last round) is a fresh count's",
+          "[skin][animals][enclose]") {
+  for (const std::string id : {"bat", "bear", "bull", "cat", "crocodile", "dog", "eagle", "giraffe", "horse", "human", "lion", "trex"}) {
+    for (bool moved : {false, true}) {
+      INFO(id << (moved ? " moved apart" : " where it sits"));
+      countsDiffering = countsCompared = bonesOutsideReported = 0;
+      Evaluation ev = evaluate(lib(), moved ? movedApart(id) : connectedWhereItSits(id), {}, &skinStageCountedAnew);
+      REQUIRE(ev.state);
+      CHECK(countsCompared == int(ev.state->connections.size()));
+      CHECK(countsDiffering == 0);
+      if (moved) continue;
+      CHECK(bonesOutsideReported == 0);
+    }
+  }
+}
+
 TEST_CASE("removing one forearm connection changes only the parts that connection and its dependants touch",
           "[skin][animals][enclose][locality]") {
   const Document all = connectedWhereItSits("dog");
