@@ -906,8 +906,12 @@ void tailSkin(SkinPlan& p) {
     st.push_back({prev, x});
   }
   if (s.neckTail.tailTuft > 0) st = skin_detail::withTailTuft(st, s.neckTail.tailTuft, st.back().frame.tangent);
-  // Its count follows its girth (the given stations' ends are the tube's ends).
-  Tube t = skin_detail::taperingTube(b, st, tailRingSize(), p.spacing);
+  // Its count follows its girth (the given stations' ends are the tube's ends); a thick root's
+  // rings close up towards the body's edge, a fan's keep their spacing (its width, not its
+  // girth, makes its edges long).
+  RingSpacing spacing = p.spacing;
+  if (s.neckTail.tailFan <= 0) spacing.closest = skin_detail::kMinRingSpacingOfEdge;
+  Tube t = skin_detail::taperingTube(b, st, tailRingSize(), spacing);
   addCut(b, Slot::Abdomen, t.rings.front(), tailRing, -1, st.front().section.halfWidth);
   const Cap end = addCap(b.mesh, t.rings.back(), {st.back().section.halfHeight * 0.5f});
   if (s.neckTail.tailFan > 0) skin_detail::rectrixTips(b.mesh, end, st.back(), s.neckTail.tailFan);
@@ -958,7 +962,11 @@ std::pair<Tube, Cap> limbSkin(SkinPlan& p, Slot sl, const std::vector<Station>& 
   const bool wing = fore && (p.s.plan == BodyPlan::Bird || (p.s.fore.membrane > 0 && r != Region::Manus));
   // A wing's hand lifts no toes: all its spans are refined.
   const int spans = dist == sl && !wing ? static_cast<int>(given.size()) - 3 : -1;
-  const RingSpacing spacing{wing ? kWingRingSpacingOfEdge : kRingSpacingOfEdge, p.spacing.bodyEdge};
+  // A thick leg's rings close up towards the body's edge; a wing's and a membrane hand's keep
+  // their spacing (their chord, not their girth, makes their edges long).
+  const bool membrane = fore && p.s.fore.membrane > 0;
+  const RingSpacing spacing{wing ? kWingRingSpacingOfEdge : kRingSpacingOfEdge, p.spacing.bodyEdge,
+                            wing || membrane ? 0.0f : skin_detail::kMinRingSpacingOfEdge};
   const bool bird = fore && p.s.plan == BodyPlan::Bird;
   const skin_detail::FeatherLobes lobes = !bird || r == Region::UpperArm ? skin_detail::FeatherLobes{}
                                           : r == Region::Manus ? kPrimaries : kSecondaries;

@@ -18,7 +18,8 @@ float perimeter(const CrossSection& c) {
 }
 
 float RingSpacing::step(float edge) const {
-  return std::clamp(bodyEdge, edge * spacing, edge * std::max(spacing, kMaxRingSpacingOfEdge));
+  const float lo = closest > 0 ? std::min(spacing, closest) : spacing;
+  return std::clamp(bodyEdge, edge * lo, edge * std::max(spacing, kMaxRingSpacingOfEdge));
 }
 
 namespace {

@@ -74,15 +74,23 @@ constexpr float kRingSpacingOfEdge = 1.0f;
 // staying within the aspect an artist accepts along a limb.
 constexpr float kMaxRingSpacingOfEdge = 2.0f;
 
+// A thick tube (a T. rex's or a bear's thigh, a tail's root) has edges around it longer than the
+// body's; its rings may lie as close as this many of its edges, towards the body's edge length,
+// so its quads are no longer many times larger than the trunk's (area spread) while staying
+// within the aspect an artist accepts (the long side round the tube).
+constexpr float kMinRingSpacingOfEdge = 0.7f;
+
 // Perimeter of a cross-section, by Ramanujan's ellipse formula (a superellipse of exponent up to
 // ~2.5 is within a few per cent of it, enough to space rings).
 float perimeter(const CrossSection& c);
 
 // How a tube's rings are spaced: `spacing` of the edges around it, or further apart, up to
-// kMaxRingSpacingOfEdge edges, where the body's edge (`bodyEdge`, 0: none) is longer.
+// kMaxRingSpacingOfEdge edges, where the body's edge (`bodyEdge`, 0: none) is longer, or
+// closer, down to `closest` edges (0: `spacing`), where it is shorter.
 struct RingSpacing {
   float spacing = kRingSpacingOfEdge;
   float bodyEdge = 0;
+  float closest = 0;
   float step(float edge) const;
 };
 
