@@ -270,7 +270,7 @@ TEST_CASE("every built-in animal's welded skin has quads near square", "[skin][a
   // engine/builder/skin_density.cpp: 16 round down to 8 where it thins, up to 24 at a wide
   // root), with part format 2's border counts. Issue 12 asks for aspect p90 <= 2.5 and area
   // p95/p5 <= 10 with 4,000-12,000 quads; every animal is held to it (4,300-6,000 quads, aspect
-  // p90 1.7-2.1, area p95/p5 3.8-9.99, the T. rex's the highest: its small arms and hands, 16
+  // p90 1.7-2.1, area p95/p5 4.0-9.99, the T. rex's the highest: its small arms and hands, 16
   // round, a fifth of the trunk's quads in size) but three, held to what the builder reaches for
   // them so that they can only get better: the bear (3,784 quads: a stocky trunk, whose rings
   // cannot lie closer than kTrunkRingSpacingOfEdge without folding quads beside its sockets), the
