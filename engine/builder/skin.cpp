@@ -545,16 +545,59 @@ int trunkRingCount(const SkinPlan& p, const glm::vec3& end) {
   return std::max(spans + 1, socketSide() + kMinTrunkRingsBesideSocket + 1);
 }
 
-// The trunk's stations from the thoracolumbar border (exactly the shared border ring) to `end`,
-// `rings` of them evenly along the spine line.
-std::vector<Station> trunkStations(const SkinPlan& p, const glm::vec3& end, int rings) {
+// Away from its limbs' sockets a trunk's rings lie this share of kTrunkRingSpacingOfEdge apart
+// (a stocky trunk, a bear's, had too few quads for issue 12's 4,000); the socket's band and
+// kSocketMarginSpans either side keep kTrunkRingSpacingOfEdge, as closer rings there fold quads
+// beside the socket and over the pelvis (0.85 everywhere: the bat's chest, the dog's, crocodile's
+// and eagle's abdomens; 0.7 away from the socket: the dog's abdomen over its pelvis).
+constexpr float kTrunkRingsAwayFromSocket = 0.75f;
+// The socket's shaping reaches kLimbSocketRelaxHops edges round its hole; these spans either side
+// of its band keep their spacing.
+constexpr int kSocketMarginSpans = 2;
+
+int socketRing(const std::vector<Station>& st, const glm::vec3& joint, const glm::vec3& cranial, int first);
+
+// The first ring a trunk part's limb socket band may start on: a bird's femur leans its thigh's
+// ring forwards, and shaping the socket onto it folds a band of fewer than three rows against the
+// chest's border ring (the eagle's abdomen).
+int firstSocketRing(const Specimen& s, bool chest) { return !chest && s.plan == BodyPlan::Bird ? 3 : 1; }
+
+// Trunk stations at shares `u` (0 .. 1) of the spine line from the thoracolumbar border (exactly
+// the shared border ring) to `end`.
+std::vector<Station> trunkStationsAt(const SkinPlan& p, const glm::vec3& end, const std::vector<float>& u) {
   std::vector<Station> st;
-  for (int i = 0; i < rings; ++i) {
-    const float u = static_cast<float>(i) / static_cast<float>(rings - 1);
-    st.push_back(trunkStation(p.s, p.L, p.tl + (end - p.tl) * u));
-  }
+  for (float x : u) st.push_back(trunkStation(p.s, p.L, p.tl + (end - p.tl) * x));
   st.front() = p.border;
   return st;
+}
+
+// The trunk's stations from the thoracolumbar border to `end` (the chest's front or the
+// abdomen's rear), `rings` of them evenly along the spine line, then those before and after the
+// band round its limbs' socket respaced kTrunkRingsAwayFromSocket closer; the band stays where
+// socketRing finds it (else the even stations are kept).
+std::vector<Station> trunkStations(const SkinPlan& p, const glm::vec3& end, int rings) {
+  std::vector<float> u;
+  for (int i = 0; i < rings; ++i) u.push_back(static_cast<float>(i) / static_cast<float>(rings - 1));
+  const std::vector<Station> even = trunkStationsAt(p, end, u);
+  const bool chest = end == p.L.trunkFront;
+  const glm::vec3 joint = chest ? p.L.fore.joint[0] : p.L.hind.joint[0];
+  const int first = firstSocketRing(p.s, chest);
+  const int r0 = socketRing(even, joint, p.L.cranial, first);
+  const int lo = std::max(0, r0 - kSocketMarginSpans), hi = std::min(rings - 1, r0 + socketSide() + kSocketMarginSpans);
+  std::vector<float> v{0.0f};
+  auto respace = [&](int a, int b, float share) {  // u[a] .. u[b] in spans `share` as long; how many
+    const int n = std::max(b - a, static_cast<int>(std::lround(static_cast<float>(b - a) / share)));
+    const float ua = u[static_cast<std::size_t>(a)], ub = u[static_cast<std::size_t>(b)];
+    for (int k = 1; k <= n; ++k) v.push_back(ua + (ub - ua) * static_cast<float>(k) / static_cast<float>(n));
+    return n;
+  };
+  // A bird's abdomen keeps its rings before the socket too (firstSocketRing: they folded there).
+  const int before = respace(0, lo, first > 1 ? 1.0f : kTrunkRingsAwayFromSocket);
+  for (int i = lo + 1; i <= hi; ++i) v.push_back(u[static_cast<std::size_t>(i)]);
+  respace(hi, rings - 1, kTrunkRingsAwayFromSocket);
+  if (v.size() == u.size()) return even;
+  std::vector<Station> st = trunkStationsAt(p, end, v);
+  return socketRing(st, joint, p.L.cranial, first) == r0 + before - lo ? st : even;
 }
 
 // The first ring of the socket band (socketSide() spans) whose middle lies nearest `joint`
@@ -625,10 +668,7 @@ void abdomenSkin(SkinPlan& p) {
   so.relaxIterations = kLimbSocketRelaxIterations;
   shapeSocket(b.mesh, tailHole, so);
   // Thigh sockets on the sides, over the hip joints, a band of quads behind the chest's ring.
-  // A bird's femur leans its thigh's ring forwards, and shaping the socket onto it folds a band
-  // of fewer than three rows against the chest's border ring (the eagle's abdomen).
-  const int kFirstSocketRing = s.plan == BodyPlan::Bird ? 3 : 1;
-  const int ring0 = socketRing(st, L.hind.joint[0], L.cranial, kFirstSocketRing);
+  const int ring0 = socketRing(st, L.hind.joint[0], L.cranial, firstSocketRing(s, false));
   const LimbSockets ls = addLimbSockets(b, t, ring0, hind.upper.front(), pairing, tailHole, so);
   addCut(b, Slot::Tail, tailHole, tailRing, 1, so.section.halfWidth);
   addCut(b, Slot::LtThigh, ls.left, ls.leftSocket.frame, 1, ls.leftSocket.section.halfWidth);
