@@ -546,14 +546,15 @@ int trunkRingCount(const SkinPlan& p, const glm::vec3& end) {
 }
 
 // Away from its limbs' sockets a trunk's rings lie this share of kTrunkRingSpacingOfEdge apart
-// (a stocky trunk, a bear's, had too few quads for issue 12's 4,000); the socket's band and
+// (a stocky trunk, a bear's, has too few quads for issue 12's 4,000); the socket's band and
 // kSocketMarginSpans either side keep kTrunkRingSpacingOfEdge, as closer rings there fold quads
 // beside the socket and over the pelvis (0.85 everywhere: the bat's chest, the dog's, crocodile's
-// and eagle's abdomens; 0.7 away from the socket: the dog's abdomen over its pelvis).
+// and eagle's abdomens). With two spans either side kept, 0.75 left a lip at the cat's and the
+// lion's croup and 0.7 folded the dog's abdomen; with four, 0.65 left the cat's lip again.
 constexpr float kTrunkRingsAwayFromSocket = 0.75f;
-// The socket's shaping reaches kLimbSocketRelaxHops edges round its hole; these spans either side
-// of its band keep their spacing.
-constexpr int kSocketMarginSpans = 2;
+// The socket's shaping reaches kLimbSocketRelaxHops edges round its hole: so many spans either
+// side of its band keep their spacing.
+constexpr int kSocketMarginSpans = kLimbSocketRelaxHops;
 
 int socketRing(const std::vector<Station>& st, const glm::vec3& joint, const glm::vec3& cranial, int first);
 
