@@ -76,11 +76,16 @@ RingFrame carried(const glm::vec3& centre, const glm::vec3& tangent, const glm::
   return {centre, glm::normalize(tangent), perpendicularTowards(tangent, prevUp)};
 }
 
-// The skin ring where the neck meets the head, shared by both parts. A skull reaching well behind
-// its condyles widens this ring backwards, so the back of the head is rounded over the bone
-// rather than drawn to a cone by the enclosure; a head carried upright on the neck (a human's)
-// has its own skin round the occiput and keeps the neck round.
-CrossSection headRingSection(const Specimen& s, const Layout& L) {
+// The skin ring where the neck meets the head, shared by both parts, before any mane. A skull
+// reaching well behind its condyles widens this ring backwards, so the back of the head is
+// rounded over the bone rather than drawn to a cone by the enclosure, and its underside reaches
+// down to the head's (kThroatUnderHead of it), so the throat runs into the jaw's line without a
+// notch or a flap under the jaw's angle (not quite down to it: at the full depth a horse's neck
+// pushed into its chest and a bat's stretched left bone vertices outside); a head carried
+// upright on the neck (a human's) has its own skin round the occiput and the chin, and keeps
+// the neck round.
+constexpr float kThroatUnderHead = 0.85f;
+CrossSection headRingBare(const Specimen& s, const Layout& L, const RingFrame& headRing) {
   CrossSection c = circle(s.neckTail.neckTop);
   // A head carried on top of the neck covers its own occiput (see the upright head below).
   if (L.headOnTop) return c;
@@ -88,7 +93,18 @@ CrossSection headRingSection(const Specimen& s, const Layout& L) {
   // Backwards over the occiput and forwards to fill the throat under the jaw.
   c.halfHeight += occiput * 0.75f;
   c.offset = -occiput * 0.1f;
-  return skin_detail::withMane(c, s.head.mane, 1.0f);
+  const float below = kThroatUnderHead * skin_detail::throatBelow(s.head, L, headRing);
+  const float bottom = c.halfHeight - c.offset;
+  if (below > bottom) {
+    c.halfHeight += 0.5f * (below - bottom);
+    c.offset -= 0.5f * (below - bottom);
+  }
+  return c;
+}
+
+CrossSection headRingSection(const Specimen& s, const Layout& L, const RingFrame& headRing) {
+  const CrossSection c = headRingBare(s, L, headRing);
+  return L.headOnTop ? c : skin_detail::withMane(c, s.head.mane, 1.0f);
 }
 
 // The mane's share over the cranium's first ring (the rest of the head is the face).
@@ -504,6 +520,10 @@ struct SkinPlan {
   Builder& at(Slot sl) { return B[static_cast<int>(sl)]; }
 };
 
+// The neck's rings sit this share of their diameters dorsal of the vertebrae (the crest's
+// muscles and the nuchal ligament over them).
+constexpr float kNeckRise = 0.1f;
+
 SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
   SkinPlan p(s, L, bones);
   p.fore = limbRings(s, withJointGirths(s, s.fore, L.fore, true, bones), L.fore, true, L);
@@ -518,11 +538,12 @@ SkinPlan planSkins(const Specimen& s, const Layout& L, SlotBones& bones) {
   p.border = trunkStation(s, L, p.tl);
   p.spacing.bodyEdge = perimeter(p.border.section) / static_cast<float>(trunkRingSize());
   // Neck rings.
+  const float rise = kNeckRise;
   const glm::vec3 neckUp = glm::cross(L.neckDir, glm::vec3(1, 0, 0));
-  p.neckBase = {L.neckCut + neckUp * (s.neckTail.neckBase * 0.1f), L.neckDir, neckUp};
+  p.neckBase = {L.neckCut + neckUp * (s.neckTail.neckBase * rise), L.neckDir, neckUp};
   const glm::vec3 headT = L.headCutDir;
-  p.headRing = {L.atlas + perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0))) * (s.neckTail.neckTop * 0.1f),
-                headT, perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0)))};
+  const glm::vec3 headUp = perpendicularTowards(headT, glm::cross(headT, glm::vec3(1, 0, 0)));
+  p.headRing = {L.atlas + headUp * (s.neckTail.neckTop * rise), headT, headUp};
   // Tail socket.
   p.tailRing = {L.tailCut, L.tailCutDir, perpendicularTowards(L.tailCutDir, L.dorsal)};
   return p;
@@ -694,12 +715,12 @@ void neckSkin(SkinPlan& p) {
   st.push_back({neckBase, circle(s.neckTail.neckBase)});
   const int inner = kNeckInnerStations;
   RingFrame prev = neckBase;
+  const CrossSection top = headRingSection(s, L, headRing);
   for (int i = 1; i <= inner; ++i) {
     const float u = static_cast<float>(i) / (inner + 1);
     const glm::vec3 c = neckBase.centre + (headRing.centre - neckBase.centre) * u;
     prev = carried(c, L.neckDir, prev.up);
     CrossSection cs = circle(lerp(s.neckTail.neckBase, s.neckTail.neckTop, u));
-    const CrossSection top = headRingSection(s, L);
     if (top.halfHeight > top.halfWidth) {  // blend towards a widened head ring
       cs.halfHeight = lerp(s.neckTail.neckBase / 2, top.halfHeight, u);
       cs.offset = top.offset * u;
@@ -709,7 +730,7 @@ void neckSkin(SkinPlan& p) {
     cs = skin_detail::withDewlap(cs, s.neckTail.dewlap, u);
     st.push_back({prev, cs});
   }
-  st.push_back({headRing, headRingSection(s, L)});
+  st.push_back({headRing, top});
   st = refined(st, neckRingSize(), p.spacing);
   Tube t = tube(b, st, neckRingSize());
   addCut(b, Slot::Chest, t.rings.front(), neckBase, -1, st.front().section.halfWidth);
@@ -729,10 +750,43 @@ constexpr float kCrownHeight = 0.25f;
 // The chin is this share of the jaw's width; the face's rings reach forwards of the skull's middle
 // (shares of its half length: the face stands in front of the braincase).
 constexpr float kChinOfJaw = 0.85f;
-constexpr float kChinFrontBack = 0.85f, kChinForward = 0.15f;
+// The chin's ring stands well forward of the skull's middle, its back over the nape (deeper
+// and further back, it made a shelf behind the neck's top, level with it).
+constexpr float kChinFrontBack = 0.7f, kChinForward = 0.3f;
 constexpr float kMouthFrontBack = 0.75f, kMouthForward = 0.3f;
 constexpr float kEyeForward = 0.05f, kEquatorForward = 0.04f;
 constexpr float kHeadExponent = 2.2f;
+
+// The lower face drawn in towards the chin: the chin's ring narrows to kChinTaper of its width
+// at its front and the mouth's to kMouthTaper (the jaw's horseshoe seen from below), the rings
+// between them and the neck's border and the eyes blending; the back of each ring keeps its
+// width. As wide at the front as at the cheeks, the face sat on the neck as a box.
+constexpr float kChinTaper = 0.6f, kMouthTaper = 0.8f;
+
+float jawTaperAt(int ring, const skin_detail::UprightFace& f) {
+  const float r = static_cast<float>(ring);
+  if (ring <= f.chin) return lerp(1.0f, kChinTaper, r / static_cast<float>(std::max(f.chin, 1)));
+  if (ring <= f.mouth) return lerp(kChinTaper, kMouthTaper, (r - f.chin) / static_cast<float>(std::max(f.mouth - f.chin, 1)));
+  if (ring <= f.eyes) return lerp(kMouthTaper, 1.0f, (r - f.mouth) / static_cast<float>(std::max(f.eyes - f.mouth, 1)));
+  return 1.0f;
+}
+
+// Each ring of the upright head below the eyes narrowed across towards its front (the ring's
+// vertices furthest forward along the skull by the whole taper, the back not at all).
+void drawInJaw(QuadMesh& m, const Tube& t, const std::vector<Station>& st, const Layout& L, const skin_detail::UprightFace& f) {
+  for (int r = 1; r < f.eyes; ++r) {
+    const float taper = jawTaperAt(r, f);
+    const VertexLoop& ring = t.rings[static_cast<std::size_t>(r)];
+    const glm::vec3 c = st[static_cast<std::size_t>(r)].frame.centre;
+    float front = 1e-6f;
+    for (std::uint32_t v : ring) front = std::max(front, glm::dot(m.positions[v] - c, L.skullAxis));
+    for (std::uint32_t v : ring) {
+      const float fwd = std::clamp(glm::dot(m.positions[v] - c, L.skullAxis) / front, 0.0f, 1.0f);
+      const float k = lerp(1.0f, taper, fwd * fwd * (3 - 2 * fwd));
+      m.positions[v].x = c.x + (m.positions[v].x - c.x) * k;
+    }
+  }
+}
 
 // A section `halfWidth` wide and `frontBack` deep, shifted `forward` metres towards the face.
 CrossSection faceSection(const RingFrame& f, const Layout& L, float halfWidth, float frontBack, float forward) {
@@ -754,7 +808,7 @@ void uprightHeadSkin(SkinPlan& p) {
   const float halfLength = 0.5f * h.length + m, H = h.craniumHeight;
   const float jawW = std::max(h.snoutWidth, 0.8f * h.craniumWidth) / 2 + m;
   const float cheekW = (h.zygomatic > 0 ? h.zygomatic : h.craniumWidth) / 2 + m;
-  std::vector<Station> st{{p.headRing, headRingSection(s, L)}};
+  std::vector<Station> st{{p.headRing, headRingSection(s, L, p.headRing)}};
   RingFrame prev = p.headRing;
   auto add = [&](float level, float halfWidth, float frontBack, float forward) {
     prev = carried(mid + L.skullUp * (level * H), L.skullUp, prev.up);
@@ -773,6 +827,7 @@ void uprightHeadSkin(SkinPlan& p) {
   addCut(b, Slot::Neck, t.rings.front(), p.headRing, -1, st.front().section.halfWidth);
   const Cap crown = addCap(b.mesh, t.rings.back(), {kCrownHeight * H + m});
   skin_detail::UprightFace face{kept[1], kept[2], kept[3], mid};
+  drawInJaw(b.mesh, t, st, L, face);
   skin_detail::uprightHeadFeatures(b, t, crown, st, h, L, face);
   if (h.nose > 0) {
     // The nose: the two front columns of the face from above the mouth to the eyes, either side
@@ -885,7 +940,7 @@ void longHeadSkin(SkinPlan& p) {
   const RingFrame& headRing = p.headRing;
   Builder& b = p.at(Slot::Head);
   const HeadSpec& h = s.head;
-  std::vector<Station> st{{headRing, headRingSection(s, L)}};
+  std::vector<Station> st{{headRing, headRingSection(s, L, headRing)}};
   for (const Station& x : skin_detail::longHeadStations(h, L, headRing)) st.push_back(x);
   // A mane covers the back of the cranium and ends in a ruff before the eyes.
   st[1].section = skin_detail::withMane(st[1].section, h.mane, kManeOverCranium);

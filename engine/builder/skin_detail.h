@@ -188,6 +188,11 @@ void shapeLongHead(Builder& b, const Tube& t, std::vector<Station>& st, const He
 // the front (mouthCorner), a nose pad with two nostrils (nosePad).
 void longHeadFeatures(QuadMesh& m, const Tube& t, const Cap& face, const std::vector<Station>& st, const HeadSpec& h,
                       const Layout& L);
+// How far the long head's underside reaches below the centre of the neck's ring `headRing`
+// (metres in the ring's plane, positive down; measured along the skull's up): its deepest point
+// from the occiput to the jaw's angle, where the throat must meet it (a ring any shallower left
+// a notch or a flap under the jaw).
+float throatBelow(const HeadSpec& h, const Layout& L, const RingFrame& headRing);
 // The head tube's ring (index into st, not the border's) whose centre lies nearest fraction u
 // along the skull.
 int headRingNear(const std::vector<Station>& st, const Layout& L, const HeadSpec& h, float u);

@@ -17,11 +17,12 @@ namespace {
 
 constexpr float kPi = 3.14159265f;
 
-// A mane stands higher over the crest of the neck than it hangs under the throat: its section
+// A mane stands over the crest of the neck and its sides, not under the throat: its section
 // grows by the full thickness sideways, this share of it up and down, and its centre rises by
-// kManeRise of it (the mass sits over the neck's top).
-constexpr float kManeHeightShare = 1.0f;
-constexpr float kManeRise = 0.05f;
+// kManeRise of it, as much, so its underside stays where it was (hung under the throat, the
+// mane's ruff ended as a flap under the jaw, the lion's).
+constexpr float kManeHeightShare = 0.6f;
+constexpr float kManeRise = 0.6f;
 // The mane is full from this far along the neck (chest 0, head 1) and grows from the chest's
 // border there, which stays the neck's own size.
 constexpr float kManeFullAt = 0.7f;

@@ -46,8 +46,11 @@ constexpr float kOcciputTop = 0.8f;
 constexpr float kForeheadTop = 0.95f;
 // The cranium's width over its first half: from this share at the occiput to its full width.
 constexpr float kOcciputWidth = 0.75f;
-// Under the skull behind the jaw: the throat, this share of the cranium's half height down.
+// Under the skull behind the jaw: the throat, this share of the cranium's half height down, and
+// filled kThroatFill of the way down to the jaw's angle (a throat higher than the jaw's angle
+// left a notch behind it where the neck's ring meets the head).
 constexpr float kThroatDepth = 0.85f;
+constexpr float kThroatFill = 0.8f;
 // The chin: the muzzle's underside at the tip, this share of the muzzle's half height.
 constexpr float kChinDepth = 0.9f;
 // The cheeks behind the jaw joint narrow to this share of the cranium's width at the occiput.
@@ -84,6 +87,11 @@ constexpr float kBeakStep = 0.04f;
 // Stations closer than this share of the skull's length are one (the jaw joint and the mouth
 // corner keep theirs: the edge loops the jaw opens by).
 constexpr float kMinStationGap = 0.05f;
+// The head's underside is sampled this many times from the occiput to the jaw's angle for the
+// throat's depth.
+constexpr int kThroatSamples = 8;
+// A ring turned further than this from the skull (the cosine) is measured as if turned this far.
+constexpr float kMostThroatLean = 0.5f;
 
 float smooth(float a, float b, float x) {
   if (b <= a + 1e-6f) return x < a ? 0.0f : 1.0f;
@@ -199,7 +207,8 @@ Profile profileAt(const Form& f, float uIn) {
   const float dome = lerp(kOcciputTop, 1.0f, smooth(0, 0.5f, inCranium)) * lerp(1.0f, kForeheadTop, smooth(0.5f, 1, inCranium));
   p.top = lerp(f.craniumH * dome + 0.5f * f.stop * smooth(0.5f * c, f.orbitAt, u), f.snoutH, toMuzzle);
   // The underside: the throat, the jaw's angle, its straight lower edge to the chin.
-  p.bottom = u < f.jawAt ? lerp(kThroatDepth * f.craniumH, f.jawDepth, smooth(0, f.jawAt, u))
+  const float throat = lerp(kThroatDepth * f.craniumH, f.jawDepth, kThroatFill);
+  p.bottom = u < f.jawAt ? lerp(throat, f.jawDepth, smooth(0, f.jawAt, u))
                          : lerp(f.jawDepth, kChinDepth * f.snoutH + f.drop, (u - f.jawAt) / std::max(1 - f.jawAt, 1e-4f)) + p.centre;
   p.bottom = std::max(p.bottom, 0.3f * f.snoutH);
   const float arch = lerp(kCheekAtOcciput * f.craniumW, f.cheekW, smooth(0, f.jawAt, u));
@@ -317,6 +326,21 @@ int headRingNear(const std::vector<Station>& st, const Layout& L, const HeadSpec
     }
   }
   return best;
+}
+
+float throatBelow(const HeadSpec& h, const Layout& L, const RingFrame& headRing) {
+  const Form f = formOf(h);
+  // Depths are measured along the skull's up (the ring's own up leans back from it, and points
+  // ahead of the ring then measured deeper than they lie), then taken onto the ring's plane.
+  const float lean = std::max(glm::dot(ringBasis(headRing).up, L.skullUp), kMostThroatLean);
+  float deepest = 0;
+  for (int i = 0; i <= kThroatSamples; ++i) {
+    const float u = f.jawAt * static_cast<float>(i) / kThroatSamples;
+    const Profile p = profileAt(f, u);
+    const glm::vec3 under = L.skullRear + L.skullAxis * (u * h.length) + L.skullUp * (p.centre - p.bottom);
+    deepest = std::max(deepest, -glm::dot(under - headRing.centre, L.skullUp));
+  }
+  return deepest / lean;
 }
 
 std::vector<Station> longHeadStations(const HeadSpec& h, const Layout& L, const RingFrame& headRing) {
