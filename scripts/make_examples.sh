@@ -11,9 +11,11 @@ example() {  # NAME ANIMAL [--set PART=ANIMAL]...
   shift
   "$bin" new "$@" --library assets/animals --out "assets/examples/$name.beast.json" --force
 }
-# A wolf's head on a man, on a bear's thighs and a dog's hocks and paws, with a bear's clawed hands.
-example werewolf human --set Head=dog --set Thigh=bear --set LowerLeg=dog --set Pes=dog --set Tail=dog \
-  --set Manus=bear
+# A wolf's head and neck on a man, on a bear's thighs and a dog's hocks and paws, with a bear's clawed
+# hands; the neck raised in pose mode so it stands up from the man's shoulders (kept at a dog's 42
+# degrees, or a wolf's head on the man's own upright neck, the head sat on his chest).
+example werewolf human --set Head=dog --set Neck=dog --set Thigh=bear --set LowerLeg=dog --set Pes=dog --set Tail=dog \
+  --set Manus=bear --pose Neck_Cervical07=15,0,0 --pose Neck_Cervical06=15,0,0 --pose Neck_Cervical05=15,0,0
 # A horse with a golden eagle's wings on its back, its forelegs kept, the wings raised in pose mode
 # (spread level they are edge-on sticks from the side and a board from above).
 example pegasus horse --set Wings=eagle --pose LtUpperArm2_Humerus=45,0,20 --pose RtUpperArm2_Humerus=45,0,-20
