@@ -455,8 +455,10 @@ constexpr glm::vec3 kFoldedLeading[3] = {{-1.5f, 1, 0.3f}, {-0.2f, 1, 0}, {-0.2f
 // closed fan, not a rod, so the membrane between them keeps a little of its width.
 constexpr float kFoldedDigitFan = 4;
 // A folded wing hung further out, a step at a time, while it would reach the ground (foldWingsAbove):
-// the forearm's and the hand's up to about 66 degrees out from the vertical; kept this much of the shoulders' height clear.
-constexpr float kFoldedOutwardStep = 0.1f, kFoldedOutwardMost = 2.0f, kWingClearance = 0.08f;
+// the forearm's and the hand's up to about 72 degrees out from the vertical (at 66 the dragon's bat
+// wings on the crocodile as rebuilt in session 14 reached 2 cm below its feet); kept this much of
+// the shoulders' height clear.
+constexpr float kFoldedOutwardStep = 0.1f, kFoldedOutwardMost = 3.0f, kWingClearance = 0.08f;
 // A shoulder sunk deep in a wide trunk (the dragon's bat wing on a crocodile's chest: its humeral
 // head 0.42 of the humerus in from the flank, at the chest's widest, where a griffin's or a
 // pegasus's is 0.2) lays a level upper arm and the membrane behind it along the inside of the
