@@ -93,12 +93,14 @@ void checkConnects(const Library& lib, const Document& doc, bool parityToo = fal
     }
   CHECK(boneVerticesOutsideSkins(*ev.state, all) == 0);
   if (!parityToo) return;
-  // The independent parity test is brute force (every ray against every quad): a spread sample
-  // of the bone vertices keeps it to a second.
+  // The independent count (its own rays and triangles) is brute force (every ray against every
+  // quad): a spread sample of the bone vertices keeps it to a second. By winding, as the engine
+  // counts: a bone where two parts' skins overlap is covered twice, which parity would call
+  // outside (one eagle vertex of the round trip's chimera).
   constexpr std::size_t kParityStride = 10;
   std::vector<glm::vec3> sample;
   for (std::size_t i = 0; i < bones.size(); i += kParityStride) sample.push_back(bones[i]);
-  CHECK(parity::outsideByParity(m.mesh, sample) == 0);
+  CHECK(parity::outsideByWinding(m.mesh, sample) == 0);
 }
 
 // `base` with the slots in `from` taken from animal `other`, snapped onto their sockets.

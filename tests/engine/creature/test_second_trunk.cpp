@@ -150,12 +150,14 @@ TEST_CASE("a centaur: a man's torso on a horse's front, closed welded skin, ever
   CHECK(parity::boundaryEdgeCount(m.mesh) == 0);
   std::vector<Slot> all(allPartSlots().begin(), allPartSlots().end());
   CHECK(boneVerticesOutsideSkins(*ev.state, all) == 0);
-  // The independent parity count, bone by bone so that a failure names the bone.
+  // The independent count by winding on the welded skin, bone by bone so that a failure names
+  // the bone (the man's lumbars at the waist lie under a fold of his torso's skin, which covers
+  // them twice: parity would call them outside).
   for (Slot s : allPartSlots())
     if (const PartState* p = ev.state->part(s))
       for (const BoneState& b : p->bones) {
         INFO(slotName(s) << " " << b.name);
-        CHECK(parity::outsideByParity(m.mesh, b.mesh.positions) == 0);
+        CHECK(parity::outsideByWinding(m.mesh, b.mesh.positions) == 0);
       }
   // Upright: the man's head above his chest, his chest above the horse's; the head ahead of the
   // horse's hips, within the horse's length.
