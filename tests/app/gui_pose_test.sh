@@ -14,7 +14,14 @@ TEST=gui_pose_test
 source "$(dirname "$0")/gui_lib.sh"
 gui_setup lion eagle
 DOC=$OUT/griffin.beast.json
-cp "$SRC/assets/examples/griffin.beast.json" "$DOC"
+# The griffin at rest: the example's raised wings (its saved pose) taken off, so the counts below
+# start from no posed joint.
+python3 - "$SRC/assets/examples/griffin.beast.json" "$DOC" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d.pop("pose", None)
+json.dump(d, open(sys.argv[2], "w"), indent=1)
+PY
 
 posed() { sed -n 's/^posemode .* posed \([0-9]*\)$/\1/p' "$BM_EDITOR_LAYOUT"; }
 
